@@ -1,0 +1,161 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+cmake_minimum_required(VERSION 3.25)
+project(behaviortree_cpp VERSION 4.10.0 LANGUAGES CXX
+        DESCRIPTION "Canopy: a drop-in BehaviorTree.CPP 4.x engine")
+
+option(BTCPP_SHARED_LIBS "Build behaviortree_cpp as a shared library" ON)
+option(BTCPP_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(BTCPP_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(BTCPP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(BTCPP_INSTALL "Install headers, library and package config" ${PROJECT_IS_TOP_LEVEL})
+set(BTCPP_SANITIZE "" CACHE STRING "Sanitizers for our targets: address;undefined or thread")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(tinyxml2 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings and sanitizers apply to our own targets only (no global flags).
+add_library(btcpp_build_flags INTERFACE)
+target_compile_features(btcpp_build_flags INTERFACE cxx_std_17)
+target_compile_options(btcpp_build_flags INTERFACE -Wall -Wextra -Werror)
+if(BTCPP_SANITIZE)
+  string(REPLACE ";" "," _btcpp_sanitizers "${BTCPP_SANITIZE}")
+  target_compile_options(btcpp_build_flags INTERFACE
+    -fsanitize=${_btcpp_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(btcpp_build_flags INTERFACE -fsanitize=${_btcpp_sanitizers})
+endif()
+
+set(BTCPP_SOURCES
+  # util
+  src/util/clock.cpp
+  src/util/demangle.cpp
+  src/util/entry_mutex.cpp
+  src/util/strings.cpp
+  src/util/tick_time.cpp
+  src/util/timer_service.cpp
+  src/util/wildcards.cpp
+  # types
+  src/types/blackboard.cpp
+  src/types/json_hooks.cpp
+  src/types/numeric_safety.cpp
+  src/types/safe_any.cpp
+  src/types/string_conversion.cpp
+  src/types/type_info.cpp
+  # script
+  src/script/compiler.cpp
+  src/script/evaluator.cpp
+  src/script/parser.cpp
+  src/script/script_api.cpp
+  src/script/tokenizer.cpp
+  src/script/value_ops.cpp
+  # node
+  src/node/action_node.cpp
+  src/node/condition_node.cpp
+  src/node/control_node.cpp
+  src/node/decorator_node.cpp
+  src/node/node_scripts.cpp
+  src/node/port_access.cpp
+  src/node/threaded_action.cpp
+  src/node/tree_context.cpp
+  src/node/tree_node.cpp
+  # nodes
+  src/nodes/child_status.cpp
+  src/nodes/actions/blackboard_actions.cpp
+  src/nodes/actions/script_nodes.cpp
+  src/nodes/actions/sleep_node.cpp
+  src/nodes/actions/test_node.cpp
+  src/nodes/controls/fallback_node.cpp
+  src/nodes/controls/if_then_else_node.cpp
+  src/nodes/controls/parallel_all_node.cpp
+  src/nodes/controls/parallel_node.cpp
+  src/nodes/controls/reactive_fallback.cpp
+  src/nodes/controls/reactive_sequence.cpp
+  src/nodes/controls/sequence_node.cpp
+  src/nodes/controls/sequence_with_memory_node.cpp
+  src/nodes/controls/switch_node.cpp
+  src/nodes/controls/try_catch_node.cpp
+  src/nodes/controls/while_do_else_node.cpp
+  src/nodes/decorators/delay_node.cpp
+  src/nodes/decorators/entry_updated.cpp
+  src/nodes/decorators/loop_queue.cpp
+  src/nodes/decorators/precondition_node.cpp
+  src/nodes/decorators/repeat_retry.cpp
+  src/nodes/decorators/run_once_subtree.cpp
+  src/nodes/decorators/simple_decorators.cpp
+  src/nodes/decorators/timeout_node.cpp
+  # tree
+  src/tree/tree.cpp
+  src/tree/visitors.cpp
+  # xml
+  src/xml/builtin_checks.cpp
+  src/xml/document_loader.cpp
+  src/xml/tree_builder.cpp
+  src/xml/verify.cpp
+  src/xml/xml_location.cpp
+  src/xml/xml_parser.cpp
+  src/xml/xml_writers.cpp
+  # factory
+  src/factory/bt_factory.cpp
+  src/factory/builtin_nodes.cpp
+  src/factory/plugins.cpp
+  src/factory/substitution.cpp
+)
+
+if(BTCPP_SHARED_LIBS)
+  add_library(behaviortree_cpp SHARED ${BTCPP_SOURCES})
+else()
+  add_library(behaviortree_cpp STATIC ${BTCPP_SOURCES})
+endif()
+add_library(BT::behaviortree_cpp ALIAS behaviortree_cpp)
+set_target_properties(behaviortree_cpp PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME behaviortree_cpp)
+target_include_directories(behaviortree_cpp
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
+target_link_libraries(behaviortree_cpp
+  PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE tinyxml2::tinyxml2 $<BUILD_INTERFACE:btcpp_build_flags>)
+
+if(BTCPP_BUILD_TESTS OR BTCPP_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+if(BTCPP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(BTCPP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(BTCPP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+if(BTCPP_INSTALL)
+  install(TARGETS behaviortree_cpp EXPORT behaviortree_cppTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/behaviortree_cpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT behaviortree_cppTargets
+    NAMESPACE BT::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/behaviortree_cpp)
+  configure_package_config_file(cmake/behaviortree_cppConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/behaviortree_cppConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/behaviortree_cpp)
+  write_basic_package_version_file(
+    ${CMAKE_CURRENT_BINARY_DIR}/behaviortree_cppConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+  install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/behaviortree_cppConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/behaviortree_cppConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/behaviortree_cpp)
+endif()

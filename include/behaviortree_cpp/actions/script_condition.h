@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <string>
+
+#include "behaviortree_cpp/condition_node.h"
+
+namespace BT {
+
+/// ScriptCondition: SUCCESS if the script in `code` evaluates to true, else
+/// FAILURE. A value that is not a boolean (e.g. the int 5) throws.
+class ScriptCondition : public ConditionNode {
+ public:
+  ScriptCondition(const std::string& name, const NodeConfig& config);
+
+  static PortsList providedPorts();
+
+ private:
+  NodeStatus tick() override;
+  void loadExecutor();
+
+  std::string script_;
+  ScriptFunction executor_;
+};
+
+}  // namespace BT

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <string>
+
+#include "behaviortree_cpp/action_node.h"
+
+namespace BT {
+
+/// Script: runs the script in `code` and returns SUCCESS. The script is
+/// compiled when the node is built (a syntax error fails tree creation) and
+/// again only if the text of `code` changes.
+class ScriptNode : public SyncActionNode {
+ public:
+  ScriptNode(const std::string& name, const NodeConfig& config);
+
+  static PortsList providedPorts();
+
+ private:
+  NodeStatus tick() override;
+  void loadExecutor();
+
+  std::string script_;
+  ScriptFunction executor_;
+};
+
+}  // namespace BT

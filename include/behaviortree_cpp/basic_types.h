@@ -1,0 +1,402 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Statuses, node types, string conversion, type descriptions and port helpers.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <typeindex>
+#include <unordered_map>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "behaviortree_cpp/contrib/expected.hpp"
+#include "behaviortree_cpp/exceptions.h"
+#include "behaviortree_cpp/utils/demangle_util.h"
+#include "behaviortree_cpp/utils/safe_any.hpp"
+
+namespace BT {
+
+using StringView = std::string_view;
+
+/// Result of a tick. The numeric values are part of the serialisation
+/// formats (loggers, Groot2) and must not change.
+enum class NodeStatus { IDLE = 0, RUNNING = 1, SUCCESS = 2, FAILURE = 3, SKIPPED = 4 };
+
+/// RUNNING, SUCCESS or FAILURE.
+inline bool isStatusActive(const NodeStatus& status) {
+  return status != NodeStatus::IDLE && status != NodeStatus::SKIPPED;
+}
+/// SUCCESS or FAILURE.
+inline bool isStatusCompleted(const NodeStatus& status) {
+  return status == NodeStatus::SUCCESS || status == NodeStatus::FAILURE;
+}
+
+enum class NodeType { UNDEFINED = 0, ACTION, CONDITION, CONTROL, DECORATOR, SUBTREE };
+
+enum class PortDirection { INPUT, OUTPUT, INOUT };
+
+using Result = Expected<std::monostate>;
+
+template <typename T>
+using Optional = Expected<T>;
+
+/// Type of a port that accepts any value (no type checks, no string converter).
+struct AnyTypeAllowed {};
+
+/// Turns the text of a port into a value of the port's type.
+using StringConverter = std::function<Any(StringView)>;
+
+using KeyValueVector = std::vector<std::pair<std::string, std::string>>;
+
+using TimePoint = std::chrono::high_resolution_clock::time_point;
+using Duration = std::chrono::high_resolution_clock::duration;
+
+/// When a blackboard value was written: its sequence number (incremented on
+/// every write) and the time of the write.
+struct Timestamp {
+  uint64_t seq = 0;
+  std::chrono::nanoseconds time = std::chrono::nanoseconds(0);
+};
+
+template <typename T>
+struct StampedValue {
+  T value;
+  Timestamp stamp;
+};
+
+//---------------------------------------------------------------- strings
+
+/// Splits on `delimiter`; parts are not trimmed, empty inner parts are kept,
+/// a trailing delimiter adds nothing, "" gives an empty vector.
+std::vector<StringView> splitString(const StringView& str, char delimiter);
+
+namespace detail {
+/// Converts `text` with the JSON exporter (text after a "json:" prefix).
+/// Throws std::runtime_error when the type is unknown or the JSON is invalid.
+Any convertFromJSON(StringView json_text, const std::type_info& type);
+/// Prints the "missing specialisation" message to stderr and throws LogicError.
+[[noreturn]] void throwMissingConvertFromString(const std::type_info& type);
+}  // namespace detail
+
+/// Converts text into T. Built-in specialisations cover numbers, bool,
+/// strings, NodeStatus/NodeType/PortDirection and vectors of numbers, bools
+/// and strings (';'-separated or "json:[...]"). Users specialise it for their
+/// own types inside namespace BT. Throws RuntimeError on malformed text, and
+/// LogicError when no specialisation exists.
+template <typename T>
+[[nodiscard]] inline T convertFromString(StringView str) {
+  if (str.size() > 5 && str.substr(0, 5) == "json:") {
+    return detail::convertFromJSON(str.substr(5), typeid(T)).template cast<T>();
+  }
+  detail::throwMissingConvertFromString(typeid(T));
+}
+
+template <>
+[[nodiscard]] std::string convertFromString<std::string>(StringView str);
+template <>
+[[nodiscard]] const char* convertFromString<const char*>(StringView str);
+template <>
+[[nodiscard]] signed char convertFromString<signed char>(StringView str);
+template <>
+[[nodiscard]] unsigned char convertFromString<unsigned char>(StringView str);
+template <>
+[[nodiscard]] short convertFromString<short>(StringView str);
+template <>
+[[nodiscard]] unsigned short convertFromString<unsigned short>(StringView str);
+template <>
+[[nodiscard]] int convertFromString<int>(StringView str);
+template <>
+[[nodiscard]] unsigned convertFromString<unsigned>(StringView str);
+template <>
+[[nodiscard]] long convertFromString<long>(StringView str);
+template <>
+[[nodiscard]] unsigned long convertFromString<unsigned long>(StringView str);
+template <>
+[[nodiscard]] long long convertFromString<long long>(StringView str);
+template <>
+[[nodiscard]] unsigned long long convertFromString<unsigned long long>(StringView str);
+template <>
+[[nodiscard]] float convertFromString<float>(StringView str);
+template <>
+[[nodiscard]] double convertFromString<double>(StringView str);
+template <>
+[[nodiscard]] bool convertFromString<bool>(StringView str);
+template <>
+[[nodiscard]] NodeStatus convertFromString<NodeStatus>(StringView str);
+template <>
+[[nodiscard]] NodeType convertFromString<NodeType>(StringView str);
+template <>
+[[nodiscard]] PortDirection convertFromString<PortDirection>(StringView str);
+template <>
+[[nodiscard]] std::vector<int> convertFromString<std::vector<int>>(StringView str);
+template <>
+[[nodiscard]] std::vector<double> convertFromString<std::vector<double>>(StringView str);
+template <>
+[[nodiscard]] std::vector<bool> convertFromString<std::vector<bool>>(StringView str);
+template <>
+[[nodiscard]] std::vector<std::string> convertFromString<std::vector<std::string>>(
+    StringView str);
+
+/// A converter for T (empty for AnyTypeAllowed, enums and void: those ports
+/// keep their text and are interpreted when read).
+template <typename T>
+inline StringConverter GetAnyFromStringFunctor() {
+  if constexpr (std::is_constructible_v<StringView, T>) {
+    return [](StringView str) { return Any(std::string(str)); };
+  } else if constexpr (std::is_same_v<T, AnyTypeAllowed> || std::is_enum_v<T> ||
+                       std::is_same_v<T, void> || std::is_same_v<T, Any>) {
+    return {};
+  } else {
+    return [](StringView str) { return Any(convertFromString<T>(str)); };
+  }
+}
+
+std::string toStr(NodeStatus status, bool colored);
+std::string toStr(NodeStatus status);
+std::string toStr(NodeType type);
+std::string toStr(PortDirection direction);
+std::string toStr(bool value);
+std::string toStr(const std::string& value);
+/// Shortest text that reads back to the same double (not std::to_string's 6 decimals).
+std::string toStr(double value);
+std::string toStr(float value);
+
+std::ostream& operator<<(std::ostream& os, const NodeStatus& status);
+std::ostream& operator<<(std::ostream& os, const NodeType& type);
+std::ostream& operator<<(std::ostream& os, const PortDirection& type);
+
+namespace detail {
+/// "json:<dump>" when the JSON exporter knows the type, else empty.
+std::string toJsonString(const Any& value);
+}  // namespace detail
+
+/// Text of a value: strings as-is, numbers in decimal, registered JSON types
+/// as "json:...". Throws LogicError for types it cannot print.
+template <typename T>
+std::string toStr(const T& value) {
+  if constexpr (std::is_constructible_v<StringView, T>) {
+    return std::string(StringView(value));
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return toStr(static_cast<double>(value));
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return std::to_string(value);
+  } else {
+    std::string json = detail::toJsonString(Any(value));
+    if (json.empty()) {
+      throw LogicError("Function BT::toStr<T>() not specialized for type [",
+                       demangle(typeid(T)), "]");
+    }
+    return json;
+  }
+}
+
+//---------------------------------------------------------------- types and ports
+
+/// A C++ type with its readable name and its string converter.
+class TypeInfo {
+ public:
+  template <typename T>
+  static TypeInfo Create() {
+    return TypeInfo(typeid(T), GetAnyFromStringFunctor<T>());
+  }
+
+  TypeInfo() : type_info_(typeid(AnyTypeAllowed)), type_str_("AnyTypeAllowed") {}
+  TypeInfo(std::type_index type_info, StringConverter conv);
+
+  const std::type_index& type() const { return type_info_; }
+  const std::string& typeName() const { return type_str_; }
+
+  /// The converter's result, or an empty Any when there is no converter.
+  /// Throws what the converter throws.
+  Any parseString(const char* str) const;
+  Any parseString(const std::string& str) const;
+  template <typename T>
+  Any parseString(const T&) const {
+    return {};
+  }
+
+  /// False for AnyTypeAllowed and BT::Any, true for every other type.
+  bool isStronglyTyped() const { return strongly_typed_; }
+
+  const StringConverter& converter() const { return converter_; }
+
+ private:
+  std::type_index type_info_;
+  StringConverter converter_;
+  std::string type_str_;
+  bool strongly_typed_ = false;
+};
+
+/// A declared port: type, direction, description, optional default value.
+class PortInfo : public TypeInfo {
+ public:
+  PortInfo(PortDirection direction = PortDirection::INOUT)
+      : TypeInfo(), direction_(direction) {}
+  PortInfo(PortDirection direction, std::type_index type_info, StringConverter conv)
+      : TypeInfo(type_info, std::move(conv)), direction_(direction) {}
+
+  PortDirection direction() const { return direction_; }
+  const std::string& description() const { return description_; }
+  void setDescription(StringView description) { description_ = std::string(description); }
+
+  /// Stores the default both as a value and as text (text empty if the type
+  /// cannot be printed).
+  template <typename T>
+  void setDefaultValue(const T& default_value) {
+    default_value_ = Any(default_value);
+    try {
+      default_value_str_ = BT::toStr(default_value);
+    } catch (LogicError&) {
+      default_value_str_.clear();
+    }
+  }
+
+  const Any& defaultValue() const { return default_value_; }
+  const std::string& defaultValueString() const { return default_value_str_; }
+
+ private:
+  PortDirection direction_;
+  std::string description_;
+  Any default_value_;
+  std::string default_value_str_;
+};
+
+using PortsList = std::unordered_map<std::string, PortInfo>;
+
+/// True if `name` can name a port: starts with a letter, no forbidden
+/// character, not a reserved attribute.
+bool IsAllowedPortName(StringView name);
+/// `name`, `ID`, `_autoremap` and the pre/post condition attributes.
+bool IsReservedAttribute(StringView name);
+/// First character of `name` not allowed in names (see the XML format), or '\0'.
+char findForbiddenChar(StringView name);
+
+namespace detail {
+[[noreturn]] void throwInvalidPortName(StringView name);
+[[noreturn]] void throwOutputPortDefaultNotPointer();
+}  // namespace detail
+
+template <typename T = AnyTypeAllowed>
+std::pair<std::string, PortInfo> CreatePort(PortDirection direction, StringView name,
+                                            StringView description = {}) {
+  if (!IsAllowedPortName(name)) {
+    detail::throwInvalidPortName(name);
+  }
+  std::pair<std::string, PortInfo> out;
+  if constexpr (std::is_same_v<T, void>) {
+    out = {std::string(name), PortInfo(direction)};
+  } else {
+    out = {std::string(name), PortInfo(direction, typeid(T), GetAnyFromStringFunctor<T>())};
+  }
+  if (!description.empty()) {
+    out.second.setDescription(description);
+  }
+  return out;
+}
+
+template <typename T = AnyTypeAllowed>
+std::pair<std::string, PortInfo> InputPort(StringView name, StringView description = {}) {
+  return CreatePort<T>(PortDirection::INPUT, name, description);
+}
+
+template <typename T = AnyTypeAllowed>
+std::pair<std::string, PortInfo> OutputPort(StringView name, StringView description = {}) {
+  return CreatePort<T>(PortDirection::OUTPUT, name, description);
+}
+
+template <typename T = AnyTypeAllowed>
+std::pair<std::string, PortInfo> BidirectionalPort(StringView name,
+                                                   StringView description = {}) {
+  return CreatePort<T>(PortDirection::INOUT, name, description);
+}
+
+namespace details {
+template <typename T = AnyTypeAllowed, typename DefaultT = T>
+std::pair<std::string, PortInfo> PortWithDefault(PortDirection direction, StringView name,
+                                                 const DefaultT& default_value,
+                                                 StringView description) {
+  auto out = CreatePort<T>(direction, name, description);
+  if constexpr (std::is_constructible_v<T, const DefaultT&> &&
+                !std::is_same_v<T, AnyTypeAllowed>) {
+    out.second.setDefaultValue(T(default_value));
+  } else if constexpr (std::is_constructible_v<StringView, const DefaultT&>) {
+    out.second.setDefaultValue(std::string(StringView(default_value)));
+  } else {
+    out.second.setDefaultValue(default_value);
+  }
+  return out;
+}
+}  // namespace details
+
+template <typename T = AnyTypeAllowed, typename DefaultT = T>
+std::pair<std::string, PortInfo> InputPort(StringView name, const DefaultT& default_value,
+                                           StringView description) {
+  return details::PortWithDefault<T, DefaultT>(PortDirection::INPUT, name, default_value,
+                                               description);
+}
+
+template <typename T = AnyTypeAllowed, typename DefaultT = T>
+std::pair<std::string, PortInfo> BidirectionalPort(StringView name,
+                                                   const DefaultT& default_value,
+                                                   StringView description) {
+  return details::PortWithDefault<T, DefaultT>(PortDirection::INOUT, name, default_value,
+                                               description);
+}
+
+/// Output port whose default names a blackboard entry ("{key}"); any other
+/// default throws LogicError.
+template <typename T = AnyTypeAllowed>
+std::pair<std::string, PortInfo> OutputPort(StringView name, StringView default_value,
+                                            StringView description) {
+  if (default_value.size() < 3 || default_value.front() != '{' ||
+      default_value.back() != '}') {
+    detail::throwOutputPortDefaultNotPointer();
+  }
+  return details::PortWithDefault<T, std::string>(PortDirection::OUTPUT, name,
+                                                  std::string(default_value), description);
+}
+
+//---------------------------------------------------------------- traits
+
+template <typename T, typename = void>
+struct has_static_method_providedPorts : std::false_type {};
+
+template <typename T>
+struct has_static_method_providedPorts<
+    T, typename std::enable_if_t<std::is_same_v<decltype(T::providedPorts()), PortsList>>>
+    : std::true_type {};
+
+template <typename T, typename = void>
+struct has_static_method_metadata : std::false_type {};
+
+template <typename T>
+struct has_static_method_metadata<
+    T, typename std::enable_if_t<std::is_same_v<decltype(T::metadata()), KeyValueVector>>>
+    : std::true_type {};
+
+template <typename Predicate>
+using enable_if = typename std::enable_if<Predicate::value>::type*;
+
+template <typename Predicate>
+using enable_if_not = typename std::enable_if<!Predicate::value>::type*;
+
+/// T::providedPorts() when T declares it, else an empty list.
+template <typename T>
+inline PortsList getProvidedPorts() {
+  if constexpr (has_static_method_providedPorts<T>::value) {
+    return T::providedPorts();
+  } else {
+    return {};
+  }
+}
+
+}  // namespace BT

@@ -1,0 +1,317 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <shared_mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "behaviortree_cpp/basic_types.h"
+#include "behaviortree_cpp/exceptions.h"
+#include "behaviortree_cpp/utils/entry_mutex.h"
+#include "behaviortree_cpp/utils/locked_reference.hpp"
+#include "behaviortree_cpp/utils/safe_any.hpp"
+
+namespace BT {
+
+/// Blackboard value locked for the lifetime of the object.
+using AnyPtrLocked = LockedPtr<Any>;
+
+class PolymorphicCastRegistry;
+
+namespace detail {
+/// What kind of C++ value a write comes from; decides the checks of Blackboard::set.
+enum class WriteOrigin : uint8_t { STRING, ARITHMETIC, ANY, OTHER };
+/// Time stamp for a blackboard write: the tree clock's time of the tick in
+/// progress on this thread, else the steady clock. Cheap: no clock read inside a tick.
+std::chrono::nanoseconds writeStamp() noexcept;
+}  // namespace detail
+
+/// A key/value store shared by the nodes of one (sub)tree. Each SubTree has
+/// its own blackboard whose parent is the enclosing tree's blackboard; keys
+/// reach the parent only through explicit remapping or autoremapping, and a
+/// key starting with '@' addresses the root blackboard.
+///
+/// Thread-safety: the entry map is guarded by a shared mutex; each entry by
+/// its own EntryMutex, held while a value is copied in or out. Remappings and
+/// the autoremap flag are configured while the tree is built.
+class Blackboard : public std::enable_shared_from_this<Blackboard> {
+ public:
+  using Ptr = std::shared_ptr<Blackboard>;
+
+  struct Entry {
+    Any value;
+    TypeInfo info;
+    StringConverter string_converter;
+    mutable EntryMutex entry_mutex;
+    /// Incremented on every write by set(), setOutput() and scripts.
+    uint64_t sequence_id = 0;
+    /// Time of the last write.
+    std::chrono::nanoseconds stamp = std::chrono::nanoseconds{0};
+
+    explicit Entry(const TypeInfo& entry_info)
+        : value(entry_info.type()), info(entry_info),
+          string_converter(entry_info.converter()) {}
+    /// Copies value, type and converter (not the lock, sequence or stamp).
+    Entry& operator=(const Entry& other);
+  };
+
+  /// A new blackboard; `parent` (held weakly) is the enclosing tree's one.
+  static Ptr create(Ptr parent = {});
+
+  virtual ~Blackboard() = default;
+  Blackboard(const Blackboard&) = delete;
+  Blackboard& operator=(const Blackboard&) = delete;
+
+  /// Keys not found here (and not starting with '_') are looked up and created
+  /// in the parent.
+  void enableAutoRemapping(bool remapping);
+  bool autoRemappingEnabled() const { return autoremapping_; }
+
+  /// The entry for `key` ('@' root prefix, remapping and autoremapping
+  /// applied), or nullptr. Thread-safe.
+  std::shared_ptr<Entry> getEntry(const std::string& key) const;
+
+  /// The value of `key`, locked; converts to false when the key is missing.
+  AnyPtrLocked getAnyLocked(const std::string& key);
+  AnyPtrLocked getAnyLocked(const std::string& key) const;
+
+  [[deprecated("Use getAnyLocked instead")]] const Any* getAny(const std::string& key) const;
+  [[deprecated("Use getAnyLocked instead")]] Any* getAny(const std::string& key);
+
+  /// Copies the value of `key` into `value`. Returns false if the key is
+  /// missing or was never written; throws std::runtime_error if the value
+  /// cannot be converted to T.
+  template <typename T>
+  [[nodiscard]] bool get(const std::string& key, T& value) const;
+
+  /// The value of `key`; throws RuntimeError when missing or never written,
+  /// std::runtime_error when not convertible to T.
+  template <typename T>
+  [[nodiscard]] T get(const std::string& key) const;
+
+  template <typename T>
+  [[nodiscard]] Expected<Timestamp> getStamped(const std::string& key, T& value) const;
+  template <typename T>
+  [[nodiscard]] Expected<StampedValue<T>> getStamped(const std::string& key) const;
+
+  /// Writes `value` into `key`, creating the entry if needed (through
+  /// remapping). An entry keeps the type of its first typed write; a later
+  /// write of another type must be convertible (text parsed with the entry's
+  /// converter, numbers range-checked), else LogicError. Thread-safe.
+  template <typename T>
+  void set(const std::string& key, const T& value);
+
+  /// Removes the local entry `key` (no remapping, no '@'); missing keys are ignored.
+  void unset(const std::string& key);
+
+  /// Type of the entry `key`, or nullptr.
+  const TypeInfo* entryInfo(const std::string& key);
+
+  /// Inside this blackboard `internal` refers to the parent's `external`.
+  /// The first remapping of a key wins.
+  void addSubtreeRemapping(StringView internal, StringView external);
+
+  /// Prints the local entries and remappings to stdout.
+  void debugMessage() const;
+
+  /// The local keys (views into the stored keys).
+  std::vector<StringView> getKeys() const;
+
+  [[deprecated("This command is unsafe. Consider using Backup/Restore instead")]] void
+  clear();
+
+  /// Declares `key` with a type (no value). LogicError if it already exists
+  /// with another strong type.
+  void createEntry(const std::string& key, const TypeInfo& info);
+
+  /// Copies every local entry into `dst` and removes dst's other local entries.
+  void cloneInto(Blackboard& dst) const;
+
+  /// The parent blackboard, or nullptr.
+  Ptr parent();
+
+  /// The top-most ancestor (this when there is no parent).
+  Blackboard* rootBlackboard();
+  const Blackboard* rootBlackboard() const;
+
+  void setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry);
+  const std::shared_ptr<PolymorphicCastRegistry>& polymorphicCastRegistryPtr() const {
+    return polymorphic_registry_;
+  }
+
+  // ---- Canopy internals (used by ports and scripts; not part of the 4.x API)
+
+  /// Like getEntry; also returns the blackboard whose map holds the entry.
+  std::shared_ptr<Entry> getEntryWithOwner(const std::string& key, Ptr* owner) const;
+
+  /// set() with a type-erased value (what set<T> and setOutput call).
+  void setValue(const std::string& key, Any&& value, const std::type_index& value_type,
+                detail::WriteOrigin origin, TypeInfo (*make_info)());
+
+  /// Creates (or finds) the entry for `key`, following '@', remapping and
+  /// autoremapping exactly like a write would.
+  std::shared_ptr<Entry> createEntryImpl(const std::string& key, const TypeInfo& info);
+
+  /// Incremented whenever an entry is removed, so that cached entry pointers
+  /// (resolved ports) know they must look up again.
+  uint64_t structureEpoch() const noexcept {
+    return epoch_.load(std::memory_order_acquire);
+  }
+
+  /// Writes `value` into `entry` with the checks of set(). REQUIRES: the
+  /// entry's mutex is held by the caller. Throws LogicError on a type conflict.
+  static void assignToEntry(Entry& entry, const std::string& key, Any&& value,
+                            const std::type_index& value_type, detail::WriteOrigin origin,
+                            TypeInfo (*make_info)());
+
+  /// Reads the value of `entry` as T, with the polymorphic fallback. Returns
+  /// an error text on failure. REQUIRES: the entry's mutex is held.
+  template <typename T>
+  static Expected<T> readEntry(const Entry& entry);
+
+ protected:
+  explicit Blackboard(Ptr parent) : parent_bb_(std::move(parent)) {}
+
+ private:
+  template <typename T>
+  static TypeInfo makeInfoFor() {
+    return TypeInfo::Create<T>();
+  }
+  std::shared_ptr<Entry> findLocal(const std::string& key) const;
+  [[noreturn]] static void throwCastFailure(const std::string& message);
+
+  mutable std::shared_mutex storage_mutex_;
+  std::unordered_map<std::string, std::shared_ptr<Entry>> storage_;
+  std::weak_ptr<Blackboard> parent_bb_;
+  std::unordered_map<std::string, std::string> internal_to_external_;
+  std::shared_ptr<PolymorphicCastRegistry> polymorphic_registry_;
+  std::atomic<uint64_t> epoch_{0};
+  bool autoremapping_ = false;
+};
+
+/// Same as src.cloneInto(dst).
+void BlackboardClone(const Blackboard& src, Blackboard& dst);
+
+namespace detail {
+/// Polymorphic shared_ptr conversion of `value` to `wanted` through the
+/// registry; empty Any when not possible.
+Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, const Any& value,
+                    const std::type_info& wanted);
+template <typename T>
+struct IsSharedPtr : std::false_type {};
+template <typename T>
+struct IsSharedPtr<std::shared_ptr<T>> : std::true_type {};
+}  // namespace detail
+
+//---------------------------------------------------------------- templates
+
+template <typename T>
+Expected<T> Blackboard::readEntry(const Entry& entry) {
+  if (entry.value.empty()) {
+    return nonstd::make_unexpected(std::string("the entry hasn't been initialized, yet"));
+  }
+  T out{};
+  const detail::CastError err = entry.value.convertTo(out);
+  if (err == detail::CastError::OK) {
+    return out;
+  }
+  return nonstd::make_unexpected(
+      detail::castErrorMessage(err, entry.value.type(), typeid(T), entry.value));
+}
+
+template <typename T>
+bool Blackboard::get(const std::string& key, T& value) const {
+  auto entry = getEntry(key);
+  if (!entry) {
+    return false;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (entry->value.empty()) {
+    return false;
+  }
+  if (entry->value.convertTo(value) == detail::CastError::OK) {
+    return true;
+  }
+  if constexpr (detail::IsSharedPtr<T>::value) {
+    Any cast = detail::polymorphicCast(polymorphic_registry_, entry->value, typeid(T));
+    if (!cast.empty()) {
+      value = *cast.castPtr<T>();
+      return true;
+    }
+  }
+  value = entry->value.cast<T>();  // throws std::runtime_error with the reason
+  return true;
+}
+
+template <typename T>
+T Blackboard::get(const std::string& key) const {
+  auto entry = getEntry(key);
+  if (!entry) {
+    throw RuntimeError("Blackboard::get() error. Missing key [", key, "]");
+  }
+  {
+    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+    if (entry->value.empty()) {
+      throw RuntimeError("Blackboard::get() error. Entry [", key,
+                         "] hasn't been initialized, yet");
+    }
+  }
+  T out{};
+  if (!get(key, out)) {
+    throw RuntimeError("Blackboard::get() error. Entry [", key,
+                       "] hasn't been initialized, yet");
+  }
+  return out;
+}
+
+template <typename T>
+Expected<Timestamp> Blackboard::getStamped(const std::string& key, T& value) const {
+  auto entry = getEntry(key);
+  if (!entry) {
+    return nonstd::make_unexpected(
+        StrCat("Blackboard::getStamped() error. Missing key [", key, "]"));
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (entry->value.empty()) {
+    return nonstd::make_unexpected(StrCat("Blackboard::getStamped() error. Entry [", key,
+                                          "] hasn't been initialized, yet"));
+  }
+  const detail::CastError err = entry->value.convertTo(value);
+  if (err != detail::CastError::OK) {
+    return nonstd::make_unexpected(
+        detail::castErrorMessage(err, entry->value.type(), typeid(T), entry->value));
+  }
+  return Timestamp{entry->sequence_id, entry->stamp};
+}
+
+template <typename T>
+Expected<StampedValue<T>> Blackboard::getStamped(const std::string& key) const {
+  StampedValue<T> out;
+  if (auto res = getStamped<T>(key, out.value)) {
+    out.stamp = *res;
+    return out;
+  } else {
+    return nonstd::make_unexpected(res.error());
+  }
+}
+
+template <typename T>
+void Blackboard::set(const std::string& key, const T& value) {
+  if constexpr (std::is_same_v<T, Any>) {
+    setValue(key, Any(value), value.type(), detail::WriteOrigin::ANY, &makeInfoFor<Any>);
+  } else if constexpr (std::is_constructible_v<StringView, T>) {
+    setValue(key, Any(std::string(StringView(value))), typeid(std::string),
+            detail::WriteOrigin::STRING, &makeInfoFor<std::string>);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    setValue(key, Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
+  } else {
+    setValue(key, Any(value), typeid(T), detail::WriteOrigin::OTHER, &makeInfoFor<T>);
+  }
+}
+
+}  // namespace BT

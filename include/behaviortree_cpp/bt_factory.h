@@ -1,0 +1,331 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// BehaviorTreeFactory (node registration, tree creation) and Tree.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+#include "behaviortree_cpp/behavior_tree.h"
+#include "behaviortree_cpp/utils/wildcards.hpp"
+#include "behaviortree_cpp/contrib/magic_enum.hpp"
+
+namespace BT {
+
+/// Creates a node instance for a registration ID.
+using NodeBuilder =
+    std::function<std::unique_ptr<TreeNode>(const std::string&, const NodeConfig&)>;
+
+/// A builder calling TreeNode::Instantiate<T>(name, config, args...).
+template <typename T, typename... Args>
+inline NodeBuilder CreateBuilder(Args... args) {
+  return [=](const std::string& name, const NodeConfig& config) {
+    return TreeNode::Instantiate<T, Args...>(name, config, args...);
+  };
+}
+
+/// The manifest of T: its type, ports and metadata.
+template <typename T>
+inline TreeNodeManifest CreateManifest(const std::string& ID,
+                                       PortsList portlist = getProvidedPorts<T>()) {
+  if constexpr (has_static_method_metadata<T>::value) {
+    return {getType<T>(), ID, portlist, T::metadata()};
+  } else {
+    return {getType<T>(), ID, portlist, {}};
+  }
+}
+
+#ifdef BT_PLUGIN_EXPORT
+#if defined(_WIN32)
+#define BTCPP_EXPORT extern "C" __declspec(dllexport)
+#else
+#define BTCPP_EXPORT extern "C" __attribute__((visibility("default")))
+#endif
+#define BT_REGISTER_NODES(factory) \
+  BTCPP_EXPORT void BT_RegisterNodesFromPlugin(BT::BehaviorTreeFactory& factory)
+#else
+#define BT_REGISTER_NODES(factory) \
+  static void BT_RegisterNodesFromPlugin(BT::BehaviorTreeFactory& factory)
+#endif
+
+/// Name of the function a plugin library exports.
+constexpr const char* PLUGIN_SYMBOL = "BT_RegisterNodesFromPlugin";
+
+namespace detail {
+class TreeContext;
+class Clock;
+}  // namespace detail
+
+/// An instantiated tree: it owns every node and blackboard. Movable, not
+/// copyable. Tick it from one thread at a time.
+class Tree {
+ public:
+  /// The nodes of one instantiated <BehaviorTree> (main tree or subtree).
+  struct Subtree {
+    using Ptr = std::shared_ptr<Subtree>;
+    std::vector<TreeNode::Ptr> nodes;
+    Blackboard::Ptr blackboard;
+    std::string instance_name;
+    std::string tree_ID;
+  };
+
+  std::vector<Subtree::Ptr> subtrees;
+  std::unordered_map<std::string, TreeNodeManifest> manifests;
+
+  Tree();
+  Tree(const Tree&) = delete;
+  Tree& operator=(const Tree&) = delete;
+  Tree(Tree&& other) noexcept;
+  Tree& operator=(Tree&& other) noexcept;
+
+  /// Halts the RUNNING nodes (exceptions from halt are swallowed) and joins
+  /// the tree's timer thread.
+  ~Tree();
+
+  /// Installs a wake-up signal, the clock and the timers in every node.
+  /// Called by the factory.
+  void initialize();
+
+  /// Halts every RUNNING node (the root first) and leaves the tree IDLE.
+  void haltTree();
+
+  /// First node of the first subtree, or nullptr for an empty tree.
+  [[nodiscard]] TreeNode* rootNode() const;
+
+  /// Waits up to `timeout` for a wake-up signal; true if woken. Consumes the signal.
+  bool sleep(std::chrono::system_clock::duration timeout);
+
+  /// One tick of the root, ignoring wake-up signals. Throws RuntimeError("Empty Tree").
+  NodeStatus tickExactlyOnce();
+  /// One tick, re-ticked at once while RUNNING and a wake-up signal is pending.
+  NodeStatus tickOnce();
+  /// Ticks until the result is not RUNNING, sleeping `sleep_time` between
+  /// ticks; a wake-up signal ends the sleep early.
+  NodeStatus tickWhileRunning(std::chrono::milliseconds sleep_time = std::chrono::milliseconds(10));
+
+  /// Blackboard of the main tree (the one passed to createTree).
+  [[nodiscard]] Blackboard::Ptr rootBlackboard();
+
+  /// Pre-order visit of every node, through subtrees.
+  void applyVisitor(const std::function<void(const TreeNode*)>& visitor) const;
+  void applyVisitor(const std::function<void(TreeNode*)>& visitor);
+
+  /// Next free UID (used while building).
+  [[nodiscard]] uint16_t getUID();
+
+  /// Nodes whose fullPath() matches the wildcard ('*', '?') and that are NodeType.
+  template <typename NodeType = BT::TreeNode>
+  [[nodiscard]] std::vector<const TreeNode*> getNodesByPath(StringView wildcard_filter) const {
+    std::vector<const TreeNode*> nodes;
+    for (const auto& subtree : subtrees) {
+      for (const auto& node : subtree->nodes) {
+        if (dynamic_cast<const NodeType*>(node.get()) != nullptr &&
+            wildcards_match(node->fullPath(), wildcard_filter)) {
+          nodes.push_back(node.get());
+        }
+      }
+    }
+    return nodes;
+  }
+
+  /// Wakes a sleeping tick loop. Thread-safe.
+  void emitWakeUpSignal();
+  /// The tree's wake-up signal (null before initialize()).
+  std::shared_ptr<WakeUpSignal> wakeUpSignal() const;
+
+  // ---- Canopy internals
+  const std::shared_ptr<detail::TreeContext>& context() const { return context_; }
+
+ private:
+  enum TickOption { EXACTLY_ONCE, ONCE_UNLESS_WOKEN_UP, WHILE_RUNNING };
+  NodeStatus tickRoot(TickOption opt, std::chrono::milliseconds sleep_time);
+  void release() noexcept;
+
+  std::shared_ptr<detail::TreeContext> context_;
+  uint16_t uid_counter_ = 0;
+};
+
+/// Backup of every subtree's blackboard (cloned, in subtrees order).
+[[nodiscard]] std::vector<Blackboard::Ptr> BlackboardBackup(const BT::Tree& tree);
+/// Restores a backup made with BlackboardBackup (sizes must match).
+void BlackboardRestore(const std::vector<Blackboard::Ptr>& backup, BT::Tree& tree);
+
+/// A problem found while creating a tree that BehaviorTree.CPP would only
+/// report when the node is ticked (kept as a warning unless strict mode is on).
+struct CreationWarning {
+  std::string message;  // located: "file:line: ... (in tree 'X', node 'Y')"
+};
+
+/// Registers node types and creates trees from XML. Movable, not copyable.
+/// Not thread-safe: register everything before creating trees.
+class BehaviorTreeFactory {
+ public:
+  BehaviorTreeFactory();
+  ~BehaviorTreeFactory();
+
+  BehaviorTreeFactory(const BehaviorTreeFactory& other) = delete;
+  BehaviorTreeFactory& operator=(const BehaviorTreeFactory& other) = delete;
+  BehaviorTreeFactory(BehaviorTreeFactory&& other) noexcept;
+  BehaviorTreeFactory& operator=(BehaviorTreeFactory&& other) noexcept;
+
+  /// Removes a registration. Returns false if unknown; LogicError for built-ins.
+  bool unregisterBuilder(const std::string& ID);
+
+  /// Registers a builder; BehaviorTreeException if the ID is taken.
+  void registerBuilder(const TreeNodeManifest& manifest, const NodeBuilder& builder);
+
+  template <typename T>
+  void registerBuilder(const std::string& ID, const NodeBuilder& builder) {
+    auto manifest = CreateManifest<T>(ID);
+    registerBuilder(manifest, builder);
+  }
+
+  void registerSimpleAction(const std::string& ID,
+                            const SimpleActionNode::TickFunctor& tick_functor,
+                            PortsList ports = {});
+  void registerSimpleCondition(const std::string& ID,
+                               const SimpleConditionNode::TickFunctor& tick_functor,
+                               PortsList ports = {});
+  void registerSimpleDecorator(const std::string& ID,
+                               const SimpleDecoratorNode::TickFunctor& tick_functor,
+                               PortsList ports = {});
+
+  /// Loads a shared library and calls its BT_RegisterNodesFromPlugin. Throws
+  /// RuntimeError when the file cannot be loaded or has no such symbol.
+  void registerFromPlugin(const std::string& file_path);
+
+  /// Deprecated; throws RuntimeError.
+  void registerFromROSPlugins();
+
+  /// Loads the <BehaviorTree> definitions of a file (and its includes).
+  void registerBehaviorTreeFromFile(const std::filesystem::path& filename);
+  /// Loads the <BehaviorTree> definitions of an XML text.
+  void registerBehaviorTreeFromText(const std::string& xml_text);
+
+  /// IDs of the loaded trees, sorted.
+  [[nodiscard]] std::vector<std::string> registeredBehaviorTrees() const;
+
+  /// Forgets every loaded tree definition.
+  void clearRegisteredBehaviorTrees();
+
+  /// Builds one node (substitution rules applied). RuntimeError for unknown IDs.
+  [[nodiscard]] std::unique_ptr<TreeNode> instantiateTreeNode(const std::string& name,
+                                                              const std::string& ID,
+                                                              const NodeConfig& config) const;
+
+  /// Registers T with explicit ports (providedPorts() not needed).
+  template <typename T, typename... ExtraArgs>
+  void registerNodeType(const std::string& ID, const PortsList& ports, ExtraArgs... args) {
+    static_assert(std::is_base_of_v<ActionNodeBase, T> || std::is_base_of_v<ControlNode, T> ||
+                      std::is_base_of_v<DecoratorNode, T> ||
+                      std::is_base_of_v<ConditionNode, T>,
+                  "[registerNode]: accepts only classed derived from either "
+                  "ActionNodeBase, DecoratorNode, ControlNode or ConditionNode");
+    static_assert(!std::is_abstract_v<T>,
+                  "[registerNode]: Some methods are pure virtual. "
+                  "Did you override the methods tick() and halt()?");
+    constexpr bool default_constructable =
+        std::is_constructible_v<T, const std::string&, ExtraArgs...>;
+    constexpr bool param_constructable =
+        std::is_constructible_v<T, const std::string&, const NodeConfig&, ExtraArgs...>;
+    static_assert(default_constructable || param_constructable,
+                  "[registerNode]: the registered class must have at least one of these two "
+                  "constructors:\n"
+                  "  (const std::string&, const NodeConfig&) or (const std::string&)\n"
+                  "Check also if the constructor is public!)");
+    registerBuilder(CreateManifest<T>(ID, ports), CreateBuilder<T>(args...));
+  }
+
+  /// Registers T with the ports of T::providedPorts().
+  template <typename T, typename... ExtraArgs>
+  void registerNodeType(const std::string& ID, ExtraArgs... args) {
+    constexpr bool param_constructable =
+        std::is_constructible_v<T, const std::string&, const NodeConfig&, ExtraArgs...>;
+    constexpr bool has_static_ports_list = has_static_method_providedPorts<T>::value;
+    static_assert(!(param_constructable && !has_static_ports_list),
+                  "[registerNode]: you MUST implement the static method:\n"
+                  "  PortsList providedPorts();\n");
+    static_assert(!(has_static_ports_list && !param_constructable),
+                  "[registerNode]: since you have a static method providedPorts(),\n"
+                  "you MUST add a constructor with signature:\n"
+                  "(const std::string&, const NodeConfig&)\n");
+    registerNodeType<T>(ID, getProvidedPorts<T>(), args...);
+  }
+
+  [[nodiscard]] const std::unordered_map<std::string, NodeBuilder>& builders() const;
+  [[nodiscard]] const std::unordered_map<std::string, TreeNodeManifest>& manifests() const;
+  /// IDs registered by the constructor.
+  [[nodiscard]] const std::set<std::string>& builtinNodes() const;
+
+  /// Loads `text` and instantiates its main tree (see the XML format docs).
+  [[nodiscard]] Tree createTreeFromText(const std::string& text,
+                                        Blackboard::Ptr blackboard = Blackboard::create());
+  [[nodiscard]] Tree createTreeFromFile(const std::filesystem::path& file_path,
+                                        Blackboard::Ptr blackboard = Blackboard::create());
+  /// Instantiates a loaded tree. std::runtime_error for an unknown ID.
+  [[nodiscard]] Tree createTree(const std::string& tree_name,
+                                Blackboard::Ptr blackboard = Blackboard::create());
+
+  /// Replaces the metadata of a registered ID; std::runtime_error if unknown.
+  void addMetadataToManifest(const std::string& node_id, const KeyValueVector& metadata);
+
+  /// Adds a name usable in scripts, Switch cases and enum ports. LogicError
+  /// when the name is already registered with another value.
+  void registerScriptingEnum(StringView name, int value);
+
+  /// Registers every enumerator of E by its name.
+  template <typename EnumType>
+  void registerScriptingEnums() {
+    for (const auto& entry : magic_enum::enum_entries<EnumType>()) {
+      registerScriptingEnum(entry.second, static_cast<int>(entry.first));
+    }
+  }
+
+  void clearSubstitutionRules();
+
+  using SubstitutionRule =
+      std::variant<std::string, TestNodeConfig, std::shared_ptr<TestNodeConfig>>;
+
+  /// Replaces every node whose name, ID or full path (wildcards) matches
+  /// `filter` when trees are created. Rules are tried in insertion order.
+  void addSubstitutionRule(StringView filter, SubstitutionRule rule);
+
+  /// Loads rules from JSON text (see the spec's format).
+  void loadSubstitutionRuleFromJSON(const std::string& json_text);
+
+  [[nodiscard]] const std::unordered_map<std::string, SubstitutionRule>&
+  substitutionRules() const;
+
+  // ---- Canopy extensions
+
+  /// Strict mode turns creation warnings (problems 4.x only finds when a
+  /// node is ticked) into RuntimeError at tree creation. Default off.
+  void setStrictValidation(bool strict);
+  bool strictValidation() const;
+
+  /// Warnings found by the last createTree* call (each also printed once to stderr).
+  [[nodiscard]] const std::vector<CreationWarning>& creationWarnings() const;
+
+  /// True when a substitution rule applies to the node (name, ID, full path).
+  [[nodiscard]] bool hasSubstitutionFor(const std::string& name, const std::string& ID,
+                                        const std::string& path) const;
+
+  /// The scripting enum table shared with every node this factory creates.
+  [[nodiscard]] const std::shared_ptr<std::unordered_map<std::string, int>>&
+  scriptingEnums() const;
+
+  struct PImpl;
+
+ private:
+  std::unique_ptr<PImpl> _p;
+};
+
+}  // namespace BT

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// A small `nonstd::expected<T, E>`: the subset of the expected-lite API that
+// BehaviorTree.CPP 4.x programs use (BT::Expected<T> is expected<T, std::string>).
+// Written for Canopy; it keeps the names so that user code compiles unchanged.
+#pragma once
+
+#include <new>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+namespace nonstd {
+
+/// The error side of an expected. Constructed with make_unexpected().
+template <typename E>
+class unexpected_type {
+ public:
+  unexpected_type() = delete;
+  constexpr explicit unexpected_type(const E& error) : error_(error) {}
+  constexpr explicit unexpected_type(E&& error) : error_(std::move(error)) {}
+  template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, G&&>>>
+  constexpr explicit unexpected_type(G&& error) : error_(std::forward<G>(error)) {}
+
+  constexpr const E& value() const& { return error_; }
+  constexpr E& value() & { return error_; }
+  constexpr E&& value() && { return std::move(error_); }
+  constexpr const E& error() const& { return error_; }
+  constexpr E& error() & { return error_; }
+
+ private:
+  E error_;
+};
+
+template <typename E>
+using unexpected = unexpected_type<E>;
+
+/// Builds an unexpected_type holding `error` (decayed).
+template <typename E>
+constexpr unexpected_type<std::decay_t<E>> make_unexpected(E&& error) {
+  return unexpected_type<std::decay_t<E>>(std::forward<E>(error));
+}
+
+/// Thrown by expected::value() when it holds an error.
+template <typename E>
+class bad_expected_access : public std::logic_error {
+ public:
+  explicit bad_expected_access(E error)
+      : std::logic_error("bad expected access"), error_(std::move(error)) {}
+  const E& error() const { return error_; }
+
+ private:
+  E error_;
+};
+
+/// Holds either a value of type T or an error of type E. Not thread-safe.
+template <typename T, typename E>
+class expected {
+ public:
+  using value_type = T;
+  using error_type = E;
+
+  template <typename U = T, typename = std::enable_if_t<std::is_default_constructible_v<U>>>
+  expected() : has_value_(true) {
+    new (&value_) T();
+  }
+  expected(const T& value) : has_value_(true) { new (&value_) T(value); }
+  expected(T&& value) : has_value_(true) { new (&value_) T(std::move(value)); }
+
+  template <typename U,
+            typename = std::enable_if_t<
+                std::is_constructible_v<T, U&&> &&
+                !std::is_same_v<std::decay_t<U>, expected> &&
+                !std::is_same_v<std::decay_t<U>, T> &&
+                !std::is_same_v<std::decay_t<U>, std::in_place_t>>,
+            typename = void>
+  expected(U&& value) : has_value_(true) {
+    new (&value_) T(std::forward<U>(value));
+  }
+
+  template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, const G&>>>
+  expected(const unexpected_type<G>& error) : has_value_(false) {
+    new (&error_) E(error.value());
+  }
+  template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, G&&>>>
+  expected(unexpected_type<G>&& error) : has_value_(false) {
+    new (&error_) E(std::move(error).value());
+  }
+
+  // Converting from expected<U, G>.
+  template <typename U, typename G,
+            typename = std::enable_if_t<!std::is_same_v<expected<U, G>, expected> &&
+                                        std::is_constructible_v<T, const U&> &&
+                                        std::is_constructible_v<E, const G&>>>
+  expected(const expected<U, G>& other) : has_value_(other.has_value()) {
+    if (has_value_) {
+      new (&value_) T(*other);
+    } else {
+      new (&error_) E(other.error());
+    }
+  }
+
+  expected(const expected& other) : has_value_(other.has_value_) {
+    if (has_value_) {
+      new (&value_) T(other.value_);
+    } else {
+      new (&error_) E(other.error_);
+    }
+  }
+  expected(expected&& other) noexcept(std::is_nothrow_move_constructible_v<T> &&
+                                      std::is_nothrow_move_constructible_v<E>)
+      : has_value_(other.has_value_) {
+    if (has_value_) {
+      new (&value_) T(std::move(other.value_));
+    } else {
+      new (&error_) E(std::move(other.error_));
+    }
+  }
+
+  expected& operator=(const expected& other) {
+    if (this != &other) {
+      expected tmp(other);
+      destroy();
+      constructFrom(std::move(tmp));
+    }
+    return *this;
+  }
+  expected& operator=(expected&& other) noexcept(std::is_nothrow_move_constructible_v<T> &&
+                                                 std::is_nothrow_move_constructible_v<E>) {
+    if (this != &other) {
+      destroy();
+      constructFrom(std::move(other));
+    }
+    return *this;
+  }
+  template <typename G>
+  expected& operator=(const unexpected_type<G>& error) {
+    destroy();
+    new (&error_) E(error.value());
+    has_value_ = false;
+    return *this;
+  }
+  template <typename U, typename = std::enable_if_t<std::is_constructible_v<T, U&&> &&
+                                                    !std::is_same_v<std::decay_t<U>, expected>>>
+  expected& operator=(U&& value) {
+    T tmp(std::forward<U>(value));
+    destroy();
+    new (&value_) T(std::move(tmp));
+    has_value_ = true;
+    return *this;
+  }
+
+  ~expected() { destroy(); }
+
+  constexpr bool has_value() const noexcept { return has_value_; }
+  constexpr explicit operator bool() const noexcept { return has_value_; }
+
+  /// The value; throws bad_expected_access<E> when this holds an error.
+  T& value() & {
+    check();
+    return value_;
+  }
+  const T& value() const& {
+    check();
+    return value_;
+  }
+  T&& value() && {
+    check();
+    return std::move(value_);
+  }
+
+  const E& error() const& { return error_; }
+  E& error() & { return error_; }
+  E&& error() && { return std::move(error_); }
+
+  T& operator*() & { return value_; }
+  const T& operator*() const& { return value_; }
+  T&& operator*() && { return std::move(value_); }
+  T* operator->() { return &value_; }
+  const T* operator->() const { return &value_; }
+
+  template <typename U>
+  T value_or(U&& fallback) const& {
+    return has_value_ ? value_ : static_cast<T>(std::forward<U>(fallback));
+  }
+  template <typename U>
+  T value_or(U&& fallback) && {
+    return has_value_ ? std::move(value_) : static_cast<T>(std::forward<U>(fallback));
+  }
+
+  unexpected_type<E> get_unexpected() const { return unexpected_type<E>(error_); }
+
+ private:
+  void check() const {
+    if (!has_value_) {
+      throw bad_expected_access<E>(error_);
+    }
+  }
+  void destroy() noexcept {
+    if (has_value_) {
+      value_.~T();
+    } else {
+      error_.~E();
+    }
+  }
+  void constructFrom(expected&& other) {
+    has_value_ = other.has_value_;
+    if (has_value_) {
+      new (&value_) T(std::move(other.value_));
+    } else {
+      new (&error_) E(std::move(other.error_));
+    }
+  }
+
+  union {
+    T value_;
+    E error_;
+  };
+  bool has_value_;
+};
+
+template <typename T, typename E>
+bool operator==(const expected<T, E>& a, const expected<T, E>& b) {
+  if (a.has_value() != b.has_value()) {
+    return false;
+  }
+  return a.has_value() ? *a == *b : a.error() == b.error();
+}
+template <typename T, typename E>
+bool operator!=(const expected<T, E>& a, const expected<T, E>& b) {
+  return !(a == b);
+}
+
+}  // namespace nonstd

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <vector>
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT {
+
+/// Base of nodes with one or more children, ticked in XML order.
+class ControlNode : public TreeNode {
+ public:
+  ControlNode(const std::string& name, const NodeConfig& config);
+  ~ControlNode() override = default;
+
+  /// Appends a child (not owned: the Tree owns every node).
+  void addChild(TreeNode* child);
+
+  size_t childrenCount() const { return children_nodes_.size(); }
+  const std::vector<TreeNode*>& children() const { return children_nodes_; }
+  /// Child `index`; throws std::out_of_range when out of bounds.
+  const TreeNode* child(size_t index) const { return children_nodes_.at(index); }
+
+  /// Resets every child (halting the RUNNING ones), then this node.
+  void halt() override;
+
+  /// Resets child i: halts it if RUNNING, then sets it IDLE.
+  void haltChild(size_t i) { resetChildNode(children_nodes_[i]); }
+
+  /// Resets every child.
+  void haltChildren() { resetChildren(); }
+
+  [[deprecated("use resetChildren() or haltChild(i)")]] void haltChildren(size_t first) {
+    for (size_t i = first; i < children_nodes_.size(); i++) {
+      resetChildNode(children_nodes_[i]);
+    }
+  }
+
+  /// Resets every child: halts the RUNNING ones, sets all IDLE.
+  void resetChildren() {
+    for (TreeNode* child : children_nodes_) {
+      resetChildNode(child);
+    }
+  }
+
+  NodeType type() const override final { return NodeType::CONTROL; }
+
+ protected:
+  static void resetChildNode(TreeNode* child) {
+    if (child->status() == NodeStatus::RUNNING) {
+      child->haltNode();
+    }
+    child->resetStatus();
+  }
+
+  std::vector<TreeNode*> children_nodes_;
+};
+
+}  // namespace BT

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <functional>
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT {
+
+/// Base of nodes with exactly one child.
+class DecoratorNode : public TreeNode {
+ public:
+  DecoratorNode(const std::string& name, const NodeConfig& config);
+  ~DecoratorNode() override = default;
+
+  /// Sets the child; throws BehaviorTreeException when one is already set.
+  void setChild(TreeNode* child);
+
+  const TreeNode* child() const { return child_node_; }
+  TreeNode* child() { return child_node_; }
+
+  /// Resets the child (halting it if RUNNING), then this node.
+  void halt() override;
+
+  /// Same as resetChild().
+  void haltChild() { resetChild(); }
+
+  NodeType type() const override { return NodeType::DECORATOR; }
+
+  /// The TreeNode algorithm, then the child is set IDLE if it completed.
+  NodeStatus executeTick() override;
+
+  /// Halts the child if RUNNING and sets it IDLE. No-op without a child.
+  void resetChild() {
+    if (child_node_ == nullptr) {
+      return;
+    }
+    if (child_node_->status() == NodeStatus::RUNNING) {
+      child_node_->haltNode();
+    }
+    child_node_->resetStatus();
+  }
+
+ protected:
+  TreeNode* child_node_ = nullptr;
+};
+
+/// A decorator whose tick is a function of the child's result
+/// (registerSimpleDecorator).
+class SimpleDecoratorNode : public DecoratorNode {
+ public:
+  using TickFunctor = std::function<NodeStatus(NodeStatus, TreeNode&)>;
+
+  SimpleDecoratorNode(const std::string& name, TickFunctor tick_functor,
+                      const NodeConfig& config);
+  ~SimpleDecoratorNode() override = default;
+
+ protected:
+  NodeStatus tick() override;
+
+  TickFunctor tick_functor_;
+};
+
+}  // namespace BT

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include "behaviortree_cpp/decorator_node.h"
+
+namespace BT {
+
+/// ForceFailure: SUCCESS or FAILURE of the child -> FAILURE; RUNNING and
+/// SKIPPED pass through.
+class ForceFailureNode : public DecoratorNode {
+ public:
+  explicit ForceFailureNode(const std::string& name);
+  ~ForceFailureNode() override = default;
+
+ private:
+  NodeStatus tick() override;
+};
+
+}  // namespace BT

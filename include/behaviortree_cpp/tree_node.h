@@ -1,0 +1,625 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// TreeNode: the abstract base of every node, its configuration, its ports.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+#include "behaviortree_cpp/basic_types.h"
+#include "behaviortree_cpp/blackboard.h"
+#include "behaviortree_cpp/compat/old_names.h"
+#include "behaviortree_cpp/exceptions.h"
+#include "behaviortree_cpp/scripting/script_parser.hpp"
+#include "behaviortree_cpp/utils/signal.h"
+#include "behaviortree_cpp/utils/wakeup_signal.hpp"
+
+namespace BT {
+
+/// Port name -> raw text from the XML (a literal or a "{key}" pointer).
+using PortsRemapping = std::unordered_map<std::string, std::string>;
+/// XML attributes that are neither ports nor reserved names (e.g. `_description`).
+using NonPortAttributes = std::unordered_map<std::string, std::string>;
+
+enum class PreCond { FAILURE_IF = 0, SUCCESS_IF, SKIP_IF, WHILE_TRUE, COUNT_ };
+enum class PostCond { ON_HALTED = 0, ON_FAILURE, ON_SUCCESS, ALWAYS, COUNT_ };
+
+/// Attribute names of the pre-conditions, in enum order.
+inline const std::array<std::string, 4> PreCondNames = {"_failureIf", "_successIf",
+                                                        "_skipIf", "_while"};
+/// Attribute names of the post-conditions, in enum order.
+inline const std::array<std::string, 4> PostCondNames = {"_onHalted", "_onFailure",
+                                                         "_onSuccess", "_post"};
+
+template <>
+std::string toStr<PreCond>(const PreCond& cond);
+template <>
+std::string toStr<PostCond>(const PostCond& cond);
+
+using ScriptingEnumsRegistry = std::unordered_map<std::string, int>;
+
+/// Type, ID, ports and metadata of a registered node type.
+struct TreeNodeManifest {
+  NodeType type;
+  std::string registration_ID;
+  PortsList ports;
+  KeyValueVector metadata;
+};
+
+/// Everything a node is constructed with.
+struct NodeConfig {
+  NodeConfig() {}
+
+  /// Blackboard of the (sub)tree the node belongs to.
+  Blackboard::Ptr blackboard;
+  /// Name -> value table used by scripts and by enum ports.
+  std::shared_ptr<ScriptingEnumsRegistry> enums;
+  /// Input (and in/out) ports: port name -> literal or "{key}".
+  PortsRemapping input_ports;
+  /// Output (and in/out) ports.
+  PortsRemapping output_ports;
+  NonPortAttributes other_attributes;
+  /// Manifest of the node type (null for nodes built by hand).
+  const TreeNodeManifest* manifest = nullptr;
+  /// Unique inside the tree (0 when built by hand).
+  uint16_t uid = 0;
+  /// Full path, e.g. "Sequence::1" or "sub::3/MyAction".
+  std::string path;
+  std::map<PreCond, std::string> pre_conditions;
+  std::map<PostCond, std::string> post_conditions;
+};
+
+class TreeNode;
+
+namespace detail {
+class TreeContext;
+struct NodeHooks;
+struct NodeScripts;
+
+/// A port of one node instance, resolved when the tree is built: a literal
+/// converted at most once per requested type, or a direct reference to the
+/// blackboard entry its "{key}" names (through any number of remappings).
+struct PortSlot {
+  enum class Mode : uint8_t { LITERAL, ENTRY, DEFAULT_VALUE };
+  StringView name;  // port name (view into the node's config)
+  StringView key;   // remapped blackboard key (ENTRY)
+  StringView raw;   // raw text (LITERAL)
+  Mode mode = Mode::LITERAL;
+  bool is_input = false;
+  bool is_output = false;
+  const PortInfo* info = nullptr;  // declared port (may be null)
+  std::shared_ptr<Blackboard::Entry> entry;
+  std::shared_ptr<Blackboard> owner;  // blackboard whose map holds `entry`
+  uint64_t epoch = 0;                 // owner's structureEpoch() at resolution
+  mutable Any cache;  // converted literal (LITERAL, DEFAULT_VALUE)
+  mutable std::type_index cache_type{typeid(void)};  // type held by `cache`; void: none
+
+  bool entryValid() const noexcept {
+    return mode == Mode::ENTRY && entry && owner->structureEpoch() == epoch;
+  }
+};
+
+/// Integer in the whole of `text` (decimal), for enum ports given as numbers.
+bool parseWholeInt(StringView text, int64_t& out) noexcept;
+}  // namespace detail
+
+/// Abstract base of all nodes. Not copyable.
+class TreeNode {
+ public:
+  using Ptr = std::shared_ptr<TreeNode>;
+
+  /// `name` is the instance name; `config` is stored.
+  TreeNode(std::string name, NodeConfig config);
+  virtual ~TreeNode();
+
+  TreeNode(const TreeNode&) = delete;
+  TreeNode& operator=(const TreeNode&) = delete;
+
+  using StatusChangeSignal = Signal<TimePoint, const TreeNode&, NodeStatus, NodeStatus>;
+  using StatusChangeSubscriber = StatusChangeSignal::Subscriber;
+  using StatusChangeCallback = StatusChangeSignal::CallableFunction;
+
+  using PreTickCallback = std::function<NodeStatus(TreeNode&)>;
+  using PostTickCallback = std::function<NodeStatus(TreeNode&, NodeStatus)>;
+  using TickMonitorCallback =
+      std::function<void(TreeNode&, NodeStatus, std::chrono::microseconds)>;
+
+  /// Ticks the node: pre-conditions, the node's own tick(), post-conditions,
+  /// then stores the result. Exceptions escaping tick() are wrapped into
+  /// NodeExecutionError naming this node. The only entry point parents use.
+  virtual NodeStatus executeTick();
+
+  /// Stops the node (halt()) and runs its `_onHalted` script.
+  void haltNode();
+
+  /// True when the status is IDLE.
+  bool isHalted() const { return status() == NodeStatus::IDLE; }
+
+  /// Current status. Thread-safe.
+  NodeStatus status() const noexcept { return status_.load(std::memory_order_acquire); }
+
+  /// Instance name.
+  const std::string& name() const { return name_; }
+
+  /// Blocks while the status is IDLE; returns the first other status. Thread-safe.
+  NodeStatus waitValidStatus();
+
+  virtual NodeType type() const = 0;
+
+  /// Subscribes to status changes; dropping the returned pointer unsubscribes.
+  /// Not thread-safe with respect to ticking: subscribe before the tree runs.
+  [[nodiscard]] StatusChangeSubscriber subscribeToStatusChange(StatusChangeCallback callback);
+
+  /// Called before tick() when the node is not completed; a SUCCESS/FAILURE
+  /// result replaces the tick. Thread-safe.
+  void setPreTickFunction(PreTickCallback callback);
+  /// Called after tick(); a SUCCESS/FAILURE result replaces the status. Thread-safe.
+  void setPostTickFunction(PostTickCallback callback);
+  /// Called after tick() with its result and duration. Thread-safe.
+  void setTickMonitorCallback(TickMonitorCallback callback);
+
+  uint16_t UID() const { return config_.uid; }
+  const std::string& fullPath() const { return config_.path; }
+  const std::string& registrationName() const { return registration_ID_; }
+  const NodeConfig& config() const { return config_; }
+
+  /// Reads input port `key` into `destination`. Returns an error text (never
+  /// throws for a missing or unconvertible port). Literals are converted once;
+  /// "{key}" ports read the blackboard entry resolved when the tree was built.
+  template <typename T>
+  Result getInput(StringView key, T& destination) const {
+    auto res = getInputStamped(key, destination);
+    if (!res) {
+      return nonstd::make_unexpected(std::move(res.error()));
+    }
+    return {};
+  }
+
+  /// Like getInput(key, destination), also returning when the value was written.
+  template <typename T>
+  [[nodiscard]] Expected<Timestamp> getInputStamped(StringView key, T& destination) const;
+
+  template <typename T>
+  [[nodiscard]] Expected<T> getInput(StringView key) const {
+    T out{};
+    auto res = getInputStamped(key, out);
+    if (!res) {
+      return nonstd::make_unexpected(std::move(res.error()));
+    }
+    return out;
+  }
+
+  template <typename T>
+  [[nodiscard]] Expected<StampedValue<T>> getInputStamped(StringView key) const {
+    StampedValue<T> out;
+    auto res = getInputStamped(key, out.value);
+    if (!res) {
+      return nonstd::make_unexpected(std::move(res.error()));
+    }
+    out.stamp = *res;
+    return out;
+  }
+
+  /// Writes `value` to the blackboard entry of output port `key`. Returns an
+  /// error if the port is not an output or not a "{key}" pointer; throws
+  /// LogicError if the entry already holds an incompatible type.
+  template <typename T>
+  Result setOutput(StringView key, const T& value);
+
+  /// The entry of port `key` locked (created if needed); empty for literals.
+  /// Throws std::logic_error if the node has no such port.
+  [[nodiscard]] AnyPtrLocked getLockedPortContent(const std::string& key);
+
+  /// True for "{key}" (spaces around are ignored, at least 3 characters).
+  static bool isBlackboardPointer(StringView str, StringView* stripped_pointer = nullptr);
+  static StringView stripBlackboardPointer(StringView str);
+  /// "{=}"/"=" give the port name, "{key}" gives key, anything else is an error.
+  static Expected<StringView> getRemappedKey(StringView port_name, StringView remapped_port);
+
+  /// Wakes the tree's tick loop (no-op outside an initialised tree). Thread-safe.
+  void emitWakeUpSignal();
+  /// True when the node belongs to an initialised tree.
+  bool requiresWakeUp() const;
+
+  /// Builds a DerivedT with `(name, config, args...)` or `(name, args...)`.
+  template <class DerivedT, typename... ExtraArgs>
+  static std::unique_ptr<TreeNode> Instantiate(const std::string& name,
+                                               const NodeConfig& config, ExtraArgs... args) {
+    static_assert(
+        std::is_constructible_v<DerivedT, const std::string&, const NodeConfig&, ExtraArgs...> ||
+            std::is_constructible_v<DerivedT, const std::string&, ExtraArgs...>,
+        "A node needs a constructor (const std::string&, const NodeConfig&, ...) "
+        "or (const std::string&, ...)");
+    if constexpr (std::is_constructible_v<DerivedT, const std::string&, const NodeConfig&,
+                                          ExtraArgs...>) {
+      return std::make_unique<DerivedT>(name, config, args...);
+    } else {
+      auto node = std::make_unique<DerivedT>(name, args...);
+      static_cast<TreeNode&>(*node).config_ = config;
+      return node;
+    }
+  }
+
+  /// Raw text of port `key` (input first, then output). Throws
+  /// std::logic_error("[<key>] not found").
+  StringView getRawPortValue(const std::string& key) const;
+
+  using PreScripts = std::array<ScriptFunction, size_t(PreCond::COUNT_)>;
+  using PostScripts = std::array<ScriptFunction, size_t(PostCond::COUNT_)>;
+  /// Compiled pre-condition scripts, indexed by PreCond.
+  PreScripts& preConditionsScripts();
+  /// Compiled post-condition scripts, indexed by PostCond.
+  PostScripts& postConditionsScripts();
+
+  // ---- Canopy internals (called by the factory and the tree)
+
+  /// Resolves every port of the configuration to a literal or to a
+  /// blackboard entry. Throws LogicError when a literal cannot be converted
+  /// to the declared type. Called once the node is fully configured.
+  void resolvePorts();
+  /// Installs the tree context (wake-up signal, clock, timers).
+  void setTreeContext(std::shared_ptr<detail::TreeContext> context);
+  const std::shared_ptr<detail::TreeContext>& treeContext() const { return context_; }
+  /// Marks the pre/post scripts as installed so the tick takes the full path.
+  void refreshTickFlags();
+
+  void setRegistrationID(StringView ID);
+  void setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance);
+
+ protected:
+  friend class BehaviorTreeFactory;
+  friend class DecoratorNode;
+  friend class ControlNode;
+  friend class Tree;
+
+  NodeConfig& config() { return config_; }
+
+  /// The node's own work. Never returns IDLE.
+  virtual NodeStatus tick() = 0;
+
+  /// Sets IDLE (notifying observers if it changed). Never throws.
+  void resetStatus() noexcept {
+    const NodeStatus prev = status_.load(std::memory_order_relaxed);
+    if (prev != NodeStatus::IDLE) {
+      status_.store(NodeStatus::IDLE, std::memory_order_release);
+      if (flags_.load(std::memory_order_relaxed) & kObserved) {
+        notifyStatusChange(prev, NodeStatus::IDLE);
+      }
+    }
+  }
+
+  /// Stores a status; throws RuntimeError for IDLE (use resetStatus()).
+  void setStatus(NodeStatus new_status) {
+    if (new_status == NodeStatus::IDLE) {
+      throwSetIdle();
+    }
+    const NodeStatus prev = status_.load(std::memory_order_relaxed);
+    if (prev != new_status) {
+      status_.store(new_status, std::memory_order_release);
+      if (flags_.load(std::memory_order_relaxed) & kObserved) {
+        notifyStatusChange(prev, new_status);
+      }
+    }
+  }
+
+  void modifyPortsRemapping(const PortsRemapping& new_remapping);
+
+  /// Parses `str` as T: enums through the scripting enum table, then as a
+  /// number, then with convertFromString<T>.
+  template <typename T>
+  T parseString(const std::string& str) const;
+
+  /// Runs the executeTick algorithm's core (scripts, hooks, tick()) without
+  /// storing the result; for nodes that override executeTick.
+  NodeStatus tickWithConditions();
+
+ private:
+  virtual void halt() = 0;
+
+  static constexpr uint8_t kObserved = 1;      // status subscribers or waiters
+  static constexpr uint8_t kHasScripts = 2;    // pre/post condition scripts
+  static constexpr uint8_t kHasCallbacks = 4;  // pre/post tick or monitor callbacks
+
+  [[noreturn]] void throwSetIdle() const;
+  void notifyStatusChange(NodeStatus prev, NodeStatus status);
+  NodeStatus tickWithHooks();
+  NodeStatus tickAndWrap();
+  void finishTick(NodeStatus prev, NodeStatus result);
+  const detail::PortSlot* findSlot(StringView key) const noexcept {
+    for (const auto& slot : port_slots_) {
+      if (slot.name == key) {
+        return &slot;
+      }
+    }
+    return nullptr;
+  }
+  /// Raw text of input port `key` after applying manifest defaults; sets
+  /// `default_any` when the manifest default is a non-string value.
+  Expected<StringView> rawInputText(StringView key, const Any** default_any) const;
+  /// Entry of blackboard key `bb_key` read by port `port` (the port's slot is
+  /// resolved on the way when the entry exists).
+  std::shared_ptr<Blackboard::Entry> lookupEntry(StringView port, StringView bb_key) const;
+  std::string portError(StringView what, StringView key) const;
+  template <typename T>
+  Expected<T> parsePortText(StringView text, const PortInfo* info) const;
+  template <typename T>
+  Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
+                                    StringView key, StringView bb_key, T& destination) const;
+  Result writeOutputSlow(StringView key, Any&& value, const std::type_index& type,
+                         detail::WriteOrigin origin, TypeInfo (*make_info)(), bool is_any);
+  template <typename T>
+  static TypeInfo makeInfoFor() {
+    return TypeInfo::Create<T>();
+  }
+
+  // Hot state first: the tick path reads these two fields.
+  std::atomic<NodeStatus> status_{NodeStatus::IDLE};
+  std::atomic<uint8_t> flags_{0};
+  std::atomic<uint16_t> waiters_{0};
+
+  std::string name_;
+  NodeConfig config_;
+  std::string registration_ID_;
+  StatusChangeSignal state_change_signal_;
+  mutable std::vector<detail::PortSlot> port_slots_;  // resolved lazily by const reads
+  std::shared_ptr<detail::TreeContext> context_;
+  std::unique_ptr<detail::NodeHooks> hooks_;
+  std::unique_ptr<detail::NodeScripts> scripts_;
+};
+
+//---------------------------------------------------------------- templates
+
+template <typename T>
+T TreeNode::parseString(const std::string& str) const {
+  if constexpr (std::is_enum_v<T> && !std::is_same_v<T, NodeStatus>) {
+    if (config_.enums) {
+      auto it = config_.enums->find(str);
+      if (it != config_.enums->end()) {
+        return static_cast<T>(it->second);
+      }
+    }
+    int64_t number = 0;
+    if (detail::parseWholeInt(str, number)) {
+      return static_cast<T>(number);
+    }
+    return convertFromString<T>(str);
+  } else {
+    return convertFromString<T>(str);
+  }
+}
+
+template <typename T>
+Expected<T> TreeNode::parsePortText(StringView text, const PortInfo* info) const {
+  try {
+    if constexpr (std::is_same_v<T, Any>) {
+      return Any(std::string(text));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return std::string(text);
+    } else {
+      if (info != nullptr && info->converter()) {
+        return info->converter()(text).template cast<T>();
+      }
+      return parseString<T>(std::string(text));
+    }
+  } catch (std::exception& err) {
+    return nonstd::make_unexpected(StrCat("getInput(): ", err.what()));
+  }
+}
+
+template <typename T>
+Expected<Timestamp> TreeNode::readEntryInto(const Blackboard::Entry& entry,
+                                            const PortInfo* info, StringView key,
+                                            StringView bb_key, T& destination) const {
+  std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+  const Timestamp stamp{entry.sequence_id, entry.stamp};
+  if constexpr (std::is_same_v<T, Any>) {
+    destination = entry.value;
+    return stamp;
+  } else {
+    if (entry.value.empty()) {
+      return nonstd::make_unexpected(
+          StrCat("getInput() failed because it was unable to find the key [", key,
+                 "] remapped to [", bb_key, "]"));
+    }
+    if constexpr (!std::is_same_v<T, std::string>) {
+      if (entry.value.isString()) {
+        auto parsed = parsePortText<T>(entry.value.rawString(), info);
+        if (!parsed) {
+          return nonstd::make_unexpected(std::move(parsed.error()));
+        }
+        destination = std::move(*parsed);
+        return stamp;
+      }
+    }
+    const detail::CastError err = entry.value.convertTo(destination);
+    if (err == detail::CastError::OK) {
+      return stamp;
+    }
+    if constexpr (detail::IsSharedPtr<T>::value) {
+      const auto& bb = config_.blackboard;
+      if (bb) {
+        Any cast = detail::polymorphicCast(bb->polymorphicCastRegistryPtr(), entry.value,
+                                           typeid(T));
+        if (!cast.empty()) {
+          destination = *cast.template castPtr<T>();
+          return stamp;
+        }
+      }
+    }
+    return nonstd::make_unexpected(
+        detail::castErrorMessage(err, entry.value.type(), typeid(T), entry.value));
+  }
+}
+
+template <typename T>
+Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) const {
+  // Fast path: the port was resolved when the tree was built.
+  if (const detail::PortSlot* slot = findSlot(key); slot != nullptr && slot->is_input) {
+    if (slot->entryValid()) {
+      return readEntryInto(*slot->entry, slot->info, key, slot->key, destination);
+    }
+    if (slot->mode != detail::PortSlot::Mode::ENTRY) {
+      if (slot->cache_type != typeid(T)) {
+        if (slot->mode == detail::PortSlot::Mode::DEFAULT_VALUE) {
+          T out{};
+          const detail::CastError err = slot->cache.convertTo(out);
+          if (err != detail::CastError::OK) {
+            return nonstd::make_unexpected(detail::castErrorMessage(
+                err, slot->cache.type(), typeid(T), slot->cache));
+          }
+          destination = std::move(out);
+          return Timestamp{};
+        }
+        auto parsed = parsePortText<T>(slot->raw, slot->info);
+        if (!parsed) {
+          return nonstd::make_unexpected(std::move(parsed.error()));
+        }
+        if constexpr (std::is_copy_constructible_v<T>) {
+          slot->cache = Any(*parsed);
+          slot->cache_type = typeid(T);
+        }
+        destination = std::move(*parsed);
+        return Timestamp{};
+      }
+      if (slot->cache.convertTo(destination) == detail::CastError::OK) {
+        return Timestamp{};
+      }
+    }
+  }
+
+  // General path, for nodes built by hand and ports read in constructors.
+  const Any* default_any = nullptr;
+  auto raw = rawInputText(key, &default_any);
+  if (!raw) {
+    return nonstd::make_unexpected(std::move(raw.error()));
+  }
+  const PortInfo* info = nullptr;
+  if (config_.manifest != nullptr) {
+    auto it = config_.manifest->ports.find(std::string(key));
+    if (it != config_.manifest->ports.end()) {
+      info = &it->second;
+    }
+  }
+  if (default_any != nullptr) {
+    destination = default_any->cast<T>();
+    return Timestamp{};
+  }
+  StringView remapped;
+  if (!isBlackboardPointer(*raw, &remapped)) {
+    auto parsed = parsePortText<T>(*raw, info);
+    if (!parsed) {
+      return nonstd::make_unexpected(std::move(parsed.error()));
+    }
+    destination = std::move(*parsed);
+    return Timestamp{};
+  }
+  auto bb_key = getRemappedKey(key, *raw);
+  if (!config_.blackboard) {
+    return nonstd::make_unexpected(
+        std::string("getInput(): trying to access an invalid Blackboard"));
+  }
+  try {
+    auto entry = lookupEntry(key, *bb_key);
+    if (!entry) {
+      return nonstd::make_unexpected(
+          StrCat("getInput() failed because it was unable to find the key [", key,
+                 "] remapped to [", *bb_key, "]"));
+    }
+    return readEntryInto(*entry, info, key, *bb_key, destination);
+  } catch (std::exception& err) {
+    return nonstd::make_unexpected(std::string(err.what()));
+  }
+}
+
+template <typename T>
+Result TreeNode::setOutput(StringView key, const T& value) {
+  if constexpr (std::is_same_v<T, Any>) {
+    if (config_.manifest != nullptr) {
+      auto it = config_.manifest->ports.find(std::string(key));
+      if (it != config_.manifest->ports.end() && it->second.type() != typeid(Any) &&
+          it->second.type() != typeid(AnyTypeAllowed)) {
+        throw LogicError(
+            "setOutput<Any> is not allowed, unless the port was declared using "
+            "OutputPort<Any>");
+      }
+    }
+  }
+  const detail::PortSlot* slot = findSlot(key);
+  if (slot != nullptr && slot->is_output && slot->entryValid()) {
+    Blackboard::Entry& entry = *slot->entry;
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    // Same declared type, same representation: overwrite in place. For
+    // strings this reuses the entry's capacity, so nothing is allocated.
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (entry.value.isString() && entry.info.type() == typeid(std::string)) {
+        entry.value.rawString() = value;
+        entry.sequence_id++;
+        entry.stamp = detail::writeStamp();
+        return {};
+      }
+    } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, uint64_t> &&
+                         sizeof(T) <= 8) {
+      if (entry.value.kind() == detail::AnyKind::INT64 && entry.info.type() == typeid(T) &&
+          entry.value.type() == typeid(T)) {
+        entry.value = Any(value);
+        entry.sequence_id++;
+        entry.stamp = detail::writeStamp();
+        return {};
+      }
+    }
+    if constexpr (std::is_same_v<T, Any>) {
+      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), value.type(),
+                                detail::WriteOrigin::ANY, &makeInfoFor<Any>);
+    } else if constexpr (std::is_constructible_v<StringView, T>) {
+      Blackboard::assignToEntry(entry, std::string(slot->key),
+                                Any(std::string(StringView(value))), typeid(std::string),
+                                detail::WriteOrigin::STRING, &makeInfoFor<std::string>);
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), typeid(T),
+                                detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
+    } else {
+      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), typeid(T),
+                                detail::WriteOrigin::OTHER, &makeInfoFor<T>);
+    }
+    return {};
+  }
+  if constexpr (std::is_same_v<T, Any>) {
+    return writeOutputSlow(key, Any(value), value.type(), detail::WriteOrigin::ANY,
+                           &makeInfoFor<Any>, true);
+  } else if constexpr (std::is_constructible_v<StringView, T>) {
+    return writeOutputSlow(key, Any(std::string(StringView(value))), typeid(std::string),
+                           detail::WriteOrigin::STRING, &makeInfoFor<std::string>, false);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return writeOutputSlow(key, Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC,
+                           &makeInfoFor<T>, false);
+  } else {
+    return writeOutputSlow(key, Any(value), typeid(T), detail::WriteOrigin::OTHER,
+                           &makeInfoFor<T>, false);
+  }
+}
+
+/// Fills `config` with "{=}" for every port of T (for nodes built by hand).
+template <typename T>
+inline void assignDefaultRemapping(NodeConfig& config) {
+  for (const auto& it : getProvidedPorts<T>()) {
+    const auto& port_name = it.first;
+    const auto direction = it.second.direction();
+    if (direction != PortDirection::OUTPUT) {
+      config.input_ports[port_name] = "{=}";
+    }
+    if (direction != PortDirection::INPUT) {
+      config.output_ports[port_name] = "{=}";
+    }
+  }
+}
+
+}  // namespace BT

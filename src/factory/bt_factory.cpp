@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/bt_factory.h"
+
+#include <iostream>
+#include <unordered_set>
+
+#include "behaviortree_cpp/utils/wildcards.hpp"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "factory/builtin_nodes.h"
+#include "factory/factory_impl.h"
+#include "script/script_errors.h"
+#include "xml/parser_access.h"
+
+namespace BT {
+
+namespace {
+void installConditionScripts(TreeNode& node, const NodeConfig& config);
+}  // namespace
+
+BehaviorTreeFactory::BehaviorTreeFactory() : _p(std::make_unique<PImpl>()) {
+  _p->parser = std::make_unique<XMLParser>(*this);
+  _p->scripting_enums = std::make_shared<std::unordered_map<std::string, int>>();
+  detail::registerBuiltinNodes(*this);
+  for (const auto& [id, manifest] : _p->manifests) {
+    _p->builtin_IDs.insert(id);
+  }
+}
+
+BehaviorTreeFactory::~BehaviorTreeFactory() = default;
+
+BehaviorTreeFactory::BehaviorTreeFactory(BehaviorTreeFactory&& other) noexcept
+    : _p(std::move(other._p)) {
+  _p->parser->rebindFactory(*this);
+}
+
+BehaviorTreeFactory& BehaviorTreeFactory::operator=(BehaviorTreeFactory&& other) noexcept {
+  if (this != &other) {
+    _p = std::move(other._p);
+    _p->parser->rebindFactory(*this);
+  }
+  return *this;
+}
+
+bool BehaviorTreeFactory::unregisterBuilder(const std::string& ID) {
+  if (_p->builtin_IDs.count(ID) != 0) {
+    throw LogicError("You can not remove the builtin registration ID [", ID, "]");
+  }
+  if (_p->builders.count(ID) == 0) {
+    return false;
+  }
+  _p->builders.erase(ID);
+  _p->manifests.erase(ID);
+  return true;
+}
+
+void BehaviorTreeFactory::registerBuilder(const TreeNodeManifest& manifest,
+                                          const NodeBuilder& builder) {
+  if (_p->builders.count(manifest.registration_ID) != 0) {
+    throw BehaviorTreeException("ID [", manifest.registration_ID, "] already registered");
+  }
+  _p->builders.insert({manifest.registration_ID, builder});
+  _p->manifests.insert({manifest.registration_ID, manifest});
+}
+
+void BehaviorTreeFactory::registerSimpleCondition(
+    const std::string& ID, const SimpleConditionNode::TickFunctor& tick_functor,
+    PortsList ports) {
+  NodeBuilder builder = [tick_functor](const std::string& name, const NodeConfig& config) {
+    return std::make_unique<SimpleConditionNode>(name, tick_functor, config);
+  };
+  registerBuilder({NodeType::CONDITION, ID, std::move(ports), {}}, builder);
+}
+
+void BehaviorTreeFactory::registerSimpleAction(const std::string& ID,
+                                               const SimpleActionNode::TickFunctor& tick_functor,
+                                               PortsList ports) {
+  NodeBuilder builder = [tick_functor](const std::string& name, const NodeConfig& config) {
+    return std::make_unique<SimpleActionNode>(name, tick_functor, config);
+  };
+  registerBuilder({NodeType::ACTION, ID, std::move(ports), {}}, builder);
+}
+
+void BehaviorTreeFactory::registerSimpleDecorator(
+    const std::string& ID, const SimpleDecoratorNode::TickFunctor& tick_functor,
+    PortsList ports) {
+  NodeBuilder builder = [tick_functor](const std::string& name, const NodeConfig& config) {
+    return std::make_unique<SimpleDecoratorNode>(name, tick_functor, config);
+  };
+  registerBuilder({NodeType::DECORATOR, ID, std::move(ports), {}}, builder);
+}
+
+void BehaviorTreeFactory::registerFromROSPlugins() {
+  throw RuntimeError("registerFromROSPlugins is only available in BehaviorTree.ROS2");
+}
+
+void BehaviorTreeFactory::registerBehaviorTreeFromFile(const std::filesystem::path& filename) {
+  _p->parser->loadFromFile(filename);
+}
+
+void BehaviorTreeFactory::registerBehaviorTreeFromText(const std::string& xml_text) {
+  _p->parser->loadFromText(xml_text);
+}
+
+std::vector<std::string> BehaviorTreeFactory::registeredBehaviorTrees() const {
+  return _p->parser->registeredBehaviorTrees();
+}
+
+void BehaviorTreeFactory::clearRegisteredBehaviorTrees() { _p->parser->clearInternalState(); }
+
+const std::unordered_map<std::string, NodeBuilder>& BehaviorTreeFactory::builders() const {
+  return _p->builders;
+}
+
+const std::unordered_map<std::string, TreeNodeManifest>& BehaviorTreeFactory::manifests()
+    const {
+  return _p->manifests;
+}
+
+const std::set<std::string>& BehaviorTreeFactory::builtinNodes() const {
+  return _p->builtin_IDs;
+}
+
+void BehaviorTreeFactory::addMetadataToManifest(const std::string& node_id,
+                                                const KeyValueVector& metadata) {
+  auto it = _p->manifests.find(node_id);
+  if (it == _p->manifests.end()) {
+    throw std::runtime_error("addMetadataToManifest: wrong ID");
+  }
+  it->second.metadata = metadata;
+}
+
+void BehaviorTreeFactory::registerScriptingEnum(StringView name, int value) {
+  const std::string key(name);
+  auto it = _p->scripting_enums->find(key);
+  if (it == _p->scripting_enums->end()) {
+    _p->scripting_enums->insert({key, value});
+  } else if (it->second != value) {
+    throw LogicError("Registering the enum [", name, "] twice with different values, first ",
+                     std::to_string(it->second), " and later ", std::to_string(value));
+  }
+}
+
+const std::shared_ptr<std::unordered_map<std::string, int>>&
+BehaviorTreeFactory::scriptingEnums() const {
+  return _p->scripting_enums;
+}
+
+void BehaviorTreeFactory::setStrictValidation(bool strict) { _p->strict = strict; }
+
+bool BehaviorTreeFactory::strictValidation() const { return _p->strict; }
+
+const std::vector<CreationWarning>& BehaviorTreeFactory::creationWarnings() const {
+  return _p->warnings;
+}
+
+//---------------------------------------------------------------- trees
+
+Tree BehaviorTreeFactory::createTreeFromText(const std::string& text,
+                                             Blackboard::Ptr blackboard) {
+  _p->parser->loadFromText(text);
+  return createTree(_p->mainTreeOfLastLoad(), std::move(blackboard));
+}
+
+Tree BehaviorTreeFactory::createTreeFromFile(const std::filesystem::path& file_path,
+                                             Blackboard::Ptr blackboard) {
+  _p->parser->loadFromFile(file_path);
+  return createTree(_p->mainTreeOfLastLoad(), std::move(blackboard));
+}
+
+Tree BehaviorTreeFactory::createTree(const std::string& tree_name, Blackboard::Ptr blackboard) {
+  if (blackboard) {
+    blackboard->setPolymorphicCastRegistry(_p->polymorphic_registry);
+  }
+  Tree tree = _p->parser->instantiateTree(blackboard, tree_name);
+  _p->warnings = detail::warningsOf(*_p->parser);
+  for (const auto& warning : _p->warnings) {
+    if (_p->warned.insert(warning.message).second) {
+      std::cerr << "[canopy] warning: " << warning.message << std::endl;
+    }
+  }
+  return tree;
+}
+
+std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
+  const detail::LoadResult& load = detail::lastLoadOf(*parser);
+  if (!load.main_tree_to_execute.empty()) {
+    return load.main_tree_to_execute;
+  }
+  if (load.tree_ids.size() == 1 && load.tree_ids.front().rfind("BehaviorTree_", 0) != 0) {
+    return load.tree_ids.front();
+  }
+  if (load.new_ids.size() == 1) {
+    return load.new_ids.front();
+  }
+  return {};  // the parser decides (first document's main tree, or the only tree)
+}
+
+//---------------------------------------------------------------- nodes
+
+std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
+    const std::string& name, const std::string& ID, const NodeConfig& config) const {
+  auto manifest = _p->manifests.find(ID);
+  if (manifest == _p->manifests.end()) {
+    throw RuntimeError("BehaviorTreeFactory: ID [", ID, "] not registered");
+  }
+  std::unique_ptr<TreeNode> node = _p->buildSubstitute(name, ID, config);
+  if (!node) {
+    node = _p->builders.at(ID)(name, config);
+  }
+  node->setRegistrationID(ID);
+  node->config().enums = _p->scripting_enums;
+  if (!config.pre_conditions.empty() || !config.post_conditions.empty()) {
+    installConditionScripts(*node, config);
+  }
+  return node;
+}
+
+bool BehaviorTreeFactory::hasSubstitutionFor(const std::string& name, const std::string& ID,
+                                             const std::string& path) const {
+  return _p->findRule(name, ID, path) != nullptr;
+}
+
+void BehaviorTreeFactory::clearSubstitutionRules() {
+  _p->substitution_rules.clear();
+  _p->substitution_order.clear();
+}
+
+void BehaviorTreeFactory::addSubstitutionRule(StringView filter, SubstitutionRule rule) {
+  const std::string key(filter);
+  if (_p->substitution_rules.count(key) == 0) {
+    _p->substitution_order.push_back(key);
+  }
+  _p->substitution_rules[key] = std::move(rule);
+}
+
+const std::unordered_map<std::string, BehaviorTreeFactory::SubstitutionRule>&
+BehaviorTreeFactory::substitutionRules() const {
+  return _p->substitution_rules;
+}
+
+namespace {
+// The `_failureIf` ... `_post` attributes are compiled once, here.
+void installConditionScripts(TreeNode& node, const NodeConfig& config) {
+  const auto compile = [](const std::string& script) {
+    auto executor = detail::compileScript(script);
+    if (!executor) {
+      throw LogicError("Error in the script \"", script, "\"\n", executor.error());
+    }
+    return std::move(executor.value());
+  };
+  for (const auto& [cond, script] : config.pre_conditions) {
+    node.preConditionsScripts()[size_t(cond)] = compile(script);
+  }
+  for (const auto& [cond, script] : config.post_conditions) {
+    node.postConditionsScripts()[size_t(cond)] = compile(script);
+  }
+  node.refreshTickFlags();
+}
+}  // namespace
+
+}  // namespace BT

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/control_node.h"
+
+namespace BT {
+
+ControlNode::ControlNode(const std::string& name, const NodeConfig& config)
+    : TreeNode(name, config) {}
+
+void ControlNode::addChild(TreeNode* child) { children_nodes_.push_back(child); }
+
+void ControlNode::halt() {
+  resetChildren();
+  resetStatus();
+}
+
+}  // namespace BT

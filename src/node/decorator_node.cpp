@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/decorator_node.h"
+
+namespace BT {
+
+DecoratorNode::DecoratorNode(const std::string& name, const NodeConfig& config)
+    : TreeNode(name, config) {}
+
+void DecoratorNode::setChild(TreeNode* child) {
+  if (child_node_ != nullptr) {
+    throw BehaviorTreeException("Decorator [", name(), "] has already a child assigned");
+  }
+  child_node_ = child;
+}
+
+void DecoratorNode::halt() {
+  resetChild();
+  resetStatus();
+}
+
+NodeStatus DecoratorNode::executeTick() {
+  const NodeStatus status = TreeNode::executeTick();
+  // A completed child is always left IDLE, even by decorators that forget it.
+  if (child_node_ != nullptr && isStatusCompleted(child_node_->status())) {
+    child_node_->resetStatus();
+  }
+  return status;
+}
+
+SimpleDecoratorNode::SimpleDecoratorNode(const std::string& name, TickFunctor tick_functor,
+                                         const NodeConfig& config)
+    : DecoratorNode(name, config), tick_functor_(std::move(tick_functor)) {}
+
+NodeStatus SimpleDecoratorNode::tick() {
+  return tick_functor_(child_node_->executeTick(), *this);
+}
+
+}  // namespace BT

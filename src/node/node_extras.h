@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The parts of a node that most nodes do not have, allocated only when used:
+// tick callbacks (Groot2 hooks, monitors) and pre/post condition scripts.
+// A node without them keeps two null pointers and the fast tick path.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT::detail {
+
+struct TickCallbacks {
+  TreeNode::PreTickCallback pre_tick;
+  TreeNode::PostTickCallback post_tick;
+  TreeNode::TickMonitorCallback monitor;
+};
+
+/// Callbacks are replaced as a whole (copy on write), so a tick takes a
+/// consistent snapshot with one shared_ptr copy under the mutex.
+struct NodeHooks {
+  std::mutex mutex;
+  std::shared_ptr<const TickCallbacks> callbacks = std::make_shared<TickCallbacks>();
+};
+
+template <typename Change>
+void updateCallbacks(TreeNode& /*node*/, std::unique_ptr<NodeHooks>& hooks,
+                     std::mutex& creation_mutex, Change&& change) {
+  {
+    std::lock_guard<std::mutex> lock(creation_mutex);
+    if (!hooks) {
+      hooks = std::make_unique<NodeHooks>();
+    }
+  }
+  std::lock_guard<std::mutex> lock(hooks->mutex);
+  auto updated = std::make_shared<TickCallbacks>(*hooks->callbacks);
+  change(*updated);
+  hooks->callbacks = std::move(updated);
+}
+
+/// The compiled `_failureIf` ... `_post` scripts of a node and the
+/// environment they run in (built once, not per tick).
+struct NodeScripts {
+  explicit NodeScripts(const NodeConfig& config) { refreshEnvironment(config); }
+
+  TreeNode::PreScripts pre;
+  TreeNode::PostScripts post;
+  Ast::Environment env;
+
+  void refreshEnvironment(const NodeConfig& config) {
+    env.vars = config.blackboard;
+    env.enums = config.enums;
+  }
+
+  bool any() const {
+    for (const auto& script : pre) {
+      if (script) {
+        return true;
+      }
+    }
+    for (const auto& script : post) {
+      if (script) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The result decided by the pre-conditions, if any (see 11 §3).
+  std::optional<NodeStatus> checkPreConditions(TreeNode& node);
+  /// `_onSuccess`/`_onFailure` then `_post`.
+  void runPostConditions(TreeNode& node, NodeStatus result);
+  /// `_onHalted`.
+  void runOnHalted(TreeNode& node);
+};
+
+}  // namespace BT::detail

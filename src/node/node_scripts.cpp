@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Evaluation of the pre- and post-condition scripts of a node.
+#include "node/node_extras.h"
+
+namespace BT::detail {
+
+namespace {
+// Errors of a node's own condition scripts name that node (4.x let the
+// parent's wrapper report the parent instead; see docs/compat.md).
+template <typename Fn>
+auto runScriptOf(TreeNode& node, Fn&& fn) {
+  try {
+    return fn();
+  } catch (NodeExecutionError&) {
+    throw;
+  } catch (std::exception& err) {
+    throw NodeExecutionError({node.name(), node.fullPath(), node.registrationName()},
+                             err.what(), std::current_exception());
+  }
+}
+
+bool evaluateBool(const ScriptFunction& script, Ast::Environment& env) {
+  return script(env).cast<bool>();
+}
+}  // namespace
+
+std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
+  const NodeStatus status = node.status();
+  const bool starting = status == NodeStatus::IDLE || status == NodeStatus::SKIPPED;
+  if (!starting && status != NodeStatus::RUNNING) {
+    return std::nullopt;  // completed, not yet reset: nothing is evaluated
+  }
+  return runScriptOf(node, [&]() -> std::optional<NodeStatus> {
+    for (size_t i = 0; i < pre.size(); i++) {
+      const ScriptFunction& script = pre[i];
+      if (!script) {
+        continue;
+      }
+      const auto kind = static_cast<PreCond>(i);
+      if (starting) {
+        const bool value = evaluateBool(script, env);
+        if (kind == PreCond::FAILURE_IF && value) {
+          return NodeStatus::FAILURE;
+        }
+        if (kind == PreCond::SUCCESS_IF && value) {
+          return NodeStatus::SUCCESS;
+        }
+        if (kind == PreCond::SKIP_IF && value) {
+          return NodeStatus::SKIPPED;
+        }
+        if (kind == PreCond::WHILE_TRUE && !value) {
+          return NodeStatus::SKIPPED;
+        }
+      } else if (kind == PreCond::WHILE_TRUE && !evaluateBool(script, env)) {
+        node.haltNode();
+        return NodeStatus::SKIPPED;
+      }
+    }
+    return std::nullopt;
+  });
+}
+
+void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
+  runScriptOf(node, [&] {
+    const auto& on_result = result == NodeStatus::SUCCESS
+                                ? post[size_t(PostCond::ON_SUCCESS)]
+                                : post[size_t(PostCond::ON_FAILURE)];
+    if (on_result) {
+      on_result(env);
+    }
+    if (const auto& always = post[size_t(PostCond::ALWAYS)]) {
+      always(env);
+    }
+    return 0;
+  });
+}
+
+void NodeScripts::runOnHalted(TreeNode& node) {
+  if (const auto& on_halted = post[size_t(PostCond::ON_HALTED)]) {
+    runScriptOf(node, [&] {
+      on_halted(env);
+      return 0;
+    });
+  }
+}
+
+}  // namespace BT::detail

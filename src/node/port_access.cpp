@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Ports of a node: resolution when the tree is built, and the general
+// (unresolved) paths of getInput / setOutput.
+#include <charconv>
+#include <stdexcept>
+
+#include "behaviortree_cpp/tree_node.h"
+#include "util/strings.h"
+
+namespace BT {
+
+namespace detail {
+bool parseWholeInt(StringView text, int64_t& out) noexcept {
+  if (text.empty()) {
+    return false;
+  }
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
+  return res.ec == std::errc() && res.ptr == text.data() + text.size();
+}
+}  // namespace detail
+
+bool TreeNode::isBlackboardPointer(StringView str, StringView* stripped_pointer) {
+  const StringView trimmed = detail::trim(str);
+  if (trimmed.size() < 3 || trimmed.front() != '{' || trimmed.back() != '}') {
+    return false;
+  }
+  if (stripped_pointer != nullptr) {
+    *stripped_pointer = trimmed.substr(1, trimmed.size() - 2);
+  }
+  return true;
+}
+
+StringView TreeNode::stripBlackboardPointer(StringView str) {
+  StringView out;
+  return isBlackboardPointer(str, &out) ? out : StringView();
+}
+
+Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView remapped_port) {
+  const StringView trimmed = detail::trim(remapped_port);
+  if (trimmed == "{=}" || trimmed == "=") {
+    return port_name;
+  }
+  StringView stripped;
+  if (isBlackboardPointer(trimmed, &stripped)) {
+    return stripped;
+  }
+  return nonstd::make_unexpected(std::string("Not a blackboard pointer"));
+}
+
+StringView TreeNode::getRawPortValue(const std::string& key) const {
+  auto in = config_.input_ports.find(key);
+  if (in != config_.input_ports.end()) {
+    return in->second;
+  }
+  auto out = config_.output_ports.find(key);
+  if (out != config_.output_ports.end()) {
+    return out->second;
+  }
+  throw std::logic_error(StrCat("[", key, "] not found"));
+}
+
+void TreeNode::modifyPortsRemapping(const PortsRemapping& new_remapping) {
+  for (const auto& [port, value] : new_remapping) {
+    if (auto it = config_.input_ports.find(port); it != config_.input_ports.end()) {
+      it->second = value;
+    }
+    if (auto it = config_.output_ports.find(port); it != config_.output_ports.end()) {
+      it->second = value;
+    }
+  }
+  if (!port_slots_.empty()) {
+    resolvePorts();
+  }
+}
+
+std::string TreeNode::portError(StringView what, StringView key) const {
+  return StrCat("getInput() of node '", config_.path, "' failed because ", what, ": [", key,
+                "]");
+}
+
+Expected<StringView> TreeNode::rawInputText(StringView key, const Any** default_any) const {
+  const std::string key_str(key);
+  if (auto it = config_.input_ports.find(key_str); it != config_.input_ports.end()) {
+    return StringView(it->second);
+  }
+  if (config_.manifest == nullptr) {
+    return nonstd::make_unexpected(
+        portError("the manifest is nullptr (WTF?) and the key", key) + " is missing");
+  }
+  auto port = config_.manifest->ports.find(key_str);
+  if (port == config_.manifest->ports.end()) {
+    return nonstd::make_unexpected(portError("the manifest doesn't contain the key", key));
+  }
+  const Any& default_value = port->second.defaultValue();
+  if (default_value.empty()) {
+    return nonstd::make_unexpected(
+        portError("nor the manifest or the XML contain the key", key));
+  }
+  if (default_value.isString()) {
+    return StringView(default_value.rawString());
+  }
+  *default_any = &default_value;
+  return StringView();
+}
+
+std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
+                                                         StringView bb_key) const {
+  Blackboard::Ptr owner;
+  auto entry = config_.blackboard->getEntryWithOwner(std::string(bb_key), &owner);
+  if (entry) {
+    // The entry exists now: later reads and writes of this port take the
+    // resolved path.
+    for (auto& slot : port_slots_) {
+      if (slot.name == port && slot.mode == detail::PortSlot::Mode::ENTRY) {
+        slot.entry = entry;
+        slot.owner = owner;
+        slot.epoch = owner->structureEpoch();
+      }
+    }
+  }
+  return entry;
+}
+
+void TreeNode::resolvePorts() {
+  port_slots_.clear();
+  port_slots_.reserve(config_.input_ports.size() + config_.output_ports.size());
+  const auto declared = [this](const std::string& name) -> const PortInfo* {
+    if (config_.manifest == nullptr) {
+      return nullptr;
+    }
+    auto it = config_.manifest->ports.find(name);
+    return it == config_.manifest->ports.end() ? nullptr : &it->second;
+  };
+  const auto add = [&](const std::string& name, const std::string& raw, bool is_input) {
+    for (auto& slot : port_slots_) {
+      if (slot.name == name) {  // an in/out port appears in both maps
+        (is_input ? slot.is_input : slot.is_output) = true;
+        return;
+      }
+    }
+    detail::PortSlot slot;
+    slot.name = name;
+    slot.raw = raw;
+    slot.is_input = is_input;
+    slot.is_output = !is_input;
+    slot.info = declared(name);
+    auto remapped = getRemappedKey(name, raw);
+    if (remapped) {
+      slot.mode = detail::PortSlot::Mode::ENTRY;
+      slot.key = *remapped;
+      if (config_.blackboard) {
+        Blackboard::Ptr owner;
+        slot.entry = config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner);
+        if (slot.entry) {
+          slot.owner = owner;
+          slot.epoch = owner->structureEpoch();
+        }
+      }
+    } else if (slot.info != nullptr && slot.info->isStronglyTyped() &&
+               slot.info->converter()) {
+      // A literal of a typed port is converted once, here.
+      try {
+        slot.cache = slot.info->converter()(raw);
+        slot.cache_type = slot.info->type();
+      } catch (std::exception& err) {
+        throw LogicError("The port with name \"", name, "\" and value \"", raw,
+                         "\" can not be converted to ", slot.info->typeName(), ": ",
+                         err.what());
+      }
+    }
+    port_slots_.push_back(std::move(slot));
+  };
+  for (const auto& [name, raw] : config_.input_ports) {
+    add(name, raw, true);
+  }
+  for (const auto& [name, raw] : config_.output_ports) {
+    add(name, raw, false);
+  }
+  if (config_.manifest != nullptr) {
+    for (const auto& [name, info] : config_.manifest->ports) {
+      if (info.direction() == PortDirection::OUTPUT || config_.input_ports.count(name) != 0 ||
+          info.defaultValue().empty() || info.defaultValue().isString()) {
+        continue;
+      }
+      detail::PortSlot slot;
+      slot.name = name;
+      slot.mode = detail::PortSlot::Mode::DEFAULT_VALUE;
+      slot.is_input = true;
+      slot.info = &info;
+      slot.cache = info.defaultValue();
+      port_slots_.push_back(std::move(slot));
+    }
+  }
+}
+
+Result TreeNode::writeOutputSlow(StringView key, Any&& value, const std::type_index& type,
+                                 detail::WriteOrigin origin, TypeInfo (*make_info)(),
+                                 bool /*is_any*/) {
+  if (!config_.blackboard) {
+    return nonstd::make_unexpected(std::string(
+        "setOutput() failed: trying to access a Blackboard(BB) entry, but BB is invalid"));
+  }
+  auto it = config_.output_ports.find(std::string(key));
+  if (it == config_.output_ports.end()) {
+    return nonstd::make_unexpected(StrCat(
+        "setOutput() failed: NodeConfig::output_ports does not contain the key: [", key, "]"));
+  }
+  auto remapped = getRemappedKey(key, it->second);
+  if (!remapped) {
+    return nonstd::make_unexpected(std::string("setOutput requires a blackboard pointer. Use {}"));
+  }
+  config_.blackboard->setValue(std::string(*remapped), std::move(value), type, origin,
+                               make_info);
+  lookupEntry(key, *remapped);  // resolve the port for the next writes
+  return {};
+}
+
+AnyPtrLocked TreeNode::getLockedPortContent(const std::string& key) {
+  const StringView raw = getRawPortValue(key);
+  auto remapped = getRemappedKey(key, raw);
+  if (!remapped || !config_.blackboard) {
+    return {};
+  }
+  const std::string bb_key(*remapped);
+  auto entry = config_.blackboard->getEntry(bb_key);
+  if (!entry) {
+    TypeInfo info;
+    if (config_.manifest != nullptr) {
+      if (auto port = config_.manifest->ports.find(key); port != config_.manifest->ports.end()) {
+        info = port->second;
+      }
+    }
+    entry = config_.blackboard->createEntryImpl(bb_key, info);
+  }
+  return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+}
+
+}  // namespace BT

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// ThreadedAction: tick() runs on a worker thread. The worker only stores its
+// result and wakes the tree; the tick thread publishes the status, so
+// observers are always called on the tree's thread.
+#include "behaviortree_cpp/action_node.h"
+
+namespace BT {
+
+namespace {
+// Marks "the worker has not finished yet" in worker_result_.
+constexpr NodeStatus kWorkerBusy = NodeStatus::IDLE;
+}  // namespace
+
+ThreadedAction::ThreadedAction(const std::string& name, const NodeConfig& config)
+    : ActionNodeBase(name, config) {}
+
+ThreadedAction::~ThreadedAction() {
+  halt_requested_.store(true);
+  joinWorker();
+}
+
+void ThreadedAction::joinWorker() {
+  if (worker_.joinable()) {
+    worker_.join();
+  }
+}
+
+NodeStatus ThreadedAction::executeTick() {
+  const NodeStatus current = status();
+  if (current == NodeStatus::IDLE) {
+    joinWorker();
+    halt_requested_.store(false);
+    worker_result_.store(kWorkerBusy);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      exception_ = nullptr;
+    }
+    setStatus(NodeStatus::RUNNING);
+    worker_ = std::thread([this] {
+      NodeStatus result = NodeStatus::FAILURE;
+      try {
+        result = tick();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        exception_ = std::current_exception();
+      }
+      worker_result_.store(result == kWorkerBusy ? NodeStatus::FAILURE : result);
+      emitWakeUpSignal();
+    });
+    return NodeStatus::RUNNING;
+  }
+  if (current != NodeStatus::RUNNING) {
+    return current;  // completed, not yet reset by the parent
+  }
+  const NodeStatus result = worker_result_.load();
+  if (result == kWorkerBusy) {
+    return NodeStatus::RUNNING;
+  }
+  joinWorker();
+  std::exception_ptr error;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::swap(error, exception_);
+  }
+  if (error) {
+    resetStatus();
+    try {
+      std::rethrow_exception(error);
+    } catch (NodeExecutionError&) {
+      throw;
+    } catch (std::exception& err) {
+      throw NodeExecutionError({name(), fullPath(), registrationName()}, err.what(), error);
+    }
+  }
+  if (result == NodeStatus::RUNNING) {
+    resetStatus();
+    throw NodeExecutionError({name(), fullPath(), registrationName()},
+                             "ThreadedAction::tick() must not return RUNNING");
+  }
+  if (result == NodeStatus::SKIPPED) {
+    resetStatus();
+    return result;
+  }
+  setStatus(result);
+  return result;
+}
+
+void ThreadedAction::halt() {
+  halt_requested_.store(true);
+  joinWorker();
+  resetStatus();
+}
+
+}  // namespace BT

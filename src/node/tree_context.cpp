@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "node/tree_context.h"
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT::detail {
+
+TreeContext::TreeContext(std::shared_ptr<const Clock> clock,
+                         std::shared_ptr<WakeUpSignal> wake_up)
+    : clock_(std::move(clock)),
+      wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
+
+TreeContext::~TreeContext() { stopTimers(); }
+
+uint64_t TreeContext::addTimer(std::chrono::nanoseconds delay, TimerService::Handler handler) {
+  std::shared_ptr<TimerService> service;
+  {
+    std::lock_guard<std::mutex> lock(timers_mutex_);
+    if (timers_stopped_) {
+      return 0;
+    }
+    if (!timers_) {
+      timers_ = std::make_shared<TimerService>(clock_);
+    }
+    service = timers_;
+  }
+  return service->add(delay, std::move(handler));
+}
+
+void TreeContext::cancelTimer(uint64_t id) {
+  if (id == 0) {
+    return;
+  }
+  std::shared_ptr<TimerService> service;
+  {
+    std::lock_guard<std::mutex> lock(timers_mutex_);
+    service = timers_;
+  }
+  if (service) {
+    service->cancel(id, false);
+  }
+}
+
+void TreeContext::stopTimers() {
+  std::shared_ptr<TimerService> timers;
+  {
+    std::lock_guard<std::mutex> lock(timers_mutex_);
+    timers_stopped_ = true;
+    timers = std::move(timers_);
+  }
+  timers.reset();  // joins the thread outside our lock
+}
+
+const std::shared_ptr<TreeContext>& TreeContext::standalone() {
+  static const std::shared_ptr<TreeContext> instance = std::make_shared<TreeContext>();
+  return instance;
+}
+
+TreeContext& contextOf(const TreeNode& node) {
+  const auto& context = node.treeContext();
+  return context ? *context : *TreeContext::standalone();
+}
+
+}  // namespace BT::detail

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// What the nodes of one tree share: the wake-up signal of the tick loop,
+// the clock and the timer thread. Tree::initialize() installs it in every
+// node; nodes used outside a tree get a process-wide standalone context.
+#pragma once
+
+#include <memory>
+#include <mutex>
+
+#include "behaviortree_cpp/utils/wakeup_signal.hpp"
+#include "util/clock.h"
+#include "util/timer_service.h"
+
+namespace BT {
+class TreeNode;
+}
+
+namespace BT::detail {
+
+class TreeContext {
+ public:
+  explicit TreeContext(std::shared_ptr<const Clock> clock = SteadyClock::shared(),
+                       std::shared_ptr<WakeUpSignal> wake_up = nullptr);
+  ~TreeContext();
+
+  TreeContext(const TreeContext&) = delete;
+  TreeContext& operator=(const TreeContext&) = delete;
+
+  const std::shared_ptr<WakeUpSignal>& wakeUp() const { return wake_up_; }
+  const Clock& clock() const { return *clock_; }
+  const std::shared_ptr<const Clock>& clockPtr() const { return clock_; }
+
+  /// Runs `handler(false)` on the tree's timer thread after `delay` of the
+  /// tree clock (the thread starts on first use). Returns the timer id, or 0
+  /// once the timers were stopped. Thread-safe.
+  uint64_t addTimer(std::chrono::nanoseconds delay, TimerService::Handler handler);
+
+  /// Cancels a timer; when this returns its handler is not running. Thread-safe.
+  void cancelTimer(uint64_t id);
+
+  /// Stops the timer thread for good (pending timers are dropped). Called by
+  /// ~Tree before the nodes are destroyed.
+  void stopTimers();
+
+  /// Context of nodes that are not part of a tree.
+  static const std::shared_ptr<TreeContext>& standalone();
+
+ private:
+  std::shared_ptr<const Clock> clock_;
+  std::shared_ptr<WakeUpSignal> wake_up_;
+  std::mutex timers_mutex_;
+  std::shared_ptr<TimerService> timers_;
+  bool timers_stopped_ = false;
+};
+
+/// The context of `node`: its tree's, or the standalone one.
+TreeContext& contextOf(const TreeNode& node);
+
+}  // namespace BT::detail

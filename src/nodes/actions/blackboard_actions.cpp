@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// SetBlackboard and UnsetBlackboard.
+#include "behaviortree_cpp/actions/set_blackboard_node.h"
+#include "behaviortree_cpp/actions/unset_blackboard_node.h"
+
+namespace BT {
+
+SetBlackboardNode::SetBlackboardNode(const std::string& name, const NodeConfig& config)
+    : SyncActionNode(name, config) {
+  setRegistrationID("SetBlackboard");
+}
+
+PortsList SetBlackboardNode::providedPorts() {
+  return {InputPort("value", "Value to be written into the output_key"),
+          BidirectionalPort("output_key", "Name of the blackboard entry where the value "
+                                          "should be written")};
+}
+
+NodeStatus SetBlackboardNode::tick() {
+  std::string output_key;
+  if (!getInput("output_key", output_key)) {
+    throw RuntimeError("missing port [output_key]");
+  }
+  auto value_port = config().input_ports.find("value");
+  if (value_port == config().input_ports.end()) {
+    throw RuntimeError("missing port [value]");
+  }
+  const std::string& value_str = value_port->second;
+  const auto& bb = config().blackboard;
+
+  Any out_value;
+  std::shared_ptr<Blackboard::Entry> dst_entry = bb->getEntry(output_key);
+  StringView stripped_key;
+  if (isBlackboardPointer(value_str, &stripped_key)) {
+    const auto src_entry = bb->getEntry(std::string(stripped_key));
+    if (!src_entry) {
+      throw RuntimeError("Can't find the port referred by [value]");
+    }
+    if (!dst_entry) {
+      dst_entry = bb->createEntryImpl(output_key, src_entry->info);
+    }
+    std::unique_lock<EntryMutex> lock(src_entry->entry_mutex);
+    out_value = src_entry->value;
+  } else {
+    out_value = Any(value_str);
+  }
+  if (out_value.empty()) {
+    return NodeStatus::FAILURE;
+  }
+  // Text written into a typed entry is converted with the entry's converter;
+  // an entry without converter (untyped port) keeps the text (4.x emptied it).
+  if (dst_entry && out_value.isString() && dst_entry->info.type() != typeid(std::string) &&
+      dst_entry->info.converter()) {
+    const std::string text = out_value.rawString();
+    try {
+      out_value = dst_entry->info.parseString(text);
+    } catch (const std::exception& err) {
+      throw LogicError("Can't convert string [", text, "] to type [",
+                       dst_entry->info.typeName(), "]: ", err.what());
+    }
+  }
+  bb->set(output_key, out_value);
+  return NodeStatus::SUCCESS;
+}
+
+UnsetBlackboardNode::UnsetBlackboardNode(const std::string& name, const NodeConfig& config)
+    : SyncActionNode(name, config) {
+  setRegistrationID("UnsetBlackboard");
+}
+
+PortsList UnsetBlackboardNode::providedPorts() {
+  return {InputPort<std::string>("key", "Key of the entry to remove")};
+}
+
+NodeStatus UnsetBlackboardNode::tick() {
+  std::string key;
+  if (!getInput("key", key)) {
+    throw RuntimeError("missing input port [key]");
+  }
+  config().blackboard->unset(key);
+  return NodeStatus::SUCCESS;
+}
+
+}  // namespace BT

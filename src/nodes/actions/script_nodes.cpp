@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Script and ScriptCondition. A literal `code` is compiled once, when the
+// node is built; a "{key}" code is re-read each tick and recompiled only
+// when its text changes.
+#include "behaviortree_cpp/actions/script_condition.h"
+#include "behaviortree_cpp/actions/script_node.h"
+#include "script/script_errors.h"
+
+namespace BT {
+
+namespace {
+void compile(const TreeNode& node, const char* node_kind, std::string& cached_text,
+             ScriptFunction& executor) {
+  std::string script;
+  if (!node.getInput("code", script)) {
+    throw RuntimeError("Missing port [code] in ", node_kind);
+  }
+  if (executor && script == cached_text) {
+    return;
+  }
+  auto parsed = detail::compileScript(script);
+  if (!parsed) {
+    throw RuntimeError(parsed.error());
+  }
+  executor = std::move(parsed.value());
+  cached_text = std::move(script);
+}
+
+bool codeIsPointer(const TreeNode& node) {
+  auto it = node.config().input_ports.find("code");
+  return it != node.config().input_ports.end() && TreeNode::isBlackboardPointer(it->second);
+}
+}  // namespace
+
+ScriptNode::ScriptNode(const std::string& name, const NodeConfig& config)
+    : SyncActionNode(name, config) {
+  setRegistrationID("ScriptNode");
+  loadExecutor();
+}
+
+PortsList ScriptNode::providedPorts() {
+  return {InputPort<std::string>("code", "Piece of code that can be parsed")};
+}
+
+void ScriptNode::loadExecutor() { compile(*this, "Script", script_, executor_); }
+
+NodeStatus ScriptNode::tick() {
+  if (codeIsPointer(*this)) {
+    loadExecutor();
+  }
+  Ast::Environment env = {config().blackboard, config().enums};
+  executor_(env);
+  return NodeStatus::SUCCESS;
+}
+
+ScriptCondition::ScriptCondition(const std::string& name, const NodeConfig& config)
+    : ConditionNode(name, config) {
+  setRegistrationID("ScriptCondition");
+  loadExecutor();
+}
+
+PortsList ScriptCondition::providedPorts() {
+  return {InputPort("code", "Piece of code that can be parsed. Must return false or true")};
+}
+
+void ScriptCondition::loadExecutor() { compile(*this, "ScriptCondition", script_, executor_); }
+
+NodeStatus ScriptCondition::tick() {
+  if (codeIsPointer(*this)) {
+    loadExecutor();
+  }
+  Ast::Environment env = {config().blackboard, config().enums};
+  return executor_(env).cast<bool>() ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+}
+
+}  // namespace BT

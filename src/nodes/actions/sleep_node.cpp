@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/actions/sleep_node.h"
+
+#include "node/tree_context.h"
+
+namespace BT {
+
+SleepNode::SleepNode(const std::string& name, const NodeConfig& config)
+    : StatefulActionNode(name, config) {}
+
+SleepNode::~SleepNode() { cancelTimer(); }
+
+PortsList SleepNode::providedPorts() {
+  return {InputPort<unsigned>("msec", "Time to sleep, in milliseconds")};
+}
+
+void SleepNode::cancelTimer() {
+  detail::contextOf(*this).cancelTimer(timer_id_);
+  timer_id_ = 0;
+}
+
+NodeStatus SleepNode::onStart() {
+  unsigned msec = 0;
+  if (!getInput("msec", msec)) {
+    throw RuntimeError("Missing parameter [msec] in SleepNode");
+  }
+  if (msec == 0) {
+    return NodeStatus::SUCCESS;
+  }
+  setStatus(NodeStatus::RUNNING);
+  cancelTimer();
+  timer_waiting_ = true;
+  timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec),
+                                                [this](bool aborted) {
+                                                  if (!aborted) {
+                                                    timer_waiting_ = false;
+                                                    emitWakeUpSignal();
+                                                  }
+                                                });
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus SleepNode::onRunning() {
+  return timer_waiting_ ? NodeStatus::RUNNING : NodeStatus::SUCCESS;
+}
+
+void SleepNode::onHalted() {
+  cancelTimer();
+  timer_waiting_ = false;
+}
+
+}  // namespace BT

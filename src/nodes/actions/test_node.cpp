@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/actions/test_node.h"
+
+#include "node/tree_context.h"
+#include "script/script_errors.h"
+
+namespace BT {
+
+namespace {
+ScriptFunction compileOrThrow(const std::string& script) {
+  if (script.empty()) {
+    return {};
+  }
+  auto executor = detail::compileScript(script);
+  if (!executor) {
+    throw RuntimeError(executor.error());
+  }
+  return std::move(executor.value());
+}
+}  // namespace
+
+TestNode::TestNode(const std::string& name, const NodeConfig& config,
+                   std::shared_ptr<TestNodeConfig> test_config)
+    : StatefulActionNode(name, config), _config(std::move(test_config)) {
+  setRegistrationID("TestNode");
+  if (!_config) {
+    throw RuntimeError("TestNode [", name, "]: the TestNodeConfig is null");
+  }
+  if (_config->return_status_script.empty() && _config->return_status == NodeStatus::IDLE) {
+    throw RuntimeError("TestNode return_status resolved to invalid status (integer value: 0)");
+  }
+  _success_executor = compileOrThrow(_config->success_script);
+  _failure_executor = compileOrThrow(_config->failure_script);
+  _post_executor = compileOrThrow(_config->post_script);
+  _status_executor = compileOrThrow(_config->return_status_script);
+}
+
+TestNode::TestNode(const std::string& name, const NodeConfig& config,
+                   TestNodeConfig test_config)
+    : TestNode(name, config, std::make_shared<TestNodeConfig>(std::move(test_config))) {}
+
+TestNode::~TestNode() { cancelTimer(); }
+
+void TestNode::cancelTimer() {
+  detail::contextOf(*this).cancelTimer(timer_id_);
+  timer_id_ = 0;
+}
+
+NodeStatus TestNode::onStart() {
+  if (_config->async_delay <= std::chrono::milliseconds(0)) {
+    return onCompleted();
+  }
+  cancelTimer();
+  completed_ = false;
+  timer_id_ = detail::contextOf(*this).addTimer(_config->async_delay, [this](bool aborted) {
+    if (!aborted) {
+      completed_ = true;
+      emitWakeUpSignal();
+    }
+  });
+  return NodeStatus::RUNNING;
+}
+
+NodeStatus TestNode::onRunning() { return completed_ ? onCompleted() : NodeStatus::RUNNING; }
+
+void TestNode::onHalted() {
+  cancelTimer();
+  completed_ = false;
+}
+
+NodeStatus TestNode::onCompleted() {
+  NodeStatus status = _config->return_status;
+  if (_config->complete_func) {
+    status = _config->complete_func();
+  } else if (_status_executor) {
+    // The script may name statuses: add them to a copy of the enum table.
+    auto enums = std::make_shared<EnumsTable>();
+    if (config().enums) {
+      *enums = *config().enums;
+    }
+    for (const auto s : {NodeStatus::IDLE, NodeStatus::RUNNING, NodeStatus::SUCCESS,
+                         NodeStatus::FAILURE, NodeStatus::SKIPPED}) {
+      (*enums)[toStr(s)] = static_cast<int>(s);
+    }
+    Ast::Environment env{config().blackboard, enums};
+    const Any result = _status_executor(env);
+    if (result.empty()) {
+      throw RuntimeError("TestNode [", name(), "]: return_status_script returned an empty value");
+    }
+    if (result.isString()) {
+      status = convertFromString<NodeStatus>(result.rawString());
+    } else {
+      auto number = result.tryCast<int>();
+      if (!number || *number < 0 || *number > 4) {
+        throw RuntimeError("TestNode [", name(),
+                           "]: return_status_script must evaluate to a NodeStatus-compatible "
+                           "value");
+      }
+      status = static_cast<NodeStatus>(*number);
+    }
+  }
+  if (status == NodeStatus::IDLE) {
+    throw RuntimeError("TestNode completion resolved to invalid status (integer value: 0)");
+  }
+  Ast::Environment env{config().blackboard, config().enums};
+  if (status == NodeStatus::SUCCESS && _success_executor) {
+    _success_executor(env);
+  } else if (status == NodeStatus::FAILURE && _failure_executor) {
+    _failure_executor(env);
+  }
+  if (_post_executor) {
+    _post_executor(env);
+  }
+  return status;
+}
+
+}  // namespace BT

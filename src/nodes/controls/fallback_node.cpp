@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/controls/fallback_node.h"
+
+#include "nodes/child_status.h"
+
+namespace BT {
+
+FallbackNode::FallbackNode(const std::string& name, bool make_asynch)
+    : ControlNode(name, {}), asynch_(make_asynch) {
+  setRegistrationID(make_asynch ? "AsyncFallback" : "Fallback");
+}
+
+void FallbackNode::halt() {
+  current_child_idx_ = 0;
+  skipped_count_ = 0;
+  ControlNode::halt();
+}
+
+NodeStatus FallbackNode::tick() {
+  const size_t children_count = children_nodes_.size();
+  if (!isStatusActive(status())) {
+    skipped_count_ = 0;
+  }
+  setStatus(NodeStatus::RUNNING);
+
+  while (current_child_idx_ < children_count) {
+    TreeNode* current_child_node = children_nodes_[current_child_idx_];
+    const NodeStatus prev_status = current_child_node->status();
+    const NodeStatus child_status = current_child_node->executeTick();
+    switch (child_status) {
+      case NodeStatus::RUNNING:
+        return NodeStatus::RUNNING;
+      case NodeStatus::SUCCESS:
+        resetChildren();
+        current_child_idx_ = 0;
+        return NodeStatus::SUCCESS;
+      case NodeStatus::FAILURE:
+        current_child_idx_++;
+        if (asynch_ && requiresWakeUp() && prev_status == NodeStatus::IDLE &&
+            current_child_idx_ < children_count) {
+          emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
+        break;
+      case NodeStatus::SKIPPED:
+        current_child_idx_++;
+        skipped_count_++;
+        break;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+  }
+  const bool all_skipped = (skipped_count_ == children_count);
+  resetChildren();
+  current_child_idx_ = 0;
+  skipped_count_ = 0;
+  return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
+}
+
+}  // namespace BT

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/controls/parallel_node.h"
+
+#include <algorithm>
+
+#include "nodes/child_status.h"
+
+namespace BT {
+
+namespace {
+// Negative thresholds count from the number of children, Python style.
+size_t resolveThreshold(int threshold, size_t children) {
+  if (threshold < 0) {
+    return static_cast<size_t>(std::max(static_cast<int>(children) + threshold + 1, 0));
+  }
+  return static_cast<size_t>(threshold);
+}
+}  // namespace
+
+ParallelNode::ParallelNode(const std::string& name, const NodeConfig& config)
+    : ControlNode(name, config), read_parameter_from_ports_(true) {}
+
+ParallelNode::ParallelNode(const std::string& name) : ControlNode(name, {}) {}
+
+PortsList ParallelNode::providedPorts() {
+  return {InputPort<int>("success_count", -1,
+                         "number of children that need to succeed to trigger a SUCCESS"),
+          InputPort<int>("failure_count", 1,
+                         "number of children that need to fail to trigger a FAILURE")};
+}
+
+size_t ParallelNode::successThreshold() const {
+  return resolveThreshold(success_threshold_, children_nodes_.size());
+}
+
+size_t ParallelNode::failureThreshold() const {
+  return resolveThreshold(failure_threshold_, children_nodes_.size());
+}
+
+void ParallelNode::clear() {
+  std::fill(completed_.begin(), completed_.end(), uint8_t(0));
+  success_count_ = 0;
+  failure_count_ = 0;
+}
+
+void ParallelNode::halt() {
+  clear();
+  ControlNode::halt();
+}
+
+NodeStatus ParallelNode::tick() {
+  if (read_parameter_from_ports_) {
+    if (!getInput("success_count", success_threshold_)) {
+      throw RuntimeError("Missing parameter [success_count] in ParallelNode");
+    }
+    if (!getInput("failure_count", failure_threshold_)) {
+      throw RuntimeError("Missing parameter [failure_count] in ParallelNode");
+    }
+  }
+  const size_t children_count = children_nodes_.size();
+  const size_t success_needed = successThreshold();
+  const size_t failure_allowed = failureThreshold();
+  if (children_count < success_needed) {
+    throw LogicError("Number of children is less than threshold. Can never succeed.");
+  }
+  if (children_count < failure_allowed) {
+    throw LogicError("Number of children is less than threshold. Can never fail.");
+  }
+  if (completed_.size() != children_count) {
+    completed_.assign(children_count, 0);  // sized once, then reused: no per-tick allocation
+  }
+  setStatus(NodeStatus::RUNNING);
+
+  size_t skipped_count = 0;
+  for (size_t i = 0; i < children_count; i++) {
+    if (completed_[i] == 0) {
+      const NodeStatus child_status = children_nodes_[i]->executeTick();
+      switch (child_status) {
+        case NodeStatus::SKIPPED:
+          skipped_count++;
+          break;
+        case NodeStatus::SUCCESS:
+          completed_[i] = 1;
+          success_count_++;
+          break;
+        case NodeStatus::FAILURE:
+          completed_[i] = 1;
+          failure_count_++;
+          break;
+        case NodeStatus::RUNNING:
+          break;
+        case NodeStatus::IDLE:
+          detail::throwChildReturnedIdle(*this);
+      }
+    }
+    const bool enough_successes =
+        success_count_ >= success_needed ||
+        (success_threshold_ < 0 && success_count_ + skipped_count >= success_needed);
+    if (enough_successes) {
+      clear();
+      resetChildren();
+      return NodeStatus::SUCCESS;
+    }
+    if (children_count - failure_count_ < success_needed || failure_count_ == failure_allowed) {
+      clear();
+      resetChildren();
+      return NodeStatus::FAILURE;
+    }
+  }
+  return skipped_count == children_count ? NodeStatus::SKIPPED : NodeStatus::RUNNING;
+}
+
+}  // namespace BT

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/controls/reactive_fallback.h"
+
+#include <atomic>
+
+#include "nodes/child_status.h"
+
+namespace BT {
+
+namespace {
+std::atomic<bool> g_throw_if_multiple_running{false};
+}  // namespace
+
+void ReactiveFallback::EnableException(bool enable) { g_throw_if_multiple_running = enable; }
+
+void ReactiveFallback::halt() {
+  running_child_ = -1;
+  ControlNode::halt();
+}
+
+NodeStatus ReactiveFallback::tick() {
+  if (status() == NodeStatus::IDLE) {
+    running_child_ = -1;
+  }
+  setStatus(NodeStatus::RUNNING);
+  bool all_skipped = true;
+  const int count = static_cast<int>(children_nodes_.size());
+  for (int index = 0; index < count; index++) {
+    TreeNode* current_child_node = children_nodes_[size_t(index)];
+    const NodeStatus child_status = current_child_node->executeTick();
+    all_skipped &= (child_status == NodeStatus::SKIPPED);
+    switch (child_status) {
+      case NodeStatus::RUNNING:
+        for (int i = 0; i < count; i++) {
+          if (i != index) {
+            haltChild(size_t(i));
+          }
+        }
+        if (running_child_ == -1) {
+          running_child_ = index;
+        } else if (g_throw_if_multiple_running && running_child_ != index) {
+          throw LogicError(
+              "[ReactiveFallback]: only a single child can return RUNNING.\n"
+              "This throw can be disabled with ReactiveFallback::EnableException(false)");
+        }
+        return NodeStatus::RUNNING;
+      case NodeStatus::FAILURE:
+        break;
+      case NodeStatus::SUCCESS:
+        resetChildren();
+        return NodeStatus::SUCCESS;
+      case NodeStatus::SKIPPED:
+        haltChild(size_t(index));
+        break;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+  }
+  resetChildren();
+  return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
+}
+
+}  // namespace BT

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/controls/reactive_sequence.h"
+
+#include <atomic>
+
+#include "nodes/child_status.h"
+
+namespace BT {
+
+namespace {
+std::atomic<bool> g_throw_if_multiple_running{false};
+}  // namespace
+
+void ReactiveSequence::EnableException(bool enable) { g_throw_if_multiple_running = enable; }
+
+void ReactiveSequence::halt() {
+  running_child_ = -1;
+  ControlNode::halt();
+}
+
+NodeStatus ReactiveSequence::tick() {
+  if (status() == NodeStatus::IDLE) {
+    running_child_ = -1;
+  }
+  setStatus(NodeStatus::RUNNING);
+  bool all_skipped = true;
+  const int count = static_cast<int>(children_nodes_.size());
+  for (int index = 0; index < count; index++) {
+    TreeNode* current_child_node = children_nodes_[size_t(index)];
+    const NodeStatus child_status = current_child_node->executeTick();
+    all_skipped &= (child_status == NodeStatus::SKIPPED);
+    switch (child_status) {
+      case NodeStatus::RUNNING:
+        // Halt a later child that was running (an earlier one runs again)
+        // and reset the succeeded ones so that they are re-evaluated.
+        for (int i = 0; i < count; i++) {
+          if (i != index) {
+            haltChild(size_t(i));
+          }
+        }
+        if (running_child_ == -1) {
+          running_child_ = index;
+        } else if (g_throw_if_multiple_running && running_child_ != index) {
+          throw LogicError(
+              "[ReactiveSequence]: only a single child can return RUNNING.\n"
+              "This throw can be disabled with ReactiveSequence::EnableException(false)");
+        }
+        return NodeStatus::RUNNING;
+      case NodeStatus::FAILURE:
+        resetChildren();
+        return NodeStatus::FAILURE;
+      case NodeStatus::SUCCESS:
+        break;
+      case NodeStatus::SKIPPED:
+        haltChild(size_t(index));
+        break;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+  }
+  resetChildren();
+  return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
+}
+
+}  // namespace BT

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/decorators/delay_node.h"
+
+#include "node/tree_context.h"
+
+namespace BT {
+
+DelayNode::DelayNode(const std::string& name, unsigned milliseconds)
+    : DecoratorNode(name, {}), msec_(milliseconds) {
+  setRegistrationID("Delay");
+}
+
+DelayNode::DelayNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config), read_parameter_from_ports_(true) {}
+
+DelayNode::~DelayNode() { cancelTimer(); }
+
+PortsList DelayNode::providedPorts() {
+  return {InputPort<unsigned>("delay_msec", "Tick the child after a few milliseconds")};
+}
+
+void DelayNode::cancelTimer() {
+  detail::contextOf(*this).cancelTimer(timer_id_);
+  timer_id_ = 0;
+}
+
+void DelayNode::halt() {
+  delay_started_ = false;
+  cancelTimer();
+  DecoratorNode::halt();
+}
+
+NodeStatus DelayNode::tick() {
+  if (read_parameter_from_ports_ && !getInput("delay_msec", msec_)) {
+    throw RuntimeError("Missing parameter [delay_msec] in DelayNode");
+  }
+  if (!delay_started_) {
+    cancelTimer();  // a previous timer must not complete this new wait
+    delay_complete_ = false;
+    delay_started_ = true;
+    setStatus(NodeStatus::RUNNING);
+    timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec_),
+                                                  [this](bool aborted) {
+                                                    if (!aborted) {
+                                                      delay_complete_ = true;
+                                                      emitWakeUpSignal();
+                                                    }
+                                                  });
+  }
+  if (!delay_complete_) {
+    return NodeStatus::RUNNING;  // the child is not ticked while waiting
+  }
+  const NodeStatus child_status = child_node_->executeTick();
+  if (isStatusCompleted(child_status)) {
+    delay_started_ = false;
+    resetChild();
+  }
+  return child_status;
+}
+
+}  // namespace BT

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/decorators/script_precondition.h"
+#include "script/script_errors.h"
+
+namespace BT {
+
+PreconditionNode::PreconditionNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config) {
+  loadExecutor();
+}
+
+PortsList PreconditionNode::providedPorts() {
+  return {InputPort<std::string>("if"),
+          InputPort<NodeStatus>("else", NodeStatus::FAILURE,
+                                "Return status if condition is false")};
+}
+
+void PreconditionNode::loadExecutor() {
+  std::string script;
+  if (!getInput("if", script)) {
+    throw RuntimeError("Missing parameter [if] in Precondition");
+  }
+  if (script == script_ && executor_) {
+    return;
+  }
+  auto executor = detail::compileScript(script);
+  if (!executor) {
+    throw RuntimeError(executor.error());
+  }
+  executor_ = std::move(executor.value());
+  script_ = std::move(script);
+}
+
+void PreconditionNode::halt() {
+  children_running_ = false;
+  DecoratorNode::halt();
+}
+
+NodeStatus PreconditionNode::tick() {
+  loadExecutor();
+  NodeStatus else_return = NodeStatus::FAILURE;
+  if (!getInput("else", else_return)) {
+    throw RuntimeError("Missing parameter [else] in Precondition");
+  }
+  if (!children_running_) {
+    Ast::Environment env = {config().blackboard, config().enums};
+    children_running_ = executor_(env).cast<bool>();
+  }
+  if (!children_running_) {
+    return else_return;
+  }
+  const NodeStatus child_status = child_node_->executeTick();
+  if (isStatusCompleted(child_status)) {
+    resetChild();
+    children_running_ = false;
+  }
+  return child_status;
+}
+
+}  // namespace BT

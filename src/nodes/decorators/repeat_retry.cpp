@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Repeat and RetryUntilSuccessful: the two looping decorators.
+#include "behaviortree_cpp/decorators/repeat_node.h"
+#include "behaviortree_cpp/decorators/retry_node.h"
+#include "nodes/child_status.h"
+
+namespace BT {
+
+RepeatNode::RepeatNode(const std::string& name, int NTries)
+    : DecoratorNode(name, {}), num_cycles_(NTries) {
+  setRegistrationID("Repeat");
+}
+
+RepeatNode::RepeatNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config), read_parameter_from_ports_(true) {}
+
+PortsList RepeatNode::providedPorts() {
+  return {InputPort<int>("num_cycles", "Repeat a successful child up to N times. "
+                                       "Use -1 to create an infinite loop.")};
+}
+
+void RepeatNode::halt() {
+  repeat_count_ = 0;
+  DecoratorNode::halt();
+}
+
+NodeStatus RepeatNode::tick() {
+  if (read_parameter_from_ports_ && !getInput("num_cycles", num_cycles_)) {
+    throw RuntimeError("Missing parameter [num_cycles] in RepeatNode");
+  }
+  bool do_loop = repeat_count_ < num_cycles_ || num_cycles_ == -1;
+  setStatus(NodeStatus::RUNNING);
+
+  while (do_loop) {
+    const NodeStatus prev_status = child_node_->status();
+    const NodeStatus child_status = child_node_->executeTick();
+    switch (child_status) {
+      case NodeStatus::SUCCESS:
+        repeat_count_++;
+        do_loop = repeat_count_ < num_cycles_ || num_cycles_ == -1;
+        resetChild();
+        // One iteration per tick for synchronous children: yield to the loop.
+        if (requiresWakeUp() && prev_status == NodeStatus::IDLE && do_loop) {
+          emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
+        break;
+      case NodeStatus::FAILURE:
+        repeat_count_ = 0;
+        resetChild();
+        return NodeStatus::FAILURE;
+      case NodeStatus::RUNNING:
+        return NodeStatus::RUNNING;
+      case NodeStatus::SKIPPED:
+        resetChild();
+        return NodeStatus::SKIPPED;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+  }
+  repeat_count_ = 0;
+  return NodeStatus::SUCCESS;
+}
+
+RetryNode::RetryNode(const std::string& name, int NTries)
+    : DecoratorNode(name, {}), max_attempts_(NTries) {
+  setRegistrationID("RetryUntilSuccessful");
+}
+
+RetryNode::RetryNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config), read_parameter_from_ports_(true) {}
+
+PortsList RetryNode::providedPorts() {
+  return {InputPort<int>("num_attempts", "Execute again a failing child up to N times. "
+                                         "Use -1 to create an infinite loop.")};
+}
+
+void RetryNode::halt() {
+  try_count_ = 0;
+  DecoratorNode::halt();
+}
+
+NodeStatus RetryNode::tick() {
+  if (read_parameter_from_ports_ && !getInput("num_attempts", max_attempts_)) {
+    throw RuntimeError("Missing parameter [num_attempts] in RetryNode");
+  }
+  bool do_loop = try_count_ < max_attempts_ || max_attempts_ == -1;
+  setStatus(NodeStatus::RUNNING);
+
+  while (do_loop) {
+    const NodeStatus prev_status = child_node_->status();
+    const NodeStatus child_status = child_node_->executeTick();
+    switch (child_status) {
+      case NodeStatus::SUCCESS:
+        try_count_ = 0;
+        resetChild();
+        return NodeStatus::SUCCESS;
+      case NodeStatus::FAILURE:
+        try_count_++;
+        // The limit is read again: it may be a blackboard entry.
+        if (read_parameter_from_ports_) {
+          static_cast<void>(getInput("num_attempts", max_attempts_));
+        }
+        do_loop = try_count_ < max_attempts_ || max_attempts_ == -1;
+        resetChild();
+        if (requiresWakeUp() && prev_status == NodeStatus::IDLE && do_loop) {
+          emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
+        break;
+      case NodeStatus::RUNNING:
+        return NodeStatus::RUNNING;
+      case NodeStatus::SKIPPED:
+        resetChild();
+        return NodeStatus::SKIPPED;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+  }
+  try_count_ = 0;
+  return NodeStatus::FAILURE;
+}
+
+}  // namespace BT

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The stateless decorators: Inverter, ForceSuccess, ForceFailure,
+// KeepRunningUntilFailure.
+#include "behaviortree_cpp/decorators/force_failure_node.h"
+#include "behaviortree_cpp/decorators/force_success_node.h"
+#include "behaviortree_cpp/decorators/inverter_node.h"
+#include "behaviortree_cpp/decorators/keep_running_until_failure_node.h"
+#include "nodes/child_status.h"
+
+namespace BT {
+
+InverterNode::InverterNode(const std::string& name) : DecoratorNode(name, {}) {
+  setRegistrationID("Inverter");
+}
+
+NodeStatus InverterNode::tick() {
+  setStatus(NodeStatus::RUNNING);
+  const NodeStatus child_status = child_node_->executeTick();
+  switch (child_status) {
+    case NodeStatus::SUCCESS:
+      resetChild();
+      return NodeStatus::FAILURE;
+    case NodeStatus::FAILURE:
+      resetChild();
+      return NodeStatus::SUCCESS;
+    case NodeStatus::RUNNING:
+    case NodeStatus::SKIPPED:
+      return child_status;
+    case NodeStatus::IDLE:
+      break;
+  }
+  detail::throwChildReturnedIdle(*this);
+}
+
+ForceSuccessNode::ForceSuccessNode(const std::string& name) : DecoratorNode(name, {}) {
+  setRegistrationID("ForceSuccess");
+}
+
+NodeStatus ForceSuccessNode::tick() {
+  setStatus(NodeStatus::RUNNING);
+  const NodeStatus child_status = child_node_->executeTick();
+  if (isStatusCompleted(child_status)) {
+    resetChild();
+    return NodeStatus::SUCCESS;
+  }
+  if (child_status == NodeStatus::IDLE) {
+    detail::throwChildReturnedIdle(*this);
+  }
+  return child_status;
+}
+
+ForceFailureNode::ForceFailureNode(const std::string& name) : DecoratorNode(name, {}) {
+  setRegistrationID("ForceFailure");
+}
+
+NodeStatus ForceFailureNode::tick() {
+  setStatus(NodeStatus::RUNNING);
+  const NodeStatus child_status = child_node_->executeTick();
+  if (isStatusCompleted(child_status)) {
+    resetChild();
+    return NodeStatus::FAILURE;
+  }
+  if (child_status == NodeStatus::IDLE) {
+    detail::throwChildReturnedIdle(*this);
+  }
+  return child_status;
+}
+
+KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name)
+    : DecoratorNode(name, {}) {
+  setRegistrationID("KeepRunningUntilFailure");
+}
+
+NodeStatus KeepRunningUntilFailureNode::tick() {
+  setStatus(NodeStatus::RUNNING);
+  const NodeStatus child_status = child_node_->executeTick();
+  switch (child_status) {
+    case NodeStatus::FAILURE:
+      resetChild();
+      return NodeStatus::FAILURE;
+    case NodeStatus::SUCCESS:
+      resetChild();
+      return NodeStatus::RUNNING;
+    case NodeStatus::RUNNING:
+      return NodeStatus::RUNNING;
+    case NodeStatus::SKIPPED:
+      return status();  // 4.x answers its own status (RUNNING) for a skipped child
+    case NodeStatus::IDLE:
+      break;
+  }
+  detail::throwChildReturnedIdle(*this);
+}
+
+}  // namespace BT

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/decorators/timeout_node.h"
+
+#include "node/tree_context.h"
+
+namespace BT::detail {
+
+TimeoutNodeBase::TimeoutNodeBase(const std::string& name, unsigned milliseconds)
+    : DecoratorNode(name, {}), msec_(milliseconds) {
+  setRegistrationID("Timeout");
+}
+
+TimeoutNodeBase::TimeoutNodeBase(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config), read_parameter_from_ports_(true) {}
+
+TimeoutNodeBase::~TimeoutNodeBase() { cancelTimer(); }
+
+PortsList TimeoutNodeBase::providedPorts() {
+  return {InputPort<unsigned>("msec", "After a certain amount of time, halt() the child if "
+                                      "it is still running.")};
+}
+
+void TimeoutNodeBase::cancelTimer() {
+  contextOf(*this).cancelTimer(timer_id_);
+  timer_id_ = 0;
+}
+
+void TimeoutNodeBase::halt() {
+  timeout_started_ = false;
+  cancelTimer();
+  DecoratorNode::halt();
+}
+
+NodeStatus TimeoutNodeBase::tick() {
+  if (read_parameter_from_ports_ && !getInput("msec", msec_)) {
+    throw RuntimeError("Missing parameter [msec] in TimeoutNode");
+  }
+  if (!timeout_started_) {
+    cancelTimer();
+    timeout_started_ = true;
+    timeout_expired_ = false;
+    setStatus(NodeStatus::RUNNING);
+    if (msec_ > 0) {
+      // The timer only raises a flag; the child is halted here, on the
+      // tick thread, so its halt() never races with its tick().
+      timer_id_ = contextOf(*this).addTimer(std::chrono::milliseconds(msec_),
+                                            [this](bool aborted) {
+                                              if (!aborted) {
+                                                timeout_expired_ = true;
+                                                emitWakeUpSignal();
+                                              }
+                                            });
+    }
+  }
+  if (timeout_expired_) {
+    timeout_started_ = false;
+    resetChild();  // halts the RUNNING child
+    return NodeStatus::FAILURE;
+  }
+  const NodeStatus child_status = child_node_->executeTick();
+  if (isStatusCompleted(child_status)) {
+    timeout_started_ = false;
+    cancelTimer();
+    resetChild();
+  }
+  return child_status;
+}
+
+}  // namespace BT::detail

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The stack machine. A name is resolved (enum table, then blackboard entry)
+// the first time it is used against a blackboard and kept until that
+// blackboard's structure changes, so a steady-state evaluation does no
+// lookup by name and, for numbers, no allocation.
+#include "script/program.h"
+#include "script/value_ops.h"
+
+namespace BT::script {
+
+Evaluator::Evaluator(std::shared_ptr<const Program> program)
+    : program_(std::move(program)),
+      stack_(program_->max_stack + 1),
+      slots_(program_->names.size()) {}
+
+bool Evaluator::resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums) {
+  // Registering enums only adds names, so the size tells whether the
+  // table changed since the last check.
+  if (slot.enums != enums || (enums != nullptr && slot.enums_size != enums->size())) {
+    slot.enums = enums;
+    slot.enums_size = enums != nullptr ? enums->size() : 0;
+    slot.is_enum = false;
+    if (enums != nullptr) {
+      if (auto it = enums->find(name); it != enums->end()) {
+        slot.is_enum = true;
+        slot.enum_value = it->second;
+      }
+    }
+  }
+  return slot.is_enum;
+}
+
+Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& name,
+                                           Blackboard& bb) {
+  if (slot.entry && slot.owner->structureEpoch() == slot.epoch) {
+    return slot.entry.get();
+  }
+  Blackboard::Ptr owner;
+  auto entry = bb.getEntryWithOwner(name, &owner);
+  if (!entry) {
+    slot.entry.reset();
+    slot.owner.reset();
+    return nullptr;
+  }
+  slot.entry = std::move(entry);
+  slot.owner = std::move(owner);
+  slot.epoch = slot.owner->structureEpoch();
+  return slot.entry.get();
+}
+
+void Evaluator::load(Any& out, uint32_t name_index, Ast::Environment& env) {
+  NameSlot& slot = slots_[name_index];
+  const std::string& name = program_->names[name_index];
+  if (resolveEnum(slot, name, env.enums.get())) {
+    out = Any(slot.enum_value);
+    return;
+  }
+  Blackboard::Entry* entry = env.vars ? resolveEntry(slot, name, *env.vars) : nullptr;
+  if (entry == nullptr) {
+    throw RuntimeError("Variable not found: ", name);
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  out = entry->value;
+}
+
+namespace {
+[[noreturn]] void failMissingEntry(const std::string& name) {
+  throw RuntimeError("The blackboard entry [", name,
+                     "] doesn't exist, yet.\nIf you want to create a new one, use the operator "
+                     "[:=] instead of [=]");
+}
+}  // namespace
+
+void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment& env) {
+  if (value.empty()) {
+    throw RuntimeError("The right operand of the operator [", opText(op), "] is not initialized");
+  }
+  NameSlot& slot = slots_[name_index];
+  const std::string& name = program_->names[name_index];
+  if (!env.vars) {
+    throw RuntimeError("Variable not found: ", name);
+  }
+  Blackboard::Entry* entry = resolveEntry(slot, name, *env.vars);
+  if (entry == nullptr) {
+    if (op != Op::ASSIGN_CREATE) {
+      failMissingEntry(name);
+    }
+    // Created only now that the value is known: a failing right side
+    // leaves no empty entry behind (4.x created it first).
+    env.vars->createEntryImpl(name, TypeInfo());
+    entry = resolveEntry(slot, name, *env.vars);
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING) {
+    storeAssignment(*entry, name, value, env.enums.get());
+  } else {
+    storeCompound(*entry, op, value);
+  }
+  entry->sequence_id++;
+  entry->stamp = detail::writeStamp();
+  value = entry->value;  // the value of an assignment is the entry's new value
+}
+
+Any Evaluator::execute(Ast::Environment& env) {
+  if (env.vars != slots_blackboard_owner_) {
+    for (auto& slot : slots_) {
+      slot.entry.reset();
+      slot.owner.reset();
+    }
+    slots_blackboard_owner_ = env.vars;
+  }
+  const auto& code = program_->code;
+  const auto& constants = program_->constants;
+  const EnumsTable* enums = env.enums.get();
+  size_t sp = 0;
+  size_t last = 0;
+  size_t pc = 0;
+  while (pc < code.size()) {
+    const Instruction& ins = code[pc];
+    switch (ins.code) {
+      case OpCode::PUSH_CONST:
+        stack_[sp++] = constants[ins.a];
+        break;
+      case OpCode::LOAD:
+        load(stack_[sp], ins.a, env);
+        sp++;
+        break;
+      case OpCode::UNARY:
+        applyUnary(ins.op, stack_[sp - 1]);
+        break;
+      case OpCode::BINARY:
+        applyBinary(ins.op, stack_[sp - 2], stack_[sp - 1]);
+        sp--;
+        break;
+      case OpCode::COMPARE_STEP:
+        if (!compare(ins.op, stack_[sp - 2], stack_[sp - 1], enums)) {
+          stack_[sp - 2] = Any(0.0);
+          sp--;
+          pc = ins.a;  // the rest of the chain is not evaluated
+          continue;
+        }
+        std::swap(stack_[sp - 2], stack_[sp - 1]);  // the right operand is the next left
+        sp--;
+        break;
+      case OpCode::COMPARE_LAST: {
+        const bool holds = compare(ins.op, stack_[sp - 2], stack_[sp - 1], enums);
+        stack_[sp - 2] = Any(holds ? 1.0 : 0.0);
+        sp--;
+        break;
+      }
+      case OpCode::JUMP_IF_FALSE:
+        sp--;
+        if (!ternaryCondition(stack_[sp])) {
+          pc = ins.a;
+          continue;
+        }
+        break;
+      case OpCode::JUMP:
+        pc = ins.a;
+        continue;
+      case OpCode::ASSIGN_CHECK:
+        if (ins.op != Op::ASSIGN_CREATE &&
+            (!env.vars || resolveEntry(slots_[ins.a], program_->names[ins.a], *env.vars) == nullptr)) {
+          failMissingEntry(program_->names[ins.a]);
+        }
+        break;
+      case OpCode::ASSIGN:
+        assign(stack_[sp - 1], ins.op, ins.a, env);
+        break;
+      case OpCode::FAIL_NOT_ENTRY:
+        throw RuntimeError("Assignment left operand not a blackboard entry");
+      case OpCode::POP:
+        last = --sp;  // the value stays in its slot; the last one is returned
+        break;
+    }
+    pc++;
+  }
+  return stack_[last];
+}
+
+Any Evaluator::run(Ast::Environment& env) {
+  try {
+    return execute(env);
+  } catch (const std::exception& err) {
+    throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
+  }
+}
+
+}  // namespace BT::script

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include <iostream>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "node/tree_context.h"
+#include "util/tick_time.h"
+
+namespace BT {
+
+Tree::Tree() = default;
+
+Tree::Tree(Tree&& other) noexcept
+    : subtrees(std::move(other.subtrees)),
+      manifests(std::move(other.manifests)),
+      context_(std::move(other.context_)),
+      uid_counter_(other.uid_counter_) {}
+
+Tree& Tree::operator=(Tree&& other) noexcept {
+  if (this != &other) {
+    release();
+    subtrees = std::move(other.subtrees);
+    manifests = std::move(other.manifests);
+    context_ = std::move(other.context_);
+    uid_counter_ = other.uid_counter_;
+  }
+  return *this;
+}
+
+Tree::~Tree() { release(); }
+
+void Tree::release() noexcept {
+  try {
+    haltTree();
+  } catch (std::exception& err) {
+    // A destructor must not throw: report and go on tearing down.
+    std::cerr << "[BT::Tree] exception while halting the tree on destruction: " << err.what()
+              << std::endl;
+  } catch (...) {
+    std::cerr << "[BT::Tree] unknown exception while halting the tree on destruction"
+              << std::endl;
+  }
+  if (context_) {
+    context_->stopTimers();  // no timer callback may run while nodes are destroyed
+  }
+  subtrees.clear();
+  manifests.clear();
+  context_.reset();
+}
+
+void Tree::initialize() {
+  if (!context_) {
+    context_ = std::make_shared<detail::TreeContext>();
+  }
+  for (auto& subtree : subtrees) {
+    for (auto& node : subtree->nodes) {
+      node->setTreeContext(context_);
+    }
+  }
+}
+
+void Tree::haltTree() {
+  TreeNode* root = rootNode();
+  if (root == nullptr) {
+    return;
+  }
+  // Halting the root cascades to its running descendants. Any node still
+  // RUNNING afterwards (a user control node that forgot to halt a child) is
+  // halted too. Only RUNNING nodes are halted, so `_onHalted` runs only for
+  // them (4.x halted every node; see docs/compat.md). Finally every node is
+  // set IDLE, so the tree starts afresh on the next tick.
+  if (root->status() == NodeStatus::RUNNING) {
+    root->haltNode();
+  }
+  for (auto& subtree : subtrees) {
+    for (auto& node : subtree->nodes) {
+      if (node->status() == NodeStatus::RUNNING) {
+        node->haltNode();
+      }
+    }
+  }
+  for (auto& subtree : subtrees) {
+    for (auto& node : subtree->nodes) {
+      node->resetStatus();
+    }
+  }
+}
+
+TreeNode* Tree::rootNode() const {
+  if (subtrees.empty() || subtrees.front()->nodes.empty()) {
+    return nullptr;
+  }
+  return subtrees.front()->nodes.front().get();
+}
+
+bool Tree::sleep(std::chrono::system_clock::duration timeout) {
+  if (!context_) {
+    initialize();
+  }
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(timeout);
+  return context_->wakeUp()->waitFor(std::chrono::duration_cast<std::chrono::microseconds>(ms));
+}
+
+NodeStatus Tree::tickExactlyOnce() { return tickRoot(EXACTLY_ONCE, std::chrono::milliseconds(0)); }
+
+NodeStatus Tree::tickOnce() { return tickRoot(ONCE_UNLESS_WOKEN_UP, std::chrono::milliseconds(0)); }
+
+NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds sleep_time) {
+  return tickRoot(WHILE_RUNNING, sleep_time);
+}
+
+NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) {
+  if (!context_) {
+    initialize();
+  }
+  TreeNode* root = rootNode();
+  if (root == nullptr) {
+    throw RuntimeError("Empty Tree");
+  }
+  WakeUpSignal& wake_up = *context_->wakeUp();
+  NodeStatus status = NodeStatus::IDLE;
+  while (status == NodeStatus::IDLE ||
+         (opt == WHILE_RUNNING && status == NodeStatus::RUNNING)) {
+    {
+      const detail::TickTimeScope tick_time(context_->clock());
+      status = root->executeTick();
+      // A node that completed a step synchronously asked to be re-ticked.
+      while (opt != EXACTLY_ONCE && status == NodeStatus::RUNNING && wake_up.pending() &&
+             wake_up.waitFor(std::chrono::microseconds(0))) {
+        status = root->executeTick();
+      }
+    }
+    if (isStatusCompleted(status)) {
+      root->resetStatus();
+    }
+    if (status == NodeStatus::RUNNING && sleep_time.count() > 0) {
+      sleep(sleep_time);
+    }
+  }
+  return status;
+}
+
+Blackboard::Ptr Tree::rootBlackboard() {
+  return subtrees.empty() ? nullptr : subtrees.front()->blackboard;
+}
+
+void Tree::applyVisitor(const std::function<void(const TreeNode*)>& visitor) const {
+  applyRecursiveVisitor(static_cast<const TreeNode*>(rootNode()), visitor);
+}
+
+void Tree::applyVisitor(const std::function<void(TreeNode*)>& visitor) {
+  applyRecursiveVisitor(rootNode(), visitor);
+}
+
+uint16_t Tree::getUID() {
+  if (uid_counter_ == 0xFFFF) {
+    throw RuntimeError("A tree cannot have more than 65534 nodes (node UIDs are 16 bits)");
+  }
+  return ++uid_counter_;
+}
+
+void Tree::emitWakeUpSignal() {
+  if (context_) {
+    context_->wakeUp()->emitSignal();
+  }
+}
+
+std::shared_ptr<WakeUpSignal> Tree::wakeUpSignal() const {
+  return context_ ? context_->wakeUp() : nullptr;
+}
+
+std::vector<Blackboard::Ptr> BlackboardBackup(const Tree& tree) {
+  std::vector<Blackboard::Ptr> backup;
+  backup.reserve(tree.subtrees.size());
+  for (const auto& subtree : tree.subtrees) {
+    backup.push_back(Blackboard::create());
+    subtree->blackboard->cloneInto(*backup.back());
+  }
+  return backup;
+}
+
+void BlackboardRestore(const std::vector<Blackboard::Ptr>& backup, Tree& tree) {
+  if (backup.size() != tree.subtrees.size()) {
+    throw std::logic_error("BlackboardRestore: backup and tree have different sizes");
+  }
+  for (size_t i = 0; i < tree.subtrees.size(); i++) {
+    backup[i]->cloneInto(*tree.subtrees[i]->blackboard);
+  }
+}
+
+}  // namespace BT

@@ -1,0 +1,314 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/blackboard.h"
+
+#include <iostream>
+#include <mutex>
+
+#include "types/numeric_safety.h"
+#include "util/tick_time.h"
+
+namespace BT {
+
+namespace {
+bool isPrivateKey(const std::string& key) { return !key.empty() && key.front() == '_'; }
+}  // namespace
+
+Blackboard::Entry& Blackboard::Entry::operator=(const Entry& other) {
+  if (this != &other) {
+    value = other.value;
+    info = other.info;
+    string_converter = other.string_converter;
+  }
+  return *this;
+}
+
+Blackboard::Ptr Blackboard::create(Ptr parent) { return Ptr(new Blackboard(std::move(parent))); }
+
+void Blackboard::enableAutoRemapping(bool remapping) { autoremapping_ = remapping; }
+
+Blackboard::Ptr Blackboard::parent() { return parent_bb_.lock(); }
+
+Blackboard* Blackboard::rootBlackboard() {
+  Blackboard* bb = this;
+  while (auto p = bb->parent_bb_.lock()) {
+    bb = p.get();
+  }
+  return bb;
+}
+
+const Blackboard* Blackboard::rootBlackboard() const {
+  return const_cast<Blackboard*>(this)->rootBlackboard();
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::findLocal(const std::string& key) const {
+  std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+  auto it = storage_.find(key);
+  return it == storage_.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::getEntry(const std::string& key) const {
+  return getEntryWithOwner(key, nullptr);
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::getEntryWithOwner(const std::string& key,
+                                                                Ptr* owner) const {
+  if (!key.empty() && key.front() == '@') {
+    return rootBlackboard()->getEntryWithOwner(key.substr(1), owner);
+  }
+  if (auto local = findLocal(key)) {
+    if (owner != nullptr) {
+      *owner = std::const_pointer_cast<Blackboard>(shared_from_this());
+    }
+    return local;
+  }
+  if (auto parent = parent_bb_.lock()) {
+    auto remap = internal_to_external_.find(key);
+    if (remap != internal_to_external_.end()) {
+      return parent->getEntryWithOwner(remap->second, owner);
+    }
+    if (autoremapping_ && !isPrivateKey(key)) {
+      return parent->getEntryWithOwner(key, owner);
+    }
+  }
+  return nullptr;
+}
+
+AnyPtrLocked Blackboard::getAnyLocked(const std::string& key) {
+  if (auto entry = getEntry(key)) {
+    return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+  }
+  return {};
+}
+
+AnyPtrLocked Blackboard::getAnyLocked(const std::string& key) const {
+  if (auto entry = getEntry(key)) {
+    return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+  }
+  return {};
+}
+
+const Any* Blackboard::getAny(const std::string& key) const {
+  auto entry = getEntry(key);
+  return entry ? &entry->value : nullptr;
+}
+
+Any* Blackboard::getAny(const std::string& key) {
+  auto entry = getEntry(key);
+  return entry ? &entry->value : nullptr;
+}
+
+void Blackboard::unset(const std::string& key) {
+  std::unique_lock<std::shared_mutex> lock(storage_mutex_);
+  if (storage_.erase(key) != 0) {
+    epoch_.fetch_add(1, std::memory_order_acq_rel);
+  }
+}
+
+const TypeInfo* Blackboard::entryInfo(const std::string& key) {
+  auto entry = getEntry(key);
+  return entry ? &entry->info : nullptr;
+}
+
+void Blackboard::addSubtreeRemapping(StringView internal, StringView external) {
+  internal_to_external_.insert({std::string(internal), std::string(external)});
+}
+
+void Blackboard::debugMessage() const {
+  std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+  for (const auto& [key, entry] : storage_) {
+    std::cout << key << " (" << entry->info.typeName() << ")\n";
+  }
+  for (const auto& [internal, external] : internal_to_external_) {
+    std::cout << "[" << internal << "] remapped to port of parent tree [" << external << "]\n";
+  }
+  std::cout.flush();
+}
+
+std::vector<StringView> Blackboard::getKeys() const {
+  std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+  std::vector<StringView> keys;
+  keys.reserve(storage_.size());
+  for (const auto& [key, entry] : storage_) {
+    keys.emplace_back(key);
+  }
+  return keys;
+}
+
+void Blackboard::clear() {
+  std::unique_lock<std::shared_mutex> lock(storage_mutex_);
+  storage_.clear();
+  epoch_.fetch_add(1, std::memory_order_acq_rel);
+}
+
+void Blackboard::createEntry(const std::string& key, const TypeInfo& info) {
+  createEntryImpl(key, info);
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string& key,
+                                                              const TypeInfo& info) {
+  if (!key.empty() && key.front() == '@') {
+    if (key.find('@', 1) != std::string::npos) {
+      throw LogicError("Character '@' used multiple times in the key");
+    }
+    return rootBlackboard()->createEntryImpl(key.substr(1), info);
+  }
+  std::string parent_key;
+  {
+    std::unique_lock<std::shared_mutex> lock(storage_mutex_);
+    auto it = storage_.find(key);
+    if (it != storage_.end()) {
+      const auto& existing = it->second;
+      if (existing->info.isStronglyTyped() && info.isStronglyTyped() &&
+          existing->info.type() != info.type()) {
+        throw LogicError("Blackboard entry [", key,
+                         "]: once declared, the type of a port shall not change. "
+                         "Previously declared type [",
+                         existing->info.typeName(), "], current type [", info.typeName(),
+                         "]");
+      }
+      return existing;
+    }
+    auto remap = internal_to_external_.find(key);
+    if (remap != internal_to_external_.end()) {
+      parent_key = remap->second;
+    } else if (autoremapping_ && !isPrivateKey(key)) {
+      parent_key = key;
+    } else {
+      auto entry = std::make_shared<Entry>(info);
+      storage_.emplace(key, entry);
+      return entry;
+    }
+  }
+  // Remapped: the entry lives in the parent (which may remap it further).
+  // Our lock is released first, so locks are never held across levels.
+  auto parent = parent_bb_.lock();
+  if (!parent) {
+    throw RuntimeError("Missing parent blackboard");
+  }
+  return parent->createEntryImpl(parent_key, info);
+}
+
+void Blackboard::cloneInto(Blackboard& dst) const {
+  // Snapshot the source entries first: entry locks are never taken while a
+  // map lock is held (scripts lock an entry and then the map).
+  std::vector<std::pair<std::string, std::shared_ptr<Entry>>> source;
+  {
+    std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+    source.assign(storage_.begin(), storage_.end());
+  }
+  std::unordered_map<std::string, std::shared_ptr<Entry>> result;
+  for (const auto& [key, src_entry] : source) {
+    std::shared_ptr<Entry> dst_entry = dst.findLocal(key);
+    std::unique_lock<EntryMutex> src_lock(src_entry->entry_mutex, std::defer_lock);
+    if (dst_entry && dst_entry != src_entry) {
+      std::scoped_lock both(src_entry->entry_mutex, dst_entry->entry_mutex);
+      *dst_entry = *src_entry;
+      dst_entry->sequence_id++;
+      dst_entry->stamp = detail::writeStamp();
+    } else if (!dst_entry) {
+      src_lock.lock();
+      dst_entry = std::make_shared<Entry>(src_entry->info);
+      dst_entry->value = src_entry->value;
+      dst_entry->string_converter = src_entry->string_converter;
+    }
+    result.emplace(key, std::move(dst_entry));
+  }
+  std::unique_lock<std::shared_mutex> lock(dst.storage_mutex_);
+  dst.storage_ = std::move(result);
+  dst.epoch_.fetch_add(1, std::memory_order_acq_rel);
+}
+
+void BlackboardClone(const Blackboard& src, Blackboard& dst) { src.cloneInto(dst); }
+
+void Blackboard::setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry) {
+  polymorphic_registry_ = std::move(registry);
+}
+
+void Blackboard::throwCastFailure(const std::string& message) {
+  throw std::runtime_error(message);
+}
+
+void Blackboard::setValue(const std::string& key, Any&& value, const std::type_index& value_type,
+                         detail::WriteOrigin origin, TypeInfo (*make_info)()) {
+  if (!key.empty() && key.front() == '@') {
+    rootBlackboard()->setValue(key.substr(1), std::move(value), value_type, origin, make_info);
+    return;
+  }
+  // Resolve the target first (locally, through remapping or autoremapping),
+  // so that writes through a remapped key get the same checks as local ones.
+  std::shared_ptr<Entry> entry = getEntry(key);
+  if (!entry) {
+    TypeInfo info;  // strings create untyped entries, as in 4.x
+    if (origin == detail::WriteOrigin::ANY) {
+      info = TypeInfo(value.type(), {});
+    } else if (origin != detail::WriteOrigin::STRING) {
+      info = make_info();
+    }
+    entry = createEntryImpl(key, info);
+    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+    if (entry->value.empty() && entry->sequence_id == 0) {
+      entry->value = std::move(value);
+      entry->sequence_id++;
+      entry->stamp = detail::writeStamp();
+      return;
+    }
+    assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
+    return;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
+}
+
+void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value,
+                               const std::type_index& value_type, detail::WriteOrigin origin,
+                               TypeInfo (*make_info)()) {
+  if (!entry.info.isStronglyTyped()) {
+    // The first typed write declares the entry's type (a generic BT::Any
+    // write keeps it generic).
+    if (origin != detail::WriteOrigin::ANY) {
+      entry.info = make_info();
+      entry.string_converter = entry.info.converter();
+    }
+    entry.value = std::move(value);
+  } else {
+    const std::type_index& declared = entry.info.type();
+    if (declared != value_type && declared != value.type()) {
+      bool accepted = false;
+      if (origin == detail::WriteOrigin::STRING && entry.info.converter()) {
+        Any converted = entry.info.converter()(value.rawString());  // may throw
+        if (!converted.empty()) {
+          value = std::move(converted);
+          accepted = true;
+        }
+      } else if (origin == detail::WriteOrigin::ARITHMETIC) {
+        accepted = detail::isCastingSafe(declared, value);
+      }
+      if (!accepted) {
+        throw LogicError("Blackboard::set(", key,
+                         "): once declared, the type of a port shall not change. "
+                         "Previously declared type [",
+                         entry.info.typeName(), "], current type [", demangle(value_type),
+                         "]");
+      }
+    }
+    if (origin == detail::WriteOrigin::ANY) {
+      entry.value = std::move(value);
+    } else {
+      value.copyInto(entry.value);
+    }
+  }
+  entry.sequence_id++;
+  entry.stamp = detail::writeStamp();
+}
+
+namespace detail {
+std::chrono::nanoseconds writeStamp() noexcept { return currentTickTime(); }
+
+Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, const Any& value,
+                    const std::type_info& wanted) {
+  return polymorphicCastImpl(registry, value, wanted);
+}
+}  // namespace detail
+
+}  // namespace BT

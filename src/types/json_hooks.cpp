@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The "json:" text form of values. The JSON exporter (a separate module,
+// built on nlohmann-json) installs itself here; until then no type has a
+// JSON form and "json:" text is rejected with a clear message.
+#include "types/json_hooks.h"
+
+#include <atomic>
+#include <stdexcept>
+
+#include "behaviortree_cpp/basic_types.h"
+
+namespace BT::detail {
+
+namespace {
+std::atomic<const JsonHooks*> g_hooks{nullptr};
+}  // namespace
+
+void installJsonHooks(const JsonHooks* hooks) { g_hooks.store(hooks); }
+
+Any convertFromJSON(StringView json_text, const std::type_info& type) {
+  const JsonHooks* hooks = g_hooks.load();
+  if (hooks == nullptr) {
+    throw std::runtime_error(StrCat("Cannot convert json:", json_text, " to [", demangle(type),
+                                    "]: the JSON exporter is not available"));
+  }
+  return hooks->from_json(json_text, type);
+}
+
+std::string toJsonString(const Any& value) {
+  const JsonHooks* hooks = g_hooks.load();
+  return hooks == nullptr ? std::string() : hooks->to_json_string(value);
+}
+
+}  // namespace BT::detail

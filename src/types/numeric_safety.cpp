@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "types/numeric_safety.h"
+
+#include <cstdint>
+
+namespace BT::detail {
+
+namespace {
+template <typename D>
+bool fits(const Any& value) {
+  D converted{};
+  if (value.convertTo(converted) != CastError::OK) {
+    return false;
+  }
+  if constexpr (std::is_floating_point_v<D>) {
+    // Converting back must give the same number (float loses digits).
+    switch (value.kind()) {
+      case AnyKind::INT64:
+        return static_cast<double>(converted) == static_cast<double>(value.rawInt64()) &&
+               static_cast<int64_t>(converted) == value.rawInt64();
+      case AnyKind::UINT64:
+        return static_cast<uint64_t>(converted) == value.rawUint64();
+      case AnyKind::DOUBLE:
+        return !(value.rawDouble() == value.rawDouble()) ||
+               static_cast<double>(converted) == value.rawDouble();
+      default:
+        return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+bool isCastingSafe(const std::type_index& declared, const Any& value) {
+  if (!value.isNumber()) {
+    return false;
+  }
+  if (declared == typeid(int8_t)) return fits<int8_t>(value);
+  if (declared == typeid(int16_t)) return fits<int16_t>(value);
+  if (declared == typeid(int32_t)) return fits<int32_t>(value);
+  if (declared == typeid(int64_t)) return fits<int64_t>(value);
+  if (declared == typeid(uint8_t)) return fits<uint8_t>(value);
+  if (declared == typeid(uint16_t)) return fits<uint16_t>(value);
+  if (declared == typeid(uint32_t)) return fits<uint32_t>(value);
+  if (declared == typeid(uint64_t)) return fits<uint64_t>(value);
+  if (declared == typeid(long long)) return fits<long long>(value);
+  if (declared == typeid(unsigned long long)) return fits<unsigned long long>(value);
+  if (declared == typeid(float)) return fits<float>(value);
+  if (declared == typeid(double)) return fits<double>(value);
+  return false;
+}
+
+Any polymorphicCastImpl(const std::shared_ptr<PolymorphicCastRegistry>& /*registry*/,
+                        const Any& /*value*/, const std::type_info& /*wanted*/) {
+  // The registry of base/derived relations is part of the polymorphic-ports
+  // work (issue 7); until it exists no shared_ptr is converted implicitly.
+  return {};
+}
+
+}  // namespace BT::detail

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "util/strings.h"
+
+#include <algorithm>
+
+namespace BT::detail {
+
+size_t editDistance(std::string_view a, std::string_view b) {
+  // Two rolling rows of the Wagner-Fischer table.
+  std::vector<size_t> prev(b.size() + 1);
+  std::vector<size_t> cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); j++) {
+    prev[j] = j;
+  }
+  for (size_t i = 1; i <= a.size(); i++) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); j++) {
+      const size_t substitution = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, substitution});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string closestName(std::string_view name,
+                        const std::vector<std::string_view>& candidates) {
+  const size_t limit = std::max<size_t>(2, name.size() / 3);
+  size_t best = limit + 1;
+  std::string_view winner;
+  for (const auto& candidate : candidates) {
+    if (candidate == name) {
+      continue;
+    }
+    const size_t distance = editDistance(name, candidate);
+    if (distance < best) {
+      best = distance;
+      winner = candidate;
+    }
+  }
+  return std::string(winner);
+}
+
+std::string didYouMean(std::string_view name,
+                       const std::vector<std::string_view>& candidates) {
+  std::string best = closestName(name, candidates);
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+std::string_view trim(std::string_view text) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!text.empty() && is_space(text.front())) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && is_space(text.back())) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
+
+}  // namespace BT::detail

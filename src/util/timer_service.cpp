@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "util/timer_service.h"
+
+#include <utility>
+
+#include "behaviortree_cpp/utils/timer_queue.h"
+
+namespace BT::detail {
+
+TimerService::TimerService(std::shared_ptr<const Clock> clock) : clock_(std::move(clock)) {}
+
+TimerService::~TimerService() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    timers_.clear();
+    deadlines_.clear();
+    aborted_.clear();
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+}
+
+void TimerService::ensureThread() {
+  if (!thread_.joinable()) {
+    thread_ = std::thread([this] { run(); });
+  }
+}
+
+uint64_t TimerService::add(std::chrono::nanoseconds delay, Handler handler) {
+  const auto deadline = clock_->now() + delay;
+  uint64_t id = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    id = next_id_++;
+    timers_.emplace(std::make_pair(deadline, id), std::move(handler));
+    deadlines_.emplace(id, deadline);
+    ensureThread();
+  }
+  cv_.notify_all();
+  return id;
+}
+
+void TimerService::waitIdle(std::unique_lock<std::mutex>& lock, uint64_t id) {
+  if (std::this_thread::get_id() == thread_.get_id()) {
+    return;  // cancelling from inside a handler: do not wait for ourselves
+  }
+  cv_idle_.wait(lock, [&] { return running_id_ != id; });
+}
+
+size_t TimerService::cancel(uint64_t id, bool notify) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  size_t removed = 0;
+  auto it = deadlines_.find(id);
+  if (it != deadlines_.end()) {
+    auto node = timers_.find(std::make_pair(it->second, id));
+    if (node != timers_.end()) {
+      if (notify) {
+        aborted_.push_back({id, std::move(node->second), true});
+      }
+      timers_.erase(node);
+    }
+    deadlines_.erase(it);
+    removed = 1;
+  }
+  if (removed != 0 && notify) {
+    cv_.notify_all();
+  }
+  if (running_id_ == id) {
+    waitIdle(lock, id);
+  }
+  return removed;
+}
+
+size_t TimerService::cancelAll(bool notify) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const size_t removed = timers_.size();
+  if (notify) {
+    for (auto& [key, handler] : timers_) {
+      aborted_.push_back({key.second, std::move(handler), true});
+    }
+  }
+  timers_.clear();
+  deadlines_.clear();
+  if (notify && removed != 0) {
+    cv_.notify_all();
+  }
+  if (running_id_ != 0 && std::this_thread::get_id() != thread_.get_id()) {
+    cv_idle_.wait(lock, [&] { return running_id_ == 0; });
+  }
+  return removed;
+}
+
+void TimerService::clockChanged() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cv_.notify_all();
+}
+
+void TimerService::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    if (!aborted_.empty()) {
+      Pending item = std::move(aborted_.front());
+      aborted_.erase(aborted_.begin());
+      running_id_ = item.id;
+      lock.unlock();
+      item.handler(true);
+      lock.lock();
+      running_id_ = 0;
+      cv_idle_.notify_all();
+      continue;
+    }
+    if (timers_.empty()) {
+      cv_.wait(lock);
+      continue;
+    }
+    auto first = timers_.begin();
+    const auto deadline = first->first.first;
+    if (clock_->now() < deadline) {
+      clock_->waitUntil(cv_, lock, deadline);
+      continue;  // re-examine: the set of timers or the clock may have changed
+    }
+    const uint64_t id = first->first.second;
+    Handler handler = std::move(first->second);
+    timers_.erase(first);
+    deadlines_.erase(id);
+    running_id_ = id;
+    lock.unlock();
+    handler(false);
+    lock.lock();
+    running_id_ = 0;
+    cv_idle_.notify_all();
+  }
+}
+
+// ---- the public TimerQueue<> template forwards here
+
+std::shared_ptr<TimerService> makeSteadyTimerService() {
+  return std::make_shared<TimerService>(SteadyClock::shared());
+}
+
+uint64_t timerServiceAdd(TimerService& service, std::chrono::nanoseconds delay,
+                         std::function<void(bool)> handler) {
+  return service.add(delay, std::move(handler));
+}
+
+size_t timerServiceCancel(TimerService& service, uint64_t id) {
+  return service.cancel(id, true);
+}
+
+size_t timerServiceCancelAll(TimerService& service) { return service.cancelAll(true); }
+
+}  // namespace BT::detail

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// One background thread running timed callbacks for a whole tree (Sleep,
+// Delay, Timeout and TestNode share it), instead of a thread per node.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "util/clock.h"
+
+namespace BT::detail {
+
+class TimerService {
+ public:
+  using Handler = std::function<void(bool aborted)>;
+
+  explicit TimerService(std::shared_ptr<const Clock> clock);
+  /// Drops pending timers without calling them and joins the thread.
+  ~TimerService();
+
+  TimerService(const TimerService&) = delete;
+  TimerService& operator=(const TimerService&) = delete;
+
+  /// Calls `handler(false)` on the timer thread once `delay` of the clock has
+  /// passed. Returns the timer's id (never 0). Thread-safe.
+  uint64_t add(std::chrono::nanoseconds delay, Handler handler);
+
+  /// Removes a pending timer; with `notify` its handler is called with
+  /// aborted=true on the timer thread. When this returns, the handler of
+  /// `id` is not running (unless called from the handler itself), so the
+  /// owner may be destroyed. Returns 1 if the timer was pending. Thread-safe.
+  size_t cancel(uint64_t id, bool notify);
+  size_t cancelAll(bool notify);
+
+  /// Wakes the thread to re-read the clock (a manual clock moved).
+  void clockChanged();
+
+  const Clock& clock() const { return *clock_; }
+
+ private:
+  struct Pending {
+    uint64_t id;
+    Handler handler;
+    bool aborted;
+  };
+  void run();
+  void ensureThread();  // REQUIRES: mutex_ held
+  void waitIdle(std::unique_lock<std::mutex>& lock, uint64_t id);
+
+  std::shared_ptr<const Clock> clock_;
+  std::mutex mutex_;
+  std::condition_variable cv_;       // work arrived / clock changed / stop
+  std::condition_variable cv_idle_;  // a handler finished
+  // Ordered by (deadline, id) so equal deadlines fire in creation order.
+  std::map<std::pair<std::chrono::nanoseconds, uint64_t>, Handler> timers_;
+  std::unordered_map<uint64_t, std::chrono::nanoseconds> deadlines_;
+  std::vector<Pending> aborted_;  // cancelled with notify, to call on the thread
+  uint64_t next_id_ = 1;
+  uint64_t running_id_ = 0;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace BT::detail

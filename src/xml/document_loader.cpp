@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Loading documents: syntax, <include> (relative to the including file,
+// cycles detected), verification, TreeNodesModel, and the registration of
+// every <BehaviorTree>. A load call is all-or-nothing: trees are registered
+// only when the document and all its includes are valid.
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "behaviortree_cpp/tree_node.h"
+#include "xml/parser_state.h"
+#include "xml/verify.h"
+#include "xml/xml_location.h"
+
+namespace BT::detail {
+
+namespace {
+
+struct DefinedTree {
+  std::string id;
+  TreeDefinition definition;
+  int line;
+};
+
+// Everything one load call collects before committing it to the state.
+struct Batch {
+  std::list<LoadedDocument> documents;
+  std::vector<std::filesystem::path> include_stack;
+  std::vector<DefinedTree> trees;
+  std::unordered_map<std::string, SubtreeModel> models;
+  int anonymous_count = 0;
+};
+
+[[noreturn]] void fail(const LoadedDocument& doc, int line, std::string_view message,
+                       std::string_view tree = {}) {
+  throw RuntimeError(locatedMessage({doc.file, line, tree, {}}, message));
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    throw RuntimeError("Cannot open the XML file '", path.string(), "'");
+  }
+  std::ostringstream buffer;
+  buffer << stream.rdbuf();
+  return buffer.str();
+}
+
+void parseText(LoadedDocument& doc, const std::string& text) {
+  if (doc.doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    const int line = doc.doc.ErrorLineNum();
+    fail(doc, line, StrCat("Error parsing the XML: ", doc.doc.ErrorStr()));
+  }
+}
+
+NodeTypeLookup lookupFor(const BehaviorTreeFactory& factory) {
+  NodeTypeLookup lookup;
+  lookup.type_of = [&factory](const std::string& id) -> std::optional<NodeType> {
+    auto it = factory.manifests().find(id);
+    if (it == factory.manifests().end()) {
+      return std::nullopt;
+    }
+    return it->second.type;
+  };
+  lookup.all_ids = [&factory] {
+    std::vector<std::string_view> ids;
+    for (const auto& [id, manifest] : factory.manifests()) {
+      ids.emplace_back(id);
+    }
+    std::sort(ids.begin(), ids.end());  // deterministic suggestion on ties
+    return ids;
+  };
+  return lookup;
+}
+
+void readSubtreeModels(const LoadedDocument& doc, const tinyxml2::XMLElement* models,
+                       Batch& batch) {
+  for (auto model = models->FirstChildElement("SubTree"); model != nullptr;
+       model = model->NextSiblingElement("SubTree")) {
+    const char* id = model->Attribute("ID");
+    if (id == nullptr) {
+      fail(doc, model->GetLineNum(),
+           "Missing attribute 'ID' in SubTree element within TreeNodesModel");
+    }
+    SubtreeModel result;
+    for (auto port = model->FirstChildElement(); port != nullptr;
+         port = port->NextSiblingElement()) {
+      const std::string_view kind = port->Name();
+      SubtreePortModel port_model;
+      if (kind == "input_port") {
+        port_model.direction = PortDirection::INPUT;
+      } else if (kind == "output_port") {
+        port_model.direction = PortDirection::OUTPUT;
+      } else if (kind == "inout_port") {
+        port_model.direction = PortDirection::INOUT;
+      } else {
+        continue;
+      }
+      const char* name = port->Attribute("name");
+      if (name == nullptr) {
+        fail(doc, port->GetLineNum(), "Missing attribute [name] in port (SubTree model)");
+      }
+      const std::string_view name_view = name;
+      if (name_view.empty() || (name_view.front() >= '0' && name_view.front() <= '9') ||
+          findForbiddenChar(name_view) != '\0') {
+        fail(doc, port->GetLineNum(), StrCat("Invalid port name '", name_view, "' in the model of SubTree '", id, "'"));
+      }
+      if (IsReservedAttribute(name_view)) {
+        fail(doc, port->GetLineNum(),
+             StrCat("Port name '", name_view, "' is a reserved attribute name"));
+      }
+      port_model.name = name;
+      if (const char* def = port->Attribute("default")) {
+        port_model.default_value = def;
+      }
+      if (const char* description = port->Attribute("description")) {
+        port_model.description = description;
+      }
+      result.ports.push_back(std::move(port_model));
+    }
+    batch.models[id] = std::move(result);
+  }
+}
+
+void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_includes,
+              LoadResult* top);
+
+void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
+                    const tinyxml2::XMLElement* include) {
+  const char* path_attr = include->Attribute("path");
+  if (path_attr == nullptr) {
+    fail(doc, include->GetLineNum(), "Invalid <include> tag: missing 'path' attribute");
+  }
+  std::filesystem::path path(path_attr);
+  if (include->Attribute("ros_pkg") != nullptr && !path.is_absolute()) {
+    fail(doc, include->GetLineNum(),
+         "Using attribute [ros_pkg] in <include>, but this library was compiled without ROS "
+         "support. Recompile the BehaviorTree.CPP using catkin");
+  }
+  if (path.is_relative()) {
+    path = doc.directory / path;
+  }
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  const std::filesystem::path& key = ec ? path : canonical;
+  if (std::find(batch.include_stack.begin(), batch.include_stack.end(), key) !=
+      batch.include_stack.end()) {
+    std::string chain;
+    for (const auto& p : batch.include_stack) {
+      StrAppend(chain, p.filename().string(), " -> ");
+    }
+    chain += key.filename().string();
+    fail(doc, include->GetLineNum(), StrCat("<include> cycle detected: ", chain));
+  }
+  std::string text;
+  try {
+    text = readFile(path);
+  } catch (const RuntimeError&) {
+    fail(doc, include->GetLineNum(),
+         StrCat("Cannot open the included file '", path.string(), "'"));
+  }
+  LoadedDocument& included = batch.documents.emplace_back();
+  included.file = path.string();
+  included.directory = path.parent_path();
+  parseText(included, text);
+  batch.include_stack.push_back(key);
+  loadInto(state, batch, included, true, nullptr);
+  batch.include_stack.pop_back();
+}
+
+void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_includes,
+              LoadResult* top) {
+  const tinyxml2::XMLElement* root = doc.doc.RootElement();
+  if (root == nullptr) {
+    fail(doc, 1, "Invalid XML: missing root element");
+  }
+  if (std::string_view(root->Name()) != "root") {
+    fail(doc, root->GetLineNum(), "The XML must have a root node called <root>");
+  }
+  if (top != nullptr) {
+    if (const char* main = root->Attribute("main_tree_to_execute")) {
+      top->main_tree_to_execute = main;
+    }
+  }
+  if (add_includes) {
+    for (auto include = root->FirstChildElement("include"); include != nullptr;
+         include = include->NextSiblingElement("include")) {
+      processInclude(state, batch, doc, include);
+    }
+  }
+
+  int models_count = 0;
+  for (auto models = root->FirstChildElement("TreeNodesModel"); models != nullptr;
+       models = models->NextSiblingElement("TreeNodesModel")) {
+    if (++models_count > 1) {
+      fail(doc, models->GetLineNum(), "Only a single node <TreeNodesModel> is supported");
+    }
+    readSubtreeModels(doc, models, batch);
+  }
+
+  int tree_count = 0;
+  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
+       tree = tree->NextSiblingElement("BehaviorTree")) {
+    tree_count++;
+  }
+  const NodeTypeLookup lookup = lookupFor(*state.factory);
+  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
+       tree = tree->NextSiblingElement("BehaviorTree")) {
+    const char* id_attr = tree->Attribute("ID");
+    std::string id = id_attr != nullptr ? id_attr : "";
+    if (id.empty()) {
+      if (tree_count > 1) {
+        fail(doc, tree->GetLineNum(), "The tag <BehaviorTree> must have the attribute [ID]");
+      }
+      id = "BehaviorTree_" + std::to_string(state.anonymous_count + batch.anonymous_count++);
+    }
+    for (const auto& defined : batch.trees) {
+      if (defined.id == id) {
+        fail(doc, tree->GetLineNum(),
+             StrCat("Duplicate <BehaviorTree ID=\"", id, "\">: it is already defined at ",
+                    defined.definition.document->file, ":", std::to_string(defined.line),
+                    " (in the same document or its includes)"),
+             id);
+      }
+    }
+    verifyTree(tree, id, doc.file, lookup);
+    batch.trees.push_back({id, {tree, &doc}, tree->GetLineNum()});
+    if (top != nullptr) {
+      top->tree_ids.push_back(id);
+    }
+  }
+}
+
+}  // namespace
+
+LoadResult loadDocument(ParserState& state, const std::string& text,
+                        const std::filesystem::path* path, bool add_includes) {
+  Batch batch;
+  LoadedDocument& doc = batch.documents.emplace_back();
+  std::string file_text;
+  if (path != nullptr) {
+    doc.file = path->string();
+    std::error_code ec;
+    const auto absolute = std::filesystem::absolute(*path, ec);
+    doc.directory = (ec ? *path : absolute).parent_path();
+    file_text = readFile(*path);
+    const auto canonical = std::filesystem::weakly_canonical(*path, ec);
+    batch.include_stack.push_back(ec ? *path : canonical);
+  } else {
+    doc.file = std::string(kTextDocumentName);
+    std::error_code ec;
+    doc.directory = std::filesystem::current_path(ec);
+  }
+  parseText(doc, path != nullptr ? file_text : text);
+
+  LoadResult result;
+  loadInto(state, batch, doc, add_includes, &result);
+
+  // Commit: everything was valid.
+  const tinyxml2::XMLElement* root = doc.doc.RootElement();
+  if (!state.first_main_tree) {
+    const char* main = root->Attribute("main_tree_to_execute");
+    state.first_main_tree = main != nullptr ? std::string(main) : std::string();
+  }
+  for (auto& defined : batch.trees) {
+    if (state.trees.count(defined.id) == 0) {
+      result.new_ids.push_back(defined.id);
+    }
+    state.trees[defined.id] = defined.definition;
+  }
+  for (auto& [id, model] : batch.models) {
+    state.subtree_models[id] = std::move(model);
+  }
+  state.anonymous_count += batch.anonymous_count;
+  state.documents.splice(state.documents.end(), batch.documents);
+  dropUnusedDocuments(state);
+  return result;
+}
+
+void dropUnusedDocuments(ParserState& state) {
+  state.documents.remove_if([&state](const LoadedDocument& doc) {
+    for (const auto& [id, definition] : state.trees) {
+      if (definition.document == &doc) {
+        return false;
+      }
+    }
+    return true;
+  });
+}
+
+}  // namespace BT::detail

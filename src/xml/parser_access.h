@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// What the factory reads from its XMLParser beyond the public API.
+#pragma once
+
+#include <vector>
+
+#include "behaviortree_cpp/xml_parsing.h"
+#include "xml/parser_state.h"
+
+namespace BT::detail {
+
+/// What the last loadFromText/loadFromFile found in its top document.
+const LoadResult& lastLoadOf(XMLParser& parser);
+/// Warnings of the last instantiateTree.
+const std::vector<CreationWarning>& warningsOf(XMLParser& parser);
+
+}  // namespace BT::detail

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// What an XMLParser keeps between calls: the loaded documents (tinyxml2
+// DOMs, kept while a tree they define is registered), the tree definitions
+// by ID, the SubTree port models and the warnings of the last build.
+#pragma once
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <list>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "behaviortree_cpp/bt_factory.h"
+
+namespace BT::detail {
+
+struct LoadedDocument {
+  std::string file;                 // path, or "(xml text)"
+  std::filesystem::path directory;  // base of relative <include> paths
+  tinyxml2::XMLDocument doc;
+};
+
+struct TreeDefinition {
+  const tinyxml2::XMLElement* element = nullptr;  // the <BehaviorTree>
+  const LoadedDocument* document = nullptr;
+};
+
+struct SubtreePortModel {
+  std::string name;
+  PortDirection direction = PortDirection::INPUT;
+  std::optional<std::string> default_value;
+  std::string description;
+};
+
+struct SubtreeModel {
+  std::vector<SubtreePortModel> ports;
+};
+
+/// What one load call found in its top-level document.
+struct LoadResult {
+  std::string main_tree_to_execute;
+  std::vector<std::string> tree_ids;  // IDs of the top document's trees
+  std::vector<std::string> new_ids;   // IDs that were not registered before
+};
+
+struct ParserState {
+  const BehaviorTreeFactory* factory = nullptr;
+  std::list<LoadedDocument> documents;  // stable addresses
+  std::map<std::string, TreeDefinition> trees;
+  std::unordered_map<std::string, SubtreeModel> subtree_models;  // survive clearing
+  int anonymous_count = 0;
+  std::optional<std::string> first_main_tree;  // of the first document ever loaded
+  std::vector<CreationWarning> warnings;       // of the last instantiation
+};
+
+/// Loads a document (text, or a file when `path` is set) and its includes.
+LoadResult loadDocument(ParserState& state, const std::string& text,
+                        const std::filesystem::path* path, bool add_includes);
+
+/// Removes documents that no registered tree refers to any more.
+void dropUnusedDocuments(ParserState& state);
+
+}  // namespace BT::detail

@@ -1,0 +1,483 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// From a loaded <BehaviorTree> to a Tree: one pass over the DOM, pre-order.
+#include "xml/tree_builder.h"
+
+#include <algorithm>
+#include <charconv>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "util/strings.h"
+#include "xml/verify.h"
+#include "xml/xml_location.h"
+
+namespace BT::detail {
+
+namespace {
+
+constexpr int kMaxDepth = 256;
+
+// Re-throws the exception in flight with a location prepended, keeping its class.
+[[noreturn]] void rethrowLocated(const XmlLocation& where) {
+  try {
+    throw;
+  } catch (const NodeExecutionError&) {
+    throw;
+  } catch (const LogicError& err) {
+    throw LogicError(locatedMessage(where, err.what()));
+  } catch (const RuntimeError& err) {
+    throw RuntimeError(locatedMessage(where, err.what()));
+  } catch (const BehaviorTreeException& err) {
+    throw BehaviorTreeException(locatedMessage(where, err.what()));
+  } catch (const std::logic_error& err) {
+    throw std::logic_error(locatedMessage(where, err.what()));
+  } catch (const std::runtime_error& err) {
+    throw std::runtime_error(locatedMessage(where, err.what()));
+  } catch (const std::exception& err) {
+    throw RuntimeError(locatedMessage(where, err.what()));
+  }
+}
+
+// A SubTree literal keeps a numeric type when the text is a number.
+Any typedLiteral(const std::string& text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (!text.empty() && text.find_first_of(".eE") == std::string::npos) {
+    int64_t value = 0;
+    const auto res = std::from_chars(begin, end, value);
+    if (res.ec == std::errc() && res.ptr == end) {
+      if (value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max()) {
+        return Any(static_cast<int>(value));
+      }
+      return Any(value);
+    }
+  }
+  double real = 0;
+  const auto res = std::from_chars(begin, end, real);
+  if (!text.empty() && res.ec == std::errc() && res.ptr == end) {
+    return Any(real);
+  }
+  return Any(text);
+}
+
+std::optional<PreCond> preCondOf(std::string_view name) {
+  for (size_t i = 0; i < PreCondNames.size(); i++) {
+    if (name == PreCondNames[i]) {
+      return static_cast<PreCond>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<PostCond> postCondOf(std::string_view name) {
+  for (size_t i = 0; i < PostCondNames.size(); i++) {
+    if (name == PostCondNames[i]) {
+      return static_cast<PostCond>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+size_t countChildElements(const tinyxml2::XMLElement* element) {
+  size_t count = 0;
+  for (auto child = element->FirstChildElement(); child != nullptr;
+       child = child->NextSiblingElement()) {
+    count++;
+  }
+  return count;
+}
+
+struct Scope {
+  Tree::Subtree& subtree;
+  const LoadedDocument& document;
+  const std::string& tree_id;
+  const Blackboard::Ptr& blackboard;
+  const std::string& prefix;  // "" or "<subtree instance>/"
+};
+
+class TreeBuilder {
+ public:
+  TreeBuilder(ParserState& state, Tree& tree)
+      : state_(state), factory_(*state.factory), tree_(tree) {}
+
+  void build(const std::string& main_id, const Blackboard::Ptr& blackboard) {
+    const TreeDefinition& definition = findTree(main_id, nullptr);
+    auto subtree = std::make_shared<Tree::Subtree>();
+    subtree->blackboard = blackboard;
+    subtree->tree_ID = main_id;
+    tree_.subtrees.push_back(subtree);
+    chain_.push_back(main_id);
+    const std::string prefix;
+    const Scope scope{*subtree, *definition.document, main_id, blackboard, prefix};
+    buildElement(definition.element->FirstChildElement(), scope, nullptr, 1);
+  }
+
+ private:
+  XmlLocation where(const Scope& scope, const tinyxml2::XMLElement* element,
+                    std::string_view node) const {
+    return {scope.document.file, element->GetLineNum(), scope.tree_id, node};
+  }
+
+  const TreeDefinition& findTree(const std::string& id, const XmlLocation* from) const {
+    auto it = state_.trees.find(id);
+    if (it != state_.trees.end()) {
+      return it->second;
+    }
+    std::vector<std::string_view> known;
+    for (const auto& [tree_id, def] : state_.trees) {
+      known.emplace_back(tree_id);
+    }
+    const std::string message = "Can't find a tree with name: " + id;
+    if (from == nullptr) {
+      throw std::runtime_error(message + didYouMean(id, known));
+    }
+    throw std::runtime_error(locatedMessage(*from, message, didYouMean(id, known)));
+  }
+
+  const TreeNodeManifest* treeManifest(const std::string& id) {
+    // Only the manifests the tree uses are copied into it; nodes point at
+    // the copy, so the tree outlives the factory.
+    auto it = tree_.manifests.find(id);
+    if (it != tree_.manifests.end()) {
+      return &it->second;
+    }
+    auto source = factory_.manifests().find(id);
+    if (source == factory_.manifests().end()) {
+      return nullptr;
+    }
+    return &tree_.manifests.emplace(id, source->second).first->second;
+  }
+
+  void warn(const XmlLocation& location, const std::string& problem) {
+    std::string message = locatedMessage(location, problem);
+    if (factory_.strictValidation()) {
+      throw RuntimeError(message);
+    }
+    state_.warnings.push_back({std::move(message)});
+  }
+
+  // Type rules between ports sharing a blackboard entry (04 §8); creates
+  // the entry for the first port that mentions the key.
+  void connectPort(const std::string& port_name, const std::string& raw, const PortInfo& info,
+                   const Scope& scope, const XmlLocation& location) {
+    auto remapped = TreeNode::getRemappedKey(port_name, raw);
+    if (!remapped) {
+      return;
+    }
+    const std::string key(*remapped);
+    std::shared_ptr<Blackboard::Entry> entry;
+    try {
+      entry = scope.blackboard->getEntry(key);
+      if (!entry) {
+        entry = scope.blackboard->createEntryImpl(key, info);
+        origins_.emplace(entry.get(),
+                         StrCat(location.file, ":", std::to_string(location.line)));
+        return;
+      }
+    } catch (...) {
+      rethrowLocated(location);
+    }
+    const TypeInfo& prev = entry->info;
+    if (!prev.isStronglyTyped() || !info.isStronglyTyped() || prev.type() == info.type() ||
+        prev.type() == typeid(std::string) || literal_entries_.count(entry.get()) != 0) {
+      return;
+    }
+    std::string first;
+    if (auto origin = origins_.find(entry.get()); origin != origins_.end()) {
+      first = "; the entry was first declared at " + origin->second;
+    }
+    throw RuntimeError(locatedMessage(
+        location,
+        StrCat("The creation of the tree failed because the port [", key,
+               "] was initially created with type [", prev.typeName(), "] and, later type [",
+               info.typeName(), "] was used somewhere else."),
+        first));
+  }
+
+  void readAttributes(const tinyxml2::XMLElement* element, const TreeNodeManifest& manifest,
+                      bool is_subtree, NodeConfig& config, const Scope& scope,
+                      const XmlLocation& location) {
+    for (auto attr = element->FirstAttribute(); attr != nullptr; attr = attr->Next()) {
+      const std::string name = attr->Name();
+      if (name == "ID" || name == "name") {
+        continue;
+      }
+      if (auto pre = preCondOf(name)) {
+        config.pre_conditions[*pre] = attr->Value();
+        continue;
+      }
+      if (auto post = postCondOf(name)) {
+        config.post_conditions[*post] = attr->Value();
+        continue;
+      }
+      if (is_subtree) {
+        // Every port-like attribute of a SubTree is a remapping.
+        if (IsAllowedPortName(name) || name == "_autoremap") {
+          config.input_ports[name] = attr->Value();
+        } else {
+          config.other_attributes[name] = attr->Value();
+        }
+        continue;
+      }
+      if (!IsAllowedPortName(name)) {
+        config.other_attributes[name] = attr->Value();
+        continue;
+      }
+      auto port = manifest.ports.find(name);
+      if (port == manifest.ports.end()) {
+        std::vector<std::string_view> declared;
+        for (const auto& [port_name, info] : manifest.ports) {
+          declared.emplace_back(port_name);
+        }
+        throw RuntimeError(locatedMessage(
+            location,
+            StrCat("a port with name [", name, "] is found in the XML (", element->Name(),
+                   ", line ", std::to_string(attr->GetLineNum()),
+                   ") but not in the providedPorts() of its registered node type."),
+            didYouMean(name, declared)));
+      }
+      const PortDirection direction = port->second.direction();
+      if (direction != PortDirection::OUTPUT) {
+        config.input_ports[name] = attr->Value();
+      }
+      if (direction != PortDirection::INPUT) {
+        config.output_ports[name] = attr->Value();
+      }
+    }
+    if (is_subtree) {
+      return;
+    }
+    for (const auto& [name, info] : manifest.ports) {
+      if (config.input_ports.count(name) != 0 || config.output_ports.count(name) != 0) {
+        connectPort(name, config.input_ports.count(name) != 0 ? config.input_ports[name]
+                                                               : config.output_ports[name],
+                    info, scope, location);
+        continue;
+      }
+      const std::string& default_text = info.defaultValueString();
+      if (default_text.empty()) {
+        continue;
+      }
+      if (info.direction() != PortDirection::OUTPUT) {
+        config.input_ports[name] = default_text;
+      }
+      if (info.direction() != PortDirection::INPUT && TreeNode::isBlackboardPointer(default_text)) {
+        config.output_ports[name] = default_text;
+      }
+    }
+  }
+
+  TreeNode* buildElement(const tinyxml2::XMLElement* element, const Scope& scope,
+                         TreeNode* parent, int depth) {
+    if (depth > kMaxDepth) {
+      throw RuntimeError(locatedMessage(
+          where(scope, element, {}),
+          "Maximum XML nesting depth exceeded during tree instantiation (limit: 256). The XML "
+          "is too deeply nested."));
+    }
+    const bool is_subtree = std::string_view(element->Name()) == "SubTree";
+    const std::string id = registrationIdOf(element);
+    const char* name_attr = element->Attribute("name");
+    const std::string name = name_attr != nullptr ? name_attr : id;
+
+    const TreeNodeManifest* manifest = treeManifest(is_subtree ? "SubTree" : id);
+    if (manifest == nullptr) {
+      std::vector<std::string_view> known;
+      for (const auto& [known_id, m] : factory_.manifests()) {
+        known.emplace_back(known_id);
+      }
+      throw RuntimeError(locatedMessage(where(scope, element, {}),
+                                        StrCat(id, " is not a registered node"),
+                                        didYouMean(id, known)));
+    }
+    NodeConfig config;
+    config.blackboard = scope.blackboard;
+    config.enums = factory_.scriptingEnums();
+    config.manifest = manifest;
+    config.uid = tree_.getUID();
+    config.path = scope.prefix + name;
+    if (name == id) {
+      config.path += "::" + std::to_string(config.uid);
+    }
+    const XmlLocation location = where(scope, element, config.path);
+    readAttributes(element, *manifest, is_subtree, config, scope, location);
+
+    const size_t children = countChildElements(element);
+    const std::string builder_id = is_subtree ? "SubTree" : id;
+    if (!is_subtree && factory_.builtinNodes().count(id) != 0 &&
+        !factory_.hasSubstitutionFor(name, id, config.path)) {
+      for (const auto& problem : builtinNodeProblems(id, config, children)) {
+        warn(location, problem);
+      }
+    }
+
+    std::unique_ptr<TreeNode> created;
+    try {
+      created = factory_.instantiateTreeNode(name, builder_id, config);
+      created->resolvePorts();
+    } catch (...) {
+      rethrowLocated(location);
+    }
+    TreeNode* node = created.get();
+    scope.subtree.nodes.push_back(std::move(created));
+
+    if (parent != nullptr) {
+      if (auto control = dynamic_cast<ControlNode*>(parent)) {
+        control->addChild(node);
+      } else if (auto decorator = dynamic_cast<DecoratorNode*>(parent)) {
+        decorator->setChild(node);
+      }
+    }
+
+    if (is_subtree) {
+      if (auto subtree_node = dynamic_cast<SubTreeNode*>(node)) {
+        expandSubtree(element, *subtree_node, scope, location, depth);
+      }
+      return node;  // a substituted SubTree is not expanded
+    }
+    for (auto child = element->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      buildElement(child, scope, node, depth + 1);
+    }
+    return node;
+  }
+
+  void expandSubtree(const tinyxml2::XMLElement* element, SubTreeNode& node, const Scope& scope,
+                     const XmlLocation& location, int depth) {
+    const std::string tree_id = registrationIdOf(element);
+    if (std::find(chain_.begin(), chain_.end(), tree_id) != chain_.end()) {
+      std::string chain;
+      for (const auto& id : chain_) {
+        StrAppend(chain, id, " -> ");
+      }
+      chain += tree_id;
+      throw RuntimeError(locatedMessage(
+          location, StrCat("Recursive behavior tree cycle detected: tree '", tree_id,
+                           "' references itself (directly or indirectly): ", chain)));
+    }
+    const TreeDefinition& definition = findTree(tree_id, &location);
+    node.setSubtreeID(tree_id);
+
+    auto new_bb = Blackboard::create(scope.blackboard);
+    new_bb->setPolymorphicCastRegistry(scope.blackboard->polymorphicCastRegistryPtr());
+    auto subtree = std::make_shared<Tree::Subtree>();
+    subtree->blackboard = new_bb;
+    subtree->tree_ID = tree_id;
+    const std::string& parent_instance = scope.subtree.instance_name;
+    const char* name_attr = element->Attribute("name");
+    const std::string own_name =
+        name_attr != nullptr ? std::string(name_attr) : tree_id + "::" + std::to_string(node.UID());
+    subtree->instance_name =
+        parent_instance.empty() ? own_name : parent_instance + "/" + own_name;
+    for (const auto& existing : tree_.subtrees) {
+      if (existing->instance_name == subtree->instance_name) {
+        throw RuntimeError(locatedMessage(
+            location,
+            StrCat("Duplicate SubTree path detected: '", subtree->instance_name,
+                   "'. Multiple SubTree nodes with the same 'name' attribute under the same "
+                   "parent are not allowed. Please use unique names or omit the 'name' "
+                   "attribute to auto-generate unique paths.")));
+      }
+    }
+    tree_.subtrees.push_back(subtree);
+
+    applyRemapping(element, tree_id, *new_bb, location);
+
+    chain_.push_back(tree_id);
+    const std::string prefix = subtree->instance_name + "/";
+    const Scope inner{*subtree, *definition.document, tree_id, new_bb, prefix};
+    buildElement(definition.element->FirstChildElement(), inner, &node, depth + 1);
+    chain_.pop_back();
+  }
+
+  void remapOne(const std::string& port, const std::string& value, Blackboard& bb,
+                const XmlLocation& location) {
+    StringView stripped;
+    const StringView trimmed = trim(value);
+    if (trimmed == "{=}" || trimmed == "=") {
+      bb.addSubtreeRemapping(port, port);
+    } else if (TreeNode::isBlackboardPointer(value, &stripped)) {
+      bb.addSubtreeRemapping(port, stripped);
+    } else {
+      // A literal is written into the subtree's own blackboard.
+      try {
+        const Any literal = typedLiteral(value);
+        if (literal.isString()) {
+          bb.set(port, value);  // text stays untyped, as in 4.x
+        } else {
+          bb.set(port, literal);
+        }
+        if (auto entry = bb.getEntry(port)) {
+          literal_entries_.insert(entry.get());
+        }
+      } catch (...) {
+        rethrowLocated(location);
+      }
+    }
+  }
+
+  void applyRemapping(const tinyxml2::XMLElement* element, const std::string& tree_id,
+                      Blackboard& bb, const XmlLocation& location) {
+    bool autoremap = false;
+    if (const char* value = element->Attribute("_autoremap")) {
+      try {
+        autoremap = convertFromString<bool>(value);
+      } catch (...) {
+        rethrowLocated(location);
+      }
+    }
+    std::unordered_set<std::string> remapped;
+    for (auto attr = element->FirstAttribute(); attr != nullptr; attr = attr->Next()) {
+      const std::string name = attr->Name();
+      if (name == "ID" || name == "name" || !IsAllowedPortName(name)) {
+        continue;
+      }
+      remapOne(name, attr->Value(), bb, location);
+      remapped.insert(name);
+    }
+    auto model = state_.subtree_models.find(tree_id);
+    if (model != state_.subtree_models.end() && !autoremap) {
+      for (const auto& port : model->second.ports) {
+        if (remapped.count(port.name) != 0) {
+          continue;
+        }
+        if (!port.default_value) {
+          throw RuntimeError(locatedMessage(
+              location, StrCat("In the <TreeNodesModel> the <Subtree ID=\"", tree_id,
+                               "\"> is defining a mandatory port called [", port.name,
+                               "], but you are not remapping it")));
+        }
+        remapOne(port.name, *port.default_value, bb, location);
+      }
+    }
+    bb.enableAutoRemapping(autoremap);
+  }
+
+  ParserState& state_;
+  const BehaviorTreeFactory& factory_;
+  Tree& tree_;
+  std::vector<std::string> chain_;  // tree IDs being expanded, outermost first
+  std::unordered_set<const Blackboard::Entry*> literal_entries_;
+  std::unordered_map<const Blackboard::Entry*, std::string> origins_;
+};
+
+}  // namespace
+
+Tree buildTree(ParserState& state, const Blackboard::Ptr& root_blackboard,
+               const std::string& main_id) {
+  if (!root_blackboard) {
+    throw RuntimeError("XMLParser::instantiateTree needs a non-empty root_blackboard");
+  }
+  state.warnings.clear();
+  Tree tree;
+  TreeBuilder builder(state, tree);
+  builder.build(main_id, root_blackboard);
+  tree.initialize();
+  return tree;
+}
+
+}  // namespace BT::detail

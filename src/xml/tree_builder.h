@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#pragma once
+
+#include <string>
+
+#include "xml/parser_state.h"
+
+namespace BT::detail {
+
+/// Instantiates the loaded tree `main_id` on `root_blackboard`: nodes,
+/// ports (resolved to blackboard entries, types checked), subtrees with
+/// their blackboards and remapping. Errors are located (file, line, tree,
+/// node); problems 4.x reports only at tick time become warnings (or errors
+/// in strict mode) in state.warnings.
+Tree buildTree(ParserState& state, const Blackboard::Ptr& root_blackboard,
+               const std::string& main_id);
+
+/// Creation-time checks of built-in nodes that 4.x only makes when the node
+/// is ticked. Returns the warning texts (not yet located).
+std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeConfig& config,
+                                             size_t children);
+
+}  // namespace BT::detail

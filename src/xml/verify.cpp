@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "xml/verify.h"
+
+#include <cstring>
+
+#include "util/strings.h"
+#include "xml/xml_location.h"
+
+namespace BT::detail {
+
+namespace {
+
+constexpr int kMaxDepth = 256;
+
+int countChildElements(const tinyxml2::XMLElement* element) {
+  int count = 0;
+  for (auto child = element->FirstChildElement(); child != nullptr;
+       child = child->NextSiblingElement()) {
+    count++;
+  }
+  return count;
+}
+
+std::string instanceNameError(std::string_view name) {
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 32 && c != '\t' && c != '\n' && c != '\r') || byte == 127) {
+      return StrCat("Instance name '", name, "' contains invalid control character (ASCII ",
+                    std::to_string(int(byte)), ")");
+    }
+  }
+  return {};
+}
+
+class Verifier {
+ public:
+  Verifier(std::string_view file, const std::string& tree_id, const NodeTypeLookup& lookup)
+      : file_(file), tree_id_(tree_id), lookup_(lookup) {}
+
+  [[noreturn]] void fail(const tinyxml2::XMLElement* element, std::string_view message,
+                         std::string_view node = {}, std::string_view hint = {}) const {
+    throw RuntimeError(locatedMessage({file_, element->GetLineNum(), tree_id_, node},
+                                      message, hint));
+  }
+
+  void checkModelName(const tinyxml2::XMLElement* element, std::string_view name) const {
+    const std::string error = modelNameError(name);
+    if (!error.empty()) {
+      fail(element, error);
+    }
+  }
+
+  void check(const tinyxml2::XMLElement* element, int depth) const {
+    if (depth > kMaxDepth) {
+      fail(element,
+           "Maximum XML nesting depth exceeded (limit: 256). The XML is too deeply nested.");
+    }
+    const std::string_view element_name = element->Name();
+    const bool explicit_form = isExplicitCategory(element_name);
+    const char* id_attr = element->Attribute("ID");
+    if (explicit_form && (id_attr == nullptr || id_attr[0] == '\0')) {
+      fail(element, StrCat("The tag <", element_name, "> must have the attribute [ID]"));
+    }
+    const std::string id = explicit_form ? std::string(id_attr) : std::string(element_name);
+    if (const char* name = element->Attribute("name")) {
+      const std::string error = instanceNameError(name);
+      if (!error.empty()) {
+        fail(element, error, id);
+      }
+    }
+    const int children = countChildElements(element);
+    if (element_name == "SubTree") {
+      if (children > 0) {
+        fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), id);
+      }
+      if (lookup_.type_of(id)) {
+        fail(element,
+             "The attribute [ID] of tag <SubTree> must not use the name of a registered Node",
+             id);
+      }
+      checkModelName(element, id);
+      return;
+    }
+    if (!explicit_form) {
+      checkModelName(element, id);
+      if (id_attr != nullptr) {
+        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), id);
+      }
+    }
+    const std::optional<NodeType> type = lookup_.type_of(id);
+    if (!type) {
+      fail(element, StrCat("Node not recognized: ", id), {},
+           didYouMean(id, lookup_.all_ids()));
+    }
+    switch (*type) {
+      case NodeType::DECORATOR:
+      case NodeType::SUBTREE:
+        if (children != 1) {
+          fail(element, StrCat("The node '", id, "' must have exactly 1 child"), id);
+        }
+        break;
+      case NodeType::CONTROL:
+        if (children == 0) {
+          fail(element, StrCat("The node '", id, "' must have 1 or more children"), id);
+        }
+        if (id == "TryCatch" && children < 2) {
+          fail(element, "The node 'TryCatch' must have at least 2 children", id);
+        }
+        break;
+      case NodeType::ACTION:
+      case NodeType::CONDITION:
+        if (children != 0) {
+          fail(element, StrCat("The node '", id, "' must not have any child"), id);
+        }
+        break;
+      case NodeType::UNDEFINED:
+        break;
+    }
+    for (auto child = element->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      check(child, depth + 1);
+    }
+  }
+
+ private:
+  std::string_view file_;
+  const std::string& tree_id_;
+  const NodeTypeLookup& lookup_;
+};
+
+}  // namespace
+
+bool isExplicitCategory(std::string_view element_name) {
+  return element_name == "Action" || element_name == "Condition" ||
+         element_name == "Control" || element_name == "Decorator" ||
+         element_name == "SubTree";
+}
+
+std::string registrationIdOf(const tinyxml2::XMLElement* element) {
+  if (isExplicitCategory(element->Name())) {
+    const char* id = element->Attribute("ID");
+    return id != nullptr ? id : "";
+  }
+  return element->Name();
+}
+
+std::string modelNameError(std::string_view name) {
+  if (name.empty()) {
+    return "Model/Node type name cannot be empty";
+  }
+  if (name == "Root" || name == "root") {
+    return "'Root' is a reserved name and cannot be used as a node type";
+  }
+  const char bad = findForbiddenChar(name);
+  if (bad != '\0') {
+    const auto byte = static_cast<unsigned char>(bad);
+    if (byte < 32 || byte == 127) {
+      return StrCat("Model name '", name, "' contains control character (ASCII ",
+                    std::to_string(int(byte)), ")");
+    }
+    return StrCat("Model name '", name, "' contains forbidden character '",
+                  std::string(1, bad), "'");
+  }
+  return {};
+}
+
+void verifyTree(const tinyxml2::XMLElement* tree, const std::string& tree_id,
+                std::string_view file, const NodeTypeLookup& lookup) {
+  Verifier verifier(file, tree_id, lookup);
+  verifier.checkModelName(tree, tree_id);
+  if (lookup.type_of(tree_id)) {
+    verifier.fail(
+        tree, "The attribute [ID] of tag <BehaviorTree> must not use the name of a registered Node");
+  }
+  if (countChildElements(tree) != 1) {
+    verifier.fail(tree,
+                  StrCat("The tag <BehaviorTree> with ID '", tree_id, "' must have exactly 1 child"));
+  }
+  verifier.check(tree->FirstChildElement(), 1);
+}
+
+}  // namespace BT::detail

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/xml_parsing.h"
+
+#include "xml/parser_state.h"
+#include "xml/tree_builder.h"
+#include "xml/verify.h"
+#include "xml/xml_location.h"
+
+namespace BT {
+
+struct XMLParser::PImpl {
+  detail::ParserState state;
+  detail::LoadResult last_load;
+};
+
+XMLParser::XMLParser(const BehaviorTreeFactory& factory) : _p(std::make_unique<PImpl>()) {
+  _p->state.factory = &factory;
+}
+
+XMLParser::~XMLParser() = default;
+XMLParser::XMLParser(XMLParser&& other) noexcept : Parser(), _p(std::move(other._p)) {}
+
+XMLParser& XMLParser::operator=(XMLParser&& other) noexcept {
+  _p = std::move(other._p);
+  return *this;
+}
+
+void XMLParser::rebindFactory(const BehaviorTreeFactory& factory) {
+  _p->state.factory = &factory;
+}
+
+void XMLParser::loadFromFile(const std::filesystem::path& filename, bool add_includes) {
+  _p->last_load = detail::loadDocument(_p->state, {}, &filename, add_includes);
+}
+
+void XMLParser::loadFromText(const std::string& xml_text, bool add_includes) {
+  _p->last_load = detail::loadDocument(_p->state, xml_text, nullptr, add_includes);
+}
+
+std::vector<std::string> XMLParser::registeredBehaviorTrees() const {
+  std::vector<std::string> out;
+  out.reserve(_p->state.trees.size());
+  for (const auto& [id, definition] : _p->state.trees) {
+    out.push_back(id);
+  }
+  return out;
+}
+
+Tree XMLParser::instantiateTree(const Blackboard::Ptr& root_blackboard,
+                                std::string main_tree_to_execute) {
+  if (main_tree_to_execute.empty()) {
+    const auto& state = _p->state;
+    if (state.first_main_tree && !state.first_main_tree->empty()) {
+      main_tree_to_execute = *state.first_main_tree;
+    } else if (state.trees.size() == 1) {
+      main_tree_to_execute = state.trees.begin()->first;
+    } else {
+      throw RuntimeError("[main_tree_to_execute] was not specified correctly");
+    }
+  }
+  return detail::buildTree(_p->state, root_blackboard, main_tree_to_execute);
+}
+
+void XMLParser::clearInternalState() {
+  auto& state = _p->state;
+  state.trees.clear();
+  state.documents.clear();
+  state.anonymous_count = 0;
+  state.first_main_tree.reset();
+  state.warnings.clear();
+}
+
+void VerifyXML(const std::string& xml_text,
+               const std::unordered_map<std::string, NodeType>& registered_nodes) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml_text.c_str(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
+    throw RuntimeError(detail::locatedMessage({{}, doc.ErrorLineNum(), {}, {}},
+                                              StrCat("Error parsing the XML: ", doc.ErrorStr())));
+  }
+  const auto* root = doc.RootElement();
+  if (root == nullptr) {
+    throw RuntimeError("Invalid XML: missing root element");
+  }
+  if (std::string_view(root->Name()) != "root") {
+    throw RuntimeError("The XML must have a root node called <root>");
+  }
+  detail::NodeTypeLookup lookup;
+  lookup.type_of = [&registered_nodes](const std::string& id) -> std::optional<NodeType> {
+    auto it = registered_nodes.find(id);
+    return it == registered_nodes.end() ? std::nullopt : std::optional<NodeType>(it->second);
+  };
+  lookup.all_ids = [&registered_nodes] {
+    std::vector<std::string_view> ids;
+    for (const auto& [id, type] : registered_nodes) {
+      ids.emplace_back(id);
+    }
+    return ids;
+  };
+  int tree_count = 0;
+  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
+       tree = tree->NextSiblingElement("BehaviorTree")) {
+    tree_count++;
+  }
+  int anonymous = 0;
+  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
+       tree = tree->NextSiblingElement("BehaviorTree")) {
+    const char* id = tree->Attribute("ID");
+    std::string tree_id = id != nullptr ? id : "";
+    if (tree_id.empty()) {
+      if (tree_count > 1) {
+        throw RuntimeError(detail::locatedMessage(
+            {{}, tree->GetLineNum(), {}, {}},
+            "The tag <BehaviorTree> must have the attribute [ID]"));
+      }
+      tree_id = "BehaviorTree_" + std::to_string(anonymous++);
+    }
+    detail::verifyTree(tree, tree_id, detail::kTextDocumentName, lookup);
+  }
+}
+
+}  // namespace BT
+
+namespace BT::detail {
+const LoadResult& lastLoadOf(XMLParser& parser) { return parser.impl().last_load; }
+const std::vector<CreationWarning>& warningsOf(XMLParser& parser) {
+  return parser.impl().state.warnings;
+}
+}  // namespace BT::detail

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// writeTreeNodesModelXML and WriteTreeToXML (spec 14). Printed with
+// tinyxml2's default printer, which gives the exact layout Groot2 and the
+// log formats expect; ports are sorted by name for deterministic output.
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "behaviortree_cpp/xml_parsing.h"
+
+namespace BT {
+
+namespace {
+
+const char* portElementName(PortDirection direction) {
+  switch (direction) {
+    case PortDirection::INPUT:
+      return "input_port";
+    case PortDirection::OUTPUT:
+      return "output_port";
+    case PortDirection::INOUT:
+      return "inout_port";
+  }
+  return "inout_port";
+}
+
+std::string typeNameForModel(const PortInfo& info) {
+  if (info.type() == typeid(AnyTypeAllowed)) {
+    return "BT::AnyTypeAllowed";
+  }
+  return info.typeName();
+}
+
+void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
+              const TreeNodeManifest& manifest) {
+  auto* element = doc.NewElement(toStr(manifest.type).c_str());
+  element->SetAttribute("ID", manifest.registration_ID.c_str());
+  std::vector<const std::pair<const std::string, PortInfo>*> ports;
+  for (const auto& port : manifest.ports) {
+    ports.push_back(&port);
+  }
+  std::sort(ports.begin(), ports.end(),
+            [](const auto* a, const auto* b) { return a->first < b->first; });
+  for (const auto* port : ports) {
+    const PortInfo& info = port->second;
+    auto* port_element = doc.NewElement(portElementName(info.direction()));
+    port_element->SetAttribute("name", port->first.c_str());
+    if (info.type() != typeid(void)) {
+      port_element->SetAttribute("type", typeNameForModel(info).c_str());
+    }
+    if (!info.defaultValue().empty()) {
+      port_element->SetAttribute("default", info.defaultValueString().c_str());
+    }
+    if (!info.description().empty()) {
+      port_element->SetText(info.description().c_str());
+    }
+    element->InsertEndChild(port_element);
+  }
+  if (!manifest.metadata.empty()) {
+    auto* fields = doc.NewElement("MetadataFields");
+    for (const auto& [key, value] : manifest.metadata) {
+      auto* metadata = doc.NewElement("Metadata");
+      metadata->SetAttribute(key.c_str(), value.c_str());
+      fields->InsertEndChild(metadata);
+    }
+    element->InsertEndChild(fields);
+  }
+  parent->InsertEndChild(element);
+}
+
+void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
+               const std::unordered_map<std::string, TreeNodeManifest>& manifests,
+               const std::set<std::string>& builtins, bool include_builtin) {
+  auto* models = doc.NewElement("TreeNodesModel");
+  std::vector<const TreeNodeManifest*> sorted;
+  for (const auto& [id, manifest] : manifests) {
+    if (include_builtin || builtins.count(id) == 0) {
+      sorted.push_back(&manifest);
+    }
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) {
+    return a->registration_ID < b->registration_ID;
+  });
+  for (const auto* manifest : sorted) {
+    addModel(doc, models, *manifest);
+  }
+  root->InsertEndChild(models);
+}
+
+std::string print(const tinyxml2::XMLDocument& doc) {
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
+}
+
+void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const TreeNode& node,
+             bool add_metadata) {
+  auto* element = doc.NewElement(node.registrationName().c_str());
+  const auto* subtree = dynamic_cast<const SubTreeNode*>(&node);
+  if (subtree != nullptr) {
+    element->SetAttribute("ID", subtree->subtreeID().c_str());
+    if (add_metadata) {
+      element->SetAttribute("_fullpath", node.fullPath().c_str());
+    }
+  } else {
+    element->SetAttribute("name", node.name().c_str());
+  }
+  if (add_metadata) {
+    element->SetAttribute("_uid", node.UID());
+  }
+  const auto sortedPorts = [](const PortsRemapping& ports) {
+    std::vector<const std::pair<const std::string, std::string>*> sorted;
+    for (const auto& port : ports) {
+      sorted.push_back(&port);
+    }
+    std::sort(sorted.begin(), sorted.end(),
+              [](const auto* a, const auto* b) { return a->first < b->first; });
+    return sorted;
+  };
+  const NodeConfig& config = node.config();
+  for (const auto* port : sortedPorts(config.input_ports)) {
+    if (port->first != "_autoremap") {
+      element->SetAttribute(port->first.c_str(), port->second.c_str());
+    }
+  }
+  for (const auto* port : sortedPorts(config.output_ports)) {
+    if (config.input_ports.count(port->first) == 0) {
+      element->SetAttribute(port->first.c_str(), port->second.c_str());
+    }
+  }
+  for (const auto& [cond, script] : config.pre_conditions) {
+    element->SetAttribute(toStr(cond).c_str(), script.c_str());
+  }
+  for (const auto& [cond, script] : config.post_conditions) {
+    element->SetAttribute(toStr(cond).c_str(), script.c_str());
+  }
+  parent->InsertEndChild(element);
+  if (subtree != nullptr) {
+    return;
+  }
+  if (const auto* control = dynamic_cast<const ControlNode*>(&node)) {
+    for (const TreeNode* child : control->children()) {
+      addNode(doc, element, *child, add_metadata);
+    }
+  } else if (const auto* decorator = dynamic_cast<const DecoratorNode*>(&node)) {
+    if (decorator->child() != nullptr) {
+      addNode(doc, element, *decorator->child(), add_metadata);
+    }
+  }
+}
+
+const std::set<std::string>& defaultBuiltins() {
+  static const std::set<std::string> builtins = BehaviorTreeFactory().builtinNodes();
+  return builtins;
+}
+
+}  // namespace
+
+std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory, bool include_builtin) {
+  tinyxml2::XMLDocument doc;
+  auto* root = doc.NewElement("root");
+  root->SetAttribute("BTCPP_format", "4");
+  doc.InsertFirstChild(root);
+  addModels(doc, root, factory.manifests(), factory.builtinNodes(), include_builtin);
+  return print(doc);
+}
+
+std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin_models) {
+  tinyxml2::XMLDocument doc;
+  auto* root = doc.NewElement("root");
+  root->SetAttribute("BTCPP_format", "4");
+  doc.InsertFirstChild(root);
+  for (const auto& subtree : tree.subtrees) {
+    auto* element = doc.NewElement("BehaviorTree");
+    element->SetAttribute("ID", subtree->tree_ID.c_str());
+    element->SetAttribute("_fullpath", subtree->instance_name.c_str());
+    if (!subtree->nodes.empty()) {
+      addNode(doc, element, *subtree->nodes.front(), add_metadata);
+    }
+    root->InsertEndChild(element);
+  }
+  addModels(doc, root, tree.manifests, defaultBuiltins(), add_builtin_models);
+  return print(doc);
+}
+
+}  // namespace BT

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+#
+# Installs the Debian 12 packages Canopy needs to build, test and benchmark.
+# Idempotent: packages already present are skipped, and nothing is printed then.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config python3
+  libtinyxml2-dev            # XML parsing
+  libgtest-dev libgmock-dev  # unit tests
+  libbenchmark-dev           # bench/ (not part of the default test run)
+  clang libclang-rt-14-dev   # libFuzzer targets and sanitizer runtimes
+  valgrind                   # callgrind instruction counts in bench/
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO=sudo
+else
+  SUDO=
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
