@@ -97,6 +97,9 @@ set(BTCPP_SOURCES
   src/xml/xml_location.cpp
   src/xml/xml_parser.cpp
   src/xml/xml_writers.cpp
+  # loggers
+  src/loggers/abstract_logger.cpp
+  src/loggers/cout_logger.cpp
   # factory
   src/factory/bt_factory.cpp
   src/factory/builtin_nodes.cpp

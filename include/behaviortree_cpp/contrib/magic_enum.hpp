@@ -77,7 +77,10 @@ constexpr auto buildEntries() noexcept {
   size_t k = 0;
   for (size_t i = 0; i < kNames<E>.size(); i++) {
     if (!kNames<E>[i].empty()) {
-      out[k++] = {static_cast<E>(static_cast<int>(i) + rangeMin<E>()), kNames<E>[i]};
+      // std::pair's assignment is not constexpr in C++17: set the members.
+      out[k].first = static_cast<E>(static_cast<int>(i) + rangeMin<E>());
+      out[k].second = kNames<E>[i];
+      k++;
     }
   }
   return out;

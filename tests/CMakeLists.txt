@@ -1,0 +1,51 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+find_package(GTest REQUIRED)
+
+# One test binary per module (see STYLE.md). Test sources are listed here.
+function(btcpp_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE BT::behaviortree_cpp GTest::gtest GTest::gtest_main
+                                        btcpp_build_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    CANOPY_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+btcpp_unit_test(unit_types
+  unit/types/any_test.cpp
+  unit/types/blackboard_test.cpp
+  unit/types/conversion_test.cpp)
+
+btcpp_unit_test(unit_script
+  unit/script/conformance_test.cpp
+  unit/script/script_errors_test.cpp)
+
+btcpp_unit_test(unit_node
+  unit/node/tree_node_test.cpp
+  unit/node/ports_test.cpp
+  unit/node/pre_post_conditions_test.cpp)
+
+btcpp_unit_test(unit_nodes
+  unit/nodes/sequence_fallback_test.cpp
+  unit/nodes/reactive_test.cpp
+  unit/nodes/parallel_test.cpp
+  unit/nodes/conditional_controls_test.cpp
+  unit/nodes/decorators_test.cpp
+  unit/nodes/timed_nodes_test.cpp
+  unit/nodes/loop_queue_test.cpp
+  unit/nodes/leaf_nodes_test.cpp)
+
+btcpp_unit_test(unit_xml
+  unit/xml/parsing_test.cpp
+  unit/xml/errors_test.cpp
+  unit/xml/subtree_test.cpp
+  unit/xml/writer_test.cpp)
+
+btcpp_unit_test(unit_factory
+  unit/factory/factory_test.cpp
+  unit/factory/tree_api_test.cpp)
+
+add_subdirectory(consumers)

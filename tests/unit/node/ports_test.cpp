@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Ports: getInput / setOutput on resolved ports (literals converted once,
+// entries resolved through remapping) and on nodes built by hand.
+#include <gtest/gtest.h>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+struct Point3 {
+  int x = 0;
+  int y = 0;
+  int z = 0;
+};
+
+int g_point_conversions = 0;
+
+enum class Gear { PARK = 0, FIRST = 1, SECOND = 2 };
+
+}  // namespace
+
+namespace BT {
+template <>
+Point3 convertFromString<Point3>(StringView str) {
+  g_point_conversions++;
+  const auto parts = splitString(str, ';');
+  if (parts.size() != 3) {
+    throw RuntimeError("a Point3 is 'x;y;z'");
+  }
+  return {convertFromString<int>(parts[0]), convertFromString<int>(parts[1]),
+          convertFromString<int>(parts[2])};
+}
+}  // namespace BT
+
+namespace {
+
+// Reads each declared port on every tick and keeps what it read.
+class Reader : public BT::SyncActionNode {
+ public:
+  Reader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("number"),
+            BT::InputPort<double>("real", 2.5, "a real with a default"),
+            BT::InputPort<std::string>("text"),
+            BT::InputPort<Point3>("point"),
+            BT::InputPort<std::vector<int>>("list"),
+            BT::InputPort<Gear>("gear"),
+            BT::InputPort("untyped")};
+  }
+  NodeStatus tick() override {
+    number = getInput<int>("number");
+    real = getInput<double>("real");
+    text = getInput<std::string>("text");
+    point = getInput<Point3>("point");
+    list = getInput<std::vector<int>>("list");
+    gear = getInput<Gear>("gear");
+    untyped_as_int = getInput<int>("untyped");
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<int> number = 0;
+  BT::Expected<double> real = 0.0;
+  BT::Expected<std::string> text;
+  BT::Expected<Point3> point;
+  BT::Expected<std::vector<int>> list;
+  BT::Expected<Gear> gear = Gear::PARK;
+  BT::Expected<int> untyped_as_int = 0;
+};
+
+class Writer : public BT::SyncActionNode {
+ public:
+  Writer(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::OutputPort<int>("out_int"), BT::OutputPort<std::string>("out_text"),
+            BT::BidirectionalPort<int>("counter")};
+  }
+  NodeStatus tick() override {
+    last_int_write = setOutput("out_int", value);
+    static_cast<void>(setOutput("out_text", std::string(40, 'x')));
+    int counter = 0;
+    if (getInput("counter", counter)) {
+      static_cast<void>(setOutput("counter", counter + 1));
+    }
+    return NodeStatus::SUCCESS;
+  }
+  int value = 7;
+  BT::Result last_int_write;
+};
+
+BT::BehaviorTreeFactory makeFactory() {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Reader>("Reader");
+  factory.registerNodeType<Writer>("Writer");
+  factory.registerScriptingEnums<Gear>();
+  return factory;
+}
+
+}  // namespace
+
+TEST(Ports, Literals_AreConvertedToTheDeclaredType) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<Reader name="r" number="42" text="hello" point="1;2;3" list="4;5;6" gear="SECOND"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  tree.tickOnce();
+  ASSERT_TRUE(reader->number) << reader->number.error();
+  EXPECT_EQ(*reader->number, 42);
+  ASSERT_TRUE(reader->real) << reader->real.error();
+  EXPECT_DOUBLE_EQ(*reader->real, 2.5);  // the default
+  EXPECT_EQ(*reader->text, "hello");
+  ASSERT_TRUE(reader->point) << reader->point.error();
+  EXPECT_EQ(reader->point->z, 3);
+  EXPECT_EQ(*reader->list, (std::vector<int>{4, 5, 6}));
+  ASSERT_TRUE(reader->gear) << reader->gear.error();
+  EXPECT_EQ(*reader->gear, Gear::SECOND);
+}
+
+TEST(Ports, UserTypeLiteral_IsConvertedOnceNotOnEveryTick) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" point="1;2;3"/>)"));
+  const int after_creation = g_point_conversions;
+  for (int i = 0; i < 5; i++) {
+    tree.tickOnce();
+  }
+  EXPECT_EQ(g_point_conversions, after_creation);
+  EXPECT_EQ(canopy_test::findNode<Reader>(tree, "r")->point->y, 2);
+}
+
+TEST(Ports, MissingInput_IsAnErrorWhenRead_NotAtCreation) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r"/>)"));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  tree.tickOnce();
+  ASSERT_FALSE(reader->number);
+  EXPECT_NE(reader->number.error().find("nor the manifest or the XML contain the key: [number]"),
+            std::string::npos)
+      << reader->number.error();
+}
+
+TEST(Ports, BlackboardPointer_ReadsTheCurrentValueEveryTick) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" number="{n}"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  // tick 1: the entry exists (created by the port) but was never written
+  tree.tickOnce();
+  ASSERT_FALSE(reader->number);
+  EXPECT_NE(reader->number.error().find("remapped to [n]"), std::string::npos);
+  // tick 2: written in between
+  tree.rootBlackboard()->set("n", 5);
+  tree.tickOnce();
+  EXPECT_EQ(*reader->number, 5);
+  // tick 3: a text value is parsed for the int port
+  tree.rootBlackboard()->set("n", std::string("17"));
+  tree.tickOnce();
+  EXPECT_EQ(*reader->number, 17);
+}
+
+TEST(Ports, UnsetEntry_IsLookedUpAgain) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" number="{n}"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  auto bb = tree.rootBlackboard();
+  bb->set("n", 1);
+  tree.tickOnce();
+  EXPECT_EQ(*reader->number, 1);
+  bb->unset("n");
+  tree.tickOnce();
+  EXPECT_FALSE(reader->number);
+  bb->set("n", 2);  // a new entry object: the port must find it
+  tree.tickOnce();
+  EXPECT_EQ(*reader->number, 2);
+}
+
+TEST(Ports, SetOutput_WritesTheEntryAndBumpsTheSequence) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Writer name="w" out_int="{i}" out_text="{s}" counter="{c}"/>)"));
+  auto bb = tree.rootBlackboard();
+  bb->set("c", 10);
+  tree.tickOnce();
+  EXPECT_EQ(bb->get<int>("i"), 7);
+  EXPECT_EQ(bb->get<std::string>("s"), std::string(40, 'x'));
+  EXPECT_EQ(bb->get<int>("c"), 11);
+  const auto first = bb->getStamped<int>("i");
+  tree.tickOnce();
+  const auto second = bb->getStamped<int>("i");
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(second->stamp.seq, first->stamp.seq + 1);
+  EXPECT_EQ(bb->get<int>("c"), 12);
+}
+
+TEST(Ports, SetOutputOnALiteralPort_ReturnsAnError) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Writer name="w" out_int="5"/>)"));
+  tree.tickOnce();
+  auto* writer = canopy_test::findNode<Writer>(tree, "w");
+  ASSERT_FALSE(writer->last_int_write);
+  EXPECT_NE(writer->last_int_write.error().find("setOutput requires a blackboard pointer"),
+            std::string::npos);
+}
+
+TEST(Ports, SetOutputOfAnIncompatibleValue_ThrowsAtTheWrite) {
+  auto factory = makeFactory();
+  factory.registerSimpleAction(
+      "WriteReal", [](BT::TreeNode& node) {
+        static_cast<void>(node.setOutput("out", 2.5));  // 2.5 cannot be stored in an int entry
+        return NodeStatus::SUCCESS;
+      },
+      {BT::OutputPort<int>("out")});
+  auto tree = factory.createTreeFromText(mainTree(R"(<WriteReal out="{i}"/>)"));
+  try {
+    tree.tickOnce();
+    FAIL() << "expected an exception";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_NE(err.originalMessage().find("once declared, the type of a port shall not change"),
+              std::string::npos)
+        << err.what();
+  }
+}
+
+TEST(Ports, EntryOfAnotherType_FailsAtCreation) {
+  auto factory = makeFactory();
+  auto bb = BT::Blackboard::create();
+  bb->set("i", 1.5);  // a double entry cannot be connected to an int port
+  EXPECT_THROW(
+      static_cast<void>(factory.createTreeFromText(mainTree(R"(<Writer out_int="{i}"/>)"), bb)),
+      BT::RuntimeError);
+}
+
+TEST(Ports, SubtreeRemapping_ResolvesToTheOuterEntry) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<SubTree ID="L1" a="{x}"/>)",
+      R"(<BehaviorTree ID="L1"><SubTree ID="L2" b="{a}"/></BehaviorTree>
+         <BehaviorTree ID="L2"><Writer name="w" out_int="{b}"/></BehaviorTree>)"));
+  tree.tickOnce();
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("x"), 7);
+  EXPECT_FALSE(tree.subtrees[1]->blackboard->getEntry("a") == nullptr);  // through remapping
+}
+
+TEST(Ports, NodeBuiltByHand_UsesTheGeneralPath) {
+  BT::NodeConfig config;
+  config.blackboard = BT::Blackboard::create();
+  config.input_ports["number"] = "{=}";
+  config.input_ports["text"] = "literal";
+  Reader reader("manual", config);
+  config.blackboard->set("number", 3);
+  reader.executeTick();
+  EXPECT_EQ(*reader.number, 3);
+  EXPECT_EQ(*reader.text, "literal");
+  // no manifest: a port absent from the config is an error
+  ASSERT_FALSE(reader.real);
+  EXPECT_NE(reader.real.error().find("manifest is nullptr"), std::string::npos);
+}
+
+TEST(Ports, AssignDefaultRemapping_MapsEveryPortToItsOwnName) {
+  BT::NodeConfig config;
+  BT::assignDefaultRemapping<Writer>(config);
+  EXPECT_EQ(config.output_ports.at("out_int"), "{=}");
+  EXPECT_EQ(config.input_ports.at("counter"), "{=}");
+  EXPECT_EQ(config.output_ports.at("counter"), "{=}");
+  EXPECT_EQ(config.input_ports.count("out_int"), 0u);
+}
+
+TEST(Ports, GetLockedPortContent_CreatesTheEntryAndLocksIt) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" untyped="{u}"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  {
+    auto locked = reader->getLockedPortContent("untyped");
+    ASSERT_TRUE(locked);
+    locked.assign(41);
+  }
+  tree.tickOnce();
+  EXPECT_EQ(*reader->untyped_as_int, 41);
+  EXPECT_THROW(static_cast<void>(reader->getLockedPortContent("nope")), std::logic_error);
+}
+
+TEST(Ports, BlackboardPointerSyntax_FollowsTheSpec) {
+  BT::StringView stripped;
+  EXPECT_TRUE(BT::TreeNode::isBlackboardPointer(" {key} ", &stripped));
+  EXPECT_EQ(stripped, "key");
+  EXPECT_FALSE(BT::TreeNode::isBlackboardPointer("{}"));
+  EXPECT_FALSE(BT::TreeNode::isBlackboardPointer("key"));
+  EXPECT_EQ(*BT::TreeNode::getRemappedKey("port", "{=}"), "port");
+  EXPECT_EQ(*BT::TreeNode::getRemappedKey("port", "="), "port");
+  EXPECT_EQ(*BT::TreeNode::getRemappedKey("port", "{other}"), "other");
+  EXPECT_FALSE(BT::TreeNode::getRemappedKey("port", "literal"));
+  EXPECT_EQ(BT::TreeNode::stripBlackboardPointer("{abc}"), "abc");
+}
