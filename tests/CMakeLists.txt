@@ -49,3 +49,7 @@ btcpp_unit_test(unit_factory
   unit/factory/tree_api_test.cpp)
 
 add_subdirectory(consumers)
+
+# The module layering of src/ (docs/architecture.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME module_layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py)

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+"""Checks the module layering of src/ (docs/architecture.md).
+
+A file in src/<module>/ may include "<other>/..." only when <other> is below
+<module>; public headers (include/) must not include anything from src/.
+Exits 1 and lists the offending includes otherwise.
+"""
+import pathlib
+import re
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BELOW = {
+    "util": set(),
+    "types": {"util"},
+    "script": {"util", "types"},
+    "node": {"util", "types", "script"},
+    "nodes": {"util", "types", "script", "node"},
+    "tree": {"util", "types", "script", "node", "nodes"},
+    "xml": {"util", "types", "script", "node", "nodes", "tree"},
+    "loggers": {"util", "types", "script", "node", "nodes", "tree"},
+    "factory": {"util", "types", "script", "node", "nodes", "tree", "xml"},
+}
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.MULTILINE)
+
+
+def main() -> int:
+    problems = []
+    for path in sorted((ROOT / "src").rglob("*")):
+        if path.suffix not in (".h", ".cpp"):
+            continue
+        module = path.relative_to(ROOT / "src").parts[0]
+        allowed = BELOW.get(module)
+        if allowed is None:
+            problems.append(f"{path}: unknown module '{module}' (add it to tools/check_layers.py)")
+            continue
+        for target in INCLUDE.findall(path.read_text()):
+            if target in ("behaviortree_cpp",) or target == module:
+                continue
+            if target not in allowed:
+                problems.append(f"{path.relative_to(ROOT)}: module '{module}' includes '{target}/'")
+    for path in sorted((ROOT / "include").rglob("*")):
+        if path.is_file():
+            for target in INCLUDE.findall(path.read_text()):
+                if target != "behaviortree_cpp":
+                    problems.append(f"{path.relative_to(ROOT)}: public header includes '{target}/'")
+    for problem in problems:
+        print(problem)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
