@@ -56,6 +56,7 @@ set(BTCPP_SOURCES
   src/node/condition_node.cpp
   src/node/control_node.cpp
   src/node/decorator_node.cpp
+  src/node/execute_tick.cpp
   src/node/node_scripts.cpp
   src/node/port_access.cpp
   src/node/threaded_action.cpp
@@ -125,6 +126,9 @@ target_include_directories(behaviortree_cpp
   PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
+# Calls between the library's own functions bind locally (no PLT, inlining
+# allowed); nobody interposes Canopy's internals.
+target_compile_options(behaviortree_cpp PRIVATE -fno-semantic-interposition)
 target_link_libraries(behaviortree_cpp
   PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE tinyxml2::tinyxml2 $<BUILD_INTERFACE:btcpp_build_flags>)

@@ -47,11 +47,21 @@ class ControlNode : public TreeNode {
   NodeType type() const override final { return NodeType::CONTROL; }
 
  protected:
+  /// Halts the child if RUNNING, then sets it IDLE (notifying observers).
   static void resetChildNode(TreeNode* child) {
-    if (child->status() == NodeStatus::RUNNING) {
-      child->haltNode();
+    const NodeStatus status = child->status_.load(std::memory_order_relaxed);
+    if (status == NodeStatus::IDLE) {
+      return;
     }
-    child->resetStatus();
+    if (status == NodeStatus::RUNNING) {
+      child->haltNode();
+      child->resetStatus();
+      return;
+    }
+    child->status_.store(NodeStatus::IDLE, std::memory_order_release);
+    if (child->flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) {
+      child->notifyStatusChange(status, NodeStatus::IDLE);
+    }
   }
 
   std::vector<TreeNode*> children_nodes_;

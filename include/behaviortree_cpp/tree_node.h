@@ -177,6 +177,9 @@ class TreeNode {
   /// "{key}" ports read the blackboard entry resolved when the tree was built.
   template <typename T>
   Result getInput(StringView key, T& destination) const {
+    if (readResolvedFast(key, destination)) {
+      return {};
+    }
     auto res = getInputStamped(key, destination);
     if (!res) {
       return nonstd::make_unexpected(std::move(res.error()));
@@ -191,6 +194,9 @@ class TreeNode {
   template <typename T>
   [[nodiscard]] Expected<T> getInput(StringView key) const {
     T out{};
+    if (readResolvedFast(key, out)) {
+      return out;
+    }
     auto res = getInputStamped(key, out);
     if (!res) {
       return nonstd::make_unexpected(std::move(res.error()));
@@ -279,6 +285,7 @@ class TreeNode {
   friend class BehaviorTreeFactory;
   friend class DecoratorNode;
   friend class ControlNode;
+  friend class SyncActionNode;
   friend class Tree;
 
   NodeConfig& config() { return config_; }
@@ -318,10 +325,6 @@ class TreeNode {
   template <typename T>
   T parseString(const std::string& str) const;
 
-  /// Runs the executeTick algorithm's core (scripts, hooks, tick()) without
-  /// storing the result; for nodes that override executeTick.
-  NodeStatus tickWithConditions();
-
  private:
   virtual void halt() = 0;
 
@@ -331,13 +334,22 @@ class TreeNode {
 
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
+  /// The whole executeTick algorithm (src/node/execute_tick.cpp), shared by
+  /// the executeTick overrides of the base classes.
+  NodeStatus tickAndStore(uint8_t flags);
   NodeStatus tickWithHooks();
   NodeStatus tickAndWrap();
-  void finishTick(NodeStatus prev, NodeStatus result);
   const detail::PortSlot* findSlot(StringView key) const noexcept {
+    // Port names are short: a size check and a byte loop beat a memcmp call.
     for (const auto& slot : port_slots_) {
-      if (slot.name == key) {
-        return &slot;
+      if (slot.name.size() == key.size()) {
+        size_t i = 0;
+        while (i < key.size() && slot.name[i] == key[i]) {
+          i++;
+        }
+        if (i == key.size()) {
+          return &slot;
+        }
       }
     }
     return nullptr;
@@ -351,6 +363,11 @@ class TreeNode {
   std::string portError(StringView what, StringView key) const;
   template <typename T>
   Expected<T> parsePortText(StringView text, const PortInfo* info) const;
+  /// The common case of getInput, inlined: a resolved port whose entry holds
+  /// a number or a string of the requested kind. False means "take the
+  /// general path" (which also produces the error messages).
+  template <typename T>
+  bool readResolvedFast(StringView key, T& destination) const;
   template <typename T>
   Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
                                     StringView key, StringView bb_key, T& destination) const;
@@ -395,6 +412,53 @@ T TreeNode::parseString(const std::string& str) const {
   } else {
     return convertFromString<T>(str);
   }
+}
+
+namespace detail {
+template <typename T>
+bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    if (entry.value.isString()) {
+      destination = entry.value.rawString();  // reuses the destination's capacity
+      return true;
+    }
+    return false;
+  } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    const Any& value = entry.value;
+    if constexpr (std::is_integral_v<T>) {
+      return value.kind() == AnyKind::INT64 &&
+             fromInt64(value.rawInt64(), destination) == CastError::OK;
+    } else {
+      if (value.kind() == AnyKind::DOUBLE) {
+        return fromDouble(value.rawDouble(), destination) == CastError::OK;
+      }
+      return value.kind() == AnyKind::INT64 &&
+             fromInt64(value.rawInt64(), destination) == CastError::OK;
+    }
+  } else {
+    return false;
+  }
+}
+}  // namespace detail
+
+template <typename T>
+bool TreeNode::readResolvedFast(StringView key, T& destination) const {
+  const detail::PortSlot* slot = findSlot(key);
+  if (slot == nullptr || !slot->is_input) {
+    return false;
+  }
+  if (slot->entryValid()) {
+    return detail::readEntryFast(*slot->entry, destination);
+  }
+  if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
+    // A literal converted when the tree was built (or at the first read).
+    if (slot->mode == detail::PortSlot::Mode::LITERAL && slot->cache_type == typeid(T)) {
+      return slot->cache.convertTo(destination) == detail::CastError::OK;
+    }
+  }
+  return false;
 }
 
 template <typename T>
@@ -567,10 +631,18 @@ Result TreeNode::setOutput(StringView key, const T& value) {
         return {};
       }
     } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, uint64_t> &&
-                         sizeof(T) <= 8) {
+                         !std::is_same_v<T, unsigned long long>) {
       if (entry.value.kind() == detail::AnyKind::INT64 && entry.info.type() == typeid(T) &&
           entry.value.type() == typeid(T)) {
-        entry.value = Any(value);
+        entry.value.setRawInt64(static_cast<int64_t>(value));
+        entry.sequence_id++;
+        entry.stamp = detail::writeStamp();
+        return {};
+      }
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (entry.value.kind() == detail::AnyKind::DOUBLE && entry.info.type() == typeid(T) &&
+          entry.value.type() == typeid(T)) {
+        entry.value.setRawDouble(static_cast<double>(value));
         entry.sequence_id++;
         entry.stamp = detail::writeStamp();
         return {};

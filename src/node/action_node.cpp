@@ -10,14 +10,6 @@ ActionNodeBase::ActionNodeBase(const std::string& name, const NodeConfig& config
 SyncActionNode::SyncActionNode(const std::string& name, const NodeConfig& config)
     : ActionNodeBase(name, config) {}
 
-NodeStatus SyncActionNode::executeTick() {
-  const NodeStatus status = ActionNodeBase::executeTick();
-  if (status == NodeStatus::RUNNING) {
-    throw LogicError("SyncActionNode MUST never return RUNNING (node '", fullPath(), "')");
-  }
-  return status;
-}
-
 SimpleActionNode::SimpleActionNode(const std::string& name, TickFunctor tick_functor,
                                    const NodeConfig& config)
     : SyncActionNode(name, config), tick_functor_(std::move(tick_functor)) {}

@@ -19,15 +19,6 @@ void DecoratorNode::halt() {
   resetStatus();
 }
 
-NodeStatus DecoratorNode::executeTick() {
-  const NodeStatus status = TreeNode::executeTick();
-  // A completed child is always left IDLE, even by decorators that forget it.
-  if (child_node_ != nullptr && isStatusCompleted(child_node_->status())) {
-    child_node_->resetStatus();
-  }
-  return status;
-}
-
 SimpleDecoratorNode::SimpleDecoratorNode(const std::string& name, TickFunctor tick_functor,
                                          const NodeConfig& config)
     : DecoratorNode(name, config), tick_functor_(std::move(tick_functor)) {}

@@ -45,44 +45,6 @@ void TreeNode::throwSetIdle() const {
                      "what you are doing (?) use resetStatus() instead.");
 }
 
-NodeStatus TreeNode::tickAndWrap() {
-  try {
-    return tick();
-  } catch (NodeExecutionError&) {
-    throw;  // already wrapped by the innermost node
-  } catch (std::exception& err) {
-    throw NodeExecutionError({name_, config_.path, registration_ID_}, err.what(),
-                             std::current_exception());
-  }
-}
-
-void TreeNode::finishTick(NodeStatus prev, NodeStatus result) {
-  if (result != NodeStatus::SKIPPED) {
-    setStatus(result);
-  } else if (prev == NodeStatus::IDLE) {
-    // A skipped node goes back to IDLE: control nodes set RUNNING at the
-    // start of their tick, and 4.x left them RUNNING after all children were
-    // skipped (to be halted later by the parent). See docs/compat.md.
-    resetStatus();
-  }
-}
-
-NodeStatus TreeNode::executeTick() {
-  const NodeStatus prev = status_.load(std::memory_order_relaxed);
-  const NodeStatus result = (flags_.load(std::memory_order_relaxed) &
-                             (kHasScripts | kHasCallbacks)) == 0
-                                ? tickAndWrap()
-                                : tickWithHooks();
-  finishTick(prev, result);
-  return result;
-}
-
-NodeStatus TreeNode::tickWithConditions() {
-  return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) == 0
-             ? tickAndWrap()
-             : tickWithHooks();
-}
-
 NodeStatus TreeNode::tickWithHooks() {
   std::shared_ptr<const detail::TickCallbacks> callbacks;
   if (hooks_) {

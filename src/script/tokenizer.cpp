@@ -127,9 +127,7 @@ class Lexer {
       const size_t close = text_.find('\'', pos_ + 1);
       if (close == std::string_view::npos) {
         pos_ = text_.size();
-        Token token = make(TokenKind::INVALID, start);
-        token.problem = "unterminated string";
-        return token;
+        return make(TokenKind::INVALID, start);
       }
       pos_ = close + 1;
       Token token = make(TokenKind::STRING, start);

@@ -301,7 +301,8 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
     destination = value;
     return;
   }
-  const std::string destination_type = typeNameOf(destination);
+  // Type names are only built for error messages (demangling allocates).
+  const auto destination_type = [&destination] { return typeNameOf(destination); };
   if (value.isString() && !destination.isString()) {
     if (declared.isStronglyTyped() && declared.converter()) {
       Any converted = declared.converter()(value.rawString());
@@ -313,8 +314,8 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
       destination = Any(extendedStringToNumber(value.rawString(), enums));
       return;
     }
-    failAssign(key, destination_type,
-               "The right operand is a string, can't convert to " + destination_type);
+    failAssign(key, destination_type(),
+               "The right operand is a string, can't convert to " + destination_type());
   }
   const bool same_kind = destination.kind() == value.kind() &&
                          (destination.kind() != detail::AnyKind::OTHER ||
@@ -328,16 +329,16 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
     try {
       value.copyInto(converted);
     } catch (const std::exception&) {
-      failAssign(key, destination_type,
+      failAssign(key, destination_type(),
                  StrCat("The right operand has type [", typeNameOf(value),
-                        "] and can't be converted to [", destination_type, "]"));
+                        "] and can't be converted to [", destination_type(), "]"));
     }
     destination = std::move(converted);
     return;
   }
-  failAssign(key, destination_type,
+  failAssign(key, destination_type(),
              StrCat("The right operand has type [", typeNameOf(value),
-                    "] and can't be converted to [", destination_type, "]"));
+                    "] and can't be converted to [", destination_type(), "]"));
 }
 
 void storeCompound(Blackboard::Entry& entry, Op op, const Any& value) {

@@ -7,25 +7,42 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 
 #include "util/clock.h"
 
 namespace BT::detail {
+
+// __thread (not thread_local): plain data needs no per-access initialisation
+// check. initial-exec: the library is linked at start-up, so these sit in the
+// static TLS block and each access is one fs-relative instruction.
+extern __thread const Clock* tls_tick_clock __attribute__((tls_model("initial-exec")));
+extern __thread bool tls_tick_time_valid __attribute__((tls_model("initial-exec")));
+extern __thread int64_t tls_tick_time_ns __attribute__((tls_model("initial-exec")));
 
 /// While alive, blackboard writes on this thread are stamped with `clock`'s
 /// time, read at the first write and reused for the rest of the tick (a tick
 /// that writes nothing reads no clock). Nests.
 class TickTimeScope {
  public:
-  explicit TickTimeScope(const Clock& clock);
-  ~TickTimeScope();
+  explicit TickTimeScope(const Clock& clock)
+      : previous_clock_(tls_tick_clock), previous_valid_(tls_tick_time_valid),
+        previous_time_(tls_tick_time_ns) {
+    tls_tick_clock = &clock;
+    tls_tick_time_valid = false;
+  }
+  ~TickTimeScope() {
+    tls_tick_clock = previous_clock_;
+    tls_tick_time_valid = previous_valid_;
+    tls_tick_time_ns = previous_time_;
+  }
   TickTimeScope(const TickTimeScope&) = delete;
   TickTimeScope& operator=(const TickTimeScope&) = delete;
 
  private:
   const Clock* previous_clock_;
   bool previous_valid_;
-  std::chrono::nanoseconds previous_time_;
+  int64_t previous_time_;
 };
 
 /// The time of the tick in progress on this thread (see TickTimeScope), or

@@ -367,6 +367,9 @@ class Any {
     return *static_cast<const std::string*>(const_cast<Any*>(this)->stringPtr());
   }
   std::string& rawString() noexcept { return *static_cast<std::string*>(stringPtr()); }
+  /// Overwrite a number in place. REQUIRES: kind() is INT64 / DOUBLE.
+  void setRawInt64(int64_t value) noexcept { num_.i64 = value; }
+  void setRawDouble(double value) noexcept { num_.f64 = value; }
   /// Overwrites the original type tag (the stored representation is kept).
   void setOriginalType(const std::type_index& type) noexcept { original_ = type; }
   /// Assigns a number/string of the same kind in place (no allocation when the

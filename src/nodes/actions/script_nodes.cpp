@@ -22,7 +22,7 @@ void compile(const TreeNode& node, const char* node_kind, std::string& cached_te
   }
   auto parsed = detail::compileScript(script);
   if (!parsed) {
-    throw RuntimeError(parsed.error());
+    throw RuntimeError("Error in the script \"", script, "\"\n", parsed.error());
   }
   executor = std::move(parsed.value());
   cached_text = std::move(script);

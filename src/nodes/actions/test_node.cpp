@@ -14,7 +14,7 @@ ScriptFunction compileOrThrow(const std::string& script) {
   }
   auto executor = detail::compileScript(script);
   if (!executor) {
-    throw RuntimeError(executor.error());
+    throw RuntimeError("Error in the script \"", script, "\"\n", executor.error());
   }
   return std::move(executor.value());
 }

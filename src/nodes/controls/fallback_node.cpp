@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/controls/fallback_node.h"
 
-#include "nodes/child_status.h"
+#include "nodes/controls/sequence_loop.h"
 
 namespace BT {
 
@@ -24,34 +24,26 @@ NodeStatus FallbackNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
-  while (current_child_idx_ < children_count) {
-    TreeNode* current_child_node = children_nodes_[current_child_idx_];
-    const NodeStatus prev_status = current_child_node->status();
-    const NodeStatus child_status = current_child_node->executeTick();
-    switch (child_status) {
-      case NodeStatus::RUNNING:
-        return NodeStatus::RUNNING;
-      case NodeStatus::SUCCESS:
-        resetChildren();
-        current_child_idx_ = 0;
-        return NodeStatus::SUCCESS;
-      case NodeStatus::FAILURE:
-        current_child_idx_++;
-        if (asynch_ && requiresWakeUp() && prev_status == NodeStatus::IDLE &&
-            current_child_idx_ < children_count) {
-          emitWakeUpSignal();
-          return NodeStatus::RUNNING;
-        }
-        break;
-      case NodeStatus::SKIPPED:
-        current_child_idx_++;
-        skipped_count_++;
-        break;
-      case NodeStatus::IDLE:
-        detail::throwChildReturnedIdle(*this);
-    }
+  // The loop works on locals: members cannot stay in registers across the
+  // children's virtual calls.
+  size_t index = current_child_idx_;
+  size_t skipped = skipped_count_;
+  const NodeStatus stop =
+      asynch_ ? detail::tickChildrenWhile<NodeStatus::FAILURE, true>(
+                    *this, children_nodes_.data(), children_count, index, skipped)
+              : detail::tickChildrenWhile<NodeStatus::FAILURE, false>(
+                    *this, children_nodes_.data(), children_count, index, skipped);
+  skipped_count_ = skipped;
+  if (stop == NodeStatus::RUNNING) {
+    current_child_idx_ = index;
+    return NodeStatus::RUNNING;
   }
-  const bool all_skipped = (skipped_count_ == children_count);
+  if (stop == NodeStatus::SUCCESS) {
+    resetChildren();
+    current_child_idx_ = 0;
+    return NodeStatus::SUCCESS;
+  }
+  const bool all_skipped = (skipped == children_count);
   resetChildren();
   current_child_idx_ = 0;
   skipped_count_ = 0;

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/controls/sequence_node.h"
 
-#include "nodes/child_status.h"
+#include "nodes/controls/sequence_loop.h"
 
 namespace BT {
 
@@ -24,35 +24,26 @@ NodeStatus SequenceNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
-  while (current_child_idx_ < children_count) {
-    TreeNode* current_child_node = children_nodes_[current_child_idx_];
-    const NodeStatus prev_status = current_child_node->status();
-    const NodeStatus child_status = current_child_node->executeTick();
-    switch (child_status) {
-      case NodeStatus::RUNNING:
-        return NodeStatus::RUNNING;
-      case NodeStatus::FAILURE:
-        resetChildren();
-        current_child_idx_ = 0;
-        return NodeStatus::FAILURE;
-      case NodeStatus::SUCCESS:
-        current_child_idx_++;
-        // AsyncSequence yields to the tick loop between synchronous children.
-        if (asynch_ && requiresWakeUp() && prev_status == NodeStatus::IDLE &&
-            current_child_idx_ < children_count) {
-          emitWakeUpSignal();
-          return NodeStatus::RUNNING;
-        }
-        break;
-      case NodeStatus::SKIPPED:
-        current_child_idx_++;
-        skipped_count_++;
-        break;
-      case NodeStatus::IDLE:
-        detail::throwChildReturnedIdle(*this);
-    }
+  // The loop works on locals: members cannot stay in registers across the
+  // children's virtual calls.
+  size_t index = current_child_idx_;
+  size_t skipped = skipped_count_;
+  const NodeStatus stop =
+      asynch_ ? detail::tickChildrenWhile<NodeStatus::SUCCESS, true>(
+                    *this, children_nodes_.data(), children_count, index, skipped)
+              : detail::tickChildrenWhile<NodeStatus::SUCCESS, false>(
+                    *this, children_nodes_.data(), children_count, index, skipped);
+  skipped_count_ = skipped;
+  if (stop == NodeStatus::RUNNING) {
+    current_child_idx_ = index;
+    return NodeStatus::RUNNING;
   }
-  const bool all_skipped = (skipped_count_ == children_count);
+  if (stop == NodeStatus::FAILURE) {
+    resetChildren();
+    current_child_idx_ = 0;
+    return NodeStatus::FAILURE;
+  }
+  const bool all_skipped = (skipped == children_count);
   resetChildren();
   current_child_idx_ = 0;
   skipped_count_ = 0;

@@ -26,7 +26,7 @@ void PreconditionNode::loadExecutor() {
   }
   auto executor = detail::compileScript(script);
   if (!executor) {
-    throw RuntimeError(executor.error());
+    throw RuntimeError("Error in the script \"", script, "\"\n", executor.error());
   }
   executor_ = std::move(executor.value());
   script_ = std::move(script);

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The child loop shared by Sequence and Fallback (mirror images of each
+// other). Instantiated twice per node type, with and without the "yield
+// after a synchronously completed child" rule of the Async variants, so the
+// plain loop carries no test for it.
+#pragma once
+
+#include "behaviortree_cpp/control_node.h"
+#include "nodes/child_status.h"
+
+namespace BT::detail {
+
+/// Ticks children from `index` while they return `kNext` (or SKIPPED).
+/// Returns the status that stopped the loop (RUNNING, or the other
+/// completion), RUNNING after a yield, or IDLE when every child was ticked.
+/// `index` and `skipped` are updated.
+template <NodeStatus kNext, bool kYield>
+NodeStatus tickChildrenWhile(TreeNode& parent, TreeNode* const* children, size_t count,
+                             size_t& index, size_t& skipped) {
+  size_t i = index;
+  while (i < count) {
+    TreeNode* child = children[i];
+    NodeStatus prev_status = NodeStatus::IDLE;
+    if constexpr (kYield) {
+      prev_status = child->status();
+    }
+    const NodeStatus child_status = child->executeTick();
+    if (child_status == kNext) {
+      i++;
+      if constexpr (kYield) {
+        if (prev_status == NodeStatus::IDLE && i < count && parent.requiresWakeUp()) {
+          index = i;
+          parent.emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
+      }
+      continue;
+    }
+    if (child_status == NodeStatus::SKIPPED) {
+      i++;
+      skipped++;
+      continue;
+    }
+    if (child_status == NodeStatus::IDLE) {
+      throwChildReturnedIdle(parent);
+    }
+    index = i;
+    return child_status;
+  }
+  index = i;
+  return NodeStatus::IDLE;
+}
+
+}  // namespace BT::detail
