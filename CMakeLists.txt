@@ -14,7 +14,9 @@ set(BTCPP_SANITIZE "" CACHE STRING "Sanitizers for our targets: address;undefine
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+find_package(EXPAT REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings and sanitizers apply to our own targets only (no global flags).
@@ -95,12 +97,15 @@ set(BTCPP_SOURCES
   src/xml/document_loader.cpp
   src/xml/tree_builder.cpp
   src/xml/verify.cpp
+  src/xml/xml_dom.cpp
   src/xml/xml_location.cpp
   src/xml/xml_parser.cpp
   src/xml/xml_writers.cpp
   # loggers
   src/loggers/abstract_logger.cpp
   src/loggers/cout_logger.cpp
+  # json
+  src/json/json_support.cpp
   # factory
   src/factory/bt_factory.cpp
   src/factory/builtin_nodes.cpp
@@ -131,7 +136,8 @@ target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
 target_compile_options(behaviortree_cpp PRIVATE -fno-semantic-interposition)
 target_link_libraries(behaviortree_cpp
   PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE tinyxml2::tinyxml2 $<BUILD_INTERFACE:btcpp_build_flags>)
+  PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
+          $<BUILD_INTERFACE:btcpp_build_flags>)
 
 if(BTCPP_BUILD_TESTS OR BTCPP_BUILD_EXAMPLES)
   enable_testing()

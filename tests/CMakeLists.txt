@@ -49,6 +49,7 @@ btcpp_unit_test(unit_factory
   unit/factory/tree_api_test.cpp)
 
 add_subdirectory(consumers)
+add_subdirectory(compat)
 
 # The module layering of src/ (docs/architecture.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -20,8 +20,9 @@ BELOW = {
     "nodes": {"util", "types", "script", "node"},
     "tree": {"util", "types", "script", "node", "nodes"},
     "xml": {"util", "types", "script", "node", "nodes", "tree"},
+    "json": {"util", "types", "script", "node", "nodes", "tree"},
     "loggers": {"util", "types", "script", "node", "nodes", "tree"},
-    "factory": {"util", "types", "script", "node", "nodes", "tree", "xml"},
+    "factory": {"util", "types", "script", "node", "nodes", "tree", "xml", "json"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.MULTILINE)
 

@@ -247,6 +247,9 @@ class BehaviorTreeFactory {
   /// Registers T with the ports of T::providedPorts().
   template <typename T, typename... ExtraArgs>
   void registerNodeType(const std::string& ID, ExtraArgs... args) {
+    static_assert(!std::is_abstract_v<T>,
+                  "[registerNode]: Some methods are pure virtual. "
+                  "Did you override the methods tick() and halt()?");
     constexpr bool param_constructable =
         std::is_constructible_v<T, const std::string&, const NodeConfig&, ExtraArgs...>;
     constexpr bool has_static_ports_list = has_static_method_providedPorts<T>::value;

@@ -9,6 +9,7 @@
 #include "behaviortree_cpp/xml_parsing.h"
 #include "factory/builtin_nodes.h"
 #include "factory/factory_impl.h"
+#include "json/json_support.h"
 #include "script/script_errors.h"
 #include "xml/parser_access.h"
 
@@ -19,6 +20,7 @@ void installConditionScripts(TreeNode& node, const NodeConfig& config);
 }  // namespace
 
 BehaviorTreeFactory::BehaviorTreeFactory() : _p(std::make_unique<PImpl>()) {
+  detail::installJsonSupport();
   _p->parser = std::make_unique<XMLParser>(*this);
   _p->scripting_enums = std::make_shared<std::unordered_map<std::string, int>>();
   detail::registerBuiltinNodes(*this);

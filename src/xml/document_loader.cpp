@@ -50,9 +50,8 @@ std::string readFile(const std::filesystem::path& path) {
 }
 
 void parseText(LoadedDocument& doc, const std::string& text) {
-  if (doc.doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const int line = doc.doc.ErrorLineNum();
-    fail(doc, line, StrCat("Error parsing the XML: ", doc.doc.ErrorStr()));
+  if (!doc.doc.parse(text)) {
+    fail(doc, doc.doc.errorLine(), StrCat("Error parsing the XML: ", doc.doc.error()));
   }
 }
 
@@ -76,19 +75,19 @@ NodeTypeLookup lookupFor(const BehaviorTreeFactory& factory) {
   return lookup;
 }
 
-void readSubtreeModels(const LoadedDocument& doc, const tinyxml2::XMLElement* models,
+void readSubtreeModels(const LoadedDocument& doc, const XmlElement* models,
                        Batch& batch) {
-  for (auto model = models->FirstChildElement("SubTree"); model != nullptr;
-       model = model->NextSiblingElement("SubTree")) {
-    const char* id = model->Attribute("ID");
+  for (auto model = models->firstChild("SubTree"); model != nullptr;
+       model = model->nextSibling("SubTree")) {
+    const char* id = model->attribute("ID");
     if (id == nullptr) {
-      fail(doc, model->GetLineNum(),
+      fail(doc, model->line(),
            "Missing attribute 'ID' in SubTree element within TreeNodesModel");
     }
     SubtreeModel result;
-    for (auto port = model->FirstChildElement(); port != nullptr;
-         port = port->NextSiblingElement()) {
-      const std::string_view kind = port->Name();
+    for (auto port = model->firstChild(); port != nullptr;
+         port = port->nextSibling()) {
+      const std::string_view kind = port->name();
       SubtreePortModel port_model;
       if (kind == "input_port") {
         port_model.direction = PortDirection::INPUT;
@@ -99,24 +98,24 @@ void readSubtreeModels(const LoadedDocument& doc, const tinyxml2::XMLElement* mo
       } else {
         continue;
       }
-      const char* name = port->Attribute("name");
+      const char* name = port->attribute("name");
       if (name == nullptr) {
-        fail(doc, port->GetLineNum(), "Missing attribute [name] in port (SubTree model)");
+        fail(doc, port->line(), "Missing attribute [name] in port (SubTree model)");
       }
       const std::string_view name_view = name;
       if (name_view.empty() || (name_view.front() >= '0' && name_view.front() <= '9') ||
           findForbiddenChar(name_view) != '\0') {
-        fail(doc, port->GetLineNum(), StrCat("Invalid port name '", name_view, "' in the model of SubTree '", id, "'"));
+        fail(doc, port->line(), StrCat("Invalid port name '", name_view, "' in the model of SubTree '", id, "'"));
       }
       if (IsReservedAttribute(name_view)) {
-        fail(doc, port->GetLineNum(),
+        fail(doc, port->line(),
              StrCat("Port name '", name_view, "' is a reserved attribute name"));
       }
       port_model.name = name;
-      if (const char* def = port->Attribute("default")) {
+      if (const char* def = port->attribute("default")) {
         port_model.default_value = def;
       }
-      if (const char* description = port->Attribute("description")) {
+      if (const char* description = port->attribute("description")) {
         port_model.description = description;
       }
       result.ports.push_back(std::move(port_model));
@@ -129,14 +128,14 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
               LoadResult* top);
 
 void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
-                    const tinyxml2::XMLElement* include) {
-  const char* path_attr = include->Attribute("path");
+                    const XmlElement* include) {
+  const char* path_attr = include->attribute("path");
   if (path_attr == nullptr) {
-    fail(doc, include->GetLineNum(), "Invalid <include> tag: missing 'path' attribute");
+    fail(doc, include->line(), "Invalid <include> tag: missing 'path' attribute");
   }
   std::filesystem::path path(path_attr);
-  if (include->Attribute("ros_pkg") != nullptr && !path.is_absolute()) {
-    fail(doc, include->GetLineNum(),
+  if (include->attribute("ros_pkg") != nullptr && !path.is_absolute()) {
+    fail(doc, include->line(),
          "Using attribute [ros_pkg] in <include>, but this library was compiled without ROS "
          "support. Recompile the BehaviorTree.CPP using catkin");
   }
@@ -153,13 +152,13 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
       StrAppend(chain, p.filename().string(), " -> ");
     }
     chain += key.filename().string();
-    fail(doc, include->GetLineNum(), StrCat("<include> cycle detected: ", chain));
+    fail(doc, include->line(), StrCat("<include> cycle detected: ", chain));
   }
   std::string text;
   try {
     text = readFile(path);
   } catch (const RuntimeError&) {
-    fail(doc, include->GetLineNum(),
+    fail(doc, include->line(),
          StrCat("Cannot open the included file '", path.string(), "'"));
   }
   LoadedDocument& included = batch.documents.emplace_back();
@@ -173,53 +172,53 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
 
 void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_includes,
               LoadResult* top) {
-  const tinyxml2::XMLElement* root = doc.doc.RootElement();
+  const XmlElement* root = doc.doc.root();
   if (root == nullptr) {
     fail(doc, 1, "Invalid XML: missing root element");
   }
-  if (std::string_view(root->Name()) != "root") {
-    fail(doc, root->GetLineNum(), "The XML must have a root node called <root>");
+  if (std::string_view(root->name()) != "root") {
+    fail(doc, root->line(), "The XML must have a root node called <root>");
   }
   if (top != nullptr) {
-    if (const char* main = root->Attribute("main_tree_to_execute")) {
+    if (const char* main = root->attribute("main_tree_to_execute")) {
       top->main_tree_to_execute = main;
     }
   }
   if (add_includes) {
-    for (auto include = root->FirstChildElement("include"); include != nullptr;
-         include = include->NextSiblingElement("include")) {
+    for (auto include = root->firstChild("include"); include != nullptr;
+         include = include->nextSibling("include")) {
       processInclude(state, batch, doc, include);
     }
   }
 
   int models_count = 0;
-  for (auto models = root->FirstChildElement("TreeNodesModel"); models != nullptr;
-       models = models->NextSiblingElement("TreeNodesModel")) {
+  for (auto models = root->firstChild("TreeNodesModel"); models != nullptr;
+       models = models->nextSibling("TreeNodesModel")) {
     if (++models_count > 1) {
-      fail(doc, models->GetLineNum(), "Only a single node <TreeNodesModel> is supported");
+      fail(doc, models->line(), "Only a single node <TreeNodesModel> is supported");
     }
     readSubtreeModels(doc, models, batch);
   }
 
   int tree_count = 0;
-  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
-       tree = tree->NextSiblingElement("BehaviorTree")) {
+  for (auto tree = root->firstChild("BehaviorTree"); tree != nullptr;
+       tree = tree->nextSibling("BehaviorTree")) {
     tree_count++;
   }
   const NodeTypeLookup lookup = lookupFor(*state.factory);
-  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
-       tree = tree->NextSiblingElement("BehaviorTree")) {
-    const char* id_attr = tree->Attribute("ID");
+  for (auto tree = root->firstChild("BehaviorTree"); tree != nullptr;
+       tree = tree->nextSibling("BehaviorTree")) {
+    const char* id_attr = tree->attribute("ID");
     std::string id = id_attr != nullptr ? id_attr : "";
     if (id.empty()) {
       if (tree_count > 1) {
-        fail(doc, tree->GetLineNum(), "The tag <BehaviorTree> must have the attribute [ID]");
+        fail(doc, tree->line(), "The tag <BehaviorTree> must have the attribute [ID]");
       }
       id = "BehaviorTree_" + std::to_string(state.anonymous_count + batch.anonymous_count++);
     }
     for (const auto& defined : batch.trees) {
       if (defined.id == id) {
-        fail(doc, tree->GetLineNum(),
+        fail(doc, tree->line(),
              StrCat("Duplicate <BehaviorTree ID=\"", id, "\">: it is already defined at ",
                     defined.definition.document->file, ":", std::to_string(defined.line),
                     " (in the same document or its includes)"),
@@ -227,7 +226,7 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
       }
     }
     verifyTree(tree, id, doc.file, lookup);
-    batch.trees.push_back({id, {tree, &doc}, tree->GetLineNum()});
+    batch.trees.push_back({id, {tree, &doc}, tree->line()});
     if (top != nullptr) {
       top->tree_ids.push_back(id);
     }
@@ -260,9 +259,9 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
   loadInto(state, batch, doc, add_includes, &result);
 
   // Commit: everything was valid.
-  const tinyxml2::XMLElement* root = doc.doc.RootElement();
+  const XmlElement* root = doc.doc.root();
   if (!state.first_main_tree) {
-    const char* main = root->Attribute("main_tree_to_execute");
+    const char* main = root->attribute("main_tree_to_execute");
     state.first_main_tree = main != nullptr ? std::string(main) : std::string();
   }
   for (auto& defined : batch.trees) {

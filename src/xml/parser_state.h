@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// What an XMLParser keeps between calls: the loaded documents (tinyxml2
+// What an XMLParser keeps between calls: the loaded documents (compact
 // DOMs, kept while a tree they define is registered), the tree definitions
 // by ID, the SubTree port models and the warnings of the last build.
 #pragma once
-
-#include <tinyxml2.h>
 
 #include <filesystem>
 #include <list>
@@ -18,17 +16,18 @@
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "xml/xml_dom.h"
 
 namespace BT::detail {
 
 struct LoadedDocument {
   std::string file;                 // path, or "(xml text)"
   std::filesystem::path directory;  // base of relative <include> paths
-  tinyxml2::XMLDocument doc;
+  XmlDocument doc;
 };
 
 struct TreeDefinition {
-  const tinyxml2::XMLElement* element = nullptr;  // the <BehaviorTree>
+  const XmlElement* element = nullptr;  // the <BehaviorTree>
   const LoadedDocument* document = nullptr;
 };
 

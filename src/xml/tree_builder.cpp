@@ -82,10 +82,10 @@ std::optional<PostCond> postCondOf(std::string_view name) {
   return std::nullopt;
 }
 
-size_t countChildElements(const tinyxml2::XMLElement* element) {
+size_t countChildElements(const XmlElement* element) {
   size_t count = 0;
-  for (auto child = element->FirstChildElement(); child != nullptr;
-       child = child->NextSiblingElement()) {
+  for (auto child = element->firstChild(); child != nullptr;
+       child = child->nextSibling()) {
     count++;
   }
   return count;
@@ -113,13 +113,13 @@ class TreeBuilder {
     chain_.push_back(main_id);
     const std::string prefix;
     const Scope scope{*subtree, *definition.document, main_id, blackboard, prefix};
-    buildElement(definition.element->FirstChildElement(), scope, nullptr, 1);
+    buildElement(definition.element->firstChild(), scope, nullptr, 1);
   }
 
  private:
-  XmlLocation where(const Scope& scope, const tinyxml2::XMLElement* element,
+  XmlLocation where(const Scope& scope, const XmlElement* element,
                     std::string_view node) const {
-    return {scope.document.file, element->GetLineNum(), scope.tree_id, node};
+    return {scope.document.file, element->line(), scope.tree_id, node};
   }
 
   const TreeDefinition& findTree(const std::string& id, const XmlLocation* from) const {
@@ -198,33 +198,33 @@ class TreeBuilder {
         first));
   }
 
-  void readAttributes(const tinyxml2::XMLElement* element, const TreeNodeManifest& manifest,
+  void readAttributes(const XmlElement* element, const TreeNodeManifest& manifest,
                       bool is_subtree, NodeConfig& config, const Scope& scope,
                       const XmlLocation& location) {
-    for (auto attr = element->FirstAttribute(); attr != nullptr; attr = attr->Next()) {
-      const std::string name = attr->Name();
+    for (const XmlAttribute& attr : element->attributes()) {
+      const std::string name(attr.name);
       if (name == "ID" || name == "name") {
         continue;
       }
       if (auto pre = preCondOf(name)) {
-        config.pre_conditions[*pre] = attr->Value();
+        config.pre_conditions[*pre] = attr.value;
         continue;
       }
       if (auto post = postCondOf(name)) {
-        config.post_conditions[*post] = attr->Value();
+        config.post_conditions[*post] = attr.value;
         continue;
       }
       if (is_subtree) {
         // Every port-like attribute of a SubTree is a remapping.
         if (IsAllowedPortName(name) || name == "_autoremap") {
-          config.input_ports[name] = attr->Value();
+          config.input_ports[name] = attr.value;
         } else {
-          config.other_attributes[name] = attr->Value();
+          config.other_attributes[name] = attr.value;
         }
         continue;
       }
       if (!IsAllowedPortName(name)) {
-        config.other_attributes[name] = attr->Value();
+        config.other_attributes[name] = attr.value;
         continue;
       }
       auto port = manifest.ports.find(name);
@@ -235,17 +235,17 @@ class TreeBuilder {
         }
         throw RuntimeError(locatedMessage(
             location,
-            StrCat("a port with name [", name, "] is found in the XML (", element->Name(),
-                   ", line ", std::to_string(attr->GetLineNum()),
+            StrCat("a port with name [", name, "] is found in the XML (", element->name(),
+                   ", line ", std::to_string(element->line()),
                    ") but not in the providedPorts() of its registered node type."),
             didYouMean(name, declared)));
       }
       const PortDirection direction = port->second.direction();
       if (direction != PortDirection::OUTPUT) {
-        config.input_ports[name] = attr->Value();
+        config.input_ports[name] = attr.value;
       }
       if (direction != PortDirection::INPUT) {
-        config.output_ports[name] = attr->Value();
+        config.output_ports[name] = attr.value;
       }
     }
     if (is_subtree) {
@@ -271,7 +271,7 @@ class TreeBuilder {
     }
   }
 
-  TreeNode* buildElement(const tinyxml2::XMLElement* element, const Scope& scope,
+  TreeNode* buildElement(const XmlElement* element, const Scope& scope,
                          TreeNode* parent, int depth) {
     if (depth > kMaxDepth) {
       throw RuntimeError(locatedMessage(
@@ -279,9 +279,9 @@ class TreeBuilder {
           "Maximum XML nesting depth exceeded during tree instantiation (limit: 256). The XML "
           "is too deeply nested."));
     }
-    const bool is_subtree = std::string_view(element->Name()) == "SubTree";
+    const bool is_subtree = std::string_view(element->name()) == "SubTree";
     const std::string id = registrationIdOf(element);
-    const char* name_attr = element->Attribute("name");
+    const char* name_attr = element->attribute("name");
     const std::string name = name_attr != nullptr ? name_attr : id;
 
     const TreeNodeManifest* manifest = treeManifest(is_subtree ? "SubTree" : id);
@@ -339,14 +339,14 @@ class TreeBuilder {
       }
       return node;  // a substituted SubTree is not expanded
     }
-    for (auto child = element->FirstChildElement(); child != nullptr;
-         child = child->NextSiblingElement()) {
+    for (auto child = element->firstChild(); child != nullptr;
+         child = child->nextSibling()) {
       buildElement(child, scope, node, depth + 1);
     }
     return node;
   }
 
-  void expandSubtree(const tinyxml2::XMLElement* element, SubTreeNode& node, const Scope& scope,
+  void expandSubtree(const XmlElement* element, SubTreeNode& node, const Scope& scope,
                      const XmlLocation& location, int depth) {
     const std::string tree_id = registrationIdOf(element);
     if (std::find(chain_.begin(), chain_.end(), tree_id) != chain_.end()) {
@@ -368,7 +368,7 @@ class TreeBuilder {
     subtree->blackboard = new_bb;
     subtree->tree_ID = tree_id;
     const std::string& parent_instance = scope.subtree.instance_name;
-    const char* name_attr = element->Attribute("name");
+    const char* name_attr = element->attribute("name");
     const std::string own_name =
         name_attr != nullptr ? std::string(name_attr) : tree_id + "::" + std::to_string(node.UID());
     subtree->instance_name =
@@ -390,7 +390,7 @@ class TreeBuilder {
     chain_.push_back(tree_id);
     const std::string prefix = subtree->instance_name + "/";
     const Scope inner{*subtree, *definition.document, tree_id, new_bb, prefix};
-    buildElement(definition.element->FirstChildElement(), inner, &node, depth + 1);
+    buildElement(definition.element->firstChild(), inner, &node, depth + 1);
     chain_.pop_back();
   }
 
@@ -420,10 +420,10 @@ class TreeBuilder {
     }
   }
 
-  void applyRemapping(const tinyxml2::XMLElement* element, const std::string& tree_id,
+  void applyRemapping(const XmlElement* element, const std::string& tree_id,
                       Blackboard& bb, const XmlLocation& location) {
     bool autoremap = false;
-    if (const char* value = element->Attribute("_autoremap")) {
+    if (const char* value = element->attribute("_autoremap")) {
       try {
         autoremap = convertFromString<bool>(value);
       } catch (...) {
@@ -431,12 +431,12 @@ class TreeBuilder {
       }
     }
     std::unordered_set<std::string> remapped;
-    for (auto attr = element->FirstAttribute(); attr != nullptr; attr = attr->Next()) {
-      const std::string name = attr->Name();
+    for (const XmlAttribute& attr : element->attributes()) {
+      const std::string name(attr.name);
       if (name == "ID" || name == "name" || !IsAllowedPortName(name)) {
         continue;
       }
-      remapOne(name, attr->Value(), bb, location);
+      remapOne(name, attr.value, bb, location);
       remapped.insert(name);
     }
     auto model = state_.subtree_models.find(tree_id);

@@ -13,10 +13,10 @@ namespace {
 
 constexpr int kMaxDepth = 256;
 
-int countChildElements(const tinyxml2::XMLElement* element) {
+int countChildElements(const XmlElement* element) {
   int count = 0;
-  for (auto child = element->FirstChildElement(); child != nullptr;
-       child = child->NextSiblingElement()) {
+  for (auto child = element->firstChild(); child != nullptr;
+       child = child->nextSibling()) {
     count++;
   }
   return count;
@@ -38,32 +38,32 @@ class Verifier {
   Verifier(std::string_view file, const std::string& tree_id, const NodeTypeLookup& lookup)
       : file_(file), tree_id_(tree_id), lookup_(lookup) {}
 
-  [[noreturn]] void fail(const tinyxml2::XMLElement* element, std::string_view message,
+  [[noreturn]] void fail(const XmlElement* element, std::string_view message,
                          std::string_view node = {}, std::string_view hint = {}) const {
-    throw RuntimeError(locatedMessage({file_, element->GetLineNum(), tree_id_, node},
+    throw RuntimeError(locatedMessage({file_, element->line(), tree_id_, node},
                                       message, hint));
   }
 
-  void checkModelName(const tinyxml2::XMLElement* element, std::string_view name) const {
+  void checkModelName(const XmlElement* element, std::string_view name) const {
     const std::string error = modelNameError(name);
     if (!error.empty()) {
       fail(element, error);
     }
   }
 
-  void check(const tinyxml2::XMLElement* element, int depth) const {
+  void check(const XmlElement* element, int depth) const {
     if (depth > kMaxDepth) {
       fail(element,
            "Maximum XML nesting depth exceeded (limit: 256). The XML is too deeply nested.");
     }
-    const std::string_view element_name = element->Name();
+    const std::string_view element_name = element->name();
     const bool explicit_form = isExplicitCategory(element_name);
-    const char* id_attr = element->Attribute("ID");
+    const char* id_attr = element->attribute("ID");
     if (explicit_form && (id_attr == nullptr || id_attr[0] == '\0')) {
       fail(element, StrCat("The tag <", element_name, "> must have the attribute [ID]"));
     }
     const std::string id = explicit_form ? std::string(id_attr) : std::string(element_name);
-    if (const char* name = element->Attribute("name")) {
+    if (const char* name = element->attribute("name")) {
       const std::string error = instanceNameError(name);
       if (!error.empty()) {
         fail(element, error, id);
@@ -117,8 +117,8 @@ class Verifier {
       case NodeType::UNDEFINED:
         break;
     }
-    for (auto child = element->FirstChildElement(); child != nullptr;
-         child = child->NextSiblingElement()) {
+    for (auto child = element->firstChild(); child != nullptr;
+         child = child->nextSibling()) {
       check(child, depth + 1);
     }
   }
@@ -137,12 +137,12 @@ bool isExplicitCategory(std::string_view element_name) {
          element_name == "SubTree";
 }
 
-std::string registrationIdOf(const tinyxml2::XMLElement* element) {
-  if (isExplicitCategory(element->Name())) {
-    const char* id = element->Attribute("ID");
+std::string registrationIdOf(const XmlElement* element) {
+  if (isExplicitCategory(element->name())) {
+    const char* id = element->attribute("ID");
     return id != nullptr ? id : "";
   }
-  return element->Name();
+  return std::string(element->name());
 }
 
 std::string modelNameError(std::string_view name) {
@@ -165,7 +165,7 @@ std::string modelNameError(std::string_view name) {
   return {};
 }
 
-void verifyTree(const tinyxml2::XMLElement* tree, const std::string& tree_id,
+void verifyTree(const XmlElement* tree, const std::string& tree_id,
                 std::string_view file, const NodeTypeLookup& lookup) {
   Verifier verifier(file, tree_id, lookup);
   verifier.checkModelName(tree, tree_id);
@@ -177,7 +177,7 @@ void verifyTree(const tinyxml2::XMLElement* tree, const std::string& tree_id,
     verifier.fail(tree,
                   StrCat("The tag <BehaviorTree> with ID '", tree_id, "' must have exactly 1 child"));
   }
-  verifier.check(tree->FirstChildElement(), 1);
+  verifier.check(tree->firstChild(), 1);
 }
 
 }  // namespace BT::detail

@@ -24,7 +24,7 @@ struct NodeTypeLookup {
 };
 
 /// Checks the <BehaviorTree> element `tree` (with ID `tree_id`) of `document`.
-void verifyTree(const tinyxml2::XMLElement* tree, const std::string& tree_id,
+void verifyTree(const XmlElement* tree, const std::string& tree_id,
                 std::string_view file, const NodeTypeLookup& lookup);
 
 /// Checks a name used as a model (tree ID, SubTree ID, compact element name).
@@ -35,6 +35,6 @@ std::string modelNameError(std::string_view name);
 bool isExplicitCategory(std::string_view element_name);
 
 /// The registration ID of a node element (its ID attribute in explicit form).
-std::string registrationIdOf(const tinyxml2::XMLElement* element);
+std::string registrationIdOf(const XmlElement* element);
 
 }  // namespace BT::detail

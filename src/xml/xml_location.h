@@ -8,10 +8,6 @@
 #include <string>
 #include <string_view>
 
-namespace tinyxml2 {
-class XMLElement;
-}
-
 namespace BT::detail {
 
 struct XmlLocation {

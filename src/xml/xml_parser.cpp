@@ -5,6 +5,7 @@
 #include "xml/parser_state.h"
 #include "xml/tree_builder.h"
 #include "xml/verify.h"
+#include "xml/xml_dom.h"
 #include "xml/xml_location.h"
 
 namespace BT {
@@ -73,16 +74,16 @@ void XMLParser::clearInternalState() {
 
 void VerifyXML(const std::string& xml_text,
                const std::unordered_map<std::string, NodeType>& registered_nodes) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml_text.c_str(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
-    throw RuntimeError(detail::locatedMessage({{}, doc.ErrorLineNum(), {}, {}},
-                                              StrCat("Error parsing the XML: ", doc.ErrorStr())));
+  detail::XmlDocument doc;
+  if (!doc.parse(xml_text)) {
+    throw RuntimeError(detail::locatedMessage({{}, doc.errorLine(), {}, {}},
+                                              StrCat("Error parsing the XML: ", doc.error())));
   }
-  const auto* root = doc.RootElement();
+  const auto* root = doc.root();
   if (root == nullptr) {
     throw RuntimeError("Invalid XML: missing root element");
   }
-  if (std::string_view(root->Name()) != "root") {
+  if (std::string_view(root->name()) != "root") {
     throw RuntimeError("The XML must have a root node called <root>");
   }
   detail::NodeTypeLookup lookup;
@@ -98,19 +99,19 @@ void VerifyXML(const std::string& xml_text,
     return ids;
   };
   int tree_count = 0;
-  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
-       tree = tree->NextSiblingElement("BehaviorTree")) {
+  for (auto tree = root->firstChild("BehaviorTree"); tree != nullptr;
+       tree = tree->nextSibling("BehaviorTree")) {
     tree_count++;
   }
   int anonymous = 0;
-  for (auto tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
-       tree = tree->NextSiblingElement("BehaviorTree")) {
-    const char* id = tree->Attribute("ID");
+  for (auto tree = root->firstChild("BehaviorTree"); tree != nullptr;
+       tree = tree->nextSibling("BehaviorTree")) {
+    const char* id = tree->attribute("ID");
     std::string tree_id = id != nullptr ? id : "";
     if (tree_id.empty()) {
       if (tree_count > 1) {
         throw RuntimeError(detail::locatedMessage(
-            {{}, tree->GetLineNum(), {}, {}},
+            {{}, tree->line(), {}, {}},
             "The tag <BehaviorTree> must have the attribute [ID]"));
       }
       tree_id = "BehaviorTree_" + std::to_string(anonymous++);

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "xml/xml_dom.h"
+
+#include <expat.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace BT::detail {
+
+namespace {
+constexpr size_t kBlockSize = 16 * 1024;
+}  // namespace
+
+const char* XmlElement::attribute(std::string_view name) const {
+  for (const auto& attr : attributes_) {
+    if (attr.name == name) {
+      return attr.value;
+    }
+  }
+  return nullptr;
+}
+
+const XmlElement* XmlElement::firstChild(std::string_view name) const {
+  for (const XmlElement* child = first_child_; child != nullptr; child = child->next_sibling_) {
+    if (name.empty() || child->name_ == name) {
+      return child;
+    }
+  }
+  return nullptr;
+}
+
+const XmlElement* XmlElement::nextSibling(std::string_view name) const {
+  for (const XmlElement* sibling = next_sibling_; sibling != nullptr;
+       sibling = sibling->next_sibling_) {
+    if (name.empty() || sibling->name_ == name) {
+      return sibling;
+    }
+  }
+  return nullptr;
+}
+
+size_t XmlElement::childCount() const {
+  size_t count = 0;
+  for (const XmlElement* child = first_child_; child != nullptr; child = child->next_sibling_) {
+    count++;
+  }
+  return count;
+}
+
+XmlDocument::XmlDocument() = default;
+XmlDocument::~XmlDocument() = default;
+
+const char* XmlDocument::store(const char* text, size_t length) {
+  // Strings are copied into large blocks: one allocation per 16 KiB of
+  // names and values instead of one per string.
+  const size_t needed = length + 1;
+  if (blocks_.empty() || block_used_ + needed > block_size_) {
+    block_size_ = needed > kBlockSize ? needed : kBlockSize;
+    blocks_.push_back(std::make_unique<char[]>(block_size_));
+    block_used_ = 0;
+  }
+  char* out = blocks_.back().get() + block_used_;
+  std::memcpy(out, text, length);
+  out[length] = '\0';
+  block_used_ += needed;
+  return out;
+}
+
+struct XmlDocument::Builder {
+  XmlDocument& doc;
+  XML_Parser parser;
+  std::vector<XmlElement*> stack;
+
+  static void onStart(void* data, const XML_Char* name, const XML_Char** attributes) {
+    auto& self = *static_cast<Builder*>(data);
+    XmlDocument& doc = self.doc;
+    XmlElement& element = doc.elements_.emplace_back();
+    element.name_ = std::string_view(doc.store(name, std::strlen(name)));
+    element.line_ = static_cast<int>(XML_GetCurrentLineNumber(self.parser));
+    for (const XML_Char** attr = attributes; *attr != nullptr; attr += 2) {
+      const char* attr_name = doc.store(attr[0], std::strlen(attr[0]));
+      const char* attr_value = doc.store(attr[1], std::strlen(attr[1]));
+      element.attributes_.push_back({std::string_view(attr_name), attr_value});
+    }
+    if (self.stack.empty()) {
+      doc.root_ = &element;
+    } else {
+      XmlElement* parent = self.stack.back();
+      if (parent->last_child_ == nullptr) {
+        parent->first_child_ = &element;
+      } else {
+        parent->last_child_->next_sibling_ = &element;
+      }
+      parent->last_child_ = &element;
+    }
+    self.stack.push_back(&element);
+  }
+
+  static void onEnd(void* data, const XML_Char* /*name*/) {
+    static_cast<Builder*>(data)->stack.pop_back();
+  }
+};
+
+bool XmlDocument::parse(std::string_view text) {
+  XML_Parser parser = XML_ParserCreate("UTF-8");
+  if (parser == nullptr) {
+    error_ = "cannot create the XML parser";
+    return false;
+  }
+  Builder builder{*this, parser, {}};
+  XML_SetUserData(parser, &builder);
+  XML_SetElementHandler(parser, &Builder::onStart, &Builder::onEnd);
+  // Expat takes an int length: feed very large texts in pieces.
+  constexpr size_t kChunk = 1u << 30;
+  bool ok = true;
+  size_t offset = 0;
+  do {
+    const size_t length = std::min(kChunk, text.size() - offset);
+    const bool last = offset + length == text.size();
+    if (XML_Parse(parser, text.data() + offset, static_cast<int>(length), last ? 1 : 0) ==
+        XML_STATUS_ERROR) {
+      ok = false;
+      error_ = XML_ErrorString(XML_GetErrorCode(parser));
+      error_line_ = static_cast<int>(XML_GetCurrentLineNumber(parser));
+      break;
+    }
+    offset += length;
+  } while (offset < text.size());
+  XML_ParserFree(parser);
+  if (!ok) {
+    elements_.clear();
+    root_ = nullptr;
+  }
+  return ok;
+}
+
+}  // namespace BT::detail

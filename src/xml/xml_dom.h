@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// A compact, read-only XML document: elements with their attributes and line
+// numbers, nothing else (text, comments and processing instructions are not
+// needed to build trees). Parsed with Expat. tinyxml2 9.0, the version of
+// Debian 12, refuses documents nested 99 levels or more, below both the 256
+// levels the format allows and the trees BehaviorTree.CPP users load.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace BT::detail {
+
+class XmlDocument;
+
+struct XmlAttribute {
+  std::string_view name;
+  const char* value;  // NUL-terminated, owned by the document
+};
+
+class XmlElement {
+ public:
+  std::string_view name() const { return name_; }
+  int line() const { return line_; }
+
+  /// The attribute's value, or nullptr.
+  const char* attribute(std::string_view name) const;
+  const std::vector<XmlAttribute>& attributes() const { return attributes_; }
+
+  /// First child element (with that name, if given), or nullptr.
+  const XmlElement* firstChild(std::string_view name = {}) const;
+  /// Next sibling element (with that name, if given), or nullptr.
+  const XmlElement* nextSibling(std::string_view name = {}) const;
+  size_t childCount() const;
+
+ private:
+  friend class XmlDocument;
+  std::string_view name_;
+  int line_ = 0;
+  std::vector<XmlAttribute> attributes_;
+  XmlElement* first_child_ = nullptr;
+  XmlElement* last_child_ = nullptr;
+  XmlElement* next_sibling_ = nullptr;
+};
+
+class XmlDocument {
+ public:
+  XmlDocument();
+  ~XmlDocument();
+  XmlDocument(const XmlDocument&) = delete;
+  XmlDocument& operator=(const XmlDocument&) = delete;
+
+  /// Parses `text`. On failure returns false and sets error() and errorLine().
+  /// Never throws (except std::bad_alloc).
+  bool parse(std::string_view text);
+
+  /// The document element, or nullptr.
+  const XmlElement* root() const { return root_; }
+  const std::string& error() const { return error_; }
+  int errorLine() const { return error_line_; }
+
+ private:
+  struct Builder;
+  const char* store(const char* text, size_t length);
+
+  std::deque<XmlElement> elements_;  // stable addresses
+  std::vector<std::unique_ptr<char[]>> blocks_;  // string storage
+  size_t block_used_ = 0;
+  size_t block_size_ = 0;
+  XmlElement* root_ = nullptr;
+  std::string error_;
+  int error_line_ = 0;
+};
+
+}  // namespace BT::detail

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Written the way BehaviorTree.CPP 4.x users write their code: old aliases,
+// the idioms of the 4.x tutorials and of common user projects. It must
+// compile unchanged and behave as 4.x does.
+#include <gtest/gtest.h>
+
+#include <behaviortree_cpp/bt_factory.h>
+#include <behaviortree_cpp/loggers/bt_cout_logger.h>
+
+#include <mutex>
+#include <sstream>
+
+namespace {
+
+struct Pose2D {
+  double x, y, theta;
+};
+
+}  // namespace
+
+namespace BT {
+template <>
+inline Pose2D convertFromString(StringView str) {
+  auto parts = splitString(str, ';');
+  if (parts.size() != 3) {
+    throw RuntimeError("invalid input)");
+  }
+  Pose2D output;
+  output.x = convertFromString<double>(parts[0]);
+  output.y = convertFromString<double>(parts[1]);
+  output.theta = convertFromString<double>(parts[2]);
+  return output;
+}
+}  // namespace BT
+
+namespace {
+
+class MoveBaseAction : public BT::StatefulActionNode {
+ public:
+  MoveBaseAction(const std::string& name, const BT::NodeConfiguration& config)
+      : StatefulActionNode(name, config) {}
+
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<Pose2D>("goal"), BT::OutputPort<int>("steps_done")};
+  }
+
+  BT::NodeStatus onStart() override {
+    if (!getInput<Pose2D>("goal", goal_)) {
+      throw BT::RuntimeError("missing required input [goal]");
+    }
+    steps_ = 0;
+    return BT::NodeStatus::RUNNING;
+  }
+
+  BT::NodeStatus onRunning() override {
+    steps_++;
+    setOutput("steps_done", steps_);
+    return steps_ < 3 ? BT::NodeStatus::RUNNING : BT::NodeStatus::SUCCESS;
+  }
+
+  void onHalted() override { halted_ = true; }
+
+  Pose2D goal_{};
+  int steps_ = 0;
+  bool halted_ = false;
+};
+
+class CounterNode : public BT::SyncActionNode {
+ public:
+  CounterNode(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::BidirectionalPort<int>("value", 0, "counter")};
+  }
+  BT::NodeStatus tick() override {
+    BT::Optional<int> value = getInput<int>("value");
+    if (!value) {
+      return BT::NodeStatus::FAILURE;
+    }
+    // Direct blackboard access with the entry lock, as user code does it.
+    if (auto entry = config().blackboard->getEntry("direct")) {
+      std::unique_lock lock(entry->entry_mutex);
+      entry->value = BT::Any(*value);
+    }
+    auto result = setOutput("value", *value + 1);
+    return result ? BT::NodeStatus::SUCCESS : BT::NodeStatus::FAILURE;
+  }
+};
+
+BT::Expected<int> parsePositive(const std::string& text) {
+  const int value = BT::convertFromString<int>(text);
+  if (value <= 0) {
+    return nonstd::make_unexpected(std::string("not positive"));
+  }
+  return value;
+}
+
+}  // namespace
+
+TEST(UserStyle, Tutorial4xProgram_RunsUnchanged) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<MoveBaseAction>("MoveBase");
+  factory.registerNodeType<CounterNode>("Counter");
+  factory.registerSimpleCondition("BatteryOK", [](BT::TreeNode&) {
+    return BT::NodeStatus::SUCCESS;
+  });
+
+  static const char* xml_text = R"(
+ <root BTCPP_format="4" >
+     <BehaviorTree ID="MainTree">
+        <Sequence name="root">
+            <BatteryOK/>
+            <Script code="direct := 0"/>
+            <Counter value="{count}"/>
+            <MoveBase goal="1;2;3" steps_done="{steps}"/>
+            <Counter value="{count}"/>
+        </Sequence>
+     </BehaviorTree>
+ </root>
+ )";
+
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("count", 10);
+  auto tree = factory.createTreeFromText(xml_text, blackboard);
+
+  std::stringstream printed;
+  BT::printTreeRecursively(tree.rootNode(), printed);
+  EXPECT_NE(printed.str().find("MoveBase"), std::string::npos);
+
+  BT::NodeStatus status = BT::NodeStatus::IDLE;
+  int ticks = 0;
+  while (status != BT::NodeStatus::SUCCESS && ticks < 10) {
+    status = tree.tickOnce();
+    ticks++;
+    tree.sleep(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(status, BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(ticks, 4);  // onStart, then three onRunning
+  EXPECT_EQ(blackboard->get<int>("count"), 12);
+  EXPECT_EQ(blackboard->get<int>("steps"), 3);
+  EXPECT_EQ(blackboard->get<int>("direct"), 11);
+
+  EXPECT_EQ(*parsePositive("5"), 5);
+  EXPECT_EQ(parsePositive("-5").error(), "not positive");
+}
+
+TEST(UserStyle, OldNamesAndHelpers_StillExist) {
+  BT::NodeConfiguration config;  // the 4.x alias
+  config.blackboard = BT::Blackboard::create();
+  BT::assignDefaultRemapping<CounterNode>(config);
+  CounterNode node("by_hand", config);
+  config.blackboard->set("value", 1);
+  EXPECT_EQ(node.executeTick(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(config.blackboard->get<int>("value"), 2);
+
+  EXPECT_EQ(BT::toStr(BT::NodeStatus::RUNNING), "RUNNING");
+  EXPECT_EQ(BT::convertFromString<BT::NodeStatus>("FAILURE"), BT::NodeStatus::FAILURE);
+  EXPECT_EQ(BT::splitString("a;b", ';').size(), 2u);
+  EXPECT_EQ(BT::StrCat("a", std::string("b"), BT::StringView("c")), "abc");
+  BT::RuntimeError error("multi ", "part ", std::string("message"));
+  EXPECT_STREQ(error.what(), "multi part message");
+}

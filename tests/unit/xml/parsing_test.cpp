@@ -1,0 +1,540 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Loading XML documents (spec 05 §1-§3, §6, §6.1) and choosing the main tree
+// (06 §1.2, §1.4): several trees per document, compact and explicit forms,
+// TreeNodesModel, files and includes, clearing and replacing definitions,
+// node paths, UIDs and default port values.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/controls/sequence_node.h"
+#include "behaviortree_cpp/decorators/inverter_node.h"
+#include "behaviortree_cpp/decorators/subtree_node.h"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "test_nodes.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using canopy_test::mainTree;
+
+const BT::NodeConfig& cfg(const BT::TreeNode* node) { return node->config(); }
+
+/// A fresh directory for one test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::path(::testing::TempDir()) /
+            ("canopy_parsing_" + std::string(info->test_suite_name()) + "_" +
+             info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path write(const std::string& relative, const std::string& text) const {
+    fs::path file = path_ / relative;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+    return file;
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+/// A node with defaults on every kind of port; tick() records what it read.
+class DefaultsNode : public BT::SyncActionNode {
+ public:
+  DefaultsNode(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("number", 42, "a number"),
+            BT::InputPort<std::string>("text", "hello", "a text"),
+            BT::OutputPort<int>("result", "{result}", "where to write"),
+            BT::BidirectionalPort<int>("both", 5, "in/out"),
+            BT::InputPort<int>("plain", "no default")};
+  }
+  BT::NodeStatus tick() override {
+    number = getInput<int>("number").value_or(-1);
+    text = getInput<std::string>("text").value_or("?");
+    (void)setOutput("result", number + 1);
+    return BT::NodeStatus::SUCCESS;
+  }
+  int number = 0;
+  std::string text;
+};
+
+std::vector<std::string> subtreeIds(const BT::Tree& tree) {
+  std::vector<std::string> ids;
+  for (const auto& s : tree.subtrees) {
+    ids.push_back(s->tree_ID);
+  }
+  return ids;
+}
+
+class XmlParsing : public ::testing::Test {
+ protected:
+  void SetUp() override { canopy_test::registerTestNodes(factory); }
+  BT::BehaviorTreeFactory factory;
+};
+
+//---------------------------------------------------------------- documents and main tree
+
+TEST_F(XmlParsing, RegistersEveryTreeSorted_WhenDocumentHasSeveralTrees) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="Zeta"><AlwaysSuccess/></BehaviorTree>
+  <BehaviorTree ID="Alpha"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Mid"><SyncAction/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(factory.registeredBehaviorTrees(),
+            (std::vector<std::string>{"Alpha", "Mid", "Zeta"}));
+  auto tree = factory.createTree("Alpha");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "Alpha");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+}
+
+TEST_F(XmlParsing, UsesMainTreeToExecute_WhenAttributePresent) {
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4" main_tree_to_execute="Second">
+  <BehaviorTree ID="First"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Second"><AlwaysSuccess/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "Second");
+  EXPECT_EQ(tree.rootNode()->registrationName(), "AlwaysSuccess");
+}
+
+TEST_F(XmlParsing, UsesOnlyTree_WhenSingleTreeWithIdAndNoMainAttribute) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="Earlier"><AlwaysFailure/></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="Only"><AlwaysSuccess/></BehaviorTree>
+  <TreeNodesModel><Action ID="SyncAction"/></TreeNodesModel>
+</root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "Only");
+}
+
+TEST_F(XmlParsing, RegistersAnonymousTree_WhenSingleTreeWithoutId) {
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "BehaviorTree_0");
+  auto ids = factory.registeredBehaviorTrees();
+  EXPECT_NE(std::find(ids.begin(), ids.end(), "BehaviorTree_0"), ids.end());
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlParsing, NumbersAnonymousTreesWithCounter_WhenLoadedRepeatedly) {
+  const std::string anonymous =
+      R"(<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>)";
+  factory.registerBehaviorTreeFromText(anonymous);
+  auto tree = factory.createTreeFromText(anonymous);
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "BehaviorTree_1");
+}
+
+TEST_F(XmlParsing, UsesTheOneNewTree_WhenDocumentReplacesOneAndAddsOne) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="Old"><AlwaysFailure/></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="Old"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="New"><AlwaysSuccess/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "New");
+}
+
+TEST_F(XmlParsing, UsesFirstDocumentMainTree_WhenNewDocumentIsAmbiguous) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4" main_tree_to_execute="X">
+  <BehaviorTree ID="X"><AlwaysSuccess/></BehaviorTree>
+  <BehaviorTree ID="Y"><AlwaysFailure/></BehaviorTree>
+</root>)");
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="P"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Q"><AlwaysFailure/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "X");
+}
+
+TEST_F(XmlParsing, UsesOnlyRegisteredTree_WhenNewDocumentHasNoTree) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="Lonely"><AlwaysSuccess/></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4"><TreeNodesModel><Action ID="Foo"/></TreeNodesModel></root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "Lonely");
+}
+
+TEST_F(XmlParsing, ThrowsRuntimeError_WhenMainTreeCannotBeChosen) {
+  try {
+    (void)factory.createTreeFromText(R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="P"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Q"><AlwaysFailure/></BehaviorTree>
+</root>)");
+    FAIL() << "expected RuntimeError";
+  } catch (const BT::RuntimeError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("[main_tree_to_execute] was not specified correctly"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(XmlParsing, AcceptsMissingFormatAttribute) {
+  auto tree = factory.createTreeFromText(
+      R"(<root><BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlParsing, IgnoresUnknownRootChildrenAndTreeAttributes) {
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4">
+  <Whatever foo="bar"/>
+  <BehaviorTree ID="T" _description="ignored"><AlwaysSuccess/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "T");
+}
+
+//---------------------------------------------------------------- node forms
+
+TEST_F(XmlParsing, BuildsSameNodes_WhenCompactOrExplicitForm) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+<Control ID="Sequence" name="seq">
+  <Action ID="SyncAction" name="act"/>
+  <Condition ID="TestCondition" name="cond"/>
+  <Decorator ID="Inverter" name="inv"><AlwaysFailure/></Decorator>
+  <SyncAction name="compact"/>
+</Control>)"));
+  auto* seq = canopy_test::findNode<BT::SequenceNode>(tree, "seq");
+  ASSERT_NE(seq, nullptr);
+  EXPECT_EQ(seq->childrenCount(), 4u);
+  EXPECT_NE(canopy_test::findNode<canopy_test::SyncAction>(tree, "act"), nullptr);
+  EXPECT_NE(canopy_test::findNode<canopy_test::TestCondition>(tree, "cond"), nullptr);
+  EXPECT_NE(canopy_test::findNode<BT::InverterNode>(tree, "inv"), nullptr);
+  EXPECT_NE(canopy_test::findNode<canopy_test::SyncAction>(tree, "compact"), nullptr);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlParsing, IgnoresCategoryWord_WhenExplicitForm) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+<Action ID="Sequence" name="seq"><AlwaysSuccess/><AlwaysSuccess/></Action>)"));
+  auto* seq = canopy_test::findNode<BT::SequenceNode>(tree, "seq");
+  ASSERT_NE(seq, nullptr);
+  EXPECT_EQ(seq->registrationName(), "Sequence");
+  EXPECT_EQ(seq->childrenCount(), 2u);
+}
+
+TEST_F(XmlParsing, NamesNodeAfterId_WhenNameAttributeMissing) {
+  auto tree = factory.createTreeFromText(mainTree("<Action ID=\"SyncAction\"/>"));
+  ASSERT_NE(tree.rootNode(), nullptr);
+  EXPECT_EQ(tree.rootNode()->name(), "SyncAction");
+  EXPECT_EQ(tree.rootNode()->registrationName(), "SyncAction");
+}
+
+TEST_F(XmlParsing, KeepsNonPortAttributes_InOtherAttributes) {
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<SyncAction name="a" _description="does things" _uid="99"/>)"));
+  const auto& other = cfg(tree.rootNode()).other_attributes;
+  ASSERT_EQ(other.count("_description"), 1u);
+  EXPECT_EQ(other.at("_description"), "does things");
+  EXPECT_EQ(other.count("_uid"), 1u);
+  EXPECT_EQ(tree.rootNode()->UID(), 1);  // _uid is not honoured
+}
+
+TEST_F(XmlParsing, AcceptsTreeNodesModel_WithEveryCategory) {
+  auto tree = factory.createTreeFromText(mainTree(R"(<SubTree ID="Sub"/>)", R"(
+<BehaviorTree ID="Sub"><SyncAction/></BehaviorTree>
+<TreeNodesModel>
+  <Action ID="SyncAction"><input_port name="unused" type="int">text</input_port></Action>
+  <Condition ID="TestCondition"/>
+  <Control ID="Unknown_control"/>
+  <Decorator ID="Deco"><output_port name="o"/></Decorator>
+  <SubTree ID="Sub"><inout_port name="io" default="{x}"/></SubTree>
+</TreeNodesModel>)"));
+  EXPECT_EQ(subtreeIds(tree), (std::vector<std::string>{"Main", "Sub"}));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+//---------------------------------------------------------------- files and includes
+
+TEST_F(XmlParsing, CreatesTreeById_WhenRegisteredFromFile) {
+  TempDir dir;
+  auto file = dir.write("trees.xml", R"(
+<root BTCPP_format="4">
+  <BehaviorTree ID="FromFile"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree>
+</root>)");
+  factory.registerBehaviorTreeFromFile(file);
+  EXPECT_EQ(factory.registeredBehaviorTrees(),
+            (std::vector<std::string>{"FromFile", "Other"}));
+  auto tree = factory.createTree("FromFile");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+}
+
+TEST_F(XmlParsing, CreatesMainTree_WhenCreatedFromFile) {
+  TempDir dir;
+  auto file = dir.write("main.xml", mainTree("<AlwaysSuccess/>"));
+  auto tree = factory.createTreeFromFile(file);
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "Main");
+}
+
+TEST_F(XmlParsing, ResolvesIncludesRelativeToIncludingFile) {
+  TempDir dir;
+  dir.write("sub/leaf.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Leaf"><AlwaysFailure/></BehaviorTree></root>)");
+  dir.write("sub/middle.xml", R"(
+<root BTCPP_format="4">
+  <include path="leaf.xml"/>
+  <BehaviorTree ID="Middle"><Inverter><SubTree ID="Leaf"/></Inverter></BehaviorTree>
+</root>)");
+  auto main_file = dir.write("main.xml", R"(
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <include path="sub/middle.xml"/>
+  <BehaviorTree ID="Main"><SubTree ID="Middle"/></BehaviorTree>
+</root>)");
+  // The working directory is not the file's directory.
+  ASSERT_NE(fs::current_path(), dir.path());
+  auto tree = factory.createTreeFromFile(main_file);
+  EXPECT_EQ(subtreeIds(tree), (std::vector<std::string>{"Main", "Middle", "Leaf"}));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(factory.registeredBehaviorTrees(),
+            (std::vector<std::string>{"Leaf", "Main", "Middle"}));
+}
+
+TEST_F(XmlParsing, LoadsIncludeWithAbsolutePath_WhenDocumentIsText) {
+  TempDir dir;
+  auto inc = dir.write("inc.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Inc"><AlwaysSuccess/></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">"
+      "<include path=\"" +
+      inc.string() +
+      "\"/><BehaviorTree ID=\"Main\"><SubTree ID=\"Inc\"/>"
+      "</BehaviorTree></root>");
+  EXPECT_EQ(subtreeIds(tree), (std::vector<std::string>{"Main", "Inc"}));
+}
+
+// 4.10 resolved text includes against the directory of the last file loaded
+// (05 §2 note b); Canopy uses the working directory at the time of the call.
+TEST_F(XmlParsing, ResolvesTextIncludesAgainstWorkingDirectory_WhenFilesLoadedBefore) {
+  TempDir dir;
+  dir.write("cwd/inc.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Inc"><AlwaysSuccess/></BehaviorTree></root>)");
+  dir.write("elsewhere/inc.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Inc"><AlwaysFailure/></BehaviorTree></root>)");
+  factory.registerBehaviorTreeFromFile(dir.write("elsewhere/other.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree></root>)"));
+  const fs::path old_cwd = fs::current_path();
+  fs::current_path(dir.path() / "cwd");
+  BT::NodeStatus status = BT::NodeStatus::IDLE;
+  try {
+    auto tree = factory.createTreeFromText(
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\"><include "
+        "path=\"inc.xml\"/>"
+        "<BehaviorTree ID=\"Main\"><SubTree ID=\"Inc\"/></BehaviorTree></root>");
+    status = tree.tickWhileRunning();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  fs::current_path(old_cwd);
+  EXPECT_EQ(status, BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlParsing, AcceptsExplicitFormChildren_WhenReactiveSequence) {
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<ReactiveSequence><Condition ID="TestCondition"/><Action ID="SyncAction"/></ReactiveSequence>)"));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlParsing, SkipsIncludes_WhenParserAskedNotToAddThem) {
+  BT::XMLParser parser(factory);
+  parser.loadFromText(R"(
+<root BTCPP_format="4">
+  <include path="/this/file/does/not/exist.xml"/>
+  <BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree>
+</root>)",
+                      false);
+  EXPECT_EQ(parser.registeredBehaviorTrees(), (std::vector<std::string>{"T"}));
+}
+
+//---------------------------------------------------------------- clearing and replacing
+
+TEST_F(XmlParsing, ForgetsTrees_WhenClearRegisteredBehaviorTrees) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)");
+  factory.registerBehaviorTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>)");
+  ASSERT_EQ(factory.registeredBehaviorTrees().size(), 2u);
+  factory.clearRegisteredBehaviorTrees();
+  EXPECT_TRUE(factory.registeredBehaviorTrees().empty());
+  EXPECT_THROW((void)factory.createTree("A"), std::runtime_error);
+  // The anonymous-tree counter starts again at 0.
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "BehaviorTree_0");
+}
+
+TEST_F(XmlParsing, ReplacesDefinition_WhenIdRegisteredAgainLater) {
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="A"><AlwaysSuccess/></BehaviorTree></root>)");
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="A"><AlwaysFailure/></BehaviorTree></root>)");
+  EXPECT_EQ(factory.registeredBehaviorTrees(), (std::vector<std::string>{"A"}));
+  auto tree = factory.createTree("A");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+}
+
+TEST_F(XmlParsing, UsesReplacedSubtree_WhenMainTreeReferencesIt) {
+  factory.registerBehaviorTreeFromText(mainTree(R"(<SubTree ID="Sub"/>)", R"(
+<BehaviorTree ID="Sub"><AlwaysSuccess/></BehaviorTree>)"));
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="Sub"><AlwaysFailure/></BehaviorTree></root>)");
+  auto tree = factory.createTree("Main");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+}
+
+TEST_F(XmlParsing, ThrowsStdRuntimeError_WhenTreeIdUnknown) {
+  try {
+    (void)factory.createTree("Nope");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("Can't find a tree with name: Nope"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(XmlParsing, ThrowsRuntimeError_WhenBlackboardIsNull) {
+  factory.registerBehaviorTreeFromText(mainTree("<AlwaysSuccess/>"));
+  EXPECT_THROW((void)factory.createTree("Main", nullptr), BT::RuntimeError);
+}
+
+TEST_F(XmlParsing, UsesGivenBlackboard_ForMainTree) {
+  auto bb = BT::Blackboard::create();
+  auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess/>"), bb);
+  EXPECT_EQ(tree.subtrees[0]->blackboard, bb);
+  EXPECT_EQ(tree.rootBlackboard(), bb);
+}
+
+//---------------------------------------------------------------- paths and UIDs
+
+TEST_F(XmlParsing, AssignsPathsAndUids_InPreOrderThroughSubtrees) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+<Sequence>
+  <SyncAction name="a"/>
+  <SubTree ID="S"/>
+</Sequence>)",
+                                                  R"(
+<BehaviorTree ID="S"><SyncAction/></BehaviorTree>)"));
+  std::vector<std::pair<uint16_t, std::string>> seen;
+  tree.applyVisitor([&](const BT::TreeNode* node) {
+    seen.emplace_back(node->UID(), node->fullPath());
+  });
+  const std::vector<std::pair<uint16_t, std::string>> expected = {
+      {1, "Sequence::1"}, {2, "a"}, {3, "S::3"}, {4, "S::3/SyncAction::4"}};
+  EXPECT_EQ(seen, expected);
+  ASSERT_EQ(tree.subtrees.size(), 2u);
+  EXPECT_EQ(tree.subtrees[1]->instance_name, "S::3");
+  EXPECT_EQ(tree.getNodesByPath("S::3/*").size(), 1u);
+}
+
+TEST_F(XmlParsing, UsesNameInPath_WhenSubtreeIsNamed) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+<Sequence name="root">
+  <SubTree ID="S" name="left"/>
+  <SubTree ID="S" name="right"/>
+</Sequence>)",
+                                                  R"(
+<BehaviorTree ID="S"><SyncAction name="act"/></BehaviorTree>)"));
+  auto left = tree.getNodesByPath("left/act");
+  auto right = tree.getNodesByPath("right/act");
+  ASSERT_EQ(left.size(), 1u);
+  ASSERT_EQ(right.size(), 1u);
+  EXPECT_NE(left[0], right[0]);
+  EXPECT_EQ(tree.rootNode()->fullPath(), "root");
+}
+
+TEST_F(XmlParsing, GivesDistinctUids_ToEveryNode) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+<Sequence>
+  <SubTree ID="S"/>
+  <SubTree ID="S"/>
+  <SubTree ID="S"/>
+</Sequence>)",
+                                                  R"(
+<BehaviorTree ID="S"><Inverter><AlwaysFailure/></Inverter></BehaviorTree>)"));
+  std::vector<uint16_t> uids;
+  tree.applyVisitor([&](const BT::TreeNode* node) { uids.push_back(node->UID()); });
+  ASSERT_EQ(uids.size(), 10u);
+  for (size_t i = 0; i < uids.size(); ++i) {
+    EXPECT_EQ(uids[i], i + 1);
+  }
+}
+
+//---------------------------------------------------------------- default ports
+
+TEST_F(XmlParsing, InjectsDefaultPortValues_WhenPortsAbsentFromXml) {
+  factory.registerNodeType<DefaultsNode>("DefaultsNode");
+  auto tree = factory.createTreeFromText(mainTree(R"(<DefaultsNode name="d"/>)"));
+  auto* node = canopy_test::findNode<DefaultsNode>(tree, "d");
+  ASSERT_NE(node, nullptr);
+  const auto& in = cfg(node).input_ports;
+  const auto& out = cfg(node).output_ports;
+  ASSERT_EQ(in.count("number"), 1u);
+  EXPECT_EQ(in.at("number"), "42");
+  EXPECT_EQ(in.at("text"), "hello");
+  ASSERT_EQ(in.count("both"), 1u);
+  EXPECT_EQ(in.at("both"), "5");
+  EXPECT_EQ(out.count("both"), 0u);  // not a pointer: input side only
+  ASSERT_EQ(out.count("result"), 1u);
+  EXPECT_EQ(out.at("result"), "{result}");
+  EXPECT_EQ(in.count("result"), 0u);
+  EXPECT_EQ(in.count("plain"), 0u);
+  // Entries for default pointers are not pre-created.
+  EXPECT_EQ(tree.rootBlackboard()->getEntry("result"), nullptr);
+
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(node->number, 42);
+  EXPECT_EQ(node->text, "hello");
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("result"), 43);
+}
+
+TEST_F(XmlParsing, PrefersXmlValue_OverDefaultPortValue) {
+  factory.registerNodeType<DefaultsNode>("DefaultsNode");
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<DefaultsNode name="d" number="7" text="{t}" result="{other}"/>)"));
+  tree.rootBlackboard()->set("t", std::string("from bb"));
+  auto* node = canopy_test::findNode<DefaultsNode>(tree, "d");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(cfg(node).input_ports.at("number"), "7");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(node->number, 7);
+  EXPECT_EQ(node->text, "from bb");
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("other"), 8);
+  EXPECT_EQ(tree.rootBlackboard()->getEntry("result"), nullptr);
+}
+
+TEST_F(XmlParsing, CreatesTypedEntry_WhenPortPointsToNewKey) {
+  factory.registerNodeType<DefaultsNode>("DefaultsNode");
+  auto tree = factory.createTreeFromText(mainTree(R"(<DefaultsNode number="{n}"/>)"));
+  const BT::TypeInfo* info = tree.rootBlackboard()->entryInfo("n");
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->type(), std::type_index(typeid(int)));
+  EXPECT_TRUE(tree.rootBlackboard()->getEntry("n")->value.empty());
+}
+
+}  // namespace
