@@ -6,6 +6,7 @@
 // each of them: on the fast path (no scripts, no hooks) a node tick is a
 // flags load, the virtual tick() and one status store.
 #include "behaviortree_cpp/action_node.h"
+#include "behaviortree_cpp/control_node.h"
 #include "behaviortree_cpp/decorator_node.h"
 
 namespace BT {
@@ -24,6 +25,23 @@ namespace {
                              err.what(), std::current_exception());
   }
 }
+
+// Rare path (a SKIPPED result): does the node still run a child?
+__attribute__((noinline)) bool hasRunningChild(const TreeNode& node) {
+  if (const auto* control = dynamic_cast<const ControlNode*>(&node)) {
+    for (const TreeNode* child : control->children()) {
+      if (child->status() == NodeStatus::RUNNING) {
+        return true;
+      }
+    }
+    return false;
+  }
+  if (const auto* decorator = dynamic_cast<const DecoratorNode*>(&node)) {
+    return decorator->child() != nullptr &&
+           decorator->child()->status() == NodeStatus::RUNNING;
+  }
+  return false;
+}
 }  // namespace
 
 NodeStatus TreeNode::tickAndWrap() {
@@ -35,7 +53,6 @@ NodeStatus TreeNode::tickAndWrap() {
 }
 
 inline __attribute__((always_inline)) NodeStatus TreeNode::tickAndStore(uint8_t flags) {
-  const NodeStatus prev = status_.load(std::memory_order_relaxed);
   NodeStatus result;
   if ((flags & (kHasScripts | kHasCallbacks)) == 0) {
     try {
@@ -51,13 +68,17 @@ inline __attribute__((always_inline)) NodeStatus TreeNode::tickAndStore(uint8_t 
     if (result == NodeStatus::IDLE) {
       throwSetIdle();
     }
-    // SKIPPED: a skipped node goes back to IDLE. Control nodes set RUNNING
-    // at the start of their tick, and 4.x left them RUNNING after all
-    // children were skipped (to be halted later by the parent). See
-    // docs/compat.md.
-    if (prev == NodeStatus::IDLE) {
-      resetStatus();
+    // SKIPPED: a skipped node is left IDLE. Control nodes set RUNNING at
+    // the start of their tick, and 4.x left them RUNNING after all children
+    // were skipped, to be halted later by the parent (running `_onHalted`
+    // for a node that did nothing). Its memory (e.g. Repeat's count) is
+    // kept; only a child still RUNNING makes it halt(), without `_onHalted`.
+    // See docs/compat.md.
+    if (status_.load(std::memory_order_relaxed) == NodeStatus::RUNNING &&
+        hasRunningChild(*this)) {
+      halt();
     }
+    resetStatus();
     return result;
   }
   if ((flags_.load(std::memory_order_relaxed) & kObserved) == 0) {

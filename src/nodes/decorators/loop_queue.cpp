@@ -40,7 +40,9 @@ void throwLoopQueueType() {
       "LoopNode: port 'queue' must contain either SharedQueue<T>, std::vector<T>, or a string");
 }
 void throwLoopQueueEmpty() {
-  throw RuntimeError("LoopNode: the blackboard entry of port 'queue' was never written");
+  throw RuntimeError(
+      "LoopNode: the blackboard entry of port 'queue' was never written (Any::cast failed "
+      "because it is empty)");
 }
 }  // namespace detail
 

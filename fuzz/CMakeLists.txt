@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+#
+# Fuzz targets. With BTCPP_BUILD_FUZZERS=ON and clang they are linked with
+# libFuzzer (see docs/fuzzing.md); otherwise they are built with a small
+# standalone driver and the test suite runs a short smoke pass.
+set(BTCPP_FUZZ_TARGETS script_fuzzer xml_fuzzer)
+
+foreach(target ${BTCPP_FUZZ_TARGETS})
+  if(BTCPP_BUILD_FUZZERS)
+    add_executable(${target} ${target}.cpp)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${target} ${target}.cpp standalone_main.cpp)
+  endif()
+  target_link_libraries(${target} PRIVATE BT::behaviortree_cpp btcpp_build_flags)
+endforeach()
+
+if(NOT BTCPP_BUILD_FUZZERS AND BTCPP_BUILD_TESTS)
+  file(GLOB script_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/script/*)
+  file(GLOB xml_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/xml/*)
+  add_test(NAME fuzz_smoke_script COMMAND script_fuzzer ${script_seeds} --mutations 20000)
+  add_test(NAME fuzz_smoke_xml COMMAND xml_fuzzer ${xml_seeds} --mutations 3000)
+  set_tests_properties(fuzz_smoke_script fuzz_smoke_xml PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Delay, Timeout and Sleep (spec 03 §4.6, §4.7, §5.6; 07 §4-§5). These nodes
+// use a real steady-clock timer today: delays are kept small and the tests
+// wait with Tree::sleep() (which returns early on the timer's wake-up signal)
+// and assert statuses, never durations. A `tree.sleep(long)` returning true
+// proves that the timer emitted the wake-up signal; a short sleep returning
+// false proves that a cancelled timer did not.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+
+namespace {
+
+using BT::NodeStatus;
+using canopy_test::AsyncAction;
+using canopy_test::findNode;
+using canopy_test::mainTree;
+using canopy_test::SyncAction;
+using std::chrono::milliseconds;
+
+// Generous upper bound for a wake-up that should come after ~30 ms.
+constexpr milliseconds kWakeUpBound{5000};
+// Window in which a cancelled 30 ms timer would have fired.
+constexpr milliseconds kQuietWindow{120};
+
+/// A never-ending async action that records the thread running onHalted().
+class HaltThreadAction : public BT::StatefulActionNode {
+ public:
+  HaltThreadAction(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override { return NodeStatus::RUNNING; }
+  NodeStatus onRunning() override { return NodeStatus::RUNNING; }
+  void onHalted() override {
+    halts++;
+    halt_thread = std::this_thread::get_id();
+  }
+  int halts = 0;
+  std::thread::id halt_thread;
+};
+
+class TimedFixture : public ::testing::Test {
+ protected:
+  TimedFixture() {
+    canopy_test::registerTestNodes(factory);
+    factory.registerNodeType<HaltThreadAction>("HaltThreadAction");
+  }
+
+  BT::Tree create(const std::string& body) {
+    return factory.createTreeFromText(mainTree(body));
+  }
+
+  static NodeStatus status(BT::Tree& tree, const std::string& name) {
+    auto* node = findNode<BT::TreeNode>(tree, name);
+    EXPECT_NE(node, nullptr) << name;
+    return node ? node->status() : NodeStatus::IDLE;
+  }
+
+  BT::BehaviorTreeFactory factory;
+};
+
+void expectNodeError(const std::function<void()>& fn, const std::string& failed_node,
+                     const std::string& text) {
+  try {
+    fn();
+    ADD_FAILURE() << "no exception thrown";
+  } catch (const BT::NodeExecutionError& e) {
+    EXPECT_EQ(e.failedNode().node_name, failed_node) << e.what();
+    EXPECT_NE(e.originalMessage().find(text), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected NodeExecutionError, got: " << e.what();
+  }
+}
+
+using Delay = TimedFixture;
+using Timeout = TimedFixture;
+using Sleep = TimedFixture;
+
+// ------------------------------------------------------------------- Delay
+
+TEST_F(Delay, TicksChildOnlyAfterDelay_WhenTimerFires) {
+  auto tree = create(R"(<Delay name="d" delay_msec="30"><SyncAction name="X"/></Delay>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  // tick        | d       | X
+  //  1          | RUNNING | not ticked (delay started)
+  //  (wake-up)  |         |
+  //  2          | SUCCESS | SUCCESS -> IDLE
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->ticks, 0);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 1);
+  EXPECT_EQ(status(tree, "X"), NodeStatus::IDLE);
+}
+
+TEST_F(Delay, ReturnsChildFailure_WhenChildFailsAfterDelay) {
+  auto tree = create(R"(<Delay name="d" delay_msec="20"><SyncAction name="X"/></Delay>)");
+  findNode<SyncAction>(tree, "X")->result = NodeStatus::FAILURE;
+  // tickWhileRunning | d: RUNNING ... FAILURE | X: FAILURE once
+  EXPECT_EQ(tree.tickWhileRunning(milliseconds(5)), NodeStatus::FAILURE);
+  EXPECT_EQ(findNode<SyncAction>(tree, "X")->ticks, 1);
+}
+
+TEST_F(Delay, KeepsTickingRunningChildWithoutNewDelay_WhenChildRunning) {
+  auto tree =
+      create(R"(<Delay name="d" delay_msec="20"><AsyncAction name="X"/></Delay>)");
+  auto* x = findNode<AsyncAction>(tree, "X");
+  // tick       | d       | X
+  //  1         | RUNNING | not ticked
+  //  (wake-up) |         |
+  //  2         | RUNNING | RUNNING (onStart)
+  //  3         | RUNNING | RUNNING (onRunning, no new delay)
+  //  4         | SUCCESS | SUCCESS
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->starts, 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->runnings, 1);
+  x->result = NodeStatus::SUCCESS;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(Delay, WaitsAgain_WhenReactivatedAfterCompletion) {
+  auto tree = create(R"(<Delay name="d" delay_msec="20"><SyncAction name="X"/></Delay>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  // activation 1: RUNNING, (wake-up), SUCCESS
+  // activation 2: tick 1 RUNNING again, X not ticked
+  EXPECT_EQ(tree.tickWhileRunning(milliseconds(5)), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->ticks, 1);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 2);
+}
+
+TEST_F(Delay, CancelsDelayAndRestartsIt_WhenHalted) {
+  auto tree = create(R"(<Delay name="d" delay_msec="30"><SyncAction name="X"/></Delay>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  // tick       | d       | X
+  //  1         | RUNNING | not ticked
+  // halt       | IDLE    | IDLE  (timer cancelled: no wake-up)
+  //  2         | RUNNING | not ticked (a new delay starts)
+  //  (wake-up) |         |
+  //  3         | SUCCESS | SUCCESS
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(status(tree, "d"), NodeStatus::IDLE);
+  EXPECT_FALSE(tree.sleep(kQuietWindow));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->ticks, 0);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 1);
+}
+
+TEST_F(Delay, HaltsRunningChild_WhenHaltedAfterDelay) {
+  auto tree =
+      create(R"(<Delay name="d" delay_msec="20"><AsyncAction name="X"/></Delay>)");
+  auto* x = findNode<AsyncAction>(tree, "X");
+  // tick       | d       | X
+  //  1         | RUNNING | -
+  //  (wake-up) |         |
+  //  2         | RUNNING | RUNNING
+  // halt       | IDLE    | halted
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(x->halts, 1);
+  EXPECT_EQ(status(tree, "X"), NodeStatus::IDLE);
+}
+
+TEST_F(Delay, ThrowsAtTick_WhenDelayMsecMissing) {
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree = create(R"(<Delay name="d"><SyncAction/></Delay>)"));
+  // tick | d
+  //  1   | throws RuntimeError (wrapped)
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "d",
+                  "Missing parameter [delay_msec] in DelayNode");
+}
+
+// ----------------------------------------------------------------- Timeout
+
+TEST_F(Timeout, ReturnsChildResult_WhenChildCompletesInTime) {
+  for (NodeStatus result : {NodeStatus::SUCCESS, NodeStatus::FAILURE}) {
+    auto tree =
+        create(R"(<Timeout name="t" msec="1000"><SyncAction name="X"/></Timeout>)");
+    findNode<SyncAction>(tree, "X")->result = result;
+    // tick | t      | X
+    //  1   | result | result -> IDLE
+    EXPECT_EQ(tree.tickExactlyOnce(), result);
+    EXPECT_EQ(status(tree, "X"), NodeStatus::IDLE);
+  }
+}
+
+TEST_F(Timeout, FailsAndHaltsChildFromTickThread_WhenTimeExpires) {
+  auto tree =
+      create(R"(<Timeout name="t" msec="30"><HaltThreadAction name="X"/></Timeout>)");
+  auto* x = findNode<HaltThreadAction>(tree, "X");
+  // tick       | t       | X
+  //  1         | RUNNING | RUNNING
+  //  (expiry)  |         | still RUNNING: wake-up only, no halt from the timer
+  //  2         | FAILURE | halted -> IDLE (in this thread)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(x->halts, 0);
+  EXPECT_EQ(status(tree, "X"), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(x->halts, 1);
+  EXPECT_EQ(x->halt_thread, std::this_thread::get_id());
+  EXPECT_EQ(status(tree, "X"), NodeStatus::IDLE);
+  EXPECT_EQ(status(tree, "t"), NodeStatus::IDLE);
+}
+
+TEST_F(Timeout, RestartsTimerAndChild_WhenReactivatedAfterTimeout) {
+  auto tree = create(R"(<Timeout name="t" msec="30"><AsyncAction name="X"/></Timeout>)");
+  auto* x = findNode<AsyncAction>(tree, "X");
+  // tick       | t       | X
+  //  1         | RUNNING | RUNNING
+  //  (expiry)  |         |
+  //  2         | FAILURE | halted
+  //  3         | RUNNING | RUNNING (started again)
+  //  (expiry)  |         |
+  //  4         | FAILURE | halted
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->starts, 2);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(x->halts, 2);
+}
+
+TEST_F(Timeout, CancelsTimer_WhenChildCompletesInTime) {
+  auto tree = create(R"(<Timeout name="t" msec="30"><AsyncAction name="X"/></Timeout>)");
+  auto* x = findNode<AsyncAction>(tree, "X");
+  // tick   | t       | X
+  //  1     | RUNNING | RUNNING
+  //  2     | SUCCESS | SUCCESS (timer cancelled: no wake-up, no late FAILURE)
+  //  3     | RUNNING | RUNNING (fresh timer)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  x->result = NodeStatus::SUCCESS;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_FALSE(tree.sleep(kQuietWindow));
+  x->result = NodeStatus::RUNNING;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->halts, 0);
+  tree.haltTree();
+}
+
+TEST_F(Timeout, NeverExpires_WhenMsecIsZero) {
+  auto tree = create(R"(<Timeout name="t" msec="0"><AsyncAction name="X"/></Timeout>)");
+  // tick | t       | X
+  //  1   | RUNNING | RUNNING
+  //  (no timer: no wake-up)
+  //  2   | RUNNING | RUNNING
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_FALSE(tree.sleep(milliseconds(60)));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(findNode<AsyncAction>(tree, "X")->halts, 0);
+}
+
+TEST_F(Timeout, HaltsChildAndCancelsTimer_WhenHalted) {
+  auto tree = create(R"(<Timeout name="t" msec="30"><AsyncAction name="X"/></Timeout>)");
+  auto* x = findNode<AsyncAction>(tree, "X");
+  // tick | t       | X
+  //  1   | RUNNING | RUNNING
+  // halt | IDLE    | halted (timer cancelled)
+  //  2   | RUNNING | RUNNING (restarted, not failed by the old timer)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(x->halts, 1);
+  EXPECT_FALSE(tree.sleep(kQuietWindow));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->starts, 2);
+  EXPECT_EQ(x->halts, 1);
+  tree.haltTree();
+}
+
+TEST_F(Timeout, ReturnsSkipped_WhenChildSkipped) {
+  auto tree = create(
+      R"(<Timeout name="t" msec="1000"><SyncAction name="X" _skipIf="true"/></Timeout>)");
+  // tick | t       | X
+  //  1   | SKIPPED | SKIPPED
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+}
+
+TEST_F(Timeout, ThrowsAtTick_WhenMsecMissing) {
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree = create(R"(<Timeout name="t"><SyncAction/></Timeout>)"));
+  // tick | t
+  //  1   | throws RuntimeError (wrapped)
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "t",
+                  "Missing parameter [msec] in TimeoutNode");
+}
+
+// ------------------------------------------------------------------- Sleep
+
+TEST_F(Sleep, ReturnsRunningThenSuccess_WhenTimerFires) {
+  auto tree = create(R"(<Sleep name="s" msec="30"/>)");
+  // tick       | s
+  //  1         | RUNNING
+  //  (wake-up) |
+  //  2         | SUCCESS
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(status(tree, "s"), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(Sleep, SucceedsAtOnce_WhenMsecIsZero) {
+  auto tree = create(R"(<Sleep name="s" msec="0"/>)");
+  // tick | s
+  //  1   | SUCCESS
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(Sleep, CompletesSequence_WhenTickedWhileRunning) {
+  auto tree = create(R"(
+    <Sequence><Sleep name="s" msec="20"/><SyncAction name="X"/></Sequence>)");
+  // tickWhileRunning | Sequence: RUNNING ... SUCCESS | s: RUNNING, SUCCESS | X: SUCCESS
+  EXPECT_EQ(tree.tickWhileRunning(milliseconds(5)), NodeStatus::SUCCESS);
+  EXPECT_EQ(findNode<SyncAction>(tree, "X")->ticks, 1);
+}
+
+TEST_F(Sleep, StartsNewSleep_WhenHaltedAndTickedAgain) {
+  auto tree = create(R"(<Sleep name="s" msec="30"/>)");
+  // tick       | s
+  //  1         | RUNNING
+  // halt       | IDLE
+  //  2         | RUNNING (new sleep)
+  //  (wake-up) |
+  //  3         | SUCCESS
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(status(tree, "s"), NodeStatus::IDLE);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(Sleep, DoesNotWake_WhenHaltedBeforeExpiry) {
+  auto tree = create(R"(<Sleep name="s" msec="30"/>)");
+  // tick | s
+  //  1   | RUNNING
+  // halt | IDLE (timer cancelled: no wake-up signal)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_FALSE(tree.sleep(kQuietWindow));
+}
+
+TEST_F(Sleep, ThrowsAtTick_WhenMsecMissing) {
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree = create(R"(<Sleep name="s"/>)"));
+  // tick | s
+  //  1   | throws RuntimeError (wrapped)
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "s",
+                  "Missing parameter [msec] in SleepNode");
+}
+
+}  // namespace
