@@ -18,6 +18,15 @@ constexpr double kEqualityEpsilon = 1.1920929e-07;  // FLT_EPSILON, absolute (4.
 [[noreturn]] void fail(std::string message) { throw RuntimeError(message); }
 
 double toDouble(const Any& value) {
+  // The two common kinds first, without the general conversion.
+  if (value.kind() == detail::AnyKind::DOUBLE) {
+    return value.rawDouble();
+  }
+  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  if (value.kind() == detail::AnyKind::INT64 && value.rawInt64() <= kMaxExact &&
+      value.rawInt64() >= -kMaxExact) {
+    return static_cast<double>(value.rawInt64());
+  }
   double out = 0;
   const detail::CastError err = value.convertTo(out);
   if (err != detail::CastError::OK) {
@@ -255,6 +264,20 @@ bool ternaryCondition(const Any& condition) {
 void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any& value,
                      const EnumsTable* enums) {
   Any& destination = entry.value;
+  // Numbers into numbers, the common case: written in place, the entry's
+  // original type kept (the same rules as the general path below).
+  if (destination.kind() == value.kind() &&
+      (value.kind() == detail::AnyKind::INT64 || value.kind() == detail::AnyKind::DOUBLE)) {
+    destination.assignSameKind(value);
+    return;
+  }
+  if (destination.kind() == detail::AnyKind::INT64 && value.kind() == detail::AnyKind::DOUBLE) {
+    int64_t integral = 0;
+    if (detail::fromDouble(value.rawDouble(), integral) == detail::CastError::OK) {
+      destination.setRawInt64(integral);
+      return;
+    }
+  }
   const TypeInfo& declared = entry.info;
   if (destination.empty()) {
     if (!declared.isStronglyTyped()) {

@@ -22,28 +22,18 @@ void Any::reset() noexcept {
 }
 
 void Any::copyFrom(const Any& other) {
-  kind_ = other.kind_;
-  if (other.ops_ != nullptr) {
-    other.ops_->copy(buf_, other.buf_);
-    ops_ = other.ops_;
-  } else {
-    num_ = other.num_;
-  }
+  other.ops_->copy(buf_, other.buf_);
+  ops_ = other.ops_;
 }
 
 void Any::moveFrom(Any& other) noexcept {
-  kind_ = other.kind_;
-  if (other.ops_ != nullptr) {
-    other.ops_->move(buf_, other.buf_);
-    ops_ = other.ops_;
-    other.ops_ = nullptr;
-  } else {
-    num_ = other.num_;
-  }
+  other.ops_->move(buf_, other.buf_);
+  ops_ = other.ops_;
+  other.ops_ = nullptr;
   other.kind_ = detail::AnyKind::EMPTY;
 }
 
-Any& Any::operator=(const Any& other) {
+Any& Any::assignSlow(const Any& other) {
   if (this == &other) {
     return *this;
   }
@@ -58,14 +48,15 @@ Any& Any::operator=(const Any& other) {
 }
 
 void Any::assignSameKind(const Any& other) {
-  if (kind_ == detail::AnyKind::STRING) {
+  if (ops_ == nullptr) {
+    num_ = other.num_;
+  } else if (kind_ == detail::AnyKind::STRING) {
     rawString() = other.rawString();
-  } else if (ops_ != nullptr) {
+  } else {
     Any copy(other);
     reset();
+    kind_ = copy.kind_;
     moveFrom(copy);
-  } else {
-    num_ = other.num_;
   }
 }
 

@@ -22,6 +22,8 @@ class ScriptCondition : public ConditionNode {
 
   std::string script_;
   ScriptFunction executor_;
+  bool code_is_pointer_ = false;  // "{key}": re-read on every tick
+  Ast::Environment env_;          // built once, not per tick
 };
 
 }  // namespace BT

@@ -23,6 +23,8 @@ class ScriptNode : public SyncActionNode {
 
   std::string script_;
   ScriptFunction executor_;
+  bool code_is_pointer_ = false;  // "{key}": re-read on every tick
+  Ast::Environment env_;          // built once, not per tick
 };
 
 }  // namespace BT

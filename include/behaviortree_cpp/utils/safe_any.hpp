@@ -227,16 +227,49 @@ class Any {
   /// An empty value that carries a type (used to declare blackboard entries).
   explicit Any(const std::type_index& type) noexcept : original_(type) {}
 
-  Any(const Any& other) : original_(other.original_) { copyFrom(other); }
-  Any(Any&& other) noexcept : original_(other.original_) { moveFrom(other); }
-  ~Any() { reset(); }
+  // Numbers and empty values (no ops table) are copied inline; strings and
+  // other types go through their ops table.
+  Any(const Any& other) : original_(other.original_), kind_(other.kind_) {
+    if (other.ops_ == nullptr) {
+      num_ = other.num_;
+    } else {
+      copyFrom(other);
+    }
+  }
+  Any(Any&& other) noexcept : original_(other.original_), kind_(other.kind_) {
+    if (other.ops_ == nullptr) {
+      num_ = other.num_;
+    } else {
+      moveFrom(other);
+    }
+  }
+  ~Any() {
+    if (ops_ != nullptr) {
+      reset();
+    }
+  }
 
-  Any& operator=(const Any& other);
+  Any& operator=(const Any& other) {
+    if (ops_ == nullptr && other.ops_ == nullptr) {
+      num_ = other.num_;
+      kind_ = other.kind_;
+      original_ = other.original_;
+      return *this;
+    }
+    return assignSlow(other);
+  }
   Any& operator=(Any&& other) noexcept {
     if (this != &other) {
-      reset();
+      if (ops_ != nullptr) {
+        reset();
+      }
       original_ = other.original_;
-      moveFrom(other);
+      kind_ = other.kind_;
+      if (other.ops_ == nullptr) {
+        num_ = other.num_;
+      } else {
+        moveFrom(other);
+      }
     }
     return *this;
   }
@@ -378,8 +411,9 @@ class Any {
 
  private:
   void reset() noexcept;
-  void copyFrom(const Any& other);
-  void moveFrom(Any& other) noexcept;
+  Any& assignSlow(const Any& other);
+  void copyFrom(const Any& other);  // REQUIRES: other.ops_ != nullptr
+  void moveFrom(Any& other) noexcept;  // REQUIRES: other.ops_ != nullptr
   void* rawPtr(const std::type_info& wanted) noexcept;
   void* stringPtr() noexcept {
     if constexpr (detail::kAnyFitsInline<std::string>) {
@@ -405,7 +439,7 @@ class Any {
     double f64;
   };
   union {
-    Number num_;
+    Number num_ = {0};  // empty values copy a defined number
     alignas(8) unsigned char buf_[detail::kAnyInlineSize];
   };
   const detail::AnyOps* ops_ = nullptr;

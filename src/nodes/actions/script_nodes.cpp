@@ -32,11 +32,24 @@ bool codeIsPointer(const TreeNode& node) {
   auto it = node.config().input_ports.find("code");
   return it != node.config().input_ports.end() && TreeNode::isBlackboardPointer(it->second);
 }
+
+// The environment follows the node's configuration (the factory sets the
+// enum table after construction); comparing two pointers per tick is cheaper
+// than copying two shared_ptr.
+void refresh(Ast::Environment& env, const NodeConfig& config) {
+  if (env.vars != config.blackboard) {
+    env.vars = config.blackboard;
+  }
+  if (env.enums != config.enums) {
+    env.enums = config.enums;
+  }
+}
 }  // namespace
 
 ScriptNode::ScriptNode(const std::string& name, const NodeConfig& config)
     : SyncActionNode(name, config) {
   setRegistrationID("ScriptNode");
+  code_is_pointer_ = codeIsPointer(*this);
   loadExecutor();
 }
 
@@ -47,17 +60,18 @@ PortsList ScriptNode::providedPorts() {
 void ScriptNode::loadExecutor() { compile(*this, "Script", script_, executor_); }
 
 NodeStatus ScriptNode::tick() {
-  if (codeIsPointer(*this)) {
+  if (code_is_pointer_) {
     loadExecutor();
   }
-  Ast::Environment env = {config().blackboard, config().enums};
-  executor_(env);
+  refresh(env_, config());
+  executor_(env_);
   return NodeStatus::SUCCESS;
 }
 
 ScriptCondition::ScriptCondition(const std::string& name, const NodeConfig& config)
     : ConditionNode(name, config) {
   setRegistrationID("ScriptCondition");
+  code_is_pointer_ = codeIsPointer(*this);
   loadExecutor();
 }
 
@@ -68,11 +82,11 @@ PortsList ScriptCondition::providedPorts() {
 void ScriptCondition::loadExecutor() { compile(*this, "ScriptCondition", script_, executor_); }
 
 NodeStatus ScriptCondition::tick() {
-  if (codeIsPointer(*this)) {
+  if (code_is_pointer_) {
     loadExecutor();
   }
-  Ast::Environment env = {config().blackboard, config().enums};
-  return executor_(env).cast<bool>() ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  refresh(env_, config());
+  return executor_(env_).cast<bool>() ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
 }
 
 }  // namespace BT
