@@ -17,6 +17,8 @@ endfunction()
 btcpp_unit_test(unit_types
   unit/types/any_test.cpp
   unit/types/blackboard_test.cpp
+  unit/types/blackboard_remapping_test.cpp
+  unit/types/blackboard_type_rules_test.cpp
   unit/types/conversion_test.cpp)
 
 btcpp_unit_test(unit_script
@@ -26,14 +28,19 @@ btcpp_unit_test(unit_script
 btcpp_unit_test(unit_node
   unit/node/tree_node_test.cpp
   unit/node/ports_test.cpp
-  unit/node/pre_post_conditions_test.cpp)
+  unit/node/pre_conditions_test.cpp
+  unit/node/post_conditions_test.cpp
+  unit/node/script_nodes_test.cpp)
 
 btcpp_unit_test(unit_nodes
-  unit/nodes/sequence_fallback_test.cpp
+  unit/nodes/sequence_test.cpp
+  unit/nodes/fallback_test.cpp
   unit/nodes/reactive_test.cpp
   unit/nodes/parallel_test.cpp
-  unit/nodes/conditional_controls_test.cpp
+  unit/nodes/if_then_else_while_test.cpp
+  unit/nodes/switch_try_catch_test.cpp
   unit/nodes/decorators_test.cpp
+  unit/nodes/repeat_retry_test.cpp
   unit/nodes/timed_nodes_test.cpp
   unit/nodes/loop_queue_test.cpp
   unit/nodes/leaf_nodes_test.cpp)
@@ -41,6 +48,8 @@ btcpp_unit_test(unit_nodes
 btcpp_unit_test(unit_xml
   unit/xml/parsing_test.cpp
   unit/xml/errors_test.cpp
+  unit/xml/subtree_errors_test.cpp
+  unit/xml/creation_warnings_test.cpp
   unit/xml/subtree_test.cpp
   unit/xml/writer_test.cpp)
 

@@ -1,19 +1,18 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// Spec 11 (pre-conditions, post-conditions, script nodes) and spec 02 §3-§6
-// (executeTick order, SKIPPED, halting). Canopy decisions tested here:
-//   6  errors in a node's own pre/post scripts name that node;
-//   7  haltTree() and tree destruction run _onHalted only for RUNNING nodes;
+// Spec 11 §1, §3 and §5 (the attributes, the pre-conditions and the strict
+// conversion of their result to bool) and spec 02 §4, §5.1 (SKIPPED,
+// pre-conditions). Canopy decision tested here:
 //   8  a node whose tick returns SKIPPED is left IDLE.
+// Post-conditions: post_conditions_test.cpp; script nodes: script_nodes_test.cpp.
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <ostream>
 #include <string>
-#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "pre_post_fixture.h"
 #include "test_nodes.h"
 
 namespace {
@@ -21,63 +20,9 @@ namespace {
 using BT::NodeStatus;
 using canopy_test::AsyncAction;
 using canopy_test::findNode;
-using canopy_test::mainTree;
+using canopy_test::kNotBool;
+using canopy_test::PrePost;
 using canopy_test::SyncAction;
-using canopy_test::TestCondition;
-
-/// Ticks its only child twice per tick without resetting it in between, so the
-/// second tick reaches a child whose status is still SUCCESS/FAILURE.
-class TickTwice : public BT::ControlNode {
- public:
-  TickTwice(const std::string& name, const BT::NodeConfig& config)
-      : BT::ControlNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-
- private:
-  NodeStatus tick() override {
-    setStatus(NodeStatus::RUNNING);
-    children_nodes_[0]->executeTick();
-    const NodeStatus second = children_nodes_[0]->executeTick();
-    resetChildren();
-    return second;
-  }
-};
-
-class PrePost : public ::testing::Test {
- protected:
-  PrePost() {
-    canopy_test::registerTestNodes(factory_);
-    factory_.registerNodeType<TickTwice>("TickTwice");
-  }
-
-  BT::Tree build(const std::string& body, const std::string& extra = {}) {
-    return factory_.createTreeFromText(mainTree(body, extra), bb_);
-  }
-  bool has(const std::string& key) const { return bb_->getEntry(key) != nullptr; }
-  std::string log() const { return bb_->get<std::string>("log"); }
-
-  /// The what() of the NodeExecutionError thrown by tree.tickOnce(), or a failure note.
-  static std::string tickError(BT::Tree& tree) {
-    try {
-      tree.tickOnce();
-    } catch (const BT::NodeExecutionError& err) {
-      return err.what();
-    } catch (const std::exception& err) {
-      return std::string("not a NodeExecutionError (") + BT::demangle(typeid(err)) +
-             "): " + err.what();
-    }
-    return "no exception";
-  }
-
-  BT::BehaviorTreeFactory factory_;
-  BT::Blackboard::Ptr bb_ = BT::Blackboard::create();
-};
-
-std::string notAllowedVar(const std::string& key) {
-  return "The blackboard entry [" + key +
-         "] doesn't exist, yet.\nIf you want to create a new one, use the operator [:=] "
-         "instead of [=]";
-}
 
 // ---------------------------------------------------------------------------
 // §1: names and storage of the attributes.
@@ -346,214 +291,6 @@ TEST_F(PrePost, SkipsWholeBranch_WhenSkipIfIsOnControlNode) {
 }
 
 // ---------------------------------------------------------------------------
-// §2 and §3: interaction with the injected callbacks.
-
-TEST_F(PrePost, SkipsPreTickAndMonitor_WhenPreConditionDecides) {
-  bb_->set<bool>("skip", true);
-  auto tree = build("<SyncAction name=\"a\" _skipIf=\"skip\"/>");
-  auto* a = findNode<SyncAction>(tree, "a");
-  int pre_calls = 0;
-  int monitor_calls = 0;
-  a->setPreTickFunction([&](BT::TreeNode&) {
-    ++pre_calls;
-    return NodeStatus::IDLE;
-  });
-  a->setTickMonitorCallback(
-      [&](BT::TreeNode&, NodeStatus, std::chrono::microseconds) { ++monitor_calls; });
-  // tick 1: a -> SKIPPED (pre-tick hook and monitor not called)
-  // tick 2: a -> SUCCESS (hook called, no substitution; tick() and monitor run)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SKIPPED);
-  EXPECT_EQ(pre_calls, 0);
-  EXPECT_EQ(monitor_calls, 0);
-  bb_->set<bool>("skip", false);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(pre_calls, 1);
-  EXPECT_EQ(monitor_calls, 1);
-  EXPECT_EQ(a->ticks, 1);
-}
-
-TEST_F(PrePost, RunsPostConditionsForOriginalStatus_WhenPostTickHookReplacesIt) {
-  bb_->set<std::string>("log", "");
-  auto tree = build("<SyncAction name=\"a\" _onSuccess=\"log := log .. 'S'\" "
-                    "_onFailure=\"log := log .. 'F'\"/>");
-  auto* a = findNode<SyncAction>(tree, "a");
-  a->setPostTickFunction([](BT::TreeNode&, NodeStatus) { return NodeStatus::FAILURE; });
-  // tick 1: a -> FAILURE (tick() gave SUCCESS, _onSuccess ran, hook replaced the result)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-  EXPECT_EQ(log(), "S");
-}
-
-TEST_F(PrePost, RunsPostConditionsBeforeTransitionIsPublished_WhenNodeCompletes) {
-  bb_->set<std::string>("log", "");
-  auto tree = build("<SyncAction name=\"a\" _onSuccess=\"log := log .. 'S'\"/>");
-  auto* a = findNode<SyncAction>(tree, "a");
-  std::vector<std::string> seen;
-  auto sub = a->subscribeToStatusChange(
-      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
-        if (status == NodeStatus::SUCCESS) {
-          seen.push_back(bb_->get<std::string>("log"));
-        }
-      });
-  // tick 1: a -> SUCCESS (_onSuccess runs before the IDLE->SUCCESS notification)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(seen, std::vector<std::string>{"S"});
-}
-
-// ---------------------------------------------------------------------------
-// §4.1: post-conditions after a completed tick.
-
-TEST_F(PrePost, RunsOnSuccessThenPost_WhenAsyncNodeSucceeds) {
-  bb_->set<std::string>("log", "");
-  auto tree = build("<AsyncAction name=\"a\" _onSuccess=\"log := log .. 'S'\" "
-                    "_onFailure=\"log := log .. 'F'\" _post=\"log := log .. 'P'\"/>");
-  auto* a = findNode<AsyncAction>(tree, "a");
-  // tick 1: a -> RUNNING (no post-condition runs)
-  // tick 2: a -> SUCCESS (_onSuccess, then _post)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(log(), "");
-  a->result = NodeStatus::SUCCESS;
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(log(), "SP");
-}
-
-TEST_F(PrePost, RunsOnFailureThenPost_WhenNodeFails) {
-  bb_->set<std::string>("log", "");
-  auto tree = build("<SyncAction name=\"a\" _post=\"log := log .. 'P'\" "
-                    "_onSuccess=\"log := log .. 'S'\" _onFailure=\"log := log .. 'F'\"/>");
-  findNode<SyncAction>(tree, "a")->result = NodeStatus::FAILURE;
-  // tick 1: a -> FAILURE (_onFailure, then _post)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-  EXPECT_EQ(log(), "FP");
-}
-
-TEST_F(PrePost, ProducesSPsfp_WhenRunningSpecExample) {
-  auto tree = build(
-      "<Sequence>\n"
-      "  <Script code=\"log:=''\"/>\n"
-      "  <SyncAction name=\"A\" _onSuccess=\"log := log .. 'S'\" _post=\"log := log .. 'P'\" "
-      "_onFailure=\"log := log .. 'F'\"/>\n"
-      "  <SyncAction name=\"B\" _successIf=\"true\" _onSuccess=\"log := log .. 's'\"/>\n"
-      "  <ForceSuccess>\n"
-      "    <SyncAction name=\"C\" _onFailure=\"log := log .. 'f'\" _post=\"log := log .. 'p'\"/>\n"
-      "  </ForceSuccess>\n"
-      "  <SyncAction name=\"D\" _skipIf=\"true\" _post=\"log := log .. 'X'\"/>\n"
-      "</Sequence>");
-  findNode<SyncAction>(tree, "C")->result = NodeStatus::FAILURE;
-  // tick 1: Sequence -> SUCCESS; Script -> SUCCESS; A -> SUCCESS ("SP");
-  //         B -> SUCCESS by _successIf ("s"); ForceSuccess -> SUCCESS, C -> FAILURE ("fp");
-  //         D -> SKIPPED (nothing)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(log(), "SPsfp");
-  EXPECT_EQ(findNode<SyncAction>(tree, "B")->ticks, 0);
-  EXPECT_EQ(findNode<SyncAction>(tree, "D")->ticks, 0);
-}
-
-TEST_F(PrePost, RunsPostConditions_WhenPreConditionDecidesSuccessOrFailure) {
-  bb_->set<std::string>("log", "");
-  auto tree = build(
-      "<Sequence>\n"
-      "  <SyncAction name=\"a\" _successIf=\"true\" _onSuccess=\"log := log .. 'S'\" "
-      "_onFailure=\"log := log .. 'F'\" _post=\"log := log .. 'P'\"/>\n"
-      "  <ForceSuccess>\n"
-      "    <SyncAction name=\"b\" _failureIf=\"true\" _onSuccess=\"log := log .. 's'\" "
-      "_onFailure=\"log := log .. 'f'\" _post=\"log := log .. 'p'\"/>\n"
-      "  </ForceSuccess>\n"
-      "  <SyncAction name=\"c\" _skipIf=\"true\" _post=\"log := log .. 'X'\"/>\n"
-      "  <SyncAction name=\"d\" _while=\"false\" _post=\"log := log .. 'Y'\"/>\n"
-      "</Sequence>");
-  // tick 1: Sequence -> SUCCESS; a -> SUCCESS ("SP"); ForceSuccess -> SUCCESS, b -> FAILURE
-  //         ("fp"); c -> SKIPPED (nothing); d -> SKIPPED (nothing)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(log(), "SPfp");
-}
-
-// ---------------------------------------------------------------------------
-// §4.2: _onHalted.
-
-TEST_F(PrePost, RunsOnHaltedButNotPost_WhenParentHaltsRunningChild) {
-  auto tree = build("<ReactiveSequence>\n"
-                    "  <TestCondition name=\"c\"/>\n"
-                    "  <AsyncAction name=\"a\" _onHalted=\"h := 1\" _post=\"p := 1\" "
-                    "_onFailure=\"f := 1\"/>\n"
-                    "</ReactiveSequence>");
-  auto* c = findNode<TestCondition>(tree, "c");
-  auto* a = findNode<AsyncAction>(tree, "a");
-  // tick 1: ReactiveSequence -> RUNNING; c -> SUCCESS; a -> RUNNING
-  // tick 2: ReactiveSequence -> FAILURE; c -> FAILURE; a halted (_onHalted only)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_FALSE(has("h"));
-  c->result = NodeStatus::FAILURE;
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-  EXPECT_EQ(a->halts, 1);
-  EXPECT_EQ(a->status(), NodeStatus::IDLE);
-  EXPECT_TRUE(has("h"));
-  EXPECT_FALSE(has("p"));
-  EXPECT_FALSE(has("f"));
-}
-
-TEST_F(PrePost, RunsOnHaltedOnlyForRunningNodes_WhenTreeIsHalted) {
-  bb_->set<int>("hs", 0);
-  bb_->set<int>("ha", 0);
-  auto tree = build("<Sequence name=\"seq\" _onHalted=\"hs += 1\">\n"
-                    "  <SyncAction name=\"done\" _onHalted=\"hd := 1\"/>\n"
-                    "  <AsyncAction name=\"a\" _onHalted=\"ha += 1\"/>\n"
-                    "  <SyncAction name=\"idle\" _onHalted=\"hi := 1\"/>\n"
-                    "</Sequence>");
-  auto* a = findNode<AsyncAction>(tree, "a");
-  // tick 1: seq -> RUNNING; done -> SUCCESS; a -> RUNNING; idle not ticked
-  // haltTree: seq and a were RUNNING -> their _onHalted run once each; done, idle untouched
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  tree.haltTree();
-  EXPECT_EQ(bb_->get<int>("hs"), 1) << "the root's _onHalted must run exactly once";
-  EXPECT_EQ(bb_->get<int>("ha"), 1);
-  EXPECT_EQ(a->halts, 1);
-  EXPECT_FALSE(has("hd"));
-  EXPECT_FALSE(has("hi"));
-  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
-  EXPECT_EQ(a->status(), NodeStatus::IDLE);
-}
-
-TEST_F(PrePost, RunsNoOnHalted_WhenHaltingOrDestroyingCompletedTree) {
-  bb_->set<int>("n", 0);
-  {
-    auto tree = build("<Sequence _onHalted=\"n += 100\">\n"
-                      "  <AlwaysSuccess _onHalted=\"n += 10\"/>\n"
-                      "  <AlwaysSuccess _onHalted=\"n += 1\"/>\n"
-                      "</Sequence>");
-    // tick 1: Sequence -> SUCCESS; both AlwaysSuccess -> SUCCESS
-    EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-    tree.haltTree();
-    EXPECT_EQ(bb_->get<int>("n"), 0) << "_onHalted ran for nodes that were not RUNNING";
-  }
-  EXPECT_EQ(bb_->get<int>("n"), 0) << "_onHalted ran while destroying an idle tree";
-}
-
-TEST_F(PrePost, RunsOnHalted_WhenTreeIsDestroyedWhileRunning) {
-  {
-    auto tree = build("<Sequence>\n"
-                      "  <AsyncAction name=\"a\" _onHalted=\"ha := 1\"/>\n"
-                      "  <SyncAction name=\"b\" _onHalted=\"hb := 1\"/>\n"
-                      "</Sequence>");
-    // tick 1: Sequence -> RUNNING; a -> RUNNING; b not ticked
-    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-    EXPECT_FALSE(has("ha"));
-  }
-  EXPECT_TRUE(has("ha"));
-  EXPECT_FALSE(has("hb"));
-}
-
-TEST_F(PrePost, RunsOnHalted_WhenHaltNodeIsCalledDirectly) {
-  auto tree = build("<AsyncAction name=\"a\" _onHalted=\"h := 1\" _post=\"p := 1\"/>");
-  auto* a = findNode<AsyncAction>(tree, "a");
-  // tick 1: a -> RUNNING; then haltNode(): halt() and _onHalted
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  a->haltNode();
-  EXPECT_EQ(a->halts, 1);
-  EXPECT_TRUE(has("h"));
-  EXPECT_FALSE(has("p"));
-}
-
-// ---------------------------------------------------------------------------
 // §5: strict conversion of a pre-condition result to bool.
 
 struct BoolCase {
@@ -589,8 +326,6 @@ TEST_P(PreConditionBool, ConvertsStrictly_WhenSkipIfResultIsCast) {
   EXPECT_EQ(a->ticks, c.expected == NodeStatus::SKIPPED ? 0 : 1);
 }
 
-const char* const kNotBool = "Implicit casting to bool is not allowed";
-
 INSTANTIATE_TEST_SUITE_P(
     Spec11Section5, PreConditionBool,
     ::testing::Values(
@@ -620,57 +355,6 @@ TEST_F(PrePost, ConvertsStrictly_WhenWhileResultIsInteger) {
   auto tree = build("<SyncAction name=\"a\" _while=\"2\"/>");
   // tick 1: a -> throws
   EXPECT_EQ(tickError(tree), std::string("Exception in node 'a' [SyncAction]: ") + kNotBool);
-}
-
-// ---------------------------------------------------------------------------
-// §6: errors from pre/post scripts name the node that owns the attribute (decision 6).
-
-TEST_F(PrePost, NamesOwningNode_WhenPreConditionResultIsNotBool) {
-  auto tree = build("<Sequence>\n"
-                    "  <Script code=\"c := 2\"/>\n"
-                    "  <SyncAction name=\"A\" _skipIf=\"c\"/>\n"
-                    "</Sequence>");
-  // tick 1: Sequence -> throws; Script -> SUCCESS; A -> throws (int64 2 is not a bool)
-  EXPECT_EQ(tickError(tree), std::string("Exception in node 'A' [SyncAction]: ") + kNotBool);
-}
-
-TEST_F(PrePost, NamesOwningNode_WhenPreConditionScriptFails) {
-  auto tree = build("<Sequence>\n  <SyncAction name=\"A\" _skipIf=\"missing\"/>\n</Sequence>");
-  auto* a = findNode<SyncAction>(tree, "A");
-  // tick 1: Sequence -> throws; A -> throws (missing does not exist), tick() not called
-  EXPECT_EQ(tickError(tree),
-            "Exception in node 'A' [SyncAction]: Error in script [missing]\n"
-            "Variable not found: missing");
-  EXPECT_EQ(a->ticks, 0);
-}
-
-TEST_F(PrePost, NamesOwningNode_WhenPostConditionScriptFails) {
-  auto tree = build("<Sequence>\n  <SyncAction name=\"A\" _onSuccess=\"x = 1\"/>\n</Sequence>");
-  auto* a = findNode<SyncAction>(tree, "A");
-  // tick 1: Sequence -> throws; A -> tick() SUCCESS, then _onSuccess throws
-  EXPECT_EQ(tickError(tree),
-            "Exception in node 'A' [SyncAction]: Error in script [x = 1]\n" + notAllowedVar("x"));
-  EXPECT_EQ(a->ticks, 1);
-  EXPECT_EQ(a->status(), NodeStatus::IDLE) << "the status of a failing tick must not be stored";
-}
-
-TEST_F(PrePost, NamesRootNode_WhenRootPreConditionFails) {
-  auto tree = build("<Sequence name=\"top\" _failureIf=\"'a' - 1\">\n"
-                    "  <AlwaysSuccess/>\n</Sequence>");
-  // tick 1: top -> throws (Operation not permitted)
-  EXPECT_EQ(tickError(tree),
-            "Exception in node 'top' [Sequence]: Error in script ['a' - 1]\n"
-            "Operation not permitted");
-}
-
-TEST_F(PrePost, UsesNodePath_WhenFailingNodeIsInsideSubTree) {
-  auto tree = build("<Sequence>\n  <SubTree ID=\"Sub\"/>\n</Sequence>",
-                    "<BehaviorTree ID=\"Sub\">\n  <SyncAction _post=\"y = 2\"/>\n"
-                    "</BehaviorTree>\n");
-  // tick 1: Sequence -> throws; Sub::2 -> throws; SyncAction::3 -> _post throws
-  EXPECT_EQ(tickError(tree),
-            "Exception in node 'Sub::2/SyncAction::3' [SyncAction]: Error in script [y = 2]\n" +
-                notAllowedVar("y"));
 }
 
 // ---------------------------------------------------------------------------
@@ -769,105 +453,6 @@ TEST_F(PrePost, EvaluatesAgain_WhenSkippedNodeIsTickedNextTime) {
   bb_->set<bool>("skip", false);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(a->ticks, 1);
-}
-
-// ---------------------------------------------------------------------------
-// §7-§9: Script, ScriptCondition, Precondition.
-
-TEST_F(PrePost, ScriptReturnsSuccess_WhenScriptValueIsFalse) {
-  auto tree = build("<Script code=\"x := 7; false\"/>");
-  // tick 1: Script -> SUCCESS (value ignored)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(bb_->get<int64_t>("x"), 7);
-}
-
-TEST_F(PrePost, ScriptReparses_WhenCodeFromBlackboardChanges) {
-  bb_->set<std::string>("code", "v := 1");
-  auto tree = build("<Script code=\"{code}\"/>");
-  // tick 1: Script -> SUCCESS (v := 1)
-  // tick 2: Script -> SUCCESS (new text: v = 2)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(bb_->get<int64_t>("v"), 1);
-  bb_->set<std::string>("code", "v = 2");
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(bb_->get<int64_t>("v"), 2);
-}
-
-TEST_F(PrePost, ScriptConditionFollowsResult_WhenResultIsBoolLike) {
-  bb_->set<int>("n", 3);
-  auto tree = build("<ScriptCondition code=\"n &gt; 2\"/>");
-  // tick 1: ScriptCondition -> SUCCESS (n = 3)
-  // tick 2: ScriptCondition -> FAILURE (n = 1)
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  bb_->set<int>("n", 1);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-}
-
-TEST_F(PrePost, PreconditionTicksChild_WhenConditionIsTrue) {
-  bb_->set<bool>("go", true);
-  auto tree = build("<Precondition if=\"go\">\n  <SyncAction name=\"a\"/>\n</Precondition>");
-  auto* a = findNode<SyncAction>(tree, "a");
-  // tick 1: Precondition -> SUCCESS; a -> SUCCESS
-  // tick 2: Precondition -> FAILURE (go false, default else); a not ticked
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(a->ticks, 1);
-  bb_->set<bool>("go", false);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-  EXPECT_EQ(a->ticks, 1);
-}
-
-TEST_F(PrePost, PreconditionReturnsElse_WhenConditionIsFalse) {
-  auto tree = build("<Sequence>\n"
-                    "  <Precondition name=\"p1\" if=\"false\" else=\"SUCCESS\">\n"
-                    "    <SyncAction name=\"a\"/>\n  </Precondition>\n"
-                    "  <Precondition name=\"p2\" if=\"false\" else=\"SKIPPED\">\n"
-                    "    <SyncAction name=\"b\"/>\n  </Precondition>\n"
-                    "</Sequence>");
-  // tick 1: Sequence -> SUCCESS; p1 -> SUCCESS (else); p2 -> SKIPPED (else); a, b not ticked
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(findNode<SyncAction>(tree, "a")->ticks, 0);
-  EXPECT_EQ(findNode<SyncAction>(tree, "b")->ticks, 0);
-}
-
-TEST_F(PrePost, PreconditionEvaluatesOnce_WhileChildIsRunning) {
-  bb_->set<bool>("go", true);
-  auto tree = build("<Precondition if=\"go\">\n  <AsyncAction name=\"a\"/>\n</Precondition>");
-  auto* a = findNode<AsyncAction>(tree, "a");
-  // tick 1: Precondition -> RUNNING; a -> RUNNING (started)
-  // tick 2: Precondition -> RUNNING (go false, not re-evaluated); a -> RUNNING
-  // tick 3: Precondition -> SUCCESS; a -> SUCCESS
-  // tick 4: Precondition -> FAILURE (evaluated again: go false); a not ticked
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  bb_->set<bool>("go", false);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(a->runnings, 1);
-  a->result = NodeStatus::SUCCESS;
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
-  EXPECT_EQ(a->starts, 1);
-  EXPECT_EQ(a->runnings, 2);
-}
-
-TEST_F(PrePost, PreconditionWaits_WhenElseIsRunning) {
-  bb_->set<bool>("go", false);
-  auto tree = build("<Precondition if=\"go\" else=\"RUNNING\">\n"
-                    "  <SyncAction name=\"a\"/>\n</Precondition>");
-  auto* a = findNode<SyncAction>(tree, "a");
-  // tick 1: Precondition -> RUNNING (go false); a not ticked
-  // tick 2: Precondition -> RUNNING (re-evaluated, still false)
-  // tick 3: Precondition -> SUCCESS (go true); a -> SUCCESS
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(a->ticks, 0);
-  bb_->set<bool>("go", true);
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
-  EXPECT_EQ(a->ticks, 1);
-}
-
-TEST_F(PrePost, PreconditionThrows_WhenConditionIsIntegerTwo) {
-  auto tree = build("<Precondition name=\"p\" if=\"2\">\n  <SyncAction/>\n</Precondition>");
-  // tick 1: p -> throws
-  EXPECT_EQ(tickError(tree), std::string("Exception in node 'p' [Precondition]: ") + kNotBool);
 }
 
 }  // namespace

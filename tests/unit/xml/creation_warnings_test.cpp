@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Creation warnings of XML documents (problems 4.x reports only at tick time)
+// and strict validation (spec 05).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+#include "xml_errors_fixture.h"
+
+namespace {
+
+using canopy_test::has;
+using canopy_test::mainTree;
+using canopy_test::messageOf;
+using canopy_test::NeedsInput;
+using canopy_test::startsWith;
+using canopy_test::XmlErrors;
+
+// In mainTree(body) the body starts on line 3.
+
+//---------------------------------------------------------------- warnings and strict
+//mode
+
+struct WarningCase {
+  const char* label;
+  std::string body;
+  int line;
+};
+
+class XmlCreationWarnings : public XmlErrors,
+                            public ::testing::WithParamInterface<WarningCase> {};
+
+TEST_P(XmlCreationWarnings, RecordsLocatedWarning_WhenNotStrict) {
+  const WarningCase& c = GetParam();
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree = factory.createTreeFromText(mainTree(c.body)));
+  const auto& warnings = factory.creationWarnings();
+  ASSERT_FALSE(warnings.empty()) << c.label;
+  EXPECT_TRUE(
+      startsWith(warnings.front().message, "(xml text):" + std::to_string(c.line) + ":"))
+      << c.label;
+  EXPECT_TRUE(has(warnings.front().message, "in tree 'Main'")) << c.label;
+  EXPECT_TRUE(has(warnings.front().message, "node '")) << c.label;
+}
+
+TEST_P(XmlCreationWarnings, ThrowsRuntimeError_WhenStrict) {
+  const WarningCase& c = GetParam();
+  factory.setStrictValidation(true);
+  EXPECT_TRUE(factory.strictValidation());
+  const std::string msg = messageOf<BT::RuntimeError>(create(mainTree(c.body)));
+  EXPECT_TRUE(startsWith(msg, "(xml text):" + std::to_string(c.line) + ":")) << c.label;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, XmlCreationWarnings,
+    ::testing::Values(
+        WarningCase{"RepeatWithoutNumCycles",
+                    "<Sequence>\n<Repeat>\n<AlwaysSuccess/>\n</Repeat>\n</Sequence>", 4},
+        WarningCase{"ParallelSuccessCountAboveChildren",
+                    "<Parallel success_count=\"5\">\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n"
+                    "<AlwaysSuccess/>\n</Parallel>",
+                    3},
+        WarningCase{"ParallelFailureCountAboveChildren",
+                    "<Parallel failure_count=\"4\">\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n"
+                    "</Parallel>",
+                    3},
+        WarningCase{
+            "IfThenElseWithOneChild",
+            "<Sequence>\n<IfThenElse>\n<AlwaysSuccess/>\n</IfThenElse>\n</Sequence>", 4},
+        WarningCase{"IfThenElseWithFourChildren",
+                    "<IfThenElse>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n"
+                    "<AlwaysSuccess/>\n</IfThenElse>",
+                    3},
+        WarningCase{
+            "Switch2WithTwoChildren",
+            "<Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\">\n<AlwaysSuccess/>\n"
+            "<AlwaysSuccess/>\n</Switch2>",
+            3}),
+    [](const ::testing::TestParamInfo<WarningCase>& info) { return info.param.label; });
+
+TEST_F(XmlErrors, RecordsRepeatWarningText_AndThrowsWhenTicked) {
+  auto tree =
+      factory.createTreeFromText(mainTree("<Repeat>\n<AlwaysSuccess/>\n</Repeat>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings()[0].message, "num_cycles"));
+  EXPECT_THROW(tree.tickWhileRunning(), BT::RuntimeError);
+}
+
+TEST_F(XmlErrors, RecordsNoWarning_WhenTreeIsConsistent) {
+  auto tree = factory.createTreeFromText(mainTree(
+      "<Sequence>\n<Repeat num_cycles=\"2\"><AlwaysSuccess/></Repeat>\n"
+      "<Parallel success_count=\"-1\"><AlwaysSuccess/><AlwaysSuccess/></Parallel>\n"
+      "<IfThenElse><AlwaysSuccess/><AlwaysSuccess/></IfThenElse>\n"
+      "<Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\"><AlwaysSuccess/><AlwaysSuccess/>"
+      "<AlwaysSuccess/></Switch2>\n</Sequence>"));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
+TEST_F(XmlErrors, ClearsWarnings_OnNextCreateTree) {
+  (void)factory.createTreeFromText(mainTree("<Repeat>\n<AlwaysSuccess/>\n</Repeat>"));
+  ASSERT_FALSE(factory.creationWarnings().empty());
+  (void)factory.createTreeFromText(mainTree("<AlwaysSuccess/>"));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+}
+
+TEST_F(XmlErrors, NeitherErrorNorWarning_WhenUserInputLeftOut) {
+  factory.setStrictValidation(true);
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree =
+                      factory.createTreeFromText(mainTree("<NeedsInput name=\"n\"/>")));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+  auto* node = canopy_test::findNode<NeedsInput>(tree, "n");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+  EXPECT_TRUE(has(node->error, "nor the manifest or the XML contain the key: [needed]"));
+}
+
+TEST_F(XmlErrors, NeitherErrorNorWarning_WhenInputPointsToUnwrittenEntry) {
+  factory.setStrictValidation(true);
+  BT::Tree tree;
+  ASSERT_NO_THROW(tree = factory.createTreeFromText(
+                      mainTree("<NeedsInput name=\"n\" needed=\"{nobody}\"/>")));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+  auto* node = canopy_test::findNode<NeedsInput>(tree, "n");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);
+  EXPECT_TRUE(has(node->error, "[nobody]"));
+}
+
+TEST_F(XmlErrors, CreatesTree_WhenWhileDoElseHasWrongChildCount) {
+  EXPECT_NO_THROW((void)factory.createTreeFromText(
+      mainTree("<WhileDoElse>\n<AlwaysSuccess/>\n</WhileDoElse>")));
+  EXPECT_NO_THROW((void)factory.createTreeFromText(mainTree(
+      "<WhileDoElse>\n<AlwaysSuccess/><AlwaysSuccess/><AlwaysSuccess/><AlwaysSuccess/>\n"
+      "</WhileDoElse>")));
+}
+
+TEST_F(XmlErrors, NeitherErrorNorWarning_WhenScriptUsesUnknownName) {
+  factory.setStrictValidation(true);
+  EXPECT_NO_THROW((void)factory.createTreeFromText(
+      mainTree("<Script code=\"x := unknown_name + 1\"/>")));
+  EXPECT_TRUE(factory.creationWarnings().empty());
+}
+
+}  // namespace

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Creation-time errors of XML documents with subtrees and includes (spec 05):
+// unknown or recursive subtrees, duplicated IDs and names, include cycles,
+// missing files, the file and line of errors inside files, and SubTree models.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+#include "xml_errors_fixture.h"
+
+namespace {
+
+using canopy_test::has;
+using canopy_test::mainTree;
+using canopy_test::messageOf;
+using canopy_test::startsWith;
+using canopy_test::XmlErrors;
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::path(::testing::TempDir()) /
+            ("canopy_errors_" + std::string(info->test_suite_name()) + "_" +
+             info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path write(const std::string& relative, const std::string& text) const {
+    fs::path file = path_ / relative;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+    return file;
+  }
+
+ private:
+  fs::path path_;
+};
+
+// In mainTree(body) the body starts on line 3.
+
+//---------------------------------------------------------------- subtrees
+
+TEST_F(XmlErrors, ThrowsStdRuntimeError_WhenSubTreeIdUnknown) {
+  const std::string msg = messageOf<std::runtime_error>(
+      create(mainTree("<Sequence>\n<SubTree ID=\"Missing\"/>\n</Sequence>")));
+  EXPECT_TRUE(has(msg, "Can't find a tree with name: Missing"));
+  EXPECT_TRUE(has(msg, "node 'Missing::2'"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):4:"));
+  EXPECT_TRUE(has(msg, "in tree 'Main'"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenSubTreeIncludesItselfDirectly) {
+  const std::string msg = messageOf<BT::RuntimeError>(
+      create(mainTree("<Sequence>\n<SubTree ID=\"Main\"/>\n</Sequence>")));
+  EXPECT_TRUE(has(msg,
+                  "Recursive behavior tree cycle detected: tree 'Main' references itself "
+                  "(directly or indirectly)"));
+  EXPECT_TRUE(has(msg, "node 'Main::2'"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):4:"));
+  EXPECT_TRUE(has(msg, "in tree 'Main'"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenSubTreesFormCycle) {
+  const std::string msg = messageOf<BT::RuntimeError>(create(
+      mainTree("<SubTree ID=\"A\"/>",
+               "<BehaviorTree ID=\"A\">\n<SubTree ID=\"B\"/>\n</BehaviorTree>\n"
+               "<BehaviorTree ID=\"B\">\n<SubTree ID=\"A\"/>\n</BehaviorTree>\n")));
+  EXPECT_TRUE(
+      has(msg, "Recursive behavior tree cycle detected: tree 'A' references itself"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):9:"));
+  EXPECT_TRUE(has(msg, "in tree 'B'"));
+}
+
+TEST_F(XmlErrors, AcceptsTreesSharingIdPrefix) {
+  auto tree = factory.createTreeFromText(
+      mainTree("<SubTree ID=\"Main2\"/>",
+               "<BehaviorTree ID=\"Main2\"><SubTree ID=\"Main22\"/></BehaviorTree>\n"
+               "<BehaviorTree ID=\"Main22\"><AlwaysSuccess/></BehaviorTree>\n"));
+  EXPECT_EQ(tree.subtrees.size(), 3u);
+}
+
+TEST_F(XmlErrors, AcceptsSameSubtreeTwiceInSequence) {
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><SubTree ID=\"S\"/><SubTree ID=\"S\"/></Sequence>",
+               "<BehaviorTree ID=\"S\"><AlwaysSuccess/></BehaviorTree>\n"));
+  EXPECT_EQ(tree.subtrees.size(), 3u);
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenTwoSubTreesShareName) {
+  const std::string msg = messageOf<BT::RuntimeError>(
+      create(mainTree("<Sequence>\n<SubTree ID=\"S\" name=\"same\"/>\n<SubTree ID=\"S\" "
+                      "name=\"same\"/>\n</Sequence>",
+                      "<BehaviorTree ID=\"S\"><AlwaysSuccess/></BehaviorTree>\n")));
+  EXPECT_TRUE(has(msg, "Duplicate SubTree path detected: 'same'"));
+  EXPECT_TRUE(has(msg, "node 'same'"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):5:"));
+  EXPECT_TRUE(has(msg, "in tree 'Main'"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenTwoTreesShareIdInOneDocument) {
+  const std::string msg = messageOf<BT::RuntimeError>(
+      create("<root BTCPP_format=\"4\" main_tree_to_execute=\"Dup\">\n"
+             "<BehaviorTree ID=\"Dup\"><AlwaysSuccess/></BehaviorTree>\n"
+             "<BehaviorTree ID=\"Dup\"><AlwaysFailure/></BehaviorTree>\n</root>\n"));
+  EXPECT_TRUE(has(msg, "Dup"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):3:"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeRedefinesTreeOfIncludingDocument) {
+  TempDir dir;
+  dir.write("inc.xml",
+            "<root BTCPP_format=\"4\">\n<BehaviorTree "
+            "ID=\"Dup\"><AlwaysFailure/></BehaviorTree>\n"
+            "</root>\n");
+  auto main_file =
+      dir.write("main.xml",
+                "<root BTCPP_format=\"4\" main_tree_to_execute=\"Dup\">\n<include "
+                "path=\"inc.xml\"/>\n"
+                "<BehaviorTree ID=\"Dup\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "Dup"));
+  EXPECT_TRUE(has(msg, ".xml:"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeCycle) {
+  TempDir dir;
+  dir.write("b.xml",
+            "<root BTCPP_format=\"4\">\n<include path=\"a.xml\"/>\n"
+            "<BehaviorTree ID=\"B\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+  const fs::path a = dir.write("a.xml",
+                               "<root BTCPP_format=\"4\">\n<include path=\"b.xml\"/>\n"
+                               "<BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>\n"
+                               "</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(a); });
+  EXPECT_TRUE(has(msg, ".xml:2:"));
+  EXPECT_TRUE(has(msg, "a.xml"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenFileIncludesItself) {
+  TempDir dir;
+  const fs::path self =
+      dir.write("self.xml",
+                "<root BTCPP_format=\"4\">\n<include path=\"self.xml\"/>\n"
+                "<BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(self); });
+  EXPECT_TRUE(has(msg, "self.xml:2:"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludedFileMissing) {
+  TempDir dir;
+  const fs::path main_file =
+      dir.write("main.xml",
+                "<root BTCPP_format=\"4\">\n<include path=\"nowhere/missing.xml\"/>\n"
+                "<BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+  const std::string msg = messageOf<BT::RuntimeError>(
+      [&] { factory.registerBehaviorTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "missing.xml"));
+  EXPECT_TRUE(startsWith(msg, main_file.string() + ":2:"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenFileMissing) {
+  EXPECT_THROW(factory.registerBehaviorTreeFromFile("/definitely/not/here.xml"),
+               BT::RuntimeError);
+}
+
+TEST_F(XmlErrors, NamesFileAndLine_WhenErrorInFile) {
+  TempDir dir;
+  const fs::path file =
+      dir.write("tree.xml", mainTree("<Sequence>\n<Bogus/>\n</Sequence>"));
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(file); });
+  EXPECT_TRUE(startsWith(msg, file.string() + ":4:"));
+  EXPECT_TRUE(has(msg, "Node not recognized: Bogus"));
+  EXPECT_TRUE(has(msg, "in tree 'Main'"));
+}
+
+TEST_F(XmlErrors, NamesIncludedFile_WhenErrorInsideInclude) {
+  TempDir dir;
+  const fs::path inc =
+      dir.write("inc.xml",
+                "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Inc\">\n<Inverter/>\n"
+                "</BehaviorTree>\n</root>\n");
+  const fs::path main_file = dir.write(
+      "main.xml",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "<include path=\"inc.xml\"/>\n"
+      "<BehaviorTree ID=\"Main\"><SubTree ID=\"Inc\"/></BehaviorTree>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "inc.xml:3:"));
+  EXPECT_TRUE(has(msg, "The node 'Inverter' must have exactly 1 child"));
+  EXPECT_TRUE(has(msg, "in tree 'Inc'"));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenModelPortMandatoryAndNotRemapped) {
+  const std::string msg = messageOf<BT::RuntimeError>(create(
+      mainTree("<Sequence>\n<SubTree ID=\"Sub\"/>\n</Sequence>",
+               "<BehaviorTree ID=\"Sub\"><AlwaysSuccess/></BehaviorTree>\n"
+               "<TreeNodesModel><SubTree ID=\"Sub\"><input_port name=\"goal\"/></SubTree>"
+               "</TreeNodesModel>\n")));
+  EXPECT_TRUE(
+      has(msg,
+          "In the <TreeNodesModel> the <Subtree ID=\"Sub\"> is defining a mandatory port "
+          "called [goal], but you are not remapping it"));
+  EXPECT_TRUE(has(msg, "node 'Sub::2'"));
+  EXPECT_TRUE(startsWith(msg, "(xml text):4:"));
+  EXPECT_TRUE(has(msg, "in tree 'Main'"));
+}
+
+TEST_F(XmlErrors, AcceptsUnremappedModelPort_WhenAutoremapOrRemapped) {
+  const std::string extra =
+      "<BehaviorTree ID=\"Sub\"><AlwaysSuccess/></BehaviorTree>\n"
+      "<TreeNodesModel><SubTree ID=\"Sub\"><input_port name=\"goal\"/></SubTree>"
+      "</TreeNodesModel>\n";
+  EXPECT_NO_THROW((void)factory.createTreeFromText(
+      mainTree("<SubTree ID=\"Sub\" _autoremap=\"true\"/>", extra)));
+  EXPECT_NO_THROW((void)factory.createTreeFromText(
+      mainTree("<SubTree ID=\"Sub\" goal=\"{g}\"/>", extra)));
+}
+
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenSubTreeModelHasNoIdOrPortName) {
+  const std::string no_id = messageOf<BT::RuntimeError>(create(
+      mainTree("<AlwaysSuccess/>", "<TreeNodesModel>\n<SubTree/>\n</TreeNodesModel>\n")));
+  EXPECT_TRUE(
+      has(no_id, "Missing attribute 'ID' in SubTree element within TreeNodesModel"));
+  const std::string no_name = messageOf<BT::RuntimeError>(
+      create(mainTree("<AlwaysSuccess/>",
+                      "<TreeNodesModel>\n<SubTree "
+                      "ID=\"S\"><input_port/></SubTree>\n</TreeNodesModel>\n")));
+  EXPECT_TRUE(has(no_name, "Missing attribute [name] in port (SubTree model)"));
+}
+
+}  // namespace
