@@ -17,6 +17,7 @@ include(CMakePackageConfigHelpers)
 find_package(EXPAT REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS context)
 find_package(Threads REQUIRED)
 
 # Warnings and sanitizers apply to our own targets only (no global flags).
@@ -61,6 +62,7 @@ set(BTCPP_SOURCES
   src/node/action_node.cpp
   src/node/condition_node.cpp
   src/node/control_node.cpp
+  src/node/coro_action.cpp
   src/node/decorator_node.cpp
   src/node/execute_tick.cpp
   src/node/node_scripts.cpp
@@ -140,7 +142,7 @@ target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
 target_compile_options(behaviortree_cpp PRIVATE -fno-semantic-interposition)
 target_link_libraries(behaviortree_cpp
   PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
+  PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 nlohmann_json::nlohmann_json Boost::context
           $<BUILD_INTERFACE:btcpp_build_flags>)
 
 if(BTCPP_BUILD_TESTS OR BTCPP_BUILD_EXAMPLES)

@@ -25,7 +25,13 @@ btcpp_unit_test(unit_script
   unit/script/conformance_test.cpp
   unit/script/script_errors_test.cpp)
 
+btcpp_unit_test(unit_async
+  unit/async/concurrency_test.cpp
+  unit/async/threaded_action_test.cpp
+  unit/async/wake_up_test.cpp)
+
 btcpp_unit_test(unit_node
+  unit/node/coro_action_test.cpp
   unit/node/tree_node_test.cpp
   unit/node/ports_test.cpp
   unit/node/pre_conditions_test.cpp

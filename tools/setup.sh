@@ -11,6 +11,7 @@ packages=(
   libexpat1-dev              # XML parsing (no nesting cap, line numbers)
   libtinyxml2-dev            # XML writing (the printer format of spec 14)
   nlohmann-json3-dev         # "json:" values, JSON export
+  libboost-context-dev       # CoroActionNode (stackful coroutines)
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev           # bench/ (not part of the default test run)
   clang libclang-rt-14-dev   # libFuzzer targets and sanitizer runtimes

@@ -95,6 +95,8 @@ class ThreadedAction : public ActionNodeBase {
 
  private:
   void joinWorker();
+  void startWorker();
+  NodeStatus publish(NodeStatus result);
 
   std::atomic_bool halt_requested_{false};
   std::thread worker_;
@@ -104,5 +106,32 @@ class ThreadedAction : public ActionNodeBase {
 };
 
 using AsyncActionNode = ThreadedAction;
+
+/// An action written as a coroutine: its tick() calls
+/// setStatusRunningAndYield() to give control back to the tree (the node is
+/// RUNNING), and continues from there on the next tick. Runs on the tick
+/// thread, on its own stack (Boost.Context). Halting it unwinds that stack
+/// (destructors of its locals run) and releases it.
+class CoroActionNode : public ActionNodeBase {
+ public:
+  CoroActionNode(const std::string& name, const NodeConfig& config);
+  ~CoroActionNode() override;
+
+  /// Sets RUNNING and suspends tick() until the next tick of this node.
+  /// REQUIRES: called from inside tick().
+  void setStatusRunningAndYield();
+
+  /// Resumes (or starts) the coroutine; an exception thrown inside it is
+  /// re-thrown here, wrapped with this node's path.
+  NodeStatus executeTick() override final;
+
+  /// Unwinds the suspended coroutine and resets the status. Overrides must
+  /// call CoroActionNode::halt().
+  void halt() override;
+
+ private:
+  struct Pimpl;
+  std::unique_ptr<Pimpl> _p;
+};
 
 }  // namespace BT

@@ -95,7 +95,13 @@ class Tree {
   void initialize();
 
   /// Halts every RUNNING node (the root first) and leaves the tree IDLE.
+  /// Call it from the thread that ticks the tree.
   void haltTree();
+
+  /// Canopy extension: asks, from any thread, for the tree to be halted. The
+  /// thread that ticks the tree does it (wakes up from a sleep at once) before
+  /// its next root tick; that tick function returns IDLE. Thread-safe.
+  void requestHalt();
 
   /// First node of the first subtree, or nullptr for an empty tree.
   [[nodiscard]] TreeNode* rootNode() const;

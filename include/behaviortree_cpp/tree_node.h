@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
@@ -84,6 +85,7 @@ namespace detail {
 class TreeContext;
 struct NodeHooks;
 struct NodeScripts;
+struct TickCallbacks;
 
 /// A port of one node instance, resolved when the tree is built: a literal
 /// converted at most once per requested type, or a direct reference to the
@@ -286,6 +288,8 @@ class TreeNode {
   friend class DecoratorNode;
   friend class ControlNode;
   friend class SyncActionNode;
+  friend class CoroActionNode;
+  friend class ThreadedAction;
   friend class Tree;
 
   NodeConfig& config() { return config_; }
@@ -339,6 +343,15 @@ class TreeNode {
   NodeStatus tickAndStore(uint8_t flags);
   NodeStatus tickWithHooks();
   NodeStatus tickAndWrap();
+  // The two halves of tickWithHooks(), also used by ThreadedAction around
+  // its worker: pre-conditions and the pre-tick hook (a decided result, or
+  // none), then post-conditions and the post-tick hook.
+  std::shared_ptr<const detail::TickCallbacks> currentCallbacks() const;
+  std::optional<NodeStatus> checkBeforeTick(const detail::TickCallbacks* callbacks);
+  NodeStatus finishAfterTick(const detail::TickCallbacks* callbacks, NodeStatus result);
+  bool hasTickExtras() const noexcept {
+    return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) != 0;
+  }
   const detail::PortSlot* findSlot(StringView key) const noexcept {
     // Port names are short: a size check and a byte loop beat a memcmp call.
     for (const auto& slot : port_slots_) {

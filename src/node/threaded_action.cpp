@@ -28,31 +28,31 @@ void ThreadedAction::joinWorker() {
 }
 
 NodeStatus ThreadedAction::executeTick() {
+  // Pre/post conditions and tick hooks apply around the worker: checked on
+  // the tick thread before it starts (and `_while` while it runs), and when
+  // its result is collected (4.x ignored them for this node type).
+  const bool extras = hasTickExtras();
+  const auto callbacks = extras ? currentCallbacks() : nullptr;
   const NodeStatus current = status();
   if (current == NodeStatus::IDLE) {
-    joinWorker();
-    halt_requested_.store(false);
-    worker_result_.store(kWorkerBusy);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      exception_ = nullptr;
-    }
-    setStatus(NodeStatus::RUNNING);
-    worker_ = std::thread([this] {
-      NodeStatus result = NodeStatus::FAILURE;
-      try {
-        result = tick();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        exception_ = std::current_exception();
+    if (extras) {
+      if (auto decided = checkBeforeTick(callbacks.get())) {
+        return publish(finishAfterTick(callbacks.get(), *decided));
       }
-      worker_result_.store(result == kWorkerBusy ? NodeStatus::FAILURE : result);
-      emitWakeUpSignal();
-    });
+    }
+    startWorker();
     return NodeStatus::RUNNING;
   }
   if (current != NodeStatus::RUNNING) {
     return current;  // completed, not yet reset by the parent
+  }
+  if (extras) {
+    if (auto decided = checkBeforeTick(callbacks.get())) {
+      if (status() == NodeStatus::RUNNING) {
+        halt();  // a hook substituted the result: the worker must stop
+      }
+      return publish(finishAfterTick(callbacks.get(), *decided));
+    }
   }
   const NodeStatus result = worker_result_.load();
   if (result == kWorkerBusy) {
@@ -79,12 +79,38 @@ NodeStatus ThreadedAction::executeTick() {
     throw NodeExecutionError({name(), fullPath(), registrationName()},
                              "ThreadedAction::tick() must not return RUNNING");
   }
+  return publish(extras ? finishAfterTick(callbacks.get(), result) : result);
+}
+
+NodeStatus ThreadedAction::publish(NodeStatus result) {
   if (result == NodeStatus::SKIPPED) {
     resetStatus();
-    return result;
+  } else {
+    setStatus(result);
   }
-  setStatus(result);
   return result;
+}
+
+void ThreadedAction::startWorker() {
+  joinWorker();
+  halt_requested_.store(false);
+  worker_result_.store(kWorkerBusy);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    exception_ = nullptr;
+  }
+  setStatus(NodeStatus::RUNNING);
+  worker_ = std::thread([this] {
+    NodeStatus result = NodeStatus::FAILURE;
+    try {
+      result = tick();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      exception_ = std::current_exception();
+    }
+    worker_result_.store(result == kWorkerBusy ? NodeStatus::FAILURE : result);
+    emitWakeUpSignal();
+  });
 }
 
 void ThreadedAction::halt() {

@@ -6,6 +6,7 @@
 // node; nodes used outside a tree get a process-wide standalone context.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 
@@ -43,6 +44,9 @@ class TreeContext {
   /// Stops the timer thread for good (pending timers are dropped). Called by
   /// ~Tree before the nodes are destroyed.
   void stopTimers();
+
+  /// Set by Tree::requestHalt() from any thread, consumed by the tick loop.
+  std::atomic<bool> halt_requested{false};
 
   /// Context of nodes that are not part of a tree.
   static const std::shared_ptr<TreeContext>& standalone();

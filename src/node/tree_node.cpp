@@ -45,29 +45,50 @@ void TreeNode::throwSetIdle() const {
                      "what you are doing (?) use resetStatus() instead.");
 }
 
-NodeStatus TreeNode::tickWithHooks() {
-  std::shared_ptr<const detail::TickCallbacks> callbacks;
-  if (hooks_) {
-    std::lock_guard<std::mutex> lock(hooks_->mutex);
-    callbacks = hooks_->callbacks;
+std::shared_ptr<const detail::TickCallbacks> TreeNode::currentCallbacks() const {
+  if (!hooks_) {
+    return nullptr;
   }
+  std::lock_guard<std::mutex> lock(hooks_->mutex);
+  return hooks_->callbacks;
+}
+
+std::optional<NodeStatus> TreeNode::checkBeforeTick(const detail::TickCallbacks* callbacks) {
   std::optional<NodeStatus> decided;
   if (scripts_) {
     decided = scripts_->checkPreConditions(*this);
   }
-  if (!decided && callbacks && callbacks->pre_tick) {
-    const NodeStatus current = status();
-    if (!isStatusCompleted(current)) {
+  if (!decided && callbacks != nullptr && callbacks->pre_tick) {
+    if (!isStatusCompleted(status())) {
       const NodeStatus substitute = callbacks->pre_tick(*this);
       if (isStatusCompleted(substitute)) {
         decided = substitute;
       }
     }
   }
+  return decided;
+}
+
+NodeStatus TreeNode::finishAfterTick(const detail::TickCallbacks* callbacks, NodeStatus result) {
+  if (scripts_ && isStatusCompleted(result)) {
+    scripts_->runPostConditions(*this, result);
+  }
+  if (callbacks != nullptr && callbacks->post_tick) {
+    const NodeStatus substitute = callbacks->post_tick(*this, result);
+    if (isStatusCompleted(substitute)) {
+      result = substitute;
+    }
+  }
+  return result;
+}
+
+NodeStatus TreeNode::tickWithHooks() {
+  const auto callbacks = currentCallbacks();
+  if (auto decided = checkBeforeTick(callbacks.get())) {
+    return finishAfterTick(callbacks.get(), *decided);
+  }
   NodeStatus result;
-  if (decided) {
-    result = *decided;
-  } else if (callbacks && callbacks->monitor) {
+  if (callbacks && callbacks->monitor) {
     const auto start = std::chrono::steady_clock::now();
     result = tickAndWrap();
     const auto elapsed = std::chrono::duration_cast<std::chrono::microseconds>(
@@ -76,16 +97,7 @@ NodeStatus TreeNode::tickWithHooks() {
   } else {
     result = tickAndWrap();
   }
-  if (scripts_ && isStatusCompleted(result)) {
-    scripts_->runPostConditions(*this, result);
-  }
-  if (callbacks && callbacks->post_tick) {
-    const NodeStatus substitute = callbacks->post_tick(*this, result);
-    if (isStatusCompleted(substitute)) {
-      result = substitute;
-    }
-  }
-  return result;
+  return finishAfterTick(callbacks.get(), result);
 }
 
 void TreeNode::haltNode() {

@@ -121,6 +121,11 @@ NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) 
   NodeStatus status = NodeStatus::IDLE;
   while (status == NodeStatus::IDLE ||
          (opt == WHILE_RUNNING && status == NodeStatus::RUNNING)) {
+    if (context_->halt_requested.load(std::memory_order_acquire) &&
+        context_->halt_requested.exchange(false)) {
+      haltTree();  // asked by another thread; done here, on the tick thread
+      return NodeStatus::IDLE;
+    }
     {
       const detail::TickTimeScope tick_time(context_->clock());
       status = root->executeTick();
@@ -157,6 +162,14 @@ uint16_t Tree::getUID() {
     throw RuntimeError("A tree cannot have more than 65534 nodes (node UIDs are 16 bits)");
   }
   return ++uid_counter_;
+}
+
+void Tree::requestHalt() {
+  if (!context_) {
+    return;  // an empty tree has nothing to halt
+  }
+  context_->halt_requested.store(true, std::memory_order_release);
+  context_->wakeUp()->emitSignal();
 }
 
 void Tree::emitWakeUpSignal() {

@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// ThreadedAction: tick() on a worker thread, controlled by the test through
+// a gate, so every step is deterministic (no timing assumptions).
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+// A one-shot gate the test opens to let the worker finish.
+class Gate {
+ public:
+  void open() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      open_ = true;
+    }
+    cv_.notify_all();
+  }
+  // Waits until open, or until `stop` returns true (polled every 1 ms).
+  template <typename Stop>
+  bool wait(Stop stop) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!open_) {
+      if (stop()) {
+        return false;
+      }
+      cv_.wait_for(lock, std::chrono::milliseconds(1));
+    }
+    return true;
+  }
+  void reset() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = false;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool open_ = false;
+};
+
+class GatedWorker : public BT::ThreadedAction {
+ public:
+  GatedWorker(const std::string& name, const BT::NodeConfig& config, Gate* gate)
+      : BT::ThreadedAction(name, config), gate_(gate) {}
+  static BT::PortsList providedPorts() { return {BT::OutputPort<int>("result")}; }
+
+  NodeStatus tick() override {
+    worker_thread = std::this_thread::get_id();
+    started++;
+    if (!gate_->wait([this] { return isHaltRequested(); })) {
+      stopped_by_halt++;
+      return NodeStatus::FAILURE;  // ignored: the node was halted
+    }
+    static_cast<void>(setOutput("result", 42));  // a write from the worker thread
+    if (throw_in_tick) {
+      throw std::runtime_error("worker failure");
+    }
+    return outcome;
+  }
+
+  Gate* gate_;
+  std::atomic<int> started{0};
+  std::atomic<int> stopped_by_halt{0};
+  std::thread::id worker_thread;
+  NodeStatus outcome = NodeStatus::SUCCESS;
+  bool throw_in_tick = false;
+};
+
+struct ThreadedFixture : ::testing::Test {
+  Gate gate;
+  BT::BehaviorTreeFactory factory;
+  void SetUp() override {
+    canopy_test::registerTestNodes(factory);
+    factory.registerNodeType<GatedWorker>("GatedWorker", &gate);
+  }
+};
+
+// Ticks until the result is not RUNNING, sleeping on the wake-up signal the
+// worker emits when it finishes (bounded: a hang fails the test).
+NodeStatus tickUntilDone(BT::Tree& tree) {
+  for (int i = 0; i < 10000; i++) {
+    const NodeStatus status = tree.tickOnce();
+    if (status != NodeStatus::RUNNING) {
+      return status;
+    }
+    tree.sleep(std::chrono::milliseconds(100));
+  }
+  return NodeStatus::RUNNING;
+}
+
+}  // namespace
+
+TEST_F(ThreadedFixture, TickRunsOnAWorkerAndNeverBlocksTheTree) {
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w" result="{r}"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  // tick 1: the worker starts and waits at the gate: RUNNING at once
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  // tick 2: still waiting: RUNNING again, the tree thread is not blocked
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  gate.open();
+  // the worker finishes and wakes the tree; the result is collected
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+  EXPECT_NE(worker->worker_thread, std::this_thread::get_id());
+  EXPECT_EQ(worker->started.load(), 1);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("r"), 42);
+}
+
+TEST_F(ThreadedFixture, StatusChangesAreObservedOnTheTreeThread) {
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+  std::vector<std::thread::id> threads;
+  auto subscriber = tree.rootNode()->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus) {
+        threads.push_back(std::this_thread::get_id());
+      });
+  gate.open();
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+  ASSERT_GE(threads.size(), 2u);  // IDLE->RUNNING, RUNNING->SUCCESS (and ->IDLE)
+  for (const auto& id : threads) {
+    EXPECT_EQ(id, std::this_thread::get_id());
+  }
+}
+
+TEST_F(ThreadedFixture, ReactiveParentHaltsTheWorker) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <GatedWorker name="w"/>
+    </ReactiveSequence>)"));
+  auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  // tick 1: ok SUCCESS, w RUNNING (worker waits at the gate)
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  // tick 2: ok FAILURE -> w halted: halt() waits for the worker to see it
+  ok->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(worker->stopped_by_halt.load(), 1);
+  EXPECT_TRUE(worker->isHaltRequested());
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  // a new activation clears the halt request
+  ok->result = NodeStatus::SUCCESS;
+  gate.open();
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->started.load(), 2);
+}
+
+TEST_F(ThreadedFixture, ExceptionInTheWorker_IsRethrownWithTheNodePath) {
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><GatedWorker name="w"/></Sequence>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  worker->throw_in_tick = true;
+  gate.open();
+  try {
+    tickUntilDone(tree);
+    FAIL() << "expected NodeExecutionError";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "w");
+    EXPECT_EQ(err.originalMessage(), "worker failure");
+    EXPECT_THROW(std::rethrow_exception(err.originalException()), std::runtime_error);
+  }
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  tree.haltTree();
+  worker->throw_in_tick = false;
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+}
+
+TEST_F(ThreadedFixture, PreConditionsAreCheckedBeforeTheWorkerStarts) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <Script code="go := false; done := 0"/>
+      <GatedWorker name="w" _skipIf="!go" _onSuccess="done := 1"/>
+    </Sequence>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  // tick: _skipIf is true -> the worker is never started
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->started.load(), 0);
+  // with go: the worker runs, _onSuccess runs when its result is collected
+  tree.rootBlackboard()->set("go", true);
+  auto again = factory.createTreeFromText(mainTree(R"(
+    <GatedWorker name="w" _onSuccess="done := 1"/>)"));
+  gate.open();
+  EXPECT_EQ(tickUntilDone(again), NodeStatus::SUCCESS);
+  EXPECT_EQ(again.rootBlackboard()->get<int>("done"), 1);
+}
+
+TEST_F(ThreadedFixture, WhileTurningFalse_HaltsTheRunningWorker) {
+  auto bb = BT::Blackboard::create();
+  bb->set("keep", true);
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><GatedWorker name="w" _while="keep"/></Sequence>)"), bb);
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  // tick 1: w RUNNING; tick 2: keep false -> w halted, SKIPPED -> Sequence SKIPPED
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  bb->set("keep", false);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SKIPPED);
+  EXPECT_EQ(worker->stopped_by_halt.load(), 1);
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+TEST_F(ThreadedFixture, DestroyingTheTree_HaltsAndJoinsTheWorker) {
+  std::atomic<int>* stopped = nullptr;
+  GatedWorker* worker = nullptr;
+  {
+    auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+    worker = canopy_test::findNode<GatedWorker>(tree, "w");
+    stopped = &worker->stopped_by_halt;
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(stopped->load(), 0);
+    EXPECT_EQ(worker->stopped_by_halt.load(), 0);
+  }  // the destructor halts w: its worker returns and is joined (no hang, no leak)
+  SUCCEED();
+}
+
+TEST_F(ThreadedFixture, HaltFromTheTreeWhileTheWorkerRuns_DoesNotDeadlock) {
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  for (int round = 0; round < 20; round++) {
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+    tree.haltTree();
+    EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  }
+  EXPECT_EQ(worker->stopped_by_halt.load(), 20);
+}

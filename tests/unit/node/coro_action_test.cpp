@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// CoroActionNode: a coroutine that yields RUNNING and resumes on the next
+// tick; halting it unwinds its stack.
+#include <gtest/gtest.h>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+int g_live_guards = 0;
+
+struct Guard {
+  Guard() { g_live_guards++; }
+  ~Guard() { g_live_guards--; }
+  Guard(const Guard&) = delete;
+  Guard& operator=(const Guard&) = delete;
+};
+
+// Yields `steps` times, then succeeds. A Guard lives on the coroutine stack.
+class Stepper : public BT::CoroActionNode {
+ public:
+  Stepper(const std::string& name, const BT::NodeConfig& config)
+      : BT::CoroActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<int>("steps", 3, "yields")}; }
+
+  NodeStatus tick() override {
+    Guard guard;
+    int steps = 0;
+    static_cast<void>(getInput("steps", steps));
+    for (int i = 0; i < steps; i++) {
+      progress = i + 1;
+      setStatusRunningAndYield();
+    }
+    completions++;
+    return NodeStatus::SUCCESS;
+  }
+
+  int progress = 0;
+  int completions = 0;
+};
+
+class ThrowsAfterYield : public BT::CoroActionNode {
+ public:
+  ThrowsAfterYield(const std::string& name, const BT::NodeConfig& config)
+      : BT::CoroActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    Guard guard;
+    setStatusRunningAndYield();
+    throw std::runtime_error("coroutine failure");
+  }
+};
+
+BT::BehaviorTreeFactory makeFactory() {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  factory.registerNodeType<Stepper>("Stepper");
+  factory.registerNodeType<ThrowsAfterYield>("ThrowsAfterYield");
+  return factory;
+}
+
+}  // namespace
+
+TEST(CoroActionNode, YieldsRunningAndResumesWhereItStopped) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Stepper name="s" steps="3"/>)"));
+  auto* node = canopy_test::findNode<Stepper>(tree, "s");
+  // tick 1-3: RUNNING after each yield (progress 1, 2, 3); tick 4: SUCCESS
+  for (int tick = 1; tick <= 3; tick++) {
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING) << tick;
+    EXPECT_EQ(node->progress, tick);
+    EXPECT_EQ(g_live_guards, 1);  // the stack is alive between ticks
+  }
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(node->completions, 1);
+  EXPECT_EQ(g_live_guards, 0);
+  // a new activation starts from the beginning
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->progress, 1);
+  tree.haltTree();
+}
+
+TEST(CoroActionNode, HaltUnwindsTheCoroutineStack) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Stepper name="s" steps="5"/>)"));
+  // tick 1-2: RUNNING; then halt: the Guard on the coroutine stack is destroyed
+  tree.tickExactlyOnce();
+  tree.tickExactlyOnce();
+  EXPECT_EQ(g_live_guards, 1);
+  tree.haltTree();
+  EXPECT_EQ(g_live_guards, 0);
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+  // restarting runs from the beginning
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(canopy_test::findNode<Stepper>(tree, "s")->progress, 1);
+}
+
+TEST(CoroActionNode, ReactiveParentInterruptsIt) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <Stepper name="s" steps="10"/>
+    </ReactiveSequence>)"));
+  auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
+  // tick 1: ok SUCCESS, s RUNNING; tick 2: ok FAILURE -> s halted, FAILURE
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  ok->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(g_live_guards, 0);
+  EXPECT_EQ(canopy_test::findNode<Stepper>(tree, "s")->status(), NodeStatus::IDLE);
+}
+
+TEST(CoroActionNode, ExceptionInsideTheCoroutine_IsWrappedOnTheTickThread) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<ThrowsAfterYield name="t"/>)"));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  try {
+    tree.tickExactlyOnce();
+    FAIL() << "expected an exception";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "t");
+    EXPECT_EQ(err.originalMessage(), "coroutine failure");
+  }
+  EXPECT_EQ(g_live_guards, 0);
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // usable again
+  tree.haltTree();
+}
+
+TEST(CoroActionNode, PreConditionsApply) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<Sequence><Script code="skip := true"/><Stepper name="s" _skipIf="skip"/></Sequence>)"));
+  // the Script succeeds, the skipped coroutine never starts
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<Stepper>(tree, "s")->progress, 0);
+  EXPECT_EQ(g_live_guards, 0);
+}
+
+TEST(CoroActionNode, DestroyingARunningTree_ReleasesTheCoroutine) {
+  {
+    auto factory = makeFactory();
+    auto tree = factory.createTreeFromText(mainTree(R"(<Stepper steps="4"/>)"));
+    tree.tickExactlyOnce();
+    EXPECT_EQ(g_live_guards, 1);
+  }
+  EXPECT_EQ(g_live_guards, 0);
+}
