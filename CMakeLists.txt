@@ -9,6 +9,8 @@ option(BTCPP_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(BTCPP_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(BTCPP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(BTCPP_INSTALL "Install headers, library and package config" ${PROJECT_IS_TOP_LEVEL})
+option(BTCPP_SQLITE_LOGGING "Build SqliteLogger (needs libsqlite3-dev)" ON)
+option(BTCPP_GROOT_INTERFACE "Build Groot2Publisher (needs libzmq3-dev, cppzmq-dev)" ON)
 set(BTCPP_SANITIZE "" CACHE STRING "Sanitizers for our targets: address;undefined or thread")
 
 include(GNUInstallDirs)
@@ -19,6 +21,12 @@ find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS context)
 find_package(Threads REQUIRED)
+if(BTCPP_SQLITE_LOGGING)
+  find_package(SQLite3 REQUIRED)
+endif()
+if(BTCPP_GROOT_INTERFACE)
+  find_package(cppzmq REQUIRED)
+endif()
 
 # Warnings and sanitizers apply to our own targets only (no global flags).
 add_library(btcpp_build_flags INTERFACE)
@@ -40,6 +48,7 @@ set(BTCPP_SOURCES
   src/util/clock.cpp
   src/util/demangle.cpp
   src/util/entry_mutex.cpp
+  src/util/fast_clock.cpp
   src/util/strings.cpp
   src/util/tick_time.cpp
   src/util/timer_service.cpp
@@ -69,6 +78,7 @@ set(BTCPP_SOURCES
   src/node/port_access.cpp
   src/node/threaded_action.cpp
   src/node/tree_context.cpp
+  src/node/status_observers.cpp
   src/node/tree_node.cpp
   # nodes
   src/nodes/child_status.cpp
@@ -109,8 +119,13 @@ set(BTCPP_SOURCES
   src/xml/xml_writers.cpp
   # loggers
   src/loggers/abstract_logger.cpp
+  src/loggers/btlog_format.cpp
   src/loggers/cout_logger.cpp
+  src/loggers/file_logger2.cpp
+  src/loggers/minitrace_logger.cpp
+  src/loggers/tree_observer.cpp
   # json
+  src/json/json_export.cpp
   src/json/json_support.cpp
   # factory
   src/factory/bt_factory.cpp
@@ -118,6 +133,17 @@ set(BTCPP_SOURCES
   src/factory/plugins.cpp
   src/factory/substitution.cpp
 )
+
+if(BTCPP_SQLITE_LOGGING)
+  list(APPEND BTCPP_SOURCES src/loggers/sqlite_logger.cpp)
+endif()
+if(BTCPP_GROOT_INTERFACE)
+  list(APPEND BTCPP_SOURCES
+    src/groot2/groot2_protocol.cpp
+    src/groot2/groot2_publisher.cpp
+    src/groot2/hook_registry.cpp
+    src/groot2/blackboard_dump.cpp)
+endif()
 
 if(BTCPP_SHARED_LIBS)
   add_library(behaviortree_cpp SHARED ${BTCPP_SOURCES})
@@ -141,9 +167,15 @@ target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
 # allowed); nobody interposes Canopy's internals.
 target_compile_options(behaviortree_cpp PRIVATE -fno-semantic-interposition)
 target_link_libraries(behaviortree_cpp
-  PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 nlohmann_json::nlohmann_json Boost::context
+  PUBLIC Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json
+  PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 Boost::context
           $<BUILD_INTERFACE:btcpp_build_flags>)
+if(BTCPP_SQLITE_LOGGING)
+  target_link_libraries(behaviortree_cpp PRIVATE SQLite::SQLite3)
+endif()
+if(BTCPP_GROOT_INTERFACE)
+  target_link_libraries(behaviortree_cpp PRIVATE cppzmq)
+endif()
 
 if(BTCPP_BUILD_TESTS OR BTCPP_BUILD_EXAMPLES)
   enable_testing()
@@ -163,7 +195,17 @@ if(BTCPP_INSTALL)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY include/behaviortree_cpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # Headers of the optional parts are installed only with their implementation.
+  set(_btcpp_header_excludes)
+  if(NOT BTCPP_SQLITE_LOGGING)
+    list(APPEND _btcpp_header_excludes PATTERN bt_sqlite_logger.h EXCLUDE)
+  endif()
+  if(NOT BTCPP_GROOT_INTERFACE)
+    list(APPEND _btcpp_header_excludes
+      PATTERN groot2_publisher.h EXCLUDE PATTERN groot2_protocol.h EXCLUDE)
+  endif()
+  install(DIRECTORY include/behaviortree_cpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          ${_btcpp_header_excludes})
   install(EXPORT behaviortree_cppTargets
     NAMESPACE BT::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/behaviortree_cpp)

@@ -63,6 +63,24 @@ btcpp_unit_test(unit_factory
   unit/factory/factory_test.cpp
   unit/factory/tree_api_test.cpp)
 
+btcpp_unit_test(unit_loggers
+  unit/loggers/observer_test.cpp
+  unit/loggers/file_logger2_test.cpp
+  unit/loggers/minitrace_logger_test.cpp
+  $<$<BOOL:${BTCPP_SQLITE_LOGGING}>:unit/loggers/sqlite_logger_test.cpp>
+  unit/loggers/json_export_test.cpp)
+if(BTCPP_SQLITE_LOGGING)
+  target_link_libraries(unit_loggers PRIVATE SQLite::SQLite3)
+endif()
+
+if(BTCPP_GROOT_INTERFACE)
+  # Plays Groot2 against a live publisher over ZeroMQ.
+  btcpp_unit_test(unit_groot2
+    unit/groot2/groot2_publisher_test.cpp
+    unit/groot2/groot2_bad_input_test.cpp)
+  target_link_libraries(unit_groot2 PRIVATE cppzmq)
+endif()
+
 add_subdirectory(consumers)
 add_subdirectory(compat)
 

@@ -22,6 +22,7 @@ BELOW = {
     "xml": {"util", "types", "script", "node", "nodes", "tree"},
     "json": {"util", "types", "script", "node", "nodes", "tree"},
     "loggers": {"util", "types", "script", "node", "nodes", "tree"},
+    "groot2": {"util", "types", "script", "node", "nodes", "tree", "json", "loggers"},
     "factory": {"util", "types", "script", "node", "nodes", "tree", "xml", "json"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.MULTILINE)

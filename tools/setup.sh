@@ -16,6 +16,9 @@ packages=(
   libbenchmark-dev           # bench/ (not part of the default test run)
   clang libclang-rt-14-dev   # libFuzzer targets and sanitizer runtimes
   valgrind                   # callgrind instruction counts in bench/
+  libsqlite3-dev             # SqliteLogger (BTCPP_SQLITE_LOGGING)
+  libzmq3-dev cppzmq-dev     # Groot2Publisher (BTCPP_GROOT_INTERFACE)
+  libxml2-utils              # xmllint: the XSD test validates our XML with it
 )
 
 missing=()

@@ -15,9 +15,15 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE="address;un
 cmake --build "$build_dir" -j2
 ctest --test-dir "$build_dir" --output-on-failure -j2
 
-# The concurrency tests again, with ThreadSanitizer.
+# The multi-threaded tests again, with ThreadSanitizer: async actions, the
+# loggers' writer threads, the Groot2 server and breakpoints.
 tsan_dir=${CANOPY_TSAN_BUILD_DIR:-build/tsan}
 cmake -S . -B "$tsan_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE=thread \
   -DBTCPP_BUILD_EXAMPLES=OFF >/dev/null
-cmake --build "$tsan_dir" -j2 --target unit_async
-TSAN_OPTIONS="halt_on_error=1" "$tsan_dir/tests/unit_async" --gtest_brief=1
+tsan_tests=(unit_async unit_loggers unit_groot2)
+cmake --build "$tsan_dir" -j2 --target "${tsan_tests[@]}"
+for t in "${tsan_tests[@]}"; do
+  echo "ThreadSanitizer: $t"
+  TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" \
+    "$tsan_dir/tests/$t" --gtest_brief=1
+done

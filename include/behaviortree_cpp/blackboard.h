@@ -10,6 +10,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>  // ExportBlackboardToJSON returns a json
+
 #include "behaviortree_cpp/basic_types.h"
 #include "behaviortree_cpp/exceptions.h"
 #include "behaviortree_cpp/utils/entry_mutex.h"
@@ -146,6 +148,10 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
   // ---- Canopy internals (used by ports and scripts; not part of the 4.x API)
 
+  /// A copy of the local (key, entry) pairs, safe to use while other threads
+  /// add or remove entries (what the JSON export and the monitor read).
+  std::vector<std::pair<std::string, std::shared_ptr<Entry>>> localEntries() const;
+
   /// Like getEntry; also returns the blackboard whose map holds the entry.
   std::shared_ptr<Entry> getEntryWithOwner(const std::string& key, Ptr* owner) const;
 
@@ -196,6 +202,15 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
 /// Same as src.cloneInto(dst).
 void BlackboardClone(const Blackboard& src, Blackboard& dst);
+
+/// One JSON member per local entry (null when not convertible); JSON null for
+/// an empty blackboard. Booleans are JSON booleans. Declared here, defined
+/// with the JSON exporter (include behaviortree_cpp/json_export.h to use
+/// the result).
+nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard);
+
+/// Creates or overwrites one entry per member that the exporter can decode.
+void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard);
 
 namespace detail {
 /// Polymorphic shared_ptr conversion of `value` to `wanted` through the

@@ -159,6 +159,13 @@ class Tree {
   uint16_t uid_counter_ = 0;
 };
 
+/// One member per subtree (keyed by instance name, or tree ID for the main
+/// tree) holding ExportBlackboardToJSON of its blackboard.
+[[nodiscard]] nlohmann::json ExportTreeToJSON(const BT::Tree& tree);
+/// Imports a document made by ExportTreeToJSON; std::runtime_error when the
+/// number of members differs from the number of subtrees.
+void ImportTreeFromJSON(const nlohmann::json& json, BT::Tree& tree);
+
 /// Backup of every subtree's blackboard (cloned, in subtrees order).
 [[nodiscard]] std::vector<Blackboard::Ptr> BlackboardBackup(const BT::Tree& tree);
 /// Restores a backup made with BlackboardBackup (sizes must match).

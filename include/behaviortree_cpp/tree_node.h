@@ -83,6 +83,7 @@ class TreeNode;
 
 namespace detail {
 class TreeContext;
+struct ObserverList;
 struct NodeHooks;
 struct NodeScripts;
 struct TickCallbacks;
@@ -108,6 +109,20 @@ struct PortSlot {
   bool entryValid() const noexcept {
     return mode == Mode::ENTRY && entry && owner->structureEpoch() == epoch;
   }
+};
+
+/// Receives every status change of the nodes it is attached to; what the
+/// built-in loggers use (no weak_ptr to lock, no std::function per change).
+/// Attach and detach only while the tree is not being ticked.
+class StatusObserver {
+ public:
+  virtual void onStatusChange(TimePoint timestamp, const TreeNode& node, NodeStatus prev,
+                              NodeStatus status) = 0;
+  /// `node` is being destroyed: forget it.
+  virtual void onNodeDestroyed(const TreeNode& node) = 0;
+
+ protected:
+  ~StatusObserver() = default;
 };
 
 /// Integer in the whole of `text` (decimal), for enum ports given as numbers.
@@ -283,6 +298,12 @@ class TreeNode {
   void setRegistrationID(StringView ID);
   void setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance);
 
+  /// Attaches / detaches an observer; safe while another thread ticks. When
+  /// removeStatusObserver returns, no call to `observer` from this node is
+  /// running (do not call them from inside an observer's callback).
+  void addStatusObserver(detail::StatusObserver* observer);
+  void removeStatusObserver(detail::StatusObserver* observer);
+
  protected:
   friend class BehaviorTreeFactory;
   friend class DecoratorNode;
@@ -338,6 +359,9 @@ class TreeNode {
 
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
+  void refreshObservedFlag();
+  /// Destructor: tells the observers, frees the list.
+  void forgetObservers();
   /// The whole executeTick algorithm (src/node/execute_tick.cpp), shared by
   /// the executeTick overrides of the base classes.
   NodeStatus tickAndStore(uint8_t flags);
@@ -402,8 +426,13 @@ class TreeNode {
   StatusChangeSignal state_change_signal_;
   mutable std::vector<detail::PortSlot> port_slots_;  // resolved lazily by const reads
   std::shared_ptr<detail::TreeContext> context_;
-  std::unique_ptr<detail::NodeHooks> hooks_;
+  // Created once by the first set*Function (any thread), read by the tick
+  // thread: published through an atomic, owned by the node.
+  std::atomic<detail::NodeHooks*> hooks_{nullptr};
   std::unique_ptr<detail::NodeScripts> scripts_;
+  // Observers (loggers): an immutable list swapped whole, so that a logger
+  // can be detached while another thread ticks (src/node/status_observers.cpp).
+  std::atomic<const detail::ObserverList*> observers_{nullptr};
 };
 
 //---------------------------------------------------------------- templates

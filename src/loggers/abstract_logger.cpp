@@ -4,87 +4,46 @@
 
 namespace BT {
 
-StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) { subscribeToTreeChanges(root_node); }
+StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
+  subscribeToTreeChanges(root_node);
+}
 
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
 
 void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
-  {
-    std::lock_guard<std::mutex> lock(settings_mutex_);
-    first_timestamp_ = std::chrono::high_resolution_clock::now();
-  }
+  first_timestamp_ = std::chrono::high_resolution_clock::now();
+  closed_ = false;
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
-    subscribers_.push_back(node->subscribeToStatusChange(
-        [this](TimePoint timestamp, const TreeNode& n, NodeStatus prev, NodeStatus status) {
-          onTransition(timestamp, n, prev, status);
-        }));
+    if (nodes_.insert(node).second) {
+      node->addStatusObserver(this);
+    }
   });
 }
 
 void StatusChangeLogger::unsubscribeFromTreeChanges() {
-  {
-    std::unique_lock<std::mutex> lock(gate_mutex_);
-    closed_ = true;  // no new callback starts
-    gate_cv_.wait(lock, [this] { return running_callbacks_ == 0; });
+  closed_ = true;
+  for (TreeNode* node : nodes_) {
+    node->removeStatusObserver(this);
   }
-  subscribers_.clear();
+  nodes_.clear();
 }
 
-void StatusChangeLogger::onTransition(TimePoint timestamp, const TreeNode& node,
-                                      NodeStatus prev, NodeStatus status) {
-  {
-    std::lock_guard<std::mutex> lock(gate_mutex_);
-    if (closed_) {
-      return;
-    }
-    running_callbacks_++;
+void StatusChangeLogger::onNodeDestroyed(const TreeNode& node) {
+  nodes_.erase(const_cast<TreeNode*>(&node));  // the tree went first
+  nodeDestroyed(node);
+}
+
+void StatusChangeLogger::onStatusChange(TimePoint timestamp, const TreeNode& node,
+                                        NodeStatus prev, NodeStatus status) {
+  if (closed_.load(std::memory_order_relaxed) ||
+      !enabled_.load(std::memory_order_relaxed) ||
+      (status == NodeStatus::IDLE && !show_idle_.load(std::memory_order_relaxed))) {
+    return;
   }
-  bool deliver = false;
-  Duration when{};
-  {
-    std::lock_guard<std::mutex> lock(settings_mutex_);
-    deliver = enabled_ && (status != NodeStatus::IDLE || show_transition_to_idle_);
-    when = type_ == TimestampType::absolute ? timestamp.time_since_epoch()
-                                            : timestamp - first_timestamp_;
-  }
-  if (deliver) {
-    try {
-      callback(when, node, prev, status);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(gate_mutex_);
-      running_callbacks_--;
-      gate_cv_.notify_all();
-      throw;
-    }
-  }
-  std::lock_guard<std::mutex> lock(gate_mutex_);
-  running_callbacks_--;
-  gate_cv_.notify_all();
-}
-
-void StatusChangeLogger::setEnabled(bool enabled) {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  enabled_ = enabled;
-}
-
-bool StatusChangeLogger::enabled() const {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  return enabled_;
-}
-
-void StatusChangeLogger::setTimestampType(TimestampType type) {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  type_ = type;
-}
-
-bool StatusChangeLogger::showsTransitionToIdle() const {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  return show_transition_to_idle_;
-}
-
-void StatusChangeLogger::enableTransitionToIdle(bool enable) {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  show_transition_to_idle_ = enable;
+  const Duration when = relative_.load(std::memory_order_relaxed)
+                            ? timestamp - first_timestamp_
+                            : timestamp.time_since_epoch();
+  callback(when, node, prev, status);
 }
 
 }  // namespace BT

@@ -7,20 +7,22 @@
 
 namespace BT {
 
-StdCoutLogger::StdCoutLogger(const BT::Tree& tree) : StatusChangeLogger(tree.rootNode()) {}
+StdCoutLogger::StdCoutLogger(const BT::Tree& tree)
+    : StatusChangeLogger(tree.rootNode()) {}
 
 StdCoutLogger::~StdCoutLogger() { unsubscribeFromTreeChanges(); }
 
-void StdCoutLogger::callback(Duration timestamp, const TreeNode& node, NodeStatus prev_status,
-                             NodeStatus status) {
+void StdCoutLogger::callback(Duration timestamp, const TreeNode& node,
+                             NodeStatus prev_status, NodeStatus status) {
   constexpr size_t kNameWidth = 25;
   const double seconds = std::chrono::duration<double>(timestamp).count();
   char stamp[64];
   std::snprintf(stamp, sizeof(stamp), "[%.3f]: ", seconds);
   const std::string& name = node.name();
   std::cout << stamp << name
-            << std::string(name.size() < kNameWidth ? kNameWidth - name.size() : 0, ' ') << ' '
-            << toStr(prev_status, true) << " -> " << toStr(status, true) << std::endl;
+            << std::string(name.size() < kNameWidth ? kNameWidth - name.size() : 0, ' ')
+            << ' ' << toStr(prev_status, true) << " -> " << toStr(status, true)
+            << std::endl;
 }
 
 void StdCoutLogger::flush() { std::cout << std::flush; }

@@ -29,18 +29,21 @@ struct NodeHooks {
 };
 
 template <typename Change>
-void updateCallbacks(TreeNode& /*node*/, std::unique_ptr<NodeHooks>& hooks,
-                     std::mutex& creation_mutex, Change&& change) {
-  {
+void updateCallbacks(std::atomic<NodeHooks*>& hooks, std::mutex& creation_mutex,
+                     Change&& change) {
+  NodeHooks* current = hooks.load(std::memory_order_acquire);
+  if (current == nullptr) {
     std::lock_guard<std::mutex> lock(creation_mutex);
-    if (!hooks) {
-      hooks = std::make_unique<NodeHooks>();
+    current = hooks.load(std::memory_order_acquire);
+    if (current == nullptr) {
+      current = new NodeHooks;
+      hooks.store(current, std::memory_order_release);
     }
   }
-  std::lock_guard<std::mutex> lock(hooks->mutex);
-  auto updated = std::make_shared<TickCallbacks>(*hooks->callbacks);
+  std::lock_guard<std::mutex> lock(current->mutex);
+  auto updated = std::make_shared<TickCallbacks>(*current->callbacks);
   change(*updated);
-  hooks->callbacks = std::move(updated);
+  current->callbacks = std::move(updated);
 }
 
 /// The compiled `_failureIf` ... `_post` scripts of a node and the

@@ -48,6 +48,10 @@ class TreeContext {
   /// Set by Tree::requestHalt() from any thread, consumed by the tick loop.
   std::atomic<bool> halt_requested{false};
 
+  /// Status notifications of this tree's nodes running now (a grace period
+  /// for detaching observers, see src/node/status_observers.cpp).
+  std::atomic<uint32_t> notifications_running{0};
+
   /// Context of nodes that are not part of a tree.
   static const std::shared_ptr<TreeContext>& standalone();
 

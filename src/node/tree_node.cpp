@@ -5,6 +5,7 @@
 // Ports live in port_access.cpp.
 #include "behaviortree_cpp/tree_node.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <optional>
 
@@ -14,11 +15,6 @@
 namespace BT {
 
 namespace {
-// waitValidStatus() is rare: every waiter shares one condition variable, and
-// a node notifies it only while it has waiters (waiters_ > 0). The bounded
-// wait covers the window in which a change and a new waiter cross.
-std::mutex g_wait_mutex;
-std::condition_variable g_wait_cv;
 std::mutex g_hooks_creation_mutex;
 }  // namespace
 
@@ -37,7 +33,10 @@ std::string toStr<PostCond>(const PostCond& cond) {
 TreeNode::TreeNode(std::string name, NodeConfig config)
     : name_(std::move(name)), config_(std::move(config)) {}
 
-TreeNode::~TreeNode() = default;
+TreeNode::~TreeNode() {
+  delete hooks_.load(std::memory_order_acquire);
+  forgetObservers();
+}
 
 void TreeNode::throwSetIdle() const {
   throw RuntimeError("Node [", name_,
@@ -46,11 +45,12 @@ void TreeNode::throwSetIdle() const {
 }
 
 std::shared_ptr<const detail::TickCallbacks> TreeNode::currentCallbacks() const {
-  if (!hooks_) {
+  detail::NodeHooks* hooks = hooks_.load(std::memory_order_acquire);
+  if (hooks == nullptr) {
     return nullptr;
   }
-  std::lock_guard<std::mutex> lock(hooks_->mutex);
-  return hooks_->callbacks;
+  std::lock_guard<std::mutex> lock(hooks->mutex);
+  return hooks->callbacks;
 }
 
 std::optional<NodeStatus> TreeNode::checkBeforeTick(const detail::TickCallbacks* callbacks) {
@@ -132,56 +132,20 @@ void TreeNode::refreshTickFlags() {
   }
 }
 
-//---------------------------------------------------------------- observers
-
-void TreeNode::notifyStatusChange(NodeStatus prev, NodeStatus status) {
-  if (waiters_.load(std::memory_order_acquire) > 0) {
-    std::lock_guard<std::mutex> lock(g_wait_mutex);
-    g_wait_cv.notify_all();
-  }
-  if (state_change_signal_.hasSubscribers()) {
-    const TimePoint now = context_ ? context_->clock().toTimePoint(context_->clock().now())
-                                   : std::chrono::high_resolution_clock::now();
-    state_change_signal_.notify(now, *this, prev, status);
-  }
-  if (!state_change_signal_.hasSubscribers() &&
-      waiters_.load(std::memory_order_acquire) == 0) {
-    flags_.fetch_and(static_cast<uint8_t>(~kObserved));
-  }
-}
-
-TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
-    StatusChangeCallback callback) {
-  auto subscriber = state_change_signal_.subscribe(std::move(callback));
-  flags_.fetch_or(kObserved);
-  return subscriber;
-}
-
-NodeStatus TreeNode::waitValidStatus() {
-  waiters_.fetch_add(1);
-  flags_.fetch_or(kObserved);
-  std::unique_lock<std::mutex> lock(g_wait_mutex);
-  while (status() == NodeStatus::IDLE) {
-    g_wait_cv.wait_for(lock, std::chrono::milliseconds(5));
-  }
-  waiters_.fetch_sub(1);
-  return status();
-}
-
 void TreeNode::setPreTickFunction(PreTickCallback callback) {
-  detail::updateCallbacks(*this, hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
                           [&](detail::TickCallbacks& cbs) { cbs.pre_tick = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }
 
 void TreeNode::setPostTickFunction(PostTickCallback callback) {
-  detail::updateCallbacks(*this, hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
                           [&](detail::TickCallbacks& cbs) { cbs.post_tick = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }
 
 void TreeNode::setTickMonitorCallback(TickMonitorCallback callback) {
-  detail::updateCallbacks(*this, hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
                           [&](detail::TickCallbacks& cbs) { cbs.monitor = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }

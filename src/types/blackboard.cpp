@@ -135,6 +135,14 @@ std::vector<StringView> Blackboard::getKeys() const {
   return keys;
 }
 
+std::vector<std::pair<std::string, std::shared_ptr<Blackboard::Entry>>>
+Blackboard::localEntries() const {
+  std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+  std::vector<std::pair<std::string, std::shared_ptr<Entry>>> entries(storage_.begin(),
+                                                                       storage_.end());
+  return entries;
+}
+
 void Blackboard::clear() {
   std::unique_lock<std::shared_mutex> lock(storage_mutex_);
   storage_.clear();

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "util/clock.h"
 
+#include "util/fast_clock.h"
+
 #include <memory>
 
 namespace BT::detail {
@@ -17,6 +19,8 @@ std::chrono::nanoseconds SteadyClock::now() const {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::steady_clock::now().time_since_epoch());
 }
+
+std::chrono::nanoseconds SteadyClock::observerNow() const { return fastSteadyNow(); }
 
 TimePoint SteadyClock::toTimePoint(std::chrono::nanoseconds t) const {
   return TimePoint(std::chrono::duration_cast<TimePoint::duration>(t + wall_offset_));

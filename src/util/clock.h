@@ -22,6 +22,10 @@ class Clock {
   /// Monotonic time since an arbitrary origin. Thread-safe.
   virtual std::chrono::nanoseconds now() const = 0;
 
+  /// now() for observer time stamps (one per status transition): may use a
+  /// cheaper counter, in the same time base. Thread-safe.
+  virtual std::chrono::nanoseconds observerNow() const { return now(); }
+
   /// `t` (a value of now()) as a wall-clock time point for observers.
   virtual TimePoint toTimePoint(std::chrono::nanoseconds t) const = 0;
 
@@ -36,6 +40,7 @@ class SteadyClock final : public Clock {
  public:
   SteadyClock();
   std::chrono::nanoseconds now() const override;
+  std::chrono::nanoseconds observerNow() const override;
   TimePoint toTimePoint(std::chrono::nanoseconds t) const override;
   bool waitUntil(std::condition_variable& cv, std::unique_lock<std::mutex>& lock,
                  std::chrono::nanoseconds deadline) const override;

@@ -17,3 +17,12 @@ add_test(NAME consumer_find_package
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+
+# The core builds without ZeroMQ and SQLite (their CMake options off).
+add_test(NAME minimal_build_without_optional_deps
+  COMMAND ${CMAKE_COMMAND}
+    -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/minimal_work
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_minimal_build.cmake)
+set_tests_properties(minimal_build_without_optional_deps PROPERTIES TIMEOUT 900)

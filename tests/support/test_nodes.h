@@ -5,6 +5,7 @@
 // before each tick and read back how often it was started, ticked, halted.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,9 @@ class AsyncAction : public BT::StatefulActionNode {
   void onHalted() override { halts++; }
 
   BT::NodeStatus result = BT::NodeStatus::RUNNING;
-  int starts = 0;
-  int runnings = 0;
-  int halts = 0;
+  std::atomic<int> starts{0};
+  std::atomic<int> runnings{0};
+  std::atomic<int> halts{0};
 };
 
 /// A synchronous action returning `result` (SUCCESS by default), counting ticks.
@@ -49,7 +50,7 @@ class SyncAction : public BT::SyncActionNode {
   }
 
   BT::NodeStatus result = BT::NodeStatus::SUCCESS;
-  int ticks = 0;
+  std::atomic<int> ticks{0};  // atomic: read by tests while another thread ticks
 };
 
 /// A condition returning `result` (SUCCESS by default), counting ticks.
@@ -65,7 +66,7 @@ class TestCondition : public BT::ConditionNode {
   }
 
   BT::NodeStatus result = BT::NodeStatus::SUCCESS;
-  int ticks = 0;
+  std::atomic<int> ticks{0};  // atomic: read by tests while another thread ticks
 };
 
 /// Registers AsyncAction, SyncAction and TestCondition under those IDs.

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// JSON form of blackboard values: the JsonExporter registry of user types,
+// and helpers to define their conversion.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <typeindex>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "behaviortree_cpp/basic_types.h"
+#include "behaviortree_cpp/contrib/json.hpp"
+#include "behaviortree_cpp/utils/safe_any.hpp"
+
+namespace BT {
+
+/// Converts blackboard values to and from JSON: numbers, strings, bools and
+/// their vectors natively, other types once registered (addConverter).
+/// A process-wide singleton. Register at start-up: registration is not
+/// thread-safe with concurrent conversions.
+class JsonExporter {
+ public:
+  static JsonExporter& get();
+
+  /// The JSON of `any`; false (destination untouched) when the type has no
+  /// JSON form (including an empty value).
+  bool toJson(const BT::Any& any, nlohmann::json& destination) const;
+
+  using Entry = std::pair<BT::Any, BT::TypeInfo>;
+  using ExpectedEntry = nonstd::expected<Entry, std::string>;
+
+  /// A value from JSON: null, strings, integers, doubles, booleans, arrays
+  /// of those, and objects (or arrays of objects) carrying a "__type" of a
+  /// registered type.
+  ExpectedEntry fromJson(const nlohmann::json& source) const;
+  /// A value of the registered `type` (no "__type" needed).
+  ExpectedEntry fromJson(const nlohmann::json& source, std::type_index type) const;
+
+  template <typename T>
+  Expected<T> fromJson(const nlohmann::json& source) const {
+    auto entry = fromJson(source);
+    if (!entry) {
+      return nonstd::make_unexpected(entry.error());
+    }
+    return entry->first.tryCast<T>();
+  }
+
+  /// Registers T (and std::vector<T>) using nlohmann's to_json/from_json.
+  template <typename T>
+  void addConverter();
+
+  /// Registers only the to-JSON direction; `add_type` adds "__type".
+  template <typename T>
+  void addConverter(std::function<void(const T&, nlohmann::json&)> to_json,
+                    bool add_type = true);
+
+  /// Registers only the from-JSON direction.
+  template <typename T>
+  void addConverter(std::function<void(const nlohmann::json&, T&)> from_json);
+
+ private:
+  using ToJsonConverter = std::function<void(const BT::Any&, nlohmann::json&)>;
+  using FromJsonConverter = std::function<Entry(const nlohmann::json&)>;
+
+  void registerNames(const std::string& type_name, const std::type_index& type,
+                     const BT::TypeInfo& info, FromJsonConverter from,
+                     FromJsonConverter from_array);
+
+  std::unordered_map<std::type_index, ToJsonConverter> to_json_converters_;
+  std::unordered_map<std::string, FromJsonConverter> from_json_converters_;
+  std::unordered_map<std::string, FromJsonConverter> from_json_array_converters_;
+  std::unordered_map<std::type_index, FromJsonConverter> from_json_type_converters_;
+  std::unordered_map<std::string, BT::TypeInfo> type_names_;
+};
+
+template <typename T>
+void JsonExporter::addConverter() {
+  addConverter<T>([](const T& value, nlohmann::json& dst) { dst = value; }, false);
+  addConverter<T>([](const nlohmann::json& src, T& value) { src.get_to(value); });
+  // The "__type" written by to_json (BT_JSON_CONVERTER) also names the type.
+  nlohmann::json sample = T{};
+  if (sample.is_object() && sample.contains("__type") && sample["__type"].is_string()) {
+    const std::string name = sample["__type"].get<std::string>();
+    registerNames(name, typeid(T), TypeInfo::Create<T>(),
+                  from_json_type_converters_.at(typeid(T)),
+                  from_json_array_converters_.at(demangle(typeid(T))));
+  }
+}
+
+template <typename T>
+void JsonExporter::addConverter(std::function<void(const T&, nlohmann::json&)> to_json,
+                                bool add_type) {
+  auto single = [to_json, add_type](const BT::Any& any, nlohmann::json& dst) {
+    to_json(*any.castPtr<T>(), dst);
+    if (add_type && dst.is_object()) {
+      dst["__type"] = demangle(typeid(T));
+    }
+  };
+  to_json_converters_[typeid(T)] = single;
+  to_json_converters_[typeid(std::vector<T>)] = [single](const BT::Any& any,
+                                                         nlohmann::json& dst) {
+    dst = nlohmann::json::array();
+    for (const T& item : *any.castPtr<std::vector<T>>()) {
+      nlohmann::json element;
+      single(BT::Any(item), element);
+      dst.push_back(std::move(element));
+    }
+  };
+}
+
+template <typename T>
+void JsonExporter::addConverter(
+    std::function<void(const nlohmann::json&, T&)> from_json) {
+  FromJsonConverter single = [from_json](const nlohmann::json& src) -> Entry {
+    T value{};
+    from_json(src, value);
+    return {BT::Any(value), TypeInfo::Create<T>()};
+  };
+  FromJsonConverter array = [from_json](const nlohmann::json& src) -> Entry {
+    std::vector<T> values;
+    for (const auto& element : src) {
+      T value{};
+      from_json(element, value);
+      values.push_back(std::move(value));
+    }
+    return {BT::Any(values), TypeInfo::Create<std::vector<T>>()};
+  };
+  registerNames(demangle(typeid(T)), typeid(T), TypeInfo::Create<T>(), single, array);
+}
+
+/// Registers T with the JSON exporter (T needs nlohmann to_json/from_json).
+template <typename T>
+inline void RegisterJsonDefinition() {
+  JsonExporter::get().addConverter<T>();
+}
+
+}  // namespace BT
+
+/// Defines to_json/from_json for a struct from a list of fields:
+///   BT_JSON_CONVERTER(Point, p) { add_field("x", &p.x); add_field("y", &p.y); }
+/// to_json writes every field and "__type": "Point"; from_json reads every
+/// field (a missing one throws).
+#define BT_JSON_CONVERTER(Type, var)                                                    \
+  template <class AddField>                                                             \
+  void _JsonTypeDefinition(Type&, AddField&);                                           \
+  inline void to_json(nlohmann::json& js, const Type& value) {                          \
+    auto writer = [&js](const char* name, auto* field) { js[name] = *field; };          \
+    _JsonTypeDefinition(const_cast<Type&>(value), writer);                              \
+    js["__type"] = #Type;                                                               \
+  }                                                                                     \
+  inline void from_json(const nlohmann::json& js, Type& value) {                        \
+    auto reader = [&js](const char* name, auto* field) { js.at(name).get_to(*field); }; \
+    _JsonTypeDefinition(value, reader);                                                 \
+  }                                                                                     \
+  template <class AddField>                                                             \
+  inline void _JsonTypeDefinition(Type& var, AddField& add_field)

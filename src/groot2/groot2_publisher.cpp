@@ -1,0 +1,391 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Groot2Publisher: sockets, threads and request dispatch. The hooks live in
+// hook_registry.cpp, the blackboard request in blackboard_dump.cpp.
+#include "behaviortree_cpp/loggers/groot2_publisher.h"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <thread>
+#include <zmq.hpp>
+#include <zmq_addon.hpp>
+
+#include "behaviortree_cpp/utils/entry_mutex.h"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "groot2/blackboard_dump.h"
+#include "groot2/hook_registry.h"
+#include "loggers/btlog_format.h"
+#include "node/tree_context.h"
+
+namespace BT {
+
+namespace {
+
+constexpr size_t kMaxRecordedTransitions = 1000;
+// Larger requests are dropped by ZeroMQ itself (the peer is disconnected).
+constexpr int64_t kMaxRequestBytes = 16 * 1024 * 1024;
+
+using Parts = std::vector<std::string>;
+
+int64_t steadyNowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+int64_t toMicroseconds(Duration d) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
+}
+
+Parts errorReply(const std::string& message) { return {"error", message}; }
+
+struct RecordedTransition {
+  int64_t time_us;
+  uint16_t uid;
+  NodeStatus status;
+};
+
+}  // namespace
+
+struct Groot2Publisher::PImpl {
+  std::string tree_xml;
+  Monitor::TreeUniqueUUID tree_uuid{};
+  std::shared_ptr<detail::TreeContext> context;
+
+  // Status buffer (3 bytes per node) and the transition recorder, written by
+  // the tick thread, read by the server thread.
+  EntryMutex status_mutex;
+  std::string status_buffer;
+  std::vector<int32_t> status_offset_by_uid;  // -1: not in the buffer
+  bool recording = false;
+  int64_t record_start_us = 0;
+  std::vector<RecordedTransition> recorded;  // a ring of kMaxRecordedTransitions
+  size_t recorded_next = 0;
+
+  // Nodes by UID, for hooks; a destroyed node is forgotten.
+  std::mutex nodes_mutex;
+  std::vector<TreeNode*> node_by_uid;
+
+  detail::NamedBlackboards blackboards;
+  std::shared_ptr<detail::HookRegistry> hooks;
+
+  zmq::context_t zmq_context;
+  zmq::socket_t server{zmq_context, zmq::socket_type::router};
+  zmq::socket_t publisher{zmq_context, zmq::socket_type::pub};
+  std::mutex publisher_mutex;
+
+  std::atomic<int64_t> last_request_ms{steadyNowMs()};
+  std::atomic<int64_t> max_heartbeat_ms{5000};
+  std::mutex heartbeat_mutex;
+  std::condition_variable heartbeat_cv;
+  bool stopping = false;
+  std::thread server_thread;
+  std::thread heartbeat_thread;
+
+  int64_t nowUs() const {
+    const auto& clock = context->clock();
+    return toMicroseconds(clock.toTimePoint(clock.observerNow()).time_since_epoch());
+  }
+
+  bool announceBreakpoint(uint16_t uid) {
+    const Monitor::RequestHeader header(Monitor::BREAKPOINT_REACHED);
+    const std::string head = Monitor::SerializeHeader(header);
+    const std::string body = std::to_string(uid);
+    std::lock_guard<std::mutex> lock(publisher_mutex);
+    try {
+      if (!publisher.send(zmq::buffer(head), zmq::send_flags::sndmore)) {
+        return false;
+      }
+      return publisher.send(zmq::buffer(body), zmq::send_flags::none).has_value();
+    } catch (const zmq::error_t&) {
+      return false;
+    }
+  }
+
+  bool withNode(uint16_t uid, const std::function<void(TreeNode&)>& action) {
+    std::lock_guard<std::mutex> lock(nodes_mutex);
+    if (uid >= node_by_uid.size() || node_by_uid[uid] == nullptr) {
+      return false;
+    }
+    action(*node_by_uid[uid]);
+    return true;
+  }
+
+  std::string takeTransitions() {
+    std::string out;
+    std::lock_guard<EntryMutex> lock(status_mutex);
+    const size_t count = std::min(recorded.size(), kMaxRecordedTransitions);
+    out.resize(count * detail::kTransitionRecordSize);
+    // Oldest first: when the ring is full, the oldest is at recorded_next.
+    const size_t first = recorded.size() < kMaxRecordedTransitions ? 0 : recorded_next;
+    for (size_t i = 0; i < count; i++) {
+      const RecordedTransition& t = recorded[(first + i) % count];
+      detail::writeTransitionRecord(
+          reinterpret_cast<unsigned char*>(&out[i * detail::kTransitionRecordSize]),
+          static_cast<uint64_t>(std::max<int64_t>(t.time_us, 0)), t.uid, t.status);
+    }
+    recorded.clear();
+    recorded_next = 0;
+    return out;
+  }
+
+  Parts toggleRecording(const std::string& command, const Parts& reply_head) {
+    if (command == "start") {
+      {
+        std::lock_guard<EntryMutex> lock(status_mutex);
+        record_start_us = nowUs();
+        recorded.clear();
+        recorded_next = 0;
+        recording = true;
+      }
+      const auto wall_us =
+          toMicroseconds(std::chrono::system_clock::now().time_since_epoch());
+      return {reply_head[0], std::to_string(wall_us)};
+    }
+    if (command == "stop") {
+      std::lock_guard<EntryMutex> lock(status_mutex);
+      recording = false;
+    }
+    return reply_head;
+  }
+
+  Parts handle(const std::vector<zmq::message_t>& request) {
+    if (request[0].size() != Monitor::RequestHeader::size()) {
+      return errorReply("wrong request header");
+    }
+    // The protocol byte is not checked: 4.x clients may send anything there.
+    const Monitor::RequestHeader header =
+        Monitor::DeserializeRequestHeader(request[0].to_string());
+    Monitor::ReplyHeader reply_header;
+    reply_header.request = header;
+    reply_header.request.protocol = Monitor::kProtocolID;
+    reply_header.tree_id = tree_uuid;
+    const Parts head{Monitor::SerializeHeader(reply_header)};
+
+    const auto payload = [&request]() -> std::string {
+      if (request.size() != 2) {
+        throw std::runtime_error("must be 2 parts message");
+      }
+      return request[1].to_string();
+    };
+
+    try {
+      switch (header.type) {
+        case Monitor::FULLTREE:
+          return {head[0], tree_xml};
+        case Monitor::STATUS: {
+          std::lock_guard<EntryMutex> lock(status_mutex);
+          return {head[0], status_buffer};
+        }
+        case Monitor::BLACKBOARD: {
+          const auto doc = detail::dumpBlackboards(payload(), blackboards);
+          const std::vector<uint8_t> packed = nlohmann::json::to_msgpack(doc);
+          return {head[0], std::string(packed.begin(), packed.end())};
+        }
+        case Monitor::HOOK_INSERT:
+          hooks->insert(nlohmann::json::parse(payload()));
+          return head;
+        case Monitor::HOOK_REMOVE:
+          hooks->remove(nlohmann::json::parse(payload()));
+          return head;
+        case Monitor::BREAKPOINT_UNLOCK:
+          hooks->unlock(nlohmann::json::parse(payload()));
+          return head;
+        case Monitor::HOOKS_DUMP:
+          return {head[0], hooks->dump().dump()};
+        case Monitor::REMOVE_ALL_HOOKS:
+          hooks->removeAll();
+          return head;
+        case Monitor::DISABLE_ALL_HOOKS:
+          hooks->disableAll();
+          return head;
+        case Monitor::TOGGLE_RECORDING:
+          return toggleRecording(payload(), head);
+        case Monitor::GET_TRANSITIONS:
+          return {head[0], takeTransitions()};
+        default:
+          return errorReply("Request not recognized");
+      }
+    } catch (const std::exception& err) {
+      return errorReply(err.what());
+    }
+  }
+
+  // The request socket is a ROUTER doing the REP envelope by hand: a libzmq
+  // REP socket loses its next reply after a request without an empty
+  // delimiter from a peer that is already gone (raw TCP garbage is taken for
+  // a ZMTP 1.0 peer and delivers such messages). Same wire format for REQ.
+  void serve() {
+    while (true) {
+      try {
+        std::vector<zmq::message_t> message;
+        if (!zmq::recv_multipart(server, std::back_inserter(message))) {
+          continue;  // receive timeout: check again
+        }
+        // [routing id, more envelope frames..., empty delimiter, request...]
+        const auto delimiter =
+            std::find_if(message.begin(), message.end(),
+                         [](const zmq::message_t& frame) { return frame.size() == 0; });
+        if (delimiter == message.begin() || delimiter == message.end()) {
+          continue;  // not from a REQ socket: dropped (as REP does)
+        }
+        std::vector<zmq::message_t> request;
+        for (auto it = std::next(delimiter); it != message.end(); ++it) {
+          request.push_back(std::move(*it));
+        }
+        message.erase(std::next(delimiter), message.end());
+        last_request_ms.store(steadyNowMs());
+        if (request.empty()) {
+          continue;
+        }
+        sendReply(message, handle(request));
+      } catch (const zmq::error_t& err) {
+        if (err.num() == ETERM) {
+          return;  // the context is shutting down
+        }
+      }
+    }
+  }
+
+  // A ROUTER drops a reply to a peer that is gone; it does not block.
+  void sendReply(std::vector<zmq::message_t>& envelope, const Parts& parts) {
+    for (zmq::message_t& frame : envelope) {
+      server.send(frame, zmq::send_flags::sndmore);
+    }
+    for (size_t i = 0; i < parts.size(); i++) {
+      const auto flags =
+          i + 1 < parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none;
+      server.send(zmq::buffer(parts[i]), flags);
+    }
+  }
+
+  void heartbeat() {
+    bool alive = true;
+    std::unique_lock<std::mutex> lock(heartbeat_mutex);
+    while (!stopping) {
+      heartbeat_cv.wait_for(lock, std::chrono::milliseconds(10));
+      const bool now_alive =
+          steadyNowMs() - last_request_ms.load() < max_heartbeat_ms.load();
+      if (now_alive != alive) {
+        alive = now_alive;
+        hooks->setClientAlive(alive);
+      }
+    }
+  }
+};
+
+Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
+    : _p(std::make_unique<PImpl>()) {
+  _p->tree_xml = WriteTreeToXML(tree, true, true);
+  _p->context = tree.context() ? tree.context() : detail::TreeContext::standalone();
+
+  uint16_t max_uid = 0;
+  tree.applyVisitor(
+      [&max_uid](const TreeNode* node) { max_uid = std::max(max_uid, node->UID()); });
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      max_uid = std::max(max_uid, node->UID());
+    }
+  }
+  _p->status_offset_by_uid.assign(size_t(max_uid) + 1, -1);
+  _p->node_by_uid.assign(size_t(max_uid) + 1, nullptr);
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      const uint16_t uid = node->UID();
+      _p->status_offset_by_uid[uid] = static_cast<int32_t>(_p->status_buffer.size());
+      _p->status_buffer.push_back(static_cast<char>(uid & 0xFF));
+      _p->status_buffer.push_back(static_cast<char>(uid >> 8));
+      _p->status_buffer.push_back(0);
+      _p->node_by_uid[uid] = node.get();
+    }
+    const std::string& name =
+        subtree->instance_name.empty() ? subtree->tree_ID : subtree->instance_name;
+    _p->blackboards.emplace_back(name, subtree->blackboard);
+  }
+  _p->recorded.reserve(kMaxRecordedTransitions);
+
+  PImpl* impl = _p.get();
+  _p->hooks = std::make_shared<detail::HookRegistry>(
+      [impl](uint16_t uid, const std::function<void(TreeNode&)>& action) {
+        return impl->withNode(uid, action);
+      },
+      [impl](uint16_t uid) { return impl->announceBreakpoint(uid); });
+
+  for (zmq::socket_t* socket : {&_p->server, &_p->publisher}) {
+    socket->set(zmq::sockopt::linger, 0);
+    socket->set(zmq::sockopt::rcvtimeo, 100);
+    socket->set(zmq::sockopt::sndtimeo, 1000);
+  }
+  _p->server.set(zmq::sockopt::maxmsgsize, kMaxRequestBytes);
+  _p->server.bind("tcp://*:" + std::to_string(server_port));
+  _p->publisher.bind("tcp://*:" + std::to_string(server_port + 1));
+
+  _p->tree_uuid = Monitor::CreateRandomUUID();
+  _p->server_thread = std::thread([impl] { impl->serve(); });
+  _p->heartbeat_thread = std::thread([impl] { impl->heartbeat(); });
+  enableTransitionToIdle(true);
+  subscribeToTreeChanges(tree.rootNode());
+}
+
+Groot2Publisher::~Groot2Publisher() {
+  unsubscribeFromTreeChanges();
+  // Releases a blocked breakpoint and waits for running hooks first: the
+  // tick thread must not be left waiting on a publisher that is gone.
+  _p->hooks->close();
+  {
+    std::lock_guard<std::mutex> lock(_p->heartbeat_mutex);
+    _p->stopping = true;
+  }
+  _p->heartbeat_cv.notify_all();
+  _p->heartbeat_thread.join();
+  _p->zmq_context.shutdown();  // the server's recv returns ETERM
+  _p->server_thread.join();
+  _p->server.close();
+  _p->publisher.close();
+}
+
+void Groot2Publisher::setMaxHeartbeatDelay(std::chrono::milliseconds delay) {
+  _p->max_heartbeat_ms.store(delay.count());
+}
+
+std::chrono::milliseconds Groot2Publisher::maxHeartbeatDelay() const {
+  return std::chrono::milliseconds(_p->max_heartbeat_ms.load());
+}
+
+void Groot2Publisher::callback(Duration timestamp, const TreeNode& node,
+                               NodeStatus prev_status, NodeStatus status) {
+  const uint16_t uid = node.UID();
+  std::lock_guard<EntryMutex> lock(_p->status_mutex);
+  if (uid < _p->status_offset_by_uid.size() && _p->status_offset_by_uid[uid] >= 0) {
+    // IDLE is sent as 10 + the previous status, so Groot2 can show what a
+    // node did last (11 = halted while RUNNING).
+    const int code = status == NodeStatus::IDLE ? 10 + static_cast<int>(prev_status)
+                                                : static_cast<int>(status);
+    _p->status_buffer[size_t(_p->status_offset_by_uid[uid]) + 2] =
+        static_cast<char>(code);
+  }
+  if (_p->recording) {
+    RecordedTransition t{toMicroseconds(timestamp) - _p->record_start_us, uid, status};
+    if (_p->recorded.size() < kMaxRecordedTransitions) {
+      _p->recorded.push_back(t);
+    } else {
+      _p->recorded[_p->recorded_next] = t;  // drop the oldest
+    }
+    _p->recorded_next = (_p->recorded_next + 1) % kMaxRecordedTransitions;
+  }
+}
+
+void Groot2Publisher::flush() {}
+
+void Groot2Publisher::nodeDestroyed(const TreeNode& node) {
+  std::lock_guard<std::mutex> lock(_p->nodes_mutex);
+  for (TreeNode*& entry : _p->node_by_uid) {
+    if (entry == &node) {
+      entry = nullptr;
+    }
+  }
+}
+
+}  // namespace BT

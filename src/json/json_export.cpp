@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// JsonExporter and the blackboard / tree JSON export and import.
+#include "behaviortree_cpp/json_export.h"
+
+#include <limits>
+
+#include "behaviortree_cpp/bt_factory.h"
+
+namespace BT {
+
+JsonExporter& JsonExporter::get() {
+  static JsonExporter instance;
+  return instance;
+}
+
+void JsonExporter::registerNames(const std::string& type_name,
+                                 const std::type_index& type, const BT::TypeInfo& info,
+                                 FromJsonConverter from, FromJsonConverter from_array) {
+  from_json_converters_[type_name] = from;
+  from_json_array_converters_[type_name] = std::move(from_array);
+  from_json_type_converters_[type] = std::move(from);
+  type_names_.insert_or_assign(type_name, info);
+}
+
+bool JsonExporter::toJson(const BT::Any& any, nlohmann::json& destination) const {
+  using detail::AnyKind;
+  switch (any.kind()) {
+    case AnyKind::EMPTY:
+      return false;
+    case AnyKind::STRING:
+      destination = any.rawString();
+      return true;
+    case AnyKind::INT64:
+      // Booleans are stored as integers: keep them booleans in JSON.
+      if (any.type() == typeid(bool)) {
+        destination = any.rawInt64() != 0;
+      } else {
+        destination = any.rawInt64();
+      }
+      return true;
+    case AnyKind::UINT64:
+      destination = any.rawUint64();
+      return true;
+    case AnyKind::DOUBLE:
+      destination = any.rawDouble();
+      return true;
+    case AnyKind::OTHER:
+      break;
+  }
+  if (const auto* doubles = any.castPtr<std::vector<double>>()) {
+    destination = *doubles;
+  } else if (const auto* ints = any.castPtr<std::vector<int>>()) {
+    destination = *ints;
+  } else if (const auto* strings = any.castPtr<std::vector<std::string>>()) {
+    destination = *strings;
+  } else if (const auto* bools = any.castPtr<std::vector<bool>>()) {
+    destination = *bools;
+  } else if (auto it = to_json_converters_.find(any.type());
+             it != to_json_converters_.end()) {
+    it->second(any, destination);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+JsonExporter::Entry integerEntry(const nlohmann::json& source) {
+  // 64-bit integers stay 64-bit (4.x truncated them to int).
+  if (source.is_number_unsigned() &&
+      source.get<uint64_t>() >
+          static_cast<uint64_t>(std::numeric_limits<int64_t>::max())) {
+    return {Any(source.get<uint64_t>()), TypeInfo::Create<uint64_t>()};
+  }
+  const auto value = source.get<int64_t>();
+  if (value >= std::numeric_limits<int>::min() &&
+      value <= std::numeric_limits<int>::max()) {
+    return {Any(static_cast<int>(value)), TypeInfo::Create<int>()};
+  }
+  return {Any(value), TypeInfo::Create<int64_t>()};
+}
+
+template <typename T>
+JsonExporter::Entry vectorEntry(const nlohmann::json& source) {
+  return {Any(source.get<std::vector<T>>()), TypeInfo::Create<std::vector<T>>()};
+}
+
+}  // namespace
+
+JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source) const {
+  if (source.is_null()) {
+    return Entry{Any(), TypeInfo::Create<std::nullptr_t>()};
+  }
+  if (source.is_string()) {
+    return Entry{Any(source.get<std::string>()), TypeInfo::Create<std::string>()};
+  }
+  if (source.is_boolean()) {
+    return Entry{Any(source.get<bool>()), TypeInfo::Create<bool>()};
+  }
+  if (source.is_number_integer()) {
+    return integerEntry(source);
+  }
+  if (source.is_number_float()) {
+    return Entry{Any(source.get<double>()), TypeInfo::Create<double>()};
+  }
+  if (source.is_array()) {
+    if (!source.empty() && !source[0].is_object()) {
+      const auto& first = source[0];
+      if (first.is_string()) {
+        return vectorEntry<std::string>(source);
+      }
+      if (first.is_boolean()) {
+        return vectorEntry<bool>(source);
+      }
+      if (first.is_number_integer()) {
+        return vectorEntry<int>(source);
+      }
+      if (first.is_number_float()) {
+        return vectorEntry<double>(source);
+      }
+    }
+    if (source.empty() || !source[0].is_object() || !source[0].contains("__type")) {
+      return nonstd::make_unexpected(std::string("Missing field '__type'"));
+    }
+    const auto& type = source[0]["__type"];
+    if (!type.is_string()) {
+      return nonstd::make_unexpected(std::string("Invalid '__type' (must be string)"));
+    }
+    auto it = from_json_array_converters_.find(type.get<std::string>());
+    if (it == from_json_array_converters_.end()) {
+      return nonstd::make_unexpected(std::string("Type not found in registered list"));
+    }
+    return it->second(source);
+  }
+  if (!source.contains("__type") || !source["__type"].is_string()) {
+    return nonstd::make_unexpected(std::string("Missing field '__type'"));
+  }
+  auto it = from_json_converters_.find(source["__type"].get<std::string>());
+  if (it == from_json_converters_.end()) {
+    return nonstd::make_unexpected(std::string("Type not found in registered list"));
+  }
+  return it->second(source);
+}
+
+JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source,
+                                                   std::type_index type) const {
+  if (auto it = from_json_type_converters_.find(type);
+      it != from_json_type_converters_.end()) {
+    return it->second(source);
+  }
+  if (type == typeid(std::vector<int>)) {
+    return vectorEntry<int>(source);
+  }
+  if (type == typeid(std::vector<double>)) {
+    return vectorEntry<double>(source);
+  }
+  if (type == typeid(std::vector<bool>)) {
+    return vectorEntry<bool>(source);
+  }
+  if (type == typeid(std::vector<std::string>)) {
+    return vectorEntry<std::string>(source);
+  }
+  return nonstd::make_unexpected(std::string("Type not found in registered list"));
+}
+
+nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
+  nlohmann::json dest;  // stays null when there is no entry
+  for (const auto& [name, entry] : blackboard.localEntries()) {
+    nlohmann::json value;
+    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+    if (!JsonExporter::get().toJson(entry->value, value)) {
+      value = nullptr;
+    }
+    dest[name] = std::move(value);
+  }
+  return dest;
+}
+
+void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard) {
+  if (!json.is_object()) {
+    return;
+  }
+  for (const auto& [key, value] : json.items()) {
+    auto decoded = JsonExporter::get().fromJson(value);
+    if (!decoded) {
+      continue;  // members the exporter cannot decode are skipped
+    }
+    auto entry = blackboard.getEntry(key);
+    if (!entry) {
+      blackboard.createEntry(key, decoded->second);
+      entry = blackboard.getEntry(key);
+    }
+    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+    entry->value = std::move(decoded->first);
+  }
+}
+
+nlohmann::json ExportTreeToJSON(const Tree& tree) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& subtree : tree.subtrees) {
+    const std::string& name =
+        subtree->instance_name.empty() ? subtree->tree_ID : subtree->instance_name;
+    out[name] = ExportBlackboardToJSON(*subtree->blackboard);
+  }
+  return out;
+}
+
+void ImportTreeFromJSON(const nlohmann::json& json, Tree& tree) {
+  if (json.size() != tree.subtrees.size()) {
+    throw std::runtime_error("Number of blackboards don't match:");
+  }
+  size_t index = 0;
+  for (const auto& [name, content] : json.items()) {
+    ImportBlackboardFromJSON(content, *tree.subtrees[index++]->blackboard);
+  }
+}
+
+}  // namespace BT

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "loggers/btlog_format.h"
+
+#include <fstream>
+#include <iterator>
+
+#include "behaviortree_cpp/loggers/btlog_reader.h"
+
+namespace BT {
+
+namespace detail {
+
+void appendLittleEndian(std::string& out, uint64_t value, size_t bytes) {
+  for (size_t i = 0; i < bytes; i++) {
+    out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+  }
+}
+
+uint64_t readLittleEndian(const unsigned char* in, size_t bytes) {
+  uint64_t value = 0;
+  for (size_t i = 0; i < bytes; i++) {
+    value |= static_cast<uint64_t>(in[i]) << (8 * i);
+  }
+  return value;
+}
+
+void appendBtLogHeader(std::string& out, const std::string& tree_xml,
+                       int64_t start_time_us) {
+  out.append(kBtLogMagic);
+  out.push_back(static_cast<char>(kBtLogVersion));
+  appendLittleEndian(out, static_cast<uint32_t>(tree_xml.size()), 4);
+  out.append(tree_xml);
+  appendLittleEndian(out, static_cast<uint64_t>(start_time_us), 8);
+}
+
+void writeTransitionRecord(unsigned char* out, uint64_t time_us, uint16_t uid,
+                           NodeStatus status) {
+  for (size_t i = 0; i < 6; i++) {
+    out[i] = static_cast<unsigned char>((time_us >> (8 * i)) & 0xFF);
+  }
+  out[6] = static_cast<unsigned char>(uid & 0xFF);
+  out[7] = static_cast<unsigned char>(uid >> 8);
+  out[8] = static_cast<unsigned char>(status);
+}
+
+}  // namespace detail
+
+BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const size_t header = detail::kBtLogMagic.size() + 1 + 4;
+  const auto fail = [&name](size_t offset, const char* what) {
+    throw RuntimeError("Invalid .btlog file ", name, " at byte ", std::to_string(offset),
+                       ": ", what);
+  };
+  if (bytes.size() < header ||
+      bytes.compare(0, detail::kBtLogMagic.size(), detail::kBtLogMagic) != 0) {
+    fail(0, "not a BTCPP4-FileLogger2 file");
+  }
+  if (data[detail::kBtLogMagic.size()] != detail::kBtLogVersion) {
+    fail(detail::kBtLogMagic.size(), "unsupported format version");
+  }
+  const size_t xml_size = detail::readLittleEndian(data + header - 4, 4);
+  if (bytes.size() - header < xml_size + 8) {
+    fail(header, "the tree XML or the start time is truncated");
+  }
+  BtLog log;
+  log.tree_xml = bytes.substr(header, xml_size);
+  size_t offset = header + xml_size;
+  log.start_time_us = static_cast<int64_t>(detail::readLittleEndian(data + offset, 8));
+  offset += 8;
+  log.transitions.reserve((bytes.size() - offset) / detail::kTransitionRecordSize);
+  while (offset + detail::kTransitionRecordSize <= bytes.size()) {
+    BtLog::Transition t;
+    t.time_us = detail::readLittleEndian(data + offset, 6);
+    t.uid = static_cast<uint16_t>(detail::readLittleEndian(data + offset + 6, 2));
+    const unsigned status = data[offset + 8];
+    if (status > static_cast<unsigned>(NodeStatus::SKIPPED)) {
+      fail(offset + 8, "invalid status byte");
+    }
+    t.status = static_cast<NodeStatus>(status);
+    log.transitions.push_back(t);
+    offset += detail::kTransitionRecordSize;
+  }
+  return log;
+}
+
+BtLog ReadBtLog(const std::filesystem::path& filepath) {
+  std::ifstream stream(filepath, std::ios::binary);
+  if (!stream) {
+    throw RuntimeError("Cannot open the .btlog file ", filepath.string());
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(stream)),
+                          std::istreambuf_iterator<char>());
+  return ParseBtLog(bytes, filepath.string());
+}
+
+}  // namespace BT

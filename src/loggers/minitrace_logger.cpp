@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
+
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "loggers/record_queue.h"
+
+namespace BT {
+
+namespace {
+
+// The kernel thread id: what Perfetto shows next to the thread's name.
+int currentThreadId() {
+  thread_local const int tid = static_cast<int>(::syscall(SYS_gettid));
+  return tid;
+}
+
+struct TraceRecord {
+  int64_t ts_us;
+  int tid;
+  uint16_t uid;
+  char phase;
+};
+
+}  // namespace
+
+struct MinitraceLogger::PImpl {
+  std::ofstream file;
+  // Per UID, the constant start of the event text: {"cat":"...","pid":N,
+  std::vector<std::string> prefix_by_uid;
+  // Per UID, the constant end of the event text: "name":"...","args":{}}
+  std::vector<std::string> suffix_by_uid;
+  int64_t origin_us = 0;
+  bool first_event = true;
+  detail::RecordQueue<TraceRecord> queue;
+  std::vector<TraceRecord> batch;  // owned by the writer
+  std::string text;                // owned by the writer
+  std::mutex file_mutex;
+  detail::PeriodicWriter writer;
+
+  void drain() {
+    std::lock_guard<std::mutex> lock(file_mutex);
+    queue.takeInto(batch);
+    text.clear();
+    char numbers[96];
+    for (const TraceRecord& record : batch) {
+      if (!first_event) {
+        text += ",\n";
+      }
+      first_event = false;
+      text += prefix_by_uid[record.uid];
+      std::snprintf(numbers, sizeof(numbers), "\"tid\":%d,\"ts\":%lld,\"ph\":\"%c\",",
+                    record.tid, static_cast<long long>(record.ts_us), record.phase);
+      text += numbers;
+      text += suffix_by_uid[record.uid];
+    }
+    file << text;
+    file.flush();
+  }
+};
+
+MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json)
+    : _p(std::make_unique<PImpl>()) {
+  _p->file.open(filename_json, std::ios::trunc);
+  if (!_p->file) {
+    throw RuntimeError("MinitraceLogger: cannot open file [", filename_json, "]");
+  }
+  const std::string pid = std::to_string(::getpid());
+  uint16_t max_uid = 0;
+  tree.applyVisitor(
+      [&max_uid](const TreeNode* node) { max_uid = std::max(max_uid, node->UID()); });
+  _p->prefix_by_uid.resize(size_t(max_uid) + 1);
+  _p->suffix_by_uid.resize(size_t(max_uid) + 1);
+  tree.applyVisitor([&](const TreeNode* node) {
+    // Names are JSON-escaped here, once (4.x wrote them raw).
+    _p->prefix_by_uid[node->UID()] =
+        "{\"cat\":" + nlohmann::json(toStr(node->type())).dump() + ",\"pid\":" + pid +
+        ",";
+    _p->suffix_by_uid[node->UID()] =
+        "\"name\":" + nlohmann::json(node->name()).dump() + ",\"args\":{}}";
+  });
+  _p->file << "{\"traceEvents\":[\n";
+  _p->file.flush();
+  enableTransitionToIdle(true);
+  subscribeToTreeChanges(tree.rootNode());
+  _p->origin_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                      firstTimestamp().time_since_epoch())
+                      .count();
+  _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+}
+
+MinitraceLogger::~MinitraceLogger() {
+  unsubscribeFromTreeChanges();
+  _p->writer.stop();  // writes the last events
+  std::lock_guard<std::mutex> lock(_p->file_mutex);
+  _p->file << "\n]}\n";
+  _p->file.flush();
+}
+
+void MinitraceLogger::callback(Duration timestamp, const TreeNode& node,
+                               NodeStatus prev_status, NodeStatus status) {
+  char phase = 0;
+  const bool completed = isStatusCompleted(status);
+  if (status == NodeStatus::RUNNING) {
+    phase = 'B';
+  } else if (completed && prev_status == NodeStatus::RUNNING) {
+    phase = 'E';
+  } else if (completed && prev_status == NodeStatus::IDLE) {
+    phase = 'I';
+  } else {
+    return;  // to IDLE or SKIPPED: nothing to draw
+  }
+  if (node.UID() >= _p->prefix_by_uid.size()) {
+    return;
+  }
+  int64_t ts_us =
+      std::chrono::duration_cast<std::chrono::microseconds>(timestamp).count();
+  if (!relativeTimestamps()) {
+    ts_us -= _p->origin_us;
+  }
+  _p->queue.push(TraceRecord{ts_us, currentThreadId(), node.UID(), phase});
+}
+
+void MinitraceLogger::flush() { _p->drain(); }
+
+}  // namespace BT

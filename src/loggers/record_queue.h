@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Hands records from the tick thread to a logger's writer thread. push() is
+// a short critical section under an EntryMutex (one atomic instruction each
+// way, no notification: the writer wakes on its own every few milliseconds)
+// into a vector whose capacity is reused, so logging allocates nothing in
+// steady state and the tick thread never waits for the disk.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "behaviortree_cpp/utils/entry_mutex.h"
+
+namespace BT::detail {
+
+template <typename Record>
+class RecordQueue {
+ public:
+  void push(Record record) {
+    std::lock_guard<EntryMutex> lock(mutex_);
+    pending_.push_back(std::move(record));
+  }
+  /// Moves the pending records into `out` (cleared first; capacities are exchanged).
+  void takeInto(std::vector<Record>& out) {
+    out.clear();
+    std::lock_guard<EntryMutex> lock(mutex_);
+    out.swap(pending_);
+  }
+
+ private:
+  EntryMutex mutex_;
+  std::vector<Record> pending_;
+};
+
+/// A thread that calls `drain()` every `period` and once more when stopped.
+class PeriodicWriter {
+ public:
+  PeriodicWriter() = default;
+  ~PeriodicWriter() { stop(); }
+  PeriodicWriter(const PeriodicWriter&) = delete;
+  PeriodicWriter& operator=(const PeriodicWriter&) = delete;
+
+  void start(std::chrono::milliseconds period, std::function<void()> drain) {
+    drain_ = std::move(drain);
+    thread_ = std::thread([this, period] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      while (!stopping_) {
+        cv_.wait_for(lock, period);
+        lock.unlock();
+        drain_();
+        lock.lock();
+      }
+    });
+  }
+
+  /// Stops the thread after a last drain. Idempotent.
+  void stop() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stopping_ || !thread_.joinable()) {
+        stopping_ = true;
+        return;
+      }
+      stopping_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    drain_();
+  }
+
+ private:
+  std::function<void()> drain_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool stopping_ = false;
+};
+
+}  // namespace BT::detail

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
+
+#include <sqlite3.h>
+
+#include <cstdio>
+#include <mutex>
+
+#include "behaviortree_cpp/xml_parsing.h"
+#include "loggers/record_queue.h"
+
+namespace BT {
+
+namespace {
+
+struct TransitionRow {
+  int64_t timestamp_us;
+  int64_t duration_us;
+  uint16_t uid;
+  NodeStatus status;
+  std::string extra;  // empty (no allocation) unless an extra callback is set
+};
+
+constexpr const char* kSchema =
+    "CREATE TABLE IF NOT EXISTS Transitions ("
+    "  timestamp  INTEGER PRIMARY KEY NOT NULL,"
+    "  session_id INTEGER NOT NULL,"
+    "  node_uid   INTEGER NOT NULL,"
+    "  duration   INTEGER,"
+    "  state      INTEGER NOT NULL,"
+    "  extra_data VARCHAR );"
+    "CREATE TABLE IF NOT EXISTS Nodes ("
+    "  session_id INTEGER NOT NULL,"
+    "  fullpath   VARCHAR,"
+    "  node_uid   INTEGER NOT NULL );"
+    "CREATE TABLE IF NOT EXISTS Definitions ("
+    "  session_id INTEGER PRIMARY KEY AUTOINCREMENT,"
+    "  date       TEXT NOT NULL,"
+    "  xml_tree   TEXT NOT NULL);";
+
+/// A prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw RuntimeError("Failed to prepare statement: ", sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  sqlite3_stmt* get() const { return stmt_; }
+
+  /// Steps once and resets, for INSERTs.
+  void run() {
+    const int rc = sqlite3_step(stmt_);
+    sqlite3_reset(stmt_);
+    if (rc != SQLITE_DONE) {
+      throw RuntimeError("Failed to execute statement: ", std::to_string(rc));
+    }
+  }
+
+ private:
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void execOrThrow(sqlite3* db, const std::string& sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string text = message != nullptr ? message : "unknown error";
+    sqlite3_free(message);
+    throw RuntimeError("SQL error: ", text);
+  }
+}
+
+}  // namespace
+
+struct SqliteLogger::PImpl {
+  sqlite3* db = nullptr;
+  std::mutex db_mutex;  // the writer thread and flush()/execSqlStatement()
+  int64_t session_id = 0;
+  std::unique_ptr<Statement> insert_transition;
+
+  // Tick-thread state.
+  int64_t last_timestamp_us = 0;
+  std::vector<int64_t> running_since_by_uid;
+  ExtraCallback extra_callback;
+  std::mutex extra_mutex;
+
+  detail::RecordQueue<TransitionRow> queue;
+  std::vector<TransitionRow> batch;  // owned by the writer
+  detail::PeriodicWriter writer;
+
+  ~PImpl() {
+    insert_transition.reset();
+    if (db != nullptr) {
+      sqlite3_close(db);
+    }
+  }
+
+  void drain() {
+    std::lock_guard<std::mutex> lock(db_mutex);
+    queue.takeInto(batch);
+    if (batch.empty()) {
+      return;
+    }
+    // One transaction per batch: one disk sync instead of one per row.
+    try {
+      execOrThrow(db, "BEGIN TRANSACTION;");
+      sqlite3_stmt* stmt = insert_transition->get();
+      for (const TransitionRow& row : batch) {
+        sqlite3_bind_int64(stmt, 1, row.timestamp_us);
+        sqlite3_bind_int64(stmt, 2, session_id);
+        sqlite3_bind_int(stmt, 3, row.uid);
+        sqlite3_bind_int64(stmt, 4, row.duration_us);
+        sqlite3_bind_int(stmt, 5, static_cast<int>(row.status));
+        sqlite3_bind_text(stmt, 6, row.extra.c_str(), static_cast<int>(row.extra.size()),
+                          SQLITE_STATIC);
+        insert_transition->run();
+      }
+      execOrThrow(db, "COMMIT;");
+    } catch (const std::exception& err) {
+      // A background thread has nobody to throw to: report and go on.
+      sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
+      std::fprintf(stderr, "SqliteLogger: %zu transitions lost: %s\n", batch.size(),
+                   err.what());
+    }
+  }
+};
+
+SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
+                           bool append)
+    : _p(std::make_unique<PImpl>()) {
+  const auto extension = file.extension();
+  if (extension != ".db3" && extension != ".btdb") {
+    throw RuntimeError("SqliteLogger: the file extension must be [.db3] or [.btdb]");
+  }
+  if (sqlite3_open_v2(file.string().c_str(), &_p->db,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string message =
+        _p->db != nullptr ? sqlite3_errmsg(_p->db) : "out of memory";
+    throw RuntimeError("Cannot open database: ", message);
+  }
+  sqlite3_busy_timeout(_p->db, 1000);
+  execOrThrow(_p->db, kSchema);
+  if (!append) {
+    execOrThrow(_p->db,
+                "DELETE from Transitions; DELETE from Definitions; DELETE from Nodes;");
+  }
+  {
+    Statement insert(_p->db,
+                     "INSERT into Definitions (date, xml_tree) "
+                     "VALUES (datetime('now','localtime'), ?);");
+    const std::string xml = WriteTreeToXML(tree, true, true);
+    sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
+                      SQLITE_TRANSIENT);
+    insert.run();
+  }
+  {
+    Statement select(_p->db, "SELECT MAX(session_id) FROM Definitions;");
+    if (sqlite3_step(select.get()) == SQLITE_ROW) {
+      _p->session_id = sqlite3_column_int64(select.get(), 0);
+    }
+  }
+  {
+    execOrThrow(_p->db, "BEGIN TRANSACTION;");
+    Statement insert(_p->db, "INSERT INTO Nodes VALUES (?, ?, ?);");
+    uint16_t max_uid = 0;
+    for (const auto& subtree : tree.subtrees) {
+      for (const auto& node : subtree->nodes) {
+        const std::string& path = node->fullPath();
+        sqlite3_bind_int64(insert.get(), 1, _p->session_id);
+        sqlite3_bind_text(insert.get(), 2, path.c_str(), static_cast<int>(path.size()),
+                          SQLITE_TRANSIENT);
+        sqlite3_bind_int(insert.get(), 3, node->UID());
+        insert.run();
+        max_uid = std::max(max_uid, node->UID());
+      }
+    }
+    execOrThrow(_p->db, "COMMIT;");
+    _p->running_since_by_uid.assign(size_t(max_uid) + 1, -1);
+  }
+  _p->insert_transition = std::make_unique<Statement>(
+      _p->db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
+  // A key from an earlier session of this file must stay unique.
+  {
+    Statement last(_p->db, "SELECT MAX(timestamp) FROM Transitions;");
+    if (sqlite3_step(last.get()) == SQLITE_ROW) {
+      _p->last_timestamp_us = sqlite3_column_int64(last.get(), 0);
+    }
+  }
+  enableTransitionToIdle(true);
+  subscribeToTreeChanges(tree.rootNode());
+  _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+}
+
+SqliteLogger::~SqliteLogger() {
+  unsubscribeFromTreeChanges();
+  _p->writer.stop();  // inserts the last rows
+  std::lock_guard<std::mutex> lock(_p->db_mutex);
+  sqlite3_db_cacheflush(_p->db);
+  char* message = nullptr;
+  if (sqlite3_exec(_p->db, "PRAGMA optimize;", nullptr, nullptr, &message) != SQLITE_OK) {
+    std::fprintf(stderr, "SqliteLogger: PRAGMA optimize failed: %s\n",
+                 message != nullptr ? message : "unknown error");
+  }
+  sqlite3_free(message);
+}
+
+void SqliteLogger::setAdditionalCallback(ExtraCallback func) {
+  std::lock_guard<std::mutex> lock(_p->extra_mutex);
+  _p->extra_callback = std::move(func);
+}
+
+void SqliteLogger::callback(Duration timestamp, const TreeNode& node,
+                            NodeStatus prev_status, NodeStatus status) {
+  int64_t now_us =
+      std::chrono::duration_cast<std::chrono::microseconds>(timestamp).count();
+  if (relativeTimestamps()) {
+    now_us += std::chrono::duration_cast<std::chrono::microseconds>(
+                  firstTimestamp().time_since_epoch())
+                  .count();
+  }
+  // The timestamp is the primary key: strictly increasing within the logger.
+  const int64_t ts = std::max(_p->last_timestamp_us + 1, now_us);
+  _p->last_timestamp_us = ts;
+
+  const uint16_t uid = node.UID();
+  int64_t duration = 0;
+  if (uid < _p->running_since_by_uid.size()) {
+    int64_t& since = _p->running_since_by_uid[uid];
+    if (prev_status == NodeStatus::IDLE && status == NodeStatus::RUNNING) {
+      since = ts;
+    } else if (prev_status == NodeStatus::RUNNING && status != NodeStatus::RUNNING) {
+      // 4.x stored the absolute time when no start was recorded; 0 here.
+      duration = since >= 0 ? ts - since : 0;
+      since = -1;
+    }
+  }
+  TransitionRow row{ts, duration, uid, status, {}};
+  {
+    std::lock_guard<std::mutex> lock(_p->extra_mutex);
+    if (_p->extra_callback) {
+      row.extra = _p->extra_callback(timestamp, node, prev_status, status);
+    }
+  }
+  _p->queue.push(std::move(row));
+}
+
+void SqliteLogger::execSqlStatement(std::string statement) {
+  std::lock_guard<std::mutex> lock(_p->db_mutex);
+  execOrThrow(_p->db, statement);
+}
+
+void SqliteLogger::flush() {
+  _p->drain();
+  std::lock_guard<std::mutex> lock(_p->db_mutex);
+  sqlite3_db_cacheflush(_p->db);
+}
+
+}  // namespace BT

@@ -1,0 +1,297 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Groot2Publisher robustness: malformed headers and payloads get the error
+// replies of the protocol, clients that vanish, raw TCP garbage and
+// oversized messages are survived, and the server keeps serving after each.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <random>
+
+#include "groot2_client.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+using namespace groot2_test;
+
+namespace {
+
+class Groot2BadInput : public Groot2Fixture {
+ protected:
+  void SetUp() override {
+    load(mainTree(R"(
+  <Fallback>
+    <SyncAction name="primary"/>
+    <SyncAction name="backup"/>
+  </Fallback>)"));
+  }
+
+  /// The server still answers a valid request (on a fresh client if given).
+  void expectStillServing(Client* other = nullptr) {
+    Client& c = other != nullptr ? *other : *client;
+    const Parts reply = c.request('S');
+    ASSERT_EQ(reply.size(), 2u) << "the server stopped serving";
+    EXPECT_EQ(reply[0].size(), 22u);
+    EXPECT_EQ(reply[0][1], 'S');
+    EXPECT_EQ(readU32(reply[0], 2), c.lastId());
+    EXPECT_EQ(reply[1].size(), 3u * 3u);
+  }
+
+  void expectError(const Parts& reply, const std::string& message) {
+    ASSERT_EQ(reply.size(), 2u);
+    EXPECT_EQ(reply[0], "error");
+    EXPECT_EQ(reply[1], message);
+  }
+
+  std::string hook(const std::string& body) { return "{" + body + "}"; }
+};
+
+}  // namespace
+
+TEST_F(Groot2BadInput, WrongHeaderSize_ErrorWrongRequestHeader) {
+  for (const std::string& bad :
+       {std::string("\x02S\x01", 3), std::string("\x02S\x01\x02\x03\x04\x05", 7),
+        std::string(), std::string(22, 'T')}) {
+    SCOPED_TRACE(bad.size());
+    expectError(client->send({bad}), "wrong request header");
+    // Also with a payload part.
+    expectError(client->send({bad, "Main"}), "wrong request header");
+    ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  }
+}
+
+TEST_F(Groot2BadInput, UnknownTypeLetter_ErrorRequestNotRecognized) {
+  for (char type : {'Z', 's', 'N', '\0', '\xFF'}) {
+    SCOPED_TRACE(int(type));
+    expectError(client->request(type), "Request not recognized");
+    expectError(client->request(type, "payload"), "Request not recognized");
+    ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  }
+}
+
+TEST_F(Groot2BadInput, ProtocolByteNotChecked_ReplyStillUsesProtocol2) {
+  const Parts reply = client->send({requestHeader('S', 77, 1)});
+  ASSERT_EQ(reply.size(), 2u);
+  EXPECT_EQ(byteAt(reply[0], 0), 2);
+  EXPECT_EQ(readU32(reply[0], 2), 77u);
+}
+
+TEST_F(Groot2BadInput, PayloadTypesWithoutPayload_ErrorMustBeTwoParts) {
+  for (char type : {'B', 'I', 'R', 'U', 'r'}) {
+    SCOPED_TRACE(type);
+    expectError(client->request(type), "must be 2 parts message");
+    // Three parts is not two either.
+    expectError(client->send({requestHeader(type, 1), "a", "b"}),
+                "must be 2 parts message");
+    ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  }
+  // Surplus parts on a type without payload are ignored.
+  const Parts reply = client->send({requestHeader('S', 5), "ignored", "also ignored"});
+  ASSERT_EQ(reply.size(), 2u);
+  EXPECT_EQ(reply[0][1], 'S');
+}
+
+TEST_F(Groot2BadInput, MalformedJson_ErrorIsTheParseErrorText) {
+  for (char type : {'I', 'R', 'U'}) {
+    for (const std::string& json : {std::string("{"), std::string("not json"),
+                                    std::string(""), std::string("{\"uid\":}")}) {
+      SCOPED_TRACE(std::string(1, type) + " " + json);
+      const Parts reply = client->request(type, json);
+      ASSERT_EQ(reply.size(), 2u);
+      EXPECT_EQ(reply[0], "error");
+      EXPECT_EQ(reply[1].rfind("[json.exception.parse_error", 0), 0u) << reply[1];
+    }
+  }
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  EXPECT_EQ(client->request('D').at(1), "[]");
+}
+
+TEST_F(Groot2BadInput, HookWithMissingOrWrongFields_ErrorAndNothingInserted) {
+  const std::string rest =
+      R"("position":0,"mode":1,"enabled":true,"once":false,"desired_status":"FAILURE")";
+  const Parts no_uid = client->request('I', hook(rest));
+  ASSERT_EQ(no_uid.size(), 2u);
+  EXPECT_EQ(no_uid[0], "error");
+  EXPECT_NE(no_uid[1].find("key 'uid' not found"), std::string::npos) << no_uid[1];
+  EXPECT_EQ(no_uid[1].rfind("[json.exception.out_of_range.403]", 0), 0u) << no_uid[1];
+
+  expectError(client->request('I', hookJson(2, kPre, kReplace, "MAYBE")),
+              "Cannot convert this to NodeStatus: MAYBE");
+  expectError(client->request('I', hookJson(2, kPre, kReplace, "success")),
+              "Cannot convert this to NodeStatus: success");
+
+  // A wrong JSON type.
+  const Parts wrong_type = client->request(
+      'I', R"({"uid":"two","position":0,"mode":1,"enabled":true,"once":false,)"
+           R"("desired_status":"FAILURE"})");
+  ASSERT_EQ(wrong_type.size(), 2u);
+  EXPECT_EQ(wrong_type[0], "error");
+  EXPECT_EQ(wrong_type[1].rfind("[json.exception.type_error", 0), 0u) << wrong_type[1];
+
+  // Not an object at all.
+  const Parts scalar = client->request('I', "42");
+  ASSERT_EQ(scalar.size(), 2u);
+  EXPECT_EQ(scalar[0], "error");
+
+  EXPECT_EQ(client->request('D').at(1), "[]");
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  // The tree was not touched.
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks, 1);
+}
+
+TEST_F(Groot2BadInput, HookForUnknownNode_SuccessReplyAndNothingStored) {
+  for (uint16_t uid : {uint16_t(0), uint16_t(99), uint16_t(65535)}) {
+    SCOPED_TRACE(uid);
+    const Parts reply = client->request('I', hookJson(uid, kPre, kBreakpoint, "FAILURE"));
+    ASSERT_EQ(reply.size(), 1u);  // header only
+    EXPECT_EQ(reply[0].size(), 22u);
+    EXPECT_EQ(reply[0][1], 'I');
+  }
+  EXPECT_EQ(client->request('D').at(1), "[]");
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+}
+
+TEST_F(Groot2BadInput, RemoveOrUnlockMissingHook_ErrorNodeIdNotFound) {
+  // UID 2 exists but has no hook; 99 does not exist.
+  for (uint16_t uid : {uint16_t(2), uint16_t(99)}) {
+    SCOPED_TRACE(uid);
+    const std::string id = std::to_string(uid);
+    expectError(client->request('R', R"({"uid":)" + id + R"(,"position":0})"),
+                "Node ID not found");
+    expectError(client->request('U', R"({"uid":)" + id +
+                                         R"(,"desired_status":"SUCCESS","position":0,)"
+                                         R"("remove_when_done":false})"),
+                "Node ID not found");
+  }
+  // A PRE hook does not answer for POST.
+  ASSERT_EQ(client->request('I', hookJson(2, kPre, kReplace, "FAILURE")).size(), 1u);
+  expectError(client->request('R', R"({"uid":2,"position":1})"), "Node ID not found");
+  ASSERT_EQ(client->request('R', R"({"uid":2,"position":0})").size(), 1u);
+  expectError(client->request('R', R"({"uid":2,"position":0})"), "Node ID not found");
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+}
+
+TEST_F(Groot2BadInput, RecordingWithUnknownCommand_EmptySuccessReply) {
+  const Parts reply = client->request('r', "pause");
+  ASSERT_EQ(reply.size(), 1u);
+  EXPECT_EQ(reply[0][1], 'r');
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(client->request('t').at(1), "");  // recording did not start
+}
+
+TEST_F(Groot2BadInput, BlackboardWithEmptyOrOddNames_NilReply) {
+  for (const std::string& names :
+       {std::string(""), std::string(";;;"), std::string("main")}) {
+    SCOPED_TRACE(names);
+    const Parts reply = client->request('B', names);
+    ASSERT_EQ(reply.size(), 2u);
+    EXPECT_EQ(reply[1], std::string(1, '\xC0'));
+  }
+}
+
+TEST_F(Groot2BadInput, ClientDisconnectsBeforeReply_NextClientServed) {
+  for (int i = 0; i < 5; i++) {
+    Client quitter(port);
+    // Not waiting for the reply: send by hand, then close at once.
+    zmq::socket_t socket(clientContext(), zmq::socket_type::req);
+    socket.set(zmq::sockopt::linger, 0);
+    socket.connect("tcp://127.0.0.1:" + std::to_string(port));
+    ASSERT_TRUE(socket.send(zmq::buffer(requestHeader('T', i)), zmq::send_flags::none));
+    socket.close();
+    // The same with a client that had a conversation before.
+    ASSERT_EQ(quitter.request('S').size(), 2u);
+    quitter.close();
+  }
+  Client fresh(port);
+  ASSERT_NO_FATAL_FAILURE(expectStillServing(&fresh));
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+}
+
+TEST_F(Groot2BadInput, RawTcpGarbage_ZeroMqClientStillServed) {
+  // Random bytes not starting with 0xFF are taken for a ZMTP 1.0 peer, whose
+  // "messages" reach the request socket after the peer is gone: this once made
+  // the server lose its next reply. Several rounds, as that depends on timing.
+  std::mt19937 random(1234);
+  const std::vector<size_t> sizes{1, 10, 64, 300, 4096, 20000};
+  for (int round = 0; round < 24; round++) {
+    const size_t size = sizes[round % sizes.size()];
+    SCOPED_TRACE("round " + std::to_string(round) + ", " + std::to_string(size) +
+                 " bytes");
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+    std::string garbage(size, '\0');
+    for (char& c : garbage) {
+      c = static_cast<char>(random());
+    }
+    if (size == 64) {
+      // A valid ZMTP 3 signature followed by nonsense.
+      garbage.replace(0, 10, std::string("\xFF\0\0\0\0\0\0\0\x01\x7F", 10));
+    }
+    // The server may close the connection early: a short write is fine.
+    EXPECT_GT(::send(fd, garbage.data(), garbage.size(), MSG_NOSIGNAL), 0);
+    ::close(fd);
+    ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  }
+  Client fresh(port);
+  ASSERT_NO_FATAL_FAILURE(expectStillServing(&fresh));
+}
+
+TEST_F(Groot2BadInput, DealerWithoutDelimiter_DroppedAndNextClientServed) {
+  // A DEALER is served like a REQ when it frames the request the same way.
+  zmq::socket_t dealer(clientContext(), zmq::socket_type::dealer);
+  dealer.set(zmq::sockopt::linger, 0);
+  dealer.set(zmq::sockopt::rcvtimeo, 5000);
+  dealer.connect("tcp://127.0.0.1:" + std::to_string(port));
+  const std::string header = requestHeader('S', 42);
+  ASSERT_TRUE(dealer.send(zmq::str_buffer(""), zmq::send_flags::sndmore));
+  ASSERT_TRUE(dealer.send(zmq::buffer(header), zmq::send_flags::none));
+  std::vector<zmq::message_t> reply;
+  ASSERT_TRUE(zmq::recv_multipart(dealer, std::back_inserter(reply)));
+  ASSERT_EQ(reply.size(), 3u);
+  EXPECT_EQ(reply[0].size(), 0u);
+  EXPECT_EQ(reply[1].size(), 22u);
+  EXPECT_EQ(reply[2].size(), 9u);
+
+  // Without the empty delimiter: no reply, and nothing else is disturbed.
+  for (int i = 0; i < 5; i++) {
+    zmq::socket_t rude(clientContext(), zmq::socket_type::dealer);
+    rude.set(zmq::sockopt::linger, 200);
+    rude.connect("tcp://127.0.0.1:" + std::to_string(port));
+    ASSERT_TRUE(rude.send(zmq::buffer(header), zmq::send_flags::sndmore));
+    ASSERT_TRUE(rude.send(zmq::str_buffer("x"), zmq::send_flags::none));
+    rude.close();
+    ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  }
+  ASSERT_TRUE(dealer.send(zmq::str_buffer(""), zmq::send_flags::sndmore));
+  ASSERT_TRUE(dealer.send(zmq::buffer(header), zmq::send_flags::none));
+  reply.clear();
+  ASSERT_TRUE(zmq::recv_multipart(dealer, std::back_inserter(reply)));
+  EXPECT_EQ(reply.size(), 3u);
+}
+
+TEST_F(Groot2BadInput, OversizedMessage_DroppedAndServerKeepsServing) {
+  // Above the 16 MiB limit: ZeroMQ drops it and disconnects the sender; no
+  // reply ever comes (a short timeout keeps the test fast).
+  Client big(port, 300);
+  const std::string payload(16 * 1024 * 1024 + 1024, 'x');
+  EXPECT_TRUE(big.request('B', payload).empty());
+  big.close();
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+  Client fresh(port);
+  ASSERT_NO_FATAL_FAILURE(expectStillServing(&fresh));
+  // Just under the limit is served.
+  Client large(port);
+  const Parts reply = large.request('B', std::string(16 * 1024 * 1024 - 1024, 'x'));
+  ASSERT_EQ(reply.size(), 2u);
+  EXPECT_EQ(reply[1], std::string(1, '\xC0'));
+}

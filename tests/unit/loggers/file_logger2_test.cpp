@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// FileLogger2 writes the .btlog layout of spec 12 §4 byte by byte, and
+// ReadBtLog gives back exactly the transitions a StatusChangeLogger saw.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/loggers/btlog_reader.h"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+struct Seen {
+  uint16_t uid;
+  NodeStatus status;
+};
+
+class CountingLogger : public BT::StatusChangeLogger {
+ public:
+  explicit CountingLogger(const BT::Tree& tree) : StatusChangeLogger(tree.rootNode()) {}
+  ~CountingLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration, const BT::TreeNode& node, NodeStatus,
+                NodeStatus status) override {
+    seen.push_back({node.UID(), status});
+  }
+  void flush() override {}
+  std::vector<Seen> seen;
+};
+
+std::filesystem::path tempFile(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         (name + "_" + std::to_string(::getpid()) + ".btlog");
+}
+
+std::string readAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+uint64_t littleEndian(const std::string& bytes, size_t offset, size_t size) {
+  uint64_t value = 0;
+  for (size_t i = 0; i < size; i++) {
+    value |= uint64_t(static_cast<uint8_t>(bytes[offset + i])) << (8 * i);
+  }
+  return value;
+}
+
+const char* kTree = R"(
+  <Sequence name="seq">
+    <AsyncAction name="slow"/>
+    <Fallback>
+      <TestCondition name="cond"/>
+      <SyncAction name="act"/>
+    </Fallback>
+  </Sequence>)";
+
+}  // namespace
+
+TEST(FileLogger2, ReadBackGivesExactlyTheTransitionsALoggerCounted) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  auto* cond = canopy_test::findNode<canopy_test::TestCondition>(tree, "cond");
+  const auto path = tempFile("roundtrip");
+  CountingLogger counter(tree);
+  {
+    BT::FileLogger2 logger(tree, path);
+    for (int round = 0; round < 50; round++) {
+      slow->result = NodeStatus::RUNNING;
+      tree.tickOnce();
+      slow->result = NodeStatus::SUCCESS;
+      cond->result = round % 2 == 0 ? NodeStatus::FAILURE : NodeStatus::SUCCESS;
+      tree.tickOnce();
+    }
+    tree.haltTree();
+  }  // the destructor writes the last batch
+  const BT::BtLog log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), counter.seen.size());
+  ASSERT_GT(counter.seen.size(), 300u);
+  for (size_t i = 0; i < counter.seen.size(); i++) {
+    EXPECT_EQ(log.transitions[i].uid, counter.seen[i].uid) << i;
+    EXPECT_EQ(log.transitions[i].status, counter.seen[i].status) << i;
+    if (i > 0) {
+      EXPECT_GE(log.transitions[i].time_us, log.transitions[i - 1].time_us) << i;
+    }
+  }
+  EXPECT_EQ(log.tree_xml, BT::WriteTreeToXML(tree, true, true));
+  std::filesystem::remove(path);
+}
+
+TEST(FileLogger2, HeaderLayoutIsTheSpecsByteForByte) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="only"/>)"));
+  const auto path = tempFile("layout");
+  const auto before_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                             std::chrono::system_clock::now().time_since_epoch())
+                             .count();
+  {
+    BT::FileLogger2 logger(tree, path);
+    tree.tickOnce();
+  }
+  const auto after_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                            std::chrono::system_clock::now().time_since_epoch())
+                            .count();
+  const std::string bytes = readAll(path);
+  const std::string xml = BT::WriteTreeToXML(tree, true, true);
+  ASSERT_EQ(bytes.substr(0, 18), "BTCPP4-FileLogger2");
+  EXPECT_EQ(static_cast<uint8_t>(bytes[18]), 1);
+  ASSERT_EQ(littleEndian(bytes, 19, 4), xml.size());
+  EXPECT_EQ(bytes.substr(23, xml.size()), xml);
+  EXPECT_NE(xml.find("_uid=\"1\""), std::string::npos);
+  const size_t t0_at = 23 + xml.size();
+  const auto t0 = static_cast<int64_t>(littleEndian(bytes, t0_at, 8));
+  EXPECT_GE(t0, before_us - 1000);  // the observer clock is calibrated to ~µs
+  EXPECT_LE(t0, after_us + 1000);
+  // IDLE->SUCCESS then SUCCESS->IDLE for the single node (UID 1)
+  ASSERT_EQ(bytes.size(), t0_at + 8 + 2 * 9);
+  const size_t first = t0_at + 8;
+  EXPECT_EQ(littleEndian(bytes, first + 6, 2), 1u);
+  EXPECT_EQ(static_cast<uint8_t>(bytes[first + 8]), 2);  // SUCCESS
+  EXPECT_EQ(littleEndian(bytes, first + 9 + 6, 2), 1u);
+  EXPECT_EQ(static_cast<uint8_t>(bytes[first + 9 + 8]), 0);  // IDLE
+  EXPECT_LT(littleEndian(bytes, first, 6),
+            10'000'000u);  // an offset from T0, not absolute
+  std::filesystem::remove(path);
+}
+
+TEST(FileLogger2, RelativeTimestampSettingDoesNotCorruptTheOffsets) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="only"/>)"));
+  const auto path = tempFile("relative");
+  {
+    BT::FileLogger2 logger(tree, path);
+    logger.setTimestampType(BT::TimestampType::relative);
+    tree.tickOnce();
+  }
+  const auto log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), 2u);
+  EXPECT_LT(log.transitions[1].time_us, 10'000'000u);
+  std::filesystem::remove(path);
+}
+
+TEST(FileLogger2, FlushWritesQueuedRecordsWhileTheLoggerLives) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="only"/>)"));
+  const auto path = tempFile("flush");
+  BT::FileLogger2 logger(tree, path);
+  tree.tickOnce();
+  logger.flush();
+  EXPECT_EQ(BT::ReadBtLog(path).transitions.size(), 2u);
+  std::filesystem::remove(path);
+}
+
+TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  try {
+    BT::FileLogger2 logger(tree, "log.txt");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(), "FileLogger2: the file extension must be [.btlog]");
+  }
+  try {
+    BT::FileLogger2 logger(tree, "/nonexistent-dir/x.btlog");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(), "problem opening file in FileLogger2");
+  }
+}
+
+TEST(BtLogReader, RejectsGarbageAndTruncatedHeadersNamingTheOffset) {
+  EXPECT_THROW(BT::ParseBtLog("hello"), BT::RuntimeError);
+  std::string bytes = "BTCPP4-FileLogger2";
+  bytes.push_back(1);
+  bytes += std::string("\x10\x00\x00\x00", 4);  // claims 16 bytes of XML
+  bytes += "<root/>";                           // only 7
+  try {
+    BT::ParseBtLog(bytes, "cut.btlog");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_NE(std::string(err.what()).find("cut.btlog at byte 23"), std::string::npos)
+        << err.what();
+  }
+  std::string wrong_version = "BTCPP4-FileLogger2";
+  wrong_version += std::string("\x07\x00\x00\x00\x00", 5);
+  EXPECT_THROW(BT::ParseBtLog(wrong_version), BT::RuntimeError);
+  EXPECT_THROW(BT::ReadBtLog("/nonexistent-dir/none.btlog"), BT::RuntimeError);
+}
+
+TEST(BtLogReader, IgnoresATruncatedLastRecordAndRejectsBadStatusBytes) {
+  std::string bytes = "BTCPP4-FileLogger2";
+  bytes.push_back(1);
+  bytes += std::string("\x00\x00\x00\x00", 4);                      // empty XML
+  bytes += std::string("\x01\x00\x00\x00\x00\x00\x00\x00", 8);      // T0 = 1
+  bytes += std::string("\x05\x00\x00\x00\x00\x00\x02\x00\x01", 9);  // t=5, uid 2, RUNNING
+  bytes += std::string("\x06\x00\x00", 3);                          // cut record
+  const auto log = BT::ParseBtLog(bytes);
+  EXPECT_EQ(log.start_time_us, 1);
+  ASSERT_EQ(log.transitions.size(), 1u);
+  EXPECT_EQ(log.transitions[0].time_us, 5u);
+  EXPECT_EQ(log.transitions[0].uid, 2u);
+  EXPECT_EQ(log.transitions[0].status, NodeStatus::RUNNING);
+  bytes.resize(bytes.size() - 3);
+  bytes[bytes.size() - 1] = 9;  // not a status
+  EXPECT_THROW(BT::ParseBtLog(bytes), BT::RuntimeError);
+}

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// JSON export of blackboard values (spec 12 §8): built-in kinds, registered
+// user types, and the blackboard export/import round trip.
+#include <gtest/gtest.h>
+
+#include "behaviortree_cpp/blackboard.h"
+#include "behaviortree_cpp/json_export.h"
+
+namespace {
+
+struct Vector3D {
+  double x = 0, y = 0, z = 0;
+};
+struct Pose3D {
+  Vector3D pos;
+  double yaw = 0;
+};
+
+BT_JSON_CONVERTER(Vector3D, v) {
+  add_field("x", &v.x);
+  add_field("y", &v.y);
+  add_field("z", &v.z);
+}
+BT_JSON_CONVERTER(Pose3D, p) {
+  add_field("pos", &p.pos);
+  add_field("yaw", &p.yaw);
+}
+
+struct Unregistered {
+  int a = 0;
+};
+
+}  // namespace
+
+TEST(JsonExporter, BuiltInKindsExportNatively) {
+  const auto& exporter = BT::JsonExporter::get();
+  nlohmann::json out;
+  ASSERT_TRUE(exporter.toJson(BT::Any(std::string("txt")), out));
+  EXPECT_EQ(out, "txt");
+  ASSERT_TRUE(exporter.toJson(BT::Any(42), out));
+  EXPECT_EQ(out, 42);
+  ASSERT_TRUE(exporter.toJson(BT::Any(2.5), out));
+  EXPECT_EQ(out, 2.5);
+  ASSERT_TRUE(exporter.toJson(BT::Any(std::vector<double>{1.0, 2.5}), out));
+  EXPECT_EQ(out, nlohmann::json::parse("[1.0,2.5]"));
+  nlohmann::json untouched = "keep";
+  EXPECT_FALSE(exporter.toJson(BT::Any(), untouched));
+  EXPECT_FALSE(exporter.toJson(BT::Any(Unregistered{}), untouched));
+  EXPECT_EQ(untouched, "keep");
+}
+
+TEST(JsonExporter, RegisteredTypesRoundTripWithTheirTypeName) {
+  BT::RegisterJsonDefinition<Vector3D>();
+  BT::RegisterJsonDefinition<Pose3D>();
+  auto& exporter = BT::JsonExporter::get();
+  Pose3D pose{{1, 2, 3}, 0.5};
+  nlohmann::json out;
+  ASSERT_TRUE(exporter.toJson(BT::Any(pose), out));
+  EXPECT_EQ(out["__type"], "Pose3D");
+  EXPECT_EQ(out["pos"]["__type"], "Vector3D");
+  EXPECT_EQ(out["pos"]["y"], 2.0);
+
+  auto back = exporter.fromJson<Pose3D>(out);
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->pos.z, 3.0);
+  EXPECT_EQ(back->yaw, 0.5);
+
+  ASSERT_TRUE(exporter.toJson(BT::Any(std::vector<Pose3D>{pose, pose}), out));
+  ASSERT_TRUE(out.is_array());
+  EXPECT_EQ(out.size(), 2u);
+  auto vector_back = exporter.fromJson(out);
+  ASSERT_TRUE(vector_back) << vector_back.error();
+  EXPECT_EQ(vector_back->first.cast<std::vector<Pose3D>>().size(), 2u);
+}
+
+TEST(JsonExporter, FromJsonErrorsAreTheSpecsTexts) {
+  const auto& exporter = BT::JsonExporter::get();
+  EXPECT_EQ(exporter.fromJson(nlohmann::json::parse(R"({"a":1})")).error(),
+            "Missing field '__type'");
+  EXPECT_EQ(exporter.fromJson(nlohmann::json::parse(R"({"__type":"Nope"})")).error(),
+            "Type not found in registered list");
+  EXPECT_EQ(exporter.fromJson(nlohmann::json::parse(R"([{"__type":3}])")).error(),
+            "Invalid '__type' (must be string)");
+  auto null_entry = exporter.fromJson(nlohmann::json());
+  ASSERT_TRUE(null_entry);
+  EXPECT_TRUE(null_entry->first.empty());
+}
+
+TEST(BlackboardJson, ExportImportRoundTripKeepsBoolsAnd64BitIntegers) {
+  auto source = BT::Blackboard::create();
+  source->set("flag", true);
+  source->set("big", int64_t(1) << 40);
+  source->set("d", 2.5);
+  source->set("s", std::string("txt"));
+  source->set("vd", std::vector<double>{1.0, 2.5});
+  source->createEntry("empty", BT::TypeInfo::Create<int>());
+  const nlohmann::json exported = BT::ExportBlackboardToJSON(*source);
+  EXPECT_EQ(exported["flag"], true);
+  EXPECT_TRUE(exported["flag"].is_boolean());
+  EXPECT_EQ(exported["big"].get<int64_t>(), int64_t(1) << 40);
+  EXPECT_TRUE(exported["empty"].is_null());
+
+  auto target = BT::Blackboard::create();
+  BT::ImportBlackboardFromJSON(exported, *target);
+  EXPECT_EQ(target->get<bool>("flag"), true);
+  EXPECT_EQ(target->get<int64_t>("big"), int64_t(1) << 40);
+  EXPECT_EQ(target->get<double>("d"), 2.5);
+  EXPECT_EQ(target->get<std::string>("s"), "txt");
+  EXPECT_EQ(target->get<std::vector<double>>("vd"), (std::vector<double>{1.0, 2.5}));
+  EXPECT_EQ(BT::ExportBlackboardToJSON(*target).dump(), exported.dump());
+}
+
+TEST(BlackboardJson, EmptyBlackboardExportsNull_ParentsAreNotIncluded) {
+  auto parent = BT::Blackboard::create();
+  parent->set("outer", 1);
+  auto child = BT::Blackboard::create(parent);
+  EXPECT_TRUE(BT::ExportBlackboardToJSON(*child).is_null());
+  child->set("inner", 2);
+  EXPECT_EQ(BT::ExportBlackboardToJSON(*child), nlohmann::json::parse(R"({"inner":2})"));
+}

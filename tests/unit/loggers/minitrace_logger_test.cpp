@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// MinitraceLogger writes a Chrome trace-event JSON file: it parses, RUNNING
+// periods are B/E pairs, nodes that complete at once are instants.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+std::string tempJson(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          (name + "_" + std::to_string(::getpid()) + ".json"))
+      .string();
+}
+
+nlohmann::json load(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(MinitraceLogger, WritesParsableTraceEventsWithPhasesPerTransition) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence name="seq">
+      <AsyncAction name="slow"/>
+      <SyncAction name="quick &quot;q&quot; \ name"/>
+    </Sequence>)"));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  const std::string path = tempJson("trace");
+  {
+    BT::MinitraceLogger logger(tree, path.c_str());
+    tree.tickOnce();  // seq B, slow B
+    slow->result = NodeStatus::SUCCESS;
+    tree.tickOnce();  // slow E, quick I, seq E
+  }
+  const auto trace = load(path);
+  ASSERT_TRUE(trace.contains("traceEvents"));
+  const auto& events = trace["traceEvents"];
+  std::vector<std::string> seen;
+  int64_t last_ts = -1;
+  for (const auto& event : events) {
+    seen.push_back(event["name"].get<std::string>() + ":" +
+                   event["ph"].get<std::string>() + ":" +
+                   event["cat"].get<std::string>());
+    EXPECT_EQ(event["pid"].get<int>(), ::getpid());
+    EXPECT_TRUE(event["tid"].is_number_integer());
+    EXPECT_TRUE(event["args"].is_object());
+    const auto ts = event["ts"].get<int64_t>();
+    EXPECT_GE(ts, last_ts);
+    last_ts = ts;
+  }
+  const std::vector<std::string> expected = {
+      "seq:B:Control", "slow:B:Action", "slow:E:Action", "quick \"q\" \\ name:I:Action",
+      "seq:E:Control"};
+  EXPECT_EQ(seen, expected);
+  std::filesystem::remove(path);
+}
+
+TEST(MinitraceLogger, FileHasTheSpecsFrameAndEmptyTraceIsValid) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const std::string path = tempJson("empty");
+  { BT::MinitraceLogger logger(tree, path.c_str()); }
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "{\"traceEvents\":[\n\n]}\n");
+  EXPECT_TRUE(load(path)["traceEvents"].empty());
+  std::filesystem::remove(path);
+}
+
+TEST(MinitraceLogger, UnwritablePathThrows) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  EXPECT_THROW(BT::MinitraceLogger(tree, "/nonexistent-dir/t.json"), BT::RuntimeError);
+}

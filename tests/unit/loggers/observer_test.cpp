@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// StatusChangeLogger (filtering, timestamps, several loggers on one tree,
+// teardown), TreeObserver statistics and the StdCoutLogger line format.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <sstream>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_cout_logger.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+struct Transition {
+  std::string name;
+  NodeStatus prev;
+  NodeStatus status;
+  BT::Duration timestamp;
+};
+
+class RecordingLogger : public BT::StatusChangeLogger {
+ public:
+  explicit RecordingLogger(const BT::Tree& tree) : StatusChangeLogger(tree.rootNode()) {}
+  ~RecordingLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration timestamp, const BT::TreeNode& node, NodeStatus prev,
+                NodeStatus status) override {
+    transitions.push_back({node.name(), prev, status, timestamp});
+  }
+  void flush() override { flushes++; }
+  std::vector<Transition> transitions;
+  int flushes = 0;
+};
+
+const char* kTwoActions = R"(
+  <Sequence name="seq">
+    <SyncAction name="a"/>
+    <SyncAction name="b"/>
+  </Sequence>)";
+
+BT::Tree makeTree(BT::BehaviorTreeFactory& factory, const std::string& body) {
+  canopy_test::registerTestNodes(factory);
+  return factory.createTreeFromText(mainTree(body));
+}
+
+}  // namespace
+
+TEST(StatusChangeLogger, SeesEveryTransitionInOrder_IdleIncludedByDefault) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  RecordingLogger logger(tree);
+  EXPECT_TRUE(logger.showsTransitionToIdle());
+  EXPECT_TRUE(logger.enabled());
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+
+  std::vector<std::string> seen;
+  for (const auto& t : logger.transitions) {
+    seen.push_back(t.name + ":" + BT::toStr(t.prev) + "->" + BT::toStr(t.status));
+  }
+  const std::vector<std::string> expected = {
+      "seq:IDLE->RUNNING", "a:IDLE->SUCCESS",      "b:IDLE->SUCCESS",  "a:SUCCESS->IDLE",
+      "b:SUCCESS->IDLE",   "seq:RUNNING->SUCCESS", "seq:SUCCESS->IDLE"};
+  EXPECT_EQ(seen, expected);
+}
+
+TEST(StatusChangeLogger, TransitionsToIdleCanBeHidden) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  RecordingLogger logger(tree);
+  logger.enableTransitionToIdle(false);
+  tree.tickOnce();
+  ASSERT_EQ(logger.transitions.size(), 4u);
+  for (const auto& t : logger.transitions) {
+    EXPECT_NE(t.status, NodeStatus::IDLE) << t.name;
+  }
+}
+
+TEST(StatusChangeLogger, DisabledLoggerSeesNothingUntilEnabledAgain) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  RecordingLogger logger(tree);
+  logger.setEnabled(false);
+  tree.tickOnce();
+  EXPECT_TRUE(logger.transitions.empty());
+  logger.setEnabled(true);
+  tree.tickOnce();
+  EXPECT_EQ(logger.transitions.size(), 7u);
+}
+
+TEST(StatusChangeLogger, SeveralLoggersOnOneTreeEachSeeEverything) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  RecordingLogger first(tree);
+  RecordingLogger second(tree);
+  {
+    RecordingLogger third(tree);
+    tree.tickOnce();
+    EXPECT_EQ(third.transitions.size(), 7u);
+  }
+  tree.tickOnce();  // the destroyed logger is no longer called
+  EXPECT_EQ(first.transitions.size(), 14u);
+  EXPECT_EQ(second.transitions.size(), 14u);
+}
+
+TEST(StatusChangeLogger, CoversTheNodesOfSubtrees) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><SubTree ID="Sub" name="inner"/></Sequence>)",
+               R"(<BehaviorTree ID="Sub"><SyncAction name="deep"/></BehaviorTree>)"));
+  RecordingLogger logger(tree);
+  tree.tickOnce();
+  bool saw_deep = false;
+  for (const auto& t : logger.transitions) {
+    saw_deep = saw_deep || (t.name == "deep" && t.status == NodeStatus::SUCCESS);
+  }
+  EXPECT_TRUE(saw_deep);
+}
+
+TEST(StatusChangeLogger, RelativeTimestampsStartNearZero_AbsoluteOnesNearNow) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  RecordingLogger logger(tree);
+  logger.setTimestampType(BT::TimestampType::relative);
+  tree.tickOnce();
+  logger.setTimestampType(BT::TimestampType::absolute);
+  tree.tickOnce();
+  ASSERT_EQ(logger.transitions.size(), 14u);
+  const auto relative = logger.transitions.front().timestamp;
+  EXPECT_GE(relative.count(), 0);
+  EXPECT_LT(relative, std::chrono::seconds(60));
+  const auto absolute = logger.transitions.back().timestamp;
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  EXPECT_LT(std::chrono::abs(now - absolute), std::chrono::seconds(60));
+  // within one logger, time never goes backwards
+  for (size_t i = 8; i < logger.transitions.size(); i++) {
+    EXPECT_LE(logger.transitions[i - 1].timestamp, logger.transitions[i].timestamp);
+  }
+}
+
+TEST(StatusChangeLogger, LoggerOutlivingItsTree_IsNotCalledAndDestroysCleanly) {
+  auto logger = std::unique_ptr<RecordingLogger>();
+  {
+    BT::BehaviorTreeFactory factory;
+    auto tree = makeTree(factory, kTwoActions);
+    logger = std::make_unique<RecordingLogger>(tree);
+    tree.tickOnce();
+  }
+  EXPECT_EQ(logger->transitions.size(), 7u);
+  logger.reset();  // must not touch the destroyed nodes (ASan checks it)
+}
+
+TEST(TreeObserver, CountsResultsPerNode) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, R"(
+    <Fallback name="root">
+      <TestCondition name="cond"/>
+      <SyncAction name="act"/>
+    </Fallback>)");
+  auto* cond = canopy_test::findNode<canopy_test::TestCondition>(tree, "cond");
+  BT::TreeObserver observer(tree);
+  cond->result = NodeStatus::FAILURE;
+  tree.tickOnce();
+  tree.tickOnce();
+  cond->result = NodeStatus::SUCCESS;
+  tree.tickOnce();
+
+  const auto& cond_stats = observer.getStatistics("cond");
+  EXPECT_EQ(cond_stats.failure_count, 2u);
+  EXPECT_EQ(cond_stats.success_count, 1u);
+  EXPECT_EQ(cond_stats.transitions_count, 3u);
+  EXPECT_EQ(cond_stats.last_result, NodeStatus::SUCCESS);
+  EXPECT_EQ(cond_stats.current_status, NodeStatus::IDLE);
+
+  const auto act_uid = observer.pathToUID().at("act");
+  const auto& act_stats = observer.getStatistics(act_uid);
+  EXPECT_EQ(act_stats.success_count, 2u);
+  EXPECT_EQ(act_stats.failure_count, 0u);
+  EXPECT_EQ(observer.uidToPath().at(act_uid), "act");
+  EXPECT_EQ(observer.statistics().size(), 3u);
+  EXPECT_GT(act_stats.last_timestamp.count(), 0);
+
+  observer.resetStatistics();
+  EXPECT_EQ(observer.getStatistics("cond").transitions_count, 0u);
+  EXPECT_EQ(observer.getStatistics("cond").last_result, NodeStatus::IDLE);
+}
+
+TEST(TreeObserver, UnknownPathOrUidThrowsTheSpecsMessages) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, kTwoActions);
+  BT::TreeObserver observer(tree);
+  try {
+    (void)observer.getStatistics("nope");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(), "TreeObserver::getStatistics: Invalid pattern");
+  }
+  try {
+    (void)observer.getStatistics(uint16_t(999));
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(), "TreeObserver::getStatistics: Invalid UID");
+  }
+}
+
+TEST(TreeObserver, FullPathsOfSubtreeNodesAndUnnamedNodes) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><SubTree ID="Sub" name="inner"/><AlwaysSuccess/></Sequence>)",
+               R"(<BehaviorTree ID="Sub"><SyncAction name="deep"/></BehaviorTree>)"));
+  BT::TreeObserver observer(tree);
+  tree.tickOnce();
+  EXPECT_EQ(observer.getStatistics("inner/deep").success_count, 1u);
+  EXPECT_EQ(observer.getStatistics("AlwaysSuccess::4").success_count, 1u);
+  EXPECT_EQ(observer.getStatistics("Sequence::1").success_count, 1u);
+}
+
+TEST(StdCoutLogger, PrintsTheSpecsLineFormat) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, R"(<SyncAction name="a"/>)");
+  std::ostringstream captured;
+  auto* previous = std::cout.rdbuf(captured.rdbuf());
+  {
+    BT::StdCoutLogger logger(tree);
+    tree.tickOnce();
+    logger.flush();
+  }
+  std::cout.rdbuf(previous);
+  const std::string out = captured.str();
+  // "[<seconds with 3 decimals>]: a" + 24 spaces + " " + colored statuses
+  const std::string idle = "\x1b[36mIDLE\x1b[0m";
+  const std::string success = "\x1b[32mSUCCESS\x1b[0m";
+  const std::string line1 =
+      "]: a" + std::string(24, ' ') + " " + idle + " -> " + success + "\n";
+  const std::string line2 =
+      "]: a" + std::string(24, ' ') + " " + success + " -> " + idle + "\n";
+  ASSERT_EQ(out.front(), '[');
+  EXPECT_NE(out.find(line1), std::string::npos) << out;
+  EXPECT_NE(out.find(line2), std::string::npos) << out;
+  const auto dot = out.find('.');
+  ASSERT_NE(dot, std::string::npos);
+  EXPECT_EQ(out.substr(dot + 4, 2), "]:");  // three decimals
+}
+
+TEST(StdCoutLogger, LongNamesGetNoPadding) {
+  BT::BehaviorTreeFactory factory;
+  const std::string name(30, 'n');
+  auto tree = makeTree(factory, "<SyncAction name=\"" + name + "\"/>");
+  std::ostringstream captured;
+  auto* previous = std::cout.rdbuf(captured.rdbuf());
+  {
+    BT::StdCoutLogger logger(tree);
+    tree.tickOnce();
+  }
+  std::cout.rdbuf(previous);
+  EXPECT_NE(captured.str().find("]: " + name + " \x1b[36mIDLE"), std::string::npos)
+      << captured.str();
+}

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// SqliteLogger fills the schema of spec 12 §5; the file is read back with
+// the sqlite3 API.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+std::filesystem::path tempDb(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         (name + "_" + std::to_string(::getpid()) + ".db3");
+}
+
+using Row = std::vector<std::string>;
+
+std::vector<Row> query(const std::filesystem::path& file, const std::string& sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(file.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
+            SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(db);
+  std::vector<Row> rows;
+  while (sqlite3_step(stmt) == SQLITE_ROW) {
+    Row row;
+    for (int c = 0; c < sqlite3_column_count(stmt); c++) {
+      const auto* text = sqlite3_column_text(stmt, c);
+      row.push_back(text != nullptr ? reinterpret_cast<const char*>(text) : "NULL");
+    }
+    rows.push_back(row);
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return rows;
+}
+
+const char* kTree = R"(
+  <Sequence>
+    <AsyncAction name="C"/>
+    <SyncAction name="D"/>
+  </Sequence>)";
+
+}  // namespace
+
+TEST(SqliteLogger, FillsNodesDefinitionsAndTransitionsWithDurations) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* c = canopy_test::findNode<canopy_test::AsyncAction>(tree, "C");
+  const auto file = tempDb("basic");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();
+    c->result = NodeStatus::SUCCESS;
+    tree.tickOnce();
+  }
+  const auto nodes = query(file, "SELECT session_id, fullpath, node_uid FROM Nodes;");
+  const std::vector<Row> expected_nodes = {
+      {"1", "Sequence::1", "1"}, {"1", "C", "2"}, {"1", "D", "3"}};
+  EXPECT_EQ(nodes, expected_nodes);
+
+  const auto definitions =
+      query(file, "SELECT session_id, date, xml_tree FROM Definitions;");
+  ASSERT_EQ(definitions.size(), 1u);
+  EXPECT_EQ(definitions[0][1].size(), 19u);  // YYYY-MM-DD HH:MM:SS
+  EXPECT_NE(definitions[0][2].find("_uid=\"2\""), std::string::npos);
+
+  const auto rows =
+      query(file,
+            "SELECT timestamp, node_uid, duration, state, extra_data FROM Transitions "
+            "ORDER BY timestamp;");
+  std::vector<std::string> states;
+  for (const auto& row : rows) {
+    states.push_back(row[1] + ":" + row[3]);
+    EXPECT_EQ(row[4], "");  // extra_data is '' without a callback, not NULL
+  }
+  const std::vector<std::string> expected = {"1:1", "2:1", "2:2", "3:2",
+                                             "2:0", "3:0", "1:2", "1:0"};
+  EXPECT_EQ(states, expected);
+  // C: RUNNING -> SUCCESS has duration = ts(success) - ts(running); others 0
+  const int64_t c_running = std::stoll(rows[1][0]);
+  const int64_t c_success = std::stoll(rows[2][0]);
+  EXPECT_EQ(std::stoll(rows[2][2]), c_success - c_running);
+  EXPECT_GT(std::stoll(rows[2][2]), 0);
+  EXPECT_EQ(rows[3][2], "0");
+  // timestamps are strictly increasing (they are the primary key)
+  for (size_t i = 1; i < rows.size(); i++) {
+    EXPECT_LT(std::stoll(rows[i - 1][0]), std::stoll(rows[i][0]));
+  }
+  std::filesystem::remove(file);
+}
+
+TEST(SqliteLogger, AppendKeepsEarlierSessionsAndFreshStartDeletesThem) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="a"/>)"));
+  const auto file = tempDb("append");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();
+  }
+  {
+    BT::SqliteLogger logger(tree, file, true);
+    tree.tickOnce();
+  }
+  EXPECT_EQ(query(file, "SELECT session_id FROM Definitions ORDER BY session_id;"),
+            (std::vector<Row>{{"1"}, {"2"}}));
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"), (std::vector<Row>{{"4"}}));
+  {
+    BT::SqliteLogger logger(tree, file, false);
+    tree.tickOnce();
+  }
+  // fresh start: only the new session (ids keep growing)
+  EXPECT_EQ(query(file, "SELECT session_id FROM Definitions;"),
+            (std::vector<Row>{{"3"}}));
+  EXPECT_EQ(query(file, "SELECT DISTINCT session_id FROM Transitions;"),
+            (std::vector<Row>{{"3"}}));
+  std::filesystem::remove(file);
+}
+
+TEST(SqliteLogger, ExtraCallbackFillsExtraData_ExecSqlRunsStatements) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="a"/>)"));
+  const auto file = tempDb("extra");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    logger.setAdditionalCallback(
+        [](BT::Duration, const BT::TreeNode& node, NodeStatus, NodeStatus status) {
+          return node.name() + "/" + BT::toStr(status);
+        });
+    tree.tickOnce();
+    logger.execSqlStatement(
+        "CREATE TABLE Notes (text VARCHAR); INSERT INTO Notes VALUES ('hi');");
+    EXPECT_THROW(logger.execSqlStatement("NOT SQL"), BT::RuntimeError);
+    logger.flush();
+    // flushed: visible to another connection while the logger lives
+    EXPECT_EQ(query(file, "SELECT extra_data FROM Transitions ORDER BY timestamp;"),
+              (std::vector<Row>{{"a/SUCCESS"}, {"a/IDLE"}}));
+  }
+  EXPECT_EQ(query(file, "SELECT text FROM Notes;"), (std::vector<Row>{{"hi"}}));
+  std::filesystem::remove(file);
+}
+
+TEST(SqliteLogger, ThousandsOfTicksAreAllStoredInBatches) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* c = canopy_test::findNode<canopy_test::AsyncAction>(tree, "C");
+  c->result = NodeStatus::SUCCESS;
+  const auto file = tempDb("many");
+  std::filesystem::remove(file);
+  constexpr int kTicks = 5000;  // 1 kHz for five seconds, without the waiting
+  {
+    BT::SqliteLogger logger(tree, file);
+    for (int i = 0; i < kTicks; i++) {
+      tree.tickOnce();
+    }
+  }
+  // per tick: Sequence RUNNING, C SUCCESS, D SUCCESS, C IDLE, D IDLE, seq SUCCESS, seq
+  // IDLE
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"),
+            (std::vector<Row>{{std::to_string(kTicks * 7)}}));
+  std::filesystem::remove(file);
+}
+
+TEST(SqliteLogger, BadExtensionAndUnopenableFileThrowTheSpecsMessages) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  try {
+    BT::SqliteLogger logger(tree, "x.sqlite");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(),
+                 "SqliteLogger: the file extension must be [.db3] or [.btdb]");
+  }
+  try {
+    BT::SqliteLogger logger(tree, "/nonexistent-dir/x.btdb");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_EQ(std::string(err.what()).rfind("Cannot open database: ", 0), 0u)
+        << err.what();
+  }
+}
