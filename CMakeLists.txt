@@ -132,6 +132,7 @@ set(BTCPP_SOURCES
   src/factory/builtin_nodes.cpp
   src/factory/plugins.cpp
   src/factory/substitution.cpp
+  src/factory/substitution_json.cpp
 )
 
 if(BTCPP_SQLITE_LOGGING)

@@ -61,6 +61,8 @@ btcpp_unit_test(unit_xml
 
 btcpp_unit_test(unit_factory
   unit/factory/factory_test.cpp
+  unit/factory/manual_clock_test.cpp
+  unit/factory/mocking_test.cpp
   unit/factory/tree_api_test.cpp)
 
 btcpp_unit_test(unit_loggers

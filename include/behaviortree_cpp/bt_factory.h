@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/behavior_tree.h"
+#include "behaviortree_cpp/clock.h"
 #include "behaviortree_cpp/utils/wildcards.hpp"
 #include "behaviortree_cpp/contrib/magic_enum.hpp"
 
@@ -61,7 +62,6 @@ constexpr const char* PLUGIN_SYMBOL = "BT_RegisterNodesFromPlugin";
 
 namespace detail {
 class TreeContext;
-class Clock;
 }  // namespace detail
 
 /// An instantiated tree: it owns every node and blackboard. Movable, not
@@ -106,8 +106,17 @@ class Tree {
   /// First node of the first subtree, or nullptr for an empty tree.
   [[nodiscard]] TreeNode* rootNode() const;
 
-  /// Waits up to `timeout` for a wake-up signal; true if woken. Consumes the signal.
+  /// Waits up to `timeout` for a wake-up signal; true if woken. Consumes the
+  /// signal. On a ManualClock, advances the clock by `timeout` instead of
+  /// waiting (unless a signal is pending).
   bool sleep(std::chrono::system_clock::duration timeout);
+
+  /// Canopy extension: the clock every timed behaviour of this tree reads
+  /// (behaviortree_cpp/clock.h); SteadyClock unless one was set.
+  [[nodiscard]] std::shared_ptr<Clock> clock() const;
+  /// Canopy extension: replaces the clock (and the timer thread). Only while
+  /// no node is RUNNING: LogicError otherwise.
+  void setClock(std::shared_ptr<Clock> clock);
 
   /// One tick of the root, ignoring wake-up signals. Throws RuntimeError("Empty Tree").
   NodeStatus tickExactlyOnce();
@@ -326,6 +335,11 @@ class BehaviorTreeFactory {
   /// node is ticked) into RuntimeError at tree creation. Default off.
   void setStrictValidation(bool strict);
   bool strictValidation() const;
+
+  /// Canopy extension: the clock of the trees created from now on (nullptr:
+  /// each tree uses the steady clock). See behaviortree_cpp/clock.h.
+  void setClock(std::shared_ptr<Clock> clock);
+  [[nodiscard]] std::shared_ptr<Clock> clock() const;
 
   /// Warnings found by the last createTree* call (each also printed once to stderr).
   [[nodiscard]] const std::vector<CreationWarning>& creationWarnings() const;

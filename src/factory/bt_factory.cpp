@@ -175,6 +175,9 @@ Tree BehaviorTreeFactory::createTree(const std::string& tree_name, Blackboard::P
     blackboard->setPolymorphicCastRegistry(_p->polymorphic_registry);
   }
   Tree tree = _p->parser->instantiateTree(blackboard, tree_name);
+  if (_p->clock) {
+    tree.setClock(_p->clock);
+  }
   _p->warnings = detail::warningsOf(*_p->parser);
   for (const auto& warning : _p->warnings) {
     if (_p->warned.insert(warning.message).second) {
@@ -183,6 +186,10 @@ Tree BehaviorTreeFactory::createTree(const std::string& tree_name, Blackboard::P
   }
   return tree;
 }
+
+void BehaviorTreeFactory::setClock(std::shared_ptr<Clock> clock) { _p->clock = std::move(clock); }
+
+std::shared_ptr<Clock> BehaviorTreeFactory::clock() const { return _p->clock; }
 
 std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   const detail::LoadResult& load = detail::lastLoadOf(*parser);

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/loggers/abstract_logger.h"
 
+#include "node/tree_context.h"
+
 namespace BT {
 
 StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
@@ -11,7 +13,10 @@ StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
 
 void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
-  first_timestamp_ = std::chrono::high_resolution_clock::now();
+  // The time base of the nodes' time stamps: their tree's clock.
+  const Clock& clock =
+      root_node != nullptr ? detail::contextOf(*root_node).clock() : *SteadyClock::shared();
+  first_timestamp_ = clock.toTimePoint(clock.observerNow());
   closed_ = false;
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {

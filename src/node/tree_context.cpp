@@ -6,7 +6,7 @@
 
 namespace BT::detail {
 
-TreeContext::TreeContext(std::shared_ptr<const Clock> clock,
+TreeContext::TreeContext(std::shared_ptr<Clock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
       wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
@@ -22,6 +22,7 @@ uint64_t TreeContext::addTimer(std::chrono::nanoseconds delay, TimerService::Han
     }
     if (!timers_) {
       timers_ = std::make_shared<TimerService>(clock_);
+      clock_->addListener(timers_);  // a manual clock runs due timers as it moves
     }
     service = timers_;
   }

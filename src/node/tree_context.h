@@ -22,7 +22,7 @@ namespace BT::detail {
 
 class TreeContext {
  public:
-  explicit TreeContext(std::shared_ptr<const Clock> clock = SteadyClock::shared(),
+  explicit TreeContext(std::shared_ptr<Clock> clock = SteadyClock::shared(),
                        std::shared_ptr<WakeUpSignal> wake_up = nullptr);
   ~TreeContext();
 
@@ -31,7 +31,7 @@ class TreeContext {
 
   const std::shared_ptr<WakeUpSignal>& wakeUp() const { return wake_up_; }
   const Clock& clock() const { return *clock_; }
-  const std::shared_ptr<const Clock>& clockPtr() const { return clock_; }
+  const std::shared_ptr<Clock>& clockPtr() const { return clock_; }
 
   /// Runs `handler(false)` on the tree's timer thread after `delay` of the
   /// tree clock (the thread starts on first use). Returns the timer id, or 0
@@ -56,7 +56,7 @@ class TreeContext {
   static const std::shared_ptr<TreeContext>& standalone();
 
  private:
-  std::shared_ptr<const Clock> clock_;
+  std::shared_ptr<Clock> clock_;
   std::shared_ptr<WakeUpSignal> wake_up_;
   std::mutex timers_mutex_;
   std::shared_ptr<TimerService> timers_;

@@ -89,10 +89,11 @@ NodeStatus TreeNode::tickWithHooks() {
   }
   NodeStatus result;
   if (callbacks && callbacks->monitor) {
-    const auto start = std::chrono::steady_clock::now();
+    const Clock& clock = detail::contextOf(*this).clock();
+    const auto start = clock.now();
     result = tickAndWrap();
     const auto elapsed = std::chrono::duration_cast<std::chrono::microseconds>(
-        std::chrono::steady_clock::now() - start);
+        clock.now() - start);
     callbacks->monitor(*this, result, elapsed);
   } else {
     result = tickAndWrap();

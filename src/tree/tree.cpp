@@ -97,8 +97,41 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
   if (!context_) {
     initialize();
   }
+  WakeUpSignal& wake_up = *context_->wakeUp();
+  if (auto* manual = dynamic_cast<ManualClock*>(context_->clockPtr().get())) {
+    // Virtual time: sleeping is letting the time pass, at once.
+    if (wake_up.waitFor(std::chrono::microseconds(0))) {
+      return true;
+    }
+    manual->advance(std::chrono::duration_cast<std::chrono::nanoseconds>(timeout));
+    return false;
+  }
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(timeout);
-  return context_->wakeUp()->waitFor(std::chrono::duration_cast<std::chrono::microseconds>(ms));
+  return wake_up.waitFor(std::chrono::duration_cast<std::chrono::microseconds>(ms));
+}
+
+std::shared_ptr<Clock> Tree::clock() const {
+  return context_ ? context_->clockPtr() : SteadyClock::shared();
+}
+
+void Tree::setClock(std::shared_ptr<Clock> clock) {
+  if (!clock) {
+    clock = SteadyClock::shared();
+  }
+  for (const auto& subtree : subtrees) {
+    for (const auto& node : subtree->nodes) {
+      if (node->status() == NodeStatus::RUNNING) {
+        throw LogicError("Tree::setClock: node '", node->fullPath(),
+                         "' is RUNNING; set the clock before ticking or after haltTree()");
+      }
+    }
+  }
+  auto wake_up = context_ ? context_->wakeUp() : nullptr;
+  if (context_) {
+    context_->stopTimers();
+  }
+  context_ = std::make_shared<detail::TreeContext>(std::move(clock), std::move(wake_up));
+  initialize();
 }
 
 NodeStatus Tree::tickExactlyOnce() { return tickRoot(EXACTLY_ONCE, std::chrono::milliseconds(0)); }

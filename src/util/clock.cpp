@@ -2,11 +2,14 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "util/clock.h"
 
-#include "util/fast_clock.h"
-
+#include <algorithm>
 #include <memory>
 
-namespace BT::detail {
+#include "util/fast_clock.h"
+
+namespace BT {
+
+//---------------------------------------------------------------- SteadyClock
 
 SteadyClock::SteadyClock() {
   const auto system_now = std::chrono::system_clock::now().time_since_epoch();
@@ -20,13 +23,16 @@ std::chrono::nanoseconds SteadyClock::now() const {
       std::chrono::steady_clock::now().time_since_epoch());
 }
 
-std::chrono::nanoseconds SteadyClock::observerNow() const { return fastSteadyNow(); }
+std::chrono::nanoseconds SteadyClock::observerNow() const {
+  return detail::fastSteadyNow();
+}
 
 TimePoint SteadyClock::toTimePoint(std::chrono::nanoseconds t) const {
   return TimePoint(std::chrono::duration_cast<TimePoint::duration>(t + wall_offset_));
 }
 
-bool SteadyClock::waitUntil(std::condition_variable& cv, std::unique_lock<std::mutex>& lock,
+bool SteadyClock::waitUntil(std::condition_variable& cv,
+                            std::unique_lock<std::mutex>& lock,
                             std::chrono::nanoseconds deadline) const {
   const std::chrono::steady_clock::time_point until(
       std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline));
@@ -38,4 +44,58 @@ const std::shared_ptr<SteadyClock>& SteadyClock::shared() {
   return instance;
 }
 
-}  // namespace BT::detail
+//---------------------------------------------------------------- ManualClock
+
+ManualClock::ManualClock(TimePoint origin) : origin_(origin) {}
+
+std::chrono::nanoseconds ManualClock::now() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return now_;
+}
+
+TimePoint ManualClock::toTimePoint(std::chrono::nanoseconds t) const {
+  return origin_ + std::chrono::duration_cast<TimePoint::duration>(t);
+}
+
+bool ManualClock::waitUntil(std::condition_variable& cv,
+                            std::unique_lock<std::mutex>& lock,
+                            std::chrono::nanoseconds deadline) const {
+  if (now() >= deadline) {
+    return false;
+  }
+  // Listeners (timer threads) are notified by advance() under their own
+  // mutex; the bounded wait is the safety net of any other waiter.
+  cv.wait_for(lock, std::chrono::milliseconds(10));
+  return now() < deadline;
+}
+
+void ManualClock::addListener(std::weak_ptr<detail::ClockListener> listener) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  listeners_.push_back(std::move(listener));
+}
+
+void ManualClock::advance(std::chrono::nanoseconds delta) {
+  std::vector<std::shared_ptr<detail::ClockListener>> listeners;
+  std::chrono::nanoseconds now{0};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (delta.count() > 0) {
+      now_ += delta;
+    }
+    now = now_;
+    // Drop the listeners of destroyed trees while collecting the others.
+    auto alive = listeners_.begin();
+    for (auto& weak : listeners_) {
+      if (auto listener = weak.lock()) {
+        listeners.push_back(std::move(listener));
+        *alive++ = weak;
+      }
+    }
+    listeners_.erase(alive, listeners_.end());
+  }
+  for (const auto& listener : listeners) {
+    listener->clockAdvanced(now);
+  }
+}
+
+}  // namespace BT

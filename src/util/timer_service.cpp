@@ -94,9 +94,16 @@ size_t TimerService::cancelAll(bool notify) {
   return removed;
 }
 
-void TimerService::clockChanged() {
-  std::lock_guard<std::mutex> lock(mutex_);
+void TimerService::clockAdvanced(std::chrono::nanoseconds now) {
+  std::unique_lock<std::mutex> lock(mutex_);
   cv_.notify_all();
+  if (std::this_thread::get_id() == thread_.get_id()) {
+    return;  // advanced from inside a handler: the loop picks the rest up
+  }
+  cv_idle_.wait(lock, [&] {
+    return stop_ || (running_id_ == 0 && aborted_.empty() &&
+                     (timers_.empty() || timers_.begin()->first.first > now));
+  });
 }
 
 void TimerService::run() {

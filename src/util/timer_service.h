@@ -20,7 +20,7 @@
 
 namespace BT::detail {
 
-class TimerService {
+class TimerService : public ClockListener {
  public:
   using Handler = std::function<void(bool aborted)>;
 
@@ -42,8 +42,9 @@ class TimerService {
   size_t cancel(uint64_t id, bool notify);
   size_t cancelAll(bool notify);
 
-  /// Wakes the thread to re-read the clock (a manual clock moved).
-  void clockChanged();
+  /// A manual clock moved to `now`: runs the timers that became due and
+  /// returns when they have run (immediately when called from a handler).
+  void clockAdvanced(std::chrono::nanoseconds now) override;
 
   const Clock& clock() const { return *clock_; }
 

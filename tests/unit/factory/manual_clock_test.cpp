@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The ManualClock: every timed behaviour of a tree (Delay, Timeout, Sleep,
+// TestNode delays, tickWhileRunning's pause, blackboard and logger time
+// stamps) follows the tree's clock, so hours of virtual time pass in
+// microseconds and every tick is deterministic.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
+#include "test_nodes.h"
+
+namespace {
+
+using BT::NodeStatus;
+using canopy_test::AsyncAction;
+using canopy_test::findNode;
+using canopy_test::mainTree;
+using std::chrono::milliseconds;
+using std::chrono::minutes;
+using std::chrono::seconds;
+
+class ManualClockTest : public ::testing::Test {
+ protected:
+  ManualClockTest() {
+    canopy_test::registerTestNodes(factory);
+    factory.setClock(clock);
+  }
+  BT::Tree create(const std::string& body) {
+    return factory.createTreeFromText(mainTree(body));
+  }
+
+  std::shared_ptr<BT::ManualClock> clock = std::make_shared<BT::ManualClock>();
+  BT::BehaviorTreeFactory factory;
+};
+
+}  // namespace
+
+TEST_F(ManualClockTest, TenMinuteTimeoutExpiresExactlyWhenTheClockPassesIt) {
+  auto tree = create(R"(<Timeout msec="600000"><AsyncAction name="work"/></Timeout>)");
+  auto* work = findNode<AsyncAction>(tree, "work");
+  EXPECT_EQ(tree.clock(), clock);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(minutes(9) + seconds(59));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(work->halts, 0);
+  clock->advance(seconds(1));  // exactly 10 minutes: the timer has fired on return
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(work->halts, 1);
+}
+
+TEST_F(ManualClockTest, DelayTicksItsChildOnlyAfterTheDelayOfVirtualTime) {
+  auto tree = create(R"(<Delay delay_msec="250"><SyncAction name="child"/></Delay>)");
+  auto* child = findNode<canopy_test::SyncAction>(tree, "child");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(milliseconds(249));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(child->ticks, 0);
+  clock->advance(milliseconds(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(child->ticks, 1);
+}
+
+TEST_F(ManualClockTest, SleepNodeCompletesOnlyWhenAdvanced) {
+  auto tree = create(R"(<Sleep msec="3600000"/>)");  // one hour
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  for (int i = 0; i < 59; i++) {
+    clock->advance(minutes(1));
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << "minute " << i + 1;
+  }
+  clock->advance(minutes(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(ManualClockTest, TickWhileRunningLetsVirtualTimePassInsteadOfWaiting) {
+  auto tree = create(R"(<Sleep msec="7200000"/>)");  // two hours of virtual time
+  const auto wall_start = std::chrono::steady_clock::now();
+  EXPECT_EQ(tree.tickWhileRunning(milliseconds(1000)), NodeStatus::SUCCESS);
+  EXPECT_EQ(clock->now(), std::chrono::hours(2));  // 7200 sleeps of one second
+  EXPECT_LT(std::chrono::steady_clock::now() - wall_start, seconds(60));
+}
+
+TEST_F(ManualClockTest, HaltedSleepDoesNotCompleteLater) {
+  auto tree = create(R"(<Sleep msec="1000"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  clock->advance(seconds(5));
+  // a fresh start: the old timer was cancelled, a new one starts now
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(milliseconds(999));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(milliseconds(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(ManualClockTest, BlackboardAndLoggerTimeStampsAreVirtual) {
+  auto tree =
+      create(R"(<Sequence><Script code="x := 1"/><AlwaysSuccess name="ok"/></Sequence>)");
+  BT::TreeObserver observer(tree);
+  clock->advance(seconds(42));
+  tree.tickOnce();
+  auto stamped = tree.rootBlackboard()->getStamped<int>("x");
+  ASSERT_TRUE(stamped) << stamped.error();
+  EXPECT_EQ(stamped->stamp.time, seconds(42));
+  // ManualClock's time points are origin (the epoch by default) + now()
+  EXPECT_EQ(observer.getStatistics("ok").last_timestamp, seconds(42));
+}
+
+TEST_F(ManualClockTest, ClocksOfSeveralTreesAdvanceTogether) {
+  auto first = create(R"(<Sleep msec="100"/>)");
+  auto second = create(R"(<Sleep msec="200"/>)");
+  first.tickOnce();
+  second.tickOnce();
+  clock->advance(milliseconds(150));
+  EXPECT_EQ(first.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(second.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(milliseconds(50));
+  EXPECT_EQ(second.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(ManualClockTest, SetClockOnARunningTreeIsRefused) {
+  auto tree = create(R"(<AsyncAction name="work"/>)");
+  tree.tickOnce();
+  EXPECT_THROW(tree.setClock(BT::SteadyClock::shared()), BT::LogicError);
+  tree.haltTree();
+  tree.setClock(BT::SteadyClock::shared());
+  EXPECT_EQ(tree.clock(), BT::SteadyClock::shared());
+}
+
+TEST(ManualClock, NegativeAdvanceIsIgnoredAndOriginShiftsTimePoints) {
+  const BT::TimePoint origin{std::chrono::hours(1000)};
+  BT::ManualClock clock(origin);
+  clock.advance(seconds(3));
+  clock.advance(seconds(-10));
+  EXPECT_EQ(clock.now(), seconds(3));
+  EXPECT_EQ(clock.toTimePoint(clock.now()), origin + seconds(3));
+}

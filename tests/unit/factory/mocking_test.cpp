@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Testing a tree end to end: its hardware nodes are replaced by TestNodes
+// configured from JSON (loadSubstitutionRuleFromJSON), on a ManualClock,
+// and every tick is checked.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
+#include "test_nodes.h"
+
+namespace {
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+using std::chrono::milliseconds;
+
+// "Hardware" nodes: they must never run in these tests.
+class Hardware : public BT::SyncActionNode {
+ public:
+  Hardware(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<std::string>("target")}; }
+  NodeStatus tick() override { throw std::runtime_error("hardware touched: " + name()); }
+};
+
+const char* kMission = R"(
+  <Sequence name="mission">
+    <Hardware name="move_to_shelf" target="shelf"/>
+    <Fallback name="grab">
+      <Hardware name="detect_object"/>
+      <Hardware name="ask_human"/>
+    </Fallback>
+    <Timeout msec="600000">
+      <Hardware name="move_to_dock" target="dock"/>
+    </Timeout>
+  </Sequence>)";
+
+const char* kRules = R"({
+  "TestNodeConfigs": {
+    "Drive2s":   { "return_status": "SUCCESS", "async_delay": 2000,
+                   "post_script": "trips := trips + 1" },
+    "NotSeen":   { "return_status": "FAILURE" },
+    "Answer":    { "return_status_script": "trips >= 1 ? SUCCESS : FAILURE",
+                   "success_script": "asked := true" },
+    "DriveLong": { "return_status": "SUCCESS", "async_delay": 900000 }
+  },
+  "SubstitutionRules": {
+    "move_to_shelf": "Drive2s",
+    "detect_object": "NotSeen",
+    "ask_human":     "Answer",
+    "move_to_*":     "DriveLong"
+  }
+})";
+
+class MockedMission : public ::testing::Test {
+ protected:
+  MockedMission() {
+    factory.registerNodeType<Hardware>("Hardware");
+    factory.setClock(clock);
+    factory.loadSubstitutionRuleFromJSON(kRules);
+  }
+  std::shared_ptr<BT::ManualClock> clock = std::make_shared<BT::ManualClock>();
+  BT::BehaviorTreeFactory factory;
+};
+
+}  // namespace
+
+TEST_F(MockedMission, EveryTickFollowsTheMocksOnVirtualTime) {
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("trips", 0);
+  auto tree = factory.createTreeFromText(mainTree(kMission), blackboard);
+  BT::TreeObserver observer(tree);
+
+  // tick 1: the drive to the shelf starts (2 s of virtual time)
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(observer.getStatistics("move_to_shelf").current_status, NodeStatus::RUNNING);
+  clock->advance(milliseconds(1999));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+
+  // tick 3: arrived; detection fails, the human answers (trips is 1 now),
+  // and the long drive to the dock starts under the 10-minute timeout
+  clock->advance(milliseconds(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(blackboard->get<int>("trips"), 1);
+  EXPECT_TRUE(blackboard->get<bool>("asked"));
+  EXPECT_EQ(observer.getStatistics("detect_object").failure_count, 1u);
+  EXPECT_EQ(observer.getStatistics("ask_human").success_count, 1u);
+  EXPECT_EQ(observer.getStatistics("move_to_dock").current_status, NodeStatus::RUNNING);
+
+  // the drive takes 15 minutes: the timeout wins at 10
+  clock->advance(std::chrono::minutes(10) - milliseconds(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(milliseconds(1));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(observer.getStatistics("move_to_dock").failure_count,
+            0u);  // halted, not failed
+  EXPECT_EQ(observer.getStatistics("mission").failure_count, 1u);
+}
+
+TEST_F(MockedMission, SubstitutesAreVisibleToObserversWithTheOriginalNamesAndIds) {
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("trips", 0);
+  auto tree = factory.createTreeFromText(mainTree(kMission), blackboard);
+  int test_nodes = 0;
+  tree.applyVisitor([&](BT::TreeNode* node) {
+    if (dynamic_cast<BT::TestNode*>(node) != nullptr) {
+      test_nodes++;
+      EXPECT_EQ(node->registrationName(), "Hardware") << node->name();
+    }
+  });
+  EXPECT_EQ(test_nodes, 4);
+  BT::TreeObserver observer(tree);
+  EXPECT_NO_THROW(observer.getStatistics("move_to_dock"));
+}
+
+TEST_F(MockedMission, RulesKeepTheOrderOfTheDocument) {
+  // "move_to_shelf" comes before the wildcard "move_to_*": the specific rule wins
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("trips", 0);
+  auto tree = factory.createTreeFromText(mainTree(kMission), blackboard);
+  tree.tickOnce();
+  clock->advance(milliseconds(2000));  // Drive2s, not DriveLong
+  tree.tickOnce();
+  EXPECT_EQ(blackboard->get<int>("trips"), 1);
+  EXPECT_EQ(factory.substitutionRules().size(), 4u);
+}
+
+TEST(SubstitutionJson, RuleNamingANodeIdReplacesByThatType) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Hardware>("Hardware");
+  canopy_test::registerTestNodes(factory);
+  factory.loadSubstitutionRuleFromJSON(R"({"SubstitutionRules": {"arm": "SyncAction"}})");
+  auto tree = factory.createTreeFromText(mainTree(R"(<Hardware name="arm"/>)"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_NE(canopy_test::findNode<canopy_test::SyncAction>(tree, "arm"), nullptr);
+}
+
+TEST(SubstitutionJson, BadDocumentsAreRejectedAndAddNoRule) {
+  BT::BehaviorTreeFactory factory;
+  EXPECT_THROW(factory.loadSubstitutionRuleFromJSON("{ not json"),
+               nlohmann::json::parse_error);
+  EXPECT_THROW(factory.loadSubstitutionRuleFromJSON(R"({"TestNodeConfigs": {}})"),
+               nlohmann::json::out_of_range);
+  try {
+    factory.loadSubstitutionRuleFromJSON(
+        R"({"TestNodeConfigs": {"Bad": {"async_delay": 5}}, "SubstitutionRules": {"a": "Bad"}})");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(
+        err.what(),
+        "TestNodeConfig [Bad] must contain return_status or return_status_script");
+  }
+  EXPECT_TRUE(factory.substitutionRules().empty());
+}
+
+TEST(SubstitutionJson, UnknownNodeIdIsReportedWhenTheTreeIsCreated) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Hardware>("Hardware");
+  factory.loadSubstitutionRuleFromJSON(R"({"SubstitutionRules": {"arm": "NoSuchNode"}})");
+  try {
+    auto tree = factory.createTreeFromText(mainTree(R"(<Hardware name="arm"/>)"));
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_NE(std::string(err.what()).find("Substituted Node ID [NoSuchNode] not found"),
+              std::string::npos)
+        << err.what();
+  }
+}
