@@ -117,6 +117,7 @@ set(BTCPP_SOURCES
   src/xml/xml_location.cpp
   src/xml/xml_parser.cpp
   src/xml/xml_writers.cpp
+  src/xml/xsd_writer.cpp
   # loggers
   src/loggers/abstract_logger.cpp
   src/loggers/btlog_format.cpp
@@ -131,6 +132,7 @@ set(BTCPP_SOURCES
   src/factory/bt_factory.cpp
   src/factory/builtin_nodes.cpp
   src/factory/plugins.cpp
+  src/factory/shared_library.cpp
   src/factory/substitution.cpp
   src/factory/substitution_json.cpp
 )

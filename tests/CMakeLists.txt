@@ -57,13 +57,29 @@ btcpp_unit_test(unit_xml
   unit/xml/subtree_errors_test.cpp
   unit/xml/creation_warnings_test.cpp
   unit/xml/subtree_test.cpp
-  unit/xml/writer_test.cpp)
+  unit/xml/round_trip_test.cpp
+  unit/xml/writer_test.cpp
+  unit/xml/xsd_test.cpp)
+
+# Plugins loaded by the factory tests: one as users write them, one without
+# the exported registration symbol.
+add_library(canopy_test_plugin MODULE plugins/test_plugin.cpp)
+target_compile_definitions(canopy_test_plugin PRIVATE BT_PLUGIN_EXPORT)
+add_library(canopy_no_symbol_plugin MODULE plugins/no_symbol_plugin.cpp)
+foreach(plugin canopy_test_plugin canopy_no_symbol_plugin)
+  target_link_libraries(${plugin} PRIVATE BT::behaviortree_cpp btcpp_build_flags)
+endforeach()
 
 btcpp_unit_test(unit_factory
   unit/factory/factory_test.cpp
   unit/factory/manual_clock_test.cpp
   unit/factory/mocking_test.cpp
+  unit/factory/plugin_test.cpp
   unit/factory/tree_api_test.cpp)
+add_dependencies(unit_factory canopy_test_plugin canopy_no_symbol_plugin)
+target_compile_definitions(unit_factory PRIVATE
+  CANOPY_TEST_PLUGIN="$<TARGET_FILE:canopy_test_plugin>"
+  CANOPY_NO_SYMBOL_PLUGIN="$<TARGET_FILE:canopy_no_symbol_plugin>")
 
 btcpp_unit_test(unit_loggers
   unit/loggers/observer_test.cpp

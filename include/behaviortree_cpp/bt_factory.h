@@ -44,18 +44,21 @@ inline TreeNodeManifest CreateManifest(const std::string& ID,
   }
 }
 
+// A plugin defines its registration function with BT_REGISTER_NODES(factory)
+// and is compiled with BT_PLUGIN_EXPORT defined, which exports the function
+// unmangled. Without BT_PLUGIN_EXPORT the function is static, so the same
+// source can be linked into an executable.
 #ifdef BT_PLUGIN_EXPORT
 #if defined(_WIN32)
 #define BTCPP_EXPORT extern "C" __declspec(dllexport)
 #else
 #define BTCPP_EXPORT extern "C" __attribute__((visibility("default")))
 #endif
+#else
+#define BTCPP_EXPORT static
+#endif
 #define BT_REGISTER_NODES(factory) \
   BTCPP_EXPORT void BT_RegisterNodesFromPlugin(BT::BehaviorTreeFactory& factory)
-#else
-#define BT_REGISTER_NODES(factory) \
-  static void BT_RegisterNodesFromPlugin(BT::BehaviorTreeFactory& factory)
-#endif
 
 /// Name of the function a plugin library exports.
 constexpr const char* PLUGIN_SYMBOL = "BT_RegisterNodesFromPlugin";
@@ -220,8 +223,12 @@ class BehaviorTreeFactory {
                                const SimpleDecoratorNode::TickFunctor& tick_functor,
                                PortsList ports = {});
 
-  /// Loads a shared library and calls its BT_RegisterNodesFromPlugin. Throws
-  /// RuntimeError when the file cannot be loaded or has no such symbol.
+  /// Loads a shared library (dlopen, RTLD_NOW | RTLD_GLOBAL; never unloaded)
+  /// and calls its BT_RegisterNodesFromPlugin. Throws RuntimeError("Could not
+  /// load library: <reason>") when the file cannot be loaded and
+  /// RuntimeError("ERROR loading library [<path>]: can't find symbol
+  /// [BT_RegisterNodesFromPlugin]") when it has no such symbol (4.x printed
+  /// that on stdout and went on). Registration errors propagate.
   void registerFromPlugin(const std::string& file_path);
 
   /// Deprecated; throws RuntimeError.

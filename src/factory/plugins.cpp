@@ -2,31 +2,23 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // registerFromPlugin: load a shared library and call its registration entry point.
-#include <dlfcn.h>
-
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/utils/shared_library.h"
 
 namespace BT {
 
 void BehaviorTreeFactory::registerFromPlugin(const std::string& file_path) {
-  // The handle is never closed: the plugin's code (node classes, vtables)
-  // must outlive every tree built from it.
-  void* handle = dlopen(file_path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* reason = dlerror();
-    throw RuntimeError("Cannot load the plugin [", file_path,
-                       "]: ", reason != nullptr ? reason : "unknown error");
-  }
-  dlerror();
-  void* symbol = dlsym(handle, PLUGIN_SYMBOL);
-  if (symbol == nullptr) {
-    throw RuntimeError("The plugin [", file_path, "] does not export the function ",
+  // The library is never unloaded: its code (node classes, vtables,
+  // converters stored in port metadata) must outlive every tree built from it.
+  SharedLibrary library(file_path);
+  if (!library.hasSymbol(PLUGIN_SYMBOL)) {
+    throw RuntimeError("ERROR loading library [", file_path, "]: can't find symbol [",
                        PLUGIN_SYMBOL,
-                       " (declare it with BT_REGISTER_NODES and compile with "
+                       "] (declare it with BT_REGISTER_NODES and compile the plugin with "
                        "BT_PLUGIN_EXPORT defined)");
   }
   using Registration = void (*)(BehaviorTreeFactory&);
-  reinterpret_cast<Registration>(symbol)(*this);
+  reinterpret_cast<Registration>(library.getSymbol(PLUGIN_SYMBOL))(*this);
 }
 
 }  // namespace BT

@@ -84,6 +84,9 @@ void readSubtreeModels(const LoadedDocument& doc, const XmlElement* models,
       fail(doc, model->line(),
            "Missing attribute 'ID' in SubTree element within TreeNodesModel");
     }
+    if (std::string_view(id) == "SubTree") {
+      continue;  // the model of the SubTree node itself (WriteTreeToXML writes it)
+    }
     SubtreeModel result;
     for (auto port = model->firstChild(); port != nullptr;
          port = port->nextSibling()) {
@@ -216,14 +219,26 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
       }
       id = "BehaviorTree_" + std::to_string(state.anonymous_count + batch.anonymous_count++);
     }
+    bool instance_copy = false;
     for (const auto& defined : batch.trees) {
       if (defined.id == id) {
+        // WriteTreeToXML writes one <BehaviorTree> per subtree *instance*,
+        // each marked with `_fullpath`: the later copies of one definition
+        // are skipped, so that its output loads back as the same tree.
+        if (tree->attribute("_fullpath") != nullptr &&
+            defined.definition.element->attribute("_fullpath") != nullptr) {
+          instance_copy = true;
+          break;
+        }
         fail(doc, tree->line(),
              StrCat("Duplicate <BehaviorTree ID=\"", id, "\">: it is already defined at ",
                     defined.definition.document->file, ":", std::to_string(defined.line),
                     " (in the same document or its includes)"),
              id);
       }
+    }
+    if (instance_copy) {
+      continue;
     }
     verifyTree(tree, id, doc.file, lookup);
     batch.trees.push_back({id, {tree, &doc}, tree->line()});

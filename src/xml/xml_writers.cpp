@@ -102,6 +102,11 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
   const auto* subtree = dynamic_cast<const SubTreeNode*>(&node);
   if (subtree != nullptr) {
     element->SetAttribute("ID", subtree->subtreeID().c_str());
+    // Canopy: the instance name is kept, so that the output loads back as
+    // the same tree (4.x wrote none; Groot2 reads `_fullpath`).
+    if (node.name() != subtree->subtreeID()) {
+      element->SetAttribute("name", node.name().c_str());
+    }
     if (add_metadata) {
       element->SetAttribute("_fullpath", node.fullPath().c_str());
     }
@@ -125,6 +130,10 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
     if (port->first != "_autoremap") {
       element->SetAttribute(port->first.c_str(), port->second.c_str());
     }
+  }
+  if (auto autoremap = config.input_ports.find("_autoremap");
+      subtree != nullptr && autoremap != config.input_ports.end()) {
+    element->SetAttribute("_autoremap", autoremap->second.c_str());  // kept (4.x lost it)
   }
   for (const auto* port : sortedPorts(config.output_ports)) {
     if (config.input_ports.count(port->first) == 0) {
@@ -172,6 +181,10 @@ std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin
   tinyxml2::XMLDocument doc;
   auto* root = doc.NewElement("root");
   root->SetAttribute("BTCPP_format", "4");
+  if (!tree.subtrees.empty()) {
+    // Canopy: names the main tree, so that the document loads back alone.
+    root->SetAttribute("main_tree_to_execute", tree.subtrees.front()->tree_ID.c_str());
+  }
   doc.InsertFirstChild(root);
   for (const auto& subtree : tree.subtrees) {
     auto* element = doc.NewElement("BehaviorTree");

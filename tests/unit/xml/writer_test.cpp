@@ -200,14 +200,15 @@ TEST(WriteTreeToXml, MatchesReferenceLayout_WithMetadata) {
   factory.registerNodeType<MyAction>("MyAction");
   auto tree = factory.createTreeFromText(kExampleTree);
   const std::vector<std::string> expected = {
-      "<root BTCPP_format=\"4\">",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">",
       "    <BehaviorTree ID=\"Main\" _fullpath=\"\">",
       "        <Sequence name=\"seq\" _uid=\"1\">",
       "            <Script name=\"Script\" _uid=\"2\" code=\"a:=1; msg:=&apos;x &lt; "
       "y&apos;\" _onSuccess=\"b:=2\"/>",
       "            <MyAction name=\"MyAction\" _uid=\"3\" io=\"{d}\" value=\"{a}\" "
       "out=\"{msg}\" _skipIf=\"a==5\"/>",
-      "            <SubTree ID=\"Sub\" _fullpath=\"child\" _uid=\"4\" param=\"{a}\"/>",
+      "            <SubTree ID=\"Sub\" name=\"child\" _fullpath=\"child\" _uid=\"4\" "
+      "param=\"{a}\" _autoremap=\"false\"/>",
       "            <SubTree ID=\"Sub\" _fullpath=\"Sub::7\" _uid=\"7\" param=\"3\"/>",
       "        </Sequence>",
       "    </BehaviorTree>",
@@ -250,13 +251,13 @@ TEST(WriteTreeToXml, OmitsUidsAndSubtreeFullpath_WhenNoMetadata) {
   ASSERT_GE(out.size(), 11u);
   EXPECT_EQ(out[1], "    <BehaviorTree ID=\"Main\" _fullpath=\"\">");
   EXPECT_EQ(out[2], "        <Sequence name=\"seq\">");
-  EXPECT_EQ(out[5], "            <SubTree ID=\"Sub\" param=\"{a}\"/>");
+  EXPECT_EQ(out[5],
+            "            <SubTree ID=\"Sub\" name=\"child\" param=\"{a}\" _autoremap=\"false\"/>");
   EXPECT_EQ(out[6], "            <SubTree ID=\"Sub\" param=\"3\"/>");
   EXPECT_EQ(out[9], "    <BehaviorTree ID=\"Sub\" _fullpath=\"child\">");
   EXPECT_EQ(out[10], "        <Inverter name=\"Inverter\">");
   const std::string text = BT::WriteTreeToXML(tree, false, false);
   EXPECT_EQ(text.find("_uid"), std::string::npos);
-  EXPECT_EQ(text.find("_autoremap"), std::string::npos);
   EXPECT_EQ(text.find("_description"), std::string::npos);
 }
 
@@ -284,7 +285,7 @@ TEST(WriteTreeToXml, SelfClosesModel_WhenOnlyBuiltinsUsed) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess name=\"ok\"/>"));
   EXPECT_EQ(BT::WriteTreeToXML(tree, false, false),
-            "<root BTCPP_format=\"4\">\n"
+            "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
             "    <BehaviorTree ID=\"Main\" _fullpath=\"\">\n"
             "        <AlwaysSuccess name=\"ok\"/>\n"
             "    </BehaviorTree>\n"
@@ -344,9 +345,9 @@ TEST(WriteTreeToXml, KeepsSubtreeRegistrationName_AndOmitsChildrenOfSubTree) {
       mainTree("<SubTree ID=\"S\" name=\"s\"/>",
                "<BehaviorTree ID=\"S\"><AlwaysSuccess/></BehaviorTree>"));
   EXPECT_EQ(BT::WriteTreeToXML(tree, true, false),
-            "<root BTCPP_format=\"4\">\n"
+            "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
             "    <BehaviorTree ID=\"Main\" _fullpath=\"\">\n"
-            "        <SubTree ID=\"S\" _fullpath=\"s\" _uid=\"1\"/>\n"
+            "        <SubTree ID=\"S\" name=\"s\" _fullpath=\"s\" _uid=\"1\"/>\n"
             "    </BehaviorTree>\n"
             "    <BehaviorTree ID=\"S\" _fullpath=\"s\">\n"
             "        <AlwaysSuccess name=\"AlwaysSuccess\" _uid=\"2\"/>\n"

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// writeTreeXSD (spec 14 §5): an XML Schema for tree files, generated from
+// the node types registered in a factory. Canopy's schema accepts what
+// Canopy itself writes (docs/compat.md): WriteTreeToXML output with its
+// metadata attributes and full node models (inout ports, SubTree models,
+// MetadataFields), the explicit <Action ID="..."> form, and input ports
+// left out (the runtime accepts them missing).
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "behaviortree_cpp/xml_parsing.h"
+
+namespace BT {
+
+namespace {
+
+using Element = tinyxml2::XMLElement;
+
+class SchemaBuilder {
+ public:
+  SchemaBuilder() {
+    doc_.InsertFirstChild(doc_.NewDeclaration());
+    schema_ = doc_.NewElement("xs:schema");
+    schema_->SetAttribute("xmlns:xs", "http://www.w3.org/2001/XMLSchema");
+    schema_->SetAttribute("elementFormDefault", "qualified");
+    doc_.InsertEndChild(schema_);
+  }
+
+  Element* add(Element* parent, const char* tag,
+               std::initializer_list<std::pair<const char*, const char*>> attributes = {}) {
+    Element* element = doc_.NewElement(tag);
+    for (const auto& [name, value] : attributes) {
+      element->SetAttribute(name, value);
+    }
+    parent->InsertEndChild(element);
+    return element;
+  }
+
+  Element* schema() { return schema_; }
+  void comment(const char* text) { schema_->InsertEndChild(doc_.NewComment(text)); }
+
+  std::string print() {
+    tinyxml2::XMLPrinter printer;
+    doc_.Print(&printer);
+    return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
+  }
+
+ private:
+  tinyxml2::XMLDocument doc_;
+  Element* schema_ = nullptr;
+};
+
+void addSimpleTypes(SchemaBuilder& b) {
+  Element* s = b.schema();
+  auto* blackboard = b.add(s, "xs:simpleType", {{"name", "blackboardType"}});
+  b.add(b.add(blackboard, "xs:restriction", {{"base", "xs:string"}}), "xs:pattern",
+        {{"value", "\\{.*\\}"}});
+  for (const char* base : {"boolean", "integer", "decimal", "string"}) {
+    const std::string name = std::string(base) + "OrBlackboardType";
+    auto* type = b.add(s, "xs:simpleType", {{"name", name.c_str()}});
+    const std::string members = std::string("xs:") + base + " blackboardType";
+    b.add(type, "xs:union", {{"memberTypes", members.c_str()}});
+  }
+  auto* description = b.add(s, "xs:simpleType", {{"name", "descriptionType"}});
+  b.add(b.add(description, "xs:restriction", {{"base", "xs:string"}}), "xs:whiteSpace",
+        {{"value", "preserve"}});
+}
+
+void addPortTypes(SchemaBuilder& b) {
+  Element* s = b.schema();
+  for (const char* name : {"inputPortType", "outputPortType", "inoutPortType"}) {
+    auto* type = b.add(s, "xs:complexType", {{"name", name}});
+    auto* extension =
+        b.add(b.add(type, "xs:simpleContent"), "xs:extension", {{"base", "xs:string"}});
+    b.add(extension, "xs:attribute", {{"name", "name"}, {"type", "xs:string"}, {"use", "required"}});
+    b.add(extension, "xs:attribute", {{"name", "type"}, {"type", "xs:string"}, {"use", "optional"}});
+    if (std::string(name) != "outputPortType") {
+      b.add(extension, "xs:attribute",
+            {{"name", "default"}, {"type", "xs:string"}, {"use", "optional"}});
+    }
+  }
+}
+
+void addAttributeGroups(SchemaBuilder& b) {
+  Element* s = b.schema();
+  auto* pre = b.add(s, "xs:attributeGroup", {{"name", "preconditionAttributeGroup"}});
+  for (const char* name : {"_failureIf", "_skipIf", "_successIf", "_while"}) {
+    b.add(pre, "xs:attribute", {{"name", name}, {"type", "xs:string"}, {"use", "optional"}});
+  }
+  auto* post = b.add(s, "xs:attributeGroup", {{"name", "postconditionAttributeGroup"}});
+  for (const char* name : {"_onSuccess", "_onFailure", "_post", "_onHalted"}) {
+    b.add(post, "xs:attribute", {{"name", name}, {"type", "xs:string"}, {"use", "optional"}});
+  }
+  auto* common = b.add(s, "xs:attributeGroup", {{"name", "commonAttributeGroup"}});
+  b.add(common, "xs:attribute", {{"name", "name"}, {"type", "xs:string"}, {"use", "optional"}});
+  // Written by WriteTreeToXML with metadata, and a comment attribute of 4.x files.
+  b.add(common, "xs:attribute",
+        {{"name", "_uid"}, {"type", "xs:nonNegativeInteger"}, {"use", "optional"}});
+  b.add(common, "xs:attribute",
+        {{"name", "_fullpath"}, {"type", "xs:string"}, {"use", "optional"}});
+  b.add(common, "xs:attribute",
+        {{"name", "_description"}, {"type", "xs:string"}, {"use", "optional"}});
+  b.add(common, "xs:attributeGroup", {{"ref", "preconditionAttributeGroup"}});
+  b.add(common, "xs:attributeGroup", {{"ref", "postconditionAttributeGroup"}});
+}
+
+void addModelTypes(SchemaBuilder& b) {
+  Element* s = b.schema();
+  auto* model = b.add(s, "xs:complexType", {{"name", "treeNodesModelNodeType"}});
+  auto* sequence = b.add(model, "xs:sequence");
+  auto* ports = b.add(sequence, "xs:choice", {{"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+  b.add(ports, "xs:element", {{"name", "input_port"}, {"type", "inputPortType"}});
+  b.add(ports, "xs:element", {{"name", "output_port"}, {"type", "outputPortType"}});
+  b.add(ports, "xs:element", {{"name", "inout_port"}, {"type", "inoutPortType"}});
+  b.add(sequence, "xs:element",
+        {{"name", "MetadataFields"}, {"type", "metadataFieldsType"}, {"minOccurs", "0"}});
+  b.add(sequence, "xs:element",
+        {{"name", "description"}, {"type", "descriptionType"}, {"minOccurs", "0"}});
+  b.add(model, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "required"}});
+
+  // <MetadataFields><Metadata key="value"/>...</MetadataFields>
+  auto* fields = b.add(s, "xs:complexType", {{"name", "metadataFieldsType"}});
+  auto* entry = b.add(b.add(fields, "xs:sequence"), "xs:element",
+                      {{"name", "Metadata"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+  b.add(b.add(entry, "xs:complexType"), "xs:anyAttribute", {{"processContents", "skip"}});
+
+  auto* group = b.add(s, "xs:group", {{"name", "treeNodesModelNodeGroup"}});
+  auto* choice = b.add(group, "xs:choice");
+  for (const char* type : {"Action", "Condition", "Control", "Decorator", "SubTree"}) {
+    b.add(choice, "xs:element", {{"name", type}, {"type", "treeNodesModelNodeType"}});
+  }
+}
+
+void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManifest*>& sorted) {
+  Element* s = b.schema();
+  // <root>: trees, includes and the model, in any order.
+  auto* root = b.add(b.add(s, "xs:element", {{"name", "root"}}), "xs:complexType");
+  auto* content = b.add(root, "xs:choice", {{"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+  b.add(content, "xs:element", {{"ref", "include"}});
+  b.add(content, "xs:element", {{"ref", "BehaviorTree"}});
+  b.add(content, "xs:element", {{"ref", "TreeNodesModel"}});
+  b.add(root, "xs:attribute", {{"name", "BTCPP_format"}, {"type", "xs:string"}, {"use", "required"}});
+  b.add(root, "xs:attribute",
+        {{"name", "main_tree_to_execute"}, {"type", "xs:string"}, {"use", "optional"}});
+
+  // One element per registered node, plus the explicit form.
+  auto* nodes = b.add(b.add(s, "xs:group", {{"name", "oneNodeGroup"}}), "xs:choice");
+  for (const TreeNodeManifest* manifest : sorted) {
+    const std::string type = manifest->registration_ID + "Type";
+    b.add(nodes, "xs:element",
+          {{"name", manifest->registration_ID.c_str()}, {"type", type.c_str()}});
+  }
+  for (const char* form : {"Action", "Condition", "Control", "Decorator"}) {
+    const std::string type = std::string("explicit") + form + "Type";
+    b.add(nodes, "xs:element", {{"name", form}, {"type", type.c_str()}});
+  }
+
+  auto* include = b.add(b.add(s, "xs:element", {{"name", "include"}}), "xs:complexType");
+  b.add(include, "xs:attribute", {{"name", "path"}, {"type", "xs:string"}, {"use", "required"}});
+  b.add(include, "xs:attribute", {{"name", "ros_pkg"}, {"type", "xs:string"}, {"use", "optional"}});
+
+  auto* tree = b.add(b.add(s, "xs:element", {{"name", "BehaviorTree"}}), "xs:complexType");
+  b.add(tree, "xs:group", {{"ref", "oneNodeGroup"}});
+  b.add(tree, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "optional"}});
+  b.add(tree, "xs:attribute", {{"name", "_fullpath"}, {"type", "xs:string"}, {"use", "optional"}});
+
+  auto* models = b.add(b.add(s, "xs:element", {{"name", "TreeNodesModel"}}), "xs:complexType");
+  b.add(models, "xs:group",
+        {{"ref", "treeNodesModelNodeGroup"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+
+  // <Action ID="X" .../>: the node's ports cannot be checked in this form.
+  for (const char* form : {"Action", "Condition", "Control", "Decorator"}) {
+    const std::string name = std::string("explicit") + form + "Type";
+    auto* type = b.add(s, "xs:complexType", {{"name", name.c_str()}});
+    if (std::string(form) == "Control") {
+      b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+    } else if (std::string(form) == "Decorator") {
+      b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
+    }
+    b.add(type, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "required"}});
+    b.add(type, "xs:anyAttribute", {{"processContents", "skip"}});
+  }
+}
+
+const char* portValueType(const PortInfo& info) {
+  if (info.direction() == PortDirection::OUTPUT) {
+    return "blackboardType";
+  }
+  const std::type_index type = info.type();
+  if (type == typeid(int) || type == typeid(unsigned) || type == typeid(long) ||
+      type == typeid(unsigned long) || type == typeid(long long) ||
+      type == typeid(unsigned long long) || type == typeid(short) ||
+      type == typeid(unsigned short)) {
+    return "integerOrBlackboardType";
+  }
+  if (type == typeid(double) || type == typeid(float)) {
+    return "decimalOrBlackboardType";
+  }
+  if (type == typeid(bool)) {
+    return "booleanOrBlackboardType";
+  }
+  if (type == typeid(std::string)) {
+    return "stringOrBlackboardType";
+  }
+  return nullptr;  // any text: a converter decides
+}
+
+void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest) {
+  const std::string name = manifest.registration_ID + "Type";
+  auto* type = b.add(b.schema(), "xs:complexType", {{"name", name.c_str()}});
+  if (manifest.type == NodeType::DECORATOR) {
+    b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
+  } else if (manifest.type == NodeType::CONTROL) {
+    b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+  }
+  b.add(type, "xs:attributeGroup", {{"ref", "commonAttributeGroup"}});
+  std::vector<const std::pair<const std::string, PortInfo>*> ports;
+  for (const auto& port : manifest.ports) {
+    ports.push_back(&port);
+  }
+  std::sort(ports.begin(), ports.end(),
+            [](const auto* x, const auto* y) { return x->first < y->first; });
+  for (const auto* port : ports) {
+    auto* attribute = b.add(type, "xs:attribute", {{"name", port->first.c_str()}});
+    if (const char* value_type = portValueType(port->second)) {
+      attribute->SetAttribute("type", value_type);
+    }
+    if (!port->second.defaultValue().empty()) {
+      attribute->SetAttribute("default", port->second.defaultValueString().c_str());
+    }
+  }
+  if (manifest.type == NodeType::SUBTREE) {
+    b.add(type, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "required"}});
+    b.add(type, "xs:anyAttribute", {{"processContents", "skip"}});  // remappings
+  }
+}
+
+}  // namespace
+
+std::string writeTreeXSD(const BehaviorTreeFactory& factory) {
+  std::vector<const TreeNodeManifest*> sorted;
+  for (const auto& [id, manifest] : factory.manifests()) {
+    sorted.push_back(&manifest);
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto* x, const auto* y) {
+    return x->registration_ID < y->registration_ID;
+  });
+  SchemaBuilder builder;
+  builder.comment("Define the common elements");
+  addSimpleTypes(builder);
+  addPortTypes(builder);
+  addAttributeGroups(builder);
+  addModelTypes(builder);
+  builder.comment("Define the elements of a tree document");
+  addDocumentElements(builder, sorted);
+  builder.comment("One type per registered node");
+  for (const TreeNodeManifest* manifest : sorted) {
+    addNodeType(builder, *manifest);
+  }
+  return builder.print();
+}
+
+}  // namespace BT

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// registerFromPlugin with a plugin built by the test suite
+// (tests/plugins/): the good case, a missing file and a missing symbol.
+#include <gtest/gtest.h>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/utils/shared_library.h"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+TEST(Plugin, RegistersItsNodes_TheirPortTypesConvertWithThePluginsConverter) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerFromPlugin(CANOPY_TEST_PLUGIN);
+  ASSERT_EQ(factory.builders().count("PluginDrive"), 1u);
+  ASSERT_EQ(factory.builders().count("PluginCheck"), 1u);
+  EXPECT_EQ(factory.manifests().at("PluginCheck").type, BT::NodeType::CONDITION);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <PluginCheck/>
+      <PluginDrive speed="36kmh" mps="{mps}"/>
+    </Sequence>)"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  // "36kmh" was parsed by the converter that exists only inside the plugin
+  EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("mps"), 10.0);
+}
+
+TEST(Plugin, NodesModelListsThePluginsNodes) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerFromPlugin(CANOPY_TEST_PLUGIN);
+  const std::string model = BT::writeTreeNodesModelXML(factory);
+  EXPECT_NE(model.find("<Action ID=\"PluginDrive\">"), std::string::npos) << model;
+  EXPECT_NE(model.find("<input_port name=\"speed\""), std::string::npos) << model;
+  EXPECT_NE(model.find("<Condition ID=\"PluginCheck\"/>"), std::string::npos) << model;
+}
+
+TEST(Plugin, LoadingTwiceIntoOneFactoryReportsTheDuplicateId) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerFromPlugin(CANOPY_TEST_PLUGIN);
+  EXPECT_THROW(factory.registerFromPlugin(CANOPY_TEST_PLUGIN), BT::BehaviorTreeException);
+  // a second factory may load it again
+  BT::BehaviorTreeFactory other;
+  EXPECT_NO_THROW(other.registerFromPlugin(CANOPY_TEST_PLUGIN));
+  EXPECT_EQ(other.builders().count("PluginDrive"), 1u);
+}
+
+TEST(Plugin, MissingFileThrowsCouldNotLoadLibrary) {
+  BT::BehaviorTreeFactory factory;
+  testing::internal::CaptureStdout();
+  try {
+    factory.registerFromPlugin("/nonexistent/libnothing.so");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    const std::string what = err.what();
+    EXPECT_EQ(what.rfind("Could not load library: ", 0), 0u) << what;
+    EXPECT_NE(what.find("/nonexistent/libnothing.so"), std::string::npos) << what;
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");  // nothing printed
+}
+
+TEST(Plugin, MissingSymbolThrowsInsteadOfPrinting) {
+  BT::BehaviorTreeFactory factory;
+  const auto ids_before = factory.builders().size();
+  testing::internal::CaptureStdout();
+  try {
+    factory.registerFromPlugin(CANOPY_NO_SYMBOL_PLUGIN);
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    const std::string expected = std::string("ERROR loading library [") +
+                                 CANOPY_NO_SYMBOL_PLUGIN +
+                                 "]: can't find symbol [BT_RegisterNodesFromPlugin]";
+    EXPECT_EQ(std::string(err.what()).rfind(expected, 0), 0u) << err.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(factory.builders().size(), ids_before);
+}
+
+TEST(SharedLibrary, LoadsFindsSymbolsAndNamesLibraries) {
+  BT::SharedLibrary library;
+  EXPECT_FALSE(library.isLoaded());
+  library.load(CANOPY_TEST_PLUGIN);
+  EXPECT_TRUE(library.isLoaded());
+  EXPECT_EQ(library.getPath(), CANOPY_TEST_PLUGIN);
+  EXPECT_TRUE(library.hasSymbol(BT::PLUGIN_SYMBOL));
+  EXPECT_NE(library.getSymbol(BT::PLUGIN_SYMBOL), nullptr);
+  EXPECT_FALSE(library.hasSymbol("no_such_symbol"));
+  EXPECT_THROW((void)library.getSymbol("no_such_symbol"), BT::RuntimeError);
+  EXPECT_THROW(library.load(CANOPY_TEST_PLUGIN), BT::RuntimeError);  // already loaded
+  EXPECT_EQ(BT::SharedLibrary::getOSName("foo"), "libfoo.so");
+}

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// writeTreeXSD: the schema accepts every XML file of examples/ and tests/,
+// and Canopy's own output, and rejects what the loader rejects at the
+// structure level. Validated with xmllint (Debian libxml2-utils).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/xml_parsing.h"
+#include "test_nodes.h"
+
+namespace fs = std::filesystem;
+using BT::NodeStatus;
+
+namespace {
+
+// A node with every kind of port, as in spec 14's example.
+class MyAction : public BT::SyncActionNode {
+ public:
+  MyAction(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("value", 42, "the value"), BT::OutputPort<std::string>("out"),
+            BT::BidirectionalPort<double>("io"), BT::InputPort("any")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+class Xsd : public ::testing::Test {
+ protected:
+  Xsd() {
+    canopy_test::registerTestNodes(factory);
+    factory.registerNodeType<MyAction>("MyAction");
+    // the nodes of examples/crossdoor.xml
+    for (const char* id : {"PassThroughDoor", "OpenDoor", "PickLock", "SmashDoor"}) {
+      factory.registerSimpleAction(id, [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+    }
+    factory.registerSimpleCondition("IsDoorClosed",
+                                    [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+    factory.addMetadataToManifest("MyAction", {{"description", "does <things>"}});
+    dir = fs::temp_directory_path() / ("canopy_xsd_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    schema = dir / "trees.xsd";
+    std::ofstream(schema) << BT::writeTreeXSD(factory);
+  }
+  ~Xsd() override { fs::remove_all(dir); }
+
+  // xmllint's verdict on `file`; its messages go to the test log.
+  bool validates(const fs::path& file) {
+    const std::string command = "xmllint --noout --schema '" + schema.string() + "' '" +
+                                file.string() + "' 2>&1";
+    return std::system(command.c_str()) == 0;
+  }
+  bool validatesText(const std::string& xml, const std::string& name) {
+    const fs::path file = dir / name;
+    std::ofstream(file) << xml;
+    return validates(file);
+  }
+
+  BT::BehaviorTreeFactory factory;
+  fs::path dir;
+  fs::path schema;
+};
+
+std::vector<fs::path> xmlFilesUnder(const fs::path& root) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".xml") {
+      files.push_back(entry.path());
+    }
+  }
+  return files;
+}
+
+const fs::path kSourceDir = fs::path(CANOPY_TEST_DATA_DIR).parent_path().parent_path();
+
+}  // namespace
+
+TEST_F(Xsd, SchemaIsItselfAValidXmlSchemaDocument) {
+  const std::string text = BT::writeTreeXSD(factory);
+  EXPECT_EQ(text.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", 0), 0u);
+  EXPECT_NE(text.find("<xs:element name=\"MyAction\" type=\"MyActionType\"/>"),
+            std::string::npos);
+  EXPECT_NE(text.find("<xs:attribute name=\"value\" type=\"integerOrBlackboardType\" "
+                      "default=\"42\"/>"),
+            std::string::npos);
+  // an empty tree file is rejected by a valid schema (not a schema error)
+  EXPECT_FALSE(validatesText("<root BTCPP_format=\"4\"><Nope/></root>", "nope.xml"));
+}
+
+TEST_F(Xsd, EveryXmlFileOfExamplesAndTestsValidates) {
+  std::vector<fs::path> files = xmlFilesUnder(kSourceDir / "examples");
+  const auto test_files = xmlFilesUnder(kSourceDir / "tests");
+  files.insert(files.end(), test_files.begin(), test_files.end());
+  ASSERT_GE(files.size(), 2u);
+  for (const auto& file : files) {
+    EXPECT_TRUE(validates(file)) << file;
+    // and the loader agrees with the schema
+    EXPECT_NO_THROW(factory.registerBehaviorTreeFromFile(file)) << file;
+  }
+}
+
+TEST_F(Xsd, OurOwnOutputValidates_TreesWithMetadataAndAllModels) {
+  auto tree = factory.createTreeFromFile(fs::path(CANOPY_TEST_DATA_DIR) / "mission.xml");
+  EXPECT_TRUE(validatesText(BT::WriteTreeToXML(tree, true, true), "tree_full.xml"));
+  EXPECT_TRUE(validatesText(BT::WriteTreeToXML(tree, false, false), "tree_plain.xml"));
+  auto with_ports = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<MyAction value="7" out="{o}" io="{d}" any="x" _skipIf="false"/>)"));
+  EXPECT_TRUE(validatesText(BT::WriteTreeToXML(with_ports, true, true), "ports.xml"));
+  EXPECT_TRUE(validatesText(BT::writeTreeNodesModelXML(factory, true), "models.xml"));
+}
+
+TEST_F(Xsd, RejectsUnknownNodesWrongChildrenCountsAndBadLiterals) {
+  using canopy_test::mainTree;
+  EXPECT_TRUE(validatesText(mainTree(R"(<MyAction value="3"/>)"), "ok.xml"));
+  EXPECT_FALSE(validatesText(mainTree(R"(<NoSuchNode/>)"), "unknown.xml"));
+  EXPECT_FALSE(validatesText(
+      mainTree(R"(<Inverter><AlwaysSuccess/><AlwaysSuccess/></Inverter>)"), "two.xml"));
+  EXPECT_FALSE(validatesText(mainTree(R"(<Inverter/>)"), "none.xml"));
+  EXPECT_FALSE(validatesText(mainTree(R"(<MyAction value="abc"/>)"), "literal.xml"));
+  EXPECT_TRUE(validatesText(mainTree(R"(<MyAction value="{v}"/>)"), "pointer.xml"));
+  EXPECT_FALSE(validatesText(mainTree(R"(<MyAction out="literal"/>)"), "output.xml"));
+  EXPECT_FALSE(validatesText(mainTree(R"(<MyAction nope="1"/>)"), "port.xml"));
+}
