@@ -57,6 +57,7 @@ set(BTCPP_SOURCES
   src/types/blackboard.cpp
   src/types/json_hooks.cpp
   src/types/numeric_safety.cpp
+  src/types/polymorphic_cast_registry.cpp
   src/types/safe_any.cpp
   src/types/string_conversion.cpp
   src/types/type_info.cpp

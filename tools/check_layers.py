@@ -48,6 +48,14 @@ def main() -> int:
             for target in INCLUDE.findall(path.read_text()):
                 if target != "behaviortree_cpp":
                     problems.append(f"{path.relative_to(ROOT)}: public header includes '{target}/'")
+    # JSON stays out of the core headers: they may use json_fwd.hpp only
+    # (issue 7), so that including bt_factory.h stays cheap.
+    json_allowed = {"json_export.h", "contrib/json.hpp"}
+    for path in sorted((ROOT / "include" / "behaviortree_cpp").rglob("*")):
+        relative = path.relative_to(ROOT / "include" / "behaviortree_cpp").as_posix()
+        if path.is_file() and relative not in json_allowed:
+            if re.search(r'#\s*include\s*[<"]nlohmann/json\.hpp[>"]', path.read_text()):
+                problems.append(f"include/behaviortree_cpp/{relative}: includes nlohmann/json.hpp")
     for problem in problems:
         print(problem)
     return 1 if problems else 0

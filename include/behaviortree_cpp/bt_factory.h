@@ -16,6 +16,7 @@
 
 #include "behaviortree_cpp/behavior_tree.h"
 #include "behaviortree_cpp/clock.h"
+#include "behaviortree_cpp/utils/polymorphic_cast_registry.hpp"
 #include "behaviortree_cpp/utils/wildcards.hpp"
 #include "behaviortree_cpp/contrib/magic_enum.hpp"
 
@@ -342,6 +343,19 @@ class BehaviorTreeFactory {
   /// node is ticked) into RuntimeError at tree creation. Default off.
   void setStrictValidation(bool strict);
   bool strictValidation() const;
+
+  /// Lets a std::shared_ptr<Derived> feed an input port of type
+  /// std::shared_ptr<Base> (and the reverse, checked with dynamic_pointer_cast
+  /// when read). Connections are checked when the tree is created; applies
+  /// to the trees created afterwards. Register at start-up.
+  template <typename Derived, typename Base>
+  void registerPolymorphicCast() {
+    polymorphicCastRegistry().registerCast<Derived, Base>();
+  }
+  /// The registry shared by this factory, its trees and their blackboards.
+  [[nodiscard]] PolymorphicCastRegistry& polymorphicCastRegistry();
+  [[nodiscard]] const PolymorphicCastRegistry& polymorphicCastRegistry() const;
+  [[nodiscard]] std::shared_ptr<PolymorphicCastRegistry> polymorphicCastRegistryPtr() const;
 
   /// Canopy extension: the clock of the trees created from now on (nullptr:
   /// each tree uses the steady clock). See behaviortree_cpp/clock.h.

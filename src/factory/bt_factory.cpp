@@ -23,6 +23,7 @@ BehaviorTreeFactory::BehaviorTreeFactory() : _p(std::make_unique<PImpl>()) {
   detail::installJsonSupport();
   _p->parser = std::make_unique<XMLParser>(*this);
   _p->scripting_enums = std::make_shared<std::unordered_map<std::string, int>>();
+  _p->polymorphic_registry = std::make_shared<PolymorphicCastRegistry>();
   detail::registerBuiltinNodes(*this);
   for (const auto& [id, manifest] : _p->manifests) {
     _p->builtin_IDs.insert(id);
@@ -188,6 +189,19 @@ Tree BehaviorTreeFactory::createTree(const std::string& tree_name, Blackboard::P
 }
 
 void BehaviorTreeFactory::setClock(std::shared_ptr<Clock> clock) { _p->clock = std::move(clock); }
+
+PolymorphicCastRegistry& BehaviorTreeFactory::polymorphicCastRegistry() {
+  return *_p->polymorphic_registry;
+}
+
+const PolymorphicCastRegistry& BehaviorTreeFactory::polymorphicCastRegistry() const {
+  return *_p->polymorphic_registry;
+}
+
+std::shared_ptr<PolymorphicCastRegistry> BehaviorTreeFactory::polymorphicCastRegistryPtr()
+    const {
+  return _p->polymorphic_registry;
+}
 
 std::shared_ptr<Clock> BehaviorTreeFactory::clock() const { return _p->clock; }
 

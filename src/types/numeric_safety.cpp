@@ -51,11 +51,4 @@ bool isCastingSafe(const std::type_index& declared, const Any& value) {
   return false;
 }
 
-Any polymorphicCastImpl(const std::shared_ptr<PolymorphicCastRegistry>& /*registry*/,
-                        const Any& /*value*/, const std::type_info& /*wanted*/) {
-  // The registry of base/derived relations is part of the polymorphic-ports
-  // work (issue 7); until it exists no shared_ptr is converted implicitly.
-  return {};
-}
-
 }  // namespace BT::detail

@@ -186,6 +186,13 @@ class TreeBuilder {
         prev.type() == typeid(std::string) || literal_entries_.count(entry.get()) != 0) {
       return;
     }
+    // An input may read a registered base or derived shared_ptr type (a
+    // downcast is checked when read); outputs and in/outs need the same type.
+    const auto& registry = scope.blackboard->polymorphicCastRegistryPtr();
+    if (info.direction() == PortDirection::INPUT && registry &&
+        registry->isConvertible(prev.type(), info.type())) {
+      return;
+    }
     std::string first;
     if (auto origin = origins_.find(entry.get()); origin != origins_.end()) {
       first = "; the entry was first declared at " + origin->second;
