@@ -106,3 +106,9 @@ add_subdirectory(compat)
 # The module layering of src/ (docs/architecture.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME module_layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py)
+
+# Issue 6: steady-state ticks of the benchmark trees allocate nothing. Its own
+# binary: it replaces the global operator new.
+btcpp_unit_test(perf_allocs
+  perf/steady_tick_alloc_test.cpp
+  perf/counting_allocator.cpp)

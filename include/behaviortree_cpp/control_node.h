@@ -50,16 +50,15 @@ class ControlNode : public TreeNode {
   /// Halts the child if RUNNING, then sets it IDLE (notifying observers).
   static void resetChildNode(TreeNode* child) {
     const NodeStatus status = child->status_.load(std::memory_order_relaxed);
-    if (status == NodeStatus::IDLE) {
-      return;
-    }
     if (status == NodeStatus::RUNNING) {
       child->haltNode();
       child->resetStatus();
       return;
     }
+    // Storing IDLE over IDLE is cheaper than testing for it.
     child->status_.store(NodeStatus::IDLE, std::memory_order_release);
-    if (child->flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) {
+    if ((child->flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) &&
+        status != NodeStatus::IDLE) {
       child->notifyStatusChange(status, NodeStatus::IDLE);
     }
   }

@@ -87,6 +87,7 @@ struct ObserverList;
 struct NodeHooks;
 struct NodeScripts;
 struct TickCallbacks;
+struct InlineTick;
 
 /// A port of one node instance, resolved when the tree is built: a literal
 /// converted at most once per requested type, or a direct reference to the
@@ -312,6 +313,7 @@ class TreeNode {
   friend class CoroActionNode;
   friend class ThreadedAction;
   friend class Tree;
+  friend struct detail::InlineTick;
 
   NodeConfig& config() { return config_; }
 
@@ -356,6 +358,11 @@ class TreeNode {
   static constexpr uint8_t kObserved = 1;      // status subscribers or waiters
   static constexpr uint8_t kHasScripts = 2;    // pre/post condition scripts
   static constexpr uint8_t kHasCallbacks = 4;  // pre/post tick or monitor callbacks
+  // Set at creation when executeTick() is TreeNode's or SyncActionNode's
+  // (kInlineTick), or DecoratorNode's (both bits): parents then run that
+  // algorithm inline instead of making a second virtual call.
+  static constexpr uint8_t kInlineTick = 8;
+  static constexpr uint8_t kDecoratorTick = 16;
 
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);

@@ -10,6 +10,7 @@
 #include "factory/builtin_nodes.h"
 #include "factory/factory_impl.h"
 #include "json/json_support.h"
+#include "node/inline_tick.h"
 #include "script/script_errors.h"
 #include "xml/parser_access.h"
 
@@ -233,6 +234,7 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   }
   node->setRegistrationID(ID);
   node->config().enums = _p->scripting_enums;
+  detail::InlineTick::classify(*node);
   if (!config.pre_conditions.empty() || !config.post_conditions.empty()) {
     installConditionScripts(*node, config);
   }

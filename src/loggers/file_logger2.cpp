@@ -18,13 +18,14 @@ struct FileLogger2::PImpl {
   std::ofstream file;
   int64_t start_us = 0;  // T0: times in records are offsets from it
   detail::RecordQueue<Record> queue;
-  std::vector<Record> batch;  // owned by the writer thread
+  std::vector<Record> batch;  // guarded by file_mutex
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
 
+  // Called by the writer thread and by flush(): the lock covers `batch` too.
   void drain() {
-    queue.takeInto(batch);
     std::lock_guard<std::mutex> lock(file_mutex);
+    queue.takeInto(batch);
     if (!batch.empty()) {
       file.write(reinterpret_cast<const char*>(batch.data()),
                  static_cast<std::streamsize>(batch.size() * sizeof(Record)));

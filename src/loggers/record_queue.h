@@ -26,16 +26,30 @@ class RecordQueue {
     std::lock_guard<EntryMutex> lock(mutex_);
     pending_.push_back(std::move(record));
   }
-  /// Moves the pending records into `out` (cleared first; capacities are exchanged).
+  /// Moves the pending records into `out` (cleared first; the buffers are
+  /// exchanged). Call from one thread at a time.
   void takeInto(std::vector<Record>& out) {
     out.clear();
-    std::lock_guard<EntryMutex> lock(mutex_);
-    out.swap(pending_);
+    // The buffer handed to the tick thread is at least as large as any it
+    // has filled before, so push() only allocates when a batch is bigger
+    // than every earlier one: never, in a steady state. The reservation is
+    // made here, on the writer's side, outside the lock.
+    if (out.capacity() < largest_capacity_) {
+      out.reserve(largest_capacity_);
+    }
+    {
+      std::lock_guard<EntryMutex> lock(mutex_);
+      out.swap(pending_);
+    }
+    if (out.capacity() > largest_capacity_) {
+      largest_capacity_ = out.capacity();
+    }
   }
 
  private:
   EntryMutex mutex_;
   std::vector<Record> pending_;
+  size_t largest_capacity_ = 0;  // used by takeInto() only
 };
 
 /// A thread that calls `drain()` every `period` and once more when stopped.

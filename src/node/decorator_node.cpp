@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/decorator_node.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -24,7 +25,7 @@ SimpleDecoratorNode::SimpleDecoratorNode(const std::string& name, TickFunctor ti
     : DecoratorNode(name, config), tick_functor_(std::move(tick_functor)) {}
 
 NodeStatus SimpleDecoratorNode::tick() {
-  return tick_functor_(child_node_->executeTick(), *this);
+  return tick_functor_(detail::InlineTick::run(*child_node_), *this);
 }
 
 }  // namespace BT

@@ -9,6 +9,11 @@
 #include "behaviortree_cpp/control_node.h"
 #include "behaviortree_cpp/decorator_node.h"
 
+#include <cstdint>
+#include <cstring>
+
+#include "node/inline_tick.h"
+
 namespace BT {
 
 namespace {
@@ -110,6 +115,116 @@ NodeStatus DecoratorNode::executeTick() {
     child_node_->resetStatus();
   }
   return status;
+}
+
+//---------------------------------------------------------------- inline ticks
+
+[[noreturn]] void detail::InlineTick::rethrowTickError(const TreeNode& node) {
+  rethrowWrapped(node);
+}
+
+NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result) {
+  // The tail of tickAndStore() (and of the executeTick override) for the
+  // results the inline path leaves out; the node is unobserved and has no
+  // hooks, or it would not be here.
+  if (result == NodeStatus::RUNNING) {
+    child.status_.store(result, std::memory_order_release);
+    if (dynamic_cast<SyncActionNode*>(&child) != nullptr) {
+      throw LogicError("SyncActionNode MUST never return RUNNING (node '", child.fullPath(),
+                       "')");
+    }
+  } else if (result == NodeStatus::IDLE) {
+    child.throwSetIdle();
+  } else {  // SKIPPED
+    if (child.status_.load(std::memory_order_relaxed) == NodeStatus::RUNNING &&
+        hasRunningChild(child)) {
+      child.halt();
+    }
+    child.resetStatus();
+  }
+  if (child.flags_.load(std::memory_order_relaxed) & TreeNode::kDecoratorTick) {
+    resetCompletedChild(static_cast<DecoratorNode&>(child));
+  }
+  return result;
+}
+
+namespace {
+// The three executeTick() algorithms a parent may run inline are recognised
+// by the address in the node's vtable: an object whose dynamic type does not
+// override executeTick() has exactly our function there. (Itanium C++ ABI,
+// used by GCC and Clang: a pointer to a virtual member function holds 1 +
+// the byte offset of its vtable slot.) A mismatch, e.g. a user override or
+// a thunk for a secondary base, only means the ordinary virtual call.
+size_t executeTickSlot() {
+  NodeStatus (TreeNode::*member)() = &TreeNode::executeTick;
+  struct Representation {
+    uintptr_t pointer;
+    ptrdiff_t adjustment;
+  } representation{};
+  static_assert(sizeof(member) == sizeof(representation), "Itanium ABI expected");
+  std::memcpy(&representation, &member, sizeof(member));
+  return (representation.pointer - 1) / sizeof(void*);
+}
+
+const void* executeTickOf(const TreeNode& node) {
+  static const size_t slot = executeTickSlot();
+  const void* const* vtable = nullptr;
+  std::memcpy(&vtable, static_cast<const void*>(&node), sizeof(vtable));
+  return vtable[slot];
+}
+
+class TreeNodeProbe final : public TreeNode {
+ public:
+  TreeNodeProbe() : TreeNode("probe", {}) {}
+  NodeType type() const override { return NodeType::ACTION; }
+
+ private:
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  void halt() override {}
+};
+
+class SyncActionProbe final : public SyncActionNode {
+ public:
+  SyncActionProbe() : SyncActionNode("probe", {}) {}
+
+ private:
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+class DecoratorProbe final : public DecoratorNode {
+ public:
+  DecoratorProbe() : DecoratorNode("probe", {}) {}
+
+ private:
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+struct KnownExecuteTicks {
+  const void* tree_node;
+  const void* sync_action;
+  const void* decorator;
+};
+
+const KnownExecuteTicks& knownExecuteTicks() {
+  static const KnownExecuteTicks known = [] {
+    const TreeNodeProbe tree_node;
+    const SyncActionProbe sync_action;
+    const DecoratorProbe decorator;
+    return KnownExecuteTicks{executeTickOf(tree_node), executeTickOf(sync_action),
+                             executeTickOf(decorator)};
+  }();
+  return known;
+}
+}  // namespace
+
+void detail::InlineTick::classify(TreeNode& node) {
+  const KnownExecuteTicks& known = knownExecuteTicks();
+  const void* execute_tick = executeTickOf(node);
+  if (execute_tick == known.tree_node || execute_tick == known.sync_action) {
+    node.flags_.fetch_or(TreeNode::kInlineTick);
+  } else if (execute_tick == known.decorator) {
+    node.flags_.fetch_or(TreeNode::kInlineTick | TreeNode::kDecoratorTick);
+  }
 }
 
 }  // namespace BT

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "node/inline_tick.h"
 #include "node/tree_context.h"
 #include "util/tick_time.h"
 
@@ -161,11 +162,11 @@ NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) 
     }
     {
       const detail::TickTimeScope tick_time(context_->clock());
-      status = root->executeTick();
+      status = detail::InlineTick::run(*root);
       // A node that completed a step synchronously asked to be re-ticked.
       while (opt != EXACTLY_ONCE && status == NodeStatus::RUNNING && wake_up.pending() &&
              wake_up.waitFor(std::chrono::microseconds(0))) {
-        status = root->executeTick();
+        status = detail::InlineTick::run(*root);
       }
     }
     if (isStatusCompleted(status)) {

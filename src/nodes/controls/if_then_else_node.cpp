@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/controls/if_then_else_node.h"
 
 #include <stdexcept>
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -23,7 +24,7 @@ NodeStatus IfThenElseNode::tick() {
   setStatus(NodeStatus::RUNNING);
 
   if (child_idx_ == 0) {
-    const NodeStatus condition_status = children_nodes_[0]->executeTick();
+    const NodeStatus condition_status = detail::InlineTick::run(*children_nodes_[0]);
     if (condition_status == NodeStatus::RUNNING) {
       return condition_status;
     }
@@ -41,7 +42,7 @@ NodeStatus IfThenElseNode::tick() {
     }
   }
   if (child_idx_ > 0) {
-    const NodeStatus status = children_nodes_[child_idx_]->executeTick();
+    const NodeStatus status = detail::InlineTick::run(*children_nodes_[child_idx_]);
     if (status == NodeStatus::RUNNING) {
       return NodeStatus::RUNNING;
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -52,7 +53,7 @@ NodeStatus ParallelAllNode::tick() {
     if (completed_[i] != 0) {
       continue;
     }
-    const NodeStatus child_status = children_nodes_[i]->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*children_nodes_[i]);
     switch (child_status) {
       case NodeStatus::SUCCESS:
         completed_[i] = 1;

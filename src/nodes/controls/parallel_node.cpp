@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -75,7 +76,7 @@ NodeStatus ParallelNode::tick() {
   size_t skipped_count = 0;
   for (size_t i = 0; i < children_count; i++) {
     if (completed_[i] == 0) {
-      const NodeStatus child_status = children_nodes_[i]->executeTick();
+      const NodeStatus child_status = detail::InlineTick::run(*children_nodes_[i]);
       switch (child_status) {
         case NodeStatus::SKIPPED:
           skipped_count++;

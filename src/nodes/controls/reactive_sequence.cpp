@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -28,7 +29,7 @@ NodeStatus ReactiveSequence::tick() {
   const int count = static_cast<int>(children_nodes_.size());
   for (int index = 0; index < count; index++) {
     TreeNode* current_child_node = children_nodes_[size_t(index)];
-    const NodeStatus child_status = current_child_node->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*current_child_node);
     all_skipped &= (child_status == NodeStatus::SKIPPED);
     switch (child_status) {
       case NodeStatus::RUNNING:

@@ -9,6 +9,7 @@
 
 #include "behaviortree_cpp/control_node.h"
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT::detail {
 
@@ -17,8 +18,9 @@ namespace BT::detail {
 /// completion), RUNNING after a yield, or IDLE when every child was ticked.
 /// `index` and `skipped` are updated.
 template <NodeStatus kNext, bool kYield>
-NodeStatus tickChildrenWhile(TreeNode& parent, TreeNode* const* children, size_t count,
-                             size_t& index, size_t& skipped) {
+inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
+    TreeNode& parent, TreeNode* const* children, size_t count, size_t& index,
+    size_t& skipped) {
   size_t i = index;
   while (i < count) {
     TreeNode* child = children[i];
@@ -26,7 +28,7 @@ NodeStatus tickChildrenWhile(TreeNode& parent, TreeNode* const* children, size_t
     if constexpr (kYield) {
       prev_status = child->status();
     }
-    const NodeStatus child_status = child->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*child);
     if (child_status == kNext) {
       i++;
       if constexpr (kYield) {

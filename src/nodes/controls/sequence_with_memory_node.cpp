@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/controls/sequence_with_memory_node.h"
 
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -25,7 +26,7 @@ NodeStatus SequenceWithMemory::tick() {
   while (current_child_idx_ < children_count) {
     TreeNode* current_child_node = children_nodes_[current_child_idx_];
     const NodeStatus prev_status = current_child_node->status();
-    const NodeStatus child_status = current_child_node->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*current_child_node);
     switch (child_status) {
       case NodeStatus::RUNNING:
         return NodeStatus::RUNNING;

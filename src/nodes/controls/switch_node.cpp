@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -95,7 +96,7 @@ NodeStatus SwitchBase::tick() {
   if (running_child_ != -1 && static_cast<size_t>(running_child_) != match_index) {
     haltChild(size_t(running_child_));
   }
-  const NodeStatus result = children_nodes_[match_index]->executeTick();
+  const NodeStatus result = detail::InlineTick::run(*children_nodes_[match_index]);
   if (result == NodeStatus::SKIPPED) {
     running_child_ = -1;
     return NodeStatus::SKIPPED;

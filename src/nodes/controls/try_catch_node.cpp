@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/controls/try_catch_node.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -22,7 +23,7 @@ void TryCatchNode::halt() {
       haltChild(i);
     }
     TreeNode* catch_child = children_nodes_.back();
-    if (catch_child->executeTick() == NodeStatus::RUNNING) {
+    if (detail::InlineTick::run(*catch_child) == NodeStatus::RUNNING) {
       haltChild(children_count - 1);  // best effort: cleanup must not keep running
     }
   }
@@ -46,7 +47,7 @@ NodeStatus TryCatchNode::tick() {
   const size_t try_count = children_count - 1;
   while (true) {
     if (in_catch_) {
-      const NodeStatus catch_status = children_nodes_.back()->executeTick();
+      const NodeStatus catch_status = detail::InlineTick::run(*children_nodes_.back());
       if (catch_status == NodeStatus::RUNNING) {
         return NodeStatus::RUNNING;
       }
@@ -57,7 +58,7 @@ NodeStatus TryCatchNode::tick() {
     }
     bool entered_catch = false;
     while (current_child_idx_ < try_count) {
-      const NodeStatus child_status = children_nodes_[current_child_idx_]->executeTick();
+      const NodeStatus child_status = detail::InlineTick::run(*children_nodes_[current_child_idx_]);
       if (child_status == NodeStatus::RUNNING) {
         return NodeStatus::RUNNING;
       }

@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/controls/while_do_else_node.h"
 
 #include <stdexcept>
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -19,7 +20,7 @@ NodeStatus WhileDoElseNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
-  const NodeStatus condition_status = children_nodes_[0]->executeTick();
+  const NodeStatus condition_status = detail::InlineTick::run(*children_nodes_[0]);
   if (condition_status == NodeStatus::RUNNING) {
     return condition_status;
   }
@@ -28,11 +29,11 @@ NodeStatus WhileDoElseNode::tick() {
     if (children_count == 3) {
       haltChild(2);
     }
-    status = children_nodes_[1]->executeTick();
+    status = detail::InlineTick::run(*children_nodes_[1]);
   } else if (condition_status == NodeStatus::FAILURE) {
     if (children_count == 3) {
       haltChild(1);
-      status = children_nodes_[2]->executeTick();
+      status = detail::InlineTick::run(*children_nodes_[2]);
     } else {
       status = NodeStatus::FAILURE;
     }

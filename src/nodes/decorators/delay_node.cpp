@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/decorators/delay_node.h"
 
 #include "node/tree_context.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -51,7 +52,7 @@ NodeStatus DelayNode::tick() {
   if (!delay_complete_) {
     return NodeStatus::RUNNING;  // the child is not ticked while waiting
   }
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     delay_started_ = false;
     resetChild();

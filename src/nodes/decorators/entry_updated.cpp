@@ -5,6 +5,7 @@
 // to the sequence number of a blackboard entry.
 #include "behaviortree_cpp/actions/updated_action.h"
 #include "behaviortree_cpp/decorators/updated_decorator.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -55,7 +56,7 @@ void EntryUpdatedDecorator::halt() {
 
 NodeStatus EntryUpdatedDecorator::tick() {
   if (still_executing_child_) {
-    const NodeStatus status = child_node_->executeTick();
+    const NodeStatus status = detail::InlineTick::run(*child_node_);
     still_executing_child_ = (status == NodeStatus::RUNNING);
     return status;
   }
@@ -68,7 +69,7 @@ NodeStatus EntryUpdatedDecorator::tick() {
   if (!updated) {
     return if_not_updated_;
   }
-  const NodeStatus status = child_node_->executeTick();
+  const NodeStatus status = detail::InlineTick::run(*child_node_);
   still_executing_child_ = (status == NodeStatus::RUNNING);
   return status;
 }

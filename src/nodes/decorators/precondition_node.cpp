@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/decorators/script_precondition.h"
 #include "script/script_errors.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -50,7 +51,7 @@ NodeStatus PreconditionNode::tick() {
   if (!children_running_) {
     return else_return;
   }
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     resetChild();
     children_running_ = false;

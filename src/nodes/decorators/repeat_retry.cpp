@@ -5,6 +5,7 @@
 #include "behaviortree_cpp/decorators/repeat_node.h"
 #include "behaviortree_cpp/decorators/retry_node.h"
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -35,7 +36,7 @@ NodeStatus RepeatNode::tick() {
 
   while (do_loop) {
     const NodeStatus prev_status = child_node_->status();
-    const NodeStatus child_status = child_node_->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*child_node_);
     switch (child_status) {
       case NodeStatus::SUCCESS:
         repeat_count_++;
@@ -91,7 +92,7 @@ NodeStatus RetryNode::tick() {
 
   while (do_loop) {
     const NodeStatus prev_status = child_node_->status();
-    const NodeStatus child_status = child_node_->executeTick();
+    const NodeStatus child_status = detail::InlineTick::run(*child_node_);
     switch (child_status) {
       case NodeStatus::SUCCESS:
         try_count_ = 0;

@@ -4,6 +4,7 @@
 // RunOnce and SubTree, two single-child pass-through decorators.
 #include "behaviortree_cpp/decorators/run_once_node.h"
 #include "behaviortree_cpp/decorators/subtree_node.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -25,7 +26,7 @@ NodeStatus RunOnceNode::tick() {
     return skip ? NodeStatus::SKIPPED : returned_status_;
   }
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus status = child_node_->executeTick();
+  const NodeStatus status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(status)) {
     already_ticked_ = true;
     returned_status_ = status;
@@ -51,7 +52,7 @@ NodeStatus SubTreeNode::tick() {
   if (status() == NodeStatus::IDLE) {
     setStatus(NodeStatus::RUNNING);
   }
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     resetChild();
   }

@@ -8,6 +8,7 @@
 #include "behaviortree_cpp/decorators/inverter_node.h"
 #include "behaviortree_cpp/decorators/keep_running_until_failure_node.h"
 #include "nodes/child_status.h"
+#include "node/inline_tick.h"
 
 namespace BT {
 
@@ -17,7 +18,7 @@ InverterNode::InverterNode(const std::string& name) : DecoratorNode(name, {}) {
 
 NodeStatus InverterNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   switch (child_status) {
     case NodeStatus::SUCCESS:
       resetChild();
@@ -40,7 +41,7 @@ ForceSuccessNode::ForceSuccessNode(const std::string& name) : DecoratorNode(name
 
 NodeStatus ForceSuccessNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     resetChild();
     return NodeStatus::SUCCESS;
@@ -57,7 +58,7 @@ ForceFailureNode::ForceFailureNode(const std::string& name) : DecoratorNode(name
 
 NodeStatus ForceFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     resetChild();
     return NodeStatus::FAILURE;
@@ -75,7 +76,7 @@ KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name
 
 NodeStatus KeepRunningUntilFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   switch (child_status) {
     case NodeStatus::FAILURE:
       resetChild();

@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/decorators/timeout_node.h"
 
 #include "node/tree_context.h"
+#include "node/inline_tick.h"
 
 namespace BT::detail {
 
@@ -58,7 +59,7 @@ NodeStatus TimeoutNodeBase::tick() {
     resetChild();  // halts the RUNNING child
     return NodeStatus::FAILURE;
   }
-  const NodeStatus child_status = child_node_->executeTick();
+  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
     timeout_started_ = false;
     cancelTimer();

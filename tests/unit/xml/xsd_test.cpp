@@ -67,10 +67,22 @@ class Xsd : public ::testing::Test {
   fs::path schema;
 };
 
+// Fixtures that are wrong on purpose (tests/**/invalid/) or that use nodes
+// of a plugin (tests/**/needs_plugins/) are not loadable on their own.
+bool isStandaloneTree(const fs::path& file) {
+  for (const auto& part : file) {
+    if (part == "invalid" || part == "needs_plugins") {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<fs::path> xmlFilesUnder(const fs::path& root) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".xml") {
+    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
+        isStandaloneTree(entry.path())) {
       files.push_back(entry.path());
     }
   }

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// How a parent ticks a child. `child->executeTick()` is a virtual call that
+// then makes a second virtual call, to tick(). For the nodes whose
+// executeTick() is one of ours (checked once, at creation: see classify()),
+// the parent runs that algorithm itself, so a plain leaf costs one indirect
+// call. Anything unusual (observers, scripts, hooks, a result other than
+// SUCCESS/FAILURE) takes the ordinary out-of-line path, which behaves
+// exactly as executeTick() would.
+#pragma once
+
+#include "behaviortree_cpp/decorator_node.h"
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT::detail {
+
+struct InlineTick {
+  static constexpr uint8_t kSlowPathFlags =
+      TreeNode::kObserved | TreeNode::kHasScripts | TreeNode::kHasCallbacks;
+
+  /// Equivalent to `child.executeTick()`.
+  static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
+    const uint8_t flags = child.flags_.load(std::memory_order_relaxed);
+    if ((flags & (kSlowPathFlags | TreeNode::kInlineTick)) != TreeNode::kInlineTick) {
+      return child.executeTick();
+    }
+    NodeStatus result;
+    try {
+      result = child.tick();
+    } catch (...) {
+      rethrowTickError(child);
+    }
+    // SUCCESS or FAILURE; the rest (RUNNING, SKIPPED, IDLE) out of line.
+    if (static_cast<unsigned>(result) - 2u >= 2u) {
+      return unusualResult(child, result);
+    }
+    child.status_.store(result, std::memory_order_release);
+    if (flags & TreeNode::kDecoratorTick) {
+      resetCompletedChild(static_cast<DecoratorNode&>(child));
+    }
+    return result;
+  }
+
+  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses
+  /// TreeNode's, SyncActionNode's or DecoratorNode's executeTick().
+  static void classify(TreeNode& node);
+
+  /// Wraps the exception in flight into a NodeExecutionError naming `node`.
+  [[noreturn]] static void rethrowTickError(const TreeNode& node);
+
+ private:
+  static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
+
+  static void resetCompletedChild(DecoratorNode& decorator) {
+    TreeNode* grandchild = decorator.child();
+    if (grandchild != nullptr && isStatusCompleted(grandchild->status())) {
+      grandchild->resetStatus();
+    }
+  }
+};
+
+}  // namespace BT::detail

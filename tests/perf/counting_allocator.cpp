@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Replaces the global operator new/delete of the test binary with versions
+// that count the allocations made by the calling thread while counting is
+// on. Every variant is replaced, so that new and delete always pair up (the
+// sanitizers check that), and everything still goes to malloc/free.
+#include "counting_allocator.h"
+
+#include <cstdlib>
+#include <new>
+
+namespace canopy_test {
+
+namespace {
+thread_local bool t_counting = false;
+thread_local size_t t_allocations = 0;
+thread_local size_t t_bytes = 0;
+
+void* allocate(size_t size) {
+  if (t_counting) {
+    t_allocations++;
+    t_bytes += size;
+  }
+  void* memory = std::malloc(size == 0 ? 1 : size);
+  if (memory == nullptr) {
+    throw std::bad_alloc();
+  }
+  return memory;
+}
+
+void* allocateAligned(size_t size, std::align_val_t alignment) {
+  if (t_counting) {
+    t_allocations++;
+    t_bytes += size;
+  }
+  const size_t align = static_cast<size_t>(alignment);
+  const size_t rounded = (size + align - 1) / align * align;
+  void* memory = std::aligned_alloc(align, rounded == 0 ? align : rounded);
+  if (memory == nullptr) {
+    throw std::bad_alloc();
+  }
+  return memory;
+}
+}  // namespace
+
+AllocationCount countAllocations(const std::function<void()>& work) {
+  const size_t allocations_before = t_allocations;
+  const size_t bytes_before = t_bytes;
+  t_counting = true;
+  try {
+    work();
+  } catch (...) {
+    t_counting = false;
+    throw;
+  }
+  t_counting = false;
+  return {t_allocations - allocations_before, t_bytes - bytes_before};
+}
+
+}  // namespace canopy_test
+
+void* operator new(size_t size) { return canopy_test::allocate(size); }
+void* operator new[](size_t size) { return canopy_test::allocate(size); }
+void* operator new(size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return canopy_test::allocate(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return canopy_test::allocate(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(size_t size, std::align_val_t alignment) {
+  return canopy_test::allocateAligned(size, alignment);
+}
+void* operator new[](size_t size, std::align_val_t alignment) {
+  return canopy_test::allocateAligned(size, alignment);
+}
+void operator delete(void* memory) noexcept { std::free(memory); }
+void operator delete[](void* memory) noexcept { std::free(memory); }
+void operator delete(void* memory, size_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, size_t) noexcept { std::free(memory); }
+void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete(void* memory, std::align_val_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, std::align_val_t) noexcept { std::free(memory); }
+void operator delete(void* memory, size_t, std::align_val_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, size_t, std::align_val_t) noexcept { std::free(memory); }

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Allocation counting for the steady-state tick tests: the test binary's
+// global operator new is replaced (counting_allocator.cpp).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace canopy_test {
+
+struct AllocationCount {
+  size_t allocations = 0;
+  size_t bytes = 0;
+};
+
+/// Runs `work` and returns the allocations it made on the calling thread
+/// (other threads, e.g. a logger's writer, are not counted).
+AllocationCount countAllocations(const std::function<void()>& work);
+
+}  // namespace canopy_test

@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Issue 6: a steady-state tick allocates nothing. Each case builds one of
+// the benchmark trees (same shapes as bench/), ticks it until it is warm,
+// then counts the heap allocations of many more ticks on the tick thread.
+// Counting, not timing: this fails on the first allocation, on any machine.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <unistd.h>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
+#include "counting_allocator.h"
+
+namespace {
+
+using BT::NodeStatus;
+
+class Leaf : public BT::SyncActionNode {
+ public:
+  Leaf(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+class Failing : public BT::ConditionNode {
+ public:
+  Failing(const std::string& name, const BT::NodeConfig& config)
+      : BT::ConditionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override { return NodeStatus::FAILURE; }
+};
+
+class IntPorts : public BT::SyncActionNode {
+ public:
+  IntPorts(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("in"), BT::OutputPort<int>("out")};
+  }
+  NodeStatus tick() override {
+    const int value = getInput<int>("in").value();
+    return setOutput("out", value + 1) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+
+class StringPorts : public BT::SyncActionNode {
+ public:
+  StringPorts(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::string>("in"), BT::OutputPort<std::string>("out")};
+  }
+  NodeStatus tick() override {
+    // Reading into a reused string and writing it back: the entry's string
+    // keeps its capacity, so the steady state copies without allocating.
+    if (!getInput("in", text_)) {
+      return NodeStatus::FAILURE;
+    }
+    return setOutput("out", text_) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+
+ private:
+  std::string text_;
+};
+
+class DoubleLiteral : public BT::SyncActionNode {
+ public:
+  DoubleLiteral(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<double>("value")}; }
+  NodeStatus tick() override {
+    return getInput<double>("value").value() > 0 ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+
+class Busy : public BT::StatefulActionNode {
+ public:
+  Busy(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override { return NodeStatus::RUNNING; }
+  NodeStatus onRunning() override { return NodeStatus::RUNNING; }
+  void onHalted() override {}
+};
+
+std::string repeat(const std::string& element, int count) {
+  std::string out;
+  for (int i = 0; i < count; i++) {
+    out += element;
+  }
+  return out;
+}
+
+std::string mainTree(const std::string& body, const std::string& more_trees = "") {
+  return R"(<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">)" +
+         body + "</BehaviorTree>" + more_trees + "</root>";
+}
+
+struct Case {
+  const char* name;
+  std::function<std::string()> xml;
+  std::function<void(BT::Blackboard&)> prepare = [](BT::Blackboard&) {};
+  // Attaches a logger to the tree; it lives as long as the tree.
+  std::function<std::shared_ptr<BT::StatusChangeLogger>(BT::Tree&)> observe = [](BT::Tree&) {
+    return std::shared_ptr<BT::StatusChangeLogger>();
+  };
+};
+
+std::string deepTree(int depth) {
+  std::string open;
+  std::string close;
+  for (int i = 0; i < depth; i++) {
+    const std::string tag = i % 2 == 0 ? "Inverter" : "ForceSuccess";
+    open += "<" + tag + ">";
+    close = "</" + tag + ">" + close;
+  }
+  return open + "<Leaf/>" + close;
+}
+
+std::string threeLevelSubtrees() {
+  return mainTree(R"(<SubTree ID="L1" x="{a}" y="{b}"/>)",
+                  R"(<BehaviorTree ID="L1"><SubTree ID="L2" x="{x}" y="{y}"/></BehaviorTree>
+                     <BehaviorTree ID="L2"><SubTree ID="L3" x="{x}" y="{y}"/></BehaviorTree>
+                     <BehaviorTree ID="L3"><IntPorts in="{x}" out="{y}"/></BehaviorTree>)");
+}
+
+std::filesystem::path tempLog() {
+  return std::filesystem::temp_directory_path() /
+         ("canopy_alloc_test_" + std::to_string(::getpid()) + ".btlog");
+}
+
+const Case kCases[] = {
+    {"sequence", [] { return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>"); }},
+    {"fallback",
+     [] { return mainTree("<Fallback>" + repeat("<Failing/>", 100) + "<Leaf/></Fallback>"); }},
+    {"reactive_sequence",
+     [] {
+       return mainTree("<ReactiveSequence>" + repeat("<Leaf/>", 100) + "<Busy/></ReactiveSequence>");
+     }},
+    {"reactive_fallback",
+     [] {
+       return mainTree("<ReactiveFallback>" + repeat("<Failing/>", 50) +
+                       "<Busy/></ReactiveFallback>");
+     }},
+    {"sequence_with_memory",
+     [] {
+       return mainTree("<SequenceWithMemory>" + repeat("<Leaf/>", 20) +
+                       "</SequenceWithMemory>");
+     }},
+    {"deep", [] { return mainTree(deepTree(100)); }},
+    {"parallel",
+     [] {
+       return mainTree(R"(<Parallel success_count="-1" failure_count="1">)" +
+                       repeat("<Leaf/>", 100) + "</Parallel>");
+     }},
+    {"parallel_all",
+     [] { return mainTree("<ParallelAll>" + repeat("<Leaf/>", 50) + "</ParallelAll>"); }},
+    {"repeat_retry",
+     [] {
+       return mainTree(R"(<Repeat num_cycles="3"><RetryUntilSuccessful num_attempts="2">
+                            <Leaf/></RetryUntilSuccessful></Repeat>)");
+     }},
+    {"port_int",
+     [] { return mainTree("<Sequence>" + repeat(R"(<IntPorts in="{a}" out="{b}"/>)", 10) +
+                          "</Sequence>"); },
+     [](BT::Blackboard& bb) {
+       bb.set("a", 1);
+       bb.set("b", 0);
+     }},
+    {"port_string64",
+     [] { return mainTree(R"(<Sequence><StringPorts in="{s}" out="{t}"/></Sequence>)"); },
+     [](BT::Blackboard& bb) {
+       bb.set("s", std::string(64, 'x'));
+       bb.set("t", std::string());
+     }},
+    {"port_double_literal",
+     [] { return mainTree(R"(<Sequence><DoubleLiteral value="3.25"/></Sequence>)"); }},
+    {"port_subtree3", threeLevelSubtrees,
+     [](BT::Blackboard& bb) {
+       bb.set("a", 1);
+       bb.set("b", 0);
+     }},
+    {"script_assign", [] { return mainTree(R"(<Script code="a := a + 1"/>)"); },
+     [](BT::Blackboard& bb) { bb.set("a", 0); }},
+    {"script_condition",
+     [] { return mainTree(R"(<ScriptCondition code="a > 10 &amp;&amp; b != 'x'"/>)"); },
+     [](BT::Blackboard& bb) {
+       bb.set("a", 20);
+       bb.set("b", std::string("y"));
+     }},
+    {"skipif_false",
+     [] { return mainTree(R"(<Sequence><Leaf _skipIf="a > 100"/></Sequence>)"); },
+     [](BT::Blackboard& bb) { bb.set("a", 1); }},
+    {"skipif_true",
+     [] { return mainTree(R"(<Sequence><Leaf/><Leaf _skipIf="a > 0"/></Sequence>)"); },
+     [](BT::Blackboard& bb) { bb.set("a", 1); }},
+    {"post_conditions",
+     [] {
+       return mainTree(R"(<Sequence><Leaf _onSuccess="n += 1" _post="m := n * 2"/></Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("n", 0);
+       bb.set("m", 0);
+     }},
+    {"tree_observer",
+     [] { return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>"); },
+     [](BT::Blackboard&) {},
+     [](BT::Tree& tree) {
+       return std::shared_ptr<BT::StatusChangeLogger>(std::make_shared<BT::TreeObserver>(tree));
+     }},
+    {"file_logger2",
+     [] { return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>"); },
+     [](BT::Blackboard&) {},
+     [](BT::Tree& tree) {
+       return std::shared_ptr<BT::StatusChangeLogger>(
+           std::make_shared<BT::FileLogger2>(tree, tempLog()));
+     }},
+};
+
+class SteadyStateTick : public ::testing::TestWithParam<Case> {
+ protected:
+  void SetUp() override {
+    factory.registerNodeType<Leaf>("Leaf");
+    factory.registerNodeType<Failing>("Failing");
+    factory.registerNodeType<IntPorts>("IntPorts");
+    factory.registerNodeType<StringPorts>("StringPorts");
+    factory.registerNodeType<DoubleLiteral>("DoubleLiteral");
+    factory.registerNodeType<Busy>("Busy");
+  }
+  void TearDown() override { std::filesystem::remove(tempLog()); }
+
+  BT::BehaviorTreeFactory factory;
+};
+
+TEST_P(SteadyStateTick, AllocatesNothing) {
+  const Case& c = GetParam();
+  auto blackboard = BT::Blackboard::create();
+  c.prepare(*blackboard);
+  BT::Tree tree = factory.createTreeFromText(c.xml(), blackboard);
+  const auto logger = c.observe(tree);
+
+  // Rounds of ticks; between rounds a logger's records are written out (not
+  // counted: the writer thread's work), as its own thread would. The warm-up
+  // rounds fill first-use caches and let buffers reach their working size.
+  NodeStatus last = NodeStatus::IDLE;
+  const auto round = [&] {
+    for (int i = 0; i < 50; i++) {
+      last = tree.tickExactlyOnce();
+    }
+  };
+  for (int i = 0; i < 4; i++) {
+    round();
+    if (logger) {
+      logger->flush();
+    }
+  }
+  ASSERT_NE(last, NodeStatus::IDLE);
+  canopy_test::AllocationCount counted;
+  for (int i = 0; i < 10; i++) {
+    const auto in_round = canopy_test::countAllocations(round);
+    counted.allocations += in_round.allocations;
+    counted.bytes += in_round.bytes;
+    if (logger) {
+      logger->flush();
+    }
+  }
+  EXPECT_EQ(counted.allocations, 0u) << c.name << ": " << counted.bytes << " bytes in "
+                                     << counted.allocations << " allocations over 500 ticks";
+  EXPECT_TRUE(last == NodeStatus::SUCCESS || last == NodeStatus::FAILURE ||
+              last == NodeStatus::RUNNING);
+}
+
+// The counter itself works: otherwise every case above passes trivially.
+TEST(CountingAllocator, SeesAnAllocation) {
+  const auto counted = canopy_test::countAllocations([] {
+    auto value = std::make_unique<std::string>(100, 'x');
+    EXPECT_EQ(value->size(), 100u);
+  });
+  EXPECT_GE(counted.allocations, 2u);  // the unique_ptr's string and its buffer
+  EXPECT_GE(counted.bytes, 100u);
+}
+
+TEST(CountingAllocator, SeesATreeThatAllocates) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<Script code="s := s .. 'abc'"/>)"));
+  tree.rootBlackboard()->set("s", std::string());
+  tree.tickExactlyOnce();
+  const auto counted = canopy_test::countAllocations([&] {
+    for (int i = 0; i < 200; i++) {
+      tree.tickExactlyOnce();  // a growing string must reallocate now and then
+    }
+  });
+  EXPECT_GT(counted.allocations, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BenchmarkTrees, SteadyStateTick, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(info.param.name);
+                         });
+
+}  // namespace
