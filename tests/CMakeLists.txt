@@ -102,6 +102,7 @@ endif()
 
 add_subdirectory(consumers)
 add_subdirectory(compat)
+add_subdirectory(tools)
 
 # The module layering of src/ (docs/architecture.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -8,6 +8,9 @@
 #include "behaviortree_cpp/action_node.h"
 #include "behaviortree_cpp/control_node.h"
 #include "behaviortree_cpp/decorator_node.h"
+#include "behaviortree_cpp/decorators/force_failure_node.h"
+#include "behaviortree_cpp/decorators/force_success_node.h"
+#include "behaviortree_cpp/decorators/inverter_node.h"
 
 #include <cstdint>
 #include <cstring>
@@ -223,7 +226,14 @@ void detail::InlineTick::classify(TreeNode& node) {
   if (execute_tick == known.tree_node || execute_tick == known.sync_action) {
     node.flags_.fetch_or(TreeNode::kInlineTick);
   } else if (execute_tick == known.decorator) {
-    node.flags_.fetch_or(TreeNode::kInlineTick | TreeNode::kDecoratorTick);
+    // These reset a completed child themselves: DecoratorNode::executeTick's
+    // safety net would test the child a second time for nothing.
+    const std::type_info& type = typeid(node);
+    const bool resets_child = type == typeid(InverterNode) ||
+                              type == typeid(ForceSuccessNode) ||
+                              type == typeid(ForceFailureNode);
+    node.flags_.fetch_or(resets_child ? TreeNode::kInlineTick
+                                      : TreeNode::kInlineTick | TreeNode::kDecoratorTick);
   }
 }
 

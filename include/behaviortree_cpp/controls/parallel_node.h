@@ -38,6 +38,7 @@ class ParallelNode : public ControlNode {
  private:
   NodeStatus tick() override;
   void clear();
+  NodeStatus tickWithDegenerateThresholds(size_t success_needed, size_t failure_allowed);
 
   int success_threshold_ = -1;
   int failure_threshold_ = 1;

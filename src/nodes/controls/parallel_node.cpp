@@ -73,6 +73,58 @@ NodeStatus ParallelNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
+  if (success_needed == 0 || failure_allowed == 0) {
+    return tickWithDegenerateThresholds(success_needed, failure_allowed);
+  }
+  // The thresholds can only be reached when a counter changes, so they are
+  // tested after a completion or a skip, not after every child.
+  const bool skips_count_as_successes = success_threshold_ < 0;
+  TreeNode* const* children = children_nodes_.data();
+  uint8_t* completed = completed_.data();
+  size_t skipped_count = 0;
+  for (size_t i = 0; i < children_count; i++) {
+    if (completed[i] != 0) {
+      continue;
+    }
+    const NodeStatus child_status = detail::InlineTick::run(*children[i]);
+    switch (child_status) {
+      case NodeStatus::RUNNING:
+        continue;
+      case NodeStatus::SUCCESS:
+        completed[i] = 1;
+        success_count_++;
+        break;
+      case NodeStatus::FAILURE:
+        completed[i] = 1;
+        failure_count_++;
+        if (children_count - failure_count_ < success_needed ||
+            failure_count_ == failure_allowed) {
+          clear();
+          resetChildren();
+          return NodeStatus::FAILURE;
+        }
+        continue;
+      case NodeStatus::SKIPPED:
+        skipped_count++;
+        break;
+      case NodeStatus::IDLE:
+        detail::throwChildReturnedIdle(*this);
+    }
+    if (success_count_ >= success_needed ||
+        (skips_count_as_successes && success_count_ + skipped_count >= success_needed)) {
+      clear();
+      resetChildren();
+      return NodeStatus::SUCCESS;
+    }
+  }
+  return skipped_count == children_count ? NodeStatus::SKIPPED : NodeStatus::RUNNING;
+}
+
+// A threshold of zero is reached before any child completes: the general
+// form of the loop, with both tests after every child.
+NodeStatus ParallelNode::tickWithDegenerateThresholds(size_t success_needed,
+                                                      size_t failure_allowed) {
+  const size_t children_count = children_nodes_.size();
   size_t skipped_count = 0;
   for (size_t i = 0; i < children_count; i++) {
     if (completed_[i] == 0) {

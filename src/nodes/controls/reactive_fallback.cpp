@@ -25,12 +25,14 @@ NodeStatus ReactiveFallback::tick() {
     running_child_ = -1;
   }
   setStatus(NodeStatus::RUNNING);
-  bool all_skipped = true;
+  int skipped = 0;
   const int count = static_cast<int>(children_nodes_.size());
+  TreeNode* const* children = children_nodes_.data();
   for (int index = 0; index < count; index++) {
-    TreeNode* current_child_node = children_nodes_[size_t(index)];
-    const NodeStatus child_status = detail::InlineTick::run(*current_child_node);
-    all_skipped &= (child_status == NodeStatus::SKIPPED);
+    const NodeStatus child_status = detail::InlineTick::run(*children[index]);
+    if (child_status == NodeStatus::FAILURE) {
+      continue;  // the common case first, before the switch
+    }
     switch (child_status) {
       case NodeStatus::RUNNING:
         for (int i = 0; i < count; i++) {
@@ -52,6 +54,7 @@ NodeStatus ReactiveFallback::tick() {
         resetChildren();
         return NodeStatus::SUCCESS;
       case NodeStatus::SKIPPED:
+        skipped++;
         haltChild(size_t(index));
         break;
       case NodeStatus::IDLE:
@@ -59,7 +62,7 @@ NodeStatus ReactiveFallback::tick() {
     }
   }
   resetChildren();
-  return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
+  return skipped == count ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
 }
 
 }  // namespace BT

@@ -25,12 +25,14 @@ NodeStatus ReactiveSequence::tick() {
     running_child_ = -1;
   }
   setStatus(NodeStatus::RUNNING);
-  bool all_skipped = true;
+  int skipped = 0;
   const int count = static_cast<int>(children_nodes_.size());
+  TreeNode* const* children = children_nodes_.data();
   for (int index = 0; index < count; index++) {
-    TreeNode* current_child_node = children_nodes_[size_t(index)];
-    const NodeStatus child_status = detail::InlineTick::run(*current_child_node);
-    all_skipped &= (child_status == NodeStatus::SKIPPED);
+    const NodeStatus child_status = detail::InlineTick::run(*children[index]);
+    if (child_status == NodeStatus::SUCCESS) {
+      continue;  // the common case first, before the switch
+    }
     switch (child_status) {
       case NodeStatus::RUNNING:
         // Halt a later child that was running (an earlier one runs again)
@@ -54,6 +56,7 @@ NodeStatus ReactiveSequence::tick() {
       case NodeStatus::SUCCESS:
         break;
       case NodeStatus::SKIPPED:
+        skipped++;
         haltChild(size_t(index));
         break;
       case NodeStatus::IDLE:
@@ -61,7 +64,7 @@ NodeStatus ReactiveSequence::tick() {
     }
   }
   resetChildren();
-  return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
+  return skipped == count ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
 }
 
 }  // namespace BT

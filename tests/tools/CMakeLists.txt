@@ -1,0 +1,203 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The Canopy authors
+#
+# The command-line tools (docs/tools.md), run as a user runs them. Each test
+# is one process checked by run_tool.cmake: exit code, exact stdout or
+# substrings of stdout/stderr, and no sanitizer report.
+if(NOT BTCPP_BUILD_TOOLS)
+  return()
+endif()
+
+set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(_logs ${CMAKE_CURRENT_BINARY_DIR}/logs)
+set(_plugin $<TARGET_FILE:canopy_test_plugin>)
+set(_no_symbol_plugin $<TARGET_FILE:canopy_no_symbol_plugin>)
+
+# canopy_tool_test(<name> TOOL <target> [ARGS ...] [RC <code>] [STDOUT_FILE <file>]
+#                  [STDOUT_HAS ...] [STDOUT_LACKS ...] [STDERR_HAS ...]
+#                  [STDERR_EMPTY] [NEEDS_LOGS])
+function(canopy_tool_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "STDERR_EMPTY;NEEDS_LOGS" "TOOL;RC;STDOUT_FILE"
+                        "ARGS;STDOUT_HAS;STDOUT_LACKS;STDERR_HAS")
+  set(defines -DTOOL=$<TARGET_FILE:${T_TOOL}>)
+  foreach(key ARGS STDOUT_HAS STDOUT_LACKS STDERR_HAS)
+    if(DEFINED T_${key})
+      list(JOIN T_${key} "|" joined)
+      list(APPEND defines "-D${key}=${joined}")
+    endif()
+  endforeach()
+  foreach(key RC STDOUT_FILE)
+    if(DEFINED T_${key})
+      list(APPEND defines "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  if(T_STDERR_EMPTY)
+    list(APPEND defines -DSTDERR_EMPTY=ON)
+  endif()
+  add_test(NAME tools.${name}
+    COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  set_tests_properties(tools.${name} PROPERTIES TIMEOUT 30)
+  if(T_NEEDS_LOGS)
+    set_tests_properties(tools.${name} PROPERTIES FIXTURES_REQUIRED canopy_btlogs)
+  endif()
+endfunction()
+
+#---------------------------------------------------------------- bt4_nodes_model
+
+canopy_tool_test(Bt4NodesModel.PrintsEmptyModel_WhenNoArguments
+  TOOL bt4_nodes_model STDOUT_FILE ${_data}/empty_nodes_model.txt STDERR_EMPTY)
+canopy_tool_test(Bt4NodesModel.ListsBuiltins_WhenIncludeBuiltin
+  TOOL bt4_nodes_model ARGS --include-builtin
+  STDOUT_HAS "<Control ID=\"Sequence\"" "<Action ID=\"AlwaysSuccess\"" STDERR_EMPTY)
+canopy_tool_test(Bt4NodesModel.PrintsUsage_WhenHelp
+  TOOL bt4_nodes_model ARGS --help
+  STDOUT_HAS "Usage: " "Options:" "--include-builtin" "--plugin <path>" "Examples:"
+  STDERR_EMPTY)
+canopy_tool_test(Bt4NodesModel.PrintsUsage_WhenShortHelp
+  TOOL bt4_nodes_model ARGS -h STDOUT_HAS "Usage: " STDERR_EMPTY)
+canopy_tool_test(Bt4NodesModel.Fails_WhenUnknownOption
+  TOOL bt4_nodes_model ARGS --include-builtin --bogus RC 1
+  STDERR_HAS "Error: Unknown option '--bogus'" STDOUT_HAS "Usage: "
+  STDOUT_LACKS "<root")
+canopy_tool_test(Bt4NodesModel.Fails_WhenPluginHasNoPath
+  TOOL bt4_nodes_model ARGS --plugin RC 1
+  STDERR_HAS "Error: --plugin requires a path argument")
+canopy_tool_test(Bt4NodesModel.ListsPluginNodes_WhenPlugin
+  TOOL bt4_nodes_model ARGS --plugin ${_plugin}
+  STDOUT_HAS "<Action ID=\"PluginDrive\">" "<Condition ID=\"PluginCheck\"" "how fast"
+  STDOUT_LACKS "ID=\"Sequence\"" STDERR_EMPTY)
+canopy_tool_test(Bt4NodesModel.Fails_WhenPluginLacksSymbol
+  TOOL bt4_nodes_model ARGS --plugin ${_no_symbol_plugin} RC 1
+  STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': "
+             "can't find symbol [BT_RegisterNodesFromPlugin]"
+  STDOUT_LACKS "<root")
+canopy_tool_test(Bt4NodesModel.Fails_WhenPluginFileIsMissing
+  TOOL bt4_nodes_model ARGS --plugin ${_data}/no_such_plugin.so RC 1
+  STDERR_HAS "Error loading plugin '${_data}/no_such_plugin.so': Could not load library")
+canopy_tool_test(Bt4NodesModel.Fails_WhenSamePluginLoadedTwice
+  TOOL bt4_nodes_model ARGS --plugin ${_plugin} --plugin ${_plugin} RC 1
+  STDERR_HAS "Error loading plugin '${_plugin}': " "already registered")
+
+#---------------------------------------------------------------- bt4_plugin_manifest
+
+canopy_tool_test(Bt4PluginManifest.PrintsSortedIdsAndPorts_WhenPlugin
+  TOOL bt4_plugin_manifest ARGS ${_plugin}
+  STDOUT_FILE ${_data}/test_plugin_manifest.txt STDERR_EMPTY)
+canopy_tool_test(Bt4PluginManifest.Fails_WhenNoArgument
+  TOOL bt4_plugin_manifest RC 1
+  STDOUT_HAS "Wrong number of command line arguments\nUsage: " " [filename]\n")
+canopy_tool_test(Bt4PluginManifest.Fails_WhenTwoArguments
+  TOOL bt4_plugin_manifest ARGS ${_plugin} ${_plugin} RC 1
+  STDOUT_HAS "Wrong number of command line arguments")
+canopy_tool_test(Bt4PluginManifest.Fails_WhenPluginLacksSymbol
+  TOOL bt4_plugin_manifest ARGS ${_no_symbol_plugin} RC 1
+  STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': "
+             "can't find symbol [BT_RegisterNodesFromPlugin]"
+  STDOUT_LACKS "---------------")
+
+#---------------------------------------------------------------- canopy
+
+canopy_tool_test(Canopy.ListsCommands_WhenHelp
+  TOOL canopy ARGS --help
+  STDOUT_HAS "Usage: " "validate" "replay" "nodes-model" "xsd" STDERR_EMPTY)
+canopy_tool_test(Canopy.ListsCommands_WhenHelpCommand
+  TOOL canopy ARGS help STDOUT_HAS "validate" "replay" STDERR_EMPTY)
+canopy_tool_test(Canopy.PrintsCommandOptions_WhenHelpCommandWithName
+  TOOL canopy ARGS help replay STDOUT_HAS "--transitions-only" STDERR_EMPTY)
+canopy_tool_test(Canopy.Fails_WhenUnknownCommand
+  TOOL canopy ARGS frobnicate RC 1 STDERR_HAS "Error: Unknown command 'frobnicate'")
+canopy_tool_test(Canopy.Fails_WhenNoCommand
+  TOOL canopy RC 1 STDERR_HAS "Error: missing command" STDOUT_HAS "Usage: ")
+canopy_tool_test(Canopy.NodesModelMatchesBt4NodesModel_WhenNoArguments
+  TOOL canopy ARGS nodes-model STDOUT_FILE ${_data}/empty_nodes_model.txt STDERR_EMPTY)
+canopy_tool_test(Canopy.NodesModelFails_WhenUnknownOption
+  TOOL canopy ARGS nodes-model --bogus RC 1 STDERR_HAS "Error: Unknown option '--bogus'")
+canopy_tool_test(Canopy.XsdListsPluginNodes_WhenPlugin
+  TOOL canopy ARGS xsd --plugin ${_plugin}
+  STDOUT_HAS "<xs:schema" "PluginDrive" "</xs:schema>" STDERR_EMPTY)
+canopy_tool_test(Canopy.XsdFails_WhenPluginHasNoPath
+  TOOL canopy ARGS xsd --plugin RC 1 STDERR_HAS "Error: --plugin requires a path argument")
+
+# validate
+canopy_tool_test(CanopyValidate.ReportsMainTree_WhenValid
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml
+  STDOUT_HAS "OK: ${_data}/replay_tree.xml: 6 nodes in tree 'Mission'\n" STDERR_EMPTY)
+canopy_tool_test(CanopyValidate.ReportsGivenTree_WhenTreeOption
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree Land
+  STDOUT_HAS "OK: ${_data}/replay_tree.xml: 2 nodes in tree 'Land'\n"
+  STDOUT_LACKS "'Mission'" STDERR_EMPTY)
+canopy_tool_test(CanopyValidate.Fails_WhenTreeOptionNamesUnknownTree
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree Nowhere RC 1
+  STDERR_HAS "Error: " "Nowhere")
+canopy_tool_test(CanopyValidate.CreatesEveryTree_WhenNoMainTree
+  TOOL canopy ARGS validate ${_data}/two_trees.xml
+  STDOUT_HAS "OK: ${_data}/two_trees.xml: 3 nodes in tree 'First'\n"
+             "OK: ${_data}/two_trees.xml: 2 nodes in tree 'Second'\n"
+  STDERR_EMPTY)
+canopy_tool_test(CanopyValidate.FailsWithFileAndLine_WhenUnknownNode
+  TOOL canopy ARGS validate ${_data}/invalid/unknown_node_tree.xml RC 1
+  STDERR_HAS "unknown_node_tree.xml:7" "FlyToTheMoon" STDOUT_LACKS "OK:")
+canopy_tool_test(CanopyValidate.FailsWithFileAndLine_WhenMalformed
+  TOOL canopy ARGS validate ${_data}/invalid/malformed_tree.xml RC 1
+  STDERR_HAS "malformed_tree.xml:7" STDOUT_LACKS "OK:")
+canopy_tool_test(CanopyValidate.Fails_WhenFileIsMissing
+  TOOL canopy ARGS validate ${_data}/no_such_tree.xml RC 1
+  STDERR_HAS "Error: " "no_such_tree.xml")
+canopy_tool_test(CanopyValidate.UsesPluginNodes_WhenPlugin
+  TOOL canopy ARGS validate ${_data}/needs_plugins/plugin_tree.xml --plugin ${_plugin}
+  STDOUT_HAS "OK: ${_data}/needs_plugins/plugin_tree.xml: 3 nodes in tree 'Drive'\n" STDERR_EMPTY)
+canopy_tool_test(CanopyValidate.Fails_WhenPluginNodesNotLoaded
+  TOOL canopy ARGS validate ${_data}/needs_plugins/plugin_tree.xml RC 1
+  STDERR_HAS "plugin_tree.xml:6" "PluginCheck")
+canopy_tool_test(CanopyValidate.ListsWarnings_WhenTreeHasCreationWarnings
+  TOOL canopy ARGS validate ${_data}/warning_tree.xml
+  STDOUT_HAS "OK: ${_data}/warning_tree.xml: 2 nodes in tree 'Main'\n"
+             "warning: ${_data}/warning_tree.xml:5:" "num_cycles")
+canopy_tool_test(CanopyValidate.Fails_WhenStrictAndTreeHasCreationWarnings
+  TOOL canopy ARGS validate --strict ${_data}/warning_tree.xml RC 1
+  STDERR_HAS "Error: ${_data}/warning_tree.xml:5:" STDOUT_LACKS "OK:")
+canopy_tool_test(CanopyValidate.Fails_WhenNoFile
+  TOOL canopy ARGS validate RC 1 STDERR_HAS "Error: missing the tree file")
+canopy_tool_test(CanopyValidate.Fails_WhenTwoFiles
+  TOOL canopy ARGS validate a.xml b.xml RC 1 STDERR_HAS "only one tree file")
+canopy_tool_test(CanopyValidate.Fails_WhenTreeHasNoId
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree RC 1
+  STDERR_HAS "Error: --tree requires an ID argument")
+canopy_tool_test(CanopyValidate.Fails_WhenPluginLacksSymbol
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --plugin ${_no_symbol_plugin} RC 1
+  STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': ")
+
+# replay: the logs are written by canopy_make_btlog first (a fixture).
+add_executable(canopy_make_btlog make_btlog.cpp)
+target_link_libraries(canopy_make_btlog PRIVATE BT::behaviortree_cpp btcpp_build_flags)
+add_test(NAME tools.MakeBtlog.WritesLogs
+  COMMAND canopy_make_btlog ${_data}/replay_tree.xml ${_logs})
+set_tests_properties(tools.MakeBtlog.WritesLogs PROPERTIES
+  FIXTURES_SETUP canopy_btlogs TIMEOUT 30)
+
+canopy_tool_test(CanopyReplay.ListsNodesAndTransitions_WhenLog NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/mission.btlog
+  STDOUT_HAS "${_logs}/mission.btlog: tree 'Mission', 6 nodes, "
+             "    1  Control    mission (Sequence)\n"
+             "    4  SubTree    land (Land)\n"
+             "[0.000]: mission IDLE -> RUNNING\n"
+             "[1.500]: fly RUNNING -> SUCCESS\n"
+  STDERR_EMPTY)
+canopy_tool_test(CanopyReplay.PrintsTransitionsInOrder_WhenTransitionsOnly NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/mission.btlog --transitions-only
+  STDOUT_FILE ${_data}/mission_transitions.txt STDERR_EMPTY)
+# <test name suffix>:<file written by canopy_make_btlog>
+foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
+             UnknownUid:unknown_uid)
+  string(REPLACE ":" ";" case "${case}")
+  list(GET case 0 suffix)
+  list(GET case 1 log)
+  canopy_tool_test(CanopyReplay.Fails_When${suffix} NEEDS_LOGS
+    TOOL canopy ARGS replay ${_logs}/${log}.btlog RC 1
+    STDERR_HAS "Error: Invalid .btlog file ${_logs}/${log}.btlog")
+endforeach()
+canopy_tool_test(CanopyReplay.Fails_WhenFileIsMissing
+  TOOL canopy ARGS replay ${_logs}/no_such.btlog RC 1
+  STDERR_HAS "Error: " "no_such.btlog")
+canopy_tool_test(CanopyReplay.Fails_WhenNoFile
+  TOOL canopy ARGS replay RC 1 STDERR_HAS "Error: missing the .btlog file")

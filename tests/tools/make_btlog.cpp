@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Writes the .btlog files the `canopy replay` tests read:
+//   canopy_make_btlog <tree.xml> <output directory>
+// * mission.btlog: the main tree of <tree.xml> ticked to the end by FileLogger2
+//   on a ManualClock starting at the epoch, so every byte is reproducible;
+// * truncated.btlog: mission.btlog cut inside the tree XML;
+// * garbage.btlog: pseudo-random bytes;
+// * bad_xml.btlog: a valid header around an unterminated XML document;
+// * unknown_uid.btlog: the tree of mission.btlog and a record for UID 999.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <string>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/clock.h"
+#include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/xml_parsing.h"
+
+namespace {
+
+void appendLittleEndian(std::string& out, uint64_t value, int bytes) {
+  for (int i = 0; i < bytes; i++) {
+    out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+  }
+}
+
+// Header of docs/formats/btlog.md (magic, version, XML, T0 = 0).
+std::string btlogHeader(const std::string& tree_xml) {
+  std::string out = "BTCPP4-FileLogger2";
+  out.push_back('\x01');
+  appendLittleEndian(out, tree_xml.size(), 4);
+  out += tree_xml;
+  appendLittleEndian(out, 0, 8);
+  return out;
+}
+
+// One 9-byte transition record.
+std::string btlogRecord(uint64_t time_us, uint16_t uid, BT::NodeStatus status) {
+  std::string out;
+  appendLittleEndian(out, time_us, 6);
+  appendLittleEndian(out, uid, 2);
+  out.push_back(static_cast<char>(status));
+  return out;
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!file) {
+    throw BT::RuntimeError("cannot write ", path.string());
+  }
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(file)),
+                     std::istreambuf_iterator<char>());
+}
+
+// Returns the XML the logger stored, for the hand-made files.
+std::string writeMissionLog(const std::filesystem::path& tree_file,
+                            const std::filesystem::path& out) {
+  BT::BehaviorTreeFactory factory;
+  factory.setClock(std::make_shared<BT::ManualClock>());
+  BT::Tree tree = factory.createTreeFromFile(tree_file);
+  {
+    BT::FileLogger2 logger(tree, out);
+    // Tree::sleep advances the manual clock by 10 ms per round; the Sleep
+    // node's timer wakes the tree at exactly 1.5 s.
+    tree.tickWhileRunning();
+  }  // the logger's destructor writes the last records
+  return BT::WriteTreeToXML(tree, true, true);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "Usage: " << argv[0] << " <tree.xml> <output directory>" << std::endl;
+    return 1;
+  }
+  try {
+    const std::filesystem::path dir = argv[2];
+    std::filesystem::create_directories(dir);
+    const std::string tree_xml = writeMissionLog(argv[1], dir / "mission.btlog");
+
+    writeFile(dir / "truncated.btlog", readFile(dir / "mission.btlog").substr(0, 30));
+
+    std::string garbage;
+    uint32_t state = 12345;
+    for (int i = 0; i < 4096; i++) {
+      state = state * 1103515245u + 12345u;
+      garbage.push_back(static_cast<char>(state >> 24));
+    }
+    writeFile(dir / "garbage.btlog", garbage);
+
+    writeFile(
+        dir / "bad_xml.btlog",
+        btlogHeader("<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x\">") +
+            btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+
+    writeFile(dir / "unknown_uid.btlog",
+              btlogHeader(tree_xml) + btlogRecord(0, 1, BT::NodeStatus::RUNNING) +
+                  btlogRecord(10, 999, BT::NodeStatus::SUCCESS));
+  } catch (const std::exception& error) {
+    std::cerr << "canopy_make_btlog: " << error.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// bt4_nodes_model [--include-builtin] [--plugin <path>]... : the executable of
+// BehaviorTree.CPP 4.10 (spec 13 §1), also available as `canopy nodes-model`.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli_helpers.h"
+
+int main(int argc, char** argv) {
+  const std::string program = argc > 0 ? argv[0] : "bt4_nodes_model";
+  try {
+    return BT::cli::runNodesModel(program,
+                                  BT::cli::Args(argv + (argc > 0 ? 1 : 0), argv + argc));
+  } catch (const std::exception& error) {
+    std::cerr << "Error: " << error.what() << std::endl;
+    return BT::cli::kExitFailure;
+  }
+}

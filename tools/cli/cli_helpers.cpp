@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "cli_helpers.h"
+
+#include <exception>
+#include <iostream>
+
+#include "behaviortree_cpp/bt_factory.h"
+
+namespace BT::cli {
+
+bool takeValue(const Args& args, std::size_t& i, const char* what, std::string& value) {
+  if (i + 1 >= args.size()) {
+    std::cerr << "Error: " << args[i] << " requires " << what << " argument" << std::endl;
+    return false;
+  }
+  value = args[++i];
+  return true;
+}
+
+void reportUnknownOption(const std::string& arg) {
+  std::cerr << "Error: Unknown option '" << arg << "'" << std::endl;
+}
+
+bool isHelpOption(const std::string& arg) { return arg == "-h" || arg == "--help"; }
+
+bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& paths) {
+  for (const std::string& path : paths) {
+    try {
+      factory.registerFromPlugin(path);
+    } catch (const std::exception& error) {
+      std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace BT::cli

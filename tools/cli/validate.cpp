@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// `canopy validate <tree.xml>`: loads a tree file (and its includes) and
+// creates its main tree, a given tree, or every tree when there is no main
+// tree, the way an application would, without ticking anything.
+#include <cstddef>
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "cli_helpers.h"
+
+namespace BT::cli {
+
+namespace {
+
+struct ValidateOptions {
+  std::string file;
+  std::vector<std::string> plugins;
+  std::string tree_id;  // empty: the main tree
+  bool strict = false;
+};
+
+void printUsage(const std::string& program) {
+  std::cout
+      << "Usage: " << program << " <tree.xml> [OPTIONS]\n"
+      << "Loads a tree file and its includes and creates its trees without ticking "
+         "them.\n"
+      << "Without --tree it creates the main tree, or every tree when the file has no "
+         "main tree.\n"
+      << "\n"
+      << "Options:\n"
+      << "  --plugin <path>     load a plugin library first (repeatable, in order)\n"
+      << "  --tree <ID>         create this tree instead of the main tree\n"
+      << "  --strict            creation warnings are errors\n"
+      << "  -h, --help          print this help and exit\n";
+}
+
+// Fills `options`; returns the exit code when the command line says to stop.
+std::optional<int> parseOptions(const std::string& program, const Args& args,
+                                ValidateOptions& options) {
+  bool have_file = false;
+  for (std::size_t i = 0; i < args.size(); i++) {
+    const std::string& arg = args[i];
+    std::string value;
+    if (arg == "--plugin") {
+      if (!takeValue(args, i, "a path", value)) {
+        return kExitFailure;
+      }
+      options.plugins.push_back(value);
+    } else if (arg == "--tree") {
+      if (!takeValue(args, i, "an ID", value)) {
+        return kExitFailure;
+      }
+      options.tree_id = value;
+    } else if (arg == "--strict") {
+      options.strict = true;
+    } else if (isHelpOption(arg)) {
+      printUsage(program);
+      return kExitOk;
+    } else if (arg.empty() || arg[0] != '-') {
+      if (have_file) {
+        std::cerr << "Error: only one tree file can be validated, got '" << options.file
+                  << "' and '" << arg << "'" << std::endl;
+        return kExitFailure;
+      }
+      options.file = arg;
+      have_file = true;
+    } else {
+      reportUnknownOption(arg);
+      printUsage(program);
+      return kExitFailure;
+    }
+  }
+  if (!have_file) {
+    std::cerr << "Error: missing the tree file" << std::endl;
+    printUsage(program);
+    return kExitFailure;
+  }
+  return std::nullopt;
+}
+
+std::size_t countNodes(const Tree& tree) {
+  std::size_t count = 0;
+  for (const auto& subtree : tree.subtrees) {
+    count += subtree->nodes.size();
+  }
+  return count;
+}
+
+void reportCreated(const BehaviorTreeFactory& factory, const std::string& file,
+                   const Tree& tree) {
+  const std::string id =
+      tree.subtrees.empty() ? std::string() : tree.subtrees.front()->tree_ID;
+  std::cout << "OK: " << file << ": " << countNodes(tree) << " nodes in tree '" << id
+            << "'" << std::endl;
+  // The factory has already written them to stderr; listing them here too
+  // keeps stdout a complete report.
+  for (const CreationWarning& warning : factory.creationWarnings()) {
+    std::cout << "warning: " << warning.message << std::endl;
+  }
+}
+
+bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
+                     const std::string& id) {
+  try {
+    const Tree tree = factory.createTree(id);
+    reportCreated(factory, file, tree);
+    return true;
+  } catch (const std::exception& error) {
+    std::cerr << "Error: " << error.what() << std::endl;
+    return false;
+  }
+}
+
+// The exception createTreeFromFile throws when the file names no main tree
+// and has several trees (the 4.x message, kept by Canopy).
+bool isNoMainTreeError(const std::exception& error) {
+  return std::string(error.what()) ==
+         "[main_tree_to_execute] was not specified correctly";
+}
+
+}  // namespace
+
+int runValidate(const std::string& program, const Args& args) {
+  ValidateOptions options;
+  if (const std::optional<int> exit_code = parseOptions(program, args, options)) {
+    return *exit_code;
+  }
+  BehaviorTreeFactory factory;
+  factory.setStrictValidation(options.strict);
+  if (!loadPlugins(factory, options.plugins)) {
+    return kExitFailure;
+  }
+  try {
+    if (!options.tree_id.empty()) {
+      factory.registerBehaviorTreeFromFile(options.file);
+      return createAndReport(factory, options.file, options.tree_id) ? kExitOk
+                                                                     : kExitFailure;
+    }
+    // createTreeFromFile picks the main tree exactly as applications do.
+    const Tree tree = factory.createTreeFromFile(options.file);
+    reportCreated(factory, options.file, tree);
+    return kExitOk;
+  } catch (const std::exception& error) {
+    if (!isNoMainTreeError(error) || factory.registeredBehaviorTrees().empty()) {
+      std::cerr << "Error: " << error.what() << std::endl;
+      return kExitFailure;
+    }
+  }
+  // The file loaded but has no main tree: every tree must be creatable.
+  bool all_ok = true;
+  for (const std::string& id : factory.registeredBehaviorTrees()) {
+    all_ok = createAndReport(factory, options.file, id) && all_ok;
+  }
+  return all_ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace BT::cli

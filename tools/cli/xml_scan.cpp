@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "xml_scan.h"
+
+#include <cstdint>
+
+#include "behaviortree_cpp/exceptions.h"
+
+namespace BT::cli {
+
+namespace {
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+bool isNameChar(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
+         c == '_' || c == '-' || c == '.' || c == ':' || u >= 0x80;
+}
+
+void appendUtf8(std::string& out, uint32_t code) {
+  if (code < 0x80) {
+    out.push_back(static_cast<char>(code));
+  } else if (code < 0x800) {
+    out.push_back(static_cast<char>(0xC0 | (code >> 6)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  } else if (code < 0x10000) {
+    out.push_back(static_cast<char>(0xE0 | (code >> 12)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  } else {
+    out.push_back(static_cast<char>(0xF0 | (code >> 18)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 12) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  }
+}
+
+// Invariant: pos_ <= text_.size(); line_ counts the '\n' before pos_, plus one.
+class Scanner {
+ public:
+  explicit Scanner(std::string_view text) : text_(text) {}
+
+  std::vector<ScannedElement> run() {
+    while (pos_ < text_.size()) {
+      if (text_[pos_] != '<') {
+        if (open_.empty() && !isSpace(text_[pos_])) {
+          fail("text outside the document element");
+        }
+        advance(1);
+      } else if (startsWith("<?")) {
+        skipPast("?>", "processing instruction");
+      } else if (startsWith("<!--")) {
+        skipPast("-->", "comment");
+      } else if (startsWith("<![CDATA[")) {
+        if (open_.empty()) {
+          fail("CDATA outside the document element");
+        }
+        skipPast("]]>", "CDATA section");
+      } else if (startsWith("<!")) {
+        skipPast(">", "declaration");
+      } else if (startsWith("</")) {
+        readEndTag();
+      } else {
+        readStartTag();
+      }
+    }
+    if (!open_.empty()) {
+      fail("element <" + elements_[static_cast<size_t>(open_.back())].name +
+           "> is not closed");
+    }
+    if (elements_.empty()) {
+      fail("no document element");
+    }
+    return std::move(elements_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw RuntimeError("line ", std::to_string(line_), ": ", problem);
+  }
+
+  bool startsWith(std::string_view prefix) const {
+    return text_.compare(pos_, prefix.size(), prefix) == 0;
+  }
+
+  void advance(size_t count) {
+    for (size_t i = 0; i < count && pos_ < text_.size(); i++) {
+      if (text_[pos_++] == '\n') {
+        line_++;
+      }
+    }
+  }
+
+  void skipPast(std::string_view terminator, const char* what) {
+    const size_t end = text_.find(terminator, pos_);
+    if (end == std::string_view::npos) {
+      fail(std::string("unterminated ") + what);
+    }
+    advance(end + terminator.size() - pos_);
+  }
+
+  void skipSpaces() {
+    while (pos_ < text_.size() && isSpace(text_[pos_])) {
+      advance(1);
+    }
+  }
+
+  void expect(char c) {
+    if (pos_ >= text_.size() || text_[pos_] != c) {
+      fail(std::string("expected '") + c + "'");
+    }
+    advance(1);
+  }
+
+  std::string readName() {
+    const size_t start = pos_;
+    while (pos_ < text_.size() && isNameChar(text_[pos_])) {
+      pos_++;  // names hold no '\n'
+    }
+    if (pos_ == start) {
+      fail("expected a name");
+    }
+    return std::string(text_.substr(start, pos_ - start));
+  }
+
+  // REQUIRES: text_[pos_] == '&'.
+  void readEntity(std::string& out) {
+    const size_t end = text_.find(';', pos_);
+    if (end == std::string_view::npos || end - pos_ > 10) {
+      fail("unterminated entity");
+    }
+    const std::string_view entity = text_.substr(pos_ + 1, end - pos_ - 1);
+    if (entity == "lt") {
+      out.push_back('<');
+    } else if (entity == "gt") {
+      out.push_back('>');
+    } else if (entity == "amp") {
+      out.push_back('&');
+    } else if (entity == "quot") {
+      out.push_back('"');
+    } else if (entity == "apos") {
+      out.push_back('\'');
+    } else if (entity.size() >= 2 && entity[0] == '#') {
+      const bool hex = entity[1] == 'x';
+      const std::string_view digits = entity.substr(hex ? 2 : 1);
+      uint32_t code = 0;
+      for (char c : digits) {
+        uint32_t digit = 16;
+        if (c >= '0' && c <= '9') {
+          digit = static_cast<uint32_t>(c - '0');
+        } else if (hex && c >= 'a' && c <= 'f') {
+          digit = static_cast<uint32_t>(c - 'a' + 10);
+        } else if (hex && c >= 'A' && c <= 'F') {
+          digit = static_cast<uint32_t>(c - 'A' + 10);
+        }
+        if (digit >= (hex ? 16u : 10u)) {
+          fail("bad character reference &" + std::string(entity) + ";");
+        }
+        code = code * (hex ? 16 : 10) + digit;  // at most 8 digits: no overflow
+      }
+      if (digits.empty() || code == 0 || code > 0x10FFFF) {
+        fail("bad character reference &" + std::string(entity) + ";");
+      }
+      appendUtf8(out, code);
+    } else {
+      fail("unknown entity &" + std::string(entity) + ";");
+    }
+    advance(end + 1 - pos_);
+  }
+
+  std::string readValue() {
+    if (pos_ >= text_.size() || (text_[pos_] != '"' && text_[pos_] != '\'')) {
+      fail("expected a quoted attribute value");
+    }
+    const char quote = text_[pos_];
+    advance(1);
+    std::string value;
+    while (pos_ < text_.size() && text_[pos_] != quote) {
+      if (text_[pos_] == '<') {
+        fail("'<' in an attribute value");
+      } else if (text_[pos_] == '&') {
+        readEntity(value);
+      } else {
+        value.push_back(text_[pos_]);
+        advance(1);
+      }
+    }
+    if (pos_ >= text_.size()) {
+      fail("unterminated attribute value");
+    }
+    advance(1);
+    return value;
+  }
+
+  void readStartTag() {
+    if (open_.empty() && !elements_.empty()) {
+      fail("more than one document element");
+    }
+    advance(1);
+    ScannedElement element;
+    element.line = line_;
+    element.name = readName();
+    element.parent = open_.empty() ? -1 : open_.back();
+    while (true) {
+      const size_t before = pos_;
+      skipSpaces();
+      if (pos_ >= text_.size()) {
+        fail("unterminated tag <" + element.name + ">");
+      }
+      if (startsWith("/>") || text_[pos_] == '>') {
+        const bool closes = text_[pos_] == '/';
+        advance(closes ? 2 : 1);
+        elements_.push_back(std::move(element));
+        if (!closes) {
+          open_.push_back(static_cast<int>(elements_.size() - 1));
+        }
+        return;
+      }
+      if (pos_ == before) {
+        fail("expected a space before an attribute of <" + element.name + ">");
+      }
+      std::string name = readName();
+      skipSpaces();
+      expect('=');
+      skipSpaces();
+      std::string value = readValue();
+      if (element.attribute(name) != nullptr) {
+        fail("attribute '" + name + "' repeated in <" + element.name + ">");
+      }
+      element.attributes.emplace_back(std::move(name), std::move(value));
+    }
+  }
+
+  void readEndTag() {
+    advance(2);
+    const std::string name = readName();
+    skipSpaces();
+    expect('>');
+    if (open_.empty() || elements_[static_cast<size_t>(open_.back())].name != name) {
+      fail("unexpected </" + name + ">");
+    }
+    open_.pop_back();
+  }
+
+  std::string_view text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  std::vector<ScannedElement> elements_;
+  std::vector<int> open_;  // indices of the elements not closed yet
+};
+
+}  // namespace
+
+const std::string* ScannedElement::attribute(std::string_view attribute_name) const {
+  for (const auto& [key, value] : attributes) {
+    if (key == attribute_name) {
+      return &value;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<ScannedElement> scanXmlElements(std::string_view text) {
+  return Scanner(text).run();
+}
+
+}  // namespace BT::cli
