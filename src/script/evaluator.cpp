@@ -52,14 +52,13 @@ Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& na
 
 void Evaluator::load(Any& out, uint32_t name_index, Ast::Environment& env) {
   NameSlot& slot = slots_[name_index];
-  const std::string& name = program_->names[name_index];
-  if (resolveEnum(slot, name, env.enums.get())) {
+  if (isEnum(slot, name_index, env.enums.get())) {
     out = Any(slot.enum_value);
     return;
   }
-  Blackboard::Entry* entry = env.vars ? resolveEntry(slot, name, *env.vars) : nullptr;
+  Blackboard::Entry* entry = env.vars ? entryFor(slot, name_index, *env.vars) : nullptr;
   if (entry == nullptr) {
-    throw RuntimeError("Variable not found: ", name);
+    throw RuntimeError("Variable not found: ", program_->names[name_index]);
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   out = entry->value;
@@ -82,7 +81,7 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   if (!env.vars) {
     throw RuntimeError("Variable not found: ", name);
   }
-  Blackboard::Entry* entry = resolveEntry(slot, name, *env.vars);
+  Blackboard::Entry* entry = entryFor(slot, name_index, *env.vars);
   if (entry == nullptr) {
     if (op != Op::ASSIGN_CREATE) {
       failMissingEntry(name);
@@ -94,7 +93,9 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   if (op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING) {
-    storeAssignment(*entry, name, value, env.enums.get());
+    if (!storeNumberInPlace(entry->value, value)) {
+      storeAssignment(*entry, name, value, env.enums.get());
+    }
   } else {
     storeCompound(*entry, op, value);
   }
@@ -111,48 +112,52 @@ Any Evaluator::execute(Ast::Environment& env) {
     }
     slots_blackboard_owner_ = env.vars;
   }
-  const auto& code = program_->code;
-  const auto& constants = program_->constants;
+  const Instruction* const code = program_->code.data();
+  const size_t code_size = program_->code.size();
+  const Any* const constants = program_->constants.data();
+  Any* const stack = stack_.data();
   const EnumsTable* enums = env.enums.get();
   size_t sp = 0;
   size_t last = 0;
   size_t pc = 0;
-  while (pc < code.size()) {
+  while (pc < code_size) {
     const Instruction& ins = code[pc];
     switch (ins.code) {
       case OpCode::PUSH_CONST:
-        stack_[sp++] = constants[ins.a];
+        stack[sp++] = constants[ins.a];
         break;
       case OpCode::LOAD:
-        load(stack_[sp], ins.a, env);
+        load(stack[sp], ins.a, env);
         sp++;
         break;
       case OpCode::UNARY:
-        applyUnary(ins.op, stack_[sp - 1]);
+        applyUnary(ins.op, stack[sp - 1]);
         break;
       case OpCode::BINARY:
-        applyBinary(ins.op, stack_[sp - 2], stack_[sp - 1]);
+        if (!applyArithmeticFast(ins.op, stack[sp - 2], stack[sp - 1])) {
+          applyBinary(ins.op, stack[sp - 2], stack[sp - 1]);
+        }
         sp--;
         break;
       case OpCode::COMPARE_STEP:
-        if (!compare(ins.op, stack_[sp - 2], stack_[sp - 1], enums)) {
-          stack_[sp - 2] = Any(0.0);
+        if (!compareFast(ins.op, stack[sp - 2], stack[sp - 1], enums)) {
+          setDouble(stack[sp - 2], 0.0);
           sp--;
           pc = ins.a;  // the rest of the chain is not evaluated
           continue;
         }
-        std::swap(stack_[sp - 2], stack_[sp - 1]);  // the right operand is the next left
+        std::swap(stack[sp - 2], stack[sp - 1]);  // the right operand is the next left
         sp--;
         break;
       case OpCode::COMPARE_LAST: {
-        const bool holds = compare(ins.op, stack_[sp - 2], stack_[sp - 1], enums);
-        stack_[sp - 2] = Any(holds ? 1.0 : 0.0);
+        const bool holds = compareFast(ins.op, stack[sp - 2], stack[sp - 1], enums);
+        setDouble(stack[sp - 2], holds ? 1.0 : 0.0);
         sp--;
         break;
       }
       case OpCode::JUMP_IF_FALSE:
         sp--;
-        if (!ternaryCondition(stack_[sp])) {
+        if (!ternaryCondition(stack[sp])) {
           pc = ins.a;
           continue;
         }
@@ -162,12 +167,12 @@ Any Evaluator::execute(Ast::Environment& env) {
         continue;
       case OpCode::ASSIGN_CHECK:
         if (ins.op != Op::ASSIGN_CREATE &&
-            (!env.vars || resolveEntry(slots_[ins.a], program_->names[ins.a], *env.vars) == nullptr)) {
+            (!env.vars || entryFor(slots_[ins.a], ins.a, *env.vars) == nullptr)) {
           failMissingEntry(program_->names[ins.a]);
         }
         break;
       case OpCode::ASSIGN:
-        assign(stack_[sp - 1], ins.op, ins.a, env);
+        assign(stack[sp - 1], ins.op, ins.a, env);
         break;
       case OpCode::FAIL_NOT_ENTRY:
         throw RuntimeError("Assignment left operand not a blackboard entry");
@@ -177,7 +182,7 @@ Any Evaluator::execute(Ast::Environment& env) {
     }
     pc++;
   }
-  return stack_[last];
+  return stack[last];
 }
 
 Any Evaluator::run(Ast::Environment& env) {

@@ -79,6 +79,19 @@ class Evaluator {
   Any execute(Ast::Environment& env);
   bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
+  // The cached answers, inline; the lookups above only when they are stale.
+  bool isEnum(NameSlot& slot, uint32_t name, const EnumsTable* enums) {
+    if (slot.enums == enums && (enums == nullptr || slot.enums_size == enums->size())) {
+      return slot.is_enum;
+    }
+    return resolveEnum(slot, program_->names[name], enums);
+  }
+  Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard& bb) {
+    if (slot.entry && slot.owner->structureEpoch() == slot.epoch) {
+      return slot.entry.get();
+    }
+    return resolveEntry(slot, program_->names[name], bb);
+  }
   void load(Any& out, uint32_t name, Ast::Environment& env);
   void assign(Any& value, Op op, uint32_t name, Ast::Environment& env);
 

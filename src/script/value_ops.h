@@ -6,6 +6,8 @@
 // evaluator adds the "Error in script [...]" prefix.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "behaviortree_cpp/blackboard.h"
@@ -35,5 +37,105 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
 /// `entry op= value`. REQUIRES: the entry's mutex is held. Nothing is
 /// written when it throws.
 void storeCompound(Blackboard::Entry& entry, Op op, const Any& value);
+
+//------------------------------------------------------------------ fast paths
+// Inline shortcuts for the common case, numbers held as double or int64:
+// each gives exactly the result of the general function it stands for, and
+// returns false (doing nothing) whenever that is not obviously so.
+
+/// The value of a number that converts to double exactly.
+inline bool exactDouble(const Any& value, double& out) {
+  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  if (value.kind() == detail::AnyKind::DOUBLE) {
+    out = value.rawDouble();
+    return true;
+  }
+  if (value.kind() == detail::AnyKind::INT64 && value.rawInt64() <= kMaxExact &&
+      value.rawInt64() >= -kMaxExact) {
+    out = static_cast<double>(value.rawInt64());
+    return true;
+  }
+  return false;
+}
+
+/// `slot = Any(number)`, in place when the slot already holds a double.
+inline void setDouble(Any& slot, double number) {
+  if (slot.kind() == detail::AnyKind::DOUBLE && slot.type() == typeid(double)) {
+    slot.setRawDouble(number);
+  } else {
+    slot = Any(number);
+  }
+}
+
+/// applyBinary() for + - * / on two numbers.
+inline bool applyArithmeticFast(Op op, Any& left, const Any& right) {
+  double a = 0;
+  double b = 0;
+  if (op < Op::ADD || op > Op::DIV || !exactDouble(left, a) || !exactDouble(right, b)) {
+    return false;
+  }
+  switch (op) {
+    case Op::ADD:
+      setDouble(left, a + b);
+      break;
+    case Op::SUB:
+      setDouble(left, a - b);
+      break;
+    case Op::MUL:
+      setDouble(left, a * b);
+      break;
+    default:
+      setDouble(left, a / b);
+      break;
+  }
+  return true;
+}
+
+/// compare(), with the numeric case inline.
+inline bool compareFast(Op op, const Any& left, const Any& right, const EnumsTable* enums) {
+  double a = 0;
+  double b = 0;
+  if (!exactDouble(left, a) || !exactDouble(right, b)) {
+    return compare(op, left, right, enums);
+  }
+  constexpr double kEqualityEpsilon = 1.1920929e-07;  // as compare()
+  switch (op) {
+    case Op::EQUAL:
+      return std::abs(a - b) <= kEqualityEpsilon;
+    case Op::NOT_EQUAL:
+      return !(std::abs(a - b) <= kEqualityEpsilon);
+    case Op::LESS:
+      return a < b;
+    case Op::GREATER:
+      return a > b;
+    case Op::LESS_EQUAL:
+      return !(a > b);
+    default:
+      return !(a < b);
+  }
+}
+
+/// storeAssignment() of a number into an entry holding a number of the
+/// same kind, or a whole double into an int64 entry.
+inline bool storeNumberInPlace(Any& destination, const Any& value) {
+  if (destination.kind() == detail::AnyKind::INT64) {
+    if (value.kind() == detail::AnyKind::INT64) {
+      destination.setRawInt64(value.rawInt64());
+      return true;
+    }
+    int64_t integral = 0;
+    if (value.kind() == detail::AnyKind::DOUBLE &&
+        detail::fromDouble(value.rawDouble(), integral) == detail::CastError::OK) {
+      destination.setRawInt64(integral);
+      return true;
+    }
+    return false;
+  }
+  if (destination.kind() == detail::AnyKind::DOUBLE && value.kind() == detail::AnyKind::DOUBLE) {
+    destination.setRawDouble(value.rawDouble());
+    return true;
+  }
+  return false;
+}
 
 }  // namespace BT::script

@@ -75,7 +75,16 @@ void ManualClock::addListener(std::weak_ptr<detail::ClockListener> listener) con
 }
 
 void ManualClock::advance(std::chrono::nanoseconds delta) {
-  std::vector<std::shared_ptr<detail::ClockListener>> listeners;
+  // The listeners are called outside the lock, from a copy. The copy goes
+  // into a per-thread buffer that keeps its capacity, so a test loop that
+  // advances the clock every tick allocates nothing; a listener that
+  // advances the clock again (re-entrant call) gets a buffer of its own.
+  thread_local std::vector<std::shared_ptr<detail::ClockListener>> reused_buffer;
+  thread_local bool buffer_in_use = false;
+  std::vector<std::shared_ptr<detail::ClockListener>> own_buffer;
+  const bool reuse = !buffer_in_use;
+  auto& listeners = reuse ? reused_buffer : own_buffer;
+  buffer_in_use = true;
   std::chrono::nanoseconds now{0};
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -93,6 +102,16 @@ void ManualClock::advance(std::chrono::nanoseconds delta) {
     }
     listeners_.erase(alive, listeners_.end());
   }
+  struct Release {
+    std::vector<std::shared_ptr<detail::ClockListener>>& listeners;
+    bool reuse;
+    ~Release() {
+      listeners.clear();
+      if (reuse) {
+        buffer_in_use = false;
+      }
+    }
+  } release{listeners, reuse};
   for (const auto& listener : listeners) {
     listener->clockAdvanced(now);
   }

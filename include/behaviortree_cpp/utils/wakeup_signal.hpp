@@ -17,6 +17,11 @@ class WakeUpSignal {
   /// Waits until signalled or until `usec` elapsed. Returns true if signalled.
   /// Always clears the flag.
   bool waitFor(std::chrono::microseconds usec) {
+    if (usec.count() <= 0) {
+      // A poll: a timed wait of zero still costs a trip through the kernel's
+      // timers (tens of microseconds with the default timer slack).
+      return ready_.exchange(false);
+    }
     std::unique_lock<std::mutex> lock(mutex_);
     bool ready = cv_.wait_for(lock, usec, [this] { return ready_.load(); });
     ready_ = false;
