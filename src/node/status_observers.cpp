@@ -39,8 +39,10 @@ std::condition_variable g_wait_cv;
 std::mutex g_observer_edit_mutex;  // serialises list swaps (attach/detach are rare)
 
 // Depth of notifications running on this thread: a detach from inside a
-// callback must not wait for its own notification to end.
-thread_local int t_notification_depth = 0;
+// callback must not wait for its own notification to end. __thread with
+// initial-exec: one fs-relative access, not a __tls_get_addr call per
+// transition (the library is loaded at start-up, see util/tick_time.h).
+__thread int t_notification_depth __attribute__((tls_model("initial-exec"))) = 0;
 
 class NotificationScope {
  public:
