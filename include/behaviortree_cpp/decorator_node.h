@@ -43,6 +43,10 @@ class DecoratorNode : public TreeNode {
   }
 
  protected:
+  /// resetChild() for a child that has just returned SUCCESS or FAILURE:
+  /// there is nothing to halt.
+  void resetCompletedChild() noexcept { child_node_->resetStatus(); }
+
   TreeNode* child_node_ = nullptr;
 };
 

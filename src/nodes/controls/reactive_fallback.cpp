@@ -4,8 +4,7 @@
 
 #include <atomic>
 
-#include "nodes/child_status.h"
-#include "node/inline_tick.h"
+#include "nodes/controls/sequence_loop.h"
 
 namespace BT {
 
@@ -25,43 +24,36 @@ NodeStatus ReactiveFallback::tick() {
     running_child_ = -1;
   }
   setStatus(NodeStatus::RUNNING);
-  int skipped = 0;
-  const int count = static_cast<int>(children_nodes_.size());
-  TreeNode* const* children = children_nodes_.data();
-  for (int index = 0; index < count; index++) {
-    const NodeStatus child_status = detail::InlineTick::run(*children[index]);
-    if (child_status == NodeStatus::FAILURE) {
-      continue;  // the common case first, before the switch
+  // Every tick starts again from the first child. The loop is Sequence's:
+  // a SKIPPED child is left IDLE by its own tick, so it needs no reset here.
+  const size_t count = children_nodes_.size();
+  size_t index = 0;
+  size_t skipped = 0;
+  const NodeStatus stop = detail::tickChildrenWhile<NodeStatus::FAILURE, false>(
+      *this, children_nodes_.data(), count, index, skipped);
+  if (stop == NodeStatus::RUNNING) {
+    // Halt a later child that was running (an earlier one runs again) and
+    // reset the completed ones so that they are evaluated again.
+    for (size_t i = 0; i < index; i++) {
+      haltChild(i);
     }
-    switch (child_status) {
-      case NodeStatus::RUNNING:
-        for (int i = 0; i < count; i++) {
-          if (i != index) {
-            haltChild(size_t(i));
-          }
-        }
-        if (running_child_ == -1) {
-          running_child_ = index;
-        } else if (g_throw_if_multiple_running && running_child_ != index) {
-          throw LogicError(
-              "[ReactiveFallback]: only a single child can return RUNNING.\n"
-              "This throw can be disabled with ReactiveFallback::EnableException(false)");
-        }
-        return NodeStatus::RUNNING;
-      case NodeStatus::FAILURE:
-        break;
-      case NodeStatus::SUCCESS:
-        resetChildren();
-        return NodeStatus::SUCCESS;
-      case NodeStatus::SKIPPED:
-        skipped++;
-        haltChild(size_t(index));
-        break;
-      case NodeStatus::IDLE:
-        detail::throwChildReturnedIdle(*this);
+    for (size_t i = index + 1; i < count; i++) {
+      haltChild(i);
     }
+    const int running = static_cast<int>(index);
+    if (running_child_ == -1) {
+      running_child_ = running;
+    } else if (g_throw_if_multiple_running && running_child_ != running) {
+      throw LogicError(
+          "[ReactiveFallback]: only a single child can return RUNNING.\n"
+          "This throw can be disabled with ReactiveFallback::EnableException(false)");
+    }
+    return NodeStatus::RUNNING;
   }
   resetChildren();
+  if (stop == NodeStatus::SUCCESS) {
+    return NodeStatus::SUCCESS;
+  }
   return skipped == count ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
 }
 

@@ -21,10 +21,10 @@ NodeStatus InverterNode::tick() {
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   switch (child_status) {
     case NodeStatus::SUCCESS:
-      resetChild();
+      resetCompletedChild();
       return NodeStatus::FAILURE;
     case NodeStatus::FAILURE:
-      resetChild();
+      resetCompletedChild();
       return NodeStatus::SUCCESS;
     case NodeStatus::RUNNING:
     case NodeStatus::SKIPPED:
@@ -43,7 +43,7 @@ NodeStatus ForceSuccessNode::tick() {
   setStatus(NodeStatus::RUNNING);
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
-    resetChild();
+    resetCompletedChild();
     return NodeStatus::SUCCESS;
   }
   if (child_status == NodeStatus::IDLE) {
@@ -60,7 +60,7 @@ NodeStatus ForceFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
-    resetChild();
+    resetCompletedChild();
     return NodeStatus::FAILURE;
   }
   if (child_status == NodeStatus::IDLE) {
