@@ -16,11 +16,11 @@ cmake --build "$build_dir" -j2
 ctest --test-dir "$build_dir" --output-on-failure -j2
 
 # The multi-threaded tests again, with ThreadSanitizer: async actions, the
-# loggers' writer threads, the Groot2 server and breakpoints.
+# loggers' writer threads, the Groot2 server and breakpoints, ManualClock timers.
 tsan_dir=${CANOPY_TSAN_BUILD_DIR:-build/tsan}
 cmake -S . -B "$tsan_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE=thread \
   -DBTCPP_BUILD_EXAMPLES=OFF >/dev/null
-tsan_tests=(unit_async unit_loggers unit_groot2)
+tsan_tests=(unit_async unit_loggers unit_groot2 unit_factory)
 cmake --build "$tsan_dir" -j2 --target "${tsan_tests[@]}"
 for t in "${tsan_tests[@]}"; do
   echo "ThreadSanitizer: $t"
