@@ -170,3 +170,19 @@ TEST(SubstitutionJson, UnknownNodeIdIsReportedWhenTheTreeIsCreated) {
         << err.what();
   }
 }
+
+namespace {
+// The example of the README, as written there.
+TEST(ReadmeExample, MockOnManualClock) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Hardware>("Hardware");
+  auto clock = std::make_shared<BT::ManualClock>();
+  factory.setClock(clock);
+  factory.loadSubstitutionRuleFromJSON(R"({"TestNodeConfigs": {"Fly": {"return_status": "SUCCESS",
+    "async_delay": 2000}}, "SubstitutionRules": {"fly_*": "Fly"}})");
+  auto tree = factory.createTreeFromText(mainTree(R"(<Hardware name="fly_home"/>)"));
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::RUNNING);
+  clock->advance(std::chrono::seconds(2));  // due timers run before advance() returns
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+}
+}  // namespace
