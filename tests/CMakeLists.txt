@@ -114,3 +114,6 @@ add_test(NAME module_layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}
 btcpp_unit_test(perf_allocs
   perf/steady_tick_alloc_test.cpp
   perf/counting_allocator.cpp)
+target_compile_definitions(perf_allocs PRIVATE
+  CANOPY_HAS_SQLITE=$<BOOL:${BTCPP_SQLITE_LOGGING}>
+  CANOPY_HAS_GROOT2=$<BOOL:${BTCPP_GROOT_INTERFACE}>)

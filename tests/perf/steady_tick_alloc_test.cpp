@@ -16,7 +16,14 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
+#if CANOPY_HAS_SQLITE
+#include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
+#endif
+#if CANOPY_HAS_GROOT2
+#include "behaviortree_cpp/loggers/groot2_publisher.h"
+#endif
 #include "counting_allocator.h"
 
 namespace {
@@ -133,9 +140,14 @@ std::string threeLevelSubtrees() {
                      <BehaviorTree ID="L3"><IntPorts in="{x}" out="{y}"/></BehaviorTree>)");
 }
 
-std::filesystem::path tempLog() {
+std::filesystem::path tempFile(const std::string& extension) {
   return std::filesystem::temp_directory_path() /
-         ("canopy_alloc_test_" + std::to_string(::getpid()) + ".btlog");
+         ("canopy_alloc_test_" + std::to_string(::getpid()) + extension);
+}
+std::filesystem::path tempLog() { return tempFile(".btlog"); }
+
+std::string hundredLeaves() {
+  return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>");
 }
 
 const Case kCases[] = {
@@ -224,6 +236,27 @@ const Case kCases[] = {
        return std::shared_ptr<BT::StatusChangeLogger>(
            std::make_shared<BT::FileLogger2>(tree, tempLog()));
      }},
+    {"minitrace_logger", hundredLeaves, [](BT::Blackboard&) {},
+     [](BT::Tree& tree) {
+       return std::shared_ptr<BT::StatusChangeLogger>(
+           std::make_shared<BT::MinitraceLogger>(tree, tempFile(".json").c_str()));
+     }},
+#if CANOPY_HAS_SQLITE
+    {"sqlite_logger", hundredLeaves, [](BT::Blackboard&) {},
+     [](BT::Tree& tree) {
+       return std::shared_ptr<BT::StatusChangeLogger>(
+           std::make_shared<BT::SqliteLogger>(tree, tempFile(".db3")));
+     }},
+#endif
+#if CANOPY_HAS_GROOT2
+    {"groot2_publisher", hundredLeaves, [](BT::Blackboard&) {},
+     [](BT::Tree& tree) {
+       // A port of its own: other test binaries may run at the same time.
+       const unsigned port = 21000 + static_cast<unsigned>(::getpid() % 5000) * 2;
+       return std::shared_ptr<BT::StatusChangeLogger>(
+           std::make_shared<BT::Groot2Publisher>(tree, port));
+     }},
+#endif
 };
 
 class SteadyStateTick : public ::testing::TestWithParam<Case> {
@@ -236,7 +269,11 @@ class SteadyStateTick : public ::testing::TestWithParam<Case> {
     factory.registerNodeType<DoubleLiteral>("DoubleLiteral");
     factory.registerNodeType<Busy>("Busy");
   }
-  void TearDown() override { std::filesystem::remove(tempLog()); }
+  void TearDown() override {
+    for (const char* extension : {".btlog", ".json", ".db3"}) {
+      std::filesystem::remove(tempFile(extension));
+    }
+  }
 
   BT::BehaviorTreeFactory factory;
 };
@@ -248,16 +285,18 @@ TEST_P(SteadyStateTick, AllocatesNothing) {
   BT::Tree tree = factory.createTreeFromText(c.xml(), blackboard);
   const auto logger = c.observe(tree);
 
-  // Rounds of ticks; between rounds a logger's records are written out (not
-  // counted: the writer thread's work), as its own thread would. The warm-up
-  // rounds fill first-use caches and let buffers reach their working size.
+  // Rounds of five ticks; after each round a logger's records are written
+  // out (not counted: the writer thread's work, done here so that a batch
+  // never holds more than one round). The warm-up rounds fill first-use
+  // caches and let the buffers reach the size of a round: the log queues
+  // then never grow again (loggers/record_queue.h).
   NodeStatus last = NodeStatus::IDLE;
   const auto round = [&] {
-    for (int i = 0; i < 50; i++) {
+    for (int i = 0; i < 5; i++) {
       last = tree.tickExactlyOnce();
     }
   };
-  for (int i = 0; i < 4; i++) {
+  for (int i = 0; i < 40; i++) {
     round();
     if (logger) {
       logger->flush();
@@ -265,7 +304,7 @@ TEST_P(SteadyStateTick, AllocatesNothing) {
   }
   ASSERT_NE(last, NodeStatus::IDLE);
   canopy_test::AllocationCount counted;
-  for (int i = 0; i < 10; i++) {
+  for (int i = 0; i < 100; i++) {
     const auto in_round = canopy_test::countAllocations(round);
     counted.allocations += in_round.allocations;
     counted.bytes += in_round.bytes;
