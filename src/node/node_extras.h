@@ -78,6 +78,13 @@ struct NodeScripts {
   std::optional<NodeStatus> checkPreConditions(TreeNode& node);
   /// `_onSuccess`/`_onFailure` then `_post`.
   void runPostConditions(TreeNode& node, NodeStatus result);
+  /// Whether runPostConditions(result) has anything to run (checked inline:
+  /// most nodes with scripts have only pre-conditions).
+  bool hasPostConditionsFor(NodeStatus result) const {
+    const auto& on_result = result == NodeStatus::SUCCESS ? post[size_t(PostCond::ON_SUCCESS)]
+                                                          : post[size_t(PostCond::ON_FAILURE)];
+    return static_cast<bool>(on_result) || static_cast<bool>(post[size_t(PostCond::ALWAYS)]);
+  }
   /// `_onHalted`.
   void runOnHalted(TreeNode& node);
 };

@@ -70,7 +70,7 @@ std::optional<NodeStatus> TreeNode::checkBeforeTick(const detail::TickCallbacks*
 }
 
 NodeStatus TreeNode::finishAfterTick(const detail::TickCallbacks* callbacks, NodeStatus result) {
-  if (scripts_ && isStatusCompleted(result)) {
+  if (scripts_ && isStatusCompleted(result) && scripts_->hasPostConditionsFor(result)) {
     scripts_->runPostConditions(*this, result);
   }
   if (callbacks != nullptr && callbacks->post_tick) {
