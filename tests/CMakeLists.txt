@@ -50,7 +50,8 @@ btcpp_unit_test(unit_nodes
   unit/nodes/repeat_retry_test.cpp
   unit/nodes/timed_nodes_test.cpp
   unit/nodes/loop_queue_test.cpp
-  unit/nodes/leaf_nodes_test.cpp)
+  unit/nodes/leaf_nodes_test.cpp
+  unit/nodes/inline_tick_test.cpp)
 
 btcpp_unit_test(unit_xml
   unit/xml/parsing_test.cpp

@@ -358,9 +358,11 @@ class TreeNode {
   static constexpr uint8_t kObserved = 1;      // status subscribers or waiters
   static constexpr uint8_t kHasScripts = 2;    // pre/post condition scripts
   static constexpr uint8_t kHasCallbacks = 4;  // pre/post tick or monitor callbacks
-  // Set at creation when executeTick() is TreeNode's or SyncActionNode's
-  // (kInlineTick), or DecoratorNode's (both bits): parents then run that
-  // algorithm inline instead of making a second virtual call.
+  // Set at creation when executeTick() is TreeNode's or SyncActionNode's, or
+  // DecoratorNode's for a decorator that resets its completed child itself
+  // (kInlineTick): parents then run that algorithm inline instead of making
+  // a second virtual call. kDecoratorTick marks the other decorators using
+  // DecoratorNode's executeTick (they keep the virtual call).
   static constexpr uint8_t kInlineTick = 8;
   static constexpr uint8_t kDecoratorTick = 16;
 

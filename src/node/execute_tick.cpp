@@ -145,9 +145,6 @@ NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result)
     }
     child.resetStatus();
   }
-  if (child.flags_.load(std::memory_order_relaxed) & TreeNode::kDecoratorTick) {
-    resetCompletedChild(static_cast<DecoratorNode&>(child));
-  }
   return result;
 }
 

@@ -10,7 +10,6 @@
 // exactly as executeTick() would.
 #pragma once
 
-#include "behaviortree_cpp/decorator_node.h"
 #include "behaviortree_cpp/tree_node.h"
 
 namespace BT::detail {
@@ -21,8 +20,11 @@ struct InlineTick {
 
   /// Equivalent to `child.executeTick()`.
   static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
+    // kDecoratorTick: DecoratorNode's algorithm also resets a completed
+    // child; those decorators keep the virtual call, which does it.
     const uint8_t flags = child.flags_.load(std::memory_order_relaxed);
-    if ((flags & (kSlowPathFlags | TreeNode::kInlineTick)) != TreeNode::kInlineTick) {
+    if ((flags & (kSlowPathFlags | TreeNode::kInlineTick | TreeNode::kDecoratorTick)) !=
+        TreeNode::kInlineTick) {
       return child.executeTick();
     }
     NodeStatus result;
@@ -36,9 +38,6 @@ struct InlineTick {
       return unusualResult(child, result);
     }
     child.status_.store(result, std::memory_order_release);
-    if (flags & TreeNode::kDecoratorTick) {
-      resetCompletedChild(static_cast<DecoratorNode&>(child));
-    }
     return result;
   }
 
@@ -52,12 +51,6 @@ struct InlineTick {
  private:
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
 
-  static void resetCompletedChild(DecoratorNode& decorator) {
-    TreeNode* grandchild = decorator.child();
-    if (grandchild != nullptr && isStatusCompleted(grandchild->status())) {
-      grandchild->resetStatus();
-    }
-  }
 };
 
 }  // namespace BT::detail
