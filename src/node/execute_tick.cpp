@@ -11,6 +11,7 @@
 #include "behaviortree_cpp/decorators/force_failure_node.h"
 #include "behaviortree_cpp/decorators/force_success_node.h"
 #include "behaviortree_cpp/decorators/inverter_node.h"
+#include "behaviortree_cpp/decorators/subtree_node.h"
 
 #include <cstdint>
 #include <cstring>
@@ -223,12 +224,12 @@ void detail::InlineTick::classify(TreeNode& node) {
   if (execute_tick == known.tree_node || execute_tick == known.sync_action) {
     node.flags_.fetch_or(TreeNode::kInlineTick);
   } else if (execute_tick == known.decorator) {
-    // These reset a completed child themselves: DecoratorNode::executeTick's
-    // safety net would test the child a second time for nothing.
+    // These reset a completed child themselves (src/nodes/decorators): the
+    // safety net of DecoratorNode::executeTick is not needed.
     const std::type_info& type = typeid(node);
     const bool resets_child = type == typeid(InverterNode) ||
                               type == typeid(ForceSuccessNode) ||
-                              type == typeid(ForceFailureNode);
+                              type == typeid(ForceFailureNode) || type == typeid(SubTreeNode);
     node.flags_.fetch_or(resets_child ? TreeNode::kInlineTick
                                       : TreeNode::kInlineTick | TreeNode::kDecoratorTick);
   }

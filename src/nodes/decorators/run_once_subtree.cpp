@@ -54,7 +54,7 @@ NodeStatus SubTreeNode::tick() {
   }
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
   if (isStatusCompleted(child_status)) {
-    resetChild();
+    resetCompletedChild();
   }
   return child_status;
 }
