@@ -11,6 +11,9 @@
 #include "behaviortree_cpp/decorators/force_failure_node.h"
 #include "behaviortree_cpp/decorators/force_success_node.h"
 #include "behaviortree_cpp/decorators/inverter_node.h"
+#include "behaviortree_cpp/decorators/keep_running_until_failure_node.h"
+#include "behaviortree_cpp/decorators/repeat_node.h"
+#include "behaviortree_cpp/decorators/retry_node.h"
 #include "behaviortree_cpp/decorators/subtree_node.h"
 
 #include <cstdint>
@@ -227,9 +230,11 @@ void detail::InlineTick::classify(TreeNode& node) {
     // These reset a completed child themselves (src/nodes/decorators): the
     // safety net of DecoratorNode::executeTick is not needed.
     const std::type_info& type = typeid(node);
-    const bool resets_child = type == typeid(InverterNode) ||
-                              type == typeid(ForceSuccessNode) ||
-                              type == typeid(ForceFailureNode) || type == typeid(SubTreeNode);
+    const bool resets_child =
+        type == typeid(InverterNode) || type == typeid(ForceSuccessNode) ||
+        type == typeid(ForceFailureNode) || type == typeid(SubTreeNode) ||
+        type == typeid(RepeatNode) || type == typeid(RetryNode) ||
+        type == typeid(KeepRunningUntilFailureNode);
     node.flags_.fetch_or(resets_child ? TreeNode::kInlineTick
                                       : TreeNode::kInlineTick | TreeNode::kDecoratorTick);
   }
