@@ -20,7 +20,7 @@
 
 namespace BT::detail {
 
-class TimerService : public ClockListener {
+class TimerService final : public ClockListener {
  public:
   using Handler = std::function<void(bool aborted)>;
 
