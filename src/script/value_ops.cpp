@@ -13,8 +13,6 @@ namespace BT::script {
 
 namespace {
 
-constexpr double kEqualityEpsilon = 1.1920929e-07;  // FLT_EPSILON, absolute (4.x)
-
 [[noreturn]] void fail(std::string message) { throw RuntimeError(message); }
 
 double toDouble(const Any& value) {
@@ -231,20 +229,7 @@ bool compare(Op op, const Any& left, const Any& right, const EnumsTable* enums) 
     fail(StrCat("Can't mix different types in Comparison. Left operand [", typeNameOf(left),
                 "] right operand [", typeNameOf(right), "]"));
   }
-  switch (op) {
-    case Op::EQUAL:
-      return std::abs(a - b) <= kEqualityEpsilon;
-    case Op::NOT_EQUAL:
-      return !(std::abs(a - b) <= kEqualityEpsilon);
-    case Op::LESS:
-      return a < b;
-    case Op::GREATER:
-      return a > b;
-    case Op::LESS_EQUAL:
-      return !(a > b);
-    default:
-      return !(a < b);
-  }
+  return compareNumbers(op, a, b);
 }
 
 bool ternaryCondition(const Any& condition) {

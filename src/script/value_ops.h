@@ -91,14 +91,9 @@ inline bool applyArithmeticFast(Op op, Any& left, const Any& right) {
   return true;
 }
 
-/// compare(), with the numeric case inline.
-inline bool compareFast(Op op, const Any& left, const Any& right, const EnumsTable* enums) {
-  double a = 0;
-  double b = 0;
-  if (!exactDouble(left, a) || !exactDouble(right, b)) {
-    return compare(op, left, right, enums);
-  }
-  constexpr double kEqualityEpsilon = 1.1920929e-07;  // as compare()
+/// A comparison of two numbers: equality within FLT_EPSILON, absolute (4.x).
+inline bool compareNumbers(Op op, double a, double b) {
+  constexpr double kEqualityEpsilon = 1.1920929e-07;
   switch (op) {
     case Op::EQUAL:
       return std::abs(a - b) <= kEqualityEpsilon;
@@ -113,6 +108,16 @@ inline bool compareFast(Op op, const Any& left, const Any& right, const EnumsTab
     default:
       return !(a < b);
   }
+}
+
+/// compare(), with the numeric case inline.
+inline bool compareFast(Op op, const Any& left, const Any& right, const EnumsTable* enums) {
+  double a = 0;
+  double b = 0;
+  if (!exactDouble(left, a) || !exactDouble(right, b)) {
+    return compare(op, left, right, enums);
+  }
+  return compareNumbers(op, a, b);
 }
 
 /// storeAssignment() of a number into an entry holding a number of the
