@@ -66,6 +66,8 @@ set(BTCPP_SOURCES
   # script
   src/script/compiler.cpp
   src/script/evaluator.cpp
+  src/script/fast_evaluator.cpp
+  src/script/fast_lowering.cpp
   src/script/parser.cpp
   src/script/script_api.cpp
   src/script/tokenizer.cpp

@@ -365,6 +365,11 @@ class TreeNode {
   // DecoratorNode's executeTick (they keep the virtual call).
   static constexpr uint8_t kInlineTick = 8;
   static constexpr uint8_t kDecoratorTick = 16;
+  // The node's family, found (with dynamic_cast) the first time a SKIPPED
+  // result needs it and kept: kKindKnown, then kIsControl or kIsDecorator.
+  static constexpr uint8_t kKindKnown = 32;
+  static constexpr uint8_t kIsControl = 64;
+  static constexpr uint8_t kIsDecorator = 128;
 
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
@@ -375,6 +380,7 @@ class TreeNode {
   /// the executeTick overrides of the base classes.
   NodeStatus tickAndStore(uint8_t flags);
   NodeStatus tickWithHooks();
+  NodeStatus tickWithScripts();  // tickWithHooks() for a node with scripts and no hooks
   NodeStatus tickAndWrap();
   // The two halves of tickWithHooks(), also used by ThreadedAction around
   // its worker: pre-conditions and the pre-tick hook (a decided result, or

@@ -38,22 +38,6 @@ namespace {
   }
 }
 
-// Rare path (a SKIPPED result): does the node still run a child?
-__attribute__((noinline)) bool hasRunningChild(const TreeNode& node) {
-  if (const auto* control = dynamic_cast<const ControlNode*>(&node)) {
-    for (const TreeNode* child : control->children()) {
-      if (child->status() == NodeStatus::RUNNING) {
-        return true;
-      }
-    }
-    return false;
-  }
-  if (const auto* decorator = dynamic_cast<const DecoratorNode*>(&node)) {
-    return decorator->child() != nullptr &&
-           decorator->child()->status() == NodeStatus::RUNNING;
-  }
-  return false;
-}
 }  // namespace
 
 NodeStatus TreeNode::tickAndWrap() {
@@ -72,6 +56,8 @@ inline __attribute__((always_inline)) NodeStatus TreeNode::tickAndStore(uint8_t 
     } catch (...) {
       rethrowWrapped(*this);
     }
+  } else if ((flags & kHasCallbacks) == 0) {
+    result = tickWithScripts();
   } else {
     result = tickWithHooks();
   }
@@ -87,7 +73,7 @@ inline __attribute__((always_inline)) NodeStatus TreeNode::tickAndStore(uint8_t 
     // kept; only a child still RUNNING makes it halt(), without `_onHalted`.
     // See docs/compat.md.
     if (status_.load(std::memory_order_relaxed) == NodeStatus::RUNNING &&
-        hasRunningChild(*this)) {
+        detail::InlineTick::hasRunningChild(*this)) {
       halt();
     }
     resetStatus();
@@ -220,6 +206,33 @@ const KnownExecuteTicks& knownExecuteTicks() {
   return known;
 }
 }  // namespace
+
+bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
+  uint8_t flags = node.flags_.load(std::memory_order_relaxed);
+  if ((flags & TreeNode::kKindKnown) == 0) {
+    // Once per node; dynamic_cast costs more than the rest of a tick.
+    uint8_t kind = TreeNode::kKindKnown;
+    if (dynamic_cast<const ControlNode*>(&node) != nullptr) {
+      kind |= TreeNode::kIsControl;
+    } else if (dynamic_cast<const DecoratorNode*>(&node) != nullptr) {
+      kind |= TreeNode::kIsDecorator;
+    }
+    flags = const_cast<TreeNode&>(node).flags_.fetch_or(kind) | kind;
+  }
+  if (flags & TreeNode::kIsControl) {
+    for (const TreeNode* child : static_cast<const ControlNode&>(node).children()) {
+      if (child->status() == NodeStatus::RUNNING) {
+        return true;
+      }
+    }
+    return false;
+  }
+  if (flags & TreeNode::kIsDecorator) {
+    const TreeNode* child = static_cast<const DecoratorNode&>(node).child();
+    return child != nullptr && child->status() == NodeStatus::RUNNING;
+  }
+  return false;
+}
 
 void detail::InlineTick::classify(TreeNode& node) {
   const KnownExecuteTicks& known = knownExecuteTicks();

@@ -45,6 +45,10 @@ struct InlineTick {
   /// TreeNode's, SyncActionNode's or DecoratorNode's executeTick().
   static void classify(TreeNode& node);
 
+  /// Rare path (a SKIPPED result): does `node` still run a child? The
+  /// node's family is learnt once and kept in its flags.
+  static bool hasRunningChild(const TreeNode& node);
+
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);
 

@@ -3,6 +3,7 @@
 //
 // Evaluation of the pre- and post-condition scripts of a node.
 #include "node/node_extras.h"
+#include "script/compiled_script.h"
 
 namespace BT::detail {
 
@@ -22,7 +23,7 @@ auto runScriptOf(TreeNode& node, Fn&& fn) {
 }
 
 bool evaluateBool(const ScriptFunction& script, Ast::Environment& env) {
-  return script(env).cast<bool>();
+  return script::truthOf(script, env);
 }
 }  // namespace
 
@@ -68,10 +69,10 @@ void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
                                 ? post[size_t(PostCond::ON_SUCCESS)]
                                 : post[size_t(PostCond::ON_FAILURE)];
     if (on_result) {
-      on_result(env);
+      script::runForEffects(on_result, env);
     }
     if (const auto& always = post[size_t(PostCond::ALWAYS)]) {
-      always(env);
+      script::runForEffects(always, env);
     }
     return 0;
   });
@@ -80,7 +81,7 @@ void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
 void NodeScripts::runOnHalted(TreeNode& node) {
   if (const auto& on_halted = post[size_t(PostCond::ON_HALTED)]) {
     runScriptOf(node, [&] {
-      on_halted(env);
+      script::runForEffects(on_halted, env);
       return 0;
     });
   }

@@ -124,6 +124,7 @@ std::shared_ptr<const Program> compile(std::string_view source,
   for (const auto& statement : statements) {
     compiler.statement(*statement);
   }
+  lowerStatements(*program);
   return program;
 }
 

@@ -104,23 +104,24 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   value = entry->value;  // the value of an assignment is the entry's new value
 }
 
-Any Evaluator::execute(Ast::Environment& env) {
-  if (env.vars != slots_blackboard_owner_) {
-    for (auto& slot : slots_) {
-      slot.entry.reset();
-      slot.owner.reset();
-    }
-    slots_blackboard_owner_ = env.vars;
+void Evaluator::forgetEntries(Ast::Environment& env) {
+  for (auto& slot : slots_) {
+    slot.entry.reset();
+    slot.owner.reset();
   }
+  slots_blackboard_owner_ = env.vars;
+}
+
+Any Evaluator::execute(Ast::Environment& env, const Statement& statement) {
   const Instruction* const code = program_->code.data();
-  const size_t code_size = program_->code.size();
+  const size_t code_end = statement.end;
   const Any* const constants = program_->constants.data();
   Any* const stack = stack_.data();
   const EnumsTable* enums = env.enums.get();
   size_t sp = 0;
   size_t last = 0;
-  size_t pc = 0;
-  while (pc < code_size) {
+  size_t pc = statement.begin;
+  while (pc < code_end) {
     const Instruction& ins = code[pc];
     switch (ins.code) {
       case OpCode::PUSH_CONST:
@@ -185,12 +186,84 @@ Any Evaluator::execute(Ast::Environment& env) {
   return stack[last];
 }
 
+void Evaluator::runStatements(Ast::Environment& env, Any* result) {
+  bindBlackboard(env);
+  const auto& statements = program_->statements;
+  for (size_t i = 0; i < statements.size(); i++) {
+    const Statement& statement = statements[i];
+    Any* const value_wanted = (i + 1 == statements.size()) ? result : nullptr;
+    // A bare name's value is the entry's Any itself: the general code copies it.
+    if (!statement.fast.empty() && !statement.bare_name) {
+      FastValue value{};
+      if (executeFast(statement, env, value, value_wanted) == FastOutcome::DONE) {
+        if (value_wanted != nullptr && !isFastAssignment(statement)) {
+          *value_wanted = Any(value.number);
+        }
+        continue;
+      }
+    }
+    if (value_wanted != nullptr) {
+      *value_wanted = execute(env, statement);
+    } else {
+      execute(env, statement);
+    }
+  }
+}
+
 Any Evaluator::run(Ast::Environment& env) {
   try {
-    return execute(env);
+    Any result;
+    runStatements(env, &result);
+    return result;
   } catch (const std::exception& err) {
     throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
   }
+}
+
+void Evaluator::runForEffectsGeneral(Ast::Environment& env) {
+  try {
+    runStatements(env, nullptr);
+  } catch (const std::exception& err) {
+    throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
+  }
+}
+
+bool Evaluator::truthGeneral(Ast::Environment& env) {
+  Any value;  // cast outside the try: a cast error is not a script error
+  try {
+    bindBlackboard(env);
+    const auto& statements = program_->statements;
+    for (size_t i = 0; i + 1 < statements.size(); i++) {
+      const Statement& statement = statements[i];
+      FastValue ignored{};
+      if (statement.fast.empty() || statement.bare_name ||
+          executeFast(statement, env, ignored, nullptr) != FastOutcome::DONE) {
+        execute(env, statement);
+      }
+    }
+    if (!statements.empty()) {
+      const Statement& statement = statements.back();
+      FastValue result{};
+      if (!statement.fast.empty() &&
+          executeFast(statement, env, result, &value) == FastOutcome::DONE) {
+        if (isFastAssignment(statement)) {
+          return value.cast<bool>();
+        }
+        // Any(double) -> bool accepts every value; an integer only 0 and 1
+        // (any other is left to the general code, for its error message).
+        if (!result.integral) {
+          return result.number != 0;
+        }
+        if (result.number == 0 || result.number == 1) {
+          return result.number == 1;
+        }
+      }
+      value = execute(env, statement);
+    }
+  } catch (const std::exception& err) {
+    throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
+  }
+  return value.cast<bool>();
 }
 
 }  // namespace BT::script

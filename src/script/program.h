@@ -39,13 +39,63 @@ struct Instruction {
   uint32_t a = 0;
 };
 
+/// The fast form of a statement (fast_lowering.cpp): the same computation on
+/// plain doubles, for statements made only of numbers, names, + - * /, ! and
+/// unary -, && ||, single comparisons (a name against a string literal too)
+/// and a final `name := ...` / `name = ...`. It reads the same entries the
+/// general code reads and writes only at its last step, so whenever a value
+/// turns out not to be a plain number it gives up having changed nothing,
+/// and the statement's general code runs instead.
+enum class FastCode : uint8_t {
+  NUMBER,          // push `number`
+  LOAD,            // push the number held by name `a`
+  STRING_COMPARE,  // push (name `a` <op> string constant `b`) ? 1 : 0
+  NEGATE,
+  NOT,
+  ARITHMETIC,      // op: + - * /
+  LOGIC,           // op: && ||
+  COMPARE,         // op: == != < > <= >=
+  ASSIGN_RESULT,   // name `a` <op> the value computed by the statement
+  ASSIGN_CONSTANT, // name `a` <op> constant `b`
+};
+
+struct FastInstruction {
+  FastCode code;
+  Op op = Op::ADD;
+  uint32_t a = 0;
+  uint32_t b = 0;
+  double number = 0;
+};
+
+/// One statement of a Program: its general code is code[begin, end), the POP
+/// that ends it included.
+struct Statement {
+  size_t begin = 0;
+  size_t end = 0;
+  std::vector<FastInstruction> fast;  // empty: no fast form
+  bool bare_name = false;             // the statement is one name and nothing else
+};
+
+/// Whether the fast form of `statement` ends with an assignment.
+inline bool isFastAssignment(const Statement& statement) {
+  return !statement.fast.empty() && (statement.fast.back().code == FastCode::ASSIGN_RESULT ||
+                                     statement.fast.back().code == FastCode::ASSIGN_CONSTANT);
+}
+
+/// Deepest stack a fast statement may use (deeper ones have no fast form).
+constexpr size_t kFastStackSize = 16;
+
 struct Program {
   std::string source;
   std::vector<Instruction> code;
   std::vector<Any> constants;
   std::vector<std::string> names;  // as written, e.g. "x" or "@x"
+  std::vector<Statement> statements;
   size_t max_stack = 0;
 };
+
+/// Fills program.statements (and their fast forms) from program.code.
+void lowerStatements(Program& program);
 
 /// Compiles parsed statements. Never fails (all checks are syntactic).
 std::shared_ptr<const Program> compile(std::string_view source,
@@ -62,6 +112,39 @@ class Evaluator {
   /// "Error in script [<source>]\n<reason>" on any run-time error.
   Any run(Ast::Environment& env);
 
+  /// run(), for a caller that does not want the value.
+  void runForEffects(Ast::Environment& env) {
+    // One statement with a fast form, the usual script: no loop, no Any.
+    if (const Statement* statement = singleFastStatement()) {
+      bindBlackboard(env);
+      FastValue ignored{};
+      if (executeFast(*statement, env, ignored, nullptr) == FastOutcome::DONE) {
+        return;
+      }
+    }
+    runForEffectsGeneral(env);
+  }
+
+  /// `run(env).cast<bool>()`, without building the Any when the last
+  /// statement has a fast form. Same errors.
+  bool truth(Ast::Environment& env) {
+    // One statement whose fast form computes a number, the usual condition:
+    // no Any, no loop. (The fast path raises no script error: it hands
+    // anything unusual to the general code.)
+    // (A bare name qualifies here: its truth needs no copy of the entry.)
+    const auto& statements = program_->statements;
+    const Statement* statement = statements.size() == 1 ? &statements[0] : nullptr;
+    if (statement != nullptr && !statement->fast.empty() && !isFastAssignment(*statement)) {
+      bindBlackboard(env);
+      FastValue result{};
+      if (executeFast(*statement, env, result, nullptr) == FastOutcome::DONE &&
+          (!result.integral || result.number == 0 || result.number == 1)) {
+        return result.number != 0;
+      }
+    }
+    return truthGeneral(env);
+  }
+
   const Program& program() const { return *program_; }
   const std::shared_ptr<const Program>& programPtr() const { return program_; }
 
@@ -76,7 +159,37 @@ class Evaluator {
     double enum_value = 0;
   };
 
-  Any execute(Ast::Environment& env);
+  // A number on the fast path's stack; `integral` when it came from an
+  // integer entry (&& and || accept only 0 and 1 from those, like Any's cast).
+  struct FastValue {
+    double number;
+    bool integral;
+  };
+  enum class FastOutcome : uint8_t { DONE, GENERAL };
+
+  bool truthGeneral(Ast::Environment& env);
+  void runForEffectsGeneral(Ast::Environment& env);
+  void runStatements(Ast::Environment& env, Any* result);
+  const Statement* singleFastStatement() const {
+    const auto& statements = program_->statements;
+    return statements.size() == 1 && !statements[0].fast.empty() && !statements[0].bare_name
+               ? &statements[0]
+               : nullptr;
+  }
+  void bindBlackboard(Ast::Environment& env) {
+    if (env.vars != slots_blackboard_owner_) {
+      forgetEntries(env);
+    }
+  }
+  void forgetEntries(Ast::Environment& env);
+  // The general code of one statement; returns its value.
+  Any execute(Ast::Environment& env, const Statement& statement);
+  // The fast form of `statement`. GENERAL: nothing was written, run the
+  // general code. DONE: `value` holds the result, or, for an assignment,
+  // `*assigned` (when not null) the entry's new value.
+  FastOutcome executeFast(const Statement& statement, Ast::Environment& env, FastValue& value,
+                          Any* assigned);
+  bool loadNumber(uint32_t name, Ast::Environment& env, FastValue& out);
   bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
   // The cached answers, inline; the lookups above only when they are stale.

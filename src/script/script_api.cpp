@@ -6,28 +6,12 @@
 
 #include <algorithm>
 
-#include "script/program.h"
+#include "script/compiled_script.h"
 #include "script/script_errors.h"
 
 namespace BT {
 
-namespace {
-// The callable stored in a ScriptFunction. A copy gets its own evaluator
-// (its own stack and name cache), sharing the compiled program.
-class CompiledScript {
- public:
-  explicit CompiledScript(std::shared_ptr<const script::Program> program)
-      : evaluator_(std::make_unique<script::Evaluator>(std::move(program))) {}
-  CompiledScript(const CompiledScript& other)
-      : evaluator_(std::make_unique<script::Evaluator>(other.evaluator_->programPtr())) {}
-  CompiledScript(CompiledScript&&) noexcept = default;
-
-  Any operator()(Ast::Environment& env) const { return evaluator_->run(env); }
-
- private:
-  std::unique_ptr<script::Evaluator> evaluator_;
-};
-}  // namespace
+using script::CompiledScript;
 
 Result ValidateScript(const std::string& script) {
   std::vector<script::ExprPtr> statements;

@@ -9,7 +9,10 @@
 #include <chrono>
 #include <cstdint>
 
+#include <typeinfo>
+
 #include "util/clock.h"
+#include "util/fast_clock.h"
 
 namespace BT::detail {
 
@@ -47,6 +50,19 @@ class TickTimeScope {
 
 /// The time of the tick in progress on this thread (see TickTimeScope), or
 /// the steady clock's time outside a tick.
-std::chrono::nanoseconds currentTickTime() noexcept;
+inline std::chrono::nanoseconds currentTickTime() noexcept {
+  if (tls_tick_clock != nullptr) {
+    if (!tls_tick_time_valid) {
+      // The default clock's time without the virtual call; a ManualClock's
+      // (or any other clock's) own observerNow().
+      tls_tick_time_ns = typeid(*tls_tick_clock) == typeid(SteadyClock)
+                             ? fastSteadyNow().count()
+                             : tls_tick_clock->observerNow().count();
+      tls_tick_time_valid = true;
+    }
+    return std::chrono::nanoseconds(tls_tick_time_ns);
+  }
+  return fastSteadyNow();  // the same source as inside a tick
+}
 
 }  // namespace BT::detail

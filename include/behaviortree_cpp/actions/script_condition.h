@@ -8,6 +8,10 @@
 
 namespace BT {
 
+namespace script {
+class CompiledScript;
+}
+
 /// ScriptCondition: SUCCESS if the script in `code` evaluates to true, else
 /// FAILURE. A value that is not a boolean (e.g. the int 5) throws.
 class ScriptCondition : public ConditionNode {
@@ -22,6 +26,9 @@ class ScriptCondition : public ConditionNode {
 
   std::string script_;
   ScriptFunction executor_;
+  // What executor_ holds (set with it): called directly, not through
+  // std::function.
+  const script::CompiledScript* compiled_ = nullptr;
   bool code_is_pointer_ = false;  // "{key}": re-read on every tick
   Ast::Environment env_;          // built once, not per tick
 };

@@ -6,13 +6,14 @@
 // when its text changes.
 #include "behaviortree_cpp/actions/script_condition.h"
 #include "behaviortree_cpp/actions/script_node.h"
+#include "script/compiled_script.h"
 #include "script/script_errors.h"
 
 namespace BT {
 
 namespace {
 void compile(const TreeNode& node, const char* node_kind, std::string& cached_text,
-             ScriptFunction& executor) {
+             ScriptFunction& executor, const script::CompiledScript*& compiled) {
   std::string script;
   if (!node.getInput("code", script)) {
     throw RuntimeError("Missing port [code] in ", node_kind);
@@ -25,6 +26,7 @@ void compile(const TreeNode& node, const char* node_kind, std::string& cached_te
     throw RuntimeError("Error in the script \"", script, "\"\n", parsed.error());
   }
   executor = std::move(parsed.value());
+  compiled = executor.target<script::CompiledScript>();
   cached_text = std::move(script);
 }
 
@@ -57,14 +59,14 @@ PortsList ScriptNode::providedPorts() {
   return {InputPort<std::string>("code", "Piece of code that can be parsed")};
 }
 
-void ScriptNode::loadExecutor() { compile(*this, "Script", script_, executor_); }
+void ScriptNode::loadExecutor() { compile(*this, "Script", script_, executor_, compiled_); }
 
 NodeStatus ScriptNode::tick() {
   if (code_is_pointer_) {
     loadExecutor();
   }
   refresh(env_, config());
-  executor_(env_);
+  compiled_->evaluator().runForEffects(env_);
   return NodeStatus::SUCCESS;
 }
 
@@ -79,14 +81,14 @@ PortsList ScriptCondition::providedPorts() {
   return {InputPort("code", "Piece of code that can be parsed. Must return false or true")};
 }
 
-void ScriptCondition::loadExecutor() { compile(*this, "ScriptCondition", script_, executor_); }
+void ScriptCondition::loadExecutor() { compile(*this, "ScriptCondition", script_, executor_, compiled_); }
 
 NodeStatus ScriptCondition::tick() {
   if (code_is_pointer_) {
     loadExecutor();
   }
   refresh(env_, config());
-  return executor_(env_).cast<bool>() ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  return compiled_->evaluator().truth(env_) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
 }
 
 }  // namespace BT

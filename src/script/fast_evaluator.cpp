@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Runs the fast form of a statement (fast_lowering.cpp) on a stack of plain
+// doubles. Every step computes what the general operator computes for plain
+// numbers; a value that is anything else (a string, an empty or missing
+// entry, an integer a double cannot hold, a write the in-place store does
+// not cover) sends the statement back to its general code, and since the
+// only write is the last step, nothing has changed when that happens.
+#include "script/program.h"
+#include "script/value_ops.h"
+
+namespace BT::script {
+
+inline __attribute__((always_inline)) bool Evaluator::loadNumber(uint32_t name,
+                                                                 Ast::Environment& env,
+                                                                 FastValue& out) {
+  NameSlot& slot = slots_[name];
+  if (isEnum(slot, name, env.enums.get())) {
+    out = {slot.enum_value, false};
+    return true;
+  }
+  Blackboard::Entry* entry = env.vars ? entryFor(slot, name, *env.vars) : nullptr;
+  if (entry == nullptr) {
+    return false;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  const Any& value = entry->value;
+  if (!exactDouble(value, out.number)) {
+    return false;
+  }
+  out.integral = value.kind() == detail::AnyKind::INT64;
+  return true;
+}
+
+namespace {
+
+bool compareText(Op op, const std::string& a, const std::string& b) {
+  switch (op) {
+    case Op::EQUAL:
+      return a == b;
+    case Op::NOT_EQUAL:
+      return a != b;
+    case Op::LESS:
+      return a < b;
+    case Op::GREATER:
+      return a > b;
+    case Op::LESS_EQUAL:
+      return !(a > b);
+    default:
+      return !(a < b);
+  }
+}
+
+// && and || take a double as "!= 0" and an integer only as 0 or 1 (Any's
+// cast to bool); false when the general code would report an error.
+bool logicOperand(const double number, const bool integral, bool& out) {
+  if (integral && number != 0 && number != 1) {
+    return false;
+  }
+  out = number != 0;
+  return true;
+}
+
+}  // namespace
+
+Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::Environment& env,
+                                              FastValue& value, Any* assigned) {
+  FastValue stack[kFastStackSize];
+  size_t sp = 0;
+  for (const FastInstruction& ins : statement.fast) {
+    switch (ins.code) {
+      case FastCode::NUMBER:
+        stack[sp++] = {ins.number, ins.b != 0};
+        break;
+      case FastCode::LOAD:
+        if (!loadNumber(ins.a, env, stack[sp])) {
+          return FastOutcome::GENERAL;
+        }
+        sp++;
+        break;
+      case FastCode::STRING_COMPARE: {
+        NameSlot& slot = slots_[ins.a];
+        if (isEnum(slot, ins.a, env.enums.get()) || !env.vars) {
+          return FastOutcome::GENERAL;
+        }
+        Blackboard::Entry* entry = entryFor(slot, ins.a, *env.vars);
+        if (entry == nullptr) {
+          return FastOutcome::GENERAL;
+        }
+        std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+        if (!entry->value.isString()) {
+          return FastOutcome::GENERAL;
+        }
+        const bool holds =
+            compareText(ins.op, entry->value.rawString(), program_->constants[ins.b].rawString());
+        stack[sp++] = {holds ? 1.0 : 0.0, false};
+        break;
+      }
+      case FastCode::NEGATE:
+        stack[sp - 1] = {-stack[sp - 1].number, false};
+        break;
+      case FastCode::NOT:
+        stack[sp - 1] = {stack[sp - 1].number == 0 ? 1.0 : 0.0, false};
+        break;
+      case FastCode::ARITHMETIC: {
+        const double a = stack[sp - 2].number;
+        const double b = stack[sp - 1].number;
+        double r;
+        switch (ins.op) {
+          case Op::ADD:
+            r = a + b;
+            break;
+          case Op::SUB:
+            r = a - b;
+            break;
+          case Op::MUL:
+            r = a * b;
+            break;
+          default:
+            r = a / b;
+            break;
+        }
+        stack[sp - 2] = {r, false};
+        sp--;
+        break;
+      }
+      case FastCode::LOGIC: {
+        bool a = false;
+        bool b = false;
+        if (!logicOperand(stack[sp - 2].number, stack[sp - 2].integral, a) ||
+            !logicOperand(stack[sp - 1].number, stack[sp - 1].integral, b)) {
+          return FastOutcome::GENERAL;
+        }
+        const bool r = ins.op == Op::AND ? (a && b) : (a || b);
+        stack[sp - 2] = {r ? 1.0 : 0.0, false};
+        sp--;
+        break;
+      }
+      case FastCode::COMPARE: {
+        const bool holds = compareNumbers(ins.op, stack[sp - 2].number, stack[sp - 1].number);
+        stack[sp - 2] = {holds ? 1.0 : 0.0, false};
+        sp--;
+        break;
+      }
+      case FastCode::ASSIGN_RESULT:
+      case FastCode::ASSIGN_CONSTANT: {
+        if (!env.vars) {
+          return FastOutcome::GENERAL;
+        }
+        Blackboard::Entry* entry = entryFor(slots_[ins.a], ins.a, *env.vars);
+        if (entry == nullptr) {
+          return FastOutcome::GENERAL;  // := creates it, = reports it: general code
+        }
+        const Any computed = ins.code == FastCode::ASSIGN_RESULT ? Any(stack[sp - 1].number) : Any();
+        const Any& source = ins.code == FastCode::ASSIGN_RESULT ? computed : program_->constants[ins.b];
+        std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+        if (!storeNumberInPlace(entry->value, source)) {
+          return FastOutcome::GENERAL;
+        }
+        entry->sequence_id++;
+        entry->stamp = detail::writeStamp();
+        if (assigned != nullptr) {
+          *assigned = entry->value;
+        }
+        return FastOutcome::DONE;
+      }
+    }
+  }
+  value = stack[0];
+  return FastOutcome::DONE;
+}
+
+}  // namespace BT::script

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Splits a Program into statements and gives each statement that qualifies a
+// fast form (see FastCode in program.h). The general code stays the
+// reference: a statement is lowered only when every step of it has a fast
+// instruction that computes exactly what the general one computes for plain
+// numbers, and that can tell at run time when it is not given plain numbers.
+#include <optional>
+
+#include "script/program.h"
+#include "script/value_ops.h"
+
+namespace BT::script {
+
+namespace {
+
+// Where a value on the (compile-time) stack comes from: a name or a
+// constant taken as is, or the result of an operator (always a double).
+enum class Origin : uint8_t { NAME, NUMBER, STRING, COMPUTED };
+
+bool isAssignmentInPlace(Op op) { return op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING; }
+
+// `"s" op b` is `b mirrored(op) "s"`.
+Op mirrored(Op op) {
+  switch (op) {
+    case Op::LESS:
+      return Op::GREATER;
+    case Op::GREATER:
+      return Op::LESS;
+    case Op::LESS_EQUAL:
+      return Op::GREATER_EQUAL;
+    case Op::GREATER_EQUAL:
+      return Op::LESS_EQUAL;
+    default:
+      return op;
+  }
+}
+
+class StatementLowering {
+ public:
+  StatementLowering(const Program& program, const Statement& statement)
+      : program_(program), begin_(statement.begin), pop_(statement.end - 1) {}
+
+  /// The fast form, or nothing when the statement has none.
+  std::optional<std::vector<FastInstruction>> lower() {
+    if (lowerConstantAssignment() || lowerBareName()) {
+      return std::move(out_);
+    }
+    for (size_t pc = begin_; pc < pop_; pc++) {
+      if (!step(pc)) {
+        return std::nullopt;
+      }
+    }
+    if (stack_.size() != 1) {
+      return std::nullopt;
+    }
+    // An assignment ends the statement; anything else must have been
+    // computed (a name or constant alone would have to keep its own type).
+    if (!assigned_ && stack_.back() != Origin::COMPUTED) {
+      return std::nullopt;
+    }
+    return std::move(out_);
+  }
+
+  bool bareName() const { return bare_name_; }
+
+ private:
+  const Instruction& at(size_t pc) const { return program_.code[pc]; }
+
+  // `name := <number>` / `name = <number>`.
+  bool lowerConstantAssignment() {
+    if (pop_ - begin_ != 3 || at(begin_).code != OpCode::ASSIGN_CHECK ||
+        at(begin_ + 1).code != OpCode::PUSH_CONST || at(begin_ + 2).code != OpCode::ASSIGN ||
+        !isAssignmentInPlace(at(begin_ + 2).op)) {
+      return false;
+    }
+    const uint32_t constant = at(begin_ + 1).a;
+    double ignored = 0;
+    if (!exactDouble(program_.constants[constant], ignored)) {
+      return false;
+    }
+    out_.push_back({FastCode::ASSIGN_CONSTANT, at(begin_ + 2).op, at(begin_ + 2).a, constant});
+    return true;
+  }
+
+  // `name`: only a truth test can use it without the entry's own Any.
+  bool lowerBareName() {
+    if (pop_ - begin_ != 1 || at(begin_).code != OpCode::LOAD) {
+      return false;
+    }
+    out_.push_back({FastCode::LOAD, Op::ADD, at(begin_).a});
+    bare_name_ = true;
+    return true;
+  }
+
+  bool isStringConstant(size_t pc) const {
+    return at(pc).code == OpCode::PUSH_CONST && program_.constants[at(pc).a].isString();
+  }
+
+  // name <op> 'text' or 'text' <op> name, as one instruction: the string is
+  // compared in the entry, under its lock, and never copied.
+  bool fusedStringComparison(size_t& pc) {
+    if (pc + 2 >= pop_ || at(pc + 2).code != OpCode::COMPARE_LAST) {
+      return false;
+    }
+    const Op op = at(pc + 2).op;
+    if (at(pc).code == OpCode::LOAD && isStringConstant(pc + 1)) {
+      out_.push_back({FastCode::STRING_COMPARE, op, at(pc).a, at(pc + 1).a});
+    } else if (isStringConstant(pc) && at(pc + 1).code == OpCode::LOAD) {
+      out_.push_back({FastCode::STRING_COMPARE, mirrored(op), at(pc + 1).a, at(pc).a});
+    } else {
+      return false;
+    }
+    push(Origin::COMPUTED);
+    pc += 2;
+    return true;
+  }
+
+  void push(Origin origin) { stack_.push_back(origin); }
+
+  bool popOperands(size_t count) {
+    if (stack_.size() < count) {
+      return false;
+    }
+    stack_.resize(stack_.size() - count);
+    return true;
+  }
+
+  bool step(size_t& pc) {
+    if (assigned_ || stack_.size() >= kFastStackSize) {
+      return false;  // the assignment must be the last step
+    }
+    const Instruction& ins = at(pc);
+    switch (ins.code) {
+      case OpCode::PUSH_CONST: {
+        if (fusedStringComparison(pc)) {
+          return true;
+        }
+        const Any& constant = program_.constants[ins.a];
+        double number = 0;
+        if (!exactDouble(constant, number)) {
+          return false;
+        }
+        const bool integral = constant.kind() == detail::AnyKind::INT64;
+        out_.push_back({FastCode::NUMBER, Op::ADD, 0, integral ? 1u : 0u, number});
+        push(Origin::NUMBER);
+        return true;
+      }
+      case OpCode::LOAD:
+        if (fusedStringComparison(pc)) {
+          return true;
+        }
+        out_.push_back({FastCode::LOAD, Op::ADD, ins.a});
+        push(Origin::NAME);
+        return true;
+      case OpCode::UNARY:
+        if ((ins.op != Op::NEGATE && ins.op != Op::NOT) || !popOperands(1)) {
+          return false;
+        }
+        out_.push_back({ins.op == Op::NEGATE ? FastCode::NEGATE : FastCode::NOT, ins.op});
+        push(Origin::COMPUTED);
+        return true;
+      case OpCode::BINARY: {
+        FastCode code;
+        if (ins.op >= Op::ADD && ins.op <= Op::DIV) {
+          code = FastCode::ARITHMETIC;
+        } else if (ins.op == Op::AND || ins.op == Op::OR) {
+          code = FastCode::LOGIC;
+        } else {
+          return false;
+        }
+        if (!popOperands(2)) {
+          return false;
+        }
+        out_.push_back({code, ins.op});
+        push(Origin::COMPUTED);
+        return true;
+      }
+      case OpCode::COMPARE_LAST:
+        if (!popOperands(2)) {
+          return false;
+        }
+        out_.push_back({FastCode::COMPARE, ins.op});
+        push(Origin::COMPUTED);
+        return true;
+      case OpCode::ASSIGN_CHECK:
+        // The fast assignment finds the entry missing and gives up; the
+        // general code then reports it before evaluating the right side.
+        return isAssignmentInPlace(ins.op);
+      case OpCode::ASSIGN:
+        if (!isAssignmentInPlace(ins.op) || stack_.empty() ||
+            stack_.back() != Origin::COMPUTED) {
+          return false;
+        }
+        out_.push_back({FastCode::ASSIGN_RESULT, ins.op, ins.a});
+        assigned_ = true;
+        return true;
+      default:
+        return false;  // chains, ternaries, compound assignments, ...
+    }
+  }
+
+  const Program& program_;
+  const size_t begin_;
+  const size_t pop_;
+  std::vector<FastInstruction> out_;
+  std::vector<Origin> stack_;
+  bool assigned_ = false;
+  bool bare_name_ = false;
+};
+
+}  // namespace
+
+void lowerStatements(Program& program) {
+  program.statements.clear();
+  size_t begin = 0;
+  for (size_t pc = 0; pc < program.code.size(); pc++) {
+    if (program.code[pc].code != OpCode::POP) {
+      continue;
+    }
+    Statement statement;
+    statement.begin = begin;
+    statement.end = pc + 1;
+    StatementLowering lowering(program, statement);
+    if (auto fast = lowering.lower()) {
+      statement.fast = std::move(*fast);
+      statement.bare_name = lowering.bareName();
+    }
+    program.statements.push_back(std::move(statement));
+    begin = pc + 1;
+  }
+}
+
+}  // namespace BT::script
