@@ -76,6 +76,10 @@ class SteadyClock final : public Clock {
   /// One instance shared by every tree that uses the default clock.
   static const std::shared_ptr<SteadyClock>& shared();
 
+  /// system_clock - steady_clock, as measured at construction: what
+  /// toTimePoint() adds.
+  std::chrono::nanoseconds wallOffset() const noexcept { return wall_offset_; }
+
  private:
   std::chrono::nanoseconds wall_offset_;  // system_clock - steady_clock
 };

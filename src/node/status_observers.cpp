@@ -19,6 +19,7 @@
 
 #include "behaviortree_cpp/tree_node.h"
 #include "node/tree_context.h"
+#include "util/tick_time.h"
 
 namespace BT {
 
@@ -108,8 +109,7 @@ void TreeNode::notifyStatusChange(NodeStatus prev, NodeStatus status) {
     const detail::ObserverList* list = observers_.load(std::memory_order_seq_cst);
     if (list != nullptr || has_subscribers) {
       // One time stamp for everybody: the tree clock's cheap observer time.
-      const auto& clock = context.clock();
-      const TimePoint now = clock.toTimePoint(clock.observerNow());
+      const TimePoint now = detail::observerTimePoint(context.clock());
       if (list != nullptr) {
         for (detail::StatusObserver* observer : list->observers) {
           observer->onStatusChange(now, *this, prev, status);

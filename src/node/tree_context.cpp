@@ -58,9 +58,4 @@ const std::shared_ptr<TreeContext>& TreeContext::standalone() {
   return instance;
 }
 
-TreeContext& contextOf(const TreeNode& node) {
-  const auto& context = node.treeContext();
-  return context ? *context : *TreeContext::standalone();
-}
-
 }  // namespace BT::detail

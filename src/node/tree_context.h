@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 
+#include "behaviortree_cpp/tree_node.h"
 #include "behaviortree_cpp/utils/wakeup_signal.hpp"
 #include "util/clock.h"
 #include "util/timer_service.h"
@@ -64,6 +65,9 @@ class TreeContext {
 };
 
 /// The context of `node`: its tree's, or the standalone one.
-TreeContext& contextOf(const TreeNode& node);
+inline TreeContext& contextOf(const TreeNode& node) {
+  const auto& context = node.treeContext();
+  return context ? *context : *TreeContext::standalone();
+}
 
 }  // namespace BT::detail

@@ -48,6 +48,18 @@ class TickTimeScope {
   int64_t previous_time_;
 };
 
+/// `clock.toTimePoint(clock.observerNow())`, with the default clock's two
+/// virtual calls replaced by the inline TSC read (observers take one per
+/// status change).
+inline TimePoint observerTimePoint(const Clock& clock) noexcept {
+  if (typeid(clock) == typeid(SteadyClock)) {
+    const auto& steady = static_cast<const SteadyClock&>(clock);
+    return TimePoint(std::chrono::duration_cast<TimePoint::duration>(fastSteadyNow() +
+                                                                     steady.wallOffset()));
+  }
+  return clock.toTimePoint(clock.observerNow());
+}
+
 /// The time of the tick in progress on this thread (see TickTimeScope), or
 /// the steady clock's time outside a tick.
 inline std::chrono::nanoseconds currentTickTime() noexcept {
