@@ -5,6 +5,11 @@
 #include "behaviortree_cpp/scripting/script_parser.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 #include "script/compiled_script.h"
 #include "script/script_errors.h"
@@ -68,13 +73,52 @@ std::string describeScriptError(std::string_view script, std::string_view messag
   return out;
 }
 
+namespace {
+// Trees repeat the same few scripts ("_skipIf", "x := x + 1", ...) on many
+// nodes: each distinct text is parsed once while some node still uses its
+// program (a Program is immutable; every node gets its own Evaluator).
+class ProgramCache {
+ public:
+  std::shared_ptr<const script::Program> find(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = programs_.find(text);
+    return it != programs_.end() ? it->second.lock() : nullptr;
+  }
+  void add(const std::string& text, const std::shared_ptr<const script::Program>& program) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (programs_.size() >= next_prune_) {
+      for (auto it = programs_.begin(); it != programs_.end();) {
+        it = it->second.expired() ? programs_.erase(it) : std::next(it);
+      }
+      next_prune_ = std::max<size_t>(64, 2 * programs_.size());
+    }
+    programs_[text] = program;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::unordered_map<std::string, std::weak_ptr<const script::Program>> programs_;
+  size_t next_prune_ = 64;
+};
+
+ProgramCache& programCache() {
+  static ProgramCache* cache = new ProgramCache();  // never destroyed: used by static trees
+  return *cache;
+}
+}  // namespace
+
 Expected<ScriptFunction> compileScript(const std::string& script) {
+  if (auto program = programCache().find(script)) {
+    return ScriptFunction(CompiledScript(std::move(program)));
+  }
   std::vector<script::ExprPtr> statements;
   script::ParseError error;
   if (!script::parseScript(script, statements, error)) {
     return nonstd::make_unexpected(describeScriptError(script, error.message, error.position));
   }
-  return ScriptFunction(CompiledScript(script::compile(script, statements)));
+  auto program = script::compile(script, statements);
+  programCache().add(script, program);
+  return ScriptFunction(CompiledScript(std::move(program)));
 }
 
 }  // namespace detail

@@ -187,3 +187,40 @@ TEST_F(FastTruth, SkipIfOnAnEntry) {
 }
 
 }  // namespace
+
+namespace {
+
+// A script text is parsed once per process while in use (compileScript's
+// cache); every node still has its own evaluator, with its own entries.
+TEST(ScriptProgramCache, TheSameTextOnTwoBlackboardsKeepsThemApart) {
+  BT::BehaviorTreeFactory factory;
+  auto bb = BT::Blackboard::create();
+  bb->set("n", 10);
+  auto tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">"
+      "<BehaviorTree ID=\"Main\"><Sequence>"
+      "<Script code=\"n := n + 1\"/>"
+      "<SubTree ID=\"Inner\"/>"
+      "<Script code=\"n := n + 1\"/>"
+      "</Sequence></BehaviorTree>"
+      "<BehaviorTree ID=\"Inner\"><Sequence>"
+      "<Script code=\"n := 100\"/><Script code=\"n := n + 1\"/>"
+      "</Sequence></BehaviorTree></root>",
+      bb);
+  ASSERT_EQ(tree.tickExactlyOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(bb->get<int>("n"), 12);
+  ASSERT_EQ(tree.subtrees.size(), 2u);
+  EXPECT_DOUBLE_EQ(tree.subtrees[1]->blackboard->get<double>("n"), 101.0);
+  // a second tree from the same texts: new evaluators, same results
+  auto bb2 = BT::Blackboard::create();
+  bb2->set("n", 0);
+  auto tree2 = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Other\">"
+      "<Script code=\"n := n + 1\"/></BehaviorTree></root>",
+      bb2);
+  ASSERT_EQ(tree2.tickExactlyOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(bb2->get<int>("n"), 1);
+  EXPECT_EQ(bb->get<int>("n"), 12);
+}
+
+}  // namespace
