@@ -25,7 +25,8 @@ btcpp_unit_test(unit_script
   unit/script/conformance_test.cpp
   unit/script/script_errors_test.cpp
   unit/script/numeric_fast_path_test.cpp
-  unit/script/fast_statement_test.cpp)
+  unit/script/fast_statement_test.cpp
+  unit/script/fast_form_differential_test.cpp)
 
 btcpp_unit_test(unit_async
   unit/async/concurrency_test.cpp

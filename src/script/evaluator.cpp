@@ -244,11 +244,10 @@ bool Evaluator::truthGeneral(Ast::Environment& env) {
     if (!statements.empty()) {
       const Statement& statement = statements.back();
       FastValue result{};
-      if (!statement.fast.empty() &&
-          executeFast(statement, env, result, &value) == FastOutcome::DONE) {
-        if (isFastAssignment(statement)) {
-          return value.cast<bool>();
-        }
+      if (statement.fast.empty() ||
+          executeFast(statement, env, result, &value) != FastOutcome::DONE) {
+        value = execute(env, statement);
+      } else if (!isFastAssignment(statement)) {
         // Any(double) -> bool accepts every value; an integer only 0 and 1
         // (any other is left to the general code, for its error message).
         if (!result.integral) {
@@ -257,8 +256,9 @@ bool Evaluator::truthGeneral(Ast::Environment& env) {
         if (result.number == 0 || result.number == 1) {
           return result.number == 1;
         }
+        value = execute(env, statement);
       }
-      value = execute(env, statement);
+      // else: the assignment's value is in `value`, cast below
     }
   } catch (const std::exception& err) {
     throw RuntimeError("Error in script [", program_->source, "]\n", err.what());

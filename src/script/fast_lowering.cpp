@@ -6,6 +6,7 @@
 // reference: a statement is lowered only when every step of it has a fast
 // instruction that computes exactly what the general one computes for plain
 // numbers, and that can tell at run time when it is not given plain numbers.
+#include <atomic>
 #include <optional>
 
 #include "script/program.h"
@@ -210,10 +211,15 @@ class StatementLowering {
   bool bare_name_ = false;
 };
 
+std::atomic<bool> g_fast_forms_enabled{true};
+
 }  // namespace
+
+bool fastFormsEnabled() { return g_fast_forms_enabled.load(std::memory_order_relaxed); }
 
 void lowerStatements(Program& program) {
   program.statements.clear();
+  const bool fast_forms = fastFormsEnabled();
   size_t begin = 0;
   for (size_t pc = 0; pc < program.code.size(); pc++) {
     if (program.code[pc].code != OpCode::POP) {
@@ -222,10 +228,12 @@ void lowerStatements(Program& program) {
     Statement statement;
     statement.begin = begin;
     statement.end = pc + 1;
-    StatementLowering lowering(program, statement);
-    if (auto fast = lowering.lower()) {
-      statement.fast = std::move(*fast);
-      statement.bare_name = lowering.bareName();
+    if (fast_forms) {
+      StatementLowering lowering(program, statement);
+      if (auto fast = lowering.lower()) {
+        statement.fast = std::move(*fast);
+        statement.bare_name = lowering.bareName();
+      }
     }
     program.statements.push_back(std::move(statement));
     begin = pc + 1;
@@ -233,3 +241,12 @@ void lowerStatements(Program& program) {
 }
 
 }  // namespace BT::script
+
+namespace BT::detail {
+// Testing hook, declared by tests/support/script_internals.h: scripts
+// compiled while it is off have no fast forms, so a test can compare the
+// two paths on the same input.
+void setScriptFastFormsEnabled(bool enabled) {
+  script::g_fast_forms_enabled.store(enabled, std::memory_order_relaxed);
+}
+}  // namespace BT::detail

@@ -97,6 +97,10 @@ struct Program {
 /// Fills program.statements (and their fast forms) from program.code.
 void lowerStatements(Program& program);
 
+/// False only while a test compares the general code with the fast forms
+/// (detail::setScriptFastFormsEnabled).
+bool fastFormsEnabled();
+
 /// Compiles parsed statements. Never fails (all checks are syntactic).
 std::shared_ptr<const Program> compile(std::string_view source,
                                        const std::vector<ExprPtr>& statements);

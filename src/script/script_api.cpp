@@ -108,7 +108,9 @@ ProgramCache& programCache() {
 }  // namespace
 
 Expected<ScriptFunction> compileScript(const std::string& script) {
-  if (auto program = programCache().find(script)) {
+  // (Programs compiled without fast forms, for a test, are not shared.)
+  const bool cached = script::fastFormsEnabled();
+  if (auto program = cached ? programCache().find(script) : nullptr) {
     return ScriptFunction(CompiledScript(std::move(program)));
   }
   std::vector<script::ExprPtr> statements;
@@ -117,7 +119,9 @@ Expected<ScriptFunction> compileScript(const std::string& script) {
     return nonstd::make_unexpected(describeScriptError(script, error.message, error.position));
   }
   auto program = script::compile(script, statements);
-  programCache().add(script, program);
+  if (cached) {
+    programCache().add(script, program);
+  }
   return ScriptFunction(CompiledScript(std::move(program)));
 }
 

@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The fast forms of statements must be invisible: thousands of generated
+// scripts, over entries of every kind, run once with fast forms and once
+// with the general code only, must give the same result (value and type, or
+// error text), the same truth test, and leave the same blackboard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "behaviortree_cpp/blackboard.h"
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/scripting/script_parser.hpp"
+#include "script_internals.h"
+
+namespace {
+
+class ScriptGenerator {
+ public:
+  explicit ScriptGenerator(uint32_t seed) : rng_(seed) {}
+
+  std::string script() {
+    std::string out = statement();
+    while (pick(4) == 0) {
+      out += "; " + statement();
+    }
+    return out;
+  }
+
+ private:
+  size_t pick(size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng_); }
+  template <size_t N>
+  const char* oneOf(const char* const (&items)[N]) {
+    return items[pick(N)];
+  }
+
+  std::string statement() {
+    static const char* const targets[] = {"i", "d", "s", "b", "u", "one", "fresh", "big"};
+    static const char* const assigns[] = {" := ", " = ", " += ", " -= ", " *= "};
+    if (pick(3) == 0) {
+      return std::string(oneOf(targets)) + oneOf(assigns) + expression(2);
+    }
+    return expression(3);
+  }
+
+  std::string atom() {
+    static const char* const atoms[] = {
+        "i", "d", "s", "b", "u", "one", "zero", "neg", "big", "missing", "RED", "empty",
+        "0", "1", "2", "2.5", "1e300", "'abc'", "'x'", "'3'", "''", "true", "false", "0x10"};
+    return oneOf(atoms);
+  }
+
+  std::string expression(int depth) {
+    if (depth == 0 || pick(3) == 0) {
+      return atom();
+    }
+    static const char* const binary[] = {" + ", " - ", " * ", " / ", " && ", " || ", " == ",
+                                         " != ", " < ", " > ", " <= ", " >= ", " & ", " | ",
+                                         " ^ ", " .. "};
+    switch (pick(5)) {
+      case 0:
+        return std::string(pick(2) == 0 ? "!" : "-") + expression(depth - 1);
+      case 1:
+        return "(" + expression(depth - 1) + ")";
+      case 2:
+        return expression(depth - 1) + " < " + expression(depth - 1) + " < " +
+               expression(depth - 1);
+      default:
+        return expression(depth - 1) + oneOf(binary) + expression(depth - 1);
+    }
+  }
+
+  std::mt19937 rng_;
+};
+
+BT::Blackboard::Ptr freshBlackboard() {
+  auto bb = BT::Blackboard::create();
+  bb->set("i", 3);
+  bb->set("d", 0.5);
+  bb->set("s", std::string("abc"));
+  bb->set("b", true);
+  bb->set("u", uint32_t(5));
+  bb->set("one", 1);
+  bb->set("zero", 0);
+  bb->set("neg", -2.0);
+  bb->set("big", int64_t(1) << 60);
+  bb->set("empty", std::string());
+  return bb;
+}
+
+std::string describe(const BT::Any& value) {
+  if (value.empty()) {
+    return "<empty>";
+  }
+  std::string text = value.type().name();
+  text += ':';
+  if (value.isString()) {
+    return text + "'" + value.cast<std::string>() + "'";
+  }
+  double number = 0;
+  if (value.isNumber() && value.convertTo(number) == BT::detail::CastError::OK) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.17g", number);
+    return text + buffer;
+  }
+  return text + "?";
+}
+
+std::string describe(const BT::Blackboard& bb) {
+  std::string out;
+  for (const auto& key : bb.getKeys()) {
+    const auto entry = bb.getEntry(std::string(key));
+    out += std::string(key) + "=" + describe(entry->value) + " seq " +
+           std::to_string(entry->sequence_id) + "; ";
+  }
+  return out;
+}
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+struct Outcome {
+  std::string result;
+  std::string truth;
+  std::string blackboard;
+};
+
+Outcome runOnce(const std::string& code, bool fast_forms) {
+  BT::detail::setScriptFastFormsEnabled(fast_forms);
+  auto compiled = BT::ParseScript(code);
+  BT::detail::setScriptFastFormsEnabled(true);
+  Outcome outcome;
+  if (!compiled) {
+    outcome.result = "parse error: " + compiled.error();
+    return outcome;
+  }
+  auto enums = std::make_shared<BT::EnumsTable>();
+  (*enums)["RED"] = 2;
+  // run(): the value
+  {
+    auto bb = freshBlackboard();
+    BT::Ast::Environment env{bb, enums};
+    try {
+      outcome.result = describe(compiled.value()(env));
+    } catch (const std::exception& err) {
+      outcome.result = std::string("error: ") + err.what();
+    }
+    outcome.blackboard = describe(*bb);
+  }
+  // the truth test of conditions (ScriptCondition, like the pre-conditions,
+  // calls the evaluator's own truth test), on a fresh blackboard
+  {
+    BT::detail::setScriptFastFormsEnabled(fast_forms);
+    BT::BehaviorTreeFactory factory;
+    factory.registerScriptingEnum("RED", 2);
+    try {
+      auto tree = factory.createTreeFromText(
+          "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><ScriptCondition code=\"" +
+              xmlEscaped(code) + "\"/></BehaviorTree></root>",
+          freshBlackboard());
+      BT::detail::setScriptFastFormsEnabled(true);
+      outcome.truth = BT::toStr(tree.tickExactlyOnce());
+    } catch (const std::exception& err) {
+      BT::detail::setScriptFastFormsEnabled(true);
+      outcome.truth = std::string("error: ") + err.what();
+    }
+  }
+  return outcome;
+}
+
+TEST(FastFormDifferential, GeneratedScriptsGiveTheSameOutcomeOnBothPaths) {
+  ScriptGenerator generator(20261214);
+  int compared = 0;
+  for (int n = 0; n < 1500; n++) {
+    const std::string code = generator.script();
+    const Outcome fast = runOnce(code, true);
+    const Outcome general = runOnce(code, false);
+    ASSERT_EQ(fast.result, general.result) << "script: " << code;
+    ASSERT_EQ(fast.truth, general.truth) << "script: " << code;
+    ASSERT_EQ(fast.blackboard, general.blackboard) << "script: " << code;
+    compared++;
+  }
+  EXPECT_EQ(compared, 1500);
+}
+
+}  // namespace
