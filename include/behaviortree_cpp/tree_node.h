@@ -295,6 +295,9 @@ class TreeNode {
   const std::shared_ptr<detail::TreeContext>& treeContext() const { return context_; }
   /// Marks the pre/post scripts as installed so the tick takes the full path.
   void refreshTickFlags();
+  // The factory's way to set a condition script (preConditionsScripts()
+  // hands the array out for writing, which turns the evaluator cache off).
+  void installConditionScript(bool pre_condition, size_t index, ScriptFunction script);
 
   void setRegistrationID(StringView ID);
   void setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance);

@@ -275,10 +275,10 @@ void installConditionScripts(TreeNode& node, const NodeConfig& config) {
     return std::move(executor.value());
   };
   for (const auto& [cond, script] : config.pre_conditions) {
-    node.preConditionsScripts()[size_t(cond)] = compile(script);
+    node.installConditionScript(true, size_t(cond), compile(script));
   }
   for (const auto& [cond, script] : config.post_conditions) {
-    node.postConditionsScripts()[size_t(cond)] = compile(script);
+    node.installConditionScript(false, size_t(cond), compile(script));
   }
   node.refreshTickFlags();
 }

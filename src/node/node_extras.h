@@ -13,6 +13,10 @@
 
 #include "behaviortree_cpp/tree_node.h"
 
+namespace BT::script {
+class CompiledScript;
+}
+
 namespace BT::detail {
 
 struct TickCallbacks {
@@ -54,6 +58,13 @@ struct NodeScripts {
   TreeNode::PreScripts pre;
   TreeNode::PostScripts post;
   Ast::Environment env;
+  // What the factory put in pre[i] / post[i], so that a tick calls the
+  // evaluator without looking it up in the std::function. Not used once
+  // the arrays were handed out (preConditionsScripts() and
+  // postConditionsScripts() return them for writing).
+  std::array<const script::CompiledScript*, size_t(PreCond::COUNT_)> pre_compiled{};
+  std::array<const script::CompiledScript*, size_t(PostCond::COUNT_)> post_compiled{};
+  bool handed_out = false;
 
   void refreshEnvironment(const NodeConfig& config) {
     env.vars = config.blackboard;
@@ -72,6 +83,13 @@ struct NodeScripts {
       }
     }
     return false;
+  }
+
+  const script::CompiledScript* compiledPre(size_t index) const {
+    return handed_out ? nullptr : pre_compiled[index];
+  }
+  const script::CompiledScript* compiledPost(size_t index) const {
+    return handed_out ? nullptr : post_compiled[index];
   }
 
   /// The result decided by the pre-conditions, if any (see 11 §3).

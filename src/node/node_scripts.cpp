@@ -22,8 +22,18 @@ auto runScriptOf(TreeNode& node, Fn&& fn) {
   }
 }
 
-bool evaluateBool(const ScriptFunction& script, Ast::Environment& env) {
-  return script::truthOf(script, env);
+bool evaluateBool(const script::CompiledScript* compiled, const ScriptFunction& script,
+                  Ast::Environment& env) {
+  return compiled != nullptr ? compiled->evaluator().truth(env) : script::truthOf(script, env);
+}
+
+void runForEffects(const script::CompiledScript* compiled, const ScriptFunction& script,
+                   Ast::Environment& env) {
+  if (compiled != nullptr) {
+    compiled->evaluator().runForEffects(env);
+  } else {
+    script::runForEffects(script, env);
+  }
 }
 }  // namespace
 
@@ -41,7 +51,7 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
       }
       const auto kind = static_cast<PreCond>(i);
       if (starting) {
-        const bool value = evaluateBool(script, env);
+        const bool value = evaluateBool(compiledPre(i), script, env);
         if (kind == PreCond::FAILURE_IF && value) {
           return NodeStatus::FAILURE;
         }
@@ -54,7 +64,7 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
         if (kind == PreCond::WHILE_TRUE && !value) {
           return NodeStatus::SKIPPED;
         }
-      } else if (kind == PreCond::WHILE_TRUE && !evaluateBool(script, env)) {
+      } else if (kind == PreCond::WHILE_TRUE && !evaluateBool(compiledPre(i), script, env)) {
         node.haltNode();
         return NodeStatus::SKIPPED;
       }
@@ -65,14 +75,14 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
 
 void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
   runScriptOf(node, [&] {
-    const auto& on_result = result == NodeStatus::SUCCESS
-                                ? post[size_t(PostCond::ON_SUCCESS)]
-                                : post[size_t(PostCond::ON_FAILURE)];
-    if (on_result) {
-      script::runForEffects(on_result, env);
+    const size_t on_result = result == NodeStatus::SUCCESS ? size_t(PostCond::ON_SUCCESS)
+                                                           : size_t(PostCond::ON_FAILURE);
+    if (post[on_result]) {
+      runForEffects(compiledPost(on_result), post[on_result], env);
     }
-    if (const auto& always = post[size_t(PostCond::ALWAYS)]) {
-      script::runForEffects(always, env);
+    constexpr size_t kAlways = size_t(PostCond::ALWAYS);
+    if (post[kAlways]) {
+      runForEffects(compiledPost(kAlways), post[kAlways], env);
     }
     return 0;
   });
@@ -81,7 +91,7 @@ void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
 void NodeScripts::runOnHalted(TreeNode& node) {
   if (const auto& on_halted = post[size_t(PostCond::ON_HALTED)]) {
     runScriptOf(node, [&] {
-      script::runForEffects(on_halted, env);
+      runForEffects(compiledPost(size_t(PostCond::ON_HALTED)), on_halted, env);
       return 0;
     });
   }

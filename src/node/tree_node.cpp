@@ -11,6 +11,7 @@
 
 #include "node/node_extras.h"
 #include "node/tree_context.h"
+#include "script/compiled_script.h"
 
 namespace BT {
 
@@ -130,6 +131,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
     scripts_ = std::make_unique<detail::NodeScripts>(config_);
   }
   flags_.fetch_or(kHasScripts);
+  scripts_->handed_out = true;
   return scripts_->pre;
 }
 
@@ -138,7 +140,23 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
     scripts_ = std::make_unique<detail::NodeScripts>(config_);
   }
   flags_.fetch_or(kHasScripts);
+  scripts_->handed_out = true;
   return scripts_->post;
+}
+
+void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFunction script) {
+  if (!scripts_) {
+    scripts_ = std::make_unique<detail::NodeScripts>(config_);
+  }
+  flags_.fetch_or(kHasScripts);
+  ScriptFunction& slot = pre_condition ? scripts_->pre.at(index) : scripts_->post.at(index);
+  slot = std::move(script);
+  const auto* compiled = slot.target<script::CompiledScript>();
+  if (pre_condition) {
+    scripts_->pre_compiled.at(index) = compiled;
+  } else {
+    scripts_->post_compiled.at(index) = compiled;
+  }
 }
 
 void TreeNode::refreshTickFlags() {

@@ -456,3 +456,21 @@ TEST_F(PrePost, EvaluatesAgain_WhenSkippedNodeIsTickedNextTime) {
 }
 
 }  // namespace
+
+// The factory's scripts are called without the std::function lookup; a
+// script replaced through preConditionsScripts() / postConditionsScripts()
+// after creation must be the one that runs.
+TEST_F(PrePost, ScriptsReplacedAfterCreationAreTheOnesThatRun) {
+  auto tree = build("<SyncAction name=\"a\" _skipIf=\"true\" _onSuccess=\"done := 1\"/>");
+  auto* a = findNode<SyncAction>(tree, "a");
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SKIPPED);
+  EXPECT_EQ(a->ticks, 0);
+  auto& pre = a->preConditionsScripts();
+  pre[size_t(BT::PreCond::SKIP_IF)] = BT::ParseScript("false").value();
+  a->postConditionsScripts()[size_t(BT::PostCond::ON_SUCCESS)] =
+      BT::ParseScript("done := 2").value();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(a->ticks, 1);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("done"), 2);
+}
