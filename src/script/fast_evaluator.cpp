@@ -62,7 +62,47 @@ bool logicOperand(const double number, const bool integral, bool& out) {
   return true;
 }
 
+double arithmetic(Op op, double a, double b) {
+  switch (op) {
+    case Op::ADD:
+      return a + b;
+    case Op::SUB:
+      return a - b;
+    case Op::MUL:
+      return a * b;
+    default:
+      return a / b;
+  }
+}
+
 }  // namespace
+
+// `x := x <op> number` under one lock of x's entry. An enum named x, a value
+// that is not a plain number, or a result the entry cannot hold in place:
+// the general code (nothing was written).
+Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Environment& env,
+                                         Any* assigned) {
+  NameSlot& slot = slots_[ins.a];
+  if (isEnum(slot, ins.a, env.enums.get()) || !env.vars) {
+    return FastOutcome::GENERAL;
+  }
+  Blackboard::Entry* entry = entryFor(slot, ins.a, *env.vars);
+  if (entry == nullptr) {
+    return FastOutcome::GENERAL;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  double current = 0;
+  if (!exactDouble(entry->value, current) ||
+      !storeNumberInPlace(entry->value, Any(arithmetic(ins.op, current, ins.number)))) {
+    return FastOutcome::GENERAL;
+  }
+  entry->sequence_id++;
+  entry->stamp = detail::writeStamp();
+  if (assigned != nullptr) {
+    *assigned = entry->value;
+  }
+  return FastOutcome::DONE;
+}
 
 Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::Environment& env,
                                               FastValue& value, Any* assigned) {
@@ -97,34 +137,35 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         stack[sp++] = {holds ? 1.0 : 0.0, false};
         break;
       }
+      case FastCode::NAME_ARITHMETIC: {
+        FastValue loaded;
+        if (!loadNumber(ins.a, env, loaded)) {
+          return FastOutcome::GENERAL;
+        }
+        stack[sp++] = {arithmetic(ins.op, loaded.number, ins.number), false};
+        break;
+      }
+      case FastCode::NAME_COMPARE: {
+        FastValue loaded;
+        if (!loadNumber(ins.a, env, loaded)) {
+          return FastOutcome::GENERAL;
+        }
+        const bool holds = compareNumbers(ins.op, loaded.number, ins.number);
+        stack[sp++] = {holds ? 1.0 : 0.0, false};
+        break;
+      }
+      case FastCode::UPDATE:
+        return update(ins, env, assigned);
       case FastCode::NEGATE:
         stack[sp - 1] = {-stack[sp - 1].number, false};
         break;
       case FastCode::NOT:
         stack[sp - 1] = {stack[sp - 1].number == 0 ? 1.0 : 0.0, false};
         break;
-      case FastCode::ARITHMETIC: {
-        const double a = stack[sp - 2].number;
-        const double b = stack[sp - 1].number;
-        double r;
-        switch (ins.op) {
-          case Op::ADD:
-            r = a + b;
-            break;
-          case Op::SUB:
-            r = a - b;
-            break;
-          case Op::MUL:
-            r = a * b;
-            break;
-          default:
-            r = a / b;
-            break;
-        }
-        stack[sp - 2] = {r, false};
+      case FastCode::ARITHMETIC:
+        stack[sp - 2] = {arithmetic(ins.op, stack[sp - 2].number, stack[sp - 1].number), false};
         sp--;
         break;
-      }
       case FastCode::LOGIC: {
         bool a = false;
         bool b = false;

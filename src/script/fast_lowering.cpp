@@ -38,6 +38,30 @@ Op mirrored(Op op) {
   }
 }
 
+// LOAD, NUMBER, ARITHMETIC|COMPARE -> NAME_ARITHMETIC|NAME_COMPARE, and a
+// whole `x := x <op> number` -> UPDATE. (NUMBER's integer flag only matters
+// to && and ||, which these do not involve.)
+std::vector<FastInstruction> fuse(const std::vector<FastInstruction>& code) {
+  std::vector<FastInstruction> out;
+  for (size_t i = 0; i < code.size(); i++) {
+    if (i + 2 < code.size() && code[i].code == FastCode::LOAD &&
+        code[i + 1].code == FastCode::NUMBER &&
+        (code[i + 2].code == FastCode::ARITHMETIC || code[i + 2].code == FastCode::COMPARE)) {
+      const FastCode fused = code[i + 2].code == FastCode::ARITHMETIC ? FastCode::NAME_ARITHMETIC
+                                                                      : FastCode::NAME_COMPARE;
+      out.push_back({fused, code[i + 2].op, code[i].a, 0, code[i + 1].number});
+      i += 2;
+      continue;
+    }
+    out.push_back(code[i]);
+  }
+  if (out.size() == 2 && out[0].code == FastCode::NAME_ARITHMETIC &&
+      out[1].code == FastCode::ASSIGN_RESULT && out[0].a == out[1].a) {
+    return {{FastCode::UPDATE, out[0].op, out[0].a, 0, out[0].number}};
+  }
+  return out;
+}
+
 class StatementLowering {
  public:
   StatementLowering(const Program& program, const Statement& statement)
@@ -61,7 +85,7 @@ class StatementLowering {
     if (!assigned_ && stack_.back() != Origin::COMPUTED) {
       return std::nullopt;
     }
-    return std::move(out_);
+    return fuse(out_);
   }
 
   bool bareName() const { return bare_name_; }

@@ -57,6 +57,10 @@ enum class FastCode : uint8_t {
   COMPARE,         // op: == != < > <= >=
   ASSIGN_RESULT,   // name `a` <op> the value computed by the statement
   ASSIGN_CONSTANT, // name `a` <op> constant `b`
+  // Fused forms of the commonest sequences (one dispatch, one entry access):
+  NAME_ARITHMETIC, // push (name `a` <op> `number`)       = LOAD, NUMBER, ARITHMETIC
+  NAME_COMPARE,    // push (name `a` <op> `number`) ? 1:0  = LOAD, NUMBER, COMPARE
+  UPDATE,          // name `a` := name `a` <op> `number`   = NAME_ARITHMETIC, ASSIGN_RESULT
 };
 
 struct FastInstruction {
@@ -78,8 +82,12 @@ struct Statement {
 
 /// Whether the fast form of `statement` ends with an assignment.
 inline bool isFastAssignment(const Statement& statement) {
-  return !statement.fast.empty() && (statement.fast.back().code == FastCode::ASSIGN_RESULT ||
-                                     statement.fast.back().code == FastCode::ASSIGN_CONSTANT);
+  if (statement.fast.empty()) {
+    return false;
+  }
+  const FastCode last = statement.fast.back().code;
+  return last == FastCode::ASSIGN_RESULT || last == FastCode::ASSIGN_CONSTANT ||
+         last == FastCode::UPDATE;
 }
 
 /// Deepest stack a fast statement may use (deeper ones have no fast form).
@@ -194,6 +202,7 @@ class Evaluator {
   FastOutcome executeFast(const Statement& statement, Ast::Environment& env, FastValue& value,
                           Any* assigned);
   bool loadNumber(uint32_t name, Ast::Environment& env, FastValue& out);
+  FastOutcome update(const FastInstruction& ins, Ast::Environment& env, Any* assigned);
   bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
   // The cached answers, inline; the lookups above only when they are stale.
