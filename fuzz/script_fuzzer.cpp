@@ -3,24 +3,53 @@
 //
 // Fuzz target for the scripting language: any byte string must be rejected
 // with an error or parsed; a parsed script must run (or fail with an
-// exception) without crashing, hanging or undefined behaviour.
+// exception) without crashing, hanging or undefined behaviour, and give the
+// same values, errors and blackboard with and without the fast forms of its
+// statements (src/script/fast_lowering.cpp).
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/scripting/script_parser.hpp"
+#include "../tests/support/script_internals.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string script(reinterpret_cast<const char*>(data), size);
-  const bool valid = static_cast<bool>(BT::ValidateScript(script));
+namespace {
+
+std::string describe(const BT::Any& value) {
+  if (value.empty()) {
+    return "<empty>";
+  }
+  std::string text = value.type().name();
+  if (value.isString()) {
+    return text + ":'" + value.cast<std::string>() + "'";
+  }
+  double number = 0;
+  if (value.isNumber() && value.convertTo(number) == BT::detail::CastError::OK) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), ":%.17g", number);
+    return text + buffer;
+  }
+  return text;
+}
+
+std::string describe(const BT::Blackboard& bb) {
+  std::string out;
+  for (const auto& key : bb.getKeys()) {
+    const auto entry = bb.getEntry(std::string(key));
+    out += std::string(key) + "=" + describe(entry->value) + "#" +
+           std::to_string(entry->sequence_id) + ";";
+  }
+  return out;
+}
+
+// Everything observable about running `script` twice (the second run uses
+// the resolved names): both results or errors and the blackboards after.
+std::string runTwice(const std::string& script, bool fast_forms) {
+  BT::detail::setScriptFastFormsEnabled(fast_forms);
   auto parsed = BT::ParseScript(script);
-  if (valid != static_cast<bool>(parsed)) {
-    __builtin_trap();  // the two entry points must agree
-  }
-  if (!parsed) {
-    return 0;
-  }
+  BT::detail::setScriptFastFormsEnabled(true);
   auto parent = BT::Blackboard::create();
   auto bb = BT::Blackboard::create(parent);
   bb->enableAutoRemapping(true);
@@ -31,12 +60,37 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bb->createEntry("u8", BT::TypeInfo::Create<uint8_t>());
   auto enums = std::make_shared<BT::EnumsTable>(BT::EnumsTable{{"RED", 1}, {"BLUE", 3}});
   BT::Ast::Environment env{bb, enums};
-  for (int run = 0; run < 2; run++) {  // the second run uses the resolved names
+  std::string outcome;
+  for (int run = 0; run < 2; run++) {
     try {
-      parsed.value()(env);
-    } catch (const BT::RuntimeError&) {
+      outcome += describe(parsed.value()(env)) + "|";
+    } catch (const BT::RuntimeError& err) {
       // run-time errors are expected; anything else escaping is a bug
+      outcome += std::string("error:") + err.what() + "|";
     }
+  }
+  return outcome + describe(*bb) + describe(*parent);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string script(reinterpret_cast<const char*>(data), size);
+  const bool valid = static_cast<bool>(BT::ValidateScript(script));
+  const bool parses = static_cast<bool>(BT::ParseScript(script));
+  if (valid != parses) {
+    __builtin_trap();  // the two entry points must agree
+  }
+  if (!parses) {
+    return 0;
+  }
+  const std::string fast = runTwice(script, true);
+  const std::string general = runTwice(script, false);
+  if (fast != general) {
+    // a fast form computed something the general code does not
+    std::fprintf(stderr, "script [%s]\nfast:    %s\ngeneral: %s\n", script.c_str(), fast.c_str(),
+                 general.c_str());
+    __builtin_trap();
   }
   return 0;
 }
