@@ -37,7 +37,7 @@ WorkloadPtr decoratorChain(int depth) {
 }  // namespace
 
 void addTickOverheadFamilies(FamilyList& out) {
-  out.push_back({"sequence", "Sequence of N Noop", {10, 100, 1000, 10000}, [](int n) {
+  out.push_back({"sequence", "Sequence of N Noop", {1, 10, 100, 1000, 10000}, [](int n) {
                    return underControl("Sequence", "", xml::repeated("<Noop/>", n),
                                        n + 1.0);
                  }});
