@@ -18,7 +18,7 @@ namespace {
 
 // Where a value on the (compile-time) stack comes from: a name or a
 // constant taken as is, or the result of an operator (always a double).
-enum class Origin : uint8_t { NAME, NUMBER, STRING, COMPUTED };
+enum class Origin : uint8_t { NAME, NUMBER, COMPUTED };
 
 bool isAssignmentInPlace(Op op) { return op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING; }
 
