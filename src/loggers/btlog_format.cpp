@@ -34,16 +34,6 @@ void appendBtLogHeader(std::string& out, const std::string& tree_xml,
   appendLittleEndian(out, static_cast<uint64_t>(start_time_us), 8);
 }
 
-void writeTransitionRecord(unsigned char* out, uint64_t time_us, uint16_t uid,
-                           NodeStatus status) {
-  for (size_t i = 0; i < 6; i++) {
-    out[i] = static_cast<unsigned char>((time_us >> (8 * i)) & 0xFF);
-  }
-  out[6] = static_cast<unsigned char>(uid & 0xFF);
-  out[7] = static_cast<unsigned char>(uid >> 8);
-  out[8] = static_cast<unsigned char>(status);
-}
-
 }  // namespace detail
 
 BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
