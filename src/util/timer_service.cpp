@@ -36,12 +36,42 @@ uint64_t TimerService::add(std::chrono::nanoseconds delay, Handler handler) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     id = next_id_++;
-    timers_.emplace(std::make_pair(deadline, id), std::move(handler));
-    deadlines_.emplace(id, deadline);
+    if (!spare_timers_.empty() && !spare_deadlines_.empty()) {
+      TimerMap::node_type timer = std::move(spare_timers_.back());
+      spare_timers_.pop_back();
+      timer.key() = std::make_pair(deadline, id);
+      timer.mapped() = std::move(handler);
+      timers_.insert(std::move(timer));
+      DeadlineMap::node_type entry = std::move(spare_deadlines_.back());
+      spare_deadlines_.pop_back();
+      entry.key() = id;
+      entry.mapped() = deadline;
+      deadlines_.insert(std::move(entry));
+    } else {
+      timers_.emplace(std::make_pair(deadline, id), std::move(handler));
+      deadlines_.emplace(id, deadline);
+    }
     ensureThread();
   }
   cv_.notify_all();
   return id;
+}
+
+void TimerService::removeTimer(TimerMap::iterator timer, DeadlineMap::iterator deadline) {
+  constexpr size_t kMaxSpare = 64;  // what a tree's timed nodes plausibly arm at once
+  if (timer != timers_.end()) {
+    TimerMap::node_type node = timers_.extract(timer);
+    node.mapped() = nullptr;  // the handler's captures go now, not at the next add()
+    if (spare_timers_.size() < kMaxSpare) {
+      spare_timers_.push_back(std::move(node));
+    }
+  }
+  if (deadline != deadlines_.end()) {
+    DeadlineMap::node_type node = deadlines_.extract(deadline);
+    if (spare_deadlines_.size() < kMaxSpare) {
+      spare_deadlines_.push_back(std::move(node));
+    }
+  }
 }
 
 void TimerService::waitIdle(std::unique_lock<std::mutex>& lock, uint64_t id) {
@@ -57,13 +87,10 @@ size_t TimerService::cancel(uint64_t id, bool notify) {
   auto it = deadlines_.find(id);
   if (it != deadlines_.end()) {
     auto node = timers_.find(std::make_pair(it->second, id));
-    if (node != timers_.end()) {
-      if (notify) {
-        aborted_.push_back({id, std::move(node->second), true});
-      }
-      timers_.erase(node);
+    if (node != timers_.end() && notify) {
+      aborted_.push_back({id, std::move(node->second), true});
     }
-    deadlines_.erase(it);
+    removeTimer(node, it);
     removed = 1;
   }
   if (removed != 0 && notify) {
@@ -132,8 +159,7 @@ void TimerService::run() {
     }
     const uint64_t id = first->first.second;
     Handler handler = std::move(first->second);
-    timers_.erase(first);
-    deadlines_.erase(id);
+    removeTimer(first, deadlines_.find(id));
     running_id_ = id;
     lock.unlock();
     handler(false);

@@ -54,17 +54,26 @@ class TimerService final : public ClockListener {
     Handler handler;
     bool aborted;
   };
+  using TimerMap = std::map<std::pair<std::chrono::nanoseconds, uint64_t>, Handler>;
+  using DeadlineMap = std::unordered_map<uint64_t, std::chrono::nanoseconds>;
+
   void run();
   void ensureThread();  // REQUIRES: mutex_ held
   void waitIdle(std::unique_lock<std::mutex>& lock, uint64_t id);
+  // Removing a timer keeps its two container nodes for the next add(): a
+  // node that arms a timer on every run (Timeout, Delay) then allocates
+  // only for its first ones. REQUIRES: mutex_ held.
+  void removeTimer(TimerMap::iterator timer, DeadlineMap::iterator deadline);
 
   std::shared_ptr<const Clock> clock_;
   std::mutex mutex_;
   std::condition_variable cv_;       // work arrived / clock changed / stop
   std::condition_variable cv_idle_;  // a handler finished
   // Ordered by (deadline, id) so equal deadlines fire in creation order.
-  std::map<std::pair<std::chrono::nanoseconds, uint64_t>, Handler> timers_;
-  std::unordered_map<uint64_t, std::chrono::nanoseconds> deadlines_;
+  TimerMap timers_;
+  DeadlineMap deadlines_;
+  std::vector<TimerMap::node_type> spare_timers_;
+  std::vector<DeadlineMap::node_type> spare_deadlines_;
   std::vector<Pending> aborted_;  // cancelled with notify, to call on the thread
   uint64_t next_id_ = 1;
   uint64_t running_id_ = 0;

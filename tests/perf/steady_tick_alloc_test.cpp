@@ -181,6 +181,9 @@ const Case kCases[] = {
        return mainTree(R"(<Repeat num_cycles="3"><RetryUntilSuccessful num_attempts="2">
                             <Leaf/></RetryUntilSuccessful></Repeat>)");
      }},
+    // A timer armed and cancelled on every tick: the timer service reuses
+    // its container nodes.
+    {"timeout_rearmed", [] { return mainTree(R"(<Timeout msec="1000"><Leaf/></Timeout>)"); }},
     {"port_int",
      [] { return mainTree("<Sequence>" + repeat(R"(<IntPorts in="{a}" out="{b}"/>)", 10) +
                           "</Sequence>"); },
