@@ -14,35 +14,9 @@
 #include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/scripting/script_parser.hpp"
 #include "../tests/support/script_internals.h"
+#include "../tests/support/script_outcome.h"
 
 namespace {
-
-std::string describe(const BT::Any& value) {
-  if (value.empty()) {
-    return "<empty>";
-  }
-  std::string text = value.type().name();
-  if (value.isString()) {
-    return text + ":'" + value.cast<std::string>() + "'";
-  }
-  double number = 0;
-  if (value.isNumber() && value.convertTo(number) == BT::detail::CastError::OK) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), ":%.17g", number);
-    return text + buffer;
-  }
-  return text;
-}
-
-std::string describe(const BT::Blackboard& bb) {
-  std::string out;
-  for (const auto& key : bb.getKeys()) {
-    const auto entry = bb.getEntry(std::string(key));
-    out += std::string(key) + "=" + describe(entry->value) + "#" +
-           std::to_string(entry->sequence_id) + ";";
-  }
-  return out;
-}
 
 // Everything observable about running `script` twice (the second run uses
 // the resolved names): both results or errors and the blackboards after.
@@ -63,13 +37,14 @@ std::string runTwice(const std::string& script, bool fast_forms) {
   std::string outcome;
   for (int run = 0; run < 2; run++) {
     try {
-      outcome += describe(parsed.value()(env)) + "|";
+      outcome += canopy_test::describeValue(parsed.value()(env)) + "|";
     } catch (const BT::RuntimeError& err) {
       // run-time errors are expected; anything else escaping is a bug
       outcome += std::string("error:") + err.what() + "|";
     }
   }
-  return outcome + describe(*bb) + describe(*parent);
+  return outcome + canopy_test::describeBlackboard(*bb) +
+         canopy_test::describeBlackboard(*parent);
 }
 
 }  // namespace

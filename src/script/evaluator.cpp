@@ -186,12 +186,12 @@ Any Evaluator::execute(Ast::Environment& env, const Statement& statement) {
   return stack[last];
 }
 
-void Evaluator::runStatements(Ast::Environment& env, Any* result) {
+void Evaluator::runStatements(Ast::Environment& env, size_t count, Any* result) {
   bindBlackboard(env);
   const auto& statements = program_->statements;
-  for (size_t i = 0; i < statements.size(); i++) {
+  for (size_t i = 0; i < count; i++) {
     const Statement& statement = statements[i];
-    Any* const value_wanted = (i + 1 == statements.size()) ? result : nullptr;
+    Any* const value_wanted = (i + 1 == count) ? result : nullptr;
     // A bare name's value is the entry's Any itself: the general code copies it.
     if (!statement.fast.empty() && !statement.bare_name) {
       FastValue value{};
@@ -213,7 +213,7 @@ void Evaluator::runStatements(Ast::Environment& env, Any* result) {
 Any Evaluator::run(Ast::Environment& env) {
   try {
     Any result;
-    runStatements(env, &result);
+    runStatements(env, program_->statements.size(), &result);
     return result;
   } catch (const std::exception& err) {
     throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
@@ -222,7 +222,7 @@ Any Evaluator::run(Ast::Environment& env) {
 
 void Evaluator::runForEffectsGeneral(Ast::Environment& env) {
   try {
-    runStatements(env, nullptr);
+    runStatements(env, program_->statements.size(), nullptr);
   } catch (const std::exception& err) {
     throw RuntimeError("Error in script [", program_->source, "]\n", err.what());
   }
@@ -231,17 +231,9 @@ void Evaluator::runForEffectsGeneral(Ast::Environment& env) {
 bool Evaluator::truthGeneral(Ast::Environment& env) {
   Any value;  // cast outside the try: a cast error is not a script error
   try {
-    bindBlackboard(env);
     const auto& statements = program_->statements;
-    for (size_t i = 0; i + 1 < statements.size(); i++) {
-      const Statement& statement = statements[i];
-      FastValue ignored{};
-      if (statement.fast.empty() || statement.bare_name ||
-          executeFast(statement, env, ignored, nullptr) != FastOutcome::DONE) {
-        execute(env, statement);
-      }
-    }
     if (!statements.empty()) {
+      runStatements(env, statements.size() - 1, nullptr);  // all but the last
       const Statement& statement = statements.back();
       FastValue result{};
       if (statement.fast.empty() ||

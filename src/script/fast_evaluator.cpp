@@ -35,23 +35,6 @@ inline __attribute__((always_inline)) bool Evaluator::loadNumber(uint32_t name,
 
 namespace {
 
-bool compareText(Op op, const std::string& a, const std::string& b) {
-  switch (op) {
-    case Op::EQUAL:
-      return a == b;
-    case Op::NOT_EQUAL:
-      return a != b;
-    case Op::LESS:
-      return a < b;
-    case Op::GREATER:
-      return a > b;
-    case Op::LESS_EQUAL:
-      return !(a > b);
-    default:
-      return !(a < b);
-  }
-}
-
 // && and || take a double as "!= 0" and an integer only as 0 or 1 (Any's
 // cast to bool); false when the general code would report an error.
 bool logicOperand(const double number, const bool integral, bool& out) {
@@ -62,38 +45,30 @@ bool logicOperand(const double number, const bool integral, bool& out) {
   return true;
 }
 
-double arithmetic(Op op, double a, double b) {
-  switch (op) {
-    case Op::ADD:
-      return a + b;
-    case Op::SUB:
-      return a - b;
-    case Op::MUL:
-      return a * b;
-    default:
-      return a / b;
-  }
-}
-
 }  // namespace
+
+inline __attribute__((always_inline)) Blackboard::Entry* Evaluator::nonEnumEntry(
+    uint32_t name, Ast::Environment& env) {
+  NameSlot& slot = slots_[name];
+  if (isEnum(slot, name, env.enums.get()) || !env.vars) {
+    return nullptr;
+  }
+  return entryFor(slot, name, *env.vars);
+}
 
 // `x := x <op> number` under one lock of x's entry. An enum named x, a value
 // that is not a plain number, or a result the entry cannot hold in place:
 // the general code (nothing was written).
 Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Environment& env,
                                          Any* assigned) {
-  NameSlot& slot = slots_[ins.a];
-  if (isEnum(slot, ins.a, env.enums.get()) || !env.vars) {
-    return FastOutcome::GENERAL;
-  }
-  Blackboard::Entry* entry = entryFor(slot, ins.a, *env.vars);
+  Blackboard::Entry* entry = nonEnumEntry(ins.a, env);
   if (entry == nullptr) {
     return FastOutcome::GENERAL;
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   double current = 0;
   if (!exactDouble(entry->value, current) ||
-      !storeNumberInPlace(entry->value, Any(arithmetic(ins.op, current, ins.number)))) {
+      !storeNumberInPlace(entry->value, Any(arithmeticOf(ins.op, current, ins.number)))) {
     return FastOutcome::GENERAL;
   }
   entry->sequence_id++;
@@ -120,11 +95,7 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         sp++;
         break;
       case FastCode::STRING_COMPARE: {
-        NameSlot& slot = slots_[ins.a];
-        if (isEnum(slot, ins.a, env.enums.get()) || !env.vars) {
-          return FastOutcome::GENERAL;
-        }
-        Blackboard::Entry* entry = entryFor(slot, ins.a, *env.vars);
+        Blackboard::Entry* entry = nonEnumEntry(ins.a, env);
         if (entry == nullptr) {
           return FastOutcome::GENERAL;
         }
@@ -133,7 +104,7 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
           return FastOutcome::GENERAL;
         }
         const bool holds =
-            compareText(ins.op, entry->value.rawString(), program_->constants[ins.b].rawString());
+            compareStrings(ins.op, entry->value.rawString(), program_->constants[ins.b].rawString());
         stack[sp++] = {holds ? 1.0 : 0.0, false};
         break;
       }
@@ -142,7 +113,7 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         if (!loadNumber(ins.a, env, loaded)) {
           return FastOutcome::GENERAL;
         }
-        stack[sp++] = {arithmetic(ins.op, loaded.number, ins.number), false};
+        stack[sp++] = {arithmeticOf(ins.op, loaded.number, ins.number), false};
         break;
       }
       case FastCode::NAME_COMPARE: {
@@ -163,7 +134,7 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         stack[sp - 1] = {stack[sp - 1].number == 0 ? 1.0 : 0.0, false};
         break;
       case FastCode::ARITHMETIC:
-        stack[sp - 2] = {arithmetic(ins.op, stack[sp - 2].number, stack[sp - 1].number), false};
+        stack[sp - 2] = {arithmeticOf(ins.op, stack[sp - 2].number, stack[sp - 1].number), false};
         sp--;
         break;
       case FastCode::LOGIC: {

@@ -181,7 +181,9 @@ class Evaluator {
 
   bool truthGeneral(Ast::Environment& env);
   void runForEffectsGeneral(Ast::Environment& env);
-  void runStatements(Ast::Environment& env, Any* result);
+  // Runs the first `count` statements; the last one's value goes to
+  // `*result` when not null.
+  void runStatements(Ast::Environment& env, size_t count, Any* result);
   const Statement* singleFastStatement() const {
     const auto& statements = program_->statements;
     return statements.size() == 1 && !statements[0].fast.empty() && !statements[0].bare_name
@@ -203,6 +205,9 @@ class Evaluator {
                           Any* assigned);
   bool loadNumber(uint32_t name, Ast::Environment& env, FastValue& out);
   FastOutcome update(const FastInstruction& ins, Ast::Environment& env, Any* assigned);
+  // The entry a name stands for, or null when the name is an enum (its
+  // value is a number) or has no entry.
+  Blackboard::Entry* nonEnumEntry(uint32_t name, Ast::Environment& env);
   bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
   // The cached answers, inline; the lookups above only when they are stale.

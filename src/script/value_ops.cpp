@@ -197,22 +197,7 @@ void applyBinary(Op op, Any& left, const Any& right) {
 bool compare(Op op, const Any& left, const Any& right, const EnumsTable* enums) {
   checkInitialized(op, left, right);
   if (left.isString() && right.isString()) {
-    const std::string& a = left.rawString();
-    const std::string& b = right.rawString();
-    switch (op) {
-      case Op::EQUAL:
-        return a == b;
-      case Op::NOT_EQUAL:
-        return a != b;
-      case Op::LESS:
-        return a < b;
-      case Op::GREATER:
-        return a > b;
-      case Op::LESS_EQUAL:
-        return !(a > b);
-      default:
-        return !(a < b);
-    }
+    return compareStrings(op, left.rawString(), right.rawString());
   }
   double a = 0;
   double b = 0;

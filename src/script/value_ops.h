@@ -67,6 +67,20 @@ inline void setDouble(Any& slot, double number) {
   }
 }
 
+/// a op b for + - * / (`op` is one of them).
+inline double arithmeticOf(Op op, double a, double b) {
+  switch (op) {
+    case Op::ADD:
+      return a + b;
+    case Op::SUB:
+      return a - b;
+    case Op::MUL:
+      return a * b;
+    default:
+      return a / b;
+  }
+}
+
 /// applyBinary() for + - * / on two numbers.
 inline bool applyArithmeticFast(Op op, Any& left, const Any& right) {
   double a = 0;
@@ -74,21 +88,26 @@ inline bool applyArithmeticFast(Op op, Any& left, const Any& right) {
   if (op < Op::ADD || op > Op::DIV || !exactDouble(left, a) || !exactDouble(right, b)) {
     return false;
   }
-  switch (op) {
-    case Op::ADD:
-      setDouble(left, a + b);
-      break;
-    case Op::SUB:
-      setDouble(left, a - b);
-      break;
-    case Op::MUL:
-      setDouble(left, a * b);
-      break;
-    default:
-      setDouble(left, a / b);
-      break;
-  }
+  setDouble(left, arithmeticOf(op, a, b));
   return true;
+}
+
+/// A comparison of two strings (byte order, as std::string compares).
+inline bool compareStrings(Op op, const std::string& a, const std::string& b) {
+  switch (op) {
+    case Op::EQUAL:
+      return a == b;
+    case Op::NOT_EQUAL:
+      return a != b;
+    case Op::LESS:
+      return a < b;
+    case Op::GREATER:
+      return a > b;
+    case Op::LESS_EQUAL:
+      return !(a > b);
+    default:
+      return !(a < b);
+  }
 }
 
 /// A comparison of two numbers: equality within FLT_EPSILON, absolute (4.x).

@@ -7,9 +7,7 @@
 // error text), the same truth test, and leave the same blackboard.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/scripting/script_parser.hpp"
 #include "script_internals.h"
+#include "script_outcome.h"
 
 namespace {
 
@@ -94,34 +93,6 @@ BT::Blackboard::Ptr freshBlackboard() {
   return bb;
 }
 
-std::string describe(const BT::Any& value) {
-  if (value.empty()) {
-    return "<empty>";
-  }
-  std::string text = value.type().name();
-  text += ':';
-  if (value.isString()) {
-    return text + "'" + value.cast<std::string>() + "'";
-  }
-  double number = 0;
-  if (value.isNumber() && value.convertTo(number) == BT::detail::CastError::OK) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "%.17g", number);
-    return text + buffer;
-  }
-  return text + "?";
-}
-
-std::string describe(const BT::Blackboard& bb) {
-  std::string out;
-  for (const auto& key : bb.getKeys()) {
-    const auto entry = bb.getEntry(std::string(key));
-    out += std::string(key) + "=" + describe(entry->value) + " seq " +
-           std::to_string(entry->sequence_id) + "; ";
-  }
-  return out;
-}
-
 std::string xmlEscaped(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -167,11 +138,11 @@ Outcome runOnce(const std::string& code, bool fast_forms) {
     auto bb = freshBlackboard();
     BT::Ast::Environment env{bb, enums};
     try {
-      outcome.result = describe(compiled.value()(env));
+      outcome.result = canopy_test::describeValue(compiled.value()(env));
     } catch (const std::exception& err) {
       outcome.result = std::string("error: ") + err.what();
     }
-    outcome.blackboard = describe(*bb);
+    outcome.blackboard = canopy_test::describeBlackboard(*bb);
   }
   // the truth test of conditions (ScriptCondition, like the pre-conditions,
   // calls the evaluator's own truth test), on a fresh blackboard
