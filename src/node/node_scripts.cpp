@@ -21,20 +21,6 @@ auto runScriptOf(TreeNode& node, Fn&& fn) {
                              err.what(), std::current_exception());
   }
 }
-
-bool evaluateBool(const script::CompiledScript* compiled, const ScriptFunction& script,
-                  Ast::Environment& env) {
-  return compiled != nullptr ? compiled->evaluator().truth(env) : script::truthOf(script, env);
-}
-
-void runForEffects(const script::CompiledScript* compiled, const ScriptFunction& script,
-                   Ast::Environment& env) {
-  if (compiled != nullptr) {
-    compiled->evaluator().runForEffects(env);
-  } else {
-    script::runForEffects(script, env);
-  }
-}
 }  // namespace
 
 std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
@@ -51,7 +37,7 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
       }
       const auto kind = static_cast<PreCond>(i);
       if (starting) {
-        const bool value = evaluateBool(compiledPre(i), script, env);
+        const bool value = script::truthOf(compiledPre(i), script, env);
         if (kind == PreCond::FAILURE_IF && value) {
           return NodeStatus::FAILURE;
         }
@@ -64,7 +50,7 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
         if (kind == PreCond::WHILE_TRUE && !value) {
           return NodeStatus::SKIPPED;
         }
-      } else if (kind == PreCond::WHILE_TRUE && !evaluateBool(compiledPre(i), script, env)) {
+      } else if (kind == PreCond::WHILE_TRUE && !script::truthOf(compiledPre(i), script, env)) {
         node.haltNode();
         return NodeStatus::SKIPPED;
       }
@@ -78,11 +64,11 @@ void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
     const size_t on_result = result == NodeStatus::SUCCESS ? size_t(PostCond::ON_SUCCESS)
                                                            : size_t(PostCond::ON_FAILURE);
     if (post[on_result]) {
-      runForEffects(compiledPost(on_result), post[on_result], env);
+      script::runForEffects(compiledPost(on_result), post[on_result], env);
     }
     constexpr size_t kAlways = size_t(PostCond::ALWAYS);
     if (post[kAlways]) {
-      runForEffects(compiledPost(kAlways), post[kAlways], env);
+      script::runForEffects(compiledPost(kAlways), post[kAlways], env);
     }
     return 0;
   });
@@ -91,7 +77,7 @@ void NodeScripts::runPostConditions(TreeNode& node, NodeStatus result) {
 void NodeScripts::runOnHalted(TreeNode& node) {
   if (const auto& on_halted = post[size_t(PostCond::ON_HALTED)]) {
     runScriptOf(node, [&] {
-      runForEffects(compiledPost(size_t(PostCond::ON_HALTED)), on_halted, env);
+      script::runForEffects(compiledPost(size_t(PostCond::ON_HALTED)), on_halted, env);
       return 0;
     });
   }

@@ -29,22 +29,27 @@ class CompiledScript {
   std::unique_ptr<Evaluator> evaluator_;
 };
 
-/// `script(env)` for a caller that ignores the value.
-inline void runForEffects(const ScriptFunction& script, Ast::Environment& env) {
-  if (const auto* compiled = script.target<CompiledScript>()) {
-    compiled->evaluator().runForEffects(env);
+/// The two functions below for a caller that did not keep the
+/// CompiledScript: looked up in the std::function (script_api.cpp).
+void runForEffectsLookingUp(const ScriptFunction& script, Ast::Environment& env);
+bool truthOfLookingUp(const ScriptFunction& script, Ast::Environment& env);
+
+/// `script(env)` for a caller that ignores the value. `known` is what
+/// `script` holds when the caller kept it, or null.
+inline void runForEffects(const CompiledScript* known, const ScriptFunction& script,
+                          Ast::Environment& env) {
+  if (known != nullptr) {
+    known->evaluator().runForEffects(env);
   } else {
-    script(env);
+    runForEffectsLookingUp(script, env);
   }
 }
 
 /// `script(env).cast<bool>()`, straight to the evaluator for a script
-/// compiled here.
-inline bool truthOf(const ScriptFunction& script, Ast::Environment& env) {
-  if (const auto* compiled = script.target<CompiledScript>()) {
-    return compiled->evaluator().truth(env);
-  }
-  return script(env).cast<bool>();
+/// compiled here. `known` as for runForEffects().
+inline bool truthOf(const CompiledScript* known, const ScriptFunction& script,
+                    Ast::Environment& env) {
+  return known != nullptr ? known->evaluator().truth(env) : truthOfLookingUp(script, env);
 }
 
 }  // namespace BT::script

@@ -18,6 +18,23 @@ namespace BT {
 
 using script::CompiledScript;
 
+namespace script {
+void runForEffectsLookingUp(const ScriptFunction& script, Ast::Environment& env) {
+  if (const auto* compiled = script.target<CompiledScript>()) {
+    compiled->evaluator().runForEffects(env);
+  } else {
+    script(env);
+  }
+}
+
+bool truthOfLookingUp(const ScriptFunction& script, Ast::Environment& env) {
+  if (const auto* compiled = script.target<CompiledScript>()) {
+    return compiled->evaluator().truth(env);
+  }
+  return script(env).cast<bool>();
+}
+}  // namespace script
+
 Result ValidateScript(const std::string& script) {
   std::vector<script::ExprPtr> statements;
   script::ParseError error;
