@@ -88,6 +88,7 @@ target_compile_definitions(unit_factory PRIVATE
 
 btcpp_unit_test(unit_loggers
   unit/loggers/observer_test.cpp
+  unit/loggers/batched_transitions_test.cpp
   unit/loggers/file_logger2_test.cpp
   unit/loggers/minitrace_logger_test.cpp
   $<$<BOOL:${BTCPP_SQLITE_LOGGING}>:unit/loggers/sqlite_logger_test.cpp>

@@ -112,15 +112,33 @@ struct PortSlot {
   }
 };
 
+/// One status change, as handed to StatusObserver::onTransitions().
+struct Transition {
+  const TreeNode* node;
+  TimePoint timestamp;
+  NodeStatus prev;
+  NodeStatus status;
+};
+
 /// Receives every status change of the nodes it is attached to; what the
 /// built-in loggers use (no weak_ptr to lock, no std::function per change).
-/// Attach and detach only while the tree is not being ticked.
 class StatusObserver {
  public:
   virtual void onStatusChange(TimePoint timestamp, const TreeNode& node, NodeStatus prev,
                               NodeStatus status) = 0;
   /// `node` is being destroyed: forget it.
   virtual void onNodeDestroyed(const TreeNode& node) = 0;
+
+  /// Canopy: an observer whose work does not depend on *when* it runs inside
+  /// a tick may answer true. A node whose observers all answer true then
+  /// records its changes made on the tick thread during Tree::tick*() and the
+  /// tree hands them over in order through onTransitions(), at the latest
+  /// when the tick returns (docs/observability.md, "Batched transitions").
+  /// Asked once the observer is in use, never from its constructor.
+  virtual bool batchesTransitions() const { return false; }
+  /// The recorded changes of the observer's tree, oldest first. They may
+  /// include nodes this observer is not attached to: skip those.
+  virtual void onTransitions(const Transition* /*first*/, size_t /*count*/) {}
 
  protected:
   ~StatusObserver() = default;
@@ -374,8 +392,15 @@ class TreeNode {
   static constexpr uint8_t kIsControl = 64;
   static constexpr uint8_t kIsDecorator = 128;
 
+  static constexpr uint8_t kNotifyLive = 0;
+  static constexpr uint8_t kNotifyUndecided = 1;
+  static constexpr uint8_t kNotifyBatched = 2;
+
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
+  void notifyLive(NodeStatus prev, NodeStatus status);
+  /// kNotifyBatched when every observer batches and nobody else listens.
+  uint8_t decideNotifyMode() const;
   void refreshObservedFlag();
   /// Destructor: tells the observers, frees the list.
   void forgetObservers();
@@ -436,6 +461,9 @@ class TreeNode {
   // Hot state first: the tick path reads these two fields.
   std::atomic<NodeStatus> status_{NodeStatus::IDLE};
   std::atomic<uint8_t> flags_{0};
+  // How notifyStatusChange() reaches the observers: kNotifyLive,
+  // kNotifyUndecided (the observers changed) or kNotifyBatched.
+  std::atomic<uint8_t> notify_mode_{0};
   std::atomic<uint16_t> waiters_{0};
 
   std::string name_;

@@ -18,6 +18,12 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
       root_node != nullptr ? detail::contextOf(*root_node).clock() : *SteadyClock::shared();
   first_timestamp_ = clock.toTimePoint(clock.observerNow());
   closed_ = false;
+  // Registered with the tree before the nodes: a node records only once its
+  // own list shows this logger, and the tree then knows where to deliver.
+  context_ = root_node != nullptr ? root_node->treeContext() : nullptr;
+  if (context_) {
+    context_->batch.addObserver(this);
+  }
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {
       node->addStatusObserver(this);
@@ -26,6 +32,12 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
 }
 
 void StatusChangeLogger::unsubscribeFromTreeChanges() {
+  if (context_) {
+    // Unsubscribing inside a tick: the changes so far still reach us.
+    detail::deliverRecordedTransitions(context_.get());
+    context_->batch.removeObserver(this);
+    context_.reset();
+  }
   closed_ = true;
   for (TreeNode* node : nodes_) {
     node->removeStatusObserver(this);

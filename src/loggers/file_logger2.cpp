@@ -4,6 +4,7 @@
 
 #include <array>
 #include <fstream>
+#include <typeinfo>
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/btlog_format.h"
@@ -21,6 +22,16 @@ struct FileLogger2::PImpl {
   std::vector<Record> batch;  // guarded by file_mutex
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
+  std::vector<const TreeNode*> node_of_uid;  // the logged tree's nodes
+
+  // The record of one change; `when` as callback() receives it.
+  Record makeRecord(int64_t when_us, uint16_t uid, NodeStatus status) const {
+    const int64_t offset = when_us - start_us;
+    Record record;
+    detail::writeTransitionRecord(record.data(), static_cast<uint64_t>(offset > 0 ? offset : 0),
+                                  uid, status);
+    return record;
+  }
 
   // Called by the writer thread and by flush(): the lock covers `batch` too.
   void drain() {
@@ -57,6 +68,14 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   _p->file.write(header.data(), static_cast<std::streamsize>(header.size()));
   _p->file.flush();
 
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      if (node->UID() >= _p->node_of_uid.size()) {
+        _p->node_of_uid.resize(size_t(node->UID()) + 1, nullptr);
+      }
+      _p->node_of_uid[node->UID()] = node.get();
+    }
+  }
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
@@ -76,13 +95,47 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
                                   firstTimestamp().time_since_epoch())
                                   .count()
                             : 0);
-  const int64_t offset = absolute_us - _p->start_us;
-  Record record;
-  detail::writeTransitionRecord(
-      record.data(), static_cast<uint64_t>(offset > 0 ? offset : 0), node.UID(), status);
-  _p->queue.push(record);
+  _p->queue.push(_p->makeRecord(absolute_us, node.UID(), status));
 }
 
-void FileLogger2::flush() { _p->drain(); }
+bool FileLogger2::batchesTransitions() const { return typeid(*this) == typeid(FileLogger2); }
+
+void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
+  if (closed() || !enabled() || !batchesTransitions()) {
+    return;
+  }
+  // Transition times are absolute: relative or not, the record holds the
+  // offset from T0, as callback() computes it.
+  const bool idle_too = showsTransitionToIdle();
+  const std::vector<const TreeNode*>& node_of_uid = _p->node_of_uid;
+  const int64_t start_us = _p->start_us;
+  _p->queue.pushBatch([&](std::vector<Record>& pending) {
+    // Room for all, written in place, then cut to what was kept: no
+    // capacity check per record.
+    const size_t base = pending.size();
+    pending.resize(base + count);
+    Record* out = pending.data() + base;
+    for (const detail::Transition* t = first; t != first + count; ++t) {
+      const uint16_t uid = t->node->UID();
+      if (uid >= node_of_uid.size() || node_of_uid[uid] != t->node ||
+          (t->status == NodeStatus::IDLE && !idle_too)) {
+        continue;  // another observer's node, or a filtered change
+      }
+      const int64_t offset =
+          std::chrono::duration_cast<std::chrono::microseconds>(t->timestamp.time_since_epoch())
+              .count() -
+          start_us;
+      detail::writeTransitionRecord(out->data(), static_cast<uint64_t>(offset > 0 ? offset : 0),
+                                    uid, t->status);
+      ++out;
+    }
+    pending.resize(static_cast<size_t>(out - pending.data()));
+  });
+}
+
+void FileLogger2::flush() {
+  detail::deliverRecordedTransitions(treeContext().get());
+  _p->drain();
+}
 
 }  // namespace BT

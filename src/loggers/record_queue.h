@@ -26,6 +26,13 @@ class RecordQueue {
     std::lock_guard<EntryMutex> lock(mutex_);
     pending_.push_back(std::move(record));
   }
+  /// Appends several records in one critical section: `fill(pending)`
+  /// push_backs them into the queue's vector.
+  template <typename Fill>
+  void pushBatch(Fill&& fill) {
+    std::lock_guard<EntryMutex> lock(mutex_);
+    fill(pending_);
+  }
   /// Moves the pending records into `out` (cleared first; the buffers are
   /// exchanged). Call from one thread at a time.
   void takeInto(std::vector<Record>& out) {

@@ -2,6 +2,10 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/loggers/bt_observer.h"
 
+#include <typeinfo>
+
+#include "node/tree_context.h"
+
 namespace BT {
 
 TreeObserver::TreeObserver(const BT::Tree& tree) {
@@ -16,9 +20,11 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
       max_uid = std::max(max_uid, node->UID());
     }
   }
-  by_uid_.assign(size_t(max_uid) + 1, nullptr);
-  for (auto& [uid, stats] : statistics_) {
-    by_uid_[uid] = &stats;
+  by_uid_.assign(size_t(max_uid) + 1, Slot{});
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      by_uid_[node->UID()] = Slot{node.get(), &statistics_[node->UID()]};
+    }
   }
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
@@ -27,13 +33,23 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
 TreeObserver::~TreeObserver() { unsubscribeFromTreeChanges(); }
 
 void TreeObserver::resetStatistics() {
+  deliverPending();  // the changes made before the reset are the ones reset
   for (auto& [uid, stats] : statistics_) {
     stats = {};
   }
 }
 
+void TreeObserver::deliverPending() const { detail::deliverRecordedTransitions(treeContext().get()); }
+
+const std::unordered_map<uint16_t, TreeObserver::NodeStatistics>& TreeObserver::statistics()
+    const {
+  deliverPending();
+  return statistics_;
+}
+
 const TreeObserver::NodeStatistics& TreeObserver::getStatistics(
     const std::string& path) const {
+  deliverPending();
   auto it = path_to_uid_.find(path);
   if (it == path_to_uid_.end()) {
     throw RuntimeError("TreeObserver::getStatistics: Invalid pattern");
@@ -42,6 +58,7 @@ const TreeObserver::NodeStatistics& TreeObserver::getStatistics(
 }
 
 const TreeObserver::NodeStatistics& TreeObserver::getStatistics(uint16_t uid) const {
+  deliverPending();
   auto it = statistics_.find(uid);
   if (it == statistics_.end()) {
     throw RuntimeError("TreeObserver::getStatistics: Invalid UID");
@@ -52,10 +69,34 @@ const TreeObserver::NodeStatistics& TreeObserver::getStatistics(uint16_t uid) co
 void TreeObserver::callback(Duration timestamp, const TreeNode& node, NodeStatus /*prev*/,
                             NodeStatus status) {
   const uint16_t uid = node.UID();
-  if (uid >= by_uid_.size() || by_uid_[uid] == nullptr) {
+  if (uid >= by_uid_.size() || by_uid_[uid].stats == nullptr) {
     return;
   }
-  NodeStatistics& stats = *by_uid_[uid];
+  count(*by_uid_[uid].stats, timestamp, status);
+}
+
+bool TreeObserver::batchesTransitions() const { return typeid(*this) == typeid(TreeObserver); }
+
+void TreeObserver::onTransitions(const detail::Transition* first, size_t count_of) {
+  if (closed() || !enabled() || !batchesTransitions()) {
+    return;
+  }
+  const bool idle_too = showsTransitionToIdle();
+  const bool relative = relativeTimestamps();
+  const Duration origin = relative ? firstTimestamp().time_since_epoch() : Duration{};
+  const Slot* slots = by_uid_.data();
+  const size_t slot_count = by_uid_.size();
+  for (const detail::Transition* t = first; t != first + count_of; ++t) {
+    const uint16_t uid = t->node->UID();
+    if (uid >= slot_count || slots[uid].node != t->node ||
+        (t->status == NodeStatus::IDLE && !idle_too)) {
+      continue;  // another observer's node, or a filtered change
+    }
+    count(*slots[uid].stats, t->timestamp.time_since_epoch() - origin, t->status);
+  }
+}
+
+void TreeObserver::count(NodeStatistics& stats, Duration timestamp, NodeStatus status) {
   stats.current_status = status;
   stats.last_timestamp = timestamp;
   if (status == NodeStatus::IDLE) {

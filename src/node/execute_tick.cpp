@@ -116,12 +116,38 @@ NodeStatus DecoratorNode::executeTick() {
   rethrowWrapped(node);
 }
 
+NodeStatus detail::InlineTick::runObserved(TreeNode& child) {
+  NodeStatus result;
+  try {
+    result = child.tick();
+  } catch (...) {
+    rethrowWrapped(child);
+  }
+  if (static_cast<unsigned>(result) - 2u >= 2u) {
+    return unusualResult(child, result);
+  }
+  return storeObserved(child, result);
+}
+
+NodeStatus detail::InlineTick::storeObserved(TreeNode& child, NodeStatus result) {
+  const NodeStatus current = child.status_.load(std::memory_order_relaxed);
+  if (current != result) {
+    child.status_.store(result, std::memory_order_release);
+    child.notifyStatusChange(current, result);
+  }
+  return result;
+}
+
 NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result) {
   // The tail of tickAndStore() (and of the executeTick override) for the
-  // results the inline path leaves out; the node is unobserved and has no
-  // hooks, or it would not be here.
+  // results the inline path leaves out; the node has no hooks, or it would
+  // not be here.
   if (result == NodeStatus::RUNNING) {
-    child.status_.store(result, std::memory_order_release);
+    if (child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) {
+      storeObserved(child, result);
+    } else {
+      child.status_.store(result, std::memory_order_release);
+    }
     if (dynamic_cast<SyncActionNode*>(&child) != nullptr) {
       throw LogicError("SyncActionNode MUST never return RUNNING (node '", child.fullPath(),
                        "')");

@@ -7,7 +7,8 @@
 // the parent runs that algorithm itself, so a plain leaf costs one indirect
 // call. Anything unusual (observers, scripts, hooks, a result other than
 // SUCCESS/FAILURE) takes the ordinary out-of-line path, which behaves
-// exactly as executeTick() would.
+// exactly as executeTick() would; an observed node's change is notified out
+// of line.
 #pragma once
 
 #include "behaviortree_cpp/tree_node.h"
@@ -17,14 +18,20 @@ namespace BT::detail {
 struct InlineTick {
   static constexpr uint8_t kSlowPathFlags =
       TreeNode::kObserved | TreeNode::kHasScripts | TreeNode::kHasCallbacks;
+  static constexpr uint8_t kPathFlags =
+      kSlowPathFlags | TreeNode::kInlineTick | TreeNode::kDecoratorTick;
 
   /// Equivalent to `child.executeTick()`.
   static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
     // kDecoratorTick: DecoratorNode's algorithm also resets a completed
     // child; those decorators keep the virtual call, which does it.
-    const uint8_t flags = child.flags_.load(std::memory_order_relaxed);
-    if ((flags & (kSlowPathFlags | TreeNode::kInlineTick | TreeNode::kDecoratorTick)) !=
-        TreeNode::kInlineTick) {
+    const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
+    if (path != TreeNode::kInlineTick) {
+      // An observed plain node (a logger is attached): the same algorithm,
+      // out of line, with the change notified.
+      if (path == (TreeNode::kInlineTick | TreeNode::kObserved)) {
+        return runObserved(child);
+      }
       return child.executeTick();
     }
     NodeStatus result;
@@ -54,6 +61,10 @@ struct InlineTick {
 
  private:
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
+  /// run() for a node that is observed and has no hooks.
+  static NodeStatus runObserved(TreeNode& child);
+  /// Stores `result` and notifies the observers if it is a change.
+  static NodeStatus storeObserved(TreeNode& child, NodeStatus result);
 
 };
 

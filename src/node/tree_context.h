@@ -12,6 +12,7 @@
 
 #include "behaviortree_cpp/tree_node.h"
 #include "behaviortree_cpp/utils/wakeup_signal.hpp"
+#include "node/transition_batch.h"
 #include "util/clock.h"
 #include "util/timer_service.h"
 
@@ -53,6 +54,9 @@ class TreeContext {
   /// for detaching observers, see src/node/status_observers.cpp).
   std::atomic<uint32_t> notifications_running{0};
 
+  /// Status changes recorded during the tick in progress (tick thread only).
+  TransitionBatch batch{*this};
+
   /// Context of nodes that are not part of a tree.
   static const std::shared_ptr<TreeContext>& standalone();
 
@@ -68,6 +72,43 @@ class TreeContext {
 inline TreeContext& contextOf(const TreeNode& node) {
   const auto& context = node.treeContext();
   return context ? *context : *TreeContext::standalone();
+}
+
+/// While alive, the tick thread records the changes of `context`'s nodes
+/// that only batching observers watch, and delivers them when it ends (see
+/// node/transition_batch.h). Costs one load when no such observer exists.
+class RecordingScope {
+ public:
+  explicit RecordingScope(TreeContext& context)
+      : context_(context.batch.hasObservers() ? &context : nullptr) {
+    if (context_ != nullptr) {
+      previous_ = t_recording_context;
+      t_recording_context = context_;
+      context_->batch.beginRecording(context_->clock());
+    }
+  }
+  ~RecordingScope() {
+    if (context_ != nullptr) {
+      t_recording_context = previous_;
+      if (!context_->batch.empty()) {
+        context_->batch.deliver();
+      }
+    }
+  }
+  RecordingScope(const RecordingScope&) = delete;
+  RecordingScope& operator=(const RecordingScope&) = delete;
+
+ private:
+  TreeContext* context_;
+  TreeContext* previous_ = nullptr;
+};
+
+/// Delivers the changes `context` recorded so far when its tick runs on this
+/// thread: what an observer calls before answering a question about them.
+inline void deliverRecordedTransitions(TreeContext* context) noexcept {
+  if (context != nullptr && t_recording_context == context && !context->batch.empty()) {
+    context->batch.deliver();
+  }
 }
 
 }  // namespace BT::detail

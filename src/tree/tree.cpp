@@ -161,16 +161,20 @@ NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) 
       return NodeStatus::IDLE;
     }
     {
-      const detail::TickTimeScope tick_time(context_->clock());
-      status = detail::InlineTick::run(*root);
-      // A node that completed a step synchronously asked to be re-ticked.
-      while (opt != EXACTLY_ONCE && status == NodeStatus::RUNNING && wake_up.pending() &&
-             wake_up.waitFor(std::chrono::microseconds(0))) {
+      // The batching observers have this tick's changes when it returns.
+      const detail::RecordingScope recording(*context_);
+      {
+        const detail::TickTimeScope tick_time(context_->clock());
         status = detail::InlineTick::run(*root);
+        // A node that completed a step synchronously asked to be re-ticked.
+        while (opt != EXACTLY_ONCE && status == NodeStatus::RUNNING && wake_up.pending() &&
+               wake_up.waitFor(std::chrono::microseconds(0))) {
+          status = detail::InlineTick::run(*root);
+        }
       }
-    }
-    if (isStatusCompleted(status)) {
-      root->resetStatus();
+      if (isStatusCompleted(status)) {
+        root->resetStatus();
+      }
     }
     if (status == NodeStatus::RUNNING && sleep_time.count() > 0) {
       sleep(sleep_time);

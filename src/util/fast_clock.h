@@ -31,15 +31,36 @@ extern TscScale g_tsc_scale;
 /// the TSC cannot be used.
 std::chrono::nanoseconds steadyNowSlow() noexcept;
 
-inline std::chrono::nanoseconds fastSteadyNow() noexcept {
+/// True once the TSC is measured and usable: readTsc() / steadyFromTsc()
+/// then give the steady clock's time.
+inline bool tscReady() noexcept {
 #if defined(__x86_64__)
   const TscScale& scale = g_tsc_scale;
-  if (__builtin_expect(scale.ready.load(std::memory_order_acquire) && scale.usable, 1)) {
-    const uint64_t ticks = __rdtsc() - scale.base_tsc;
-    const auto scaled = static_cast<unsigned __int128>(ticks) * scale.mult;
-    return std::chrono::nanoseconds(scale.base_ns + static_cast<int64_t>(scaled >> 32));
-  }
+  return scale.ready.load(std::memory_order_acquire) && scale.usable;
+#else
+  return false;
 #endif
+}
+
+inline uint64_t readTsc() noexcept {
+#if defined(__x86_64__)
+  return __rdtsc();
+#else
+  return 0;
+#endif
+}
+
+/// The steady clock's time at TSC value `tsc` (only when tscReady()).
+inline std::chrono::nanoseconds steadyFromTsc(uint64_t tsc) noexcept {
+  const TscScale& scale = g_tsc_scale;
+  const auto scaled = static_cast<unsigned __int128>(tsc - scale.base_tsc) * scale.mult;
+  return std::chrono::nanoseconds(scale.base_ns + static_cast<int64_t>(scaled >> 32));
+}
+
+inline std::chrono::nanoseconds fastSteadyNow() noexcept {
+  if (__builtin_expect(tscReady(), 1)) {
+    return steadyFromTsc(readTsc());
+  }
   return steadyNowSlow();
 }
 

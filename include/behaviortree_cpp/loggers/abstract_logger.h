@@ -53,6 +53,10 @@ class StatusChangeLogger : public detail::StatusObserver {
 
   /// The time point of the subscription.
   TimePoint firstTimestamp() const { return first_timestamp_; }
+  /// Canopy: true once unsubscribeFromTreeChanges() ran.
+  bool closed() const { return closed_.load(std::memory_order_relaxed); }
+  /// Canopy: the tree this logger subscribed to (null for nodes outside a tree).
+  const std::shared_ptr<detail::TreeContext>& treeContext() const { return context_; }
   bool relativeTimestamps() const { return relative_.load(std::memory_order_relaxed); }
 
   /// Canopy: `node` is being destroyed while this logger is attached (the
@@ -70,6 +74,8 @@ class StatusChangeLogger : public detail::StatusObserver {
   std::atomic<bool> closed_{false};
   TimePoint first_timestamp_{};
   std::unordered_set<TreeNode*> nodes_;  // the nodes this logger is attached to
+  // Where the tree's batches come from (see StatusObserver::batchesTransitions).
+  std::shared_ptr<detail::TreeContext> context_;
 };
 
 }  // namespace BT

@@ -29,6 +29,11 @@ class FileLogger2 : public StatusChangeLogger {
   void flush() override;
 
  private:
+  // Canopy: a plain FileLogger2 takes a tick's changes in one batch (one
+  // lock for all its records); subclasses keep one callback() per change.
+  bool batchesTransitions() const override;
+  void onTransitions(const detail::Transition* first, size_t count) override;
+
   struct PImpl;
   std::unique_ptr<PImpl> _p;
 };

@@ -43,9 +43,7 @@ class TreeObserver : public StatusChangeLogger {
   /// RuntimeError("TreeObserver::getStatistics: Invalid UID") for an unknown UID.
   const NodeStatistics& getStatistics(uint16_t uid) const;
 
-  const std::unordered_map<uint16_t, NodeStatistics>& statistics() const {
-    return statistics_;
-  }
+  const std::unordered_map<uint16_t, NodeStatistics>& statistics() const;
   const std::unordered_map<std::string, uint16_t>& pathToUID() const {
     return path_to_uid_;
   }
@@ -54,9 +52,20 @@ class TreeObserver : public StatusChangeLogger {
  private:
   void callback(Duration timestamp, const TreeNode& node, NodeStatus prev_status,
                 NodeStatus status) override;
+  // Canopy: a plain TreeObserver counts a tick's changes in one loop (its
+  // numbers are the same whenever they are counted; the getters deliver
+  // what is pending first). Subclasses keep one callback() per change.
+  bool batchesTransitions() const override;
+  void onTransitions(const detail::Transition* first, size_t count) override;
+  void count(NodeStatistics& stats, Duration timestamp, NodeStatus status);
+  void deliverPending() const;
 
+  struct Slot {
+    const TreeNode* node = nullptr;
+    NodeStatistics* stats = nullptr;
+  };
   std::unordered_map<uint16_t, NodeStatistics> statistics_;
-  std::vector<NodeStatistics*> by_uid_;  // direct access on every transition
+  std::vector<Slot> by_uid_;  // direct access on every transition
   std::unordered_map<std::string, uint16_t> path_to_uid_;
   std::map<uint16_t, std::string> uid_to_path_;
 };

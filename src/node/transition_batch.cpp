@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "node/transition_batch.h"
+
+#include <algorithm>
+#include <typeinfo>
+
+#include "node/observer_list.h"
+#include "node/tree_context.h"
+#include "util/tick_time.h"
+
+namespace BT::detail {
+
+__thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec"))) = nullptr;
+
+TransitionBatch::~TransitionBatch() { delete observers_.exchange(nullptr); }
+
+void TransitionBatch::addObserver(StatusObserver* observer) {
+  {
+    // The buffer exists before any node can record into it: a node records
+    // only after its own list (stored after this) shows the observer.
+    std::lock_guard<std::mutex> lock(g_observer_edit_mutex);
+    if (!slots_) {
+      slots_ = std::make_unique<Transition[]>(kCapacity);
+    }
+  }
+  editObserverList(observers_, owner_, [observer](auto& list) { list.push_back(observer); });
+}
+
+void TransitionBatch::removeObserver(StatusObserver* observer) {
+  editObserverList(observers_, owner_, [observer](auto& list) {
+    list.erase(std::remove(list.begin(), list.end(), observer), list.end());
+  });
+}
+
+void TransitionBatch::beginRecording(const Clock& clock) noexcept {
+  if (count_ != 0) {
+    return;  // a nested tick of the same tree: keep the current stamps
+  }
+  raw_tsc_ = typeid(clock) == typeid(SteadyClock) && tscReady();
+  fast_limit_ = raw_tsc_ ? kCapacity : 0;
+  if (raw_tsc_) {
+    wall_offset_ns_ = static_cast<const SteadyClock&>(clock).wallOffset().count();
+  }
+}
+
+void TransitionBatch::recordSlow(const TreeNode& node, NodeStatus prev,
+                                 NodeStatus status) noexcept {
+  if (count_ == kCapacity) {
+    deliver();
+  }
+  const TimePoint timestamp =
+      raw_tsc_ ? TimePoint(TimePoint::duration(static_cast<int64_t>(readTsc())))
+               : observerTimePoint(owner_.clock());
+  slots_[count_++] = Transition{&node, timestamp, prev, status};
+}
+
+void TransitionBatch::deliver() noexcept {
+  // Reset first: an observer that asks for a delivery from inside its own
+  // onTransitions() (a getStatistics() call) finds nothing left to deliver.
+  const uint32_t count = count_;
+  count_ = 0;
+  if (raw_tsc_) {
+    for (uint32_t i = 0; i < count; i++) {
+      Transition& slot = slots_[i];
+      const auto tsc = static_cast<uint64_t>(slot.timestamp.time_since_epoch().count());
+      slot.timestamp = TimePoint(std::chrono::duration_cast<TimePoint::duration>(
+          steadyFromTsc(tsc) + std::chrono::nanoseconds(wall_offset_ns_)));
+    }
+  }
+  NotificationScope scope(owner_);
+  const ObserverList* list = observers_.load(std::memory_order_seq_cst);
+  if (list == nullptr) {
+    return;
+  }
+  for (StatusObserver* observer : list->observers) {
+    try {
+      observer->onTransitions(slots_.get(), count);
+    } catch (...) {  // NOLINT(bugprone-empty-catch): see deliver()'s contract
+    }
+  }
+}
+
+}  // namespace BT::detail

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Status changes of one tree kept during a tick and handed to the observers
+// that take them in batches (StatusObserver::batchesTransitions()).
+//
+// A live notification costs ~140 instructions per change (grace-period
+// counter, observer list, two virtual calls, the logger's filters); a
+// recorded one is a time stamp and three stores, and the observer's own
+// work then runs in one loop per batch. Only the tick thread records, and
+// only inside Tree::tick*(): a TransitionBatchScope marks that window, and
+// the batch is delivered before the tick returns, before any live
+// notification of the same tree (so every observer sees one order), and
+// when an observer asks for it (TreeObserver::getStatistics(),
+// FileLogger2::flush()).
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "behaviortree_cpp/tree_node.h"
+#include "util/clock.h"
+#include "util/fast_clock.h"
+
+namespace BT::detail {
+
+class TreeContext;
+struct ObserverList;
+
+class TransitionBatch {
+ public:
+  static constexpr uint32_t kCapacity = 256;  // delivered early when full
+
+  explicit TransitionBatch(TreeContext& owner) : owner_(owner) {}
+  ~TransitionBatch();
+  TransitionBatch(const TransitionBatch&) = delete;
+  TransitionBatch& operator=(const TransitionBatch&) = delete;
+
+  /// Observers that may take batches, whatever node they watch. Attach and
+  /// detach are safe while another thread ticks (same grace period as the
+  /// nodes' lists).
+  void addObserver(StatusObserver* observer);
+  void removeObserver(StatusObserver* observer);
+  bool hasObservers() const noexcept {
+    return observers_.load(std::memory_order_relaxed) != nullptr;
+  }
+
+  /// Called when a tick starts recording (the batch is empty then): with
+  /// the default clock, records keep the raw TSC, turned into time points
+  /// when delivered.
+  void beginRecording(const Clock& clock) noexcept;
+
+  void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
+    const uint32_t count = count_;
+    if (__builtin_expect(count < fast_limit_, 1)) {
+      Transition& slot = slots_[count];
+      slot.node = &node;
+      slot.timestamp = TimePoint(TimePoint::duration(static_cast<int64_t>(readTsc())));
+      slot.prev = prev;
+      slot.status = status;
+      count_ = count + 1;
+      return;
+    }
+    recordSlow(node, prev, status);
+  }
+  bool empty() const noexcept { return count_ == 0; }
+
+  /// Hands the recorded changes to the observers and forgets them. Tick
+  /// thread only. Never throws (an observer's exception is dropped: the
+  /// tick that made these changes may be unwinding already).
+  void deliver() noexcept;
+
+ private:
+  void recordSlow(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept;
+
+  TreeContext& owner_;
+  std::atomic<const ObserverList*> observers_{nullptr};
+  std::unique_ptr<Transition[]> slots_;  // allocated with the first observer
+  uint32_t count_ = 0;
+  bool raw_tsc_ = false;           // slots hold TSC values (see beginRecording)
+  uint32_t fast_limit_ = 0;        // kCapacity when raw_tsc_, else 0: one test in record()
+  int64_t wall_offset_ns_ = 0;     // SteadyClock's offset, for raw_tsc_
+};
+
+/// The tree whose tick runs on this thread and records (or null).
+extern __thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec")));
+
+}  // namespace BT::detail

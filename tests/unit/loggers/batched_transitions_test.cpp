@@ -1,0 +1,405 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Batched transitions (docs/observability.md): observers that take batches
+// see exactly the changes, in exactly the order, that a live observer sees,
+// whatever mixes with them; TreeObserver's numbers and FileLogger2's file
+// are the same as with one callback per change; a read during a tick, an
+// exception, a full buffer and a detach from another thread lose nothing.
+// Every comparison is against an identical tree observed live.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
+#include "behaviortree_cpp/loggers/btlog_reader.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+std::string line(const BT::TreeNode& node, NodeStatus prev, NodeStatus status) {
+  return node.name() + ":" + BT::toStr(prev) + "->" + BT::toStr(status);
+}
+
+// Takes batches and also receives the live changes of the nodes where
+// another, live, observer forces them; `arrived` is what it saw, in order.
+class BatchProbe : public BT::StatusChangeLogger {
+ public:
+  // Subscribes once fully built, as the built-in loggers do: another thread
+  // may be ticking and calling it at once.
+  explicit BatchProbe(BT::TreeNode* root) {
+    BT::applyRecursiveVisitor(root, [this](BT::TreeNode* node) { mine_.insert(node); });
+    subscribeToTreeChanges(root);
+  }
+  ~BatchProbe() override { unsubscribeFromTreeChanges(); }
+  bool batchesTransitions() const override { return true; }
+  void onTransitions(const BT::detail::Transition* first, size_t count) override {
+    batches++;
+    for (const BT::detail::Transition* t = first; t != first + count; ++t) {
+      if (mine_.count(t->node) != 0) {
+        arrived.push_back(line(*t->node, t->prev, t->status));
+        batched++;
+      }
+    }
+  }
+  void callback(BT::Duration, const BT::TreeNode& node, NodeStatus prev,
+                NodeStatus status) override {
+    arrived.push_back(line(node, prev, status));
+    live++;
+  }
+  void flush() override {}
+
+  std::vector<std::string> arrived;
+  int batches = 0;
+  int batched = 0;
+  int live = 0;
+
+ private:
+  std::set<const BT::TreeNode*> mine_;
+};
+
+// A plain callback logger: it never batches, so the nodes it watches are live.
+class LiveLogger : public BT::StatusChangeLogger {
+ public:
+  explicit LiveLogger(BT::TreeNode* root) : StatusChangeLogger(root) {}
+  ~LiveLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration, const BT::TreeNode&, NodeStatus, NodeStatus) override {
+    calls++;
+  }
+  void flush() override {}
+  int calls = 0;
+};
+
+// A TreeObserver subclass keeps one callback() per change: the reference.
+class LiveTreeObserver : public BT::TreeObserver {
+ public:
+  using BT::TreeObserver::TreeObserver;
+};
+
+const char* kMixedTree = R"(
+  <Sequence name="root_seq">
+    <SyncAction name="first"/>
+    <Inverter name="inv">
+      <TestCondition name="cond"/>
+    </Inverter>
+    <Fallback name="fb">
+      <TestCondition name="fb_cond"/>
+      <AsyncAction name="slow"/>
+    </Fallback>
+    <SubTree ID="Side"/>
+  </Sequence>)";
+
+const char* kSideTree = R"(
+  <BehaviorTree ID="Side">
+    <Sequence name="side_seq">
+      <SyncAction name="side_a"/>
+      <SyncAction name="side_b"/>
+    </Sequence>
+  </BehaviorTree>)";
+
+// Two identical trees driven identically: one observed by the observers
+// under test, one by the live reference.
+struct TreePair {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree tested;
+  BT::Tree reference;
+
+  TreePair() {
+    canopy_test::registerTestNodes(factory);
+    factory.registerBehaviorTreeFromText(mainTree(kMixedTree, kSideTree));
+    tested = factory.createTree("Main");
+    reference = factory.createTree("Main");
+  }
+
+  // Round r: `slow` runs for one tick, then succeeds; the conditions vary.
+  void tickBoth(int round) {
+    for (BT::Tree* tree : {&tested, &reference}) {
+      auto* fb_cond = canopy_test::findNode<canopy_test::TestCondition>(*tree, "fb_cond");
+      auto* cond = canopy_test::findNode<canopy_test::TestCondition>(*tree, "cond");
+      auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(*tree, "slow");
+      fb_cond->result = round % 3 == 0 ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+      cond->result = round % 5 == 4 ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+      slow->result = NodeStatus::RUNNING;
+      tree->tickOnce();
+      slow->result = NodeStatus::SUCCESS;
+      tree->tickOnce();
+    }
+  }
+};
+
+void expectSameStatistics(const BT::TreeObserver& tested, const BT::TreeObserver& reference) {
+  ASSERT_EQ(tested.statistics().size(), reference.statistics().size());
+  for (const auto& [uid, expected] : reference.statistics()) {
+    const auto& got = tested.getStatistics(uid);
+    const std::string path = reference.uidToPath().at(uid);
+    EXPECT_EQ(got.transitions_count, expected.transitions_count) << path;
+    EXPECT_EQ(got.success_count, expected.success_count) << path;
+    EXPECT_EQ(got.failure_count, expected.failure_count) << path;
+    EXPECT_EQ(got.skip_count, expected.skip_count) << path;
+    EXPECT_EQ(got.current_status, expected.current_status) << path;
+    EXPECT_EQ(got.last_result, expected.last_result) << path;
+  }
+}
+
+}  // namespace
+
+TEST(BatchedTransitions, ABatchingObserverSeesEveryChangeInOrder_OneBatchPerTick) {
+  TreePair trees;
+  BatchProbe probe(trees.tested.rootNode());
+  canopy_test::TransitionRecorder reference(trees.reference);
+  // A node's first change after an attach is notified live; 15 rounds give
+  // every node its changes (the conditions' patterns repeat every 15).
+  for (int round = 0; round < 15; round++) {
+    trees.tickBoth(round);
+  }
+  const int live_after_warm_up = probe.live;
+  const int batches_after_warm_up = probe.batches;
+  EXPECT_LE(live_after_warm_up, static_cast<int>(trees.tested.subtrees[0]->nodes.size() +
+                                                 trees.tested.subtrees[1]->nodes.size()));
+  for (int round = 15; round < 30; round++) {
+    trees.tickBoth(round);
+  }
+  EXPECT_EQ(probe.arrived, reference.transitions);
+  EXPECT_EQ(probe.live, live_after_warm_up);
+  EXPECT_EQ(probe.batches - batches_after_warm_up, 15 * 2);  // one per tickOnce()
+  EXPECT_GT(probe.batched, 200);
+}
+
+TEST(BatchedTransitions, LiveNodesAndBatchedNodesReachAnObserverInOneOrder) {
+  TreePair trees;
+  BatchProbe probe(trees.tested.rootNode());
+  // A live logger on the Fallback only: its three nodes notify live, the
+  // rest of the tree records. The probe must still see one ordered stream.
+  LiveLogger live(canopy_test::findNode<BT::TreeNode>(trees.tested, "fb"));
+  canopy_test::TransitionRecorder reference(trees.reference);
+  for (int round = 0; round < 15; round++) {
+    trees.tickBoth(round);  // every node's first change is live (see above)
+  }
+  const int probe_live_before = probe.live;
+  const int logger_calls_before = live.calls;
+  for (int round = 15; round < 30; round++) {
+    trees.tickBoth(round);
+  }
+  EXPECT_EQ(probe.arrived, reference.transitions);
+  EXPECT_GT(probe.batched, 100);
+  EXPECT_GT(probe.live - probe_live_before, 50);
+  // From then on, the live changes are exactly the Fallback's.
+  EXPECT_EQ(probe.live - probe_live_before, live.calls - logger_calls_before);
+}
+
+TEST(BatchedTransitions, TreeObserverCountsWhatALiveSubclassCounts) {
+  TreePair trees;
+  BT::TreeObserver batched(trees.tested);
+  LiveTreeObserver reference(trees.reference);
+  for (int round = 0; round < 40; round++) {
+    const auto before = std::chrono::system_clock::now().time_since_epoch();
+    trees.tickBoth(round);
+    const auto after = std::chrono::system_clock::now().time_since_epoch();
+    // The time stamps are converted from the TSC when delivered: they must
+    // fall within the tick (with room for the clocks' different sources).
+    const auto stamp = batched.getStatistics("first").last_timestamp;
+    EXPECT_GE(stamp, before - std::chrono::milliseconds(50)) << round;
+    EXPECT_LE(stamp, after + std::chrono::milliseconds(50)) << round;
+  }
+  expectSameStatistics(batched, reference);
+  EXPECT_GE(batched.getStatistics("first").success_count, 40u);
+  EXPECT_GE(batched.getStatistics("slow").success_count, 1u);
+}
+
+TEST(BatchedTransitions, DisabledOrIdleFilteredTreeObserverMatchesTheLiveOne) {
+  TreePair trees;
+  BT::TreeObserver batched(trees.tested);
+  LiveTreeObserver reference(trees.reference);
+  for (int round = 0; round < 12; round++) {
+    for (BT::TreeObserver* observer : {static_cast<BT::TreeObserver*>(&batched),
+                                       static_cast<BT::TreeObserver*>(&reference)}) {
+      observer->setEnabled(round % 4 != 1);
+      observer->enableTransitionToIdle(round % 3 != 2);
+    }
+    trees.tickBoth(round);
+  }
+  expectSameStatistics(batched, reference);
+}
+
+namespace {
+
+BT::TreeObserver* g_peeked_observer = nullptr;
+
+// Reads the observer in the middle of a tick.
+class Peek : public BT::SyncActionNode {
+ public:
+  Peek(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override {
+    seen_successes = g_peeked_observer->getStatistics("first").success_count;
+    seen_status = g_peeked_observer->getStatistics("first").current_status;
+    return NodeStatus::SUCCESS;
+  }
+  unsigned seen_successes = 0;
+  NodeStatus seen_status = NodeStatus::IDLE;
+};
+
+class Thrower : public BT::SyncActionNode {
+ public:
+  Thrower(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override {
+    if (throw_now) {
+      throw std::runtime_error("thrown on purpose");
+    }
+    return NodeStatus::SUCCESS;
+  }
+  bool throw_now = true;
+};
+
+}  // namespace
+
+TEST(BatchedTransitions, ReadingATreeObserverDuringATickSeesTheChangesSoFar) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  factory.registerNodeType<Peek>("Peek");
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <SyncAction name="first"/>
+      <Peek name="peek"/>
+    </Sequence>)"));
+  BT::TreeObserver observer(tree);
+  g_peeked_observer = &observer;
+  auto* peek = canopy_test::findNode<Peek>(tree, "peek");
+  for (unsigned round = 1; round <= 5; round++) {
+    tree.tickOnce();
+    EXPECT_EQ(peek->seen_successes, round);
+    EXPECT_EQ(peek->seen_status, NodeStatus::SUCCESS);  // not yet reset to IDLE
+  }
+  g_peeked_observer = nullptr;
+}
+
+TEST(BatchedTransitions, ChangesMadeBeforeAnExceptionAreDelivered) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  factory.registerNodeType<Thrower>("Thrower");
+  factory.registerBehaviorTreeFromText(mainTree(R"(
+    <Sequence>
+      <SyncAction name="first"/>
+      <Thrower name="thrower"/>
+    </Sequence>)"));
+  auto tested = factory.createTree("Main");
+  auto reference = factory.createTree("Main");
+  BatchProbe probe(tested.rootNode());
+  BT::TreeObserver observer(tested);
+  LiveTreeObserver live_observer(reference);
+  canopy_test::TransitionRecorder recorder(reference);
+  // Even rounds throw in the middle of the Sequence, odd ones complete it.
+  for (int round = 0; round < 8; round++) {
+    for (BT::Tree* tree : {&tested, &reference}) {
+      canopy_test::findNode<Thrower>(*tree, "thrower")->throw_now = round % 2 == 0;
+      if (round % 2 == 0) {
+        EXPECT_THROW(tree->tickOnce(), BT::NodeExecutionError);
+      } else {
+        EXPECT_EQ(tree->tickOnce(), NodeStatus::SUCCESS);
+      }
+    }
+  }
+  EXPECT_GT(probe.batched, 0);  // the later rounds were recorded, then delivered
+  EXPECT_EQ(probe.arrived, recorder.transitions);
+  expectSameStatistics(observer, live_observer);
+  EXPECT_GE(observer.getStatistics("first").success_count, 1u);
+}
+
+TEST(BatchedTransitions, MoreChangesThanTheBufferHoldsAreAllCounted) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  std::string body = "<Sequence>";
+  for (int i = 0; i < 300; i++) {  // 600 changes per tick, the buffer holds 256
+    body += "<SyncAction name=\"leaf" + std::to_string(i) + "\"/>";
+  }
+  body += "</Sequence>";
+  auto tree = factory.createTreeFromText(mainTree(body));
+  BT::TreeObserver observer(tree);
+  for (int round = 0; round < 3; round++) {
+    tree.tickOnce();
+  }
+  for (int i = 0; i < 300; i++) {
+    const auto& stats = observer.getStatistics("leaf" + std::to_string(i));
+    EXPECT_EQ(stats.success_count, 3u) << i;
+    EXPECT_EQ(stats.transitions_count, 3u) << i;
+    EXPECT_EQ(stats.current_status, NodeStatus::IDLE) << i;
+  }
+}
+
+TEST(BatchedTransitions, FileLogger2AloneWritesWhatALiveLoggerSeesOnTheTwinTree) {
+  TreePair trees;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("batched_" + std::to_string(::getpid()) + ".btlog");
+  std::vector<std::pair<uint16_t, NodeStatus>> expected;
+  std::vector<BT::TreeNode::StatusChangeSubscriber> subscribers;
+  trees.reference.applyVisitor([&](BT::TreeNode* node) {
+    subscribers.push_back(node->subscribeToStatusChange(
+        [&expected](BT::TimePoint, const BT::TreeNode& n, NodeStatus, NodeStatus status) {
+          expected.emplace_back(n.UID(), status);
+        }));
+  });
+  {
+    BT::FileLogger2 logger(trees.tested, path);
+    for (int round = 0; round < 25; round++) {
+      trees.tickBoth(round);
+    }
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); i++) {
+    EXPECT_EQ(log.transitions[i].uid, expected[i].first) << i;
+    EXPECT_EQ(log.transitions[i].status, expected[i].second) << i;
+    if (i > 0) {
+      EXPECT_GE(log.transitions[i].time_us, log.transitions[i - 1].time_us) << i;
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(BatchedTransitions, ObserversComeAndGoWhileAnotherThreadTicks) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <SyncAction name="first"/>
+      <SyncAction name="second"/>
+    </Sequence>)"));
+  std::atomic<bool> stop{false};
+  std::atomic<int> ticks{0};
+  std::thread ticker([&] {
+    while (!stop.load()) {
+      tree.tickOnce();
+      ticks++;
+    }
+  });
+  // Attach and detach (each detach waits until no delivery can still be
+  // calling the observer; AddressSanitizer and ThreadSanitizer check it).
+  // Statistics are not read meanwhile: that would race with the tick
+  // thread, as in 4.x.
+  for (int i = 0; i < 200; i++) {
+    BT::TreeObserver observer(tree);
+    BatchProbe probe(tree.rootNode());
+    std::this_thread::yield();
+  }
+  stop = true;
+  ticker.join();
+  EXPECT_GT(ticks.load(), 0);
+  // After the churn, a new observer counts exactly.
+  BT::TreeObserver last(tree);
+  tree.tickOnce();
+  tree.tickOnce();
+  EXPECT_EQ(last.getStatistics("second").success_count, 2u);
+}
