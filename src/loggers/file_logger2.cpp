@@ -2,12 +2,15 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <fstream>
 #include <typeinfo>
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/btlog_format.h"
+#include "loggers/chunk_queue.h"
 #include "loggers/record_queue.h"
 #include "node/tree_context.h"
 
@@ -18,8 +21,7 @@ using Record = std::array<unsigned char, detail::kTransitionRecordSize>;
 struct FileLogger2::PImpl {
   std::ofstream file;
   int64_t start_us = 0;  // T0: times in records are offsets from it
-  detail::RecordQueue<Record> queue;
-  std::vector<Record> batch;  // guarded by file_mutex
+  detail::ChunkQueue queue;
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
   std::vector<const TreeNode*> node_of_uid;  // the logged tree's nodes
@@ -33,14 +35,12 @@ struct FileLogger2::PImpl {
     return record;
   }
 
-  // Called by the writer thread and by flush(): the lock covers `batch` too.
+  // Called by the writer thread and by flush(), one at a time.
   void drain() {
     std::lock_guard<std::mutex> lock(file_mutex);
-    queue.takeInto(batch);
-    if (!batch.empty()) {
-      file.write(reinterpret_cast<const char*>(batch.data()),
-                 static_cast<std::streamsize>(batch.size() * sizeof(Record)));
-    }
+    queue.drain([this](const unsigned char* bytes, size_t size) {
+      file.write(reinterpret_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+    });
     file.flush();
   }
 };
@@ -95,7 +95,11 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
                                   firstTimestamp().time_since_epoch())
                                   .count()
                             : 0);
-  _p->queue.push(_p->makeRecord(absolute_us, node.UID(), status));
+  const Record record = _p->makeRecord(absolute_us, node.UID(), status);
+  _p->queue.push(record.size(), [&record](unsigned char* out) {
+    std::memcpy(out, record.data(), record.size());
+    return record.size();
+  });
 }
 
 bool FileLogger2::batchesTransitions() const { return typeid(*this) == typeid(FileLogger2); }
@@ -107,30 +111,35 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
   // Transition times are absolute: relative or not, the record holds the
   // offset from T0, as callback() computes it.
   const bool idle_too = showsTransitionToIdle();
-  const std::vector<const TreeNode*>& node_of_uid = _p->node_of_uid;
+  // Plain locals: the records are written through unsigned char*, which may
+  // alias anything, so members would be reloaded after every store.
+  const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
+  const size_t uid_count = _p->node_of_uid.size();
   const int64_t start_us = _p->start_us;
-  _p->queue.pushBatch([&](std::vector<Record>& pending) {
-    // Room for all, written in place, then cut to what was kept: no
-    // capacity check per record.
-    const size_t base = pending.size();
-    pending.resize(base + count);
-    Record* out = pending.data() + base;
-    for (const detail::Transition* t = first; t != first + count; ++t) {
-      const uint16_t uid = t->node->UID();
-      if (uid >= node_of_uid.size() || node_of_uid[uid] != t->node ||
-          (t->status == NodeStatus::IDLE && !idle_too)) {
-        continue;  // another observer's node, or a filtered change
+  constexpr size_t kSize = detail::kTransitionRecordSize;
+  constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kSize;
+  for (const detail::Transition* from = first; from != first + count;) {
+    const detail::Transition* to = from + std::min<size_t>(kPerPush, first + count - from);
+    _p->queue.push((to - from) * kSize, [&](unsigned char* out) {
+      unsigned char* const start = out;
+      for (const detail::Transition* t = from; t != to; ++t) {
+        const uint16_t uid = t->node->UID();
+        if (uid >= uid_count || node_of_uid[uid] != t->node ||
+            (t->status == NodeStatus::IDLE && !idle_too)) {
+          continue;  // another observer's node, or a filtered change
+        }
+        const int64_t offset = std::chrono::duration_cast<std::chrono::microseconds>(
+                                   t->timestamp.time_since_epoch())
+                                   .count() -
+                               start_us;
+        detail::writeTransitionRecord(out, static_cast<uint64_t>(offset > 0 ? offset : 0), uid,
+                                      t->status);
+        out += kSize;
       }
-      const int64_t offset =
-          std::chrono::duration_cast<std::chrono::microseconds>(t->timestamp.time_since_epoch())
-              .count() -
-          start_us;
-      detail::writeTransitionRecord(out->data(), static_cast<uint64_t>(offset > 0 ? offset : 0),
-                                    uid, t->status);
-      ++out;
-    }
-    pending.resize(static_cast<size_t>(out - pending.data()));
-  });
+      return static_cast<size_t>(out - start);
+    });
+    from = to;
+  }
 }
 
 void FileLogger2::flush() {

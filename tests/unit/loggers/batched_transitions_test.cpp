@@ -403,3 +403,49 @@ TEST(BatchedTransitions, ObserversComeAndGoWhileAnotherThreadTicks) {
   tree.tickOnce();
   EXPECT_EQ(last.getStatistics("second").success_count, 2u);
 }
+
+TEST(BatchedTransitions, FileLogger2KeepsEveryRecordOfABacklogOfSeveralChunks) {
+  // 300 leaves, 603 changes per tick, 60 ticks: about five 64 KiB chunks of
+  // records if the writer thread does not drain in between (it may: the
+  // file must be the same either way).
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  std::string body = "<Sequence>";
+  for (int i = 0; i < 300; i++) {
+    body += "<SyncAction name=\"leaf" + std::to_string(i) + "\"/>";
+  }
+  body += "</Sequence>";
+  auto tree = factory.createTreeFromText(mainTree(body));
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("backlog_" + std::to_string(::getpid()) + ".btlog");
+  {
+    BT::FileLogger2 logger(tree, path);
+    for (int round = 0; round < 60; round++) {
+      tree.tickOnce();
+    }
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), 60u * 603u);
+  // Per tick: Sequence RUNNING, each leaf SUCCESS, then the resets to IDLE
+  // (leaves first, the Sequence last: it is the root), then SUCCESS.
+  const uint16_t root_uid = tree.rootNode()->UID();
+  size_t index = 0;
+  for (int round = 0; round < 60; round++) {
+    ASSERT_EQ(log.transitions[index].uid, root_uid) << round;
+    EXPECT_EQ(log.transitions[index].status, NodeStatus::RUNNING) << round;
+    index++;
+    for (int i = 0; i < 300; i++, index++) {
+      EXPECT_EQ(log.transitions[index].status, NodeStatus::SUCCESS) << round << " " << i;
+      EXPECT_NE(log.transitions[index].uid, root_uid);
+    }
+    index += 302;  // the resets and the root's SUCCESS and IDLE, counted below
+  }
+  const auto successes =
+      std::count_if(log.transitions.begin(), log.transitions.end(),
+                    [](const BT::BtLog::Transition& t) { return t.status == NodeStatus::SUCCESS; });
+  EXPECT_EQ(successes, 60 * 301);
+  for (size_t i = 1; i < log.transitions.size(); i++) {
+    ASSERT_GE(log.transitions[i].time_us, log.transitions[i - 1].time_us) << i;
+  }
+  std::filesystem::remove(path);
+}
