@@ -166,6 +166,12 @@ class Tree {
  private:
   enum TickOption { EXACTLY_ONCE, ONCE_UNLESS_WOKEN_UP, WHILE_RUNNING };
   NodeStatus tickRoot(TickOption opt, std::chrono::milliseconds sleep_time);
+  // One pass of tickRoot's loop: the root's tick (and re-ticks while woken
+  // up), then the reset of a completed root.
+  NodeStatus tickPass(TreeNode& root, TickOption opt);
+  // The same, recording the changes for batching observers (out of line:
+  // the common pass keeps no recording state).
+  NodeStatus tickPassRecording(TreeNode& root, TickOption opt);
   void release() noexcept;
 
   std::shared_ptr<detail::TreeContext> context_;

@@ -143,7 +143,37 @@ NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds sleep_time) {
   return tickRoot(WHILE_RUNNING, sleep_time);
 }
 
-NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) {
+inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
+                                                                TickOption opt) {
+  NodeStatus status;
+  {
+    const detail::TickTimeScope tick_time(context_->clock());
+    status = detail::InlineTick::run(root);
+    // A node that completed a step synchronously asked to be re-ticked.
+    if (opt != EXACTLY_ONCE) {
+      WakeUpSignal& wake_up = *context_->wakeUp();
+      while (status == NodeStatus::RUNNING && wake_up.pending() &&
+             wake_up.waitFor(std::chrono::microseconds(0))) {
+        status = detail::InlineTick::run(root);
+      }
+    }
+  }
+  if (isStatusCompleted(status)) {
+    root.resetStatus();
+  }
+  return status;
+}
+
+__attribute__((noinline)) NodeStatus Tree::tickPassRecording(TreeNode& root, TickOption opt) {
+  // The batching observers have this pass's changes when it returns.
+  const detail::RecordingScope recording(*context_);
+  return tickPass(root, opt);
+}
+
+// Inlined into each of the three tick functions, so that tickExactlyOnce()
+// has no wake-up loop and no sleep left in it.
+inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
+    TickOption opt, std::chrono::milliseconds sleep_time) {
   if (!context_) {
     initialize();
   }
@@ -151,7 +181,6 @@ NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) 
   if (root == nullptr) {
     throw RuntimeError("Empty Tree");
   }
-  WakeUpSignal& wake_up = *context_->wakeUp();
   NodeStatus status = NodeStatus::IDLE;
   while (status == NodeStatus::IDLE ||
          (opt == WHILE_RUNNING && status == NodeStatus::RUNNING)) {
@@ -160,21 +189,10 @@ NodeStatus Tree::tickRoot(TickOption opt, std::chrono::milliseconds sleep_time) 
       haltTree();  // asked by another thread; done here, on the tick thread
       return NodeStatus::IDLE;
     }
-    {
-      // The batching observers have this tick's changes when it returns.
-      const detail::RecordingScope recording(*context_);
-      {
-        const detail::TickTimeScope tick_time(context_->clock());
-        status = detail::InlineTick::run(*root);
-        // A node that completed a step synchronously asked to be re-ticked.
-        while (opt != EXACTLY_ONCE && status == NodeStatus::RUNNING && wake_up.pending() &&
-               wake_up.waitFor(std::chrono::microseconds(0))) {
-          status = detail::InlineTick::run(*root);
-        }
-      }
-      if (isStatusCompleted(status)) {
-        root->resetStatus();
-      }
+    if (__builtin_expect(context_->batch.hasObservers(), 0)) {
+      status = tickPassRecording(*root, opt);
+    } else {
+      status = tickPass(*root, opt);
     }
     if (status == NodeStatus::RUNNING && sleep_time.count() > 0) {
       sleep(sleep_time);

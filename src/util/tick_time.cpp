@@ -4,8 +4,6 @@
 
 namespace BT::detail {
 
-__thread const Clock* tls_tick_clock __attribute__((tls_model("initial-exec"))) = nullptr;
-__thread bool tls_tick_time_valid __attribute__((tls_model("initial-exec"))) = false;
-__thread int64_t tls_tick_time_ns __attribute__((tls_model("initial-exec"))) = 0;
+__thread TickTime tls_tick_time __attribute__((tls_model("initial-exec"))) = {nullptr, 0, false};
 
 }  // namespace BT::detail

@@ -19,33 +19,31 @@ namespace BT::detail {
 // __thread (not thread_local): plain data needs no per-access initialisation
 // check. initial-exec: the library is linked at start-up, so these sit in the
 // static TLS block and each access is one fs-relative instruction.
-extern __thread const Clock* tls_tick_clock __attribute__((tls_model("initial-exec")));
-extern __thread bool tls_tick_time_valid __attribute__((tls_model("initial-exec")));
-extern __thread int64_t tls_tick_time_ns __attribute__((tls_model("initial-exec")));
+// One struct, not three variables: one TLS offset to load, and a scope
+// saves and restores it with plain moves.
+struct TickTime {
+  const Clock* clock;  // null outside a tick
+  int64_t time_ns;
+  bool valid;          // time_ns was read during this tick
+};
+extern __thread TickTime tls_tick_time __attribute__((tls_model("initial-exec")));
 
 /// While alive, blackboard writes on this thread are stamped with `clock`'s
 /// time, read at the first write and reused for the rest of the tick (a tick
 /// that writes nothing reads no clock). Nests.
 class TickTimeScope {
  public:
-  explicit TickTimeScope(const Clock& clock)
-      : previous_clock_(tls_tick_clock), previous_valid_(tls_tick_time_valid),
-        previous_time_(tls_tick_time_ns) {
-    tls_tick_clock = &clock;
-    tls_tick_time_valid = false;
+  explicit TickTimeScope(const Clock& clock) : previous_(tls_tick_time) {
+    TickTime& current = tls_tick_time;
+    current.clock = &clock;
+    current.valid = false;
   }
-  ~TickTimeScope() {
-    tls_tick_clock = previous_clock_;
-    tls_tick_time_valid = previous_valid_;
-    tls_tick_time_ns = previous_time_;
-  }
+  ~TickTimeScope() { tls_tick_time = previous_; }
   TickTimeScope(const TickTimeScope&) = delete;
   TickTimeScope& operator=(const TickTimeScope&) = delete;
 
  private:
-  const Clock* previous_clock_;
-  bool previous_valid_;
-  int64_t previous_time_;
+  TickTime previous_;
 };
 
 /// `clock.toTimePoint(clock.observerNow())`, with the default clock's two
@@ -63,16 +61,17 @@ inline TimePoint observerTimePoint(const Clock& clock) noexcept {
 /// The time of the tick in progress on this thread (see TickTimeScope), or
 /// the steady clock's time outside a tick.
 inline std::chrono::nanoseconds currentTickTime() noexcept {
-  if (tls_tick_clock != nullptr) {
-    if (!tls_tick_time_valid) {
+  TickTime& tick = tls_tick_time;
+  if (tick.clock != nullptr) {
+    if (!tick.valid) {
       // The default clock's time without the virtual call; a ManualClock's
       // (or any other clock's) own observerNow().
-      tls_tick_time_ns = typeid(*tls_tick_clock) == typeid(SteadyClock)
-                             ? fastSteadyNow().count()
-                             : tls_tick_clock->observerNow().count();
-      tls_tick_time_valid = true;
+      tick.time_ns = typeid(*tick.clock) == typeid(SteadyClock)
+                         ? fastSteadyNow().count()
+                         : tick.clock->observerNow().count();
+      tick.valid = true;
     }
-    return std::chrono::nanoseconds(tls_tick_time_ns);
+    return std::chrono::nanoseconds(tick.time_ns);
   }
   return fastSteadyNow();  // the same source as inside a tick
 }
