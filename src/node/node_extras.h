@@ -65,6 +65,12 @@ struct NodeScripts {
   std::array<const script::CompiledScript*, size_t(PreCond::COUNT_)> pre_compiled{};
   std::array<const script::CompiledScript*, size_t(PostCond::COUNT_)> post_compiled{};
   bool handed_out = false;
+  // Which pre[i] / post[i] the factory installed (bit i), while not handed
+  // out: the tick tests these instead of each std::function, and visits only
+  // the installed pre-conditions.
+  uint8_t pre_installed = 0;
+  uint8_t post_installed = 0;
+  bool pre_all_compiled = true;  // every installed pre-condition has pre_compiled
 
   void refreshEnvironment(const NodeConfig& config) {
     env.vars = config.blackboard;
@@ -99,6 +105,12 @@ struct NodeScripts {
   /// Whether runPostConditions(result) has anything to run (checked inline:
   /// most nodes with scripts have only pre-conditions).
   bool hasPostConditionsFor(NodeStatus result) const {
+    if (!handed_out) {
+      const unsigned on_result = result == NodeStatus::SUCCESS
+                                     ? 1u << size_t(PostCond::ON_SUCCESS)
+                                     : 1u << size_t(PostCond::ON_FAILURE);
+      return (post_installed & (on_result | 1u << size_t(PostCond::ALWAYS))) != 0;
+    }
     const auto& on_result = result == NodeStatus::SUCCESS ? post[size_t(PostCond::ON_SUCCESS)]
                                                           : post[size_t(PostCond::ON_FAILURE)];
     return static_cast<bool>(on_result) || static_cast<bool>(post[size_t(PostCond::ALWAYS)]);

@@ -29,6 +29,28 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
   if (!starting && status != NodeStatus::RUNNING) {
     return std::nullopt;  // completed, not yet reset: nothing is evaluated
   }
+  if (!handed_out && pre_all_compiled) {
+    // The factory's scripts: visit only the installed ones, call their
+    // evaluators directly (same order and results as the loop below).
+    return runScriptOf(node, [&]() -> std::optional<NodeStatus> {
+      for (unsigned bits = pre_installed; bits != 0; bits &= bits - 1) {
+        const auto i = static_cast<size_t>(__builtin_ctz(bits));
+        const auto kind = static_cast<PreCond>(i);
+        if (starting) {
+          const bool value = pre_compiled[i]->evaluator().truth(env);
+          if (kind == PreCond::WHILE_TRUE ? !value : value) {
+            return kind == PreCond::FAILURE_IF   ? NodeStatus::FAILURE
+                   : kind == PreCond::SUCCESS_IF ? NodeStatus::SUCCESS
+                                                 : NodeStatus::SKIPPED;
+          }
+        } else if (kind == PreCond::WHILE_TRUE && !pre_compiled[i]->evaluator().truth(env)) {
+          node.haltNode();
+          return NodeStatus::SKIPPED;
+        }
+      }
+      return std::nullopt;
+    });
+  }
   return runScriptOf(node, [&]() -> std::optional<NodeStatus> {
     for (size_t i = 0; i < pre.size(); i++) {
       const ScriptFunction& script = pre[i];

@@ -152,10 +152,20 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
   ScriptFunction& slot = pre_condition ? scripts_->pre.at(index) : scripts_->post.at(index);
   slot = std::move(script);
   const auto* compiled = slot.target<script::CompiledScript>();
+  const auto bit = static_cast<uint8_t>(1u << index);
   if (pre_condition) {
     scripts_->pre_compiled.at(index) = compiled;
+    scripts_->pre_installed = slot ? scripts_->pre_installed | bit : scripts_->pre_installed & ~bit;
+    scripts_->pre_all_compiled = true;
+    for (size_t i = 0; i < scripts_->pre.size(); i++) {
+      if (scripts_->pre[i] && scripts_->pre_compiled[i] == nullptr) {
+        scripts_->pre_all_compiled = false;
+      }
+    }
   } else {
     scripts_->post_compiled.at(index) = compiled;
+    scripts_->post_installed =
+        slot ? scripts_->post_installed | bit : scripts_->post_installed & ~bit;
   }
 }
 

@@ -13,7 +13,17 @@ namespace BT::script {
 Evaluator::Evaluator(std::shared_ptr<const Program> program)
     : program_(std::move(program)),
       stack_(program_->max_stack + 1),
-      slots_(program_->names.size()) {}
+      slots_(program_->names.size()) {
+  const auto& statements = program_->statements;
+  if (statements.size() == 1 && !statements[0].fast.empty()) {
+    if (!statements[0].bare_name) {
+      effects_statement_ = &statements[0];
+    }
+    if (!isFastAssignment(statements[0])) {
+      truth_statement_ = &statements[0];
+    }
+  }
+}
 
 bool Evaluator::resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums) {
   // Registering enums only adds names, so the size tells whether the

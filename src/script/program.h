@@ -127,7 +127,7 @@ class Evaluator {
   /// run(), for a caller that does not want the value.
   void runForEffects(Ast::Environment& env) {
     // One statement with a fast form, the usual script: no loop, no Any.
-    if (const Statement* statement = singleFastStatement()) {
+    if (const Statement* statement = effects_statement_) {
       bindBlackboard(env);
       FastValue ignored{};
       if (executeFast(*statement, env, ignored, nullptr) == FastOutcome::DONE) {
@@ -144,9 +144,7 @@ class Evaluator {
     // no Any, no loop. (The fast path raises no script error: it hands
     // anything unusual to the general code.)
     // (A bare name qualifies here: its truth needs no copy of the entry.)
-    const auto& statements = program_->statements;
-    const Statement* statement = statements.size() == 1 ? &statements[0] : nullptr;
-    if (statement != nullptr && !statement->fast.empty() && !isFastAssignment(*statement)) {
+    if (const Statement* statement = truth_statement_) {
       bindBlackboard(env);
       FastValue result{};
       if (executeFast(*statement, env, result, nullptr) == FastOutcome::DONE &&
@@ -184,12 +182,11 @@ class Evaluator {
   // Runs the first `count` statements; the last one's value goes to
   // `*result` when not null.
   void runStatements(Ast::Environment& env, size_t count, Any* result);
-  const Statement* singleFastStatement() const {
-    const auto& statements = program_->statements;
-    return statements.size() == 1 && !statements[0].fast.empty() && !statements[0].bare_name
-               ? &statements[0]
-               : nullptr;
-  }
+  // The program's only statement when it has a fast form: for
+  // runForEffects() (not a bare name: its value is the entry's Any) and for
+  // truth() (not an assignment). Found once, at construction.
+  const Statement* effects_statement_ = nullptr;
+  const Statement* truth_statement_ = nullptr;
   void bindBlackboard(Ast::Environment& env) {
     if (env.vars != slots_blackboard_owner_) {
       forgetEntries(env);
