@@ -399,8 +399,8 @@ class TreeNode {
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
   void notifyLive(NodeStatus prev, NodeStatus status);
-  /// kNotifyBatched when every observer batches and nobody else listens.
-  uint8_t decideNotifyMode() const;
+  /// kNotifyBatched when every observer in `list` batches and nobody else listens.
+  uint8_t decideNotifyMode(const detail::ObserverList* list) const;
   void refreshObservedFlag();
   /// Destructor: tells the observers, frees the list.
   void forgetObservers();

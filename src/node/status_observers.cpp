@@ -70,12 +70,19 @@ void TreeNode::notifyLive(NodeStatus prev, NodeStatus status) {
         state_change_signal_.notify(now, *this, prev, status);
       }
     }
-    uint8_t undecided = kNotifyUndecided;
-    if (notify_mode_.load(std::memory_order_relaxed) == undecided) {
+    if (notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
       // The observers are fully constructed by now (they are being called):
-      // the right time to ask them. A concurrent edit sets kNotifyUndecided
-      // again and wins over this answer, hence compare-exchange.
-      notify_mode_.compare_exchange_strong(undecided, decideNotifyMode());
+      // the right time to ask them. An attach or detach on another thread
+      // stores its list, then kNotifyUndecided: if it lands while we decide,
+      // either its mode store comes after our answer and replaces it, or the
+      // list we decided on is no longer the node's and we undo the answer.
+      const detail::ObserverList* decided_on = observers_.load(std::memory_order_seq_cst);
+      uint8_t undecided = kNotifyUndecided;
+      notify_mode_.compare_exchange_strong(undecided, decideNotifyMode(decided_on),
+                                           std::memory_order_seq_cst);
+      if (observers_.load(std::memory_order_seq_cst) != decided_on) {
+        notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
+      }
     }
   }
   if (has_subscribers && !state_change_signal_.hasSubscribers()) {
@@ -83,9 +90,8 @@ void TreeNode::notifyLive(NodeStatus prev, NodeStatus status) {
   }
 }
 
-uint8_t TreeNode::decideNotifyMode() const {
+uint8_t TreeNode::decideNotifyMode(const detail::ObserverList* list) const {
   // Called inside a NotificationScope: the list cannot be freed meanwhile.
-  const detail::ObserverList* list = observers_.load(std::memory_order_seq_cst);
   if (list == nullptr || state_change_signal_.hasSubscribers() ||
       waiters_.load(std::memory_order_acquire) > 0) {
     return kNotifyLive;
@@ -100,7 +106,7 @@ uint8_t TreeNode::decideNotifyMode() const {
 
 void TreeNode::refreshObservedFlag() {
   // Whatever changed, the next live notification decides again.
-  notify_mode_.store(kNotifyUndecided, std::memory_order_relaxed);
+  notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
   const bool observed = observers_.load(std::memory_order_acquire) != nullptr ||
                         state_change_signal_.hasSubscribers() ||
                         waiters_.load(std::memory_order_acquire) > 0;
@@ -117,7 +123,7 @@ void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
   flags_.fetch_or(kObserved);
   detail::editObserverList(observers_, detail::contextOf(*this),
                            [observer](auto& list) { list.push_back(observer); });
-  notify_mode_.store(kNotifyUndecided, std::memory_order_relaxed);
+  notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
 }
 
 void TreeNode::removeStatusObserver(detail::StatusObserver* observer) {

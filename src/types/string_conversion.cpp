@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "behaviortree_cpp/basic_types.h"
+#include "types/status_text.h"
 
 namespace BT {
 
@@ -234,22 +235,7 @@ std::vector<std::string> convertFromString<std::vector<std::string>>(StringView 
 //---------------------------------------------------------------- toStr
 
 std::string toStr(NodeStatus status, bool colored) {
-  if (!colored) {
-    return toStr(status);
-  }
-  switch (status) {
-    case NodeStatus::SUCCESS:
-      return "\x1b[32mSUCCESS\x1b[0m";
-    case NodeStatus::FAILURE:
-      return "\x1b[31mFAILURE\x1b[0m";
-    case NodeStatus::RUNNING:
-      return "\x1b[33mRUNNING\x1b[0m";
-    case NodeStatus::SKIPPED:
-      return "\x1b[34mSKIPPED\x1b[0m";
-    case NodeStatus::IDLE:
-      return "\x1b[36mIDLE\x1b[0m";
-  }
-  return "Undefined";
+  return colored ? detail::coloredStatusText(status) : toStr(status);
 }
 
 std::string toStr(NodeStatus status) {

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #pragma once
 
+#include <string>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/abstract_logger.h"
 
@@ -17,6 +19,9 @@ class StdCoutLogger : public StatusChangeLogger {
   void callback(Duration timestamp, const TreeNode& node, NodeStatus prev_status,
                 NodeStatus status) override;
   void flush() override;
+
+ private:
+  std::string line_;  // reused for every line: no allocation once grown
 };
 
 }  // namespace BT

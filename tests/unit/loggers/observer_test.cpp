@@ -263,3 +263,28 @@ TEST(StdCoutLogger, LongNamesGetNoPadding) {
   EXPECT_NE(captured.str().find("]: " + name + " \x1b[36mIDLE"), std::string::npos)
       << captured.str();
 }
+
+TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = makeTree(factory, R"(<SyncAction name="a"/>)");
+  std::ostringstream captured;
+  auto* previous = std::cout.rdbuf(captured.rdbuf());
+  {
+    BT::StdCoutLogger logger(tree);
+    logger.setEnabled(false);  // only the direct calls below print
+    const BT::TreeNode& node = *tree.rootNode();
+    using std::chrono::nanoseconds;
+    for (const int64_t ns : {int64_t(0), int64_t(1'234'567'890), int64_t(999'999'999),
+                             int64_t(42'000'499'999), int64_t(-1'500'000)}) {
+      logger.callback(nanoseconds(ns), node, NodeStatus::IDLE, NodeStatus::RUNNING);
+    }
+  }
+  std::cout.rdbuf(previous);
+  std::vector<std::string> stamps;
+  std::istringstream lines(captured.str());
+  for (std::string text; std::getline(lines, text);) {
+    stamps.push_back(text.substr(0, text.find(']') + 1));
+  }
+  EXPECT_EQ(stamps, (std::vector<std::string>{"[0.000]", "[1.235]", "[1.000]", "[42.000]",
+                                              "[-0.002]"}));
+}
