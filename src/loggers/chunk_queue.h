@@ -7,8 +7,8 @@
 // falls behind (a slow disk, or a scheduler that starves it, as valgrind's
 // does), every growth copies the whole backlog on the tick thread. Here a
 // full chunk is only linked into a list; the writer hands written chunks
-// back for reuse, so a steady state allocates nothing and a backlog costs
-// one allocation per chunk, never a copy. 64 KiB chunks hold 7,281 .btlog
+// back for reuse, so a steady state allocates nothing and a deeper backlog
+// than ever before costs one allocation per chunk, never a copy. 64 KiB chunks hold 7,281 .btlog
 // records.
 #pragma once
 
@@ -30,7 +30,7 @@ class ChunkQueue {
   ChunkQueue() {
     full_.reserve(kListRoom);
     taken_.reserve(kListRoom);
-    spare_.reserve(kSpareChunks);
+    spare_.reserve(kListRoom);
     for (int i = 0; i < 2; i++) {
       spare_.emplace_back(new Chunk);
     }
@@ -61,12 +61,13 @@ class ChunkQueue {
     for (const auto& chunk : taken_) {
       write(chunk->bytes, chunk->size);
     }
+    // Every chunk is kept for reuse: the queue holds on to its largest
+    // backlog, as a vector keeps its capacity, so a writer that is always
+    // the same distance behind makes the tick thread allocate nothing.
     std::lock_guard<EntryMutex> lock(mutex_);
     for (auto& chunk : taken_) {
-      if (spare_.size() < kSpareChunks) {
-        chunk->size = 0;
-        spare_.push_back(std::move(chunk));
-      }
+      chunk->size = 0;
+      spare_.push_back(std::move(chunk));
     }
     taken_.clear();
   }
@@ -76,7 +77,6 @@ class ChunkQueue {
     size_t size = 0;
     unsigned char bytes[kChunkBytes];  // left uninitialised: written before read
   };
-  static constexpr size_t kSpareChunks = 8;
   static constexpr size_t kListRoom = 16;
 
   void startChunk() {
