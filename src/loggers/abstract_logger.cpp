@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/loggers/abstract_logger.h"
 
+#include <algorithm>
+
 #include "node/tree_context.h"
 
 namespace BT {
@@ -20,9 +22,12 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
   closed_ = false;
   // Registered with the tree before the nodes: a node records only once its
   // own list shows this logger, and the tree then knows where to deliver.
-  context_ = root_node != nullptr ? root_node->treeContext() : nullptr;
-  if (context_) {
-    context_->batch.addObserver(this);
+  // Once per tree, however often a subclass subscribes.
+  const std::shared_ptr<detail::TreeContext> context =
+      root_node != nullptr ? root_node->treeContext() : nullptr;
+  if (context && std::find(contexts_.begin(), contexts_.end(), context) == contexts_.end()) {
+    context->batch.addObserver(this);
+    contexts_.push_back(context);
   }
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {
@@ -32,17 +37,23 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
 }
 
 void StatusChangeLogger::unsubscribeFromTreeChanges() {
-  if (context_) {
-    // Unsubscribing inside a tick: the changes so far still reach us.
-    detail::deliverRecordedTransitions(context_.get());
-    context_->batch.removeObserver(this);
-    context_.reset();
+  // Unsubscribing inside a tick: the changes so far still reach us.
+  deliverRecordedTransitions();
+  for (const auto& context : contexts_) {
+    context->batch.removeObserver(this);
   }
+  contexts_.clear();
   closed_ = true;
   for (TreeNode* node : nodes_) {
     node->removeStatusObserver(this);
   }
   nodes_.clear();
+}
+
+void StatusChangeLogger::deliverRecordedTransitions() const {
+  for (const auto& context : contexts_) {
+    detail::deliverRecordedTransitions(context.get());
+  }
 }
 
 void StatusChangeLogger::onNodeDestroyed(const TreeNode& node) {

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <vector>
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
@@ -40,6 +41,9 @@ class ChunkQueue {
   /// section: `fill(out)` writes them at `out` and returns how many it wrote.
   template <typename Fill>
   void push(size_t max_bytes, Fill&& fill) {
+    if (max_bytes > kChunkBytes) {
+      throw std::length_error("ChunkQueue::push: more than one chunk at once");
+    }
     std::lock_guard<EntryMutex> lock(mutex_);
     if (!current_ || current_->size + max_bytes > kChunkBytes) {
       startChunk();

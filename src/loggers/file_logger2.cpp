@@ -88,13 +88,13 @@ FileLogger2::~FileLogger2() {
 
 void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus /*prev*/,
                            NodeStatus status) {
-  // The timestamp type setting is ignored: records are always offsets from T0.
+  // The timestamp type setting is ignored: records are always offsets from
+  // T0. Back to an absolute time first, then one truncation to µs, as the
+  // batched path does.
+  const Duration absolute =
+      relativeTimestamps() ? timestamp + firstTimestamp().time_since_epoch() : timestamp;
   const int64_t absolute_us =
-      std::chrono::duration_cast<std::chrono::microseconds>(timestamp).count() +
-      (relativeTimestamps() ? std::chrono::duration_cast<std::chrono::microseconds>(
-                                  firstTimestamp().time_since_epoch())
-                                  .count()
-                            : 0);
+      std::chrono::duration_cast<std::chrono::microseconds>(absolute).count();
   const Record record = _p->makeRecord(absolute_us, node.UID(), status);
   _p->queue.push(record.size(), [&record](unsigned char* out) {
     std::memcpy(out, record.data(), record.size());
@@ -105,12 +105,26 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
 bool FileLogger2::batchesTransitions() const { return typeid(*this) == typeid(FileLogger2); }
 
 void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
-  if (closed() || !enabled() || !batchesTransitions()) {
+  if (closed() || !enabled()) {
+    return;
+  }
+  const bool idle_too = showsTransitionToIdle();
+  if (!batchesTransitions()) {
+    // A subclass built while another thread ticked (see TreeObserver's
+    // onTransitions): its callback() per change, late but complete.
+    const Duration origin =
+        relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{};
+    for (const detail::Transition* t = first; t != first + count; ++t) {
+      const uint16_t uid = t->node->UID();
+      if (uid < _p->node_of_uid.size() && _p->node_of_uid[uid] == t->node &&
+          (t->status != NodeStatus::IDLE || idle_too)) {
+        callback(t->timestamp.time_since_epoch() - origin, *t->node, t->prev, t->status);
+      }
+    }
     return;
   }
   // Transition times are absolute: relative or not, the record holds the
   // offset from T0, as callback() computes it.
-  const bool idle_too = showsTransitionToIdle();
   // Plain locals: the records are written through unsigned char*, which may
   // alias anything, so members would be reloaded after every store.
   const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
@@ -143,7 +157,7 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
 }
 
 void FileLogger2::flush() {
-  detail::deliverRecordedTransitions(treeContext().get());
+  deliverRecordedTransitions();
   _p->drain();
 }
 

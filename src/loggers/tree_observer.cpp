@@ -39,7 +39,7 @@ void TreeObserver::resetStatistics() {
   }
 }
 
-void TreeObserver::deliverPending() const { detail::deliverRecordedTransitions(treeContext().get()); }
+void TreeObserver::deliverPending() const { deliverRecordedTransitions(); }
 
 const std::unordered_map<uint16_t, TreeObserver::NodeStatistics>& TreeObserver::statistics()
     const {
@@ -78,9 +78,13 @@ void TreeObserver::callback(Duration timestamp, const TreeNode& node, NodeStatus
 bool TreeObserver::batchesTransitions() const { return typeid(*this) == typeid(TreeObserver); }
 
 void TreeObserver::onTransitions(const detail::Transition* first, size_t count_of) {
-  if (closed() || !enabled() || !batchesTransitions()) {
+  if (closed() || !enabled()) {
     return;
   }
+  // A subclass gets its callback() per change. It only receives batches when
+  // a tree ticked on another thread while the subclass was being built (its
+  // nodes asked TreeObserver's constructor): late, but nothing is lost.
+  const bool plain = batchesTransitions();
   const bool idle_too = showsTransitionToIdle();
   const bool relative = relativeTimestamps();
   const Duration origin = relative ? firstTimestamp().time_since_epoch() : Duration{};
@@ -92,7 +96,12 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
         (t->status == NodeStatus::IDLE && !idle_too)) {
       continue;  // another observer's node, or a filtered change
     }
-    count(*slots[uid].stats, t->timestamp.time_since_epoch() - origin, t->status);
+    const Duration when = t->timestamp.time_since_epoch() - origin;
+    if (plain) {
+      count(*slots[uid].stats, when, t->status);
+    } else {
+      callback(when, *t->node, t->prev, t->status);
+    }
   }
 }
 

@@ -96,8 +96,11 @@ uint8_t TreeNode::decideNotifyMode(const detail::ObserverList* list) const {
       waiters_.load(std::memory_order_acquire) > 0) {
     return kNotifyLive;
   }
+  // Every observer must take batches and receive this tree's: after a
+  // Tree::setClock() the nodes live in a new context that the loggers
+  // attached before do not know.
   for (const detail::StatusObserver* observer : list->observers) {
-    if (!observer->batchesTransitions()) {
+    if (!observer->batchesTransitions() || !context_ || !context_->batch.contains(observer)) {
       return kNotifyLive;
     }
   }

@@ -12,6 +12,8 @@
 namespace BT::detail {
 
 __thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec"))) = nullptr;
+__thread const RecordingScope* t_recording_scope __attribute__((tls_model("initial-exec"))) =
+    nullptr;
 
 TransitionBatch::~TransitionBatch() { delete observers_.exchange(nullptr); }
 
@@ -24,7 +26,18 @@ void TransitionBatch::addObserver(StatusObserver* observer) {
       slots_ = std::make_unique<Transition[]>(kCapacity);
     }
   }
-  editObserverList(observers_, owner_, [observer](auto& list) { list.push_back(observer); });
+  editObserverList(observers_, owner_, [observer](auto& list) {
+    if (std::find(list.begin(), list.end(), observer) == list.end()) {
+      list.push_back(observer);
+    }
+  });
+}
+
+bool TransitionBatch::contains(const StatusObserver* observer) const {
+  const ObserverList* list = observers_.load(std::memory_order_seq_cst);
+  return list != nullptr &&
+         std::find(list->observers.begin(), list->observers.end(), observer) !=
+             list->observers.end();
 }
 
 void TransitionBatch::removeObserver(StatusObserver* observer) {

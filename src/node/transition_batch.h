@@ -44,8 +44,13 @@ class TransitionBatch {
   void addObserver(StatusObserver* observer);
   void removeObserver(StatusObserver* observer);
   bool hasObservers() const noexcept {
-    return observers_.load(std::memory_order_relaxed) != nullptr;
+    // Acquire: what addObserver() did before publishing (the buffer) is
+    // visible to the tick that starts recording.
+    return observers_.load(std::memory_order_acquire) != nullptr;
   }
+  /// Whether `observer` receives this tree's batches. Call inside a
+  /// NotificationScope of this tree (the list may be replaced meanwhile).
+  bool contains(const StatusObserver* observer) const;
 
   /// Called when a tick starts recording (the batch is empty then): with
   /// the default clock, records keep the raw TSC, turned into time points
@@ -86,5 +91,9 @@ class TransitionBatch {
 
 /// The tree whose tick runs on this thread and records (or null).
 extern __thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec")));
+class RecordingScope;
+/// The innermost RecordingScope of this thread (see node/tree_context.h).
+extern __thread const RecordingScope* t_recording_scope
+    __attribute__((tls_model("initial-exec")));
 
 }  // namespace BT::detail

@@ -77,19 +77,23 @@ inline TreeContext& contextOf(const TreeNode& node) {
 /// While alive, the tick thread records the changes of `context`'s nodes
 /// that only batching observers watch, and delivers them when it ends (see
 /// node/transition_batch.h). Costs one load when no such observer exists.
+/// Nests: a node may tick another tree; the scopes of a thread form a chain.
 class RecordingScope {
  public:
   explicit RecordingScope(TreeContext& context)
       : context_(context.batch.hasObservers() ? &context : nullptr) {
     if (context_ != nullptr) {
-      previous_ = t_recording_context;
+      previous_context_ = t_recording_context;
+      previous_scope_ = t_recording_scope;
       t_recording_context = context_;
+      t_recording_scope = this;
       context_->batch.beginRecording(context_->clock());
     }
   }
   ~RecordingScope() {
     if (context_ != nullptr) {
-      t_recording_context = previous_;
+      t_recording_context = previous_context_;
+      t_recording_scope = previous_scope_;
       if (!context_->batch.empty()) {
         context_->batch.deliver();
       }
@@ -98,15 +102,29 @@ class RecordingScope {
   RecordingScope(const RecordingScope&) = delete;
   RecordingScope& operator=(const RecordingScope&) = delete;
 
+  /// Whether a tick of `context` is recording on this thread (innermost or
+  /// an outer tree whose node ticks the current one).
+  static bool recording(const TreeContext* context) noexcept {
+    for (const RecordingScope* scope = t_recording_scope; scope != nullptr;
+         scope = scope->previous_scope_) {
+      if (scope->context_ == context) {
+        return true;
+      }
+    }
+    return false;
+  }
+
  private:
   TreeContext* context_;
-  TreeContext* previous_ = nullptr;
+  TreeContext* previous_context_ = nullptr;
+  const RecordingScope* previous_scope_ = nullptr;
 };
 
-/// Delivers the changes `context` recorded so far when its tick runs on this
-/// thread: what an observer calls before answering a question about them.
+/// Delivers the changes `context` recorded so far when one of its ticks
+/// runs on this thread: what an observer calls before answering a question
+/// about them, or before it goes.
 inline void deliverRecordedTransitions(TreeContext* context) noexcept {
-  if (context != nullptr && t_recording_context == context && !context->batch.empty()) {
+  if (context != nullptr && !context->batch.empty() && RecordingScope::recording(context)) {
     context->batch.deliver();
   }
 }

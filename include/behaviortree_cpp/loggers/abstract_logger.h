@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <unordered_set>
+#include <vector>
 
 #include "behaviortree_cpp/behavior_tree.h"
 
@@ -13,9 +14,12 @@ enum class TimestampType { absolute, relative };
 
 /// Base of every observer of status changes. Subscribes to every node under
 /// `root_node` (through subtrees). Callbacks run synchronously in the thread
-/// that changed the status (the tick thread for every built-in node).
-/// Create and destroy loggers while the tree is not being ticked by another
-/// thread. Non-copyable, non-movable. The settings are thread-safe.
+/// that changed the status (the tick thread for every built-in node), or, for
+/// a logger that takes batches, on the tick thread by the end of the tick
+/// (docs/observability.md). A logger may be attached and detached while
+/// another thread ticks; its constructor and destructor must then subscribe
+/// last and unsubscribe first. Non-copyable, non-movable. The settings are
+/// thread-safe.
 class StatusChangeLogger : public detail::StatusObserver {
  public:
   explicit StatusChangeLogger(TreeNode* root_node);
@@ -55,8 +59,9 @@ class StatusChangeLogger : public detail::StatusObserver {
   TimePoint firstTimestamp() const { return first_timestamp_; }
   /// Canopy: true once unsubscribeFromTreeChanges() ran.
   bool closed() const { return closed_.load(std::memory_order_relaxed); }
-  /// Canopy: the tree this logger subscribed to (null for nodes outside a tree).
-  const std::shared_ptr<detail::TreeContext>& treeContext() const { return context_; }
+  /// Canopy: hands this logger the changes its trees recorded so far when
+  /// one of them is being ticked on this thread (see batchesTransitions()).
+  void deliverRecordedTransitions() const;
   bool relativeTimestamps() const { return relative_.load(std::memory_order_relaxed); }
 
   /// Canopy: `node` is being destroyed while this logger is attached (the
@@ -74,8 +79,9 @@ class StatusChangeLogger : public detail::StatusObserver {
   std::atomic<bool> closed_{false};
   TimePoint first_timestamp_{};
   std::unordered_set<TreeNode*> nodes_;  // the nodes this logger is attached to
-  // Where the tree's batches come from (see StatusObserver::batchesTransitions).
-  std::shared_ptr<detail::TreeContext> context_;
+  // The trees this logger is registered with, for their batches (see
+  // StatusObserver::batchesTransitions); usually one.
+  std::vector<std::shared_ptr<detail::TreeContext>> contexts_;
 };
 
 }  // namespace BT

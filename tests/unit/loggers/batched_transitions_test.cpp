@@ -449,3 +449,112 @@ TEST(BatchedTransitions, FileLogger2KeepsEveryRecordOfABacklogOfSeveralChunks) {
   }
   std::filesystem::remove(path);
 }
+
+TEST(BatchedTransitions, ALoggerAttachedBeforeSetClockStillCountsEverything) {
+  // setClock() gives the tree a new context; the observer attached before is
+  // registered with the old one, so its nodes must stay live for it.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kMixedTree, kSideTree));
+  BT::TreeObserver before(tree);
+  tree.setClock(std::make_shared<BT::ManualClock>());
+  BT::TreeObserver after(tree);  // registered with the new context
+  for (int round = 0; round < 10; round++) {
+    tree.tickOnce();
+  }
+  expectSameStatistics(before, after);
+  EXPECT_EQ(before.getStatistics("first").success_count, 10u);
+}
+
+namespace {
+
+// A user logger watching two trees, opting in to batches.
+class TwoTreeProbe : public BT::StatusChangeLogger {
+ public:
+  TwoTreeProbe(BT::Tree& one, BT::Tree& two) {
+    subscribeToTreeChanges(one.rootNode());
+    subscribeToTreeChanges(two.rootNode());
+    subscribeToTreeChanges(one.rootNode());  // again: must not count twice
+  }
+  ~TwoTreeProbe() override { unsubscribeFromTreeChanges(); }
+  bool batchesTransitions() const override { return true; }
+  void onTransitions(const BT::detail::Transition* /*first*/, size_t count) override {
+    batched += static_cast<int>(count);
+  }
+  void callback(BT::Duration, const BT::TreeNode&, NodeStatus, NodeStatus) override { live++; }
+  void flush() override {}
+  int batched = 0;
+  int live = 0;
+};
+
+}  // namespace
+
+TEST(BatchedTransitions, ALoggerOnTwoTreesGetsEachChangeOnceAndLeavesNoTraceWhenGone) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  const std::string xml = mainTree(R"(
+    <Sequence>
+      <SyncAction name="first"/>
+      <SyncAction name="second"/>
+    </Sequence>)");
+  auto one = factory.createTreeFromText(xml);
+  auto two = factory.createTreeFromText(xml);
+  canopy_test::TransitionRecorder reference_one(one);  // live: counts every change
+  auto probe = std::make_unique<TwoTreeProbe>(one, two);
+  BT::TreeObserver stays(two);
+  for (int round = 0; round < 5; round++) {
+    one.tickOnce();
+    two.tickOnce();
+  }
+  // Tree one has a live subscriber, so its changes come as callbacks; tree
+  // two's come in batches. Each change exactly once.
+  EXPECT_EQ(probe->live + probe->batched, 2 * static_cast<int>(reference_one.transitions.size()));
+  EXPECT_GT(probe->batched, 0);
+  probe.reset();
+  // Tree two still delivers batches (to `stays`): the probe must not be among
+  // the receivers any more (AddressSanitizer would catch the call).
+  for (int round = 0; round < 3; round++) {
+    two.tickOnce();
+  }
+  EXPECT_EQ(stays.getStatistics("first").success_count, 8u);
+}
+
+namespace {
+
+BT::Tree* g_inner_tree = nullptr;
+
+// Ticks another tree from inside its own tick.
+class TickInner : public BT::SyncActionNode {
+ public:
+  TickInner(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override { return g_inner_tree->tickOnce(); }
+};
+
+}  // namespace
+
+TEST(BatchedTransitions, AnOuterTreesObserverReadFromAnInnerTreesTickIsUpToDate) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  factory.registerNodeType<Peek>("Peek");
+  factory.registerNodeType<TickInner>("TickInner");
+  auto outer = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <SyncAction name="first"/>
+      <TickInner name="ticks_inner"/>
+    </Sequence>)"));
+  auto inner = factory.createTreeFromText(mainTree(R"(<Peek name="peek"/>)"));
+  g_inner_tree = &inner;
+  BT::TreeObserver outer_observer(outer);
+  BT::TreeObserver inner_observer(inner);  // the inner tick records too
+  g_peeked_observer = &outer_observer;
+  auto* peek = canopy_test::findNode<Peek>(inner, "peek");
+  for (unsigned round = 1; round <= 4; round++) {
+    outer.tickOnce();
+    EXPECT_EQ(peek->seen_successes, round);
+  }
+  EXPECT_EQ(inner_observer.getStatistics("peek").success_count, 4u);
+  g_peeked_observer = nullptr;
+  g_inner_tree = nullptr;
+}
