@@ -124,7 +124,8 @@ class RecordingScope {
 /// runs on this thread: what an observer calls before answering a question
 /// about them, or before it goes.
 inline void deliverRecordedTransitions(TreeContext* context) noexcept {
-  if (context != nullptr && !context->batch.empty() && RecordingScope::recording(context)) {
+  // The thread test first: only the recording thread may read the batch.
+  if (context != nullptr && RecordingScope::recording(context) && !context->batch.empty()) {
     context->batch.deliver();
   }
 }
