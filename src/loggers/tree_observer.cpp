@@ -81,26 +81,31 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
   if (closed() || !enabled()) {
     return;
   }
-  // A subclass gets its callback() per change. It only receives batches when
-  // a tree ticked on another thread while the subclass was being built (its
-  // nodes asked TreeObserver's constructor): late, but nothing is lost.
-  const bool plain = batchesTransitions();
   const bool idle_too = showsTransitionToIdle();
-  const bool relative = relativeTimestamps();
-  const Duration origin = relative ? firstTimestamp().time_since_epoch() : Duration{};
+  const Duration origin =
+      relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{};
   const Slot* slots = by_uid_.data();
   const size_t slot_count = by_uid_.size();
-  for (const detail::Transition* t = first; t != first + count_of; ++t) {
-    const uint16_t uid = t->node->UID();
-    if (uid >= slot_count || slots[uid].node != t->node ||
-        (t->status == NodeStatus::IDLE && !idle_too)) {
-      continue;  // another observer's node, or a filtered change
+  // The changes of this observer's nodes that it shows.
+  const auto shown = [&](const detail::Transition& t) {
+    const uint16_t uid = t.node->UID();
+    return uid < slot_count && slots[uid].node == t.node &&
+           (t.status != NodeStatus::IDLE || idle_too);
+  };
+  if (!batchesTransitions()) {
+    // A subclass gets its callback() per change. It only receives batches
+    // when a tree ticked on another thread while the subclass was being built
+    // (its nodes asked TreeObserver's constructor): late, but nothing is lost.
+    for (const detail::Transition* t = first; t != first + count_of; ++t) {
+      if (shown(*t)) {
+        callback(t->timestamp.time_since_epoch() - origin, *t->node, t->prev, t->status);
+      }
     }
-    const Duration when = t->timestamp.time_since_epoch() - origin;
-    if (plain) {
-      count(*slots[uid].stats, when, t->status);
-    } else {
-      callback(when, *t->node, t->prev, t->status);
+    return;
+  }
+  for (const detail::Transition* t = first; t != first + count_of; ++t) {
+    if (shown(*t)) {
+      count(*slots[t->node->UID()].stats, t->timestamp.time_since_epoch() - origin, t->status);
     }
   }
 }
