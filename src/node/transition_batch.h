@@ -8,11 +8,11 @@
 // counter, observer list, two virtual calls, the logger's filters); a
 // recorded one is a time stamp and three stores, and the observer's own
 // work then runs in one loop per batch. Only the tick thread records, and
-// only inside Tree::tick*(): a TransitionBatchScope marks that window, and
-// the batch is delivered before the tick returns, before any live
-// notification of the same tree (so every observer sees one order), and
-// when an observer asks for it (TreeObserver::getStatistics(),
-// FileLogger2::flush()).
+// only inside Tree::tick*(): a RecordingScope (node/tree_context.h) marks
+// that window, and the batch is delivered before the tick pass returns,
+// before any live notification of the same tree (so every observer sees one
+// order), and when an observer asks for it (TreeObserver::getStatistics(),
+// FileLogger2::flush(), a detach).
 #pragma once
 
 #include <atomic>
