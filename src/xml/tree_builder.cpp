@@ -110,6 +110,7 @@ class TreeBuilder {
     subtree->blackboard = blackboard;
     subtree->tree_ID = main_id;
     tree_.subtrees.push_back(subtree);
+    subtree_paths_.insert(subtree->instance_name);
     chain_.push_back(main_id);
     const std::string prefix;
     const Scope scope{*subtree, *definition.document, main_id, blackboard, prefix};
@@ -150,6 +151,16 @@ class TreeBuilder {
       return nullptr;
     }
     return &tree_.manifests.emplace(id, source->second).first->second;
+  }
+
+  // factory_.builtinNodes() is a std::set of strings (the 4.x type): looked
+  // up once per node type, then by the manifest's address.
+  bool isBuiltin(const TreeNodeManifest* manifest, const std::string& id) {
+    auto it = builtin_of_.find(manifest);
+    if (it == builtin_of_.end()) {
+      it = builtin_of_.emplace(manifest, factory_.builtinNodes().count(id) != 0).first;
+    }
+    return it->second;
   }
 
   void warn(const XmlLocation& location, const std::string& problem) {
@@ -315,7 +326,7 @@ class TreeBuilder {
 
     const size_t children = countChildElements(element);
     const std::string builder_id = is_subtree ? "SubTree" : id;
-    if (!is_subtree && factory_.builtinNodes().count(id) != 0 &&
+    if (!is_subtree && isBuiltin(manifest, id) &&
         !factory_.hasSubstitutionFor(name, id, config.path)) {
       for (const auto& problem : builtinNodeProblems(id, config, children)) {
         warn(location, problem);
@@ -380,15 +391,15 @@ class TreeBuilder {
         name_attr != nullptr ? std::string(name_attr) : tree_id + "::" + std::to_string(node.UID());
     subtree->instance_name =
         parent_instance.empty() ? own_name : parent_instance + "/" + own_name;
-    for (const auto& existing : tree_.subtrees) {
-      if (existing->instance_name == subtree->instance_name) {
-        throw RuntimeError(locatedMessage(
-            location,
-            StrCat("Duplicate SubTree path detected: '", subtree->instance_name,
-                   "'. Multiple SubTree nodes with the same 'name' attribute under the same "
-                   "parent are not allowed. Please use unique names or omit the 'name' "
-                   "attribute to auto-generate unique paths.")));
-      }
+    // A set, not a scan of tree_.subtrees: a tree with thousands of SubTree
+    // instances would otherwise compare every new path with all the others.
+    if (!subtree_paths_.insert(subtree->instance_name).second) {
+      throw RuntimeError(locatedMessage(
+          location,
+          StrCat("Duplicate SubTree path detected: '", subtree->instance_name,
+                 "'. Multiple SubTree nodes with the same 'name' attribute under the same "
+                 "parent are not allowed. Please use unique names or omit the 'name' "
+                 "attribute to auto-generate unique paths.")));
     }
     tree_.subtrees.push_back(subtree);
 
@@ -470,6 +481,8 @@ class TreeBuilder {
   std::vector<std::string> chain_;  // tree IDs being expanded, outermost first
   std::unordered_set<const Blackboard::Entry*> literal_entries_;
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
+  std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
+  std::unordered_map<const TreeNodeManifest*, bool> builtin_of_;
 };
 
 }  // namespace

@@ -72,13 +72,41 @@ struct XmlDocument::Builder {
   XmlDocument& doc;
   XML_Parser parser;
   std::vector<XmlElement*> stack;
+  // Line numbers: Expat's XML_GetCurrentLineNumber() walks the bytes since
+  // its last call one by one (a tenth of a tree's creation). Elements come in
+  // document order, so counting '\n' with memchr from the previous element
+  // gives the same numbers; a text with any '\r' (CR LF or lone CR, which
+  // XML counts as line ends too) keeps Expat's count.
+  std::string_view text;
+  bool count_newlines = false;
+  size_t counted_to = 0;
+  int line = 1;
+
+  int currentLine() {
+    if (!count_newlines) {
+      return static_cast<int>(XML_GetCurrentLineNumber(parser));
+    }
+    const auto index = static_cast<size_t>(XML_GetCurrentByteIndex(parser));
+    const char* end = text.data() + std::min(index, text.size());
+    const char* at = text.data() + counted_to;
+    while (at < end) {
+      const void* found = std::memchr(at, '\n', static_cast<size_t>(end - at));
+      if (found == nullptr) {
+        break;
+      }
+      line++;
+      at = static_cast<const char*>(found) + 1;
+    }
+    counted_to = static_cast<size_t>(end - text.data());
+    return line;
+  }
 
   static void onStart(void* data, const XML_Char* name, const XML_Char** attributes) {
     auto& self = *static_cast<Builder*>(data);
     XmlDocument& doc = self.doc;
     XmlElement& element = doc.elements_.emplace_back();
     element.name_ = std::string_view(doc.store(name, std::strlen(name)));
-    element.line_ = static_cast<int>(XML_GetCurrentLineNumber(self.parser));
+    element.line_ = self.currentLine();
     for (const XML_Char** attr = attributes; *attr != nullptr; attr += 2) {
       const char* attr_name = doc.store(attr[0], std::strlen(attr[0]));
       const char* attr_value = doc.store(attr[1], std::strlen(attr[1]));
@@ -109,7 +137,9 @@ bool XmlDocument::parse(std::string_view text) {
     error_ = "cannot create the XML parser";
     return false;
   }
-  Builder builder{*this, parser, {}};
+  const bool no_carriage_return =
+      !text.empty() && std::memchr(text.data(), '\r', text.size()) == nullptr;
+  Builder builder{*this, parser, {}, text, no_carriage_return, 0, 1};
   XML_SetUserData(parser, &builder);
   XML_SetElementHandler(parser, &Builder::onStart, &Builder::onEnd);
   // Expat takes an int length: feed very large texts in pieces.

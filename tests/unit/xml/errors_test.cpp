@@ -70,6 +70,31 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeUsesRosPkg) {
   EXPECT_TRUE(has(msg, "Using attribute [ros_pkg] in <include>"));
 }
 
+TEST_F(XmlErrors, LineNumbersAreTheSameForLfCrLfAndCrLineEnds) {
+  // Newlines in a comment, inside a start tag and in an attribute value all
+  // count; the unknown node sits on line 9 whatever the line ends are.
+  const std::string lf =
+      "<root BTCPP_format=\"4\">\n"
+      "<!-- a comment\nover two lines -->\n"
+      "<BehaviorTree ID=\"Main\">\n"
+      "<Sequence\n name=\"seq\">\n"
+      "<AlwaysSuccess name=\"two\nlines\"/>\n"
+      "<SyncActon/>\n"
+      "</Sequence>\n</BehaviorTree>\n</root>\n";
+  std::string crlf;
+  std::string cr;
+  for (const char c : lf) {
+    crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    cr += c == '\n' ? '\r' : c;
+  }
+  for (const std::string* text : {&lf, static_cast<const std::string*>(&crlf),
+                                  static_cast<const std::string*>(&cr)}) {
+    const std::string msg = messageOf<BT::RuntimeError>(create(*text));
+    EXPECT_TRUE(has(msg, "Node not recognized: SyncActon")) << msg;
+    EXPECT_TRUE(startsWith(msg, "(xml text):9:")) << msg;
+  }
+}
+
 //---------------------------------------------------------------- tree structure
 
 TEST_F(XmlErrors, ThrowsRuntimeError_WhenNodeIdUnknown) {
