@@ -3,8 +3,6 @@
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 
 #include <algorithm>
-#include <array>
-#include <cstring>
 #include <fstream>
 #include <typeinfo>
 
@@ -16,7 +14,22 @@
 
 namespace BT {
 
-using Record = std::array<unsigned char, detail::kTransitionRecordSize>;
+namespace {
+
+constexpr size_t kRecordSize = detail::kTransitionRecordSize;
+
+// The record of one change at `out`: `absolute` is its time since the
+// clock's epoch, the record holds the offset from T0 (`start_us`) in µs,
+// never negative. One truncation to µs, whichever path calls it.
+inline void writeRecordAt(unsigned char* out, Duration absolute, int64_t start_us,
+                          uint16_t uid, NodeStatus status) {
+  const int64_t offset =
+      std::chrono::duration_cast<std::chrono::microseconds>(absolute).count() - start_us;
+  detail::writeTransitionRecord(out, static_cast<uint64_t>(offset > 0 ? offset : 0), uid,
+                                status);
+}
+
+}  // namespace
 
 struct FileLogger2::PImpl {
   std::ofstream file;
@@ -25,15 +38,6 @@ struct FileLogger2::PImpl {
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
   std::vector<const TreeNode*> node_of_uid;  // the logged tree's nodes
-
-  // The record of one change; `when` as callback() receives it.
-  Record makeRecord(int64_t when_us, uint16_t uid, NodeStatus status) const {
-    const int64_t offset = when_us - start_us;
-    Record record;
-    detail::writeTransitionRecord(record.data(), static_cast<uint64_t>(offset > 0 ? offset : 0),
-                                  uid, status);
-    return record;
-  }
 
   // Called by the writer thread and by flush(), one at a time.
   void drain() {
@@ -89,16 +93,12 @@ FileLogger2::~FileLogger2() {
 void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus /*prev*/,
                            NodeStatus status) {
   // The timestamp type setting is ignored: records are always offsets from
-  // T0. Back to an absolute time first, then one truncation to µs, as the
-  // batched path does.
+  // T0, so a relative time goes back to an absolute one first.
   const Duration absolute =
       relativeTimestamps() ? timestamp + firstTimestamp().time_since_epoch() : timestamp;
-  const int64_t absolute_us =
-      std::chrono::duration_cast<std::chrono::microseconds>(absolute).count();
-  const Record record = _p->makeRecord(absolute_us, node.UID(), status);
-  _p->queue.push(record.size(), [&record](unsigned char* out) {
-    std::memcpy(out, record.data(), record.size());
-    return record.size();
+  _p->queue.push(kRecordSize, [&](unsigned char* out) {
+    writeRecordAt(out, absolute, _p->start_us, node.UID(), status);
+    return kRecordSize;
   });
 }
 
@@ -130,11 +130,10 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
   const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
   const size_t uid_count = _p->node_of_uid.size();
   const int64_t start_us = _p->start_us;
-  constexpr size_t kSize = detail::kTransitionRecordSize;
-  constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kSize;
+  constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kRecordSize;
   for (const detail::Transition* from = first; from != first + count;) {
     const detail::Transition* to = from + std::min<size_t>(kPerPush, first + count - from);
-    _p->queue.push((to - from) * kSize, [&](unsigned char* out) {
+    _p->queue.push((to - from) * kRecordSize, [&](unsigned char* out) {
       unsigned char* const start = out;
       for (const detail::Transition* t = from; t != to; ++t) {
         const uint16_t uid = t->node->UID();
@@ -142,13 +141,8 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
             (t->status == NodeStatus::IDLE && !idle_too)) {
           continue;  // another observer's node, or a filtered change
         }
-        const int64_t offset = std::chrono::duration_cast<std::chrono::microseconds>(
-                                   t->timestamp.time_since_epoch())
-                                   .count() -
-                               start_us;
-        detail::writeTransitionRecord(out, static_cast<uint64_t>(offset > 0 ? offset : 0), uid,
-                                      t->status);
-        out += kSize;
+        writeRecordAt(out, t->timestamp.time_since_epoch(), start_us, uid, t->status);
+        out += kRecordSize;
       }
       return static_cast<size_t>(out - start);
     });

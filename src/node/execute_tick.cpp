@@ -117,12 +117,7 @@ NodeStatus DecoratorNode::executeTick() {
 }
 
 NodeStatus detail::InlineTick::runObserved(TreeNode& child) {
-  NodeStatus result;
-  try {
-    result = child.tick();
-  } catch (...) {
-    rethrowWrapped(child);
-  }
+  const NodeStatus result = child.tickAndWrap();
   if (static_cast<unsigned>(result) - 2u >= 2u) {
     return unusualResult(child, result);
   }

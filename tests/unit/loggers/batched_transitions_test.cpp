@@ -137,6 +137,15 @@ struct TreePair {
   }
 };
 
+// A Sequence of `count` SyncActions named leaf0, leaf1, ...
+std::string sequenceOfLeaves(int count) {
+  std::string body = "<Sequence>";
+  for (int i = 0; i < count; i++) {
+    body += "<SyncAction name=\"leaf" + std::to_string(i) + "\"/>";
+  }
+  return body + "</Sequence>";
+}
+
 void expectSameStatistics(const BT::TreeObserver& tested, const BT::TreeObserver& reference) {
   ASSERT_EQ(tested.statistics().size(), reference.statistics().size());
   for (const auto& [uid, expected] : reference.statistics()) {
@@ -321,12 +330,8 @@ TEST(BatchedTransitions, ChangesMadeBeforeAnExceptionAreDelivered) {
 TEST(BatchedTransitions, MoreChangesThanTheBufferHoldsAreAllCounted) {
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
-  std::string body = "<Sequence>";
-  for (int i = 0; i < 300; i++) {  // 600 changes per tick, the buffer holds 256
-    body += "<SyncAction name=\"leaf" + std::to_string(i) + "\"/>";
-  }
-  body += "</Sequence>";
-  auto tree = factory.createTreeFromText(mainTree(body));
+  // 600 changes per tick, the buffer holds 256
+  auto tree = factory.createTreeFromText(mainTree(sequenceOfLeaves(300)));
   BT::TreeObserver observer(tree);
   for (int round = 0; round < 3; round++) {
     tree.tickOnce();
@@ -410,12 +415,7 @@ TEST(BatchedTransitions, FileLogger2KeepsEveryRecordOfABacklogOfSeveralChunks) {
   // file must be the same either way).
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
-  std::string body = "<Sequence>";
-  for (int i = 0; i < 300; i++) {
-    body += "<SyncAction name=\"leaf" + std::to_string(i) + "\"/>";
-  }
-  body += "</Sequence>";
-  auto tree = factory.createTreeFromText(mainTree(body));
+  auto tree = factory.createTreeFromText(mainTree(sequenceOfLeaves(300)));
   const auto path = std::filesystem::temp_directory_path() /
                     ("backlog_" + std::to_string(::getpid()) + ".btlog");
   {

@@ -49,6 +49,18 @@ BT::Tree makeTree(BT::BehaviorTreeFactory& factory, const std::string& body) {
   return factory.createTreeFromText(mainTree(body));
 }
 
+// What `run` printed on std::cout (restored even if `run` throws).
+template <typename Run>
+std::string coutOf(Run&& run) {
+  std::ostringstream captured;
+  struct Restore {
+    std::streambuf* previous;
+    ~Restore() { std::cout.rdbuf(previous); }
+  } restore{std::cout.rdbuf(captured.rdbuf())};
+  run();
+  return captured.str();
+}
+
 }  // namespace
 
 TEST(StatusChangeLogger, SeesEveryTransitionInOrder_IdleIncludedByDefault) {
@@ -225,15 +237,11 @@ TEST(TreeObserver, FullPathsOfSubtreeNodesAndUnnamedNodes) {
 TEST(StdCoutLogger, PrintsTheSpecsLineFormat) {
   BT::BehaviorTreeFactory factory;
   auto tree = makeTree(factory, R"(<SyncAction name="a"/>)");
-  std::ostringstream captured;
-  auto* previous = std::cout.rdbuf(captured.rdbuf());
-  {
+  const std::string out = coutOf([&] {
     BT::StdCoutLogger logger(tree);
     tree.tickOnce();
     logger.flush();
-  }
-  std::cout.rdbuf(previous);
-  const std::string out = captured.str();
+  });
   // "[<seconds with 3 decimals>]: a" + 24 spaces + " " + colored statuses
   const std::string idle = "\x1b[36mIDLE\x1b[0m";
   const std::string success = "\x1b[32mSUCCESS\x1b[0m";
@@ -253,23 +261,17 @@ TEST(StdCoutLogger, LongNamesGetNoPadding) {
   BT::BehaviorTreeFactory factory;
   const std::string name(30, 'n');
   auto tree = makeTree(factory, "<SyncAction name=\"" + name + "\"/>");
-  std::ostringstream captured;
-  auto* previous = std::cout.rdbuf(captured.rdbuf());
-  {
+  const std::string out = coutOf([&] {
     BT::StdCoutLogger logger(tree);
     tree.tickOnce();
-  }
-  std::cout.rdbuf(previous);
-  EXPECT_NE(captured.str().find("]: " + name + " \x1b[36mIDLE"), std::string::npos)
-      << captured.str();
+  });
+  EXPECT_NE(out.find("]: " + name + " \x1b[36mIDLE"), std::string::npos) << out;
 }
 
 TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
   BT::BehaviorTreeFactory factory;
   auto tree = makeTree(factory, R"(<SyncAction name="a"/>)");
-  std::ostringstream captured;
-  auto* previous = std::cout.rdbuf(captured.rdbuf());
-  {
+  const std::string out = coutOf([&] {
     BT::StdCoutLogger logger(tree);
     logger.setEnabled(false);  // only the direct calls below print
     const BT::TreeNode& node = *tree.rootNode();
@@ -278,10 +280,9 @@ TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
                              int64_t(42'000'499'999), int64_t(-1'500'000)}) {
       logger.callback(nanoseconds(ns), node, NodeStatus::IDLE, NodeStatus::RUNNING);
     }
-  }
-  std::cout.rdbuf(previous);
+  });
   std::vector<std::string> stamps;
-  std::istringstream lines(captured.str());
+  std::istringstream lines(out);
   for (std::string text; std::getline(lines, text);) {
     stamps.push_back(text.substr(0, text.find(']') + 1));
   }
