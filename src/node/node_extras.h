@@ -100,6 +100,8 @@ struct NodeScripts {
 
   /// The result decided by the pre-conditions, if any (see 11 §3).
   std::optional<NodeStatus> checkPreConditions(TreeNode& node);
+  __attribute__((noinline)) std::optional<NodeStatus> checkPreConditionsGeneral(TreeNode& node,
+                                                                                bool starting);
   /// `_onSuccess`/`_onFailure` then `_post`.
   void runPostConditions(TreeNode& node, NodeStatus result);
   /// Whether runPostConditions(result) has anything to run (checked inline:

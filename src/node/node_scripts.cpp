@@ -51,6 +51,13 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
       return std::nullopt;
     });
   }
+  return checkPreConditionsGeneral(node, starting);
+}
+
+// Scripts installed or replaced through preConditionsScripts(): whatever
+// the std::function holds. Out of line, so that the compiled path above
+// keeps a small frame.
+std::optional<NodeStatus> NodeScripts::checkPreConditionsGeneral(TreeNode& node, bool starting) {
   return runScriptOf(node, [&]() -> std::optional<NodeStatus> {
     for (size_t i = 0; i < pre.size(); i++) {
       const ScriptFunction& script = pre[i];
@@ -106,3 +113,26 @@ void NodeScripts::runOnHalted(TreeNode& node) {
 }
 
 }  // namespace BT::detail
+
+namespace BT {
+
+// Here rather than in tree_node.cpp so that checkPreConditions() is inlined
+// into it: a `_skipIf` on a leaf is then one call from executeTick().
+NodeStatus TreeNode::tickWithScripts() {
+  if (!scripts_) {
+    return tickAndWrap();
+  }
+  detail::NodeScripts& scripts = *scripts_;
+  NodeStatus result;
+  if (auto decided = scripts.checkPreConditions(*this)) {
+    result = *decided;
+  } else {
+    result = tickAndWrap();
+  }
+  if (isStatusCompleted(result) && scripts.hasPostConditionsFor(result)) {
+    scripts.runPostConditions(*this, result);
+  }
+  return result;
+}
+
+}  // namespace BT

@@ -102,23 +102,6 @@ NodeStatus TreeNode::tickWithHooks() {
   return finishAfterTick(callbacks.get(), result);
 }
 
-NodeStatus TreeNode::tickWithScripts() {
-  if (!scripts_) {
-    return tickAndWrap();
-  }
-  detail::NodeScripts& scripts = *scripts_;
-  NodeStatus result;
-  if (auto decided = scripts.checkPreConditions(*this)) {
-    result = *decided;
-  } else {
-    result = tickAndWrap();
-  }
-  if (isStatusCompleted(result) && scripts.hasPostConditionsFor(result)) {
-    scripts.runPostConditions(*this, result);
-  }
-  return result;
-}
-
 void TreeNode::haltNode() {
   halt();
   if (scripts_) {

@@ -22,6 +22,11 @@ Evaluator::Evaluator(std::shared_ptr<const Program> program)
     if (!isFastAssignment(statements[0])) {
       truth_statement_ = &statements[0];
     }
+    const FastInstruction& first = statements[0].fast.front();
+    if (statements[0].bare_name && statements[0].fast.size() == 1 &&
+        first.code == FastCode::LOAD) {
+      bare_name_ = first.a;
+    }
   }
 }
 

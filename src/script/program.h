@@ -140,6 +140,17 @@ class Evaluator {
   /// `run(env).cast<bool>()`, without building the Any when the last
   /// statement has a fast form. Same errors.
   bool truth(Ast::Environment& env) {
+    // A lone name (`_skipIf="flag"`, `_while="busy"`): one entry read under
+    // its lock, no interpreter loop. Anything but a plain number or boolean
+    // (an enum, a missing entry, a string) goes to the general code.
+    if (bare_name_ != kNoName) {
+      bindBlackboard(env);
+      bool value = false;
+      if (bareNameTruth(env, value)) {
+        return value;
+      }
+      return truthGeneral(env);
+    }
     // One statement whose fast form computes a number, the usual condition:
     // no Any, no loop. (The fast path raises no script error: it hands
     // anything unusual to the general code.)
@@ -187,6 +198,34 @@ class Evaluator {
   // truth() (not an assignment). Found once, at construction.
   const Statement* effects_statement_ = nullptr;
   const Statement* truth_statement_ = nullptr;
+  // The name of a program that is one bare name with a fast form (else
+  // kNoName), for truth(). Found once, at construction.
+  static constexpr uint32_t kNoName = UINT32_MAX;
+  uint32_t bare_name_ = kNoName;
+  // truth() of the bare name: false when the general code must decide
+  // (same answers as the fast form's LOAD followed by truth()'s test).
+  bool bareNameTruth(Ast::Environment& env, bool& out) {
+    NameSlot& slot = slots_[bare_name_];
+    if (env.vars == nullptr || isEnum(slot, bare_name_, env.enums.get())) {
+      return false;
+    }
+    Blackboard::Entry* entry = entryFor(slot, bare_name_, *env.vars);
+    if (entry == nullptr) {
+      return false;
+    }
+    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+    const Any& value = entry->value;
+    if (value.kind() == detail::AnyKind::INT64) {
+      const int64_t number = value.rawInt64();
+      out = number == 1;
+      return number == 0 || number == 1;  // others: the cast's error message
+    }
+    if (value.kind() == detail::AnyKind::DOUBLE) {
+      out = value.rawDouble() != 0;
+      return true;
+    }
+    return false;
+  }
   void bindBlackboard(Ast::Environment& env) {
     if (env.vars != slots_blackboard_owner_) {
       forgetEntries(env);

@@ -180,4 +180,22 @@ TEST(FastFormDifferential, GeneratedScriptsGiveTheSameOutcomeOnBothPaths) {
   EXPECT_EQ(compared, 1500);
 }
 
+// A lone name has its own truth test (one entry read, no interpreter loop):
+// every kind of entry, an enum and a missing name, also as _skipIf.
+TEST(FastFormDifferential, EveryBareNameGivesTheSameTruthOnBothPaths) {
+  const char* const names[] = {"i", "d", "s", "b", "u", "one", "zero", "neg",
+                               "big", "missing", "RED", "empty"};
+  for (const char* name : names) {
+    const Outcome fast = runOnce(name, true);
+    const Outcome general = runOnce(name, false);
+    EXPECT_EQ(fast.truth, general.truth) << "name: " << name;
+    EXPECT_EQ(fast.result, general.result) << "name: " << name;
+  }
+  // the values the shortcut answers itself
+  EXPECT_EQ(runOnce("b", true).truth, "SUCCESS");
+  EXPECT_EQ(runOnce("zero", true).truth, "FAILURE");
+  EXPECT_EQ(runOnce("d", true).truth, "SUCCESS");
+  EXPECT_NE(runOnce("i", true).truth.find("error"), std::string::npos);  // 3 is no bool
+}
+
 }  // namespace
