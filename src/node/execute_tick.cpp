@@ -20,6 +20,7 @@
 #include <cstring>
 
 #include "node/inline_tick.h"
+#include "node/notify_transition.h"
 
 namespace BT {
 
@@ -117,18 +118,23 @@ NodeStatus DecoratorNode::executeTick() {
 }
 
 NodeStatus detail::InlineTick::runObserved(TreeNode& child) {
-  const NodeStatus result = child.tickAndWrap();
+  NodeStatus result;
+  try {
+    result = child.tick();
+  } catch (...) {
+    rethrowWrapped(child);
+  }
   if (static_cast<unsigned>(result) - 2u >= 2u) {
     return unusualResult(child, result);
   }
   return storeObserved(child, result);
 }
 
-NodeStatus detail::InlineTick::storeObserved(TreeNode& child, NodeStatus result) {
+inline NodeStatus detail::InlineTick::storeObserved(TreeNode& child, NodeStatus result) {
   const NodeStatus current = child.status_.load(std::memory_order_relaxed);
   if (current != result) {
     child.status_.store(result, std::memory_order_release);
-    child.notifyStatusChange(current, result);
+    notifyTransition(child, current, result);
   }
   return result;
 }

@@ -59,6 +59,11 @@ struct InlineTick {
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);
 
+  /// `node.notifyStatusChange(prev, status)`, with the common case (the
+  /// change is recorded for its tree's batch) inline. Defined in
+  /// node/notify_transition.h.
+  static void notifyTransition(TreeNode& node, NodeStatus prev, NodeStatus status);
+
  private:
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
   /// run() for a node that is observed and has no hooks.

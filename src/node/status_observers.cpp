@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/tree_node.h"
+#include "node/notify_transition.h"
 #include "node/observer_list.h"
 #include "node/tree_context.h"
 #include "util/tick_time.h"
@@ -36,14 +37,7 @@ std::condition_variable g_wait_cv;
 }  // namespace
 
 void TreeNode::notifyStatusChange(NodeStatus prev, NodeStatus status) {
-  // The common case with a TreeObserver or a FileLogger2 attached: record.
-  detail::TreeContext* recording = detail::t_recording_context;
-  if (recording != nullptr && recording == context_.get() &&
-      notify_mode_.load(std::memory_order_relaxed) == kNotifyBatched) {
-    recording->batch.record(*this, prev, status);
-    return;
-  }
-  notifyLive(prev, status);
+  detail::InlineTick::notifyTransition(*this, prev, status);
 }
 
 void TreeNode::notifyLive(NodeStatus prev, NodeStatus status) {

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The notification of one status change, for the two places that make most
+// of them with a TreeObserver or a FileLogger2 attached: an observed leaf
+// ticked by its parent (execute_tick.cpp) and TreeNode::notifyStatusChange.
+// Recording is a few stores; the call into the notification costs as much
+// again, so the record is made where the change is.
+#pragma once
+
+#include "node/inline_tick.h"
+#include "node/tree_context.h"
+
+namespace BT::detail {
+
+inline __attribute__((always_inline)) void InlineTick::notifyTransition(TreeNode& node,
+                                                                         NodeStatus prev,
+                                                                         NodeStatus status) {
+  // Recorded only by the tick thread of the node's own tree, and only when
+  // every observer of the node takes batches (see node/transition_batch.h).
+  TreeContext* recording = t_recording_context;
+  if (recording != nullptr && recording == node.context_.get() &&
+      node.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
+    recording->batch.record(node, prev, status);
+    return;
+  }
+  node.notifyLive(prev, status);
+}
+
+}  // namespace BT::detail
