@@ -120,6 +120,7 @@ set(BTCPP_SOURCES
   src/xml/tree_builder.cpp
   src/xml/verify.cpp
   src/xml/xml_dom.cpp
+  src/xml/xml_fast_scan.cpp
   src/xml/xml_location.cpp
   src/xml/xml_parser.cpp
   src/xml/xml_writers.cpp

@@ -63,7 +63,8 @@ btcpp_unit_test(unit_xml
   unit/xml/subtree_test.cpp
   unit/xml/round_trip_test.cpp
   unit/xml/writer_test.cpp
-  unit/xml/xsd_test.cpp)
+  unit/xml/xsd_test.cpp
+  unit/xml/xml_fast_scan_test.cpp)
 
 # Plugins loaded by the factory tests: one as users write them, one without
 # the exported registration symbol.

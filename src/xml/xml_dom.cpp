@@ -5,7 +5,9 @@
 #include <expat.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <utility>
 
 namespace BT::detail {
 
@@ -52,7 +54,7 @@ size_t XmlElement::childCount() const {
 XmlDocument::XmlDocument() = default;
 XmlDocument::~XmlDocument() = default;
 
-const char* XmlDocument::store(const char* text, size_t length) {
+char* XmlDocument::storeCopy(const char* text, size_t length) {
   // Strings are copied into large blocks: one allocation per 16 KiB of
   // names and values instead of one per string.
   const size_t needed = length + 1;
@@ -131,7 +133,19 @@ struct XmlDocument::Builder {
   }
 };
 
+namespace {
+std::atomic<bool> g_fast_scan_enabled{true};
+}  // namespace
+
+void setXmlFastScanEnabled(bool enabled) {
+  g_fast_scan_enabled.store(enabled, std::memory_order_relaxed);
+}
+
 bool XmlDocument::parse(std::string_view text) {
+  fast_scanned_ = g_fast_scan_enabled.load(std::memory_order_relaxed) && scanCommonSubset(text);
+  if (fast_scanned_) {
+    return true;
+  }
   XML_Parser parser = XML_ParserCreate("UTF-8");
   if (parser == nullptr) {
     error_ = "cannot create the XML parser";
@@ -164,6 +178,57 @@ bool XmlDocument::parse(std::string_view text) {
     root_ = nullptr;
   }
   return ok;
+}
+
+}  // namespace BT::detail
+
+namespace BT::detail {
+
+// Testing hook (declared by tests/support/xml_internals.h): the document as
+// text, one element per line in document order, so that the fast scanner
+// and Expat can be compared on the same input.
+std::string describeXmlDocument(std::string_view text, bool fast_scan, bool* fast_scanned) {
+  setXmlFastScanEnabled(fast_scan);
+  XmlDocument doc;
+  const bool ok = doc.parse(text);
+  setXmlFastScanEnabled(true);
+  if (fast_scanned != nullptr) {
+    *fast_scanned = doc.fastScanned();
+  }
+  if (!ok) {
+    return "error at line " + std::to_string(doc.errorLine()) + ": " + doc.error();
+  }
+  std::string out;
+  const auto visible = [&out](std::string_view value) {
+    for (const char c : value) {
+      if (static_cast<unsigned char>(c) < 0x20) {
+        out += "\\x" + std::to_string(static_cast<int>(c));
+      } else {
+        out += c;
+      }
+    }
+  };
+  std::vector<std::pair<const XmlElement*, int>> pending{{doc.root(), 0}};
+  while (!pending.empty()) {
+    const auto [element, depth] = pending.back();
+    pending.pop_back();
+    out.append(static_cast<size_t>(depth) * 2, ' ');
+    out += std::string(element->name()) + " @" + std::to_string(element->line());
+    for (const XmlAttribute& attr : element->attributes()) {
+      out += " " + std::string(attr.name) + "=[";
+      visible(attr.value);
+      out += "]";
+    }
+    out += "\n";
+    std::vector<const XmlElement*> children;
+    for (auto child = element->firstChild(); child != nullptr; child = child->nextSibling()) {
+      children.push_back(child);
+    }
+    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+      pending.emplace_back(*it, depth + 1);
+    }
+  }
+  return out;
 }
 
 }  // namespace BT::detail

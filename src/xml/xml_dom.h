@@ -3,7 +3,8 @@
 //
 // A compact, read-only XML document: elements with their attributes and line
 // numbers, nothing else (text, comments and processing instructions are not
-// needed to build trees). Parsed with Expat. tinyxml2 9.0, the version of
+// needed to build trees). Parsed by a strict scanner for the common subset
+// (xml_fast_scan.cpp), or with Expat for everything else. tinyxml2 9.0, the version of
 // Debian 12, refuses documents nested 99 levels or more, below both the 256
 // levels the format allows and the trees BehaviorTree.CPP users load.
 #pragma once
@@ -58,6 +59,8 @@ class XmlDocument {
   /// Parses `text`. On failure returns false and sets error() and errorLine().
   /// Never throws (except std::bad_alloc).
   bool parse(std::string_view text);
+  /// Whether the last parse() was done by the fast scanner (not Expat).
+  bool fastScanned() const { return fast_scanned_; }
 
   /// The document element, or nullptr.
   const XmlElement* root() const { return root_; }
@@ -66,7 +69,12 @@ class XmlDocument {
 
  private:
   struct Builder;
-  const char* store(const char* text, size_t length);
+  struct FastScanner;
+  const char* store(const char* text, size_t length) { return storeCopy(text, length); }
+  char* storeCopy(const char* text, size_t length);
+  // The common subset of XML with a cheap scanner (xml_fast_scan.cpp):
+  // false, leaving the document empty, when Expat must parse the text.
+  bool scanCommonSubset(std::string_view text);
 
   std::deque<XmlElement> elements_;  // stable addresses
   std::vector<std::unique_ptr<char[]>> blocks_;  // string storage
@@ -75,6 +83,11 @@ class XmlDocument {
   XmlElement* root_ = nullptr;
   std::string error_;
   int error_line_ = 0;
+  bool fast_scanned_ = false;
 };
+
+/// Testing hook: with false, parse() always uses Expat. On by default.
+void setXmlFastScanEnabled(bool enabled);
+
 
 }  // namespace BT::detail
