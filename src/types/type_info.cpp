@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // TypeInfo and the validation of port and model names.
+#include <array>
 #include <cctype>
 
 #include "behaviortree_cpp/basic_types.h"
@@ -21,11 +22,27 @@ Any TypeInfo::parseString(const std::string& str) const {
   return converter_ ? converter_(str) : Any();
 }
 
+namespace {
+// Control characters, DEL and the characters that would break XML, paths
+// or the scripting language. A table: every node and port name of every
+// tree loaded goes through it.
+constexpr std::array<bool, 256> makeForbidden() {
+  std::array<bool, 256> forbidden{};
+  for (int c = 0; c < 32; c++) {
+    forbidden[static_cast<size_t>(c)] = true;
+  }
+  forbidden[127] = true;
+  for (const char c : StringView(" \t\n\r<>&\"'/\\:*?|.")) {
+    forbidden[static_cast<unsigned char>(c)] = true;
+  }
+  return forbidden;
+}
+constexpr std::array<bool, 256> kForbidden = makeForbidden();
+}  // namespace
+
 char findForbiddenChar(StringView name) {
-  static constexpr StringView kForbidden = " \t\n\r<>&\"'/\\:*?|.";
   for (const char c : name) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 32 || byte == 127 || kForbidden.find(c) != StringView::npos) {
+    if (kForbidden[static_cast<unsigned char>(c)]) {
       return c;
     }
   }

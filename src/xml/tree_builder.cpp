@@ -114,7 +114,7 @@ class TreeBuilder {
     chain_.push_back(main_id);
     const std::string prefix;
     const Scope scope{*subtree, *definition.document, main_id, blackboard, prefix};
-    buildElement(definition.element->firstChild(), scope, nullptr, 1);
+    buildElement(definition.element->firstChild(), scope, ParentLink{}, 1);
   }
 
  private:
@@ -220,17 +220,19 @@ class TreeBuilder {
                       bool is_subtree, NodeConfig& config, const Scope& scope,
                       const XmlLocation& location) {
     for (const XmlAttribute& attr : element->attributes()) {
+      if (attr.name == "ID" || attr.name == "name") {
+        continue;
+      }
       const std::string name(attr.name);
-      if (name == "ID" || name == "name") {
-        continue;
-      }
-      if (auto pre = preCondOf(name)) {
-        config.pre_conditions[*pre] = attr.value;
-        continue;
-      }
-      if (auto post = postCondOf(name)) {
-        config.post_conditions[*post] = attr.value;
-        continue;
+      if (name[0] == '_') {  // the pre- and post-conditions all start with '_'
+        if (auto pre = preCondOf(name)) {
+          config.pre_conditions[*pre] = attr.value;
+          continue;
+        }
+        if (auto post = postCondOf(name)) {
+          config.post_conditions[*post] = attr.value;
+          continue;
+        }
       }
       if (is_subtree) {
         // Every port-like attribute of a SubTree is a remapping.
@@ -289,8 +291,31 @@ class TreeBuilder {
     }
   }
 
+  // Where a new node is attached: the parent's kind is found once for all
+  // its children, not with two dynamic_casts per child.
+  struct ParentLink {
+    ControlNode* control = nullptr;
+    DecoratorNode* decorator = nullptr;
+
+    static ParentLink of(TreeNode* node) {
+      ParentLink link;
+      link.control = dynamic_cast<ControlNode*>(node);
+      if (link.control == nullptr) {
+        link.decorator = dynamic_cast<DecoratorNode*>(node);
+      }
+      return link;
+    }
+    void attach(TreeNode* child) const {
+      if (control != nullptr) {
+        control->addChild(child);
+      } else if (decorator != nullptr) {
+        decorator->setChild(child);
+      }
+    }
+  };
+
   TreeNode* buildElement(const XmlElement* element, const Scope& scope,
-                         TreeNode* parent, int depth) {
+                         const ParentLink& parent, int depth) {
     if (depth > kMaxDepth) {
       throw RuntimeError(locatedMessage(
           where(scope, element, {}),
@@ -343,13 +368,7 @@ class TreeBuilder {
     TreeNode* node = created.get();
     scope.subtree.nodes.push_back(std::move(created));
 
-    if (parent != nullptr) {
-      if (auto control = dynamic_cast<ControlNode*>(parent)) {
-        control->addChild(node);
-      } else if (auto decorator = dynamic_cast<DecoratorNode*>(parent)) {
-        decorator->setChild(node);
-      }
-    }
+    parent.attach(node);
 
     if (is_subtree) {
       if (auto subtree_node = dynamic_cast<SubTreeNode*>(node)) {
@@ -357,9 +376,13 @@ class TreeBuilder {
       }
       return node;  // a substituted SubTree is not expanded
     }
-    for (auto child = element->firstChild(); child != nullptr;
-         child = child->nextSibling()) {
-      buildElement(child, scope, node, depth + 1);
+    const XmlElement* first = element->firstChild();
+    if (first == nullptr) {
+      return node;
+    }
+    const ParentLink link = ParentLink::of(node);
+    for (auto child = first; child != nullptr; child = child->nextSibling()) {
+      buildElement(child, scope, link, depth + 1);
     }
     return node;
   }
@@ -408,7 +431,7 @@ class TreeBuilder {
     chain_.push_back(tree_id);
     const std::string prefix = subtree->instance_name + "/";
     const Scope inner{*subtree, *definition.document, tree_id, new_bb, prefix};
-    buildElement(definition.element->firstChild(), inner, &node, depth + 1);
+    buildElement(definition.element->firstChild(), inner, ParentLink::of(&node), depth + 1);
     chain_.pop_back();
   }
 
