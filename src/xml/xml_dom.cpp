@@ -11,10 +11,6 @@
 
 namespace BT::detail {
 
-namespace {
-constexpr size_t kBlockSize = 16 * 1024;
-}  // namespace
-
 const char* XmlElement::attribute(std::string_view name) const {
   for (const auto& attr : attributes_) {
     if (attr.name == name) {
@@ -55,25 +51,49 @@ XmlDocument::XmlDocument() = default;
 XmlDocument::~XmlDocument() = default;
 
 char* XmlDocument::storeCopy(const char* text, size_t length) {
-  // Strings are copied into large blocks: one allocation per 16 KiB of
-  // names and values instead of one per string.
-  const size_t needed = length + 1;
-  if (blocks_.empty() || block_used_ + needed > block_size_) {
-    block_size_ = needed > kBlockSize ? needed : kBlockSize;
-    blocks_.push_back(std::make_unique<char[]>(block_size_));
-    block_used_ = 0;
-  }
-  char* out = blocks_.back().get() + block_used_;
+  char* out = strings_.allocate(length + 1);
   std::memcpy(out, text, length);
   out[length] = '\0';
-  block_used_ += needed;
   return out;
+}
+
+XmlElement& XmlDocument::appendElement(XmlElement* parent) {
+  XmlElement& element = *elements_.allocate(1);
+  if (parent == nullptr) {
+    root_ = &element;
+  } else {
+    if (parent->last_child_ == nullptr) {
+      parent->first_child_ = &element;
+    } else {
+      parent->last_child_->next_sibling_ = &element;
+    }
+    parent->last_child_ = &element;
+  }
+  return element;
+}
+
+void XmlDocument::setAttributes(XmlElement& element, const std::vector<XmlAttribute>& attributes) {
+  if (attributes.empty()) {
+    return;
+  }
+  XmlAttribute* stored = attribute_store_.allocate(attributes.size());
+  std::copy(attributes.begin(), attributes.end(), stored);
+  element.attributes_.first_ = stored;
+  element.attributes_.count_ = attributes.size();
+}
+
+void XmlDocument::clear() {
+  elements_.clear();
+  attribute_store_.clear();
+  strings_.clear();
+  root_ = nullptr;
 }
 
 struct XmlDocument::Builder {
   XmlDocument& doc;
   XML_Parser parser;
   std::vector<XmlElement*> stack;
+  std::vector<XmlAttribute> attributes;  // of the element being read
   // Line numbers: Expat's XML_GetCurrentLineNumber() walks the bytes since
   // its last call one by one (a tenth of a tree's creation). Elements come in
   // document order, so counting '\n' with memchr from the previous element
@@ -106,25 +126,16 @@ struct XmlDocument::Builder {
   static void onStart(void* data, const XML_Char* name, const XML_Char** attributes) {
     auto& self = *static_cast<Builder*>(data);
     XmlDocument& doc = self.doc;
-    XmlElement& element = doc.elements_.emplace_back();
+    XmlElement& element = doc.appendElement(self.stack.empty() ? nullptr : self.stack.back());
     element.name_ = std::string_view(doc.store(name, std::strlen(name)));
     element.line_ = self.currentLine();
+    self.attributes.clear();
     for (const XML_Char** attr = attributes; *attr != nullptr; attr += 2) {
       const char* attr_name = doc.store(attr[0], std::strlen(attr[0]));
       const char* attr_value = doc.store(attr[1], std::strlen(attr[1]));
-      element.attributes_.push_back({std::string_view(attr_name), attr_value});
+      self.attributes.push_back({std::string_view(attr_name), attr_value});
     }
-    if (self.stack.empty()) {
-      doc.root_ = &element;
-    } else {
-      XmlElement* parent = self.stack.back();
-      if (parent->last_child_ == nullptr) {
-        parent->first_child_ = &element;
-      } else {
-        parent->last_child_->next_sibling_ = &element;
-      }
-      parent->last_child_ = &element;
-    }
+    doc.setAttributes(element, self.attributes);
     self.stack.push_back(&element);
   }
 
@@ -153,7 +164,7 @@ bool XmlDocument::parse(std::string_view text) {
   }
   const bool no_carriage_return =
       !text.empty() && std::memchr(text.data(), '\r', text.size()) == nullptr;
-  Builder builder{*this, parser, {}, text, no_carriage_return, 0, 1};
+  Builder builder{*this, parser, {}, {}, text, no_carriage_return, 0, 1};
   XML_SetUserData(parser, &builder);
   XML_SetElementHandler(parser, &Builder::onStart, &Builder::onEnd);
   // Expat takes an int length: feed very large texts in pieces.
@@ -174,8 +185,7 @@ bool XmlDocument::parse(std::string_view text) {
   } while (offset < text.size());
   XML_ParserFree(parser);
   if (!ok) {
-    elements_.clear();
-    root_ = nullptr;
+    clear();
   }
   return ok;
 }

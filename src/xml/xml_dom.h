@@ -9,11 +9,12 @@
 // levels the format allows and the trees BehaviorTree.CPP users load.
 #pragma once
 
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "util/chunk_arena.h"
 
 namespace BT::detail {
 
@@ -24,6 +25,20 @@ struct XmlAttribute {
   const char* value;  // NUL-terminated, owned by the document
 };
 
+/// The attributes of one element, in document order (owned by the document).
+class XmlAttributes {
+ public:
+  const XmlAttribute* begin() const { return first_; }
+  const XmlAttribute* end() const { return first_ + count_; }
+  size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+
+ private:
+  friend class XmlDocument;
+  const XmlAttribute* first_ = nullptr;
+  size_t count_ = 0;
+};
+
 class XmlElement {
  public:
   std::string_view name() const { return name_; }
@@ -31,7 +46,7 @@ class XmlElement {
 
   /// The attribute's value, or nullptr.
   const char* attribute(std::string_view name) const;
-  const std::vector<XmlAttribute>& attributes() const { return attributes_; }
+  const XmlAttributes& attributes() const { return attributes_; }
 
   /// First child element (with that name, if given), or nullptr.
   const XmlElement* firstChild(std::string_view name = {}) const;
@@ -43,7 +58,7 @@ class XmlElement {
   friend class XmlDocument;
   std::string_view name_;
   int line_ = 0;
-  std::vector<XmlAttribute> attributes_;
+  XmlAttributes attributes_;
   XmlElement* first_child_ = nullptr;
   XmlElement* last_child_ = nullptr;
   XmlElement* next_sibling_ = nullptr;
@@ -72,14 +87,20 @@ class XmlDocument {
   struct FastScanner;
   const char* store(const char* text, size_t length) { return storeCopy(text, length); }
   char* storeCopy(const char* text, size_t length);
+  /// A new element, last child of `parent` (the root when null).
+  XmlElement& appendElement(XmlElement* parent);
+  /// Gives `element` a copy of `attributes`.
+  void setAttributes(XmlElement& element, const std::vector<XmlAttribute>& attributes);
+  void clear();
   // The common subset of XML with a cheap scanner (xml_fast_scan.cpp):
   // false, leaving the document empty, when Expat must parse the text.
   bool scanCommonSubset(std::string_view text);
 
-  std::deque<XmlElement> elements_;  // stable addresses
-  std::vector<std::unique_ptr<char[]>> blocks_;  // string storage
-  size_t block_used_ = 0;
-  size_t block_size_ = 0;
+  // Everything in chunks with stable addresses: one allocation per 16 KiB
+  // of names and values, per 256 attributes, per 128 elements.
+  ChunkArena<char, 16 * 1024> strings_;
+  ChunkArena<XmlAttribute, 256> attribute_store_;
+  ChunkArena<XmlElement, 128> elements_;
   XmlElement* root_ = nullptr;
   std::string error_;
   int error_line_ = 0;

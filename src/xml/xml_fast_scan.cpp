@@ -77,6 +77,7 @@ struct XmlDocument::FastScanner {
   char* end = nullptr;        // its terminating NUL
   char* p = nullptr;
   std::vector<XmlElement*> open;
+  std::vector<XmlAttribute> attributes;  // of the start tag being read
   // Line numbers: elements come in document order, so each count starts
   // where the previous one stopped. CR LF and a lone CR end a line too.
   bool has_cr = false;
@@ -312,25 +313,16 @@ struct XmlDocument::FastScanner {
     if (!skipName()) {
       return false;
     }
-    XmlElement& element = doc.elements_.emplace_back();
+    XmlElement& element = doc.appendElement(open.empty() ? nullptr : open.back());
     element.name_ = std::string_view(name, static_cast<size_t>(p - name));
     element.line_ = lineAt(lt);
-    if (open.empty()) {
-      doc.root_ = &element;
-    } else {
-      XmlElement* parent = open.back();
-      if (parent->last_child_ == nullptr) {
-        parent->first_child_ = &element;
-      } else {
-        parent->last_child_->next_sibling_ = &element;
-      }
-      parent->last_child_ = &element;
-    }
+    attributes.clear();
     for (;;) {
       const char* before_space = p;
       skipSpace();
       if (*p == '>') {
         ++p;
+        doc.setAttributes(element, attributes);
         open.push_back(&element);
         return true;
       }
@@ -339,6 +331,7 @@ struct XmlDocument::FastScanner {
           return false;
         }
         p += 2;
+        doc.setAttributes(element, attributes);
         return true;
       }
       const char* attribute_name = p;
@@ -361,12 +354,12 @@ struct XmlDocument::FastScanner {
       if (!attributeValue(quote, value)) {
         return false;
       }
-      for (const XmlAttribute& earlier : element.attributes_) {
+      for (const XmlAttribute& earlier : attributes) {
         if (earlier.name == attribute) {
           return false;  // a duplicate attribute
         }
       }
-      element.attributes_.push_back({attribute, value});
+      attributes.push_back({attribute, value});
     }
   }
 
@@ -448,12 +441,7 @@ bool XmlDocument::scanCommonSubset(std::string_view text) {
   if (scanner.run()) {
     return true;
   }
-  // Expat starts again from nothing.
-  elements_.clear();
-  blocks_.clear();
-  block_used_ = 0;
-  block_size_ = 0;
-  root_ = nullptr;
+  clear();  // Expat starts again from nothing
   return false;
 }
 
