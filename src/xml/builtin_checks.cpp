@@ -5,7 +5,7 @@
 // is ticked. Valid programs may carry such a node in a branch they never
 // reach, so these are warnings (errors in strict mode), never silent.
 #include <charconv>
-#include <map>
+#include <string_view>
 
 #include "xml/tree_builder.h"
 
@@ -14,15 +14,21 @@ namespace BT::detail {
 namespace {
 
 // Ports the built-in nodes read on every tick and throw for when missing.
-const std::map<std::string, std::vector<std::string>>& mandatoryPorts() {
-  static const std::map<std::string, std::vector<std::string>> ports = {
-      {"Repeat", {"num_cycles"}},        {"RetryUntilSuccessful", {"num_attempts"}},
-      {"Delay", {"delay_msec"}},         {"Timeout", {"msec"}},
-      {"Sleep", {"msec"}},               {"SetBlackboard", {"value", "output_key"}},
-      {"UnsetBlackboard", {"key"}},
-  };
-  return ports;
-}
+// A flat table compared by string_view: most built-in nodes have no entry,
+// and a length mismatch rejects one in a couple of instructions.
+struct MandatoryPorts {
+  std::string_view id;
+  std::string_view ports[2];
+};
+constexpr MandatoryPorts kMandatoryPorts[] = {
+    {"Repeat", {"num_cycles", {}}},
+    {"RetryUntilSuccessful", {"num_attempts", {}}},
+    {"Delay", {"delay_msec", {}}},
+    {"Timeout", {"msec", {}}},
+    {"Sleep", {"msec", {}}},
+    {"SetBlackboard", {"value", "output_key"}},
+    {"UnsetBlackboard", {"key", {}}},
+};
 
 // The literal integer of a port, if the XML gives one.
 std::optional<int> literalInt(const NodeConfig& config, const std::string& port) {
@@ -61,21 +67,25 @@ void checkThreshold(const NodeConfig& config, const std::string& id, const std::
 std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeConfig& config,
                                              size_t children) {
   std::vector<std::string> problems;
-  if (auto mandatory = mandatoryPorts().find(id); mandatory != mandatoryPorts().end()) {
-    for (const auto& port : mandatory->second) {
-      if (config.input_ports.count(port) == 0) {
+  const std::string_view name = id;
+  for (const MandatoryPorts& mandatory : kMandatoryPorts) {
+    if (mandatory.id != name) {
+      continue;
+    }
+    for (const std::string_view port : mandatory.ports) {
+      if (!port.empty() && config.input_ports.count(std::string(port)) == 0) {
         problems.push_back(StrCat("<", id, "> has no port [", port,
                                   "]: it throws \"Missing parameter [", port,
                                   "]\" when it is ticked"));
       }
     }
   }
-  if (id == "Parallel") {
+  if (name == "Parallel") {
     checkThreshold(config, id, "success_count", children, problems);
     checkThreshold(config, id, "failure_count", children, problems);
-  } else if (id == "ParallelAll") {
+  } else if (name == "ParallelAll") {
     checkThreshold(config, id, "max_failures", children, problems);
-  } else if (id == "IfThenElse" || id == "WhileDoElse") {
+  } else if (name == "IfThenElse" || name == "WhileDoElse") {
     if (children != 2 && children != 3) {
       problems.push_back(StrCat("<", id, "> must have either 2 or 3 children, it has ",
                                 std::to_string(children), ": it throws when it is ticked"));
