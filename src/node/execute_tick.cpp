@@ -39,6 +39,9 @@ namespace {
   }
 }
 
+// Whether `node`'s executeTick() is SyncActionNode's (defined below).
+bool hasSyncActionTick(const TreeNode& node);
+
 }  // namespace
 
 NodeStatus TreeNode::tickAndWrap() {
@@ -149,7 +152,10 @@ NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result)
     } else {
       child.status_.store(result, std::memory_order_release);
     }
-    if (dynamic_cast<SyncActionNode*>(&child) != nullptr) {
+    // A node on the inline path has TreeNode's or SyncActionNode's
+    // executeTick(), so the vtable tells whether it is a SyncActionNode (a
+    // dynamic_cast on every RUNNING tick cost more than the rest of the tick).
+    if (hasSyncActionTick(child)) {
       throw LogicError("SyncActionNode MUST never return RUNNING (node '", child.fullPath(),
                        "')");
     }
@@ -231,6 +237,10 @@ const KnownExecuteTicks& knownExecuteTicks() {
                              executeTickOf(decorator)};
   }();
   return known;
+}
+
+bool hasSyncActionTick(const TreeNode& node) {
+  return executeTickOf(node) == knownExecuteTicks().sync_action;
 }
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
 #include "test_nodes.h"
 
 namespace {
@@ -287,6 +288,29 @@ TEST_F(SyncActionNode, ThrowsNodeExecutionErrorFromParent_WhenChildReturnsRunnin
   //  1   | throws (wraps) | RUNNING + LogicError
   expectNodeError([&] { tree.tickExactlyOnce(); }, "seq",
                   "SyncActionNode MUST never return RUNNING");
+}
+
+// The same check on the observed path (a logger attached), and not for an
+// action that may run: the node's family is read from its vtable there.
+TEST_F(SyncActionNode, ThrowsFromParent_WhenChildReturnsRunningWhileObserved) {
+  auto tree = create(R"(<Sequence name="seq"><SyncAction name="X"/></Sequence>)");
+  BT::TreeObserver observer(tree);
+  findNode<SyncAction>(tree, "X")->result = NodeStatus::RUNNING;
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "seq",
+                  "SyncActionNode MUST never return RUNNING");
+}
+
+TEST_F(SyncActionNode, AnAsyncSiblingMayReturnRunning_WithOrWithoutObserver) {
+  for (const bool observed : {false, true}) {
+    auto tree = create(R"(<Sequence><SyncAction name="X"/><AsyncAction name="R"/></Sequence>)");
+    std::unique_ptr<BT::TreeObserver> observer;
+    if (observed) {
+      observer = std::make_unique<BT::TreeObserver>(tree);
+    }
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING) << observed;
+    EXPECT_EQ(status(tree, "R"), NodeStatus::RUNNING) << observed;
+    tree.haltTree();
+  }
 }
 
 TEST_F(SyncActionNode, StaysIdle_WhenReturningSkipped) {
