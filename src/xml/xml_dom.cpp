@@ -153,6 +153,9 @@ void setXmlFastScanEnabled(bool enabled) {
 }
 
 bool XmlDocument::parse(std::string_view text) {
+  clear();
+  error_.clear();
+  error_line_ = 0;
   fast_scanned_ = g_fast_scan_enabled.load(std::memory_order_relaxed) && scanCommonSubset(text);
   if (fast_scanned_) {
     return true;
