@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
+#include <typeinfo>
 #include <iostream>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -99,7 +100,11 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
     initialize();
   }
   WakeUpSignal& wake_up = *context_->wakeUp();
-  if (auto* manual = dynamic_cast<ManualClock*>(context_->clockPtr().get())) {
+  // ManualClock is final: a typeid test is exact, and cheaper than a
+  // dynamic_cast in a loop that sleeps every tick.
+  Clock& clock = *context_->clockPtr();
+  if (typeid(clock) == typeid(ManualClock)) {
+    auto* manual = static_cast<ManualClock*>(&clock);
     // Virtual time: sleeping is letting the time pass, at once.
     if (wake_up.waitFor(std::chrono::microseconds(0))) {
       return true;

@@ -79,8 +79,10 @@ void ManualClock::advance(std::chrono::nanoseconds delta) {
   // into a per-thread buffer that keeps its capacity, so a test loop that
   // advances the clock every tick allocates nothing; a listener that
   // advances the clock again (re-entrant call) gets a buffer of its own.
-  thread_local std::vector<std::shared_ptr<detail::ClockListener>> reused_buffer;
-  thread_local bool buffer_in_use = false;
+  // initial-exec: no __tls_get_addr call per advance (see util/tick_time.h).
+  thread_local std::vector<std::shared_ptr<detail::ClockListener>> reused_buffer
+      __attribute__((tls_model("initial-exec")));
+  thread_local bool buffer_in_use __attribute__((tls_model("initial-exec"))) = false;
   std::vector<std::shared_ptr<detail::ClockListener>> own_buffer;
   const bool reuse = !buffer_in_use;
   auto& listeners = reuse ? reused_buffer : own_buffer;
