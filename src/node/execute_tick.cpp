@@ -152,9 +152,11 @@ NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result)
     } else {
       child.status_.store(result, std::memory_order_release);
     }
-    // A node on the inline path has TreeNode's or SyncActionNode's
-    // executeTick(), so the vtable tells whether it is a SyncActionNode (a
-    // dynamic_cast on every RUNNING tick cost more than the rest of the tick).
+    // A node on the inline path has TreeNode's, SyncActionNode's or (the
+    // built-in decorators that reset their child) DecoratorNode's
+    // executeTick(), and classify() put it there by comparing that vtable
+    // slot: only SyncActionNode's means a SyncActionNode. (A dynamic_cast on
+    // every RUNNING tick cost more than the rest of the tick.)
     if (hasSyncActionTick(child)) {
       throw LogicError("SyncActionNode MUST never return RUNNING (node '", child.fullPath(),
                        "')");

@@ -7,8 +7,8 @@
 // the parent runs that algorithm itself, so a plain leaf costs one indirect
 // call. Anything unusual (observers, scripts, hooks, a result other than
 // SUCCESS/FAILURE) takes the ordinary out-of-line path, which behaves
-// exactly as executeTick() would; an observed node's change is notified out
-// of line.
+// exactly as executeTick() would; an observed plain node is ticked by one
+// out-of-line function that also records (or notifies) its change.
 #pragma once
 
 #include "behaviortree_cpp/tree_node.h"

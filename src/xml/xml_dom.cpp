@@ -5,7 +5,6 @@
 #include <expat.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <utility>
 
@@ -144,19 +143,11 @@ struct XmlDocument::Builder {
   }
 };
 
-namespace {
-std::atomic<bool> g_fast_scan_enabled{true};
-}  // namespace
-
-void setXmlFastScanEnabled(bool enabled) {
-  g_fast_scan_enabled.store(enabled, std::memory_order_relaxed);
-}
-
-bool XmlDocument::parse(std::string_view text) {
+bool XmlDocument::parse(std::string_view text, bool fast_scan) {
   clear();
   error_.clear();
   error_line_ = 0;
-  fast_scanned_ = g_fast_scan_enabled.load(std::memory_order_relaxed) && scanCommonSubset(text);
+  fast_scanned_ = fast_scan && scanCommonSubset(text);
   if (fast_scanned_) {
     return true;
   }
@@ -201,10 +192,8 @@ namespace BT::detail {
 // text, one element per line in document order, so that the fast scanner
 // and Expat can be compared on the same input.
 std::string describeXmlDocument(std::string_view text, bool fast_scan, bool* fast_scanned) {
-  setXmlFastScanEnabled(fast_scan);
   XmlDocument doc;
-  const bool ok = doc.parse(text);
-  setXmlFastScanEnabled(true);
+  const bool ok = doc.parse(text, fast_scan);
   if (fast_scanned != nullptr) {
     *fast_scanned = doc.fastScanned();
   }

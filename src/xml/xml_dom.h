@@ -73,7 +73,8 @@ class XmlDocument {
 
   /// Parses `text`. On failure returns false and sets error() and errorLine().
   /// Never throws (except std::bad_alloc).
-  bool parse(std::string_view text);
+  /// `fast_scan` false: Expat only (for the tests that compare the two).
+  bool parse(std::string_view text, bool fast_scan = true);
   /// Whether the last parse() was done by the fast scanner (not Expat).
   bool fastScanned() const { return fast_scanned_; }
 
@@ -107,8 +108,6 @@ class XmlDocument {
   bool fast_scanned_ = false;
 };
 
-/// Testing hook: with false, parse() always uses Expat. On by default.
-void setXmlFastScanEnabled(bool enabled);
 
 
 }  // namespace BT::detail
