@@ -399,6 +399,7 @@ class TreeNode {
   [[noreturn]] void throwSetIdle() const;
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
   void notifyLive(NodeStatus prev, NodeStatus status);
+  void notifyLiveGeneral(NodeStatus prev, NodeStatus status);
   /// kNotifyBatched when every observer in `list` batches and nobody else listens.
   uint8_t decideNotifyMode(const detail::ObserverList* list) const;
   void refreshObservedFlag();

@@ -40,7 +40,30 @@ void TreeNode::notifyStatusChange(NodeStatus prev, NodeStatus status) {
   detail::InlineTick::notifyTransition(*this, prev, status);
 }
 
-void TreeNode::notifyLive(NodeStatus prev, NodeStatus status) {
+// noinline: notifyStatusChange() (above) must stay a few instructions for
+// the recorded case; this function inlined into it would make it save
+// registers on every transition.
+__attribute__((noinline)) void TreeNode::notifyLive(NodeStatus prev, NodeStatus status) {
+  // The common case with a live observer (Groot2Publisher, a logger
+  // subclass): no waiter, no 4.x subscriber, the notification mode decided.
+  // Kept small, so that it saves few registers; the rest is out of line.
+  if (waiters_.load(std::memory_order_acquire) > 0 || state_change_signal_.hasSubscribers() ||
+      notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
+    notifyLiveGeneral(prev, status);
+    return;
+  }
+  detail::TreeContext& context = detail::contextOf(*this);
+  detail::deliverRecordedTransitions(&context);
+  detail::NotificationScope scope(context);
+  if (const detail::ObserverList* list = observers_.load(std::memory_order_seq_cst)) {
+    const TimePoint now = detail::observerTimePoint(context.clock());
+    for (detail::StatusObserver* observer : list->observers) {
+      observer->onStatusChange(now, *this, prev, status);
+    }
+  }
+}
+
+void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
   if (waiters_.load(std::memory_order_acquire) > 0) {
     std::lock_guard<std::mutex> lock(g_wait_mutex);
     g_wait_cv.notify_all();

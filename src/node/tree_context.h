@@ -124,8 +124,11 @@ class RecordingScope {
 /// runs on this thread: what an observer calls before answering a question
 /// about them, or before it goes.
 inline void deliverRecordedTransitions(TreeContext* context) noexcept {
-  // The thread test first: only the recording thread may read the batch.
-  if (context != nullptr && RecordingScope::recording(context) && !context->batch.empty()) {
+  // No batching observer, nobody to deliver to (what a detached one left is
+  // dropped when its tick pass ends). Then the thread test: only the
+  // recording thread may read the batch.
+  if (context != nullptr && context->batch.hasObservers() && RecordingScope::recording(context) &&
+      !context->batch.empty()) {
     context->batch.deliver();
   }
 }
