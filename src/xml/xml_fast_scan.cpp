@@ -68,6 +68,8 @@ inline bool is(char c, CharClass cls) {
 
 }  // namespace
 
+constexpr size_t kMaxScannedAttributes = 64;
+
 struct XmlDocument::FastScanner {
   FastScanner(XmlDocument& document, std::string_view text) : doc(document), original(text) {}
 
@@ -352,6 +354,12 @@ struct XmlDocument::FastScanner {
       ++p;
       const char* value = nullptr;
       if (!attributeValue(quote, value)) {
+        return false;
+      }
+      // The duplicate test compares with every earlier attribute: past a
+      // few dozen (never seen in a tree), Expat's hashed test takes over, so
+      // that an element with a huge number of attributes stays linear.
+      if (attributes.size() >= kMaxScannedAttributes) {
         return false;
       }
       for (const XmlAttribute& earlier : attributes) {

@@ -126,6 +126,30 @@ TEST(XmlFastScan, EverythingElseIsLeftToExpat) {
   EXPECT_EQ(mismatched.fast.rfind("error at line 3: mismatched tag", 0), 0u) << mismatched.fast;
 }
 
+// An element with very many attributes goes to Expat (whose duplicate test
+// is hashed): the scanner's pairwise test must not make such input quadratic.
+TEST(XmlFastScan, ManyAttributesAreLeftToExpat) {
+  std::string few = "<root";
+  for (int i = 0; i < 10; i++) {
+    few += " a" + std::to_string(i) + "=\"" + std::to_string(i) + "\"";
+  }
+  const Compared scanned = compare(few + "/>");
+  EXPECT_TRUE(scanned.fast_scanned);
+  EXPECT_EQ(scanned.fast, scanned.expat);
+
+  std::string many = "<root";
+  for (int i = 0; i < 20000; i++) {
+    many += " a" + std::to_string(i) + "=\"x\"";
+  }
+  const Compared distinct = compare(many + "/>");
+  EXPECT_FALSE(distinct.fast_scanned);
+  EXPECT_EQ(distinct.fast, distinct.expat);
+  EXPECT_EQ(distinct.fast.rfind("root @1", 0), 0u);
+  const Compared duplicate = compare(many + " a7=\"y\"/>");
+  EXPECT_EQ(duplicate.fast, duplicate.expat);
+  EXPECT_EQ(duplicate.fast.rfind("error", 0), 0u) << duplicate.fast.substr(0, 80);
+}
+
 std::vector<fs::path> xmlFilesOfTheRepository() {
   const fs::path source = fs::path(CANOPY_TEST_DATA_DIR).parent_path().parent_path();
   std::vector<fs::path> files;
