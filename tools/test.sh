@@ -4,7 +4,8 @@
 #
 # The test command: installs the Debian packages, builds everything with
 # AddressSanitizer and UndefinedBehaviorSanitizer and runs the whole suite,
-# then runs the concurrency tests under ThreadSanitizer.
+# then runs the concurrency tests under ThreadSanitizer, then builds the
+# libFuzzer targets with clang and runs them over their seeds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
@@ -26,4 +27,25 @@ for t in "${tsan_tests[@]}"; do
   echo "ThreadSanitizer: $t"
   TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" \
     "$tsan_dir/tests/$t" --gtest_brief=1
+done
+
+# The libFuzzer targets, built with clang as a real fuzzing run builds them,
+# and run once over their seeds. The gcc build above links them with a
+# standalone driver, so an error only clang reports (its -Werror warnings
+# differ) would otherwise go unseen until the next fuzzing run.
+fuzz_dir=${CANOPY_FUZZ_BUILD_DIR:-build/fuzz}
+CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DBTCPP_BUILD_FUZZERS=ON -DBTCPP_BUILD_TESTS=OFF -DBTCPP_BUILD_EXAMPLES=OFF \
+  -DBTCPP_SANITIZE="address;undefined" >/dev/null
+fuzz_targets=(script_fuzzer:script xml_fuzzer:xml xml_scan_fuzzer:xml btlog_fuzzer:btlog)
+cmake --build "$fuzz_dir" -j2 --target "${fuzz_targets[@]%%:*}"
+for entry in "${fuzz_targets[@]}"; do
+  target=${entry%%:*}
+  log="$fuzz_dir/$target.seeds.log"
+  # Files, not the directory: libFuzzer only reads them, it never adds inputs.
+  if ! "$fuzz_dir/fuzz/$target" -runs=0 fuzz/corpus/"${entry##*:}"/* >"$log" 2>&1; then
+    cat "$log"
+    exit 1
+  fi
+  echo "libFuzzer seeds: $target, $(grep -c '^Executed' "$log") inputs"
 done
