@@ -47,15 +47,6 @@ bool logicOperand(const double number, const bool integral, bool& out) {
 
 }  // namespace
 
-inline __attribute__((always_inline)) Blackboard::Entry* Evaluator::nonEnumEntry(
-    uint32_t name, Ast::Environment& env) {
-  NameSlot& slot = slots_[name];
-  if (isEnum(slot, name, env.enums.get()) || !env.vars) {
-    return nullptr;
-  }
-  return entryFor(slot, name, *env.vars);
-}
-
 // `x := x <op> number` under one lock of x's entry. An enum named x, a value
 // that is not a plain number, or a result the entry cannot hold in place:
 // the general code (nothing was written).

@@ -205,11 +205,7 @@ class Evaluator {
   // truth() of the bare name: false when the general code must decide
   // (same answers as the fast form's LOAD followed by truth()'s test).
   bool bareNameTruth(Ast::Environment& env, bool& out) {
-    NameSlot& slot = slots_[bare_name_];
-    if (env.vars == nullptr || isEnum(slot, bare_name_, env.enums.get())) {
-      return false;
-    }
-    Blackboard::Entry* entry = entryFor(slot, bare_name_, *env.vars);
+    Blackboard::Entry* entry = nonEnumEntry(bare_name_, env);
     if (entry == nullptr) {
       return false;
     }
@@ -243,7 +239,14 @@ class Evaluator {
   FastOutcome update(const FastInstruction& ins, Ast::Environment& env, Any* assigned);
   // The entry a name stands for, or null when the name is an enum (its
   // value is a number) or has no entry.
-  Blackboard::Entry* nonEnumEntry(uint32_t name, Ast::Environment& env);
+  __attribute__((always_inline)) Blackboard::Entry* nonEnumEntry(uint32_t name,
+                                                                 Ast::Environment& env) {
+    NameSlot& slot = slots_[name];
+    if (isEnum(slot, name, env.enums.get()) || !env.vars) {
+      return nullptr;
+    }
+    return entryFor(slot, name, *env.vars);
+  }
   bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
   // The cached answers, inline; the lookups above only when they are stale.

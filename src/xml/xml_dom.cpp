@@ -46,6 +46,10 @@ size_t XmlElement::childCount() const {
   return count;
 }
 
+LineCounter::LineCounter(std::string_view text)
+    : text_(text),
+      has_cr_(!text.empty() && std::memchr(text.data(), '\r', text.size()) != nullptr) {}
+
 XmlDocument::XmlDocument() = default;
 XmlDocument::~XmlDocument() = default;
 
@@ -95,31 +99,16 @@ struct XmlDocument::Builder {
   std::vector<XmlAttribute> attributes;  // of the element being read
   // Line numbers: Expat's XML_GetCurrentLineNumber() walks the bytes since
   // its last call one by one (a tenth of a tree's creation). Elements come in
-  // document order, so counting '\n' with memchr from the previous element
-  // gives the same numbers; a text with any '\r' (CR LF or lone CR, which
-  // XML counts as line ends too) keeps Expat's count.
-  std::string_view text;
-  bool count_newlines = false;
-  size_t counted_to = 0;
-  int line = 1;
+  // document order, so counting from the previous element gives the same
+  // numbers. A text with any CR keeps Expat's count: the fast scanner counts
+  // those with LineCounter, and the differential tests compare the two.
+  LineCounter lines;
 
   int currentLine() {
-    if (!count_newlines) {
+    if (lines.hasCarriageReturn()) {
       return static_cast<int>(XML_GetCurrentLineNumber(parser));
     }
-    const auto index = static_cast<size_t>(XML_GetCurrentByteIndex(parser));
-    const char* end = text.data() + std::min(index, text.size());
-    const char* at = text.data() + counted_to;
-    while (at < end) {
-      const void* found = std::memchr(at, '\n', static_cast<size_t>(end - at));
-      if (found == nullptr) {
-        break;
-      }
-      line++;
-      at = static_cast<const char*>(found) + 1;
-    }
-    counted_to = static_cast<size_t>(end - text.data());
-    return line;
+    return lines.lineAt(static_cast<size_t>(XML_GetCurrentByteIndex(parser)));
   }
 
   static void onStart(void* data, const XML_Char* name, const XML_Char** attributes) {
@@ -156,9 +145,7 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
     error_ = "cannot create the XML parser";
     return false;
   }
-  const bool no_carriage_return =
-      !text.empty() && std::memchr(text.data(), '\r', text.size()) == nullptr;
-  Builder builder{*this, parser, {}, {}, text, no_carriage_return, 0, 1};
+  Builder builder{*this, parser, {}, {}, LineCounter(text)};
   XML_SetUserData(parser, &builder);
   XML_SetElementHandler(parser, &Builder::onStart, &Builder::onEnd);
   // Expat takes an int length: feed very large texts in pieces.

@@ -9,6 +9,7 @@
 // levels the format allows and the trees BehaviorTree.CPP users load.
 #pragma once
 
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -62,6 +63,46 @@ class XmlElement {
   XmlElement* first_child_ = nullptr;
   XmlElement* last_child_ = nullptr;
   XmlElement* next_sibling_ = nullptr;
+};
+
+/// Line numbers of positions met in increasing order (the elements of a
+/// document): each count starts where the previous one stopped. LF, CR LF
+/// and a lone CR end a line, as in XML.
+class LineCounter {
+ public:
+  explicit LineCounter(std::string_view text);
+  /// The line of `offset`, which is never between a CR and its LF (it is the
+  /// '<' of a tag) and never before the previous one.
+  int lineAt(size_t offset) {
+    const char* from = text_.data() + counted_to_;
+    const char* to = text_.data() + (offset < text_.size() ? offset : text_.size());
+    if (!has_cr_) {
+      while (from < to) {  // memchr: most of a document is not line ends
+        const void* found = std::memchr(from, '\n', static_cast<size_t>(to - from));
+        if (found == nullptr) {
+          break;
+        }
+        line_++;
+        from = static_cast<const char*>(found) + 1;
+      }
+    } else {
+      for (; from < to; ++from) {
+        if (*from == '\n' || (*from == '\r' && (from + 1 == to || from[1] != '\n'))) {
+          line_++;
+        }
+      }
+    }
+    counted_to_ = static_cast<size_t>(to - text_.data());
+    return line_;
+  }
+  /// Whether the text contains a CR (then the count walks byte by byte).
+  bool hasCarriageReturn() const { return has_cr_; }
+
+ private:
+  std::string_view text_;
+  bool has_cr_ = false;
+  size_t counted_to_ = 0;
+  int line_ = 1;
 };
 
 class XmlDocument {

@@ -80,35 +80,7 @@ struct XmlDocument::FastScanner {
   char* p = nullptr;
   std::vector<XmlElement*> open;
   std::vector<XmlAttribute> attributes;  // of the start tag being read
-  // Line numbers: elements come in document order, so each count starts
-  // where the previous one stopped. CR LF and a lone CR end a line too.
-  bool has_cr = false;
-  size_t counted_to = 0;
-  int line = 1;
-
-  int lineAt(const char* at) {
-    const auto offset = static_cast<size_t>(at - begin);
-    const char* from = original.data() + counted_to;
-    const char* to = original.data() + offset;
-    if (!has_cr) {
-      while (from < to) {
-        const void* found = std::memchr(from, '\n', static_cast<size_t>(to - from));
-        if (found == nullptr) {
-          break;
-        }
-        line++;
-        from = static_cast<const char*>(found) + 1;
-      }
-    } else {
-      for (; from < to; ++from) {
-        if (*from == '\n' || (*from == '\r' && (from + 1 == to || from[1] != '\n'))) {
-          line++;
-        }
-      }
-    }
-    counted_to = offset;
-    return line;
-  }
+  LineCounter lines{original};  // counted in the text as given, not the rewritten copy
 
   bool skipName() {
     if (!is(*p, kNameStart)) {
@@ -124,6 +96,22 @@ struct XmlDocument::FastScanner {
     while (is(*p, kSpace)) {
       ++p;
     }
+  }
+
+  // S? '=' S? and an opening quote: true with `quote` set and `p` after it.
+  bool equalsAndQuote(char& quote) {
+    skipSpace();
+    if (*p != '=') {
+      return false;
+    }
+    ++p;
+    skipSpace();
+    quote = *p;
+    if (quote != '"' && quote != '\'') {
+      return false;
+    }
+    ++p;
+    return true;
   }
 
   bool literal(const char* text) {
@@ -166,53 +154,40 @@ struct XmlDocument::FastScanner {
     }
   }
 
-  // <?xml version="1.0" [encoding="UTF-8"] [standalone="yes|no"] ?>
+  // <?xml version="1.0" [encoding="UTF-8"] [standalone="yes|no"] ?>, from
+  // just after "<?xml".
+  enum class Pseudo { ABSENT, ACCEPTED, REFUSED };
+  template <typename Accepts>
+  Pseudo pseudoAttribute(const char* name, Accepts accepts) {
+    char* start = p;
+    skipSpace();
+    if (p == start || !literal(name)) {
+      p = start;
+      return Pseudo::ABSENT;
+    }
+    char quote = 0;
+    if (!equalsAndQuote(quote)) {
+      return Pseudo::REFUSED;
+    }
+    const char* value = p;
+    while (*p != quote && *p != '\0') {
+      ++p;
+    }
+    if (*p != quote || !accepts(std::string_view(value, static_cast<size_t>(p - value)))) {
+      return Pseudo::REFUSED;  // a version or an encoding this scanner does not take
+    }
+    ++p;
+    return Pseudo::ACCEPTED;
+  }
+
   bool declaration() {
-    p += 5;  // "<?xml", checked by the caller
-    const auto pseudoAttribute = [this](const char* name, auto accepts) {
-      char* start = p;
-      skipSpace();
-      if (p == start || !literal(name)) {
-        p = start;
-        return false;
-      }
-      skipSpace();
-      if (*p != '=') {
-        return false;
-      }
-      ++p;
-      skipSpace();
-      const char quote = *p;
-      if (quote != '"' && quote != '\'') {
-        return false;
-      }
-      const char* value = ++p;
-      while (*p != quote && *p != '\0') {
-        ++p;
-      }
-      if (*p != quote || !accepts(std::string_view(value, static_cast<size_t>(p - value)))) {
-        return false;
-      }
-      ++p;
-      return true;
-    };
     const auto version = [](std::string_view v) { return v == "1.0"; };
     const auto encoding = [](std::string_view v) { return v == "UTF-8" || v == "utf-8"; };
     const auto standalone = [](std::string_view v) { return v == "yes" || v == "no"; };
-    if (!pseudoAttribute("version", version)) {
+    if (pseudoAttribute("version", version) != Pseudo::ACCEPTED ||
+        pseudoAttribute("encoding", encoding) == Pseudo::REFUSED ||
+        pseudoAttribute("standalone", standalone) == Pseudo::REFUSED) {
       return false;
-    }
-    char* after_version = p;
-    if (!pseudoAttribute("encoding", encoding)) {
-      if (p != after_version) {
-        return false;  // an encoding this scanner does not take
-      }
-    }
-    char* after_encoding = p;
-    if (!pseudoAttribute("standalone", standalone)) {
-      if (p != after_encoding) {
-        return false;
-      }
     }
     skipSpace();
     return literal("?>");
@@ -317,7 +292,7 @@ struct XmlDocument::FastScanner {
     }
     XmlElement& element = doc.appendElement(open.empty() ? nullptr : open.back());
     element.name_ = std::string_view(name, static_cast<size_t>(p - name));
-    element.line_ = lineAt(lt);
+    element.line_ = lines.lineAt(static_cast<size_t>(lt - begin));
     attributes.clear();
     for (;;) {
       const char* before_space = p;
@@ -341,19 +316,9 @@ struct XmlDocument::FastScanner {
         return false;  // attributes are separated by white space
       }
       const std::string_view attribute(attribute_name, static_cast<size_t>(p - attribute_name));
-      skipSpace();
-      if (*p != '=') {
-        return false;
-      }
-      ++p;
-      skipSpace();
-      const char quote = *p;
-      if (quote != '"' && quote != '\'') {
-        return false;
-      }
-      ++p;
+      char quote = 0;
       const char* value = nullptr;
-      if (!attributeValue(quote, value)) {
+      if (!equalsAndQuote(quote) || !attributeValue(quote, value)) {
         return false;
       }
       // The duplicate test compares with every earlier attribute: past a
@@ -424,15 +389,11 @@ struct XmlDocument::FastScanner {
     begin = copy;
     end = copy + original.size();
     p = begin;
-    has_cr = std::memchr(original.data(), '\r', original.size()) != nullptr;
     if (std::memchr(original.data(), '\0', original.size()) != nullptr) {
       return false;  // the copy's terminating NUL is the scanner's only end mark
     }
-    if (literal("<?xml")) {
-      p -= 5;
-      if (!is(p[5], kSpace) || !declaration()) {
-        return false;  // "<?xml-stylesheet" and other instructions included
-      }
+    if (literal("<?xml") && (!is(*p, kSpace) || !declaration())) {
+      return false;  // "<?xml-stylesheet" and other instructions included
     }
     if (!misc() || *p != '<' || p[1] == '/' || p[1] == '!' || p[1] == '?') {
       return false;
