@@ -79,6 +79,7 @@ btcpp_unit_test(unit_factory
   unit/factory/factory_test.cpp
   unit/factory/manual_clock_test.cpp
   unit/factory/mocking_test.cpp
+  unit/factory/node_config_test.cpp
   unit/factory/plugin_test.cpp
   unit/factory/polymorphic_ports_test.cpp
   unit/factory/tree_api_test.cpp)

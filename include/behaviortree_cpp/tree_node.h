@@ -146,6 +146,17 @@ class StatusObserver {
 
 /// Integer in the whole of `text` (decimal), for enum ports given as numbers.
 bool parseWholeInt(StringView text, int64_t& out) noexcept;
+
+/// What a node stores of the `config` it is built from: a copy, or the
+/// config itself moved when the tree builder handed it over (built-in nodes
+/// only, see src/node/config_handoff.h).
+NodeConfig adoptOrCopy(const NodeConfig& config);
+/// The same for a node built without a config: `destination = config`.
+void assignConfig(NodeConfig& destination, const NodeConfig& config);
+
+/// TreeNode::getRemappedKey without building an error text: true and the
+/// blackboard key in `key` when `raw` ("{key}", "{=}" or "=") names one.
+bool remappedKey(StringView port_name, StringView raw, StringView& key) noexcept;
 }  // namespace detail
 
 /// Abstract base of all nodes. Not copyable.
@@ -153,8 +164,11 @@ class TreeNode {
  public:
   using Ptr = std::shared_ptr<TreeNode>;
 
-  /// `name` is the instance name; `config` is stored.
-  TreeNode(std::string name, NodeConfig config);
+  /// `name` is the instance name; `config` is stored (4.x takes it by
+  /// value; these two overloads accept the same arguments without the
+  /// temporary NodeConfig a by-value parameter costs every node).
+  TreeNode(std::string name, const NodeConfig& config);
+  TreeNode(std::string name, NodeConfig&& config);
   virtual ~TreeNode();
 
   TreeNode(const TreeNode&) = delete;
@@ -286,7 +300,7 @@ class TreeNode {
       return std::make_unique<DerivedT>(name, config, args...);
     } else {
       auto node = std::make_unique<DerivedT>(name, args...);
-      static_cast<TreeNode&>(*node).config_ = config;
+      detail::assignConfig(static_cast<TreeNode&>(*node).config_, config);
       return node;
     }
   }

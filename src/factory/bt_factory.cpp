@@ -224,19 +224,24 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
 
 std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
     const std::string& name, const std::string& ID, const NodeConfig& config) const {
-  auto manifest = _p->manifests.find(ID);
-  if (manifest == _p->manifests.end()) {
+  // builders and manifests are registered and removed together: one lookup.
+  auto builder = _p->builders.find(ID);
+  if (builder == _p->builders.end()) {
     throw RuntimeError("BehaviorTreeFactory: ID [", ID, "] not registered");
   }
   std::unique_ptr<TreeNode> node = _p->buildSubstitute(name, ID, config);
   if (!node) {
-    node = _p->builders.at(ID)(name, config);
+    node = builder->second(name, config);
   }
   node->setRegistrationID(ID);
-  node->config().enums = _p->scripting_enums;
+  NodeConfig& stored = node->config();
+  if (stored.enums != _p->scripting_enums) {
+    stored.enums = _p->scripting_enums;
+  }
   detail::InlineTick::classify(*node);
-  if (!config.pre_conditions.empty() || !config.post_conditions.empty()) {
-    installConditionScripts(*node, config);
+  // The node's own copy: a built-in node may have taken `config` over.
+  if (!stored.pre_conditions.empty() || !stored.post_conditions.empty()) {
+    installConditionScripts(*node, stored);
   }
   return node;
 }

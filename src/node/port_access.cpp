@@ -37,14 +37,19 @@ StringView TreeNode::stripBlackboardPointer(StringView str) {
   return isBlackboardPointer(str, &out) ? out : StringView();
 }
 
-Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView remapped_port) {
-  const StringView trimmed = detail::trim(remapped_port);
+bool detail::remappedKey(StringView port_name, StringView raw, StringView& key) noexcept {
+  const StringView trimmed = detail::trim(raw);
   if (trimmed == "{=}" || trimmed == "=") {
-    return port_name;
+    key = port_name;
+    return true;
   }
-  StringView stripped;
-  if (isBlackboardPointer(trimmed, &stripped)) {
-    return stripped;
+  return TreeNode::isBlackboardPointer(trimmed, &key);
+}
+
+Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView remapped_port) {
+  StringView key;
+  if (detail::remappedKey(port_name, remapped_port, key)) {
+    return key;
   }
   return nonstd::make_unexpected(std::string("Not a blackboard pointer"));
 }
@@ -146,10 +151,8 @@ void TreeNode::resolvePorts() {
     slot.is_input = is_input;
     slot.is_output = !is_input;
     slot.info = declared(name);
-    auto remapped = getRemappedKey(name, raw);
-    if (remapped) {
+    if (detail::remappedKey(name, raw, slot.key)) {
       slot.mode = detail::PortSlot::Mode::ENTRY;
-      slot.key = *remapped;
       if (config_.blackboard) {
         Blackboard::Ptr owner;
         slot.entry = config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner);

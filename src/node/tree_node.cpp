@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <optional>
 
+#include "node/config_handoff.h"
 #include "node/node_extras.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
@@ -31,7 +32,56 @@ std::string toStr<PostCond>(const PostCond& cond) {
   return index < PostCondNames.size() ? PostCondNames[index] : "Undefined";
 }
 
-TreeNode::TreeNode(std::string name, NodeConfig config)
+namespace detail {
+
+__thread const NodeConfig* t_adoptable_config __attribute__((tls_model("initial-exec"))) =
+    nullptr;
+
+namespace {
+// The hand-over `config`, if it is the one opened (and then no longer).
+NodeConfig* takeHandedOver(const NodeConfig& config) {
+  if (&config != t_adoptable_config) {
+    return nullptr;
+  }
+  t_adoptable_config = nullptr;
+  // The builder owns this object and opened the hand-over for it.
+  return const_cast<NodeConfig*>(&config);
+}
+
+// After `owned` was moved into `taken`: `owned` gets its own path buffer
+// back (the builder's error locations view it), `taken` a copy of it.
+void givePathBack(NodeConfig& owned, NodeConfig& taken) {
+  owned.path.swap(taken.path);
+  taken.path = owned.path;
+}
+}  // namespace
+
+NodeConfig adoptOrCopy(const NodeConfig& config) {
+  NodeConfig* owned = takeHandedOver(config);
+  if (owned == nullptr) {
+    return config;
+  }
+  NodeConfig taken(std::move(*owned));
+  givePathBack(*owned, taken);
+  return taken;
+}
+
+void assignConfig(NodeConfig& destination, const NodeConfig& config) {
+  NodeConfig* owned = takeHandedOver(config);
+  if (owned == nullptr) {
+    destination = config;
+    return;
+  }
+  destination = std::move(*owned);
+  givePathBack(*owned, destination);
+}
+
+}  // namespace detail
+
+TreeNode::TreeNode(std::string name, const NodeConfig& config)
+    : name_(std::move(name)), config_(detail::adoptOrCopy(config)) {}
+
+TreeNode::TreeNode(std::string name, NodeConfig&& config)
     : name_(std::move(name)), config_(std::move(config)) {}
 
 TreeNode::~TreeNode() {
@@ -198,6 +248,6 @@ void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
                                                    std::move(instance));
 }
 
-void TreeNode::setRegistrationID(StringView ID) { registration_ID_ = std::string(ID); }
+void TreeNode::setRegistrationID(StringView ID) { registration_ID_.assign(ID.data(), ID.size()); }
 
 }  // namespace BT

@@ -67,7 +67,8 @@ bool IsAllowedPortName(StringView name) {
   if (name.empty() || std::isalpha(static_cast<unsigned char>(name.front())) == 0) {
     return false;
   }
-  return findForbiddenChar(name) == '\0' && !IsReservedAttribute(name);
+  // Of the reserved attributes only "name" and "ID" start with a letter.
+  return findForbiddenChar(name) == '\0' && name != "name" && name != "ID";
 }
 
 namespace detail {

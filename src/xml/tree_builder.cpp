@@ -10,7 +10,9 @@
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
+#include "node/config_handoff.h"
 #include "util/strings.h"
 #include "xml/verify.h"
 #include "xml/xml_location.h"
@@ -20,6 +22,7 @@ namespace BT::detail {
 namespace {
 
 constexpr int kMaxDepth = 256;
+const std::string kSubTreeId = "SubTree";
 
 // Re-throws the exception in flight with a location prepended, keeping its class.
 [[noreturn]] void rethrowLocated(const XmlLocation& where) {
@@ -173,13 +176,13 @@ class TreeBuilder {
 
   // Type rules between ports sharing a blackboard entry (04 §8); creates
   // the entry for the first port that mentions the key.
-  void connectPort(const std::string& port_name, const std::string& raw, const PortInfo& info,
+  void connectPort(const std::string& port_name, StringView raw, const PortInfo& info,
                    const Scope& scope, const XmlLocation& location) {
-    auto remapped = TreeNode::getRemappedKey(port_name, raw);
-    if (!remapped) {
+    StringView remapped;
+    if (!remappedKey(port_name, raw, remapped)) {
       return;
     }
-    const std::string key(*remapped);
+    const std::string key(remapped);
     std::shared_ptr<Blackboard::Entry> entry;
     try {
       entry = scope.blackboard->getEntry(key);
@@ -216,9 +219,48 @@ class TreeBuilder {
         first));
   }
 
+  // The ports an element sets, with their text, in the order they appear.
+  // Elements set few ports: a scan of this list is cheaper than hashing
+  // each declared port's name again to ask the config whether it was set.
+  class GivenPorts {
+   public:
+    void add(const PortInfo* port, const char* text) {
+      if (count_ < kInline) {
+        inline_[count_] = {port, text};
+      } else {
+        overflow_.push_back({port, text});
+      }
+      count_++;
+    }
+    const char* find(const PortInfo* port) const {
+      for (size_t i = 0; i < count_ && i < kInline; i++) {
+        if (inline_[i].port == port) {
+          return inline_[i].text;
+        }
+      }
+      for (const Given& given : overflow_) {
+        if (given.port == port) {
+          return given.text;
+        }
+      }
+      return nullptr;
+    }
+
+   private:
+    static constexpr size_t kInline = 8;
+    struct Given {
+      const PortInfo* port;
+      const char* text;
+    };
+    Given inline_[kInline];  // the first count_ are set
+    std::vector<Given> overflow_;
+    size_t count_ = 0;
+  };
+
   void readAttributes(const XmlElement* element, const TreeNodeManifest& manifest,
                       bool is_subtree, NodeConfig& config, const Scope& scope,
                       const XmlLocation& location) {
+    GivenPorts given;
     for (const XmlAttribute& attr : element->attributes()) {
       if (attr.name == "ID" || attr.name == "name") {
         continue;
@@ -267,15 +309,14 @@ class TreeBuilder {
       if (direction != PortDirection::INPUT) {
         config.output_ports[name] = attr.value;
       }
+      given.add(&port->second, attr.value);
     }
     if (is_subtree) {
       return;
     }
     for (const auto& [name, info] : manifest.ports) {
-      if (config.input_ports.count(name) != 0 || config.output_ports.count(name) != 0) {
-        connectPort(name, config.input_ports.count(name) != 0 ? config.input_ports[name]
-                                                               : config.output_ports[name],
-                    info, scope, location);
+      if (const char* text = given.find(&info)) {
+        connectPort(name, text, info, scope, location);
         continue;
       }
       const std::string& default_text = info.defaultValueString();
@@ -327,7 +368,7 @@ class TreeBuilder {
     const char* name_attr = element->attribute("name");
     const std::string name = name_attr != nullptr ? name_attr : id;
 
-    const TreeNodeManifest* manifest = treeManifest(is_subtree ? "SubTree" : id);
+    const TreeNodeManifest* manifest = treeManifest(is_subtree ? kSubTreeId : id);
     if (manifest == nullptr) {
       std::vector<std::string_view> known;
       for (const auto& [known_id, m] : factory_.manifests()) {
@@ -349,10 +390,13 @@ class TreeBuilder {
     const XmlLocation location = where(scope, element, config.path);
     readAttributes(element, *manifest, is_subtree, config, scope, location);
 
-    const size_t children = countChildElements(element);
-    const std::string builder_id = is_subtree ? "SubTree" : id;
-    if (!is_subtree && isBuiltin(manifest, id) &&
-        !factory_.hasSubstitutionFor(name, id, config.path)) {
+    const std::string& builder_id = is_subtree ? kSubTreeId : id;
+    // A built-in type that no substitution rule replaces: its constructor is
+    // ours, so it may take this config over (node/config_handoff.h).
+    const bool builtin = isBuiltin(manifest, builder_id) &&
+                         !factory_.hasSubstitutionFor(name, builder_id, config.path);
+    if (builtin && !is_subtree) {
+      const size_t children = countChildElements(element);
       for (const auto& problem : builtinNodeProblems(id, config, children)) {
         warn(location, problem);
       }
@@ -360,7 +404,12 @@ class TreeBuilder {
 
     std::unique_ptr<TreeNode> created;
     try {
-      created = factory_.instantiateTreeNode(name, builder_id, config);
+      if (builtin) {
+        const ConfigHandOff hand_off(config);
+        created = factory_.instantiateTreeNode(name, builder_id, config);
+      } else {
+        created = factory_.instantiateTreeNode(name, builder_id, config);
+      }
       created->resolvePorts();
     } catch (...) {
       rethrowLocated(location);

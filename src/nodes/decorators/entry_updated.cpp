@@ -44,7 +44,7 @@ PortsList entryPort() {
 EntryUpdatedDecorator::EntryUpdatedDecorator(const std::string& name, const NodeConfig& config,
                                              NodeStatus if_not_updated)
     : DecoratorNode(name, config), if_not_updated_(if_not_updated) {
-  entry_key_ = watchedKey(config, name);
+  entry_key_ = watchedKey(this->config(), name);
 }
 
 PortsList EntryUpdatedDecorator::providedPorts() { return entryPort(); }
@@ -76,7 +76,7 @@ NodeStatus EntryUpdatedDecorator::tick() {
 
 EntryUpdatedAction::EntryUpdatedAction(const std::string& name, const NodeConfig& config)
     : SyncActionNode(name, config) {
-  entry_key_ = watchedKey(config, name);
+  entry_key_ = watchedKey(this->config(), name);
 }
 
 PortsList EntryUpdatedAction::providedPorts() { return entryPort(); }

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// What a node keeps of its NodeConfig. The tree builder hands its config
+// over to built-in nodes (they move it instead of copying it); user nodes,
+// which may read their `config` parameter after the base constructor, and
+// nodes built by hand always get a copy.
+#include <gtest/gtest.h>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "test_nodes.h"
+
+using BT::NodeStatus;
+using canopy_test::mainTree;
+
+namespace {
+
+// Reads its constructor's `config` parameter after the base constructor:
+// legal in 4.x, so that parameter must still hold everything.
+class ReadsConfigParameter : public BT::SyncActionNode {
+ public:
+  ReadsConfigParameter(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config),
+        seen_inputs(config.input_ports.size()),
+        seen_path(config.path),
+        seen_blackboard(config.blackboard != nullptr),
+        seen_preconditions(config.pre_conditions.size()),
+        seen_other(config.other_attributes.size()) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("a"), BT::InputPort<std::string>("b")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+
+  size_t seen_inputs;
+  std::string seen_path;
+  bool seen_blackboard;
+  size_t seen_preconditions;
+  size_t seen_other;
+};
+
+// The public, const accessor (the non-const one is protected).
+const BT::NodeConfig& configOf(const BT::TreeNode& node) { return node.config(); }
+
+template <typename T>
+T* findNode(BT::Tree& tree, const std::string& name) {
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      if (node->name() == name) {
+        return dynamic_cast<T*>(node.get());
+      }
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(NodeConfig, UserNode_ReadsItsWholeConfigParameterAfterTheBaseConstructor) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsConfigParameter>("ReadsConfig");
+  auto tree = factory.createTreeFromText(mainTree(
+      "<Sequence><ReadsConfig name=\"reader\" a=\"1\" b=\"{text}\" _skipIf=\"false\"/>"
+      "</Sequence>"));
+  auto* node = findNode<ReadsConfigParameter>(tree, "reader");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(node->seen_inputs, 2u);
+  EXPECT_EQ(node->seen_path, "reader");
+  EXPECT_TRUE(node->seen_blackboard);
+  EXPECT_EQ(node->seen_preconditions, 1u);
+  EXPECT_EQ(configOf(*node).input_ports.size(), 2u);
+}
+
+TEST(NodeConfig, UserNodeSubstitutingABuiltin_GetsACopyOfTheWholeConfig) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsConfigParameter>("ReadsConfig");
+  factory.addSubstitutionRule("AlwaysSuccess", "ReadsConfig");
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><AlwaysSuccess name=\"swapped\" _note=\"x\"/></Sequence>"));
+  auto* node = findNode<ReadsConfigParameter>(tree, "swapped");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(node->seen_path, "swapped");
+  EXPECT_TRUE(node->seen_blackboard);
+  EXPECT_EQ(node->seen_other, 1u);
+}
+
+TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditionsAfterTheHandOver) {
+  BT::BehaviorTreeFactory factory;
+  auto blackboard = BT::Blackboard::create();
+  // Repeat and Script have (name, config) constructors; Inverter has a
+  // name-only one, so its config is assigned after construction.
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence name=\"root_sequence\">"
+               "<Repeat name=\"repeat\" num_cycles=\"3\">"
+               "<Script name=\"count\" code=\"n := n + 1\"/></Repeat>"
+               "<Inverter name=\"invert\" _onFailure=\"inverted := true\">"
+               "<AlwaysSuccess/></Inverter>"
+               "</Sequence>"),
+      blackboard);
+  blackboard->set("n", 0);
+  auto* repeat = findNode<BT::RepeatNode>(tree, "repeat");
+  ASSERT_NE(repeat, nullptr);
+  ASSERT_EQ(configOf(*repeat).input_ports.count("num_cycles"), 1u);
+  EXPECT_EQ(configOf(*repeat).input_ports.at("num_cycles"), "3");
+  EXPECT_EQ(configOf(*repeat).path, "repeat");
+  EXPECT_EQ(configOf(*repeat).blackboard, blackboard);
+  EXPECT_NE(configOf(*repeat).enums, nullptr);
+  auto* invert = findNode<BT::InverterNode>(tree, "invert");
+  ASSERT_NE(invert, nullptr);
+  EXPECT_EQ(configOf(*invert).post_conditions.size(), 1u);
+  EXPECT_EQ(configOf(*invert).blackboard, blackboard);
+
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::FAILURE);
+  EXPECT_EQ(blackboard->get<int>("n"), 3);  // the Script's code was kept
+  EXPECT_TRUE(blackboard->get<bool>("inverted"));
+}
+
+TEST(NodeConfig, ErrorFromABuiltinConstructor_NamesTheNodePathShortOrLong) {
+  // A short path sits in the string's own buffer, a long one on the heap:
+  // both must still be readable by the builder's error location after the
+  // node took the rest of the config.
+  const std::string subtree =
+      "<BehaviorTree ID=\"Inner\"><Script name=\"a_rather_long_script_name\" code=\"x := \"/>"
+      "</BehaviorTree>\n";
+  for (const std::string& name : {std::string("s"), std::string("an_outer_subtree_name")}) {
+    BT::BehaviorTreeFactory factory;
+    try {
+      (void)factory.createTreeFromText(
+          mainTree("<SubTree ID=\"Inner\" name=\"" + name + "\"/>", subtree));
+      FAIL() << "a bad script must not build";
+    } catch (const std::exception& err) {
+      const std::string message = err.what();
+      EXPECT_NE(message.find(name + "/a_rather_long_script_name"), std::string::npos)
+          << message;
+    }
+  }
+}
+
+TEST(NodeConfig, NodesBuiltByHand_CopyTheirConfig) {
+  BT::NodeConfig config;
+  config.blackboard = BT::Blackboard::create();
+  config.input_ports["num_cycles"] = "2";
+  config.path = "by_hand";
+  BT::RepeatNode repeat("by_hand", config);
+  EXPECT_EQ(config.input_ports.size(), 1u);  // still there: copied, not taken
+  EXPECT_EQ(config.blackboard.use_count(), 2);
+  EXPECT_EQ(configOf(repeat).input_ports.at("num_cycles"), "2");
+  EXPECT_EQ(configOf(repeat).path, "by_hand");
+
+  // A user node deriving from TreeNode may pass a temporary.
+  canopy_test::SyncAction from_temporary("temp", BT::NodeConfig{});
+  EXPECT_EQ(configOf(from_temporary).blackboard, nullptr);
+}
