@@ -233,7 +233,9 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   if (!node) {
     node = builder->second(name, config);
   }
-  node->setRegistrationID(ID);
+  if (node->registrationName() != ID) {  // built-in constructors set their own
+    node->setRegistrationID(ID);
+  }
   NodeConfig& stored = node->config();
   if (stored.enums != _p->scripting_enums) {
     stored.enums = _p->scripting_enums;

@@ -5,7 +5,10 @@
 namespace BT {
 
 ControlNode::ControlNode(const std::string& name, const NodeConfig& config)
-    : TreeNode(name, config) {}
+    : TreeNode(name, config) {
+  // The family is known here for free; found later it costs a dynamic_cast.
+  flags_.fetch_or(kKindKnown | kIsControl, std::memory_order_relaxed);
+}
 
 void ControlNode::addChild(TreeNode* child) { children_nodes_.push_back(child); }
 

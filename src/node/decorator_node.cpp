@@ -6,7 +6,10 @@
 namespace BT {
 
 DecoratorNode::DecoratorNode(const std::string& name, const NodeConfig& config)
-    : TreeNode(name, config) {}
+    : TreeNode(name, config) {
+  // The family is known here for free; found later it costs a dynamic_cast.
+  flags_.fetch_or(kKindKnown | kIsDecorator, std::memory_order_relaxed);
+}
 
 void DecoratorNode::setChild(TreeNode* child) {
   if (child_node_ != nullptr) {

@@ -246,10 +246,11 @@ bool hasSyncActionTick(const TreeNode& node) {
 }
 }  // namespace
 
-bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
+detail::InlineTick::Family detail::InlineTick::familyOf(const TreeNode& node) {
   uint8_t flags = node.flags_.load(std::memory_order_relaxed);
   if ((flags & TreeNode::kKindKnown) == 0) {
-    // Once per node; dynamic_cast costs more than the rest of a tick.
+    // ControlNode's and DecoratorNode's constructors set it; a node without
+    // it is neither, unless it was built in an unusual way: checked once.
     uint8_t kind = TreeNode::kKindKnown;
     if (dynamic_cast<const ControlNode*>(&node) != nullptr) {
       kind |= TreeNode::kIsControl;
@@ -259,6 +260,14 @@ bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
     flags = const_cast<TreeNode&>(node).flags_.fetch_or(kind) | kind;
   }
   if (flags & TreeNode::kIsControl) {
+    return Family::CONTROL;
+  }
+  return (flags & TreeNode::kIsDecorator) ? Family::DECORATOR : Family::OTHER;
+}
+
+bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
+  const Family family = familyOf(node);
+  if (family == Family::CONTROL) {
     for (const TreeNode* child : static_cast<const ControlNode&>(node).children()) {
       if (child->status() == NodeStatus::RUNNING) {
         return true;
@@ -266,7 +275,7 @@ bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
     }
     return false;
   }
-  if (flags & TreeNode::kIsDecorator) {
+  if (family == Family::DECORATOR) {
     const TreeNode* child = static_cast<const DecoratorNode&>(node).child();
     return child != nullptr && child->status() == NodeStatus::RUNNING;
   }

@@ -56,6 +56,11 @@ struct InlineTick {
   /// node's family is learnt once and kept in its flags.
   static bool hasRunningChild(const TreeNode& node);
 
+  /// ControlNode, DecoratorNode or neither, from the node's flags (set by
+  /// those two constructors; found once with dynamic_cast otherwise).
+  enum class Family : uint8_t { OTHER, CONTROL, DECORATOR };
+  static Family familyOf(const TreeNode& node);
+
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "node/config_handoff.h"
+#include "node/inline_tick.h"
 #include "util/strings.h"
 #include "xml/verify.h"
 #include "xml/xml_location.h"
@@ -93,6 +94,14 @@ size_t countChildElements(const XmlElement* element) {
   }
   return count;
 }
+
+// A node has a handful of ports and attributes. With a load factor of 16
+// the maps keep their one inline bucket up to 16 entries (libstdc++ sizes a
+// fresh table for 11), so neither this map nor the node's copy of it (the
+// policy is copied too) allocates a bucket array: two allocations fewer per
+// map. A lookup then compares the cached hashes of at most 16 entries;
+// bigger maps grow their buckets as usual.
+void singleBucket(PortsRemapping& map) { map.max_load_factor(16.0f); }
 
 struct Scope {
   Tree::Subtree& subtree;
@@ -338,11 +347,20 @@ class TreeBuilder {
     ControlNode* control = nullptr;
     DecoratorNode* decorator = nullptr;
 
-    static ParentLink of(TreeNode* node) {
+    static ParentLink of(TreeNode* node, size_t children = 0) {
       ParentLink link;
-      link.control = dynamic_cast<ControlNode*>(node);
-      if (link.control == nullptr) {
-        link.decorator = dynamic_cast<DecoratorNode*>(node);
+      switch (InlineTick::familyOf(*node)) {
+        case InlineTick::Family::CONTROL:
+          link.control = static_cast<ControlNode*>(node);
+          // children() is the node's own (non-const) vector: one allocation
+          // for all the children instead of the growth steps.
+          const_cast<std::vector<TreeNode*>&>(link.control->children()).reserve(children);
+          break;
+        case InlineTick::Family::DECORATOR:
+          link.decorator = static_cast<DecoratorNode*>(node);
+          break;
+        case InlineTick::Family::OTHER:
+          break;
       }
       return link;
     }
@@ -379,6 +397,9 @@ class TreeBuilder {
                                         didYouMean(id, known)));
     }
     NodeConfig config;
+    singleBucket(config.input_ports);
+    singleBucket(config.output_ports);
+    singleBucket(config.other_attributes);
     config.blackboard = scope.blackboard;
     config.enums = factory_.scriptingEnums();
     config.manifest = manifest;
@@ -429,7 +450,7 @@ class TreeBuilder {
     if (first == nullptr) {
       return node;
     }
-    const ParentLink link = ParentLink::of(node);
+    const ParentLink link = ParentLink::of(node, countChildElements(element));
     for (auto child = first; child != nullptr; child = child->nextSibling()) {
       buildElement(child, scope, link, depth + 1);
     }

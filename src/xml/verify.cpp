@@ -22,15 +22,16 @@ int countChildElements(const XmlElement* element) {
   return count;
 }
 
-std::string instanceNameError(std::string_view name) {
+// The first control character of an instance name (tab, CR and LF are
+// allowed), or NUL.
+char instanceNameControl(std::string_view name) {
   for (const char c : name) {
     const auto byte = static_cast<unsigned char>(c);
     if ((byte < 32 && c != '\t' && c != '\n' && c != '\r') || byte == 127) {
-      return StrCat("Instance name '", name, "' contains invalid control character (ASCII ",
-                    std::to_string(int(byte)), ")");
+      return c;
     }
   }
-  return {};
+  return '\0';
 }
 
 class Verifier {
@@ -45,9 +46,8 @@ class Verifier {
   }
 
   void checkModelName(const XmlElement* element, std::string_view name) const {
-    const std::string error = modelNameError(name);
-    if (!error.empty()) {
-      fail(element, error);
+    if (!modelNameOk(name)) {
+      fail(element, modelNameError(name));
     }
   }
 
@@ -64,9 +64,11 @@ class Verifier {
     }
     const std::string id = explicit_form ? std::string(id_attr) : std::string(element_name);
     if (const char* name = element->attribute("name")) {
-      const std::string error = instanceNameError(name);
-      if (!error.empty()) {
-        fail(element, error, id);
+      if (const char bad = instanceNameControl(name); bad != '\0') {
+        fail(element,
+             StrCat("Instance name '", name, "' contains invalid control character (ASCII ",
+                    std::to_string(int(static_cast<unsigned char>(bad))), ")"),
+             id);
       }
     }
     const int children = countChildElements(element);
@@ -143,6 +145,10 @@ std::string registrationIdOf(const XmlElement* element) {
     return id != nullptr ? id : "";
   }
   return std::string(element->name());
+}
+
+bool modelNameOk(std::string_view name) {
+  return !name.empty() && name != "Root" && name != "root" && findForbiddenChar(name) == '\0';
 }
 
 std::string modelNameError(std::string_view name) {

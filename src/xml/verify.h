@@ -30,6 +30,8 @@ void verifyTree(const XmlElement* tree, const std::string& tree_id,
 /// Checks a name used as a model (tree ID, SubTree ID, compact element name).
 /// Returns the error text, or empty.
 std::string modelNameError(std::string_view name);
+/// modelNameError(name).empty(), without building a string.
+bool modelNameOk(std::string_view name);
 
 /// True for Action, Condition, Control, Decorator and SubTree.
 bool isExplicitCategory(std::string_view element_name);

@@ -19,6 +19,10 @@ namespace BT {
 class IfThenElseNode : public ControlNode {
  public:
   explicit IfThenElseNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  IfThenElseNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~IfThenElseNode() override = default;
 
   void halt() override;

@@ -18,6 +18,10 @@ namespace BT {
 class ReactiveFallback : public ControlNode {
  public:
   explicit ReactiveFallback(const std::string& name) : ControlNode(name, {}) {}
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  ReactiveFallback(const std::string& name, const NodeConfig& config) : ControlNode(name, config) {}
+  static PortsList providedPorts() { return {}; }
   ~ReactiveFallback() override = default;
 
   /// See ReactiveSequence::EnableException. Default false. Process-wide.

@@ -19,6 +19,10 @@ namespace BT {
 class SequenceWithMemory : public ControlNode {
  public:
   explicit SequenceWithMemory(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  SequenceWithMemory(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~SequenceWithMemory() override = default;
 
   void halt() override;

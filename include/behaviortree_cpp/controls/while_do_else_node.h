@@ -18,6 +18,10 @@ namespace BT {
 class WhileDoElseNode : public ControlNode {
  public:
   explicit WhileDoElseNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  WhileDoElseNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~WhileDoElseNode() override = default;
 
   void halt() override;

@@ -11,6 +11,10 @@ namespace BT {
 class ForceFailureNode : public DecoratorNode {
  public:
   explicit ForceFailureNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  ForceFailureNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~ForceFailureNode() override = default;
 
  private:

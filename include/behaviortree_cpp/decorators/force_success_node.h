@@ -11,6 +11,10 @@ namespace BT {
 class ForceSuccessNode : public DecoratorNode {
  public:
   explicit ForceSuccessNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  ForceSuccessNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~ForceSuccessNode() override = default;
 
  private:

@@ -11,6 +11,10 @@ namespace BT {
 class InverterNode : public DecoratorNode {
  public:
   explicit InverterNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  InverterNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~InverterNode() override = default;
 
  private:

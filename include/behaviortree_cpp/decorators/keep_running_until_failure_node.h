@@ -11,6 +11,10 @@ namespace BT {
 class KeepRunningUntilFailureNode : public DecoratorNode {
  public:
   explicit KeepRunningUntilFailureNode(const std::string& name);
+  /// The factory's constructor: the node keeps (or, built from XML, takes
+  /// over) `config` instead of copying it in after construction.
+  KeepRunningUntilFailureNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts() { return {}; }
   ~KeepRunningUntilFailureNode() override = default;
 
  private:

@@ -11,6 +11,11 @@ FallbackNode::FallbackNode(const std::string& name, bool make_asynch)
   setRegistrationID(make_asynch ? "AsyncFallback" : "Fallback");
 }
 
+FallbackNode::FallbackNode(const std::string& name, const NodeConfig& config, bool make_asynch)
+    : ControlNode(name, config), asynch_(make_asynch) {
+  setRegistrationID(make_asynch ? "AsyncFallback" : "Fallback");
+}
+
 void FallbackNode::halt() {
   current_child_idx_ = 0;
   skipped_count_ = 0;

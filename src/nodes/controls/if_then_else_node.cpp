@@ -11,6 +11,11 @@ IfThenElseNode::IfThenElseNode(const std::string& name) : ControlNode(name, {}) 
   setRegistrationID("IfThenElse");
 }
 
+IfThenElseNode::IfThenElseNode(const std::string& name, const NodeConfig& config)
+    : ControlNode(name, config) {
+  setRegistrationID("IfThenElse");
+}
+
 void IfThenElseNode::halt() {
   child_idx_ = 0;
   ControlNode::halt();

@@ -11,6 +11,11 @@ SequenceNode::SequenceNode(const std::string& name, bool make_async)
   setRegistrationID(make_async ? "AsyncSequence" : "Sequence");
 }
 
+SequenceNode::SequenceNode(const std::string& name, const NodeConfig& config, bool make_async)
+    : ControlNode(name, config), asynch_(make_async) {
+  setRegistrationID(make_async ? "AsyncSequence" : "Sequence");
+}
+
 void SequenceNode::halt() {
   current_child_idx_ = 0;
   skipped_count_ = 0;

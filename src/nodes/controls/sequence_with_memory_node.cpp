@@ -11,6 +11,11 @@ SequenceWithMemory::SequenceWithMemory(const std::string& name) : ControlNode(na
   setRegistrationID("SequenceWithMemory");
 }
 
+SequenceWithMemory::SequenceWithMemory(const std::string& name, const NodeConfig& config)
+    : ControlNode(name, config) {
+  setRegistrationID("SequenceWithMemory");
+}
+
 void SequenceWithMemory::halt() {
   // The index is the memory: a halt keeps it.
   ControlNode::halt();

@@ -11,6 +11,11 @@ WhileDoElseNode::WhileDoElseNode(const std::string& name) : ControlNode(name, {}
   setRegistrationID("WhileDoElse");
 }
 
+WhileDoElseNode::WhileDoElseNode(const std::string& name, const NodeConfig& config)
+    : ControlNode(name, config) {
+  setRegistrationID("WhileDoElse");
+}
+
 void WhileDoElseNode::halt() { ControlNode::halt(); }
 
 NodeStatus WhileDoElseNode::tick() {

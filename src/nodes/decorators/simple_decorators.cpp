@@ -16,6 +16,11 @@ InverterNode::InverterNode(const std::string& name) : DecoratorNode(name, {}) {
   setRegistrationID("Inverter");
 }
 
+InverterNode::InverterNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config) {
+  setRegistrationID("Inverter");
+}
+
 NodeStatus InverterNode::tick() {
   setStatus(NodeStatus::RUNNING);
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
@@ -39,6 +44,11 @@ ForceSuccessNode::ForceSuccessNode(const std::string& name) : DecoratorNode(name
   setRegistrationID("ForceSuccess");
 }
 
+ForceSuccessNode::ForceSuccessNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config) {
+  setRegistrationID("ForceSuccess");
+}
+
 NodeStatus ForceSuccessNode::tick() {
   setStatus(NodeStatus::RUNNING);
   const NodeStatus child_status = detail::InlineTick::run(*child_node_);
@@ -53,6 +63,11 @@ NodeStatus ForceSuccessNode::tick() {
 }
 
 ForceFailureNode::ForceFailureNode(const std::string& name) : DecoratorNode(name, {}) {
+  setRegistrationID("ForceFailure");
+}
+
+ForceFailureNode::ForceFailureNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config) {
   setRegistrationID("ForceFailure");
 }
 
@@ -71,6 +86,11 @@ NodeStatus ForceFailureNode::tick() {
 
 KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name)
     : DecoratorNode(name, {}) {
+  setRegistrationID("KeepRunningUntilFailure");
+}
+
+KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name, const NodeConfig& config)
+    : DecoratorNode(name, config) {
   setRegistrationID("KeepRunningUntilFailure");
 }
 
