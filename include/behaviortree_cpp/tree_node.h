@@ -151,8 +151,6 @@ bool parseWholeInt(StringView text, int64_t& out) noexcept;
 /// config itself moved when the tree builder handed it over (built-in nodes
 /// only, see src/node/config_handoff.h).
 NodeConfig adoptOrCopy(const NodeConfig& config);
-/// The same for a node built without a config: `destination = config`.
-void assignConfig(NodeConfig& destination, const NodeConfig& config);
 
 /// TreeNode::getRemappedKey without building an error text: true and the
 /// blackboard key in `key` when `raw` ("{key}", "{=}" or "=") names one.
@@ -300,7 +298,7 @@ class TreeNode {
       return std::make_unique<DerivedT>(name, config, args...);
     } else {
       auto node = std::make_unique<DerivedT>(name, args...);
-      detail::assignConfig(static_cast<TreeNode&>(*node).config_, config);
+      static_cast<TreeNode&>(*node).config_ = config;
       return node;
     }
   }

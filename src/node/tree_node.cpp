@@ -66,16 +66,6 @@ NodeConfig adoptOrCopy(const NodeConfig& config) {
   return taken;
 }
 
-void assignConfig(NodeConfig& destination, const NodeConfig& config) {
-  NodeConfig* owned = takeHandedOver(config);
-  if (owned == nullptr) {
-    destination = config;
-    return;
-  }
-  destination = std::move(*owned);
-  givePathBack(*owned, destination);
-}
-
 }  // namespace detail
 
 TreeNode::TreeNode(std::string name, const NodeConfig& config)

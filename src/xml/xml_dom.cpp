@@ -11,9 +11,17 @@
 namespace BT::detail {
 
 const char* XmlElement::attribute(std::string_view name) const {
+  // Attribute names are short: a size check and a byte loop beat a memcmp
+  // call per attribute.
   for (const auto& attr : attributes_) {
-    if (attr.name == name) {
-      return attr.value;
+    if (attr.name.size() == name.size()) {
+      size_t i = 0;
+      while (i < name.size() && attr.name[i] == name[i]) {
+        i++;
+      }
+      if (i == name.size()) {
+        return attr.value;
+      }
     }
   }
   return nullptr;

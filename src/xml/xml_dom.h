@@ -50,9 +50,11 @@ class XmlElement {
   const XmlAttributes& attributes() const { return attributes_; }
 
   /// First child element (with that name, if given), or nullptr.
-  const XmlElement* firstChild(std::string_view name = {}) const;
+  const XmlElement* firstChild() const { return first_child_; }
+  const XmlElement* firstChild(std::string_view name) const;
   /// Next sibling element (with that name, if given), or nullptr.
-  const XmlElement* nextSibling(std::string_view name = {}) const;
+  const XmlElement* nextSibling() const { return next_sibling_; }
+  const XmlElement* nextSibling(std::string_view name) const;
   size_t childCount() const;
 
  private:

@@ -53,7 +53,30 @@ T* findNode(BT::Tree& tree, const std::string& name) {
   return nullptr;
 }
 
+// A user node without a config constructor: the factory assigns the config
+// after construction.
+class NameOnly : public BT::SyncActionNode {
+ public:
+  explicit NameOnly(const std::string& name) : BT::SyncActionNode(name, {}) {}
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
 }  // namespace
+
+TEST(NodeConfig, UserNodeWithANameOnlyConstructor_GetsItsConfigAssigned) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<NameOnly>("NameOnly");
+  auto blackboard = BT::Blackboard::create();
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><NameOnly name=\"plain\" _onSuccess=\"done := 1\"/></Sequence>"),
+      blackboard);
+  auto* node = findNode<NameOnly>(tree, "plain");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(configOf(*node).path, "plain");
+  EXPECT_EQ(configOf(*node).blackboard, blackboard);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(blackboard->get<int>("done"), 1);
+}
 
 TEST(NodeConfig, UserNode_ReadsItsWholeConfigParameterAfterTheBaseConstructor) {
   BT::BehaviorTreeFactory factory;
@@ -86,8 +109,7 @@ TEST(NodeConfig, UserNodeSubstitutingABuiltin_GetsACopyOfTheWholeConfig) {
 TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditionsAfterTheHandOver) {
   BT::BehaviorTreeFactory factory;
   auto blackboard = BT::Blackboard::create();
-  // Repeat and Script have (name, config) constructors; Inverter has a
-  // name-only one, so its config is assigned after construction.
+  // Repeat and Script read ports, Inverter runs a post-condition.
   auto tree = factory.createTreeFromText(
       mainTree("<Sequence name=\"root_sequence\">"
                "<Repeat name=\"repeat\" num_cycles=\"3\">"
