@@ -14,6 +14,7 @@
 
 #include "node/config_handoff.h"
 #include "node/inline_tick.h"
+#include "tree/node_block_arena.h"
 #include "util/strings.h"
 #include "xml/verify.h"
 #include "xml/xml_location.h"
@@ -436,7 +437,10 @@ class TreeBuilder {
       rethrowLocated(location);
     }
     TreeNode* node = created.get();
-    scope.subtree.nodes.push_back(std::move(created));
+    // The control block comes from the tree's arena (tree/node_block_arena.h);
+    // if this throws, the shared_ptr constructor deletes the node.
+    scope.subtree.nodes.push_back(TreeNode::Ptr(created.release(), std::default_delete<TreeNode>(),
+                                                NodeBlockAllocator<TreeNode>(node_blocks_)));
 
     parent.attach(node);
 
@@ -541,19 +545,20 @@ class TreeBuilder {
         rethrowLocated(location);
       }
     }
-    std::unordered_set<std::string> remapped;
+    // The element's own remappings (a SubTree has a few: a list is enough).
+    std::vector<std::string_view> remapped;
     for (const XmlAttribute& attr : element->attributes()) {
       const std::string name(attr.name);
       if (name == "ID" || name == "name" || !IsAllowedPortName(name)) {
         continue;
       }
       remapOne(name, attr.value, bb, location);
-      remapped.insert(name);
+      remapped.push_back(attr.name);
     }
     auto model = state_.subtree_models.find(tree_id);
     if (model != state_.subtree_models.end() && !autoremap) {
       for (const auto& port : model->second.ports) {
-        if (remapped.count(port.name) != 0) {
+        if (std::find(remapped.begin(), remapped.end(), port.name) != remapped.end()) {
           continue;
         }
         if (!port.default_value) {
@@ -576,6 +581,7 @@ class TreeBuilder {
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
   std::unordered_map<const TreeNodeManifest*, bool> builtin_of_;
+  std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();
 };
 
 }  // namespace

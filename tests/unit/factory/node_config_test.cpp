@@ -7,6 +7,8 @@
 // nodes built by hand always get a copy.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
 
@@ -171,4 +173,32 @@ TEST(NodeConfig, NodesBuiltByHand_CopyTheirConfig) {
   // A user node deriving from TreeNode may pass a temporary.
   canopy_test::SyncAction from_temporary("temp", BT::NodeConfig{});
   EXPECT_EQ(configOf(from_temporary).blackboard, nullptr);
+}
+
+// The tree's shared_ptr<TreeNode>s get their control blocks from one arena
+// per tree (src/tree/node_block_arena.h): they must behave like any other.
+TEST(TreeNodeOwnership, ANodeHeldPastItsTree_StaysValidAndIsFreedLast) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<canopy_test::SyncAction>("Plain");
+  std::shared_ptr<BT::TreeNode> kept;
+  std::weak_ptr<BT::TreeNode> other;
+  {
+    auto tree = factory.createTreeFromText(mainTree(
+        "<Sequence><Plain name=\"kept\"/><Plain name=\"other\"/></Sequence>"));
+    for (const auto& node : tree.subtrees.front()->nodes) {
+      if (node->name() == "kept") {
+        kept = node;
+      } else if (node->name() == "other") {
+        other = node;
+      }
+    }
+    ASSERT_TRUE(kept);
+    EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  }
+  // The tree is gone: its other nodes are freed, the one still held is not
+  // (and its control block, in the tree's arena, is still readable).
+  EXPECT_TRUE(other.expired());
+  EXPECT_EQ(kept->name(), "kept");
+  EXPECT_EQ(kept.use_count(), 1);
+  kept.reset();  // frees the node, then the arena with its last block
 }

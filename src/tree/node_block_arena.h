@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Where the control blocks of a built tree's shared_ptr<TreeNode>s live.
+//
+// Tree::Subtree::nodes holds shared_ptrs (the 4.x type), and a builder
+// returns a unique_ptr, so every node needs a control block: one malloc per
+// node, a tenth of the cost of creating a trivial node. The builder gives
+// those shared_ptrs an allocator that carves the blocks out of one arena
+// per tree. Each block keeps the arena alive through the allocator copy it
+// stores, so a node a user still holds after the tree is gone stays valid;
+// the arena is freed with the last block. Nothing else changes: as with the
+// unique_ptr<TreeNode> conversion (and in 4.x), the pointer is a TreeNode*
+// when the shared_ptr is made, so a derived class's enable_shared_from_this
+// is not set up either way.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace BT::detail {
+
+class NodeBlockArena {
+ public:
+  /// `bytes` aligned for any type. Builder thread only; never freed one by one.
+  void* allocate(size_t bytes) {
+    const size_t units = (bytes + sizeof(Unit) - 1) / sizeof(Unit);
+    if (chunks_.empty() || used_ + units > size_) {
+      size_ = units > kChunkUnits ? units : kChunkUnits;
+      chunks_.emplace_back(new Unit[size_]);
+      used_ = 0;
+    }
+    Unit* out = chunks_.back().get() + used_;
+    used_ += units;
+    return out;
+  }
+
+ private:
+  using Unit = std::max_align_t;
+  static constexpr size_t kChunkUnits = 16384 / sizeof(Unit);
+  std::vector<std::unique_ptr<Unit[]>> chunks_;
+  size_t used_ = 0;  // units used in the last chunk
+  size_t size_ = 0;  // units in the last chunk
+};
+
+template <typename T>
+class NodeBlockAllocator {
+ public:
+  using value_type = T;
+
+  explicit NodeBlockAllocator(std::shared_ptr<NodeBlockArena> arena) noexcept
+      : arena_(std::move(arena)) {}
+  template <typename U>
+  NodeBlockAllocator(const NodeBlockAllocator<U>& other) noexcept  // NOLINT: rebinding
+      : arena_(other.arena()) {}
+
+  T* allocate(size_t count) { return static_cast<T*>(arena_->allocate(count * sizeof(T))); }
+  void deallocate(T* /*block*/, size_t /*count*/) noexcept {}  // freed with the arena
+
+  const std::shared_ptr<NodeBlockArena>& arena() const noexcept { return arena_; }
+
+  template <typename U>
+  bool operator==(const NodeBlockAllocator<U>& other) const noexcept {
+    return arena_ == other.arena();
+  }
+  template <typename U>
+  bool operator!=(const NodeBlockAllocator<U>& other) const noexcept {
+    return arena_ != other.arena();
+  }
+
+ private:
+  std::shared_ptr<NodeBlockArena> arena_;
+};
+
+}  // namespace BT::detail
