@@ -271,6 +271,7 @@ class TreeBuilder {
                       bool is_subtree, NodeConfig& config, const Scope& scope,
                       const XmlLocation& location) {
     GivenPorts given;
+    // emplace: both XML readers refuse duplicate attributes.
     for (const XmlAttribute& attr : element->attributes()) {
       if (attr.name == "ID" || attr.name == "name") {
         continue;
@@ -289,14 +290,14 @@ class TreeBuilder {
       if (is_subtree) {
         // Every port-like attribute of a SubTree is a remapping.
         if (IsAllowedPortName(name) || name == "_autoremap") {
-          config.input_ports[name] = attr.value;
+          config.input_ports.emplace(name, attr.value);
         } else {
-          config.other_attributes[name] = attr.value;
+          config.other_attributes.emplace(name, attr.value);
         }
         continue;
       }
       if (!IsAllowedPortName(name)) {
-        config.other_attributes[name] = attr.value;
+        config.other_attributes.emplace(name, attr.value);
         continue;
       }
       auto port = manifest.ports.find(name);
@@ -314,10 +315,10 @@ class TreeBuilder {
       }
       const PortDirection direction = port->second.direction();
       if (direction != PortDirection::OUTPUT) {
-        config.input_ports[name] = attr.value;
+        config.input_ports.emplace(name, attr.value);
       }
       if (direction != PortDirection::INPUT) {
-        config.output_ports[name] = attr.value;
+        config.output_ports.emplace(name, attr.value);
       }
       given.add(&port->second, attr.value);
     }
