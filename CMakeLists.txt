@@ -84,6 +84,7 @@ set(BTCPP_SOURCES
   src/node/threaded_action.cpp
   src/node/tree_context.cpp
   src/node/status_observers.cpp
+  src/node/instantiation.cpp
   src/node/transition_batch.cpp
   src/node/tree_node.cpp
   # nodes

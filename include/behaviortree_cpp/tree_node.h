@@ -82,6 +82,8 @@ struct NodeConfig {
 class TreeNode;
 
 namespace detail {
+void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::string& ID,
+                         const std::shared_ptr<ScriptingEnumsRegistry>& enums);
 class TreeContext;
 struct ObserverList;
 struct NodeHooks;
@@ -347,6 +349,9 @@ class TreeNode {
   friend class ThreadedAction;
   friend class Tree;
   friend struct detail::InlineTick;
+  friend void detail::finishInstantiation(const std::unique_ptr<TreeNode>& node,
+                                          const std::string& ID,
+                                          const std::shared_ptr<ScriptingEnumsRegistry>& enums);
 
   NodeConfig& config() { return config_; }
 

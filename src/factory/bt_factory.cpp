@@ -9,16 +9,11 @@
 #include "behaviortree_cpp/xml_parsing.h"
 #include "factory/builtin_nodes.h"
 #include "factory/factory_impl.h"
+#include "node/instantiation.h"
 #include "json/json_support.h"
-#include "node/inline_tick.h"
-#include "script/script_errors.h"
 #include "xml/parser_access.h"
 
 namespace BT {
-
-namespace {
-void installConditionScripts(TreeNode& node, const NodeConfig& config);
-}  // namespace
 
 BehaviorTreeFactory::BehaviorTreeFactory() : _p(std::make_unique<PImpl>()) {
   detail::installJsonSupport();
@@ -233,20 +228,10 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   if (!node) {
     node = builder->second(name, config);
   }
-  if (node->registrationName() != ID) {  // built-in constructors set their own
-    node->setRegistrationID(ID);
-  }
-  NodeConfig& stored = node->config();
-  if (stored.enums != _p->scripting_enums) {
-    stored.enums = _p->scripting_enums;
-  }
-  detail::InlineTick::classify(*node);
-  // The node's own copy: a built-in node may have taken `config` over.
-  if (!stored.pre_conditions.empty() || !stored.post_conditions.empty()) {
-    installConditionScripts(*node, stored);
-  }
+  detail::finishInstantiation(node, ID, _p->scripting_enums);
   return node;
 }
+
 
 bool BehaviorTreeFactory::hasSubstitutionFor(const std::string& name, const std::string& ID,
                                              const std::string& path) const {
@@ -271,24 +256,5 @@ BehaviorTreeFactory::substitutionRules() const {
   return _p->substitution_rules;
 }
 
-namespace {
-// The `_failureIf` ... `_post` attributes are compiled once, here.
-void installConditionScripts(TreeNode& node, const NodeConfig& config) {
-  const auto compile = [](const std::string& script) {
-    auto executor = detail::compileScript(script);
-    if (!executor) {
-      throw LogicError("Error in the script \"", script, "\"\n", executor.error());
-    }
-    return std::move(executor.value());
-  };
-  for (const auto& [cond, script] : config.pre_conditions) {
-    node.installConditionScript(true, size_t(cond), compile(script));
-  }
-  for (const auto& [cond, script] : config.post_conditions) {
-    node.installConditionScript(false, size_t(cond), compile(script));
-  }
-  node.refreshTickFlags();
-}
-}  // namespace
 
 }  // namespace BT

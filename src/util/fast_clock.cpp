@@ -22,27 +22,51 @@ int64_t steadyNs() {
 
 // Measures the TSC rate (about 2 ms). Leaves `scale` unusable when there
 // is no invariant TSC: its rate may change with the CPU frequency.
+#if defined(__x86_64__)
+// A steady-clock reading and the TSC at that moment. A thread preempted
+// between the two reads would pair them wrongly, and over the 2 ms window
+// below 50 µs of preemption is a 2.5% rate error (1 ms after 40 ms): the
+// clock read is bracketed by two TSC reads, and of a few tries the one with
+// the narrowest bracket is kept, its midpoint as the TSC.
+struct ClockPair {
+  uint64_t tsc = 0;
+  int64_t ns = 0;
+};
+
+ClockPair readClockPair() {
+  ClockPair best;
+  uint64_t best_width = UINT64_MAX;
+  for (int attempt = 0; attempt < 16; attempt++) {
+    const uint64_t before = __rdtsc();
+    const int64_t ns = steadyNs();
+    const uint64_t after = __rdtsc();
+    if (after >= before && after - before < best_width) {
+      best_width = after - before;
+      best = {before + best_width / 2, ns};
+    }
+  }
+  return best;
+}
+#endif
+
 void measure(TscScale& scale) {
 #if defined(__x86_64__)
   unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
   if (__get_cpuid(0x80000007, &eax, &ebx, &ecx, &edx) == 0 || (edx & (1u << 8)) == 0) {
     return;
   }
-  const int64_t ns0 = steadyNs();
-  const uint64_t tsc0 = __rdtsc();
-  int64_t ns1 = ns0;
-  while (ns1 - ns0 < 2'000'000) {
-    ns1 = steadyNs();
+  const ClockPair start = readClockPair();
+  while (steadyNs() - start.ns < 2'000'000) {
   }
-  const uint64_t tsc1 = __rdtsc();
-  if (tsc1 <= tsc0) {
+  const ClockPair end = readClockPair();
+  if (end.tsc <= start.tsc || end.ns <= start.ns) {
     return;
   }
-  const long double ns_per_tick =
-      static_cast<long double>(ns1 - ns0) / static_cast<long double>(tsc1 - tsc0);
+  const long double ns_per_tick = static_cast<long double>(end.ns - start.ns) /
+                                  static_cast<long double>(end.tsc - start.tsc);
   scale.mult = static_cast<uint64_t>(ns_per_tick * 4294967296.0L);
-  scale.base_tsc = tsc1;
-  scale.base_ns = ns1;
+  scale.base_tsc = end.tsc;
+  scale.base_ns = end.ns;
   scale.usable = scale.mult != 0;
 #else
   (void)scale;

@@ -12,6 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "node/instantiation.h"
 #include "node/config_handoff.h"
 #include "node/inline_tick.h"
 #include "tree/node_block_arena.h"
@@ -166,14 +167,30 @@ class TreeBuilder {
     return &tree_.manifests.emplace(id, source->second).first->second;
   }
 
-  // factory_.builtinNodes() is a std::set of strings (the 4.x type): looked
-  // up once per node type, then by the manifest's address.
-  bool isBuiltin(const TreeNodeManifest* manifest, const std::string& id) {
-    auto it = builtin_of_.find(manifest);
-    if (it == builtin_of_.end()) {
-      it = builtin_of_.emplace(manifest, factory_.builtinNodes().count(id) != 0).first;
+  // What the builder needs of a node type, found once per type and tree:
+  // the tree's copy of its manifest, its builder, whether it is built in.
+  struct NodeTypeInfo {
+    const TreeNodeManifest* manifest = nullptr;
+    const NodeBuilder* builder = nullptr;
+    bool builtin = false;
+  };
+
+  // nullptr when `id` is not registered.
+  const NodeTypeInfo* typeOf(const std::string& id) {
+    auto it = types_.find(id);
+    if (it == types_.end()) {
+      NodeTypeInfo info;
+      info.manifest = treeManifest(id);
+      if (info.manifest == nullptr) {
+        return nullptr;
+      }
+      auto builder = factory_.builders().find(id);
+      info.builder = builder != factory_.builders().end() ? &builder->second : nullptr;
+      // builtinNodes() is a std::set of strings (the 4.x type).
+      info.builtin = factory_.builtinNodes().count(id) != 0;
+      it = types_.emplace(id, info).first;
     }
-    return it->second;
+    return &it->second;
   }
 
   void warn(const XmlLocation& location, const std::string& problem) {
@@ -388,8 +405,9 @@ class TreeBuilder {
     const char* name_attr = element->attribute("name");
     const std::string name = name_attr != nullptr ? name_attr : id;
 
-    const TreeNodeManifest* manifest = treeManifest(is_subtree ? kSubTreeId : id);
-    if (manifest == nullptr) {
+    const std::string& builder_id = is_subtree ? kSubTreeId : id;
+    const NodeTypeInfo* type = typeOf(builder_id);
+    if (type == nullptr) {
       std::vector<std::string_view> known;
       for (const auto& [known_id, m] : factory_.manifests()) {
         known.emplace_back(known_id);
@@ -398,12 +416,13 @@ class TreeBuilder {
                                         StrCat(id, " is not a registered node"),
                                         didYouMean(id, known)));
     }
+    const TreeNodeManifest* manifest = type->manifest;
     NodeConfig config;
     singleBucket(config.input_ports);
     singleBucket(config.output_ports);
     singleBucket(config.other_attributes);
     config.blackboard = scope.blackboard;
-    config.enums = factory_.scriptingEnums();
+    config.enums = enums_;
     config.manifest = manifest;
     config.uid = tree_.getUID();
     config.path = scope.prefix + name;
@@ -413,11 +432,11 @@ class TreeBuilder {
     const XmlLocation location = where(scope, element, config.path);
     readAttributes(element, *manifest, is_subtree, config, scope, location);
 
-    const std::string& builder_id = is_subtree ? kSubTreeId : id;
+    const bool substituted =
+        has_substitutions_ && factory_.hasSubstitutionFor(name, builder_id, config.path);
     // A built-in type that no substitution rule replaces: its constructor is
     // ours, so it may take this config over (node/config_handoff.h).
-    const bool builtin = isBuiltin(manifest, builder_id) &&
-                         !factory_.hasSubstitutionFor(name, builder_id, config.path);
+    const bool builtin = type->builtin && !substituted;
     if (builtin && !is_subtree) {
       const size_t children = countChildElements(element);
       for (const auto& problem : builtinNodeProblems(id, config, children)) {
@@ -427,11 +446,17 @@ class TreeBuilder {
 
     std::unique_ptr<TreeNode> created;
     try {
-      if (builtin) {
-        const ConfigHandOff hand_off(config);
+      if (substituted || type->builder == nullptr) {
         created = factory_.instantiateTreeNode(name, builder_id, config);
       } else {
-        created = factory_.instantiateTreeNode(name, builder_id, config);
+        // What instantiateTreeNode does, with the builder found once per type.
+        if (builtin) {
+          const ConfigHandOff hand_off(config);
+          created = (*type->builder)(name, config);
+        } else {
+          created = (*type->builder)(name, config);
+        }
+        finishInstantiation(created, builder_id, enums_);
       }
       created->resolvePorts();
     } catch (...) {
@@ -581,7 +606,9 @@ class TreeBuilder {
   std::unordered_set<const Blackboard::Entry*> literal_entries_;
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
-  std::unordered_map<const TreeNodeManifest*, bool> builtin_of_;
+  std::unordered_map<std::string, NodeTypeInfo> types_;  // by registration ID
+  const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
+  const bool has_substitutions_ = !factory_.substitutionRules().empty();
   std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();
 };
 

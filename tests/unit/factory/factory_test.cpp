@@ -193,3 +193,21 @@ TEST(Factory, LibraryVersion_Is4100) {
   EXPECT_EQ(BT::LibraryVersionNumber(), 41000);
   EXPECT_STREQ(BT::LibraryVersionString(), "4.10.0");
 }
+
+TEST(Factory, BuilderReturningNoNode_IsALocatedError) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerBuilder(
+      {BT::NodeType::ACTION, "Nothing", {}, {}},
+      [](const std::string&, const BT::NodeConfig&) { return std::unique_ptr<BT::TreeNode>(); });
+  try {
+    (void)factory.createTreeFromText(mainTree("<Sequence>\n<Nothing name=\"void\"/></Sequence>"));
+    FAIL() << "a tree with a missing node must not build";
+  } catch (const BT::RuntimeError& err) {
+    const std::string message = err.what();
+    EXPECT_NE(message.find("The builder of node type [Nothing] returned no node"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find(":4:"), std::string::npos) << message;  // the element's line
+  }
+  EXPECT_THROW((void)factory.instantiateTreeNode("void", "Nothing", {}), BT::RuntimeError);
+}

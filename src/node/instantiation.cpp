@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "node/instantiation.h"
+
+#include "node/inline_tick.h"
+#include "script/script_errors.h"
+
+namespace BT::detail {
+
+namespace {
+// The `_failureIf` ... `_post` attributes are compiled once, here.
+void installConditionScripts(TreeNode& node, const NodeConfig& config) {
+  const auto compile = [](const std::string& script) {
+    auto executor = compileScript(script);
+    if (!executor) {
+      throw LogicError("Error in the script \"", script, "\"\n", executor.error());
+    }
+    return std::move(executor.value());
+  };
+  for (const auto& [cond, script] : config.pre_conditions) {
+    node.installConditionScript(true, size_t(cond), compile(script));
+  }
+  for (const auto& [cond, script] : config.post_conditions) {
+    node.installConditionScript(false, size_t(cond), compile(script));
+  }
+  node.refreshTickFlags();
+}
+}  // namespace
+
+void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::string& ID,
+                         const std::shared_ptr<ScriptingEnumsRegistry>& enums) {
+  if (!node) {
+    throw RuntimeError("The builder of node type [", ID, "] returned no node");
+  }
+  if (node->registrationName() != ID) {  // built-in constructors set their own
+    node->setRegistrationID(ID);
+  }
+  NodeConfig& stored = node->config();
+  if (stored.enums != enums) {
+    stored.enums = enums;
+  }
+  InlineTick::classify(*node);
+  // The node's own copy: a built-in node may have taken the builder's over.
+  if (!stored.pre_conditions.empty() || !stored.post_conditions.empty()) {
+    installConditionScripts(*node, stored);
+  }
+}
+
+}  // namespace BT::detail
