@@ -167,6 +167,27 @@ class TreeBuilder {
     return &tree_.manifests.emplace(id, source->second).first->second;
   }
 
+  // Empties staging_ for the next node, keeping what it can: the maps' one
+  // bucket, the path's capacity, the enum table, the blackboard of the
+  // previous node when it is the same (no reference count change).
+  void resetStaging(const Blackboard::Ptr& blackboard, const TreeNodeManifest* manifest) {
+    NodeConfig& config = staging_;
+    for (PortsRemapping* map :
+         {&config.input_ports, &config.output_ports, &config.other_attributes}) {
+      map->clear();
+      singleBucket(*map);  // again after a hand-over moved the map out
+    }
+    config.pre_conditions.clear();
+    config.post_conditions.clear();
+    if (config.blackboard != blackboard) {
+      config.blackboard = blackboard;
+    }
+    if (config.enums != enums_) {  // moved out by a hand-over
+      config.enums = enums_;
+    }
+    config.manifest = manifest;
+  }
+
   // What the builder needs of a node type, found once per type and tree:
   // the tree's copy of its manifest, its builder, whether it is built in.
   struct NodeTypeInfo {
@@ -417,17 +438,15 @@ class TreeBuilder {
                                         didYouMean(id, known)));
     }
     const TreeNodeManifest* manifest = type->manifest;
-    NodeConfig config;
-    singleBucket(config.input_ports);
-    singleBucket(config.output_ports);
-    singleBucket(config.other_attributes);
-    config.blackboard = scope.blackboard;
-    config.enums = enums_;
-    config.manifest = manifest;
+    // One config object serves every node of the tree, in turn: the node
+    // copies it (or takes it over) before its children are built, and the
+    // builder reads it no more once they are (see staging_).
+    NodeConfig& config = staging_;
+    resetStaging(scope.blackboard, manifest);
     config.uid = tree_.getUID();
-    config.path = scope.prefix + name;
+    config.path.assign(scope.prefix).append(name);
     if (name == id) {
-      config.path += "::" + std::to_string(config.uid);
+      config.path.append("::").append(std::to_string(config.uid));
     }
     const XmlLocation location = where(scope, element, config.path);
     readAttributes(element, *manifest, is_subtree, config, scope, location);
@@ -607,6 +626,11 @@ class TreeBuilder {
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
   std::unordered_map<std::string, NodeTypeInfo> types_;  // by registration ID
+  // The config of the node being built. Only one is ever in use: buildElement
+  // is done with it (the node exists, errors were located) before it recurses
+  // into the children, and expandSubtree reads its location (a view of the
+  // path) only before it builds the subtree's nodes.
+  NodeConfig staging_;
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();
   std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();

@@ -202,3 +202,49 @@ TEST(TreeNodeOwnership, ANodeHeldPastItsTree_StaysValidAndIsFreedLast) {
   EXPECT_EQ(kept.use_count(), 1);
   kept.reset();  // frees the node, then the arena with its last block
 }
+
+// The builder fills one config object for every node in turn
+// (src/xml/tree_builder.cpp, staging_): nothing of a node may reach the next.
+TEST(NodeConfig, ConsecutiveNodes_DoNotInheritEachOthersConfig) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsConfigParameter>("ReadsConfig");
+  auto blackboard = BT::Blackboard::create();
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence>"
+               "<ReadsConfig name=\"full\" a=\"1\" b=\"{text}\" _skipIf=\"false\" _note=\"n\"/>"
+               "<ReadsConfig name=\"bare\"/>"
+               "<Repeat name=\"repeat\" num_cycles=\"1\" _onSuccess=\"r := 1\">"
+               "<AlwaysSuccess name=\"inner\"/></Repeat>"
+               "<Inverter name=\"invert\"><AlwaysFailure name=\"fails\"/></Inverter>"
+               "<SubTree ID=\"Inner\" name=\"sub\" _autoremap=\"true\"/>"
+               "<ReadsConfig name=\"after_subtree\"/>"
+               "</Sequence>",
+               "<BehaviorTree ID=\"Inner\"><ReadsConfig name=\"inside\" a=\"2\"/></BehaviorTree>\n"),
+      blackboard);
+  auto* full = findNode<ReadsConfigParameter>(tree, "full");
+  auto* bare = findNode<ReadsConfigParameter>(tree, "bare");
+  auto* after = findNode<ReadsConfigParameter>(tree, "after_subtree");
+  auto* inside = findNode<ReadsConfigParameter>(tree, "inside");
+  ASSERT_TRUE(full && bare && after && inside);
+  EXPECT_EQ(full->seen_inputs, 2u);
+  EXPECT_EQ(full->seen_other, 1u);
+  EXPECT_EQ(bare->seen_inputs, 0u);
+  EXPECT_EQ(bare->seen_other, 0u);
+  EXPECT_EQ(bare->seen_preconditions, 0u);
+  EXPECT_EQ(bare->seen_path, "bare");
+  EXPECT_EQ(inside->seen_inputs, 1u);
+  EXPECT_EQ(inside->seen_path, "sub/inside");
+  EXPECT_NE(configOf(*inside).blackboard, blackboard);  // the subtree's own
+  EXPECT_EQ(after->seen_inputs, 0u);
+  EXPECT_EQ(configOf(*after).blackboard, blackboard);  // back to the main tree's
+  for (const char* name : {"inner", "invert", "fails"}) {
+    auto* node = findNode<BT::TreeNode>(tree, name);
+    ASSERT_NE(node, nullptr) << name;
+    EXPECT_TRUE(configOf(*node).input_ports.empty()) << name;
+    EXPECT_TRUE(configOf(*node).post_conditions.empty()) << name;
+    EXPECT_EQ(configOf(*node).path, name);
+  }
+  EXPECT_EQ(configOf(*findNode<BT::TreeNode>(tree, "repeat")).post_conditions.size(), 1u);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(blackboard->get<int>("r"), 1);
+}
