@@ -82,8 +82,18 @@ struct NodeConfig {
 class TreeNode;
 
 namespace detail {
+/// Selects the constructor the factory uses for a built-in node that 4.x
+/// builds from a name only. The node receives its config (and may take it
+/// over) while the registration traits, which look for a
+/// (name, const NodeConfig&) constructor, see the class as in 4.x: a user
+/// class derived from it with a name-only constructor registers as before.
+struct FactoryBuilt {
+  explicit FactoryBuilt() = default;
+};
+
 void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::string& ID,
-                         const std::shared_ptr<ScriptingEnumsRegistry>& enums);
+                         const std::shared_ptr<ScriptingEnumsRegistry>& enums,
+                         const NodeConfig& conditions);
 class TreeContext;
 struct ObserverList;
 struct NodeHooks;
@@ -351,7 +361,8 @@ class TreeNode {
   friend struct detail::InlineTick;
   friend void detail::finishInstantiation(const std::unique_ptr<TreeNode>& node,
                                           const std::string& ID,
-                                          const std::shared_ptr<ScriptingEnumsRegistry>& enums);
+                                          const std::shared_ptr<ScriptingEnumsRegistry>& enums,
+                                          const NodeConfig& conditions);
 
   NodeConfig& config() { return config_; }
 

@@ -228,7 +228,7 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   if (!node) {
     node = builder->second(name, config);
   }
-  detail::finishInstantiation(node, ID, _p->scripting_enums);
+  detail::finishInstantiation(node, ID, _p->scripting_enums, config);
   return node;
 }
 

@@ -6,33 +6,46 @@
 
 namespace BT::detail {
 
+namespace {
+// A built-in that 4.x builds from a name only: registered with the builder
+// of its FactoryBuilt constructor, so that it receives its config, and with
+// the manifest registerNodeType<T>(ID) gives it (no ports).
+template <typename T, typename... Args>
+void registerWithConfig(BehaviorTreeFactory& factory, const std::string& ID, Args... args) {
+  factory.registerBuilder(CreateManifest<T>(ID),
+                          [=](const std::string& name, const NodeConfig& config) {
+                            return std::make_unique<T>(name, config, FactoryBuilt(), args...);
+                          });
+}
+}  // namespace
+
 void registerBuiltinNodes(BehaviorTreeFactory& factory) {
-  factory.registerNodeType<FallbackNode>("Fallback");
-  factory.registerNodeType<FallbackNode>("AsyncFallback", true);
-  factory.registerNodeType<SequenceNode>("Sequence");
-  factory.registerNodeType<SequenceNode>("AsyncSequence", true);
-  factory.registerNodeType<SequenceWithMemory>("SequenceWithMemory");
+  registerWithConfig<FallbackNode>(factory, "Fallback");
+  registerWithConfig<FallbackNode>(factory, "AsyncFallback", true);
+  registerWithConfig<SequenceNode>(factory, "Sequence");
+  registerWithConfig<SequenceNode>(factory, "AsyncSequence", true);
+  registerWithConfig<SequenceWithMemory>(factory, "SequenceWithMemory");
   factory.registerNodeType<ParallelNode>("Parallel");
   factory.registerNodeType<ParallelAllNode>("ParallelAll");
-  factory.registerNodeType<ReactiveSequence>("ReactiveSequence");
-  factory.registerNodeType<ReactiveFallback>("ReactiveFallback");
-  factory.registerNodeType<IfThenElseNode>("IfThenElse");
-  factory.registerNodeType<WhileDoElseNode>("WhileDoElse");
+  registerWithConfig<ReactiveSequence>(factory, "ReactiveSequence");
+  registerWithConfig<ReactiveFallback>(factory, "ReactiveFallback");
+  registerWithConfig<IfThenElseNode>(factory, "IfThenElse");
+  registerWithConfig<WhileDoElseNode>(factory, "WhileDoElse");
   factory.registerNodeType<TryCatchNode>("TryCatch");
 
-  factory.registerNodeType<InverterNode>("Inverter");
+  registerWithConfig<InverterNode>(factory, "Inverter");
   factory.registerNodeType<RetryNode>("RetryUntilSuccessful");
-  factory.registerNodeType<KeepRunningUntilFailureNode>("KeepRunningUntilFailure");
+  registerWithConfig<KeepRunningUntilFailureNode>(factory, "KeepRunningUntilFailure");
   factory.registerNodeType<RepeatNode>("Repeat");
   factory.registerNodeType<TimeoutNode<>>("Timeout");
   factory.registerNodeType<DelayNode>("Delay");
   factory.registerNodeType<RunOnceNode>("RunOnce");
-  factory.registerNodeType<ForceSuccessNode>("ForceSuccess");
-  factory.registerNodeType<ForceFailureNode>("ForceFailure");
+  registerWithConfig<ForceSuccessNode>(factory, "ForceSuccess");
+  registerWithConfig<ForceFailureNode>(factory, "ForceFailure");
   factory.registerNodeType<PreconditionNode>("Precondition");
 
-  factory.registerNodeType<AlwaysSuccessNode>("AlwaysSuccess");
-  factory.registerNodeType<AlwaysFailureNode>("AlwaysFailure");
+  registerWithConfig<AlwaysSuccessNode>(factory, "AlwaysSuccess");
+  registerWithConfig<AlwaysFailureNode>(factory, "AlwaysFailure");
   factory.registerNodeType<ScriptNode>("Script");
   factory.registerNodeType<ScriptCondition>("ScriptCondition");
   factory.registerNodeType<SetBlackboardNode>("SetBlackboard");

@@ -27,6 +27,8 @@ class ConfigHandOff {
  public:
   explicit ConfigHandOff(const NodeConfig& config) { t_adoptable_config = &config; }
   ~ConfigHandOff() { t_adoptable_config = nullptr; }
+  /// Whether a node's constructor took the config (it is then moved from).
+  bool taken() const noexcept { return t_adoptable_config == nullptr; }
   ConfigHandOff(const ConfigHandOff&) = delete;
   ConfigHandOff& operator=(const ConfigHandOff&) = delete;
 };

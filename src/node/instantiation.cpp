@@ -28,7 +28,8 @@ void installConditionScripts(TreeNode& node, const NodeConfig& config) {
 }  // namespace
 
 void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::string& ID,
-                         const std::shared_ptr<ScriptingEnumsRegistry>& enums) {
+                         const std::shared_ptr<ScriptingEnumsRegistry>& enums,
+                         const NodeConfig& conditions) {
   if (!node) {
     throw RuntimeError("The builder of node type [", ID, "] returned no node");
   }
@@ -40,9 +41,8 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
     stored.enums = enums;
   }
   InlineTick::classify(*node);
-  // The node's own copy: a built-in node may have taken the builder's over.
-  if (!stored.pre_conditions.empty() || !stored.post_conditions.empty()) {
-    installConditionScripts(*node, stored);
+  if (!conditions.pre_conditions.empty() || !conditions.post_conditions.empty()) {
+    installConditionScripts(*node, conditions);
   }
 }
 

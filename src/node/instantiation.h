@@ -14,9 +14,12 @@
 namespace BT::detail {
 
 /// Registration ID, the factory's enum table, the tick path and the
-/// pre/post-condition scripts of a node its builder just made. Throws
-/// RuntimeError when the builder returned no node.
+/// pre/post-condition scripts of a node its builder just made, the scripts
+/// from `conditions`: the config given to the builder (a builder need not
+/// pass it on to the node), or the node's own when the node took it over.
+/// Throws RuntimeError when the builder returned no node.
 void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::string& ID,
-                         const std::shared_ptr<ScriptingEnumsRegistry>& enums);
+                         const std::shared_ptr<ScriptingEnumsRegistry>& enums,
+                         const NodeConfig& conditions);
 
 }  // namespace BT::detail

@@ -31,6 +31,7 @@ int64_t steadyNs() {
 struct ClockPair {
   uint64_t tsc = 0;
   int64_t ns = 0;
+  bool valid = false;  // false: the TSC went backwards in every try
 };
 
 ClockPair readClockPair() {
@@ -42,7 +43,7 @@ ClockPair readClockPair() {
     const uint64_t after = __rdtsc();
     if (after >= before && after - before < best_width) {
       best_width = after - before;
-      best = {before + best_width / 2, ns};
+      best = {before + best_width / 2, ns, true};
     }
   }
   return best;
@@ -56,10 +57,13 @@ void measure(TscScale& scale) {
     return;
   }
   const ClockPair start = readClockPair();
+  if (!start.valid) {
+    return;
+  }
   while (steadyNs() - start.ns < 2'000'000) {
   }
   const ClockPair end = readClockPair();
-  if (end.tsc <= start.tsc || end.ns <= start.ns) {
+  if (!end.valid || end.tsc <= start.tsc || end.ns <= start.ns) {
     return;
   }
   const long double ns_per_tick = static_cast<long double>(end.ns - start.ns) /

@@ -10,6 +10,7 @@
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "node/instantiation.h"
@@ -174,7 +175,13 @@ class TreeBuilder {
     NodeConfig& config = staging_;
     for (PortsRemapping* map :
          {&config.input_ports, &config.output_ports, &config.other_attributes}) {
-      map->clear();
+      if (map->bucket_count() > 1) {
+        // A node with more than 16 entries grew the buckets: a fresh map, or
+        // every later node's copy would allocate that many again.
+        PortsRemapping().swap(*map);
+      } else {
+        map->clear();
+      }
       singleBucket(*map);  // again after a hand-over moved the map out
     }
     config.pre_conditions.clear();
@@ -469,13 +476,17 @@ class TreeBuilder {
         created = factory_.instantiateTreeNode(name, builder_id, config);
       } else {
         // What instantiateTreeNode does, with the builder found once per type.
+        bool taken = false;
         if (builtin) {
           const ConfigHandOff hand_off(config);
           created = (*type->builder)(name, config);
+          taken = hand_off.taken();
         } else {
           created = (*type->builder)(name, config);
         }
-        finishInstantiation(created, builder_id, enums_);
+        // The conditions are in the node's config when it took the builder's.
+        finishInstantiation(created, builder_id, enums_,
+                            taken && created ? std::as_const(*created).config() : config);
       }
       created->resolvePorts();
     } catch (...) {

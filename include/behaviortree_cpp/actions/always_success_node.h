@@ -10,10 +10,10 @@ namespace BT {
 class AlwaysSuccessNode : public SyncActionNode {
  public:
   explicit AlwaysSuccessNode(const std::string& name) : SyncActionNode(name, {}) {}
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  AlwaysSuccessNode(const std::string& name, const NodeConfig& config) : SyncActionNode(name, config) {}
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  AlwaysSuccessNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt)
+      : SyncActionNode(name, config) {}
 
  private:
   NodeStatus tick() override { return NodeStatus::SUCCESS; }

@@ -18,10 +18,10 @@ namespace BT {
 class FallbackNode : public ControlNode {
  public:
   explicit FallbackNode(const std::string& name, bool make_asynch = false);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  FallbackNode(const std::string& name, const NodeConfig& config, bool make_asynch = false);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  FallbackNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt,
+               bool make_asynch = false);
   ~FallbackNode() override = default;
 
   void halt() override;

@@ -19,10 +19,9 @@ namespace BT {
 class IfThenElseNode : public ControlNode {
  public:
   explicit IfThenElseNode(const std::string& name);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  IfThenElseNode(const std::string& name, const NodeConfig& config);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  IfThenElseNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt);
   ~IfThenElseNode() override = default;
 
   void halt() override;

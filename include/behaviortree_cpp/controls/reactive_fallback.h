@@ -18,10 +18,10 @@ namespace BT {
 class ReactiveFallback : public ControlNode {
  public:
   explicit ReactiveFallback(const std::string& name) : ControlNode(name, {}) {}
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  ReactiveFallback(const std::string& name, const NodeConfig& config) : ControlNode(name, config) {}
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  ReactiveFallback(const std::string& name, const NodeConfig& config, detail::FactoryBuilt)
+      : ControlNode(name, config) {}
   ~ReactiveFallback() override = default;
 
   /// See ReactiveSequence::EnableException. Default false. Process-wide.

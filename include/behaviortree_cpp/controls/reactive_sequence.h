@@ -19,10 +19,10 @@ namespace BT {
 class ReactiveSequence : public ControlNode {
  public:
   explicit ReactiveSequence(const std::string& name) : ControlNode(name, {}) {}
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  ReactiveSequence(const std::string& name, const NodeConfig& config) : ControlNode(name, config) {}
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  ReactiveSequence(const std::string& name, const NodeConfig& config, detail::FactoryBuilt)
+      : ControlNode(name, config) {}
   ~ReactiveSequence() override = default;
 
   /// When true, a RUNNING child at another index than the first one that ran

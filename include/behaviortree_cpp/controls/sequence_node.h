@@ -19,10 +19,10 @@ namespace BT {
 class SequenceNode : public ControlNode {
  public:
   explicit SequenceNode(const std::string& name, bool make_async = false);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  SequenceNode(const std::string& name, const NodeConfig& config, bool make_async = false);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  SequenceNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt,
+               bool make_async = false);
   ~SequenceNode() override = default;
 
   void halt() override;

@@ -19,10 +19,9 @@ namespace BT {
 class SequenceWithMemory : public ControlNode {
  public:
   explicit SequenceWithMemory(const std::string& name);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  SequenceWithMemory(const std::string& name, const NodeConfig& config);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  SequenceWithMemory(const std::string& name, const NodeConfig& config, detail::FactoryBuilt);
   ~SequenceWithMemory() override = default;
 
   void halt() override;

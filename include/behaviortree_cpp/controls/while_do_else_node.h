@@ -18,10 +18,9 @@ namespace BT {
 class WhileDoElseNode : public ControlNode {
  public:
   explicit WhileDoElseNode(const std::string& name);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  WhileDoElseNode(const std::string& name, const NodeConfig& config);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  WhileDoElseNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt);
   ~WhileDoElseNode() override = default;
 
   void halt() override;

@@ -11,10 +11,9 @@ namespace BT {
 class ForceSuccessNode : public DecoratorNode {
  public:
   explicit ForceSuccessNode(const std::string& name);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  ForceSuccessNode(const std::string& name, const NodeConfig& config);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  ForceSuccessNode(const std::string& name, const NodeConfig& config, detail::FactoryBuilt);
   ~ForceSuccessNode() override = default;
 
  private:

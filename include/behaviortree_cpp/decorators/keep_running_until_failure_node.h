@@ -11,10 +11,10 @@ namespace BT {
 class KeepRunningUntilFailureNode : public DecoratorNode {
  public:
   explicit KeepRunningUntilFailureNode(const std::string& name);
-  /// The factory's constructor: the node keeps (or, built from XML, takes
-  /// over) `config` instead of copying it in after construction.
-  KeepRunningUntilFailureNode(const std::string& name, const NodeConfig& config);
-  static PortsList providedPorts() { return {}; }
+  /// The factory's constructor (detail::FactoryBuilt): the node keeps or
+  /// takes over `config` instead of having it assigned after construction.
+  KeepRunningUntilFailureNode(const std::string& name, const NodeConfig& config,
+                              detail::FactoryBuilt);
   ~KeepRunningUntilFailureNode() override = default;
 
  private:

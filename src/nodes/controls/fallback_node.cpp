@@ -11,7 +11,8 @@ FallbackNode::FallbackNode(const std::string& name, bool make_asynch)
   setRegistrationID(make_asynch ? "AsyncFallback" : "Fallback");
 }
 
-FallbackNode::FallbackNode(const std::string& name, const NodeConfig& config, bool make_asynch)
+FallbackNode::FallbackNode(const std::string& name, const NodeConfig& config,
+                           detail::FactoryBuilt, bool make_asynch)
     : ControlNode(name, config), asynch_(make_asynch) {
   setRegistrationID(make_asynch ? "AsyncFallback" : "Fallback");
 }

@@ -11,7 +11,8 @@ IfThenElseNode::IfThenElseNode(const std::string& name) : ControlNode(name, {}) 
   setRegistrationID("IfThenElse");
 }
 
-IfThenElseNode::IfThenElseNode(const std::string& name, const NodeConfig& config)
+IfThenElseNode::IfThenElseNode(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : ControlNode(name, config) {
   setRegistrationID("IfThenElse");
 }

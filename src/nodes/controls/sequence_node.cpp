@@ -11,7 +11,8 @@ SequenceNode::SequenceNode(const std::string& name, bool make_async)
   setRegistrationID(make_async ? "AsyncSequence" : "Sequence");
 }
 
-SequenceNode::SequenceNode(const std::string& name, const NodeConfig& config, bool make_async)
+SequenceNode::SequenceNode(const std::string& name, const NodeConfig& config,
+                           detail::FactoryBuilt, bool make_async)
     : ControlNode(name, config), asynch_(make_async) {
   setRegistrationID(make_async ? "AsyncSequence" : "Sequence");
 }

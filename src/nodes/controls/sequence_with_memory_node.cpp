@@ -11,7 +11,8 @@ SequenceWithMemory::SequenceWithMemory(const std::string& name) : ControlNode(na
   setRegistrationID("SequenceWithMemory");
 }
 
-SequenceWithMemory::SequenceWithMemory(const std::string& name, const NodeConfig& config)
+SequenceWithMemory::SequenceWithMemory(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : ControlNode(name, config) {
   setRegistrationID("SequenceWithMemory");
 }

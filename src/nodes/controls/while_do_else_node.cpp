@@ -11,7 +11,8 @@ WhileDoElseNode::WhileDoElseNode(const std::string& name) : ControlNode(name, {}
   setRegistrationID("WhileDoElse");
 }
 
-WhileDoElseNode::WhileDoElseNode(const std::string& name, const NodeConfig& config)
+WhileDoElseNode::WhileDoElseNode(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : ControlNode(name, config) {
   setRegistrationID("WhileDoElse");
 }

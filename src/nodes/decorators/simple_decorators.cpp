@@ -16,7 +16,8 @@ InverterNode::InverterNode(const std::string& name) : DecoratorNode(name, {}) {
   setRegistrationID("Inverter");
 }
 
-InverterNode::InverterNode(const std::string& name, const NodeConfig& config)
+InverterNode::InverterNode(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : DecoratorNode(name, config) {
   setRegistrationID("Inverter");
 }
@@ -44,7 +45,8 @@ ForceSuccessNode::ForceSuccessNode(const std::string& name) : DecoratorNode(name
   setRegistrationID("ForceSuccess");
 }
 
-ForceSuccessNode::ForceSuccessNode(const std::string& name, const NodeConfig& config)
+ForceSuccessNode::ForceSuccessNode(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : DecoratorNode(name, config) {
   setRegistrationID("ForceSuccess");
 }
@@ -66,7 +68,8 @@ ForceFailureNode::ForceFailureNode(const std::string& name) : DecoratorNode(name
   setRegistrationID("ForceFailure");
 }
 
-ForceFailureNode::ForceFailureNode(const std::string& name, const NodeConfig& config)
+ForceFailureNode::ForceFailureNode(const std::string& name, const NodeConfig& config,
+                   detail::FactoryBuilt)
     : DecoratorNode(name, config) {
   setRegistrationID("ForceFailure");
 }
@@ -89,7 +92,9 @@ KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name
   setRegistrationID("KeepRunningUntilFailure");
 }
 
-KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name, const NodeConfig& config)
+KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name,
+                                                         const NodeConfig& config,
+                                                         detail::FactoryBuilt)
     : DecoratorNode(name, config) {
   setRegistrationID("KeepRunningUntilFailure");
 }

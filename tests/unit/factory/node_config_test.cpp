@@ -138,10 +138,23 @@ TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditionsAfterTheHandOver) {
   EXPECT_TRUE(blackboard->get<bool>("inverted"));
 }
 
-TEST(NodeConfig, ErrorFromABuiltinConstructor_NamesTheNodePathShortOrLong) {
-  // A short path sits in the string's own buffer, a long one on the heap:
-  // both must still be readable by the builder's error location after the
-  // node took the rest of the config.
+TEST(NodeConfig, ErrorFromABuiltinConstructor_NamesAShortPath) {
+  // "s" sits in the string's own buffer (the case where the builder's copy
+  // gets its characters back in place).
+  BT::BehaviorTreeFactory factory;
+  try {
+    (void)factory.createTreeFromText(mainTree("<Script name=\"s\" code=\"x := \"/>"));
+    FAIL() << "a bad script must not build";
+  } catch (const std::exception& err) {
+    const std::string message = err.what();
+    EXPECT_NE(message.find("node 's')"), std::string::npos) << message;
+  }
+}
+
+TEST(NodeConfig, ErrorFromABuiltinConstructor_NamesAPathInsideASubTree) {
+  // Paths inside a SubTree, on the heap (more than 15 characters): still
+  // readable by the builder's error location after the node took the rest
+  // of the config.
   const std::string subtree =
       "<BehaviorTree ID=\"Inner\"><Script name=\"a_rather_long_script_name\" code=\"x := \"/>"
       "</BehaviorTree>\n";
@@ -219,7 +232,8 @@ TEST(NodeConfig, ConsecutiveNodes_DoNotInheritEachOthersConfig) {
                "<SubTree ID=\"Inner\" name=\"sub\" _autoremap=\"true\"/>"
                "<ReadsConfig name=\"after_subtree\"/>"
                "</Sequence>",
-               "<BehaviorTree ID=\"Inner\"><ReadsConfig name=\"inside\" a=\"2\"/></BehaviorTree>\n"),
+               "<BehaviorTree ID=\"Inner\">"
+               "<ReadsConfig name=\"inside\" a=\"2\"/></BehaviorTree>\n"),
       blackboard);
   auto* full = findNode<ReadsConfigParameter>(tree, "full");
   auto* bare = findNode<ReadsConfigParameter>(tree, "bare");
@@ -247,4 +261,54 @@ TEST(NodeConfig, ConsecutiveNodes_DoNotInheritEachOthersConfig) {
   EXPECT_EQ(configOf(*findNode<BT::TreeNode>(tree, "repeat")).post_conditions.size(), 1u);
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
   EXPECT_EQ(blackboard->get<int>("r"), 1);
+}
+
+namespace {
+
+// Valid 4.x code: a class derived from a built-in that 4.x builds from a
+// name only, itself with a name-only constructor.
+class MyInverter : public BT::InverterNode {
+ public:
+  explicit MyInverter(const std::string& name) : BT::InverterNode(name) {}
+};
+
+class NameOnlyLeaf : public BT::SyncActionNode {
+ public:
+  explicit NameOnlyLeaf(const std::string& name) : BT::SyncActionNode(name, {}) {}
+  NodeStatus tick() override {
+    ticks++;
+    return NodeStatus::SUCCESS;
+  }
+  int ticks = 0;
+};
+
+}  // namespace
+
+TEST(NodeConfig, ClassesDerivedFromNameOnlyBuiltins_RegisterAsIn4x) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<MyInverter>("MyInverter");
+  factory.registerNodeType<BT::SequenceNode>("MySequence");  // a built-in class, new ID
+  factory.registerNodeType<BT::FallbackNode>("MyAsyncFallback", true);
+  auto tree = factory.createTreeFromText(mainTree(
+      "<MySequence><MyInverter><AlwaysFailure/></MyInverter>"
+      "<MyAsyncFallback><AlwaysSuccess/></MyAsyncFallback></MySequence>"));
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_TRUE(factory.manifests().at("MyInverter").ports.empty());
+}
+
+TEST(NodeConfig, BuilderThatDropsTheConfig_StillGetsItsConditions) {
+  // A builder need not pass the config on; the conditions written on the
+  // element come from the config the builder was given, as before.
+  BT::BehaviorTreeFactory factory;
+  factory.registerBuilder({BT::NodeType::ACTION, "DropsConfig", {}, {}},
+                          [](const std::string& name, const BT::NodeConfig&) {
+                            return std::make_unique<NameOnlyLeaf>(name);
+                          });
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><DropsConfig name=\"skipped\" _skipIf=\"true\"/>"
+               "<AlwaysSuccess/></Sequence>"));
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  auto* node = findNode<NameOnlyLeaf>(tree, "skipped");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(node->ticks, 0);
 }
