@@ -159,11 +159,6 @@ class StatusObserver {
 /// Integer in the whole of `text` (decimal), for enum ports given as numbers.
 bool parseWholeInt(StringView text, int64_t& out) noexcept;
 
-/// What a node stores of the `config` it is built from: a copy, or the
-/// config itself moved when the tree builder handed it over (built-in nodes
-/// only, see src/node/config_handoff.h).
-NodeConfig adoptOrCopy(const NodeConfig& config);
-
 /// TreeNode::getRemappedKey without building an error text: true and the
 /// blackboard key in `key` when `raw` ("{key}", "{=}" or "=") names one.
 bool remappedKey(StringView port_name, StringView raw, StringView& key) noexcept;

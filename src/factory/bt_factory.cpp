@@ -232,7 +232,6 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   return node;
 }
 
-
 bool BehaviorTreeFactory::hasSubstitutionFor(const std::string& name, const std::string& ID,
                                              const std::string& path) const {
   return _p->findRule(name, ID, path) != nullptr;
@@ -255,6 +254,5 @@ const std::unordered_map<std::string, BehaviorTreeFactory::SubstitutionRule>&
 BehaviorTreeFactory::substitutionRules() const {
   return _p->substitution_rules;
 }
-
 
 }  // namespace BT

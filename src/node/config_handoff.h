@@ -33,7 +33,9 @@ class ConfigHandOff {
   ConfigHandOff& operator=(const ConfigHandOff&) = delete;
 };
 
-// adoptOrCopy (tree_node.h) moves all of it but the path when `config` is
-// the one handed over, and copies it otherwise. Taken at most once.
+// What TreeNode's constructor stores of `config`: all of it but the path
+// moved when it is the one handed over (taken at most once), a copy
+// otherwise.
+NodeConfig adoptOrCopy(const NodeConfig& config);
 
 }  // namespace BT::detail

@@ -37,32 +37,18 @@ namespace detail {
 __thread const NodeConfig* t_adoptable_config __attribute__((tls_model("initial-exec"))) =
     nullptr;
 
-namespace {
-// The hand-over `config`, if it is the one opened (and then no longer).
-NodeConfig* takeHandedOver(const NodeConfig& config) {
+NodeConfig adoptOrCopy(const NodeConfig& config) {
   if (&config != t_adoptable_config) {
-    return nullptr;
+    return config;
   }
   t_adoptable_config = nullptr;
   // The builder owns this object and opened the hand-over for it.
-  return const_cast<NodeConfig*>(&config);
-}
-
-// After `owned` was moved into `taken`: `owned` gets its own path buffer
-// back (the builder's error locations view it), `taken` a copy of it.
-void givePathBack(NodeConfig& owned, NodeConfig& taken) {
+  auto& owned = const_cast<NodeConfig&>(config);
+  NodeConfig taken(std::move(owned));
+  // The builder keeps its own path buffer (its error locations view it),
+  // the node a copy.
   owned.path.swap(taken.path);
   taken.path = owned.path;
-}
-}  // namespace
-
-NodeConfig adoptOrCopy(const NodeConfig& config) {
-  NodeConfig* owned = takeHandedOver(config);
-  if (owned == nullptr) {
-    return config;
-  }
-  NodeConfig taken(std::move(*owned));
-  givePathBack(*owned, taken);
   return taken;
 }
 

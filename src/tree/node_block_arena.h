@@ -17,7 +17,8 @@
 
 #include <cstddef>
 #include <memory>
-#include <vector>
+
+#include "util/chunk_arena.h"
 
 namespace BT::detail {
 
@@ -25,23 +26,12 @@ class NodeBlockArena {
  public:
   /// `bytes` aligned for any type. Builder thread only; never freed one by one.
   void* allocate(size_t bytes) {
-    const size_t units = (bytes + sizeof(Unit) - 1) / sizeof(Unit);
-    if (chunks_.empty() || used_ + units > size_) {
-      size_ = units > kChunkUnits ? units : kChunkUnits;
-      chunks_.emplace_back(new Unit[size_]);
-      used_ = 0;
-    }
-    Unit* out = chunks_.back().get() + used_;
-    used_ += units;
-    return out;
+    return units_.allocate((bytes + sizeof(Unit) - 1) / sizeof(Unit));
   }
 
  private:
   using Unit = std::max_align_t;
-  static constexpr size_t kChunkUnits = 16384 / sizeof(Unit);
-  std::vector<std::unique_ptr<Unit[]>> chunks_;
-  size_t used_ = 0;  // units used in the last chunk
-  size_t size_ = 0;  // units in the last chunk
+  ChunkArena<Unit, 16384 / sizeof(Unit)> units_;
 };
 
 template <typename T>

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -463,8 +464,8 @@ class TreeBuilder {
     // A built-in type that no substitution rule replaces: its constructor is
     // ours, so it may take this config over (node/config_handoff.h).
     const bool builtin = type->builtin && !substituted;
+    const size_t children = countChildElements(element);
     if (builtin && !is_subtree) {
-      const size_t children = countChildElements(element);
       for (const auto& problem : builtinNodeProblems(id, config, children)) {
         warn(location, problem);
       }
@@ -477,12 +478,13 @@ class TreeBuilder {
       } else {
         // What instantiateTreeNode does, with the builder found once per type.
         bool taken = false;
-        if (builtin) {
-          const ConfigHandOff hand_off(config);
+        {
+          std::optional<ConfigHandOff> hand_off;
+          if (builtin) {
+            hand_off.emplace(config);
+          }
           created = (*type->builder)(name, config);
-          taken = hand_off.taken();
-        } else {
-          created = (*type->builder)(name, config);
+          taken = hand_off && hand_off->taken();
         }
         // The conditions are in the node's config when it took the builder's.
         finishInstantiation(created, builder_id, enums_,
@@ -510,7 +512,7 @@ class TreeBuilder {
     if (first == nullptr) {
       return node;
     }
-    const ParentLink link = ParentLink::of(node, countChildElements(element));
+    const ParentLink link = ParentLink::of(node, children);
     for (auto child = first; child != nullptr; child = child->nextSibling()) {
       buildElement(child, scope, link, depth + 1);
     }
