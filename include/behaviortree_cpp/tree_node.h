@@ -124,6 +124,37 @@ struct PortSlot {
   }
 };
 
+class NodeBlockArena;
+/// What the factory's build already knows of a node's ports (defined in the
+/// library's sources; see TreeNode::resolvePorts).
+struct KnownPorts;
+
+/// Where a node's port slots live: in its tree's arena when the factory
+/// built the node (freed with the tree, after the node), on the heap
+/// otherwise.
+struct PortSlotAllocator {
+  using value_type = PortSlot;
+  using propagate_on_container_move_assignment = std::true_type;
+  using propagate_on_container_swap = std::true_type;
+
+  template <typename U>
+  struct rebind {
+    static_assert(std::is_same_v<U, PortSlot>, "allocates PortSlots only");
+    using other = PortSlotAllocator;
+  };
+
+  NodeBlockArena* arena = nullptr;
+
+  PortSlot* allocate(size_t count);
+  void deallocate(PortSlot* slots, size_t count) noexcept;
+  bool operator==(const PortSlotAllocator& other) const noexcept {
+    return arena == other.arena;
+  }
+  bool operator!=(const PortSlotAllocator& other) const noexcept {
+    return arena != other.arena;
+  }
+};
+
 /// One status change, as handed to StatusObserver::onTransitions().
 struct Transition {
   const TreeNode* node;
@@ -327,6 +358,9 @@ class TreeNode {
   /// blackboard entry. Throws LogicError when a literal cannot be converted
   /// to the declared type. Called once the node is fully configured.
   void resolvePorts();
+  /// The factory's form: the slots go into `known`'s arena, and the ports
+  /// it already resolved are not looked up again.
+  void resolvePorts(const detail::KnownPorts& known);
   /// Installs the tree context (wake-up signal, clock, timers).
   void setTreeContext(std::shared_ptr<detail::TreeContext> context);
   const std::shared_ptr<detail::TreeContext>& treeContext() const { return context_; }
@@ -494,7 +528,8 @@ class TreeNode {
   NodeConfig config_;
   std::string registration_ID_;
   StatusChangeSignal state_change_signal_;
-  mutable std::vector<detail::PortSlot> port_slots_;  // resolved lazily by const reads
+  // resolved lazily by const reads
+  mutable std::vector<detail::PortSlot, detail::PortSlotAllocator> port_slots_;
   std::shared_ptr<detail::TreeContext> context_;
   // Created once by the first set*Function (any thread), read by the tick
   // thread: published through an atomic, owned by the node.

@@ -11,8 +11,9 @@
 // nodes the copy stays. The built-in nodes' constructors are ours and read
 // only this->config() after the base constructor; for them the builder
 // opens a HandOff around the call and TreeNode's constructor moves from the
-// builder's config, which is not used again except for its path (kept:
-// error messages thrown later from the node's constructor still name it).
+// builder's config, which is not used again. (The builder's error
+// locations view a path of its own, so an error thrown later from the
+// node's constructor still names the node.)
 #pragma once
 
 #include "behaviortree_cpp/tree_node.h"
@@ -33,9 +34,8 @@ class ConfigHandOff {
   ConfigHandOff& operator=(const ConfigHandOff&) = delete;
 };
 
-// What TreeNode's constructor stores of `config`: all of it but the path
-// moved when it is the one handed over (taken at most once), a copy
-// otherwise.
+// What TreeNode's constructor stores of `config`: all of it moved when it
+// is the one handed over (taken at most once), a copy otherwise.
 NodeConfig adoptOrCopy(const NodeConfig& config);
 
 }  // namespace BT::detail

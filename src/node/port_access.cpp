@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "behaviortree_cpp/tree_node.h"
+#include "node/known_ports.h"
+#include "util/node_block_arena.h"
 #include "util/strings.h"
 
 namespace BT {
@@ -38,6 +40,23 @@ StringView TreeNode::stripBlackboardPointer(StringView str) {
 }
 
 bool detail::remappedKey(StringView port_name, StringView raw, StringView& key) noexcept {
+  // The texts trees are written with, "{key}" and plain literals, need no
+  // trimming: this runs twice per port of every node built.
+  if (raw.size() >= 3 && raw.front() == '{' && raw.back() == '}') {
+    key = raw.substr(1, raw.size() - 2);
+    if (key == "=") {
+      key = port_name;
+    }
+    return true;
+  }
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  if (!raw.empty() && !is_space(raw.front()) && !is_space(raw.back())) {
+    if (raw == "=") {
+      key = port_name;
+      return true;
+    }
+    return false;
+  }
   const StringView trimmed = detail::trim(raw);
   if (trimmed == "{=}" || trimmed == "=") {
     key = port_name;
@@ -128,9 +147,37 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
   return entry;
 }
 
+detail::PortSlot* detail::PortSlotAllocator::allocate(size_t count) {
+  if (arena != nullptr) {
+    return static_cast<PortSlot*>(arena->allocate(count * sizeof(PortSlot)));
+  }
+  return std::allocator<PortSlot>().allocate(count);
+}
+
+void detail::PortSlotAllocator::deallocate(PortSlot* slots, size_t count) noexcept {
+  if (arena == nullptr) {  // arena memory goes with the arena
+    std::allocator<PortSlot>().deallocate(slots, count);
+  }
+}
+
 void TreeNode::resolvePorts() {
+  resolvePorts(detail::KnownPorts{});
+}
+
+void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
+  // Slots re-resolved after the build (modifyPortsRemapping) go to the heap:
+  // the tree's arena belongs to the thread that built it.
+  if (port_slots_.get_allocator().arena != known_ports.arena) {
+    port_slots_ = decltype(port_slots_)(detail::PortSlotAllocator{known_ports.arena});
+  }
   port_slots_.clear();
   port_slots_.reserve(config_.input_ports.size() + config_.output_ports.size());
+  // The builder's knowledge holds for the manifest and blackboard it used.
+  const detail::KnownPorts* known =
+      known_ports.ports != nullptr && known_ports.manifest == config_.manifest &&
+              known_ports.blackboard == config_.blackboard.get()
+          ? &known_ports
+          : nullptr;
   const auto declared = [this](const std::string& name) -> const PortInfo* {
     if (config_.manifest == nullptr) {
       return nullptr;
@@ -145,15 +192,22 @@ void TreeNode::resolvePorts() {
         return;
       }
     }
+    detail::KnownPort* hint = known != nullptr ? known->find(name, raw) : nullptr;
     detail::PortSlot slot;
     slot.name = name;
     slot.raw = raw;
     slot.is_input = is_input;
     slot.is_output = !is_input;
-    slot.info = declared(name);
+    slot.info = hint != nullptr ? hint->info : declared(name);
     if (detail::remappedKey(name, raw, slot.key)) {
       slot.mode = detail::PortSlot::Mode::ENTRY;
-      if (config_.blackboard) {
+      if (hint != nullptr && hint->entry) {
+        slot.entry = std::move(hint->entry);
+        slot.owner = std::move(hint->owner);
+        // The epoch of the lookup: a change since then re-resolves the
+        // slot on its first use, as for any change after the build.
+        slot.epoch = hint->epoch;
+      } else if (config_.blackboard) {
         Blackboard::Ptr owner;
         slot.entry = config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner);
         if (slot.entry) {
@@ -183,8 +237,8 @@ void TreeNode::resolvePorts() {
   }
   if (config_.manifest != nullptr) {
     for (const auto& [name, info] : config_.manifest->ports) {
-      if (info.direction() == PortDirection::OUTPUT || config_.input_ports.count(name) != 0 ||
-          info.defaultValue().empty() || info.defaultValue().isString()) {
+      if (info.direction() == PortDirection::OUTPUT || info.defaultValue().empty() ||
+          info.defaultValue().isString() || config_.input_ports.count(name) != 0) {
         continue;
       }
       detail::PortSlot slot;

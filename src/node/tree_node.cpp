@@ -44,12 +44,7 @@ NodeConfig adoptOrCopy(const NodeConfig& config) {
   t_adoptable_config = nullptr;
   // The builder owns this object and opened the hand-over for it.
   auto& owned = const_cast<NodeConfig&>(config);
-  NodeConfig taken(std::move(owned));
-  // The builder keeps its own path buffer (its error locations view it),
-  // the node a copy.
-  owned.path.swap(taken.path);
-  taken.path = owned.path;
-  return taken;
+  return NodeConfig(std::move(owned));
 }
 
 }  // namespace detail

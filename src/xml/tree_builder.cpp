@@ -17,7 +17,8 @@
 #include "node/instantiation.h"
 #include "node/config_handoff.h"
 #include "node/inline_tick.h"
-#include "tree/node_block_arena.h"
+#include "node/known_ports.h"
+#include "util/node_block_arena.h"
 #include "util/strings.h"
 #include "xml/verify.h"
 #include "xml/xml_location.h"
@@ -130,6 +131,7 @@ class TreeBuilder {
     chain_.push_back(main_id);
     const std::string prefix;
     const Scope scope{*subtree, *definition.document, main_id, blackboard, prefix};
+    subtree->nodes.reserve(nodesIn(definition.element->firstChild()));
     buildElement(definition.element->firstChild(), scope, ParentLink{}, 1);
   }
 
@@ -137,6 +139,31 @@ class TreeBuilder {
   XmlLocation where(const Scope& scope, const XmlElement* element,
                     std::string_view node) const {
     return {scope.document.file, element->line(), scope.tree_id, node};
+  }
+
+  // How many nodes a tree definition's root element makes in its own
+  // Subtree (a SubTree element is one: its tree goes to another Subtree),
+  // counted once per definition: a tree's nodes vector is reserved once
+  // instead of growing step by step in every instance of the definition.
+  size_t nodesIn(const XmlElement* root) {
+    auto [it, fresh] = node_counts_.try_emplace(root, 0);
+    if (fresh) {
+      it->second = countNodes(root, 1);
+    }
+    return it->second;
+  }
+  static size_t countNodes(const XmlElement* element, int depth) {
+    // Deeper documents fail in buildElement: only a hint is needed.
+    if (element == nullptr || depth > kMaxDepth) {
+      return 0;
+    }
+    size_t count = 1;
+    if (std::string_view(element->name()) != "SubTree") {
+      for (auto child = element->firstChild(); child != nullptr; child = child->nextSibling()) {
+        count += countNodes(child, depth + 1);
+      }
+    }
+    return count;
   }
 
   const TreeDefinition& findTree(const std::string& id, const XmlLocation* from) const {
@@ -176,12 +203,15 @@ class TreeBuilder {
     NodeConfig& config = staging_;
     for (PortsRemapping* map :
          {&config.input_ports, &config.output_ports, &config.other_attributes}) {
+      // The entries are kept for the next nodes' attributes (stage()): a
+      // user node copies the maps, so this node's entries are free again.
+      while (!map->empty()) {
+        spare_entries_.push_back(map->extract(map->begin()));
+      }
       if (map->bucket_count() > 1) {
         // A node with more than 16 entries grew the buckets: a fresh map, or
         // every later node's copy would allocate that many again.
         PortsRemapping().swap(*map);
-      } else {
-        map->clear();
       }
       singleBucket(*map);  // again after a hand-over moved the map out
     }
@@ -194,6 +224,7 @@ class TreeBuilder {
       config.enums = enums_;
     }
     config.manifest = manifest;
+    known_ports_.clear();
   }
 
   // What the builder needs of a node type, found once per type and tree:
@@ -232,22 +263,29 @@ class TreeBuilder {
 
   // Type rules between ports sharing a blackboard entry (04 §8); creates
   // the entry for the first port that mentions the key.
-  void connectPort(const std::string& port_name, StringView raw, const PortInfo& info,
+  // The entry found is kept in `known` for the node's resolvePorts().
+  void connectPort(const std::string& port_name, KnownPort& known, const PortInfo& info,
                    const Scope& scope, const XmlLocation& location) {
     StringView remapped;
-    if (!remappedKey(port_name, raw, remapped)) {
+    if (!remappedKey(port_name, known.text, remapped)) {
       return;
     }
     const std::string key(remapped);
     std::shared_ptr<Blackboard::Entry> entry;
     try {
-      entry = scope.blackboard->getEntry(key);
+      Blackboard::Ptr owner;
+      entry = scope.blackboard->getEntryWithOwner(key, &owner);
       if (!entry) {
+        // (A remapping may put it in another blackboard: the node looks
+        // it up itself.)
         entry = scope.blackboard->createEntryImpl(key, info);
         origins_.emplace(entry.get(),
                          StrCat(location.file, ":", std::to_string(location.line)));
         return;
       }
+      known.epoch = owner->structureEpoch();
+      known.owner = std::move(owner);
+      known.entry = entry;
     } catch (...) {
       rethrowLocated(location);
     }
@@ -275,48 +313,36 @@ class TreeBuilder {
         first));
   }
 
-  // The ports an element sets, with their text, in the order they appear.
-  // Elements set few ports: a scan of this list is cheaper than hashing
-  // each declared port's name again to ask the config whether it was set.
-  class GivenPorts {
-   public:
-    void add(const PortInfo* port, const char* text) {
-      if (count_ < kInline) {
-        inline_[count_] = {port, text};
-      } else {
-        overflow_.push_back({port, text});
-      }
-      count_++;
+  // map.emplace(name, value), in an entry of an earlier node when there is one.
+  void stage(PortsRemapping& map, const std::string& name, const char* value) {
+    if (spare_entries_.empty()) {
+      map.emplace(name, value);
+      return;
     }
-    const char* find(const PortInfo* port) const {
-      for (size_t i = 0; i < count_ && i < kInline; i++) {
-        if (inline_[i].port == port) {
-          return inline_[i].text;
-        }
-      }
-      for (const Given& given : overflow_) {
-        if (given.port == port) {
-          return given.text;
-        }
-      }
-      return nullptr;
+    PortsRemapping::node_type entry = std::move(spare_entries_.back());
+    spare_entries_.pop_back();
+    entry.key() = name;  // both fit the strings' capacity, usually
+    entry.mapped() = value;
+    auto result = map.insert(std::move(entry));
+    if (!result.inserted) {
+      spare_entries_.push_back(std::move(result.node));
     }
+  }
 
-   private:
-    static constexpr size_t kInline = 8;
-    struct Given {
-      const PortInfo* port;
-      const char* text;
-    };
-    Given inline_[kInline];  // the first count_ are set
-    std::vector<Given> overflow_;
-    size_t count_ = 0;
-  };
+  // The ports an element sets are few: a scan of this list is cheaper than
+  // hashing each declared port's name again to ask the config.
+  KnownPort* givenPort(const PortInfo* info) {
+    for (KnownPort& known : known_ports_) {
+      if (known.info == info) {
+        return &known;
+      }
+    }
+    return nullptr;
+  }
 
   void readAttributes(const XmlElement* element, const TreeNodeManifest& manifest,
                       bool is_subtree, NodeConfig& config, const Scope& scope,
                       const XmlLocation& location) {
-    GivenPorts given;
     // emplace: both XML readers refuse duplicate attributes.
     for (const XmlAttribute& attr : element->attributes()) {
       if (attr.name == "ID" || attr.name == "name") {
@@ -336,14 +362,14 @@ class TreeBuilder {
       if (is_subtree) {
         // Every port-like attribute of a SubTree is a remapping.
         if (IsAllowedPortName(name) || name == "_autoremap") {
-          config.input_ports.emplace(name, attr.value);
+          stage(config.input_ports, name, attr.value);
         } else {
-          config.other_attributes.emplace(name, attr.value);
+          stage(config.other_attributes, name, attr.value);
         }
         continue;
       }
       if (!IsAllowedPortName(name)) {
-        config.other_attributes.emplace(name, attr.value);
+        stage(config.other_attributes, name, attr.value);
         continue;
       }
       auto port = manifest.ports.find(name);
@@ -361,19 +387,23 @@ class TreeBuilder {
       }
       const PortDirection direction = port->second.direction();
       if (direction != PortDirection::OUTPUT) {
-        config.input_ports.emplace(name, attr.value);
+        stage(config.input_ports, name, attr.value);
       }
       if (direction != PortDirection::INPUT) {
-        config.output_ports.emplace(name, attr.value);
+        stage(config.output_ports, name, attr.value);
       }
-      given.add(&port->second, attr.value);
+      KnownPort known;
+      known.name = port->first;
+      known.text = attr.value;
+      known.info = &port->second;
+      known_ports_.push_back(std::move(known));
     }
     if (is_subtree) {
       return;
     }
     for (const auto& [name, info] : manifest.ports) {
-      if (const char* text = given.find(&info)) {
-        connectPort(name, text, info, scope, location);
+      if (KnownPort* given = givenPort(&info)) {
+        connectPort(name, *given, info, scope, location);
         continue;
       }
       const std::string& default_text = info.defaultValueString();
@@ -452,11 +482,14 @@ class TreeBuilder {
     NodeConfig& config = staging_;
     resetStaging(scope.blackboard, manifest);
     config.uid = tree_.getUID();
-    config.path.assign(scope.prefix).append(name);
+    // The locations view the builder's own copy of the path: a built-in
+    // node takes the config's (node/config_handoff.h).
+    node_path_.assign(scope.prefix).append(name);
     if (name == id) {
-      config.path.append("::").append(std::to_string(config.uid));
+      node_path_.append("::").append(std::to_string(config.uid));
     }
-    const XmlLocation location = where(scope, element, config.path);
+    config.path = node_path_;
+    const XmlLocation location = where(scope, element, node_path_);
     readAttributes(element, *manifest, is_subtree, config, scope, location);
 
     const bool substituted =
@@ -490,12 +523,17 @@ class TreeBuilder {
         finishInstantiation(created, builder_id, enums_,
                             taken && created ? std::as_const(*created).config() : config);
       }
-      created->resolvePorts();
+      KnownPorts known;
+      known.arena = node_blocks_.get();
+      known.manifest = manifest;
+      known.blackboard = scope.blackboard.get();
+      known.ports = &known_ports_;
+      created->resolvePorts(known);
     } catch (...) {
       rethrowLocated(location);
     }
     TreeNode* node = created.get();
-    // The control block comes from the tree's arena (tree/node_block_arena.h);
+    // The control block comes from the tree's arena (util/node_block_arena.h);
     // if this throws, the shared_ptr constructor deletes the node.
     scope.subtree.nodes.push_back(TreeNode::Ptr(created.release(), std::default_delete<TreeNode>(),
                                                 NodeBlockAllocator<TreeNode>(node_blocks_)));
@@ -563,6 +601,7 @@ class TreeBuilder {
     chain_.push_back(tree_id);
     const std::string prefix = subtree->instance_name + "/";
     const Scope inner{*subtree, *definition.document, tree_id, new_bb, prefix};
+    subtree->nodes.reserve(nodesIn(definition.element->firstChild()));
     buildElement(definition.element->firstChild(), inner, ParentLink::of(&node), depth + 1);
     chain_.pop_back();
   }
@@ -639,11 +678,16 @@ class TreeBuilder {
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
   std::unordered_map<std::string, NodeTypeInfo> types_;  // by registration ID
+  std::unordered_map<const XmlElement*, size_t> node_counts_;  // see nodesIn()
   // The config of the node being built. Only one is ever in use: buildElement
   // is done with it (the node exists, errors were located) before it recurses
   // into the children, and expandSubtree reads its location (a view of the
   // path) only before it builds the subtree's nodes.
   NodeConfig staging_;
+  // The ports staging_ was given, for connectPort() and resolvePorts().
+  std::vector<KnownPort> known_ports_;
+  std::string node_path_;  // of the node being built; its locations view it
+  std::vector<PortsRemapping::node_type> spare_entries_;  // see stage()
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();
   std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();

@@ -189,7 +189,7 @@ TEST(NodeConfig, NodesBuiltByHand_CopyTheirConfig) {
 }
 
 // The tree's shared_ptr<TreeNode>s get their control blocks from one arena
-// per tree (src/tree/node_block_arena.h): they must behave like any other.
+// per tree (src/util/node_block_arena.h): they must behave like any other.
 TEST(TreeNodeOwnership, ANodeHeldPastItsTree_StaysValidAndIsFreedLast) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<canopy_test::SyncAction>("Plain");
