@@ -312,3 +312,103 @@ TEST(NodeConfig, BuilderThatDropsTheConfig_StillGetsItsConditions) {
   ASSERT_NE(node, nullptr);
   EXPECT_EQ(node->ticks, 0);
 }
+
+// ---- Ports the builder resolved (src/node/known_ports.h): it looks each
+// "{key}" entry up once, to check the types, and hands the entry to the
+// node; the node's slots live in the tree's arena.
+
+namespace {
+
+class ReadsInt : public BT::SyncActionNode {
+ public:
+  ReadsInt(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<int>("in")}; }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  int read() const { return getInput<int>("in").value(); }
+  void remap(const BT::PortsRemapping& remapping) { modifyPortsRemapping(remapping); }
+};
+
+// Replaces the entry its port names while it is being constructed, between
+// the builder's lookup and the node's.
+class ReplacesItsEntry : public ReadsInt {
+ public:
+  ReplacesItsEntry(const std::string& name, const BT::NodeConfig& config)
+      : ReadsInt(name, config) {
+    config.blackboard->unset("shared");
+    config.blackboard->set("shared", 42);
+  }
+};
+
+}  // namespace
+
+TEST(KnownPorts, AnEntryReplacedDuringConstruction_IsReadFromTheNewEntry) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsInt>("ReadsInt");
+  factory.registerNodeType<ReplacesItsEntry>("ReplacesItsEntry");
+  auto tree = factory.createTreeFromText(mainTree(
+      "<Sequence><ReadsInt name=\"first\" in=\"{shared}\"/>"
+      "<ReplacesItsEntry name=\"second\" in=\"{shared}\"/></Sequence>"));
+  // The builder found the entry before "second" was constructed; the node
+  // keeps the blackboard's structure epoch of that lookup, so the change is
+  // seen at the first read.
+  EXPECT_EQ(findNode<ReadsInt>(tree, "second")->read(), 42);
+  EXPECT_EQ(findNode<ReadsInt>(tree, "first")->read(), 42);
+}
+
+TEST(KnownPorts, ABuilderGivingTheNodeAnotherBlackboard_IsResolvedInThatOne) {
+  BT::BehaviorTreeFactory factory;
+  auto own = BT::Blackboard::create();
+  own->set("x", 7);
+  factory.registerBuilder<ReadsInt>("OwnBoard",
+                                    [own](const std::string& name, const BT::NodeConfig& config) {
+                                      BT::NodeConfig copy = config;
+                                      copy.blackboard = own;
+                                      return std::make_unique<ReadsInt>(name, copy);
+                                    });
+  auto tree_board = BT::Blackboard::create();
+  tree_board->set("x", 1);  // found by the builder's type check
+  auto tree = factory.createTreeFromText(mainTree("<OwnBoard name=\"own\" in=\"{x}\"/>"),
+                                         tree_board);
+  EXPECT_EQ(findNode<ReadsInt>(tree, "own")->read(), 7);
+}
+
+TEST(KnownPorts, SlotsOfANodeHeldPastItsTree_StayReadable) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsInt>("ReadsInt");
+  std::shared_ptr<BT::TreeNode> kept;
+  {
+    auto board = BT::Blackboard::create();
+    board->set("v", 5);
+    auto tree = factory.createTreeFromText(
+        mainTree("<Sequence><ReadsInt name=\"literal\" in=\"3\"/>"
+                 "<ReadsInt name=\"entry\" in=\"{v}\"/></Sequence>"),
+        board);
+    for (const auto& node : tree.subtrees.front()->nodes) {
+      if (node->name() == "entry") {
+        kept = node;
+      }
+    }
+    EXPECT_EQ(findNode<ReadsInt>(tree, "literal")->read(), 3);
+  }
+  ASSERT_TRUE(kept);
+  // The slot (in the tree's arena, kept alive by the node's control block)
+  // and the entry it holds outlive the tree.
+  EXPECT_EQ(static_cast<ReadsInt&>(*kept).read(), 5);
+}
+
+TEST(KnownPorts, PortsRemappedAfterTheBuild_AreResolvedAgain) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsInt>("ReadsInt");
+  auto board = BT::Blackboard::create();
+  board->set("a", 1);
+  board->set("b", 2);
+  auto tree =
+      factory.createTreeFromText(mainTree("<ReadsInt name=\"reader\" in=\"{a}\"/>"), board);
+  auto* reader = findNode<ReadsInt>(tree, "reader");
+  EXPECT_EQ(reader->read(), 1);
+  reader->remap({{"in", "{b}"}});
+  EXPECT_EQ(reader->read(), 2);
+  reader->remap({{"in", "9"}});
+  EXPECT_EQ(reader->read(), 9);
+}
