@@ -290,12 +290,14 @@ void detail::InlineTick::classify(TreeNode& node) {
   } else if (execute_tick == known.decorator) {
     // These reset a completed child themselves (src/nodes/decorators): the
     // safety net of DecoratorNode::executeTick is not needed.
-    const std::type_info& type = typeid(node);
+    // These classes are this library's: their type_info objects are unique,
+    // so comparing addresses is exact (operator== may compare the names).
+    const std::type_info* type = &typeid(node);
     const bool resets_child =
-        type == typeid(InverterNode) || type == typeid(ForceSuccessNode) ||
-        type == typeid(ForceFailureNode) || type == typeid(SubTreeNode) ||
-        type == typeid(RepeatNode) || type == typeid(RetryNode) ||
-        type == typeid(KeepRunningUntilFailureNode);
+        type == &typeid(InverterNode) || type == &typeid(ForceSuccessNode) ||
+        type == &typeid(ForceFailureNode) || type == &typeid(SubTreeNode) ||
+        type == &typeid(RepeatNode) || type == &typeid(RetryNode) ||
+        type == &typeid(KeepRunningUntilFailureNode);
     node.flags_.fetch_or(resets_child ? TreeNode::kInlineTick
                                       : TreeNode::kInlineTick | TreeNode::kDecoratorTick);
   }

@@ -219,6 +219,11 @@ void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
                                                    std::move(instance));
 }
 
-void TreeNode::setRegistrationID(StringView ID) { registration_ID_.assign(ID.data(), ID.size()); }
+void TreeNode::setRegistrationID(StringView ID) {
+  // clear() and append(): assign() from a view costs twice as much for the
+  // short IDs that every built-in constructor sets.
+  registration_ID_.clear();
+  registration_ID_.append(ID.data(), ID.size());
+}
 
 }  // namespace BT

@@ -482,14 +482,16 @@ class TreeBuilder {
     NodeConfig& config = staging_;
     resetStaging(scope.blackboard, manifest);
     config.uid = tree_.getUID();
-    // The locations view the builder's own copy of the path: a built-in
-    // node takes the config's (node/config_handoff.h).
-    node_path_.assign(scope.prefix).append(name);
-    if (name == id) {
-      node_path_.append("::").append(std::to_string(config.uid));
+    // (clear() and append(): assign() costs twice as much for short strings.)
+    config.path.clear();
+    if (!scope.prefix.empty()) {
+      config.path.append(scope.prefix);
     }
-    config.path = node_path_;
-    const XmlLocation location = where(scope, element, node_path_);
+    config.path.append(name);
+    if (name == id) {
+      config.path.append("::").append(std::to_string(config.uid));
+    }
+    XmlLocation location = where(scope, element, config.path);
     readAttributes(element, *manifest, is_subtree, config, scope, location);
 
     const bool substituted =
@@ -514,6 +516,10 @@ class TreeBuilder {
         {
           std::optional<ConfigHandOff> hand_off;
           if (builtin) {
+            // The node takes config.path: the locations view a copy.
+            node_path_.clear();
+            node_path_.append(config.path);
+            location.node = node_path_;
             hand_off.emplace(config);
           }
           created = (*type->builder)(name, config);
