@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "node/config_handoff.h"
 #include "node/inline_tick.h"
 #include "node/known_ports.h"
+#include "util/name_cache.h"
 #include "util/node_block_arena.h"
 #include "util/strings.h"
 #include "xml/verify.h"
@@ -230,27 +232,30 @@ class TreeBuilder {
   // What the builder needs of a node type, found once per type and tree:
   // the tree's copy of its manifest, its builder, whether it is built in.
   struct NodeTypeInfo {
+    std::string id;  // the registration ID
     const TreeNodeManifest* manifest = nullptr;
     const NodeBuilder* builder = nullptr;
     bool builtin = false;
   };
 
   // nullptr when `id` is not registered.
-  const NodeTypeInfo* typeOf(const std::string& id) {
-    auto it = types_.find(id);
-    if (it == types_.end()) {
-      NodeTypeInfo info;
-      info.manifest = treeManifest(id);
-      if (info.manifest == nullptr) {
-        return nullptr;
-      }
-      auto builder = factory_.builders().find(id);
-      info.builder = builder != factory_.builders().end() ? &builder->second : nullptr;
-      // builtinNodes() is a std::set of strings (the 4.x type).
-      info.builtin = factory_.builtinNodes().count(id) != 0;
-      it = types_.emplace(id, info).first;
+  const NodeTypeInfo* typeOf(std::string_view id_view) {
+    if (NodeTypeInfo** known = types_.find(id_view)) {
+      return *known;
     }
-    return &it->second;
+    const std::string id(id_view);
+    const TreeNodeManifest* manifest = treeManifest(id);
+    if (manifest == nullptr) {
+      return nullptr;
+    }
+    NodeTypeInfo& info = type_store_.emplace_back();
+    info.id = id;
+    info.manifest = manifest;
+    auto builder = factory_.builders().find(id);
+    info.builder = builder != factory_.builders().end() ? &builder->second : nullptr;
+    // builtinNodes() is a std::set of strings (the 4.x type).
+    info.builtin = factory_.builtinNodes().count(id) != 0;
+    return types_.insert(info.id, &info);  // the key views the stored ID
   }
 
   void warn(const XmlLocation& location, const std::string& problem) {
@@ -460,21 +465,23 @@ class TreeBuilder {
           "is too deeply nested."));
     }
     const bool is_subtree = std::string_view(element->name()) == "SubTree";
-    const std::string id = registrationIdOf(element);
-    const char* name_attr = element->attribute("name");
-    const std::string name = name_attr != nullptr ? name_attr : id;
-
-    const std::string& builder_id = is_subtree ? kSubTreeId : id;
-    const NodeTypeInfo* type = typeOf(builder_id);
+    const std::string_view id_view = registrationIdView(element);
+    const NodeTypeInfo* type = typeOf(is_subtree ? std::string_view(kSubTreeId) : id_view);
     if (type == nullptr) {
       std::vector<std::string_view> known;
       for (const auto& [known_id, m] : factory_.manifests()) {
         known.emplace_back(known_id);
       }
       throw RuntimeError(locatedMessage(where(scope, element, {}),
-                                        StrCat(id, " is not a registered node"),
-                                        didYouMean(id, known)));
+                                        StrCat(id_view, " is not a registered node"),
+                                        didYouMean(id_view, known)));
     }
+    // A SubTree's ID names its tree; any other element's is its type's.
+    const std::string subtree_id = is_subtree ? std::string(id_view) : std::string();
+    const std::string& id = is_subtree ? subtree_id : type->id;
+    const std::string& builder_id = type->id;
+    const char* name_attr = element->attribute("name");
+    const std::string name = name_attr != nullptr ? name_attr : id;
     const TreeNodeManifest* manifest = type->manifest;
     // One config object serves every node of the tree, in turn: the node
     // copies it (or takes it over) before its children are built, and the
@@ -683,7 +690,8 @@ class TreeBuilder {
   std::unordered_set<const Blackboard::Entry*> literal_entries_;
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
-  std::unordered_map<std::string, NodeTypeInfo> types_;  // by registration ID
+  std::deque<NodeTypeInfo> type_store_;  // stable addresses: types_ views their IDs
+  NameCache<NodeTypeInfo*> types_;       // by registration ID
   std::unordered_map<const XmlElement*, size_t> node_counts_;  // see nodesIn()
   // The config of the node being built. Only one is ever in use: buildElement
   // is done with it (the node exists, errors were located) before it recurses

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "util/name_cache.h"
 #include "util/strings.h"
 #include "xml/xml_location.h"
 
@@ -62,7 +63,7 @@ class Verifier {
     if (explicit_form && (id_attr == nullptr || id_attr[0] == '\0')) {
       fail(element, StrCat("The tag <", element_name, "> must have the attribute [ID]"));
     }
-    const std::string id = explicit_form ? std::string(id_attr) : std::string(element_name);
+    const std::string_view id = explicit_form ? std::string_view(id_attr) : element_name;
     if (const char* name = element->attribute("name")) {
       if (const char bad = instanceNameControl(name); bad != '\0') {
         fail(element,
@@ -76,21 +77,27 @@ class Verifier {
       if (children > 0) {
         fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), id);
       }
-      if (lookup_.type_of(id)) {
+      const Known& known = knownAbout(id);
+      if (known.type) {
         fail(element,
              "The attribute [ID] of tag <SubTree> must not use the name of a registered Node",
              id);
       }
-      checkModelName(element, id);
+      if (!known.name_ok) {
+        fail(element, modelNameError(id));
+      }
       return;
     }
+    const Known& known = knownAbout(id);
     if (!explicit_form) {
-      checkModelName(element, id);
+      if (!known.name_ok) {
+        fail(element, modelNameError(id));
+      }
       if (id_attr != nullptr) {
         fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), id);
       }
     }
-    const std::optional<NodeType> type = lookup_.type_of(id);
+    const std::optional<NodeType> type = known.type;
     if (!type) {
       fail(element, StrCat("Node not recognized: ", id), {},
            didYouMean(id, lookup_.all_ids()));
@@ -126,9 +133,26 @@ class Verifier {
   }
 
  private:
+  // What the checks need to know of a type name, found once per name and
+  // tree: a tree repeats a few names thousands of times.
+  struct Known {
+    std::optional<NodeType> type;
+    bool name_ok = false;
+  };
+  const Known& knownAbout(std::string_view id) const {
+    if (const Known* known = known_.find(id)) {
+      return *known;
+    }
+    Known known;
+    known.type = lookup_.type_of(std::string(id));
+    known.name_ok = modelNameOk(id);
+    return known_.insert(id, known);  // `id` views the document
+  }
+
   std::string_view file_;
   const std::string& tree_id_;
   const NodeTypeLookup& lookup_;
+  mutable NameCache<Known> known_;
 };
 
 }  // namespace
@@ -139,12 +163,16 @@ bool isExplicitCategory(std::string_view element_name) {
          element_name == "SubTree";
 }
 
-std::string registrationIdOf(const XmlElement* element) {
+std::string_view registrationIdView(const XmlElement* element) {
   if (isExplicitCategory(element->name())) {
     const char* id = element->attribute("ID");
     return id != nullptr ? id : "";
   }
-  return std::string(element->name());
+  return element->name();
+}
+
+std::string registrationIdOf(const XmlElement* element) {
+  return std::string(registrationIdView(element));
 }
 
 bool modelNameOk(std::string_view name) {

@@ -38,5 +38,7 @@ bool isExplicitCategory(std::string_view element_name);
 
 /// The registration ID of a node element (its ID attribute in explicit form).
 std::string registrationIdOf(const XmlElement* element);
+/// The same, viewing the document.
+std::string_view registrationIdView(const XmlElement* element);
 
 }  // namespace BT::detail

@@ -65,24 +65,33 @@ class ThrowsOnHalt : public BT::StatefulActionNode {
 TEST(Concurrency, BlackboardWritesFromWorkersAndTheTreeThread_AreSerialised) {
   auto shared = BT::Blackboard::create();
   shared->set("value", 0);
+  std::atomic<bool> reading{false};
   std::atomic<bool> stop{false};
   std::thread writer([&] {
+    // Starts once the reader runs, so that the two overlap however the
+    // threads are scheduled (a loaded machine used to finish the writes
+    // before the first read).
+    while (!reading) {
+      std::this_thread::yield();
+    }
     for (int i = 0; i < 2000; i++) {
       auto locked = shared->getAnyLocked("value");
       locked.assign(locked->cast<int>() + 1);
     }
     stop = true;
   });
-  int reads = 0;
-  while (!stop) {
-    int value = 0;
+  int last = 0;
+  do {
+    int value = -1;
     ASSERT_TRUE(shared->get("value", value));
-    EXPECT_GE(value, 0);
-    reads++;
-  }
+    // Serialised increments: a read never sees a value go back or overshoot.
+    EXPECT_GE(value, last);
+    EXPECT_LE(value, 2000);
+    last = value;
+    reading = true;
+  } while (!stop);
   writer.join();
   EXPECT_EQ(shared->get<int>("value"), 2000);
-  EXPECT_GT(reads, 0);
 }
 
 TEST(Concurrency, ExceptionFromHaltDuringDestruction_DoesNotTerminate) {
