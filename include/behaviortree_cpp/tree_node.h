@@ -129,30 +129,33 @@ class NodeBlockArena;
 /// library's sources; see TreeNode::resolvePorts).
 struct KnownPorts;
 
-/// Where a node's port slots live: in its tree's arena when the factory
-/// built the node (freed with the tree, after the node), on the heap
-/// otherwise.
-struct PortSlotAllocator {
-  using value_type = PortSlot;
-  using propagate_on_container_move_assignment = std::true_type;
-  using propagate_on_container_swap = std::true_type;
+/// A node's port slots. They live in the node's tree's arena when the
+/// factory built the node (freed with the tree, after the node), on the
+/// heap otherwise. 16 bytes: a std::vector with an arena-aware allocator
+/// would take 32 in every node.
+class PortSlots {
+ public:
+  PortSlots() : capacity_(0), on_heap_(1) {}
+  PortSlots(const PortSlots&) = delete;
+  PortSlots& operator=(const PortSlots&) = delete;
+  ~PortSlots() { reset(nullptr, 0); }
 
-  template <typename U>
-  struct rebind {
-    static_assert(std::is_same_v<U, PortSlot>, "allocates PortSlots only");
-    using other = PortSlotAllocator;
-  };
+  PortSlot* begin() const noexcept { return data_; }
+  PortSlot* end() const noexcept { return data_ + size_; }
+  bool empty() const noexcept { return size_ == 0; }
+  size_t size() const noexcept { return size_; }
 
-  NodeBlockArena* arena = nullptr;
+  /// Destroys the slots and makes room for `capacity` new ones, taken from
+  /// `arena` (nullptr: the heap).
+  void reset(NodeBlockArena* arena, size_t capacity);
+  /// At most the capacity given to reset().
+  void push_back(PortSlot&& slot);
 
-  PortSlot* allocate(size_t count);
-  void deallocate(PortSlot* slots, size_t count) noexcept;
-  bool operator==(const PortSlotAllocator& other) const noexcept {
-    return arena == other.arena;
-  }
-  bool operator!=(const PortSlotAllocator& other) const noexcept {
-    return arena != other.arena;
-  }
+ private:
+  PortSlot* data_ = nullptr;
+  uint32_t size_ = 0;
+  uint32_t capacity_ : 31;
+  uint32_t on_heap_ : 1;
 };
 
 /// One status change, as handed to StatusObserver::onTransitions().
@@ -528,8 +531,7 @@ class TreeNode {
   NodeConfig config_;
   std::string registration_ID_;
   StatusChangeSignal state_change_signal_;
-  // resolved lazily by const reads
-  mutable std::vector<detail::PortSlot, detail::PortSlotAllocator> port_slots_;
+  mutable detail::PortSlots port_slots_;  // resolved lazily by const reads
   std::shared_ptr<detail::TreeContext> context_;
   // Created once by the first set*Function (any thread), read by the tick
   // thread: published through an atomic, owned by the node.

@@ -147,17 +147,31 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
   return entry;
 }
 
-detail::PortSlot* detail::PortSlotAllocator::allocate(size_t count) {
-  if (arena != nullptr) {
-    return static_cast<PortSlot*>(arena->allocate(count * sizeof(PortSlot)));
+void detail::PortSlots::reset(NodeBlockArena* arena, size_t capacity) {
+  for (PortSlot& slot : *this) {
+    slot.~PortSlot();
   }
-  return std::allocator<PortSlot>().allocate(count);
+  if (data_ != nullptr && on_heap_) {
+    std::allocator<PortSlot>().deallocate(data_, capacity_);
+  }  // (arena memory goes with the arena)
+  data_ = nullptr;
+  size_ = 0;
+  capacity_ = 0;
+  on_heap_ = arena == nullptr;
+  if (capacity > 0) {
+    capacity_ = static_cast<uint32_t>(capacity);
+    data_ = arena != nullptr
+                ? static_cast<PortSlot*>(arena->allocate(capacity * sizeof(PortSlot)))
+                : std::allocator<PortSlot>().allocate(capacity);
+  }
 }
 
-void detail::PortSlotAllocator::deallocate(PortSlot* slots, size_t count) noexcept {
-  if (arena == nullptr) {  // arena memory goes with the arena
-    std::allocator<PortSlot>().deallocate(slots, count);
+void detail::PortSlots::push_back(PortSlot&& slot) {
+  if (size_ == capacity_) {  // resolvePorts() counts the slots it makes
+    throw LogicError("PortSlots: more slots than reserved");
   }
+  new (data_ + size_) PortSlot(std::move(slot));
+  size_++;
 }
 
 void TreeNode::resolvePorts() {
@@ -165,13 +179,21 @@ void TreeNode::resolvePorts() {
 }
 
 void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
-  // Slots re-resolved after the build (modifyPortsRemapping) go to the heap:
-  // the tree's arena belongs to the thread that built it.
-  if (port_slots_.get_allocator().arena != known_ports.arena) {
-    port_slots_ = decltype(port_slots_)(detail::PortSlotAllocator{known_ports.arena});
+  // Slots re-resolved after the build (modifyPortsRemapping) go to the heap
+  // (known_ports.arena is null then): the tree's arena belongs to the
+  // thread that built it.
+  const auto needs_default_slot = [this](const std::string& name, const PortInfo& info) {
+    return info.direction() != PortDirection::OUTPUT && !info.defaultValue().empty() &&
+           !info.defaultValue().isString() && config_.input_ports.count(name) == 0;
+  };
+  size_t defaults = 0;
+  if (config_.manifest != nullptr) {
+    for (const auto& [name, info] : config_.manifest->ports) {
+      defaults += needs_default_slot(name, info) ? 1 : 0;
+    }
   }
-  port_slots_.clear();
-  port_slots_.reserve(config_.input_ports.size() + config_.output_ports.size());
+  port_slots_.reset(known_ports.arena,
+                    config_.input_ports.size() + config_.output_ports.size() + defaults);
   // The builder's knowledge holds for the manifest and blackboard it used.
   const detail::KnownPorts* known =
       known_ports.ports != nullptr && known_ports.manifest == config_.manifest &&
@@ -235,10 +257,9 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
   for (const auto& [name, raw] : config_.output_ports) {
     add(name, raw, false);
   }
-  if (config_.manifest != nullptr) {
+  if (defaults > 0) {
     for (const auto& [name, info] : config_.manifest->ports) {
-      if (info.direction() == PortDirection::OUTPUT || info.defaultValue().empty() ||
-          info.defaultValue().isString() || config_.input_ports.count(name) != 0) {
+      if (!needs_default_slot(name, info)) {
         continue;
       }
       detail::PortSlot slot;
