@@ -152,8 +152,12 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   /// add or remove entries (what the JSON export and the monitor read).
   std::vector<std::pair<std::string, std::shared_ptr<Entry>>> localEntries() const;
 
-  /// Like getEntry; also returns the blackboard whose map holds the entry.
-  std::shared_ptr<Entry> getEntryWithOwner(const std::string& key, Ptr* owner) const;
+  /// Like getEntry; also returns the blackboard whose map holds the entry
+  /// and, if `owner_epoch` is set, that blackboard's structureEpoch() read
+  /// under the same lock as the entry: a removal after the lookup always
+  /// shows as a newer epoch (reading it afterwards could miss one).
+  std::shared_ptr<Entry> getEntryWithOwner(const std::string& key, Ptr* owner,
+                                           uint64_t* owner_epoch = nullptr) const;
 
   /// set() with a type-erased value (what set<T> and setOutput call).
   void setValue(const std::string& key, Any&& value, const std::type_index& value_type,
@@ -188,7 +192,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   static TypeInfo makeInfoFor() {
     return TypeInfo::Create<T>();
   }
-  std::shared_ptr<Entry> findLocal(const std::string& key) const;
+  std::shared_ptr<Entry> findLocal(const std::string& key, uint64_t* epoch = nullptr) const;
   [[noreturn]] static void throwCastFailure(const std::string& message);
 
   mutable std::shared_mutex storage_mutex_;

@@ -132,7 +132,8 @@ Expected<StringView> TreeNode::rawInputText(StringView key, const Any** default_
 std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
                                                          StringView bb_key) const {
   Blackboard::Ptr owner;
-  auto entry = config_.blackboard->getEntryWithOwner(std::string(bb_key), &owner);
+  uint64_t epoch = 0;
+  auto entry = config_.blackboard->getEntryWithOwner(std::string(bb_key), &owner, &epoch);
   if (entry) {
     // The entry exists now: later reads and writes of this port take the
     // resolved path.
@@ -140,7 +141,7 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
       if (slot.name == port && slot.mode == detail::PortSlot::Mode::ENTRY) {
         slot.entry = entry;
         slot.owner = owner;
-        slot.epoch = owner->structureEpoch();
+        slot.epoch = epoch;
       }
     }
   }
@@ -159,6 +160,9 @@ void detail::PortSlots::reset(NodeBlockArena* arena, size_t capacity) {
   capacity_ = 0;
   on_heap_ = arena == nullptr;
   if (capacity > 0) {
+    if (capacity > 0x7FFFFFFF) {
+      throw LogicError("PortSlots: too many ports");
+    }
     capacity_ = static_cast<uint32_t>(capacity);
     data_ = arena != nullptr
                 ? static_cast<PortSlot*>(arena->allocate(capacity * sizeof(PortSlot)))
@@ -231,10 +235,12 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
         slot.epoch = hint->epoch;
       } else if (config_.blackboard) {
         Blackboard::Ptr owner;
-        slot.entry = config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner);
+        uint64_t epoch = 0;
+        slot.entry =
+            config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner, &epoch);
         if (slot.entry) {
           slot.owner = owner;
-          slot.epoch = owner->structureEpoch();
+          slot.epoch = epoch;
         }
       }
     } else if (slot.info != nullptr && slot.info->isStronglyTyped() &&

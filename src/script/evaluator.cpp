@@ -53,7 +53,8 @@ Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& na
     return slot.entry.get();
   }
   Blackboard::Ptr owner;
-  auto entry = bb.getEntryWithOwner(name, &owner);
+  uint64_t epoch = 0;
+  auto entry = bb.getEntryWithOwner(name, &owner, &epoch);
   if (!entry) {
     slot.entry.reset();
     slot.owner.reset();
@@ -61,7 +62,7 @@ Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& na
   }
   slot.entry = std::move(entry);
   slot.owner = std::move(owner);
-  slot.epoch = slot.owner->structureEpoch();
+  slot.epoch = epoch;
   return slot.entry.get();
 }
 

@@ -41,10 +41,17 @@ const Blackboard* Blackboard::rootBlackboard() const {
   return const_cast<Blackboard*>(this)->rootBlackboard();
 }
 
-std::shared_ptr<Blackboard::Entry> Blackboard::findLocal(const std::string& key) const {
+std::shared_ptr<Blackboard::Entry> Blackboard::findLocal(const std::string& key,
+                                                        uint64_t* epoch) const {
   std::shared_lock<std::shared_mutex> lock(storage_mutex_);
   auto it = storage_.find(key);
-  return it == storage_.end() ? nullptr : it->second;
+  if (it == storage_.end()) {
+    return nullptr;
+  }
+  if (epoch != nullptr) {  // removals bump it under the exclusive lock
+    *epoch = epoch_.load(std::memory_order_acquire);
+  }
+  return it->second;
 }
 
 std::shared_ptr<Blackboard::Entry> Blackboard::getEntry(const std::string& key) const {
@@ -52,11 +59,12 @@ std::shared_ptr<Blackboard::Entry> Blackboard::getEntry(const std::string& key) 
 }
 
 std::shared_ptr<Blackboard::Entry> Blackboard::getEntryWithOwner(const std::string& key,
-                                                                Ptr* owner) const {
+                                                                Ptr* owner,
+                                                                uint64_t* owner_epoch) const {
   if (!key.empty() && key.front() == '@') {
-    return rootBlackboard()->getEntryWithOwner(key.substr(1), owner);
+    return rootBlackboard()->getEntryWithOwner(key.substr(1), owner, owner_epoch);
   }
-  if (auto local = findLocal(key)) {
+  if (auto local = findLocal(key, owner_epoch)) {
     if (owner != nullptr) {
       *owner = std::const_pointer_cast<Blackboard>(shared_from_this());
     }
@@ -65,10 +73,10 @@ std::shared_ptr<Blackboard::Entry> Blackboard::getEntryWithOwner(const std::stri
   if (auto parent = parent_bb_.lock()) {
     auto remap = internal_to_external_.find(key);
     if (remap != internal_to_external_.end()) {
-      return parent->getEntryWithOwner(remap->second, owner);
+      return parent->getEntryWithOwner(remap->second, owner, owner_epoch);
     }
     if (autoremapping_ && !isPrivateKey(key)) {
-      return parent->getEntryWithOwner(key, owner);
+      return parent->getEntryWithOwner(key, owner, owner_epoch);
     }
   }
   return nullptr;

@@ -19,8 +19,11 @@ class ChunkArena {
   /// valid until clear() or the arena's end.
   T* allocate(size_t count) {
     if (chunks_.empty() || used_ + count > size_) {
-      size_ = count > kChunk ? count : kChunk;
-      chunks_.emplace_back(new T[size_]);
+      const size_t size = count > kChunk ? count : kChunk;
+      // Nothing changes if either allocation throws.
+      std::unique_ptr<T[]> chunk(new T[size]);
+      chunks_.push_back(std::move(chunk));
+      size_ = size;
       used_ = 0;
     }
     T* out = chunks_.back().get() + used_;

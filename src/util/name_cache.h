@@ -5,8 +5,8 @@
 // per-element lookups of loading and building a tree: the same dozen node
 // type names come back thousands of times. std::unordered_map<std::string>
 // costs a std::string per query and libstdc++'s byte-wise hash (about 45
-// instructions for a ten-letter name); this reads a name as two 8-byte words
-// and its length, and compares bytes only on a hash match.
+// instructions for a ten-letter name); this reads a name eight bytes at a
+// time and compares bytes only on a hash match.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +16,42 @@
 
 namespace BT::detail {
 
+/// Every byte of the name counts: families of long generated names
+/// ("Subtree_0001_Behavior", ...) differ only in their middle.
+struct NameHash {
+  uint64_t operator()(std::string_view name) const noexcept {
+    const size_t size = name.size();
+    const char* bytes = name.data();
+    uint64_t hash = size * 0x9E3779B97F4A7C15ULL;
+    const auto mix = [&hash](uint64_t word) {
+      hash = (hash ^ word) * 0xBF58476D1CE4E5B9ULL;
+      hash ^= hash >> 31;
+    };
+    if (size < 8) {
+      uint64_t word = 0;
+      for (size_t i = 0; i < size; i++) {
+        word = (word << 8) | static_cast<unsigned char>(bytes[i]);
+      }
+      mix(word);
+    } else {
+      uint64_t word;
+      size_t at = 0;
+      for (; at + 8 < size; at += 8) {
+        std::memcpy(&word, bytes + at, 8);
+        mix(word);
+      }
+      std::memcpy(&word, bytes + size - 8, 8);  // the last eight (may overlap)
+      mix(word);
+    }
+    hash *= 0x94D049BB133111EBULL;
+    return hash ^ (hash >> 29);
+  }
+};
+
 /// Keys are views: the caller keeps the text they view alive as long as
 /// the cache (a document's names, or strings the value owns at a stable
 /// address).
-template <typename Value>
+template <typename Value, typename Hash = NameHash>
 class NameCache {
  public:
   /// The value stored for `name`, or nullptr.
@@ -48,22 +80,7 @@ class NameCache {
     return place(name, hashOf(name), std::move(value))->value;
   }
 
-  static uint64_t hashOf(std::string_view name) noexcept {
-    const size_t size = name.size();
-    uint64_t first = 0;
-    uint64_t last = 0;
-    if (size >= 8) {
-      std::memcpy(&first, name.data(), 8);
-      std::memcpy(&last, name.data() + size - 8, 8);
-    } else {
-      for (size_t i = 0; i < size; i++) {
-        first = (first << 8) | static_cast<unsigned char>(name[i]);
-      }
-    }
-    uint64_t hash = (first ^ (size * 0x9E3779B97F4A7C15ULL)) * 0xBF58476D1CE4E5B9ULL;
-    hash = (hash ^ (hash >> 31) ^ last) * 0x94D049BB133111EBULL;
-    return hash ^ (hash >> 29);
-  }
+  static uint64_t hashOf(std::string_view name) noexcept { return Hash()(name); }
 
  private:
   struct Slot {

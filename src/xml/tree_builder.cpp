@@ -279,7 +279,8 @@ class TreeBuilder {
     std::shared_ptr<Blackboard::Entry> entry;
     try {
       Blackboard::Ptr owner;
-      entry = scope.blackboard->getEntryWithOwner(key, &owner);
+      uint64_t epoch = 0;
+      entry = scope.blackboard->getEntryWithOwner(key, &owner, &epoch);
       if (!entry) {
         // (A remapping may put it in another blackboard: the node looks
         // it up itself.)
@@ -288,7 +289,7 @@ class TreeBuilder {
                          StrCat(location.file, ":", std::to_string(location.line)));
         return;
       }
-      known.epoch = owner->structureEpoch();
+      known.epoch = epoch;
       known.owner = std::move(owner);
       known.entry = entry;
     } catch (...) {

@@ -82,13 +82,17 @@ TEST(Concurrency, BlackboardWritesFromWorkersAndTheTreeThread_AreSerialised) {
   });
   int last = 0;
   do {
+    reading = true;  // (before any check: a failed one must not leave the writer waiting)
     int value = -1;
-    ASSERT_TRUE(shared->get("value", value));
+    const bool found = shared->get("value", value);
+    EXPECT_TRUE(found);  // not ASSERT: the writer must be joined
     // Serialised increments: a read never sees a value go back or overshoot.
     EXPECT_GE(value, last);
     EXPECT_LE(value, 2000);
+    if (!found) {
+      break;
+    }
     last = value;
-    reading = true;
   } while (!stop);
   writer.join();
   EXPECT_EQ(shared->get<int>("value"), 2000);

@@ -412,3 +412,72 @@ TEST(KnownPorts, PortsRemappedAfterTheBuild_AreResolvedAgain) {
   reader->remap({{"in", "9"}});
   EXPECT_EQ(reader->read(), 9);
 }
+
+TEST(KnownPorts, ABuilderChangingAPortsText_IsResolvedFromTheNewText) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerBuilder<ReadsInt>("Retext",
+                                    [](const std::string& name, const BT::NodeConfig& config) {
+                                      BT::NodeConfig copy = config;
+                                      copy.input_ports["in"] = "{y}";
+                                      return std::make_unique<ReadsInt>(name, copy);
+                                    });
+  auto board = BT::Blackboard::create();
+  board->set("x", 1);  // what the element names, found by the builder
+  board->set("y", 2);  // what the node was given instead
+  auto tree = factory.createTreeFromText(mainTree("<Retext name=\"retext\" in=\"{x}\"/>"), board);
+  EXPECT_EQ(findNode<ReadsInt>(tree, "retext")->read(), 2);
+}
+
+namespace {
+class Increments : public BT::SyncActionNode {
+ public:
+  Increments(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::BidirectionalPort<int>("io")}; }
+  NodeStatus tick() override {
+    const int value = getInput<int>("io").value();
+    return setOutput("io", value + 1) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+}  // namespace
+
+TEST(KnownPorts, InOutPortsAndEveryRemappingForm_ReachTheirEntries) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsInt>("ReadsInt");
+  factory.registerNodeType<Increments>("Increments");
+  auto board = BT::Blackboard::create();
+  board->set("k", 3);
+  board->set("in", 5);
+  board->set("v", 6);
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><ReadsInt name=\"first\" in=\"{k}\"/>"
+               "<Increments name=\"inout\" io=\"{k}\"/>"
+               "<ReadsInt name=\"same_name\" in=\"{=}\"/>"
+               "<ReadsInt name=\"spaced\" in=\" {v} \"/></Sequence>"),
+      board);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(board->get<int>("k"), 4);  // read and written through one slot
+  EXPECT_EQ(findNode<ReadsInt>(tree, "first")->read(), 4);
+  EXPECT_EQ(findNode<ReadsInt>(tree, "same_name")->read(), 5);
+  EXPECT_EQ(findNode<ReadsInt>(tree, "spaced")->read(), 6);
+}
+
+TEST(KnownPorts, ABuildFailingAfterSomeSlots_NamesTheNodeAndFreesTheRest) {
+  // The slots of the nodes already built are in the tree's arena: ASan
+  // checks that the failed build frees them once, and only them.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsInt>("ReadsInt");
+  auto board = BT::Blackboard::create();
+  board->set("v", 1);
+  try {
+    auto tree = factory.createTreeFromText(
+        mainTree("<Sequence><ReadsInt in=\"1\"/><ReadsInt in=\"{v}\"/>"
+                 "<ReadsInt name=\"bad\" in=\"abc\"/></Sequence>"),
+        board);
+    FAIL() << "a literal that is not an int must fail the build";
+  } catch (const std::exception& err) {
+    const std::string message = err.what();
+    EXPECT_NE(message.find("bad"), std::string::npos) << message;
+    EXPECT_NE(message.find("abc"), std::string::npos) << message;
+  }
+}

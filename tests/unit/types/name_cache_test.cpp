@@ -4,6 +4,8 @@
 // The loader's and builder's name cache (src/util/name_cache.h, header only).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -35,15 +37,18 @@ TEST(NameCache, FindsWhatWasInserted_AndNothingElse) {
   }
 }
 
+// Every name hashes alike: only the byte comparison tells them apart, and
+// every lookup walks one probe run.
+struct SameHash {
+  uint64_t operator()(std::string_view /*name*/) const noexcept { return 42; }
+};
+
 TEST(NameCache, NamesWithTheSameHash_AreToldApartByTheirBytes) {
-  // Same length, same first and last eight bytes: the hash reads only
-  // those, so these all collide and only the comparison separates them.
   std::vector<std::string> names;
   for (char middle = 'a'; middle <= 'z'; middle++) {
     names.push_back(std::string("AAAAAAAA") + middle + "BBBBBBBB");
   }
-  ASSERT_EQ(NameCache<int>::hashOf(names[0]), NameCache<int>::hashOf(names[1]));
-  NameCache<int> cache;
+  NameCache<int, SameHash> cache;
   for (size_t i = 0; i < names.size(); i += 2) {  // every other one
     cache.insert(names[i], static_cast<int>(i));
   }
@@ -55,6 +60,24 @@ TEST(NameCache, NamesWithTheSameHash_AreToldApartByTheirBytes) {
     } else {
       EXPECT_EQ(found, nullptr) << names[i];
     }
+  }
+}
+
+TEST(NameCache, GeneratedNamesThatDifferOnlyInTheMiddle_HashApart) {
+  // Same length, same first and last eight bytes: a hash of those alone
+  // would put all of them in one probe run.
+  std::vector<uint64_t> hashes;
+  for (int i = 0; i < 10000; i++) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Subtree_%04d_Behavior", i);
+    hashes.push_back(NameCache<int>::hashOf(name));
+  }
+  std::sort(hashes.begin(), hashes.end());
+  EXPECT_EQ(std::unique(hashes.begin(), hashes.end()), hashes.end());
+  for (const char* a : {"AAAAAAAAaBBBBBBBB", "SequenceWithMemory", "x", "12345678"}) {
+    std::string b = a;
+    b[b.size() / 2] ^= 1;  // one bit anywhere changes the hash
+    EXPECT_NE(NameCache<int>::hashOf(a), NameCache<int>::hashOf(b)) << a;
   }
 }
 
