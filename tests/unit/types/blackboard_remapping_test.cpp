@@ -144,3 +144,28 @@ TEST(BlackboardRootPrefix, ThrowsLogicError_WhenAtUsedTwice) {
 }
 
 }  // namespace
+
+// The epoch comes with the entry, read under the owner's lock (what the
+// resolved ports and scripts compare later to notice a removal).
+TEST(BlackboardEntryLookup, ReturnsTheOwnersEpoch_ThroughARemapping) {
+  auto parent = BT::Blackboard::create();
+  auto child = BT::Blackboard::create(parent);
+  child->addSubtreeRemapping("inner", "outer");
+  parent->set("outer", 1);
+  parent->set("other", 2);
+  parent->unset("other");  // the parent's epoch is no longer the child's
+  ASSERT_NE(parent->structureEpoch(), child->structureEpoch());
+
+  BT::Blackboard::Ptr owner;
+  uint64_t epoch = 12345;
+  auto entry = child->getEntryWithOwner("inner", &owner, &epoch);
+  ASSERT_TRUE(entry);
+  EXPECT_EQ(owner, parent);
+  EXPECT_EQ(epoch, parent->structureEpoch());
+  parent->unset("outer");
+  EXPECT_NE(epoch, parent->structureEpoch());  // the removal shows
+
+  uint64_t untouched = 7;
+  EXPECT_FALSE(child->getEntryWithOwner("inner", &owner, &untouched));
+  EXPECT_EQ(untouched, 7u);  // no entry: no epoch
+}
