@@ -456,7 +456,7 @@ TEST(KnownPorts, InOutPortsAndEveryRemappingForm_ReachTheirEntries) {
                "<ReadsInt name=\"spaced\" in=\" {v} \"/></Sequence>"),
       board);
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
-  EXPECT_EQ(board->get<int>("k"), 4);  // read and written through one slot
+  EXPECT_EQ(board->get<int>("k"), 4);  // read and written through the in/out port
   EXPECT_EQ(findNode<ReadsInt>(tree, "first")->read(), 4);
   EXPECT_EQ(findNode<ReadsInt>(tree, "same_name")->read(), 5);
   EXPECT_EQ(findNode<ReadsInt>(tree, "spaced")->read(), 6);

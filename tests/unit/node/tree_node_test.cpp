@@ -240,3 +240,17 @@ TEST(TreeNode, NodeBuiltByHand_WorksWithoutATree) {
   action.emitWakeUpSignal();  // no tree: a no-op
   EXPECT_EQ(action.ticks, 1);
 }
+
+TEST(TreeNode, SetRegistrationID_AcceptsAViewOfItsOwnID) {
+  SyncAction node("node", BT::NodeConfig{});
+  node.setRegistrationID("MyLongerRegistrationID");  // on the heap (over 15 characters)
+  node.setRegistrationID(node.registrationName());
+  EXPECT_EQ(node.registrationName(), "MyLongerRegistrationID");
+  node.setRegistrationID(BT::StringView(node.registrationName()).substr(2, 6));
+  EXPECT_EQ(node.registrationName(), "Longer");
+  node.setRegistrationID(BT::StringView(node.registrationName()).substr(6));  // empty, at the end
+  EXPECT_EQ(node.registrationName(), "");
+  node.setRegistrationID("Short");
+  node.setRegistrationID(BT::StringView(node.registrationName()).substr(1));  // in the SSO buffer
+  EXPECT_EQ(node.registrationName(), "hort");
+}

@@ -76,7 +76,7 @@ TEST(NameCache, GeneratedNamesThatDifferOnlyInTheMiddle_HashApart) {
   EXPECT_EQ(std::unique(hashes.begin(), hashes.end()), hashes.end());
   for (const char* a : {"AAAAAAAAaBBBBBBBB", "SequenceWithMemory", "x", "12345678"}) {
     std::string b = a;
-    b[b.size() / 2] ^= 1;  // one bit anywhere changes the hash
+    b[b.size() / 2] ^= 1;  // one flipped bit in the middle changes the hash
     EXPECT_NE(NameCache<int>::hashOf(a), NameCache<int>::hashOf(b)) << a;
   }
 }
