@@ -33,10 +33,8 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
   if (!node) {
     throw RuntimeError("The builder of node type [", ID, "] returned no node");
   }
-  if (node->registration_ID_ != ID) {  // Script and ScriptCondition set their own
-    // A copy assignment: setRegistrationID()'s assign from a view costs
-    // twice as much, once per node.
-    node->registration_ID_ = ID;
+  if (node->registration_ID_ != ID) {  // built-in constructors set their own
+    node->registration_ID_ = ID;  // a copy assignment: it reuses the string's buffer
   }
   NodeConfig& stored = node->config();
   if (stored.enums != enums) {

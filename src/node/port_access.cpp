@@ -23,15 +23,23 @@ bool parseWholeInt(StringView text, int64_t& out) noexcept {
 }
 }  // namespace detail
 
-bool TreeNode::isBlackboardPointer(StringView str, StringView* stripped_pointer) {
-  const StringView trimmed = detail::trim(str);
+namespace {
+// "{key}" -> "key", for text already trimmed. Shared by isBlackboardPointer
+// and remappedKey; the latter runs twice per port of every node built and
+// would otherwise call the former through the library's exported symbol.
+inline bool insideBraces(StringView trimmed, StringView* inside) noexcept {
   if (trimmed.size() < 3 || trimmed.front() != '{' || trimmed.back() != '}') {
     return false;
   }
-  if (stripped_pointer != nullptr) {
-    *stripped_pointer = trimmed.substr(1, trimmed.size() - 2);
+  if (inside != nullptr) {
+    *inside = trimmed.substr(1, trimmed.size() - 2);
   }
   return true;
+}
+}  // namespace
+
+bool TreeNode::isBlackboardPointer(StringView str, StringView* stripped_pointer) {
+  return insideBraces(detail::trim(str), stripped_pointer);
 }
 
 StringView TreeNode::stripBlackboardPointer(StringView str) {
@@ -40,29 +48,20 @@ StringView TreeNode::stripBlackboardPointer(StringView str) {
 }
 
 bool detail::remappedKey(StringView port_name, StringView raw, StringView& key) noexcept {
-  // The texts trees are written with, "{key}" and plain literals, need no
-  // trimming: this runs twice per port of every node built.
-  if (raw.size() >= 3 && raw.front() == '{' && raw.back() == '}') {
-    key = raw.substr(1, raw.size() - 2);
-    if (key == "=") {
+  // (A length-and-byte test: comparing with a literal calls memcmp.)
+  const auto is_equals_sign = [](StringView text) { return text.size() == 1 && text[0] == '='; };
+  const StringView trimmed = detail::trim(raw);
+  if (insideBraces(trimmed, &key)) {
+    if (is_equals_sign(key)) {  // "{=}": the port's own name
       key = port_name;
     }
     return true;
   }
-  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  if (!raw.empty() && !is_space(raw.front()) && !is_space(raw.back())) {
-    if (raw == "=") {
-      key = port_name;
-      return true;
-    }
-    return false;
-  }
-  const StringView trimmed = detail::trim(raw);
-  if (trimmed == "{=}" || trimmed == "=") {
+  if (is_equals_sign(trimmed)) {
     key = port_name;
     return true;
   }
-  return TreeNode::isBlackboardPointer(trimmed, &key);
+  return false;
 }
 
 Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView remapped_port) {

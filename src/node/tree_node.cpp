@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <condition_variable>
-#include <functional>
 #include <optional>
 
 #include "node/config_handoff.h"
@@ -221,16 +220,10 @@ void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
 }
 
 void TreeNode::setRegistrationID(StringView ID) {
-  const std::less<const char*> before;
-  const char* own = registration_ID_.data();
-  if (!before(ID.data(), own) && before(ID.data(), own + registration_ID_.size() + 1)) {
-    registration_ID_.assign(ID.data(), ID.size());  // a view of itself
-    return;
-  }
-  // clear() and append(): assign() from a view costs twice as much for the
-  // short IDs that every built-in constructor sets.
-  registration_ID_.clear();
-  registration_ID_.append(ID.data(), ID.size());
+  // A copy first, then a move: safe when `ID` views this very string, and
+  // cheaper than assign() from a view for the short IDs every built-in
+  // constructor sets.
+  registration_ID_ = std::string(ID.data(), ID.size());
 }
 
 }  // namespace BT

@@ -48,15 +48,4 @@ std::string didYouMean(std::string_view name,
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
-std::string_view trim(std::string_view text) {
-  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!text.empty() && is_space(text.front())) {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && is_space(text.back())) {
-    text.remove_suffix(1);
-  }
-  return text;
-}
-
 }  // namespace BT::detail

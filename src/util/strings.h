@@ -18,6 +18,17 @@ std::string closestName(std::string_view name, const std::vector<std::string_vie
 /// "; did you mean 'X'?" for the closest candidate, or "" when none is close.
 std::string didYouMean(std::string_view name, const std::vector<std::string_view>& candidates);
 
-std::string_view trim(std::string_view text);
+/// `text` without leading and trailing blanks. Inline: every port of every
+/// node built goes through it (detail::remappedKey).
+inline std::string_view trim(std::string_view text) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!text.empty() && is_space(text.front())) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && is_space(text.back())) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
 
 }  // namespace BT::detail

@@ -622,12 +622,9 @@ class TreeBuilder {
 
   void remapOne(const std::string& port, const std::string& value, Blackboard& bb,
                 const XmlLocation& location) {
-    StringView stripped;
-    const StringView trimmed = trim(value);
-    if (trimmed == "{=}" || trimmed == "=") {
-      bb.addSubtreeRemapping(port, port);
-    } else if (TreeNode::isBlackboardPointer(value, &stripped)) {
-      bb.addSubtreeRemapping(port, stripped);
+    StringView key;
+    if (remappedKey(port, value, key)) {
+      bb.addSubtreeRemapping(port, key);
     } else {
       // A literal is written into the subtree's own blackboard.
       try {
@@ -701,7 +698,7 @@ class TreeBuilder {
   NodeConfig staging_;
   // The ports staging_ was given, for connectPort() and resolvePorts().
   std::vector<KnownPort> known_ports_;
-  std::string node_path_;  // of the node being built; its locations view it
+  std::string node_path_;  // a copy of a handed-over node's path, for its locations
   std::vector<PortsRemapping::node_type> spare_entries_;  // see stage()
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();

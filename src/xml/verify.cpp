@@ -46,8 +46,8 @@ class Verifier {
                                       message, hint));
   }
 
-  void checkModelName(const XmlElement* element, std::string_view name) const {
-    if (!modelNameOk(name)) {
+  void checkModelName(const XmlElement* element, std::string_view name, bool name_ok) const {
+    if (!name_ok) {
       fail(element, modelNameError(name));
     }
   }
@@ -73,26 +73,21 @@ class Verifier {
       }
     }
     const int children = countChildElements(element);
+    const Known& known = knownAbout(id);
     if (element_name == "SubTree") {
       if (children > 0) {
         fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), id);
       }
-      const Known& known = knownAbout(id);
       if (known.type) {
         fail(element,
              "The attribute [ID] of tag <SubTree> must not use the name of a registered Node",
              id);
       }
-      if (!known.name_ok) {
-        fail(element, modelNameError(id));
-      }
+      checkModelName(element, id, known.name_ok);
       return;
     }
-    const Known& known = knownAbout(id);
     if (!explicit_form) {
-      if (!known.name_ok) {
-        fail(element, modelNameError(id));
-      }
+      checkModelName(element, id, known.name_ok);
       if (id_attr != nullptr) {
         fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), id);
       }
@@ -202,7 +197,7 @@ std::string modelNameError(std::string_view name) {
 void verifyTree(const XmlElement* tree, const std::string& tree_id,
                 std::string_view file, const NodeTypeLookup& lookup) {
   Verifier verifier(file, tree_id, lookup);
-  verifier.checkModelName(tree, tree_id);
+  verifier.checkModelName(tree, tree_id, modelNameOk(tree_id));
   if (lookup.type_of(tree_id)) {
     verifier.fail(
         tree, "The attribute [ID] of tag <BehaviorTree> must not use the name of a registered Node");
