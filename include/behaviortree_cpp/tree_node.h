@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +24,15 @@
 #include "behaviortree_cpp/scripting/script_parser.hpp"
 #include "behaviortree_cpp/utils/signal.h"
 #include "behaviortree_cpp/utils/wakeup_signal.hpp"
+
+// The port accessors' fast paths are inlined into the user's tick(), where
+// the port name is usually a literal: the compiler then knows its length and
+// bytes, and the slot search becomes a few compares.
+#if defined(__GNUC__) || defined(__clang__)
+#define CANOPY_PORT_INLINE inline __attribute__((always_inline))
+#else
+#define CANOPY_PORT_INLINE inline
+#endif
 
 namespace BT {
 
@@ -282,15 +292,17 @@ class TreeNode {
 
   template <typename T>
   [[nodiscard]] Expected<T> getInput(StringView key) const {
-    T out{};
-    if (readResolvedFast(key, out)) {
-      return out;
+    // One returned object on every path, so that it is built in place (a
+    // std::string value is not moved once more on the way out).
+    Expected<T> result;
+    if (readResolvedFast(key, *result)) {
+      return result;
     }
-    auto res = getInputStamped(key, out);
+    auto res = getInputStamped(key, *result);
     if (!res) {
-      return nonstd::make_unexpected(std::move(res.error()));
+      result = nonstd::make_unexpected(std::move(res.error()));
     }
-    return out;
+    return result;
   }
 
   template <typename T>
@@ -480,8 +492,9 @@ class TreeNode {
   bool hasTickExtras() const noexcept {
     return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) != 0;
   }
-  const detail::PortSlot* findSlot(StringView key) const noexcept {
-    // Port names are short: a size check and a byte loop beat a memcmp call.
+  CANOPY_PORT_INLINE const detail::PortSlot* findSlot(StringView key) const noexcept {
+    // Port names are short: a size check and a byte loop beat a memcmp call
+    // (and with a literal name, inlined, become compares with constants).
     for (const auto& slot : port_slots_) {
       if (slot.name.size() == key.size()) {
         size_t i = 0;
@@ -508,7 +521,7 @@ class TreeNode {
   /// a number or a string of the requested kind. False means "take the
   /// general path" (which also produces the error messages).
   template <typename T>
-  bool readResolvedFast(StringView key, T& destination) const;
+  CANOPY_PORT_INLINE bool readResolvedFast(StringView key, T& destination) const;
   template <typename T>
   Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
                                     StringView key, StringView bb_key, T& destination) const;
@@ -564,8 +577,37 @@ T TreeNode::parseString(const std::string& str) const {
 }
 
 namespace detail {
+/// `a == b`, with the common case (one type_info object per type) as one
+/// inline pointer compare: g++ tends to call an out-of-line copy of
+/// type_index's operator== in a large tick(), and type_index::name() tests
+/// for a '*' prefix. A std::type_index holds exactly a `const type_info*` in
+/// libstdc++, libc++ and MSVC; should it not, the first test fails and the
+/// standard comparison decides.
+inline bool sameType(const std::type_index& a, const std::type_info& b) noexcept {
+  static_assert(sizeof(std::type_index) == sizeof(const std::type_info*));
+  const std::type_info* target = nullptr;
+  std::memcpy(&target, &a, sizeof target);
+  return target == &b || a == std::type_index(b);
+}
+
+/// A number held by `value` into `destination` (false: not a plain number,
+/// or out of range; the caller takes the general path).
 template <typename T>
-bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
+CANOPY_PORT_INLINE bool readNumberFast(const Any& value, T& destination) {
+  if constexpr (std::is_integral_v<T>) {
+    return value.kind() == AnyKind::INT64 &&
+           fromInt64(value.rawInt64(), destination) == CastError::OK;
+  } else {
+    if (value.kind() == AnyKind::DOUBLE) {
+      return fromDouble(value.rawDouble(), destination) == CastError::OK;
+    }
+    return value.kind() == AnyKind::INT64 &&
+           fromInt64(value.rawInt64(), destination) == CastError::OK;
+  }
+}
+
+template <typename T>
+CANOPY_PORT_INLINE bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
   if constexpr (std::is_same_v<T, std::string>) {
     std::unique_lock<EntryMutex> lock(entry.entry_mutex);
     if (entry.value.isString()) {
@@ -575,17 +617,7 @@ bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
     return false;
   } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
     std::unique_lock<EntryMutex> lock(entry.entry_mutex);
-    const Any& value = entry.value;
-    if constexpr (std::is_integral_v<T>) {
-      return value.kind() == AnyKind::INT64 &&
-             fromInt64(value.rawInt64(), destination) == CastError::OK;
-    } else {
-      if (value.kind() == AnyKind::DOUBLE) {
-        return fromDouble(value.rawDouble(), destination) == CastError::OK;
-      }
-      return value.kind() == AnyKind::INT64 &&
-             fromInt64(value.rawInt64(), destination) == CastError::OK;
-    }
+    return readNumberFast(entry.value, destination);
   } else {
     return false;
   }
@@ -593,7 +625,7 @@ bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
 }  // namespace detail
 
 template <typename T>
-bool TreeNode::readResolvedFast(StringView key, T& destination) const {
+CANOPY_PORT_INLINE bool TreeNode::readResolvedFast(StringView key, T& destination) const {
   const detail::PortSlot* slot = findSlot(key);
   if (slot == nullptr || !slot->is_input) {
     return false;
@@ -603,7 +635,13 @@ bool TreeNode::readResolvedFast(StringView key, T& destination) const {
   }
   if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
     // A literal converted when the tree was built (or at the first read).
-    if (slot->mode == detail::PortSlot::Mode::LITERAL && slot->cache_type == typeid(T)) {
+    if (slot->mode == detail::PortSlot::Mode::LITERAL &&
+        detail::sameType(slot->cache_type, typeid(T))) {
+      if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+        if (detail::readNumberFast(slot->cache, destination)) {
+          return true;
+        }
+      }
       return slot->cache.convertTo(destination) == detail::CastError::OK;
     }
   }
@@ -773,7 +811,8 @@ Result TreeNode::setOutput(StringView key, const T& value) {
     // Same declared type, same representation: overwrite in place. For
     // strings this reuses the entry's capacity, so nothing is allocated.
     if constexpr (std::is_same_v<T, std::string>) {
-      if (entry.value.isString() && entry.info.type() == typeid(std::string)) {
+      if (entry.value.isString() &&
+          detail::sameType(entry.info.type(), typeid(std::string))) {
         entry.value.rawString() = value;
         entry.sequence_id++;
         entry.stamp = detail::writeStamp();
@@ -781,16 +820,18 @@ Result TreeNode::setOutput(StringView key, const T& value) {
       }
     } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, uint64_t> &&
                          !std::is_same_v<T, unsigned long long>) {
-      if (entry.value.kind() == detail::AnyKind::INT64 && entry.info.type() == typeid(T) &&
-          entry.value.type() == typeid(T)) {
+      if (entry.value.kind() == detail::AnyKind::INT64 &&
+          detail::sameType(entry.info.type(), typeid(T)) &&
+          detail::sameType(entry.value.type(), typeid(T))) {
         entry.value.setRawInt64(static_cast<int64_t>(value));
         entry.sequence_id++;
         entry.stamp = detail::writeStamp();
         return {};
       }
     } else if constexpr (std::is_floating_point_v<T>) {
-      if (entry.value.kind() == detail::AnyKind::DOUBLE && entry.info.type() == typeid(T) &&
-          entry.value.type() == typeid(T)) {
+      if (entry.value.kind() == detail::AnyKind::DOUBLE &&
+          detail::sameType(entry.info.type(), typeid(T)) &&
+          detail::sameType(entry.value.type(), typeid(T))) {
         entry.value.setRawDouble(static_cast<double>(value));
         entry.sequence_id++;
         entry.stamp = detail::writeStamp();

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "node/tree_context.h"
 
+#include <typeinfo>
+
 #include "behaviortree_cpp/tree_node.h"
 
 namespace BT::detail {
@@ -9,6 +11,7 @@ namespace BT::detail {
 TreeContext::TreeContext(std::shared_ptr<Clock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
+      clock_is_steady_(typeid(*clock_) == typeid(SteadyClock)),
       wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
 
 TreeContext::~TreeContext() { stopTimers(); }

@@ -33,6 +33,8 @@ class TreeContext {
 
   const std::shared_ptr<WakeUpSignal>& wakeUp() const { return wake_up_; }
   const Clock& clock() const { return *clock_; }
+  /// The clock is exactly a SteadyClock (fixed for the context's lifetime).
+  bool clockIsSteady() const { return clock_is_steady_; }
   const std::shared_ptr<Clock>& clockPtr() const { return clock_; }
 
   /// Runs `handler(false)` on the tree's timer thread after `delay` of the
@@ -62,6 +64,7 @@ class TreeContext {
 
  private:
   std::shared_ptr<Clock> clock_;
+  bool clock_is_steady_;
   std::shared_ptr<WakeUpSignal> wake_up_;
   std::mutex timers_mutex_;
   std::shared_ptr<TimerService> timers_;

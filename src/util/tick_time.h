@@ -25,6 +25,7 @@ struct TickTime {
   const Clock* clock;  // null outside a tick
   int64_t time_ns;
   bool valid;          // time_ns was read during this tick
+  bool steady;         // clock is a SteadyClock: read the TSC, no virtual call
 };
 extern __thread TickTime tls_tick_time __attribute__((tls_model("initial-exec")));
 
@@ -33,10 +34,13 @@ extern __thread TickTime tls_tick_time __attribute__((tls_model("initial-exec"))
 /// that writes nothing reads no clock). Nests.
 class TickTimeScope {
  public:
-  explicit TickTimeScope(const Clock& clock) : previous_(tls_tick_time) {
+  /// `steady`: `clock` is exactly a SteadyClock (the tree context knows it,
+  /// so that the first write of a tick does not compare type_infos).
+  TickTimeScope(const Clock& clock, bool steady) : previous_(tls_tick_time) {
     TickTime& current = tls_tick_time;
     current.clock = &clock;
     current.valid = false;
+    current.steady = steady;
   }
   ~TickTimeScope() { tls_tick_time = previous_; }
   TickTimeScope(const TickTimeScope&) = delete;
@@ -66,9 +70,8 @@ inline std::chrono::nanoseconds currentTickTime() noexcept {
     if (!tick.valid) {
       // The default clock's time without the virtual call; a ManualClock's
       // (or any other clock's) own observerNow().
-      tick.time_ns = typeid(*tick.clock) == typeid(SteadyClock)
-                         ? fastSteadyNow().count()
-                         : tick.clock->observerNow().count();
+      tick.time_ns =
+          tick.steady ? fastSteadyNow().count() : tick.clock->observerNow().count();
       tick.valid = true;
     }
     return std::chrono::nanoseconds(tick.time_ns);

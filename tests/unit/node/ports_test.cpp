@@ -5,6 +5,8 @@
 // entries resolved through remapping) and on nodes built by hand.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
 
@@ -94,10 +96,43 @@ class Writer : public BT::SyncActionNode {
   BT::Result last_int_write;
 };
 
+// One literal port per arithmetic width. Literals are converted once; a read
+// takes the inline path when the converted value is a plain number
+// (INT64/DOUBLE) and the conversion code otherwise (uint64_t, bool).
+class NumberReader : public BT::SyncActionNode {
+ public:
+  NumberReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<uint64_t>("u64"), BT::InputPort<int8_t>("i8"),
+            BT::InputPort<unsigned>("u32"), BT::InputPort<float>("f32"),
+            BT::InputPort<double>("f64"),   BT::InputPort<bool>("flag"),
+            BT::InputPort<int64_t>("i64")};
+  }
+  NodeStatus tick() override {
+    u64 = getInput<uint64_t>("u64");
+    i8 = getInput<int8_t>("i8");
+    u32 = getInput<unsigned>("u32");
+    f32 = getInput<float>("f32");
+    f64 = getInput<double>("f64");
+    flag = getInput<bool>("flag");
+    i64 = getInput<int64_t>("i64");
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<uint64_t> u64 = 0;
+  BT::Expected<int8_t> i8 = 0;
+  BT::Expected<unsigned> u32 = 0u;
+  BT::Expected<float> f32 = 0.0f;
+  BT::Expected<double> f64 = 0.0;
+  BT::Expected<bool> flag = false;
+  BT::Expected<int64_t> i64 = 0;
+};
+
 BT::BehaviorTreeFactory makeFactory() {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<Reader>("Reader");
   factory.registerNodeType<Writer>("Writer");
+  factory.registerNodeType<NumberReader>("NumberReader");
   factory.registerScriptingEnums<Gear>();
   return factory;
 }
@@ -120,6 +155,39 @@ TEST(Ports, Literals_AreConvertedToTheDeclaredType) {
   EXPECT_EQ(*reader->list, (std::vector<int>{4, 5, 6}));
   ASSERT_TRUE(reader->gear) << reader->gear.error();
   EXPECT_EQ(*reader->gear, Gear::SECOND);
+}
+
+TEST(Ports, NumericLiteralsOfEveryWidth_ReadBackExactlyOnEveryTick) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<NumberReader name="n" u64="18446744073709551615" i8="-128" u32="4000000000")"
+      R"( f32="0.1" f64="1e300" flag="true" i64="-9223372036854775808"/>)"));
+  auto* reader = canopy_test::findNode<NumberReader>(tree, "n");
+  for (int tick = 0; tick < 3; tick++) {  // the first read and the cached ones
+    tree.tickOnce();
+    ASSERT_TRUE(reader->u64) << reader->u64.error();
+    EXPECT_EQ(*reader->u64, UINT64_MAX);
+    ASSERT_TRUE(reader->i8) << reader->i8.error();
+    EXPECT_EQ(*reader->i8, -128);
+    ASSERT_TRUE(reader->u32) << reader->u32.error();
+    EXPECT_EQ(*reader->u32, 4000000000u);
+    ASSERT_TRUE(reader->f32) << reader->f32.error();
+    EXPECT_EQ(*reader->f32, 0.1f);
+    ASSERT_TRUE(reader->f64) << reader->f64.error();
+    EXPECT_EQ(*reader->f64, 1e300);
+    ASSERT_TRUE(reader->flag) << reader->flag.error();
+    EXPECT_TRUE(*reader->flag);
+    ASSERT_TRUE(reader->i64) << reader->i64.error();
+    EXPECT_EQ(*reader->i64, INT64_MIN);
+  }
+}
+
+TEST(Ports, SameType_ComparesTypesNotJustTypeInfoAddresses) {
+  EXPECT_TRUE(BT::detail::sameType(std::type_index(typeid(int)), typeid(int)));
+  EXPECT_FALSE(BT::detail::sameType(std::type_index(typeid(int)), typeid(long)));
+  EXPECT_FALSE(BT::detail::sameType(std::type_index(typeid(float)), typeid(double)));
+  EXPECT_TRUE(
+      BT::detail::sameType(std::type_index(typeid(std::string)), typeid(std::string)));
 }
 
 TEST(Ports, UserTypeLiteral_IsConvertedOnceNotOnEveryTick) {
