@@ -171,10 +171,29 @@ class PortSlots {
 /// One status change, as handed to StatusObserver::onTransitions().
 struct Transition {
   const TreeNode* node;
-  TimePoint timestamp;
+  TimePoint timestamp;  // see TransitionStamps
   NodeStatus prev;
   NodeStatus status;
 };
+
+/// How the `timestamp` of a batch's transitions reads. With the default
+/// clock and a usable TSC a tick records the raw TSC count of each change
+/// (`tsc_counts`, the count in timestamp.time_since_epoch()), and the
+/// observer turns the counts it uses into times: the clock's time point of
+/// a count c is base_ns + ((c - base_tsc) * mult) / 2^32 nanoseconds since
+/// the epoch (src/node/transition_stamps.h). Converting where the observer
+/// reads the stamp, instead of in a pass of its own over the batch, saves
+/// the pass. Otherwise the stamps are the clock's time points.
+struct TransitionStamps {
+  bool tsc_counts = false;
+  uint64_t base_tsc = 0;
+  int64_t base_ns = 0;  // includes the SteadyClock's wall offset
+  uint64_t mult = 0;    // nanoseconds per count, 32.32 fixed point
+};
+
+/// The clock's time point of `transition` of a batch read with `stamps`.
+TimePoint transitionTime(const TransitionStamps& stamps,
+                         const Transition& transition) noexcept;
 
 /// Receives every status change of the nodes it is attached to; what the
 /// built-in loggers use (no weak_ptr to lock, no std::function per change).
@@ -194,7 +213,8 @@ class StatusObserver {
   virtual bool batchesTransitions() const { return false; }
   /// The recorded changes of the observer's tree, oldest first. They may
   /// include nodes this observer is not attached to: skip those.
-  virtual void onTransitions(const Transition* /*first*/, size_t /*count*/) {}
+  virtual void onTransitions(const Transition* /*first*/, size_t /*count*/,
+                             const TransitionStamps& /*stamps*/) {}
 
  protected:
   ~StatusObserver() = default;

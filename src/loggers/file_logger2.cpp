@@ -10,6 +10,7 @@
 #include "loggers/btlog_format.h"
 #include "loggers/chunk_queue.h"
 #include "loggers/record_queue.h"
+#include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
 namespace BT {
@@ -43,7 +44,8 @@ struct FileLogger2::PImpl {
   void drain() {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.drain([this](const unsigned char* bytes, size_t size) {
-      file.write(reinterpret_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+      file.write(reinterpret_cast<const char*>(bytes),
+                 static_cast<std::streamsize>(size));
     });
     file.flush();
   }
@@ -102,9 +104,12 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
   });
 }
 
-bool FileLogger2::batchesTransitions() const { return typeid(*this) == typeid(FileLogger2); }
+bool FileLogger2::batchesTransitions() const {
+  return typeid(*this) == typeid(FileLogger2);
+}
 
-void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
+void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
+                                const detail::TransitionStamps& stamps) {
   if (closed() || !enabled()) {
     return;
   }
@@ -118,7 +123,7 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
       const uint16_t uid = t->node->UID();
       if (uid < _p->node_of_uid.size() && _p->node_of_uid[uid] == t->node &&
           (t->status != NodeStatus::IDLE || idle_too)) {
-        callback(t->timestamp.time_since_epoch() - origin, *t->node, t->prev, t->status);
+        callback(detail::timeOf(stamps, *t) - origin, *t->node, t->prev, t->status);
       }
     }
     return;
@@ -131,22 +136,34 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count) {
   const size_t uid_count = _p->node_of_uid.size();
   const int64_t start_us = _p->start_us;
   constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kRecordSize;
-  for (const detail::Transition* from = first; from != first + count;) {
-    const detail::Transition* to = from + std::min<size_t>(kPerPush, first + count - from);
-    _p->queue.push((to - from) * kRecordSize, [&](unsigned char* out) {
-      unsigned char* const start = out;
-      for (const detail::Transition* t = from; t != to; ++t) {
-        const uint16_t uid = t->node->UID();
-        if (uid >= uid_count || node_of_uid[uid] != t->node ||
-            (t->status == NodeStatus::IDLE && !idle_too)) {
-          continue;  // another observer's node, or a filtered change
+  // One loop per kind of stamp, so that the raw-count loop has no test for it.
+  const auto push_records = [&](auto time_of) {
+    for (const detail::Transition* from = first; from != first + count;) {
+      const detail::Transition* to =
+          from + std::min<size_t>(kPerPush, first + count - from);
+      _p->queue.push((to - from) * kRecordSize, [&](unsigned char* out) {
+        unsigned char* const start = out;
+        for (const detail::Transition* t = from; t != to; ++t) {
+          const uint16_t uid = t->node->UID();
+          if (uid >= uid_count || node_of_uid[uid] != t->node ||
+              (t->status == NodeStatus::IDLE && !idle_too)) {
+            continue;  // another observer's node, or a filtered change
+          }
+          writeRecordAt(out, time_of(*t), start_us, uid, t->status);
+          out += kRecordSize;
         }
-        writeRecordAt(out, t->timestamp.time_since_epoch(), start_us, uid, t->status);
-        out += kRecordSize;
-      }
-      return static_cast<size_t>(out - start);
-    });
-    from = to;
+        return static_cast<size_t>(out - start);
+      });
+      from = to;
+    }
+  };
+  if (stamps.tsc_counts) {
+    const detail::TransitionStamps scale = stamps;  // a local: see above
+    push_records(
+        [scale](const detail::Transition& t) { return detail::timeOfCount(scale, t); });
+  } else {
+    push_records(
+        [](const detail::Transition& t) { return t.timestamp.time_since_epoch(); });
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <typeinfo>
 
+#include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
 namespace BT {
@@ -41,8 +42,8 @@ void TreeObserver::resetStatistics() {
 
 void TreeObserver::deliverPending() const { deliverRecordedTransitions(); }
 
-const std::unordered_map<uint16_t, TreeObserver::NodeStatistics>& TreeObserver::statistics()
-    const {
+const std::unordered_map<uint16_t, TreeObserver::NodeStatistics>&
+TreeObserver::statistics() const {
   deliverPending();
   return statistics_;
 }
@@ -75,9 +76,12 @@ void TreeObserver::callback(Duration timestamp, const TreeNode& node, NodeStatus
   count(*by_uid_[uid].stats, timestamp, status);
 }
 
-bool TreeObserver::batchesTransitions() const { return typeid(*this) == typeid(TreeObserver); }
+bool TreeObserver::batchesTransitions() const {
+  return typeid(*this) == typeid(TreeObserver);
+}
 
-void TreeObserver::onTransitions(const detail::Transition* first, size_t count_of) {
+void TreeObserver::onTransitions(const detail::Transition* first, size_t count_of,
+                                 const detail::TransitionStamps& stamps) {
   if (closed() || !enabled()) {
     return;
   }
@@ -98,15 +102,27 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
     // (its nodes asked TreeObserver's constructor): late, but nothing is lost.
     for (const detail::Transition* t = first; t != first + count_of; ++t) {
       if (shown(*t)) {
-        callback(t->timestamp.time_since_epoch() - origin, *t->node, t->prev, t->status);
+        callback(detail::timeOf(stamps, *t) - origin, *t->node, t->prev, t->status);
       }
     }
     return;
   }
-  for (const detail::Transition* t = first; t != first + count_of; ++t) {
-    if (shown(*t)) {
-      count(*slots[t->node->UID()].stats, t->timestamp.time_since_epoch() - origin, t->status);
+  // One loop per kind of stamp, the scale in a local: the counters are
+  // written through pointers, which would make the compiler reload `stamps`
+  // and test its kind for every change.
+  const auto count_all = [&](auto time_of) {
+    for (const detail::Transition* t = first; t != first + count_of; ++t) {
+      if (shown(*t)) {
+        count(*slots[t->node->UID()].stats, time_of(*t) - origin, t->status);
+      }
     }
+  };
+  if (stamps.tsc_counts) {
+    const detail::TransitionStamps scale = stamps;
+    count_all(
+        [scale](const detail::Transition& t) { return detail::timeOfCount(scale, t); });
+  } else {
+    count_all([](const detail::Transition& t) { return t.timestamp.time_since_epoch(); });
   }
 }
 

@@ -6,14 +6,16 @@
 #include <typeinfo>
 
 #include "node/observer_list.h"
+#include "node/transition_stamps.h"
 #include "node/tree_context.h"
 #include "util/tick_time.h"
 
 namespace BT::detail {
 
-__thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec"))) = nullptr;
-__thread const RecordingScope* t_recording_scope __attribute__((tls_model("initial-exec"))) =
+__thread TreeContext* t_recording_context __attribute__((tls_model("initial-exec"))) =
     nullptr;
+__thread const RecordingScope* t_recording_scope
+    __attribute__((tls_model("initial-exec"))) = nullptr;
 
 TransitionBatch::~TransitionBatch() { delete observers_.exchange(nullptr); }
 
@@ -35,9 +37,8 @@ void TransitionBatch::addObserver(StatusObserver* observer) {
 
 bool TransitionBatch::contains(const StatusObserver* observer) const {
   const ObserverList* list = observers_.load(std::memory_order_seq_cst);
-  return list != nullptr &&
-         std::find(list->observers.begin(), list->observers.end(), observer) !=
-             list->observers.end();
+  return list != nullptr && std::find(list->observers.begin(), list->observers.end(),
+                                      observer) != list->observers.end();
 }
 
 void TransitionBatch::removeObserver(StatusObserver* observer) {
@@ -68,18 +69,24 @@ void TransitionBatch::recordSlow(const TreeNode& node, NodeStatus prev,
   slots_[count_++] = Transition{&node, timestamp, prev, status};
 }
 
+TimePoint transitionTime(const TransitionStamps& stamps,
+                         const Transition& transition) noexcept {
+  return TimePoint(timeOf(stamps, transition));
+}
+
 void TransitionBatch::deliver() noexcept {
   // Reset first: an observer that asks for a delivery from inside its own
   // onTransitions() (a getStatistics() call) finds nothing left to deliver.
   const uint32_t count = count_;
   count_ = 0;
+  // The observers convert the raw counts they use (node/transition_stamps.h).
+  TransitionStamps stamps;
   if (raw_tsc_) {
-    for (uint32_t i = 0; i < count; i++) {
-      Transition& slot = slots_[i];
-      const auto tsc = static_cast<uint64_t>(slot.timestamp.time_since_epoch().count());
-      slot.timestamp = TimePoint(std::chrono::duration_cast<TimePoint::duration>(
-          steadyFromTsc(tsc) + std::chrono::nanoseconds(wall_offset_ns_)));
-    }
+    const TscScale& scale = g_tsc_scale;
+    stamps.tsc_counts = true;
+    stamps.base_tsc = scale.base_tsc;
+    stamps.base_ns = scale.base_ns + wall_offset_ns_;
+    stamps.mult = scale.mult;
   }
   NotificationScope scope(owner_);
   const ObserverList* list = observers_.load(std::memory_order_seq_cst);
@@ -88,7 +95,7 @@ void TransitionBatch::deliver() noexcept {
   }
   for (StatusObserver* observer : list->observers) {
     try {
-      observer->onTransitions(slots_.get(), count);
+      observer->onTransitions(slots_.get(), count, stamps);
     } catch (...) {  // NOLINT(bugprone-empty-catch): see deliver()'s contract
     }
   }

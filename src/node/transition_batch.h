@@ -53,8 +53,8 @@ class TransitionBatch {
   bool contains(const StatusObserver* observer) const;
 
   /// Called when a tick starts recording (the batch is empty then): with
-  /// the default clock, records keep the raw TSC, turned into time points
-  /// when delivered.
+  /// the default clock, records keep the raw TSC, and the observers get the
+  /// scale that turns it into time (TransitionStamps).
   void beginRecording(const Clock& clock) noexcept;
 
   void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {

@@ -32,7 +32,8 @@ class FileLogger2 : public StatusChangeLogger {
   // Canopy: a plain FileLogger2 takes a tick's changes in one batch (one
   // lock for all its records); subclasses keep one callback() per change.
   bool batchesTransitions() const override;
-  void onTransitions(const detail::Transition* first, size_t count) override;
+  void onTransitions(const detail::Transition* first, size_t count,
+                     const detail::TransitionStamps& stamps) override;
 
   struct PImpl;
   std::unique_ptr<PImpl> _p;

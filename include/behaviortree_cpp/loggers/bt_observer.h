@@ -56,7 +56,8 @@ class TreeObserver : public StatusChangeLogger {
   // numbers are the same whenever they are counted; the getters deliver
   // what is pending first). Subclasses keep one callback() per change.
   bool batchesTransitions() const override;
-  void onTransitions(const detail::Transition* first, size_t count) override;
+  void onTransitions(const detail::Transition* first, size_t count,
+                     const detail::TransitionStamps& stamps) override;
   void count(NodeStatistics& stats, Duration timestamp, NodeStatus status);
   void deliverPending() const;
 

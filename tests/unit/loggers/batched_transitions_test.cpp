@@ -43,11 +43,13 @@ class BatchProbe : public BT::StatusChangeLogger {
   }
   ~BatchProbe() override { unsubscribeFromTreeChanges(); }
   bool batchesTransitions() const override { return true; }
-  void onTransitions(const BT::detail::Transition* first, size_t count) override {
+  void onTransitions(const BT::detail::Transition* first, size_t count,
+                     const BT::detail::TransitionStamps& stamps) override {
     batches++;
     for (const BT::detail::Transition* t = first; t != first + count; ++t) {
       if (mine_.count(t->node) != 0) {
         arrived.push_back(line(*t->node, t->prev, t->status));
+        times.push_back(BT::detail::transitionTime(stamps, *t));
         batched++;
       }
     }
@@ -60,6 +62,7 @@ class BatchProbe : public BT::StatusChangeLogger {
   void flush() override {}
 
   std::vector<std::string> arrived;
+  std::vector<BT::TimePoint> times;  // of the batched changes, in order
   int batches = 0;
   int batched = 0;
   int live = 0;
@@ -163,6 +166,7 @@ void expectSameStatistics(const BT::TreeObserver& tested, const BT::TreeObserver
 }  // namespace
 
 TEST(BatchedTransitions, ABatchingObserverSeesEveryChangeInOrder_OneBatchPerTick) {
+  const auto started = std::chrono::system_clock::now().time_since_epoch();
   TreePair trees;
   BatchProbe probe(trees.tested.rootNode());
   canopy_test::TransitionRecorder reference(trees.reference);
@@ -182,6 +186,19 @@ TEST(BatchedTransitions, ABatchingObserverSeesEveryChangeInOrder_OneBatchPerTick
   EXPECT_EQ(probe.live, live_after_warm_up);
   EXPECT_EQ(probe.batches - batches_after_warm_up, 15 * 2);  // one per tickOnce()
   EXPECT_GT(probe.batched, 200);
+  // With the default clock the batch holds TSC counts; transitionTime() turns
+  // them into the clock's time: in order, and within the test's run (with
+  // room for the clocks' different sources).
+  const auto finished = std::chrono::system_clock::now().time_since_epoch();
+  ASSERT_FALSE(probe.times.empty());
+  for (size_t i = 0; i < probe.times.size(); i++) {
+    const auto time = probe.times[i].time_since_epoch();
+    EXPECT_GE(time, started - std::chrono::milliseconds(50)) << i;
+    EXPECT_LE(time, finished + std::chrono::milliseconds(50)) << i;
+    if (i > 0) {
+      EXPECT_GE(probe.times[i], probe.times[i - 1]) << i;
+    }
+  }
 }
 
 TEST(BatchedTransitions, LiveNodesAndBatchedNodesReachAnObserverInOneOrder) {
@@ -356,14 +373,25 @@ TEST(BatchedTransitions, FileLogger2AloneWritesWhatALiveLoggerSeesOnTheTwinTree)
           expected.emplace_back(n.UID(), status);
         }));
   });
+  std::chrono::steady_clock::duration elapsed{};
   {
+    const auto started = std::chrono::steady_clock::now();
     BT::FileLogger2 logger(trees.tested, path);
     for (int round = 0; round < 25; round++) {
       trees.tickBoth(round);
     }
+    elapsed = std::chrono::steady_clock::now() - started;
   }
   const BT::BtLog log = BT::ReadBtLog(path);
   ASSERT_EQ(log.transitions.size(), expected.size());
+  // Offsets from the logger's T0: the 25 rounds take some time (the "slow"
+  // node), and no record is later than the end of the run.
+  ASSERT_FALSE(log.transitions.empty());
+  EXPECT_GT(log.transitions.back().time_us, 0u);
+  EXPECT_LE(log.transitions.back().time_us,
+            static_cast<uint64_t>(
+                std::chrono::duration_cast<std::chrono::microseconds>(elapsed).count()) +
+                50000u);  // room for the TSC and the steady clock to differ
   for (size_t i = 0; i < expected.size(); i++) {
     EXPECT_EQ(log.transitions[i].uid, expected[i].first) << i;
     EXPECT_EQ(log.transitions[i].status, expected[i].second) << i;
@@ -478,7 +506,8 @@ class TwoTreeProbe : public BT::StatusChangeLogger {
   }
   ~TwoTreeProbe() override { unsubscribeFromTreeChanges(); }
   bool batchesTransitions() const override { return true; }
-  void onTransitions(const BT::detail::Transition* /*first*/, size_t count) override {
+  void onTransitions(const BT::detail::Transition* /*first*/, size_t count,
+                     const BT::detail::TransitionStamps& /*stamps*/) override {
     batched += static_cast<int>(count);
   }
   void callback(BT::Duration, const BT::TreeNode&, NodeStatus, NodeStatus) override { live++; }

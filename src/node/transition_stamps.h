@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Reading the stamps of a batch of transitions (detail::TransitionStamps):
+// raw TSC counts become the clock's time here, where an observer uses them,
+// with the same arithmetic as the fast clock (util/fast_clock.h), so a
+// batched stamp is the time point the change would have had if converted
+// when it was recorded.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT::detail {
+
+/// Nanoseconds since the clock's epoch of TSC count `count`.
+inline int64_t nanosecondsOfCount(const TransitionStamps& stamps,
+                                  uint64_t count) noexcept {
+  const auto scaled =
+      static_cast<unsigned __int128>(count - stamps.base_tsc) * stamps.mult;
+  return stamps.base_ns + static_cast<int64_t>(scaled >> 32);
+}
+
+/// The time since the clock's epoch of `transition`, whose stamp is a count
+/// (stamps.tsc_counts). An observer's loop keeps a copy of `stamps` in a
+/// local: it writes through pointers, so a reference would be reloaded.
+inline Duration timeOfCount(const TransitionStamps& stamps,
+                            const Transition& transition) noexcept {
+  const auto count =
+      static_cast<uint64_t>(transition.timestamp.time_since_epoch().count());
+  return std::chrono::duration_cast<Duration>(
+      std::chrono::nanoseconds(nanosecondsOfCount(stamps, count)));
+}
+
+/// The time since the clock's epoch of `transition`, whatever its stamp.
+inline Duration timeOf(const TransitionStamps& stamps,
+                       const Transition& transition) noexcept {
+  return stamps.tsc_counts ? timeOfCount(stamps, transition)
+                           : transition.timestamp.time_since_epoch();
+}
+
+}  // namespace BT::detail
