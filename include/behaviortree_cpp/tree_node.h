@@ -601,8 +601,9 @@ namespace detail {
 /// inline pointer compare: g++ tends to call an out-of-line copy of
 /// type_index's operator== in a large tick(), and type_index::name() tests
 /// for a '*' prefix. A std::type_index holds exactly a `const type_info*` in
-/// libstdc++, libc++ and MSVC; should it not, the first test fails and the
-/// standard comparison decides.
+/// libstdc++, libc++ and MSVC (the static_assert checks its size). Equal
+/// addresses always mean one type; two type_info objects of one type (across
+/// shared libraries) only cost the standard comparison.
 inline bool sameType(const std::type_index& a, const std::type_info& b) noexcept {
   static_assert(sizeof(std::type_index) == sizeof(const std::type_info*));
   const std::type_info* target = nullptr;

@@ -54,6 +54,13 @@ class bad_expected_access : public std::logic_error {
   E error_;
 };
 
+namespace detail_expected {
+template <typename T>
+struct is_unexpected : std::false_type {};
+template <typename G>
+struct is_unexpected<unexpected_type<G>> : std::true_type {};
+}  // namespace detail_expected
+
 /// Holds either a value of type T or an error of type E. Not thread-safe.
 template <typename T, typename E>
 class expected {
@@ -73,7 +80,8 @@ class expected {
                 std::is_constructible_v<T, U&&> &&
                 !std::is_same_v<std::decay_t<U>, expected> &&
                 !std::is_same_v<std::decay_t<U>, T> &&
-                !std::is_same_v<std::decay_t<U>, std::in_place_t>>,
+                !std::is_same_v<std::decay_t<U>, std::in_place_t> &&
+                !detail_expected::is_unexpected<std::decay_t<U>>::value>,
             typename = void>
   expected(U&& value) : has_value_(true) {
     new (&value_) T(std::forward<U>(value));
@@ -136,13 +144,27 @@ class expected {
   }
   template <typename G>
   expected& operator=(const unexpected_type<G>& error) {
+    E copy(error.value());
     destroy();
-    new (&error_) E(error.value());
+    new (&error_) E(std::move(copy));
     has_value_ = false;
     return *this;
   }
-  template <typename U, typename = std::enable_if_t<std::is_constructible_v<T, U&&> &&
-                                                    !std::is_same_v<std::decay_t<U>, expected>>>
+  template <typename G>
+  expected& operator=(unexpected_type<G>&& error) {
+    E moved(std::move(error).value());
+    destroy();
+    new (&error_) E(std::move(moved));
+    has_value_ = false;
+    return *this;
+  }
+  // Not for an unexpected_type: a T that can be built from anything (BT::Any,
+  // std::any) would otherwise take the error as its value.
+  template <typename U,
+            typename = std::enable_if_t<
+                std::is_constructible_v<T, U&&> &&
+                !std::is_same_v<std::decay_t<U>, expected> &&
+                !detail_expected::is_unexpected<std::decay_t<U>>::value>>
   expected& operator=(U&& value) {
     T tmp(std::forward<U>(value));
     destroy();

@@ -182,6 +182,31 @@ TEST(Ports, NumericLiteralsOfEveryWidth_ReadBackExactlyOnEveryTick) {
   }
 }
 
+TEST(Ports, MissingInputReadAsAny_IsAnError) {
+  // A BT::Any can be built from anything, the error object included: the
+  // result must still hold the error, not an Any wrapping it.
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  const BT::Expected<BT::Any> missing = reader->getInput<BT::Any>("number");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().find("[number]"), std::string::npos) << missing.error();
+}
+
+TEST(Ports, ExpectedOfAnAssignedAnError_HoldsTheError) {
+  BT::Expected<BT::Any> any_value = BT::Any(3);
+  any_value = nonstd::make_unexpected(std::string("broken"));  // an rvalue
+  ASSERT_FALSE(any_value);
+  EXPECT_EQ(any_value.error(), "broken");
+  const auto error = nonstd::make_unexpected(std::string("still broken"));
+  any_value = error;  // an lvalue
+  ASSERT_FALSE(any_value);
+  EXPECT_EQ(any_value.error(), "still broken");
+  any_value = BT::Any(4);
+  ASSERT_TRUE(any_value);
+  EXPECT_EQ(any_value->cast<int>(), 4);
+}
+
 TEST(Ports, SameType_ComparesTypesNotJustTypeInfoAddresses) {
   EXPECT_TRUE(BT::detail::sameType(std::type_index(typeid(int)), typeid(int)));
   EXPECT_FALSE(BT::detail::sameType(std::type_index(typeid(int)), typeid(long)));
