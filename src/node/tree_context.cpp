@@ -8,10 +8,14 @@
 
 namespace BT::detail {
 
+namespace {
+bool isExactlySteady(const Clock& clock) { return typeid(clock) == typeid(SteadyClock); }
+}  // namespace
+
 TreeContext::TreeContext(std::shared_ptr<Clock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
-      clock_is_steady_(typeid(*clock_) == typeid(SteadyClock)),
+      clock_is_steady_(isExactlySteady(*clock_)),
       wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
 
 TreeContext::~TreeContext() { stopTimers(); }
