@@ -109,6 +109,34 @@ TEST_F(ManualClockTest, BlackboardAndLoggerTimeStampsAreVirtual) {
   EXPECT_EQ(observer.getStatistics("ok").last_timestamp, seconds(42));
 }
 
+TEST_F(ManualClockTest, ATreeTickedInsideAnotherKeepsEachTreesWriteTime) {
+  // The inner tree has the default clock; the outer tick's writes share the
+  // time read at its first write, before and after the inner tick, even though
+  // the manual clock moves while the inner tree runs.
+  BT::BehaviorTreeFactory inner_factory;
+  auto inner = inner_factory.createTreeFromText(mainTree(R"(<Script code="b := 1"/>)"));
+  factory.registerSimpleAction("TickInner", [&](BT::TreeNode&) {
+    inner.tickOnce();
+    clock->advance(seconds(1));
+    return NodeStatus::SUCCESS;
+  });
+  auto outer = create(R"(<Sequence><Script code="a := 1"/><TickInner/>)"
+                      R"(<Script code="c := 1"/></Sequence>)");
+  clock->advance(seconds(42));
+  const auto before = std::chrono::steady_clock::now().time_since_epoch();
+  EXPECT_EQ(outer.tickOnce(), NodeStatus::SUCCESS);
+  const auto after = std::chrono::steady_clock::now().time_since_epoch();
+  const auto a = outer.rootBlackboard()->getStamped<int>("a");
+  const auto c = outer.rootBlackboard()->getStamped<int>("c");
+  const auto b = inner.rootBlackboard()->getStamped<int>("b");
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->stamp.time, seconds(42));
+  EXPECT_EQ(c->stamp.time, seconds(42));  // not 43 s, not the inner tree's clock
+  // The inner write has the steady clock's time.
+  EXPECT_GE(b->stamp.time, before - milliseconds(50));
+  EXPECT_LE(b->stamp.time, after + milliseconds(50));
+}
+
 TEST_F(ManualClockTest, ClocksOfSeveralTreesAdvanceTogether) {
   auto first = create(R"(<Sleep msec="100"/>)");
   auto second = create(R"(<Sleep msec="200"/>)");
