@@ -7,6 +7,7 @@
 // lookup by name and, for numbers, no allocation.
 #include "script/program.h"
 #include "script/value_ops.h"
+#include "util/tick_time.h"
 
 namespace BT::script {
 
@@ -116,7 +117,7 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
     storeCompound(*entry, op, value);
   }
   entry->sequence_id++;
-  entry->stamp = detail::writeStamp();
+  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
   value = entry->value;  // the value of an assignment is the entry's new value
 }
 

@@ -9,6 +9,7 @@
 // only write is the last step, nothing has changed when that happens.
 #include "script/program.h"
 #include "script/value_ops.h"
+#include "util/tick_time.h"
 
 namespace BT::script {
 
@@ -63,7 +64,7 @@ Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Enviro
     return FastOutcome::GENERAL;
   }
   entry->sequence_id++;
-  entry->stamp = detail::writeStamp();
+  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
   if (assigned != nullptr) {
     *assigned = entry->value;
   }
@@ -162,7 +163,7 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
           return FastOutcome::GENERAL;
         }
         entry->sequence_id++;
-        entry->stamp = detail::writeStamp();
+        entry->stamp = detail::currentTickTime();  // writeStamp(), inline
         if (assigned != nullptr) {
           *assigned = entry->value;
         }
