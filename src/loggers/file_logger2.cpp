@@ -136,8 +136,7 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
   const size_t uid_count = _p->node_of_uid.size();
   const int64_t start_us = _p->start_us;
   constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kRecordSize;
-  // One loop per kind of stamp, so that the raw-count loop has no test for it.
-  const auto push_records = [&](auto time_of) {
+  detail::withTimeOf(stamps, [&](auto time_of) {
     for (const detail::Transition* from = first; from != first + count;) {
       const detail::Transition* to =
           from + std::min<size_t>(kPerPush, first + count - from);
@@ -156,15 +155,7 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
       });
       from = to;
     }
-  };
-  if (stamps.tsc_counts) {
-    const detail::TransitionStamps scale = stamps;  // a local: see above
-    push_records(
-        [scale](const detail::Transition& t) { return detail::timeOfCount(scale, t); });
-  } else {
-    push_records(
-        [](const detail::Transition& t) { return t.timestamp.time_since_epoch(); });
-  }
+  });
 }
 
 void FileLogger2::flush() {

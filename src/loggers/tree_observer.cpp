@@ -107,23 +107,13 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
     }
     return;
   }
-  // One loop per kind of stamp, the scale in a local: the counters are
-  // written through pointers, which would make the compiler reload `stamps`
-  // and test its kind for every change.
-  const auto count_all = [&](auto time_of) {
+  detail::withTimeOf(stamps, [&](auto time_of) {
     for (const detail::Transition* t = first; t != first + count_of; ++t) {
       if (shown(*t)) {
         count(*slots[t->node->UID()].stats, time_of(*t) - origin, t->status);
       }
     }
-  };
-  if (stamps.tsc_counts) {
-    const detail::TransitionStamps scale = stamps;
-    count_all(
-        [scale](const detail::Transition& t) { return detail::timeOfCount(scale, t); });
-  } else {
-    count_all([](const detail::Transition& t) { return t.timestamp.time_since_epoch(); });
-  }
+  });
 }
 
 void TreeObserver::count(NodeStatistics& stats, Duration timestamp, NodeStatus status) {

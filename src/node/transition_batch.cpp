@@ -3,7 +3,6 @@
 #include "node/transition_batch.h"
 
 #include <algorithm>
-#include <typeinfo>
 
 #include "node/observer_list.h"
 #include "node/transition_stamps.h"
@@ -47,14 +46,14 @@ void TransitionBatch::removeObserver(StatusObserver* observer) {
   });
 }
 
-void TransitionBatch::beginRecording(const Clock& clock) noexcept {
+void TransitionBatch::beginRecording() noexcept {
   if (count_ != 0) {
     return;  // a nested tick of the same tree: keep the current stamps
   }
-  raw_tsc_ = typeid(clock) == typeid(SteadyClock) && tscReady();
+  raw_tsc_ = owner_.clockIsSteady() && tscReady();
   fast_limit_ = raw_tsc_ ? kCapacity : 0;
   if (raw_tsc_) {
-    wall_offset_ns_ = static_cast<const SteadyClock&>(clock).wallOffset().count();
+    wall_offset_ns_ = static_cast<const SteadyClock&>(owner_.clock()).wallOffset().count();
   }
 }
 

@@ -55,7 +55,7 @@ class TransitionBatch {
   /// Called when a tick starts recording (the batch is empty then): with
   /// the default clock, records keep the raw TSC, and the observers get the
   /// scale that turns it into time (TransitionStamps).
-  void beginRecording(const Clock& clock) noexcept;
+  void beginRecording() noexcept;
 
   void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
     const uint32_t count = count_;

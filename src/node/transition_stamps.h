@@ -24,14 +24,28 @@ inline int64_t nanosecondsOfCount(const TransitionStamps& stamps,
 }
 
 /// The time since the clock's epoch of `transition`, whose stamp is a count
-/// (stamps.tsc_counts). An observer's loop keeps a copy of `stamps` in a
-/// local: it writes through pointers, so a reference would be reloaded.
+/// (stamps.tsc_counts).
 inline Duration timeOfCount(const TransitionStamps& stamps,
                             const Transition& transition) noexcept {
   const auto count =
       static_cast<uint64_t>(transition.timestamp.time_since_epoch().count());
   return std::chrono::duration_cast<Duration>(
       std::chrono::nanoseconds(nanosecondsOfCount(stamps, count)));
+}
+
+/// Runs `loop(time_of)`, where `time_of(transition)` is the time since the
+/// clock's epoch for these stamps: an observer's loop is instantiated once per
+/// kind of stamp, so the loop over counts tests nothing per change, and it
+/// reads the scale from a local copy (the loop writes through pointers, so a
+/// reference would be reloaded on every change).
+template <typename Loop>
+void withTimeOf(const TransitionStamps& stamps, Loop&& loop) {
+  if (stamps.tsc_counts) {
+    const TransitionStamps scale = stamps;
+    loop([scale](const Transition& t) { return timeOfCount(scale, t); });
+  } else {
+    loop([](const Transition& t) { return t.timestamp.time_since_epoch(); });
+  }
 }
 
 /// The time since the clock's epoch of `transition`, whatever its stamp.

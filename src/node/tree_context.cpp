@@ -2,20 +2,14 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "node/tree_context.h"
 
-#include <typeinfo>
-
 #include "behaviortree_cpp/tree_node.h"
 
 namespace BT::detail {
 
-namespace {
-bool isExactlySteady(const Clock& clock) { return typeid(clock) == typeid(SteadyClock); }
-}  // namespace
-
 TreeContext::TreeContext(std::shared_ptr<Clock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
-      clock_is_steady_(isExactlySteady(*clock_)),
+      clock_is_steady_(isExactlySteadyClock(*clock_)),
       wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
 
 TreeContext::~TreeContext() { stopTimers(); }

@@ -90,7 +90,7 @@ class RecordingScope {
       previous_scope_ = t_recording_scope;
       t_recording_context = context_;
       t_recording_scope = this;
-      context_->batch.beginRecording(context_->clock());
+      context_->batch.beginRecording();
     }
   }
   ~RecordingScope() {

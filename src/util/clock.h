@@ -6,9 +6,17 @@
 // directly, so that a ManualClock can replace the steady one in tests.
 #pragma once
 
+#include <typeinfo>
+
 #include "behaviortree_cpp/clock.h"
 
 namespace BT::detail {
 using Clock = ::BT::Clock;
 using SteadyClock = ::BT::SteadyClock;
+
+/// `clock` is a SteadyClock itself, not a subclass that may override its
+/// time: the fast paths (the TSC, no virtual call) apply to it.
+inline bool isExactlySteadyClock(const Clock& clock) noexcept {
+  return typeid(clock) == typeid(SteadyClock);
+}
 }  // namespace BT::detail

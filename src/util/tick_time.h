@@ -9,8 +9,6 @@
 #include <chrono>
 #include <cstdint>
 
-#include <typeinfo>
-
 #include "util/clock.h"
 #include "util/fast_clock.h"
 
@@ -54,7 +52,7 @@ class TickTimeScope {
 /// virtual calls replaced by the inline TSC read (observers take one per
 /// status change).
 inline TimePoint observerTimePoint(const Clock& clock) noexcept {
-  if (typeid(clock) == typeid(SteadyClock)) {
+  if (isExactlySteadyClock(clock)) {
     const auto& steady = static_cast<const SteadyClock&>(clock);
     return TimePoint(std::chrono::duration_cast<TimePoint::duration>(fastSteadyNow() +
                                                                      steady.wallOffset()));

@@ -142,19 +142,14 @@ class expected {
     }
     return *this;
   }
+  // By value: one function for lvalues and rvalues. The error is converted
+  // before the current content is destroyed, so a throwing conversion leaves
+  // this object as it was.
   template <typename G>
-  expected& operator=(const unexpected_type<G>& error) {
-    E copy(error.value());
+  expected& operator=(unexpected_type<G> error) {
+    E converted(std::move(error).value());
     destroy();
-    new (&error_) E(std::move(copy));
-    has_value_ = false;
-    return *this;
-  }
-  template <typename G>
-  expected& operator=(unexpected_type<G>&& error) {
-    E moved(std::move(error).value());
-    destroy();
-    new (&error_) E(std::move(moved));
+    new (&error_) E(std::move(converted));
     has_value_ = false;
     return *this;
   }
