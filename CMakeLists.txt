@@ -87,6 +87,7 @@ set(BTCPP_SOURCES
   src/node/instantiation.cpp
   src/node/transition_batch.cpp
   src/node/tree_node.cpp
+  src/node/node_config.cpp
   # nodes
   src/nodes/child_status.cpp
   src/nodes/actions/blackboard_actions.cpp

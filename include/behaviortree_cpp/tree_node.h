@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "behaviortree_cpp/basic_types.h"
@@ -110,13 +111,14 @@ struct NodeHooks;
 struct NodeScripts;
 struct TickCallbacks;
 struct InlineTick;
+struct NodeConfigAccess;
 
 /// A port of one node instance, resolved when the tree is built: a literal
 /// converted at most once per requested type, or a direct reference to the
 /// blackboard entry its "{key}" names (through any number of remappings).
 struct PortSlot {
   enum class Mode : uint8_t { LITERAL, ENTRY, DEFAULT_VALUE };
-  StringView name;  // port name (view into the node's config)
+  StringView name;  // port name (view into the node's config or its tree's arena)
   StringView key;   // remapped blackboard key (ENTRY)
   StringView raw;   // raw text (LITERAL)
   Mode mode = Mode::LITERAL;
@@ -233,9 +235,11 @@ class TreeNode {
  public:
   using Ptr = std::shared_ptr<TreeNode>;
 
-  /// `name` is the instance name; `config` is stored (4.x takes it by
-  /// value; these two overloads accept the same arguments without the
-  /// temporary NodeConfig a by-value parameter costs every node).
+  /// `name` is the instance name; `config` is kept (4.x takes it by value;
+  /// these two overloads accept the same arguments without the temporary
+  /// NodeConfig a by-value parameter costs every node). A node the factory
+  /// builds keeps its config's fields, not a NodeConfig: config() makes one
+  /// the first time it is called (docs/compat.md, "What a node keeps").
   TreeNode(std::string name, const NodeConfig& config);
   TreeNode(std::string name, NodeConfig&& config);
   virtual ~TreeNode();
@@ -286,10 +290,16 @@ class TreeNode {
   /// Called after tick() with its result and duration. Thread-safe.
   void setTickMonitorCallback(TickMonitorCallback callback);
 
-  uint16_t UID() const { return config_.uid; }
-  const std::string& fullPath() const { return config_.path; }
+  /// The uid and path the node was built with.
+  uint16_t UID() const { return uid_; }
+  const std::string& fullPath() const { return path_; }
   const std::string& registrationName() const { return registration_ID_; }
-  const NodeConfig& config() const { return config_; }
+  /// The node's configuration; the same object for the node's lifetime.
+  /// Thread-safe.
+  const NodeConfig& config() const {
+    const NodeConfig* made = config_.load(std::memory_order_acquire);
+    return made != nullptr ? *made : makeConfig();
+  }
 
   /// Reads input port `key` into `destination`. Returns an error text (never
   /// throws for a missing or unconvertible port). Literals are converted once;
@@ -371,7 +381,7 @@ class TreeNode {
       return std::make_unique<DerivedT>(name, config, args...);
     } else {
       auto node = std::make_unique<DerivedT>(name, args...);
-      static_cast<TreeNode&>(*node).config_ = config;
+      static_cast<TreeNode&>(*node).assignConfig(config);
       return node;
     }
   }
@@ -423,12 +433,13 @@ class TreeNode {
   friend class ThreadedAction;
   friend class Tree;
   friend struct detail::InlineTick;
+  friend struct detail::NodeConfigAccess;
   friend void detail::finishInstantiation(const std::unique_ptr<TreeNode>& node,
                                           const std::string& ID,
                                           const std::shared_ptr<ScriptingEnumsRegistry>& enums,
                                           const NodeConfig& conditions);
 
-  NodeConfig& config() { return config_; }
+  NodeConfig& config() { return const_cast<NodeConfig&>(std::as_const(*this).config()); }
 
   /// The node's own work. Never returns IDLE.
   virtual NodeStatus tick() = 0;
@@ -489,6 +500,30 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
+  // The config's fields, read without making a NodeConfig: once config()
+  // made one, that object holds them (a subclass may change them there).
+  const Blackboard::Ptr& configBlackboard() const noexcept {
+    const NodeConfig* made = config_.load(std::memory_order_acquire);
+    return made != nullptr ? made->blackboard : blackboard_;
+  }
+  const std::shared_ptr<ScriptingEnumsRegistry>& configEnums() const noexcept {
+    const NodeConfig* made = config_.load(std::memory_order_acquire);
+    return made != nullptr ? made->enums : enums_;
+  }
+  const TreeNodeManifest* configManifest() const noexcept {
+    const NodeConfig* made = config_.load(std::memory_order_acquire);
+    return made != nullptr ? made->manifest : manifest_;
+  }
+  /// The remapped text of port `key` (an input port's or an output port's),
+  /// as NodeConfig's input_ports / output_ports would hold it.
+  bool portText(StringView key, bool input, StringView& text) const;
+  /// config() the first time: the NodeConfig of the kept fields.
+  const NodeConfig& makeConfig() const;
+  /// Keeps `config`: its fields only when it is the factory's config of
+  /// this node (node/building_node.h), a copy otherwise.
+  void keepConfig(const NodeConfig& config);
+  /// Instantiate()'s form for a node built from its name only.
+  void assignConfig(const NodeConfig& config);
   void notifyStatusChange(NodeStatus prev, NodeStatus status);
   void notifyLive(NodeStatus prev, NodeStatus status);
   void notifyLiveGeneral(NodeStatus prev, NodeStatus status);
@@ -559,10 +594,20 @@ class TreeNode {
   // kNotifyUndecided (the observers changed) or kNotifyBatched.
   std::atomic<uint8_t> notify_mode_{0};
   std::atomic<uint16_t> waiters_{0};
+  uint16_t uid_ = 0;
 
   std::string name_;
-  NodeConfig config_;
+  std::string path_;
   std::string registration_ID_;
+  // What a NodeConfig would hold besides the ports (whose texts the port
+  // slots keep): a tree of many nodes does not pay for a NodeConfig, its
+  // five maps and their entries in each node. Once config() made one (and
+  // for a node built by hand, from the start) config_ owns it and the
+  // fields below are not read again.
+  Blackboard::Ptr blackboard_;
+  std::shared_ptr<ScriptingEnumsRegistry> enums_;
+  const TreeNodeManifest* manifest_ = nullptr;
+  mutable std::atomic<NodeConfig*> config_{nullptr};
   StatusChangeSignal state_change_signal_;
   mutable detail::PortSlots port_slots_;  // resolved lazily by const reads
   std::shared_ptr<detail::TreeContext> context_;
@@ -580,9 +625,9 @@ class TreeNode {
 template <typename T>
 T TreeNode::parseString(const std::string& str) const {
   if constexpr (std::is_enum_v<T> && !std::is_same_v<T, NodeStatus>) {
-    if (config_.enums) {
-      auto it = config_.enums->find(str);
-      if (it != config_.enums->end()) {
+    if (const auto& enums = configEnums()) {
+      auto it = enums->find(str);
+      if (it != enums->end()) {
         return static_cast<T>(it->second);
       }
     }
@@ -717,7 +762,7 @@ Expected<Timestamp> TreeNode::readEntryInto(const Blackboard::Entry& entry,
       return stamp;
     }
     if constexpr (detail::IsSharedPtr<T>::value) {
-      const auto& bb = config_.blackboard;
+      const auto& bb = configBlackboard();
       if (bb) {
         Any cast = detail::polymorphicCast(bb->polymorphicCastRegistryPtr(), entry.value,
                                            typeid(T));
@@ -775,9 +820,9 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
     return nonstd::make_unexpected(std::move(raw.error()));
   }
   const PortInfo* info = nullptr;
-  if (config_.manifest != nullptr) {
-    auto it = config_.manifest->ports.find(std::string(key));
-    if (it != config_.manifest->ports.end()) {
+  if (const TreeNodeManifest* manifest = configManifest()) {
+    auto it = manifest->ports.find(std::string(key));
+    if (it != manifest->ports.end()) {
       info = &it->second;
     }
   }
@@ -795,7 +840,7 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
     return Timestamp{};
   }
   auto bb_key = getRemappedKey(key, *raw);
-  if (!config_.blackboard) {
+  if (!configBlackboard()) {
     return nonstd::make_unexpected(
         std::string("getInput(): trying to access an invalid Blackboard"));
   }
@@ -815,9 +860,9 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
 template <typename T>
 Result TreeNode::setOutput(StringView key, const T& value) {
   if constexpr (std::is_same_v<T, Any>) {
-    if (config_.manifest != nullptr) {
-      auto it = config_.manifest->ports.find(std::string(key));
-      if (it != config_.manifest->ports.end() && it->second.type() != typeid(Any) &&
+    if (const TreeNodeManifest* manifest = configManifest()) {
+      auto it = manifest->ports.find(std::string(key));
+      if (it != manifest->ports.end() && it->second.type() != typeid(Any) &&
           it->second.type() != typeid(AnyTypeAllowed)) {
         throw LogicError(
             "setOutput<Any> is not allowed, unless the port was declared using "

@@ -36,9 +36,13 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
   if (node->registration_ID_ != ID) {  // built-in constructors set their own
     node->registration_ID_ = ID;  // a copy assignment: it reuses the string's buffer
   }
-  NodeConfig& stored = node->config();
-  if (stored.enums != enums) {
-    stored.enums = enums;
+  // (The node is not shared yet: no other thread reads these fields.)
+  if (NodeConfig* made = node->config_.load(std::memory_order_relaxed)) {
+    if (made->enums != enums) {
+      made->enums = enums;
+    }
+  } else if (node->enums_ != enums) {
+    node->enums_ = enums;
   }
   InlineTick::classify(*node);
   if (!conditions.pre_conditions.empty() || !conditions.post_conditions.empty()) {

@@ -53,7 +53,10 @@ void updateCallbacks(std::atomic<NodeHooks*>& hooks, std::mutex& creation_mutex,
 /// The compiled `_failureIf` ... `_post` scripts of a node and the
 /// environment they run in (built once, not per tick).
 struct NodeScripts {
-  explicit NodeScripts(const NodeConfig& config) { refreshEnvironment(config); }
+  NodeScripts(const Blackboard::Ptr& blackboard,
+              const std::shared_ptr<ScriptingEnumsRegistry>& enums) {
+    refreshEnvironment(blackboard, enums);
+  }
 
   TreeNode::PreScripts pre;
   TreeNode::PostScripts post;
@@ -72,9 +75,10 @@ struct NodeScripts {
   uint8_t post_installed = 0;
   bool pre_all_compiled = true;  // every installed pre-condition has pre_compiled
 
-  void refreshEnvironment(const NodeConfig& config) {
-    env.vars = config.blackboard;
-    env.enums = config.enums;
+  void refreshEnvironment(const Blackboard::Ptr& blackboard,
+                          const std::shared_ptr<ScriptingEnumsRegistry>& enums) {
+    env.vars = blackboard;
+    env.enums = enums;
   }
 
   bool any() const {

@@ -4,9 +4,11 @@
 // Ports of a node: resolution when the tree is built, and the general
 // (unresolved) paths of getInput / setOutput.
 #include <charconv>
+#include <cstring>
 #include <stdexcept>
 
 #include "behaviortree_cpp/tree_node.h"
+#include "node/building_node.h"
 #include "node/known_ports.h"
 #include "util/node_block_arena.h"
 #include "util/strings.h"
@@ -73,23 +75,20 @@ Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView r
 }
 
 StringView TreeNode::getRawPortValue(const std::string& key) const {
-  auto in = config_.input_ports.find(key);
-  if (in != config_.input_ports.end()) {
-    return in->second;
-  }
-  auto out = config_.output_ports.find(key);
-  if (out != config_.output_ports.end()) {
-    return out->second;
+  StringView text;
+  if (portText(key, true, text) || portText(key, false, text)) {
+    return text;
   }
   throw std::logic_error(StrCat("[", key, "] not found"));
 }
 
 void TreeNode::modifyPortsRemapping(const PortsRemapping& new_remapping) {
+  NodeConfig& config = this->config();
   for (const auto& [port, value] : new_remapping) {
-    if (auto it = config_.input_ports.find(port); it != config_.input_ports.end()) {
+    if (auto it = config.input_ports.find(port); it != config.input_ports.end()) {
       it->second = value;
     }
-    if (auto it = config_.output_ports.find(port); it != config_.output_ports.end()) {
+    if (auto it = config.output_ports.find(port); it != config.output_ports.end()) {
       it->second = value;
     }
   }
@@ -99,21 +98,22 @@ void TreeNode::modifyPortsRemapping(const PortsRemapping& new_remapping) {
 }
 
 std::string TreeNode::portError(StringView what, StringView key) const {
-  return StrCat("getInput() of node '", config_.path, "' failed because ", what, ": [", key,
+  return StrCat("getInput() of node '", path_, "' failed because ", what, ": [", key,
                 "]");
 }
 
 Expected<StringView> TreeNode::rawInputText(StringView key, const Any** default_any) const {
-  const std::string key_str(key);
-  if (auto it = config_.input_ports.find(key_str); it != config_.input_ports.end()) {
-    return StringView(it->second);
+  StringView text;
+  if (portText(key, true, text)) {
+    return text;
   }
-  if (config_.manifest == nullptr) {
+  const TreeNodeManifest* manifest = configManifest();
+  if (manifest == nullptr) {
     return nonstd::make_unexpected(
         portError("the manifest is nullptr (WTF?) and the key", key) + " is missing");
   }
-  auto port = config_.manifest->ports.find(key_str);
-  if (port == config_.manifest->ports.end()) {
+  auto port = manifest->ports.find(std::string(key));
+  if (port == manifest->ports.end()) {
     return nonstd::make_unexpected(portError("the manifest doesn't contain the key", key));
   }
   const Any& default_value = port->second.defaultValue();
@@ -132,7 +132,7 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
                                                          StringView bb_key) const {
   Blackboard::Ptr owner;
   uint64_t epoch = 0;
-  auto entry = config_.blackboard->getEntryWithOwner(std::string(bb_key), &owner, &epoch);
+  auto entry = configBlackboard()->getEntryWithOwner(std::string(bb_key), &owner, &epoch);
   if (entry) {
     // The entry exists now: later reads and writes of this port take the
     // resolved path.
@@ -185,30 +185,66 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
   // Slots re-resolved after the build (modifyPortsRemapping) go to the heap
   // (known_ports.arena is null then): the tree's arena belongs to the
   // thread that built it.
-  const auto needs_default_slot = [this](const std::string& name, const PortInfo& info) {
+  //
+  // The ports come from the node's NodeConfig, or, for a node the builder is
+  // building that keeps no NodeConfig (node/building_node.h), from the
+  // builder's: the slots then keep copies of the texts in the arena, since
+  // the builder's config serves the next node.
+  const NodeConfig* source = config_.load(std::memory_order_acquire);
+  bool copy_texts = false;
+  if (source == nullptr) {
+    source = detail::buildingConfigOf(this);
+    copy_texts = source != nullptr && known_ports.arena != nullptr;
+    if (!copy_texts) {
+      source = &config();
+    }
+  }
+  const NodeConfig& ports = *source;
+  const auto needs_default_slot = [&ports](const std::string& name,
+                                           const PortInfo& info) {
     return info.direction() != PortDirection::OUTPUT && !info.defaultValue().empty() &&
-           !info.defaultValue().isString() && config_.input_ports.count(name) == 0;
+           !info.defaultValue().isString() && ports.input_ports.count(name) == 0;
   };
   size_t defaults = 0;
-  if (config_.manifest != nullptr) {
-    for (const auto& [name, info] : config_.manifest->ports) {
+  if (ports.manifest != nullptr) {
+    for (const auto& [name, info] : ports.manifest->ports) {
       defaults += needs_default_slot(name, info) ? 1 : 0;
     }
   }
   port_slots_.reset(known_ports.arena,
-                    config_.input_ports.size() + config_.output_ports.size() + defaults);
+                    ports.input_ports.size() + ports.output_ports.size() + defaults);
+  // One block of the arena for all the texts the slots keep.
+  char* texts = nullptr;
+  if (copy_texts) {
+    size_t bytes = 0;
+    for (const PortsRemapping* map : {&ports.input_ports, &ports.output_ports}) {
+      for (const auto& [name, raw] : *map) {
+        bytes += name.size() + raw.size();
+      }
+    }
+    texts = bytes > 0 ? static_cast<char*>(known_ports.arena->allocate(bytes)) : nullptr;
+  }
+  const auto keep = [&texts, copy_texts](const std::string& text) -> StringView {
+    if (!copy_texts || text.empty()) {
+      return text;
+    }
+    char* copy = texts;
+    std::memcpy(copy, text.data(), text.size());
+    texts += text.size();
+    return StringView(copy, text.size());
+  };
   // The builder's knowledge holds for the manifest and blackboard it used.
   const detail::KnownPorts* known =
-      known_ports.ports != nullptr && known_ports.manifest == config_.manifest &&
-              known_ports.blackboard == config_.blackboard.get()
+      known_ports.ports != nullptr && known_ports.manifest == ports.manifest &&
+              known_ports.blackboard == ports.blackboard.get()
           ? &known_ports
           : nullptr;
-  const auto declared = [this](const std::string& name) -> const PortInfo* {
-    if (config_.manifest == nullptr) {
+  const auto declared = [&ports](const std::string& name) -> const PortInfo* {
+    if (ports.manifest == nullptr) {
       return nullptr;
     }
-    auto it = config_.manifest->ports.find(name);
-    return it == config_.manifest->ports.end() ? nullptr : &it->second;
+    auto it = ports.manifest->ports.find(name);
+    return it == ports.manifest->ports.end() ? nullptr : &it->second;
   };
   const auto add = [&](const std::string& name, const std::string& raw, bool is_input) {
     for (auto& slot : port_slots_) {
@@ -219,12 +255,12 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     }
     detail::KnownPort* hint = known != nullptr ? known->find(name, raw) : nullptr;
     detail::PortSlot slot;
-    slot.name = name;
-    slot.raw = raw;
+    slot.name = keep(name);
+    slot.raw = keep(raw);
     slot.is_input = is_input;
     slot.is_output = !is_input;
     slot.info = hint != nullptr ? hint->info : declared(name);
-    if (detail::remappedKey(name, raw, slot.key)) {
+    if (detail::remappedKey(slot.name, slot.raw, slot.key)) {
       slot.mode = detail::PortSlot::Mode::ENTRY;
       if (hint != nullptr && hint->entry) {
         slot.entry = std::move(hint->entry);
@@ -232,11 +268,11 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
         // The epoch of the lookup: a change since then re-resolves the
         // slot on its first use, as for any change after the build.
         slot.epoch = hint->epoch;
-      } else if (config_.blackboard) {
+      } else if (ports.blackboard) {
         Blackboard::Ptr owner;
         uint64_t epoch = 0;
         slot.entry =
-            config_.blackboard->getEntryWithOwner(std::string(slot.key), &owner, &epoch);
+            ports.blackboard->getEntryWithOwner(std::string(slot.key), &owner, &epoch);
         if (slot.entry) {
           slot.owner = owner;
           slot.epoch = epoch;
@@ -256,14 +292,14 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     }
     port_slots_.push_back(std::move(slot));
   };
-  for (const auto& [name, raw] : config_.input_ports) {
+  for (const auto& [name, raw] : ports.input_ports) {
     add(name, raw, true);
   }
-  for (const auto& [name, raw] : config_.output_ports) {
+  for (const auto& [name, raw] : ports.output_ports) {
     add(name, raw, false);
   }
   if (defaults > 0) {
-    for (const auto& [name, info] : config_.manifest->ports) {
+    for (const auto& [name, info] : ports.manifest->ports) {
       if (!needs_default_slot(name, info)) {
         continue;
       }
@@ -281,20 +317,21 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
 Result TreeNode::writeOutputSlow(StringView key, Any&& value, const std::type_index& type,
                                  detail::WriteOrigin origin, TypeInfo (*make_info)(),
                                  bool /*is_any*/) {
-  if (!config_.blackboard) {
+  const Blackboard::Ptr& blackboard = configBlackboard();
+  if (!blackboard) {
     return nonstd::make_unexpected(std::string(
         "setOutput() failed: trying to access a Blackboard(BB) entry, but BB is invalid"));
   }
-  auto it = config_.output_ports.find(std::string(key));
-  if (it == config_.output_ports.end()) {
+  StringView text;
+  if (!portText(key, false, text)) {
     return nonstd::make_unexpected(StrCat(
         "setOutput() failed: NodeConfig::output_ports does not contain the key: [", key, "]"));
   }
-  auto remapped = getRemappedKey(key, it->second);
+  auto remapped = getRemappedKey(key, text);
   if (!remapped) {
     return nonstd::make_unexpected(std::string("setOutput requires a blackboard pointer. Use {}"));
   }
-  config_.blackboard->setValue(std::string(*remapped), std::move(value), type, origin,
+  blackboard->setValue(std::string(*remapped), std::move(value), type, origin,
                                make_info);
   lookupEntry(key, *remapped);  // resolve the port for the next writes
   return {};
@@ -303,19 +340,20 @@ Result TreeNode::writeOutputSlow(StringView key, Any&& value, const std::type_in
 AnyPtrLocked TreeNode::getLockedPortContent(const std::string& key) {
   const StringView raw = getRawPortValue(key);
   auto remapped = getRemappedKey(key, raw);
-  if (!remapped || !config_.blackboard) {
+  const Blackboard::Ptr& blackboard = configBlackboard();
+  if (!remapped || !blackboard) {
     return {};
   }
   const std::string bb_key(*remapped);
-  auto entry = config_.blackboard->getEntry(bb_key);
+  auto entry = blackboard->getEntry(bb_key);
   if (!entry) {
     TypeInfo info;
-    if (config_.manifest != nullptr) {
-      if (auto port = config_.manifest->ports.find(key); port != config_.manifest->ports.end()) {
+    if (const TreeNodeManifest* manifest = configManifest()) {
+      if (auto port = manifest->ports.find(key); port != manifest->ports.end()) {
         info = port->second;
       }
     }
-    entry = config_.blackboard->createEntryImpl(bb_key, info);
+    entry = blackboard->createEntryImpl(bb_key, info);
   }
   return AnyPtrLocked(&entry->value, &entry->entry_mutex);
 }

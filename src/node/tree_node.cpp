@@ -9,7 +9,6 @@
 #include <condition_variable>
 #include <optional>
 
-#include "node/config_handoff.h"
 #include "node/node_extras.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
@@ -32,31 +31,18 @@ std::string toStr<PostCond>(const PostCond& cond) {
   return index < PostCondNames.size() ? PostCondNames[index] : "Undefined";
 }
 
-namespace detail {
-
-__thread const NodeConfig* t_adoptable_config __attribute__((tls_model("initial-exec"))) =
-    nullptr;
-
-NodeConfig adoptOrCopy(const NodeConfig& config) {
-  if (&config != t_adoptable_config) {
-    return config;
-  }
-  t_adoptable_config = nullptr;
-  // The builder owns this object and opened the hand-over for it.
-  auto& owned = const_cast<NodeConfig&>(config);
-  return NodeConfig(std::move(owned));
+TreeNode::TreeNode(std::string name, const NodeConfig& config) : name_(std::move(name)) {
+  keepConfig(config);
 }
 
-}  // namespace detail
-
-TreeNode::TreeNode(std::string name, const NodeConfig& config)
-    : name_(std::move(name)), config_(detail::adoptOrCopy(config)) {}
-
 TreeNode::TreeNode(std::string name, NodeConfig&& config)
-    : name_(std::move(name)), config_(std::move(config)) {}
+    : uid_(config.uid), name_(std::move(name)), path_(config.path) {
+  config_.store(new NodeConfig(std::move(config)), std::memory_order_relaxed);
+}
 
 TreeNode::~TreeNode() {
   delete hooks_.load(std::memory_order_acquire);
+  delete config_.load(std::memory_order_acquire);
   forgetObservers();
 }
 
@@ -132,7 +118,7 @@ void TreeNode::haltNode() {
 
 TreeNode::PreScripts& TreeNode::preConditionsScripts() {
   if (!scripts_) {
-    scripts_ = std::make_unique<detail::NodeScripts>(config_);
+    scripts_ = std::make_unique<detail::NodeScripts>(configBlackboard(), configEnums());
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
@@ -141,7 +127,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
 
 TreeNode::PostScripts& TreeNode::postConditionsScripts() {
   if (!scripts_) {
-    scripts_ = std::make_unique<detail::NodeScripts>(config_);
+    scripts_ = std::make_unique<detail::NodeScripts>(configBlackboard(), configEnums());
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
@@ -150,7 +136,7 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
 
 void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFunction script) {
   if (!scripts_) {
-    scripts_ = std::make_unique<detail::NodeScripts>(config_);
+    scripts_ = std::make_unique<detail::NodeScripts>(configBlackboard(), configEnums());
   }
   flags_.fetch_or(kHasScripts);
   ScriptFunction& slot = pre_condition ? scripts_->pre.at(index) : scripts_->post.at(index);
@@ -175,7 +161,7 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
 
 void TreeNode::refreshTickFlags() {
   if (scripts_ && scripts_->any()) {
-    scripts_->refreshEnvironment(config_);
+    scripts_->refreshEnvironment(configBlackboard(), configEnums());
     flags_.fetch_or(kHasScripts);
   } else {
     flags_.fetch_and(static_cast<uint8_t>(~kHasScripts));

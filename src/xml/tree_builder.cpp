@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "node/instantiation.h"
-#include "node/config_handoff.h"
+#include "node/building_node.h"
 #include "node/inline_tick.h"
 #include "node/known_ports.h"
 #include "util/name_cache.h"
@@ -504,8 +504,8 @@ class TreeBuilder {
 
     const bool substituted =
         has_substitutions_ && factory_.hasSubstitutionFor(name, builder_id, config.path);
-    // A built-in type that no substitution rule replaces: its constructor is
-    // ours, so it may take this config over (node/config_handoff.h).
+    // A built-in type that no substitution rule replaces: its attributes are
+    // checked here.
     const bool builtin = type->builtin && !substituted;
     const size_t children = countChildElements(element);
     if (builtin && !is_subtree) {
@@ -516,26 +516,20 @@ class TreeBuilder {
 
     std::unique_ptr<TreeNode> created;
     try {
+      // A node whose config its port slots describe whole keeps the fields
+      // of this config instead of a copy (node/building_node.h), until its
+      // ports are resolved.
+      std::optional<BuildingNode> building;
+      if (config.pre_conditions.empty() && config.post_conditions.empty() &&
+          config.other_attributes.empty()) {
+        building.emplace(config);
+      }
       if (substituted || type->builder == nullptr) {
         created = factory_.instantiateTreeNode(name, builder_id, config);
       } else {
         // What instantiateTreeNode does, with the builder found once per type.
-        bool taken = false;
-        {
-          std::optional<ConfigHandOff> hand_off;
-          if (builtin) {
-            // The node takes config.path: the locations view a copy.
-            node_path_.clear();
-            node_path_.append(config.path);
-            location.node = node_path_;
-            hand_off.emplace(config);
-          }
-          created = (*type->builder)(name, config);
-          taken = hand_off && hand_off->taken();
-        }
-        // The conditions are in the node's config when it took the builder's.
-        finishInstantiation(created, builder_id, enums_,
-                            taken && created ? std::as_const(*created).config() : config);
+        created = (*type->builder)(name, config);
+        finishInstantiation(created, builder_id, enums_, config);
       }
       KnownPorts known;
       known.arena = node_blocks_.get();
@@ -698,7 +692,6 @@ class TreeBuilder {
   NodeConfig staging_;
   // The ports staging_ was given, for connectPort() and resolvePorts().
   std::vector<KnownPort> known_ports_;
-  std::string node_path_;  // a copy of a handed-over node's path, for its locations
   std::vector<PortsRemapping::node_type> spare_entries_;  // see stage()
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();

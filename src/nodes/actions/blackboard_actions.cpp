@@ -4,6 +4,7 @@
 // SetBlackboard and UnsetBlackboard.
 #include "behaviortree_cpp/actions/set_blackboard_node.h"
 #include "behaviortree_cpp/actions/unset_blackboard_node.h"
+#include "node/building_node.h"
 
 namespace BT {
 
@@ -23,12 +24,12 @@ NodeStatus SetBlackboardNode::tick() {
   if (!getInput("output_key", output_key)) {
     throw RuntimeError("missing port [output_key]");
   }
-  auto value_port = config().input_ports.find("value");
-  if (value_port == config().input_ports.end()) {
+  StringView value_text;
+  if (!detail::NodeConfigAccess::portText(*this, "value", true, value_text)) {
     throw RuntimeError("missing port [value]");
   }
-  const std::string& value_str = value_port->second;
-  const auto& bb = config().blackboard;
+  const std::string value_str(value_text);
+  const auto& bb = detail::NodeConfigAccess::blackboard(*this);
 
   Any out_value;
   std::shared_ptr<Blackboard::Entry> dst_entry = bb->getEntry(output_key);
@@ -79,7 +80,7 @@ NodeStatus UnsetBlackboardNode::tick() {
   if (!getInput("key", key)) {
     throw RuntimeError("missing input port [key]");
   }
-  config().blackboard->unset(key);
+  detail::NodeConfigAccess::blackboard(*this)->unset(key);
   return NodeStatus::SUCCESS;
 }
 

@@ -8,6 +8,7 @@
 #include "behaviortree_cpp/actions/script_node.h"
 #include "script/compiled_script.h"
 #include "script/script_errors.h"
+#include "node/building_node.h"
 
 namespace BT {
 
@@ -31,19 +32,22 @@ void compile(const TreeNode& node, const char* node_kind, std::string& cached_te
 }
 
 bool codeIsPointer(const TreeNode& node) {
-  auto it = node.config().input_ports.find("code");
-  return it != node.config().input_ports.end() && TreeNode::isBlackboardPointer(it->second);
+  StringView code;
+  return detail::NodeConfigAccess::portText(node, "code", true, code) &&
+         TreeNode::isBlackboardPointer(code);
 }
 
 // The environment follows the node's configuration (the factory sets the
 // enum table after construction); comparing two pointers per tick is cheaper
 // than copying two shared_ptr.
-void refresh(Ast::Environment& env, const NodeConfig& config) {
-  if (env.vars != config.blackboard) {
-    env.vars = config.blackboard;
+inline __attribute__((always_inline)) void refresh(Ast::Environment& env,
+                                                   const TreeNode& node) {
+  const auto current = detail::NodeConfigAccess::environment(node);
+  if (env.vars != current.blackboard) {
+    env.vars = current.blackboard;
   }
-  if (env.enums != config.enums) {
-    env.enums = config.enums;
+  if (env.enums != current.enums) {
+    env.enums = current.enums;
   }
 }
 }  // namespace
@@ -65,7 +69,7 @@ NodeStatus ScriptNode::tick() {
   if (code_is_pointer_) {
     loadExecutor();
   }
-  refresh(env_, config());
+  refresh(env_, *this);
   compiled_->evaluator().runForEffects(env_);
   return NodeStatus::SUCCESS;
 }
@@ -87,7 +91,7 @@ NodeStatus ScriptCondition::tick() {
   if (code_is_pointer_) {
     loadExecutor();
   }
-  refresh(env_, config());
+  refresh(env_, *this);
   return compiled_->evaluator().truth(env_) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
 }
 

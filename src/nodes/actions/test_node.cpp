@@ -4,6 +4,7 @@
 
 #include "node/tree_context.h"
 #include "script/script_errors.h"
+#include "node/building_node.h"
 
 namespace BT {
 
@@ -76,14 +77,14 @@ NodeStatus TestNode::onCompleted() {
   } else if (_status_executor) {
     // The script may name statuses: add them to a copy of the enum table.
     auto enums = std::make_shared<EnumsTable>();
-    if (config().enums) {
-      *enums = *config().enums;
+    if (const auto& own = detail::NodeConfigAccess::enums(*this)) {
+      *enums = *own;
     }
     for (const auto s : {NodeStatus::IDLE, NodeStatus::RUNNING, NodeStatus::SUCCESS,
                          NodeStatus::FAILURE, NodeStatus::SKIPPED}) {
       (*enums)[toStr(s)] = static_cast<int>(s);
     }
-    Ast::Environment env{config().blackboard, enums};
+    Ast::Environment env{detail::NodeConfigAccess::blackboard(*this), enums};
     const Any result = _status_executor(env);
     if (result.empty()) {
       throw RuntimeError("TestNode [", name(), "]: return_status_script returned an empty value");
@@ -103,7 +104,8 @@ NodeStatus TestNode::onCompleted() {
   if (status == NodeStatus::IDLE) {
     throw RuntimeError("TestNode completion resolved to invalid status (integer value: 0)");
   }
-  Ast::Environment env{config().blackboard, config().enums};
+  Ast::Environment env{detail::NodeConfigAccess::blackboard(*this),
+                       detail::NodeConfigAccess::enums(*this)};
   if (status == NodeStatus::SUCCESS && _success_executor) {
     _success_executor(env);
   } else if (status == NodeStatus::FAILURE && _failure_executor) {

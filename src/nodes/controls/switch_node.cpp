@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include "node/inline_tick.h"
+#include "node/building_node.h"
 
 namespace BT {
 
@@ -80,7 +81,7 @@ NodeStatus SwitchBase::tick() {
   size_t match_index = num_cases_;  // default branch
   std::string variable;
   if (getInput("variable", variable)) {
-    const ScriptingEnumsRegistry* enums = config().enums.get();
+    const ScriptingEnumsRegistry* enums = detail::NodeConfigAccess::enums(*this).get();
     std::string value;
     for (size_t index = 0; index < num_cases_; index++) {
       // Port names are formatted on the stack: no allocation per tick.

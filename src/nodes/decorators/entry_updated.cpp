@@ -6,20 +6,21 @@
 #include "behaviortree_cpp/actions/updated_action.h"
 #include "behaviortree_cpp/decorators/updated_decorator.h"
 #include "node/inline_tick.h"
+#include "node/building_node.h"
 
 namespace BT {
 
 namespace {
-std::string watchedKey(const NodeConfig& config, const std::string& name) {
-  auto it = config.input_ports.find("entry");
-  if (it == config.input_ports.end() || it->second.empty()) {
+std::string watchedKey(const TreeNode& node, const std::string& name) {
+  StringView text;
+  if (!detail::NodeConfigAccess::portText(node, "entry", true, text) || text.empty()) {
     throw LogicError("Missing port 'entry' in ", name);
   }
   StringView stripped;
-  if (TreeNode::isBlackboardPointer(it->second, &stripped)) {
+  if (TreeNode::isBlackboardPointer(text, &stripped)) {
     return std::string(stripped);
   }
-  return it->second;
+  return std::string(text);
 }
 
 // The entry's sequence number, or nullopt when the entry does not exist.
@@ -44,7 +45,7 @@ PortsList entryPort() {
 EntryUpdatedDecorator::EntryUpdatedDecorator(const std::string& name, const NodeConfig& config,
                                              NodeStatus if_not_updated)
     : DecoratorNode(name, config), if_not_updated_(if_not_updated) {
-  entry_key_ = watchedKey(this->config(), name);
+  entry_key_ = watchedKey(*this, name);
 }
 
 PortsList EntryUpdatedDecorator::providedPorts() { return entryPort(); }
@@ -61,7 +62,7 @@ NodeStatus EntryUpdatedDecorator::tick() {
     return status;
   }
   uint64_t seq = 0;
-  if (!readSequence(config().blackboard, entry_key_, seq)) {
+  if (!readSequence(detail::NodeConfigAccess::blackboard(*this), entry_key_, seq)) {
     return if_not_updated_;
   }
   const bool updated = (seq != sequence_id_);
@@ -76,14 +77,14 @@ NodeStatus EntryUpdatedDecorator::tick() {
 
 EntryUpdatedAction::EntryUpdatedAction(const std::string& name, const NodeConfig& config)
     : SyncActionNode(name, config) {
-  entry_key_ = watchedKey(this->config(), name);
+  entry_key_ = watchedKey(*this, name);
 }
 
 PortsList EntryUpdatedAction::providedPorts() { return entryPort(); }
 
 NodeStatus EntryUpdatedAction::tick() {
   uint64_t seq = 0;
-  if (!readSequence(config().blackboard, entry_key_, seq)) {
+  if (!readSequence(detail::NodeConfigAccess::blackboard(*this), entry_key_, seq)) {
     return NodeStatus::FAILURE;
   }
   const bool updated = (seq != sequence_id_);

@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/decorators/script_precondition.h"
 #include "script/script_errors.h"
 #include "node/inline_tick.h"
+#include "node/building_node.h"
 
 namespace BT {
 
@@ -45,7 +46,8 @@ NodeStatus PreconditionNode::tick() {
     throw RuntimeError("Missing parameter [else] in Precondition");
   }
   if (!children_running_) {
-    Ast::Environment env = {config().blackboard, config().enums};
+    Ast::Environment env = {detail::NodeConfigAccess::blackboard(*this),
+                            detail::NodeConfigAccess::enums(*this)};
     children_running_ = executor_(env).cast<bool>();
   }
   if (!children_running_) {

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// What a node keeps of its NodeConfig. The tree builder hands its config
-// over to built-in nodes (they move it instead of copying it); user nodes,
-// which may read their `config` parameter after the base constructor, and
-// nodes built by hand always get a copy.
+// What a node keeps of its NodeConfig. A node the tree builder creates
+// keeps the config's fields and its port slots the ports' texts; config()
+// makes the NodeConfig from them on its first call (src/node/building_node.h).
+// A user node's constructor may still read its whole `config` parameter;
+// nodes built by hand, and nodes with conditions or other attributes, keep
+// a copy.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
@@ -108,7 +111,7 @@ TEST(NodeConfig, UserNodeSubstitutingABuiltin_GetsACopyOfTheWholeConfig) {
   EXPECT_EQ(node->seen_other, 1u);
 }
 
-TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditionsAfterTheHandOver) {
+TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditions) {
   BT::BehaviorTreeFactory factory;
   auto blackboard = BT::Blackboard::create();
   // Repeat and Script read ports, Inverter runs a post-condition.
@@ -136,6 +139,158 @@ TEST(NodeConfig, BuiltinNodes_KeepPortsPathAndConditionsAfterTheHandOver) {
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::FAILURE);
   EXPECT_EQ(blackboard->get<int>("n"), 3);  // the Script's code was kept
   EXPECT_TRUE(blackboard->get<bool>("inverted"));
+}
+
+namespace {
+
+// Keeps a copy of the config it was built with, to compare with the one
+// config() makes later.
+class KeepsACopy : public BT::SyncActionNode {
+ public:
+  KeepsACopy(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config), copy(config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int>("a"),
+            BT::InputPort<std::string>("text", "a default", "string default"),
+            BT::InputPort<int>("number", 5, "numeric default"),
+            BT::InputPort<int>("unset"),
+            BT::BidirectionalPort<int>("both"),
+            BT::OutputPort<int>("out"),
+            BT::OutputPort<int>("out_default", "{written}", "pointer default")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  BT::NodeConfig copy;
+};
+
+// Calls config() from its constructor and keeps the reference.
+class AsksInItsConstructor : public BT::SyncActionNode {
+ public:
+  AsksInItsConstructor(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config), seen(&this->config()) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<int>("a")}; }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  const BT::NodeConfig* seen;
+};
+
+void expectSameConfig(const BT::NodeConfig& made, const BT::NodeConfig& copy) {
+  EXPECT_EQ(made.input_ports, copy.input_ports);
+  EXPECT_EQ(made.output_ports, copy.output_ports);
+  EXPECT_EQ(made.other_attributes, copy.other_attributes);
+  EXPECT_EQ(made.blackboard, copy.blackboard);
+  EXPECT_EQ(made.enums, copy.enums);
+  EXPECT_EQ(made.manifest, copy.manifest);
+  EXPECT_EQ(made.uid, copy.uid);
+  EXPECT_EQ(made.path, copy.path);
+  EXPECT_EQ(made.pre_conditions, copy.pre_conditions);
+  EXPECT_EQ(made.post_conditions, copy.post_conditions);
+}
+
+}  // namespace
+
+TEST(NodeConfig, ConfigMadeAfterTheBuild_EqualsTheConfigTheNodeWasBuiltWith) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  auto blackboard = BT::Blackboard::create();
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence>"
+               "<KeepsACopy name=\"all\" a=\"1\" both=\"{shared}\" out=\"{o}\"/>"
+               "<SubTree ID=\"Inner\" name=\"sub\" x=\"{shared}\"/></Sequence>",
+               "<BehaviorTree ID=\"Inner\"><KeepsACopy name=\"inside\" a=\"{x}\" "
+               "text=\"given\" number=\"{=}\"/></BehaviorTree>\n"),
+      blackboard);
+  for (const char* name : {"all", "inside"}) {
+    SCOPED_TRACE(name);
+    auto* node = findNode<KeepsACopy>(tree, name);
+    ASSERT_NE(node, nullptr);
+    const BT::NodeConfig& made = configOf(*node);
+    expectSameConfig(made, node->copy);
+    EXPECT_EQ(&configOf(*node), &made);  // one object, kept
+    EXPECT_EQ(made.uid, node->UID());
+    EXPECT_EQ(made.path, node->fullPath());
+    ASSERT_NE(made.manifest, nullptr);
+    EXPECT_EQ(made.manifest->registration_ID, "KeepsACopy");
+  }
+  // What the copy says, spelled out for "all": the XML's ports, the string
+  // and pointer defaults as texts, nothing for the port without a default.
+  const BT::NodeConfig& all = configOf(*findNode<KeepsACopy>(tree, "all"));
+  EXPECT_EQ(all.input_ports, (BT::PortsRemapping{{"a", "1"},
+                                                 {"text", "a default"},
+                                                 {"number", "5"},
+                                                 {"both", "{shared}"}}));
+  EXPECT_EQ(all.output_ports,
+            (BT::PortsRemapping{
+                {"both", "{shared}"}, {"out", "{o}"}, {"out_default", "{written}"}}));
+  EXPECT_EQ(all.blackboard, blackboard);
+  // The SubTree node's remapping, made the same way.
+  const BT::NodeConfig& sub = configOf(*findNode<BT::TreeNode>(tree, "sub"));
+  EXPECT_EQ(sub.input_ports.at("x"), "{shared}");
+}
+
+TEST(NodeConfig, ConfigAskedForInTheConstructor_IsWholeAndStaysTheNodesConfig) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<AsksInItsConstructor>("Asks");
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><Asks name=\"first\" a=\"4\"/>"
+               "<Asks name=\"second\"/></Sequence>"));
+  auto* first = findNode<AsksInItsConstructor>(tree, "first");
+  auto* second = findNode<AsksInItsConstructor>(tree, "second");
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->seen, &configOf(*first));
+  EXPECT_EQ(first->seen->input_ports, (BT::PortsRemapping{{"a", "4"}}));
+  EXPECT_EQ(first->seen->path, "first");
+  EXPECT_TRUE(second->seen->input_ports.empty());  // not the next node's, nor the first's
+  EXPECT_EQ(second->seen->path, "second");
+  EXPECT_EQ(first->getInput<int>("a").value(), 4);
+}
+
+TEST(NodeConfig, FirstCallsFromTwoThreads_ReturnOneObject) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  for (int round = 0; round < 20; round++) {
+    auto tree = factory.createTreeFromText(mainTree("<KeepsACopy name=\"n\" a=\"2\"/>"));
+    const BT::TreeNode& node = *tree.rootNode();
+    const BT::NodeConfig* seen[2] = {nullptr, nullptr};
+    std::thread other([&] { seen[1] = &node.config(); });
+    seen[0] = &node.config();
+    other.join();
+    ASSERT_EQ(seen[0], seen[1]);
+    EXPECT_EQ(seen[0]->input_ports.at("a"), "2");
+  }
+}
+
+TEST(NodeConfig, PortsOfABuiltNode_WorkBeforeAndAfterItsConfigIsMade) {
+  // The slow paths (an entry created after the build, a port's raw text, a
+  // locked entry, a remapping) read the slots' texts until config() made a
+  // NodeConfig, then that object.
+  for (bool make_config_first : {false, true}) {
+    SCOPED_TRACE(make_config_first);
+    BT::BehaviorTreeFactory factory;
+    factory.registerNodeType<KeepsACopy>("KeepsACopy");
+    auto blackboard = BT::Blackboard::create();
+    auto tree = factory.createTreeFromText(
+        mainTree("<KeepsACopy name=\"n\" a=\"{later}\" both=\"{b}\" out=\"{o}\"/>"),
+        blackboard);
+    auto& node = static_cast<KeepsACopy&>(*tree.rootNode());
+    if (make_config_first) {
+      (void)configOf(node);
+    }
+    EXPECT_FALSE(node.getInput<int>("a"));  // no entry yet
+    blackboard->set("later", 8);
+    EXPECT_EQ(node.getInput<int>("a").value(), 8);
+    EXPECT_EQ(node.getRawPortValue("a"), "{later}");
+    EXPECT_EQ(node.getRawPortValue("out"), "{o}");
+    EXPECT_THROW((void)node.getRawPortValue("unset"), std::logic_error);
+    ASSERT_TRUE(node.setOutput("out", 3));
+    EXPECT_EQ(blackboard->get<int>("o"), 3);
+    {
+      auto locked = node.getLockedPortContent("both");
+      ASSERT_TRUE(locked);
+      locked.assign(11);
+    }
+    EXPECT_EQ(node.getInput<int>("both").value(), 11);
+    EXPECT_EQ(node.getInput<std::string>("text").value(), "a default");
+    EXPECT_EQ(node.getInput<int>("number").value(), 5);
+  }
 }
 
 TEST(NodeConfig, ErrorFromABuiltinConstructor_NamesAShortPath) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/xml_parsing.h"
@@ -26,10 +27,14 @@ std::vector<std::string> structureOf(const BT::Tree& tree) {
   tree.applyVisitor([&out](const BT::TreeNode* node) {
     std::string line = node->fullPath() + " [" + node->registrationName() + "] uid=" +
                        std::to_string(node->UID()) + " name=" + node->name();
-    for (const auto& [port, value] : node->config().input_ports) {
+    // (Sorted: a hash map's order says nothing about the tree.)
+    const auto sorted = [](const BT::PortsRemapping& ports) {
+      return std::map<std::string, std::string>(ports.begin(), ports.end());
+    };
+    for (const auto& [port, value] : sorted(node->config().input_ports)) {
       line += " in:" + port + "=" + value;
     }
-    for (const auto& [port, value] : node->config().output_ports) {
+    for (const auto& [port, value] : sorted(node->config().output_ports)) {
       line += " out:" + port + "=" + value;
     }
     for (const auto& [cond, script] : node->config().pre_conditions) {

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Lets a node the tree builder creates keep its config's fields instead of
+// a copy of the builder's NodeConfig.
+//
+// The 4.x constructor passes the config by const reference and config()
+// returns a reference, so every node would hold a NodeConfig: 344 bytes of
+// maps, strings and shared pointers, plus the maps' entries, about half of
+// what a node costs. Most nodes never call config(). While the builder
+// creates a node it marks its config as "being built" (BuildingNode); the
+// first TreeNode constructed from that very object claims it and keeps the
+// blackboard, the enum table, the manifest, the uid and the path; its port
+// slots (made next, by resolvePorts) keep the ports' texts in the tree's
+// arena. config() then makes the NodeConfig of those fields on its first
+// call (TreeNode::makeConfig). Until the builder is done with the node, that
+// is from inside its constructor too, the builder's config is the source.
+//
+// The builder marks only configs that the slots describe whole: a node with
+// pre/post conditions or other attributes gets a copy, as before.
+#pragma once
+
+#include "behaviortree_cpp/tree_node.h"
+
+namespace BT::detail {
+
+struct BuildingState {
+  const NodeConfig* config = nullptr;  // the builder's config of the node being built
+  const TreeNode* node = nullptr;      // the node that claimed it
+};
+
+// Plain data, initial-exec: one fs-relative load.
+extern __thread BuildingState t_building __attribute__((tls_model("initial-exec")));
+
+/// Marks `config` as the one of the node being built for its lifetime;
+/// nests (a node's constructor may build another tree).
+class BuildingNode {
+ public:
+  explicit BuildingNode(const NodeConfig& config) : saved_(t_building) {
+    t_building = BuildingState{&config, nullptr};
+  }
+  ~BuildingNode() { t_building = saved_; }
+  BuildingNode(const BuildingNode&) = delete;
+  BuildingNode& operator=(const BuildingNode&) = delete;
+
+ private:
+  BuildingState saved_;
+};
+
+/// The builder's config while `node` is being built from it, else nullptr.
+inline const NodeConfig* buildingConfigOf(const TreeNode* node) noexcept {
+  return t_building.node == node ? t_building.config : nullptr;
+}
+
+/// Read access to a node's config fields for the built-in nodes, which
+/// must not make a NodeConfig to find their blackboard.
+struct NodeConfigAccess {
+  static const Blackboard::Ptr& blackboard(const TreeNode& node) noexcept {
+    return node.configBlackboard();
+  }
+  static const std::shared_ptr<ScriptingEnumsRegistry>& enums(
+      const TreeNode& node) noexcept {
+    return node.configEnums();
+  }
+  /// Both, with one look at whether config() made a NodeConfig (a
+  /// script's tick asks for them every time).
+  struct Environment {
+    const Blackboard::Ptr& blackboard;
+    const std::shared_ptr<ScriptingEnumsRegistry>& enums;
+  };
+  static Environment environment(const TreeNode& node) noexcept {
+    const NodeConfig* made = node.config_.load(std::memory_order_acquire);
+    return made != nullptr ? Environment{made->blackboard, made->enums}
+                           : Environment{node.blackboard_, node.enums_};
+  }
+  static bool portText(const TreeNode& node, StringView key, bool input,
+                       StringView& text) {
+    return node.portText(key, input, text);
+  }
+};
+
+}  // namespace BT::detail
