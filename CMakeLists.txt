@@ -51,6 +51,7 @@ set(BTCPP_SOURCES
   src/util/demangle.cpp
   src/util/entry_mutex.cpp
   src/util/fast_clock.cpp
+  src/util/interned_names.cpp
   src/util/strings.cpp
   src/util/tick_time.cpp
   src/util/timer_service.cpp

@@ -293,7 +293,7 @@ class TreeNode {
   /// The uid and path the node was built with.
   uint16_t UID() const { return uid_; }
   const std::string& fullPath() const { return path_; }
-  const std::string& registrationName() const { return registration_ID_; }
+  const std::string& registrationName() const { return *registration_ID_; }
   /// The node's configuration; the same object for the node's lifetime.
   /// Thread-safe.
   const NodeConfig& config() const {
@@ -500,6 +500,10 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
+  bool hasSubscribers() const noexcept {
+    const StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
+    return signal != nullptr && signal->hasSubscribers();
+  }
   // The config's fields, read without making a NodeConfig: once config()
   // made one, that object holds them (a subclass may change them there).
   const Blackboard::Ptr& configBlackboard() const noexcept {
@@ -598,7 +602,8 @@ class TreeNode {
 
   std::string name_;
   std::string path_;
-  std::string registration_ID_;
+  // One string per distinct ID in the process (src/util/interned_names.h).
+  const std::string* registration_ID_;
   // What a NodeConfig would hold besides the ports (whose texts the port
   // slots keep): a tree of many nodes does not pay for a NodeConfig, its
   // five maps and their entries in each node. Once config() made one (and
@@ -608,7 +613,8 @@ class TreeNode {
   std::shared_ptr<ScriptingEnumsRegistry> enums_;
   const TreeNodeManifest* manifest_ = nullptr;
   mutable std::atomic<NodeConfig*> config_{nullptr};
-  StatusChangeSignal state_change_signal_;
+  // Made by the first subscribeToStatusChange() (owned).
+  std::atomic<StatusChangeSignal*> state_change_signal_{nullptr};
   mutable detail::PortSlots port_slots_;  // resolved lazily by const reads
   std::shared_ptr<detail::TreeContext> context_;
   // Created once by the first set*Function (any thread), read by the tick

@@ -4,6 +4,7 @@
 
 #include "node/inline_tick.h"
 #include "script/script_errors.h"
+#include "util/interned_names.h"
 
 namespace BT::detail {
 
@@ -33,8 +34,8 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
   if (!node) {
     throw RuntimeError("The builder of node type [", ID, "] returned no node");
   }
-  if (node->registration_ID_ != ID) {  // built-in constructors set their own
-    node->registration_ID_ = ID;  // a copy assignment: it reuses the string's buffer
+  if (*node->registration_ID_ != ID) {  // built-in constructors set their own
+    node->registration_ID_ = &internName(ID);
   }
   // (The node is not shared yet: no other thread reads these fields.)
   if (NodeConfig* made = node->config_.load(std::memory_order_relaxed)) {

@@ -47,7 +47,7 @@ __attribute__((noinline)) void TreeNode::notifyLive(NodeStatus prev, NodeStatus 
   // The common case with a live observer (Groot2Publisher, a logger
   // subclass): no waiter, no 4.x subscriber, the notification mode decided.
   // Kept small, so that it saves few registers; the rest is out of line.
-  if (waiters_.load(std::memory_order_acquire) > 0 || state_change_signal_.hasSubscribers() ||
+  if (waiters_.load(std::memory_order_acquire) > 0 || hasSubscribers() ||
       notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
     notifyLiveGeneral(prev, status);
     return;
@@ -68,7 +68,7 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
     std::lock_guard<std::mutex> lock(g_wait_mutex);
     g_wait_cv.notify_all();
   }
-  const bool has_subscribers = state_change_signal_.hasSubscribers();
+  const bool has_subscribers = hasSubscribers();
   {
     detail::TreeContext& context = detail::contextOf(*this);
     // Everything recorded before this change reaches the observers first.
@@ -84,7 +84,8 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
         }
       }
       if (has_subscribers) {
-        state_change_signal_.notify(now, *this, prev, status);
+        StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
+        signal->notify(now, *this, prev, status);
       }
     }
     if (notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
@@ -102,14 +103,14 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
       }
     }
   }
-  if (has_subscribers && !state_change_signal_.hasSubscribers()) {
+  if (has_subscribers && !hasSubscribers()) {
     refreshObservedFlag();  // the last subscriber expired
   }
 }
 
 uint8_t TreeNode::decideNotifyMode(const detail::ObserverList* list) const {
   // Called inside a NotificationScope: the list cannot be freed meanwhile.
-  if (list == nullptr || state_change_signal_.hasSubscribers() ||
+  if (list == nullptr || hasSubscribers() ||
       waiters_.load(std::memory_order_acquire) > 0) {
     return kNotifyLive;
   }
@@ -128,7 +129,7 @@ void TreeNode::refreshObservedFlag() {
   // Whatever changed, the next live notification decides again.
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
   const bool observed = observers_.load(std::memory_order_acquire) != nullptr ||
-                        state_change_signal_.hasSubscribers() ||
+                        hasSubscribers() ||
                         waiters_.load(std::memory_order_acquire) > 0;
   if (observed) {
     flags_.fetch_or(kObserved);
@@ -165,7 +166,17 @@ void TreeNode::forgetObservers() {
 
 TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
     StatusChangeCallback callback) {
-  auto subscriber = state_change_signal_.subscribe(std::move(callback));
+  StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
+  if (signal == nullptr) {
+    // Made on the first subscription: most nodes never have one. (Another
+    // thread subscribing at the same time keeps whichever came first.)
+    auto made = std::make_unique<StatusChangeSignal>();
+    if (state_change_signal_.compare_exchange_strong(signal, made.get(),
+                                                     std::memory_order_acq_rel)) {
+      signal = made.release();
+    }
+  }
+  auto subscriber = signal->subscribe(std::move(callback));
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
   flags_.fetch_or(kObserved);
   return subscriber;

@@ -12,6 +12,7 @@
 #include "node/node_extras.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
+#include "util/interned_names.h"
 
 namespace BT {
 
@@ -31,18 +32,30 @@ std::string toStr<PostCond>(const PostCond& cond) {
   return index < PostCondNames.size() ? PostCondNames[index] : "Undefined";
 }
 
-TreeNode::TreeNode(std::string name, const NodeConfig& config) : name_(std::move(name)) {
+namespace {
+const std::string* noRegistrationID() {
+  static const std::string* const none = &detail::internName({});
+  return none;
+}
+}  // namespace
+
+TreeNode::TreeNode(std::string name, const NodeConfig& config)
+    : name_(std::move(name)), registration_ID_(noRegistrationID()) {
   keepConfig(config);
 }
 
 TreeNode::TreeNode(std::string name, NodeConfig&& config)
-    : uid_(config.uid), name_(std::move(name)), path_(config.path) {
+    : uid_(config.uid),
+      name_(std::move(name)),
+      path_(config.path),
+      registration_ID_(noRegistrationID()) {
   config_.store(new NodeConfig(std::move(config)), std::memory_order_relaxed);
 }
 
 TreeNode::~TreeNode() {
   delete hooks_.load(std::memory_order_acquire);
   delete config_.load(std::memory_order_acquire);
+  delete state_change_signal_.load(std::memory_order_acquire);
   forgetObservers();
 }
 
@@ -206,10 +219,7 @@ void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
 }
 
 void TreeNode::setRegistrationID(StringView ID) {
-  // A copy first, then a move: safe when `ID` views this very string, and
-  // cheaper than assign() from a view for the short IDs every built-in
-  // constructor sets.
-  registration_ID_ = std::string(ID.data(), ID.size());
+  registration_ID_ = &detail::internName(std::string_view(ID.data(), ID.size()));
 }
 
 }  // namespace BT

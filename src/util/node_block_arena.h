@@ -24,13 +24,20 @@ namespace BT::detail {
 
 class NodeBlockArena {
  public:
-  /// `bytes` aligned for any type. Builder thread only; never freed one by one.
+  /// Alignment of every block: what a pointer needs. What lives here (control
+  /// blocks, port slots, texts) needs no more, and 16-byte units (max_align_t)
+  /// would round a 40-byte control block up to 48.
+  static constexpr size_t kAlign = alignof(void*);
+
+  /// `bytes` aligned to kAlign. Builder thread only; never freed one by one.
   void* allocate(size_t bytes) {
     return units_.allocate((bytes + sizeof(Unit) - 1) / sizeof(Unit));
   }
 
  private:
-  using Unit = std::max_align_t;
+  struct alignas(kAlign) Unit {
+    unsigned char bytes[kAlign];
+  };
   ChunkArena<Unit, 16384 / sizeof(Unit)> units_;
 };
 
@@ -45,7 +52,10 @@ class NodeBlockAllocator {
   NodeBlockAllocator(const NodeBlockAllocator<U>& other) noexcept  // NOLINT: rebinding
       : arena_(other.arena()) {}
 
-  T* allocate(size_t count) { return static_cast<T*>(arena_->allocate(count * sizeof(T))); }
+  T* allocate(size_t count) {
+    static_assert(alignof(T) <= NodeBlockArena::kAlign, "the arena aligns to a pointer");
+    return static_cast<T*>(arena_->allocate(count * sizeof(T)));
+  }
   void deallocate(T* /*block*/, size_t /*count*/) noexcept {}  // freed with the arena
 
   const std::shared_ptr<NodeBlockArena>& arena() const noexcept { return arena_; }

@@ -636,3 +636,53 @@ TEST(KnownPorts, ABuildFailingAfterSomeSlots_NamesTheNodeAndFreesTheRest) {
     EXPECT_NE(message.find("abc"), std::string::npos) << message;
   }
 }
+
+// ---- The registration ID: one string per distinct ID in the process
+// (src/util/interned_names.h), pointed to by every node of the type.
+
+namespace {
+
+class SetsItsOwnID : public BT::SyncActionNode {
+ public:
+  SetsItsOwnID(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  void rename(BT::StringView id) { setRegistrationID(id); }
+};
+
+}  // namespace
+
+TEST(RegistrationID, NodesOfOneType_ShareOneStringEqualToTheirID) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><KeepsACopy name=\"x\"/><KeepsACopy name=\"y\"/>"
+               "<Sequence name=\"inner\"><AlwaysSuccess/></Sequence></Sequence>"));
+  auto* x = findNode<KeepsACopy>(tree, "x");
+  auto* y = findNode<KeepsACopy>(tree, "y");
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(x->registrationName(), "KeepsACopy");
+  EXPECT_EQ(&x->registrationName(), &y->registrationName());
+  EXPECT_EQ(tree.rootNode()->registrationName(), "Sequence");
+  EXPECT_EQ(&tree.rootNode()->registrationName(),
+            &findNode<BT::TreeNode>(tree, "inner")->registrationName());
+}
+
+TEST(RegistrationID, SetFromATemporaryText_KeepsItsValue) {
+  SetsItsOwnID node("n", BT::NodeConfig{});
+  EXPECT_EQ(node.registrationName(), "");
+  std::string id = "FirstName";
+  node.rename(id);
+  id = "OtherName";  // same length, same buffer: the node's ID does not follow
+  EXPECT_EQ(node.registrationName(), "FirstName");
+  node.rename(id);
+  EXPECT_EQ(node.registrationName(), "OtherName");
+  // Many distinct IDs from one buffer (more than the per-thread cache holds).
+  for (int i = 0; i < 20; i++) {
+    id = "Name" + std::to_string(i);
+    node.rename(id);
+    EXPECT_EQ(node.registrationName(), id);
+  }
+  BT::SequenceNode by_hand("seq");
+  EXPECT_EQ(by_hand.registrationName(), "Sequence");
+}

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "util/interned_names.h"
+
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
+namespace BT::detail {
+
+namespace {
+
+struct NameTable {
+  std::mutex mutex;
+  // The keys view the strings the values own.
+  std::unordered_map<std::string_view, std::unique_ptr<const std::string>> names;
+};
+
+NameTable& table() {
+  static NameTable* const names = new NameTable();  // never destroyed: nodes may outlive statics
+  return *names;
+}
+
+// The names this thread asked for recently, keyed by the caller's
+// characters (where they are and how many) and checked byte for byte: a
+// built-in node's constructor passes the same literal for every node of its
+// type, and a tree's builder the same string per type, so most calls take
+// no lock. Direct-mapped: one slot per key, found without a search.
+struct RecentName {
+  const char* data = nullptr;
+  size_t size = 0;
+  const std::string* interned = nullptr;
+};
+constexpr size_t kRecent = 64;
+// Initial-exec: the library's thread_locals are reached without a call to
+// __tls_get_addr (as the tick's are).
+thread_local RecentName t_recent[kRecent] __attribute__((tls_model("initial-exec")));
+
+size_t recentSlot(std::string_view name) noexcept {
+  const auto address = reinterpret_cast<uintptr_t>(name.data());
+  return ((address >> 3) ^ (address >> 11) ^ name.size()) % kRecent;
+}
+
+}  // namespace
+
+const std::string& internName(std::string_view name) {
+  RecentName& recent = t_recent[recentSlot(name)];
+  if (recent.data == name.data() && recent.size == name.size() && recent.interned &&
+      std::memcmp(recent.interned->data(), name.data(), name.size()) == 0) {
+    return *recent.interned;
+  }
+  NameTable& names = table();
+  const std::string* interned = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(names.mutex);
+    auto it = names.names.find(name);
+    if (it == names.names.end()) {
+      auto owned = std::make_unique<const std::string>(name);
+      const std::string_view key(*owned);
+      it = names.names.emplace(key, std::move(owned)).first;
+    }
+    interned = it->second.get();
+  }
+  recent = RecentName{name.data(), name.size(), interned};
+  return *interned;
+}
+
+}  // namespace BT::detail
