@@ -137,6 +137,14 @@ struct PortSlot {
 };
 
 class NodeBlockArena;
+
+/// What the nodes of one (sub)tree built by the factory share of their
+/// configs, kept once in the tree's arena instead of in every node.
+struct SharedConfigFields {
+  Blackboard::Ptr blackboard;
+  std::shared_ptr<ScriptingEnumsRegistry> enums;
+};
+
 /// What the factory's build already knows of a node's ports (defined in the
 /// library's sources; see TreeNode::resolvePorts).
 struct KnownPorts;
@@ -501,18 +509,18 @@ class TreeNode {
 
   [[noreturn]] void throwSetIdle() const;
   bool hasSubscribers() const noexcept {
-    const StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
+    const auto* signal = state_change_signal_.load(std::memory_order_acquire);
     return signal != nullptr && signal->hasSubscribers();
   }
   // The config's fields, read without making a NodeConfig: once config()
   // made one, that object holds them (a subclass may change them there).
   const Blackboard::Ptr& configBlackboard() const noexcept {
     const NodeConfig* made = config_.load(std::memory_order_acquire);
-    return made != nullptr ? made->blackboard : blackboard_;
+    return made != nullptr ? made->blackboard : shared_->blackboard;
   }
   const std::shared_ptr<ScriptingEnumsRegistry>& configEnums() const noexcept {
     const NodeConfig* made = config_.load(std::memory_order_acquire);
-    return made != nullptr ? made->enums : enums_;
+    return made != nullptr ? made->enums : shared_->enums;
   }
   const TreeNodeManifest* configManifest() const noexcept {
     const NodeConfig* made = config_.load(std::memory_order_acquire);
@@ -605,12 +613,12 @@ class TreeNode {
   // One string per distinct ID in the process (src/util/interned_names.h).
   const std::string* registration_ID_;
   // What a NodeConfig would hold besides the ports (whose texts the port
-  // slots keep): a tree of many nodes does not pay for a NodeConfig, its
-  // five maps and their entries in each node. Once config() made one (and
-  // for a node built by hand, from the start) config_ owns it and the
-  // fields below are not read again.
-  Blackboard::Ptr blackboard_;
-  std::shared_ptr<ScriptingEnumsRegistry> enums_;
+  // slots keep), the uid and the path: a tree of many nodes does not pay for
+  // a NodeConfig, its five maps and their entries in each node. Once
+  // config() made one (and for a node built by hand, from the start)
+  // config_ owns it and the fields below are not read again. `shared_` is
+  // in the tree's arena, which outlives the node.
+  const detail::SharedConfigFields* shared_ = nullptr;
   const TreeNodeManifest* manifest_ = nullptr;
   mutable std::atomic<NodeConfig*> config_{nullptr};
   // Made by the first subscribeToStatusChange() (owned).

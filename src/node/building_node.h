@@ -10,7 +10,8 @@
 // what a node costs. Most nodes never call config(). While the builder
 // creates a node it marks its config as "being built" (BuildingNode); the
 // first TreeNode constructed from that very object claims it and keeps the
-// blackboard, the enum table, the manifest, the uid and the path; its port
+// manifest, the uid, the path and a pointer to the blackboard and enum table
+// of its (sub)tree, which the tree's arena keeps once for all; its port
 // slots (made next, by resolvePorts) keep the ports' texts in the tree's
 // arena. config() then makes the NodeConfig of those fields on its first
 // call (TreeNode::makeConfig). Until the builder is done with the node, that
@@ -26,7 +27,9 @@ namespace BT::detail {
 
 struct BuildingState {
   const NodeConfig* config = nullptr;  // the builder's config of the node being built
-  const TreeNode* node = nullptr;      // the node that claimed it
+  // Its blackboard and enum table, in the tree's arena.
+  const SharedConfigFields* shared = nullptr;
+  const TreeNode* node = nullptr;  // the node that claimed it
 };
 
 // Plain data, initial-exec: one fs-relative load.
@@ -36,8 +39,10 @@ extern __thread BuildingState t_building __attribute__((tls_model("initial-exec"
 /// nests (a node's constructor may build another tree).
 class BuildingNode {
  public:
-  explicit BuildingNode(const NodeConfig& config) : saved_(t_building) {
-    t_building = BuildingState{&config, nullptr};
+  /// `shared` holds config's blackboard and enum table.
+  BuildingNode(const NodeConfig& config, const SharedConfigFields& shared)
+      : saved_(t_building) {
+    t_building = BuildingState{&config, &shared, nullptr};
   }
   ~BuildingNode() { t_building = saved_; }
   BuildingNode(const BuildingNode&) = delete;
@@ -71,7 +76,7 @@ struct NodeConfigAccess {
   static Environment environment(const TreeNode& node) noexcept {
     const NodeConfig* made = node.config_.load(std::memory_order_acquire);
     return made != nullptr ? Environment{made->blackboard, made->enums}
-                           : Environment{node.blackboard_, node.enums_};
+                           : Environment{node.shared_->blackboard, node.shared_->enums};
   }
   static bool portText(const TreeNode& node, StringView key, bool input,
                        StringView& text) {

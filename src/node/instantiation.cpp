@@ -37,13 +37,9 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
   if (*node->registration_ID_ != ID) {  // built-in constructors set their own
     node->registration_ID_ = &internName(ID);
   }
-  // (The node is not shared yet: no other thread reads these fields.)
-  if (NodeConfig* made = node->config_.load(std::memory_order_relaxed)) {
-    if (made->enums != enums) {
-      made->enums = enums;
-    }
-  } else if (node->enums_ != enums) {
-    node->enums_ = enums;
+  // (The node is not shared yet: no other thread reads its config.)
+  if (node->configEnums() != enums) {
+    node->config().enums = enums;  // makes the NodeConfig of a node without one
   }
   InlineTick::classify(*node);
   if (!conditions.pre_conditions.empty() || !conditions.post_conditions.empty()) {

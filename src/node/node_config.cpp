@@ -15,10 +15,11 @@ void TreeNode::keepConfig(const NodeConfig& config) {
   uid_ = config.uid;
   path_ = config.path;
   detail::BuildingState& building = detail::t_building;
-  if (&config == building.config && building.node == nullptr) {
+  if (&config == building.config && building.node == nullptr &&
+      building.shared->blackboard == config.blackboard &&
+      building.shared->enums == config.enums) {
     building.node = this;
-    blackboard_ = config.blackboard;
-    enums_ = config.enums;
+    shared_ = building.shared;
     manifest_ = config.manifest;
     return;
   }
@@ -31,8 +32,7 @@ void TreeNode::assignConfig(const NodeConfig& config) {
   if (detail::t_building.node == this) {
     detail::t_building.node = nullptr;
   }
-  blackboard_.reset();
-  enums_.reset();
+  shared_ = nullptr;
   manifest_ = nullptr;
   keepConfig(config);
 }
@@ -43,8 +43,8 @@ const NodeConfig& TreeNode::makeConfig() const {
     // From inside the node's constructor: the builder's config is complete.
     *made = *building;
   } else {
-    made->blackboard = blackboard_;
-    made->enums = enums_;
+    made->blackboard = shared_->blackboard;
+    made->enums = shared_->enums;
     made->manifest = manifest_;
     made->uid = uid_;
     made->path = path_;

@@ -148,7 +148,8 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
 }
 
 void detail::PortSlots::reset(NodeBlockArena* arena, size_t capacity) {
-  static_assert(alignof(PortSlot) <= NodeBlockArena::kAlign, "the arena aligns to a pointer");
+  static_assert(alignof(PortSlot) <= NodeBlockArena::kAlign,
+                "the arena aligns to a pointer");
   for (PortSlot& slot : *this) {
     slot.~PortSlot();
   }

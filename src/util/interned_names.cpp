@@ -19,7 +19,8 @@ struct NameTable {
 };
 
 NameTable& table() {
-  static NameTable* const names = new NameTable();  // never destroyed: nodes may outlive statics
+  // Never destroyed: nodes may outlive the other statics.
+  static NameTable* const names = new NameTable();
   return *names;
 }
 

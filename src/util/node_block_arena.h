@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "util/chunk_arena.h"
 
@@ -34,11 +35,21 @@ class NodeBlockArena {
     return units_.allocate((bytes + sizeof(Unit) - 1) / sizeof(Unit));
   }
 
+  /// Keeps `object` until the arena goes: what the nodes share and point to
+  /// (their (sub)tree's config fields). Builder thread only.
+  template <typename T>
+  const T& keep(std::shared_ptr<const T> object) {
+    const T& kept = *object;
+    kept_.push_back(std::move(object));
+    return kept;
+  }
+
  private:
   struct alignas(kAlign) Unit {
     unsigned char bytes[kAlign];
   };
   ChunkArena<Unit, 16384 / sizeof(Unit)> units_;
+  std::vector<std::shared_ptr<const void>> kept_;
 };
 
 template <typename T>

@@ -198,6 +198,26 @@ class TreeBuilder {
     return &tree_.manifests.emplace(id, source->second).first->second;
   }
 
+  // The blackboard and enum table of `config` as the nodes keep them: once
+  // per (sub)tree, in the arena. Nodes come a (sub)tree at a time: the last
+  // one is checked first, then those of the blackboards seen before.
+  const SharedConfigFields& sharedFields(const NodeConfig& config) {
+    const auto matches = [&config](const SharedConfigFields* fields) {
+      return fields != nullptr && fields->blackboard == config.blackboard &&
+             fields->enums == config.enums;
+    };
+    if (matches(shared_fields_)) {
+      return *shared_fields_;
+    }
+    const SharedConfigFields*& known = shared_fields_of_[config.blackboard.get()];
+    if (!matches(known)) {
+      known = &node_blocks_->keep(std::make_shared<const SharedConfigFields>(
+          SharedConfigFields{config.blackboard, config.enums}));
+    }
+    shared_fields_ = known;
+    return *known;
+  }
+
   // Empties staging_ for the next node, keeping what it can: the maps' one
   // bucket, the path's capacity, the enum table, the blackboard of the
   // previous node when it is the same (no reference count change).
@@ -522,7 +542,7 @@ class TreeBuilder {
       std::optional<BuildingNode> building;
       if (config.pre_conditions.empty() && config.post_conditions.empty() &&
           config.other_attributes.empty()) {
-        building.emplace(config);
+        building.emplace(config, sharedFields(config));
       }
       if (substituted || type->builder == nullptr) {
         created = factory_.instantiateTreeNode(name, builder_id, config);
@@ -696,6 +716,9 @@ class TreeBuilder {
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();
   std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();
+  // What sharedFields() kept in node_blocks_: the last one, and one per blackboard.
+  const SharedConfigFields* shared_fields_ = nullptr;
+  std::unordered_map<const Blackboard*, const SharedConfigFields*> shared_fields_of_;
 };
 
 }  // namespace

@@ -686,3 +686,35 @@ TEST(RegistrationID, SetFromATemporaryText_KeepsItsValue) {
   BT::SequenceNode by_hand("seq");
   EXPECT_EQ(by_hand.registrationName(), "Sequence");
 }
+
+TEST(NodeConfig, ANodeHeldPastItsTree_StillMakesItsConfig) {
+  // Its blackboard and enum table are kept once per subtree in the tree's
+  // arena, which the node's control block keeps alive.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  std::shared_ptr<BT::TreeNode> kept;
+  std::weak_ptr<BT::Blackboard> subtree_board;
+  {
+    auto tree = factory.createTreeFromText(
+        mainTree("<SubTree ID=\"Inner\" name=\"sub\"/>",
+                 "<BehaviorTree ID=\"Inner\"><KeepsACopy name=\"leaf\" a=\"{v}\"/>"
+                 "</BehaviorTree>\n"));
+    tree.subtrees.back()->blackboard->set("v", 9);
+    for (const auto& node : tree.subtrees.back()->nodes) {
+      if (node->name() == "leaf") {
+        kept = node;
+      }
+    }
+    subtree_board = tree.subtrees.back()->blackboard;
+  }
+  ASSERT_TRUE(kept);
+  EXPECT_FALSE(subtree_board.expired());  // the node still needs it
+  const BT::NodeConfig& made = configOf(*kept);
+  EXPECT_EQ(made.blackboard, subtree_board.lock());
+  EXPECT_EQ(made.path, "sub/leaf");
+  EXPECT_EQ(made.input_ports.at("a"), "{v}");
+  EXPECT_NE(made.enums, nullptr);
+  EXPECT_EQ(kept->getInput<int>("a").value(), 9);
+  kept.reset();
+  EXPECT_TRUE(subtree_board.expired());  // freed with the node's arena
+}
