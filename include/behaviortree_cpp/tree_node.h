@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -118,21 +119,66 @@ struct NodeConfigAccess;
 /// blackboard entry its "{key}" names (through any number of remappings).
 struct PortSlot {
   enum class Mode : uint8_t { LITERAL, ENTRY, DEFAULT_VALUE };
+
+  /// An ENTRY slot's blackboard entry.
+  struct EntryRef {
+    std::shared_ptr<Blackboard::Entry> entry;
+    std::shared_ptr<Blackboard> owner;  // blackboard whose map holds `entry`
+    uint64_t epoch = 0;                 // owner's structureEpoch() at resolution
+  };
+  /// A LITERAL or DEFAULT_VALUE slot's converted value.
+  struct Literal {
+    Any cache;
+    std::type_index cache_type{typeid(void)};  // type held by `cache`; void: none
+  };
+
+  explicit PortSlot(Mode slot_mode) : mode(slot_mode) {
+    if (mode == Mode::ENTRY) {
+      new (&ref) EntryRef();
+    } else {
+      new (&literal) Literal();
+    }
+  }
+  PortSlot(PortSlot&& other) noexcept
+      : name(other.name),
+        key(other.key),
+        raw(other.raw),
+        mode(other.mode),
+        is_input(other.is_input),
+        is_output(other.is_output),
+        info(other.info) {
+    if (mode == Mode::ENTRY) {
+      new (&ref) EntryRef(std::move(other.ref));
+    } else {
+      new (&literal) Literal(std::move(other.literal));
+    }
+  }
+  PortSlot(const PortSlot&) = delete;
+  PortSlot& operator=(const PortSlot&) = delete;
+  PortSlot& operator=(PortSlot&&) = delete;
+  ~PortSlot() {
+    if (mode == Mode::ENTRY) {
+      ref.~EntryRef();
+    } else {
+      literal.~Literal();
+    }
+  }
+
   StringView name;  // port name (view into the node's config or its tree's arena)
   StringView key;   // remapped blackboard key (ENTRY)
-  StringView raw;   // raw text (LITERAL)
-  Mode mode = Mode::LITERAL;
+  StringView raw;   // raw text
+  const Mode mode;  // which member of the union below is there
   bool is_input = false;
   bool is_output = false;
   const PortInfo* info = nullptr;  // declared port (may be null)
-  std::shared_ptr<Blackboard::Entry> entry;
-  std::shared_ptr<Blackboard> owner;  // blackboard whose map holds `entry`
-  uint64_t epoch = 0;                 // owner's structureEpoch() at resolution
-  mutable Any cache;  // converted literal (LITERAL, DEFAULT_VALUE)
-  mutable std::type_index cache_type{typeid(void)};  // type held by `cache`; void: none
+  // A slot is one or the other for its lifetime: 64 bytes instead of 104.
+  union {
+    EntryRef ref;             // ENTRY
+    mutable Literal literal;  // LITERAL, DEFAULT_VALUE (converted at most once per type)
+  };
 
   bool entryValid() const noexcept {
-    return mode == Mode::ENTRY && entry && owner->structureEpoch() == epoch;
+    return mode == Mode::ENTRY && ref.entry && ref.owner->structureEpoch() == ref.epoch;
   }
 };
 
@@ -711,18 +757,18 @@ CANOPY_PORT_INLINE bool TreeNode::readResolvedFast(StringView key, T& destinatio
     return false;
   }
   if (slot->entryValid()) {
-    return detail::readEntryFast(*slot->entry, destination);
+    return detail::readEntryFast(*slot->ref.entry, destination);
   }
   if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
     // A literal converted when the tree was built (or at the first read).
     if (slot->mode == detail::PortSlot::Mode::LITERAL &&
-        detail::sameType(slot->cache_type, typeid(T))) {
+        detail::sameType(slot->literal.cache_type, typeid(T))) {
       if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-        if (detail::readNumberFast(slot->cache, destination)) {
+        if (detail::readNumberFast(slot->literal.cache, destination)) {
           return true;
         }
       }
-      return slot->cache.convertTo(destination) == detail::CastError::OK;
+      return slot->literal.cache.convertTo(destination) == detail::CastError::OK;
     }
   }
   return false;
@@ -796,16 +842,17 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
   // Fast path: the port was resolved when the tree was built.
   if (const detail::PortSlot* slot = findSlot(key); slot != nullptr && slot->is_input) {
     if (slot->entryValid()) {
-      return readEntryInto(*slot->entry, slot->info, key, slot->key, destination);
+      return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination);
     }
     if (slot->mode != detail::PortSlot::Mode::ENTRY) {
-      if (slot->cache_type != typeid(T)) {
+      detail::PortSlot::Literal& literal = slot->literal;
+      if (literal.cache_type != typeid(T)) {
         if (slot->mode == detail::PortSlot::Mode::DEFAULT_VALUE) {
           T out{};
-          const detail::CastError err = slot->cache.convertTo(out);
+          const detail::CastError err = literal.cache.convertTo(out);
           if (err != detail::CastError::OK) {
             return nonstd::make_unexpected(detail::castErrorMessage(
-                err, slot->cache.type(), typeid(T), slot->cache));
+                err, literal.cache.type(), typeid(T), literal.cache));
           }
           destination = std::move(out);
           return Timestamp{};
@@ -815,13 +862,13 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
           return nonstd::make_unexpected(std::move(parsed.error()));
         }
         if constexpr (std::is_copy_constructible_v<T>) {
-          slot->cache = Any(*parsed);
-          slot->cache_type = typeid(T);
+          literal.cache = Any(*parsed);
+          literal.cache_type = typeid(T);
         }
         destination = std::move(*parsed);
         return Timestamp{};
       }
-      if (slot->cache.convertTo(destination) == detail::CastError::OK) {
+      if (literal.cache.convertTo(destination) == detail::CastError::OK) {
         return Timestamp{};
       }
     }
@@ -886,7 +933,7 @@ Result TreeNode::setOutput(StringView key, const T& value) {
   }
   const detail::PortSlot* slot = findSlot(key);
   if (slot != nullptr && slot->is_output && slot->entryValid()) {
-    Blackboard::Entry& entry = *slot->entry;
+    Blackboard::Entry& entry = *slot->ref.entry;
     std::unique_lock<EntryMutex> lock(entry.entry_mutex);
     // Same declared type, same representation: overwrite in place. For
     // strings this reuses the entry's capacity, so nothing is allocated.

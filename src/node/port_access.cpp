@@ -138,9 +138,9 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
     // resolved path.
     for (auto& slot : port_slots_) {
       if (slot.name == port && slot.mode == detail::PortSlot::Mode::ENTRY) {
-        slot.entry = entry;
-        slot.owner = owner;
-        slot.epoch = epoch;
+        slot.ref.entry = entry;
+        slot.ref.owner = owner;
+        slot.ref.epoch = epoch;
       }
     }
   }
@@ -256,36 +256,41 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
       }
     }
     detail::KnownPort* hint = known != nullptr ? known->find(name, raw) : nullptr;
-    detail::PortSlot slot;
-    slot.name = keep(name);
-    slot.raw = keep(raw);
+    const StringView kept_name = keep(name);
+    const StringView kept_raw = keep(raw);
+    StringView key;
+    const bool is_entry = detail::remappedKey(kept_name, kept_raw, key);
+    detail::PortSlot slot(is_entry ? detail::PortSlot::Mode::ENTRY
+                                   : detail::PortSlot::Mode::LITERAL);
+    slot.name = kept_name;
+    slot.raw = kept_raw;
+    slot.key = key;
     slot.is_input = is_input;
     slot.is_output = !is_input;
     slot.info = hint != nullptr ? hint->info : declared(name);
-    if (detail::remappedKey(slot.name, slot.raw, slot.key)) {
-      slot.mode = detail::PortSlot::Mode::ENTRY;
+    if (is_entry) {
       if (hint != nullptr && hint->entry) {
-        slot.entry = std::move(hint->entry);
-        slot.owner = std::move(hint->owner);
+        slot.ref.entry = std::move(hint->entry);
+        slot.ref.owner = std::move(hint->owner);
         // The epoch of the lookup: a change since then re-resolves the
         // slot on its first use, as for any change after the build.
-        slot.epoch = hint->epoch;
+        slot.ref.epoch = hint->epoch;
       } else if (ports.blackboard) {
         Blackboard::Ptr owner;
         uint64_t epoch = 0;
-        slot.entry =
+        slot.ref.entry =
             ports.blackboard->getEntryWithOwner(std::string(slot.key), &owner, &epoch);
-        if (slot.entry) {
-          slot.owner = owner;
-          slot.epoch = epoch;
+        if (slot.ref.entry) {
+          slot.ref.owner = owner;
+          slot.ref.epoch = epoch;
         }
       }
     } else if (slot.info != nullptr && slot.info->isStronglyTyped() &&
                slot.info->converter()) {
       // A literal of a typed port is converted once, here.
       try {
-        slot.cache = slot.info->converter()(raw);
-        slot.cache_type = slot.info->type();
+        slot.literal.cache = slot.info->converter()(raw);
+        slot.literal.cache_type = slot.info->type();
       } catch (std::exception& err) {
         throw LogicError("The port with name \"", name, "\" and value \"", raw,
                          "\" can not be converted to ", slot.info->typeName(), ": ",
@@ -305,12 +310,11 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
       if (!needs_default_slot(name, info)) {
         continue;
       }
-      detail::PortSlot slot;
+      detail::PortSlot slot(detail::PortSlot::Mode::DEFAULT_VALUE);
       slot.name = name;
-      slot.mode = detail::PortSlot::Mode::DEFAULT_VALUE;
       slot.is_input = true;
       slot.info = &info;
-      slot.cache = info.defaultValue();
+      slot.literal.cache = info.defaultValue();
       port_slots_.push_back(std::move(slot));
     }
   }
