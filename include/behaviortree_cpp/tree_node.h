@@ -189,6 +189,7 @@ class NodeBlockArena;
 struct SharedConfigFields {
   Blackboard::Ptr blackboard;
   std::shared_ptr<ScriptingEnumsRegistry> enums;
+  std::string path_prefix;  // "" or "<subtree instance>/": the start of the nodes' paths
 };
 
 /// What the factory's build already knows of a node's ports (defined in the
@@ -346,7 +347,10 @@ class TreeNode {
 
   /// The uid and path the node was built with.
   uint16_t UID() const { return uid_; }
-  const std::string& fullPath() const { return path_; }
+  const std::string& fullPath() const {
+    const std::string* made = path_.load(std::memory_order_acquire);
+    return made != nullptr ? *made : makePath();
+  }
   const std::string& registrationName() const { return *registration_ID_; }
   /// The node's configuration; the same object for the node's lifetime.
   /// Thread-safe.
@@ -554,10 +558,7 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
-  bool hasSubscribers() const noexcept {
-    const auto* signal = state_change_signal_.load(std::memory_order_acquire);
-    return signal != nullptr && signal->hasSubscribers();
-  }
+  bool hasSubscribers() const noexcept;  // 4.x status-change subscribers
   // The config's fields, read without making a NodeConfig: once config()
   // made one, that object holds them (a subclass may change them there).
   const Blackboard::Ptr& configBlackboard() const noexcept {
@@ -577,6 +578,10 @@ class TreeNode {
   bool portText(StringView key, bool input, StringView& text) const;
   /// config() the first time: the NodeConfig of the kept fields.
   const NodeConfig& makeConfig() const;
+  /// fullPath() the first time, for a node whose path is its (sub)tree's
+  /// prefix and its name (kPathOfName, kPathOfNameAndUID).
+  const std::string& makePath() const;
+  void forgetPath() noexcept;
   /// Keeps `config`: its fields only when it is the factory's config of
   /// this node (node/building_node.h), a copy otherwise.
   void keepConfig(const NodeConfig& config);
@@ -651,11 +656,20 @@ class TreeNode {
   // How notifyStatusChange() reaches the observers: kNotifyLive,
   // kNotifyUndecided (the observers changed) or kNotifyBatched.
   std::atomic<uint8_t> notify_mode_{0};
+  // How fullPath() finds the path: in the NodeConfig (kPathInConfig), or
+  // made from the prefix shared_ holds, the name and maybe the uid, the
+  // first time it is asked for (the builder's paths), or held alone.
+  static constexpr uint8_t kPathInConfig = 0;
+  static constexpr uint8_t kPathOfName = 1;        // prefix + name
+  static constexpr uint8_t kPathOfNameAndUID = 2;  // prefix + name + "::" + uid
+  static constexpr uint8_t kPathHeld = 3;          // path_ owns its own string
+  uint8_t path_form_ = kPathInConfig;
   std::atomic<uint16_t> waiters_{0};
   uint16_t uid_ = 0;
 
   std::string name_;
-  std::string path_;
+  // The path (see path_form_): 8 bytes instead of a std::string of its own.
+  mutable std::atomic<const std::string*> path_{nullptr};
   // One string per distinct ID in the process (src/util/interned_names.h).
   const std::string* registration_ID_;
   // What a NodeConfig would hold besides the ports (whose texts the port
@@ -667,12 +681,11 @@ class TreeNode {
   const detail::SharedConfigFields* shared_ = nullptr;
   const TreeNodeManifest* manifest_ = nullptr;
   mutable std::atomic<NodeConfig*> config_{nullptr};
-  // Made by the first subscribeToStatusChange() (owned).
-  std::atomic<StatusChangeSignal*> state_change_signal_{nullptr};
   mutable detail::PortSlots port_slots_;  // resolved lazily by const reads
   std::shared_ptr<detail::TreeContext> context_;
-  // Created once by the first set*Function (any thread), read by the tick
-  // thread: published through an atomic, owned by the node.
+  // Created once by the first set*Function or subscribeToStatusChange (any
+  // thread), read by the tick thread: published through an atomic, owned by
+  // the node. Also holds the 4.x status-change subscribers.
   std::atomic<detail::NodeHooks*> hooks_{nullptr};
   std::unique_ptr<detail::NodeScripts> scripts_;
   // Observers (loggers): an immutable list swapped whole, so that a logger

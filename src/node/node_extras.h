@@ -30,11 +30,17 @@ struct TickCallbacks {
 struct NodeHooks {
   std::mutex mutex;
   std::shared_ptr<const TickCallbacks> callbacks = std::make_shared<TickCallbacks>();
+  // The 4.x status-change subscribers (subscribeToStatusChange): here, not
+  // in every node, since few nodes have any.
+  TreeNode::StatusChangeSignal signal;
 };
 
-template <typename Change>
-void updateCallbacks(std::atomic<NodeHooks*>& hooks, std::mutex& creation_mutex,
-                     Change&& change) {
+/// Serialises the creation of every node's hooks (rare: once per node).
+std::mutex& hooksCreationMutex();
+
+/// The node's hooks, made by the first caller (any thread).
+inline NodeHooks& ensureHooks(std::atomic<NodeHooks*>& hooks,
+                              std::mutex& creation_mutex) {
   NodeHooks* current = hooks.load(std::memory_order_acquire);
   if (current == nullptr) {
     std::lock_guard<std::mutex> lock(creation_mutex);
@@ -44,6 +50,13 @@ void updateCallbacks(std::atomic<NodeHooks*>& hooks, std::mutex& creation_mutex,
       hooks.store(current, std::memory_order_release);
     }
   }
+  return *current;
+}
+
+template <typename Change>
+void updateCallbacks(std::atomic<NodeHooks*>& hooks, std::mutex& creation_mutex,
+                     Change&& change) {
+  NodeHooks* current = &ensureHooks(hooks, creation_mutex);
   std::lock_guard<std::mutex> lock(current->mutex);
   auto updated = std::make_shared<TickCallbacks>(*current->callbacks);
   change(*updated);

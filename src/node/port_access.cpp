@@ -98,7 +98,7 @@ void TreeNode::modifyPortsRemapping(const PortsRemapping& new_remapping) {
 }
 
 std::string TreeNode::portError(StringView what, StringView key) const {
-  return StrCat("getInput() of node '", path_, "' failed because ", what, ": [", key,
+  return StrCat("getInput() of node '", fullPath(), "' failed because ", what, ": [", key,
                 "]");
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/tree_node.h"
+#include "node/node_extras.h"
 #include "node/notify_transition.h"
 #include "node/observer_list.h"
 #include "node/tree_context.h"
@@ -84,8 +85,7 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
         }
       }
       if (has_subscribers) {
-        StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
-        signal->notify(now, *this, prev, status);
+        hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, prev, status);
       }
     }
     if (notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
@@ -164,19 +164,15 @@ void TreeNode::forgetObservers() {
   }
 }
 
+bool TreeNode::hasSubscribers() const noexcept {
+  const detail::NodeHooks* hooks = hooks_.load(std::memory_order_acquire);
+  return hooks != nullptr && hooks->signal.hasSubscribers();
+}
+
 TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
     StatusChangeCallback callback) {
-  StatusChangeSignal* signal = state_change_signal_.load(std::memory_order_acquire);
-  if (signal == nullptr) {
-    // Made on the first subscription: most nodes never have one. (Another
-    // thread subscribing at the same time keeps whichever came first.)
-    auto made = std::make_unique<StatusChangeSignal>();
-    if (state_change_signal_.compare_exchange_strong(signal, made.get(),
-                                                     std::memory_order_acq_rel)) {
-      signal = made.release();
-    }
-  }
-  auto subscriber = signal->subscribe(std::move(callback));
+  detail::NodeHooks& hooks = detail::ensureHooks(hooks_, detail::hooksCreationMutex());
+  auto subscriber = hooks.signal.subscribe(std::move(callback));
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
   flags_.fetch_or(kObserved);
   return subscriber;

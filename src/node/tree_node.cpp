@@ -16,9 +16,12 @@
 
 namespace BT {
 
-namespace {
-std::mutex g_hooks_creation_mutex;
-}  // namespace
+namespace detail {
+std::mutex& hooksCreationMutex() {
+  static std::mutex creation;
+  return creation;
+}
+}  // namespace detail
 
 template <>
 std::string toStr<PreCond>(const PreCond& cond) {
@@ -45,17 +48,16 @@ TreeNode::TreeNode(std::string name, const NodeConfig& config)
 }
 
 TreeNode::TreeNode(std::string name, NodeConfig&& config)
-    : uid_(config.uid),
-      name_(std::move(name)),
-      path_(config.path),
-      registration_ID_(noRegistrationID()) {
-  config_.store(new NodeConfig(std::move(config)), std::memory_order_relaxed);
+    : uid_(config.uid), name_(std::move(name)), registration_ID_(noRegistrationID()) {
+  NodeConfig* kept = new NodeConfig(std::move(config));
+  config_.store(kept, std::memory_order_relaxed);
+  path_.store(&kept->path, std::memory_order_relaxed);
 }
 
 TreeNode::~TreeNode() {
   delete hooks_.load(std::memory_order_acquire);
+  forgetPath();
   delete config_.load(std::memory_order_acquire);
-  delete state_change_signal_.load(std::memory_order_acquire);
   forgetObservers();
 }
 
@@ -182,19 +184,19 @@ void TreeNode::refreshTickFlags() {
 }
 
 void TreeNode::setPreTickFunction(PreTickCallback callback) {
-  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, detail::hooksCreationMutex(),
                           [&](detail::TickCallbacks& cbs) { cbs.pre_tick = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }
 
 void TreeNode::setPostTickFunction(PostTickCallback callback) {
-  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, detail::hooksCreationMutex(),
                           [&](detail::TickCallbacks& cbs) { cbs.post_tick = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }
 
 void TreeNode::setTickMonitorCallback(TickMonitorCallback callback) {
-  detail::updateCallbacks(hooks_, g_hooks_creation_mutex,
+  detail::updateCallbacks(hooks_, detail::hooksCreationMutex(),
                           [&](detail::TickCallbacks& cbs) { cbs.monitor = std::move(callback); });
   flags_.fetch_or(kHasCallbacks);
 }

@@ -9,12 +9,15 @@
 // those shared_ptrs an allocator that carves the blocks out of one arena
 // per tree. Each block keeps the arena alive through the allocator copy it
 // stores, so a node a user still holds after the tree is gone stays valid;
-// the arena is freed with the last block. Nothing else changes: as with the
+// the arena is freed with the last block. That copy is a counted pointer to
+// the arena (8 bytes) rather than a shared_ptr (16): the block of every node
+// is 8 bytes smaller. Nothing else changes: as with the
 // unique_ptr<TreeNode> conversion (and in 4.x), the pointer is a TreeNode*
 // when the shared_ptr is made, so a derived class's enable_shared_from_this
 // is not set up either way.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -48,8 +51,38 @@ class NodeBlockArena {
   struct alignas(kAlign) Unit {
     unsigned char bytes[kAlign];
   };
+  template <typename T>
+  friend class NodeBlockAllocator;
+  friend class NodeBlockArenaRef;
+
   ChunkArena<Unit, 16384 / sizeof(Unit)> units_;
   std::vector<std::shared_ptr<const void>> kept_;
+  // Owners: the builder's NodeBlockArenaRef and every allocator copy (each
+  // control block holds one). Any thread may drop the last one.
+  std::atomic<size_t> owners_{0};
+
+  static void acquire(NodeBlockArena* arena) noexcept {
+    arena->owners_.fetch_add(1, std::memory_order_relaxed);
+  }
+  static void release(NodeBlockArena* arena) noexcept {
+    if (arena->owners_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      delete arena;
+    }
+  }
+};
+
+/// The builder's ownership of a new arena.
+class NodeBlockArenaRef {
+ public:
+  NodeBlockArenaRef() : arena_(new NodeBlockArena()) { NodeBlockArena::acquire(arena_); }
+  ~NodeBlockArenaRef() { NodeBlockArena::release(arena_); }
+  NodeBlockArenaRef(const NodeBlockArenaRef&) = delete;
+  NodeBlockArenaRef& operator=(const NodeBlockArenaRef&) = delete;
+  NodeBlockArena* get() const noexcept { return arena_; }
+  NodeBlockArena* operator->() const noexcept { return arena_; }
+
+ private:
+  NodeBlockArena* arena_;
 };
 
 template <typename T>
@@ -57,11 +90,20 @@ class NodeBlockAllocator {
  public:
   using value_type = T;
 
-  explicit NodeBlockAllocator(std::shared_ptr<NodeBlockArena> arena) noexcept
-      : arena_(std::move(arena)) {}
+  explicit NodeBlockAllocator(const NodeBlockArenaRef& arena) noexcept
+      : arena_(arena.get()) {
+    NodeBlockArena::acquire(arena_);
+  }
+  NodeBlockAllocator(const NodeBlockAllocator& other) noexcept : arena_(other.arena_) {
+    NodeBlockArena::acquire(arena_);
+  }
   template <typename U>
   NodeBlockAllocator(const NodeBlockAllocator<U>& other) noexcept  // NOLINT: rebinding
-      : arena_(other.arena()) {}
+      : arena_(other.arena()) {
+    NodeBlockArena::acquire(arena_);
+  }
+  NodeBlockAllocator& operator=(const NodeBlockAllocator&) = delete;
+  ~NodeBlockAllocator() { NodeBlockArena::release(arena_); }
 
   T* allocate(size_t count) {
     static_assert(alignof(T) <= NodeBlockArena::kAlign, "the arena aligns to a pointer");
@@ -69,7 +111,7 @@ class NodeBlockAllocator {
   }
   void deallocate(T* /*block*/, size_t /*count*/) noexcept {}  // freed with the arena
 
-  const std::shared_ptr<NodeBlockArena>& arena() const noexcept { return arena_; }
+  NodeBlockArena* arena() const noexcept { return arena_; }
 
   template <typename U>
   bool operator==(const NodeBlockAllocator<U>& other) const noexcept {
@@ -81,7 +123,7 @@ class NodeBlockAllocator {
   }
 
  private:
-  std::shared_ptr<NodeBlockArena> arena_;
+  NodeBlockArena* arena_;
 };
 
 }  // namespace BT::detail

@@ -201,20 +201,28 @@ class TreeBuilder {
   // The blackboard and enum table of `config` as the nodes keep them: once
   // per (sub)tree, in the arena. Nodes come a (sub)tree at a time: the last
   // one is checked first, then those of the blackboards seen before.
-  const SharedConfigFields& sharedFields(const NodeConfig& config) {
-    const auto matches = [&config](const SharedConfigFields* fields) {
+  const SharedConfigFields& sharedFields(const NodeConfig& config,
+                                         const std::string& prefix) {
+    const auto matches = [&config, &prefix](const SharedConfigFields* fields) {
       return fields != nullptr && fields->blackboard == config.blackboard &&
-             fields->enums == config.enums;
+             fields->enums == config.enums && fields->path_prefix == prefix;
     };
+    // Within one scope, the same prefix object: no string compare.
+    if (&prefix == shared_prefix_ && shared_fields_->blackboard == config.blackboard &&
+        shared_fields_->enums == config.enums) {
+      return *shared_fields_;
+    }
     if (matches(shared_fields_)) {
+      shared_prefix_ = &prefix;
       return *shared_fields_;
     }
     const SharedConfigFields*& known = shared_fields_of_[config.blackboard.get()];
     if (!matches(known)) {
       known = &node_blocks_->keep(std::make_shared<const SharedConfigFields>(
-          SharedConfigFields{config.blackboard, config.enums}));
+          SharedConfigFields{config.blackboard, config.enums, prefix}));
     }
     shared_fields_ = known;
+    shared_prefix_ = &prefix;
     return *known;
   }
 
@@ -542,7 +550,7 @@ class TreeBuilder {
       std::optional<BuildingNode> building;
       if (config.pre_conditions.empty() && config.post_conditions.empty() &&
           config.other_attributes.empty()) {
-        building.emplace(config, sharedFields(config));
+        building.emplace(config, sharedFields(config, scope.prefix));
       }
       if (substituted || type->builder == nullptr) {
         created = factory_.instantiateTreeNode(name, builder_id, config);
@@ -715,9 +723,10 @@ class TreeBuilder {
   std::vector<PortsRemapping::node_type> spare_entries_;  // see stage()
   const std::shared_ptr<ScriptingEnumsRegistry> enums_ = factory_.scriptingEnums();
   const bool has_substitutions_ = !factory_.substitutionRules().empty();
-  std::shared_ptr<NodeBlockArena> node_blocks_ = std::make_shared<NodeBlockArena>();
+  NodeBlockArenaRef node_blocks_;
   // What sharedFields() kept in node_blocks_: the last one, and one per blackboard.
   const SharedConfigFields* shared_fields_ = nullptr;
+  const std::string* shared_prefix_ = nullptr;  // the scope prefix shared_fields_ matched
   std::unordered_map<const Blackboard*, const SharedConfigFields*> shared_fields_of_;
 };
 

@@ -718,3 +718,55 @@ TEST(NodeConfig, ANodeHeldPastItsTree_StillMakesItsConfig) {
   kept.reset();
   EXPECT_TRUE(subtree_board.expired());  // freed with the node's arena
 }
+
+// ---- The path: made from the subtree's prefix, the name and maybe the uid
+// the first time fullPath() is asked for, or held as given.
+
+TEST(NodePath, EveryFormOfTheBuildersPaths_ReadsAsBuilt) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  // A builder giving its node another name than the element's: the path
+  // the builder made is kept as it is.
+  factory.registerBuilder<KeepsACopy>(
+      "Renamed", [](const std::string&, const BT::NodeConfig& config) {
+        return std::make_unique<KeepsACopy>("renamed_inside", config);
+      });
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence name=\"root\"><KeepsACopy name=\"named\"/><KeepsACopy/>"
+               "<Renamed name=\"given\"/><SubTree ID=\"Inner\" name=\"sub\"/></Sequence>",
+               "<BehaviorTree ID=\"Inner\"><Sequence><KeepsACopy name=\"leaf\"/>"
+               "<AlwaysSuccess/></Sequence></BehaviorTree>\n"));
+  std::vector<std::string> paths;
+  tree.applyVisitor([&paths](const BT::TreeNode* node) {
+    paths.push_back(node->fullPath());
+    // What the node was built with, kept by KeepsACopy.
+    if (auto* keeper = dynamic_cast<const KeepsACopy*>(node)) {
+      EXPECT_EQ(node->fullPath(), keeper->copy.path);
+    }
+    EXPECT_EQ(&node->fullPath(), &node->fullPath());  // one string, kept
+  });
+  EXPECT_EQ(paths, (std::vector<std::string>{"root", "named", "KeepsACopy::3", "given",
+                                              "sub", "sub/Sequence::6", "sub/leaf",
+                                              "sub/AlwaysSuccess::8"}));
+  auto* renamed = findNode<KeepsACopy>(tree, "renamed_inside");
+  ASSERT_NE(renamed, nullptr);
+  EXPECT_EQ(renamed->fullPath(), "given");
+  EXPECT_EQ(configOf(*renamed).path, "given");
+}
+
+TEST(NodePath, FirstCallsFromTwoThreads_ReturnOneString) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<KeepsACopy>("KeepsACopy");
+  for (int round = 0; round < 20; round++) {
+    auto tree = factory.createTreeFromText(
+        mainTree("<SubTree ID=\"Inner\" name=\"s\"/>",
+                 "<BehaviorTree ID=\"Inner\"><KeepsACopy/></BehaviorTree>\n"));
+    const BT::TreeNode& node = *tree.subtrees.back()->nodes.front();
+    const std::string* seen[2] = {nullptr, nullptr};
+    std::thread other([&] { seen[1] = &node.fullPath(); });
+    seen[0] = &node.fullPath();
+    other.join();
+    ASSERT_EQ(seen[0], seen[1]);
+    EXPECT_EQ(*seen[0], "s/KeepsACopy::2");
+  }
+}
