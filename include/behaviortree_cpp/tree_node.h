@@ -190,6 +190,17 @@ struct SharedConfigFields {
   Blackboard::Ptr blackboard;
   std::shared_ptr<ScriptingEnumsRegistry> enums;
   std::string path_prefix;  // "" or "<subtree instance>/": the start of the nodes' paths
+  // The nodes pointing here, and the builder while it builds: the last one
+  // to go releases the blackboard and the enum table (the arena itself may
+  // live on in a weak_ptr's control block).
+  std::atomic<size_t> users{0};
+
+  void release() noexcept {
+    if (users.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      blackboard.reset();
+      enums.reset();
+    }
+  }
 };
 
 /// What the factory's build already knows of a node's ports (defined in the
@@ -582,6 +593,10 @@ class TreeNode {
   /// prefix and its name (kPathOfName, kPathOfNameAndUID).
   const std::string& makePath() const;
   void forgetPath() noexcept;
+  void releaseSharedFields() noexcept;
+  /// For a node that claimed the builder's config but is not the node the
+  /// builder returned (a helper its builder made first): a copy of it all.
+  void keepWholeBuildingConfig();
   /// Keeps `config`: its fields only when it is the factory's config of
   /// this node (node/building_node.h), a copy otherwise.
   void keepConfig(const NodeConfig& config);
@@ -678,7 +693,7 @@ class TreeNode {
   // config() made one (and for a node built by hand, from the start)
   // config_ owns it and the fields below are not read again. `shared_` is
   // in the tree's arena, which outlives the node.
-  const detail::SharedConfigFields* shared_ = nullptr;
+  detail::SharedConfigFields* shared_ = nullptr;
   const TreeNodeManifest* manifest_ = nullptr;
   mutable std::atomic<NodeConfig*> config_{nullptr};
   mutable detail::PortSlots port_slots_;  // resolved lazily by const reads

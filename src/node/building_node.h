@@ -28,7 +28,7 @@ namespace BT::detail {
 struct BuildingState {
   const NodeConfig* config = nullptr;  // the builder's config of the node being built
   // Its blackboard and enum table, in the tree's arena.
-  const SharedConfigFields* shared = nullptr;
+  SharedConfigFields* shared = nullptr;
   const TreeNode* node = nullptr;  // the node that claimed it
 };
 
@@ -40,7 +40,7 @@ extern __thread BuildingState t_building __attribute__((tls_model("initial-exec"
 class BuildingNode {
  public:
   /// `shared` holds config's blackboard and enum table.
-  BuildingNode(const NodeConfig& config, const SharedConfigFields& shared)
+  BuildingNode(const NodeConfig& config, SharedConfigFields& shared)
       : saved_(t_building) {
     t_building = BuildingState{&config, &shared, nullptr};
   }
@@ -81,6 +81,13 @@ struct NodeConfigAccess {
   static bool portText(const TreeNode& node, StringView key, bool input,
                        StringView& text) {
     return node.portText(key, input, text);
+  }
+  /// The node that claimed the builder's config, if it is not `built`
+  /// (the builder calls this before closing the BuildingNode scope).
+  static void settleClaim(const TreeNode* built) {
+    if (t_building.node != nullptr && t_building.node != built) {
+      const_cast<TreeNode*>(t_building.node)->keepWholeBuildingConfig();
+    }
   }
 };
 

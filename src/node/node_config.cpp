@@ -45,6 +45,7 @@ void TreeNode::keepConfig(const NodeConfig& config) {
       building.shared->enums == config.enums) {
     building.node = this;
     shared_ = building.shared;
+    shared_->users.fetch_add(1, std::memory_order_relaxed);
     manifest_ = config.manifest;
     path_form_ = pathForm(config.path, shared_->path_prefix, name_, uid_, kPathOfName,
                           kPathOfNameAndUID, kPathHeld);
@@ -78,6 +79,25 @@ const std::string& TreeNode::makePath() const {
   return *current;
 }
 
+void TreeNode::releaseSharedFields() noexcept {
+  if (detail::t_building.node == this) {
+    detail::t_building.node = nullptr;  // destroyed while being built
+  }
+  if (shared_ != nullptr) {
+    shared_->release();
+  }
+  shared_ = nullptr;
+}
+
+void TreeNode::keepWholeBuildingConfig() {
+  const NodeConfig& made = config();  // a copy of the builder's, being built
+  // Its path, from the copy; then nothing of the build is needed any more.
+  forgetPath();
+  path_.store(&made.path, std::memory_order_release);
+  detail::t_building.node = nullptr;
+  releaseSharedFields();
+}
+
 void TreeNode::forgetPath() noexcept {
   const std::string* path = path_.exchange(nullptr, std::memory_order_acq_rel);
   if (path_form_ != kPathInConfig) {
@@ -93,7 +113,7 @@ void TreeNode::assignConfig(const NodeConfig& config) {
   if (detail::t_building.node == this) {
     detail::t_building.node = nullptr;
   }
-  shared_ = nullptr;
+  releaseSharedFields();
   manifest_ = nullptr;
   keepConfig(config);
 }

@@ -227,8 +227,11 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     texts = bytes > 0 ? static_cast<char*>(known_ports.arena->allocate(bytes)) : nullptr;
   }
   const auto keep = [&texts, copy_texts](const std::string& text) -> StringView {
-    if (!copy_texts || text.empty()) {
+    if (!copy_texts) {
       return text;
+    }
+    if (text.empty()) {
+      return StringView();  // not a view into the builder's config, reused next
     }
     char* copy = texts;
     std::memcpy(copy, text.data(), text.size());

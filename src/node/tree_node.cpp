@@ -55,10 +55,13 @@ TreeNode::TreeNode(std::string name, NodeConfig&& config)
 }
 
 TreeNode::~TreeNode() {
-  delete hooks_.load(std::memory_order_acquire);
-  forgetPath();
-  delete config_.load(std::memory_order_acquire);
+  // The observers first: onNodeDestroyed() may still read the node's path
+  // and config.
   forgetObservers();
+  delete hooks_.exchange(nullptr, std::memory_order_acq_rel);
+  forgetPath();
+  delete config_.exchange(nullptr, std::memory_order_acq_rel);
+  releaseSharedFields();
 }
 
 void TreeNode::throwSetIdle() const {

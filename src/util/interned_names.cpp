@@ -31,10 +31,11 @@ NameTable& table() {
 // no lock. Direct-mapped: one slot per key, found without a search.
 struct RecentName {
   const char* data = nullptr;
-  size_t size = 0;
-  const std::string* interned = nullptr;
+  const std::string* interned = nullptr;  // its size is the key's
 };
-constexpr size_t kRecent = 64;
+// 16 slots of 16 bytes: initial-exec TLS comes from the static TLS block,
+// which a dlopen()ed library shares with every other one; keep it small.
+constexpr size_t kRecent = 16;
 // Initial-exec: the library's thread_locals are reached without a call to
 // __tls_get_addr (as the tick's are).
 thread_local RecentName t_recent[kRecent] __attribute__((tls_model("initial-exec")));
@@ -47,8 +48,13 @@ size_t recentSlot(std::string_view name) noexcept {
 }  // namespace
 
 const std::string& internName(std::string_view name) {
+  if (name.empty()) {
+    static const std::string* const empty = new std::string();
+    return *empty;
+  }
   RecentName& recent = t_recent[recentSlot(name)];
-  if (recent.data == name.data() && recent.size == name.size() && recent.interned &&
+  if (recent.data == name.data() && recent.interned != nullptr &&
+      recent.interned->size() == name.size() &&
       std::memcmp(recent.interned->data(), name.data(), name.size()) == 0) {
     return *recent.interned;
   }
@@ -64,7 +70,7 @@ const std::string& internName(std::string_view name) {
     }
     interned = it->second.get();
   }
-  recent = RecentName{name.data(), name.size(), interned};
+  recent = RecentName{name.data(), interned};
   return *interned;
 }
 

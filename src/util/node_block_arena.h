@@ -41,8 +41,8 @@ class NodeBlockArena {
   /// Keeps `object` until the arena goes: what the nodes share and point to
   /// (their (sub)tree's config fields). Builder thread only.
   template <typename T>
-  const T& keep(std::shared_ptr<const T> object) {
-    const T& kept = *object;
+  T& keep(std::shared_ptr<T> object) {
+    T& kept = *object;
     kept_.push_back(std::move(object));
     return kept;
   }

@@ -122,6 +122,13 @@ class TreeBuilder {
  public:
   TreeBuilder(ParserState& state, Tree& tree)
       : state_(state), factory_(*state.factory), tree_(tree) {}
+  ~TreeBuilder() {
+    for (SharedConfigFields* fields : all_shared_fields_) {
+      fields->release();
+    }
+  }
+  TreeBuilder(const TreeBuilder&) = delete;
+  TreeBuilder& operator=(const TreeBuilder&) = delete;
 
   void build(const std::string& main_id, const Blackboard::Ptr& blackboard) {
     const TreeDefinition& definition = findTree(main_id, nullptr);
@@ -201,7 +208,7 @@ class TreeBuilder {
   // The blackboard and enum table of `config` as the nodes keep them: once
   // per (sub)tree, in the arena. Nodes come a (sub)tree at a time: the last
   // one is checked first, then those of the blackboards seen before.
-  const SharedConfigFields& sharedFields(const NodeConfig& config,
+  SharedConfigFields& sharedFields(const NodeConfig& config,
                                          const std::string& prefix) {
     const auto matches = [&config, &prefix](const SharedConfigFields* fields) {
       return fields != nullptr && fields->blackboard == config.blackboard &&
@@ -216,10 +223,15 @@ class TreeBuilder {
       shared_prefix_ = &prefix;
       return *shared_fields_;
     }
-    const SharedConfigFields*& known = shared_fields_of_[config.blackboard.get()];
+    SharedConfigFields*& known = shared_fields_of_[config.blackboard.get()];
     if (!matches(known)) {
-      known = &node_blocks_->keep(std::make_shared<const SharedConfigFields>(
-          SharedConfigFields{config.blackboard, config.enums, prefix}));
+      auto fields = std::make_shared<SharedConfigFields>();
+      fields->blackboard = config.blackboard;
+      fields->enums = config.enums;
+      fields->path_prefix = prefix;
+      fields->users = 1;  // the builder's, until it is done (~TreeBuilder)
+      known = &node_blocks_->keep(std::move(fields));
+      all_shared_fields_.push_back(known);
     }
     shared_fields_ = known;
     shared_prefix_ = &prefix;
@@ -565,6 +577,7 @@ class TreeBuilder {
       known.blackboard = scope.blackboard.get();
       known.ports = &known_ports_;
       created->resolvePorts(known);
+      NodeConfigAccess::settleClaim(created.get());
     } catch (...) {
       rethrowLocated(location);
     }
@@ -725,9 +738,10 @@ class TreeBuilder {
   const bool has_substitutions_ = !factory_.substitutionRules().empty();
   NodeBlockArenaRef node_blocks_;
   // What sharedFields() kept in node_blocks_: the last one, and one per blackboard.
-  const SharedConfigFields* shared_fields_ = nullptr;
+  SharedConfigFields* shared_fields_ = nullptr;
   const std::string* shared_prefix_ = nullptr;  // the scope prefix shared_fields_ matched
-  std::unordered_map<const Blackboard*, const SharedConfigFields*> shared_fields_of_;
+  std::unordered_map<const Blackboard*, SharedConfigFields*> shared_fields_of_;
+  std::vector<SharedConfigFields*> all_shared_fields_;
 };
 
 }  // namespace

@@ -28,13 +28,12 @@ NodeStatus SetBlackboardNode::tick() {
   if (!detail::NodeConfigAccess::portText(*this, "value", true, value_text)) {
     throw RuntimeError("missing port [value]");
   }
-  const std::string value_str(value_text);
   const auto& bb = detail::NodeConfigAccess::blackboard(*this);
 
   Any out_value;
   std::shared_ptr<Blackboard::Entry> dst_entry = bb->getEntry(output_key);
   StringView stripped_key;
-  if (isBlackboardPointer(value_str, &stripped_key)) {
+  if (isBlackboardPointer(value_text, &stripped_key)) {
     const auto src_entry = bb->getEntry(std::string(stripped_key));
     if (!src_entry) {
       throw RuntimeError("Can't find the port referred by [value]");
@@ -45,7 +44,7 @@ NodeStatus SetBlackboardNode::tick() {
     std::unique_lock<EntryMutex> lock(src_entry->entry_mutex);
     out_value = src_entry->value;
   } else {
-    out_value = Any(value_str);
+    out_value = Any(std::string(value_text));
   }
   if (out_value.empty()) {
     return NodeStatus::FAILURE;

@@ -714,9 +714,57 @@ TEST(NodeConfig, ANodeHeldPastItsTree_StillMakesItsConfig) {
   EXPECT_EQ(made.path, "sub/leaf");
   EXPECT_EQ(made.input_ports.at("a"), "{v}");
   EXPECT_NE(made.enums, nullptr);
-  EXPECT_EQ(kept->getInput<int>("a").value(), 9);
+  EXPECT_EQ(made.blackboard->get<int>("v"), 9);
+  // (Not getInput: a port's declaration lives in the tree's manifests,
+  // gone with the tree, as in 4.x.)
+  std::weak_ptr<BT::TreeNode> watcher = kept;
   kept.reset();
-  EXPECT_TRUE(subtree_board.expired());  // freed with the node's arena
+  // The node's blackboard goes with the last node of its subtree, even while
+  // a weak_ptr keeps the node's control block (and the arena) alive.
+  EXPECT_TRUE(subtree_board.expired());
+  EXPECT_TRUE(watcher.expired());
+}
+
+namespace {
+
+// A builder making a helper node from the builder's config before the node
+// it returns (valid 4.x code): the helper must keep its whole config.
+class Wrapper : public BT::SyncActionNode {
+ public:
+  Wrapper(const std::string& name, const BT::NodeConfig& config,
+          std::unique_ptr<KeepsACopy> inner)
+      : BT::SyncActionNode(name, config), inner_(std::move(inner)) {}
+  static BT::PortsList providedPorts() { return KeepsACopy::providedPorts(); }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+  KeepsACopy& inner() { return *inner_; }
+
+ private:
+  std::unique_ptr<KeepsACopy> inner_;
+};
+
+}  // namespace
+
+TEST(NodeConfig, AHelperNodeBuiltFirstFromTheBuildersConfig_KeepsItWhole) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerBuilder<Wrapper>("Wrapper", [](const std::string& name,
+                                                 const BT::NodeConfig& config) {
+    auto inner = std::make_unique<KeepsACopy>(name + "_inner", config);
+    return std::make_unique<Wrapper>(name, config, std::move(inner));
+  });
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("v", 6);
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><Wrapper name=\"w\" a=\"{v}\"/><AlwaysSuccess/></Sequence>"),
+      blackboard);
+  auto* wrapper = findNode<Wrapper>(tree, "w");
+  ASSERT_NE(wrapper, nullptr);
+  KeepsACopy& inner = wrapper->inner();
+  expectSameConfig(configOf(inner), inner.copy);
+  EXPECT_EQ(configOf(inner).input_ports.at("a"), "{v}");
+  EXPECT_EQ(inner.getInput<int>("a").value(), 6);
+  EXPECT_EQ(inner.fullPath(), "w");
+  EXPECT_EQ(wrapper->getInput<int>("a").value(), 6);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
 }
 
 // ---- The path: made from the subtree's prefix, the name and maybe the uid
