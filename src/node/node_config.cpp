@@ -94,8 +94,7 @@ void TreeNode::keepWholeBuildingConfig() {
   // Its path, from the copy; then nothing of the build is needed any more.
   forgetPath();
   path_.store(&made.path, std::memory_order_release);
-  detail::t_building.node = nullptr;
-  releaseSharedFields();
+  releaseSharedFields();  // (and gives up the claim)
 }
 
 void TreeNode::forgetPath() noexcept {
@@ -110,10 +109,7 @@ void TreeNode::assignConfig(const NodeConfig& config) {
   // The node is not shared yet: its constructor made the config replaced here.
   forgetPath();
   delete config_.exchange(nullptr, std::memory_order_acq_rel);
-  if (detail::t_building.node == this) {
-    detail::t_building.node = nullptr;
-  }
-  releaseSharedFields();
+  releaseSharedFields();  // (and gives up a claim on the builder's config)
   manifest_ = nullptr;
   keepConfig(config);
 }

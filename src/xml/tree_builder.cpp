@@ -246,7 +246,7 @@ class TreeBuilder {
     for (PortsRemapping* map :
          {&config.input_ports, &config.output_ports, &config.other_attributes}) {
       // The entries are kept for the next nodes' attributes (stage()): a
-      // user node copies the maps, so this node's entries are free again.
+      // node copies the maps or keeps none of them, so they are free again.
       while (!map->empty()) {
         spare_entries_.push_back(map->extract(map->begin()));
       }
@@ -255,14 +255,14 @@ class TreeBuilder {
         // every later node's copy would allocate that many again.
         PortsRemapping().swap(*map);
       }
-      singleBucket(*map);  // again after a hand-over moved the map out
+      singleBucket(*map);  // a fresh map (and the first one) needs it
     }
     config.pre_conditions.clear();
     config.post_conditions.clear();
     if (config.blackboard != blackboard) {
       config.blackboard = blackboard;
     }
-    if (config.enums != enums_) {  // moved out by a hand-over
+    if (config.enums != enums_) {  // the first node
       config.enums = enums_;
     }
     config.manifest = manifest;
