@@ -10,6 +10,7 @@
 #include "loggers/btlog_format.h"
 #include "loggers/chunk_queue.h"
 #include "loggers/record_queue.h"
+#include "loggers/staged_transitions.h"
 #include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
@@ -39,15 +40,43 @@ struct FileLogger2::PImpl {
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
   std::vector<const TreeNode*> node_of_uid;  // the logged tree's nodes
+  std::vector<unsigned char> records;        // one chunk's records (drain only)
 
   // Called by the writer thread and by flush(), one at a time.
   void drain() {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.drain([this](const unsigned char* bytes, size_t size) {
-      file.write(reinterpret_cast<const char*>(bytes),
-                 static_cast<std::streamsize>(size));
+      format(bytes, bytes + size);
+      file.write(reinterpret_cast<const char*>(records.data()),
+                 static_cast<std::streamsize>(records.size()));
     });
     file.flush();
+  }
+
+  // The .btlog records of one chunk of staged changes (staged_transitions.h),
+  // in `records`. A change of a node this logger does not know is dropped
+  // here, as the tick thread dropped it before.
+  void format(const unsigned char* in, const unsigned char* end) {
+    records.clear();
+    while (in < end) {
+      detail::StagedBatch batch;
+      in = detail::takeStaged(in, batch);
+      const detail::TransitionStamps stamps = detail::stampsOf(batch);
+      for (uint32_t i = 0; i < batch.count; i++) {
+        detail::StagedTransition change;
+        in = detail::takeStaged(in, change);
+        if (change.uid >= node_of_uid.size() || node_of_uid[change.uid] != change.node) {
+          continue;  // another observer's node
+        }
+        const Duration absolute =
+            stamps.tsc_counts
+                ? detail::timeOfCount(stamps, static_cast<uint64_t>(change.time))
+                : Duration(change.time);
+        records.resize(records.size() + kRecordSize);
+        writeRecordAt(records.data() + records.size() - kRecordSize, absolute, start_us,
+                      change.uid, static_cast<NodeStatus>(change.status));
+      }
+    }
   }
 };
 
@@ -82,6 +111,9 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
       _p->node_of_uid[node->UID()] = node.get();
     }
   }
+  // The most one chunk of staged changes makes: the writer never grows it.
+  _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedTransition) *
+                      kRecordSize);
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
@@ -98,9 +130,13 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
   // T0, so a relative time goes back to an absolute one first.
   const Duration absolute =
       relativeTimestamps() ? timestamp + firstTimestamp().time_since_epoch() : timestamp;
-  _p->queue.push(kRecordSize, [&](unsigned char* out) {
-    writeRecordAt(out, absolute, _p->start_us, node.UID(), status);
-    return kRecordSize;
+  detail::StagedBatch batch{};
+  batch.count = 1;
+  const detail::StagedTransition change{&node, absolute.count(), node.UID(),
+                                        static_cast<uint8_t>(status)};
+  _p->queue.push(sizeof batch + sizeof change, [&](unsigned char* out) {
+    return static_cast<size_t>(detail::putStaged(detail::putStaged(out, batch), change) -
+                               out);
   });
 }
 
@@ -128,34 +164,34 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
     }
     return;
   }
-  // Transition times are absolute: relative or not, the record holds the
-  // offset from T0, as callback() computes it.
-  // Plain locals: the records are written through unsigned char*, which may
-  // alias anything, so members would be reloaded after every store.
-  const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
-  const size_t uid_count = _p->node_of_uid.size();
-  const int64_t start_us = _p->start_us;
-  constexpr size_t kPerPush = detail::ChunkQueue::kChunkBytes / kRecordSize;
-  detail::withTimeOf(stamps, [&](auto time_of) {
-    for (const detail::Transition* from = first; from != first + count;) {
-      const detail::Transition* to =
-          from + std::min<size_t>(kPerPush, first + count - from);
-      _p->queue.push((to - from) * kRecordSize, [&](unsigned char* out) {
-        unsigned char* const start = out;
-        for (const detail::Transition* t = from; t != to; ++t) {
-          const uint16_t uid = t->node->UID();
-          if (uid >= uid_count || node_of_uid[uid] != t->node ||
-              (t->status == NodeStatus::IDLE && !idle_too)) {
-            continue;  // another observer's node, or a filtered change
-          }
-          writeRecordAt(out, time_of(*t), start_us, uid, t->status);
-          out += kRecordSize;
-        }
-        return static_cast<size_t>(out - start);
-      });
-      from = to;
-    }
-  });
+  // The times stay as recorded (absolute: relative or not, the record holds
+  // the offset from T0, as callback() computes it); the writer thread
+  // converts them, checks the nodes and packs the records.
+  constexpr size_t kPerPush = (detail::ChunkQueue::kChunkBytes - sizeof(detail::StagedBatch)) /
+                              sizeof(detail::StagedTransition);
+  detail::StagedBatch batch = detail::stagedBatchOf(stamps);
+  for (const detail::Transition* from = first; from != first + count;) {
+    const detail::Transition* to = from + std::min<size_t>(kPerPush, first + count - from);
+    _p->queue.push(sizeof batch + (to - from) * sizeof(detail::StagedTransition),
+                   [&](unsigned char* out) {
+                     unsigned char* next = out + sizeof batch;
+                     uint32_t staged = 0;
+                     for (const detail::Transition* t = from; t != to; ++t) {
+                       if (t->status == NodeStatus::IDLE && !idle_too) {
+                         continue;  // a filtered change
+                       }
+                       next = detail::putStaged(
+                           next, detail::StagedTransition{
+                                     t->node, t->timestamp.time_since_epoch().count(),
+                                     t->node->UID(), static_cast<uint8_t>(t->status)});
+                       staged++;
+                     }
+                     batch.count = staged;
+                     detail::putStaged(out, batch);
+                     return static_cast<size_t>(next - out);
+                   });
+    from = to;
+  }
 }
 
 void FileLogger2::flush() {

@@ -78,6 +78,10 @@ struct NodeConfigAccess {
     return made != nullptr ? Environment{made->blackboard, made->enums}
                            : Environment{node.shared_->blackboard, node.shared_->enums};
   }
+  /// Whether config() has made the node's NodeConfig.
+  static bool madeConfig(const TreeNode& node) noexcept {
+    return node.config_.load(std::memory_order_acquire) != nullptr;
+  }
   static bool portText(const TreeNode& node, StringView key, bool input,
                        StringView& text) {
     return node.portText(key, input, text);

@@ -69,6 +69,12 @@ struct InlineTick {
   /// node/notify_transition.h.
   static void notifyTransition(TreeNode& node, NodeStatus prev, NodeStatus status);
 
+  /// ControlNode::resetChildren() for the built-in control nodes, with an
+  /// observed child's change recorded inline (notifyTransition) instead of
+  /// through the out-of-line notifyStatusChange(). Defined in
+  /// node/notify_transition.h.
+  static void resetChildren(TreeNode* const* first, TreeNode* const* last);
+
  private:
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
   /// run() for a node that is observed and has no hooks.

@@ -27,4 +27,23 @@ inline __attribute__((always_inline)) void InlineTick::notifyTransition(TreeNode
   node.notifyLive(prev, status);
 }
 
+inline __attribute__((always_inline)) void InlineTick::resetChildren(
+    TreeNode* const* first, TreeNode* const* last) {
+  for (TreeNode* const* it = first; it != last; ++it) {
+    TreeNode& child = **it;
+    const NodeStatus status = child.status_.load(std::memory_order_relaxed);
+    if (__builtin_expect(status == NodeStatus::RUNNING, 0)) {
+      child.haltNode();
+      child.resetStatus();
+      continue;
+    }
+    // Storing IDLE over IDLE is cheaper than testing for it.
+    child.status_.store(NodeStatus::IDLE, std::memory_order_release);
+    if ((child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) &&
+        status != NodeStatus::IDLE) {
+      notifyTransition(child, status, NodeStatus::IDLE);
+    }
+  }
+}
+
 }  // namespace BT::detail

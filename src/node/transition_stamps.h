@@ -23,14 +23,18 @@ inline int64_t nanosecondsOfCount(const TransitionStamps& stamps,
   return stamps.base_ns + static_cast<int64_t>(scaled >> 32);
 }
 
+/// The time since the clock's epoch of TSC count `count`.
+inline Duration timeOfCount(const TransitionStamps& stamps, uint64_t count) noexcept {
+  return std::chrono::duration_cast<Duration>(
+      std::chrono::nanoseconds(nanosecondsOfCount(stamps, count)));
+}
+
 /// The time since the clock's epoch of `transition`, whose stamp is a count
 /// (stamps.tsc_counts).
 inline Duration timeOfCount(const TransitionStamps& stamps,
                             const Transition& transition) noexcept {
-  const auto count =
-      static_cast<uint64_t>(transition.timestamp.time_since_epoch().count());
-  return std::chrono::duration_cast<Duration>(
-      std::chrono::nanoseconds(nanosecondsOfCount(stamps, count)));
+  return timeOfCount(stamps,
+                     static_cast<uint64_t>(transition.timestamp.time_since_epoch().count()));
 }
 
 /// Runs `loop(time_of)`, where `time_of(transition)` is the time since the

@@ -14,6 +14,7 @@
 #include "behaviortree_cpp/utils/wakeup_signal.hpp"
 #include "node/transition_batch.h"
 #include "util/clock.h"
+#include "util/tick_time.h"
 #include "util/timer_service.h"
 
 namespace BT {
@@ -36,6 +37,8 @@ class TreeContext {
   /// The clock is exactly a SteadyClock (fixed for the context's lifetime).
   bool clockIsSteady() const { return clock_is_steady_; }
   const std::shared_ptr<Clock>& clockPtr() const { return clock_; }
+  /// The time stamp of this tree's tick in progress (see TickTimeScope).
+  TickTime& tickTime() { return tick_time_; }
 
   /// Runs `handler(false)` on the tree's timer thread after `delay` of the
   /// tree clock (the thread starts on first use). Returns the timer id, or 0
@@ -65,6 +68,7 @@ class TreeContext {
  private:
   std::shared_ptr<Clock> clock_;
   bool clock_is_steady_;
+  TickTime tick_time_;
   std::shared_ptr<WakeUpSignal> wake_up_;
   std::mutex timers_mutex_;
   std::shared_ptr<TimerService> timers_;

@@ -152,7 +152,7 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
                                                                 TickOption opt) {
   NodeStatus status;
   {
-    const detail::TickTimeScope tick_time(context_->clock(), context_->clockIsSteady());
+    const detail::TickTimeScope tick_time(context_->tickTime());
     status = detail::InlineTick::run(root);
     // A node that completed a step synchronously asked to be re-ticked.
     if (opt != EXACTLY_ONCE) {

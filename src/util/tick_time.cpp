@@ -4,7 +4,6 @@
 
 namespace BT::detail {
 
-__thread TickTime tls_tick_time __attribute__((tls_model("initial-exec"))) = {nullptr, 0,
-                                                                            false, false};
+__thread TickTime* tls_tick_time __attribute__((tls_model("initial-exec"))) = nullptr;
 
 }  // namespace BT::detail

@@ -14,38 +14,39 @@
 
 namespace BT::detail {
 
-// __thread (not thread_local): plain data needs no per-access initialisation
-// check. initial-exec: the library is linked at start-up, so these sit in the
-// static TLS block and each access is one fs-relative instruction.
-// One struct, not three variables: one TLS offset to load, and a scope
-// saves and restores it with plain moves.
 struct TickTime {
-  const Clock* clock;  // null outside a tick
+  const Clock* clock;  // the tree's clock
   int64_t time_ns;
   bool valid;          // time_ns was read during this tick
   bool steady;         // clock is a SteadyClock: read the TSC, no virtual call
 };
-extern __thread TickTime tls_tick_time __attribute__((tls_model("initial-exec")));
 
-/// While alive, blackboard writes on this thread are stamped with `clock`'s
-/// time, read at the first write and reused for the rest of the tick (a tick
-/// that writes nothing reads no clock). Nests.
+// The tick in progress on this thread, or null. A pointer to the tree's own
+// TickTime (in its TreeContext, where clock and steady are set once), so a
+// tick sets one pointer and one flag instead of copying the struct in and
+// out. __thread (not thread_local): plain data needs no per-access
+// initialisation check. initial-exec: the library is linked at start-up, so
+// it sits in the static TLS block and each access is one fs-relative
+// instruction.
+extern __thread TickTime* tls_tick_time __attribute__((tls_model("initial-exec")));
+
+/// While alive, blackboard writes on this thread are stamped with `tick`'s
+/// clock's time, read at the first write and reused for the rest of the tick
+/// (a tick that writes nothing reads no clock). Nests: a node may tick
+/// another tree (its own TickTime), or, re-entrantly, its own tree (the
+/// inner tick starts a new time stamp, which the outer one then keeps).
 class TickTimeScope {
  public:
-  /// `steady`: `clock` is exactly a SteadyClock (the tree context knows it,
-  /// so that the first write of a tick does not compare type_infos).
-  TickTimeScope(const Clock& clock, bool steady) : previous_(tls_tick_time) {
-    TickTime& current = tls_tick_time;
-    current.clock = &clock;
-    current.valid = false;
-    current.steady = steady;
+  explicit TickTimeScope(TickTime& tick) : previous_(tls_tick_time) {
+    tick.valid = false;
+    tls_tick_time = &tick;
   }
   ~TickTimeScope() { tls_tick_time = previous_; }
   TickTimeScope(const TickTimeScope&) = delete;
   TickTimeScope& operator=(const TickTimeScope&) = delete;
 
  private:
-  TickTime previous_;
+  TickTime* previous_;
 };
 
 /// `clock.toTimePoint(clock.observerNow())`, with the default clock's two
@@ -63,8 +64,9 @@ inline TimePoint observerTimePoint(const Clock& clock) noexcept {
 /// The time of the tick in progress on this thread (see TickTimeScope), or
 /// the steady clock's time outside a tick.
 inline std::chrono::nanoseconds currentTickTime() noexcept {
-  TickTime& tick = tls_tick_time;
-  if (tick.clock != nullptr) {
+  TickTime* current = tls_tick_time;
+  if (current != nullptr) {
+    TickTime& tick = *current;
     if (!tick.valid) {
       // The default clock's time without the virtual call; a ManualClock's
       // (or any other clock's) own observerNow().

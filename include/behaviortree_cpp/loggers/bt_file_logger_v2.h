@@ -11,8 +11,9 @@
 namespace BT {
 
 /// Writes the transitions of a tree to a .btlog file (the format Groot2
-/// replays; see docs/formats/btlog.md). The tick thread only appends a 9-byte
-/// record to a buffer; a background thread writes and flushes it every 10 ms.
+/// replays; see docs/formats/btlog.md). The tick thread only copies each
+/// change, as recorded, to a queue; a background thread turns them into the
+/// 9-byte records, writes and flushes them every 10 ms.
 class FileLogger2 : public StatusChangeLogger {
  public:
   /// RuntimeError if the extension is not .btlog or the file cannot be opened.

@@ -37,17 +37,24 @@ bool codeIsPointer(const TreeNode& node) {
          TreeNode::isBlackboardPointer(code);
 }
 
-// The environment follows the node's configuration (the factory sets the
-// enum table after construction); comparing two pointers per tick is cheaper
-// than copying two shared_ptr.
-inline __attribute__((always_inline)) void refresh(Ast::Environment& env,
-                                                   const TreeNode& node) {
+// The environment follows the node's configuration. A node that never made a
+// NodeConfig reads its subtree's shared fields, which are fixed once the tree
+// is built, so after the first tick only a node whose config() was made
+// (where a subclass or a user may assign a new blackboard) compares them.
+__attribute__((noinline)) void refreshSlow(Ast::Environment& env, const TreeNode& node) {
   const auto current = detail::NodeConfigAccess::environment(node);
   if (env.vars != current.blackboard) {
     env.vars = current.blackboard;
   }
   if (env.enums != current.enums) {
     env.enums = current.enums;
+  }
+}
+
+inline __attribute__((always_inline)) void refresh(Ast::Environment& env,
+                                                   const TreeNode& node) {
+  if (__builtin_expect(!env.vars || detail::NodeConfigAccess::madeConfig(node), 0)) {
+    refreshSlow(env, node);
   }
 }
 }  // namespace

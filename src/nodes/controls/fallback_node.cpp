@@ -45,12 +45,12 @@ NodeStatus FallbackNode::tick() {
     return NodeStatus::RUNNING;
   }
   if (stop == NodeStatus::SUCCESS) {
-    resetChildren();
+    detail::resetAllChildren(*this);
     current_child_idx_ = 0;
     return NodeStatus::SUCCESS;
   }
   const bool all_skipped = (skipped == children_count);
-  resetChildren();
+  detail::resetAllChildren(*this);
   current_child_idx_ = 0;
   skipped_count_ = 0;
   return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "nodes/child_status.h"
+#include "nodes/controls/sequence_loop.h"
 #include "node/inline_tick.h"
 
 namespace BT {
@@ -100,7 +101,7 @@ NodeStatus ParallelNode::tick() {
         if (children_count - failure_count_ < success_needed ||
             failure_count_ == failure_allowed) {
           clear();
-          resetChildren();
+          detail::resetAllChildren(*this);
           return NodeStatus::FAILURE;
         }
         continue;
@@ -113,7 +114,7 @@ NodeStatus ParallelNode::tick() {
     if (success_count_ >= success_needed ||
         (skips_count_as_successes && success_count_ + skipped_count >= success_needed)) {
       clear();
-      resetChildren();
+      detail::resetAllChildren(*this);
       return NodeStatus::SUCCESS;
     }
   }
@@ -152,12 +153,12 @@ NodeStatus ParallelNode::tickWithDegenerateThresholds(size_t success_needed,
         (success_threshold_ < 0 && success_count_ + skipped_count >= success_needed);
     if (enough_successes) {
       clear();
-      resetChildren();
+      detail::resetAllChildren(*this);
       return NodeStatus::SUCCESS;
     }
     if (children_count - failure_count_ < success_needed || failure_count_ == failure_allowed) {
       clear();
-      resetChildren();
+      detail::resetAllChildren(*this);
       return NodeStatus::FAILURE;
     }
   }

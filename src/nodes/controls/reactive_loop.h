@@ -42,7 +42,7 @@ NodeStatus tickReactively(
     }
     return NodeStatus::RUNNING;
   }
-  node.resetChildren();
+  resetAllChildren(node);
   if (stop != NodeStatus::IDLE) {
     return stop;  // the other completion
   }

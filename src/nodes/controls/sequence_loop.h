@@ -9,7 +9,7 @@
 
 #include "behaviortree_cpp/control_node.h"
 #include "nodes/child_status.h"
-#include "node/inline_tick.h"
+#include "node/notify_transition.h"
 
 namespace BT::detail {
 
@@ -53,6 +53,12 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
   }
   index = i;
   return NodeStatus::IDLE;
+}
+
+/// `node.resetChildren()`, with an observed child's change recorded inline.
+inline __attribute__((always_inline)) void resetAllChildren(const ControlNode& node) {
+  const std::vector<TreeNode*>& children = node.children();
+  InlineTick::resetChildren(children.data(), children.data() + children.size());
 }
 
 }  // namespace BT::detail

@@ -45,12 +45,12 @@ NodeStatus SequenceNode::tick() {
     return NodeStatus::RUNNING;
   }
   if (stop == NodeStatus::FAILURE) {
-    resetChildren();
+    detail::resetAllChildren(*this);
     current_child_idx_ = 0;
     return NodeStatus::FAILURE;
   }
   const bool all_skipped = (skipped == children_count);
-  resetChildren();
+  detail::resetAllChildren(*this);
   current_child_idx_ = 0;
   skipped_count_ = 0;
   return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;

@@ -5,11 +5,13 @@
 // ReadBtLog gives back exactly the transitions a StatusChangeLogger saw.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/clock.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/btlog_reader.h"
 #include "behaviortree_cpp/xml_parsing.h"
@@ -162,6 +164,116 @@ TEST(FileLogger2, FlushWritesQueuedRecordsWhileTheLoggerLives) {
   tree.tickOnce();
   logger.flush();
   EXPECT_EQ(BT::ReadBtLog(path).transitions.size(), 2u);
+  std::filesystem::remove(path);
+}
+
+namespace {
+// Not a plain FileLogger2: its changes come one by one through callback(),
+// the path a user subclass takes, instead of the staged batches.
+class SubclassedFileLogger : public BT::FileLogger2 {
+ public:
+  using BT::FileLogger2::FileLogger2;
+};
+}  // namespace
+
+TEST(FileLogger2, APlainLoggerAndASubclassWriteTheSameRecords) {
+  // The plain logger's records are formatted by its writer thread from the
+  // changes as the tick recorded them; a subclass's come from callback().
+  // Twin trees: on one tree, the subclass would make every change live.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto plain_tree = factory.createTreeFromText(mainTree(kTree));
+  auto subclass_tree = factory.createTreeFromText(mainTree(kTree));
+  auto* plain_slow = canopy_test::findNode<canopy_test::AsyncAction>(plain_tree, "slow");
+  auto* subclass_slow =
+      canopy_test::findNode<canopy_test::AsyncAction>(subclass_tree, "slow");
+  const auto plain_path = tempFile("plain");
+  const auto subclass_path = tempFile("subclass");
+  {
+    BT::FileLogger2 plain(plain_tree, plain_path);
+    SubclassedFileLogger subclass(subclass_tree, subclass_path);
+    for (int round = 0; round < 20; round++) {
+      const NodeStatus result = round % 2 == 0 ? NodeStatus::RUNNING : NodeStatus::SUCCESS;
+      plain_slow->result = result;
+      subclass_slow->result = result;
+      plain_tree.tickOnce();
+      subclass_tree.tickOnce();
+    }
+  }
+  const BT::BtLog plain = BT::ReadBtLog(plain_path);
+  const BT::BtLog subclass = BT::ReadBtLog(subclass_path);
+  ASSERT_EQ(plain.transitions.size(), subclass.transitions.size());
+  ASSERT_GT(plain.transitions.size(), 40u);
+  for (size_t i = 0; i < plain.transitions.size(); i++) {
+    EXPECT_EQ(plain.transitions[i].uid, subclass.transitions[i].uid) << i;
+    EXPECT_EQ(plain.transitions[i].status, subclass.transitions[i].status) << i;
+    // The same moment, give or take: the twin ticks and the two loggers'
+    // T0 are a moment apart.
+    const int64_t plain_us =
+        plain.start_time_us + static_cast<int64_t>(plain.transitions[i].time_us);
+    const int64_t subclass_us =
+        subclass.start_time_us + static_cast<int64_t>(subclass.transitions[i].time_us);
+    EXPECT_LE(std::llabs(plain_us - subclass_us), 50000) << i;
+  }
+  std::filesystem::remove(plain_path);
+  std::filesystem::remove(subclass_path);
+}
+
+TEST(FileLogger2, WithoutTransitionsToIdleTheFileHasNone) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  // A twin tree for the live counter: on the logged tree it would make every
+  // change live, and the filter of the staged batches would go untested.
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto twin = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  auto* twin_slow = canopy_test::findNode<canopy_test::AsyncAction>(twin, "slow");
+  const auto path = tempFile("no_idle");
+  CountingLogger counter(twin);
+  counter.enableTransitionToIdle(false);
+  {
+    BT::FileLogger2 logger(tree, path);
+    logger.enableTransitionToIdle(false);
+    for (int round = 0; round < 10; round++) {
+      slow->result = round % 2 == 0 ? NodeStatus::RUNNING : NodeStatus::SUCCESS;
+      twin_slow->result = slow->result;
+      tree.tickOnce();
+      twin.tickOnce();
+    }
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), counter.seen.size());
+  ASSERT_GT(log.transitions.size(), 10u);
+  for (size_t i = 0; i < log.transitions.size(); i++) {
+    EXPECT_NE(log.transitions[i].status, NodeStatus::IDLE) << i;
+    EXPECT_EQ(log.transitions[i].uid, counter.seen[i].uid) << i;
+    EXPECT_EQ(log.transitions[i].status, counter.seen[i].status) << i;
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(FileLogger2, WithAManualClockTheRecordsHoldItsExactOffsets) {
+  // A clock other than the default one: the stamps are its time points, not
+  // TSC counts, and the writer thread converts those.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="only"/>)"));
+  auto clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(clock);
+  const auto path = tempFile("manual_clock");
+  {
+    BT::FileLogger2 logger(tree, path);
+    for (int round = 1; round <= 3; round++) {
+      clock->advance(std::chrono::microseconds(1500));
+      tree.tickOnce();
+    }
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  ASSERT_EQ(log.transitions.size(), 6u);  // SUCCESS, then IDLE, per tick
+  for (size_t i = 0; i < log.transitions.size(); i++) {
+    EXPECT_EQ(log.transitions[i].time_us, 1500u * (i / 2 + 1)) << i;
+    EXPECT_EQ(log.transitions[i].status, i % 2 == 0 ? NodeStatus::SUCCESS : NodeStatus::IDLE);
+  }
   std::filesystem::remove(path);
 }
 
