@@ -66,6 +66,7 @@ constexpr const char* PLUGIN_SYMBOL = "BT_RegisterNodesFromPlugin";
 
 namespace detail {
 class TreeContext;
+class NodeBlockArena;
 }  // namespace detail
 
 /// An instantiated tree: it owns every node and blackboard. Movable, not
@@ -162,6 +163,10 @@ class Tree {
 
   // ---- Canopy internals
   const std::shared_ptr<detail::TreeContext>& context() const { return context_; }
+  /// The arena of the nodes' control blocks (called by the builder): the
+  /// tree shares it, and hands `manifests` over to it when destroyed, so a
+  /// node held past its tree still reads its ports' declarations.
+  void shareNodeArena(detail::NodeBlockArena* arena) noexcept;
 
  private:
   enum TickOption { EXACTLY_ONCE, ONCE_UNLESS_WOKEN_UP, WHILE_RUNNING };
@@ -176,6 +181,7 @@ class Tree {
 
   std::shared_ptr<detail::TreeContext> context_;
   uint16_t uid_counter_ = 0;
+  detail::NodeBlockArena* node_arena_ = nullptr;  // one of its owners
 };
 
 /// One member per subtree (keyed by instance name, or tree ID for the main

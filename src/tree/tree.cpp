@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include <typeinfo>
+#include <utility>
 #include <iostream>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "node/inline_tick.h"
 #include "node/tree_context.h"
+#include "util/node_block_arena.h"
 #include "util/tick_time.h"
 
 namespace BT {
@@ -16,7 +18,8 @@ Tree::Tree(Tree&& other) noexcept
     : subtrees(std::move(other.subtrees)),
       manifests(std::move(other.manifests)),
       context_(std::move(other.context_)),
-      uid_counter_(other.uid_counter_) {}
+      uid_counter_(other.uid_counter_),
+      node_arena_(std::exchange(other.node_arena_, nullptr)) {}
 
 Tree& Tree::operator=(Tree&& other) noexcept {
   if (this != &other) {
@@ -25,6 +28,7 @@ Tree& Tree::operator=(Tree&& other) noexcept {
     manifests = std::move(other.manifests);
     context_ = std::move(other.context_);
     uid_counter_ = other.uid_counter_;
+    node_arena_ = std::exchange(other.node_arena_, nullptr);
   }
   return *this;
 }
@@ -45,9 +49,34 @@ void Tree::release() noexcept {
   if (context_) {
     context_->stopTimers();  // no timer callback may run while nodes are destroyed
   }
+  if (node_arena_ != nullptr && !manifests.empty()) {
+    // The nodes point at these manifests (their ports' declarations); a node
+    // still held elsewhere keeps the arena, and now them. Moving the map
+    // keeps its elements where they are.
+    try {
+      node_arena_->keep(std::make_shared<std::unordered_map<std::string, TreeNodeManifest>>(
+          std::move(manifests)));
+    } catch (const std::bad_alloc&) {
+      // Only a node held past its tree would miss them; go on tearing down.
+    }
+  }
   subtrees.clear();
   manifests.clear();
   context_.reset();
+  if (node_arena_ != nullptr) {
+    detail::NodeBlockArena::dropOwner(std::exchange(node_arena_, nullptr));
+  }
+}
+
+void Tree::shareNodeArena(detail::NodeBlockArena* arena) noexcept {
+  if (arena == node_arena_) {
+    return;
+  }
+  if (node_arena_ != nullptr) {
+    detail::NodeBlockArena::dropOwner(node_arena_);
+  }
+  node_arena_ = arena;
+  detail::NodeBlockArena::addOwner(arena);
 }
 
 void Tree::initialize() {

@@ -39,13 +39,20 @@ class NodeBlockArena {
   }
 
   /// Keeps `object` until the arena goes: what the nodes share and point to
-  /// (their (sub)tree's config fields). Builder thread only.
+  /// (their (sub)tree's config fields, the tree's manifests). By the builder,
+  /// or by the tree when it is destroyed: one owner at a time, never while
+  /// the arena may be freed (the caller owns it).
   template <typename T>
   T& keep(std::shared_ptr<T> object) {
     T& kept = *object;
     kept_.push_back(std::move(object));
     return kept;
   }
+
+  /// Another owner (the Tree, beside the nodes' control blocks): the arena
+  /// is freed when the last one drops it, on any thread.
+  static void addOwner(NodeBlockArena* arena) noexcept { acquire(arena); }
+  static void dropOwner(NodeBlockArena* arena) noexcept { release(arena); }
 
  private:
   struct alignas(kAlign) Unit {

@@ -131,6 +131,7 @@ class TreeBuilder {
   TreeBuilder& operator=(const TreeBuilder&) = delete;
 
   void build(const std::string& main_id, const Blackboard::Ptr& blackboard) {
+    tree_.shareNodeArena(node_blocks_.get());
     const TreeDefinition& definition = findTree(main_id, nullptr);
     auto subtree = std::make_shared<Tree::Subtree>();
     subtree->blackboard = blackboard;
@@ -193,7 +194,8 @@ class TreeBuilder {
 
   const TreeNodeManifest* treeManifest(const std::string& id) {
     // Only the manifests the tree uses are copied into it; nodes point at
-    // the copy, so the tree outlives the factory.
+    // the copy, so the tree outlives the factory (and the tree hands them to
+    // the nodes' arena when destroyed: Tree::shareNodeArena).
     auto it = tree_.manifests.find(id);
     if (it != tree_.manifests.end()) {
       return &it->second;

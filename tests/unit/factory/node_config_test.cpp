@@ -715,8 +715,14 @@ TEST(NodeConfig, ANodeHeldPastItsTree_StillMakesItsConfig) {
   EXPECT_EQ(made.input_ports.at("a"), "{v}");
   EXPECT_NE(made.enums, nullptr);
   EXPECT_EQ(made.blackboard->get<int>("v"), 9);
-  // (Not getInput: a port's declaration lives in the tree's manifests,
-  // gone with the tree, as in 4.x.)
+  // The ports' declarations are the arena's copy of the manifests, not the
+  // tree's (freed with it: 4.x read freed memory here).
+  ASSERT_NE(made.manifest, nullptr);
+  EXPECT_EQ(made.manifest->registration_ID, "KeepsACopy");
+  EXPECT_EQ(kept->getInput<int>("a").value(), 9);
+  EXPECT_EQ(kept->getInput<int>("number").value(), 5);       // a default
+  EXPECT_EQ(kept->getInput<std::string>("text").value(), "a default");
+  EXPECT_FALSE(kept->getInput<int>("unset"));
   std::weak_ptr<BT::TreeNode> watcher = kept;
   kept.reset();
   // The node's blackboard goes with the last node of its subtree, even while
