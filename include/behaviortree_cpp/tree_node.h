@@ -257,6 +257,9 @@ struct TransitionStamps {
   uint64_t base_tsc = 0;
   int64_t base_ns = 0;  // includes the SteadyClock's wall offset
   uint64_t mult = 0;    // nanoseconds per count, 32.32 fixed point
+  /// The tree context the batch comes from (its identity only; null when the
+  /// transitions are not one tree's batch).
+  const void* context = nullptr;
 };
 
 /// The clock's time point of `transition` of a batch read with `stamps`.

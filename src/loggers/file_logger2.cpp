@@ -9,6 +9,7 @@
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/btlog_format.h"
 #include "loggers/chunk_queue.h"
+#include "loggers/known_nodes.h"
 #include "loggers/record_queue.h"
 #include "loggers/staged_transitions.h"
 #include "node/transition_stamps.h"
@@ -31,6 +32,33 @@ inline void writeRecordAt(unsigned char* out, Duration absolute, int64_t start_u
                                 status);
 }
 
+// Stages at `next` the changes of [from, to) this logger shows: a node of
+// its tree (checked by address unless the caller knows every node of the
+// batch is, see loggers/known_nodes.h), and not a change to
+// IDLE unless kIdleToo. Returns the end; a stamp too far from `base` stops it
+// there, in `stopped`.
+template <bool kIdleToo, bool kCheckNodes>
+unsigned char* stageChanges(const detail::Transition* from, const detail::Transition* to,
+                            int64_t base, const TreeNode* const* node_of_uid, size_t uid_count,
+                            unsigned char* next, const detail::Transition*& stopped) {
+  for (const detail::Transition* t = from; t != to; ++t) {
+    const uint16_t uid = t->node->UID();
+    const NodeStatus status = t->status;
+    if ((kCheckNodes && (uid >= uid_count || node_of_uid[uid] != t->node)) ||
+        (!kIdleToo && status == NodeStatus::IDLE)) {
+      continue;  // another observer's node, or a filtered change
+    }
+    uint32_t offset;
+    if (__builtin_expect(
+            !detail::stampOffset(t->timestamp.time_since_epoch().count(), base, offset), 0)) {
+      stopped = t;
+      break;
+    }
+    next = detail::putStaged(next, detail::stagedChange(offset, uid, status));
+  }
+  return next;
+}
+
 }  // namespace
 
 struct FileLogger2::PImpl {
@@ -40,6 +68,7 @@ struct FileLogger2::PImpl {
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
   std::vector<const TreeNode*> node_of_uid;  // the logged tree's nodes
+  detail::KnownNodes known_nodes;  // whether node_of_uid covers a batch
   std::vector<unsigned char> records;        // one chunk's records (drain only)
 
   // Called by the writer thread and by flush(), one at a time.
@@ -54,27 +83,25 @@ struct FileLogger2::PImpl {
   }
 
   // The .btlog records of one chunk of staged changes (staged_transitions.h),
-  // in `records`. A change of a node this logger does not know is dropped
-  // here, as the tick thread dropped it before.
+  // in `records`.
   void format(const unsigned char* in, const unsigned char* end) {
     records.clear();
     while (in < end) {
-      detail::StagedBatch batch;
-      in = detail::takeStaged(in, batch);
-      const detail::TransitionStamps stamps = detail::stampsOf(batch);
-      for (uint32_t i = 0; i < batch.count; i++) {
-        detail::StagedTransition change;
+      detail::StagedGroup group;
+      in = detail::takeStaged(in, group);
+      const detail::TransitionStamps stamps = detail::stampsOf(group);
+      const size_t first = records.size();
+      records.resize(first + size_t(group.count) * kRecordSize);
+      unsigned char* out = records.data() + first;
+      for (uint32_t i = 0; i < group.count; i++, out += kRecordSize) {
+        detail::StagedChange change;
         in = detail::takeStaged(in, change);
-        if (change.uid >= node_of_uid.size() || node_of_uid[change.uid] != change.node) {
-          continue;  // another observer's node
-        }
-        const Duration absolute =
-            stamps.tsc_counts
-                ? detail::timeOfCount(stamps, static_cast<uint64_t>(change.time))
-                : Duration(change.time);
-        records.resize(records.size() + kRecordSize);
-        writeRecordAt(records.data() + records.size() - kRecordSize, absolute, start_us,
-                      change.uid, static_cast<NodeStatus>(change.status));
+        const int64_t stamp = static_cast<int64_t>(static_cast<uint64_t>(group.base_stamp) +
+                                                   detail::stampOffsetOf(change));
+        const Duration absolute = stamps.tsc_counts
+                                      ? detail::timeOfCount(stamps, static_cast<uint64_t>(stamp))
+                                      : Duration(stamp);
+        writeRecordAt(out, absolute, start_us, detail::uidOf(change), detail::statusOf(change));
       }
     }
   }
@@ -108,11 +135,20 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
       if (node->UID() >= _p->node_of_uid.size()) {
         _p->node_of_uid.resize(size_t(node->UID()) + 1, nullptr);
       }
-      _p->node_of_uid[node->UID()] = node.get();
+      const TreeNode*& known = _p->node_of_uid[node->UID()];
+      if (known == node.get()) {
+        continue;  // listed twice
+      }
+      if (known != nullptr) {
+        _p->known_nodes.sharedUID();
+      }
+      known = node.get();
+      _p->known_nodes.indexed(tree, *node);
     }
   }
+  _p->known_nodes.settle(tree);
   // The most one chunk of staged changes makes: the writer never grows it.
-  _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedTransition) *
+  _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
                       kRecordSize);
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
@@ -130,12 +166,11 @@ void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus 
   // T0, so a relative time goes back to an absolute one first.
   const Duration absolute =
       relativeTimestamps() ? timestamp + firstTimestamp().time_since_epoch() : timestamp;
-  detail::StagedBatch batch{};
-  batch.count = 1;
-  const detail::StagedTransition change{&node, absolute.count(), node.UID(),
-                                        static_cast<uint8_t>(status)};
-  _p->queue.push(sizeof batch + sizeof change, [&](unsigned char* out) {
-    return static_cast<size_t>(detail::putStaged(detail::putStaged(out, batch), change) -
+  detail::StagedGroup group = detail::stagedGroupOf(detail::TransitionStamps{}, absolute.count());
+  group.count = 1;
+  const detail::StagedChange change = detail::stagedChange(0, node.UID(), status);
+  _p->queue.push(sizeof group + sizeof change, [&](unsigned char* out) {
+    return static_cast<size_t>(detail::putStaged(detail::putStaged(out, group), change) -
                                out);
   });
 }
@@ -164,33 +199,46 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
     }
     return;
   }
-  // The times stay as recorded (absolute: relative or not, the record holds
+  // The stamps stay as recorded (absolute: relative or not, the record holds
   // the offset from T0, as callback() computes it); the writer thread
-  // converts them, checks the nodes and packs the records.
-  constexpr size_t kPerPush = (detail::ChunkQueue::kChunkBytes - sizeof(detail::StagedBatch)) /
-                              sizeof(detail::StagedTransition);
-  detail::StagedBatch batch = detail::stagedBatchOf(stamps);
+  // converts them and packs the records. Plain locals: the changes are
+  // written through unsigned char*, which may alias anything, so members
+  // would be reloaded after every store.
+  const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
+  const size_t uid_count = _p->node_of_uid.size();
+  // Every change is of one of this logger's nodes (loggers/known_nodes.h).
+  const bool ours = _p->known_nodes.coverBatch(stamps);
+  constexpr size_t kPerPush = (detail::ChunkQueue::kChunkBytes - sizeof(detail::StagedGroup)) /
+                              sizeof(detail::StagedChange);
   for (const detail::Transition* from = first; from != first + count;) {
     const detail::Transition* to = from + std::min<size_t>(kPerPush, first + count - from);
-    _p->queue.push(sizeof batch + (to - from) * sizeof(detail::StagedTransition),
+    // A push is one group; a stamp too far from the group's base (the first
+    // change's) ends it, and the next push starts a group at that change.
+    const detail::Transition* resume = to;
+    _p->queue.push(sizeof(detail::StagedGroup) + (to - from) * sizeof(detail::StagedChange),
                    [&](unsigned char* out) {
-                     unsigned char* next = out + sizeof batch;
-                     uint32_t staged = 0;
-                     for (const detail::Transition* t = from; t != to; ++t) {
-                       if (t->status == NodeStatus::IDLE && !idle_too) {
-                         continue;  // a filtered change
-                       }
-                       next = detail::putStaged(
-                           next, detail::StagedTransition{
-                                     t->node, t->timestamp.time_since_epoch().count(),
-                                     t->node->UID(), static_cast<uint8_t>(t->status)});
-                       staged++;
-                     }
-                     batch.count = staged;
-                     detail::putStaged(out, batch);
-                     return static_cast<size_t>(next - out);
+                     const int64_t base = from->timestamp.time_since_epoch().count();
+                     unsigned char* const changes = out + sizeof(detail::StagedGroup);
+                     unsigned char* const end =
+                         !ours ? (idle_too ? stageChanges<true, true>(
+                                                 from, to, base, node_of_uid, uid_count,
+                                                 changes, resume)
+                                           : stageChanges<false, true>(
+                                                 from, to, base, node_of_uid, uid_count,
+                                                 changes, resume))
+                               : (idle_too ? stageChanges<true, false>(
+                                                 from, to, base, node_of_uid, uid_count,
+                                                 changes, resume)
+                                           : stageChanges<false, false>(
+                                                 from, to, base, node_of_uid, uid_count,
+                                                 changes, resume));
+                     detail::StagedGroup group = detail::stagedGroupOf(stamps, base);
+                     group.count =
+                         static_cast<uint32_t>((end - changes) / sizeof(detail::StagedChange));
+                     detail::putStaged(out, group);
+                     return static_cast<size_t>(end - out);
                    });
-    from = to;
+    from = resume;
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <typeinfo>
 
+#include "loggers/known_nodes.h"
 #include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
@@ -22,11 +23,21 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
     }
   }
   by_uid_.assign(size_t(max_uid) + 1, Slot{});
+  known_nodes_ = std::make_unique<detail::KnownNodes>();
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
-      by_uid_[node->UID()] = Slot{node.get(), &statistics_[node->UID()]};
+      Slot& slot = by_uid_[node->UID()];
+      if (slot.node == node.get()) {
+        continue;  // listed twice
+      }
+      if (slot.node != nullptr) {
+        known_nodes_->sharedUID();
+      }
+      slot = Slot{node.get(), &statistics_[node->UID()]};
+      known_nodes_->indexed(tree, *node);
     }
   }
+  known_nodes_->settle(tree);
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
 }
@@ -105,6 +116,17 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
         callback(detail::timeOf(stamps, *t) - origin, *t->node, t->prev, t->status);
       }
     }
+    return;
+  }
+  if (known_nodes_->coverBatch(stamps)) {
+    // Every change is of one of this observer's nodes (loggers/known_nodes.h).
+    detail::withTimeOf(stamps, [&](auto time_of) {
+      for (const detail::Transition* t = first; t != first + count_of; ++t) {
+        if (t->status != NodeStatus::IDLE || idle_too) {
+          count(*slots[t->node->UID()].stats, time_of(*t) - origin, t->status);
+        }
+      }
+    });
     return;
   }
   detail::withTimeOf(stamps, [&](auto time_of) {

@@ -80,6 +80,7 @@ void TransitionBatch::deliver() noexcept {
   count_ = 0;
   // The observers convert the raw counts they use (node/transition_stamps.h).
   TransitionStamps stamps;
+  stamps.context = &owner_;
   if (raw_tsc_) {
     const TscScale& scale = g_tsc_scale;
     stamps.tsc_counts = true;

@@ -59,6 +59,14 @@ class TreeContext {
   /// for detaching observers, see src/node/status_observers.cpp).
   std::atomic<uint32_t> notifications_running{0};
 
+  /// Nodes whose context this is now, and how many times a node was given
+  /// it (TreeNode::setTreeContext, ~TreeNode). A logger that knew every
+  /// member when it was built knows the nodes of this context's batches for
+  /// as long as `joins` has not moved (FileLogger2 then skips its per-change
+  /// check). Relaxed: nodes join and leave while no tick runs.
+  std::atomic<size_t> members{0};
+  std::atomic<uint64_t> joins{0};
+
   /// Status changes recorded during the tick in progress (tick thread only).
   TransitionBatch batch{*this};
 

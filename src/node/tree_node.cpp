@@ -62,6 +62,9 @@ TreeNode::~TreeNode() {
   forgetPath();
   delete config_.exchange(nullptr, std::memory_order_acq_rel);
   releaseSharedFields();
+  if (context_) {
+    context_->members.fetch_sub(1, std::memory_order_relaxed);
+  }
 }
 
 void TreeNode::throwSetIdle() const {
@@ -215,12 +218,22 @@ void TreeNode::emitWakeUpSignal() {
 bool TreeNode::requiresWakeUp() const { return context_ != nullptr; }
 
 void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
+  if (context == context_) {
+    return;  // Tree::initialize() again: not a new member
+  }
+  if (context_) {
+    context_->members.fetch_sub(1, std::memory_order_relaxed);
+  }
   context_ = std::move(context);
+  if (context_) {
+    context_->members.fetch_add(1, std::memory_order_relaxed);
+    context_->joins.fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
-  context_ = std::make_shared<detail::TreeContext>(detail::SteadyClock::shared(),
-                                                   std::move(instance));
+  setTreeContext(std::make_shared<detail::TreeContext>(detail::SteadyClock::shared(),
+                                                       std::move(instance)));
 }
 
 void TreeNode::setRegistrationID(StringView ID) {

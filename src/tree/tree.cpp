@@ -161,6 +161,12 @@ void Tree::setClock(std::shared_ptr<Clock> clock) {
       }
     }
   }
+  // A tree whose root is a leaf is not RUNNING during the leaf's tick; the
+  // tick in progress uses its context (its time stamp) until it returns.
+  if (context_ && detail::tls_tick_time == &context_->tickTime()) {
+    throw LogicError("Tree::setClock: called while the tree is being ticked; "
+                     "set the clock before ticking or between ticks");
+  }
   auto wake_up = context_ ? context_->wakeUp() : nullptr;
   if (context_) {
     context_->stopTimers();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -11,6 +12,10 @@
 #include "behaviortree_cpp/loggers/abstract_logger.h"
 
 namespace BT {
+
+namespace detail {
+class KnownNodes;
+}  // namespace detail
 
 /// Per-node statistics of a tree's transitions.
 class TreeObserver : public StatusChangeLogger {
@@ -69,6 +74,8 @@ class TreeObserver : public StatusChangeLogger {
   std::vector<Slot> by_uid_;  // direct access on every transition
   std::unordered_map<std::string, uint16_t> path_to_uid_;
   std::map<uint16_t, std::string> uid_to_path_;
+  // Whether by_uid_ covers every node of a batch (src/loggers/known_nodes.h).
+  std::unique_ptr<detail::KnownNodes> known_nodes_;
 };
 
 }  // namespace BT

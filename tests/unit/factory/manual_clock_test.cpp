@@ -158,6 +158,44 @@ TEST_F(ManualClockTest, SetClockOnARunningTreeIsRefused) {
   EXPECT_EQ(tree.clock(), BT::SteadyClock::shared());
 }
 
+namespace {
+// A plain synchronous leaf: ticked on the inline path, it is not RUNNING
+// while it ticks, so only the tick in progress shows that setClock would
+// replace the context that tick uses.
+class SetsItsTreesClock : public BT::SyncActionNode {
+ public:
+  SetsItsTreesClock(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    status_during_tick = status();
+    try {
+      tree->setClock(BT::SteadyClock::shared());
+    } catch (const BT::LogicError& e) {
+      error = e.what();
+    }
+    return NodeStatus::SUCCESS;
+  }
+  BT::Tree* tree = nullptr;
+  NodeStatus status_during_tick = NodeStatus::SKIPPED;
+  std::string error;
+};
+}  // namespace
+
+TEST_F(ManualClockTest, SetClockFromInsideTheTreesOwnTickIsRefused) {
+  factory.registerNodeType<SetsItsTreesClock>("SetsItsTreesClock");
+  auto tree = create(R"(<SetsItsTreesClock name="leaf"/>)");
+  auto* leaf = findNode<SetsItsTreesClock>(tree, "leaf");
+  leaf->tree = &tree;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(leaf->status_during_tick, NodeStatus::IDLE);  // no RUNNING node to refuse it
+  EXPECT_NE(leaf->error.find("called while the tree is being ticked"), std::string::npos)
+      << leaf->error;
+  EXPECT_EQ(tree.clock(), clock);  // unchanged
+  tree.setClock(BT::SteadyClock::shared());  // between ticks: fine
+  EXPECT_EQ(tree.clock(), BT::SteadyClock::shared());
+}
+
 TEST(ManualClock, NegativeAdvanceIsIgnoredAndOriginShiftsTimePoints) {
   const BT::TimePoint origin{std::chrono::hours(1000)};
   BT::ManualClock clock(origin);

@@ -587,3 +587,107 @@ TEST(BatchedTransitions, AnOuterTreesObserverReadFromAnInnerTreesTickIsUpToDate)
   g_peeked_observer = nullptr;
   g_inner_tree = nullptr;
 }
+
+namespace {
+
+// A node that is not in its tree's node lists but shares its context,
+// ticked from inside a leaf of the tree, and watched by a
+// batching observer of its own: its changes are in the tree's batches.
+// It has the UID of the tree's "a", so only checking the node itself keeps
+// its changes out of the file.
+struct IntruderSetup {
+  BT::BehaviorTreeFactory factory;
+  std::shared_ptr<canopy_test::SyncAction> intruder;
+  BT::Tree tree;
+
+  IntruderSetup() {
+    canopy_test::registerTestNodes(factory);
+    factory.registerSimpleAction("TickIntruder", [this](BT::TreeNode&) {
+      if (intruder && intruder->treeContext() == tree.context()) {
+        intruder->executeTick();  // a change per tick: SUCCESS, FAILURE, SUCCESS...
+        intruder->result = intruder->result == NodeStatus::SUCCESS ? NodeStatus::FAILURE
+                                                                   : NodeStatus::SUCCESS;
+      }
+      return NodeStatus::SUCCESS;
+    });
+    tree = factory.createTreeFromText(
+        mainTree(R"(<Sequence><SyncAction name="a"/><TickIntruder/></Sequence>)"));
+    BT::NodeConfig config;
+    config.uid = canopy_test::findNode<canopy_test::SyncAction>(tree, "a")->UID();
+    intruder = std::make_shared<canopy_test::SyncAction>("intruder", config);
+  }
+};
+
+size_t recordsOf(const BT::BtLog& log, uint16_t uid) {
+  return static_cast<size_t>(std::count_if(log.transitions.begin(), log.transitions.end(),
+                                           [uid](const auto& t) { return t.uid == uid; }));
+}
+
+}  // namespace
+
+TEST(BatchedTransitions, FileLogger2WritesNoChangeOfANodeOutsideItsTree_JoinedBefore) {
+  IntruderSetup setup;
+  // The intruder is in the context before the logger is built: the logger
+  // cannot know it, so it must check every change.
+  setup.intruder->setTreeContext(setup.tree.context());
+  BatchProbe probe(setup.intruder.get());
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("intruder_before_" + std::to_string(::getpid()) + ".btlog");
+  {
+    BT::FileLogger2 logger(setup.tree, path);
+    for (int round = 0; round < 5; round++) {
+      setup.tree.tickOnce();
+    }
+  }
+  // The intruder's changes were in the batches (its first one goes live: a
+  // node decides how to notify at its first change after an attach).
+  EXPECT_EQ(probe.batched + probe.live, 5);
+  EXPECT_GE(probe.batched, 4);
+  const BT::BtLog log = BT::ReadBtLog(path);
+  EXPECT_EQ(recordsOf(log, setup.intruder->UID()), 10u);  // "a": SUCCESS, IDLE per tick
+  std::filesystem::remove(path);
+}
+
+TEST(BatchedTransitions, FileLogger2WritesNoChangeOfANodeOutsideItsTree_JoinedAfter) {
+  IntruderSetup setup;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("intruder_after_" + std::to_string(::getpid()) + ".btlog");
+  {
+    BT::FileLogger2 logger(setup.tree, path);
+    setup.tree.tickOnce();  // before the intruder: 2 records of "a"
+    // Joins after the logger was built: the logger must check again.
+    setup.intruder->setTreeContext(setup.tree.context());
+    BatchProbe probe(setup.intruder.get());
+    for (int round = 0; round < 5; round++) {
+      setup.tree.tickOnce();
+    }
+    EXPECT_EQ(probe.batched + probe.live, 5);
+    EXPECT_GE(probe.batched, 4);
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  EXPECT_EQ(recordsOf(log, setup.intruder->UID()), 12u);
+  std::filesystem::remove(path);
+}
+
+TEST(BatchedTransitions, TreeObserverCountsNoChangeOfANodeOutsideItsTree) {
+  for (const bool joined_before : {true, false}) {
+    IntruderSetup setup;
+    const uint16_t uid = setup.intruder->UID();  // also "a"'s
+    if (joined_before) {
+      setup.intruder->setTreeContext(setup.tree.context());
+    }
+    BT::TreeObserver observer(setup.tree);
+    if (!joined_before) {
+      setup.intruder->setTreeContext(setup.tree.context());
+    }
+    BatchProbe probe(setup.intruder.get());
+    for (int round = 0; round < 6; round++) {
+      setup.tree.tickOnce();
+    }
+    EXPECT_GE(probe.batched, 5) << joined_before;
+    // "a" succeeds every tick; the intruder's FAILUREs are not "a"'s.
+    EXPECT_EQ(observer.getStatistics(uid).success_count, 6u) << joined_before;
+    EXPECT_EQ(observer.getStatistics(uid).failure_count, 0u) << joined_before;
+    EXPECT_EQ(observer.getStatistics(uid).transitions_count, 6u) << joined_before;
+  }
+}

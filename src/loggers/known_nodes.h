@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// Whether a logger's table of its tree's nodes covers every node a batch of
+// that tree can hold. A batch (node/transition_batch.h) holds the changes of
+// the nodes of one tree context whose observers all batch; a logger checks
+// each change against its table, because another batching observer may
+// watch a node the logger does not know (one given the context by hand, or
+// added to the tree after the logger). When the logger indexed every member
+// of the context (TreeContext::members) and no node has joined it since
+// (TreeContext::joins), that check cannot fail, and the logger skips it:
+// about 5 instructions per change, a third of FileLogger2's work on the
+// tick thread.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "node/tree_context.h"
+
+namespace BT::detail {
+
+class KnownNodes {
+ public:
+  /// Adds a node the logger indexed (call once per distinct node).
+  void indexed(const Tree& tree, const TreeNode& node) noexcept {
+    if (tree.context() && node.treeContext() == tree.context()) {
+      members_indexed_++;
+    }
+  }
+  /// Two nodes had one UID: the table cannot tell them apart.
+  void sharedUID() noexcept { unique_uids_ = false; }
+
+  /// Called once every node of `tree` was indexed.
+  void settle(const Tree& tree) {
+    context_ = tree.context();
+    if (context_) {
+      joins_ = context_->joins.load(std::memory_order_relaxed);
+      complete_ = unique_uids_ &&
+                  members_indexed_ == context_->members.load(std::memory_order_relaxed);
+    }
+  }
+
+  /// Every change of the batch read with `stamps` is of an indexed node.
+  bool coverBatch(const TransitionStamps& stamps) const noexcept {
+    return complete_ && stamps.context == context_.get() &&
+           context_->joins.load(std::memory_order_relaxed) == joins_;
+  }
+
+ private:
+  // Kept alive: a batch names its context by address, which must not be
+  // reused by another context while the logger compares it.
+  std::shared_ptr<TreeContext> context_;
+  uint64_t joins_ = 0;
+  size_t members_indexed_ = 0;
+  bool unique_uids_ = true;
+  bool complete_ = false;
+};
+
+}  // namespace BT::detail
