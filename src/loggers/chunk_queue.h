@@ -9,7 +9,7 @@
 // full chunk is only linked into a list; the writer hands written chunks
 // back for reuse, so a steady state allocates nothing and a deeper backlog
 // than ever before costs one allocation per chunk, never a copy. A 64 KiB chunk
-// holds about 2,700 of FileLogger2's staged changes (loggers/staged_transitions.h).
+// holds about 8,000 of FileLogger2's staged changes (loggers/staged_transitions.h).
 #pragma once
 
 #include <cstddef>
