@@ -232,6 +232,9 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
                                            : stageChanges<false, false>(
                                                  from, to, base, node_of_uid, uid_count,
                                                  changes, resume));
+                     if (end == changes) {
+                       return size_t{0};  // nothing shown: no empty group for the writer
+                     }
                      detail::StagedGroup group = detail::stagedGroupOf(stamps, base);
                      group.count =
                          static_cast<uint32_t>((end - changes) / sizeof(detail::StagedChange));

@@ -35,24 +35,27 @@ class KnownNodes {
 
   /// Called once every node of `tree` was indexed.
   void settle(const Tree& tree) {
-    context_ = tree.context();
-    if (context_) {
-      joins_ = context_->joins.load(std::memory_order_relaxed);
+    if (const auto& context = tree.context()) {
+      context_ = context.get();
+      alive_ = context;
+      joins_ = context->joins.load(std::memory_order_relaxed);
       complete_ = unique_uids_ &&
-                  members_indexed_ == context_->members.load(std::memory_order_relaxed);
+                  members_indexed_ == context->members.load(std::memory_order_relaxed);
     }
   }
 
   /// Every change of the batch read with `stamps` is of an indexed node.
+  /// A batch names its context by address: the weak_ptr tells that the
+  /// address is still that context's (a batch of a context made at the same
+  /// address after it was freed, by Tree::setClock, is not taken for it).
   bool coverBatch(const TransitionStamps& stamps) const noexcept {
-    return complete_ && stamps.context == context_.get() &&
+    return complete_ && stamps.context == context_ && !alive_.expired() &&
            context_->joins.load(std::memory_order_relaxed) == joins_;
   }
 
  private:
-  // Kept alive: a batch names its context by address, which must not be
-  // reused by another context while the logger compares it.
-  std::shared_ptr<TreeContext> context_;
+  TreeContext* context_ = nullptr;
+  std::weak_ptr<TreeContext> alive_;
   uint64_t joins_ = 0;
   size_t members_indexed_ = 0;
   bool unique_uids_ = true;

@@ -10,7 +10,7 @@ TreeContext::TreeContext(std::shared_ptr<Clock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
       clock_is_steady_(isExactlySteadyClock(*clock_)),
-      tick_time_{clock_.get(), 0, false, clock_is_steady_},
+      tick_time_{clock_.get(), 0, false, clock_is_steady_, 0},
       wake_up_(wake_up ? std::move(wake_up) : std::make_shared<WakeUpSignal>()) {}
 
 TreeContext::~TreeContext() { stopTimers(); }

@@ -57,7 +57,8 @@ void Tree::release() noexcept {
       node_arena_->keep(std::make_shared<std::unordered_map<std::string, TreeNodeManifest>>(
           std::move(manifests)));
     } catch (const std::bad_alloc&) {
-      // Only a node held past its tree would miss them; go on tearing down.
+      // Then the manifests are freed with the tree, as in 4.x: a node held
+      // past its tree must not read its ports. Go on tearing down.
     }
   }
   subtrees.clear();
@@ -161,9 +162,10 @@ void Tree::setClock(std::shared_ptr<Clock> clock) {
       }
     }
   }
-  // A tree whose root is a leaf is not RUNNING during the leaf's tick; the
-  // tick in progress uses its context (its time stamp) until it returns.
-  if (context_ && detail::tls_tick_time == &context_->tickTime()) {
+  // A tree whose root is a leaf is not RUNNING during the leaf's tick, nor
+  // is a tree ticked from a leaf of another tree's tick; a tick in progress
+  // uses its context (its time stamp) until it returns.
+  if (context_ && context_->tickTime().ticking != 0) {
     throw LogicError("Tree::setClock: called while the tree is being ticked; "
                      "set the clock before ticking or between ticks");
   }

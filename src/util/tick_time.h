@@ -19,6 +19,7 @@ struct TickTime {
   int64_t time_ns;
   bool valid;          // time_ns was read during this tick
   bool steady;         // clock is a SteadyClock: read the TSC, no virtual call
+  uint32_t ticking;    // scopes of this record alive, on any level of nesting
 };
 
 // The tick in progress on this thread, or null. A pointer to the tree's own
@@ -37,15 +38,20 @@ extern __thread TickTime* tls_tick_time __attribute__((tls_model("initial-exec")
 /// inner tick starts a new time stamp, which the outer one then keeps).
 class TickTimeScope {
  public:
-  explicit TickTimeScope(TickTime& tick) : previous_(tls_tick_time) {
+  explicit TickTimeScope(TickTime& tick) : tick_(tick), previous_(tls_tick_time) {
     tick.valid = false;
+    tick.ticking++;
     tls_tick_time = &tick;
   }
-  ~TickTimeScope() { tls_tick_time = previous_; }
+  ~TickTimeScope() {
+    tick_.ticking--;
+    tls_tick_time = previous_;
+  }
   TickTimeScope(const TickTimeScope&) = delete;
   TickTimeScope& operator=(const TickTimeScope&) = delete;
 
  private:
+  TickTime& tick_;
   TickTime* previous_;
 };
 

@@ -180,6 +180,16 @@ class SetsItsTreesClock : public BT::SyncActionNode {
   NodeStatus status_during_tick = NodeStatus::SKIPPED;
   std::string error;
 };
+
+// A plain synchronous leaf that ticks another tree.
+class TicksAnotherTree : public BT::SyncActionNode {
+ public:
+  TicksAnotherTree(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override { return other->tickOnce(); }
+  BT::Tree* other = nullptr;
+};
 }  // namespace
 
 TEST_F(ManualClockTest, SetClockFromInsideTheTreesOwnTickIsRefused) {
@@ -194,6 +204,23 @@ TEST_F(ManualClockTest, SetClockFromInsideTheTreesOwnTickIsRefused) {
   EXPECT_EQ(tree.clock(), clock);  // unchanged
   tree.setClock(BT::SteadyClock::shared());  // between ticks: fine
   EXPECT_EQ(tree.clock(), BT::SteadyClock::shared());
+}
+
+TEST_F(ManualClockTest, SetClockFromATreeTickedInsideTheTreesTickIsRefused) {
+  // The outer tree's leaf root ticks an inner tree whose leaf sets the outer
+  // tree's clock: the innermost tick on the thread is the inner tree's, and
+  // the outer tick would go on with a freed context.
+  factory.registerNodeType<SetsItsTreesClock>("SetsItsTreesClock");
+  factory.registerNodeType<TicksAnotherTree>("TicksAnotherTree");
+  auto outer = create(R"(<TicksAnotherTree name="outer_leaf"/>)");
+  auto inner = create(R"(<SetsItsTreesClock name="inner_leaf"/>)");
+  findNode<TicksAnotherTree>(outer, "outer_leaf")->other = &inner;
+  auto* inner_leaf = findNode<SetsItsTreesClock>(inner, "inner_leaf");
+  inner_leaf->tree = &outer;
+  EXPECT_EQ(outer.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_NE(inner_leaf->error.find("called while the tree is being ticked"), std::string::npos)
+      << inner_leaf->error;
+  EXPECT_EQ(outer.clock(), clock);
 }
 
 TEST(ManualClock, NegativeAdvanceIsIgnoredAndOriginShiftsTimePoints) {

@@ -277,6 +277,67 @@ TEST(FileLogger2, WithAManualClockTheRecordsHoldItsExactOffsets) {
   std::filesystem::remove(path);
 }
 
+namespace {
+// Moves its tree's ManualClock forward by `step` when ticked.
+class AdvancesTheClock : public BT::SyncActionNode {
+ public:
+  AdvancesTheClock(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    clock->advance(step);
+    return NodeStatus::SUCCESS;
+  }
+  std::shared_ptr<BT::ManualClock> clock;
+  std::chrono::nanoseconds step{0};
+};
+}  // namespace
+
+TEST(FileLogger2, StampsInsideATickAndFarApartKeepTheirExactOffsets) {
+  // Changes of one tick are staged as offsets from the tick's first stamp;
+  // a stamp more than 2^32 ns from it (a 5 s step of the ManualClock)
+  // starts a new group. Every record must still have its exact time.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<AdvancesTheClock>("AdvancesTheClock");
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <AdvancesTheClock name="a"/>
+      <AdvancesTheClock name="b"/>
+      <AdvancesTheClock name="c"/>
+      <AdvancesTheClock name="d"/>
+    </Sequence>)"));
+  auto clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(clock);
+  const std::pair<const char*, int64_t> steps_us[] = {
+      {"a", 1000}, {"b", 1000}, {"c", 5'000'000}, {"d", 1000}};
+  for (const auto& [name, us] : steps_us) {
+    auto* node = canopy_test::findNode<AdvancesTheClock>(tree, name);
+    node->clock = clock;
+    node->step = std::chrono::microseconds(us);
+  }
+  const auto path = tempFile("offsets");
+  {
+    BT::FileLogger2 logger(tree, path);
+    tree.tickOnce();
+    tree.tickOnce();
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  // Per tick: the Sequence RUNNING, a..d SUCCESS, a..d IDLE, the Sequence
+  // SUCCESS and IDLE.
+  ASSERT_EQ(log.transitions.size(), 22u);
+  const uint64_t tick_us = 5'003'000;
+  for (uint64_t tick = 0; tick < 2; tick++) {
+    const uint64_t t0 = tick * tick_us;
+    const uint64_t expected[] = {t0,           t0 + 1000,    t0 + 2000,   t0 + 5'002'000,
+                                 t0 + tick_us, t0 + tick_us, t0 + tick_us, t0 + tick_us,
+                                 t0 + tick_us, t0 + tick_us, t0 + tick_us};
+    for (size_t i = 0; i < 11; i++) {
+      EXPECT_EQ(log.transitions[tick * 11 + i].time_us, expected[i]) << tick << " " << i;
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
