@@ -187,13 +187,16 @@ NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds sleep_time) {
 
 inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
                                                                 TickOption opt) {
+  // Read once: setClock (the only thing that replaces the context) is
+  // refused while a tick of this tree runs.
+  detail::TreeContext& context = *context_;
   NodeStatus status;
   {
-    const detail::TickTimeScope tick_time(context_->tickTime());
+    const detail::TickTimeScope tick_time(context.tickTime());
     status = detail::InlineTick::run(root);
     // A node that completed a step synchronously asked to be re-ticked.
     if (opt != EXACTLY_ONCE) {
-      WakeUpSignal& wake_up = *context_->wakeUp();
+      WakeUpSignal& wake_up = *context.wakeUp();
       while (status == NodeStatus::RUNNING && wake_up.pending() &&
              wake_up.waitFor(std::chrono::microseconds(0))) {
         status = detail::InlineTick::run(root);
@@ -226,12 +229,13 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
   NodeStatus status = NodeStatus::IDLE;
   while (status == NodeStatus::IDLE ||
          (opt == WHILE_RUNNING && status == NodeStatus::RUNNING)) {
-    if (context_->halt_requested.load(std::memory_order_acquire) &&
-        context_->halt_requested.exchange(false)) {
+    detail::TreeContext& context = *context_;
+    if (context.halt_requested.load(std::memory_order_acquire) &&
+        context.halt_requested.exchange(false)) {
       haltTree();  // asked by another thread; done here, on the tick thread
       return NodeStatus::IDLE;
     }
-    if (__builtin_expect(context_->batch.hasObservers(), 0)) {
+    if (__builtin_expect(context.batch.hasObservers(), 0)) {
       status = tickPassRecording(*root, opt);
     } else {
       status = tickPass(*root, opt);
