@@ -120,7 +120,9 @@ class Tree {
   /// (behaviortree_cpp/clock.h); SteadyClock unless one was set.
   [[nodiscard]] std::shared_ptr<Clock> clock() const;
   /// Canopy extension: replaces the clock (and the timer thread). Only while
-  /// no node is RUNNING: LogicError otherwise.
+  /// no node is RUNNING and no tick of this tree is in progress (a call from
+  /// inside one, also through a tree ticked by one of its nodes): LogicError
+  /// otherwise.
   void setClock(std::shared_ptr<Clock> clock);
 
   /// One tick of the root, ignoring wake-up signals. Throws RuntimeError("Empty Tree").
