@@ -48,6 +48,11 @@ struct InlineTick {
     return result;
   }
 
+  /// run(), with an observed plain node's tick and recorded change inline
+  /// too (for the control nodes' child loops). Defined in
+  /// node/notify_transition.h.
+  static NodeStatus runRecordingInline(TreeNode& child);
+
   /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses
   /// TreeNode's, SyncActionNode's or DecoratorNode's executeTick().
   static void classify(TreeNode& node);

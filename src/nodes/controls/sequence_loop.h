@@ -28,7 +28,7 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
     if constexpr (kYield) {
       prev_status = child->status();
     }
-    const NodeStatus child_status = detail::InlineTick::run(*child);
+    const NodeStatus child_status = detail::InlineTick::runRecordingInline(*child);
     if (child_status == kNext) {
       i++;
       if constexpr (kYield) {
