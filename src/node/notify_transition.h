@@ -16,13 +16,17 @@ namespace BT::detail {
 inline __attribute__((always_inline)) void InlineTick::notifyTransition(TreeNode& node,
                                                                          NodeStatus prev,
                                                                          NodeStatus status) {
-  // Recorded only by the tick thread of the node's own tree, and only when
-  // every observer of the node takes batches (see node/transition_batch.h).
-  TreeContext* recording = t_recording_context;
-  if (recording != nullptr && recording == node.context_.get() &&
-      node.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
-    recording->batch.record(node, prev, status);
-    return;
+  // Recorded only when every observer of the node takes batches (see
+  // node/transition_batch.h), and only by the tick thread of the node's own
+  // tree. A batched node has a context (the mode is decided with one, and
+  // decided again when the context changes), so a thread that records
+  // nothing (a null recording context) never matches it.
+  if (node.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
+    TreeContext* recording = t_recording_context;
+    if (recording == node.context_.get()) {
+      recording->batch.record(node, prev, status);
+      return;
+    }
   }
   node.notifyLive(prev, status);
 }

@@ -229,6 +229,9 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
     context_->members.fetch_add(1, std::memory_order_relaxed);
     context_->joins.fetch_add(1, std::memory_order_relaxed);
   }
+  // Batched notifications go to the batch of the context the mode was
+  // decided with: decide again (node/notify_transition.h relies on it).
+  notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
 }
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
