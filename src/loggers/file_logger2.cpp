@@ -206,8 +206,16 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
   // would be reloaded after every store.
   const TreeNode* const* const node_of_uid = _p->node_of_uid.data();
   const size_t uid_count = _p->node_of_uid.size();
-  // Every change is of one of this logger's nodes (loggers/known_nodes.h).
-  const bool ours = _p->known_nodes.coverBatch(stamps);
+  // The loop for this batch, chosen once: checking the nodes unless every
+  // change is of one of this logger's (loggers/known_nodes.h), and keeping
+  // the changes to IDLE or not.
+  using Stage = unsigned char* (*)(const detail::Transition*, const detail::Transition*,
+                                   int64_t, const TreeNode* const*, size_t, unsigned char*,
+                                   const detail::Transition*&);
+  static constexpr Stage kStages[2][2] = {
+      {stageChanges<false, false>, stageChanges<true, false>},
+      {stageChanges<false, true>, stageChanges<true, true>}};
+  const Stage stage = kStages[_p->known_nodes.coverBatch(stamps) ? 0 : 1][idle_too ? 1 : 0];
   constexpr size_t kPerPush = (detail::ChunkQueue::kChunkBytes - sizeof(detail::StagedGroup)) /
                               sizeof(detail::StagedChange);
   for (const detail::Transition* from = first; from != first + count;) {
@@ -220,18 +228,7 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
                      const int64_t base = from->timestamp.time_since_epoch().count();
                      unsigned char* const changes = out + sizeof(detail::StagedGroup);
                      unsigned char* const end =
-                         !ours ? (idle_too ? stageChanges<true, true>(
-                                                 from, to, base, node_of_uid, uid_count,
-                                                 changes, resume)
-                                           : stageChanges<false, true>(
-                                                 from, to, base, node_of_uid, uid_count,
-                                                 changes, resume))
-                               : (idle_too ? stageChanges<true, false>(
-                                                 from, to, base, node_of_uid, uid_count,
-                                                 changes, resume)
-                                           : stageChanges<false, false>(
-                                                 from, to, base, node_of_uid, uid_count,
-                                                 changes, resume));
+                         stage(from, to, base, node_of_uid, uid_count, changes, resume);
                      if (end == changes) {
                        return size_t{0};  // nothing shown: no empty group for the writer
                      }

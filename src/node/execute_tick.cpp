@@ -121,25 +121,11 @@ NodeStatus DecoratorNode::executeTick() {
 }
 
 NodeStatus detail::InlineTick::runObserved(TreeNode& child) {
-  NodeStatus result;
-  try {
-    result = child.tick();
-  } catch (...) {
-    rethrowWrapped(child);
-  }
+  const NodeStatus result = tickCaught(child);
   if (static_cast<unsigned>(result) - 2u >= 2u) {
     return unusualResult(child, result);
   }
   return storeObserved(child, result);
-}
-
-inline NodeStatus detail::InlineTick::storeObserved(TreeNode& child, NodeStatus result) {
-  const NodeStatus current = child.status_.load(std::memory_order_relaxed);
-  if (current != result) {
-    child.status_.store(result, std::memory_order_release);
-    notifyTransition(child, current, result);
-  }
-  return result;
 }
 
 NodeStatus detail::InlineTick::unusualResult(TreeNode& child, NodeStatus result) {

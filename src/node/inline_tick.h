@@ -23,37 +23,18 @@ struct InlineTick {
 
   /// Equivalent to `child.executeTick()`.
   static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
-    // kDecoratorTick: DecoratorNode's algorithm also resets a completed
-    // child; those decorators keep the virtual call, which does it.
-    const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
-    if (path != TreeNode::kInlineTick) {
-      // An observed plain node (a logger is attached): the same algorithm,
-      // out of line, with the change notified.
-      if (path == (TreeNode::kInlineTick | TreeNode::kObserved)) {
-        return runObserved(child);
-      }
-      return child.executeTick();
-    }
-    NodeStatus result;
-    try {
-      result = child.tick();
-    } catch (...) {
-      rethrowTickError(child);
-    }
-    // SUCCESS or FAILURE; the rest (RUNNING, SKIPPED, IDLE) out of line.
-    if (static_cast<unsigned>(result) - 2u >= 2u) {
-      return unusualResult(child, result);
-    }
-    child.status_.store(result, std::memory_order_release);
-    return result;
+    return runOn<false>(child);
   }
 
   /// run(), with an observed plain node's tick and recorded change inline
-  /// too (for the control nodes' child loops). Defined in
-  /// node/notify_transition.h.
-  static NodeStatus runRecordingInline(TreeNode& child);
+  /// too (for the control nodes' child loops; the record is defined in
+  /// node/notify_transition.h, which they include).
+  static inline __attribute__((always_inline)) NodeStatus runRecordingInline(
+      TreeNode& child) {
+    return runOn<true>(child);
+  }
 
-  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses
+  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses
   /// TreeNode's, SyncActionNode's or DecoratorNode's executeTick().
   static void classify(TreeNode& node);
 
@@ -81,10 +62,52 @@ struct InlineTick {
   static void resetChildren(TreeNode* const* first, TreeNode* const* last);
 
  private:
+  // The plain node is tested first, so the common path stays as short with
+  // the observed case inline (kObservedInline) as without it.
+  template <bool kObservedInline>
+  static inline __attribute__((always_inline)) NodeStatus runOn(TreeNode& child) {
+    // kDecoratorTick: DecoratorNode's algorithm also resets a completed
+    // child; those decorators keep the virtual call, which does it.
+    const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
+    if (path != TreeNode::kInlineTick) {
+      if (path != (TreeNode::kInlineTick | TreeNode::kObserved)) {
+        return child.executeTick();
+      }
+      // An observed plain node (a logger is attached): the same algorithm,
+      // with the change notified; out of line unless kObservedInline.
+      if constexpr (kObservedInline) {
+        const NodeStatus result = tickCaught(child);
+        if (static_cast<unsigned>(result) - 2u >= 2u) {
+          return unusualResult(child, result);
+        }
+        return storeObserved(child, result);
+      } else {
+        return runObserved(child);
+      }
+    }
+    const NodeStatus result = tickCaught(child);
+    // SUCCESS or FAILURE; the rest (RUNNING, SKIPPED, IDLE) out of line.
+    if (static_cast<unsigned>(result) - 2u >= 2u) {
+      return unusualResult(child, result);
+    }
+    child.status_.store(result, std::memory_order_release);
+    return result;
+  }
+
+  /// `child.tick()`, its exception wrapped into a NodeExecutionError.
+  static inline __attribute__((always_inline)) NodeStatus tickCaught(TreeNode& child) {
+    try {
+      return child.tick();
+    } catch (...) {
+      rethrowTickError(child);
+    }
+  }
+
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
   /// run() for a node that is observed and has no hooks.
   static NodeStatus runObserved(TreeNode& child);
-  /// Stores `result` and notifies the observers if it is a change.
+  /// Stores `result` and notifies the observers if it is a change. Defined
+  /// in node/notify_transition.h.
   static NodeStatus storeObserved(TreeNode& child, NodeStatus result);
 
 };

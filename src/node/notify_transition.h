@@ -31,40 +31,13 @@ inline __attribute__((always_inline)) void InlineTick::notifyTransition(TreeNode
   node.notifyLive(prev, status);
 }
 
-inline __attribute__((always_inline)) NodeStatus InlineTick::runRecordingInline(
-    TreeNode& child) {
-  const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
-  if (path != TreeNode::kInlineTick) {
-    if (path != (TreeNode::kInlineTick | TreeNode::kObserved)) {
-      return child.executeTick();
-    }
-    // runObserved(), inline: a logger is attached.
-    NodeStatus result;
-    try {
-      result = child.tick();
-    } catch (...) {
-      rethrowTickError(child);
-    }
-    if (static_cast<unsigned>(result) - 2u >= 2u) {
-      return unusualResult(child, result);
-    }
-    const NodeStatus current = child.status_.load(std::memory_order_relaxed);
-    if (current != result) {
-      child.status_.store(result, std::memory_order_release);
-      notifyTransition(child, current, result);
-    }
-    return result;
+inline __attribute__((always_inline)) NodeStatus InlineTick::storeObserved(
+    TreeNode& child, NodeStatus result) {
+  const NodeStatus current = child.status_.load(std::memory_order_relaxed);
+  if (current != result) {
+    child.status_.store(result, std::memory_order_release);
+    notifyTransition(child, current, result);
   }
-  NodeStatus result;
-  try {
-    result = child.tick();
-  } catch (...) {
-    rethrowTickError(child);
-  }
-  if (static_cast<unsigned>(result) - 2u >= 2u) {
-    return unusualResult(child, result);
-  }
-  child.status_.store(result, std::memory_order_release);
   return result;
 }
 
