@@ -22,18 +22,20 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
       max_uid = std::max(max_uid, node->UID());
     }
   }
-  by_uid_.assign(size_t(max_uid) + 1, Slot{});
+  node_by_uid_.assign(size_t(max_uid) + 1, nullptr);
+  stats_by_uid_.assign(size_t(max_uid) + 1, nullptr);
   known_nodes_ = std::make_unique<detail::KnownNodes>();
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
-      Slot& slot = by_uid_[node->UID()];
-      if (slot.node == node.get()) {
+      const TreeNode*& slot = node_by_uid_[node->UID()];
+      if (slot == node.get()) {
         continue;  // listed twice
       }
-      if (slot.node != nullptr) {
+      if (slot != nullptr) {
         known_nodes_->sharedUID();
       }
-      slot = Slot{node.get(), &statistics_[node->UID()]};
+      slot = node.get();
+      stats_by_uid_[node->UID()] = &statistics_[node->UID()];
       known_nodes_->indexed(tree, *node);
     }
   }
@@ -81,10 +83,10 @@ const TreeObserver::NodeStatistics& TreeObserver::getStatistics(uint16_t uid) co
 void TreeObserver::callback(Duration timestamp, const TreeNode& node, NodeStatus /*prev*/,
                             NodeStatus status) {
   const uint16_t uid = node.UID();
-  if (uid >= by_uid_.size() || by_uid_[uid].stats == nullptr) {
+  if (uid >= stats_by_uid_.size() || stats_by_uid_[uid] == nullptr) {
     return;
   }
-  count(*by_uid_[uid].stats, timestamp, status);
+  count(*stats_by_uid_[uid], timestamp, status);
 }
 
 bool TreeObserver::batchesTransitions() const {
@@ -99,12 +101,13 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
   const bool idle_too = showsTransitionToIdle();
   const Duration origin =
       relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{};
-  const Slot* slots = by_uid_.data();
-  const size_t slot_count = by_uid_.size();
+  const TreeNode* const* nodes = node_by_uid_.data();
+  NodeStatistics* const* stats = stats_by_uid_.data();
+  const size_t slot_count = node_by_uid_.size();
   // The changes of this observer's nodes that it shows.
   const auto shown = [&](const detail::Transition& t) {
     const uint16_t uid = t.node->UID();
-    return uid < slot_count && slots[uid].node == t.node &&
+    return uid < slot_count && nodes[uid] == t.node &&
            (t.status != NodeStatus::IDLE || idle_too);
   };
   if (!batchesTransitions()) {
@@ -120,19 +123,19 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
   }
   if (known_nodes_->coverBatch(stamps)) {
     // Every change is of one of this observer's nodes (loggers/known_nodes.h).
-    detail::withTimeOf(stamps, [&](auto time_of) {
+    detail::withTimeOf(stamps, origin, [&](auto time_of) {
       for (const detail::Transition* t = first; t != first + count_of; ++t) {
         if (t->status != NodeStatus::IDLE || idle_too) {
-          count(*slots[t->node->UID()].stats, time_of(*t) - origin, t->status);
+          count(*stats[t->node->UID()], time_of(*t), t->status);
         }
       }
     });
     return;
   }
-  detail::withTimeOf(stamps, [&](auto time_of) {
+  detail::withTimeOf(stamps, origin, [&](auto time_of) {
     for (const detail::Transition* t = first; t != first + count_of; ++t) {
       if (shown(*t)) {
-        count(*slots[t->node->UID()].stats, time_of(*t) - origin, t->status);
+        count(*stats[t->node->UID()], time_of(*t), t->status);
       }
     }
   });
@@ -145,7 +148,9 @@ void TreeObserver::count(NodeStatistics& stats, Duration timestamp, NodeStatus s
     return;
   }
   stats.transitions_count++;
-  if (status == NodeStatus::SUCCESS) {
+  // Expected: the success block then falls through to the next change
+  // instead of jumping back to it (one instruction per success).
+  if (__builtin_expect(status == NodeStatus::SUCCESS, 1)) {
     stats.last_result = status;
     stats.success_count++;
   } else if (status == NodeStatus::FAILURE) {

@@ -47,11 +47,14 @@ void TransitionBatch::removeObserver(StatusObserver* observer) {
 }
 
 void TransitionBatch::beginRecording() noexcept {
-  if (count_ != 0) {
+  if (next_ != first_) {
     return;  // a nested tick of the same tree: keep the current stamps
   }
+  // hasObservers() (acquire) was true: slots_ is allocated and visible.
+  first_ = slots_.get();
+  next_ = first_;
   raw_tsc_ = owner_.clockIsSteady() && tscReady();
-  fast_limit_ = raw_tsc_ ? kCapacity : 0;
+  fast_end_ = raw_tsc_ ? first_ + kCapacity : first_;
   if (raw_tsc_) {
     wall_offset_ns_ = static_cast<const SteadyClock&>(owner_.clock()).wallOffset().count();
   }
@@ -59,13 +62,13 @@ void TransitionBatch::beginRecording() noexcept {
 
 void TransitionBatch::recordSlow(const TreeNode& node, NodeStatus prev,
                                  NodeStatus status) noexcept {
-  if (count_ == kCapacity) {
+  if (next_ == first_ + kCapacity) {
     deliver();
   }
   const TimePoint timestamp =
       raw_tsc_ ? TimePoint(TimePoint::duration(static_cast<int64_t>(readTsc())))
                : observerTimePoint(owner_.clock());
-  slots_[count_++] = Transition{&node, timestamp, prev, status};
+  *next_++ = Transition{&node, timestamp, prev, status};
 }
 
 TimePoint transitionTime(const TransitionStamps& stamps,
@@ -76,8 +79,8 @@ TimePoint transitionTime(const TransitionStamps& stamps,
 void TransitionBatch::deliver() noexcept {
   // Reset first: an observer that asks for a delivery from inside its own
   // onTransitions() (a getStatistics() call) finds nothing left to deliver.
-  const uint32_t count = count_;
-  count_ = 0;
+  const auto count = static_cast<size_t>(next_ - first_);
+  next_ = first_;
   // The observers convert the raw counts they use (node/transition_stamps.h).
   TransitionStamps stamps;
   stamps.context = &owner_;
@@ -95,7 +98,7 @@ void TransitionBatch::deliver() noexcept {
   }
   for (StatusObserver* observer : list->observers) {
     try {
-      observer->onTransitions(slots_.get(), count, stamps);
+      observer->onTransitions(first_, count, stamps);
     } catch (...) {  // NOLINT(bugprone-empty-catch): see deliver()'s contract
     }
   }

@@ -58,19 +58,20 @@ class TransitionBatch {
   void beginRecording() noexcept;
 
   void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
-    const uint32_t count = count_;
-    if (__builtin_expect(count < fast_limit_, 1)) {
-      Transition& slot = slots_[count];
-      slot.node = &node;
-      slot.timestamp = TimePoint(TimePoint::duration(static_cast<int64_t>(readTsc())));
-      slot.prev = prev;
-      slot.status = status;
-      count_ = count + 1;
+    // A cursor rather than a count: no index arithmetic per change.
+    Transition* slot = next_;
+    if (__builtin_expect(slot < fast_end_, 1)) {
+      slot->node = &node;
+      static_assert(sizeof(TimePoint) == sizeof(uint64_t));
+      storeTsc(&slot->timestamp);  // the raw count (see beginRecording)
+      slot->prev = prev;
+      slot->status = status;
+      next_ = slot + 1;
       return;
     }
     recordSlow(node, prev, status);
   }
-  bool empty() const noexcept { return count_ == 0; }
+  bool empty() const noexcept { return next_ == first_; }
 
   /// Hands the recorded changes to the observers and forgets them. Tick
   /// thread only. Never throws (an observer's exception is dropped: the
@@ -83,9 +84,13 @@ class TransitionBatch {
   TreeContext& owner_;
   std::atomic<const ObserverList*> observers_{nullptr};
   std::unique_ptr<Transition[]> slots_;  // allocated with the first observer
-  uint32_t count_ = 0;
+  // The tick thread's view of slots_ (taken by beginRecording, so it never
+  // reads slots_ while another thread attaches the first observer).
+  Transition* first_ = nullptr;
+  Transition* next_ = nullptr;      // where the next change goes
+  // first_ + kCapacity when raw_tsc_, else first_: one test in record().
+  Transition* fast_end_ = nullptr;
   bool raw_tsc_ = false;           // slots hold TSC values (see beginRecording)
-  uint32_t fast_limit_ = 0;        // kCapacity when raw_tsc_, else 0: one test in record()
   int64_t wall_offset_ns_ = 0;     // SteadyClock's offset, for raw_tsc_
 };
 

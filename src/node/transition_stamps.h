@@ -37,18 +37,20 @@ inline Duration timeOfCount(const TransitionStamps& stamps,
                      static_cast<uint64_t>(transition.timestamp.time_since_epoch().count()));
 }
 
-/// Runs `loop(time_of)`, where `time_of(transition)` is the time since the
-/// clock's epoch for these stamps: an observer's loop is instantiated once per
-/// kind of stamp, so the loop over counts tests nothing per change, and it
-/// reads the scale from a local copy (the loop writes through pointers, so a
+/// Runs `loop(time_of)`, where `time_of(transition)` is the time of
+/// `transition` since `origin` (a time since the clock's epoch): an
+/// observer's loop is instantiated once per kind of stamp, so the loop over
+/// counts tests nothing per change, and it reads the scale from a local copy
+/// with the origin folded in (the loop writes through pointers, so a
 /// reference would be reloaded on every change).
 template <typename Loop>
-void withTimeOf(const TransitionStamps& stamps, Loop&& loop) {
+void withTimeOf(const TransitionStamps& stamps, Duration origin, Loop&& loop) {
   if (stamps.tsc_counts) {
-    const TransitionStamps scale = stamps;
+    TransitionStamps scale = stamps;
+    scale.base_ns -= std::chrono::duration_cast<std::chrono::nanoseconds>(origin).count();
     loop([scale](const Transition& t) { return timeOfCount(scale, t); });
   } else {
-    loop([](const Transition& t) { return t.timestamp.time_since_epoch(); });
+    loop([origin](const Transition& t) { return t.timestamp.time_since_epoch() - origin; });
   }
 }
 

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 
 #if defined(__x86_64__)
 #include <x86intrin.h>
@@ -47,6 +48,22 @@ inline uint64_t readTsc() noexcept {
   return __rdtsc();
 #else
   return 0;
+#endif
+}
+
+/// Writes readTsc() to the 8 bytes at `dest` (a little-endian int64): the
+/// two halves rdtsc produces go out as two stores, which is one instruction
+/// less than joining them first (the batch records a stamp per change).
+inline void storeTsc(void* dest) noexcept {
+#if defined(__x86_64__)
+  uint32_t low = 0;
+  uint32_t high = 0;
+  asm volatile("rdtsc" : "=a"(low), "=d"(high));
+  std::memcpy(dest, &low, sizeof low);
+  std::memcpy(static_cast<char*>(dest) + sizeof low, &high, sizeof high);
+#else
+  const uint64_t zero = 0;
+  std::memcpy(dest, &zero, sizeof zero);
 #endif
 }
 

@@ -66,12 +66,11 @@ class TreeObserver : public StatusChangeLogger {
   void count(NodeStatistics& stats, Duration timestamp, NodeStatus status);
   void deliverPending() const;
 
-  struct Slot {
-    const TreeNode* node = nullptr;
-    NodeStatistics* stats = nullptr;
-  };
   std::unordered_map<uint16_t, NodeStatistics> statistics_;
-  std::vector<Slot> by_uid_;  // direct access on every transition
+  // By UID, for direct access on every transition: the node indexed (to
+  // tell it from another tree's node with that UID) and its statistics.
+  std::vector<const TreeNode*> node_by_uid_;
+  std::vector<NodeStatistics*> stats_by_uid_;
   std::unordered_map<std::string, uint16_t> path_to_uid_;
   std::map<uint16_t, std::string> uid_to_path_;
   // Whether by_uid_ covers every node of a batch (src/loggers/known_nodes.h).

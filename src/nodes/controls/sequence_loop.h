@@ -21,19 +21,21 @@ template <NodeStatus kNext, bool kYield>
 inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
     TreeNode& parent, TreeNode* const* children, size_t count, size_t& index,
     size_t& skipped) {
+  // A counted for loop with `continue` for the common case: g++ then
+  // closes the loop with one compare and branch, where a while loop that
+  // increments on two paths made it jump back through a shared block.
   size_t i = index;
-  while (i < count) {
+  for (; i < count; ++i) {
     TreeNode* child = children[i];
     NodeStatus prev_status = NodeStatus::IDLE;
     if constexpr (kYield) {
       prev_status = child->status();
     }
     const NodeStatus child_status = detail::InlineTick::runRecordingInline(*child);
-    if (child_status == kNext) {
-      i++;
+    if (__builtin_expect(child_status == kNext, 1)) {
       if constexpr (kYield) {
-        if (prev_status == NodeStatus::IDLE && i < count && parent.requiresWakeUp()) {
-          index = i;
+        if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {
+          index = i + 1;
           parent.emitWakeUpSignal();
           return NodeStatus::RUNNING;
         }
@@ -41,7 +43,6 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
       continue;
     }
     if (child_status == NodeStatus::SKIPPED) {
-      i++;
       skipped++;
       continue;
     }

@@ -691,3 +691,40 @@ TEST(BatchedTransitions, TreeObserverCountsNoChangeOfANodeOutsideItsTree) {
     EXPECT_EQ(observer.getStatistics(uid).transitions_count, 6u) << joined_before;
   }
 }
+
+TEST(BatchedTransitions, TreeObserverRelativeStampsAreTheAbsoluteOnesLessTheStart) {
+  // The observer folds its start time into the batch's scale once (stamps of
+  // the default clock are TSC counts) or subtracts it per change (other
+  // clocks): either way, relative = absolute - start, exactly.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(sequenceOfLeaves(3)));
+  BT::TreeObserver absolute(tree);
+  BT::TreeObserver relative(tree);
+  relative.setTimestampType(BT::TimestampType::relative);
+  std::set<int64_t> starts;  // absolute - relative, per node and tick
+  for (int round = 0; round < 3; round++) {
+    tree.tickOnce();
+    for (const auto& [uid, stats] : absolute.statistics()) {
+      starts.insert((stats.last_timestamp - relative.getStatistics(uid).last_timestamp)
+                        .count());
+    }
+  }
+  ASSERT_EQ(starts.size(), 1u);
+  const auto start = std::chrono::nanoseconds(*starts.begin());
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  EXPECT_GT(start, now - std::chrono::seconds(60));
+  EXPECT_LE(start, now + std::chrono::seconds(1));
+
+  auto clock = std::make_shared<BT::ManualClock>();
+  auto manual = factory.createTreeFromText(mainTree(sequenceOfLeaves(2)));
+  manual.setClock(clock);
+  clock->advance(std::chrono::milliseconds(7));
+  BT::TreeObserver from_start(manual);
+  from_start.setTimestampType(BT::TimestampType::relative);
+  clock->advance(std::chrono::microseconds(1500));
+  manual.tickOnce();
+  for (const auto& [uid, stats] : from_start.statistics()) {
+    EXPECT_EQ(stats.last_timestamp, std::chrono::microseconds(1500)) << uid;
+  }
+}
