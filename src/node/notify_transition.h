@@ -43,19 +43,30 @@ inline __attribute__((always_inline)) NodeStatus InlineTick::storeObserved(
 
 inline __attribute__((always_inline)) void InlineTick::resetChildren(
     TreeNode* const* first, TreeNode* const* last) {
+  uint64_t stamp = 0;  // the sweep's shared TSC stamp (TransitionBatch::recordInSweep)
   for (TreeNode* const* it = first; it != last; ++it) {
     TreeNode& child = **it;
     const NodeStatus status = child.status_.load(std::memory_order_relaxed);
     if (__builtin_expect(status == NodeStatus::RUNNING, 0)) {
       child.haltNode();
       child.resetStatus();
+      stamp = 0;  // the halt made changes of its own, stamped later
       continue;
     }
     // Storing IDLE over IDLE is cheaper than testing for it.
     child.status_.store(NodeStatus::IDLE, std::memory_order_release);
     if ((child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) &&
         status != NodeStatus::IDLE) {
-      notifyTransition(child, status, NodeStatus::IDLE);
+      // notifyTransition(), with the sweep's stamp.
+      if (child.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
+        TreeContext* recording = t_recording_context;
+        if (recording == child.context_.get()) {
+          recording->batch.recordInSweep(child, status, NodeStatus::IDLE, stamp);
+          continue;
+        }
+      }
+      stamp = 0;
+      child.notifyLive(status, NodeStatus::IDLE);
     }
   }
 }

@@ -71,6 +71,29 @@ class TransitionBatch {
     }
     recordSlow(node, prev, status);
   }
+  /// record() for the changes of one reset sweep (InlineTick::resetChildren),
+  /// which share one time stamp: `stamp` is 0 until the sweep's first record
+  /// reads the TSC. Reading it costs more than the rest of a record in wall
+  /// time (≈25 cycles), and the changes of a sweep are made together. A
+  /// change that is not recorded here gets a stamp of its own and sets
+  /// `stamp` back to 0, so that stamps never go backwards.
+  void recordInSweep(const TreeNode& node, NodeStatus prev, NodeStatus status,
+                     uint64_t& stamp) noexcept {
+    Transition* slot = next_;
+    if (__builtin_expect(slot < fast_end_, 1)) {
+      slot->node = &node;
+      if (stamp == 0) {
+        stamp = readTsc();
+      }
+      slot->timestamp = TimePoint(TimePoint::duration(static_cast<int64_t>(stamp)));
+      slot->prev = prev;
+      slot->status = status;
+      next_ = slot + 1;
+      return;
+    }
+    stamp = 0;
+    recordSlow(node, prev, status);
+  }
   bool empty() const noexcept { return next_ == first_; }
 
   /// Hands the recorded changes to the observers and forgets them. Tick

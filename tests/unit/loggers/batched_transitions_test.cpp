@@ -728,3 +728,64 @@ TEST(BatchedTransitions, TreeObserverRelativeStampsAreTheAbsoluteOnesLessTheStar
     EXPECT_EQ(stats.last_timestamp, std::chrono::microseconds(1500)) << uid;
   }
 }
+
+namespace {
+// The times of the changes `name:prev->status` a probe got, when every
+// change it got was batched (then `times` and `arrived` match one to one).
+std::vector<BT::TimePoint> timesOf(const BatchProbe& probe, const std::string& change) {
+  std::vector<BT::TimePoint> found;
+  for (size_t i = 0; i < probe.arrived.size() && i < probe.times.size(); i++) {
+    if (probe.arrived[i] == change) {
+      found.push_back(probe.times[i]);
+    }
+  }
+  return found;
+}
+}  // namespace
+
+TEST(BatchedTransitions, OneResetSweepSharesAStamp_AHaltInItStartsANewOne) {
+  // A control node's reset of its children reads the clock once for all of
+  // them (TransitionBatch::recordInSweep); a halted child's own changes are
+  // later, and so is every change after them.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <Sequence name="swept">
+        <SyncAction name="s1"/><SyncAction name="s2"/><SyncAction name="s3"/>
+      </Sequence>
+      <Parallel success_count="2">
+        <SyncAction name="p1"/><AsyncAction name="slow"/><SyncAction name="p2"/>
+      </Parallel>
+    </Sequence>)"));
+  BatchProbe probe(tree.rootNode());
+  for (int round = 0; round < 4; round++) {
+    tree.tickOnce();  // a node's first change after the attach is live
+  }
+  probe.arrived.clear();
+  probe.times.clear();
+  const int live_before = probe.live;
+  tree.tickOnce();
+  ASSERT_EQ(probe.live, live_before);  // the whole tick was batched
+  ASSERT_EQ(probe.arrived.size(), probe.times.size());
+  const auto s1 = timesOf(probe, "s1:SUCCESS->IDLE");
+  const auto s2 = timesOf(probe, "s2:SUCCESS->IDLE");
+  const auto s3 = timesOf(probe, "s3:SUCCESS->IDLE");
+  ASSERT_EQ(s1.size(), 1u);
+  ASSERT_EQ(s2.size(), 1u);
+  ASSERT_EQ(s3.size(), 1u);
+  EXPECT_EQ(s1[0], s2[0]);
+  EXPECT_EQ(s2[0], s3[0]);
+  const auto p1 = timesOf(probe, "p1:SUCCESS->IDLE");
+  const auto slow = timesOf(probe, "slow:RUNNING->IDLE");
+  const auto p2 = timesOf(probe, "p2:SUCCESS->IDLE");
+  ASSERT_EQ(p1.size(), 1u);
+  ASSERT_EQ(slow.size(), 1u);
+  ASSERT_EQ(p2.size(), 1u);
+  EXPECT_LE(p1[0], slow[0]);
+  EXPECT_LE(slow[0], p2[0]);
+  EXPECT_LT(p1[0], p2[0]);  // p2 was not given the sweep's first stamp
+  for (size_t i = 1; i < probe.times.size(); i++) {
+    EXPECT_GE(probe.times[i], probe.times[i - 1]) << probe.arrived[i];
+  }
+}
