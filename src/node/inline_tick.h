@@ -51,9 +51,11 @@ struct InlineTick {
   [[noreturn]] static void rethrowTickError(const TreeNode& node);
 
   /// `node.notifyStatusChange(prev, status)`, with the common case (the
-  /// change is recorded for its tree's batch) inline. Defined in
-  /// node/notify_transition.h.
-  static void notifyTransition(TreeNode& node, NodeStatus prev, NodeStatus status);
+  /// change is recorded for its tree's batch) inline. With `sweep_stamp`,
+  /// the change is one of a reset sweep's (TransitionBatch::recordInSweep).
+  /// Defined in node/notify_transition.h.
+  static void notifyTransition(TreeNode& node, NodeStatus prev, NodeStatus status,
+                               uint64_t* sweep_stamp = nullptr);
 
   /// ControlNode::resetChildren() for the built-in control nodes, with an
   /// observed child's change recorded inline (notifyTransition) instead of

@@ -13,20 +13,27 @@
 
 namespace BT::detail {
 
-inline __attribute__((always_inline)) void InlineTick::notifyTransition(TreeNode& node,
-                                                                         NodeStatus prev,
-                                                                         NodeStatus status) {
+inline __attribute__((always_inline)) void InlineTick::notifyTransition(
+    TreeNode& node, NodeStatus prev, NodeStatus status, uint64_t* sweep_stamp) {
   // Recorded only when every observer of the node takes batches (see
   // node/transition_batch.h), and only by the tick thread of the node's own
   // tree. A batched node has a context (the mode is decided with one, and
   // decided again when the context changes), so a thread that records
-  // nothing (a null recording context) never matches it.
+  // nothing (a null recording context) never matches it. `sweep_stamp` is
+  // a constant at each call once inlined: the tests on it fold away.
   if (node.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
     TreeContext* recording = t_recording_context;
     if (recording == node.context_.get()) {
-      recording->batch.record(node, prev, status);
+      if (sweep_stamp != nullptr) {
+        recording->batch.recordInSweep(node, prev, status, *sweep_stamp);
+      } else {
+        recording->batch.record(node, prev, status);
+      }
       return;
     }
+  }
+  if (sweep_stamp != nullptr) {
+    *sweep_stamp = 0;  // the live notification takes a later stamp of its own
   }
   node.notifyLive(prev, status);
 }
@@ -57,16 +64,7 @@ inline __attribute__((always_inline)) void InlineTick::resetChildren(
     child.status_.store(NodeStatus::IDLE, std::memory_order_release);
     if ((child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) &&
         status != NodeStatus::IDLE) {
-      // notifyTransition(), with the sweep's stamp.
-      if (child.notify_mode_.load(std::memory_order_relaxed) == TreeNode::kNotifyBatched) {
-        TreeContext* recording = t_recording_context;
-        if (recording == child.context_.get()) {
-          recording->batch.recordInSweep(child, status, NodeStatus::IDLE, stamp);
-          continue;
-        }
-      }
-      stamp = 0;
-      child.notifyLive(status, NodeStatus::IDLE);
+      notifyTransition(child, status, NodeStatus::IDLE, &stamp);
     }
   }
 }

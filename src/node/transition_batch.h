@@ -75,8 +75,10 @@ class TransitionBatch {
   /// which share one time stamp: `stamp` is 0 until the sweep's first record
   /// reads the TSC. Reading it costs more than the rest of a record in wall
   /// time (≈25 cycles), and the changes of a sweep are made together. A
-  /// change that is not recorded here gets a stamp of its own and sets
-  /// `stamp` back to 0, so that stamps never go backwards.
+  /// record that cannot use the shared stamp (full batch, another clock)
+  /// sets it back to 0. The caller must do the same whenever the sweep makes
+  /// a change that is not recorded here (a halt, a live notification): that
+  /// change is stamped later, and stamps must never go backwards.
   void recordInSweep(const TreeNode& node, NodeStatus prev, NodeStatus status,
                      uint64_t& stamp) noexcept {
     Transition* slot = next_;

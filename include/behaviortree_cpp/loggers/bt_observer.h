@@ -73,7 +73,7 @@ class TreeObserver : public StatusChangeLogger {
   std::vector<NodeStatistics*> stats_by_uid_;
   std::unordered_map<std::string, uint16_t> path_to_uid_;
   std::map<uint16_t, std::string> uid_to_path_;
-  // Whether by_uid_ covers every node of a batch (src/loggers/known_nodes.h).
+  // Whether node_by_uid_ covers every node of a batch (src/loggers/known_nodes.h).
   std::unique_ptr<detail::KnownNodes> known_nodes_;
 };
 

@@ -46,6 +46,7 @@ class BatchProbe : public BT::StatusChangeLogger {
   void onTransitions(const BT::detail::Transition* first, size_t count,
                      const BT::detail::TransitionStamps& stamps) override {
     batches++;
+    tsc_counts = stamps.tsc_counts;
     for (const BT::detail::Transition* t = first; t != first + count; ++t) {
       if (mine_.count(t->node) != 0) {
         arrived.push_back(line(*t->node, t->prev, t->status));
@@ -66,6 +67,7 @@ class BatchProbe : public BT::StatusChangeLogger {
   int batches = 0;
   int batched = 0;
   int live = 0;
+  bool tsc_counts = false;  // of the last batch: stamps are raw TSC counts
 
  private:
   std::set<const BT::TreeNode*> mine_;
@@ -768,6 +770,10 @@ TEST(BatchedTransitions, OneResetSweepSharesAStamp_AHaltInItStartsANewOne) {
   tree.tickOnce();
   ASSERT_EQ(probe.live, live_before);  // the whole tick was batched
   ASSERT_EQ(probe.arrived.size(), probe.times.size());
+  if (!probe.tsc_counts) {
+    // Without a usable TSC every record reads the tree's clock itself.
+    GTEST_SKIP() << "no invariant TSC on this machine: sweeps do not share stamps";
+  }
   const auto s1 = timesOf(probe, "s1:SUCCESS->IDLE");
   const auto s2 = timesOf(probe, "s2:SUCCESS->IDLE");
   const auto s3 = timesOf(probe, "s3:SUCCESS->IDLE");
@@ -787,5 +793,29 @@ TEST(BatchedTransitions, OneResetSweepSharesAStamp_AHaltInItStartsANewOne) {
   EXPECT_LT(p1[0], p2[0]);  // p2 was not given the sweep's first stamp
   for (size_t i = 1; i < probe.times.size(); i++) {
     EXPECT_GE(probe.times[i], probe.times[i - 1]) << probe.arrived[i];
+  }
+}
+
+TEST(BatchedTransitions, ASweepThatFillsTheBatchKeepsItsStampsInOrder) {
+  // 300 children reset in one sweep: the batch (256 changes) is delivered in
+  // the middle of it, and the record that finds it full takes a fresh stamp;
+  // the sweep's later changes must not go back to the first one.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(sequenceOfLeaves(300)));
+  BatchProbe probe(tree.rootNode());
+  for (int round = 0; round < 3; round++) {
+    tree.tickOnce();
+  }
+  probe.arrived.clear();
+  probe.times.clear();
+  const int batches_before = probe.batches;
+  tree.tickOnce();
+  ASSERT_EQ(probe.arrived.size(), probe.times.size());
+  ASSERT_EQ(probe.arrived.size(), 603u);  // 300 leaves twice, the Sequence three times
+  EXPECT_GE(probe.batches - batches_before, 3);
+  EXPECT_EQ(probe.arrived[301], "leaf0:SUCCESS->IDLE");
+  for (size_t i = 1; i < probe.times.size(); i++) {
+    EXPECT_GE(probe.times[i], probe.times[i - 1]) << i << " " << probe.arrived[i];
   }
 }
