@@ -46,6 +46,9 @@ class DecoratorNode : public TreeNode {
   /// resetChild() for a child that has just returned SUCCESS or FAILURE:
   /// there is nothing to halt.
   void resetCompletedChild() noexcept { child_node_->resetStatus(); }
+  /// The same, for `child` (the child_node_ the caller read before ticking
+  /// it: the member would be loaded again after the child's virtual call).
+  static void resetCompletedChild(TreeNode& child) noexcept { child.resetStatus(); }
 
   TreeNode* child_node_ = nullptr;
 };

@@ -24,13 +24,14 @@ InverterNode::InverterNode(const std::string& name, const NodeConfig& config,
 
 NodeStatus InverterNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  TreeNode& child = *child_node_;
+  const NodeStatus child_status = detail::InlineTick::run(child);
   switch (child_status) {
     case NodeStatus::SUCCESS:
-      resetCompletedChild();
+      resetCompletedChild(child);
       return NodeStatus::FAILURE;
     case NodeStatus::FAILURE:
-      resetCompletedChild();
+      resetCompletedChild(child);
       return NodeStatus::SUCCESS;
     case NodeStatus::RUNNING:
     case NodeStatus::SKIPPED:
@@ -53,9 +54,10 @@ ForceSuccessNode::ForceSuccessNode(const std::string& name, const NodeConfig& co
 
 NodeStatus ForceSuccessNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  TreeNode& child = *child_node_;
+  const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
-    resetCompletedChild();
+    resetCompletedChild(child);
     return NodeStatus::SUCCESS;
   }
   if (child_status == NodeStatus::IDLE) {
@@ -76,9 +78,10 @@ ForceFailureNode::ForceFailureNode(const std::string& name, const NodeConfig& co
 
 NodeStatus ForceFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  TreeNode& child = *child_node_;
+  const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
-    resetCompletedChild();
+    resetCompletedChild(child);
     return NodeStatus::FAILURE;
   }
   if (child_status == NodeStatus::IDLE) {
