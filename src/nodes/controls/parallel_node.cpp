@@ -78,41 +78,43 @@ NodeStatus ParallelNode::tick() {
     return tickWithDegenerateThresholds(success_needed, failure_allowed);
   }
   // The thresholds can only be reached when a counter changes, so they are
-  // tested after a completion or a skip, not after every child.
+  // tested after a completion or a skip, not after every child. `counted`
+  // is what the success threshold compares: the successes, plus this tick's
+  // skips when they count as successes (success_count < 0); a local, so the
+  // common case (a child succeeds) tests it without reloading the members.
   const bool skips_count_as_successes = success_threshold_ < 0;
   TreeNode* const* children = children_nodes_.data();
   uint8_t* completed = completed_.data();
   size_t skipped_count = 0;
+  size_t counted = success_count_;
   for (size_t i = 0; i < children_count; i++) {
     if (completed[i] != 0) {
       continue;
     }
     const NodeStatus child_status = detail::InlineTick::run(*children[i]);
-    switch (child_status) {
-      case NodeStatus::RUNNING:
-        continue;
-      case NodeStatus::SUCCESS:
-        completed[i] = 1;
-        success_count_++;
-        break;
-      case NodeStatus::FAILURE:
-        completed[i] = 1;
-        failure_count_++;
-        if (children_count - failure_count_ < success_needed ||
-            failure_count_ == failure_allowed) {
-          clear();
-          detail::resetAllChildren(*this);
-          return NodeStatus::FAILURE;
-        }
-        continue;
-      case NodeStatus::SKIPPED:
-        skipped_count++;
-        break;
-      case NodeStatus::IDLE:
-        detail::throwChildReturnedIdle(*this);
+    if (__builtin_expect(child_status == NodeStatus::SUCCESS, 1)) {
+      completed[i] = 1;
+      success_count_++;
+      counted++;
+    } else if (child_status == NodeStatus::RUNNING) {
+      continue;
+    } else if (child_status == NodeStatus::FAILURE) {
+      completed[i] = 1;
+      failure_count_++;
+      if (children_count - failure_count_ < success_needed ||
+          failure_count_ == failure_allowed) {
+        clear();
+        detail::resetAllChildren(*this);
+        return NodeStatus::FAILURE;
+      }
+      continue;
+    } else if (child_status == NodeStatus::SKIPPED) {
+      skipped_count++;
+      counted += skips_count_as_successes ? 1 : 0;
+    } else {
+      detail::throwChildReturnedIdle(*this);
     }
-    if (success_count_ >= success_needed ||
-        (skips_count_as_successes && success_count_ + skipped_count >= success_needed)) {
+    if (counted >= success_needed) {
       clear();
       detail::resetAllChildren(*this);
       return NodeStatus::SUCCESS;

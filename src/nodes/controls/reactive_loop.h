@@ -16,6 +16,16 @@ namespace BT::detail {
 /// than the one recorded is a LogicError naming `node_name`. Otherwise
 /// resets every child and returns the stopping status, SKIPPED when every
 /// child was skipped, or `kNext`.
+/// The LogicError for a second child returning RUNNING. Out of line: the
+/// message's temporaries made tickReactively() keep a frame pointer and
+/// spill its loop index to memory.
+[[noreturn]] __attribute__((noinline, cold)) inline void throwMultipleRunning(
+    const char* node_name) {
+  throw LogicError("[", node_name, "]: only a single child can return RUNNING.\n",
+                   "This throw can be disabled with ", node_name,
+                   "::EnableException(false)");
+}
+
 template <NodeStatus kNext>
 NodeStatus tickReactively(
     ControlNode& node, int& running_child, bool throw_if_multiple, const char* node_name) {
@@ -26,19 +36,16 @@ NodeStatus tickReactively(
   const NodeStatus stop = tickChildrenWhile<kNext, false>(
       node, node.children().data(), count, index, skipped);
   if (stop == NodeStatus::RUNNING) {
-    for (size_t i = 0; i < index; i++) {
-      node.haltChild(i);
-    }
-    for (size_t i = index + 1; i < count; i++) {
-      node.haltChild(i);
-    }
+    // haltChild(i) for every other child, in order (the inline reset loop
+    // does what it does, and records an observed child's change inline).
+    TreeNode* const* children = node.children().data();
+    InlineTick::resetChildren(children, children + index);
+    InlineTick::resetChildren(children + index + 1, children + count);
     const int running = static_cast<int>(index);
     if (running_child == -1) {
       running_child = running;
     } else if (throw_if_multiple && running_child != running) {
-      throw LogicError("[", node_name, "]: only a single child can return RUNNING.\n",
-                       "This throw can be disabled with ", node_name,
-                       "::EnableException(false)");
+      throwMultipleRunning(node_name);
     }
     return NodeStatus::RUNNING;
   }
