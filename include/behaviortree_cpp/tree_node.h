@@ -114,6 +114,38 @@ struct TickCallbacks;
 struct InlineTick;
 struct NodeConfigAccess;
 
+/// Whether the `size` bytes at `a` and `b` are equal, for port names: short,
+/// and with a literal name inlined into the caller the size is a constant,
+/// so one branch remains. From 4 bytes on, two overlapping word compares (a
+/// 12-byte "num_attempts" is two 8-byte compares, not 12 byte compares);
+/// below, a byte loop; past 16, memcmp.
+CANOPY_PORT_INLINE bool samePortName(const char* a, const char* b, size_t size) noexcept {
+  if (size >= 8) {
+    if (size > 16) {
+      return std::memcmp(a, b, size) == 0;
+    }
+    uint64_t a0, b0, a1, b1;
+    std::memcpy(&a0, a, 8);
+    std::memcpy(&b0, b, 8);
+    std::memcpy(&a1, a + size - 8, 8);
+    std::memcpy(&b1, b + size - 8, 8);
+    return ((a0 ^ b0) | (a1 ^ b1)) == 0;
+  }
+  if (size >= 4) {
+    uint32_t a0, b0, a1, b1;
+    std::memcpy(&a0, a, 4);
+    std::memcpy(&b0, b, 4);
+    std::memcpy(&a1, a + size - 4, 4);
+    std::memcpy(&b1, b + size - 4, 4);
+    return ((a0 ^ b0) | (a1 ^ b1)) == 0;
+  }
+  size_t i = 0;
+  while (i < size && a[i] == b[i]) {
+    i++;
+  }
+  return i == size;
+}
+
 /// A port of one node instance, resolved when the tree is built: a literal
 /// converted at most once per requested type, or a direct reference to the
 /// blackboard entry its "{key}" names (through any number of remappings).
@@ -629,17 +661,10 @@ class TreeNode {
     return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) != 0;
   }
   CANOPY_PORT_INLINE const detail::PortSlot* findSlot(StringView key) const noexcept {
-    // Port names are short: a size check and a byte loop beat a memcmp call
-    // (and with a literal name, inlined, become compares with constants).
     for (const auto& slot : port_slots_) {
-      if (slot.name.size() == key.size()) {
-        size_t i = 0;
-        while (i < key.size() && slot.name[i] == key[i]) {
-          i++;
-        }
-        if (i == key.size()) {
-          return &slot;
-        }
+      if (slot.name.size() == key.size() &&
+          detail::samePortName(slot.name.data(), key.data(), key.size())) {
+        return &slot;
       }
     }
     return nullptr;

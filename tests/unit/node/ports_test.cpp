@@ -389,3 +389,56 @@ TEST(Ports, BlackboardPointerSyntax_FollowsTheSpec) {
   EXPECT_FALSE(BT::TreeNode::getRemappedKey("port", "literal"));
   EXPECT_EQ(BT::TreeNode::stripBlackboardPointer("{abc}"), "abc");
 }
+
+TEST(PortNames, SamePortNameAgreesWithStringCompareAtEveryLengthAndPosition) {
+  // The slot search compares names in words (two overlapping ones from 4
+  // bytes on); a difference at any byte of any length must be seen.
+  const std::string text = "abcdefghijklmnopqrstuvwxyz0123456789";
+  for (size_t size = 0; size <= 24; size++) {
+    const std::string name = text.substr(0, size);
+    std::string same = name;
+    EXPECT_TRUE(BT::detail::samePortName(name.data(), same.data(), size)) << size;
+    for (size_t at = 0; at < size; at++) {
+      std::string other = name;
+      other[at] = '#';
+      EXPECT_FALSE(BT::detail::samePortName(name.data(), other.data(), size))
+          << size << " " << at;
+    }
+  }
+}
+
+TEST(PortNames, PortsOfEveryNameLengthAreFoundAndNotConfused) {
+  // Names that share a prefix and a length class: each read must find its
+  // own port's value.
+  class ManyPorts : public BT::SyncActionNode {
+   public:
+    ManyPorts(const std::string& name, const BT::NodeConfig& config)
+        : BT::SyncActionNode(name, config) {}
+    static BT::PortsList providedPorts() {
+      return {BT::InputPort<int>("a"),           BT::InputPort<int>("ab"),
+              BT::InputPort<int>("abcd"),        BT::InputPort<int>("abce"),
+              BT::InputPort<int>("abcdefgh"),    BT::InputPort<int>("abcdefgi"),
+              BT::InputPort<int>("abcdefghijkl"), BT::InputPort<int>("bbcdefghijkl"),
+              BT::InputPort<int>("abcdefghijklmnopqrst")};
+    }
+    NodeStatus tick() override {
+      const char* names[] = {"a",        "ab",           "abcd",
+                             "abce",     "abcdefgh",     "abcdefgi",
+                             "abcdefghijkl", "bbcdefghijkl", "abcdefghijklmnopqrst"};
+      for (const char* port : names) {
+        seen.push_back(getInput<int>(port).value());
+      }
+      return NodeStatus::SUCCESS;
+    }
+    std::vector<int> seen;
+  };
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ManyPorts>("ManyPorts");
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<ManyPorts name="m" a="1" ab="2" abcd="3" abce="4" abcdefgh="5" abcdefgi="6"
+                    abcdefghijkl="7" bbcdefghijkl="8" abcdefghijklmnopqrst="9"/>)"));
+  tree.tickOnce();
+  auto* node = canopy_test::findNode<ManyPorts>(tree, "m");
+  EXPECT_EQ(node->seen, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_FALSE(node->getInput<int>("abcdefghijk").has_value());  // a prefix is not a name
+}
