@@ -34,11 +34,18 @@ NodeStatus FallbackNode::tick() {
   // children's virtual calls.
   size_t index = current_child_idx_;
   size_t skipped = skipped_count_;
-  const NodeStatus stop =
-      asynch_ ? detail::tickChildrenWhile<NodeStatus::FAILURE, true>(
-                    *this, children_nodes_.data(), children_count, index, skipped)
-              : detail::tickChildrenWhile<NodeStatus::FAILURE, false>(
-                    *this, children_nodes_.data(), children_count, index, skipped);
+  NodeStatus stop;
+  try {
+    stop = asynch_ ? detail::tickChildrenWhile<NodeStatus::FAILURE, true>(
+                         *this, children_nodes_.data(), children_count, index, skipped)
+                   : detail::tickChildrenWhile<NodeStatus::FAILURE, false>(
+                         *this, children_nodes_.data(), children_count, index, skipped);
+  } catch (...) {
+    // As 4.x's members would be: the next tick resumes at the child that threw.
+    current_child_idx_ = index;
+    skipped_count_ = skipped;
+    throw;
+  }
   skipped_count_ = skipped;
   if (stop == NodeStatus::RUNNING) {
     current_child_idx_ = index;

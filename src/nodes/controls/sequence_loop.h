@@ -16,7 +16,10 @@ namespace BT::detail {
 /// Ticks children from `index` while they return `kNext` (or SKIPPED).
 /// Returns the status that stopped the loop (RUNNING, or the other
 /// completion), RUNNING after a yield, or IDLE when every child was ticked.
-/// `index` and `skipped` are updated.
+/// `index` and `skipped` are updated, also when a child throws: `index` is
+/// then the child that threw, where 4.x's member index stops, so a tick
+/// after the exception resumes there instead of ticking again the children
+/// that completed before it.
 template <NodeStatus kNext, bool kYield>
 inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
     TreeNode& parent, TreeNode* const* children, size_t count, size_t& index,
@@ -25,32 +28,38 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
   // closes the loop with one compare and branch, where a while loop that
   // increments on two paths made it jump back through a shared block.
   size_t i = index;
-  for (; i < count; ++i) {
-    TreeNode* child = children[i];
-    NodeStatus prev_status = NodeStatus::IDLE;
-    if constexpr (kYield) {
-      prev_status = child->status();
-    }
-    const NodeStatus child_status = detail::InlineTick::runRecordingInline(*child);
-    if (__builtin_expect(child_status == kNext, 1)) {
+  // No instruction on the normal path: the handler only runs on a throw.
+  try {
+    for (; i < count; ++i) {
+      TreeNode* child = children[i];
+      NodeStatus prev_status = NodeStatus::IDLE;
       if constexpr (kYield) {
-        if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {
-          index = i + 1;
-          parent.emitWakeUpSignal();
-          return NodeStatus::RUNNING;
-        }
+        prev_status = child->status();
       }
-      continue;
+      const NodeStatus child_status = detail::InlineTick::runRecordingInline(*child);
+      if (__builtin_expect(child_status == kNext, 1)) {
+        if constexpr (kYield) {
+          if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {
+            index = i + 1;
+            parent.emitWakeUpSignal();
+            return NodeStatus::RUNNING;
+          }
+        }
+        continue;
+      }
+      if (child_status == NodeStatus::SKIPPED) {
+        skipped++;
+        continue;
+      }
+      if (child_status == NodeStatus::IDLE) {
+        throwChildReturnedIdle(parent);
+      }
+      index = i;
+      return child_status;
     }
-    if (child_status == NodeStatus::SKIPPED) {
-      skipped++;
-      continue;
-    }
-    if (child_status == NodeStatus::IDLE) {
-      throwChildReturnedIdle(parent);
-    }
+  } catch (...) {
     index = i;
-    return child_status;
+    throw;
   }
   index = i;
   return NodeStatus::IDLE;

@@ -59,6 +59,23 @@ TEST_F(Fallback, ReturnsFailureAfterTickingAll_WhenAllChildrenFail) {
   }
 }
 
+TEST_F(Fallback, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
+  int throws_left = 1;
+  factory.registerSimpleAction("ThrowOnce", [&throws_left](BT::TreeNode&) {
+    if (throws_left-- > 0) {
+      throw std::runtime_error("once");
+    }
+    return NodeStatus::SUCCESS;
+  });
+  auto tree = create(R"(
+    <Fallback name="fb"><SyncAction name="A"/><ThrowOnce name="thrower"/></Fallback>)");
+  auto* a = findNode<SyncAction>(tree, "A");
+  a->result = NodeStatus::FAILURE;
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(a->ticks, 1);  // not ticked again: the index stayed at the thrower
+}
+
 TEST_F(Fallback, ResumesRunningChildWithoutRetickingEarlier_WhenChildRunning) {
   auto tree = create(R"(
     <Fallback name="fb">

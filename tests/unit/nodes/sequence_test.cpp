@@ -235,6 +235,32 @@ TEST_F(Sequence, PropagatesNodeExecutionErrorOfChild_WhenChildThrows) {
   expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "boom");
 }
 
+TEST_F(Sequence, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
+  // 4.x keeps its child index in a member, so the index stays at the child
+  // that threw; the children that completed before it do not run again.
+  int throws_left = 1;
+  factory.registerSimpleAction("ThrowOnce", [&throws_left](BT::TreeNode&) {
+    if (throws_left-- > 0) {
+      throw std::runtime_error("once");
+    }
+    return NodeStatus::SUCCESS;
+  });
+  auto tree = create(R"(
+    <Sequence name="seq">
+      <SyncAction name="A"/><ThrowOnce name="thrower"/><SyncAction name="B"/>
+    </Sequence>)");
+  auto* a = findNode<SyncAction>(tree, "A");
+  auto* b = findNode<SyncAction>(tree, "B");
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
+  EXPECT_EQ(a->ticks, 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(a->ticks, 1);
+  EXPECT_EQ(b->ticks, 1);
+  // Completed: the next tick starts from the first child again.
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(a->ticks, 2);
+}
+
 // ----------------------------------------------------------- AsyncSequence
 
 constexpr const char* kAsyncSeq3 = R"(
