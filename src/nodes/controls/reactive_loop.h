@@ -9,13 +9,6 @@
 
 namespace BT::detail {
 
-/// Ticks every child from the first while they return `kNext`. On RUNNING,
-/// halts the other children (a later one that was running, and the
-/// completed ones, so that they are evaluated again) and records the running
-/// child in `running_child`; with `throw_if_multiple`, a different child
-/// than the one recorded is a LogicError naming `node_name`. Otherwise
-/// resets every child and returns the stopping status, SKIPPED when every
-/// child was skipped, or `kNext`.
 /// The LogicError for a second child returning RUNNING. Out of line: the
 /// message's temporaries made tickReactively() keep a frame pointer and
 /// spill its loop index to memory.
@@ -26,6 +19,13 @@ namespace BT::detail {
                    "::EnableException(false)");
 }
 
+/// Ticks every child from the first while they return `kNext`. On RUNNING,
+/// halts the other children (a later one that was running, and the
+/// completed ones, so that they are evaluated again) and records the running
+/// child in `running_child`; with `throw_if_multiple`, a different child
+/// than the one recorded is a LogicError naming `node_name`. Otherwise
+/// resets every child and returns the stopping status, SKIPPED when every
+/// child was skipped, or `kNext`.
 template <NodeStatus kNext>
 NodeStatus tickReactively(
     ControlNode& node, int& running_child, bool throw_if_multiple, const char* node_name) {

@@ -40,7 +40,10 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
       if (__builtin_expect(child_status == kNext, 1)) {
         if constexpr (kYield) {
           if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {
-            index = i + 1;
+            // Advanced first: if the signal throws, the handler below keeps
+            // the completed child behind the index.
+            ++i;
+            index = i;
             parent.emitWakeUpSignal();
             return NodeStatus::RUNNING;
           }

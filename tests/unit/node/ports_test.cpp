@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
+#include <memory>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
@@ -393,15 +395,25 @@ TEST(Ports, BlackboardPointerSyntax_FollowsTheSpec) {
 TEST(PortNames, SamePortNameAgreesWithStringCompareAtEveryLengthAndPosition) {
   // The slot search compares names in words (two overlapping ones from 4
   // bytes on); a difference at any byte of any length must be seen.
+  // Each operand sits in a heap block of exactly its size, at an odd address
+  // and without a terminator (as names in the tree's arena are), so that a
+  // read past the name is a heap overflow under ASan.
   const std::string text = "abcdefghijklmnopqrstuvwxyz0123456789";
+  const auto exact = [](const std::string& bytes) {
+    auto block = std::make_unique<char[]>(bytes.size() + 1);
+    std::memcpy(block.get() + 1, bytes.data(), bytes.size());
+    return block;  // the name is at block.get() + 1, up to the block's end
+  };
   for (size_t size = 0; size <= 24; size++) {
     const std::string name = text.substr(0, size);
-    std::string same = name;
-    EXPECT_TRUE(BT::detail::samePortName(name.data(), same.data(), size)) << size;
+    const auto a = exact(name);
+    const auto same = exact(name);
+    EXPECT_TRUE(BT::detail::samePortName(a.get() + 1, same.get() + 1, size)) << size;
     for (size_t at = 0; at < size; at++) {
-      std::string other = name;
-      other[at] = '#';
-      EXPECT_FALSE(BT::detail::samePortName(name.data(), other.data(), size))
+      std::string changed = name;
+      changed[at] = '#';
+      const auto other = exact(changed);
+      EXPECT_FALSE(BT::detail::samePortName(a.get() + 1, other.get() + 1, size))
           << size << " " << at;
     }
   }

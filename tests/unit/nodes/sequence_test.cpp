@@ -261,6 +261,44 @@ TEST_F(Sequence, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
   EXPECT_EQ(a->ticks, 2);
 }
 
+TEST_F(Sequence, KeepsTheSkipCountOfATickThatThrew_WhenTickedAgain) {
+  // 4.x's skip count is a member too: a child skipped before the exception
+  // still counts when the activation goes on, so that the Sequence reports
+  // SKIPPED once every child was skipped.
+  int calls = 0;
+  factory.registerSimpleAction("ThrowThenSkip", [&calls](BT::TreeNode&) {
+    if (calls++ == 0) {
+      throw std::runtime_error("once");
+    }
+    return NodeStatus::SKIPPED;
+  });
+  auto tree = create(R"(
+    <Sequence name="seq">
+      <SyncAction name="A" _skipIf="true"/><ThrowThenSkip name="thrower"/>
+    </Sequence>)");
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  EXPECT_EQ(findNode<SyncAction>(tree, "A")->ticks, 0);
+}
+
+TEST_F(AsyncSequence, KeepsTheSkipCountOfATickThatThrew_WhenTickedAgain) {
+  // As the Sequence test above: the yield variant of the loop keeps the
+  // index and the skip count of a tick that threw too.
+  int calls = 0;
+  factory.registerSimpleAction("ThrowThenSkip", [&calls](BT::TreeNode&) {
+    if (calls++ == 0) {
+      throw std::runtime_error("once");
+    }
+    return NodeStatus::SKIPPED;
+  });
+  auto tree = create(R"(
+    <AsyncSequence name="seq">
+      <SyncAction name="A" _skipIf="true"/><ThrowThenSkip name="thrower"/>
+    </AsyncSequence>)");
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+}
+
 // ----------------------------------------------------------- AsyncSequence
 
 constexpr const char* kAsyncSeq3 = R"(
