@@ -51,6 +51,19 @@ void ParallelNode::halt() {
   ControlNode::halt();
 }
 
+namespace {
+
+// Out of line: inlined, its operands stayed live into the child loop and
+// cost an instruction per child there.
+__attribute__((noinline)) bool thresholdMetAtStart(size_t successes, size_t failures,
+                                                   size_t children, size_t success_needed,
+                                                   size_t failure_allowed) {
+  return successes >= success_needed || children - failures < success_needed ||
+         failures == failure_allowed;
+}
+
+}  // namespace
+
 NodeStatus ParallelNode::tick() {
   if (read_parameter_from_ports_) {
     if (!getInput("success_count", success_threshold_)) {
@@ -74,7 +87,14 @@ NodeStatus ParallelNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
-  if (success_needed == 0 || failure_allowed == 0) {
+  // The loop below tests the thresholds only when a count changes. That is
+  // the same as testing after every child (the spec's algorithm) unless a
+  // threshold is met before any child changes a count: a zero threshold, or
+  // thresholds read from the blackboard that changed since the last tick.
+  // Those take the per-child form.
+  if (success_needed == 0 || failure_allowed == 0 ||
+      thresholdMetAtStart(success_count_, failure_count_, children_count, success_needed,
+                          failure_allowed)) {
     return tickWithDegenerateThresholds(success_needed, failure_allowed);
   }
   // The thresholds can only be reached when a counter changes, so they are
@@ -123,8 +143,9 @@ NodeStatus ParallelNode::tick() {
   return skipped_count == children_count ? NodeStatus::SKIPPED : NodeStatus::RUNNING;
 }
 
-// A threshold of zero is reached before any child completes: the general
-// form of the loop, with both tests after every child.
+// The general form of the loop, with both tests after every child: for a
+// threshold of zero, reached before any child completes, and for counts
+// that already meet a threshold when the tick starts (see tick()).
 NodeStatus ParallelNode::tickWithDegenerateThresholds(size_t success_needed,
                                                       size_t failure_allowed) {
   const size_t children_count = children_nodes_.size();

@@ -405,6 +405,42 @@ TEST_F(Parallel, ReadsThresholdsFromBlackboard_WhenPortsRemapped) {
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
 }
 
+TEST_F(Parallel, SucceedsAtTheFirstIndex_WhenTheThresholdIsLoweredToTheCountMidActivation) {
+  // The thresholds are tested after every index, ticked or not (spec 03
+  // §2.1): a success count already met when the tick starts ends the
+  // activation at index 0, before the running children are ticked again.
+  auto bb = BT::Blackboard::create();
+  bb->set("need", 3);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Parallel name="par" success_count="{need}">
+      <AsyncAction name="A1"/><AsyncAction name="A2"/><AsyncAction name="A3"/>
+    </Parallel>)"),
+                                         bb);
+  auto* a1 = findNode<AsyncAction>(tree, "A1");
+  auto* a2 = findNode<AsyncAction>(tree, "A2");
+  a1->result = NodeStatus::SUCCESS;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // A1 done, A2 and A3 running
+  bb->set("need", 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(a2->runnings, 0);  // not ticked again
+  EXPECT_EQ(a2->halts, 1);
+}
+
+TEST_F(Parallel, FailsAtTheFirstIndex_WhenTheFailureCountIsLoweredToTheCountMidActivation) {
+  auto bb = BT::Blackboard::create();
+  bb->set("fails", 2);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Parallel name="par" success_count="1" failure_count="{fails}">
+      <AsyncAction name="A1"/><AsyncAction name="A2"/><AsyncAction name="A3"/>
+    </Parallel>)"),
+                                         bb);
+  findNode<AsyncAction>(tree, "A1")->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // one failure of two allowed
+  bb->set("fails", 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(findNode<AsyncAction>(tree, "A2")->runnings, 0);
+}
+
 TEST_F(Parallel, ThrowsLogicError_WhenChildReturnsIdle) {
   auto tree = create(R"(<Parallel name="par"><IdleNode/></Parallel>)");
   // tick | par    | IdleNode
