@@ -114,30 +114,32 @@ struct TickCallbacks;
 struct InlineTick;
 struct NodeConfigAccess;
 
+/// The first and the last sizeof(Word) bytes of `a` and `b` are equal (for
+/// sizeof(Word) <= size <= 2 * sizeof(Word): the two words cover them all).
+template <typename Word>
+CANOPY_PORT_INLINE bool sameEnds(const char* a, const char* b, size_t size) noexcept {
+  Word a0, b0, a1, b1;
+  std::memcpy(&a0, a, sizeof(Word));
+  std::memcpy(&b0, b, sizeof(Word));
+  std::memcpy(&a1, a + size - sizeof(Word), sizeof(Word));
+  std::memcpy(&b1, b + size - sizeof(Word), sizeof(Word));
+  return ((a0 ^ b0) | (a1 ^ b1)) == 0;
+}
+
 /// Whether the `size` bytes at `a` and `b` are equal, for port names: short,
 /// and with a literal name inlined into the caller the size is a constant,
 /// so one branch remains. From 4 bytes on, two overlapping word compares (a
 /// 12-byte "num_attempts" is two 8-byte compares, not 12 byte compares);
 /// below, a byte loop; past 16, memcmp.
 CANOPY_PORT_INLINE bool samePortName(const char* a, const char* b, size_t size) noexcept {
+  if (size > 16) {
+    return std::memcmp(a, b, size) == 0;
+  }
   if (size >= 8) {
-    if (size > 16) {
-      return std::memcmp(a, b, size) == 0;
-    }
-    uint64_t a0, b0, a1, b1;
-    std::memcpy(&a0, a, 8);
-    std::memcpy(&b0, b, 8);
-    std::memcpy(&a1, a + size - 8, 8);
-    std::memcpy(&b1, b + size - 8, 8);
-    return ((a0 ^ b0) | (a1 ^ b1)) == 0;
+    return sameEnds<uint64_t>(a, b, size);
   }
   if (size >= 4) {
-    uint32_t a0, b0, a1, b1;
-    std::memcpy(&a0, a, 4);
-    std::memcpy(&b0, b, 4);
-    std::memcpy(&a1, a + size - 4, 4);
-    std::memcpy(&b1, b + size - 4, 4);
-    return ((a0 ^ b0) | (a1 ^ b1)) == 0;
+    return sameEnds<uint32_t>(a, b, size);
   }
   size_t i = 0;
   while (i < size && a[i] == b[i]) {

@@ -58,18 +58,12 @@ class TransitionBatch {
   void beginRecording() noexcept;
 
   void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
-    // A cursor rather than a count: no index arithmetic per change.
-    Transition* slot = next_;
-    if (__builtin_expect(slot < fast_end_, 1)) {
-      slot->node = &node;
-      static_assert(sizeof(TimePoint) == sizeof(uint64_t));
-      storeTsc(&slot->timestamp);  // the raw count (see beginRecording)
-      slot->prev = prev;
-      slot->status = status;
-      next_ = slot + 1;
-      return;
+    static_assert(sizeof(TimePoint) == sizeof(uint64_t));
+    if (!recordFast(node, prev, status, [](TimePoint& stamp) {
+          storeTsc(&stamp);  // the raw count (see beginRecording)
+        })) {
+      recordSlow(node, prev, status);
     }
-    recordSlow(node, prev, status);
   }
   /// record() for the changes of one reset sweep (InlineTick::resetChildren),
   /// which share one time stamp: `stamp` is 0 until the sweep's first record
@@ -81,20 +75,15 @@ class TransitionBatch {
   /// change is stamped later, and stamps must never go backwards.
   void recordInSweep(const TreeNode& node, NodeStatus prev, NodeStatus status,
                      uint64_t& stamp) noexcept {
-    Transition* slot = next_;
-    if (__builtin_expect(slot < fast_end_, 1)) {
-      slot->node = &node;
-      if (stamp == 0) {
-        stamp = readTsc();
-      }
-      slot->timestamp = TimePoint(TimePoint::duration(static_cast<int64_t>(stamp)));
-      slot->prev = prev;
-      slot->status = status;
-      next_ = slot + 1;
-      return;
+    if (!recordFast(node, prev, status, [&stamp](TimePoint& slot_stamp) {
+          if (stamp == 0) {
+            stamp = readTsc();
+          }
+          slot_stamp = TimePoint(TimePoint::duration(static_cast<int64_t>(stamp)));
+        })) {
+      stamp = 0;
+      recordSlow(node, prev, status);
     }
-    stamp = 0;
-    recordSlow(node, prev, status);
   }
   bool empty() const noexcept { return next_ == first_; }
 
@@ -104,6 +93,25 @@ class TransitionBatch {
   void deliver() noexcept;
 
  private:
+  /// The record of the common case (raw TSC stamps, room left): a cursor
+  /// rather than a count, so no index arithmetic per change. False when the
+  /// slow path must record instead.
+  template <typename WriteStamp>
+  inline __attribute__((always_inline)) bool recordFast(const TreeNode& node,
+                                                         NodeStatus prev, NodeStatus status,
+                                                         WriteStamp&& write_stamp) noexcept {
+    Transition* slot = next_;
+    if (__builtin_expect(slot < fast_end_, 1)) {
+      slot->node = &node;
+      write_stamp(slot->timestamp);
+      slot->prev = prev;
+      slot->status = status;
+      next_ = slot + 1;
+      return true;
+    }
+    return false;
+  }
+
   void recordSlow(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept;
 
   TreeContext& owner_;

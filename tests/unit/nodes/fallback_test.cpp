@@ -60,13 +60,7 @@ TEST_F(Fallback, ReturnsFailureAfterTickingAll_WhenAllChildrenFail) {
 }
 
 TEST_F(Fallback, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
-  int throws_left = 1;
-  factory.registerSimpleAction("ThrowOnce", [&throws_left](BT::TreeNode&) {
-    if (throws_left-- > 0) {
-      throw std::runtime_error("once");
-    }
-    return NodeStatus::SUCCESS;
-  });
+  canopy_test::registerThrowOnce(factory, "ThrowOnce", NodeStatus::SUCCESS);
   auto tree = create(R"(
     <Fallback name="fb"><SyncAction name="A"/><ThrowOnce name="thrower"/></Fallback>)");
   auto* a = findNode<SyncAction>(tree, "A");

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -25,6 +27,21 @@ class IdleNode : public BT::SyncActionNode {
   BT::NodeStatus executeTick() override { return BT::NodeStatus::IDLE; }
   BT::NodeStatus tick() override { return BT::NodeStatus::IDLE; }
 };
+
+/// Registers `id`: an action that throws std::runtime_error("once") on its
+/// first tick and returns `then` afterwards (for the ticks that follow an
+/// exception).
+inline void registerThrowOnce(BT::BehaviorTreeFactory& factory, const std::string& id,
+                              BT::NodeStatus then) {
+  auto thrown = std::make_shared<bool>(false);
+  factory.registerSimpleAction(id, [thrown, then](BT::TreeNode&) {
+    if (!*thrown) {
+      *thrown = true;
+      throw std::runtime_error("once");
+    }
+    return then;
+  });
+}
 
 /// Runs `fn`, expecting a NodeExecutionError reported by `failed_node` whose
 /// original message contains `text`.

@@ -238,13 +238,7 @@ TEST_F(Sequence, PropagatesNodeExecutionErrorOfChild_WhenChildThrows) {
 TEST_F(Sequence, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
   // 4.x keeps its child index in a member, so the index stays at the child
   // that threw; the children that completed before it do not run again.
-  int throws_left = 1;
-  factory.registerSimpleAction("ThrowOnce", [&throws_left](BT::TreeNode&) {
-    if (throws_left-- > 0) {
-      throw std::runtime_error("once");
-    }
-    return NodeStatus::SUCCESS;
-  });
+  canopy_test::registerThrowOnce(factory, "ThrowOnce", NodeStatus::SUCCESS);
   auto tree = create(R"(
     <Sequence name="seq">
       <SyncAction name="A"/><ThrowOnce name="thrower"/><SyncAction name="B"/>
@@ -264,39 +258,17 @@ TEST_F(Sequence, ResumesAtTheChildThatThrew_WhenTickedAgainAfterTheException) {
 TEST_F(Sequence, KeepsTheSkipCountOfATickThatThrew_WhenTickedAgain) {
   // 4.x's skip count is a member too: a child skipped before the exception
   // still counts when the activation goes on, so that the Sequence reports
-  // SKIPPED once every child was skipped.
-  int calls = 0;
-  factory.registerSimpleAction("ThrowThenSkip", [&calls](BT::TreeNode&) {
-    if (calls++ == 0) {
-      throw std::runtime_error("once");
-    }
-    return NodeStatus::SKIPPED;
-  });
-  auto tree = create(R"(
-    <Sequence name="seq">
-      <SyncAction name="A" _skipIf="true"/><ThrowThenSkip name="thrower"/>
-    </Sequence>)");
-  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
-  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
-  EXPECT_EQ(findNode<SyncAction>(tree, "A")->ticks, 0);
-}
-
-TEST_F(AsyncSequence, KeepsTheSkipCountOfATickThatThrew_WhenTickedAgain) {
-  // As the Sequence test above: the yield variant of the loop keeps the
-  // index and the skip count of a tick that threw too.
-  int calls = 0;
-  factory.registerSimpleAction("ThrowThenSkip", [&calls](BT::TreeNode&) {
-    if (calls++ == 0) {
-      throw std::runtime_error("once");
-    }
-    return NodeStatus::SKIPPED;
-  });
-  auto tree = create(R"(
-    <AsyncSequence name="seq">
-      <SyncAction name="A" _skipIf="true"/><ThrowThenSkip name="thrower"/>
-    </AsyncSequence>)");
-  expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
-  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  // SKIPPED once every child was skipped. The yield variant of the loop
+  // (AsyncSequence) keeps the index and the skip count too.
+  for (const std::string tag : {"Sequence", "AsyncSequence"}) {
+    const std::string thrower_id = "ThrowThenSkip" + tag;
+    canopy_test::registerThrowOnce(factory, thrower_id, NodeStatus::SKIPPED);
+    auto tree = create("<" + tag + R"( name="seq"><SyncAction name="A" _skipIf="true"/><)" +
+                       thrower_id + R"( name="thrower"/></)" + tag + ">");
+    expectNodeError([&] { tree.tickExactlyOnce(); }, "thrower", "once");
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED) << tag;
+    EXPECT_EQ(findNode<SyncAction>(tree, "A")->ticks, 0) << tag;
+  }
 }
 
 // ----------------------------------------------------------- AsyncSequence
