@@ -176,9 +176,14 @@ target_include_directories(behaviortree_cpp
   PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(behaviortree_cpp PUBLIC cxx_std_17)
-# Calls between the library's own functions bind locally (no PLT, inlining
-# allowed); nobody interposes Canopy's internals.
+# Calls between the library's own functions bind locally: inlining across
+# them is allowed within a file (-fno-semantic-interposition), and calls from
+# one file to another skip the PLT (-Bsymbolic-functions: one jump and one
+# GOT load fewer per call). Nobody interposes Canopy's internals.
 target_compile_options(behaviortree_cpp PRIVATE -fno-semantic-interposition)
+if(BTCPP_SHARED_LIBS)
+  target_link_options(behaviortree_cpp PRIVATE -Wl,-Bsymbolic-functions)
+endif()
 target_link_libraries(behaviortree_cpp
   PUBLIC Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json
   PRIVATE EXPAT::EXPAT tinyxml2::tinyxml2 Boost::context

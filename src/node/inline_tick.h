@@ -21,6 +21,9 @@ struct InlineTick {
   static constexpr uint8_t kPathFlags =
       kSlowPathFlags | TreeNode::kInlineTick | TreeNode::kDecoratorTick;
 
+  /// TreeNode::tickWithScripts(), inline in node/node_scripts.cpp.
+  static inline NodeStatus scriptedTick(TreeNode& node);
+
   /// Equivalent to `child.executeTick()`.
   static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
     return runOn<false>(child);
@@ -73,6 +76,12 @@ struct InlineTick {
     const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
     if (path != TreeNode::kInlineTick) {
       if (path != (TreeNode::kInlineTick | TreeNode::kObserved)) {
+        // A plain node with pre/post conditions (`_skipIf`, `_onSuccess`...)
+        // and nothing else unusual: one direct call instead of the virtual
+        // executeTick() and the two calls it makes.
+        if (path == (TreeNode::kInlineTick | TreeNode::kHasScripts)) {
+          return runWithScripts(child);
+        }
         return child.executeTick();
       }
       // An observed plain node (a logger is attached): the same algorithm,
@@ -106,6 +115,11 @@ struct InlineTick {
   }
 
   static NodeStatus unusualResult(TreeNode& child, NodeStatus result);
+  /// run() for a plain node with scripts and nothing else (no observer, no
+  /// hooks): the executeTick() algorithm with tickWithScripts() inline.
+  /// Defined in node/node_scripts.cpp.
+  static NodeStatus runWithScripts(TreeNode& child);
+
   /// run() for a node that is observed and has no hooks.
   static NodeStatus runObserved(TreeNode& child);
   /// Stores `result` and notifies the observers if it is a change. Defined

@@ -117,6 +117,8 @@ struct NodeScripts {
 
   /// The result decided by the pre-conditions, if any (see 11 §3).
   std::optional<NodeStatus> checkPreConditions(TreeNode& node);
+  /// checkPreConditions(), with IDLE for "not decided" (returned in a register).
+  NodeStatus decideByPreConditions(TreeNode& node);
   __attribute__((noinline)) std::optional<NodeStatus> checkPreConditionsGeneral(TreeNode& node,
                                                                                 bool starting);
   /// `_onSuccess`/`_onFailure` then `_post`.

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // Evaluation of the pre- and post-condition scripts of a node.
+#include "node/inline_tick.h"
 #include "node/node_extras.h"
 #include "script/compiled_script.h"
 
@@ -10,10 +11,11 @@ namespace BT::detail {
 namespace {
 // Errors of a node's own condition scripts name that node (4.x let the
 // parent's wrapper report the parent instead; see docs/compat.md).
-template <typename Fn>
-auto runScriptOf(TreeNode& node, Fn&& fn) {
+// Called from a catch block. Out of line: the tick path keeps no registers
+// for it.
+[[noreturn]] __attribute__((noinline)) void rethrowNamingNode(const TreeNode& node) {
   try {
-    return fn();
+    throw;
   } catch (NodeExecutionError&) {
     throw;
   } catch (std::exception& err) {
@@ -21,37 +23,58 @@ auto runScriptOf(TreeNode& node, Fn&& fn) {
                              err.what(), std::current_exception());
   }
 }
+
+template <typename Fn>
+auto runScriptOf(TreeNode& node, Fn&& fn) {
+  try {
+    return fn();
+  } catch (...) {
+    rethrowNamingNode(node);
+  }
+}
 }  // namespace
 
 std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
+  const NodeStatus decided = decideByPreConditions(node);
+  if (decided == NodeStatus::IDLE) {
+    return std::nullopt;
+  }
+  return decided;
+}
+
+NodeStatus NodeScripts::decideByPreConditions(TreeNode& node) {
   const NodeStatus status = node.status();
   const bool starting = status == NodeStatus::IDLE || status == NodeStatus::SKIPPED;
   if (!starting && status != NodeStatus::RUNNING) {
-    return std::nullopt;  // completed, not yet reset: nothing is evaluated
+    return NodeStatus::IDLE;  // completed, not yet reset: nothing is evaluated
   }
-  if (!handed_out && pre_all_compiled) {
-    // The factory's scripts: visit only the installed ones, call their
-    // evaluators directly (same order and results as the loop below).
-    return runScriptOf(node, [&]() -> std::optional<NodeStatus> {
-      for (unsigned bits = pre_installed; bits != 0; bits &= bits - 1) {
-        const auto i = static_cast<size_t>(__builtin_ctz(bits));
-        const auto kind = static_cast<PreCond>(i);
-        if (starting) {
-          const bool value = pre_compiled[i]->evaluator().truth(env);
-          if (kind == PreCond::WHILE_TRUE ? !value : value) {
-            return kind == PreCond::FAILURE_IF   ? NodeStatus::FAILURE
-                   : kind == PreCond::SUCCESS_IF ? NodeStatus::SUCCESS
-                                                 : NodeStatus::SKIPPED;
-          }
-        } else if (kind == PreCond::WHILE_TRUE && !pre_compiled[i]->evaluator().truth(env)) {
-          node.haltNode();
-          return NodeStatus::SKIPPED;
+  if (handed_out || !pre_all_compiled) {
+    return checkPreConditionsGeneral(node, starting).value_or(NodeStatus::IDLE);
+  }
+  // The factory's scripts: visit only the installed ones, call their
+  // evaluators directly (same order and results as the general loop). No
+  // lambda and no std::optional here: the tick path of a `_skipIf` node
+  // returns in a register and keeps a small frame.
+  try {
+    for (unsigned bits = pre_installed; bits != 0; bits &= bits - 1) {
+      const auto i = static_cast<size_t>(__builtin_ctz(bits));
+      const auto kind = static_cast<PreCond>(i);
+      if (starting) {
+        const bool value = pre_compiled[i]->evaluator().truth(env);
+        if (kind == PreCond::WHILE_TRUE ? !value : value) {
+          return kind == PreCond::FAILURE_IF   ? NodeStatus::FAILURE
+                 : kind == PreCond::SUCCESS_IF ? NodeStatus::SUCCESS
+                                               : NodeStatus::SKIPPED;
         }
+      } else if (kind == PreCond::WHILE_TRUE && !pre_compiled[i]->evaluator().truth(env)) {
+        node.haltNode();
+        return NodeStatus::SKIPPED;
       }
-      return std::nullopt;
-    });
+    }
+  } catch (...) {
+    rethrowNamingNode(node);
   }
-  return checkPreConditionsGeneral(node, starting);
+  return NodeStatus::IDLE;
 }
 
 // Scripts installed or replaced through preConditionsScripts(): whatever
@@ -116,22 +139,35 @@ void NodeScripts::runOnHalted(TreeNode& node) {
 
 namespace BT {
 
-// Here rather than in tree_node.cpp so that checkPreConditions() is inlined
-// into it: a `_skipIf` on a leaf is then one call from executeTick().
-NodeStatus TreeNode::tickWithScripts() {
-  if (!scripts_) {
-    return tickAndWrap();
+// Here rather than in tree_node.cpp so that the pre-conditions are inlined
+// into it: a `_skipIf` on a leaf is then one call from its parent's loop
+// (runWithScripts), or from executeTick().
+inline __attribute__((always_inline)) NodeStatus detail::InlineTick::scriptedTick(
+    TreeNode& node) {
+  if (!node.scripts_) {
+    return tickCaught(node);
   }
-  detail::NodeScripts& scripts = *scripts_;
+  detail::NodeScripts& scripts = *node.scripts_;
   NodeStatus result;
-  if (auto decided = scripts.checkPreConditions(*this)) {
-    result = *decided;
-  } else {
-    result = tickAndWrap();
+  result = scripts.decideByPreConditions(node);
+  if (result == NodeStatus::IDLE) {
+    result = tickCaught(node);
   }
   if (isStatusCompleted(result) && scripts.hasPostConditionsFor(result)) {
-    scripts.runPostConditions(*this, result);
+    scripts.runPostConditions(node, result);
   }
+  return result;
+}
+
+NodeStatus TreeNode::tickWithScripts() { return detail::InlineTick::scriptedTick(*this); }
+
+NodeStatus detail::InlineTick::runWithScripts(TreeNode& child) {
+  const NodeStatus result = scriptedTick(child);
+  // SUCCESS or FAILURE; the rest as on the plain inline path.
+  if (static_cast<unsigned>(result) - 2u >= 2u) {
+    return unusualResult(child, result);
+  }
+  child.status_.store(result, std::memory_order_release);
   return result;
 }
 

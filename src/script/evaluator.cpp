@@ -19,6 +19,9 @@ Evaluator::Evaluator(std::shared_ptr<const Program> program)
   if (statements.size() == 1 && !statements[0].fast.empty()) {
     if (!statements[0].bare_name) {
       effects_statement_ = &statements[0];
+      if (statements[0].fast.size() == 1 && statements[0].fast[0].code == FastCode::UPDATE) {
+        single_update_ = &statements[0].fast[0];
+      }
     }
     if (!isFastAssignment(statements[0])) {
       truth_statement_ = &statements[0];

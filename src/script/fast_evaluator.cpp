@@ -60,7 +60,7 @@ Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Enviro
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   double current = 0;
   if (!exactDouble(entry->value, current) ||
-      !storeNumberInPlace(entry->value, Any(arithmeticOf(ins.op, current, ins.number)))) {
+      !storeDoubleInPlace(entry->value, arithmeticOf(ins.op, current, ins.number))) {
     return FastOutcome::GENERAL;
   }
   entry->sequence_id++;
@@ -130,10 +130,13 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         sp--;
         break;
       case FastCode::LOGIC: {
-        bool a = false;
-        bool b = false;
-        if (!logicOperand(stack[sp - 2].number, stack[sp - 2].integral, a) ||
-            !logicOperand(stack[sp - 1].number, stack[sp - 1].integral, b)) {
+        bool a = stack[sp - 2].number != 0;
+        bool b = stack[sp - 1].number != 0;
+        // Only an integer entry's value needs the 0-or-1 check (the usual
+        // operands, comparison results, are never integral).
+        if (__builtin_expect(stack[sp - 2].integral | stack[sp - 1].integral, 0) &&
+            (!logicOperand(stack[sp - 2].number, stack[sp - 2].integral, a) ||
+             !logicOperand(stack[sp - 1].number, stack[sp - 1].integral, b))) {
           return FastOutcome::GENERAL;
         }
         const bool r = ins.op == Op::AND ? (a && b) : (a || b);

@@ -126,6 +126,16 @@ class Evaluator {
 
   /// run(), for a caller that does not want the value.
   void runForEffects(Ast::Environment& env) {
+    // `x := x + 1` and the like: one fused instruction, run without the
+    // fast-form loop (whose frame costs more than the update itself).
+    if (const FastInstruction* single = single_update_) {
+      bindBlackboard(env);
+      if (update(*single, env, nullptr) == FastOutcome::DONE) {
+        return;
+      }
+      runForEffectsGeneral(env);
+      return;
+    }
     // One statement with a fast form, the usual script: no loop, no Any.
     if (const Statement* statement = effects_statement_) {
       bindBlackboard(env);
@@ -197,6 +207,8 @@ class Evaluator {
   // runForEffects() (not a bare name: its value is the entry's Any) and for
   // truth() (not an assignment). Found once, at construction.
   const Statement* effects_statement_ = nullptr;
+  // The only instruction of effects_statement_ when it is an UPDATE.
+  const FastInstruction* single_update_ = nullptr;
   const Statement* truth_statement_ = nullptr;
   // The name of a program that is one bare name with a fast form (else
   // kNoName), for truth(). Found once, at construction.

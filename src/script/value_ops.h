@@ -139,6 +139,23 @@ inline bool compareFast(Op op, const Any& left, const Any& right, const EnumsTab
   return compareNumbers(op, a, b);
 }
 
+/// storeNumberInPlace(destination, Any(value)), without building the Any.
+inline bool storeDoubleInPlace(Any& destination, const double value) {
+  if (destination.kind() == detail::AnyKind::INT64) {
+    int64_t integral = 0;
+    if (detail::fromDouble(value, integral) == detail::CastError::OK) {
+      destination.setRawInt64(integral);
+      return true;
+    }
+    return false;
+  }
+  if (destination.kind() == detail::AnyKind::DOUBLE) {
+    destination.setRawDouble(value);
+    return true;
+  }
+  return false;
+}
+
 /// storeAssignment() of a number into an entry holding a number of the
 /// same kind, or a whole double into an int64 entry.
 inline bool storeNumberInPlace(Any& destination, const Any& value) {

@@ -474,3 +474,57 @@ TEST_F(PrePost, ScriptsReplacedAfterCreationAreTheOnesThatRun) {
   EXPECT_EQ(a->ticks, 1);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("done"), 2);
 }
+
+// A leaf with scripts under a control node is ticked by the parent's loop
+// through one direct call (InlineTick::runWithScripts) instead of its
+// executeTick(); that path must keep what executeTick() does with every
+// result and every exception.
+namespace {
+
+class SyncReturnsRunning : public BT::SyncActionNode {
+ public:
+  SyncReturnsRunning(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override { return NodeStatus::RUNNING; }
+};
+
+class SyncThrows : public BT::SyncActionNode {
+ public:
+  SyncThrows(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override { throw std::runtime_error("leaf broke"); }
+};
+
+}  // namespace
+
+TEST_F(PrePost, RejectsRunningFromSyncAction_WhenItHasPreConditionsUnderSequence) {
+  factory_.registerNodeType<SyncReturnsRunning>("SyncReturnsRunning");
+  auto tree = build("<Sequence><SyncReturnsRunning name=\"r\" _skipIf=\"false\"/></Sequence>");
+  // The LogicError, wrapped by the Sequence as for a leaf without scripts.
+  const std::string error = tickError(tree);
+  EXPECT_NE(error.find("MUST never return RUNNING (node 'r')"), std::string::npos) << error;
+}
+
+TEST_F(PrePost, NamesLeaf_WhenLeafWithPreConditionsThrowsUnderSequence) {
+  factory_.registerNodeType<SyncThrows>("SyncThrows");
+  auto tree = build("<Sequence><SyncThrows name=\"boom\" _skipIf=\"false\"/></Sequence>");
+  const std::string error = tickError(tree);
+  EXPECT_NE(error.find("boom"), std::string::npos) << error;
+  EXPECT_NE(error.find("leaf broke"), std::string::npos) << error;
+}
+
+TEST_F(PrePost, StoresResultAndRunsPostConditions_WhenLeafWithScriptsIsTickedByParent) {
+  auto tree = build(
+      "<Sequence><SyncAction name=\"a\" _skipIf=\"false\" _onSuccess=\"done := 7\"/>"
+      "<AsyncAction name=\"b\" _skipIf=\"false\"/></Sequence>");
+  auto* a = findNode<SyncAction>(tree, "a");
+  auto* b = findNode<AsyncAction>(tree, "b");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(a->status(), NodeStatus::SUCCESS);  // completed, reset only when the Sequence ends
+  EXPECT_EQ(b->status(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("done"), 7);
+}
