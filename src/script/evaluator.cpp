@@ -17,14 +17,21 @@ Evaluator::Evaluator(std::shared_ptr<const Program> program)
       slots_(program_->names.size()) {
   const auto& statements = program_->statements;
   if (statements.size() == 1 && !statements[0].fast.empty()) {
+    const std::vector<FastInstruction>& fast = statements[0].fast;
     if (!statements[0].bare_name) {
       effects_statement_ = &statements[0];
-      if (statements[0].fast.size() == 1 && statements[0].fast[0].code == FastCode::UPDATE) {
-        single_update_ = &statements[0].fast[0];
+      if (fast.size() == 1 && fast[0].code == FastCode::UPDATE) {
+        update_code_ = fast.data();
+      } else if (fast.size() == 2 && fast[0].code == FastCode::NAME_ARITHMETIC &&
+                 fast[1].code == FastCode::ASSIGN_RESULT) {
+        name_assign_code_ = fast.data();
       }
     }
     if (!isFastAssignment(statements[0])) {
       truth_statement_ = &statements[0];
+      if (fast.size() == 1 && fast[0].code == FastCode::NAME_COMPARE) {
+        compare_code_ = fast.data();
+      }
     }
     const FastInstruction& first = statements[0].fast.front();
     if (statements[0].bare_name && statements[0].fast.size() == 1 &&

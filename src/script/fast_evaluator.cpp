@@ -71,6 +71,41 @@ Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Enviro
   return FastOutcome::DONE;
 }
 
+Evaluator::FastOutcome Evaluator::assignArithmetic(const FastInstruction* pair,
+                                                   Ast::Environment& env) {
+  // NAME_ARITHMETIC
+  FastValue loaded;
+  if (!loadNumber(pair[0].a, env, loaded)) {
+    return FastOutcome::GENERAL;
+  }
+  const double computed = arithmeticOf(pair[0].op, loaded.number, pair[0].number);
+  // ASSIGN_RESULT
+  if (!env.vars) {
+    return FastOutcome::GENERAL;
+  }
+  const uint32_t target = pair[1].a;
+  Blackboard::Entry* entry = entryFor(slots_[target], target, *env.vars);
+  if (entry == nullptr) {
+    return FastOutcome::GENERAL;  // := creates it, = reports it: general code
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (!storeDoubleInPlace(entry->value, computed)) {
+    return FastOutcome::GENERAL;
+  }
+  entry->sequence_id++;
+  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
+  return FastOutcome::DONE;
+}
+
+bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out) {
+  FastValue loaded;
+  if (!loadNumber(ins.a, env, loaded)) {
+    return false;
+  }
+  out = compareNumbers(ins.op, loaded.number, ins.number);
+  return true;
+}
+
 Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::Environment& env,
                                               FastValue& value, Any* assigned) {
   FastValue stack[kFastStackSize];

@@ -126,14 +126,20 @@ class Evaluator {
 
   /// run(), for a caller that does not want the value.
   void runForEffects(Ast::Environment& env) {
-    // `x := x + 1` and the like: one fused instruction, run without the
-    // fast-form loop (whose frame costs more than the update itself).
-    if (const FastInstruction* single = single_update_) {
+    // `x := x + 1`, `y := x * 2`: run without the fast-form loop (whose
+    // frame costs more than the assignment itself).
+    if (const FastInstruction* code = update_code_) {
       bindBlackboard(env);
-      if (update(*single, env, nullptr) == FastOutcome::DONE) {
-        return;
+      if (update(*code, env, nullptr) != FastOutcome::DONE) {
+        runForEffectsGeneral(env);
       }
-      runForEffectsGeneral(env);
+      return;
+    }
+    if (const FastInstruction* code = name_assign_code_) {
+      bindBlackboard(env);
+      if (assignArithmetic(code, env) != FastOutcome::DONE) {
+        runForEffectsGeneral(env);
+      }
       return;
     }
     // One statement with a fast form, the usual script: no loop, no Any.
@@ -157,6 +163,15 @@ class Evaluator {
       bindBlackboard(env);
       bool value = false;
       if (bareNameTruth(env, value)) {
+        return value;
+      }
+      return truthGeneral(env);
+    }
+    // `x > 0`, `battery <= 20`: one fused comparison, without the loop.
+    if (const FastInstruction* compare = compare_code_) {
+      bindBlackboard(env);
+      bool value = false;
+      if (compareTruth(*compare, env, value)) {
         return value;
       }
       return truthGeneral(env);
@@ -207,8 +222,12 @@ class Evaluator {
   // runForEffects() (not a bare name: its value is the entry's Any) and for
   // truth() (not an assignment). Found once, at construction.
   const Statement* effects_statement_ = nullptr;
-  // The only instruction of effects_statement_ when it is an UPDATE.
-  const FastInstruction* single_update_ = nullptr;
+  // The commonest fast statements, run without executeFast() (found once,
+  // at construction): for runForEffects(), `x := x <op> n` (UPDATE) and
+  // `y := x <op> n` (NAME_ARITHMETIC then ASSIGN_RESULT); for truth(), `x <cmp> n` (NAME_COMPARE).
+  const FastInstruction* update_code_ = nullptr;
+  const FastInstruction* name_assign_code_ = nullptr;  // the pair
+  const FastInstruction* compare_code_ = nullptr;
   const Statement* truth_statement_ = nullptr;
   // The name of a program that is one bare name with a fast form (else
   // kNoName), for truth(). Found once, at construction.
@@ -249,6 +268,10 @@ class Evaluator {
                           Any* assigned);
   bool loadNumber(uint32_t name, Ast::Environment& env, FastValue& out);
   FastOutcome update(const FastInstruction& ins, Ast::Environment& env, Any* assigned);
+  // The NAME_ARITHMETIC, ASSIGN_RESULT pair at `pair`, as executeFast() runs it.
+  FastOutcome assignArithmetic(const FastInstruction* pair, Ast::Environment& env);
+  // truth() of a lone NAME_COMPARE; false: the general code decides.
+  bool compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out);
   // The entry a name stands for, or null when the name is an enum (its
   // value is a number) or has no entry.
   __attribute__((always_inline)) Blackboard::Entry* nonEnumEntry(uint32_t name,

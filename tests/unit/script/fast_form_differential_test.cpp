@@ -199,3 +199,72 @@ TEST(FastFormDifferential, EveryBareNameGivesTheSameTruthOnBothPaths) {
 }
 
 }  // namespace
+
+// A Script node runs its code for effects (Evaluator::runForEffects), which
+// has shortcuts of its own for `x := x <op> n` and `y := x <op> n`; the
+// outcome is the tick's result (or error) and the blackboard left.
+std::string runAsScriptNode(const std::string& code, bool fast_forms) {
+  static BT::BehaviorTreeFactory factory = [] {
+    BT::BehaviorTreeFactory made;
+    made.registerScriptingEnum("RED", 2);
+    return made;
+  }();
+  BT::detail::setScriptFastFormsEnabled(fast_forms);
+  auto bb = freshBlackboard();
+  std::string outcome;
+  try {
+    auto tree = factory.createTreeFromText(
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><Script code=\"" +
+            xmlEscaped(code) + "\"/></BehaviorTree></root>",
+        bb);
+    BT::detail::setScriptFastFormsEnabled(true);
+    outcome = BT::toStr(tree.tickExactlyOnce());
+    outcome += " then " + BT::toStr(tree.tickExactlyOnce());  // the cached entries again
+  } catch (const std::exception& err) {
+    outcome = std::string("error: ") + err.what();
+  }
+  BT::detail::setScriptFastFormsEnabled(true);
+  return outcome + " | " + canopy_test::describeBlackboard(*bb);
+}
+
+// The shapes with a shortcut (one comparison of a name with a number; an
+// assignment of a name <op> a number, to itself or to another name), over
+// every kind of entry, an enum, a missing name and every operator.
+TEST(FastFormDifferential, ShortcutShapesGiveTheSameOutcomeOnBothPaths) {
+  const char* const names[] = {"i", "d", "s", "b", "u", "one", "zero", "neg",
+                               "big", "missing", "RED", "empty"};
+  const char* const compares[] = {" == ", " != ", " < ", " > ", " <= ", " >= "};
+  const char* const arithmetic[] = {" + ", " - ", " * ", " / "};
+  const char* const numbers[] = {"0", "1", "2.5", "1e300"};
+  int compared = 0;
+  for (const char* name : names) {
+    for (const char* number : numbers) {
+      for (const char* op : compares) {
+        const std::string code = std::string(name) + op + number;
+        const Outcome fast = runOnce(code, true);
+        const Outcome general = runOnce(code, false);
+        EXPECT_EQ(fast.truth, general.truth) << "script: " << code;
+        EXPECT_EQ(fast.result, general.result) << "script: " << code;
+        compared++;
+      }
+      for (const char* op : arithmetic) {
+        for (const char* target : {name, "i", "d", "s", "fresh"}) {
+          for (const char* assign : {" := ", " = "}) {
+            const std::string code = std::string(target) + assign + name + op + number;
+            EXPECT_EQ(runAsScriptNode(code, true), runAsScriptNode(code, false))
+                << "script: " << code;
+            compared++;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 12 * 4 * (6 + 4 * 5 * 2));
+  // the values the shortcuts compute themselves
+  EXPECT_EQ(runOnce("i > 2", true).truth, "SUCCESS");
+  EXPECT_EQ(runOnce("d >= 1", true).truth, "FAILURE");
+  EXPECT_NE(runAsScriptNode("i := i * 2", true).find("i=i:12 seq 3"), std::string::npos)
+      << runAsScriptNode("i := i * 2", true);
+  EXPECT_NE(runAsScriptNode("d := i + 1", true).find("d=d:4 seq 3"), std::string::npos)
+      << runAsScriptNode("d := i + 1", true);
+}
