@@ -35,11 +35,29 @@ std::string runTwice(const std::string& script, bool fast_forms) {
   auto enums = std::make_shared<BT::EnumsTable>(BT::EnumsTable{{"RED", 1}, {"BLUE", 3}});
   BT::Ast::Environment env{bb, enums};
   std::string outcome;
+  // The three ways a script runs (its value; its truth, for conditions; its
+  // effects only, for a Script node), twice each: the second run uses the
+  // names the first one resolved.
   for (int run = 0; run < 2; run++) {
     try {
       outcome += canopy_test::describeValue(parsed.value()(env)) + "|";
     } catch (const BT::RuntimeError& err) {
       // run-time errors are expected; anything else escaping is a bug
+      outcome += std::string("error:") + err.what() + "|";
+    }
+  }
+  for (int run = 0; run < 2; run++) {
+    try {
+      outcome += BT::script::truthOfLookingUp(parsed.value(), env) ? "true|" : "false|";
+    } catch (const std::exception& err) {  // a script error, or the cast of a non-bool
+      outcome += std::string("error:") + err.what() + "|";
+    }
+  }
+  for (int run = 0; run < 2; run++) {
+    try {
+      BT::script::runForEffectsLookingUp(parsed.value(), env);
+      outcome += "done|";
+    } catch (const BT::RuntimeError& err) {
       outcome += std::string("error:") + err.what() + "|";
     }
   }

@@ -9,6 +9,7 @@
 //   reactive/N  ReactiveSequence of N IsOk + KeepRunning   N+2
 //   deep/N      N decorators (Inverter, ForceSuccess, ...) around Noop   N+1
 //   parallel/N  Parallel(success_count=-1) of N Noop       N+1
+//   parallel_all/N  ParallelAll of N Noop                  N+1
 #include "common/tree_workload.h"
 #include "common/xml_text.h"
 
@@ -60,6 +61,10 @@ void addTickOverheadFamilies(FamilyList& out) {
          return underControl("Parallel", "success_count=\"-1\" failure_count=\"1\"",
                              xml::repeated("<Noop/>", n), n + 1.0);
        }});
+  out.push_back({"parallel_all", "ParallelAll of N Noop", {10, 100, 1000}, [](int n) {
+                   return underControl("ParallelAll", "", xml::repeated("<Noop/>", n),
+                                       n + 1.0);
+                 }});
 }
 
 }  // namespace canopy_bench

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "nodes/child_status.h"
+#include "nodes/controls/sequence_loop.h"
 #include "node/inline_tick.h"
 
 namespace BT {
@@ -48,36 +49,37 @@ NodeStatus ParallelAllNode::tick() {
   }
   setStatus(NodeStatus::RUNNING);
 
+  // The two arrays in locals (children's virtual calls would make the
+  // compiler reload them from the members after every child), the common
+  // result tested first and the rest as a chain, not a jump table.
+  TreeNode* const* children = children_nodes_.data();
+  uint8_t* completed = completed_.data();
   size_t skipped_count = 0;
   for (size_t i = 0; i < children_count; i++) {
-    if (completed_[i] != 0) {
+    if (completed[i] != 0) {
       continue;
     }
-    const NodeStatus child_status = detail::InlineTick::run(*children_nodes_[i]);
-    switch (child_status) {
-      case NodeStatus::SUCCESS:
-        completed_[i] = 1;
-        completed_count_++;
-        break;
-      case NodeStatus::FAILURE:
-        completed_[i] = 1;
-        completed_count_++;
-        failure_count_++;
-        break;
-      case NodeStatus::RUNNING:
-        break;
-      case NodeStatus::SKIPPED:
-        skipped_count++;
-        break;
-      case NodeStatus::IDLE:
-        detail::throwChildReturnedIdle(*this);
+    const NodeStatus child_status = detail::InlineTick::run(*children[i]);
+    if (__builtin_expect(child_status == NodeStatus::SUCCESS, 1)) {
+      completed[i] = 1;
+      completed_count_++;
+    } else if (child_status == NodeStatus::RUNNING) {
+      continue;
+    } else if (child_status == NodeStatus::FAILURE) {
+      completed[i] = 1;
+      completed_count_++;
+      failure_count_++;
+    } else if (child_status == NodeStatus::SKIPPED) {
+      skipped_count++;
+    } else {
+      detail::throwChildReturnedIdle(*this);
     }
   }
   if (skipped_count == children_count) {
     return NodeStatus::SKIPPED;
   }
   if (skipped_count + completed_count_ >= children_count) {
-    resetChildren();
+    detail::resetAllChildren(*this);
     std::fill(completed_.begin(), completed_.end(), uint8_t(0));
     completed_count_ = 0;
     const NodeStatus result =
