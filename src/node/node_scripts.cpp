@@ -4,6 +4,7 @@
 // Evaluation of the pre- and post-condition scripts of a node.
 #include "node/inline_tick.h"
 #include "node/node_extras.h"
+#include "node/notify_transition.h"
 #include "script/compiled_script.h"
 
 namespace BT::detail {
@@ -166,6 +167,11 @@ NodeStatus detail::InlineTick::runWithScripts(TreeNode& child) {
   // SUCCESS or FAILURE; the rest as on the plain inline path.
   if (static_cast<unsigned>(result) - 2u >= 2u) {
     return unusualResult(child, result);
+  }
+  // As executeTick() does: a script or the node's tick may have attached an
+  // observer (subscribeToStatusChange) during this tick.
+  if (child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) {
+    return storeObserved(child, result);
   }
   child.status_.store(result, std::memory_order_release);
   return result;

@@ -489,6 +489,25 @@ class SyncReturnsRunning : public BT::SyncActionNode {
   BT::NodeStatus tick() override { return NodeStatus::RUNNING; }
 };
 
+// Subscribes to its own status changes during its first tick.
+class SubscribesWhileTicking : public BT::SyncActionNode {
+ public:
+  SubscribesWhileTicking(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override {
+    if (!subscriber) {
+      subscriber = subscribeToStatusChange(
+          [this](BT::TimePoint, const BT::TreeNode&, NodeStatus prev, NodeStatus status) {
+            seen += BT::toStr(prev) + "->" + BT::toStr(status) + " ";
+          });
+    }
+    return NodeStatus::SUCCESS;
+  }
+  BT::TreeNode::StatusChangeSubscriber subscriber;
+  std::string seen;
+};
+
 class SyncThrows : public BT::SyncActionNode {
  public:
   SyncThrows(const std::string& name, const BT::NodeConfig& config)
@@ -502,9 +521,13 @@ class SyncThrows : public BT::SyncActionNode {
 TEST_F(PrePost, RejectsRunningFromSyncAction_WhenItHasPreConditionsUnderSequence) {
   factory_.registerNodeType<SyncReturnsRunning>("SyncReturnsRunning");
   auto tree = build("<Sequence><SyncReturnsRunning name=\"r\" _skipIf=\"false\"/></Sequence>");
-  // The LogicError, wrapped by the Sequence as for a leaf without scripts.
+  // The LogicError, wrapped by the Sequence as for a leaf without scripts,
+  // after the RUNNING status was stored.
   const std::string error = tickError(tree);
+  EXPECT_EQ(error.find("not a NodeExecutionError"), std::string::npos) << error;
+  EXPECT_NE(error.find("Exception in node 'Sequence"), std::string::npos) << error;
   EXPECT_NE(error.find("MUST never return RUNNING (node 'r')"), std::string::npos) << error;
+  EXPECT_EQ(findNode<SyncReturnsRunning>(tree, "r")->status(), NodeStatus::RUNNING);
 }
 
 TEST_F(PrePost, NamesLeaf_WhenLeafWithPreConditionsThrowsUnderSequence) {
@@ -527,4 +550,39 @@ TEST_F(PrePost, StoresResultAndRunsPostConditions_WhenLeafWithScriptsIsTickedByP
   EXPECT_EQ(a->status(), NodeStatus::SUCCESS);  // completed, reset only when the Sequence ends
   EXPECT_EQ(b->status(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("done"), 7);
+}
+
+TEST_F(PrePost, NotifiesChange_WhenLeafWithScriptsSubscribesDuringItsTick) {
+  factory_.registerNodeType<SubscribesWhileTicking>("SubscribesWhileTicking");
+  auto tree = build("<Sequence><SubscribesWhileTicking name=\"s\" _skipIf=\"false\"/></Sequence>");
+  auto* node = findNode<SubscribesWhileTicking>(tree, "s");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  // The store after the tick sees the new subscriber, as executeTick() does.
+  EXPECT_EQ(node->seen, "IDLE->SUCCESS SUCCESS->IDLE ");
+}
+
+// Control nodes and decorators with scripts take the same path as leaves.
+TEST_F(PrePost, RunsDecoratorWithScripts_WhenItsParentTicksIt) {
+  auto tree = build(
+      "<Sequence><Inverter _skipIf=\"false\" _onFailure=\"inverted := 1\">"
+      "<AlwaysSuccess/></Inverter></Sequence>");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("inverted"), 1);
+}
+
+TEST_F(PrePost, HaltsRunningChild_WhenDecoratorWhileTurnsFalseUnderSequence) {
+  bb_->set("go", true);
+  auto tree = build(
+      "<Sequence><Inverter name=\"inv\" _while=\"go\"><AsyncAction name=\"a\"/></Inverter>"
+      "</Sequence>");
+  auto* a = findNode<AsyncAction>(tree, "a");
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(a->status(), NodeStatus::RUNNING);
+  bb_->set("go", false);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SKIPPED);
+  EXPECT_EQ(a->halts, 1);
+  EXPECT_EQ(a->status(), NodeStatus::IDLE);
+  EXPECT_EQ(findNode<BT::TreeNode>(tree, "inv")->status(), NodeStatus::IDLE);
 }

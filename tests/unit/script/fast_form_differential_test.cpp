@@ -157,6 +157,7 @@ Outcome runOnce(const std::string& code, bool fast_forms) {
           freshBlackboard());
       BT::detail::setScriptFastFormsEnabled(true);
       outcome.truth = BT::toStr(tree.tickExactlyOnce());
+      outcome.truth += " then " + BT::toStr(tree.tickExactlyOnce());  // names resolved
     } catch (const std::exception& err) {
       BT::detail::setScriptFastFormsEnabled(true);
       outcome.truth = std::string("error: ") + err.what();
@@ -192,9 +193,9 @@ TEST(FastFormDifferential, EveryBareNameGivesTheSameTruthOnBothPaths) {
     EXPECT_EQ(fast.result, general.result) << "name: " << name;
   }
   // the values the shortcut answers itself
-  EXPECT_EQ(runOnce("b", true).truth, "SUCCESS");
-  EXPECT_EQ(runOnce("zero", true).truth, "FAILURE");
-  EXPECT_EQ(runOnce("d", true).truth, "SUCCESS");
+  EXPECT_EQ(runOnce("b", true).truth, "SUCCESS then SUCCESS");
+  EXPECT_EQ(runOnce("zero", true).truth, "FAILURE then FAILURE");
+  EXPECT_EQ(runOnce("d", true).truth, "SUCCESS then SUCCESS");
   EXPECT_NE(runOnce("i", true).truth.find("error"), std::string::npos);  // 3 is no bool
 }
 
@@ -261,8 +262,8 @@ TEST(FastFormDifferential, ShortcutShapesGiveTheSameOutcomeOnBothPaths) {
   }
   EXPECT_EQ(compared, 12 * 4 * (6 + 4 * 5 * 2));
   // the values the shortcuts compute themselves
-  EXPECT_EQ(runOnce("i > 2", true).truth, "SUCCESS");
-  EXPECT_EQ(runOnce("d >= 1", true).truth, "FAILURE");
+  EXPECT_EQ(runOnce("i > 2", true).truth, "SUCCESS then SUCCESS");
+  EXPECT_EQ(runOnce("d >= 1", true).truth, "FAILURE then FAILURE");
   EXPECT_NE(runAsScriptNode("i := i * 2", true).find("i=i:12 seq 3"), std::string::npos)
       << runAsScriptNode("i := i * 2", true);
   EXPECT_NE(runAsScriptNode("d := i + 1", true).find("d=d:4 seq 3"), std::string::npos)
