@@ -206,6 +206,11 @@ const Case kCases[] = {
      }},
     {"script_assign", [] { return mainTree(R"(<Script code="a := a + 1"/>)"); },
      [](BT::Blackboard& bb) { bb.set("a", 0); }},
+    {"script_derive", [] { return mainTree(R"(<Script code="z := a * 2"/>)"); },
+     [](BT::Blackboard& bb) {
+       bb.set("a", 21);
+       bb.set("z", 0.5);
+     }},
     {"script_condition",
      [] { return mainTree(R"(<ScriptCondition code="a > 10 &amp;&amp; b != 'x'"/>)"); },
      [](BT::Blackboard& bb) {
