@@ -415,11 +415,7 @@ class TreeNode {
     if (readResolvedFast(key, destination)) {
       return {};
     }
-    auto res = getInputStamped(key, destination);
-    if (!res) {
-      return nonstd::make_unexpected(std::move(res.error()));
-    }
-    return {};
+    return readInputSlow(key, destination);
   }
 
   /// Like getInput(key, destination), also returning when the value was written.
@@ -434,10 +430,7 @@ class TreeNode {
     if (readResolvedFast(key, *result)) {
       return result;
     }
-    auto res = getInputStamped(key, *result);
-    if (!res) {
-      result = nonstd::make_unexpected(std::move(res.error()));
-    }
+    readInputSlow(key, result);
     return result;
   }
 
@@ -685,6 +678,19 @@ class TreeNode {
   /// general path" (which also produces the error messages).
   template <typename T>
   CANOPY_PORT_INLINE bool readResolvedFast(StringView key, T& destination) const;
+  // The rest of getInput() and setOutput() once their inline fast path said
+  // no. Out of line, so that the node's own tick() (where the fast paths
+  // are inlined) keeps no error strings, temporaries or extra saved
+  // registers for them.
+  template <typename T>
+  __attribute__((noinline)) Result readInputSlow(StringView key, T& destination) const;
+  template <typename T>
+  __attribute__((noinline)) void readInputSlow(StringView key, Expected<T>& result) const;
+  template <typename T>
+  __attribute__((noinline)) static void assignLockedSlow(Blackboard::Entry& entry,
+                                                         StringView bb_key, const T& value);
+  template <typename T>
+  __attribute__((noinline)) Result writeUnresolvedSlow(StringView key, const T& value);
   template <typename T>
   Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
                                     StringView key, StringView bb_key, T& destination) const;
@@ -1023,22 +1029,49 @@ Result TreeNode::setOutput(StringView key, const T& value) {
         return {};
       }
     }
-    if constexpr (std::is_same_v<T, Any>) {
-      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), value.type(),
-                                detail::WriteOrigin::ANY, &makeInfoFor<Any>);
-    } else if constexpr (std::is_constructible_v<StringView, T>) {
-      Blackboard::assignToEntry(entry, std::string(slot->key),
-                                Any(std::string(StringView(value))), typeid(std::string),
-                                detail::WriteOrigin::STRING, &makeInfoFor<std::string>);
-    } else if constexpr (std::is_arithmetic_v<T>) {
-      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), typeid(T),
-                                detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
-    } else {
-      Blackboard::assignToEntry(entry, std::string(slot->key), Any(value), typeid(T),
-                                detail::WriteOrigin::OTHER, &makeInfoFor<T>);
-    }
+    assignLockedSlow(entry, slot->key, value);
     return {};
   }
+  return writeUnresolvedSlow(key, value);
+}
+
+template <typename T>
+Result TreeNode::readInputSlow(StringView key, T& destination) const {
+  auto res = getInputStamped(key, destination);
+  if (!res) {
+    return nonstd::make_unexpected(std::move(res.error()));
+  }
+  return {};
+}
+
+template <typename T>
+void TreeNode::readInputSlow(StringView key, Expected<T>& result) const {
+  auto res = getInputStamped(key, *result);
+  if (!res) {
+    result = nonstd::make_unexpected(std::move(res.error()));
+  }
+}
+
+template <typename T>
+void TreeNode::assignLockedSlow(Blackboard::Entry& entry, StringView bb_key, const T& value) {
+  if constexpr (std::is_same_v<T, Any>) {
+    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), value.type(),
+                              detail::WriteOrigin::ANY, &makeInfoFor<Any>);
+  } else if constexpr (std::is_constructible_v<StringView, T>) {
+    Blackboard::assignToEntry(entry, std::string(bb_key), Any(std::string(StringView(value))),
+                              typeid(std::string), detail::WriteOrigin::STRING,
+                              &makeInfoFor<std::string>);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), typeid(T),
+                              detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
+  } else {
+    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), typeid(T),
+                              detail::WriteOrigin::OTHER, &makeInfoFor<T>);
+  }
+}
+
+template <typename T>
+Result TreeNode::writeUnresolvedSlow(StringView key, const T& value) {
   if constexpr (std::is_same_v<T, Any>) {
     return writeOutputSlow(key, Any(value), value.type(), detail::WriteOrigin::ANY,
                            &makeInfoFor<Any>, true);
