@@ -691,6 +691,16 @@ class TreeNode {
                                                          StringView bb_key, const T& value);
   template <typename T>
   __attribute__((noinline)) Result writeUnresolvedSlow(StringView key, const T& value);
+  // A value written to an output port as both slow paths hand it to the
+  // blackboard: boxed, with the type it is declared as and how it was given.
+  struct BoxedOutput {
+    Any value;
+    std::type_index type;
+    detail::WriteOrigin origin;
+    TypeInfo (*make_info)();
+  };
+  template <typename T>
+  static BoxedOutput boxOutput(const T& value);
   template <typename T>
   Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
                                     StringView key, StringView bb_key, T& destination) const;
@@ -1053,38 +1063,31 @@ void TreeNode::readInputSlow(StringView key, Expected<T>& result) const {
 }
 
 template <typename T>
-void TreeNode::assignLockedSlow(Blackboard::Entry& entry, StringView bb_key, const T& value) {
+TreeNode::BoxedOutput TreeNode::boxOutput(const T& value) {
   if constexpr (std::is_same_v<T, Any>) {
-    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), value.type(),
-                              detail::WriteOrigin::ANY, &makeInfoFor<Any>);
+    return {Any(value), value.type(), detail::WriteOrigin::ANY, &makeInfoFor<Any>};
   } else if constexpr (std::is_constructible_v<StringView, T>) {
-    Blackboard::assignToEntry(entry, std::string(bb_key), Any(std::string(StringView(value))),
-                              typeid(std::string), detail::WriteOrigin::STRING,
-                              &makeInfoFor<std::string>);
+    return {Any(std::string(StringView(value))), typeid(std::string),
+            detail::WriteOrigin::STRING, &makeInfoFor<std::string>};
   } else if constexpr (std::is_arithmetic_v<T>) {
-    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), typeid(T),
-                              detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
+    return {Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>};
   } else {
-    Blackboard::assignToEntry(entry, std::string(bb_key), Any(value), typeid(T),
-                              detail::WriteOrigin::OTHER, &makeInfoFor<T>);
+    return {Any(value), typeid(T), detail::WriteOrigin::OTHER, &makeInfoFor<T>};
   }
 }
 
 template <typename T>
+void TreeNode::assignLockedSlow(Blackboard::Entry& entry, StringView bb_key, const T& value) {
+  BoxedOutput out = boxOutput(value);
+  Blackboard::assignToEntry(entry, std::string(bb_key), std::move(out.value), out.type,
+                            out.origin, out.make_info);
+}
+
+template <typename T>
 Result TreeNode::writeUnresolvedSlow(StringView key, const T& value) {
-  if constexpr (std::is_same_v<T, Any>) {
-    return writeOutputSlow(key, Any(value), value.type(), detail::WriteOrigin::ANY,
-                           &makeInfoFor<Any>, true);
-  } else if constexpr (std::is_constructible_v<StringView, T>) {
-    return writeOutputSlow(key, Any(std::string(StringView(value))), typeid(std::string),
-                           detail::WriteOrigin::STRING, &makeInfoFor<std::string>, false);
-  } else if constexpr (std::is_arithmetic_v<T>) {
-    return writeOutputSlow(key, Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC,
-                           &makeInfoFor<T>, false);
-  } else {
-    return writeOutputSlow(key, Any(value), typeid(T), detail::WriteOrigin::OTHER,
-                           &makeInfoFor<T>, false);
-  }
+  BoxedOutput out = boxOutput(value);
+  return writeOutputSlow(key, std::move(out.value), out.type, out.origin, out.make_info,
+                         std::is_same_v<T, Any>);
 }
 
 /// Fills `config` with "{=}" for every port of T (for nodes built by hand).

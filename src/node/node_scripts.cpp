@@ -149,8 +149,7 @@ inline __attribute__((always_inline)) NodeStatus detail::InlineTick::scriptedTic
     return tickCaught(node);
   }
   detail::NodeScripts& scripts = *node.scripts_;
-  NodeStatus result;
-  result = scripts.decideByPreConditions(node);
+  NodeStatus result = scripts.decideByPreConditions(node);
   if (result == NodeStatus::IDLE) {
     result = tickCaught(node);
   }

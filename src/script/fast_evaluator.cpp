@@ -46,6 +46,28 @@ bool logicOperand(const double number, const bool integral, bool& out) {
   return true;
 }
 
+// The write every fast assignment ends with: under the entry's lock,
+// `store` changes its value in place (false: it could not, nothing was
+// written); then the sequence number and the stamp, and the new value to
+// `*assigned` when asked. False for a missing entry too.
+template <typename Store>
+inline __attribute__((always_inline)) bool storeInPlace(Blackboard::Entry* entry, Any* assigned,
+                                                        const Store& store) {
+  if (entry == nullptr) {
+    return false;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (!store(entry->value)) {
+    return false;
+  }
+  entry->sequence_id++;
+  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
+  if (assigned != nullptr) {
+    *assigned = entry->value;
+  }
+  return true;
+}
+
 }  // namespace
 
 // `x := x <op> number` under one lock of x's entry. An enum named x, a value
@@ -53,48 +75,27 @@ bool logicOperand(const double number, const bool integral, bool& out) {
 // the general code (nothing was written).
 Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Environment& env,
                                          Any* assigned) {
-  Blackboard::Entry* entry = nonEnumEntry(ins.a, env);
-  if (entry == nullptr) {
-    return FastOutcome::GENERAL;
-  }
-  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-  double current = 0;
-  if (!exactDouble(entry->value, current) ||
-      !storeDoubleInPlace(entry->value, arithmeticOf(ins.op, current, ins.number))) {
-    return FastOutcome::GENERAL;
-  }
-  entry->sequence_id++;
-  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
-  if (assigned != nullptr) {
-    *assigned = entry->value;
-  }
-  return FastOutcome::DONE;
+  const bool done = storeInPlace(nonEnumEntry(ins.a, env), assigned, [&ins](Any& value) {
+    double current = 0;
+    return exactDouble(value, current) &&
+           storeDoubleInPlace(value, arithmeticOf(ins.op, current, ins.number));
+  });
+  return done ? FastOutcome::DONE : FastOutcome::GENERAL;
 }
 
 Evaluator::FastOutcome Evaluator::assignArithmetic(const FastInstruction* pair,
                                                    Ast::Environment& env) {
   // NAME_ARITHMETIC
   FastValue loaded;
-  if (!loadNumber(pair[0].a, env, loaded)) {
+  if (!loadNumber(pair[0].a, env, loaded) || !env.vars) {
     return FastOutcome::GENERAL;
   }
   const double computed = arithmeticOf(pair[0].op, loaded.number, pair[0].number);
-  // ASSIGN_RESULT
-  if (!env.vars) {
-    return FastOutcome::GENERAL;
-  }
+  // ASSIGN_RESULT (a missing target: := creates it, = reports it, general code)
   const uint32_t target = pair[1].a;
-  Blackboard::Entry* entry = entryFor(slots_[target], target, *env.vars);
-  if (entry == nullptr) {
-    return FastOutcome::GENERAL;  // := creates it, = reports it: general code
-  }
-  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-  if (!storeDoubleInPlace(entry->value, computed)) {
-    return FastOutcome::GENERAL;
-  }
-  entry->sequence_id++;
-  entry->stamp = detail::currentTickTime();  // writeStamp(), inline
-  return FastOutcome::DONE;
+  const bool done = storeInPlace(entryFor(slots_[target], target, *env.vars), nullptr,
+                                 [computed](Any& value) { return storeDoubleInPlace(value, computed); });
+  return done ? FastOutcome::DONE : FastOutcome::GENERAL;
 }
 
 bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out) {
@@ -190,22 +191,18 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         if (!env.vars) {
           return FastOutcome::GENERAL;
         }
+        // A missing entry: := creates it, = reports it, general code.
         Blackboard::Entry* entry = entryFor(slots_[ins.a], ins.a, *env.vars);
-        if (entry == nullptr) {
-          return FastOutcome::GENERAL;  // := creates it, = reports it: general code
-        }
-        const Any computed = ins.code == FastCode::ASSIGN_RESULT ? Any(stack[sp - 1].number) : Any();
-        const Any& source = ins.code == FastCode::ASSIGN_RESULT ? computed : program_->constants[ins.b];
-        std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-        if (!storeNumberInPlace(entry->value, source)) {
-          return FastOutcome::GENERAL;
-        }
-        entry->sequence_id++;
-        entry->stamp = detail::currentTickTime();  // writeStamp(), inline
-        if (assigned != nullptr) {
-          *assigned = entry->value;
-        }
-        return FastOutcome::DONE;
+        const bool done =
+            ins.code == FastCode::ASSIGN_RESULT
+                ? storeInPlace(entry, assigned,
+                               [computed = stack[sp - 1].number](Any& value) {
+                                 return storeDoubleInPlace(value, computed);
+                               })
+                : storeInPlace(entry, assigned, [this, &ins](Any& value) {
+                    return storeNumberInPlace(value, program_->constants[ins.b]);
+                  });
+        return done ? FastOutcome::DONE : FastOutcome::GENERAL;
       }
     }
   }

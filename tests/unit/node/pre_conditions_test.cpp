@@ -481,14 +481,6 @@ TEST_F(PrePost, ScriptsReplacedAfterCreationAreTheOnesThatRun) {
 // result and every exception.
 namespace {
 
-class SyncReturnsRunning : public BT::SyncActionNode {
- public:
-  SyncReturnsRunning(const std::string& name, const BT::NodeConfig& config)
-      : BT::SyncActionNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-  BT::NodeStatus tick() override { return NodeStatus::RUNNING; }
-};
-
 // Subscribes to its own status changes during its first tick.
 class SubscribesWhileTicking : public BT::SyncActionNode {
  public:
@@ -508,30 +500,24 @@ class SubscribesWhileTicking : public BT::SyncActionNode {
   std::string seen;
 };
 
-class SyncThrows : public BT::SyncActionNode {
- public:
-  SyncThrows(const std::string& name, const BT::NodeConfig& config)
-      : BT::SyncActionNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-  BT::NodeStatus tick() override { throw std::runtime_error("leaf broke"); }
-};
-
 }  // namespace
 
 TEST_F(PrePost, RejectsRunningFromSyncAction_WhenItHasPreConditionsUnderSequence) {
-  factory_.registerNodeType<SyncReturnsRunning>("SyncReturnsRunning");
-  auto tree = build("<Sequence><SyncReturnsRunning name=\"r\" _skipIf=\"false\"/></Sequence>");
+  auto tree = build("<Sequence><SyncAction name=\"r\" _skipIf=\"false\"/></Sequence>");
+  findNode<SyncAction>(tree, "r")->result = NodeStatus::RUNNING;
   // The LogicError, wrapped by the Sequence as for a leaf without scripts,
   // after the RUNNING status was stored.
   const std::string error = tickError(tree);
   EXPECT_EQ(error.find("not a NodeExecutionError"), std::string::npos) << error;
   EXPECT_NE(error.find("Exception in node 'Sequence"), std::string::npos) << error;
   EXPECT_NE(error.find("MUST never return RUNNING (node 'r')"), std::string::npos) << error;
-  EXPECT_EQ(findNode<SyncReturnsRunning>(tree, "r")->status(), NodeStatus::RUNNING);
+  EXPECT_EQ(findNode<SyncAction>(tree, "r")->status(), NodeStatus::RUNNING);
 }
 
 TEST_F(PrePost, NamesLeaf_WhenLeafWithPreConditionsThrowsUnderSequence) {
-  factory_.registerNodeType<SyncThrows>("SyncThrows");
+  factory_.registerSimpleAction("SyncThrows", [](BT::TreeNode&) -> NodeStatus {
+    throw std::runtime_error("leaf broke");
+  });
   auto tree = build("<Sequence><SyncThrows name=\"boom\" _skipIf=\"false\"/></Sequence>");
   const std::string error = tickError(tree);
   EXPECT_NE(error.find("boom"), std::string::npos) << error;

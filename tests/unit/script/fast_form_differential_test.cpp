@@ -116,6 +116,17 @@ std::string xmlEscaped(const std::string& text) {
   return out;
 }
 
+// One factory for the trees of these tests (it knows the enum RED = 2); the
+// fast-form switch acts when a tree compiles its scripts, not on the factory.
+BT::BehaviorTreeFactory& scriptFactory() {
+  static BT::BehaviorTreeFactory factory = [] {
+    BT::BehaviorTreeFactory made;
+    made.registerScriptingEnum("RED", 2);
+    return made;
+  }();
+  return factory;
+}
+
 struct Outcome {
   std::string result;
   std::string truth;
@@ -148,10 +159,8 @@ Outcome runOnce(const std::string& code, bool fast_forms) {
   // calls the evaluator's own truth test), on a fresh blackboard
   {
     BT::detail::setScriptFastFormsEnabled(fast_forms);
-    BT::BehaviorTreeFactory factory;
-    factory.registerScriptingEnum("RED", 2);
     try {
-      auto tree = factory.createTreeFromText(
+      auto tree = scriptFactory().createTreeFromText(
           "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><ScriptCondition code=\"" +
               xmlEscaped(code) + "\"/></BehaviorTree></root>",
           freshBlackboard());
@@ -205,16 +214,11 @@ TEST(FastFormDifferential, EveryBareNameGivesTheSameTruthOnBothPaths) {
 // has shortcuts of its own for `x := x <op> n` and `y := x <op> n`; the
 // outcome is the tick's result (or error) and the blackboard left.
 std::string runAsScriptNode(const std::string& code, bool fast_forms) {
-  static BT::BehaviorTreeFactory factory = [] {
-    BT::BehaviorTreeFactory made;
-    made.registerScriptingEnum("RED", 2);
-    return made;
-  }();
   BT::detail::setScriptFastFormsEnabled(fast_forms);
   auto bb = freshBlackboard();
   std::string outcome;
   try {
-    auto tree = factory.createTreeFromText(
+    auto tree = scriptFactory().createTreeFromText(
         "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><Script code=\"" +
             xmlEscaped(code) + "\"/></BehaviorTree></root>",
         bb);
