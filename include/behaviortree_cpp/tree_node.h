@@ -581,13 +581,14 @@ class TreeNode {
   static constexpr uint8_t kObserved = 1;      // status subscribers or waiters
   static constexpr uint8_t kHasScripts = 2;    // pre/post condition scripts
   static constexpr uint8_t kHasCallbacks = 4;  // pre/post tick or monitor callbacks
-  // Set at creation when executeTick() is TreeNode's or SyncActionNode's, or
-  // DecoratorNode's for a decorator that resets its completed child itself
-  // (kInlineTick): parents then run that algorithm inline instead of making
-  // a second virtual call. kDecoratorTick marks the other decorators using
-  // DecoratorNode's executeTick (they keep the virtual call).
-  static constexpr uint8_t kInlineTick = 8;
-  static constexpr uint8_t kDecoratorTick = 16;
+  // Set from construction; cleared at creation when executeTick() is
+  // TreeNode's or SyncActionNode's, or DecoratorNode's for a decorator that
+  // resets its completed child itself: parents then run that algorithm
+  // inline instead of making a second virtual call. Inverted (set means
+  // "call executeTick()") so that a plain node is one whose low four flags
+  // are all clear: the parent's test is one test-and-branch.
+  static constexpr uint8_t kVirtualTick = 8;
+  // 16 is free.
   // The node's family, found (with dynamic_cast) the first time a SKIPPED
   // result needs it and kept: kKindKnown, then kIsControl or kIsDecorator.
   static constexpr uint8_t kKindKnown = 32;
@@ -713,7 +714,7 @@ class TreeNode {
 
   // Hot state first: the tick path reads these two fields.
   std::atomic<NodeStatus> status_{NodeStatus::IDLE};
-  std::atomic<uint8_t> flags_{0};
+  std::atomic<uint8_t> flags_{kVirtualTick};
   // How notifyStatusChange() reaches the observers: kNotifyLive,
   // kNotifyUndecided (the observers changed) or kNotifyBatched.
   std::atomic<uint8_t> notify_mode_{0};

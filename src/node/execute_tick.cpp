@@ -272,7 +272,7 @@ void detail::InlineTick::classify(TreeNode& node) {
   const KnownExecuteTicks& known = knownExecuteTicks();
   const void* execute_tick = executeTickOf(node);
   if (execute_tick == known.tree_node || execute_tick == known.sync_action) {
-    node.flags_.fetch_or(TreeNode::kInlineTick);
+    node.flags_.fetch_and(static_cast<uint8_t>(~TreeNode::kVirtualTick));
   } else if (execute_tick == known.decorator) {
     // These reset a completed child themselves (src/nodes/decorators): the
     // safety net of DecoratorNode::executeTick is not needed.
@@ -284,8 +284,11 @@ void detail::InlineTick::classify(TreeNode& node) {
         type == &typeid(ForceFailureNode) || type == &typeid(SubTreeNode) ||
         type == &typeid(RepeatNode) || type == &typeid(RetryNode) ||
         type == &typeid(KeepRunningUntilFailureNode);
-    node.flags_.fetch_or(resets_child ? TreeNode::kInlineTick
-                                      : TreeNode::kInlineTick | TreeNode::kDecoratorTick);
+    // The others keep the virtual call: DecoratorNode::executeTick resets
+    // their completed child.
+    if (resets_child) {
+      node.flags_.fetch_and(static_cast<uint8_t>(~TreeNode::kVirtualTick));
+    }
   }
 }
 

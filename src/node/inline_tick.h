@@ -16,29 +16,49 @@
 namespace BT::detail {
 
 struct InlineTick {
-  static constexpr uint8_t kSlowPathFlags =
-      TreeNode::kObserved | TreeNode::kHasScripts | TreeNode::kHasCallbacks;
-  static constexpr uint8_t kPathFlags =
-      kSlowPathFlags | TreeNode::kInlineTick | TreeNode::kDecoratorTick;
+  // Any of these set: the node is not a plain one (see runOn).
+  static constexpr uint8_t kPathFlags = TreeNode::kObserved | TreeNode::kHasScripts |
+                                        TreeNode::kHasCallbacks | TreeNode::kVirtualTick;
 
   /// TreeNode::tickWithScripts(), inline in node/node_scripts.cpp.
   static inline NodeStatus scriptedTick(TreeNode& node);
 
   /// Equivalent to `child.executeTick()`.
   static inline __attribute__((always_inline)) NodeStatus run(TreeNode& child) {
-    return runOn<false>(child);
+    return runOn<false, NodeStatus::SUCCESS>(child);
   }
 
   /// run(), with an observed plain node's tick and recorded change inline
   /// too (for the control nodes' child loops; the record is defined in
-  /// node/notify_transition.h, which they include).
+  /// node/notify_transition.h, which they include). `kLikely` is the result
+  /// the loop continues on: a plain child returning it costs one test and
+  /// one store here, and the caller's own test for it folds away.
+  template <NodeStatus kLikely>
   static inline __attribute__((always_inline)) NodeStatus runRecordingInline(
       TreeNode& child) {
-    return runOn<true>(child);
+    return runOn<true, kLikely>(child);
   }
 
-  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses  /// Sets kInlineTick / kDecoratorTick when the dynamic type of `node` uses
-  /// TreeNode's, SyncActionNode's or DecoratorNode's executeTick().
+  /// `node.resetStatus()` after a completed tick, for the tree's root: IDLE
+  /// is stored without first testing the status (a completed node is never
+  /// IDLE, and storing IDLE over IDLE is harmless), so an unobserved root
+  /// costs a store and one test-and-branch.
+  static inline __attribute__((always_inline)) void resetCompleted(TreeNode& node) {
+    const NodeStatus prev = node.status_.load(std::memory_order_relaxed);
+    node.status_.store(NodeStatus::IDLE, std::memory_order_release);
+    if (__builtin_expect(node.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved,
+                         0)) {
+      NodeStatus previous = prev;
+      asm volatile("" : "+r"(previous));  // the status test stays below the flag's
+      if (previous != NodeStatus::IDLE) {
+        node.notifyStatusChange(previous, NodeStatus::IDLE);
+      }
+    }
+  }
+
+  /// Clears kVirtualTick when the dynamic type of `node` uses TreeNode's or
+  /// SyncActionNode's executeTick(), or DecoratorNode's and resets its
+  /// completed child itself.
   static void classify(TreeNode& node);
 
   /// Rare path (a SKIPPED result): does `node` still run a child? The
@@ -66,24 +86,32 @@ struct InlineTick {
   /// node/notify_transition.h.
   static void resetChildren(TreeNode* const* first, TreeNode* const* last);
 
+  /// `node.setStatus(RUNNING)` when the caller has just read the status
+  /// (`prev`): no second load, and an observed change recorded inline.
+  /// Defined in node/notify_transition.h.
+  static void markRunning(TreeNode& node, NodeStatus prev);
+
  private:
   // The plain node is tested first, so the common path stays as short with
   // the observed case inline (kObservedInline) as without it.
-  template <bool kObservedInline>
+  template <bool kObservedInline, NodeStatus kLikely>
   static inline __attribute__((always_inline)) NodeStatus runOn(TreeNode& child) {
-    // kDecoratorTick: DecoratorNode's algorithm also resets a completed
-    // child; those decorators keep the virtual call, which does it.
     const uint8_t path = child.flags_.load(std::memory_order_relaxed) & kPathFlags;
-    if (path != TreeNode::kInlineTick) {
-      if (path != (TreeNode::kInlineTick | TreeNode::kObserved)) {
-        // A plain node with pre/post conditions (`_skipIf`, `_onSuccess`...)
-        // and nothing else unusual: one direct call instead of the virtual
-        // executeTick() and the two calls it makes.
-        if (path == (TreeNode::kInlineTick | TreeNode::kHasScripts)) {
-          return runWithScripts(child);
-        }
-        return child.executeTick();
+    if (__builtin_expect(path == 0, 1)) {
+      const NodeStatus result = tickCaught(child);
+      if (__builtin_expect(result == kLikely, 1)) {
+        child.status_.store(kLikely, std::memory_order_release);
+        return kLikely;
       }
+      // The other completion is stored too; the rest (RUNNING, SKIPPED,
+      // IDLE) goes out of line.
+      if (static_cast<unsigned>(result) - 2u >= 2u) {
+        return unusualResult(child, result);
+      }
+      child.status_.store(result, std::memory_order_release);
+      return result;
+    }
+    if (path == TreeNode::kObserved) {
       // An observed plain node (a logger is attached): the same algorithm,
       // with the change notified; out of line unless kObservedInline.
       if constexpr (kObservedInline) {
@@ -96,13 +124,13 @@ struct InlineTick {
         return runObserved(child);
       }
     }
-    const NodeStatus result = tickCaught(child);
-    // SUCCESS or FAILURE; the rest (RUNNING, SKIPPED, IDLE) out of line.
-    if (static_cast<unsigned>(result) - 2u >= 2u) {
-      return unusualResult(child, result);
+    // A plain node with pre/post conditions (`_skipIf`, `_onSuccess`...) and
+    // nothing else unusual: one direct call instead of the virtual
+    // executeTick() and the two calls it makes.
+    if (path == TreeNode::kHasScripts) {
+      return runWithScripts(child);
     }
-    child.status_.store(result, std::memory_order_release);
-    return result;
+    return child.executeTick();
   }
 
   /// `child.tick()`, its exception wrapped into a NodeExecutionError.

@@ -48,6 +48,16 @@ inline __attribute__((always_inline)) NodeStatus InlineTick::storeObserved(
   return result;
 }
 
+inline __attribute__((always_inline)) void InlineTick::markRunning(TreeNode& node,
+                                                                 NodeStatus prev) {
+  if (prev != NodeStatus::RUNNING) {
+    node.status_.store(NodeStatus::RUNNING, std::memory_order_release);
+    if (node.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) {
+      notifyTransition(node, prev, NodeStatus::RUNNING);
+    }
+  }
+}
+
 inline __attribute__((always_inline)) void InlineTick::resetChildren(
     TreeNode* const* first, TreeNode* const* last) {
   uint64_t stamp = 0;  // the sweep's shared TSC stamp (TransitionBatch::recordInSweep)
@@ -62,9 +72,17 @@ inline __attribute__((always_inline)) void InlineTick::resetChildren(
     }
     // Storing IDLE over IDLE is cheaper than testing for it.
     child.status_.store(NodeStatus::IDLE, std::memory_order_release);
-    if ((child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved) &&
-        status != NodeStatus::IDLE) {
-      notifyTransition(child, status, NodeStatus::IDLE, &stamp);
+    // The flag first: an unobserved child then costs one test-and-branch
+    // here. The status test is only needed for a notification; the empty
+    // asm keeps g++ from testing it above the flag (its choice otherwise,
+    // which costs every unobserved child two more instructions).
+    if (__builtin_expect(child.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved,
+                         0)) {
+      NodeStatus previous = status;
+      asm volatile("" : "+r"(previous));
+      if (previous != NodeStatus::IDLE) {
+        notifyTransition(child, previous, NodeStatus::IDLE, &stamp);
+      }
     }
   }
 }

@@ -57,7 +57,7 @@ class TransitionBatch {
   /// scale that turns it into time (TransitionStamps).
   void beginRecording() noexcept;
 
-  void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
+  inline __attribute__((always_inline)) void record(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept {
     static_assert(sizeof(TimePoint) == sizeof(uint64_t));
     if (!recordFast(node, prev, status, [](TimePoint& stamp) {
           storeTsc(&stamp);  // the raw count (see beginRecording)

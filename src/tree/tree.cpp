@@ -204,7 +204,7 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
     }
   }
   if (isStatusCompleted(status)) {
-    root.resetStatus();
+    detail::InlineTick::resetCompleted(root);
   }
   return status;
 }

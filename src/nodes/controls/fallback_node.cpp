@@ -25,10 +25,7 @@ void FallbackNode::halt() {
 
 NodeStatus FallbackNode::tick() {
   const size_t children_count = children_nodes_.size();
-  if (!isStatusActive(status())) {
-    skipped_count_ = 0;
-  }
-  setStatus(NodeStatus::RUNNING);
+  detail::startRun(*this, skipped_count_);
 
   // The loop works on locals: members cannot stay in registers across the
   // children's virtual calls.

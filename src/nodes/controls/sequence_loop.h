@@ -13,6 +13,16 @@
 
 namespace BT::detail {
 
+/// The start of a Sequence or Fallback tick: a new run (the node was IDLE
+/// or SKIPPED) forgets the skipped children, and the node is RUNNING.
+inline __attribute__((always_inline)) void startRun(TreeNode& node, size_t& skipped_count) {
+  const NodeStatus prev = node.status();
+  if (!isStatusActive(prev)) {
+    skipped_count = 0;
+  }
+  InlineTick::markRunning(node, prev);
+}
+
 /// Ticks children from `index` while they return `kNext` (or SKIPPED).
 /// Returns the status that stopped the loop (RUNNING, or the other
 /// completion), RUNNING after a yield, or IDLE when every child was ticked.
@@ -36,7 +46,7 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
       if constexpr (kYield) {
         prev_status = child->status();
       }
-      const NodeStatus child_status = detail::InlineTick::runRecordingInline(*child);
+      const NodeStatus child_status = detail::InlineTick::runRecordingInline<kNext>(*child);
       if (__builtin_expect(child_status == kNext, 1)) {
         if constexpr (kYield) {
           if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {

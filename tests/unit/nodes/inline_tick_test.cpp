@@ -107,4 +107,30 @@ TEST_F(InlineTick, ObserversAttachedAfterCreationSeeInlineTickedNodes) {
   EXPECT_EQ(transitions, expected);
 }
 
+// The reset sweeps store IDLE without testing the status first; an
+// observer must still see only real changes (a skipped child, left IDLE by
+// its own tick, gets no IDLE -> IDLE), and the root's reset after each tick.
+TEST_F(InlineTick, ResetSweepsNotifyOnlyRealChanges) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence><Leaf name="skipped" _skipIf="true"/><Leaf name="ticked"/></Sequence>)"));
+  std::vector<std::string> transitions;
+  std::vector<BT::TreeNode::StatusChangeSubscriber> subscriptions;
+  tree.applyVisitor([&](BT::TreeNode* node) {
+    subscriptions.push_back(node->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode& changed, NodeStatus prev, NodeStatus status) {
+          EXPECT_NE(prev, status) << changed.name();
+          transitions.push_back(changed.name() + ":" + BT::toStr(status));
+        }));
+  });
+  for (int tick = 0; tick < 2; ++tick) {
+    transitions.clear();
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+    const std::vector<std::string> expected = {"Sequence:RUNNING", "ticked:SUCCESS",
+                                               "ticked:IDLE", "Sequence:SUCCESS",
+                                               "Sequence:IDLE"};
+    EXPECT_EQ(transitions, expected) << "tick " << tick;
+  }
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+}
+
 }  // namespace
