@@ -175,10 +175,10 @@ class Tree {
   NodeStatus tickRoot(TickOption opt, std::chrono::milliseconds sleep_time);
   // One pass of tickRoot's loop: the root's tick (and re-ticks while woken
   // up), then the reset of a completed root.
-  NodeStatus tickPass(TreeNode& root, TickOption opt);
+  NodeStatus tickPass(detail::TreeContext& context, TreeNode& root, TickOption opt);
   // The same, recording the changes for batching observers (out of line:
   // the common pass keeps no recording state).
-  NodeStatus tickPassRecording(TreeNode& root, TickOption opt);
+  NodeStatus tickPassRecording(detail::TreeContext& context, TreeNode& root, TickOption opt);
   void release() noexcept;
 
   std::shared_ptr<detail::TreeContext> context_;

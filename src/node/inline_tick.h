@@ -39,21 +39,16 @@ struct InlineTick {
     return runOn<true, kLikely>(child);
   }
 
-  /// `node.resetStatus()` after a completed tick, for the tree's root: IDLE
-  /// is stored without first testing the status (a completed node is never
-  /// IDLE, and storing IDLE over IDLE is harmless), so an unobserved root
-  /// costs a store and one test-and-branch.
+  /// `node.resetStatus()` after a completed tick, for the tree's root: an
+  /// unobserved node (the flag is read after its tick, which may have
+  /// attached an observer) needs no test of its status before the store.
   static inline __attribute__((always_inline)) void resetCompleted(TreeNode& node) {
-    const NodeStatus prev = node.status_.load(std::memory_order_relaxed);
-    node.status_.store(NodeStatus::IDLE, std::memory_order_release);
     if (__builtin_expect(node.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved,
                          0)) {
-      NodeStatus previous = prev;
-      asm volatile("" : "+r"(previous));  // the status test stays below the flag's
-      if (previous != NodeStatus::IDLE) {
-        node.notifyStatusChange(previous, NodeStatus::IDLE);
-      }
+      node.resetStatus();
+      return;
     }
+    node.status_.store(NodeStatus::IDLE, std::memory_order_release);
   }
 
   /// Clears kVirtualTick when the dynamic type of `node` uses TreeNode's or

@@ -15,6 +15,7 @@
 
 namespace BT::script {
 class CompiledScript;
+class Evaluator;
 }
 
 namespace BT::detail {
@@ -87,6 +88,13 @@ struct NodeScripts {
   uint8_t pre_installed = 0;
   uint8_t post_installed = 0;
   bool pre_all_compiled = true;  // every installed pre-condition has pre_compiled
+  // The evaluators of pre_compiled (one load fewer per pre-condition on the
+  // tick path), and whether the tick must take the general loop instead
+  // (handed_out || !pre_all_compiled, kept by updatePreMode()).
+  std::array<script::Evaluator*, size_t(PreCond::COUNT_)> pre_evaluators{};
+  bool pre_general = false;
+
+  void updatePreMode() { pre_general = handed_out || !pre_all_compiled; }
 
   void refreshEnvironment(const Blackboard::Ptr& blackboard,
                           const std::shared_ptr<ScriptingEnumsRegistry>& enums) {

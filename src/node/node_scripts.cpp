@@ -49,7 +49,7 @@ NodeStatus NodeScripts::decideByPreConditions(TreeNode& node) {
   if (!starting && status != NodeStatus::RUNNING) {
     return NodeStatus::IDLE;  // completed, not yet reset: nothing is evaluated
   }
-  if (handed_out || !pre_all_compiled) {
+  if (pre_general) {
     return checkPreConditionsGeneral(node, starting).value_or(NodeStatus::IDLE);
   }
   // The factory's scripts: visit only the installed ones, call their
@@ -61,13 +61,13 @@ NodeStatus NodeScripts::decideByPreConditions(TreeNode& node) {
       const auto i = static_cast<size_t>(__builtin_ctz(bits));
       const auto kind = static_cast<PreCond>(i);
       if (starting) {
-        const bool value = pre_compiled[i]->evaluator().truth(env);
+        const bool value = pre_evaluators[i]->truth(env);
         if (kind == PreCond::WHILE_TRUE ? !value : value) {
           return kind == PreCond::FAILURE_IF   ? NodeStatus::FAILURE
                  : kind == PreCond::SUCCESS_IF ? NodeStatus::SUCCESS
                                                : NodeStatus::SKIPPED;
         }
-      } else if (kind == PreCond::WHILE_TRUE && !pre_compiled[i]->evaluator().truth(env)) {
+      } else if (kind == PreCond::WHILE_TRUE && !pre_evaluators[i]->truth(env)) {
         node.haltNode();
         return NodeStatus::SKIPPED;
       }

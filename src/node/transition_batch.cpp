@@ -32,6 +32,19 @@ void TransitionBatch::addObserver(StatusObserver* observer) {
       list.push_back(observer);
     }
   });
+  publishObserverPresence();
+}
+
+void TransitionBatch::publishObserverPresence() {
+  // Under the edit lock, from the list as it is now: of two edits racing,
+  // the last to get here writes the final state (not a stale one).
+  std::lock_guard<std::mutex> lock(g_observer_edit_mutex);
+  if (observers_.load(std::memory_order_acquire) != nullptr) {
+    owner_.tick_attention.fetch_or(TreeContext::kBatchObservers, std::memory_order_release);
+  } else {
+    owner_.tick_attention.fetch_and(static_cast<uint8_t>(~TreeContext::kBatchObservers),
+                                    std::memory_order_release);
+  }
 }
 
 bool TransitionBatch::contains(const StatusObserver* observer) const {
@@ -44,6 +57,7 @@ void TransitionBatch::removeObserver(StatusObserver* observer) {
   editObserverList(observers_, owner_, [observer](auto& list) {
     list.erase(std::remove(list.begin(), list.end(), observer), list.end());
   });
+  publishObserverPresence();
 }
 
 void TransitionBatch::beginRecording() noexcept {

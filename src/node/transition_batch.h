@@ -113,6 +113,8 @@ class TransitionBatch {
   }
 
   void recordSlow(const TreeNode& node, NodeStatus prev, NodeStatus status) noexcept;
+  // Sets or clears the owner's TreeContext::kBatchObservers after an edit.
+  void publishObserverPresence();
 
   TreeContext& owner_;
   std::atomic<const ObserverList*> observers_{nullptr};

@@ -52,8 +52,24 @@ class TreeContext {
   /// ~Tree before the nodes are destroyed.
   void stopTimers();
 
-  /// Set by Tree::requestHalt() from any thread, consumed by the tick loop.
-  std::atomic<bool> halt_requested{false};
+  /// What the tick loop must look at before a tick, in one byte so that a
+  /// tick with nothing to look at tests it once: a halt asked by
+  /// Tree::requestHalt() from any thread (kHaltRequested, consumed by the
+  /// tick loop), observers taking this tree's batches (kBatchObservers,
+  /// kept equal to batch.hasObservers() by TransitionBatch).
+  static constexpr uint8_t kHaltRequested = 1;
+  static constexpr uint8_t kBatchObservers = 2;
+  std::atomic<uint8_t> tick_attention{0};
+
+  void requestHalt() noexcept {
+    tick_attention.fetch_or(kHaltRequested, std::memory_order_release);
+  }
+  /// True once per requestHalt() (the halt is then the caller's to make).
+  bool takeHaltRequest() noexcept {
+    return (tick_attention.fetch_and(static_cast<uint8_t>(~kHaltRequested),
+                                     std::memory_order_acq_rel) &
+            kHaltRequested) != 0;
+  }
 
   /// Status notifications of this tree's nodes running now (a grace period
   /// for detaching observers, see src/node/status_observers.cpp).

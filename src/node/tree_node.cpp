@@ -143,6 +143,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
+  scripts_->updatePreMode();
   return scripts_->pre;
 }
 
@@ -152,6 +153,7 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
+  scripts_->updatePreMode();
   return scripts_->post;
 }
 
@@ -166,6 +168,7 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
   const auto bit = static_cast<uint8_t>(1u << index);
   if (pre_condition) {
     scripts_->pre_compiled.at(index) = compiled;
+    scripts_->pre_evaluators.at(index) = compiled != nullptr ? &compiled->evaluator() : nullptr;
     scripts_->pre_installed = slot ? scripts_->pre_installed | bit : scripts_->pre_installed & ~bit;
     scripts_->pre_all_compiled = true;
     for (size_t i = 0; i < scripts_->pre.size(); i++) {
@@ -173,6 +176,7 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
         scripts_->pre_all_compiled = false;
       }
     }
+    scripts_->updatePreMode();
   } else {
     scripts_->post_compiled.at(index) = compiled;
     scripts_->post_installed =

@@ -185,11 +185,11 @@ NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds sleep_time) {
   return tickRoot(WHILE_RUNNING, sleep_time);
 }
 
-inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
+// `context` is *context_, read once by the caller: setClock (the only thing
+// that replaces the context) is refused while a tick of this tree runs.
+inline __attribute__((always_inline)) NodeStatus Tree::tickPass(detail::TreeContext& context,
+                                                                TreeNode& root,
                                                                 TickOption opt) {
-  // Read once: setClock (the only thing that replaces the context) is
-  // refused while a tick of this tree runs.
-  detail::TreeContext& context = *context_;
   NodeStatus status;
   {
     const detail::TickTimeScope tick_time(context.tickTime());
@@ -209,10 +209,11 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickPass(TreeNode& root,
   return status;
 }
 
-__attribute__((noinline)) NodeStatus Tree::tickPassRecording(TreeNode& root, TickOption opt) {
+__attribute__((noinline)) NodeStatus Tree::tickPassRecording(detail::TreeContext& context,
+                                                            TreeNode& root, TickOption opt) {
   // The batching observers have this pass's changes when it returns.
-  const detail::RecordingScope recording(*context_);
-  return tickPass(root, opt);
+  const detail::RecordingScope recording(context);
+  return tickPass(context, root, opt);
 }
 
 // Inlined into each of the three tick functions, so that tickExactlyOnce()
@@ -230,15 +231,18 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
   while (status == NodeStatus::IDLE ||
          (opt == WHILE_RUNNING && status == NodeStatus::RUNNING)) {
     detail::TreeContext& context = *context_;
-    if (context.halt_requested.load(std::memory_order_acquire) &&
-        context.halt_requested.exchange(false)) {
-      haltTree();  // asked by another thread; done here, on the tick thread
-      return NodeStatus::IDLE;
-    }
-    if (__builtin_expect(context.batch.hasObservers(), 0)) {
-      status = tickPassRecording(*root, opt);
+    const uint8_t attention = context.tick_attention.load(std::memory_order_acquire);
+    if (__builtin_expect(attention != 0, 0)) {
+      if ((attention & detail::TreeContext::kHaltRequested) && context.takeHaltRequest()) {
+        haltTree();  // asked by another thread; done here, on the tick thread
+        return NodeStatus::IDLE;
+      }
+      // The bit may lag an edit made meanwhile on another thread; the list
+      // itself decides.
+      status = context.batch.hasObservers() ? tickPassRecording(context, *root, opt)
+                                            : tickPass(context, *root, opt);
     } else {
-      status = tickPass(*root, opt);
+      status = tickPass(context, *root, opt);
     }
     if (status == NodeStatus::RUNNING && sleep_time.count() > 0) {
       sleep(sleep_time);
@@ -270,7 +274,7 @@ void Tree::requestHalt() {
   if (!context_) {
     return;  // an empty tree has nothing to halt
   }
-  context_->halt_requested.store(true, std::memory_order_release);
+  context_->requestHalt();
   context_->wakeUp()->emitSignal();
 }
 

@@ -819,3 +819,36 @@ TEST(BatchedTransitions, ASweepThatFillsTheBatchKeepsItsStampsInOrder) {
     EXPECT_GE(probe.times[i], probe.times[i - 1]) << i << " " << probe.arrived[i];
   }
 }
+
+// The tick loop tests one byte for "observers or a halt request" before
+// each tick (TreeContext::tick_attention): detaching the last batching
+// observer must stop the recording, attaching one must start it again, and
+// a halt requested with an observer attached must still happen, once.
+TEST(BatchedTransitions, TheTickLoopFollowsObserversComingAndGoingAndAHaltRequest) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(sequenceOfLeaves(2)));
+  auto first = std::make_unique<BatchProbe>(tree.rootNode());
+  tree.tickOnce();  // the first change of each node after an attach is live
+  const int before = first->batches;
+  tree.tickOnce();
+  tree.tickOnce();
+  EXPECT_EQ(first->batches - before, 2);
+  first.reset();
+  for (int i = 0; i < 3; i++) {
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);  // no observer: nothing to deliver to
+  }
+  BatchProbe second(tree.rootNode());
+  tree.tickOnce();
+  const int second_before = second.batches;
+  const size_t arrived_before = second.arrived.size();
+  tree.tickOnce();
+  EXPECT_EQ(second.batches - second_before, 1);
+  // Sequence RUNNING, two leaves SUCCESS then IDLE, Sequence SUCCESS, IDLE.
+  EXPECT_EQ(second.arrived.size() - arrived_before, 7u);
+  EXPECT_EQ(second.arrived.back(), "Sequence:SUCCESS->IDLE");
+  tree.requestHalt();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);     // the halt, instead of a tick
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);  // consumed: ticks again
+  EXPECT_EQ(second.arrived.back(), "Sequence:SUCCESS->IDLE");
+}
