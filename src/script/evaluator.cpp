@@ -41,21 +41,19 @@ Evaluator::Evaluator(std::shared_ptr<const Program> program)
   }
 }
 
-bool Evaluator::resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums) {
-  // Registering enums only adds names, so the size tells whether the
-  // table changed since the last check.
-  if (slot.enums != enums || (enums != nullptr && slot.enums_size != enums->size())) {
-    slot.enums = enums;
-    slot.enums_size = enums != nullptr ? enums->size() : 0;
+void Evaluator::checkEnums(const EnumsTable* enums) {
+  checked_enums_ = enums;
+  checked_enums_size_ = enums != nullptr ? enums->size() : 0;
+  for (size_t i = 0; i < slots_.size(); i++) {
+    NameSlot& slot = slots_[i];
     slot.is_enum = false;
     if (enums != nullptr) {
-      if (auto it = enums->find(name); it != enums->end()) {
+      if (auto it = enums->find(program_->names[i]); it != enums->end()) {
         slot.is_enum = true;
         slot.enum_value = it->second;
       }
     }
   }
-  return slot.is_enum;
 }
 
 Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& name,
@@ -79,11 +77,11 @@ Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& na
 
 void Evaluator::load(Any& out, uint32_t name_index, Ast::Environment& env) {
   NameSlot& slot = slots_[name_index];
-  if (isEnum(slot, name_index, env.enums.get())) {
+  if (slot.is_enum) {
     out = Any(slot.enum_value);
     return;
   }
-  Blackboard::Entry* entry = env.vars ? entryFor(slot, name_index, *env.vars) : nullptr;
+  Blackboard::Entry* entry = entryFor(slot, name_index, env.vars.get());
   if (entry == nullptr) {
     throw RuntimeError("Variable not found: ", program_->names[name_index]);
   }
@@ -108,7 +106,7 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   if (!env.vars) {
     throw RuntimeError("Variable not found: ", name);
   }
-  Blackboard::Entry* entry = entryFor(slot, name_index, *env.vars);
+  Blackboard::Entry* entry = entryFor(slot, name_index, env.vars.get());
   if (entry == nullptr) {
     if (op != Op::ASSIGN_CREATE) {
       failMissingEntry(name);
@@ -195,7 +193,7 @@ Any Evaluator::execute(Ast::Environment& env, const Statement& statement) {
         continue;
       case OpCode::ASSIGN_CHECK:
         if (ins.op != Op::ASSIGN_CREATE &&
-            (!env.vars || entryFor(slots_[ins.a], ins.a, *env.vars) == nullptr)) {
+            entryFor(slots_[ins.a], ins.a, env.vars.get()) == nullptr) {
           failMissingEntry(program_->names[ins.a]);
         }
         break;
@@ -214,7 +212,7 @@ Any Evaluator::execute(Ast::Environment& env, const Statement& statement) {
 }
 
 void Evaluator::runStatements(Ast::Environment& env, size_t count, Any* result) {
-  bindBlackboard(env);
+  bindEnvironment(env);
   const auto& statements = program_->statements;
   for (size_t i = 0; i < count; i++) {
     const Statement& statement = statements[i];

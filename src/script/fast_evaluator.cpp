@@ -17,11 +17,11 @@ inline __attribute__((always_inline)) bool Evaluator::loadNumber(uint32_t name,
                                                                  Ast::Environment& env,
                                                                  FastValue& out) {
   NameSlot& slot = slots_[name];
-  if (isEnum(slot, name, env.enums.get())) {
+  if (slot.is_enum) {
     out = {slot.enum_value, false};
     return true;
   }
-  Blackboard::Entry* entry = env.vars ? entryFor(slot, name, *env.vars) : nullptr;
+  Blackboard::Entry* entry = entryFor(slot, name, env.vars.get());
   if (entry == nullptr) {
     return false;
   }
@@ -87,13 +87,13 @@ Evaluator::FastOutcome Evaluator::assignArithmetic(const FastInstruction* pair,
                                                    Ast::Environment& env) {
   // NAME_ARITHMETIC
   FastValue loaded;
-  if (!loadNumber(pair[0].a, env, loaded) || !env.vars) {
+  if (!loadNumber(pair[0].a, env, loaded)) {
     return FastOutcome::GENERAL;
   }
   const double computed = arithmeticOf(pair[0].op, loaded.number, pair[0].number);
   // ASSIGN_RESULT (a missing target: := creates it, = reports it, general code)
   const uint32_t target = pair[1].a;
-  const bool done = storeInPlace(entryFor(slots_[target], target, *env.vars), nullptr,
+  const bool done = storeInPlace(entryFor(slots_[target], target, env.vars.get()), nullptr,
                                  [computed](Any& value) { return storeDoubleInPlace(value, computed); });
   return done ? FastOutcome::DONE : FastOutcome::GENERAL;
 }
@@ -188,11 +188,9 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
       }
       case FastCode::ASSIGN_RESULT:
       case FastCode::ASSIGN_CONSTANT: {
-        if (!env.vars) {
-          return FastOutcome::GENERAL;
-        }
-        // A missing entry: := creates it, = reports it, general code.
-        Blackboard::Entry* entry = entryFor(slots_[ins.a], ins.a, *env.vars);
+        // A missing entry (or no blackboard): := creates it, = reports it,
+        // general code.
+        Blackboard::Entry* entry = entryFor(slots_[ins.a], ins.a, env.vars.get());
         const bool done =
             ins.code == FastCode::ASSIGN_RESULT
                 ? storeInPlace(entry, assigned,

@@ -129,14 +129,14 @@ class Evaluator {
     // `x := x + 1`, `y := x * 2`: run without the fast-form loop (whose
     // frame costs more than the assignment itself).
     if (const FastInstruction* code = update_code_) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       if (update(*code, env, nullptr) != FastOutcome::DONE) {
         runForEffectsGeneral(env);
       }
       return;
     }
     if (const FastInstruction* code = name_assign_code_) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       if (assignArithmetic(code, env) != FastOutcome::DONE) {
         runForEffectsGeneral(env);
       }
@@ -144,7 +144,7 @@ class Evaluator {
     }
     // One statement with a fast form, the usual script: no loop, no Any.
     if (const Statement* statement = effects_statement_) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       FastValue ignored{};
       if (executeFast(*statement, env, ignored, nullptr) == FastOutcome::DONE) {
         return;
@@ -160,7 +160,7 @@ class Evaluator {
     // its lock, no interpreter loop. Anything but a plain number or boolean
     // (an enum, a missing entry, a string) goes to the general code.
     if (bare_name_ != kNoName) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       bool value = false;
       if (bareNameTruth(env, value)) {
         return value;
@@ -169,7 +169,7 @@ class Evaluator {
     }
     // `x > 0`, `battery <= 20`: one fused comparison, without the loop.
     if (const FastInstruction* compare = compare_code_) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       bool value = false;
       if (compareTruth(*compare, env, value)) {
         return value;
@@ -181,7 +181,7 @@ class Evaluator {
     // anything unusual to the general code.)
     // (A bare name qualifies here: its truth needs no copy of the entry.)
     if (const Statement* statement = truth_statement_) {
-      bindBlackboard(env);
+      bindEnvironment(env);
       FastValue result{};
       if (executeFast(*statement, env, result, nullptr) == FastOutcome::DONE &&
           (!result.integral || result.number == 0 || result.number == 1)) {
@@ -199,8 +199,8 @@ class Evaluator {
     std::shared_ptr<Blackboard::Entry> entry;
     std::shared_ptr<Blackboard> owner;
     uint64_t epoch = 0;
-    const EnumsTable* enums = nullptr;  // table the enum check was made against
-    size_t enums_size = 0;
+    // The name is a scripting enum (its value is enum_value), as of the
+    // table the evaluator last checked (see bindEnvironment()).
     bool is_enum = false;
     double enum_value = 0;
   };
@@ -253,12 +253,21 @@ class Evaluator {
     }
     return false;
   }
-  void bindBlackboard(Ast::Environment& env) {
+  // Called first by every run: the slots' cached entries and enum answers
+  // then hold for `env` for the whole run, so a name's read tests neither
+  // again. Registering enums only adds names, so the table's size tells
+  // whether it changed since the last check.
+  void bindEnvironment(Ast::Environment& env) {
     if (env.vars != slots_blackboard_owner_) {
       forgetEntries(env);
     }
+    const EnumsTable* enums = env.enums.get();
+    if (enums != checked_enums_ || (enums != nullptr && enums->size() != checked_enums_size_)) {
+      checkEnums(enums);
+    }
   }
   void forgetEntries(Ast::Environment& env);
+  void checkEnums(const EnumsTable* enums);
   // The general code of one statement; returns its value.
   Any execute(Ast::Environment& env, const Statement& statement);
   // The fast form of `statement`. GENERAL: nothing was written, run the
@@ -277,25 +286,20 @@ class Evaluator {
   __attribute__((always_inline)) Blackboard::Entry* nonEnumEntry(uint32_t name,
                                                                  Ast::Environment& env) {
     NameSlot& slot = slots_[name];
-    if (isEnum(slot, name, env.enums.get()) || !env.vars) {
+    if (slot.is_enum) {
       return nullptr;
     }
-    return entryFor(slot, name, *env.vars);
+    return entryFor(slot, name, env.vars.get());
   }
-  bool resolveEnum(NameSlot& slot, const std::string& name, const EnumsTable* enums);
   Blackboard::Entry* resolveEntry(NameSlot& slot, const std::string& name, Blackboard& bb);
-  // The cached answers, inline; the lookups above only when they are stale.
-  bool isEnum(NameSlot& slot, uint32_t name, const EnumsTable* enums) {
-    if (slot.enums == enums && (enums == nullptr || slot.enums_size == enums->size())) {
-      return slot.is_enum;
-    }
-    return resolveEnum(slot, program_->names[name], enums);
-  }
-  Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard& bb) {
+  // The cached entry, inline; the lookup above only when it is stale. A
+  // cached entry was found in `bb` (bindEnvironment() forgets them when the
+  // blackboard changes), so a null `bb` (no blackboard) only matters here.
+  Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard* bb) {
     if (slot.entry && slot.owner->structureEpoch() == slot.epoch) {
       return slot.entry.get();
     }
-    return resolveEntry(slot, program_->names[name], bb);
+    return bb != nullptr ? resolveEntry(slot, program_->names[name], *bb) : nullptr;
   }
   void load(Any& out, uint32_t name, Ast::Environment& env);
   void assign(Any& value, Op op, uint32_t name, Ast::Environment& env);
@@ -306,6 +310,9 @@ class Evaluator {
   // Blackboard the slots were resolved in (held, so a new blackboard at the
   // same address is never mistaken for it).
   std::shared_ptr<Blackboard> slots_blackboard_owner_;
+  // The enums table (and its size) the slots' is_enum answers are for.
+  const EnumsTable* checked_enums_ = nullptr;
+  size_t checked_enums_size_ = 0;
 };
 
 }  // namespace BT::script

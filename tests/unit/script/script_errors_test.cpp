@@ -691,6 +691,27 @@ TEST(ScriptingEnums, AreVisibleToExistingTree_WhenRegisteredAfterCreation) {
   EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("v"), 42.0);
 }
 
+// The evaluator checks the enums table once per run, not per name: an enum
+// registered between two ticks must still be seen by a script that already
+// ran (and cached the name as a blackboard entry), on the fast and the
+// general paths.
+TEST(ScriptingEnums, AreVisibleToAScriptThatAlreadyRan_WhenRegisteredBetweenTicks) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      "<Sequence><Script code=\"v := LATE\"/><Script code=\"w := LATE * 2\"/>"
+      "<ScriptCondition code=\"LATE == 42\"/></Sequence>"));
+  tree.rootBlackboard()->set("LATE", 5);
+  // tick 1: the Scripts read the entry; the condition is false -> FAILURE
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::FAILURE);
+  EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("v"), 5.0);
+  EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("w"), 10.0);
+  factory.registerScriptingEnum("LATE", 42);
+  // tick 2: the enum wins over the entry of the same name -> SUCCESS
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("v"), 42.0);
+  EXPECT_DOUBLE_EQ(tree.rootBlackboard()->get<double>("w"), 84.0);
+}
+
 TEST(ScriptingEnums, ReportsVariableNotFound_WhenEnumIsNotRegistered) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(canopy_test::mainTree("<Script code=\"v := NOPE\"/>"));
