@@ -221,6 +221,14 @@ namespace detail {
 /// registry; empty Any when not possible.
 Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, const Any& value,
                     const std::type_info& wanted);
+/// The owner a port slot's or a script name's cached entry has before the
+/// entry is found: a blackboard that exists, so that the test "is the
+/// cached entry still valid" (owner's structureEpoch() equals the one
+/// stored) needs no null test, with kUnresolvedEpoch stored, which no
+/// blackboard's epoch ever reaches.
+const std::shared_ptr<Blackboard>& unresolvedOwner();
+constexpr uint64_t kUnresolvedEpoch = UINT64_MAX;
+
 template <typename T>
 struct IsSharedPtr : std::false_type {};
 template <typename T>

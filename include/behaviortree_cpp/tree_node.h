@@ -157,8 +157,10 @@ struct PortSlot {
   /// An ENTRY slot's blackboard entry.
   struct EntryRef {
     std::shared_ptr<Blackboard::Entry> entry;
-    std::shared_ptr<Blackboard> owner;  // blackboard whose map holds `entry`
-    uint64_t epoch = 0;                 // owner's structureEpoch() at resolution
+    // Blackboard whose map holds `entry`; unresolvedOwner() while `entry` is
+    // null, so that entryValid() needs no null test.
+    std::shared_ptr<Blackboard> owner = unresolvedOwner();
+    uint64_t epoch = kUnresolvedEpoch;  // owner's structureEpoch() at resolution
   };
   /// A LITERAL or DEFAULT_VALUE slot's converted value.
   struct Literal {
@@ -180,6 +182,8 @@ struct PortSlot {
         mode(other.mode),
         is_input(other.is_input),
         is_output(other.is_output),
+        entry_input(other.entry_input),
+        entry_output(other.entry_output),
         info(other.info) {
     if (mode == Mode::ENTRY) {
       new (&ref) EntryRef(std::move(other.ref));
@@ -204,6 +208,10 @@ struct PortSlot {
   const Mode mode;  // which member of the union below is there
   bool is_input = false;
   bool is_output = false;
+  // ENTRY and is_input / is_output, for the accessors' fast paths (one test
+  // each instead of two); kept by updateEntryAccess().
+  bool entry_input = false;
+  bool entry_output = false;
   const PortInfo* info = nullptr;  // declared port (may be null)
   // A slot is one or the other for its lifetime: 64 bytes instead of 104.
   union {
@@ -211,9 +219,17 @@ struct PortSlot {
     mutable Literal literal;  // LITERAL, DEFAULT_VALUE (converted at most once per type)
   };
 
-  bool entryValid() const noexcept {
-    return mode == Mode::ENTRY && ref.entry && ref.owner->structureEpoch() == ref.epoch;
+  void updateEntryAccess() noexcept {
+    entry_input = mode == Mode::ENTRY && is_input;
+    entry_output = mode == Mode::ENTRY && is_output;
   }
+  bool entryValid() const noexcept {
+    return mode == Mode::ENTRY && entryCurrent();
+  }
+  /// An ENTRY slot's entry was found and the blackboard's structure has not
+  /// changed since (an unresolved slot's owner is unresolvedOwner(), whose
+  /// epoch never equals kUnresolvedEpoch).
+  bool entryCurrent() const noexcept { return ref.owner->structureEpoch() == ref.epoch; }
 };
 
 class NodeBlockArena;
@@ -828,11 +844,14 @@ CANOPY_PORT_INLINE bool readEntryFast(const Blackboard::Entry& entry, T& destina
 template <typename T>
 CANOPY_PORT_INLINE bool TreeNode::readResolvedFast(StringView key, T& destination) const {
   const detail::PortSlot* slot = findSlot(key);
-  if (slot == nullptr || !slot->is_input) {
+  if (slot == nullptr) {
     return false;
   }
-  if (slot->entryValid()) {
+  if (slot->entry_input && slot->entryCurrent()) {
     return detail::readEntryFast(*slot->ref.entry, destination);
+  }
+  if (!slot->is_input) {
+    return false;
   }
   if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
     // A literal converted when the tree was built (or at the first read).
@@ -1007,7 +1026,7 @@ Result TreeNode::setOutput(StringView key, const T& value) {
     }
   }
   const detail::PortSlot* slot = findSlot(key);
-  if (slot != nullptr && slot->is_output && slot->entryValid()) {
+  if (slot != nullptr && slot->entry_output && slot->entryCurrent()) {
     Blackboard::Entry& entry = *slot->ref.entry;
     std::unique_lock<EntryMutex> lock(entry.entry_mutex);
     // Same declared type, same representation: overwrite in place. For

@@ -255,6 +255,7 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     for (auto& slot : port_slots_) {
       if (slot.name == name) {  // an in/out port appears in both maps
         (is_input ? slot.is_input : slot.is_output) = true;
+        slot.updateEntryAccess();
         return;
       }
     }
@@ -270,6 +271,7 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     slot.key = key;
     slot.is_input = is_input;
     slot.is_output = !is_input;
+    slot.updateEntryAccess();
     slot.info = hint != nullptr ? hint->info : declared(name);
     if (is_entry) {
       if (hint != nullptr && hint->entry) {

@@ -55,8 +55,10 @@ class TreeContext {
   /// What the tick loop must look at before a tick, in one byte so that a
   /// tick with nothing to look at tests it once: a halt asked by
   /// Tree::requestHalt() from any thread (kHaltRequested, consumed by the
-  /// tick loop), observers taking this tree's batches (kBatchObservers,
-  /// kept equal to batch.hasObservers() by TransitionBatch).
+  /// tick loop), observers taking this tree's batches (kBatchObservers, set
+  /// and cleared by TransitionBatch after each edit of its list: a tick that
+  /// starts between the edit and the bit's update notifies that pass's
+  /// changes live, one by one, instead of batched; none is lost).
   static constexpr uint8_t kHaltRequested = 1;
   static constexpr uint8_t kBatchObservers = 2;
   std::atomic<uint8_t> tick_attention{0};

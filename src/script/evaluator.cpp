@@ -58,15 +58,14 @@ void Evaluator::checkEnums(const EnumsTable* enums) {
 
 Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& name,
                                            Blackboard& bb) {
-  if (slot.entry && slot.owner->structureEpoch() == slot.epoch) {
+  if (slot.owner->structureEpoch() == slot.epoch) {
     return slot.entry.get();
   }
   Blackboard::Ptr owner;
   uint64_t epoch = 0;
   auto entry = bb.getEntryWithOwner(name, &owner, &epoch);
   if (!entry) {
-    slot.entry.reset();
-    slot.owner.reset();
+    slot.forget();
     return nullptr;
   }
   slot.entry = std::move(entry);
@@ -131,8 +130,7 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
 
 void Evaluator::forgetEntries(Ast::Environment& env) {
   for (auto& slot : slots_) {
-    slot.entry.reset();
-    slot.owner.reset();
+    slot.forget();
   }
   slots_blackboard_owner_ = env.vars;
 }

@@ -196,9 +196,16 @@ class Evaluator {
 
  private:
   struct NameSlot {
+    // The cached entry; while there is none, `owner` is unresolvedOwner()
+    // and `epoch` kUnresolvedEpoch, so the validity test needs no null test.
     std::shared_ptr<Blackboard::Entry> entry;
-    std::shared_ptr<Blackboard> owner;
-    uint64_t epoch = 0;
+    std::shared_ptr<Blackboard> owner = BT::detail::unresolvedOwner();
+    uint64_t epoch = BT::detail::kUnresolvedEpoch;
+    void forget() {
+      entry.reset();
+      owner = BT::detail::unresolvedOwner();
+      epoch = BT::detail::kUnresolvedEpoch;
+    }
     // The name is a scripting enum (its value is enum_value), as of the
     // table the evaluator last checked (see bindEnvironment()).
     bool is_enum = false;
@@ -296,7 +303,7 @@ class Evaluator {
   // cached entry was found in `bb` (bindEnvironment() forgets them when the
   // blackboard changes), so a null `bb` (no blackboard) only matters here.
   Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard* bb) {
-    if (slot.entry && slot.owner->structureEpoch() == slot.epoch) {
+    if (slot.owner->structureEpoch() == slot.epoch) {
       return slot.entry.get();
     }
     return bb != nullptr ? resolveEntry(slot, program_->names[name], *bb) : nullptr;

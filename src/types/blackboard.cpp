@@ -25,6 +25,11 @@ Blackboard::Entry& Blackboard::Entry::operator=(const Entry& other) {
 
 Blackboard::Ptr Blackboard::create(Ptr parent) { return Ptr(new Blackboard(std::move(parent))); }
 
+const std::shared_ptr<Blackboard>& detail::unresolvedOwner() {
+  static const std::shared_ptr<Blackboard> owner = Blackboard::create();
+  return owner;
+}
+
 void Blackboard::enableAutoRemapping(bool remapping) { autoremapping_ = remapping; }
 
 Blackboard::Ptr Blackboard::parent() { return parent_bb_.lock(); }

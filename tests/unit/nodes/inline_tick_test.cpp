@@ -86,6 +86,25 @@ TEST_F(InlineTick, AForgetfulDecoratorStillLeavesItsChildIdle) {
   EXPECT_EQ(seen, expected);
 }
 
+// A user decorator that does not reset its child keeps the virtual
+// executeTick() (whose safety net resets the child) also when it has
+// pre-conditions, which send other nodes to the scripted inline path.
+TEST_F(InlineTick, AForgetfulDecoratorWithScriptsStillLeavesItsChildIdle) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence><Forgetful _skipIf="false"><Leaf name="leaf"/></Forgetful><Leaf/></Sequence>)"));
+  BT::TreeNode* leaf = nullptr;
+  tree.applyVisitor([&](BT::TreeNode* node) {
+    if (node->name() == "leaf") {
+      leaf = node;
+    }
+  });
+  ASSERT_NE(leaf, nullptr);
+  for (int tick = 0; tick < 2; tick++) {
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(leaf->status(), NodeStatus::IDLE) << tick;
+  }
+}
+
 TEST_F(InlineTick, ObserversAttachedAfterCreationSeeInlineTickedNodes) {
   auto tree = factory.createTreeFromText(mainTree(R"(
     <Sequence><Leaf/><Inverter><ForceFailure><Leaf/></ForceFailure></Inverter></Sequence>)"));

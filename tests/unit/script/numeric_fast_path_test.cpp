@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "behaviortree_cpp/blackboard.h"
@@ -85,6 +86,63 @@ TEST_F(NumericFastPath, DivisionAndNegativeNumbers) {
   run(env, "d := d - 0.5");
   EXPECT_DOUBLE_EQ(bb->get<double>("d"), -7.5);
   EXPECT_EQ(bb->getEntry("d")->value.type(), typeid(double));
+}
+
+// One compiled script run against a blackboard, then none, then the
+// blackboard again: the evaluator's cached entries must not outlive the
+// blackboard they came from (the fast paths no longer test for a missing
+// blackboard themselves), and an enum needs no blackboard at all.
+TEST(EvaluatorEnvironment, ANullBlackboardFindsNoEntryAfterARealOne) {
+  auto enums = std::make_shared<BT::EnumsTable>(BT::EnumsTable{{"A", 3}});
+  auto bb = BT::Blackboard::create();
+  for (const std::string code : {"x == 1", "y := A * 2", "x := 1", "x", "x := x + 1"}) {
+    bb->set("x", 1);
+    bb->set("y", 0);
+    auto script = BT::ParseScript(code);
+    ASSERT_TRUE(script) << code;
+    BT::Ast::Environment with{bb, enums};
+    BT::Ast::Environment without{nullptr, enums};
+    EXPECT_NO_THROW((*script)(with)) << code;
+    try {
+      (*script)(without);
+      ADD_FAILURE() << code << ": ran without a blackboard";
+    } catch (const BT::RuntimeError& error) {
+      EXPECT_NE(std::string(error.what()).find("Variable not found"), std::string::npos)
+          << code << ": " << error.what();
+    }
+    EXPECT_NO_THROW((*script)(with)) << code;  // bound to the blackboard again
+  }
+  EXPECT_EQ(bb->get<int>("x"), 3);  // the last script, run twice with the blackboard
+  auto enum_only = BT::ParseScript("A + 1");
+  ASSERT_TRUE(enum_only);
+  BT::Ast::Environment with{bb, enums};
+  BT::Ast::Environment without{nullptr, enums};
+  EXPECT_DOUBLE_EQ((*enum_only)(with).cast<double>(), 4.0);
+  EXPECT_DOUBLE_EQ((*enum_only)(without).cast<double>(), 4.0);
+}
+
+// The enum answers are checked once per run, against the table of that run:
+// one evaluator alternating between two tables, on the general path (a
+// ternary has no fast form) and on a fast one.
+TEST(EvaluatorEnvironment, AlternatingEnumTablesGiveEachTablesAnswer) {
+  auto first = std::make_shared<BT::EnumsTable>(BT::EnumsTable{{"C", 2}});
+  auto second = std::make_shared<BT::EnumsTable>(BT::EnumsTable{{"C", 5}});
+  auto bb = BT::Blackboard::create();
+  auto general = BT::ParseScript("C == 2 ? 'two' : 'other'");
+  auto fast = BT::ParseScript("C * 10");
+  ASSERT_TRUE(general);
+  ASSERT_TRUE(fast);
+  BT::Ast::Environment in_first{bb, first};
+  BT::Ast::Environment in_second{bb, second};
+  BT::Ast::Environment in_none{bb, nullptr};
+  bb->set("C", 7);  // the entry of the same name, when no table has C
+  for (int round = 0; round < 2; round++) {
+    EXPECT_EQ((*general)(in_first).cast<std::string>(), "two");
+    EXPECT_EQ((*general)(in_second).cast<std::string>(), "other");
+    EXPECT_DOUBLE_EQ((*fast)(in_first).cast<double>(), 20.0);
+    EXPECT_DOUBLE_EQ((*fast)(in_second).cast<double>(), 50.0);
+    EXPECT_DOUBLE_EQ((*fast)(in_none).cast<double>(), 70.0);
+  }
 }
 
 }  // namespace
