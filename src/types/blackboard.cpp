@@ -26,8 +26,13 @@ Blackboard::Entry& Blackboard::Entry::operator=(const Entry& other) {
 Blackboard::Ptr Blackboard::create(Ptr parent) { return Ptr(new Blackboard(std::move(parent))); }
 
 const std::shared_ptr<Blackboard>& detail::unresolvedOwner() {
-  static const std::shared_ptr<Blackboard> owner = Blackboard::create();
-  return owner;
+  // Never destroyed (a slot of a static tree may outlive any static here),
+  // and handed out as a pointer without a control block: every unresolved
+  // slot holds a copy, and copying it then costs no atomic increment.
+  static const std::shared_ptr<Blackboard>* const kept =
+      new std::shared_ptr<Blackboard>(Blackboard::create());
+  static const std::shared_ptr<Blackboard> unowned(std::shared_ptr<Blackboard>(), kept->get());
+  return unowned;
 }
 
 void Blackboard::enableAutoRemapping(bool remapping) { autoremapping_ = remapping; }
