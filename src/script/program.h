@@ -304,7 +304,11 @@ class Evaluator {
   // blackboard changes), so a null `bb` (no blackboard) only matters here.
   Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard* bb) {
     if (slot.owner->structureEpoch() == slot.epoch) {
-      return slot.entry.get();
+      Blackboard::Entry* entry = slot.entry.get();
+      if (entry == nullptr) {
+        __builtin_unreachable();  // a current epoch comes with its entry (NameSlot)
+      }
+      return entry;  // so that the callers' null tests fold away on this path
     }
     return bb != nullptr ? resolveEntry(slot, program_->names[name], *bb) : nullptr;
   }
