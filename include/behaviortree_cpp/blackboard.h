@@ -229,6 +229,25 @@ Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, co
 const std::shared_ptr<Blackboard>& unresolvedOwner();
 constexpr uint64_t kUnresolvedEpoch = UINT64_MAX;
 
+/// A blackboard entry found once and kept (a port slot's, a script name's),
+/// with what tells whether it is still the blackboard's.
+struct CachedEntry {
+  std::shared_ptr<Blackboard::Entry> entry;
+  // Blackboard whose map holds `entry`; unresolvedOwner() while `entry` is
+  // null, so that current() needs no null test.
+  std::shared_ptr<Blackboard> owner = unresolvedOwner();
+  uint64_t epoch = kUnresolvedEpoch;  // owner's structureEpoch() when found
+
+  /// The entry was found and its blackboard's structure has not changed
+  /// since; then `entry` is not null.
+  bool current() const noexcept { return owner->structureEpoch() == epoch; }
+  void forget() noexcept {
+    entry.reset();
+    owner = unresolvedOwner();
+    epoch = kUnresolvedEpoch;
+  }
+};
+
 template <typename T>
 struct IsSharedPtr : std::false_type {};
 template <typename T>

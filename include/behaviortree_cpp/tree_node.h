@@ -155,13 +155,7 @@ struct PortSlot {
   enum class Mode : uint8_t { LITERAL, ENTRY, DEFAULT_VALUE };
 
   /// An ENTRY slot's blackboard entry.
-  struct EntryRef {
-    std::shared_ptr<Blackboard::Entry> entry;
-    // Blackboard whose map holds `entry`; unresolvedOwner() while `entry` is
-    // null, so that entryValid() needs no null test.
-    std::shared_ptr<Blackboard> owner = unresolvedOwner();
-    uint64_t epoch = kUnresolvedEpoch;  // owner's structureEpoch() at resolution
-  };
+  using EntryRef = CachedEntry;
   /// A LITERAL or DEFAULT_VALUE slot's converted value.
   struct Literal {
     Any cache;
@@ -223,13 +217,7 @@ struct PortSlot {
     entry_input = mode == Mode::ENTRY && is_input;
     entry_output = mode == Mode::ENTRY && is_output;
   }
-  bool entryValid() const noexcept {
-    return mode == Mode::ENTRY && entryCurrent();
-  }
-  /// An ENTRY slot's entry was found and the blackboard's structure has not
-  /// changed since (an unresolved slot's owner is unresolvedOwner(), whose
-  /// epoch never equals kUnresolvedEpoch).
-  bool entryCurrent() const noexcept { return ref.owner->structureEpoch() == ref.epoch; }
+  bool entryValid() const noexcept { return mode == Mode::ENTRY && ref.current(); }
 };
 
 class NodeBlockArena;
@@ -847,7 +835,7 @@ CANOPY_PORT_INLINE bool TreeNode::readResolvedFast(StringView key, T& destinatio
   if (slot == nullptr) {
     return false;
   }
-  if (slot->entry_input && slot->entryCurrent()) {
+  if (slot->entry_input && slot->ref.current()) {
     return detail::readEntryFast(*slot->ref.entry, destination);
   }
   if (!slot->is_input) {
@@ -1026,7 +1014,7 @@ Result TreeNode::setOutput(StringView key, const T& value) {
     }
   }
   const detail::PortSlot* slot = findSlot(key);
-  if (slot != nullptr && slot->entry_output && slot->entryCurrent()) {
+  if (slot != nullptr && slot->entry_output && slot->ref.current()) {
     Blackboard::Entry& entry = *slot->ref.entry;
     std::unique_lock<EntryMutex> lock(entry.entry_mutex);
     // Same declared type, same representation: overwrite in place. For

@@ -87,14 +87,12 @@ struct NodeScripts {
   // the installed pre-conditions.
   uint8_t pre_installed = 0;
   uint8_t post_installed = 0;
-  bool pre_all_compiled = true;  // every installed pre-condition has pre_compiled
   // The evaluators of pre_compiled (one load fewer per pre-condition on the
-  // tick path), and whether the tick must take the general loop instead
-  // (handed_out || !pre_all_compiled, kept by updatePreMode()).
+  // tick path), and whether the tick must take the general loop instead:
+  // the arrays were handed out, or an installed pre-condition is not a
+  // compiled script.
   std::array<script::Evaluator*, size_t(PreCond::COUNT_)> pre_evaluators{};
   bool pre_general = false;
-
-  void updatePreMode() { pre_general = handed_out || !pre_all_compiled; }
 
   void refreshEnvironment(const Blackboard::Ptr& blackboard,
                           const std::shared_ptr<ScriptingEnumsRegistry>& enums) {

@@ -143,7 +143,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
-  scripts_->updatePreMode();
+  scripts_->pre_general = true;
   return scripts_->pre;
 }
 
@@ -153,7 +153,7 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
   }
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
-  scripts_->updatePreMode();
+  scripts_->pre_general = true;
   return scripts_->post;
 }
 
@@ -170,13 +170,13 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
     scripts_->pre_compiled.at(index) = compiled;
     scripts_->pre_evaluators.at(index) = compiled != nullptr ? &compiled->evaluator() : nullptr;
     scripts_->pre_installed = slot ? scripts_->pre_installed | bit : scripts_->pre_installed & ~bit;
-    scripts_->pre_all_compiled = true;
+    bool all_compiled = true;
     for (size_t i = 0; i < scripts_->pre.size(); i++) {
       if (scripts_->pre[i] && scripts_->pre_compiled[i] == nullptr) {
-        scripts_->pre_all_compiled = false;
+        all_compiled = false;
       }
     }
-    scripts_->updatePreMode();
+    scripts_->pre_general = scripts_->handed_out || !all_compiled;
   } else {
     scripts_->post_compiled.at(index) = compiled;
     scripts_->post_installed =

@@ -58,20 +58,17 @@ void Evaluator::checkEnums(const EnumsTable* enums) {
 
 Blackboard::Entry* Evaluator::resolveEntry(NameSlot& slot, const std::string& name,
                                            Blackboard& bb) {
-  if (slot.owner->structureEpoch() == slot.epoch) {
-    return slot.entry.get();
-  }
   Blackboard::Ptr owner;
   uint64_t epoch = 0;
   auto entry = bb.getEntryWithOwner(name, &owner, &epoch);
   if (!entry) {
-    slot.forget();
+    slot.cached.forget();
     return nullptr;
   }
-  slot.entry = std::move(entry);
-  slot.owner = std::move(owner);
-  slot.epoch = epoch;
-  return slot.entry.get();
+  slot.cached.entry = std::move(entry);
+  slot.cached.owner = std::move(owner);
+  slot.cached.epoch = epoch;
+  return slot.cached.entry.get();
 }
 
 void Evaluator::load(Any& out, uint32_t name_index, Ast::Environment& env) {
@@ -130,7 +127,7 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
 
 void Evaluator::forgetEntries(Ast::Environment& env) {
   for (auto& slot : slots_) {
-    slot.forget();
+    slot.cached.forget();
   }
   slots_blackboard_owner_ = env.vars;
 }

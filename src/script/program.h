@@ -196,16 +196,7 @@ class Evaluator {
 
  private:
   struct NameSlot {
-    // The cached entry; while there is none, `owner` is unresolvedOwner()
-    // and `epoch` kUnresolvedEpoch, so the validity test needs no null test.
-    std::shared_ptr<Blackboard::Entry> entry;
-    std::shared_ptr<Blackboard> owner = BT::detail::unresolvedOwner();
-    uint64_t epoch = BT::detail::kUnresolvedEpoch;
-    void forget() {
-      entry.reset();
-      owner = BT::detail::unresolvedOwner();
-      epoch = BT::detail::kUnresolvedEpoch;
-    }
+    BT::detail::CachedEntry cached;
     // The name is a scripting enum (its value is enum_value), as of the
     // table the evaluator last checked (see bindEnvironment()).
     bool is_enum = false;
@@ -303,10 +294,10 @@ class Evaluator {
   // cached entry was found in `bb` (bindEnvironment() forgets them when the
   // blackboard changes), so a null `bb` (no blackboard) only matters here.
   Blackboard::Entry* entryFor(NameSlot& slot, uint32_t name, Blackboard* bb) {
-    if (slot.owner->structureEpoch() == slot.epoch) {
-      Blackboard::Entry* entry = slot.entry.get();
+    if (slot.cached.current()) {
+      Blackboard::Entry* entry = slot.cached.entry.get();
       if (entry == nullptr) {
-        __builtin_unreachable();  // a current epoch comes with its entry (NameSlot)
+        __builtin_unreachable();  // a current cached entry is never null
       }
       return entry;  // so that the callers' null tests fold away on this path
     }
