@@ -70,12 +70,40 @@ inline __attribute__((always_inline)) bool storeInPlace(Blackboard::Entry* entry
 
 }  // namespace
 
+// x <op> step on int64, for an x and a result within +-(2^53-1): there the
+// double code computes exactly the same (false: let it decide).
+inline bool integerStep(Op op, int64_t x, int64_t step, int64_t& out) {
+  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  if (x > kMaxExact || x < -kMaxExact) {
+    return false;
+  }
+  bool overflow = false;
+  switch (op) {
+    case Op::ADD:
+      overflow = __builtin_add_overflow(x, step, &out);
+      break;
+    case Op::SUB:
+      overflow = __builtin_sub_overflow(x, step, &out);
+      break;
+    default:
+      overflow = __builtin_mul_overflow(x, step, &out);
+      break;
+  }
+  return !overflow && out <= kMaxExact && out >= -kMaxExact;
+}
+
 // `x := x <op> number` under one lock of x's entry. An enum named x, a value
 // that is not a plain number, or a result the entry cannot hold in place:
 // the general code (nothing was written).
 Evaluator::FastOutcome Evaluator::update(const FastInstruction& ins, Ast::Environment& env,
                                          Any* assigned) {
   const bool done = storeInPlace(nonEnumEntry(ins.a, env), assigned, [&ins](Any& value) {
+    int64_t stepped = 0;
+    if (ins.b != 0 && value.kind() == detail::AnyKind::INT64 &&
+        integerStep(ins.op, value.rawInt64(), static_cast<int64_t>(ins.number), stepped)) {
+      value.setRawInt64(stepped);
+      return true;
+    }
     double current = 0;
     return exactDouble(value, current) &&
            storeDoubleInPlace(value, arithmeticOf(ins.op, current, ins.number));

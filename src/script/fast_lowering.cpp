@@ -38,6 +38,15 @@ Op mirrored(Op op) {
   }
 }
 
+// Whether `x <op> number` may be computed on int64 when x holds one: + - *
+// by a whole number a double holds exactly (UPDATE's `b`). Within +-(2^53-1)
+// both ways give the same result; outside it the double code decides.
+bool integerStep(Op op, double number) {
+  constexpr double kMaxExact = 9007199254740991.0;  // 2^53 - 1
+  return (op == Op::ADD || op == Op::SUB || op == Op::MUL) && number >= -kMaxExact &&
+         number <= kMaxExact && number == static_cast<double>(static_cast<int64_t>(number));
+}
+
 // LOAD, NUMBER, ARITHMETIC|COMPARE -> NAME_ARITHMETIC|NAME_COMPARE, and a
 // whole `x := x <op> number` -> UPDATE. (NUMBER's integer flag only matters
 // to && and ||, which these do not involve.)
@@ -57,7 +66,8 @@ std::vector<FastInstruction> fuse(const std::vector<FastInstruction>& code) {
   }
   if (out.size() == 2 && out[0].code == FastCode::NAME_ARITHMETIC &&
       out[1].code == FastCode::ASSIGN_RESULT && out[0].a == out[1].a) {
-    return {{FastCode::UPDATE, out[0].op, out[0].a, 0, out[0].number}};
+    return {{FastCode::UPDATE, out[0].op, out[0].a, integerStep(out[0].op, out[0].number) ? 1u : 0u,
+             out[0].number}};
   }
   return out;
 }

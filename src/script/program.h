@@ -61,6 +61,7 @@ enum class FastCode : uint8_t {
   NAME_ARITHMETIC, // push (name `a` <op> `number`)       = LOAD, NUMBER, ARITHMETIC
   NAME_COMPARE,    // push (name `a` <op> `number`) ? 1:0  = LOAD, NUMBER, COMPARE
   UPDATE,          // name `a` := name `a` <op> `number`   = NAME_ARITHMETIC, ASSIGN_RESULT
+                   // (`b` = 1: `number` is whole, the step may run on int64)
 };
 
 struct FastInstruction {

@@ -38,6 +38,35 @@ TEST_F(NumericFastPath, IntegerEntryStaysIntegerWhenIncremented) {
   EXPECT_EQ(bb->getEntry("a")->value.type(), typeid(int));
 }
 
+// `x := x <op> whole number` on an int64 entry is computed on integers
+// within +-(2^53-1), where doubles give the same; at and past that bound the
+// double code decides, as it did before.
+TEST_F(NumericFastPath, IntegerStepsMatchTheDoubleCodeAtTheExactBound) {
+  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  bb->set("a", kMaxExact - 1);
+  run(env, "a := a + 1");
+  EXPECT_EQ(bb->get<int64_t>("a"), kMaxExact);
+  run(env, "a := a + 1");  // 2^53: exact as a double, stored
+  EXPECT_EQ(bb->get<int64_t>("a"), kMaxExact + 1);
+  bb->set("m", int64_t(1) << 52);
+  run(env, "m := m * 4");  // past the bound: the double code, still exact
+  EXPECT_EQ(bb->get<int64_t>("m"), int64_t(1) << 54);
+  bb->set("n", -5);
+  run(env, "n := n - 7");
+  EXPECT_EQ(bb->get<int>("n"), -12);
+  run(env, "n = n * -3");
+  EXPECT_EQ(bb->get<int>("n"), 36);
+  EXPECT_EQ(bb->getEntry("n")->value.type(), typeid(int));
+  EXPECT_EQ(bb->getEntry("n")->sequence_id, 3u);
+  // a whole double step keeps an integer entry an integer, a fraction does not fit
+  run(env, "n := n + 2.0");
+  EXPECT_EQ(bb->get<int>("n"), 38);
+  EXPECT_FALSE(BT::ParseScriptAndExecute(env, "n := n + 2.5"));
+  EXPECT_EQ(bb->get<int>("n"), 38);
+  // the value of the assignment is the stored value
+  EXPECT_EQ(run(env, "n := n - 40").cast<int>(), -2);
+}
+
 TEST_F(NumericFastPath, FloatEntryKeepsItsType) {
   bb->set("f", 1.5f);
   run(env, "f = f * 2");
