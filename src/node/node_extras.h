@@ -93,6 +93,18 @@ struct NodeScripts {
   // compiled script.
   std::array<script::Evaluator*, size_t(PreCond::COUNT_)> pre_evaluators{};
   bool pre_general = false;
+  // The commonest case, one compiled pre-condition (a `_skipIf`, say): its
+  // evaluator and kind, so that the tick tests it without the loop over the
+  // installed ones. Null otherwise (none, several, or pre_general).
+  script::Evaluator* single_pre = nullptr;
+  PreCond single_kind = PreCond::SKIP_IF;
+  void updateSinglePre() {
+    const unsigned bits = pre_installed;
+    const bool single = !pre_general && bits != 0 && (bits & (bits - 1)) == 0;
+    const auto index = single ? static_cast<size_t>(__builtin_ctz(bits)) : 0;
+    single_pre = single ? pre_evaluators[index] : nullptr;
+    single_kind = static_cast<PreCond>(index);
+  }
 
   void refreshEnvironment(const Blackboard::Ptr& blackboard,
                           const std::shared_ptr<ScriptingEnumsRegistry>& enums) {

@@ -43,11 +43,36 @@ std::optional<NodeStatus> NodeScripts::checkPreConditions(TreeNode& node) {
   return decided;
 }
 
-NodeStatus NodeScripts::decideByPreConditions(TreeNode& node) {
+__attribute__((always_inline)) inline NodeStatus NodeScripts::decideByPreConditions(TreeNode& node) {
   const NodeStatus status = node.status();
   const bool starting = status == NodeStatus::IDLE || status == NodeStatus::SKIPPED;
   if (!starting && status != NodeStatus::RUNNING) {
     return NodeStatus::IDLE;  // completed, not yet reset: nothing is evaluated
+  }
+  if (single_pre != nullptr) {
+    // One compiled pre-condition: the loop below for one bit, unrolled.
+    try {
+      if (starting) {
+        const bool value = single_pre->truth(env);
+        switch (single_kind) {
+          case PreCond::FAILURE_IF:
+            return value ? NodeStatus::FAILURE : NodeStatus::IDLE;
+          case PreCond::SUCCESS_IF:
+            return value ? NodeStatus::SUCCESS : NodeStatus::IDLE;
+          case PreCond::SKIP_IF:
+            return value ? NodeStatus::SKIPPED : NodeStatus::IDLE;
+          default:  // WHILE_TRUE
+            return value ? NodeStatus::IDLE : NodeStatus::SKIPPED;
+        }
+      }
+      if (single_kind == PreCond::WHILE_TRUE && !single_pre->truth(env)) {
+        node.haltNode();
+        return NodeStatus::SKIPPED;
+      }
+    } catch (...) {
+      rethrowNamingNode(node);
+    }
+    return NodeStatus::IDLE;
   }
   if (pre_general) {
     return checkPreConditionsGeneral(node, starting).value_or(NodeStatus::IDLE);
@@ -162,6 +187,9 @@ inline __attribute__((always_inline)) NodeStatus detail::InlineTick::scriptedTic
 NodeStatus TreeNode::tickWithScripts() { return detail::InlineTick::scriptedTick(*this); }
 
 NodeStatus detail::InlineTick::runWithScripts(TreeNode& child) {
+  if (child.scripts_ == nullptr) {
+    __builtin_unreachable();  // kHasScripts, the parent's reason to call this, says so
+  }
   const NodeStatus result = scriptedTick(child);
   // SUCCESS or FAILURE; the rest as on the plain inline path.
   if (static_cast<unsigned>(result) - 2u >= 2u) {

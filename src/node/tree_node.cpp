@@ -144,6 +144,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
   scripts_->pre_general = true;
+  scripts_->updateSinglePre();
   return scripts_->pre;
 }
 
@@ -154,6 +155,7 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
   flags_.fetch_or(kHasScripts);
   scripts_->handed_out = true;
   scripts_->pre_general = true;
+  scripts_->updateSinglePre();
   return scripts_->post;
 }
 
@@ -177,6 +179,7 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
       }
     }
     scripts_->pre_general = scripts_->handed_out || !all_compiled;
+    scripts_->updateSinglePre();
   } else {
     scripts_->post_compiled.at(index) = compiled;
     scripts_->post_installed =

@@ -71,6 +71,43 @@ TEST_F(PrePost, FailureIfWins_WhenFailureSuccessAndSkipAreAllTrue) {
   EXPECT_EQ(a->ticks, 0);
 }
 
+// Each pre-condition alone (the tick tests a lone compiled one without the
+// loop over the installed ones), as the root and under a Sequence, with its
+// condition true and then false: the result of the rule, or the node's own.
+TEST_F(PrePost, EachPreConditionAloneDecidesByItsRule_AsRootAndUnderASequence) {
+  struct Rule {
+    const char* attribute;
+    NodeStatus when_true;   // IDLE: the node is ticked
+    NodeStatus when_false;  // IDLE: the node is ticked
+  };
+  const Rule rules[] = {{"_failureIf", NodeStatus::FAILURE, NodeStatus::IDLE},
+                        {"_successIf", NodeStatus::SUCCESS, NodeStatus::IDLE},
+                        {"_skipIf", NodeStatus::SKIPPED, NodeStatus::IDLE},
+                        {"_while", NodeStatus::IDLE, NodeStatus::SKIPPED}};
+  for (const Rule& rule : rules) {
+    for (const bool under_sequence : {false, true}) {
+      SCOPED_TRACE(std::string(rule.attribute) + (under_sequence ? " under a Sequence" : " as root"));
+      const std::string leaf =
+          std::string("<SyncAction name=\"a\" ") + rule.attribute + "=\"c\"/>";
+      auto tree = build(under_sequence ? "<Sequence>" + leaf + "</Sequence>" : leaf);
+      auto* a = findNode<SyncAction>(tree, "a");
+      a->result = NodeStatus::FAILURE;  // neither rule's answer when the node is ticked
+      int ticks = 0;
+      for (const bool condition : {true, false, true}) {
+        bb_->set("c", condition);
+        const NodeStatus rule_result = condition ? rule.when_true : rule.when_false;
+        ticks += rule_result == NodeStatus::IDLE ? 1 : 0;
+        // (a Sequence whose only child is skipped is SKIPPED too)
+        const NodeStatus expected =
+            rule_result == NodeStatus::IDLE ? NodeStatus::FAILURE : rule_result;
+        EXPECT_EQ(tree.tickOnce(), expected) << "c = " << condition;
+        EXPECT_EQ(a->ticks, ticks) << "c = " << condition;
+        EXPECT_EQ(a->status(), NodeStatus::IDLE);
+      }
+    }
+  }
+}
+
 TEST_F(PrePost, UsesEnumOrder_WhenAttributesAreWrittenInAnotherOrder) {
   auto tree = build("<Sequence>\n"
                     "  <SyncAction name=\"a\" _while=\"false\" _skipIf=\"true\" "
