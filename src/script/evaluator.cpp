@@ -11,6 +11,25 @@
 
 namespace BT::script {
 
+namespace {
+bool isFusedTest(const FastInstruction& ins) {
+  return ins.code == FastCode::NAME_COMPARE || ins.code == FastCode::STRING_COMPARE;
+}
+
+// test, then (test, LOGIC) pairs: `t1 && t2 || t3` as written, left to right.
+bool isTestChain(const std::vector<FastInstruction>& fast) {
+  if (fast.size() % 2 == 0 || !isFusedTest(fast[0])) {
+    return false;
+  }
+  for (size_t i = 1; i < fast.size(); i += 2) {
+    if (!isFusedTest(fast[i]) || fast[i + 1].code != FastCode::LOGIC) {
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 Evaluator::Evaluator(std::shared_ptr<const Program> program)
     : program_(std::move(program)),
       stack_(program_->max_stack + 1),
@@ -31,6 +50,9 @@ Evaluator::Evaluator(std::shared_ptr<const Program> program)
       truth_statement_ = &statements[0];
       if (fast.size() == 1 && fast[0].code == FastCode::NAME_COMPARE) {
         compare_code_ = fast.data();
+      } else if (isTestChain(fast)) {
+        chain_code_ = fast.data();
+        chain_length_ = static_cast<uint32_t>(fast.size());
       }
     }
     const FastInstruction& first = statements[0].fast.front();

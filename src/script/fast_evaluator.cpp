@@ -135,6 +135,42 @@ bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, 
   return true;
 }
 
+inline __attribute__((always_inline)) bool Evaluator::testTruth(const FastInstruction& ins,
+                                                                 Ast::Environment& env,
+                                                                 bool& out) {
+  if (ins.code == FastCode::NAME_COMPARE) {
+    return compareTruth(ins, env, out);
+  }
+  // STRING_COMPARE
+  Blackboard::Entry* entry = nonEnumEntry(ins.a, env);
+  if (entry == nullptr) {
+    return false;
+  }
+  std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+  if (!entry->value.isString()) {
+    return false;
+  }
+  out = compareStrings(ins.op, entry->value.rawString(), program_->constants[ins.b].rawString());
+  return true;
+}
+
+bool Evaluator::chainTruth(Ast::Environment& env, bool& out) {
+  const FastInstruction* code = chain_code_;
+  bool result = false;
+  if (!testTruth(code[0], env, result)) {
+    return false;
+  }
+  for (uint32_t i = 1; i < chain_length_; i += 2) {
+    bool next = false;
+    if (!testTruth(code[i], env, next)) {
+      return false;
+    }
+    result = code[i + 1].op == Op::AND ? (result && next) : (result || next);
+  }
+  out = result;
+  return true;
+}
+
 Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::Environment& env,
                                               FastValue& value, Any* assigned) {
   FastValue stack[kFastStackSize];
@@ -150,17 +186,12 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         }
         sp++;
         break;
-      case FastCode::STRING_COMPARE: {
-        Blackboard::Entry* entry = nonEnumEntry(ins.a, env);
-        if (entry == nullptr) {
+      case FastCode::STRING_COMPARE:
+      case FastCode::NAME_COMPARE: {
+        bool holds = false;
+        if (!testTruth(ins, env, holds)) {
           return FastOutcome::GENERAL;
         }
-        std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-        if (!entry->value.isString()) {
-          return FastOutcome::GENERAL;
-        }
-        const bool holds =
-            compareStrings(ins.op, entry->value.rawString(), program_->constants[ins.b].rawString());
         stack[sp++] = {holds ? 1.0 : 0.0, false};
         break;
       }
@@ -170,15 +201,6 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
           return FastOutcome::GENERAL;
         }
         stack[sp++] = {arithmeticOf(ins.op, loaded.number, ins.number), false};
-        break;
-      }
-      case FastCode::NAME_COMPARE: {
-        FastValue loaded;
-        if (!loadNumber(ins.a, env, loaded)) {
-          return FastOutcome::GENERAL;
-        }
-        const bool holds = compareNumbers(ins.op, loaded.number, ins.number);
-        stack[sp++] = {holds ? 1.0 : 0.0, false};
         break;
       }
       case FastCode::UPDATE:

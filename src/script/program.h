@@ -177,6 +177,16 @@ class Evaluator {
       }
       return truthGeneral(env);
     }
+    // Fused tests joined by && and || (`a > 10 && b != 'x'`): each test to
+    // a bool, without the stack of doubles.
+    if (chain_code_ != nullptr) {
+      bindEnvironment(env);
+      bool value = false;
+      if (chainTruth(env, value)) {
+        return value;
+      }
+      return truthGeneral(env);
+    }
     // One statement whose fast form computes a number, the usual condition:
     // no Any, no loop. (The fast path raises no script error: it hands
     // anything unusual to the general code.)
@@ -228,6 +238,15 @@ class Evaluator {
   const FastInstruction* name_assign_code_ = nullptr;  // the pair
   const FastInstruction* compare_code_ = nullptr;
   const Statement* truth_statement_ = nullptr;
+  // A truth statement that is a chain of fused tests (NAME_COMPARE,
+  // STRING_COMPARE) joined left to right by && or ||: test, then (test,
+  // LOGIC) pairs; chain_length_ instructions. Found once, at construction.
+  const FastInstruction* chain_code_ = nullptr;
+  uint32_t chain_length_ = 0;
+  // truth() of that chain. Every test runs, as the general code evaluates
+  // both sides of && and ||; false when one of them needs the general code.
+  bool chainTruth(Ast::Environment& env, bool& out);
+  bool testTruth(const FastInstruction& ins, Ast::Environment& env, bool& out);
   // The name of a program that is one bare name with a fast form (else
   // kNoName), for truth(). Found once, at construction.
   static constexpr uint32_t kNoName = UINT32_MAX;

@@ -90,6 +90,7 @@ BT::Blackboard::Ptr freshBlackboard() {
   bb->set("neg", -2.0);
   bb->set("big", int64_t(1) << 60);
   bb->set("empty", std::string());
+  bb->set("edge", (int64_t(1) << 53) - 1);  // the last integer every double step holds
   return bb;
 }
 
@@ -272,4 +273,52 @@ TEST(FastFormDifferential, ShortcutShapesGiveTheSameOutcomeOnBothPaths) {
       << runAsScriptNode("i := i * 2", true);
   EXPECT_NE(runAsScriptNode("d := i + 1", true).find("d=d:4 seq 3"), std::string::npos)
       << runAsScriptNode("d := i + 1", true);
+}
+
+// Fused tests joined by && and || (a name against a number or a string) have
+// their own truth test: chains of two and three such tests, over every kind
+// of entry, an enum and a missing name, both operators and both orders.
+TEST(FastFormDifferential, ChainsOfTestsGiveTheSameOutcomeOnBothPaths) {
+  const char* const tests[] = {"i > 2",      "d >= 1",     "s == 'abc'", "'x' != s",
+                               "b == 1",     "missing < 3", "RED == 2",  "empty != ''",
+                               "s < 'abd'",  "i == 'abc'", "zero <= neg", "u > 4"};
+  int compared = 0;
+  for (const char* first : tests) {
+    for (const char* second : tests) {
+      for (const char* join : {" && ", " || "}) {
+        const std::string pair = std::string(first) + join + second;
+        for (const std::string& code : {pair, pair + " && i != 0", pair + " || s == 'q'"}) {
+          const Outcome fast = runOnce(code, true);
+          const Outcome general = runOnce(code, false);
+          EXPECT_EQ(fast.truth, general.truth) << "script: " << code;
+          EXPECT_EQ(fast.result, general.result) << "script: " << code;
+          compared++;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 12 * 12 * 2 * 3);
+  // the answers the chain computes itself
+  EXPECT_EQ(runOnce("i > 2 && s != 'x'", true).truth, "SUCCESS then SUCCESS");
+  EXPECT_EQ(runOnce("i > 5 && s != 'x'", true).truth, "FAILURE then FAILURE");
+  EXPECT_EQ(runOnce("i > 5 || s == 'abc'", true).truth, "SUCCESS then SUCCESS");
+  EXPECT_EQ(runOnce("i > 2 && s == 'x' || d < 1", true).truth, "SUCCESS then SUCCESS");
+  // both sides run, as in the general code: a missing name on the right is an error
+  EXPECT_NE(runOnce("i > 5 && missing == 'x'", true).truth.find("error"), std::string::npos);
+}
+
+// `x := x <op> whole number` steps an integer entry on integers up to 2^53-1
+// and leaves the rest to the double code: the same values and errors there.
+TEST(FastFormDifferential, IntegerStepsAtTheExactBoundGiveTheSameOutcomeOnBothPaths) {
+  int compared = 0;
+  for (const char* name : {"edge", "i", "big", "neg", "u"}) {
+    for (const char* op : {" + ", " - ", " * "}) {
+      for (const char* number : {"1", "-1", "2", "0", "3.0", "9007199254740991"}) {
+        const std::string code = std::string(name) + " := " + name + op + number;
+        EXPECT_EQ(runAsScriptNode(code, true), runAsScriptNode(code, false)) << "script: " << code;
+        compared++;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 5 * 3 * 6);
 }
