@@ -52,9 +52,10 @@ NodeStatus SubTreeNode::tick() {
   if (status() == NodeStatus::IDLE) {
     setStatus(NodeStatus::RUNNING);
   }
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  TreeNode& child = *child_node_;
+  const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
-    resetCompletedChild();
+    resetCompletedChild(child);
   }
   return child_status;
 }
