@@ -155,8 +155,10 @@ class Evaluator {
   }
 
   /// `run(env).cast<bool>()`, without building the Any when the last
-  /// statement has a fast form. Same errors.
-  bool truth(Ast::Environment& env) {
+  /// statement has a fast form. Same errors. Always inline: g++ stops
+  /// inlining it into the pre-condition check once it has four shapes, and
+  /// the call costs a `_skipIf` leaf 9 instructions.
+  __attribute__((always_inline)) bool truth(Ast::Environment& env) {
     // A lone name (`_skipIf="flag"`, `_while="busy"`): one entry read under
     // its lock, no interpreter loop. Anything but a plain number or boolean
     // (an enum, a missing entry, a string) goes to the general code.
