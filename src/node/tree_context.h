@@ -66,6 +66,10 @@ class TreeContext {
   void requestHalt() noexcept {
     tick_attention.fetch_or(kHaltRequested, std::memory_order_release);
   }
+  /// A halt was requested and not yet taken.
+  bool haltRequested() const noexcept {
+    return (tick_attention.load(std::memory_order_acquire) & kHaltRequested) != 0;
+  }
   /// True once per requestHalt() (the halt is then the caller's to make).
   bool takeHaltRequest() noexcept {
     return (tick_attention.fetch_and(static_cast<uint8_t>(~kHaltRequested),

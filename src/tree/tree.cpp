@@ -194,11 +194,14 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickPass(detail::TreeCont
   {
     const detail::TickTimeScope tick_time(context.tickTime());
     status = detail::InlineTick::run(root);
-    // A node that completed a step synchronously asked to be re-ticked.
+    // A node that completed a step synchronously asked to be re-ticked;
+    // unless the signal is (also) a halt request, which is taken before the
+    // next root tick (tickRoot). The request is set before its signal, so
+    // it is seen once the signal is consumed.
     if (opt != EXACTLY_ONCE) {
       WakeUpSignal& wake_up = *context.wakeUp();
       while (status == NodeStatus::RUNNING && wake_up.pending() &&
-             wake_up.waitFor(std::chrono::microseconds(0))) {
+             wake_up.waitFor(std::chrono::microseconds(0)) && !context.haltRequested()) {
         status = detail::InlineTick::run(root);
       }
     }
@@ -235,6 +238,9 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
     if (__builtin_expect(attention != 0, 0)) {
       if ((attention & detail::TreeContext::kHaltRequested) && context.takeHaltRequest()) {
         haltTree();  // asked by another thread; done here, on the tick thread
+        // The request's own signal, if still pending, has nothing left to
+        // wake: dropped, so that the next tick is not followed by a re-tick.
+        context.wakeUp()->waitFor(std::chrono::microseconds(0));
         return NodeStatus::IDLE;
       }
       // The bit may lag an edit made meanwhile on another thread; the list
@@ -244,7 +250,9 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
     } else {
       status = tickPass(context, *root, opt);
     }
-    if (status == NodeStatus::RUNNING && sleep_time.count() > 0) {
+    // A halt requested during the pass is taken at once: its signal may
+    // have been consumed above, and would not cut the sleep short.
+    if (status == NodeStatus::RUNNING && sleep_time.count() > 0 && !context.haltRequested()) {
       sleep(sleep_time);
     }
   }

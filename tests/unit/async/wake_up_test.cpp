@@ -108,3 +108,58 @@ TEST(RequestHalt, FromAnotherThread_HaltsTheTreeOnItsTickThread) {
   node->done = true;
   EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(1)), NodeStatus::SUCCESS);
 }
+
+namespace {
+
+// A tree whose first leaf requests a halt of the tree it is in, during the
+// tick, before a node that stays RUNNING: the halt must come before the next
+// root tick, neither after a re-tick nor after a sleep.
+struct HaltFromInside {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree tree;
+  canopy_test::AsyncAction* busy = nullptr;
+
+  HaltFromInside() {
+    canopy_test::registerTestNodes(factory);
+    factory.registerSimpleAction("RequestHalt", [this](BT::TreeNode&) {
+      tree.requestHalt();
+      return NodeStatus::SUCCESS;
+    });
+    tree = factory.createTreeFromText(
+        mainTree(R"(<Sequence><RequestHalt/><AsyncAction name="busy"/></Sequence>)"));
+    busy = canopy_test::findNode<canopy_test::AsyncAction>(tree, "busy");
+  }
+};
+
+}  // namespace
+
+TEST(RequestHalt, DuringATick_TickOnceDoesNotReTickForTheRequestsSignal) {
+  HaltFromInside f;
+  ASSERT_NE(f.busy, nullptr);
+  // The request's wake-up signal is pending when the pass ends; a re-tick for
+  // it would tick `busy` again after the halt was asked for.
+  EXPECT_EQ(f.tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(f.busy->starts.load(), 1);
+  EXPECT_EQ(f.busy->runnings.load(), 0);
+  EXPECT_EQ(f.tree.tickOnce(), NodeStatus::IDLE);  // the halt, instead of a tick
+  EXPECT_EQ(f.busy->halts.load(), 1);
+  EXPECT_EQ(f.busy->runnings.load(), 0);
+  // The request's signal went with the halt: the next tick is one pass.
+  EXPECT_EQ(f.tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(f.busy->starts.load(), 2);
+  EXPECT_EQ(f.busy->runnings.load(), 0);
+}
+
+TEST(RequestHalt, DuringATick_TickWhileRunningHaltsWithoutSleeping) {
+  HaltFromInside f;
+  ASSERT_NE(f.busy, nullptr);
+  // One minute between ticks: returning in time means the halt did not wait
+  // for the sleep (the request's signal was consumed by the pass).
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(f.tree.tickWhileRunning(std::chrono::minutes(1)), NodeStatus::IDLE);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_EQ(f.busy->starts.load(), 1);
+  EXPECT_EQ(f.busy->runnings.load(), 0);
+  EXPECT_EQ(f.busy->halts.load(), 1);
+  EXPECT_EQ(f.busy->status(), NodeStatus::IDLE);
+}

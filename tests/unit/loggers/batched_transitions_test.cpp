@@ -13,8 +13,11 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
@@ -851,4 +854,164 @@ TEST(BatchedTransitions, TheTickLoopFollowsObserversComingAndGoingAndAHaltReques
   EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);     // the halt, instead of a tick
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);  // consumed: ticks again
   EXPECT_EQ(second.arrived.back(), "Sequence:SUCCESS->IDLE");
+}
+
+namespace {
+
+// Keeps every change it is given, live or batched, as (node, prev, status),
+// with the number of the tree tick that made it (`passes`, counted by the
+// test's tick thread before each tick; read here on that thread).
+class ChainProbe : public BT::StatusChangeLogger {
+ public:
+  ChainProbe(BT::TreeNode* root, const std::atomic<int>& passes) : passes_(passes) {
+    subscribeToTreeChanges(root);
+  }
+  ~ChainProbe() override { unsubscribeFromTreeChanges(); }
+  /// Once this returns, nothing more arrives (the tick thread may be mid-tick).
+  void detach() { unsubscribeFromTreeChanges(); }
+  bool batchesTransitions() const override { return true; }
+  void onTransitions(const BT::detail::Transition* first, size_t count,
+                     const BT::detail::TransitionStamps&) override {
+    for (const BT::detail::Transition* t = first; t != first + count; ++t) {
+      changes.push_back({t->node, t->prev, t->status, passes_.load()});
+    }
+  }
+  void callback(BT::Duration, const BT::TreeNode& node, NodeStatus prev,
+                NodeStatus status) override {
+    changes.push_back({&node, prev, status, passes_.load()});
+  }
+  void flush() override {}
+
+  struct Change {
+    const BT::TreeNode* node;
+    NodeStatus prev;
+    NodeStatus status;
+    int pass;
+  };
+  std::vector<Change> changes;  // written on the tick thread, read once unsubscribed
+
+ private:
+  const std::atomic<int>& passes_;
+};
+
+// The changes one node went through in the tree ticks numbered (after, before),
+// in the order they arrived, must follow each other: each starts from the
+// status the one before it ended in. (A tick under way while the observer
+// attaches or detaches may reach it in part: nodes are subscribed one by one.)
+int brokenChains(const std::vector<ChainProbe::Change>& changes, int after, int before) {
+  std::map<const BT::TreeNode*, NodeStatus> last;
+  int broken = 0;
+  for (const auto& change : changes) {
+    if (change.pass <= after || change.pass >= before) {
+      continue;
+    }
+    if (change.prev == change.status) {
+      broken++;
+    }
+    auto it = last.find(change.node);
+    if (it != last.end() && it->second != change.prev) {
+      broken++;
+    }
+    last[change.node] = change.status;
+  }
+  return broken;
+}
+
+}  // namespace
+
+// One thread ticks, one requests halts, one attaches and detaches batching
+// observers, all at once (ThreadSanitizer runs this binary in CI): every
+// tick either ticks or takes a halt, each halt stops the running node once,
+// and every observer gets each node's changes of the ticks made while it
+// was fully attached, in an order that chains.
+TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><SyncAction name=\"first\"/><SyncAction name=\"second\"/>"
+               "<AsyncAction name=\"busy\"/></Sequence>"));
+  auto* busy = canopy_test::findNode<canopy_test::AsyncAction>(tree, "busy");
+  ASSERT_NE(busy, nullptr);
+
+  constexpr int kTicks = 3000;
+  std::atomic<bool> done{false};
+  std::atomic<int> passes{0};
+  std::atomic<int> requests{0};
+  int idle_results = 0;
+  int running_results = 0;
+  int other_results = 0;
+  int expected_starts = 0;
+  NodeStatus last_result = NodeStatus::IDLE;
+  std::thread ticker([&] {
+    bool restart = true;  // the next RUNNING result starts `busy`
+    for (int i = 0; i < kTicks; i++) {
+      passes++;
+      const NodeStatus result = tree.tickOnce();
+      if (result == NodeStatus::IDLE) {
+        idle_results++;
+        restart = true;
+      } else if (result == NodeStatus::RUNNING) {
+        running_results++;
+        expected_starts += restart ? 1 : 0;
+        restart = false;
+      } else {
+        other_results++;
+      }
+      last_result = result;
+    }
+    done = true;
+  });
+  std::thread halter([&] {
+    while (!done) {
+      tree.requestHalt();
+      requests++;
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  std::thread observer([&] {
+    while (!done) {
+      auto probe = std::make_unique<ChainProbe>(tree.rootNode(), passes);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      probe.reset();  // unsubscribed: nothing more arrives
+    }
+  });
+  // This thread attaches too, and checks what its own observers were given.
+  int probes = 0;
+  int broken = 0;
+  size_t checked_changes = 0;
+  while (!done) {
+    ChainProbe probe(tree.rootNode(), passes);
+    const int attached = passes.load();  // later ticks start with the probe attached
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+    const int detaching = passes.load();  // earlier ticks ended before the detach
+    probe.detach();
+    broken += brokenChains(probe.changes, attached, detaching);
+    for (const auto& change : probe.changes) {
+      checked_changes += change.pass > attached && change.pass < detaching ? 1 : 0;
+    }
+    probes++;
+  }
+  ticker.join();
+  halter.join();
+  observer.join();
+
+  EXPECT_EQ(other_results, 0);
+  EXPECT_EQ(idle_results + running_results, kTicks);
+  EXPECT_LE(idle_results, requests.load());
+  EXPECT_LE(busy->halts.load(), idle_results);  // a halt of an idle tree stops nothing
+  EXPECT_EQ(busy->starts.load(), expected_starts);
+  // A RUNNING tick ticks `busy` once, or twice when a request's signal
+  // outlived its halt (taken before the signal was sent) and woke a pass.
+  EXPECT_GE(busy->runnings.load(), running_results - expected_starts);
+  EXPECT_LE(busy->runnings.load(), running_results - expected_starts + requests.load());
+  EXPECT_EQ(broken, 0) << "over " << probes << " observers, " << checked_changes << " changes";
+  // A request made now is taken by the next tick, and only by it.
+  const int halts_before = busy->halts.load();
+  tree.requestHalt();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);
+  // (busy was RUNNING if the last tick ran it, and is stopped now)
+  EXPECT_EQ(busy->halts.load(), halts_before + (last_result == NodeStatus::RUNNING ? 1 : 0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
 }
