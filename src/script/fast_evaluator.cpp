@@ -2,8 +2,9 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // Runs the fast form of a statement (fast_lowering.cpp) on a stack of plain
-// doubles. Every step computes what the general operator computes for plain
-// numbers; a value that is anything else (a string, an empty or missing
+// doubles (an in-place integer step on int64 where doubles would give the
+// same, and chains of tests straight to bools). Every step computes what the
+// general operator computes for plain numbers; a value that is anything else (a string, an empty or missing
 // entry, an integer a double cannot hold, a write the in-place store does
 // not cover) sends the statement back to its general code, and since the
 // only write is the last step, nothing has changed when that happens.

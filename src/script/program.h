@@ -40,7 +40,8 @@ struct Instruction {
 };
 
 /// The fast form of a statement (fast_lowering.cpp): the same computation on
-/// plain doubles, for statements made only of numbers, names, + - * /, ! and
+/// plain doubles (on int64 for `x := x <op> whole number` within +-(2^53-1),
+/// where it is exactly the same), for statements made only of numbers, names, + - * /, ! and
 /// unary -, && ||, single comparisons (a name against a string literal too)
 /// and a final `name := ...` / `name = ...`. It reads the same entries the
 /// general code reads and writes only at its last step, so whenever a value

@@ -129,6 +129,12 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
   if (!context_) {
     initialize();
   }
+  // A halt requested during the last tick may have had its signal consumed
+  // by that tick's re-tick check: it still ends the sleep, as its signal
+  // would have (a hand-written `while (tickOnce() == RUNNING) sleep(T);`).
+  if (context_->haltRequested()) {
+    return true;
+  }
   WakeUpSignal& wake_up = *context_->wakeUp();
   // ManualClock is final: a typeid test is exact, and cheaper than a
   // dynamic_cast in a loop that sleeps every tick.
@@ -238,8 +244,9 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
     if (__builtin_expect(attention != 0, 0)) {
       if ((attention & detail::TreeContext::kHaltRequested) && context.takeHaltRequest()) {
         haltTree();  // asked by another thread; done here, on the tick thread
-        // The request's own signal, if still pending, has nothing left to
-        // wake: dropped, so that the next tick is not followed by a re-tick.
+        // The request's own signal, if already pending, has nothing left to
+        // wake: dropped, so that the next tick is not followed by a re-tick
+        // (a signal sent after the halt was taken still wakes it once).
         context.wakeUp()->waitFor(std::chrono::microseconds(0));
         return NodeStatus::IDLE;
       }

@@ -163,3 +163,32 @@ TEST(RequestHalt, DuringATick_TickWhileRunningHaltsWithoutSleeping) {
   EXPECT_EQ(f.busy->halts.load(), 1);
   EXPECT_EQ(f.busy->status(), NodeStatus::IDLE);
 }
+
+TEST(RequestHalt, MadeBetweenTicks_ItsSignalGoesWithTheHalt) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<AsyncAction name="busy"/>)"));
+  auto* busy = canopy_test::findNode<canopy_test::AsyncAction>(tree, "busy");
+  ASSERT_NE(busy, nullptr);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  tree.requestHalt();  // the request and its signal are both pending now
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);
+  EXPECT_EQ(busy->halts.load(), 1);
+  // Had the signal outlived the halt, this tick would re-tick `busy` for it.
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(busy->starts.load(), 2);
+  EXPECT_EQ(busy->runnings.load(), 0);
+}
+
+TEST(RequestHalt, DuringATick_EndsTheSleepOfAHandWrittenLoop) {
+  HaltFromInside f;
+  ASSERT_NE(f.busy, nullptr);
+  // tickOnce() consumed the request's signal in its re-tick check (and did
+  // not re-tick); the request itself still ends a one-minute sleep.
+  EXPECT_EQ(f.tree.tickOnce(), NodeStatus::RUNNING);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(f.tree.sleep(std::chrono::minutes(1)));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_EQ(f.tree.tickOnce(), NodeStatus::IDLE);
+  EXPECT_EQ(f.busy->halts.load(), 1);
+}

@@ -933,7 +933,6 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
   auto* busy = canopy_test::findNode<canopy_test::AsyncAction>(tree, "busy");
   ASSERT_NE(busy, nullptr);
 
-  constexpr int kTicks = 3000;
   std::atomic<bool> done{false};
   std::atomic<int> passes{0};
   std::atomic<int> requests{0};
@@ -942,9 +941,11 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
   int other_results = 0;
   int expected_starts = 0;
   NodeStatus last_result = NodeStatus::IDLE;
+  int ticks = 0;
   std::thread ticker([&] {
     bool restart = true;  // the next RUNNING result starts `busy`
-    for (int i = 0; i < kTicks; i++) {
+    while (!done) {
+      ticks++;
       passes++;
       const NodeStatus result = tree.tickOnce();
       if (result == NodeStatus::IDLE) {
@@ -959,7 +960,6 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
       }
       last_result = result;
     }
-    done = true;
   });
   std::thread halter([&] {
     while (!done) {
@@ -975,28 +975,39 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
       probe.reset();  // unsubscribed: nothing more arrives
     }
   });
-  // This thread attaches too, and checks what its own observers were given.
+  // This thread attaches too, and checks what its own observers were given:
+  // until 30 of them have seen changes and the halter has made requests
+  // (or for 20 s at most, on a machine too busy to get there).
   int probes = 0;
   int broken = 0;
+  int probes_with_changes = 0;
   size_t checked_changes = 0;
-  while (!done) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((probes_with_changes < 30 || requests.load() < 30) &&
+         std::chrono::steady_clock::now() < give_up) {
     ChainProbe probe(tree.rootNode(), passes);
     const int attached = passes.load();  // later ticks start with the probe attached
     std::this_thread::sleep_for(std::chrono::microseconds(300));
     const int detaching = passes.load();  // earlier ticks ended before the detach
     probe.detach();
     broken += brokenChains(probe.changes, attached, detaching);
+    size_t checked = 0;
     for (const auto& change : probe.changes) {
-      checked_changes += change.pass > attached && change.pass < detaching ? 1 : 0;
+      checked += change.pass > attached && change.pass < detaching ? 1 : 0;
     }
+    checked_changes += checked;
+    probes_with_changes += checked > 0 ? 1 : 0;
     probes++;
   }
+  done = true;
   ticker.join();
   halter.join();
   observer.join();
 
+  EXPECT_GE(probes_with_changes, 30);
+  EXPECT_GE(requests.load(), 30);
   EXPECT_EQ(other_results, 0);
-  EXPECT_EQ(idle_results + running_results, kTicks);
+  EXPECT_EQ(idle_results + running_results, ticks);
   EXPECT_LE(idle_results, requests.load());
   EXPECT_LE(busy->halts.load(), idle_results);  // a halt of an idle tree stops nothing
   EXPECT_EQ(busy->starts.load(), expected_starts);
@@ -1011,7 +1022,9 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
   EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);
   // (busy was RUNNING if the last tick ran it, and is stopped now)
   EXPECT_EQ(busy->halts.load(), halts_before + (last_result == NodeStatus::RUNNING ? 1 : 0));
+  const int runnings_before = busy->runnings.load();
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(busy->runnings.load(), runnings_before);  // a start, and no re-tick for the signal
   tree.haltTree();
   EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
 }

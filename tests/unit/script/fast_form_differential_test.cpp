@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -91,6 +92,11 @@ BT::Blackboard::Ptr freshBlackboard() {
   bb->set("big", int64_t(1) << 60);
   bb->set("empty", std::string());
   bb->set("edge", (int64_t(1) << 53) - 1);  // the last integer every double step holds
+  bb->set("imax", std::numeric_limits<int>::max());
+  bb->set("u64", uint64_t(5));
+  bb->set("huge64", (uint64_t(1) << 63) + 1);
+  bb->set("nan", std::numeric_limits<double>::quiet_NaN());
+  bb->set("nzero", -0.0);
   return bb;
 }
 
@@ -279,9 +285,11 @@ TEST(FastFormDifferential, ShortcutShapesGiveTheSameOutcomeOnBothPaths) {
 // their own truth test: chains of two and three such tests, over every kind
 // of entry, an enum and a missing name, both operators and both orders.
 TEST(FastFormDifferential, ChainsOfTestsGiveTheSameOutcomeOnBothPaths) {
-  const char* const tests[] = {"i > 2",      "d >= 1",     "s == 'abc'", "'x' != s",
-                               "b == 1",     "missing < 3", "RED == 2",  "empty != ''",
-                               "s < 'abd'",  "i == 'abc'", "zero <= neg", "u > 4"};
+  const char* const tests[] = {"i > 2",      "d >= 1",      "s == 'abc'", "'x' != s",
+                               "b == 1",     "missing < 3", "RED == 2",   "empty != ''",
+                               "s < 'abd'",  "i == 'abc'",  "zero <= neg", "u > 4",
+                               "RED == 'x'", "nan < 1",     "nzero == 0", "u64 > 4",
+                               "huge64 > 1", "nan != nan"};
   int compared = 0;
   for (const char* first : tests) {
     for (const char* second : tests) {
@@ -297,7 +305,7 @@ TEST(FastFormDifferential, ChainsOfTestsGiveTheSameOutcomeOnBothPaths) {
       }
     }
   }
-  EXPECT_EQ(compared, 12 * 12 * 2 * 3);
+  EXPECT_EQ(compared, 18 * 18 * 2 * 3);
   // the answers the chain computes itself
   EXPECT_EQ(runOnce("i > 2 && s != 'x'", true).truth, "SUCCESS then SUCCESS");
   EXPECT_EQ(runOnce("i > 5 && s != 'x'", true).truth, "FAILURE then FAILURE");
@@ -311,7 +319,7 @@ TEST(FastFormDifferential, ChainsOfTestsGiveTheSameOutcomeOnBothPaths) {
 // and leaves the rest to the double code: the same values and errors there.
 TEST(FastFormDifferential, IntegerStepsAtTheExactBoundGiveTheSameOutcomeOnBothPaths) {
   int compared = 0;
-  for (const char* name : {"edge", "i", "big", "neg", "u"}) {
+  for (const char* name : {"edge", "i", "big", "neg", "u", "imax", "u64", "huge64", "nzero", "nan"}) {
     for (const char* op : {" + ", " - ", " * "}) {
       for (const char* number : {"1", "-1", "2", "0", "3.0", "9007199254740991"}) {
         const std::string code = std::string(name) + " := " + name + op + number;
@@ -320,5 +328,5 @@ TEST(FastFormDifferential, IntegerStepsAtTheExactBoundGiveTheSameOutcomeOnBothPa
       }
     }
   }
-  EXPECT_EQ(compared, 5 * 3 * 6);
+  EXPECT_EQ(compared, 10 * 3 * 6);
 }
