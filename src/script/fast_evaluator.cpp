@@ -127,7 +127,9 @@ Evaluator::FastOutcome Evaluator::assignArithmetic(const FastInstruction* pair,
   return done ? FastOutcome::DONE : FastOutcome::GENERAL;
 }
 
-bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out) {
+inline __attribute__((always_inline)) bool Evaluator::numberTest(const FastInstruction& ins,
+                                                                  Ast::Environment& env,
+                                                                  bool& out) {
   FastValue loaded;
   if (!loadNumber(ins.a, env, loaded)) {
     return false;
@@ -136,11 +138,15 @@ bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, 
   return true;
 }
 
+bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out) {
+  return numberTest(ins, env, out);
+}
+
 inline __attribute__((always_inline)) bool Evaluator::testTruth(const FastInstruction& ins,
                                                                  Ast::Environment& env,
                                                                  bool& out) {
   if (ins.code == FastCode::NAME_COMPARE) {
-    return compareTruth(ins, env, out);
+    return numberTest(ins, env, out);
   }
   // STRING_COMPARE
   Blackboard::Entry* entry = nonEnumEntry(ins.a, env);

@@ -302,6 +302,8 @@ class Evaluator {
   FastOutcome assignArithmetic(const FastInstruction* pair, Ast::Environment& env);
   // truth() of a lone NAME_COMPARE; false: the general code decides.
   bool compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out);
+  // Its body, inline in fast_evaluator.cpp (chains of tests, executeFast).
+  bool numberTest(const FastInstruction& ins, Ast::Environment& env, bool& out);
   // The entry a name stands for, or null when the name is an enum (its
   // value is a number) or has no entry.
   __attribute__((always_inline)) Blackboard::Entry* nonEnumEntry(uint32_t name,
