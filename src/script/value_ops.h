@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "behaviortree_cpp/blackboard.h"
@@ -92,13 +93,30 @@ inline bool applyArithmeticFast(Op op, Any& left, const Any& right) {
   return true;
 }
 
+/// a == b. The sizes and then the first bytes decide most comparisons with a
+/// literal (`state == 'idle'`, all of the one-character ones) without the
+/// call to memcmp that std::string's operator makes.
+inline bool sameText(const std::string& a, const std::string& b) {
+  const size_t size = a.size();
+  if (size != b.size()) {
+    return false;
+  }
+  if (size == 0) {
+    return true;
+  }
+  if (a[0] != b[0]) {
+    return false;
+  }
+  return size == 1 || std::memcmp(a.data() + 1, b.data() + 1, size - 1) == 0;
+}
+
 /// A comparison of two strings (byte order, as std::string compares).
 inline bool compareStrings(Op op, const std::string& a, const std::string& b) {
   switch (op) {
     case Op::EQUAL:
-      return a == b;
+      return sameText(a, b);
     case Op::NOT_EQUAL:
-      return a != b;
+      return !sameText(a, b);
     case Op::LESS:
       return a < b;
     case Op::GREATER:

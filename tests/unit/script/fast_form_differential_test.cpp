@@ -330,3 +330,21 @@ TEST(FastFormDifferential, IntegerStepsAtTheExactBoundGiveTheSameOutcomeOnBothPa
   }
   EXPECT_EQ(compared, 10 * 3 * 6);
 }
+
+// String equality in the fast form is decided by the sizes, then the first
+// byte, then the rest: each of those steps on both paths, and its answer.
+TEST(FastFormDifferential, StringEqualityGivesTheSameOutcomeOnBothPaths) {
+  const struct {
+    const char* code;
+    const char* truth;
+  } cases[] = {{"s == 'abc'", "SUCCESS"},  {"s == 'xbc'", "FAILURE"}, {"s == 'abd'", "FAILURE"},
+               {"s == 'ab'", "FAILURE"},   {"s == 'abcd'", "FAILURE"}, {"empty == ''", "SUCCESS"},
+               {"s != 'abc'", "FAILURE"},  {"s != 'abd'", "SUCCESS"}, {"'' != empty", "FAILURE"},
+               {"s == 'abc' && empty == ''", "SUCCESS"}};
+  for (const auto& c : cases) {
+    const Outcome fast = runOnce(c.code, true);
+    EXPECT_EQ(fast.truth, std::string(c.truth) + " then " + c.truth) << "script: " << c.code;
+    EXPECT_EQ(fast.truth, runOnce(c.code, false).truth) << "script: " << c.code;
+    EXPECT_EQ(fast.result, runOnce(c.code, false).result) << "script: " << c.code;
+  }
+}
