@@ -71,6 +71,10 @@ struct NodeScripts {
               const std::shared_ptr<ScriptingEnumsRegistry>& enums) {
     refreshEnvironment(blackboard, enums);
   }
+  // pre_compiled, pre_evaluators and single_pre point into the scripts that
+  // `pre` and `post` hold: a copy would point into the original's.
+  NodeScripts(const NodeScripts&) = delete;
+  NodeScripts& operator=(const NodeScripts&) = delete;
 
   TreeNode::PreScripts pre;
   TreeNode::PostScripts post;
