@@ -102,7 +102,22 @@ struct NodeScripts {
   // installed ones. Null otherwise (none, several, or pre_general).
   script::Evaluator* single_pre = nullptr;
   PreCond single_kind = PreCond::SKIP_IF;
-  void updateSinglePre() {
+
+  /// The arrays go to the caller for writing: the tick takes the general
+  /// loop from now on.
+  void handOut() {
+    handed_out = true;
+    updatePreMode();
+  }
+  /// pre_general and single_pre, after handed_out or a pre-condition changed.
+  void updatePreMode() {
+    bool all_compiled = true;
+    for (size_t i = 0; i < pre.size(); i++) {
+      if (pre[i] && pre_compiled[i] == nullptr) {
+        all_compiled = false;
+      }
+    }
+    pre_general = handed_out || !all_compiled;
     const unsigned bits = pre_installed;
     const bool single = !pre_general && bits != 0 && (bits & (bits - 1)) == 0;
     const auto index = single ? static_cast<size_t>(__builtin_ctz(bits)) : 0;

@@ -142,9 +142,7 @@ TreeNode::PreScripts& TreeNode::preConditionsScripts() {
     scripts_ = std::make_unique<detail::NodeScripts>(configBlackboard(), configEnums());
   }
   flags_.fetch_or(kHasScripts);
-  scripts_->handed_out = true;
-  scripts_->pre_general = true;
-  scripts_->updateSinglePre();
+  scripts_->handOut();
   return scripts_->pre;
 }
 
@@ -153,9 +151,7 @@ TreeNode::PostScripts& TreeNode::postConditionsScripts() {
     scripts_ = std::make_unique<detail::NodeScripts>(configBlackboard(), configEnums());
   }
   flags_.fetch_or(kHasScripts);
-  scripts_->handed_out = true;
-  scripts_->pre_general = true;
-  scripts_->updateSinglePre();
+  scripts_->handOut();
   return scripts_->post;
 }
 
@@ -172,14 +168,7 @@ void TreeNode::installConditionScript(bool pre_condition, size_t index, ScriptFu
     scripts_->pre_compiled.at(index) = compiled;
     scripts_->pre_evaluators.at(index) = compiled != nullptr ? &compiled->evaluator() : nullptr;
     scripts_->pre_installed = slot ? scripts_->pre_installed | bit : scripts_->pre_installed & ~bit;
-    bool all_compiled = true;
-    for (size_t i = 0; i < scripts_->pre.size(); i++) {
-      if (scripts_->pre[i] && scripts_->pre_compiled[i] == nullptr) {
-        all_compiled = false;
-      }
-    }
-    scripts_->pre_general = scripts_->handed_out || !all_compiled;
-    scripts_->updateSinglePre();
+    scripts_->updatePreMode();
   } else {
     scripts_->post_compiled.at(index) = compiled;
     scripts_->post_installed =

@@ -74,7 +74,7 @@ inline __attribute__((always_inline)) bool storeInPlace(Blackboard::Entry* entry
 // x <op> step on int64, for an x and a result within +-(2^53-1): there the
 // double code computes exactly the same (false: let it decide).
 inline bool integerStep(Op op, int64_t x, int64_t step, int64_t& out) {
-  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  constexpr int64_t kMaxExact = kMaxExactInteger;
   if (x > kMaxExact || x < -kMaxExact) {
     return false;
   }
@@ -138,6 +138,8 @@ inline __attribute__((always_inline)) bool Evaluator::numberTest(const FastInstr
   return true;
 }
 
+// The out-of-line entry for truth()'s `x cmp n` shortcut (program.h, inline
+// in other files, cannot reach numberTest()).
 bool Evaluator::compareTruth(const FastInstruction& ins, Ast::Environment& env, bool& out) {
   return numberTest(ins, env, out);
 }

@@ -41,8 +41,8 @@ Op mirrored(Op op) {
 // Whether `x <op> number` may be computed on int64 when x holds one: + - *
 // by a whole number a double holds exactly (UPDATE's `b`). Within +-(2^53-1)
 // both ways give the same result; outside it the double code decides.
-bool integerStep(Op op, double number) {
-  constexpr double kMaxExact = 9007199254740991.0;  // 2^53 - 1
+bool allowsIntegerStep(Op op, double number) {
+  constexpr auto kMaxExact = static_cast<double>(kMaxExactInteger);
   return (op == Op::ADD || op == Op::SUB || op == Op::MUL) && number >= -kMaxExact &&
          number <= kMaxExact && number == static_cast<double>(static_cast<int64_t>(number));
 }
@@ -66,7 +66,7 @@ std::vector<FastInstruction> fuse(const std::vector<FastInstruction>& code) {
   }
   if (out.size() == 2 && out[0].code == FastCode::NAME_ARITHMETIC &&
       out[1].code == FastCode::ASSIGN_RESULT && out[0].a == out[1].a) {
-    return {{FastCode::UPDATE, out[0].op, out[0].a, integerStep(out[0].op, out[0].number) ? 1u : 0u,
+    return {{FastCode::UPDATE, out[0].op, out[0].a, allowsIntegerStep(out[0].op, out[0].number) ? 1u : 0u,
              out[0].number}};
   }
   return out;

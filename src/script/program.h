@@ -164,31 +164,16 @@ class Evaluator {
     // its lock, no interpreter loop. Anything but a plain number or boolean
     // (an enum, a missing entry, a string) goes to the general code.
     if (bare_name_ != kNoName) {
-      bindEnvironment(env);
-      bool value = false;
-      if (bareNameTruth(env, value)) {
-        return value;
-      }
-      return truthGeneral(env);
+      return truthBy(env, [&](bool& value) { return bareNameTruth(env, value); });
     }
     // `x > 0`, `battery <= 20`: one fused comparison, without the loop.
     if (const FastInstruction* compare = compare_code_) {
-      bindEnvironment(env);
-      bool value = false;
-      if (compareTruth(*compare, env, value)) {
-        return value;
-      }
-      return truthGeneral(env);
+      return truthBy(env, [&](bool& value) { return compareTruth(*compare, env, value); });
     }
     // Fused tests joined by && and || (`a > 10 && b != 'x'`): each test to
     // a bool, without the stack of doubles.
     if (chain_code_ != nullptr) {
-      bindEnvironment(env);
-      bool value = false;
-      if (chainTruth(env, value)) {
-        return value;
-      }
-      return truthGeneral(env);
+      return truthBy(env, [&](bool& value) { return chainTruth(env, value); });
     }
     // One statement whose fast form computes a number, the usual condition:
     // no Any, no loop. (The fast path raises no script error: it hands
@@ -226,6 +211,14 @@ class Evaluator {
   enum class FastOutcome : uint8_t { DONE, GENERAL };
 
   bool truthGeneral(Ast::Environment& env);
+  // truth() by one of its shortcuts: `test(value)` once the environment is
+  // bound, the general code when the shortcut says no.
+  template <typename Test>
+  __attribute__((always_inline)) bool truthBy(Ast::Environment& env, const Test& test) {
+    bindEnvironment(env);
+    bool value = false;
+    return test(value) ? value : truthGeneral(env);
+  }
   void runForEffectsGeneral(Ast::Environment& env);
   // Runs the first `count` statements; the last one's value goes to
   // `*result` when not null.

@@ -20,7 +20,7 @@ double toDouble(const Any& value) {
   if (value.kind() == detail::AnyKind::DOUBLE) {
     return value.rawDouble();
   }
-  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  constexpr int64_t kMaxExact = kMaxExactInteger;
   if (value.kind() == detail::AnyKind::INT64 && value.rawInt64() <= kMaxExact &&
       value.rawInt64() >= -kMaxExact) {
     return static_cast<double>(value.rawInt64());

@@ -44,9 +44,12 @@ void storeCompound(Blackboard::Entry& entry, Op op, const Any& value);
 // each gives exactly the result of the general function it stands for, and
 // returns false (doing nothing) whenever that is not obviously so.
 
+/// The largest integer magnitude every double holds exactly (2^53 - 1).
+constexpr int64_t kMaxExactInteger = (int64_t(1) << 53) - 1;
+
 /// The value of a number that converts to double exactly.
 inline bool exactDouble(const Any& value, double& out) {
-  constexpr int64_t kMaxExact = (int64_t(1) << 53) - 1;
+  constexpr int64_t kMaxExact = kMaxExactInteger;
   if (value.kind() == detail::AnyKind::DOUBLE) {
     out = value.rawDouble();
     return true;
