@@ -180,6 +180,7 @@ class Tree {
   // the common pass keeps no recording state).
   NodeStatus tickPassRecording(detail::TreeContext& context, TreeNode& root, TickOption opt);
   void release() noexcept;
+  void detachChildrenOfKeptNodes() noexcept;
 
   std::shared_ptr<detail::TreeContext> context_;
   uint16_t uid_counter_ = 0;

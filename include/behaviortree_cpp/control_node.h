@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #pragma once
 
+#include <exception>
 #include <vector>
 
 #include "behaviortree_cpp/tree_node.h"
@@ -37,10 +38,22 @@ class ControlNode : public TreeNode {
     }
   }
 
-  /// Resets every child: halts the RUNNING ones, sets all IDLE.
+  /// Resets every child: halts the RUNNING ones, sets all IDLE. A child
+  /// whose halt throws does not stop the others from being halted: the
+  /// first exception is rethrown once every child is reset.
   void resetChildren() {
+    std::exception_ptr first_error;
     for (TreeNode* child : children_nodes_) {
-      resetChildNode(child);
+      try {
+        resetChildNode(child);
+      } catch (...) {
+        if (!first_error) {
+          first_error = std::current_exception();
+        }
+      }
+    }
+    if (first_error) {
+      std::rethrow_exception(first_error);
     }
   }
 
@@ -64,6 +77,8 @@ class ControlNode : public TreeNode {
   }
 
   std::vector<TreeNode*> children_nodes_;
+ private:
+  friend class Tree;  // detaches the children a kept node would outlive (Tree::release)
 };
 
 }  // namespace BT

@@ -50,7 +50,21 @@ class DecoratorNode : public TreeNode {
   /// it: the member would be loaded again after the child's virtual call).
   static void resetCompletedChild(TreeNode& child) noexcept { child.resetStatus(); }
 
+  /// The child, for a tick: a decorator built by hand without one (or whose
+  /// tree was destroyed while it was kept) throws a LogicError naming it
+  /// instead of dereferencing null.
+  TreeNode& tickedChild() {
+    if (__builtin_expect(child_node_ == nullptr, 0)) {
+      throwNoChild();
+    }
+    return *child_node_;
+  }
+
   TreeNode* child_node_ = nullptr;
+
+ private:
+  friend class Tree;  // detaches the children a kept node would outlive (Tree::release)
+  [[noreturn]] void throwNoChild() const;
 };
 
 /// A decorator whose tick is a function of the child's result

@@ -813,15 +813,22 @@ CANOPY_PORT_INLINE bool readNumberFast(const Any& value, T& destination) {
 
 template <typename T>
 CANOPY_PORT_INLINE bool readEntryFast(const Blackboard::Entry& entry, T& destination) {
+  // Not locked (held by a LockedPtr of this thread): the slow path reports it.
   if constexpr (std::is_same_v<T, std::string>) {
-    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    if (!entry.entry_mutex.lockUnlessHeldHere()) {
+      return false;
+    }
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex, std::adopt_lock);
     if (entry.value.isString()) {
       destination = entry.value.rawString();  // reuses the destination's capacity
       return true;
     }
     return false;
   } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    if (!entry.entry_mutex.lockUnlessHeldHere()) {
+      return false;
+    }
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex, std::adopt_lock);
     return readNumberFast(entry.value, destination);
   } else {
     return false;

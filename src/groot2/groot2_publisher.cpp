@@ -278,6 +278,12 @@ struct Groot2Publisher::PImpl {
 
 Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     : _p(std::make_unique<PImpl>()) {
+  // The server takes server_port and the publisher the next one: both must
+  // be TCP ports (a larger value was silently cut to 16 bits by the socket).
+  if (server_port == 0 || server_port > 65534) {
+    throw LogicError("Groot2Publisher: port ", std::to_string(server_port),
+                     " cannot be used: it and the next one must be TCP ports (1 to 65535)");
+  }
   _p->tree_xml = WriteTreeToXML(tree, true, true);
   _p->context = tree.context() ? tree.context() : detail::TreeContext::standalone();
 
@@ -319,6 +325,8 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     socket->set(zmq::sockopt::sndtimeo, 1000);
   }
   _p->server.set(zmq::sockopt::maxmsgsize, kMaxRequestBytes);
+  // A port in use throws zmq::error_t (EADDRINUSE), as in 4.x: callers
+  // catch it to try another port.
   _p->server.bind("tcp://*:" + std::to_string(server_port));
   _p->publisher.bind("tcp://*:" + std::to_string(server_port + 1));
 

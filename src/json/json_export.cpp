@@ -4,6 +4,8 @@
 // JsonExporter and the blackboard / tree JSON export and import.
 #include "behaviortree_cpp/json_export.h"
 
+#include <optional>
+
 #include <limits>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -184,17 +186,25 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     return;
   }
   for (const auto& [key, value] : json.items()) {
-    auto decoded = JsonExporter::get().fromJson(value);
-    if (!decoded) {
-      continue;  // members the exporter cannot decode are skipped
+    // Members the exporter cannot decode are skipped (spec 12 §8.2), also
+    // when a converter throws on them (nlohmann's type_error for an array
+    // of mixed types): the members after them are still imported.
+    std::optional<JsonExporter::ExpectedEntry> decoded;
+    try {
+      decoded = JsonExporter::get().fromJson(value);
+    } catch (const nlohmann::json::exception&) {
+      continue;
+    }
+    if (!*decoded) {
+      continue;
     }
     auto entry = blackboard.getEntry(key);
     if (!entry) {
-      blackboard.createEntry(key, decoded->second);
+      blackboard.createEntry(key, (*decoded)->second);
       entry = blackboard.getEntry(key);
     }
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-    entry->value = std::move(decoded->first);
+    entry->value = std::move((*decoded)->first);
   }
 }
 

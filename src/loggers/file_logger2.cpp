@@ -114,7 +114,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   }
   _p->file.open(filepath, std::ios::binary | std::ios::trunc);
   if (!_p->file) {
-    throw RuntimeError("problem opening file in FileLogger2");
+    throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(), "')");
   }
   // T0 and the record times come from the same clock (the tree's), so the
   // offsets are consistent whatever the platform's clocks do.

@@ -68,6 +68,9 @@ struct MinitraceLogger::PImpl {
 
 MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json)
     : _p(std::make_unique<PImpl>()) {
+  if (filename_json == nullptr) {
+    throw RuntimeError("MinitraceLogger: the file name is null");
+  }
   _p->file.open(filename_json, std::ios::trunc);
   if (!_p->file) {
     throw RuntimeError("MinitraceLogger: cannot open file [", filename_json, "]");

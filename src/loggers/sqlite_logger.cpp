@@ -42,7 +42,7 @@ constexpr const char* kSchema =
 /// A prepared statement, finalized on scope exit.
 class Statement {
  public:
-  Statement(sqlite3* db, const char* sql) {
+  Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
       throw RuntimeError("Failed to prepare statement: ", sqlite3_errmsg(db));
     }
@@ -57,11 +57,15 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     sqlite3_reset(stmt_);
     if (rc != SQLITE_DONE) {
-      throw RuntimeError("Failed to execute statement: ", std::to_string(rc));
+      // The code and SQLite's text for it (e.g. 19, "UNIQUE constraint
+      // failed: Transitions.timestamp" when two loggers share one file).
+      throw RuntimeError("Failed to execute statement: ", std::to_string(rc), " (",
+                         sqlite3_errmsg(db_), ")");
     }
   }
 
  private:
+  sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
 };
 
@@ -141,7 +145,7 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
                       nullptr) != SQLITE_OK) {
     const std::string message =
         _p->db != nullptr ? sqlite3_errmsg(_p->db) : "out of memory";
-    throw RuntimeError("Cannot open database: ", message);
+    throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
   sqlite3_busy_timeout(_p->db, 1000);
   execOrThrow(_p->db, kSchema);

@@ -10,7 +10,12 @@ ControlNode::ControlNode(const std::string& name, const NodeConfig& config)
   flags_.fetch_or(kKindKnown | kIsControl, std::memory_order_relaxed);
 }
 
-void ControlNode::addChild(TreeNode* child) { children_nodes_.push_back(child); }
+void ControlNode::addChild(TreeNode* child) {
+  if (child == nullptr) {
+    throw LogicError("Control node [", name(), "]: addChild(nullptr)");
+  }
+  children_nodes_.push_back(child);
+}
 
 void ControlNode::halt() {
   resetChildren();

@@ -12,10 +12,17 @@ DecoratorNode::DecoratorNode(const std::string& name, const NodeConfig& config)
 }
 
 void DecoratorNode::setChild(TreeNode* child) {
+  if (child == nullptr) {
+    throw LogicError("Decorator [", name(), "]: setChild(nullptr)");
+  }
   if (child_node_ != nullptr) {
     throw BehaviorTreeException("Decorator [", name(), "] has already a child assigned");
   }
   child_node_ = child;
+}
+
+void DecoratorNode::throwNoChild() const {
+  throw LogicError("Decorator [", name(), "] has no child to tick");
 }
 
 void DecoratorNode::halt() {
@@ -28,7 +35,7 @@ SimpleDecoratorNode::SimpleDecoratorNode(const std::string& name, TickFunctor ti
     : DecoratorNode(name, config), tick_functor_(std::move(tick_functor)) {}
 
 NodeStatus SimpleDecoratorNode::tick() {
-  return tick_functor_(detail::InlineTick::run(*child_node_), *this);
+  return tick_functor_(detail::InlineTick::run(tickedChild()), *this);
 }
 
 }  // namespace BT

@@ -5,6 +5,8 @@
 // the base classes, in one file so that the common path is inlined into
 // each of them: on the fast path (no scripts, no hooks) a node tick is a
 // flags load, the virtual tick() and one status store.
+#include <exception>
+
 #include "behaviortree_cpp/action_node.h"
 #include "behaviortree_cpp/control_node.h"
 #include "behaviortree_cpp/decorator_node.h"
@@ -266,6 +268,26 @@ bool detail::InlineTick::hasRunningChild(const TreeNode& node) {
     return child != nullptr && child->status() == NodeStatus::RUNNING;
   }
   return false;
+}
+
+void detail::InlineTick::resetChildrenFromHalt(TreeNode* const* first, TreeNode* const* last) {
+  std::exception_ptr first_error;
+  for (TreeNode* const* it = first; it != last; ++it) {
+    TreeNode& child = **it;
+    try {
+      if (child.status_.load(std::memory_order_relaxed) == NodeStatus::RUNNING) {
+        child.haltNode();  // sets the child IDLE also when its halt throws
+      }
+      child.resetStatus();
+    } catch (...) {
+      if (!first_error) {
+        first_error = std::current_exception();
+      }
+    }
+  }
+  if (first_error) {
+    std::rethrow_exception(first_error);
+  }
 }
 
 void detail::InlineTick::classify(TreeNode& node) {

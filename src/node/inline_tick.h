@@ -80,6 +80,10 @@ struct InlineTick {
   /// through the out-of-line notifyStatusChange(). Defined in
   /// node/notify_transition.h.
   static void resetChildren(TreeNode* const* first, TreeNode* const* last);
+  /// resetChildren() from `first`, a RUNNING child, on: each child is reset
+  /// (the RUNNING ones halted) even when a halt throws; the first exception
+  /// is rethrown at the end. Defined in node/execute_tick.cpp.
+  static void resetChildrenFromHalt(TreeNode* const* first, TreeNode* const* last);
 
   /// `node.setStatus(RUNNING)` when the caller has just read the status
   /// (`prev`): no second load, and an observed change recorded inline.

@@ -14,7 +14,7 @@ void installConditionScripts(TreeNode& node, const NodeConfig& config) {
   const auto compile = [](const std::string& script) {
     auto executor = compileScript(script);
     if (!executor) {
-      throw LogicError("Error in the script \"", script, "\"\n", executor.error());
+      throw LogicError(scriptErrorText(script, executor.error()));
     }
     return std::move(executor.value());
   };

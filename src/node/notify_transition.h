@@ -65,10 +65,10 @@ inline __attribute__((always_inline)) void InlineTick::resetChildren(
     TreeNode& child = **it;
     const NodeStatus status = child.status_.load(std::memory_order_relaxed);
     if (__builtin_expect(status == NodeStatus::RUNNING, 0)) {
-      child.haltNode();
-      child.resetStatus();
-      stamp = 0;  // the halt made changes of its own, stamped later
-      continue;
+      // The rest of the sweep out of line, where a halt that throws does
+      // not leave the later children RUNNING.
+      resetChildrenFromHalt(it, last);
+      return;
     }
     // Storing IDLE over IDLE is cheaper than testing for it.
     child.status_.store(NodeStatus::IDLE, std::memory_order_release);

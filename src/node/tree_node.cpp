@@ -131,7 +131,14 @@ NodeStatus TreeNode::tickWithHooks() {
 }
 
 void TreeNode::haltNode() {
-  halt();
+  try {
+    halt();
+  } catch (...) {
+    // A halt that throws still ends the node's run: left RUNNING, every
+    // later halt (and every tick of a reactive parent) would throw again.
+    resetStatus();
+    throw;
+  }
   if (scripts_) {
     scripts_->runOnHalted(*this);
   }

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // A Pratt parser with the binding powers of spec 10 §4.
+#include <algorithm>
 #include <optional>
 
 #include "behaviortree_cpp/utils/strcat.hpp"
@@ -192,7 +193,7 @@ class Parser {
           expr->op = token.text == "-" ? Op::NEGATE
                                        : (token.text == "~" ? Op::COMPLEMENT : Op::NOT);
           expr->operands.push_back(expression(kPrefixPower));
-          return expr;
+          return finished(std::move(expr));
         }
         break;
       case TokenKind::END:
@@ -233,7 +234,7 @@ class Parser {
               colon.position};
         }
         expr->operands.push_back(expression(kTernaryPower));
-        return expr;  // one ternary ends this level
+        return finished(std::move(expr));  // one ternary ends this level
       }
       const std::optional<Infix> infix = infixOf(token);
       if (!infix || infix->power < min_power) {
@@ -245,7 +246,7 @@ class Parser {
         expr->op = infix->op;
         expr->operands.push_back(std::move(lhs));
         expr->operands.push_back(expression(0));
-        return expr;  // one assignment ends this level
+        return finished(std::move(expr));  // one assignment ends this level
       }
       if (infix->power == kComparisonPower) {
         auto expr = node(Expr::Kind::COMPARISON, lhs->position);
@@ -261,19 +262,41 @@ class Parser {
           expr->comparison_ops.push_back(more->op);
           expr->operands.push_back(expression(kComparisonPower + 1));
         }
-        lhs = std::move(expr);
+        lhs = finished(std::move(expr));
         continue;
       }
       auto expr = node(Expr::Kind::BINARY, lhs->position);
       expr->op = infix->op;
       expr->operands.push_back(std::move(lhs));
       expr->operands.push_back(expression(infix->power + 1));
-      lhs = std::move(expr);
+      lhs = finished(std::move(expr));
     }
     return lhs;
   }
 
+  /// Sets the height of a composite node from its operands'. A left-
+  /// associative chain (`1+1+1...`) is built by a loop, so the nesting
+  /// limit above does not bound it: the height does, before the passes that
+  /// recurse on the tree could exhaust the stack.
+  ExprPtr finished(ExprPtr expr) const {
+    uint32_t below = 0;
+    for (const ExprPtr& operand : expr->operands) {
+      below = std::max(below, operand->height);
+    }
+    expr->height = below + 1;
+    if (expr->height > kMaxHeight) {
+      // Where the parser is: the operand that made the tree too high ends there.
+      const size_t at = peek().position;
+      throw ParseError{StrCat("Expression too deeply nested at position ", std::to_string(at),
+                              " (more than ", std::to_string(kMaxHeight),
+                              " levels)"),
+                       at};
+    }
+    return expr;
+  }
+
   static constexpr int kMaxDepth = 256;
+  static constexpr uint32_t kMaxHeight = 1024;
 
   std::vector<Token> tokens_;
   size_t index_ = 0;

@@ -67,6 +67,14 @@ Expected<Any> ParseScriptAndExecute(Ast::Environment& env, const std::string& sc
 
 namespace detail {
 
+namespace {
+// Longer lines are shown as a window around the error's column, and longer
+// scripts quoted by their start: a generated script may be megabytes long.
+constexpr size_t kShownLine = 160;
+constexpr size_t kShownAround = 60;
+constexpr size_t kQuotedScript = 200;
+}  // namespace
+
 std::string describeScriptError(std::string_view script, std::string_view message,
                                 size_t position) {
   // Show the line of the script that holds `position`, with a caret under it.
@@ -80,14 +88,36 @@ std::string describeScriptError(std::string_view script, std::string_view messag
   if (line_end == std::string_view::npos) {
     line_end = script.size();
   }
-  const size_t column = position >= line_start ? position - line_start : 0;
+  std::string_view prefix;
+  std::string_view suffix;
+  if (line_end - line_start > kShownLine) {
+    if (position - line_start > kShownAround) {
+      line_start = position - kShownAround;
+      prefix = "...";
+    }
+    if (line_end - position > kShownAround) {
+      line_end = position + kShownAround;
+      suffix = "...";
+    }
+  }
+  const size_t column = prefix.size() + (position - line_start);
   std::string out(message);
   out += "\n    ";
+  out += prefix;
   out += script.substr(line_start, line_end - line_start);
+  out += suffix;
   out += "\n    ";
   out += std::string(column, ' ');
   out += '^';
   return out;
+}
+
+std::string scriptErrorText(std::string_view script, std::string_view error) {
+  if (script.size() <= kQuotedScript) {
+    return StrCat("Error in the script \"", script, "\"\n", error);
+  }
+  return StrCat("Error in the script \"", script.substr(0, kQuotedScript), "...\" (",
+                std::to_string(script.size()), " characters)\n", error);
 }
 
 namespace {

@@ -16,6 +16,11 @@ namespace BT::detail {
 std::string describeScriptError(std::string_view script, std::string_view message,
                                 size_t position);
 
+/// "Error in the script \"<script>\"\n<error>", the text every node that
+/// compiles a script throws; a script longer than a line of text is quoted
+/// by its start and its length.
+std::string scriptErrorText(std::string_view script, std::string_view error);
+
 /// ParseScript with the caret display in the error text.
 Expected<ScriptFunction> compileScript(const std::string& script);
 

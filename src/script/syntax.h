@@ -57,6 +57,9 @@ struct Expr {
   std::vector<std::unique_ptr<Expr>> operands;  // children (COMPARISON: e0..en)
   std::vector<Op> comparison_ops;            // COMPARISON: op1..opn
   size_t position = 0;                       // where the expression starts
+  // Levels of this tree (1 for a leaf). Every pass over a parse tree
+  // (compiler, lowering, destruction) recurses on it: the parser bounds it.
+  uint32_t height = 1;
 };
 
 using ExprPtr = std::unique_ptr<Expr>;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
+#include <algorithm>
+#include <exception>
 #include <typeinfo>
+#include <unordered_set>
 #include <utility>
 #include <iostream>
 
@@ -11,6 +14,12 @@
 #include "util/tick_time.h"
 
 namespace BT {
+
+namespace {
+// A longer sleep or tick period is taken as this one ("forever"): durations
+// near their type's maximum overflow when converted or added to a clock.
+constexpr std::chrono::hours kLongestSleep(24 * 365 * 10);
+}  // namespace
 
 Tree::Tree() = default;
 
@@ -61,11 +70,51 @@ void Tree::release() noexcept {
       // past its tree must not read its ports. Go on tearing down.
     }
   }
+  detachChildrenOfKeptNodes();
   subtrees.clear();
   manifests.clear();
   context_.reset();
   if (node_arena_ != nullptr) {
     detail::NodeBlockArena::dropOwner(std::exchange(node_arena_, nullptr));
+  }
+}
+
+// A node held elsewhere (a shared_ptr copied out of `subtrees`, or a held
+// Subtree) survives the tree, but its children may not: its raw pointers to
+// them would dangle. Those are removed, so that ticking the kept node finds
+// no child (a decorator then throws, a control node has fewer children)
+// instead of reading freed memory.
+void Tree::detachChildrenOfKeptNodes() noexcept {
+  std::unordered_set<const TreeNode*> surviving;
+  try {
+    for (const auto& subtree : subtrees) {
+      const bool subtree_kept = subtree.use_count() > 1;
+      for (const auto& node : subtree->nodes) {
+        if (node != nullptr && (subtree_kept || node.use_count() > 1)) {
+          surviving.insert(node.get());
+        }
+      }
+    }
+  } catch (const std::bad_alloc&) {
+    return;  // as in 4.x: a kept node's children are freed with the tree
+  }
+  if (surviving.empty()) {
+    return;
+  }
+  for (const TreeNode* kept : surviving) {
+    auto* node = const_cast<TreeNode*>(kept);
+    if (auto* control = dynamic_cast<ControlNode*>(node)) {
+      auto& children = control->children_nodes_;
+      children.erase(std::remove_if(children.begin(), children.end(),
+                                    [&surviving](const TreeNode* child) {
+                                      return surviving.count(child) == 0;
+                                    }),
+                     children.end());
+    } else if (auto* decorator = dynamic_cast<DecoratorNode*>(node)) {
+      if (surviving.count(decorator->child_node_) == 0) {
+        decorator->child_node_ = nullptr;
+      }
+    }
   }
 }
 
@@ -101,20 +150,36 @@ void Tree::haltTree() {
   // halted too. Only RUNNING nodes are halted, so `_onHalted` runs only for
   // them (4.x halted every node; see docs/compat.md). Finally every node is
   // set IDLE, so the tree starts afresh on the next tick.
+  // A halt that throws stops nothing else: the tree still ends IDLE, and
+  // the first exception is rethrown at the end (haltNode sets the node that
+  // threw IDLE).
+  std::exception_ptr first_error;
+  const auto collect = [&first_error](const auto& step) {
+    try {
+      step();
+    } catch (...) {
+      if (!first_error) {
+        first_error = std::current_exception();
+      }
+    }
+  };
   if (root->status() == NodeStatus::RUNNING) {
-    root->haltNode();
+    collect([root] { root->haltNode(); });
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
       if (node->status() == NodeStatus::RUNNING) {
-        node->haltNode();
+        collect([&node] { node->haltNode(); });
       }
     }
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
-      node->resetStatus();
+      collect([&node] { node->resetStatus(); });
     }
+  }
+  if (first_error) {
+    std::rethrow_exception(first_error);
   }
 }
 
@@ -129,6 +194,7 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
   if (!context_) {
     initialize();
   }
+  timeout = std::min<std::chrono::system_clock::duration>(timeout, kLongestSleep);
   // A halt requested during the last tick may have had its signal consumed
   // by that tick's re-tick check: it still ends the sleep, as its signal
   // would have (a hand-written `while (tickOnce() == RUNNING) sleep(T);`).
@@ -260,7 +326,9 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
     // A halt requested during the pass is taken at once: its signal may
     // have been consumed above, and would not cut the sleep short.
     if (status == NodeStatus::RUNNING && sleep_time.count() > 0 && !context.haltRequested()) {
-      sleep(sleep_time);
+      // Bounded before the conversion to the clock's nanoseconds, which
+      // milliseconds::max() would overflow.
+      sleep(std::min<std::chrono::milliseconds>(sleep_time, kLongestSleep));
     }
   }
   return status;
@@ -318,6 +386,10 @@ void BlackboardRestore(const std::vector<Blackboard::Ptr>& backup, Tree& tree) {
     throw std::logic_error("BlackboardRestore: backup and tree have different sizes");
   }
   for (size_t i = 0; i < tree.subtrees.size(); i++) {
+    if (backup[i] == nullptr || tree.subtrees[i]->blackboard == nullptr) {
+      throw std::logic_error("BlackboardRestore: blackboard " + std::to_string(i) +
+                             " of the backup or of the tree is null");
+    }
     backup[i]->cloneInto(*tree.subtrees[i]->blackboard);
   }
 }

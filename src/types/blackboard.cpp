@@ -302,7 +302,14 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
     if (declared != value_type && declared != value.type()) {
       bool accepted = false;
       if (origin == detail::WriteOrigin::STRING && entry.info.converter()) {
-        Any converted = entry.info.converter()(value.rawString());  // may throw
+        Any converted;
+        try {
+          converted = entry.info.converter()(value.rawString());
+        } catch (const RuntimeError& error) {
+          // The converter's text ("Can't convert string [xyz] to integer")
+          // does not say which entry.
+          throw RuntimeError("Blackboard::set(", key, "): ", error.what());
+        }
         if (!converted.empty()) {
           value = std::move(converted);
           accepted = true;

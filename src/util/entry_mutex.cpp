@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include "behaviortree_cpp/exceptions.h"
+
 #if defined(__linux__)
 #include <linux/futex.h>
 #include <sys/syscall.h>
@@ -25,16 +27,39 @@ void futexWake(std::atomic<uint32_t>* addr) {
 #endif
 }  // namespace
 
+namespace {
+// Identifies the calling thread: the address of its own copy of a byte.
+const void* thisThread() noexcept {
+  static thread_local char token;
+  return &token;
+}
+}  // namespace
+
+void EntryMutex::lockHeld() {
+  lock();
+  held_by_.store(thisThread(), std::memory_order_relaxed);
+}
+
+void EntryMutex::unlockHeld() noexcept {
+  held_by_.store(nullptr, std::memory_order_relaxed);
+  unlock();
+}
+
 // The classic three-state futex mutex: a short spin covers the common case
 // of a lock held for a value copy; then the waiter marks the state 2 and
 // sleeps until unlock() sees the mark and wakes one sleeper.
-void EntryMutex::lockContended(uint32_t seen) noexcept {
+bool EntryMutex::lockContended(uint32_t seen) noexcept {
+  // Held by this very thread through a LockedPtr: waiting would never end.
+  // (A LockedPtr moved to another thread still counts as its locker's.)
+  if (held_by_.load(std::memory_order_relaxed) == thisThread()) {
+    return false;
+  }
   for (int spin = 0; spin < 64 && seen != 0; spin++) {
     std::this_thread::yield();
     seen = 0;
     if (state_.compare_exchange_strong(seen, 1, std::memory_order_acquire,
                                        std::memory_order_relaxed)) {
-      return;
+      return true;
     }
   }
   if (seen != 2) {
@@ -48,6 +73,13 @@ void EntryMutex::lockContended(uint32_t seen) noexcept {
 #endif
     seen = state_.exchange(2, std::memory_order_acquire);
   }
+  return true;
+}
+
+void EntryMutex::throwHeldHere() {
+  throw LogicError(
+      "A blackboard entry is already locked by this thread: a LockedPtr of it "
+      "(getLockedPortContent, getAnyLocked) is still alive");
 }
 
 void EntryMutex::wakeOne() noexcept {

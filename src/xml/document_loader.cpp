@@ -7,7 +7,8 @@
 // only when the document and all its includes are valid.
 #include <algorithm>
 #include <fstream>
-#include <sstream>
+#include <iostream>
+#include <optional>
 #include <unordered_map>
 
 #include "behaviortree_cpp/tree_node.h"
@@ -25,11 +26,20 @@ struct DefinedTree {
   int line;
 };
 
+// Larger files are refused (readFile).
+constexpr size_t kMaxXmlFileBytes = size_t(256) << 20;
+
 // Everything one load call collects before committing it to the state.
 struct Batch {
   std::list<LoadedDocument> documents;
   std::vector<std::filesystem::path> include_stack;
+  // Every file this call has loaded (the same keys as include_stack): a
+  // file reached again through another include (a diamond, or the same
+  // include written twice) is not loaded a second time.
+  std::vector<std::filesystem::path> loaded_files;
   std::vector<DefinedTree> trees;
+  // trees[i].id -> i, so that the duplicate test is not quadratic.
+  std::unordered_map<std::string, size_t> tree_index;
   std::unordered_map<std::string, SubtreeModel> models;
   int anonymous_count = 0;
 };
@@ -39,14 +49,53 @@ struct Batch {
   throw RuntimeError(locatedMessage({doc.file, line, tree, {}}, message));
 }
 
-std::string readFile(const std::filesystem::path& path) {
+// The file's text, or nullopt with `problem` saying why ("" when it cannot
+// be opened at all).
+std::optional<std::string> tryReadFile(const std::filesystem::path& path,
+                                       std::string& problem) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    problem = "it is a directory";
+    return std::nullopt;
+  }
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
-    throw RuntimeError("Cannot open the XML file '", path.string(), "'");
+    return std::nullopt;
   }
-  std::ostringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
+  // Read in blocks up to a bound: a device or a pipe (/dev/zero) may never
+  // end, and no tree file comes near the bound.
+  std::string text;
+  char block[64 * 1024];
+  while (stream) {
+    stream.read(block, sizeof block);
+    text.append(block, static_cast<size_t>(stream.gcount()));
+    if (text.size() > kMaxXmlFileBytes) {
+      problem = StrCat("it is larger than ", std::to_string(kMaxXmlFileBytes >> 20), " MiB");
+      return std::nullopt;
+    }
+  }
+  if (stream.bad()) {
+    problem = "it cannot be read";
+    return std::nullopt;
+  }
+  return text;
+}
+
+std::string withProblem(std::string message, const std::string& problem) {
+  if (!problem.empty()) {
+    StrAppend(message, ": ", problem);
+  }
+  return message;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::string problem;
+  std::optional<std::string> text = tryReadFile(path, problem);
+  if (!text) {
+    throw RuntimeError(
+        withProblem(StrCat("Cannot open the XML file '", path.string(), "'"), problem));
+  }
+  return std::move(*text);
 }
 
 void parseText(LoadedDocument& doc, const std::string& text) {
@@ -157,17 +206,21 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     chain += key.filename().string();
     fail(doc, include->line(), StrCat("<include> cycle detected: ", chain));
   }
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const RuntimeError&) {
-    fail(doc, include->line(),
-         StrCat("Cannot open the included file '", path.string(), "'"));
+  if (std::find(batch.loaded_files.begin(), batch.loaded_files.end(), key) !=
+      batch.loaded_files.end()) {
+    return;  // its trees are already defined by this load (4.10 loads it again, same result)
   }
+  std::string problem;
+  std::optional<std::string> text = tryReadFile(path, problem);
+  if (!text) {
+    fail(doc, include->line(),
+         withProblem(StrCat("Cannot open the included file '", path.string(), "'"), problem));
+  }
+  batch.loaded_files.push_back(key);
   LoadedDocument& included = batch.documents.emplace_back();
   included.file = path.string();
   included.directory = path.parent_path();
-  parseText(included, text);
+  parseText(included, *text);
   batch.include_stack.push_back(key);
   loadInto(state, batch, included, true, nullptr);
   batch.include_stack.pop_back();
@@ -181,6 +234,13 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
   }
   if (std::string_view(root->name()) != "root") {
     fail(doc, root->line(), "The XML must have a root node called <root>");
+  }
+  if (root->attribute("BTCPP_format") == nullptr) {
+    // 4.x prints a warning on stdout and reads the document anyway (05 §1).
+    std::cout << "Warning: " << doc.file << ":" << root->line()
+              << ": <root> has no BTCPP_format attribute; the document is read as "
+                 "BTCPP_format=\"4\""
+              << std::endl;
   }
   if (top != nullptr) {
     if (const char* main = root->attribute("main_tree_to_execute")) {
@@ -220,16 +280,15 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
       id = "BehaviorTree_" + std::to_string(state.anonymous_count + batch.anonymous_count++);
     }
     bool instance_copy = false;
-    for (const auto& defined : batch.trees) {
-      if (defined.id == id) {
-        // WriteTreeToXML writes one <BehaviorTree> per subtree *instance*,
-        // each marked with `_fullpath`: the later copies of one definition
-        // are skipped, so that its output loads back as the same tree.
-        if (tree->attribute("_fullpath") != nullptr &&
-            defined.definition.element->attribute("_fullpath") != nullptr) {
-          instance_copy = true;
-          break;
-        }
+    if (auto found = batch.tree_index.find(id); found != batch.tree_index.end()) {
+      const DefinedTree& defined = batch.trees[found->second];
+      // WriteTreeToXML writes one <BehaviorTree> per subtree *instance*,
+      // each marked with `_fullpath`: the later copies of one definition
+      // are skipped, so that its output loads back as the same tree.
+      if (tree->attribute("_fullpath") != nullptr &&
+          defined.definition.element->attribute("_fullpath") != nullptr) {
+        instance_copy = true;
+      } else {
         fail(doc, tree->line(),
              StrCat("Duplicate <BehaviorTree ID=\"", id, "\">: it is already defined at ",
                     defined.definition.document->file, ":", std::to_string(defined.line),
@@ -241,6 +300,7 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
       continue;
     }
     verifyTree(tree, id, doc.file, lookup);
+    batch.tree_index.emplace(id, batch.trees.size());
     batch.trees.push_back({id, {tree, &doc}, tree->line()});
     if (top != nullptr) {
       top->tree_ids.push_back(id);
@@ -263,6 +323,7 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
     file_text = readFile(*path);
     const auto canonical = std::filesystem::weakly_canonical(*path, ec);
     batch.include_stack.push_back(ec ? *path : canonical);
+    batch.loaded_files.push_back(batch.include_stack.back());
   } else {
     doc.file = std::string(kTextDocumentName);
     std::error_code ec;

@@ -531,7 +531,11 @@ class TreeBuilder {
     // builder reads it no more once they are (see staging_).
     NodeConfig& config = staging_;
     resetStaging(scope.blackboard, manifest);
-    config.uid = tree_.getUID();
+    try {
+      config.uid = tree_.getUID();
+    } catch (const RuntimeError&) {
+      rethrowLocated(where(scope, element, {}));  // too many nodes: say where
+    }
     // (clear() and append(): assign() costs twice as much for short strings.)
     config.path.clear();
     if (!scope.prefix.empty()) {

@@ -163,6 +163,21 @@ canopy_tool_test(CanopyValidate.Fails_WhenTwoFiles
 canopy_tool_test(CanopyValidate.Fails_WhenTreeHasNoId
   TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree RC 1
   STDERR_HAS "Error: --tree requires an ID argument")
+# An empty argument does not survive canopy_tool_test's lists: a shell passes it.
+add_test(NAME tools.CanopyValidate.Fails_WhenTreeIdIsEmpty
+  COMMAND sh -c "\"$0\" validate \"$1\" --tree '' 2>&1; echo \"rc=$?\""
+          $<TARGET_FILE:canopy> ${_data}/replay_tree.xml)
+set_tests_properties(tools.CanopyValidate.Fails_WhenTreeIdIsEmpty PROPERTIES TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "^Error: --tree requires a non-empty ID\nrc=1\n$")
+canopy_tool_test(CanopyValidate.NamesTheFile_WhenTheMainTreeIsMissing
+  TOOL canopy ARGS validate ${_data}/invalid/missing_main_tree.xml RC 1
+  STDERR_HAS "Error: ${_data}/invalid/missing_main_tree.xml: Can't find a tree with name: Nope")
+canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenRootIsEmpty
+  TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml RC 1
+  STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>")
+canopy_tool_test(CanopyValidate.Fails_WhenFileIsADirectory
+  TOOL canopy ARGS validate ${_data}/invalid RC 1
+  STDERR_HAS "Error: Cannot open the XML file '${_data}/invalid': it is a directory")
 canopy_tool_test(CanopyValidate.Fails_WhenPluginLacksSymbol
   TOOL canopy ARGS validate ${_data}/replay_tree.xml --plugin ${_no_symbol_plugin} RC 1
   STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': ")
@@ -188,7 +203,8 @@ canopy_tool_test(CanopyReplay.PrintsTransitionsInOrder_WhenTransitionsOnly NEEDS
   STDOUT_FILE ${_data}/mission_transitions.txt STDERR_EMPTY)
 # <test name suffix>:<file written by canopy_make_btlog>
 foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
-             UnknownUid:unknown_uid)
+             UnknownUid:unknown_uid NulInTreeXml:nul_xml BadUtf8InTreeXml:bad_utf8_xml
+             RepeatedAttributeInTreeXml:repeated_attr)
   string(REPLACE ":" ";" case "${case}")
   list(GET case 0 suffix)
   list(GET case 1 log)
@@ -196,6 +212,9 @@ foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
     TOOL canopy ARGS replay ${_logs}/${log}.btlog RC 1
     STDERR_HAS "Error: Invalid .btlog file ${_logs}/${log}.btlog")
 endforeach()
+canopy_tool_test(CanopyReplay.SkipsDoctype_WhenItHasAnInternalSubset NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/doctype.btlog
+  STDOUT_HAS "${_logs}/doctype.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)
 canopy_tool_test(CanopyReplay.Fails_WhenFileIsMissing
   TOOL canopy ARGS replay ${_logs}/no_such.btlog RC 1
   STDERR_HAS "Error: " "no_such.btlog")

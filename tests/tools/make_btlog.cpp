@@ -8,7 +8,13 @@
 // * truncated.btlog: mission.btlog cut inside the tree XML;
 // * garbage.btlog: pseudo-random bytes;
 // * bad_xml.btlog: a valid header around an unterminated XML document;
-// * unknown_uid.btlog: the tree of mission.btlog and a record for UID 999.
+// * unknown_uid.btlog: the tree of mission.btlog and a record for UID 999;
+// * nul_xml.btlog, bad_utf8_xml.btlog: a NUL byte, a broken UTF-8 sequence
+//   in the tree's XML (not well formed);
+// * doctype.btlog: the tree of mission.btlog after a DOCTYPE whose internal
+//   subset holds a '>' (well formed: it is skipped);
+// * repeated_attr.btlog: an element whose 20th attribute repeats its 2nd
+//   (past the scanner's linear search, which gives way to a set).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +110,25 @@ int main(int argc, char** argv) {
         dir / "bad_xml.btlog",
         btlogHeader("<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x\">") +
             btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+
+    const std::string one_node = "<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x";
+    writeFile(dir / "nul_xml.btlog",
+              btlogHeader(one_node + std::string(1, '\0') + "\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "bad_utf8_xml.btlog",
+              btlogHeader(one_node + "\xC3\x28\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "doctype.btlog",
+              btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+
+    std::string many = "<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x\"";
+    for (int i = 0; i < 18; i++) {
+      many += " a" + std::to_string(i) + "=\"v\"";
+    }
+    many += " name=\"again\"/></BehaviorTree></root>";
+    writeFile(dir / "repeated_attr.btlog",
+              btlogHeader(many) + btlogRecord(0, 1, BT::NodeStatus::RUNNING));
 
     writeFile(dir / "unknown_uid.btlog",
               btlogHeader(tree_xml) + btlogRecord(0, 1, BT::NodeStatus::RUNNING) +

@@ -56,6 +56,10 @@ std::optional<int> parseOptions(const std::string& program, const Args& args,
       if (!takeValue(args, i, "an ID", value)) {
         return kExitFailure;
       }
+      if (value.empty()) {
+        std::cerr << "Error: --tree requires a non-empty ID" << std::endl;
+        return kExitFailure;
+      }
       options.tree_id = value;
     } else if (arg == "--strict") {
       options.strict = true;
@@ -105,6 +109,17 @@ void reportCreated(const BehaviorTreeFactory& factory, const std::string& file,
   }
 }
 
+// "Error: <message>", with the file named first when the message does not
+// name it (the 4.x texts the library keeps, e.g. "Can't find a tree with
+// name: X", carry no location).
+void reportError(const std::string& file, const std::string& message) {
+  std::cerr << "Error: ";
+  if (message.find(file) == std::string::npos) {
+    std::cerr << file << ": ";
+  }
+  std::cerr << message << std::endl;
+}
+
 bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
                      const std::string& id) {
   try {
@@ -112,7 +127,7 @@ bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
     reportCreated(factory, file, tree);
     return true;
   } catch (const std::exception& error) {
-    std::cerr << "Error: " << error.what() << std::endl;
+    reportError(file, error.what());
     return false;
   }
 }
@@ -147,8 +162,12 @@ int runValidate(const std::string& program, const Args& args) {
     reportCreated(factory, options.file, tree);
     return kExitOk;
   } catch (const std::exception& error) {
-    if (!isNoMainTreeError(error) || factory.registeredBehaviorTrees().empty()) {
-      std::cerr << "Error: " << error.what() << std::endl;
+    if (isNoMainTreeError(error) && factory.registeredBehaviorTrees().empty()) {
+      reportError(options.file, "the file defines no <BehaviorTree>");
+      return kExitFailure;
+    }
+    if (!isNoMainTreeError(error)) {
+      reportError(options.file, error.what());
       return kExitFailure;
     }
   }

@@ -3,12 +3,15 @@
 #include "xml_scan.h"
 
 #include <cstdint>
+#include <unordered_set>
 
 #include "behaviortree_cpp/exceptions.h"
 
 namespace BT::cli {
 
 namespace {
+
+constexpr size_t kLinearAttributeSearch = 16;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -42,6 +45,7 @@ class Scanner {
   explicit Scanner(std::string_view text) : text_(text) {}
 
   std::vector<ScannedElement> run() {
+    checkCharacters();
     while (pos_ < text_.size()) {
       if (text_[pos_] != '<') {
         if (open_.empty() && !isSpace(text_[pos_])) {
@@ -57,6 +61,8 @@ class Scanner {
           fail("CDATA outside the document element");
         }
         skipPast("]]>", "CDATA section");
+      } else if (startsWith("<!DOCTYPE")) {
+        skipDoctype();
       } else if (startsWith("<!")) {
         skipPast(">", "declaration");
       } else if (startsWith("</")) {
@@ -76,6 +82,66 @@ class Scanner {
   }
 
  private:
+  // Well-formed XML is (here) UTF-8 with no NUL: the writer's output always
+  // is, and a NUL or a broken sequence would reach the terminal as is.
+  void checkCharacters() const {
+    size_t line = 1;
+    for (size_t i = 0; i < text_.size();) {
+      const auto byte = [this](size_t at) {
+        return at < text_.size() ? static_cast<unsigned char>(text_[at]) : 0u;
+      };
+      const unsigned c = byte(i);
+      if (c == '\n') {
+        line++;
+      }
+      if (c == 0) {
+        throw RuntimeError("line ", std::to_string(line), ": NUL byte");
+      }
+      if (c < 0x80) {
+        i++;
+        continue;
+      }
+      // The second byte's range depends on the first (no overlong forms,
+      // no surrogates, nothing above U+10FFFF); the others are 80..BF.
+      size_t length = 0;
+      unsigned low = 0x80;
+      unsigned high = 0xBF;
+      if (c >= 0xC2 && c <= 0xDF) {
+        length = 2;
+      } else if (c >= 0xE0 && c <= 0xEF) {
+        length = 3;
+        low = c == 0xE0 ? 0xA0 : 0x80;
+        high = c == 0xED ? 0x9F : 0xBF;
+      } else if (c >= 0xF0 && c <= 0xF4) {
+        length = 4;
+        low = c == 0xF0 ? 0x90 : 0x80;
+        high = c == 0xF4 ? 0x8F : 0xBF;
+      }
+      bool valid = length != 0 && byte(i + 1) >= low && byte(i + 1) <= high;
+      for (size_t k = 2; valid && k < length; k++) {
+        valid = byte(i + k) >= 0x80 && byte(i + k) <= 0xBF;
+      }
+      if (!valid) {
+        throw RuntimeError("line ", std::to_string(line), ": invalid UTF-8");
+      }
+      i += length;
+    }
+  }
+
+  // <!DOCTYPE name [internal subset]>: the subset may hold '>' of its own.
+  void skipDoctype() {
+    const size_t bracket = text_.find('[', pos_);
+    const size_t close = text_.find('>', pos_);
+    if (bracket != std::string_view::npos && bracket < close) {
+      advance(bracket + 1 - pos_);
+      skipPast("]", "DOCTYPE internal subset");
+      skipSpaces();
+      expect('>');
+      return;
+    }
+    skipPast(">", "declaration");
+  }
+
   [[noreturn]] void fail(const std::string& problem) const {
     throw RuntimeError("line ", std::to_string(line_), ": ", problem);
   }
@@ -202,6 +268,9 @@ class Scanner {
     element.line = line_;
     element.name = readName();
     element.parent = open_.empty() ? -1 : open_.back();
+    // The names seen, once there are more than a few: the linear search
+    // made an element with many attributes cost their count squared.
+    std::unordered_set<std::string> seen;
     while (true) {
       const size_t before = pos_;
       skipSpaces();
@@ -225,7 +294,18 @@ class Scanner {
       expect('=');
       skipSpaces();
       std::string value = readValue();
-      if (element.attribute(name) != nullptr) {
+      bool repeated = false;
+      if (element.attributes.size() < kLinearAttributeSearch) {
+        repeated = element.attribute(name) != nullptr;
+      } else {
+        if (seen.empty()) {
+          for (const auto& attribute : element.attributes) {
+            seen.insert(attribute.first);
+          }
+        }
+        repeated = !seen.insert(name).second;
+      }
+      if (repeated) {
         fail("attribute '" + name + "' repeated in <" + element.name + ">");
       }
       element.attributes.emplace_back(std::move(name), std::move(value));

@@ -21,12 +21,25 @@ class EntryMutex {
   EntryMutex(const EntryMutex&) = delete;
   EntryMutex& operator=(const EntryMutex&) = delete;
 
-  void lock() noexcept {
+  /// Throws LogicError instead of deadlocking when this thread already
+  /// holds the entry through a LockedPtr (lockHeld).
+  void lock() {
+    if (!lockUnlessHeldHere()) {
+      throwHeldHere();
+    }
+  }
+
+  /// lock(), or false (and not locked) when this thread already holds the
+  /// entry through a LockedPtr. Never throws: the port accessors' inline
+  /// paths use it and leave the error to their out-of-line path, so that
+  /// they need no unwinding code.
+  bool lockUnlessHeldHere() noexcept {
     uint32_t expected = 0;
     if (!state_.compare_exchange_strong(expected, 1, std::memory_order_acquire,
                                         std::memory_order_relaxed)) {
-      lockContended(expected);
+      return lockContended(expected);
     }
+    return true;
   }
 
   bool try_lock() noexcept {
@@ -41,12 +54,23 @@ class EntryMutex {
     }
   }
 
+  /// lock()/unlock() for a lock held across calls (LockedPtr: the
+  /// getLockedPortContent and getAnyLocked results): the holding thread is
+  /// noted, so that its own lock() of the same entry (a setOutput or get of
+  /// the entry while the LockedPtr lives) throws instead of waiting forever.
+  void lockHeld();
+  void unlockHeld() noexcept;
+
  private:
-  void lockContended(uint32_t seen) noexcept;
+  bool lockContended(uint32_t seen) noexcept;
+  [[noreturn]] static void throwHeldHere();
   void wakeOne() noexcept;
 
   // 0: free, 1: locked, 2: locked and somebody may be sleeping on it.
   std::atomic<uint32_t> state_{0};
+  // The thread holding the lock through lockHeld() (a per-thread address),
+  // or null. Read only on the contended path.
+  std::atomic<const void*> held_by_{nullptr};
 };
 
 }  // namespace BT

@@ -21,7 +21,7 @@ class LockedPtr {
   LockedPtr() = default;
 
   LockedPtr(T* obj, EntryMutex* obj_mutex) : ref_(obj), mutex_(obj_mutex) {
-    ops_ = &opsFor<EntryMutex>;
+    ops_ = &kEntryOps;
     lock();
   }
   LockedPtr(T* obj, std::mutex* obj_mutex) : ref_(obj), mutex_(obj_mutex) {
@@ -93,6 +93,10 @@ class LockedPtr {
   template <typename M>
   static inline const MutexOps opsFor{[](void* m) { static_cast<M*>(m)->lock(); },
                                       [](void* m) { static_cast<M*>(m)->unlock(); }};
+  // An entry's lock notes its holder (EntryMutex::lockHeld).
+  static inline const MutexOps kEntryOps{
+      [](void* m) { static_cast<EntryMutex*>(m)->lockHeld(); },
+      [](void* m) { static_cast<EntryMutex*>(m)->unlockHeld(); }};
 
   void swap(LockedPtr& other) noexcept {
     std::swap(ref_, other.ref_);

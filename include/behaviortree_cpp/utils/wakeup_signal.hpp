@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -22,6 +23,10 @@ class WakeUpSignal {
       // timers (tens of microseconds with the default timer slack).
       return ready_.exchange(false);
     }
+    // wait_for adds the wait to the clock's time: a wait of years (or
+    // microseconds::max()) would overflow it. Ten years is "forever" here.
+    constexpr std::chrono::microseconds kLongestWait = std::chrono::hours(24 * 365 * 10);
+    usec = std::min(usec, kLongestWait);
     std::unique_lock<std::mutex> lock(mutex_);
     bool ready = cv_.wait_for(lock, usec, [this] { return ready_.load(); });
     ready_ = false;

@@ -24,7 +24,7 @@ void compile(const TreeNode& node, const char* node_kind, std::string& cached_te
   }
   auto parsed = detail::compileScript(script);
   if (!parsed) {
-    throw RuntimeError("Error in the script \"", script, "\"\n", parsed.error());
+    throw RuntimeError(detail::scriptErrorText(script, parsed.error()));
   }
   executor = std::move(parsed.value());
   compiled = executor.target<script::CompiledScript>();

@@ -22,8 +22,8 @@ void SleepNode::cancelTimer() {
 
 NodeStatus SleepNode::onStart() {
   unsigned msec = 0;
-  if (!getInput("msec", msec)) {
-    throw RuntimeError("Missing parameter [msec] in SleepNode");
+  if (auto read = getInput("msec", msec); !read) {
+    throw RuntimeError("Missing parameter [msec] in SleepNode: ", read.error());
   }
   if (msec == 0) {
     return NodeStatus::SUCCESS;

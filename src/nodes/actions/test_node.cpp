@@ -15,7 +15,7 @@ ScriptFunction compileOrThrow(const std::string& script) {
   }
   auto executor = detail::compileScript(script);
   if (!executor) {
-    throw RuntimeError("Error in the script \"", script, "\"\n", executor.error());
+    throw RuntimeError(detail::scriptErrorText(script, executor.error()));
   }
   return std::move(executor.value());
 }

@@ -36,8 +36,8 @@ void ParallelAllNode::halt() {
 
 NodeStatus ParallelAllNode::tick() {
   int max_failures = 0;
-  if (!getInput("max_failures", max_failures)) {
-    throw RuntimeError("Missing parameter [max_failures] in ParallelNode");
+  if (auto read = getInput("max_failures", max_failures); !read) {
+    throw RuntimeError("Missing parameter [max_failures] in ParallelNode: ", read.error());
   }
   setFailureThreshold(max_failures);
   const size_t children_count = children_nodes_.size();

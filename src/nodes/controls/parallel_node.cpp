@@ -66,11 +66,11 @@ __attribute__((noinline)) bool thresholdMetAtStart(size_t successes, size_t fail
 
 NodeStatus ParallelNode::tick() {
   if (read_parameter_from_ports_) {
-    if (!getInput("success_count", success_threshold_)) {
-      throw RuntimeError("Missing parameter [success_count] in ParallelNode");
+    if (auto read = getInput("success_count", success_threshold_); !read) {
+      throw RuntimeError("Missing parameter [success_count] in ParallelNode: ", read.error());
     }
-    if (!getInput("failure_count", failure_threshold_)) {
-      throw RuntimeError("Missing parameter [failure_count] in ParallelNode");
+    if (auto read = getInput("failure_count", failure_threshold_); !read) {
+      throw RuntimeError("Missing parameter [failure_count] in ParallelNode: ", read.error());
     }
   }
   const size_t children_count = children_nodes_.size();

@@ -33,8 +33,10 @@ void DelayNode::halt() {
 }
 
 NodeStatus DelayNode::tick() {
-  if (read_parameter_from_ports_ && !getInput("delay_msec", msec_)) {
-    throw RuntimeError("Missing parameter [delay_msec] in DelayNode");
+  if (read_parameter_from_ports_) {
+    if (auto read = getInput("delay_msec", msec_); !read) {
+      throw RuntimeError("Missing parameter [delay_msec] in DelayNode: ", read.error());
+    }
   }
   if (!delay_started_) {
     cancelTimer();  // a previous timer must not complete this new wait
@@ -52,7 +54,7 @@ NodeStatus DelayNode::tick() {
   if (!delay_complete_) {
     return NodeStatus::RUNNING;  // the child is not ticked while waiting
   }
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  const NodeStatus child_status = detail::InlineTick::run(tickedChild());
   if (isStatusCompleted(child_status)) {
     delay_started_ = false;
     resetChild();

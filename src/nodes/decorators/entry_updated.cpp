@@ -57,7 +57,7 @@ void EntryUpdatedDecorator::halt() {
 
 NodeStatus EntryUpdatedDecorator::tick() {
   if (still_executing_child_) {
-    const NodeStatus status = detail::InlineTick::run(*child_node_);
+    const NodeStatus status = detail::InlineTick::run(tickedChild());
     still_executing_child_ = (status == NodeStatus::RUNNING);
     return status;
   }
@@ -70,7 +70,7 @@ NodeStatus EntryUpdatedDecorator::tick() {
   if (!updated) {
     return if_not_updated_;
   }
-  const NodeStatus status = detail::InlineTick::run(*child_node_);
+  const NodeStatus status = detail::InlineTick::run(tickedChild());
   still_executing_child_ = (status == NodeStatus::RUNNING);
   return status;
 }

@@ -28,7 +28,7 @@ void PreconditionNode::loadExecutor() {
   }
   auto executor = detail::compileScript(script);
   if (!executor) {
-    throw RuntimeError("Error in the script \"", script, "\"\n", executor.error());
+    throw RuntimeError(detail::scriptErrorText(script, executor.error()));
   }
   executor_ = std::move(executor.value());
   script_ = std::move(script);
@@ -53,7 +53,7 @@ NodeStatus PreconditionNode::tick() {
   if (!children_running_) {
     return else_return;
   }
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  const NodeStatus child_status = detail::InlineTick::run(tickedChild());
   if (isStatusCompleted(child_status)) {
     resetChild();
     children_running_ = false;

@@ -28,15 +28,18 @@ void RepeatNode::halt() {
 }
 
 NodeStatus RepeatNode::tick() {
-  if (read_parameter_from_ports_ && !getInput("num_cycles", num_cycles_)) {
-    throw RuntimeError("Missing parameter [num_cycles] in RepeatNode");
+  if (read_parameter_from_ports_) {
+    if (auto read = getInput("num_cycles", num_cycles_); !read) {
+      throw RuntimeError("Missing parameter [num_cycles] in RepeatNode: ", read.error());
+    }
   }
   bool do_loop = repeat_count_ < num_cycles_ || num_cycles_ == -1;
   setStatus(NodeStatus::RUNNING);
 
   while (do_loop) {
-    const NodeStatus prev_status = child_node_->status();
-    const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+    TreeNode& child = tickedChild();
+    const NodeStatus prev_status = child.status();
+    const NodeStatus child_status = detail::InlineTick::run(child);
     switch (child_status) {
       case NodeStatus::SUCCESS:
         repeat_count_++;
@@ -84,15 +87,18 @@ void RetryNode::halt() {
 }
 
 NodeStatus RetryNode::tick() {
-  if (read_parameter_from_ports_ && !getInput("num_attempts", max_attempts_)) {
-    throw RuntimeError("Missing parameter [num_attempts] in RetryNode");
+  if (read_parameter_from_ports_) {
+    if (auto read = getInput("num_attempts", max_attempts_); !read) {
+      throw RuntimeError("Missing parameter [num_attempts] in RetryNode: ", read.error());
+    }
   }
   bool do_loop = try_count_ < max_attempts_ || max_attempts_ == -1;
   setStatus(NodeStatus::RUNNING);
 
   while (do_loop) {
-    const NodeStatus prev_status = child_node_->status();
-    const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+    TreeNode& child = tickedChild();
+    const NodeStatus prev_status = child.status();
+    const NodeStatus child_status = detail::InlineTick::run(child);
     switch (child_status) {
       case NodeStatus::SUCCESS:
         try_count_ = 0;

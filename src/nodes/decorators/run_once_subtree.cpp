@@ -26,7 +26,7 @@ NodeStatus RunOnceNode::tick() {
     return skip ? NodeStatus::SKIPPED : returned_status_;
   }
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus status = detail::InlineTick::run(*child_node_);
+  const NodeStatus status = detail::InlineTick::run(tickedChild());
   if (isStatusCompleted(status)) {
     already_ticked_ = true;
     returned_status_ = status;
@@ -52,7 +52,7 @@ NodeStatus SubTreeNode::tick() {
   if (status() == NodeStatus::IDLE) {
     setStatus(NodeStatus::RUNNING);
   }
-  TreeNode& child = *child_node_;
+  TreeNode& child = tickedChild();
   const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
     resetCompletedChild(child);

@@ -24,7 +24,7 @@ InverterNode::InverterNode(const std::string& name, const NodeConfig& config,
 
 NodeStatus InverterNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  TreeNode& child = *child_node_;
+  TreeNode& child = tickedChild();
   const NodeStatus child_status = detail::InlineTick::run(child);
   switch (child_status) {
     case NodeStatus::SUCCESS:
@@ -54,7 +54,7 @@ ForceSuccessNode::ForceSuccessNode(const std::string& name, const NodeConfig& co
 
 NodeStatus ForceSuccessNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  TreeNode& child = *child_node_;
+  TreeNode& child = tickedChild();
   const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
     resetCompletedChild(child);
@@ -78,7 +78,7 @@ ForceFailureNode::ForceFailureNode(const std::string& name, const NodeConfig& co
 
 NodeStatus ForceFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  TreeNode& child = *child_node_;
+  TreeNode& child = tickedChild();
   const NodeStatus child_status = detail::InlineTick::run(child);
   if (isStatusCompleted(child_status)) {
     resetCompletedChild(child);
@@ -104,7 +104,7 @@ KeepRunningUntilFailureNode::KeepRunningUntilFailureNode(const std::string& name
 
 NodeStatus KeepRunningUntilFailureNode::tick() {
   setStatus(NodeStatus::RUNNING);
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  const NodeStatus child_status = detail::InlineTick::run(tickedChild());
   switch (child_status) {
     case NodeStatus::FAILURE:
       resetChild();

@@ -34,8 +34,10 @@ void TimeoutNodeBase::halt() {
 }
 
 NodeStatus TimeoutNodeBase::tick() {
-  if (read_parameter_from_ports_ && !getInput("msec", msec_)) {
-    throw RuntimeError("Missing parameter [msec] in TimeoutNode");
+  if (read_parameter_from_ports_) {
+    if (auto read = getInput("msec", msec_); !read) {
+      throw RuntimeError("Missing parameter [msec] in TimeoutNode: ", read.error());
+    }
   }
   if (!timeout_started_) {
     cancelTimer();
@@ -59,7 +61,7 @@ NodeStatus TimeoutNodeBase::tick() {
     resetChild();  // halts the RUNNING child
     return NodeStatus::FAILURE;
   }
-  const NodeStatus child_status = detail::InlineTick::run(*child_node_);
+  const NodeStatus child_status = detail::InlineTick::run(tickedChild());
   if (isStatusCompleted(child_status)) {
     timeout_started_ = false;
     cancelTimer();

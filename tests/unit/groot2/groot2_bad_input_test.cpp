@@ -295,3 +295,20 @@ TEST_F(Groot2BadInput, OversizedMessage_DroppedAndServerKeepsServing) {
   ASSERT_EQ(reply.size(), 2u);
   EXPECT_EQ(reply[1], std::string(1, '\xC0'));
 }
+
+// A port outside 1..65534 (the publisher takes the next one too) is refused
+// before any socket is bound; 4.10 let the socket cut 70000 to 4464.
+TEST(Groot2PublisherPorts, RefusesAPortThatIsNotATcpPort) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(canopy_test::mainTree("<AlwaysSuccess/>"));
+  for (unsigned port : {0u, 65535u, 70000u}) {
+    try {
+      BT::Groot2Publisher publisher(tree, port);
+      FAIL() << "port " << port << " accepted";
+    } catch (const BT::LogicError& error) {
+      EXPECT_NE(std::string(error.what()).find("port " + std::to_string(port) + " cannot be used"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+}

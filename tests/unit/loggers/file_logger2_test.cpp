@@ -351,7 +351,8 @@ TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
     BT::FileLogger2 logger(tree, "/nonexistent-dir/x.btlog");
     FAIL() << "no exception";
   } catch (const BT::RuntimeError& err) {
-    EXPECT_STREQ(err.what(), "problem opening file in FileLogger2");
+    // The spec's text, then the path (Canopy's addition).
+    EXPECT_STREQ(err.what(), "problem opening file in FileLogger2 ('/nonexistent-dir/x.btlog')");
   }
 }
 

@@ -112,6 +112,18 @@ TEST(BlackboardJson, ExportImportRoundTripKeepsBoolsAnd64BitIntegers) {
   EXPECT_EQ(BT::ExportBlackboardToJSON(*target).dump(), exported.dump());
 }
 
+// Spec 12 §8.2: a member that cannot be converted is skipped, also when the
+// JSON library throws on it (an array of mixed types), and the members after
+// it are still imported.
+TEST(BlackboardJson, ImportSkipsAMemberThatFailsToConvert_AndImportsTheRest) {
+  const nlohmann::json json = nlohmann::json::parse(R"({"a": 1, "mixed": [1, "x"], "z": "last"})");
+  auto target = BT::Blackboard::create();
+  BT::ImportBlackboardFromJSON(json, *target);
+  EXPECT_EQ(target->get<int64_t>("a"), 1);
+  EXPECT_EQ(target->getEntry("mixed"), nullptr);
+  EXPECT_EQ(target->get<std::string>("z"), "last");
+}
+
 TEST(BlackboardJson, EmptyBlackboardExportsNull_ParentsAreNotIncluded) {
   auto parent = BT::Blackboard::create();
   parent->set("outer", 1);

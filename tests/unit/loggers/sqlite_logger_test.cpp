@@ -194,5 +194,7 @@ TEST(SqliteLogger, BadExtensionAndUnopenableFileThrowTheSpecsMessages) {
   } catch (const BT::RuntimeError& err) {
     EXPECT_EQ(std::string(err.what()).rfind("Cannot open database: ", 0), 0u)
         << err.what();
+    EXPECT_NE(std::string(err.what()).find("('/nonexistent-dir/x.btdb')"), std::string::npos)
+        << err.what();
   }
 }

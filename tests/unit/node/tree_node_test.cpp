@@ -9,6 +9,10 @@
 #include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/controls/sequence_node.h"
+#include "behaviortree_cpp/decorators/inverter_node.h"
+#include "behaviortree_cpp/decorators/repeat_node.h"
+#include "behaviortree_cpp/utils/wakeup_signal.hpp"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -253,4 +257,197 @@ TEST(TreeNode, SetRegistrationID_AcceptsAViewOfItsOwnID) {
   node.setRegistrationID("Short");
   node.setRegistrationID(BT::StringView(node.registrationName()).substr(1));  // in the SSO buffer
   EXPECT_EQ(node.registrationName(), "hort");
+}
+
+//---------------------------------------------------------------- misuse found by an audit
+
+namespace {
+std::shared_ptr<BT::TreeNode> keepNode(BT::Tree& tree, const std::string& name) {
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      if (node->name() == name) {
+        return node;
+      }
+    }
+  }
+  return nullptr;
+}
+}  // namespace
+
+// A control or decorator node held past its tree loses the children that
+// are freed with it (their pointers would dangle): ticking it is defined.
+TEST(KeptNodes, LoseTheChildrenFreedWithTheirTree) {
+  BT::BehaviorTreeFactory factory;
+  std::shared_ptr<BT::TreeNode> sequence;
+  std::shared_ptr<BT::TreeNode> inverter;
+  std::shared_ptr<BT::TreeNode> kept_child;
+  {
+    auto tree = factory.createTreeFromText(mainTree(
+        "<Sequence name=\"seq\"><AlwaysSuccess name=\"a\"/><AlwaysFailure name=\"kept\"/>"
+        "<Inverter name=\"inv\"><AlwaysSuccess name=\"b\"/></Inverter></Sequence>"));
+    sequence = keepNode(tree, "seq");
+    inverter = keepNode(tree, "inv");
+    kept_child = keepNode(tree, "kept");
+    ASSERT_TRUE(sequence && inverter && kept_child);
+  }
+  auto& control = static_cast<BT::ControlNode&>(*sequence);
+  // Of its three children only the one also held survives (and the
+  // Inverter, held too).
+  ASSERT_EQ(control.childrenCount(), 2u);
+  EXPECT_EQ(control.child(0), kept_child.get());
+  EXPECT_EQ(control.child(1), inverter.get());
+  EXPECT_EQ(static_cast<BT::DecoratorNode&>(*inverter).child(), nullptr);
+  // The Sequence ticks its surviving child (AlwaysFailure) and stops there.
+  EXPECT_EQ(sequence->executeTick(), NodeStatus::FAILURE);
+  try {
+    inverter->executeTick();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {  // wraps the LogicError
+    EXPECT_NE(std::string(error.what()).find("Decorator [inv] has no child to tick"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(ManualNodes, RefuseANullChild_AndADecoratorWithoutOneThrowsWhenTicked) {
+  BT::SequenceNode sequence("seq");
+  EXPECT_THROW(sequence.addChild(nullptr), BT::LogicError);
+  EXPECT_EQ(sequence.childrenCount(), 0u);
+  BT::InverterNode inverter("inv");
+  EXPECT_THROW(inverter.setChild(nullptr), BT::LogicError);
+  // executeTick() wraps the LogicError into a NodeExecutionError naming the node.
+  EXPECT_THROW(inverter.executeTick(), BT::NodeExecutionError);
+  BT::RepeatNode repeat("rep", 2);
+  EXPECT_THROW(repeat.executeTick(), BT::NodeExecutionError);
+  // As the child of a parent: the parent's tick reports it, naming the decorator.
+  sequence.addChild(&inverter);
+  try {
+    sequence.executeTick();
+    FAIL() << "no exception";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("Decorator [inv] has no child to tick"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(BlackboardRestore, RefusesANullBlackboardInTheBackup) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess/>"));
+  std::vector<BT::Blackboard::Ptr> backup(tree.subtrees.size());
+  EXPECT_THROW(BT::BlackboardRestore(backup, tree), std::logic_error);
+}
+
+// Durations near their type's maximum are "forever", without the overflow
+// that converting or adding them to a clock would be.
+TEST(TreeSleep, TakesTheLongestDurationsWithoutOverflow) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess/>"));
+  std::thread waker([&tree] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    tree.emitWakeUpSignal();
+  });
+  EXPECT_TRUE(tree.sleep(std::chrono::system_clock::duration::max()));
+  waker.join();
+  BT::WakeUpSignal signal;
+  std::thread emitter([&signal] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    signal.emitSignal();
+  });
+  EXPECT_TRUE(signal.waitFor(std::chrono::microseconds::max()));
+  emitter.join();
+  // A tick period of milliseconds::max(): the Sleep node's timer wakes the
+  // tree, which then completes.
+  auto sleeping = factory.createTreeFromText(mainTree("<Sleep msec=\"20\"/>"));
+  EXPECT_EQ(sleeping.tickWhileRunning(std::chrono::milliseconds::max()), NodeStatus::SUCCESS);
+}
+
+// An empty tree has no root: visiting it says so (4.10's text spoke of a
+// null child, which misled).
+TEST(EmptyTree, VisitingItSaysItHasNoRoot) {
+  BT::Tree tree;
+  try {
+    tree.applyVisitor([](const BT::TreeNode*) {});
+    FAIL() << "no exception";
+  } catch (const BT::LogicError& error) {
+    EXPECT_NE(std::string(error.what()).find("The tree has no root node"), std::string::npos)
+        << error.what();
+  }
+}
+
+namespace {
+/// RUNNING until halted; its halt throws.
+class ThrowsOnHalt : public BT::StatefulActionNode {
+ public:
+  ThrowsOnHalt(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override { return NodeStatus::RUNNING; }
+  NodeStatus onRunning() override { return NodeStatus::RUNNING; }
+  void onHalted() override { throw std::runtime_error("halt boom"); }
+};
+
+/// RUNNING until halted; counts its halts.
+class CountsHalts : public BT::StatefulActionNode {
+ public:
+  CountsHalts(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override { return NodeStatus::RUNNING; }
+  NodeStatus onRunning() override { return NodeStatus::RUNNING; }
+  void onHalted() override { halts++; }
+  int halts = 0;
+};
+
+BT::NodeStatus statusOf(BT::Tree& tree, const std::string& name) {
+  return canopy_test::findNode<BT::TreeNode>(tree, name)->status();
+}
+}  // namespace
+
+// A halt that throws is reported once: the node that threw is set IDLE, the
+// nodes after it are still halted, and the tree ends IDLE (before, every
+// later haltTree threw again and the sibling kept running).
+TEST(ThrowingHalt, IsReportedOnce_AndTheRestOfTheTreeIsStillHalted) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ThrowsOnHalt>("ThrowsOnHalt");
+  factory.registerNodeType<CountsHalts>("CountsHalts");
+  auto tree = factory.createTreeFromText(mainTree(
+      "<Parallel success_count=\"2\"><ThrowsOnHalt name=\"thrower\"/>"
+      "<CountsHalts name=\"counter\"/></Parallel>"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  auto* counter = canopy_test::findNode<CountsHalts>(tree, "counter");
+  try {
+    tree.haltTree();
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("halt boom"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(counter->halts, 1);
+  EXPECT_EQ(statusOf(tree, "thrower"), NodeStatus::IDLE);
+  EXPECT_EQ(statusOf(tree, "counter"), NodeStatus::IDLE);
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+  EXPECT_NO_THROW(tree.haltTree());
+  EXPECT_EQ(counter->halts, 1);
+}
+
+// The same in a reactive parent's reset sweep: the tick that halts the
+// child reports the exception, the next tick does not.
+TEST(ThrowingHalt, InAReactiveSequencesResetIsReportedOnce) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ThrowsOnHalt>("ThrowsOnHalt");
+  factory.registerNodeType<CountsHalts>("CountsHalts");
+  auto bb = BT::Blackboard::create();
+  bb->set("go", true);
+  auto tree = factory.createTreeFromText(
+      mainTree("<ReactiveSequence><ScriptCondition code=\"go\"/>"
+               "<Parallel success_count=\"2\"><ThrowsOnHalt name=\"thrower\"/>"
+               "<CountsHalts name=\"counter\"/></Parallel></ReactiveSequence>"),
+      bb);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  bb->set("go", false);
+  EXPECT_ANY_THROW(tree.tickOnce());
+  EXPECT_EQ(statusOf(tree, "thrower"), NodeStatus::IDLE);
+  EXPECT_EQ(statusOf(tree, "counter"), NodeStatus::IDLE);
+  EXPECT_EQ(canopy_test::findNode<CountsHalts>(tree, "counter")->halts, 1);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
 }

@@ -187,6 +187,22 @@ TEST_F(Repeat, ReadsNumCyclesEveryTick_WhenPortRemapped) {
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
 }
 
+// A value that is there but cannot be read is reported with getInput's
+// reason after the spec's text (which says "Missing" in either case).
+TEST_F(Repeat, SaysWhyTheValueCannotBeRead_WhenNumCyclesIsNotANumber) {
+  bb->set("n", std::string("abc"));
+  auto tree =
+      create(R"(<Repeat name="rep" num_cycles="{n}"><SyncAction name="X"/></Repeat>)");
+  try {
+    tree.tickExactlyOnce();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {
+    const std::string message = error.originalMessage();
+    EXPECT_EQ(message.rfind("Missing parameter [num_cycles] in RepeatNode: ", 0), 0u) << message;
+    EXPECT_NE(message.find("abc"), std::string::npos) << message;
+  }
+}
+
 TEST_F(Repeat, ThrowsAtTick_WhenNumCyclesMissing) {
   BT::Tree tree;
   ASSERT_NO_THROW(tree = create(R"(<Repeat name="rep"><SyncAction/></Repeat>)"));

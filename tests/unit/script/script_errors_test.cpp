@@ -419,6 +419,65 @@ TEST(XmlScriptErrors, ThrowsMissingPort_WhenScriptHasNoCode) {
   }
 }
 
+namespace {
+/// "x := 1+1+...+1" with `terms` ones joined by `op`.
+std::string chainScript(size_t terms, const std::string& op) {
+  std::string code = "x := 1";
+  for (size_t i = 1; i < terms; i++) {
+    code += op;
+    code += "1";
+  }
+  return code;
+}
+}  // namespace
+
+// A left-associative chain is built by the parser's loop, not its
+// recursion: the height limit is what keeps the compiler (which recurses)
+// from exhausting the stack (30,000 terms crashed before the limit; 5,000
+// were accepted).
+TEST(ScriptParse, RejectsOperatorChain_WhenItIsDeeperThanTheLimit) {
+  for (const std::string op : {"+", "*", "&&", "..", "|"}) {
+    auto parsed = BT::ParseScript(chainScript(5000, op));
+    ASSERT_FALSE(parsed.has_value()) << op;
+    EXPECT_NE(parsed.error().find("Expression too deeply nested"), std::string::npos)
+        << parsed.error();
+    EXPECT_NE(parsed.error().find("more than 1024 levels"), std::string::npos)
+        << parsed.error();
+  }
+}
+
+TEST(ScriptParse, RunsOperatorChain_WhenItIsWithinTheLimit) {
+  auto parsed = BT::ParseScript(chainScript(1000, "+"));
+  ASSERT_TRUE(parsed.has_value()) << parsed.error();
+  BT::Ast::Environment env{BT::Blackboard::create(), nullptr};
+  auto result = parsed.value()(env);
+  EXPECT_EQ(result.cast<int64_t>(), 1000);
+  // The tree of "x := " and n ones has n + 1 levels (the ones, the n - 1
+  // additions, the assignment): 1,024 levels are allowed, 1,025 are not.
+  EXPECT_TRUE(BT::ParseScript(chainScript(1023, "+")).has_value());
+  EXPECT_FALSE(BT::ParseScript(chainScript(1024, "+")).has_value());
+}
+
+// A long script is quoted by its start and its length, and the error's line
+// by a window around the caret: the message stays readable.
+TEST(XmlScriptErrors, QuotesTheStartOfALongScript_WhenItHasAnError) {
+  BT::BehaviorTreeFactory factory;
+  const std::string code = chainScript(3000, "+");
+  try {
+    auto tree =
+        factory.createTreeFromText(canopy_test::mainTree("<Script code=\"" + code + "\"/>"));
+    FAIL() << "tree created";
+  } catch (const BT::RuntimeError& err) {
+    const std::string message = err.what();
+    EXPECT_LT(message.size(), 1000u) << message.size();
+    EXPECT_NE(message.find("...\" (" + std::to_string(code.size()) + " characters)"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("\n    ...+1+1"), std::string::npos) << message;
+    EXPECT_NE(message.find("node 'Script"), std::string::npos) << message;
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Run-time errors inside Script nodes reach tickOnce() as NodeExecutionError.
 

@@ -219,6 +219,84 @@ TEST(BlackboardGetAnyLocked, ModifiesValueWithoutBumpingSequence) {
   EXPECT_EQ(stamped->stamp.seq, 1u);
 }
 
+// Locking an entry again on the thread that holds it through a LockedPtr
+// throws (it waited forever before); another thread still waits its turn.
+TEST(BlackboardGetAnyLocked, ThrowsInsteadOfDeadlocking_WhenTheHolderLocksTheEntryAgain) {
+  auto bb = Blackboard::create();
+  bb->set("k", 1);
+  {
+    auto locked = bb->getAnyLocked("k");
+    try {
+      (void)bb->get<int>("k");
+      FAIL() << "no exception";
+    } catch (const BT::LogicError& error) {
+      EXPECT_NE(std::string(error.what()).find("already locked by this thread"),
+                std::string::npos)
+          << error.what();
+    }
+    std::atomic<bool> read{false};
+    std::thread other([&] {
+      EXPECT_EQ(bb->get<int>("k"), 2);  // waits for the LockedPtr to go
+      read = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_FALSE(read.load());
+    locked.assign(2);
+    locked = {};  // unlocks
+    other.join();
+    EXPECT_TRUE(read.load());
+  }
+  EXPECT_EQ(bb->get<int>("k"), 2);  // the lock is free again, on this thread too
+}
+
+namespace {
+/// Holds its output's locked content, then writes the port: a misuse.
+class RelocksItsPort : public BT::SyncActionNode {
+ public:
+  RelocksItsPort(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::BidirectionalPort<int>("value")}; }
+  BT::NodeStatus tick() override {
+    auto held = getLockedPortContent("value");
+    (void)setOutput("value", 3);
+    return BT::NodeStatus::SUCCESS;
+  }
+};
+}  // namespace
+
+TEST(BlackboardGetAnyLocked, NamesTheNode_WhenATickWritesThePortItHoldsLocked) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<RelocksItsPort>("RelocksItsPort");
+  auto bb = Blackboard::create();
+  bb->set("v", 1);
+  auto tree = factory.createTreeFromText(
+      canopy_test::mainTree("<RelocksItsPort name=\"relock\" value=\"{v}\"/>"), bb);
+  try {
+    tree.tickOnce();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {
+    EXPECT_NE(std::string(error.what()).find("relock"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("already locked by this thread"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(bb->get<int>("v"), 1);  // the held lock was released by the throw
+}
+
+TEST(BlackboardSet, NamesTheKey_WhenAStringCannotBeConvertedToTheEntrysType) {
+  auto bb = Blackboard::create();
+  bb->set("i", 5);
+  try {
+    bb->set("i", std::string("xyz"));
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("Blackboard::set(i): ", 0), 0u) << message;
+    EXPECT_NE(message.find("Can't convert string [xyz]"), std::string::npos) << message;
+  }
+  EXPECT_EQ(bb->get<int>("i"), 5);
+}
+
 TEST(BlackboardEntryInfo, DescribesEntryType) {
   auto bb = Blackboard::create();
   EXPECT_EQ(bb->entryInfo("none"), nullptr);

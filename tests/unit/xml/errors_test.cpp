@@ -370,4 +370,19 @@ TEST(VerifyXml, ChecksStructureAgainstGivenNodeTypes) {
                BT::RuntimeError);
 }
 
+// A node UID is 16 bits: the node that would need the 65,536th names the
+// file, its line and its tree.
+TEST_F(XmlErrors, NamesTheElement_WhenTheTreeHasTooManyNodesForItsUids) {
+  std::string body = "<Sequence>\n";
+  for (int i = 0; i < 65535; i++) {
+    body += "<AlwaysSuccess/>\n";
+  }
+  body += "</Sequence>";
+  const std::string msg = messageOf<BT::RuntimeError>(create(mainTree(body)));
+  EXPECT_TRUE(has(msg, "A tree cannot have more than 65534 nodes")) << msg.substr(0, 300);
+  // mainTree's body starts on line 3: the Sequence (UID 1), then children 2..65535.
+  EXPECT_TRUE(startsWith(msg, "(xml text):65538:")) << msg.substr(0, 300);
+  EXPECT_TRUE(has(msg, "in tree 'Main'")) << msg.substr(0, 300);
+}
+
 }  // namespace

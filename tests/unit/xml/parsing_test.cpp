@@ -194,10 +194,21 @@ TEST_F(XmlParsing, ThrowsRuntimeError_WhenMainTreeCannotBeChosen) {
   }
 }
 
-TEST_F(XmlParsing, AcceptsMissingFormatAttribute) {
+// Spec 05 §1: a warning on stdout, and the document is read anyway.
+TEST_F(XmlParsing, AcceptsMissingFormatAttribute_WithAWarningOnStdout) {
+  ::testing::internal::CaptureStdout();
   auto tree = factory.createTreeFromText(
-      R"(<root><BehaviorTree ID="T"><AlwaysSuccess/></BehaviorTree></root>)");
+      "\n<root><BehaviorTree ID=\"T\"><AlwaysSuccess/></BehaviorTree></root>");
+  const std::string printed = ::testing::internal::GetCapturedStdout();
   EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_NE(printed.find("Warning: (xml text):2: <root> has no BTCPP_format attribute"),
+            std::string::npos)
+      << printed;
+
+  ::testing::internal::CaptureStdout();
+  auto with_format = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="U"><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
 }
 
 TEST_F(XmlParsing, IgnoresUnknownRootChildrenAndTreeAttributes) {

@@ -137,6 +137,47 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeRedefinesTreeOfIncludingDocument
   EXPECT_TRUE(has(msg, ".xml:"));
 }
 
+// A diamond (two files include a third) and a file included twice load the
+// shared file once: its trees are not duplicates of themselves (4.10 loads
+// both layouts).
+TEST_F(XmlErrors, LoadsSharedFileOnce_WhenTwoIncludesReachIt) {
+  TempDir dir;
+  dir.write("common.xml",
+            "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Common\"><AlwaysSuccess/>"
+            "</BehaviorTree>\n</root>\n");
+  dir.write("left.xml",
+            "<root BTCPP_format=\"4\">\n<include path=\"common.xml\"/>\n<BehaviorTree "
+            "ID=\"Left\"><SubTree ID=\"Common\"/></BehaviorTree>\n</root>\n");
+  dir.write("sub/right.xml",
+            "<root BTCPP_format=\"4\">\n<include path=\"../common.xml\"/>\n<BehaviorTree "
+            "ID=\"Right\"><SubTree ID=\"Common\"/></BehaviorTree>\n</root>\n");
+  auto main_file = dir.write(
+      "main.xml",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "<include path=\"left.xml\"/>\n<include path=\"sub/right.xml\"/>\n"
+      "<include path=\"left.xml\"/>\n"
+      "<BehaviorTree ID=\"Main\"><Sequence><SubTree ID=\"Left\"/><SubTree "
+      "ID=\"Right\"/></Sequence></BehaviorTree>\n</root>\n");
+  auto tree = factory.createTreeFromFile(main_file);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  const auto ids = factory.registeredBehaviorTrees();
+  EXPECT_EQ(ids, (std::vector<std::string>{"Common", "Left", "Main", "Right"}));
+}
+
+TEST_F(XmlErrors, SaysTheIncludeIsADirectory_WhenPathNamesOne) {
+  TempDir dir;
+  dir.write("sub/placeholder.txt", "");
+  auto main_file = dir.write("main.xml",
+                             "<root BTCPP_format=\"4\">\n<include path=\"sub\"/>\n"
+                             "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n"
+                             "</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "main.xml:2:")) << msg;
+  EXPECT_TRUE(has(msg, "Cannot open the included file")) << msg;
+  EXPECT_TRUE(has(msg, "it is a directory")) << msg;
+}
+
 TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeCycle) {
   TempDir dir;
   dir.write("b.xml",

@@ -1,0 +1,2 @@
+<root BTCPP_format="4">
+</root>
