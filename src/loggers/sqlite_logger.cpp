@@ -4,6 +4,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <mutex>
 
@@ -54,14 +55,23 @@ class Statement {
 
   /// Steps once and resets, for INSERTs.
   void run() {
+    const int rc = tryRun();
+    if (rc != SQLITE_DONE) {
+      throwFailed(rc);
+    }
+  }
+
+  /// Steps once and resets; SQLite's result code (SQLITE_DONE on success).
+  int tryRun() {
     const int rc = sqlite3_step(stmt_);
     sqlite3_reset(stmt_);
-    if (rc != SQLITE_DONE) {
-      // The code and SQLite's text for it (e.g. 19, "UNIQUE constraint
-      // failed: Transitions.timestamp" when two loggers share one file).
-      throw RuntimeError("Failed to execute statement: ", std::to_string(rc), " (",
-                         sqlite3_errmsg(db_), ")");
-    }
+    return rc;
+  }
+
+  /// The code and SQLite's text for it (e.g. 5, "database is locked").
+  [[noreturn]] void throwFailed(int rc) const {
+    throw RuntimeError("Failed to execute statement: ", std::to_string(rc), " (",
+                       sqlite3_errmsg(db_), ")");
   }
 
  private:
@@ -94,6 +104,10 @@ struct SqliteLogger::PImpl {
 
   detail::RecordQueue<TransitionRow> queue;
   std::vector<TransitionRow> batch;  // owned by the writer
+  // The writer's lowest free timestamp: rows are stored at
+  // max(their time, this), so that a shift made after a collision (below)
+  // keeps this logger's keys increasing.
+  int64_t next_free_us = 0;
   detail::PeriodicWriter writer;
 
   ~PImpl() {
@@ -101,6 +115,11 @@ struct SqliteLogger::PImpl {
     if (db != nullptr) {
       sqlite3_close(db);
     }
+  }
+
+  int64_t largestStoredTimestamp() {
+    Statement last(db, "SELECT MAX(timestamp) FROM Transitions;");
+    return sqlite3_step(last.get()) == SQLITE_ROW ? sqlite3_column_int64(last.get(), 0) : 0;
   }
 
   void drain() {
@@ -114,14 +133,28 @@ struct SqliteLogger::PImpl {
       execOrThrow(db, "BEGIN TRANSACTION;");
       sqlite3_stmt* stmt = insert_transition->get();
       for (const TransitionRow& row : batch) {
-        sqlite3_bind_int64(stmt, 1, row.timestamp_us);
+        int64_t timestamp = std::max(row.timestamp_us, next_free_us);
+        sqlite3_bind_int64(stmt, 1, timestamp);
         sqlite3_bind_int64(stmt, 2, session_id);
         sqlite3_bind_int(stmt, 3, row.uid);
         sqlite3_bind_int64(stmt, 4, row.duration_us);
         sqlite3_bind_int(stmt, 5, static_cast<int>(row.status));
         sqlite3_bind_text(stmt, 6, row.extra.c_str(), static_cast<int>(row.extra.size()),
                           SQLITE_STATIC);
-        insert_transition->run();
+        int rc = insert_transition->tryRun();
+        if (rc == SQLITE_CONSTRAINT) {
+          // The timestamp is the table's key (4.x's schema), and another
+          // logger of this file (another tree, another process) took it.
+          // The row moves past every stored one instead of being lost; the
+          // durations stay the measured ones.
+          timestamp = largestStoredTimestamp() + 1;
+          sqlite3_bind_int64(stmt, 1, timestamp);
+          rc = insert_transition->tryRun();
+        }
+        if (rc != SQLITE_DONE) {
+          insert_transition->throwFailed(rc);
+        }
+        next_free_us = timestamp + 1;
       }
       execOrThrow(db, "COMMIT;");
     } catch (const std::exception& err) {
@@ -162,12 +195,9 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
                       SQLITE_TRANSIENT);
     insert.run();
   }
-  {
-    Statement select(_p->db, "SELECT MAX(session_id) FROM Definitions;");
-    if (sqlite3_step(select.get()) == SQLITE_ROW) {
-      _p->session_id = sqlite3_column_int64(select.get(), 0);
-    }
-  }
+  // This connection's own row: MAX(session_id) could be another logger's,
+  // made in between on the same file.
+  _p->session_id = sqlite3_last_insert_rowid(_p->db);
   {
     execOrThrow(_p->db, "BEGIN TRANSACTION;");
     Statement insert(_p->db, "INSERT INTO Nodes VALUES (?, ?, ?);");
@@ -189,12 +219,7 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   _p->insert_transition = std::make_unique<Statement>(
       _p->db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
   // A key from an earlier session of this file must stay unique.
-  {
-    Statement last(_p->db, "SELECT MAX(timestamp) FROM Transitions;");
-    if (sqlite3_step(last.get()) == SQLITE_ROW) {
-      _p->last_timestamp_us = sqlite3_column_int64(last.get(), 0);
-    }
-  }
+  _p->last_timestamp_us = _p->largestStoredTimestamp();
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/clock.h"
 #include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
 #include "test_nodes.h"
 
@@ -128,6 +129,58 @@ TEST(SqliteLogger, AppendKeepsEarlierSessionsAndFreshStartDeletesThem) {
             (std::vector<Row>{{"3"}}));
   EXPECT_EQ(query(file, "SELECT DISTINCT session_id FROM Transitions;"),
             (std::vector<Row>{{"3"}}));
+  std::filesystem::remove(file);
+}
+
+// Two loggers on one file (two trees, or two processes): the timestamp is
+// the Transitions table's key, and trees on clocks with the same origin give
+// both loggers the same timestamps. Every row is still stored, each logger
+// in its own session with keys that keep increasing.
+TEST(SqliteLogger, TwoLoggersOnOneFileLoseNoTransitionWhenTheirTimestampsCollide) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree_a = factory.createTreeFromText(mainTree(kTree));
+  auto tree_b = factory.createTreeFromText(mainTree(kTree));
+  for (auto* tree : {&tree_a, &tree_b}) {
+    tree->setClock(std::make_shared<BT::ManualClock>());
+    canopy_test::findNode<canopy_test::AsyncAction>(*tree, "C")->result = NodeStatus::SUCCESS;
+  }
+  const auto file = tempDb("shared");
+  std::filesystem::remove(file);
+  constexpr int kTicks = 50;
+  {
+    BT::SqliteLogger logger_a(tree_a, file);
+    BT::SqliteLogger logger_b(tree_b, file, true);
+    for (int i = 0; i < kTicks; i++) {
+      tree_a.tickOnce();
+      tree_b.tickOnce();
+      if (i % 10 == 9) {  // batches of both loggers, in turn
+        logger_a.flush();
+        logger_b.flush();
+      }
+    }
+  }
+  EXPECT_EQ(query(file, "SELECT session_id FROM Definitions ORDER BY session_id;"),
+            (std::vector<Row>{{"1"}, {"2"}}));
+  // 7 transitions per tick (see ThousandsOfTicksAreAllStoredInBatches)
+  const std::string per_session = std::to_string(kTicks * 7);
+  EXPECT_EQ(query(file,
+                  "SELECT session_id, COUNT(*) FROM Transitions GROUP BY session_id "
+                  "ORDER BY session_id;"),
+            (std::vector<Row>{{"1", per_session}, {"2", per_session}}));
+  for (const char* session : {"1", "2"}) {
+    // In timestamp order (the key), each tick's changes in the order the
+    // tree made them: a row moved past the other logger's moved the later
+    // ones with it.
+    const auto rows = query(file, std::string("SELECT node_uid, state FROM Transitions "
+                                              "WHERE session_id = ") +
+                                      session + " ORDER BY timestamp;");
+    const std::vector<std::string> tick = {"1:1", "2:2", "3:2", "2:0", "3:0", "1:2", "1:0"};
+    ASSERT_EQ(rows.size(), size_t(kTicks) * tick.size());
+    for (size_t i = 0; i < rows.size(); i++) {
+      EXPECT_EQ(rows[i][0] + ":" + rows[i][1], tick[i % tick.size()]) << session << " " << i;
+    }
+  }
   std::filesystem::remove(file);
 }
 
