@@ -55,6 +55,10 @@ bool BehaviorTreeFactory::unregisterBuilder(const std::string& ID) {
 
 void BehaviorTreeFactory::registerBuilder(const TreeNodeManifest& manifest,
                                           const NodeBuilder& builder) {
+  // No XML element can name it: the registration could only be a mistake.
+  if (manifest.registration_ID.empty()) {
+    throw BehaviorTreeException("registerBuilder: the registration ID is empty");
+  }
   if (_p->builders.count(manifest.registration_ID) != 0) {
     throw BehaviorTreeException("ID [", manifest.registration_ID, "] already registered");
   }

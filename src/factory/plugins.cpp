@@ -10,6 +10,10 @@ namespace BT {
 void BehaviorTreeFactory::registerFromPlugin(const std::string& file_path) {
   // The library is never unloaded: its code (node classes, vtables,
   // converters stored in port metadata) must outlive every tree built from it.
+  // dlopen("") is the program itself, not a plugin.
+  if (file_path.empty()) {
+    throw RuntimeError("registerFromPlugin: the path of the library is empty");
+  }
   SharedLibrary library(file_path);
   if (!library.hasSymbol(PLUGIN_SYMBOL)) {
     throw RuntimeError("ERROR loading library [", file_path, "]: can't find symbol [",

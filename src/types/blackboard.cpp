@@ -64,6 +64,16 @@ std::shared_ptr<Blackboard::Entry> Blackboard::findLocal(const std::string& key,
   return it->second;
 }
 
+namespace {
+// An entry without a name could be read by no port ("{}" is a literal) and
+// would only collect what a mistyped key wrote ("@" is the root's "").
+void requireEntryName(const std::string& key) {
+  if (key.empty() || key == "@") {
+    throw LogicError("Blackboard: the key [", key, "] is empty: an entry needs a name");
+  }
+}
+}  // namespace
+
 std::shared_ptr<Blackboard::Entry> Blackboard::getEntry(const std::string& key) const {
   return getEntryWithOwner(key, nullptr);
 }
@@ -173,7 +183,8 @@ void Blackboard::createEntry(const std::string& key, const TypeInfo& info) {
 
 std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string& key,
                                                               const TypeInfo& info) {
-  if (!key.empty() && key.front() == '@') {
+  requireEntryName(key);
+  if (key.front() == '@') {
     if (key.find('@', 1) != std::string::npos) {
       throw LogicError("Character '@' used multiple times in the key");
     }
@@ -257,7 +268,8 @@ void Blackboard::throwCastFailure(const std::string& message) {
 
 void Blackboard::setValue(const std::string& key, Any&& value, const std::type_index& value_type,
                          detail::WriteOrigin origin, TypeInfo (*make_info)()) {
-  if (!key.empty() && key.front() == '@') {
+  requireEntryName(key);  // before the root's "" is reached through "@"
+  if (key.front() == '@') {
     rootBlackboard()->setValue(key.substr(1), std::move(value), value_type, origin, make_info);
     return;
   }

@@ -80,6 +80,16 @@ std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeCo
       }
     }
   }
+  // The entry SetBlackboard writes, given as a literal: an empty name is
+  // refused by the blackboard when the node is ticked.
+  if (name == "SetBlackboard") {
+    auto it = config.input_ports.find("output_key");
+    if (it != config.input_ports.end() && (it->second.empty() || it->second == "@")) {
+      problems.push_back(StrCat("<", id, "> has output_key=\"", it->second,
+                                "\": a blackboard entry needs a name, the node throws when it "
+                                "is ticked"));
+    }
+  }
   if (name == "Parallel") {
     checkThreshold(config, id, "success_count", children, problems);
     checkThreshold(config, id, "failure_count", children, problems);

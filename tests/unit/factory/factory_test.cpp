@@ -67,6 +67,22 @@ TEST(Factory, RegisteringAnIdTwice_Throws) {
   EXPECT_EQ(factory.builtinNodes().count("Mine"), 0u);
 }
 
+// No XML element can be named "": the registration could only be a slip.
+TEST(Factory, AnEmptyRegistrationId_IsRefused) {
+  BT::BehaviorTreeFactory factory;
+  const auto ids_before = factory.builders().size();
+  const auto tick = [](BT::TreeNode&) { return BT::NodeStatus::SUCCESS; };
+  try {
+    factory.registerSimpleAction("", tick);
+    FAIL() << "no exception";
+  } catch (const BT::BehaviorTreeException& err) {
+    EXPECT_STREQ(err.what(), "registerBuilder: the registration ID is empty");
+  }
+  EXPECT_THROW(factory.registerSimpleCondition("", tick), BT::BehaviorTreeException);
+  EXPECT_EQ(factory.builders().size(), ids_before);
+  EXPECT_EQ(factory.manifests().count(""), 0u);
+}
+
 TEST(Factory, Unregister_RemovesUserIdsButNotBuiltins) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<SyncAction>("Mine");

@@ -62,6 +62,20 @@ TEST(Plugin, MissingFileThrowsCouldNotLoadLibrary) {
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");  // nothing printed
 }
 
+// dlopen("") would open the program itself, and find its own registration
+// function if it has one.
+TEST(Plugin, AnEmptyPathIsRefusedBeforeAnythingIsOpened) {
+  BT::BehaviorTreeFactory factory;
+  const auto ids_before = factory.builders().size();
+  try {
+    factory.registerFromPlugin("");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(), "registerFromPlugin: the path of the library is empty");
+  }
+  EXPECT_EQ(factory.builders().size(), ids_before);
+}
+
 TEST(Plugin, MissingSymbolThrowsInsteadOfPrinting) {
   BT::BehaviorTreeFactory factory;
   const auto ids_before = factory.builders().size();

@@ -354,6 +354,27 @@ TEST(BlackboardCloneInto, BumpsSequenceOfExistingEntryAndStartsNewAtZero) {
   EXPECT_EQ(dst->getEntry("a")->sequence_id, 0u);
 }
 
+// An entry named "" (or the root's "", "@") could be read by no port and
+// would only collect what a mistyped key wrote.
+TEST(Blackboard, RefusesToCreateAnEntryWithAnEmptyKey) {
+  auto root = Blackboard::create();
+  auto child = Blackboard::create(root);
+  for (const std::string key : {"", "@"}) {
+    try {
+      child->set(key, 1);
+      ADD_FAILURE() << "no exception for [" << key << "]";
+    } catch (const BT::LogicError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "Blackboard: the key [" + key + "] is empty: an entry needs a name");
+    }
+    EXPECT_THROW(child->createEntry(key, TypeInfo::Create<int>()), BT::LogicError) << key;
+  }
+  EXPECT_TRUE(root->getKeys().empty());
+  EXPECT_TRUE(child->getKeys().empty());
+  EXPECT_EQ(child->getEntry(""), nullptr);
+  EXPECT_EQ(child->getEntry("@"), nullptr);
+}
+
 TEST(BlackboardCloneInto, CopiesValuesNotEntries) {
   auto src = Blackboard::create();
   src->set("a", 1);

@@ -75,6 +75,11 @@ INSTANTIATE_TEST_SUITE_P(
                     "<IfThenElse>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n"
                     "<AlwaysSuccess/>\n</IfThenElse>",
                     3},
+        WarningCase{"SetBlackboardWithAnEmptyOutputKey",
+                    "<Sequence>\n<SetBlackboard value=\"1\" output_key=\"\"/>\n</Sequence>",
+                    4},
+        WarningCase{"SetBlackboardWritingToTheRootsEmptyKey",
+                    "<SetBlackboard value=\"1\" output_key=\"@\"/>", 3},
         WarningCase{
             "Switch2WithTwoChildren",
             "<Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\">\n<AlwaysSuccess/>\n"
@@ -88,6 +93,29 @@ TEST_F(XmlErrors, RecordsRepeatWarningText_AndThrowsWhenTicked) {
   ASSERT_EQ(factory.creationWarnings().size(), 1u);
   EXPECT_TRUE(has(factory.creationWarnings()[0].message, "num_cycles"));
   EXPECT_THROW(tree.tickWhileRunning(), BT::RuntimeError);
+}
+
+TEST_F(XmlErrors, WarnsOfSetBlackboardsEmptyKey_AndTheBlackboardRefusesItWhenTicked) {
+  auto tree = factory.createTreeFromText(
+      mainTree("<SetBlackboard name=\"w\" value=\"1\" output_key=\"\"/>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings()[0].message,
+                  "<SetBlackboard> has output_key=\"\": a blackboard entry needs a name"))
+      << factory.creationWarnings()[0].message;
+  const std::string msg = messageOf<BT::RuntimeError>([&] { tree.tickWhileRunning(); });
+  EXPECT_TRUE(has(msg, "node 'w'")) << msg;
+  EXPECT_TRUE(has(msg, "Blackboard: the key [] is empty")) << msg;
+  EXPECT_TRUE(tree.rootBlackboard()->getKeys().empty());
+}
+
+// "{@}" points at the root blackboard's entry "": an output port given it
+// would create that entry when the tree is built, so the build stops there.
+TEST_F(XmlErrors, RefusesAnOutputPortPointingAtTheRootsEmptyKey_WithItsLine) {
+  const std::string msg = messageOf<BT::LogicError>(create(
+      mainTree("<Sequence>\n<SetBlackboard value=\"1\" output_key=\"{@}\"/>\n</Sequence>")));
+  EXPECT_TRUE(startsWith(msg, "(xml text):4:")) << msg;
+  EXPECT_TRUE(has(msg, "Blackboard: the key [@] is empty")) << msg;
+  EXPECT_TRUE(has(msg, "node 'SetBlackboard::2'")) << msg;
 }
 
 TEST_F(XmlErrors, RecordsNoWarning_WhenTreeIsConsistent) {
