@@ -8,30 +8,71 @@ namespace BT::detail {
 
 namespace {
 
-uint16_t uidFrom(const nlohmann::json& object) {
-  const auto uid = object.at("uid").get<int64_t>();
-  if (uid < 0 || uid > 0xFFFF) {
-    throw std::out_of_range("hook uid out of range: " + std::to_string(uid));
+// A JSON integer, or a number with no fraction (2.0), within [low, high].
+// nlohmann's own get<int64_t>() casts a double unchecked: 1e30 would be
+// undefined behaviour, and 2.5 would silently become 2.
+int64_t integerFrom(const nlohmann::json& object, const char* key, int64_t low,
+                    int64_t high, const char* meaning) {
+  const nlohmann::json& value = object.at(key);
+  const auto refuse = [&] {
+    throw std::out_of_range(std::string("hook ") + key + " must be " + meaning + ", not " +
+                            value.dump());
+  };
+  if (value.is_number_unsigned()) {
+    const auto number = value.get<uint64_t>();
+    if (number > static_cast<uint64_t>(high)) {
+      refuse();
+    }
+    return static_cast<int64_t>(number);
   }
-  return static_cast<uint16_t>(uid);
+  if (value.is_number_integer()) {
+    const auto number = value.get<int64_t>();
+    if (number < low || number > high) {
+      refuse();
+    }
+    return number;
+  }
+  if (value.is_number_float()) {
+    const double number = value.get<double>();
+    // The range test comes first: it is false for NaN, and it keeps the
+    // cast below defined.
+    if (!(number >= static_cast<double>(low) && number <= static_cast<double>(high)) ||
+        number != static_cast<double>(static_cast<int64_t>(number))) {
+      refuse();
+    }
+    return static_cast<int64_t>(number);
+  }
+  value.get<int64_t>();  // nlohmann's type_error, as 4.x reports a string or a bool
+  refuse();
+  return 0;
+}
+
+uint16_t uidFrom(const nlohmann::json& object) {
+  return static_cast<uint16_t>(
+      integerFrom(object, "uid", 0, 0xFFFF, "an integer from 0 to 65535"));
 }
 
 HookPosition positionFrom(const nlohmann::json& object) {
-  const auto position = object.at("position").get<int64_t>();
-  if (position != 0 && position != 1) {
-    throw std::out_of_range("hook position must be 0 (pre) or 1 (post), not " +
-                            std::to_string(position));
-  }
-  return static_cast<HookPosition>(position);
+  return static_cast<HookPosition>(
+      integerFrom(object, "position", 0, 1, "0 (pre) or 1 (post)"));
 }
 
 HookMode modeFrom(const nlohmann::json& object) {
-  const auto mode = object.at("mode").get<int64_t>();
-  if (mode != 0 && mode != 1) {
-    throw std::out_of_range("hook mode must be 0 (breakpoint) or 1 (replace), not " +
-                            std::to_string(mode));
-  }
-  return static_cast<HookMode>(mode);
+  return static_cast<HookMode>(
+      integerFrom(object, "mode", 0, 1, "0 (breakpoint) or 1 (replace)"));
+}
+
+// Everything of one hook object, read before anything changes.
+Groot2Hook hookFrom(const nlohmann::json& object) {
+  Groot2Hook parsed;
+  parsed.uid = uidFrom(object);
+  parsed.position = positionFrom(object);
+  parsed.mode = modeFrom(object);
+  parsed.enabled = object.at("enabled").get<bool>();
+  parsed.once = object.at("once").get<bool>();
+  parsed.desired_status =
+      hookStatusFromText(object.at("desired_status").get<std::string>());
+  return parsed;
 }
 
 nlohmann::json toJson(const Groot2Hook& hook) {
@@ -61,26 +102,23 @@ HookRegistry::HookRegistry(WithNode with_node, Announce announce)
     : with_node_(std::move(with_node)), announce_(std::move(announce)) {}
 
 void HookRegistry::insert(const nlohmann::json& request) {
+  // Every object is read before any is applied: a bad element of an array
+  // changes nothing (4.x applied the elements before it).
+  std::vector<Groot2Hook> parsed;
   if (request.is_array()) {
+    parsed.reserve(request.size());
     for (const auto& object : request) {
-      insertOne(object);
+      parsed.push_back(hookFrom(object));
     }
   } else {
-    insertOne(request);
+    parsed.push_back(hookFrom(request));
+  }
+  for (const Groot2Hook& hook : parsed) {
+    insertOne(hook);
   }
 }
 
-void HookRegistry::insertOne(const nlohmann::json& object) {
-  // Parse everything before changing anything: a bad object changes nothing.
-  Groot2Hook parsed;
-  parsed.uid = uidFrom(object);
-  parsed.position = positionFrom(object);
-  parsed.mode = modeFrom(object);
-  parsed.enabled = object.at("enabled").get<bool>();
-  parsed.once = object.at("once").get<bool>();
-  parsed.desired_status =
-      hookStatusFromText(object.at("desired_status").get<std::string>());
-
+void HookRegistry::insertOne(const Groot2Hook& parsed) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (closing_) {
     return;

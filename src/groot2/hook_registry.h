@@ -48,7 +48,9 @@ class HookRegistry : public std::enable_shared_from_this<HookRegistry> {
 
   HookRegistry(WithNode with_node, Announce announce);
 
-  /// `I`: one hook object or an array of them. Unknown nodes are ignored.
+  /// `I`: one hook object or an array of them, all read before any is
+  /// applied (one bad object: an exception and nothing changed). Unknown
+  /// nodes are ignored.
   void insert(const nlohmann::json& request);
   /// `R`: {"uid","position"}. std::runtime_error("Node ID not found").
   void remove(const nlohmann::json& request);
@@ -74,7 +76,7 @@ class HookRegistry : public std::enable_shared_from_this<HookRegistry> {
 
  private:
   using Key = std::pair<HookPosition, uint16_t>;
-  void insertOne(const nlohmann::json& object);
+  void insertOne(const Groot2Hook& parsed);
   void removeLocked(std::map<Key, std::shared_ptr<Groot2Hook>>::iterator it);
   void install(TreeNode& node, HookPosition position, uint16_t uid);
   static void uninstall(TreeNode& node, HookPosition position);

@@ -30,6 +30,11 @@ struct CoroActionNode::Pimpl {
   ctx::fiber caller;     // valid while the coroutine runs
   std::exception_ptr error;
   bool running = false;  // the coroutine started and has not returned
+  // The halt's forced_unwind while it unwinds the stack: a tick() that
+  // catches it with catch (...) and goes on gets it again (at its next
+  // yield, or when it returns), as the unwinding must reach the fiber's
+  // entry to switch back; swallowed, it left the fiber nowhere to return to.
+  std::exception_ptr unwinding;
   NodeStatus result = NodeStatus::IDLE;  // of the algorithm, once it returned
 
   // AddressSanitizer must be told about every stack switch (Debian's
@@ -60,6 +65,30 @@ struct CoroActionNode::Pimpl {
     static_cast<void>(first);
 #endif
   }
+  // The coroutine's body: the whole TreeNode algorithm, on the fiber's stack.
+  ctx::fiber run(CoroActionNode& node, ctx::fiber&& from) {
+    inFiber(true);
+    caller = std::move(from);
+    try {
+      result = node.TreeNode::executeTick();
+      if (unwinding) {
+        std::rethrow_exception(unwinding);  // tick() swallowed the halt's unwinding
+      }
+    } catch (const ctx::detail::forced_unwind&) {
+      toCaller(true);
+      throw;  // a halt unwinding this stack
+    } catch (...) {
+      if (unwinding) {
+        toCaller(true);  // tick() turned the unwinding into another exception
+        std::rethrow_exception(unwinding);
+      }
+      error = std::current_exception();
+    }
+    running = false;
+    toCaller(true);
+    return std::move(caller);
+  }
+
   void toCaller(bool fiber_ends) {
 #if defined(CANOPY_ASAN)
     __sanitizer_start_switch_fiber(fiber_ends ? nullptr : &fiber_fake_stack, caller_bottom,
@@ -95,16 +124,21 @@ CoroActionNode::~CoroActionNode() {
     _p->toFiber();
     _p->coroutine = ctx::fiber();  // unwinds the suspended stack
     _p->backOnCaller();
+    _p->unwinding = nullptr;
   }
 }
 
 void CoroActionNode::setStatusRunningAndYield() {
+  if (_p->unwinding) {
+    std::rethrow_exception(_p->unwinding);  // a halt is unwinding this stack
+  }
   setStatus(NodeStatus::RUNNING);
   _p->toCaller(false);
   try {
     _p->caller = std::move(_p->caller).resume();
   } catch (const ctx::detail::forced_unwind&) {
     _p->inFiber(false);  // resumed only to be unwound (halt)
+    _p->unwinding = std::current_exception();
     throw;
   }
   _p->inFiber(false);
@@ -112,23 +146,17 @@ void CoroActionNode::setStatusRunningAndYield() {
 
 NodeStatus CoroActionNode::executeTick() {
   if (!_p->running) {
+    try {
+      _p->coroutine = ctx::fiber(std::allocator_arg, RecordingStack(&_p->stack),
+                                 [this](ctx::fiber&& caller) {
+                                   return _p->run(*this, std::move(caller));
+                                 });
+    } catch (const std::exception& err) {
+      // The stack could not be allocated: nothing started, the next tick tries again.
+      throw RuntimeError("CoroActionNode [", fullPath(),
+                         "]: can't create coroutine: ", err.what());
+    }
     _p->running = true;
-    _p->coroutine = ctx::fiber(std::allocator_arg, RecordingStack(&_p->stack),
-                               [this](ctx::fiber&& caller) {
-                                 _p->inFiber(true);
-                                 _p->caller = std::move(caller);
-                                 try {
-                                   _p->result = TreeNode::executeTick();  // the whole algorithm
-                                 } catch (const ctx::detail::forced_unwind&) {
-                                   _p->toCaller(true);
-                                   throw;  // a halt unwinding this stack
-                                 } catch (...) {
-                                   _p->error = std::current_exception();
-                                 }
-                                 _p->running = false;
-                                 _p->toCaller(true);
-                                 return std::move(_p->caller);
-                               });
   }
   _p->toFiber();
   _p->coroutine = std::move(_p->coroutine).resume();
@@ -155,6 +183,7 @@ void CoroActionNode::halt() {
     _p->toFiber();
     _p->coroutine = ctx::fiber();  // unwinds the suspended tick()
     _p->backOnCaller();
+    _p->unwinding = nullptr;
   }
   _p->running = false;
   resetStatus();

@@ -104,11 +104,17 @@ void ThreadedAction::startWorker() {
     NodeStatus result = NodeStatus::FAILURE;
     try {
       result = tick();
+      if (result == NodeStatus::IDLE) {
+        // Also the "not finished" mark: reported as the error it is (4.x
+        // threw from setStatus(IDLE)), never taken for FAILURE.
+        throw RuntimeError("ThreadedAction::tick() must not return IDLE");
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       exception_ = std::current_exception();
+      result = NodeStatus::FAILURE;
     }
-    worker_result_.store(result == kWorkerBusy ? NodeStatus::FAILURE : result);
+    worker_result_.store(result);
     emitWakeUpSignal();
   });
 }

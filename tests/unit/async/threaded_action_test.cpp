@@ -175,6 +175,27 @@ TEST_F(ThreadedFixture, ExceptionInTheWorker_IsRethrownWithTheNodePath) {
   EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
 }
 
+TEST_F(ThreadedFixture, TickReturningIdle_IsAnErrorNamingTheNode) {
+  // IDLE is not a result (4.x threw from setStatus); it was taken for FAILURE.
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Fallback><GatedWorker name="w"/><AlwaysSuccess/></Fallback>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  worker->outcome = NodeStatus::IDLE;
+  gate.open();
+  try {
+    tickUntilDone(tree);
+    FAIL() << "expected NodeExecutionError";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "w");
+    EXPECT_EQ(err.originalMessage(), "ThreadedAction::tick() must not return IDLE");
+  }
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  tree.haltTree();
+  worker->outcome = NodeStatus::FAILURE;
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);  // the Fallback's second child
+  EXPECT_EQ(worker->started.load(), 2);
+}
+
 TEST_F(ThreadedFixture, PreConditionsAreCheckedBeforeTheWorkerStarts) {
   auto tree = factory.createTreeFromText(mainTree(R"(
     <Sequence>

@@ -144,6 +144,59 @@ TEST_F(Groot2BadInput, HookWithMissingOrWrongFields_ErrorAndNothingInserted) {
   EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks, 1);
 }
 
+TEST_F(Groot2BadInput, HookNumbersThatAreNotIntegersInRange_ErrorAndNothingInserted) {
+  const auto with_uid = [](const std::string& uid) {
+    return R"({"uid":)" + uid +
+           R"(,"position":0,"mode":1,"enabled":true,"once":false,"desired_status":"FAILURE"})";
+  };
+  // 1e30 as a double was cast to an integer unchecked (undefined behaviour);
+  // 2.5 silently became 2.
+  for (const char* bad : {"2.5", "1e30", "-1e30", "-1", "65536", "-0.5"}) {
+    SCOPED_TRACE(bad);
+    const Parts reply = client->request('I', with_uid(bad));
+    ASSERT_EQ(reply.size(), 2u);
+    EXPECT_EQ(reply[0], "error");
+    EXPECT_EQ(reply[1].rfind("hook uid must be an integer from 0 to 65535, not ", 0), 0u)
+        << reply[1];
+  }
+  const Parts boolean = client->request('I', with_uid("true"));
+  ASSERT_EQ(boolean.size(), 2u);
+  EXPECT_EQ(boolean[1], "[json.exception.type_error.302] type must be number, but is boolean");
+  expectError(client->request('I', R"({"uid":2,"position":0.5,"mode":1,"enabled":true,)"
+                                   R"("once":false,"desired_status":"FAILURE"})"),
+              "hook position must be 0 (pre) or 1 (post), not 0.5");
+  expectError(client->request('R', R"({"uid":1e300,"position":0})"),
+              "hook uid must be an integer from 0 to 65535, not 1e+300");
+  EXPECT_EQ(client->request('D').at(1), "[]");
+
+  // A number without a fraction is the integer it spells.
+  const Parts whole = client->request('I', with_uid("2.0"));
+  ASSERT_EQ(whole.size(), 1u) << whole.at(1);
+  EXPECT_EQ(client->request('D').at(1),
+            R"([{"desired_status":"FAILURE","enabled":true,"mode":1,"once":false,)"
+            R"("position":0,"uid":2}])");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks, 0);
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
+}
+
+TEST_F(Groot2BadInput, HookArrayWithOneBadElement_ErrorAndNoneInserted) {
+  // The first element is valid, the second is not: 4.10 installed the first.
+  const std::string array = "[" + hookJson(2, kPre, kReplace, "FAILURE") + "," +
+                            hookJson(3, kPre, kReplace, "BROKEN") + "]";
+  expectError(client->request('I', array), "Cannot convert this to NodeStatus: BROKEN");
+  EXPECT_EQ(client->request('D').at(1), "[]");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks, 1);
+
+  // The same array made valid installs both.
+  const std::string fixed = "[" + hookJson(2, kPre, kReplace, "FAILURE") + "," +
+                            hookJson(3, kPre, kReplace, "FAILURE") + "]";
+  ASSERT_EQ(client->request('I', fixed).size(), 1u);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks, 1);
+}
+
 TEST_F(Groot2BadInput, HookForUnknownNode_SuccessReplyAndNothingStored) {
   for (uint16_t uid : {uint16_t(0), uint16_t(99), uint16_t(65535)}) {
     SCOPED_TRACE(uid);
@@ -192,6 +245,110 @@ TEST_F(Groot2BadInput, BlackboardWithEmptyOrOddNames_NilReply) {
     ASSERT_EQ(reply.size(), 2u);
     EXPECT_EQ(reply[1], std::string(1, '\xC0'));
   }
+}
+
+// Requests made of random pieces: every type letter (and others), zero to
+// three parts, payloads that are valid hook objects with one field changed,
+// cut short, or random bytes. Every request gets a reply of the protocol (the
+// header of its type, or "error" and a non-empty text), and afterwards the
+// server and the tree work as before. Fixed seed: a failure reproduces.
+TEST_F(Groot2BadInput, RandomRequests_EachAnsweredAndServerUnharmed) {
+  std::mt19937 random(20261222);
+  const auto pick = [&random](size_t n) { return static_cast<size_t>(random() % n); };
+  const std::string letters("TSBIRUDAXrtN?\0\xFF", 15);
+  const std::vector<std::string> fields{"uid", "position", "mode", "enabled", "once",
+                                        "desired_status", "remove_when_done"};
+  const std::vector<std::string> values{
+      "0",     "1",    "2",      "3",     "65535", "65536", "-1",   "2.5",   "1e30",
+      "true",  "null", "\"x\"",  "[]",    "{}",    "\"SUCCESS\"", "\"FAILURE\"",
+      "\"SKIPPED\"", "\"RUNNING\"", "1e-300", "18446744073709551615"};
+  const auto hook_object = [&] {
+    std::string out = "{";
+    for (size_t i = 0; i < fields.size(); i++) {
+      if (pick(8) == 0) {
+        continue;  // a missing field
+      }
+      std::string value;
+      if (pick(3) == 0) {
+        value = values[pick(values.size())];
+      } else if (fields[i] == "desired_status") {
+        value = "\"FAILURE\"";
+      } else if (fields[i] == "enabled" || fields[i] == "once" ||
+                 fields[i] == "remove_when_done") {
+        value = pick(2) ? "true" : "false";
+      } else if (fields[i] == "uid") {
+        value = std::to_string(pick(5));
+      } else if (fields[i] == "mode") {
+        value = "1";  // mostly replace hooks (a random value may still be 0)
+      } else {
+        value = std::to_string(pick(2));
+      }
+      out += (out.size() > 1 ? "," : "") + ("\"" + fields[i] + "\":" + value);
+    }
+    return out + "}";
+  };
+  const auto payload = [&]() -> std::string {
+    switch (pick(5)) {
+      case 0: {
+        std::string bytes(pick(64), '\0');
+        for (char& c : bytes) {
+          c = static_cast<char>(random());
+        }
+        return bytes;
+      }
+      case 1: {
+        const std::string object = hook_object();
+        return object.substr(0, pick(object.size() + 1));  // cut short
+      }
+      case 2:
+        return "[" + hook_object() + "," + hook_object() + "]";
+      case 3:
+        return pick(2) ? "start" : "stop";
+      default:
+        return hook_object();
+    }
+  };
+
+  int errors = 0;
+  int successes = 0;
+  for (int i = 0; i < 300; i++) {
+    const char type = letters[pick(letters.size())];
+    Parts request{requestHeader(type, static_cast<uint32_t>(i))};
+    const size_t extra = pick(4);
+    for (size_t p = 0; p < extra; p++) {
+      request.push_back(payload());
+    }
+    SCOPED_TRACE("request " + std::to_string(i) + ", type " + std::to_string(int(type)) +
+                 ", " + std::to_string(request.size()) + " parts" +
+                 (request.size() > 1 ? ", first payload " + request[1] : std::string()));
+    const Parts reply = client->send(request);
+    ASSERT_FALSE(reply.empty()) << "no reply";
+    if (reply[0] == "error") {
+      ASSERT_EQ(reply.size(), 2u);
+      EXPECT_FALSE(reply[1].empty());
+      errors++;
+    } else {
+      ASSERT_EQ(reply[0].size(), 22u);
+      EXPECT_EQ(reply[0][1], type);
+      EXPECT_EQ(readU32(reply[0], 2), static_cast<uint32_t>(i));
+      successes++;
+    }
+  }
+  // Both kinds occurred: the generator reaches the handlers, not only the
+  // header check.
+  EXPECT_GT(errors, 30);
+  EXPECT_GT(successes, 30);
+
+  // Whatever hooks were valid go with 'A' (a breakpoint among them would
+  // block a tick), and the tree ticks as if nothing had happened.
+  ASSERT_EQ(client->request('A').size(), 1u);
+  EXPECT_EQ(client->request('D').at(1), "[]");
+  client->request('r', "stop");
+  const int before = canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<canopy_test::SyncAction>(tree, "primary")->ticks,
+            before + 1);
+  ASSERT_NO_FATAL_FAILURE(expectStillServing());
 }
 
 TEST_F(Groot2BadInput, ClientDisconnectsBeforeReply_NextClientServed) {

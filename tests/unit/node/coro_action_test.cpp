@@ -57,11 +57,45 @@ class ThrowsAfterYield : public BT::CoroActionNode {
   }
 };
 
+// Code ported from 4.x, where a halt discarded the stack without unwinding,
+// may catch everything around a yield. The halt's unwinding must get through
+// whatever the catch block does.
+class CatchesEverything : public BT::CoroActionNode {
+ public:
+  enum class Then { ReturnFailure, YieldAgain, ThrowAnother };
+  CatchesEverything(const std::string& name, const BT::NodeConfig& config)
+      : BT::CoroActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    Guard guard;
+    try {
+      setStatusRunningAndYield();
+    } catch (...) {
+      caught++;
+      switch (then) {
+        case Then::ReturnFailure:
+          return NodeStatus::FAILURE;
+        case Then::YieldAgain:
+          setStatusRunningAndYield();
+          break;
+        case Then::ThrowAnother:
+          throw std::runtime_error("not the halt");
+      }
+    }
+    after_catch++;
+    return NodeStatus::SUCCESS;
+  }
+  Then then = Then::ReturnFailure;
+  int caught = 0;
+  int after_catch = 0;
+};
+
 BT::BehaviorTreeFactory makeFactory() {
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
   factory.registerNodeType<Stepper>("Stepper");
   factory.registerNodeType<ThrowsAfterYield>("ThrowsAfterYield");
+  factory.registerNodeType<CatchesEverything>("CatchesEverything");
   return factory;
 }
 
@@ -148,6 +182,49 @@ TEST(CoroActionNode, DestroyingARunningTree_ReleasesTheCoroutine) {
   {
     auto factory = makeFactory();
     auto tree = factory.createTreeFromText(mainTree(R"(<Stepper steps="4"/>)"));
+    tree.tickExactlyOnce();
+    EXPECT_EQ(g_live_guards, 1);
+  }
+  EXPECT_EQ(g_live_guards, 0);
+}
+
+TEST(CoroActionNode, HaltGetsThroughATickThatCatchesEverything) {
+  using Then = CatchesEverything::Then;
+  for (Then then : {Then::ReturnFailure, Then::YieldAgain, Then::ThrowAnother}) {
+    SCOPED_TRACE(static_cast<int>(then));
+    auto factory = makeFactory();
+    auto tree = factory.createTreeFromText(mainTree(R"(<CatchesEverything name="c"/>)"));
+    auto* node = canopy_test::findNode<CatchesEverything>(tree, "c");
+    node->then = then;
+    std::vector<NodeStatus> seen;
+    auto subscriber = node->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+          seen.push_back(status);
+        });
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(g_live_guards, 1);
+    // Before: the catch block's way out left the fiber nothing to switch back
+    // to, and the process crashed.
+    tree.haltTree();
+    EXPECT_EQ(node->caught, 1);
+    EXPECT_EQ(node->after_catch, 0);
+    EXPECT_EQ(g_live_guards, 0);
+    EXPECT_EQ(node->status(), NodeStatus::IDLE);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_EQ(seen.back(), NodeStatus::IDLE);
+    // The node works again, and completes normally.
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(node->caught, 1);
+    EXPECT_EQ(node->after_catch, 1);
+    EXPECT_EQ(g_live_guards, 0);
+  }
+}
+
+TEST(CoroActionNode, DestroyingItWhileATickThatCatchesEverythingIsSuspended) {
+  {
+    auto factory = makeFactory();
+    auto tree = factory.createTreeFromText(mainTree(R"(<CatchesEverything/>)"));
     tree.tickExactlyOnce();
     EXPECT_EQ(g_live_guards, 1);
   }
