@@ -26,7 +26,7 @@ class [[deprecated("You are encouraged to use the LoopNode instead")]] ConsumeQu
  private:
   NodeStatus tick() override {
     if (running_child_) {
-      const NodeStatus child_state = child_node_->executeTick();
+      const NodeStatus child_state = tickedChild().executeTick();
       running_child_ = (child_state == NodeStatus::RUNNING);
       if (running_child_) {
         return NodeStatus::RUNNING;
@@ -46,7 +46,7 @@ class [[deprecated("You are encouraged to use the LoopNode instead")]] ConsumeQu
         items.pop_front();
         static_cast<void>(setOutput("popped_item", val));
         lk.unlock();
-        const NodeStatus child_state = child_node_->executeTick();
+        const NodeStatus child_state = tickedChild().executeTick();
         lk.lock();
         running_child_ = (child_state == NodeStatus::RUNNING);
         if (running_child_) {

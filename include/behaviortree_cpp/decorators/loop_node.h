@@ -28,6 +28,7 @@ template <>
 namespace detail {
 [[noreturn]] void throwLoopQueueType();
 [[noreturn]] void throwLoopQueueEmpty();
+[[noreturn]] void throwLoopIfEmpty(const std::string& reason);
 }  // namespace detail
 
 /// LoopInt/LoopBool/LoopDouble/LoopString: pops one item of `queue` per
@@ -82,12 +83,17 @@ class LoopNode : public DecoratorNode {
     }
     if (!popped && !child_running_) {
       auto if_empty = getInput<NodeStatus>("if_empty");
-      return if_empty ? *if_empty : NodeStatus::SUCCESS;
+      if (!if_empty) {
+        // The port has a default (SUCCESS): this is a remapped entry that
+        // cannot be read, an error rather than a silent SUCCESS.
+        detail::throwLoopIfEmpty(if_empty.error());
+      }
+      return *if_empty;
     }
     if (status() == NodeStatus::IDLE) {
       setStatus(NodeStatus::RUNNING);
     }
-    const NodeStatus child_state = child_node_->executeTick();
+    const NodeStatus child_state = tickedChild().executeTick();
     child_running_ = (child_state == NodeStatus::RUNNING);
     if (isStatusCompleted(child_state)) {
       resetChild();

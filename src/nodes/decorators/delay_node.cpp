@@ -55,7 +55,9 @@ NodeStatus DelayNode::tick() {
     return NodeStatus::RUNNING;  // the child is not ticked while waiting
   }
   const NodeStatus child_status = detail::InlineTick::run(tickedChild());
-  if (isStatusCompleted(child_status)) {
+  // SKIPPED ends the run too: this node is then left IDLE without a halt,
+  // and its next run must wait again.
+  if (child_status != NodeStatus::RUNNING) {
     delay_started_ = false;
     resetChild();
   }

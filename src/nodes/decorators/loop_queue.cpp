@@ -44,6 +44,9 @@ void throwLoopQueueEmpty() {
       "LoopNode: the blackboard entry of port 'queue' was never written (Any::cast failed "
       "because it is empty)");
 }
+void throwLoopIfEmpty(const std::string& reason) {
+  throw RuntimeError("Missing parameter [if_empty] in LoopNode: ", reason);
+}
 }  // namespace detail
 
 }  // namespace BT

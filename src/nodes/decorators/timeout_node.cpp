@@ -62,7 +62,9 @@ NodeStatus TimeoutNodeBase::tick() {
     return NodeStatus::FAILURE;
   }
   const NodeStatus child_status = detail::InlineTick::run(tickedChild());
-  if (isStatusCompleted(child_status)) {
+  // SKIPPED ends the run too: this node is then left IDLE without a halt,
+  // and a timer still armed would act on its next run.
+  if (child_status != NodeStatus::RUNNING) {
     timeout_started_ = false;
     cancelTimer();
     resetChild();

@@ -283,6 +283,34 @@ TEST_F(LoopInt, Throws_WhenEntryNeverWritten) {
                   "Any::cast failed because it is empty");
 }
 
+TEST_F(LoopInt, Throws_WhenIfEmptyIsAnEntryThatCannotBeRead) {
+  // The port's default is SUCCESS; a remapped entry that is missing is an
+  // error naming the port (it silently gave SUCCESS).
+  bb->set("q", std::vector<int>{});
+  auto tree = create(
+      R"(<LoopInt name="loop" queue="{q}" if_empty="{st}" value="{v}"><SyncAction/></LoopInt>)");
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "loop",
+                  "Missing parameter [if_empty] in LoopNode");
+  bb->set("st", NodeStatus::FAILURE);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LoopInt, ThrowsNamingTheNode_WhenBuiltByHandWithoutAChild) {
+  BT::NodeConfig config;
+  config.blackboard = BT::Blackboard::create();
+  config.input_ports["queue"] = "1;2";
+  BT::LoopNode<int> loop("loop", config);
+  // It dereferenced a null child.
+  try {
+    loop.executeTick();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {
+    EXPECT_NE(std::string(error.what()).find("Decorator [loop] has no child to tick"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 TEST_F(LoopInt, ThrowsLogicErrorAtCreation_WhenQueuePortMissing) {
   try {
     auto tree = create(R"(<LoopInt name="loop" value="{v}"><SyncAction/></LoopInt>)");

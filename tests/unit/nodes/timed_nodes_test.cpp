@@ -101,6 +101,25 @@ TEST_F(Delay, TicksChildOnlyAfterDelay_WhenTimerFires) {
   EXPECT_EQ(status(tree, "X"), NodeStatus::IDLE);
 }
 
+TEST_F(Delay, WaitsAgain_AfterARunWhoseChildWasSkipped) {
+  auto tree = create(R"(<Sequence><Delay name="d" delay_msec="20">)"
+                     R"(<SyncAction name="X" _skipIf="skip"/></Delay><SyncAction/></Sequence>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  tree.rootBlackboard()->set("skip", true);
+  // Run 1: the delay, then X skipped: the Sequence succeeds.
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 0);
+  // Run 2 waits again before X (it went straight to X).
+  tree.rootBlackboard()->set("skip", false);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(x->ticks, 0);
+  EXPECT_TRUE(tree.sleep(kWakeUpBound));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 1);
+}
+
 TEST_F(Delay, ReturnsChildFailure_WhenChildFailsAfterDelay) {
   auto tree = create(R"(<Delay name="d" delay_msec="20"><SyncAction name="X"/></Delay>)");
   findNode<SyncAction>(tree, "X")->result = NodeStatus::FAILURE;
@@ -293,6 +312,30 @@ TEST_F(Timeout, ReturnsSkipped_WhenChildSkipped) {
   // tick | t       | X
   //  1   | SKIPPED | SKIPPED
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+}
+
+TEST_F(Timeout, ASkippedRunLeavesNoTimerBehind) {
+  // tick | skip  | t       | X
+  //  1   | true  | SKIPPED | SKIPPED (the 20 ms timer was started)
+  //  (the timer's time passes)
+  //  2   | false | SUCCESS | SUCCESS (a fresh run and a fresh timer)
+  // The first run's timer stayed armed and made tick 2 fail without ticking X.
+  for (const char* body :
+       {R"(<Timeout name="t" msec="20"><SyncAction name="X" _skipIf="skip"/></Timeout>)",
+        R"(<Sequence><Timeout name="t" msec="20"><SyncAction name="X" _skipIf="skip"/>)"
+        R"(</Timeout><SyncAction name="after"/></Sequence>)"}) {
+    SCOPED_TRACE(body);
+    auto tree = create(body);
+    auto* x = findNode<SyncAction>(tree, "X");
+    tree.rootBlackboard()->set("skip", true);
+    const NodeStatus first = tree.tickExactlyOnce();
+    EXPECT_TRUE(first == NodeStatus::SKIPPED || first == NodeStatus::SUCCESS);
+    EXPECT_EQ(x->ticks, 0);
+    EXPECT_FALSE(tree.sleep(kQuietWindow));  // no timer fires: none is left
+    tree.rootBlackboard()->set("skip", false);
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(x->ticks, 1);
+  }
 }
 
 TEST_F(Timeout, ThrowsAtTick_WhenMsecMissing) {
