@@ -622,6 +622,9 @@ class TreeNode {
   /// The remapped text of port `key` (an input port's or an output port's),
   /// as NodeConfig's input_ports / output_ports would hold it.
   bool portText(StringView key, bool input, StringView& text) const;
+  /// setOutput<Any>'s LogicError for a port declared with another type,
+  /// when the write would reach a remapped entry (04 §4.1 step 5).
+  void checkSetOutputOfAny(StringView key) const;
   /// config() the first time: the NodeConfig of the kept fields.
   const NodeConfig& makeConfig() const;
   /// fullPath() the first time, for a node whose path is its (sub)tree's
@@ -981,7 +984,8 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
     return Timestamp{};
   }
   StringView remapped;
-  if (!isBlackboardPointer(*raw, &remapped)) {
+  // "=" too is the port's own entry, as on the resolved path above.
+  if (!detail::remappedKey(key, *raw, remapped)) {
     auto parsed = parsePortText<T>(*raw, info);
     if (!parsed) {
       return nonstd::make_unexpected(std::move(parsed.error()));
@@ -1010,15 +1014,7 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
 template <typename T>
 Result TreeNode::setOutput(StringView key, const T& value) {
   if constexpr (std::is_same_v<T, Any>) {
-    if (const TreeNodeManifest* manifest = configManifest()) {
-      auto it = manifest->ports.find(std::string(key));
-      if (it != manifest->ports.end() && it->second.type() != typeid(Any) &&
-          it->second.type() != typeid(AnyTypeAllowed)) {
-        throw LogicError(
-            "setOutput<Any> is not allowed, unless the port was declared using "
-            "OutputPort<Any>");
-      }
-    }
+    checkSetOutputOfAny(key);
   }
   const detail::PortSlot* slot = findSlot(key);
   if (slot != nullptr && slot->entry_output && slot->ref.current()) {

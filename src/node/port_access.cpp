@@ -66,6 +66,31 @@ bool detail::remappedKey(StringView port_name, StringView raw, StringView& key) 
   return false;
 }
 
+void TreeNode::checkSetOutputOfAny(StringView key) const {
+  const TreeNodeManifest* manifest = configManifest();
+  if (manifest == nullptr) {
+    return;
+  }
+  auto it = manifest->ports.find(std::string(key));
+  if (it == manifest->ports.end() || it->second.type() == typeid(Any) ||
+      it->second.type() == typeid(AnyTypeAllowed)) {
+    return;
+  }
+  // The steps before this check decide first (04 §4.1): no blackboard, a key
+  // that is not an output port and a literal are errors setOutput returns,
+  // and "{=}" (or "=") is written as given.
+  StringView text;
+  if (!configBlackboard() || !portText(key, false, text)) {
+    return;
+  }
+  const StringView trimmed = detail::trim(text);
+  if (trimmed == "=" || trimmed == "{=}" || !insideBraces(trimmed, nullptr)) {
+    return;
+  }
+  throw LogicError(
+      "setOutput<Any> is not allowed, unless the port was declared using OutputPort<Any>");
+}
+
 Expected<StringView> TreeNode::getRemappedKey(StringView port_name, StringView remapped_port) {
   StringView key;
   if (detail::remappedKey(port_name, remapped_port, key)) {
@@ -297,9 +322,20 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
         slot.literal.cache = slot.info->converter()(raw);
         slot.literal.cache_type = slot.info->type();
       } catch (std::exception& err) {
-        throw LogicError("The port with name \"", name, "\" and value \"", raw,
-                         "\" can not be converted to ", slot.info->typeName(), ": ",
-                         err.what());
+        // Only the XML's own text is checked (05 §6): the port's default text
+        // may be one its converter cannot read (a "json:..." default of a
+        // type whose convertFromString splits fields), and the tree is built
+        // all the same; the default value itself is used.
+        if (raw != slot.info->defaultValueString()) {
+          throw LogicError("The port with name \"", name, "\" and value \"", raw,
+                           "\" can not be converted to ", slot.info->typeName(), ": ",
+                           err.what());
+        }
+        const Any& fallback = slot.info->defaultValue();
+        if (!fallback.empty() && fallback.type() == slot.info->type()) {
+          slot.literal.cache = fallback;
+          slot.literal.cache_type = slot.info->type();
+        }
       }
     }
     port_slots_.push_back(std::move(slot));

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/json_export.h"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -27,6 +28,17 @@ int g_point_conversions = 0;
 
 enum class Gear { PARK = 0, FIRST = 1, SECOND = 2 };
 
+// Printed as "json:{...}" (it has a JSON converter), read back only as "x;y"
+// by its convertFromString: a port's default text it cannot read.
+struct Point2 {
+  int x = 0;
+  int y = 0;
+};
+BT_JSON_CONVERTER(Point2, p) {
+  add_field("x", &p.x);
+  add_field("y", &p.y);
+}
+
 }  // namespace
 
 namespace BT {
@@ -39,6 +51,14 @@ Point3 convertFromString<Point3>(StringView str) {
   }
   return {convertFromString<int>(parts[0]), convertFromString<int>(parts[1]),
           convertFromString<int>(parts[2])};
+}
+template <>
+Point2 convertFromString<Point2>(StringView str) {
+  const auto parts = splitString(str, ';');
+  if (parts.size() != 2) {
+    throw RuntimeError("a Point2 is 'x;y'");
+  }
+  return {convertFromString<int>(parts[0]), convertFromString<int>(parts[1])};
 }
 }  // namespace BT
 
@@ -356,6 +376,32 @@ TEST(Ports, NodeBuiltByHand_UsesTheGeneralPath) {
   EXPECT_NE(reader.real.error().find("manifest is nullptr"), std::string::npos);
 }
 
+TEST(Ports, EqualsSign_IsThePortsOwnEntryOnBothPaths) {
+  // A node built by hand reads "=" as the entry named like the port (it read
+  // the text "=" there), as an XML-built one does.
+  BT::NodeConfig config;
+  config.blackboard = BT::Blackboard::create();
+  config.input_ports["text"] = "=";
+  config.input_ports["number"] = " = ";
+  Reader reader("manual", config);
+  config.blackboard->set("text", std::string("from the entry"));
+  config.blackboard->set("number", 11);
+  reader.executeTick();
+  ASSERT_TRUE(reader.text) << reader.text.error();
+  EXPECT_EQ(*reader.text, "from the entry");
+  ASSERT_TRUE(reader.number) << reader.number.error();
+  EXPECT_EQ(*reader.number, 11);
+
+  auto factory = makeFactory();
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("text", std::string("from the entry"));
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" text="="/>)"), blackboard);
+  tree.tickExactlyOnce();
+  auto* built = canopy_test::findNode<Reader>(tree, "r");
+  ASSERT_TRUE(built->text) << built->text.error();
+  EXPECT_EQ(*built->text, "from the entry");
+}
+
 TEST(Ports, AssignDefaultRemapping_MapsEveryPortToItsOwnName) {
   BT::NodeConfig config;
   BT::assignDefaultRemapping<Writer>(config);
@@ -453,4 +499,104 @@ TEST(PortNames, PortsOfEveryNameLengthAreFoundAndNotConfused) {
   auto* node = canopy_test::findNode<ManyPorts>(tree, "m");
   EXPECT_EQ(node->seen, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}));
   EXPECT_FALSE(node->getInput<int>("abcdefghijk").has_value());  // a prefix is not a name
+}
+
+namespace {
+class DefaultsReader : public BT::SyncActionNode {
+ public:
+  DefaultsReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<Point2>("where", Point2{4, 5}, "a default printed as json:"),
+            BT::InputPort<unsigned>("count", std::string("-1"), "a default text in error")};
+  }
+  NodeStatus tick() override {
+    where = getInput<Point2>("where");
+    count = getInput<unsigned>("count");
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<Point2> where = Point2{};
+  BT::Expected<unsigned> count = 0u;
+};
+}  // namespace
+
+TEST(Ports, ADefaultTextTheConverterCannotRead_DoesNotFailTheTreeCreation) {
+  // 05 §6 checks the XML's literals only; the tree failed to build with
+  // "can not be converted" for ports the XML does not even mention.
+  BT::RegisterJsonDefinition<Point2>();
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<DefaultsReader>("DefaultsReader");
+  ASSERT_EQ(factory.manifests().at("DefaultsReader").ports.at("where").defaultValueString(),
+            R"(json:{"__type":"Point2","x":4,"y":5})");
+  auto tree = factory.createTreeFromText(mainTree(R"(<DefaultsReader name="d"/>)"));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  auto* node = canopy_test::findNode<DefaultsReader>(tree, "d");
+  ASSERT_TRUE(node->where) << node->where.error();
+  EXPECT_EQ(node->where->x, 4);  // the default value itself
+  EXPECT_EQ(node->where->y, 5);
+  EXPECT_FALSE(node->count);  // reported when read, as any bad text is
+  // The XML's own text is still checked when the tree is built.
+  EXPECT_THROW(factory.createTreeFromText(mainTree(R"(<DefaultsReader where="1"/>)")),
+               BT::LogicError);
+  auto given = factory.createTreeFromText(mainTree(R"(<DefaultsReader name="d" where="7;8"/>)"));
+  given.tickExactlyOnce();
+  EXPECT_EQ(canopy_test::findNode<DefaultsReader>(given, "d")->where->x, 7);
+}
+
+namespace {
+// Writes a BT::Any to the port named by `which`.
+class AnyWriter : public BT::SyncActionNode {
+ public:
+  AnyWriter(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::OutputPort<int>("out"), BT::OutputPort<BT::Any>("any")};
+  }
+  NodeStatus tick() override {
+    result = setOutput(which, BT::Any(5));
+    return NodeStatus::SUCCESS;
+  }
+  std::string which = "out";
+  BT::Result result;
+};
+}  // namespace
+
+TEST(Ports, SetOutputOfAnAny_IsRefusedOnlyWhereItWouldReachARemappedEntry) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<AnyWriter>("AnyWriter");
+  const auto run = [&factory](const std::string& attributes, const std::string& which,
+                              BT::Blackboard::Ptr& blackboard) {
+    auto tree = factory.createTreeFromText(
+        mainTree("<AnyWriter name=\"w\" " + attributes + "/>"));
+    blackboard = tree.rootBlackboard();
+    auto* node = canopy_test::findNode<AnyWriter>(tree, "w");
+    node->which = which;
+    tree.tickExactlyOnce();
+    return node->result;
+  };
+  BT::Blackboard::Ptr blackboard;
+  // A typed port remapped to an entry: the LogicError of 04 §4.1 step 5.
+  try {
+    run(R"(out="{x}")", "out", blackboard);
+    FAIL() << "no exception";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("setOutput<Any> is not allowed, unless the port was declared "
+                        "using OutputPort<Any>"),
+              std::string::npos)
+        << error.what();
+  }
+  // The steps before it decide first: "{=}" is written as given...
+  EXPECT_TRUE(run(R"(out="{=}")", "out", blackboard));
+  EXPECT_EQ(blackboard->get<int>("out"), 5);
+  // ...a literal and a key that is not an output port are errors returned.
+  const BT::Result literal = run(R"(out="7")", "out", blackboard);
+  ASSERT_FALSE(literal);
+  EXPECT_EQ(literal.error(), "setOutput requires a blackboard pointer. Use {}");
+  const BT::Result unknown = run(R"(out="{x}")", "nope", blackboard);
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().find("does not contain the key: [nope]"), std::string::npos);
+  // A port declared with BT::Any takes it.
+  EXPECT_TRUE(run(R"(any="{y}")", "any", blackboard));
+  EXPECT_EQ(blackboard->get<int>("y"), 5);
 }
