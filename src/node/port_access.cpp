@@ -326,7 +326,8 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
         // may be one its converter cannot read (a "json:..." default of a
         // type whose convertFromString splits fields), and the tree is built
         // all the same; the default value itself is used.
-        if (raw != slot.info->defaultValueString()) {
+        // (The builder copies only a non-empty default text.)
+        if (raw.empty() || raw != slot.info->defaultValueString()) {
           throw LogicError("The port with name \"", name, "\" and value \"", raw,
                            "\" can not be converted to ", slot.info->typeName(), ": ",
                            err.what());
