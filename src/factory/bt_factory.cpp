@@ -210,7 +210,8 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   if (!load.main_tree_to_execute.empty()) {
     return load.main_tree_to_execute;
   }
-  if (load.tree_ids.size() == 1 && load.tree_ids.front().rfind("BehaviorTree_", 0) != 0) {
+  // Rule 2 is about the XML's ID: "BehaviorTree_A" written there counts.
+  if (load.tree_ids.size() == 1 && load.named_trees == 1) {
     return load.tree_ids.front();
   }
   if (load.new_ids.size() == 1) {

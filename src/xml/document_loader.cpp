@@ -304,6 +304,9 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
     batch.trees.push_back({id, {tree, &doc}, tree->line()});
     if (top != nullptr) {
       top->tree_ids.push_back(id);
+      if (id_attr != nullptr && *id_attr != '\0') {
+        top->named_trees++;
+      }
     }
   }
 }

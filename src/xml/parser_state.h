@@ -46,6 +46,8 @@ struct SubtreeModel {
 struct LoadResult {
   std::string main_tree_to_execute;
   std::vector<std::string> tree_ids;  // IDs of the top document's trees
+  // How many of them have an ID in the XML (the others are BehaviorTree_<k>).
+  size_t named_trees = 0;
   std::vector<std::string> new_ids;   // IDs that were not registered before
 };
 

@@ -9,7 +9,9 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -32,24 +34,47 @@ namespace {
 constexpr int kMaxDepth = 256;
 const std::string kSubTreeId = "SubTree";
 
-// Re-throws the exception in flight with a location prepended, keeping its class.
+// Re-throws the exception in flight with a location prepended. The class is
+// kept for the library's own exceptions and the standard ones (a handler for
+// std::out_of_range still catches it); a class of the user's own derived
+// from one of them arrives as that base, another std::exception (nlohmann's)
+// as RuntimeError. std::bad_alloc passes unchanged.
 [[noreturn]] void rethrowLocated(const XmlLocation& where) {
+  const auto located = [&where](const std::exception& err) {
+    return locatedMessage(where, err.what());
+  };
   try {
     throw;
   } catch (const NodeExecutionError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;
   } catch (const LogicError& err) {
-    throw LogicError(locatedMessage(where, err.what()));
+    throw LogicError(located(err));
   } catch (const RuntimeError& err) {
-    throw RuntimeError(locatedMessage(where, err.what()));
+    throw RuntimeError(located(err));
   } catch (const BehaviorTreeException& err) {
-    throw BehaviorTreeException(locatedMessage(where, err.what()));
+    throw BehaviorTreeException(located(err));
+  } catch (const std::invalid_argument& err) {
+    throw std::invalid_argument(located(err));
+  } catch (const std::out_of_range& err) {
+    throw std::out_of_range(located(err));
+  } catch (const std::length_error& err) {
+    throw std::length_error(located(err));
+  } catch (const std::domain_error& err) {
+    throw std::domain_error(located(err));
   } catch (const std::logic_error& err) {
-    throw std::logic_error(locatedMessage(where, err.what()));
+    throw std::logic_error(located(err));
+  } catch (const std::range_error& err) {
+    throw std::range_error(located(err));
+  } catch (const std::overflow_error& err) {
+    throw std::overflow_error(located(err));
+  } catch (const std::underflow_error& err) {
+    throw std::underflow_error(located(err));
   } catch (const std::runtime_error& err) {
-    throw std::runtime_error(locatedMessage(where, err.what()));
+    throw std::runtime_error(located(err));
   } catch (const std::exception& err) {
-    throw RuntimeError(locatedMessage(where, err.what()));
+    throw RuntimeError(located(err));
   }
 }
 

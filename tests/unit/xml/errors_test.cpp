@@ -386,3 +386,49 @@ TEST_F(XmlErrors, NamesTheElement_WhenTheTreeHasTooManyNodesForItsUids) {
 }
 
 }  // namespace
+
+namespace {
+// Throws, from its constructor, the exception its `kind` port names.
+class ThrowsWhenBuilt : public BT::SyncActionNode {
+ public:
+  ThrowsWhenBuilt(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {
+    const std::string kind(getRawPortValue("kind"));
+    if (kind == "invalid_argument") {
+      throw std::invalid_argument("bad argument");
+    }
+    if (kind == "out_of_range") {
+      throw std::out_of_range("out of range");
+    }
+    if (kind == "overflow_error") {
+      throw std::overflow_error("overflow");
+    }
+    throw std::runtime_error("plain");
+  }
+  static BT::PortsList providedPorts() { return {BT::InputPort<std::string>("kind")}; }
+  BT::NodeStatus tick() override { return BT::NodeStatus::SUCCESS; }
+};
+
+template <typename E>
+void expectLocated(BT::BehaviorTreeFactory& factory, const std::string& kind,
+                   const std::string& text) {
+  SCOPED_TRACE(kind);
+  const std::string msg = canopy_test::messageOf<E>([&] {
+    (void)factory.createTreeFromText(
+        canopy_test::mainTree("<Sequence>\n<ThrowsWhenBuilt name=\"t\" kind=\"" + kind +
+                              "\"/>\n</Sequence>"));
+  });
+  EXPECT_TRUE(canopy_test::startsWith(msg, "(xml text):4: ")) << msg;
+  EXPECT_TRUE(canopy_test::has(msg, text));
+}
+}  // namespace
+
+TEST_F(XmlErrors, AConstructorsStandardExceptionKeepsItsClass_WithTheLocationAdded) {
+  // 06 §1.4: they "propagate unchanged"; an std::invalid_argument arrived as
+  // a plain std::logic_error.
+  factory.registerNodeType<ThrowsWhenBuilt>("ThrowsWhenBuilt");
+  expectLocated<std::invalid_argument>(factory, "invalid_argument", "bad argument");
+  expectLocated<std::out_of_range>(factory, "out_of_range", "out of range");
+  expectLocated<std::overflow_error>(factory, "overflow_error", "overflow");
+  expectLocated<std::runtime_error>(factory, "plain", "plain");
+}

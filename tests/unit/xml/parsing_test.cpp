@@ -128,6 +128,20 @@ TEST_F(XmlParsing, UsesOnlyTree_WhenSingleTreeWithIdAndNoMainAttribute) {
   EXPECT_EQ(tree.subtrees[0]->tree_ID, "Only");
 }
 
+TEST_F(XmlParsing, UsesOnlyTree_EvenWhenItsIdLooksLikeAnAnonymousOne) {
+  // "BehaviorTree_A" is written in the XML: rule 2 applies (it was taken for
+  // an anonymous tree, and the first document's main tree was built).
+  factory.registerBehaviorTreeFromText(R"(
+<root BTCPP_format="4" main_tree_to_execute="Other">
+  <BehaviorTree ID="BehaviorTree_A"><AlwaysFailure/></BehaviorTree>
+  <BehaviorTree ID="Other"><AlwaysFailure/></BehaviorTree>
+</root>)");
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="BehaviorTree_A"><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_EQ(tree.subtrees[0]->tree_ID, "BehaviorTree_A");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
 TEST_F(XmlParsing, RegistersAnonymousTree_WhenSingleTreeWithoutId) {
   auto tree = factory.createTreeFromText(
       R"(<root BTCPP_format="4"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>)");
