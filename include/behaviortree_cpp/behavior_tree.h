@@ -47,6 +47,7 @@
 #include "behaviortree_cpp/decorators/subtree_node.h"
 #include "behaviortree_cpp/decorators/timeout_node.h"
 #include "behaviortree_cpp/decorators/updated_decorator.h"
+#include "behaviortree_cpp/utils/wildcards.hpp"
 
 namespace BT {
 
@@ -59,6 +60,12 @@ void applyRecursiveVisitor(TreeNode* root_node,
 
 /// Prints the tree (one line per node, indented by depth) between dashed lines.
 void printTreeRecursively(const TreeNode* root_node, std::ostream& stream = std::cout);
+
+/// Whole-string match of `str` against `filter` ('*' any sequence, '?' one
+/// character): the matching of substitution rules and getNodesByPath.
+inline bool WildcardMatch(const std::string& str, StringView filter) {
+  return wildcards_match(str, filter);
+}
 
 /// One (UID, status) pair per node, in pre-order.
 using SerializedTreeStatus = std::vector<std::pair<uint16_t, uint8_t>>;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "behaviortree_cpp/behavior_tree.h"
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
 
@@ -207,4 +208,13 @@ TEST(TreeBlackboard, RootBlackboard_IsTheOnePassedToCreateTree) {
   auto bb = BT::Blackboard::create();
   auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction/>)"), bb);
   EXPECT_EQ(tree.rootBlackboard(), bb);
+}
+
+TEST(FreeFunctions, WildcardMatch_MatchesTheWholeStringAsSubstitutionRulesDo) {
+  // 06 §2 lists it among behavior_tree.h's free functions; it was missing.
+  EXPECT_TRUE(BT::WildcardMatch("a/b::3", "a/*"));
+  EXPECT_TRUE(BT::WildcardMatch("Main/door", "*/do?r"));
+  EXPECT_FALSE(BT::WildcardMatch("Main/door", "door"));  // whole string, not a substring
+  EXPECT_FALSE(BT::WildcardMatch("abc", "a?"));
+  EXPECT_TRUE(BT::WildcardMatch("", "*"));
 }
