@@ -694,11 +694,18 @@ class TreeBuilder {
     } else {
       // A literal is written into the subtree's own blackboard.
       try {
+        // set<T> with the literal's own type, so that the entry has that
+        // type's converter: text written to it later is converted (04 §6.4)
+        // as for any entry of that type. Text stays untyped, as in 4.x.
         const Any literal = typedLiteral(value);
-        if (literal.isString()) {
-          bb.set(port, value);  // text stays untyped, as in 4.x
+        if (literal.type() == typeid(int)) {
+          bb.set(port, literal.cast<int>());
+        } else if (literal.type() == typeid(int64_t)) {
+          bb.set(port, literal.cast<int64_t>());
+        } else if (literal.type() == typeid(double)) {
+          bb.set(port, literal.cast<double>());
         } else {
-          bb.set(port, literal);
+          bb.set(port, value);
         }
         if (auto entry = bb.getEntry(port)) {
           literal_entries_.insert(entry.get());

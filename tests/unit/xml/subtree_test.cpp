@@ -163,6 +163,27 @@ TEST_F(XmlSubTree, StoresLiteralsWithPreservedNumericType) {
   EXPECT_EQ(tree.rootBlackboard()->getEntry("i"), nullptr);
 }
 
+TEST_F(XmlSubTree, NumericLiteralEntries_TakeTextWritesAsAnEntryOfTheirTypeDoes) {
+  // 04 §6.4 (a): text written into a typed entry is converted by the type's
+  // converter. The literal's entry had none, so SetBlackboard was refused
+  // ("once declared, the type of a port shall not change").
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<SubTree ID="Sub" count="0" big="3000000000" ratio="0.5"/>)",
+      R"(<BehaviorTree ID="Sub"><Sequence>
+           <SetBlackboard output_key="count" value="5"/>
+           <SetBlackboard output_key="big" value="4000000000"/>
+           <SetBlackboard output_key="ratio" value="2.25"/>
+         </Sequence></BehaviorTree>)"));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  auto bb = tree.subtrees[1]->blackboard;
+  EXPECT_EQ(typeOf(bb, "count"), std::type_index(typeid(int)));
+  EXPECT_EQ(bb->get<int>("count"), 5);
+  EXPECT_EQ(bb->get<int64_t>("big"), 4000000000LL);
+  EXPECT_DOUBLE_EQ(bb->get<double>("ratio"), 2.25);
+  // Text that is not a number is still refused, naming the key.
+  EXPECT_THROW(bb->set("count", std::string("many")), std::exception);
+}
+
 TEST_F(XmlSubTree, PassesLiteralToInnerPort) {
   auto tree = factory.createTreeFromText(mainTree(
       R"(<SubTree ID="Sub" param="21"/>)",
