@@ -145,6 +145,24 @@ void CoroActionNode::setStatusRunningAndYield() {
 }
 
 NodeStatus CoroActionNode::executeTick() {
+  if (_p->running && hasTickExtras()) {
+    // A resumed coroutine is past the algorithm's pre-checks: they run here,
+    // as a RUNNING node of any other kind gets them (`_while`, which halts it
+    // when false, and the pre-tick hook).
+    const auto callbacks = currentCallbacks();
+    if (auto decided = checkBeforeTick(callbacks.get())) {
+      if (_p->running) {
+        halt();  // a hook substituted the result: the coroutine must end
+      }
+      const NodeStatus result = finishAfterTick(callbacks.get(), *decided);
+      if (result == NodeStatus::SKIPPED) {
+        resetStatus();
+      } else {
+        setStatus(result);
+      }
+      return result;
+    }
+  }
   if (!_p->running) {
     try {
       _p->coroutine = ctx::fiber(std::allocator_arg, RecordingStack(&_p->stack),

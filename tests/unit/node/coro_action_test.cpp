@@ -230,3 +230,28 @@ TEST(CoroActionNode, DestroyingItWhileATickThatCatchesEverythingIsSuspended) {
   }
   EXPECT_EQ(g_live_guards, 0);
 }
+
+TEST(CoroActionNode, WhileTurningFalse_HaltsTheSuspendedCoroutine) {
+  // Resumed ticks skipped the pre-conditions: `_while` never interrupted it.
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<Stepper name="s" steps="5" _while="go" _onHalted="halted := true"/>)"));
+  auto blackboard = tree.rootBlackboard();
+  blackboard->set("go", true);
+  blackboard->set("halted", false);
+  auto* node = canopy_test::findNode<Stepper>(tree, "s");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->progress, 2);
+  blackboard->set("go", false);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  EXPECT_EQ(node->progress, 2);  // not resumed
+  EXPECT_EQ(g_live_guards, 0);   // unwound
+  EXPECT_EQ(node->status(), NodeStatus::IDLE);
+  EXPECT_TRUE(blackboard->get<bool>("halted"));
+  // True again: a new activation from the beginning.
+  blackboard->set("go", true);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->progress, 1);
+  tree.haltTree();
+}
