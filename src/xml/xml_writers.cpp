@@ -96,6 +96,23 @@ std::string print(const tinyxml2::XMLDocument& doc) {
   return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
 }
 
+// Whether the SubTree element had a `name`. One equal to the ID gives the
+// node the same name and path as no name does, but the subtree instance is
+// then "ID", not "ID::<uid>": the instance's nodes' paths tell.
+bool hasExplicitName(const SubTreeNode& subtree) {
+  if (subtree.name() != subtree.subtreeID()) {
+    return true;
+  }
+  const TreeNode* root = subtree.child();
+  if (root == nullptr) {
+    return false;
+  }
+  const std::string generated =
+      subtree.subtreeID() + "::" + std::to_string(subtree.UID()) + "/";
+  const std::string& path = root->fullPath();
+  return path.rfind(generated, 0) != 0 && path.find("/" + generated) == std::string::npos;
+}
+
 void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const TreeNode& node,
              bool add_metadata) {
   auto* element = doc.NewElement(node.registrationName().c_str());
@@ -104,7 +121,7 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
     element->SetAttribute("ID", subtree->subtreeID().c_str());
     // Canopy: the instance name is kept, so that the output loads back as
     // the same tree (4.x wrote none; Groot2 reads `_fullpath`).
-    if (node.name() != subtree->subtreeID()) {
+    if (hasExplicitName(*subtree)) {
       element->SetAttribute("name", node.name().c_str());
     }
     if (add_metadata) {

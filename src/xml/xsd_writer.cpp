@@ -57,12 +57,18 @@ class SchemaBuilder {
 void addSimpleTypes(SchemaBuilder& b) {
   Element* s = b.schema();
   auto* blackboard = b.add(s, "xs:simpleType", {{"name", "blackboardType"}});
+  // "=" is a pointer too (the port's own entry, 04 §2), and WriteTreeToXML
+  // writes it back as given.
   b.add(b.add(blackboard, "xs:restriction", {{"base", "xs:string"}}), "xs:pattern",
-        {{"value", "\\{.*\\}"}});
+        {{"value", "\\{.*\\}|="}});
   for (const char* base : {"boolean", "integer", "decimal", "string"}) {
     const std::string name = std::string(base) + "OrBlackboardType";
     auto* type = b.add(s, "xs:simpleType", {{"name", name.c_str()}});
-    const std::string members = std::string("xs:") + base + " blackboardType";
+    // Numbers are written in their shortest form, "1e-04" for 0.0001 (a
+    // port's default too): xs:decimal has no exponent, xs:double has.
+    const std::string members = std::string("xs:") + base +
+                                (std::string(base) == "decimal" ? " xs:double" : "") +
+                                " blackboardType";
     b.add(type, "xs:union", {{"memberTypes", members.c_str()}});
   }
   auto* description = b.add(s, "xs:simpleType", {{"name", "descriptionType"}});

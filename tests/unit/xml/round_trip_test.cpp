@@ -93,6 +93,25 @@ TEST(RoundTrip, SubtreeUsedTwiceWithRemappingAndAutoremap) {
   EXPECT_EQ(copy.rootBlackboard()->get<bool>("done"), true);  // through _autoremap
 }
 
+TEST(RoundTrip, SubtreeNamedLikeItsId_KeepsItsName) {
+  // name="Step" gives the node the path an unnamed one has ("Step::<uid>"),
+  // but the instance is "Step", not "Step::<uid>": the name was dropped.
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence>
+           <SubTree ID="Step" name="Step"/>
+           <SubTree ID="Step"/>
+           <SubTree ID="Outer"/>
+         </Sequence>)",
+      R"(<BehaviorTree ID="Step"><AlwaysSuccess/></BehaviorTree>
+         <BehaviorTree ID="Outer"><SubTree ID="Step" name="Step"/></BehaviorTree>)"));
+  ASSERT_EQ(tree.subtrees[1]->instance_name, "Step");
+  ASSERT_EQ(tree.subtrees[2]->instance_name, "Step::4");
+  ASSERT_EQ(tree.subtrees[4]->instance_name, "Outer::6/Step");
+  expectRoundTrip(tree);
+}
+
 TEST(RoundTrip, WrittenDocumentNamesItsMainTree) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(

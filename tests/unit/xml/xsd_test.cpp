@@ -31,11 +31,23 @@ class MyAction : public BT::SyncActionNode {
   NodeStatus tick() override { return NodeStatus::SUCCESS; }
 };
 
+// A double default printed with an exponent ("1e-04").
+class Tolerance : public BT::SyncActionNode {
+ public:
+  Tolerance(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<double>("tol", 0.0001, "a small number")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
 class Xsd : public ::testing::Test {
  protected:
   Xsd() {
     canopy_test::registerTestNodes(factory);
     factory.registerNodeType<MyAction>("MyAction");
+    factory.registerNodeType<Tolerance>("Tolerance");
     // the nodes of examples/crossdoor.xml
     for (const char* id : {"PassThroughDoor", "OpenDoor", "PickLock", "SmashDoor"}) {
       factory.registerSimpleAction(id, [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
@@ -138,4 +150,16 @@ TEST_F(Xsd, RejectsUnknownNodesWrongChildrenCountsAndBadLiterals) {
   EXPECT_TRUE(validatesText(mainTree(R"(<MyAction value="{v}"/>)"), "pointer.xml"));
   EXPECT_FALSE(validatesText(mainTree(R"(<MyAction out="literal"/>)"), "output.xml"));
   EXPECT_FALSE(validatesText(mainTree(R"(<MyAction nope="1"/>)"), "port.xml"));
+}
+
+TEST_F(Xsd, AcceptsNumbersWithAnExponentAndTheEqualsPointer) {
+  // The schema itself was invalid: the default "1e-04" is no xs:decimal.
+  EXPECT_NE(BT::writeTreeXSD(factory).find("default=\"1e-04\""), std::string::npos);
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><Tolerance/><Tolerance tol="2.5E3"/><MyAction out="=" io="="/></Sequence>)"));
+  const std::string written = BT::WriteTreeToXML(tree, false, true);
+  EXPECT_NE(written.find("tol=\"1e-04\""), std::string::npos) << written;
+  EXPECT_TRUE(validatesText(written, "exponent.xml")) << written;
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Tolerance tol="x1"/>)"), "bad_number.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction out="=="/>)"), "equals2.xml"));
 }
