@@ -52,6 +52,7 @@ set(BTCPP_SOURCES
   src/util/entry_mutex.cpp
   src/util/fast_clock.cpp
   src/util/interned_names.cpp
+  src/util/read_file.cpp
   src/util/strings.cpp
   src/util/tick_time.cpp
   src/util/timer_service.cpp

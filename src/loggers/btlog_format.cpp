@@ -2,10 +2,11 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "loggers/btlog_format.h"
 
-#include <fstream>
-#include <iterator>
+#include <optional>
+#include <string>
 
 #include "behaviortree_cpp/loggers/btlog_reader.h"
+#include "util/read_file.h"
 
 namespace BT {
 
@@ -75,14 +76,20 @@ BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
   return log;
 }
 
+namespace {
+// ≈28 million transitions: far beyond any recorded run, and a bound on what
+// a pipe that never ends can make the reader hold.
+constexpr size_t kMaxBtLogBytes = size_t(256) << 20;
+}  // namespace
+
 BtLog ReadBtLog(const std::filesystem::path& filepath) {
-  std::ifstream stream(filepath, std::ios::binary);
-  if (!stream) {
-    throw RuntimeError("Cannot open the .btlog file ", filepath.string());
+  // Bounded: a device or a pipe named as the log may never end (/dev/zero).
+  std::string problem;
+  const std::optional<std::string> bytes = detail::tryReadFile(filepath, kMaxBtLogBytes, problem);
+  if (!bytes) {
+    throw RuntimeError("Cannot open the .btlog file ", filepath.string(), ": ", problem);
   }
-  const std::string bytes((std::istreambuf_iterator<char>(stream)),
-                          std::istreambuf_iterator<char>());
-  return ParseBtLog(bytes, filepath.string());
+  return ParseBtLog(*bytes, filepath.string());
 }
 
 }  // namespace BT

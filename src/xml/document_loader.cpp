@@ -14,6 +14,7 @@
 #include "behaviortree_cpp/tree_node.h"
 #include "xml/parser_state.h"
 #include "xml/verify.h"
+#include "util/read_file.h"
 #include "xml/xml_location.h"
 
 namespace BT::detail {
@@ -49,38 +50,6 @@ struct Batch {
   throw RuntimeError(locatedMessage({doc.file, line, tree, {}}, message));
 }
 
-// The file's text, or nullopt with `problem` saying why ("" when it cannot
-// be opened at all).
-std::optional<std::string> tryReadFile(const std::filesystem::path& path,
-                                       std::string& problem) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    problem = "it is a directory";
-    return std::nullopt;
-  }
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    return std::nullopt;
-  }
-  // Read in blocks up to a bound: a device or a pipe (/dev/zero) may never
-  // end, and no tree file comes near the bound.
-  std::string text;
-  char block[64 * 1024];
-  while (stream) {
-    stream.read(block, sizeof block);
-    text.append(block, static_cast<size_t>(stream.gcount()));
-    if (text.size() > kMaxXmlFileBytes) {
-      problem = StrCat("it is larger than ", std::to_string(kMaxXmlFileBytes >> 20), " MiB");
-      return std::nullopt;
-    }
-  }
-  if (stream.bad()) {
-    problem = "it cannot be read";
-    return std::nullopt;
-  }
-  return text;
-}
-
 std::string withProblem(std::string message, const std::string& problem) {
   if (!problem.empty()) {
     StrAppend(message, ": ", problem);
@@ -90,7 +59,7 @@ std::string withProblem(std::string message, const std::string& problem) {
 
 std::string readFile(const std::filesystem::path& path) {
   std::string problem;
-  std::optional<std::string> text = tryReadFile(path, problem);
+  std::optional<std::string> text = detail::tryReadFile(path, kMaxXmlFileBytes, problem);
   if (!text) {
     throw RuntimeError(
         withProblem(StrCat("Cannot open the XML file '", path.string(), "'"), problem));
@@ -211,7 +180,7 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     return;  // its trees are already defined by this load (4.10 loads it again, same result)
   }
   std::string problem;
-  std::optional<std::string> text = tryReadFile(path, problem);
+  std::optional<std::string> text = detail::tryReadFile(path, kMaxXmlFileBytes, problem);
   if (!text) {
     fail(doc, include->line(),
          withProblem(StrCat("Cannot open the included file '", path.string(), "'"), problem));

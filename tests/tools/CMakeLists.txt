@@ -146,6 +146,15 @@ canopy_tool_test(CanopyValidate.Fails_WhenFileIsMissing
 canopy_tool_test(CanopyValidate.UsesPluginNodes_WhenPlugin
   TOOL canopy ARGS validate ${_data}/needs_plugins/plugin_tree.xml --plugin ${_plugin}
   STDOUT_HAS "OK: ${_data}/needs_plugins/plugin_tree.xml: 3 nodes in tree 'Drive'\n" STDERR_EMPTY)
+# A bare file name is the file in the current directory (dlopen would look
+# it up in the system's library path instead), as README's example has it.
+canopy_tool_test(CanopyValidate.FindsAPluginByItsBareNameInTheCurrentDirectory
+  TOOL canopy
+  ARGS validate ${_data}/needs_plugins/plugin_tree.xml
+       --plugin $<TARGET_FILE_NAME:canopy_test_plugin>
+  STDOUT_HAS "OK: ${_data}/needs_plugins/plugin_tree.xml: 3 nodes in tree 'Drive'\n" STDERR_EMPTY)
+set_tests_properties(tools.CanopyValidate.FindsAPluginByItsBareNameInTheCurrentDirectory
+  PROPERTIES WORKING_DIRECTORY $<TARGET_FILE_DIR:canopy_test_plugin>)
 canopy_tool_test(CanopyValidate.Fails_WhenPluginNodesNotLoaded
   TOOL canopy ARGS validate ${_data}/needs_plugins/plugin_tree.xml RC 1
   STDERR_HAS "plugin_tree.xml:6" "PluginCheck")
@@ -215,8 +224,22 @@ endforeach()
 canopy_tool_test(CanopyReplay.SkipsDoctype_WhenItHasAnInternalSubset NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/doctype.btlog
   STDOUT_HAS "${_logs}/doctype.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)
+canopy_tool_test(CanopyReplay.SkipsManyDoctypesInLinearTime NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/many_doctypes.btlog
+  STDOUT_HAS "${_logs}/many_doctypes.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)
 canopy_tool_test(CanopyReplay.Fails_WhenFileIsMissing
   TOOL canopy ARGS replay ${_logs}/no_such.btlog RC 1
   STDERR_HAS "Error: " "no_such.btlog")
+# A device that never ends, and a directory: a bounded read, not a hang or
+# an exhausted memory.
+canopy_tool_test(CanopyReplay.Fails_WhenFileNeverEnds
+  TOOL canopy ARGS replay /dev/zero RC 1
+  STDERR_HAS "Error: Cannot open the .btlog file /dev/zero: it is larger than 256 MiB")
+canopy_tool_test(CanopyReplay.Fails_WhenFileIsADirectory
+  TOOL canopy ARGS replay ${_data}/invalid RC 1
+  STDERR_HAS "Error: Cannot open the .btlog file ${_data}/invalid: it is a directory")
+canopy_tool_test(CanopyReplay.SaysWhy_WhenFileIsMissing
+  TOOL canopy ARGS replay ${_data}/no_such.btlog RC 1
+  STDERR_HAS "Error: Cannot open the .btlog file ${_data}/no_such.btlog: No such file or directory")
 canopy_tool_test(CanopyReplay.Fails_WhenNoFile
   TOOL canopy ARGS replay RC 1 STDERR_HAS "Error: missing the .btlog file")

@@ -14,7 +14,9 @@
 // * doctype.btlog: the tree of mission.btlog after a DOCTYPE whose internal
 //   subset holds a '>' (well formed: it is skipped);
 // * repeated_attr.btlog: an element whose 20th attribute repeats its 2nd
-//   (past the scanner's linear search, which gives way to a set).
+//   (past the scanner's linear search, which gives way to a set);
+// * many_doctypes.btlog: 300,000 DOCTYPEs before the tree (each one made the
+//   scanner look for a '[' to the end of the text: minutes, now linear).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -129,6 +131,13 @@ int main(int argc, char** argv) {
     many += " name=\"again\"/></BehaviorTree></root>";
     writeFile(dir / "repeated_attr.btlog",
               btlogHeader(many) + btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+
+    std::string doctypes;
+    for (int i = 0; i < 300000; i++) {
+      doctypes += "<!DOCTYPE a>";
+    }
+    writeFile(dir / "many_doctypes.btlog",
+              btlogHeader(doctypes + tree_xml) + btlogRecord(0, 1, BT::NodeStatus::RUNNING));
 
     writeFile(dir / "unknown_uid.btlog",
               btlogHeader(tree_xml) + btlogRecord(0, 1, BT::NodeStatus::RUNNING) +

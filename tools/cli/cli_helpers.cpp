@@ -27,7 +27,10 @@ bool isHelpOption(const std::string& arg) { return arg == "-h" || arg == "--help
 bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     try {
-      factory.registerFromPlugin(path);
+      // A command-line argument is a file path: "libmy_nodes.so" is the file
+      // in the current directory, not a name for the loader to look up in
+      // the system's library path (which is what dlopen does without a '/').
+      factory.registerFromPlugin(path.find('/') == std::string::npos ? "./" + path : path);
     } catch (const std::exception& error) {
       std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;
       return false;

@@ -130,9 +130,13 @@ class Scanner {
 
   // <!DOCTYPE name [internal subset]>: the subset may hold '>' of its own.
   void skipDoctype() {
-    const size_t bracket = text_.find('[', pos_);
+    // The '[' of an internal subset comes before the first '>': looking for
+    // it further would scan the rest of the text for every DOCTYPE (quadratic
+    // on a text of many).
     const size_t close = text_.find('>', pos_);
-    if (bracket != std::string_view::npos && bracket < close) {
+    const size_t bracket =
+        text_.substr(0, close == std::string_view::npos ? text_.size() : close).find('[', pos_);
+    if (bracket != std::string_view::npos) {
       advance(bracket + 1 - pos_);
       skipPast("]", "DOCTYPE internal subset");
       skipSpaces();

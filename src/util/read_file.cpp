@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+#include "util/read_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+namespace BT::detail {
+
+std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t max_bytes,
+                                       std::string& problem) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    problem = "it is a directory";
+    return std::nullopt;
+  }
+  errno = 0;
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    problem = errno != 0 ? std::strerror(errno) : "it cannot be opened";
+    return std::nullopt;
+  }
+  // In blocks up to the bound: a device or a pipe may never end.
+  std::string bytes;
+  char block[64 * 1024];
+  while (stream) {
+    stream.read(block, sizeof block);
+    bytes.append(block, static_cast<size_t>(stream.gcount()));
+    if (bytes.size() > max_bytes) {
+      problem = "it is larger than " + std::to_string(max_bytes >> 20) + " MiB";
+      return std::nullopt;
+    }
+  }
+  if (stream.bad()) {
+    problem = "it cannot be read";
+    return std::nullopt;
+  }
+  return bytes;
+}
+
+}  // namespace BT::detail
