@@ -4,7 +4,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "behaviortree_cpp/utils/demangle_util.h"
 #include "types/numeric_safety.h"
@@ -39,11 +38,10 @@ std::string numberText(const Any& value) {
       return std::to_string(value.rawInt64());
     case detail::AnyKind::UINT64:
       return std::to_string(value.rawUint64());
-    default: {
-      char buffer[64];
-      std::snprintf(buffer, sizeof(buffer), "%f", value.rawDouble());
-      return buffer;
-    }
+    default:
+      // std::to_string's "%f": six decimals, never cut (1e300 has 301 digits
+      // before the point; a 64-byte buffer kept the first 63 characters).
+      return std::to_string(value.rawDouble());
   }
 }
 
@@ -273,6 +271,24 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
         }
         destination.setOriginalType(declared.type());
         return;
+      }
+      // bool and float take what they read back as (4.x stored any number
+      // here, and these are the writes that worked: `flag := true` into a
+      // bool port's entry, `ratio := 0.1` into a float's, which no exact
+      // round trip allows).
+      if (declared.type() == typeid(bool)) {
+        bool truth = false;
+        if (value.convertTo(truth) == detail::CastError::OK) {
+          destination = Any(truth);
+          return;
+        }
+      } else if (declared.type() == typeid(float)) {
+        float narrow = 0;
+        if (value.convertTo(narrow) == detail::CastError::OK) {
+          destination = Any(toDouble(value));
+          destination.setOriginalType(declared.type());
+          return;
+        }
       }
       int64_t integral = 0;
       if (!declared.converter() && value.convertTo(integral) == detail::CastError::OK) {

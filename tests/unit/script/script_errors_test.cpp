@@ -839,3 +839,39 @@ TEST(ScriptingEnums, RejectsFraction_WhenWritingIntoIntPortEntry) {
 }
 
 }  // namespace script_errors_test
+
+namespace script_errors_test {
+
+// The first write into a typed entry never written (10 N5): what 4.x
+// accepted and reads back must still work for bool and float, which the
+// exact-round-trip check refused (`flag := true` into a bool port's entry).
+TEST(ScriptTypedEntries, FirstWriteIntoBoolAndFloatEntriesIsWhatTheyReadBack) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("flag", BT::TypeInfo::Create<bool>());
+  bb->createEntry("other", BT::TypeInfo::Create<bool>());
+  bb->createEntry("ratio", BT::TypeInfo::Create<float>());
+  EXPECT_EQ(runError(bb, "flag := true"), "");
+  EXPECT_EQ(bb->get<bool>("flag"), true);
+  EXPECT_EQ(runError(bb, "flag := false"), "");
+  EXPECT_EQ(bb->get<bool>("flag"), false);
+  EXPECT_EQ(runError(bb, "other := 1"), "");
+  EXPECT_EQ(bb->get<bool>("other"), true);
+  EXPECT_EQ(runError(bb, "ratio := 0.1"), "");
+  EXPECT_FLOAT_EQ(bb->get<float>("ratio"), 0.1f);
+  // Still refused: a number a float cannot hold, an int a bool cannot.
+  bb->createEntry("tiny", BT::TypeInfo::Create<float>());
+  EXPECT_NE(runError(bb, "tiny := 1e300"), "");
+  bb->createEntry("two", BT::TypeInfo::Create<bool>());
+  EXPECT_NE(runError(bb, "two := 2"), "");
+}
+
+TEST(ScriptConcatenation, ALargeDoubleIsWrittenWhole) {
+  // "%f" into a 64-byte buffer kept the first 63 characters of 1e60.
+  auto bb = BT::Blackboard::create();
+  EXPECT_EQ(runError(bb, "s := '' .. 1e60"), "");
+  EXPECT_EQ(bb->get<std::string>("s"), std::to_string(1e60));
+  EXPECT_EQ(runError(bb, "t := 1e300 .. 'x'"), "");
+  EXPECT_EQ(bb->get<std::string>("t"), std::to_string(1e300) + "x");
+}
+
+}  // namespace script_errors_test
