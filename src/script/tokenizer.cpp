@@ -111,7 +111,20 @@ class Lexer {
     const char* first = text_.data() + start;
     const char* last = text_.data() + pos_;
     if (real) {
-      std::from_chars(first, last, token.real);
+      if (std::from_chars(first, last, token.real).ec != std::errc()) {
+        // Out of a double's range. Too small (1e-400) is as near zero as a
+        // double gets; too large (1e400) is an error, as for integers (it
+        // silently became 0, so `1e400 > 1` was false).
+        const std::string_view lump(first, static_cast<size_t>(last - first));
+        const size_t exponent = lump.find_first_of("eE");
+        if (exponent != std::string_view::npos && exponent + 1 < lump.size() &&
+            lump[exponent + 1] == '-') {
+          token.real = 0.0;
+        } else {
+          token.kind = TokenKind::INVALID;
+          token.problem = "real literal out of range";
+        }
+      }
     } else if (std::from_chars(first, last, token.integer).ec != std::errc()) {
       // 4.x silently turned an overflowing literal into 0.
       token.kind = TokenKind::INVALID;

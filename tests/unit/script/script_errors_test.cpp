@@ -118,7 +118,10 @@ INSTANTIATE_TEST_SUITE_P(
         ParseCase{"OnlyNewlinesAndTabs", "\n\t\r\n ", "Empty Script"},
         ParseCase{"OverflowLiteralInsideExpression", "x := 1 + 18446744073709551616",
                   "Invalid token '18446744073709551616' at position 9 (integer literal out of "
-                  "range)"}),
+                  "range)"},
+        // It silently became 0.
+        ParseCase{"OverflowRealLiteral", "x := 1e400 > 1",
+                  "Invalid token '1e400' at position 5 (real literal out of range)"}),
     [](const ::testing::TestParamInfo<ParseCase>& info) { return std::string(info.param.name); });
 
 TEST(ScriptParse, AcceptsUnknownNames_WhenOnlyParsing) {
@@ -863,6 +866,13 @@ TEST(ScriptTypedEntries, FirstWriteIntoBoolAndFloatEntriesIsWhatTheyReadBack) {
   EXPECT_NE(runError(bb, "tiny := 1e300"), "");
   bb->createEntry("two", BT::TypeInfo::Create<bool>());
   EXPECT_NE(runError(bb, "two := 2"), "");
+}
+
+TEST(ScriptParse, ARealLiteralTooSmallForADoubleIsZero) {
+  auto bb = BT::Blackboard::create();
+  EXPECT_EQ(runError(bb, "x := 1e-400; y := 2.5E+3"), "");
+  EXPECT_EQ(bb->get<double>("x"), 0.0);
+  EXPECT_EQ(bb->get<double>("y"), 2500.0);
 }
 
 TEST(ScriptConcatenation, ALargeDoubleIsWrittenWhole) {
