@@ -94,20 +94,29 @@ void JsonExporter::addConverter() {
 template <typename T>
 void JsonExporter::addConverter(std::function<void(const T&, nlohmann::json&)> to_json,
                                 bool add_type) {
-  auto single = [to_json, add_type](const BT::Any& any, nlohmann::json& dst) {
-    to_json(*any.castPtr<T>(), dst);
+  auto write = [to_json, add_type](const T& value, nlohmann::json& dst) {
+    to_json(value, dst);
     if (add_type && dst.is_object()) {
       dst["__type"] = demangle(typeid(T));
     }
   };
-  to_json_converters_[typeid(T)] = single;
-  to_json_converters_[typeid(std::vector<T>)] = [single](const BT::Any& any,
-                                                         nlohmann::json& dst) {
+  to_json_converters_[typeid(T)] = [write](const BT::Any& any, nlohmann::json& dst) {
+    if (const T* value = any.castPtr<T>()) {
+      write(*value, dst);
+    }
+  };
+  // The items are written directly: wrapped one by one in an Any, an enum
+  // or a narrow integer is stored as an int64, which castPtr<T> does not
+  // give back (the export dereferenced null).
+  to_json_converters_[typeid(std::vector<T>)] = [write](const BT::Any& any,
+                                                        nlohmann::json& dst) {
     dst = nlohmann::json::array();
-    for (const T& item : *any.castPtr<std::vector<T>>()) {
-      nlohmann::json element;
-      single(BT::Any(item), element);
-      dst.push_back(std::move(element));
+    if (const auto* items = any.castPtr<std::vector<T>>()) {
+      for (const T& item : *items) {
+        nlohmann::json element;
+        write(item, element);
+        dst.push_back(std::move(element));
+      }
     }
   };
 }

@@ -33,7 +33,8 @@ std::string toJsonText(const Any& value) {
   if (!JsonExporter::get().toJson(value, json)) {
     return {};
   }
-  return "json:" + json.dump();
+  // Text that is not UTF-8 is replaced (U+FFFD), not a type_error thrown.
+  return "json:" + json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 const JsonHooks kHooks{&fromJsonText, &toJsonText};

@@ -16,6 +16,10 @@ namespace BT {
 
 namespace {
 
+// A node name that is not UTF-8 (a node built by hand) is written with
+// U+FFFD in place of the bad bytes: nlohmann's dump() throws on it.
+constexpr auto kReplaceInvalid = nlohmann::json::error_handler_t::replace;
+
 // The kernel thread id: what Perfetto shows next to the thread's name.
 int currentThreadId() {
   thread_local const int tid = static_cast<int>(::syscall(SYS_gettid));
@@ -84,10 +88,10 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   tree.applyVisitor([&](const TreeNode* node) {
     // Names are JSON-escaped here, once (4.x wrote them raw).
     _p->prefix_by_uid[node->UID()] =
-        "{\"cat\":" + nlohmann::json(toStr(node->type())).dump() + ",\"pid\":" + pid +
+        "{\"cat\":" + nlohmann::json(toStr(node->type())).dump(-1, ' ', false, kReplaceInvalid) + ",\"pid\":" + pid +
         ",";
     _p->suffix_by_uid[node->UID()] =
-        "\"name\":" + nlohmann::json(node->name()).dump() + ",\"args\":{}}";
+        "\"name\":" + nlohmann::json(node->name()).dump(-1, ' ', false, kReplaceInvalid) + ",\"args\":{}}";
   });
   _p->file << "{\"traceEvents\":[\n";
   _p->file.flush();

@@ -132,3 +132,33 @@ TEST(BlackboardJson, EmptyBlackboardExportsNull_ParentsAreNotIncluded) {
   child->set("inner", 2);
   EXPECT_EQ(BT::ExportBlackboardToJSON(*child), nlohmann::json::parse(R"({"inner":2})"));
 }
+
+namespace {
+enum class Shade { Light, Dark };
+NLOHMANN_JSON_SERIALIZE_ENUM(Shade, {{Shade::Light, "Light"}, {Shade::Dark, "Dark"}})
+}  // namespace
+
+TEST(JsonExporter, VectorsOfEnumsAndNarrowIntegersExport) {
+  // Each item was wrapped in an Any, which stores an enum or an int16_t as
+  // an int64: castPtr<T> gave null, and the export dereferenced it.
+  auto& exporter = BT::JsonExporter::get();
+  exporter.addConverter<Shade>();
+  exporter.addConverter<int16_t>();
+  nlohmann::json shades;
+  ASSERT_TRUE(exporter.toJson(BT::Any(std::vector<Shade>{Shade::Dark, Shade::Light}), shades));
+  EXPECT_EQ(shades.dump(), R"(["Dark","Light"])");
+  nlohmann::json narrow;
+  ASSERT_TRUE(exporter.toJson(BT::Any(std::vector<int16_t>{-3, 7}), narrow));
+  EXPECT_EQ(narrow.dump(), "[-3,7]");
+  // A single one is the integer it is stored as (12 §8.1).
+  nlohmann::json single;
+  ASSERT_TRUE(exporter.toJson(BT::Any(Shade::Dark), single));
+  EXPECT_EQ(single.dump(), "1");
+}
+
+TEST(JsonExporter, TextThatIsNotUtf8IsReplacedNotThrown) {
+  // toStr of a vector of strings went through nlohmann's dump(), which
+  // throws type_error.316 on invalid UTF-8.
+  EXPECT_EQ(BT::toStr(std::vector<std::string>{"ok", "caf\xE9"}),
+            "json:[\"ok\",\"caf\xEF\xBF\xBD\"]");
+}

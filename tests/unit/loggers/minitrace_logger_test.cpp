@@ -88,3 +88,23 @@ TEST(MinitraceLogger, UnwritablePathThrows) {
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
   EXPECT_THROW(BT::MinitraceLogger(tree, "/nonexistent-dir/t.json"), BT::RuntimeError);
 }
+
+TEST(MinitraceLogger, ANodeNameThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+  // A node built by hand may have any bytes in its name; nlohmann's dump()
+  // threw on them, out of the logger's constructor.
+  BT::Tree tree;
+  auto subtree = std::make_shared<BT::Tree::Subtree>();
+  subtree->blackboard = BT::Blackboard::create();
+  subtree->nodes.push_back(std::make_shared<BT::AlwaysSuccessNode>("caf\xE9"));
+  tree.subtrees.push_back(subtree);
+  tree.initialize();
+  const std::string path = tempJson("trace_utf8");
+  {
+    BT::MinitraceLogger logger(tree, path.c_str());
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  }
+  const auto trace = load(path);  // valid JSON, so valid UTF-8
+  ASSERT_FALSE(trace["traceEvents"].empty());
+  EXPECT_EQ(trace["traceEvents"][0]["name"].get<std::string>(), "caf\xEF\xBF\xBD");
+  std::filesystem::remove(path);
+}
