@@ -19,11 +19,27 @@ namespace BT::detail {
 namespace {
 
 Any fromJsonText(std::string_view text, const std::type_info& type) {
-  const nlohmann::json json = nlohmann::json::parse(text.begin(), text.end());
-  auto entry = JsonExporter::get().fromJson(json, type);
+  const auto failed = [&](const std::string& reason) {
+    return std::runtime_error(
+        StrCat("Cannot convert json:", text, " to [", demangle(type), "]: ", reason));
+  };
+  // nlohmann's own errors (malformed text, a wrong member type, a missing
+  // field) are not std::runtime_error and name neither the text nor the
+  // type: 04 §4.4 says std::runtime_error.
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::exception& err) {
+    throw failed(err.what());
+  }
+  JsonExporter::ExpectedEntry entry = nonstd::make_unexpected(std::string());
+  try {
+    entry = JsonExporter::get().fromJson(json, type);
+  } catch (const nlohmann::json::exception& err) {
+    throw failed(err.what());
+  }
   if (!entry) {
-    throw std::runtime_error(StrCat("Cannot convert json:", text, " to [", demangle(type),
-                                    "]: ", entry.error()));
+    throw failed(entry.error());
   }
   return std::move(entry->first);
 }

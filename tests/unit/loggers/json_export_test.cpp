@@ -162,3 +162,26 @@ TEST(JsonExporter, TextThatIsNotUtf8IsReplacedNotThrown) {
   EXPECT_EQ(BT::toStr(std::vector<std::string>{"ok", "caf\xE9"}),
             "json:[\"ok\",\"caf\xEF\xBF\xBD\"]");
 }
+
+TEST(JsonExporter, BadJsonTextIsARuntimeErrorNamingTextAndType) {
+  // nlohmann's parse_error / type_error escaped as they were (04 §4.4 says
+  // std::runtime_error), naming neither.
+  BT::RegisterJsonDefinition<Vector3D>();
+  for (const std::string& text : {std::string("json:{bad"), std::string("json:{\"x\":1}")}) {
+    SCOPED_TRACE(text);
+    try {
+      (void)BT::convertFromString<Vector3D>(text);
+      FAIL() << "no exception";
+    } catch (const std::runtime_error& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find("Cannot convert " + text), std::string::npos) << what;
+      EXPECT_NE(what.find("Vector3D"), std::string::npos) << what;
+    }
+  }
+  try {
+    (void)BT::convertFromString<std::vector<int>>("json:[\"a\"]");
+    FAIL() << "no exception";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("json:[\"a\"]"), std::string::npos) << error.what();
+  }
+}
