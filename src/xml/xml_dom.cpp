@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 #include <utility>
+
+#include "xml/lenient_markup.h"
 
 namespace BT::detail {
 
@@ -148,6 +151,19 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
   if (fast_scanned_) {
     return true;
   }
+  if (parseWithExpat(text)) {
+    return true;
+  }
+  // What tinyxml2 (4.x's reader) accepted in attribute values is read as it
+  // read it. If the text is still not well-formed, that attempt's error is
+  // the one to report (same lines: the rewrite adds no newline): the first
+  // one may be about what is accepted now.
+  std::string lenient;
+  return makeAttributesWellFormed(text, lenient) && parseWithExpat(lenient);
+}
+
+bool XmlDocument::parseWithExpat(std::string_view text) {
+  clear();
   XML_Parser parser = XML_ParserCreate("UTF-8");
   if (parser == nullptr) {
     error_ = "cannot create the XML parser";

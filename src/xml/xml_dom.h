@@ -117,6 +117,8 @@ class XmlDocument {
   /// Parses `text`. On failure returns false and sets error() and errorLine().
   /// Never throws (except std::bad_alloc).
   /// `fast_scan` false: Expat only (for the tests that compare the two).
+  /// A raw '<' or bare '&' in an attribute value, or attributes not
+  /// separated by a space, are read as tinyxml2 (4.x) read them.
   bool parse(std::string_view text, bool fast_scan = true);
   /// Whether the last parse() was done by the fast scanner (not Expat).
   bool fastScanned() const { return fast_scanned_; }
@@ -127,6 +129,8 @@ class XmlDocument {
   int errorLine() const { return error_line_; }
 
  private:
+  // One Expat pass over `text` (the document is cleared first).
+  bool parseWithExpat(std::string_view text);
   struct Builder;
   struct FastScanner;
   const char* store(const char* text, size_t length) { return storeCopy(text, length); }

@@ -563,3 +563,40 @@ TEST_F(XmlParsing, CreatesTypedEntry_WhenPortPointsToNewKey) {
 }
 
 }  // namespace
+
+// tinyxml2, 4.x's reader, took a raw '<' and a bare '&' inside attribute
+// values, and attributes with no space between them; trees written for 4.x
+// use them in scripts. Expat refused them ("not well-formed").
+TEST_F(XmlParsing, ReadsAttributeValuesAsTinyxml2Did) {
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4">
+  <!-- a comment with < and & is left alone -->
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Script code="a := 1; b := 2; t := 'x&y &amp; &#65;&#x42; &unknown;'"/>
+      <ScriptCondition code="a < b && b > a"/>
+      <Script code="n := 0" _while="a < 10"/>
+      <Script code="s := 'tight'"_skipIf="a > 5"/>
+    </Sequence>
+  </BehaviorTree>
+</root>)");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  auto bb = tree.rootBlackboard();
+  EXPECT_EQ(bb->get<std::string>("t"), "x&y & AB &unknown;");  // references decoded, others kept
+  EXPECT_EQ(bb->get<std::string>("s"), "tight");
+  EXPECT_EQ(bb->get<int>("n"), 0);
+}
+
+TEST_F(XmlParsing, StillRefusesMalformedDocuments_NamingTheirRealError) {
+  try {
+    (void)factory.createTreeFromText(
+        "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Script code=\"a < b\"/>\n"
+        "<Sequence>\n</BehaviorTree>\n</root>");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("Error parsing the XML"), std::string::npos) << what;
+    // The unclosed <Sequence>, not the raw '<' that is accepted now.
+    EXPECT_NE(what.find(":5:"), std::string::npos) << what;
+    EXPECT_NE(what.find("mismatched tag"), std::string::npos) << what;
+  }
+}
