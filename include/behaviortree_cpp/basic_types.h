@@ -183,7 +183,12 @@ std::string toJsonString(const Any& value);
 /// as "json:...". Throws LogicError for types it cannot print.
 template <typename T>
 std::string toStr(const T& value) {
-  if constexpr (std::is_constructible_v<StringView, T>) {
+  // 4.x declared these as specialisations of this template: toStr<bool>(v)
+  // and toStr<NodeStatus>(v), written with the argument, must reach them.
+  if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, NodeStatus> ||
+                std::is_same_v<T, NodeType> || std::is_same_v<T, PortDirection>) {
+    return toStr(static_cast<T>(value));
+  } else if constexpr (std::is_constructible_v<StringView, T>) {
     return std::string(StringView(value));
   } else if constexpr (std::is_floating_point_v<T>) {
     return toStr(static_cast<double>(value));

@@ -183,12 +183,16 @@ NodeStatus TreeNode::waitValidStatus() {
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
   flags_.fetch_or(kObserved);
   std::unique_lock<std::mutex> lock(g_wait_mutex);
-  while (status() == NodeStatus::IDLE) {
+  // The status seen, not read again: a parent may reset it to IDLE between
+  // two reads (a leaf that completed), and IDLE is what this never returns.
+  NodeStatus seen = status();
+  while (seen == NodeStatus::IDLE) {
     g_wait_cv.wait_for(lock, std::chrono::milliseconds(5));
+    seen = status();
   }
   waiters_.fetch_sub(1);
   notify_mode_.store(kNotifyUndecided, std::memory_order_relaxed);
-  return status();
+  return seen;
 }
 
 }  // namespace BT

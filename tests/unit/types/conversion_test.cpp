@@ -298,6 +298,17 @@ TEST(SplitString, DoesNotTrim_AndUsesGivenDelimiter) {
 
 //---------------------------------------------------------------- toStr
 
+TEST(ToStr, WithAnExplicitTemplateArgument_ReachesTheLibraryTypesForms) {
+  // 4.x's specialisations; here the generic template ran ("json:2", "1").
+  EXPECT_EQ(BT::toStr<NodeStatus>(NodeStatus::SUCCESS), "SUCCESS");
+  EXPECT_EQ(BT::toStr<BT::NodeType>(BT::NodeType::ACTION), "Action");
+  EXPECT_EQ(BT::toStr<BT::PortDirection>(BT::PortDirection::INOUT),
+            BT::toStr(BT::PortDirection::INOUT));  // "InOut", not a json: text
+  EXPECT_EQ(BT::toStr<bool>(true), "true");
+  EXPECT_EQ(BT::toStr<bool>(false), "false");
+  EXPECT_EQ(BT::toStr<int>(-4), "-4");
+}
+
 TEST(ToStr, PrintsNamesOfLibraryEnums) {
   EXPECT_EQ(BT::toStr(NodeStatus::IDLE), "IDLE");
   EXPECT_EQ(BT::toStr(NodeStatus::RUNNING), "RUNNING");
