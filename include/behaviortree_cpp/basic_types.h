@@ -186,7 +186,8 @@ std::string toStr(const T& value) {
   // 4.x declared these as specialisations of this template: toStr<bool>(v)
   // and toStr<NodeStatus>(v), written with the argument, must reach them.
   if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, NodeStatus> ||
-                std::is_same_v<T, NodeType> || std::is_same_v<T, PortDirection>) {
+                std::is_same_v<T, NodeType> || std::is_same_v<T, PortDirection> ||
+                std::is_same_v<T, float> || std::is_same_v<T, double>) {
     return toStr(static_cast<T>(value));
   } else if constexpr (std::is_constructible_v<StringView, T>) {
     return std::string(StringView(value));

@@ -20,7 +20,7 @@ int64_t integerFrom(const nlohmann::json& object, const char* key, int64_t low,
   };
   if (value.is_number_unsigned()) {
     const auto number = value.get<uint64_t>();
-    if (number > static_cast<uint64_t>(high)) {
+    if (number > static_cast<uint64_t>(high) || static_cast<int64_t>(number) < low) {
       refuse();
     }
     return static_cast<int64_t>(number);

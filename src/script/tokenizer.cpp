@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
+#include <string_view>
 #include <system_error>
 
 #include "script/token.h"
@@ -8,6 +11,35 @@
 namespace BT::script {
 
 namespace {
+
+// The power of ten of a real literal's value (digits, '.', digits, an
+// optional exponent): negative when it is below 1. Only its sign matters:
+// it tells a literal too small for a double from one too large.
+int64_t decimalMagnitude(std::string_view literal) {
+  const size_t e = literal.find_first_of("eE");
+  const std::string_view mantissa = literal.substr(0, e);
+  int64_t exponent = 0;
+  if (e != std::string_view::npos) {
+    size_t i = e + 1;
+    const bool negative = i < literal.size() && literal[i] == '-';
+    if (i < literal.size() && (literal[i] == '-' || literal[i] == '+')) {
+      i++;
+    }
+    for (; i < literal.size() && exponent < 100000000; i++) {
+      exponent = exponent * 10 + (literal[i] - '0');  // saturates far beyond any double
+    }
+    exponent = negative ? -exponent : exponent;
+  }
+  const size_t point = std::min(mantissa.find('.'), mantissa.size());
+  for (size_t i = 0; i < mantissa.size(); i++) {
+    if (mantissa[i] >= '1' && mantissa[i] <= '9') {
+      const int64_t position = i < point ? int64_t(point - i - 1) : -int64_t(i - point);
+      return position + exponent;
+    }
+  }
+  return -1;  // all zeros (not out of range anyway)
+}
+
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isHexDigit(char c) {
@@ -115,10 +147,7 @@ class Lexer {
         // Out of a double's range. Too small (1e-400) is as near zero as a
         // double gets; too large (1e400) is an error, as for integers (it
         // silently became 0, so `1e400 > 1` was false).
-        const std::string_view lump(first, static_cast<size_t>(last - first));
-        const size_t exponent = lump.find_first_of("eE");
-        if (exponent != std::string_view::npos && exponent + 1 < lump.size() &&
-            lump[exponent + 1] == '-') {
+        if (decimalMagnitude(std::string_view(first, static_cast<size_t>(last - first))) < 0) {
           token.real = 0.0;
         } else {
           token.kind = TokenKind::INVALID;

@@ -3,7 +3,7 @@
 #include "util/read_file.h"
 
 #include <cerrno>
-#include <cstring>
+#include <system_error>
 #include <fstream>
 
 namespace BT::detail {
@@ -18,7 +18,9 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
   errno = 0;
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
-    problem = errno != 0 ? std::strerror(errno) : "it cannot be opened";
+    // (error_code's message, not strerror: trees may load on several threads.)
+    problem = errno != 0 ? std::error_code(errno, std::generic_category()).message()
+                         : "it cannot be opened";
     return std::nullopt;
   }
   // In blocks up to the bound: a device or a pipe may never end.

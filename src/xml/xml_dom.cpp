@@ -164,6 +164,8 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
 
 bool XmlDocument::parseWithExpat(std::string_view text) {
   clear();
+  error_.clear();
+  error_line_ = 0;
   XML_Parser parser = XML_ParserCreate("UTF-8");
   if (parser == nullptr) {
     error_ = "cannot create the XML parser";

@@ -30,7 +30,8 @@ bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& p
       // A command-line argument is a file path: "libmy_nodes.so" is the file
       // in the current directory, not a name for the loader to look up in
       // the system's library path (which is what dlopen does without a '/').
-      factory.registerFromPlugin(path.find('/') == std::string::npos ? "./" + path : path);
+      const bool bare_name = !path.empty() && path.find('/') == std::string::npos;
+      factory.registerFromPlugin(bare_name ? "./" + path : path);
     } catch (const std::exception& error) {
       std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;
       return false;

@@ -54,7 +54,9 @@ NodeStatus PreconditionNode::tick() {
     return else_return;
   }
   const NodeStatus child_status = detail::InlineTick::run(tickedChild());
-  if (isStatusCompleted(child_status)) {
+  // SKIPPED ends the run too (this node is then left IDLE, not halted): the
+  // next run tests `if` again.
+  if (child_status != NodeStatus::RUNNING) {
     resetChild();
     children_running_ = false;
   }

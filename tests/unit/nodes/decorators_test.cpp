@@ -423,6 +423,21 @@ TEST_F(Precondition, TicksChildAndReturnsItsResult_WhenConditionTrue) {
   EXPECT_EQ(x->ticks, 2);
 }
 
+TEST_F(Precondition, TestsTheConditionAgain_AfterARunWhoseChildWasSkipped) {
+  bb->set("ok", true);
+  bb->set("skip", true);
+  auto tree = create(
+      R"(<Precondition if="ok" else="FAILURE"><SyncAction name="X" _skipIf="skip"/></Precondition>)");
+  // tick | ok    | skip  | result
+  //  1   | true  | true  | SKIPPED (X skipped)
+  //  2   | false | false | FAILURE: `if` is false (it ticked X without testing it)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  bb->set("ok", false);
+  bb->set("skip", false);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(findNode<SyncAction>(tree, "X")->ticks, 0);
+}
+
 TEST_F(Precondition, ReturnsElseStatusWithoutTicking_WhenConditionFalse) {
   struct Row {
     std::string else_attr;

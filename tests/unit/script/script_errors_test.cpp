@@ -873,6 +873,12 @@ TEST(ScriptParse, ARealLiteralTooSmallForADoubleIsZero) {
   EXPECT_EQ(runError(bb, "x := 1e-400; y := 2.5E+3"), "");
   EXPECT_EQ(bb->get<double>("x"), 0.0);
   EXPECT_EQ(bb->get<double>("y"), 2500.0);
+  // The value decides, not the exponent's sign.
+  EXPECT_EQ(runError(bb, "z := 0." + std::string(400, '0') + "1"), "");
+  EXPECT_EQ(bb->get<double>("z"), 0.0);
+  const std::string huge = "1" + std::string(400, '0') + "e-1";
+  EXPECT_EQ(runError(bb, "w := " + huge),
+            "Invalid token '" + huge + "' at position 5 (real literal out of range)");
 }
 
 TEST(ScriptConcatenation, ALargeDoubleIsWrittenWhole) {

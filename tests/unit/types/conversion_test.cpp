@@ -307,6 +307,8 @@ TEST(ToStr, WithAnExplicitTemplateArgument_ReachesTheLibraryTypesForms) {
   EXPECT_EQ(BT::toStr<bool>(true), "true");
   EXPECT_EQ(BT::toStr<bool>(false), "false");
   EXPECT_EQ(BT::toStr<int>(-4), "-4");
+  EXPECT_EQ(BT::toStr<float>(0.1f), BT::toStr(0.1f));  // "0.1", not the double's digits
+  EXPECT_EQ(BT::toStr<double>(0.25), "0.25");
 }
 
 TEST(ToStr, PrintsNamesOfLibraryEnums) {
