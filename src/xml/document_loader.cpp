@@ -155,10 +155,16 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     fail(doc, include->line(), "Invalid <include> tag: missing 'path' attribute");
   }
   std::filesystem::path path(path_attr);
-  if (include->attribute("ros_pkg") != nullptr && !path.is_absolute()) {
-    fail(doc, include->line(),
-         "Using attribute [ros_pkg] in <include>, but this library was compiled without ROS "
-         "support. Recompile the BehaviorTree.CPP using catkin");
+  if (include->attribute("ros_pkg") != nullptr) {
+    if (!path.is_absolute()) {
+      fail(doc, include->line(),
+           "Using attribute [ros_pkg] in <include>, but this library was compiled without ROS "
+           "support. Recompile the BehaviorTree.CPP using catkin");
+    }
+    // 05 §2: an absolute path wins, with a warning (on stdout, as 4.x's).
+    std::cout << "Warning: " << doc.file << ":" << include->line()
+              << ": <include> has an absolute path: its ros_pkg attribute is ignored"
+              << std::endl;
   }
   if (path.is_relative()) {
     path = doc.directory / path;

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/xml_parsing.h"
 
+#include <algorithm>
+
 #include "xml/parser_state.h"
 #include "xml/tree_builder.h"
 #include "xml/verify.h"
@@ -86,6 +88,13 @@ void VerifyXML(const std::string& xml_text,
   if (std::string_view(root->name()) != "root") {
     throw RuntimeError("The XML must have a root node called <root>");
   }
+  // As the loader (05 §1): one <TreeNodesModel> at most.
+  if (const auto* models = root->firstChild("TreeNodesModel")) {
+    if (const auto* second = models->nextSibling("TreeNodesModel")) {
+      throw RuntimeError(detail::locatedMessage(
+          {{}, second->line(), {}, {}}, "Only a single node <TreeNodesModel> is supported"));
+    }
+  }
   detail::NodeTypeLookup lookup;
   lookup.type_of = [&registered_nodes](const std::string& id) -> std::optional<NodeType> {
     auto it = registered_nodes.find(id);
@@ -96,6 +105,7 @@ void VerifyXML(const std::string& xml_text,
     for (const auto& [id, type] : registered_nodes) {
       ids.emplace_back(id);
     }
+    std::sort(ids.begin(), ids.end());  // the suggestion must not depend on hashing
     return ids;
   };
   int tree_count = 0;

@@ -432,3 +432,14 @@ TEST_F(XmlErrors, AConstructorsStandardExceptionKeepsItsClass_WithTheLocationAdd
   expectLocated<std::overflow_error>(factory, "overflow_error", "overflow");
   expectLocated<std::runtime_error>(factory, "plain", "plain");
 }
+
+TEST(VerifyXml, RefusesASecondTreeNodesModel_AsTheLoaderDoes) {
+  const std::unordered_map<std::string, BT::NodeType> nodes = {{"Foo", BT::NodeType::ACTION}};
+  const std::string msg = messageOf<BT::RuntimeError>([&] {
+    BT::VerifyXML("<root BTCPP_format=\"4\">\n<TreeNodesModel/>\n<TreeNodesModel/>\n"
+                  "<BehaviorTree ID=\"T\"><Foo/></BehaviorTree>\n</root>",
+                  nodes);
+  });
+  EXPECT_TRUE(has(msg, "Only a single node <TreeNodesModel> is supported"));
+  EXPECT_TRUE(has(msg, ":3:"));
+}

@@ -600,3 +600,23 @@ TEST_F(XmlParsing, StillRefusesMalformedDocuments_NamingTheirRealError) {
     EXPECT_NE(what.find("mismatched tag"), std::string::npos) << what;
   }
 }
+
+TEST_F(XmlParsing, IgnoresRosPkgWithAWarning_WhenTheIncludePathIsAbsolute) {
+  // 05 §2: the absolute path is used and a warning printed (it was silent).
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("canopy_ros_pkg_" + std::to_string(::getpid()) + ".xml");
+  {
+    std::ofstream out(file);
+    out << R"(<root BTCPP_format="4"><BehaviorTree ID="Inner"><AlwaysSuccess/></BehaviorTree></root>)";
+  }
+  ::testing::internal::CaptureStdout();
+  factory.registerBehaviorTreeFromText("<root BTCPP_format=\"4\">\n<include ros_pkg=\"pkg\" path=\"" +
+                                       file.string() + "\"/>\n</root>");
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  std::filesystem::remove(file);
+  EXPECT_NE(printed.find("Warning: (xml text):2: <include> has an absolute path: its ros_pkg "
+                         "attribute is ignored"),
+            std::string::npos)
+      << printed;
+  EXPECT_EQ(factory.createTree("Inner").tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
