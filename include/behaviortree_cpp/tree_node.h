@@ -660,6 +660,12 @@ class TreeNode {
   std::shared_ptr<const detail::TickCallbacks> currentCallbacks() const;
   std::optional<NodeStatus> checkBeforeTick(const detail::TickCallbacks* callbacks);
   NodeStatus finishAfterTick(const detail::TickCallbacks* callbacks, NodeStatus result);
+  // A RUNNING node whose work goes on elsewhere (a ThreadedAction's worker,
+  // a suspended CoroActionNode) on a new tick: its pre-checks. A decided
+  // result stops the work (halt(), unless a `_while` halt already did), goes
+  // through the post-checks and is stored (SKIPPED: left IDLE); nullopt: the
+  // work goes on.
+  std::optional<NodeStatus> decideWhileRunning();
   bool hasTickExtras() const noexcept {
     return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) != 0;
   }

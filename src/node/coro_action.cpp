@@ -149,18 +149,8 @@ NodeStatus CoroActionNode::executeTick() {
     // A resumed coroutine is past the algorithm's pre-checks: they run here,
     // as a RUNNING node of any other kind gets them (`_while`, which halts it
     // when false, and the pre-tick hook).
-    const auto callbacks = currentCallbacks();
-    if (auto decided = checkBeforeTick(callbacks.get())) {
-      if (_p->running) {
-        halt();  // a hook substituted the result: the coroutine must end
-      }
-      const NodeStatus result = finishAfterTick(callbacks.get(), *decided);
-      if (result == NodeStatus::SKIPPED) {
-        resetStatus();
-      } else {
-        setStatus(result);
-      }
-      return result;
+    if (const auto decided = decideWhileRunning()) {
+      return *decided;
     }
   }
   if (!_p->running) {

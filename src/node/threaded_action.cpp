@@ -47,11 +47,8 @@ NodeStatus ThreadedAction::executeTick() {
     return current;  // completed, not yet reset by the parent
   }
   if (extras) {
-    if (auto decided = checkBeforeTick(callbacks.get())) {
-      if (status() == NodeStatus::RUNNING) {
-        halt();  // a hook substituted the result: the worker must stop
-      }
-      return publish(finishAfterTick(callbacks.get(), *decided));
+    if (const auto decided = decideWhileRunning()) {
+      return *decided;
     }
   }
   const NodeStatus result = worker_result_.load();

@@ -111,6 +111,24 @@ NodeStatus TreeNode::finishAfterTick(const detail::TickCallbacks* callbacks, Nod
   return result;
 }
 
+std::optional<NodeStatus> TreeNode::decideWhileRunning() {
+  const auto callbacks = currentCallbacks();
+  const std::optional<NodeStatus> decided = checkBeforeTick(callbacks.get());
+  if (!decided) {
+    return std::nullopt;
+  }
+  if (status() == NodeStatus::RUNNING) {
+    halt();  // a hook substituted the result: the work must stop
+  }
+  const NodeStatus result = finishAfterTick(callbacks.get(), *decided);
+  if (result == NodeStatus::SKIPPED) {
+    resetStatus();
+  } else {
+    setStatus(result);
+  }
+  return result;
+}
+
 NodeStatus TreeNode::tickWithHooks() {
   const auto callbacks = currentCallbacks();
   if (auto decided = checkBeforeTick(callbacks.get())) {
