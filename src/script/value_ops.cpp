@@ -263,6 +263,14 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
                  "The right operand is a string, can't convert to " + declared.typeName());
     }
     if (value.isNumber()) {
+      if (declared.type() == typeid(std::string)) {
+        // 4.x stored the number as it is, and trees rely on it: a string
+        // port's reader gets its text (std::to_string), which a Switch
+        // matches with an enum name or a number (`color := BLUE` before a
+        // Switch whose `variable` port declared the entry).
+        destination = value;
+        return;
+      }
       if (detail::isCastingSafe(declared.type(), value)) {
         if (declared.type() == typeid(double) || declared.type() == typeid(float)) {
           destination = Any(toDouble(value));

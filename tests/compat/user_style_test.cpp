@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <behaviortree_cpp/bt_factory.h>
+#include <behaviortree_cpp/contrib/any.hpp>
 #include <behaviortree_cpp/loggers/bt_cout_logger.h>
+#include <behaviortree_cpp/utils/convert_impl.hpp>
+#include <behaviortree_cpp/utils/simple_string.hpp>
 
 #include <mutex>
 #include <sstream>
@@ -161,4 +164,32 @@ TEST(UserStyle, OldNamesAndHelpers_StillExist) {
   EXPECT_EQ(BT::StrCat("a", std::string("b"), BT::StringView("c")), "abc");
   BT::RuntimeError error("multi ", "part ", std::string("message"));
   EXPECT_STREQ(error.what(), "multi part message");
+}
+
+// Helpers of 4.x headers that user code calls directly.
+TEST(UserStyle, FourXUtilityHeadersAndSignatures) {
+  std::string text = "a";
+  BT::StrAppend(&text, "b", std::string("c"));  // the 4.x (abseil) pointer form
+  EXPECT_EQ(text, "abc");
+
+  uint8_t small = 0;
+  BT::details::convertNumber(200, small);
+  EXPECT_EQ(small, 200);
+  EXPECT_THROW(BT::details::convertNumber(300, small), std::runtime_error);
+  int whole = 0;
+  EXPECT_THROW(BT::details::convertNumber(2.5, whole), std::runtime_error);
+  BT::details::convertNumber(4.0, whole);
+  EXPECT_EQ(whole, 4);
+  unsigned positive = 0;
+  EXPECT_THROW(BT::details::convertNumber(-1, positive), std::runtime_error);
+
+  const BT::SimpleString word("hello");
+  EXPECT_EQ(word.toStdString(), "hello");
+  EXPECT_EQ(word.size(), 5u);
+  EXPECT_TRUE(word.isSOO());
+  EXPECT_FALSE(BT::SimpleString(std::string(40, 'x')).isSOO());
+  EXPECT_TRUE(word < BT::SimpleString("world"));
+
+  linb::any value = 5;
+  EXPECT_EQ(linb::any_cast<int>(value), 5);
 }

@@ -28,6 +28,12 @@ void StrAppend(std::string& dest, const Pieces&... pieces) {
   detail::appendPieces(dest, {std::string_view(pieces)...});
 }
 
+/// The 4.x (abseil) form: `StrAppend(&dest, pieces...)`.
+template <typename... Pieces>
+void StrAppend(std::string* dest, const Pieces&... pieces) {
+  detail::appendPieces(*dest, {std::string_view(pieces)...});
+}
+
 /// Returns the concatenation of every string-like argument.
 template <typename... Pieces>
 std::string StrCat(const Pieces&... pieces) {

@@ -28,6 +28,26 @@ using TryCatch = CondFixture;
 
 // ------------------------------------------------------------------ Switch
 
+enum class SwitchColor { Red = 0, Blue = 1, Green = 2, Undefined };
+
+// The 4.x pattern: a script assigns a registered enum to the entry that the
+// Switch's `variable` port (a std::string port) declared; the number is read
+// as text ("1.000000") and matches the case "Blue" through its enum value.
+TEST(SwitchEnum, ScriptAssignedEnumSelectsItsCase) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerScriptingEnums<SwitchColor>();
+  auto tree = factory.createTreeFromText(mainTree(
+      "<Sequence>\n  <Script code=\" my_color := Blue \"/>\n"
+      "  <Switch4 variable=\"{my_color}\" case_1=\"Red\" case_2=\"Blue\""
+      " case_3=\"Green\" case_4=\"Undefined\">\n"
+      "    <AlwaysFailure/><AlwaysSuccess/><AlwaysFailure/><AlwaysFailure/><AlwaysFailure/>\n"
+      "  </Switch4>\n</Sequence>"));
+  // tick 1: Sequence -> SUCCESS; Script -> SUCCESS; Switch4 -> case_2 (AlwaysSuccess)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("my_color"), 1);
+}
+
+
 /// <SwitchN name="sw" variable="{var}" case_i="c<i>">B1..BN, D</SwitchN>
 std::string switchXml(int n) {
   std::string xml = "<Switch" + std::to_string(n) + " name=\"sw\" variable=\"{var}\"";

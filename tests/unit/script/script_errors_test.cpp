@@ -891,3 +891,25 @@ TEST(ScriptConcatenation, ALargeDoubleIsWrittenWhole) {
 }
 
 }  // namespace script_errors_test
+
+namespace script_errors_test {
+
+// 4.x stored any first write into a typed, never-written entry (10 N5). A
+// number into an entry a `std::string` port declared is a write 4.x trees
+// rely on: `my_color := Blue` before a Switch whose `variable` port declared
+// the entry. The number is stored as it is and read back as text.
+TEST(ScriptTypedEntries, FirstNumberIntoAStringEntryIsStoredAsTheNumber) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("s", BT::TypeInfo::Create<std::string>());
+  EXPECT_EQ(runError(bb, "s := 42"), "");
+  EXPECT_EQ(bb->get<std::string>("s"), "42");  // an integer literal is an int64
+  bb->createEntry("r", BT::TypeInfo::Create<std::string>());
+  EXPECT_EQ(runError(bb, "r := 2.5"), "");
+  EXPECT_EQ(bb->get<std::string>("r"), std::to_string(2.5));
+  EXPECT_EQ(bb->get<double>("s"), 42.0);
+  // Later writes follow the stored kind, as for any entry holding a number.
+  EXPECT_EQ(runError(bb, "s := s + 1"), "");
+  EXPECT_EQ(bb->get<double>("s"), 43.0);
+}
+
+}  // namespace script_errors_test
