@@ -66,9 +66,11 @@ class JsonExporter {
   using ToJsonConverter = std::function<void(const BT::Any&, nlohmann::json&)>;
   using FromJsonConverter = std::function<Entry(const nlohmann::json&)>;
 
+  /// `type` is T, `vector_type` std::vector<T>: the typed lookup
+  /// (fromJson(json, type)) finds both.
   void registerNames(const std::string& type_name, const std::type_index& type,
-                     const BT::TypeInfo& info, FromJsonConverter from,
-                     FromJsonConverter from_array);
+                     const std::type_index& vector_type, const BT::TypeInfo& info,
+                     FromJsonConverter from, FromJsonConverter from_array);
 
   std::unordered_map<std::type_index, ToJsonConverter> to_json_converters_;
   std::unordered_map<std::string, FromJsonConverter> from_json_converters_;
@@ -85,7 +87,7 @@ void JsonExporter::addConverter() {
   nlohmann::json sample = T{};
   if (sample.is_object() && sample.contains("__type") && sample["__type"].is_string()) {
     const std::string name = sample["__type"].get<std::string>();
-    registerNames(name, typeid(T), TypeInfo::Create<T>(),
+    registerNames(name, typeid(T), typeid(std::vector<T>), TypeInfo::Create<T>(),
                   from_json_type_converters_.at(typeid(T)),
                   from_json_array_converters_.at(demangle(typeid(T))));
   }
@@ -138,7 +140,8 @@ void JsonExporter::addConverter(
     }
     return {BT::Any(values), TypeInfo::Create<std::vector<T>>()};
   };
-  registerNames(demangle(typeid(T)), typeid(T), TypeInfo::Create<T>(), single, array);
+  registerNames(demangle(typeid(T)), typeid(T), typeid(std::vector<T>), TypeInfo::Create<T>(),
+                single, array);
 }
 
 /// Registers T with the JSON exporter (T needs nlohmann to_json/from_json).

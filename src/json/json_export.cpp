@@ -18,10 +18,12 @@ JsonExporter& JsonExporter::get() {
 }
 
 void JsonExporter::registerNames(const std::string& type_name,
-                                 const std::type_index& type, const BT::TypeInfo& info,
+                                 const std::type_index& type,
+                                 const std::type_index& vector_type, const BT::TypeInfo& info,
                                  FromJsonConverter from, FromJsonConverter from_array) {
   from_json_converters_[type_name] = from;
-  from_json_array_converters_[type_name] = std::move(from_array);
+  from_json_array_converters_[type_name] = from_array;
+  from_json_type_converters_[vector_type] = std::move(from_array);
   from_json_type_converters_[type] = std::move(from);
   type_names_.insert_or_assign(type_name, info);
 }

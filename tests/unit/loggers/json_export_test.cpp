@@ -185,3 +185,19 @@ TEST(JsonExporter, BadJsonTextIsARuntimeErrorNamingTextAndType) {
     EXPECT_NE(std::string(error.what()).find("json:[\"a\"]"), std::string::npos) << error.what();
   }
 }
+
+TEST(JsonExporter, AVectorOfARegisteredTypeReadsFromJsonText) {
+  // 04 §4.4: addConverter<T>() registers std::vector<T> too; a port of
+  // std::vector<T> given "json:[...]" is read through it (the typed lookup
+  // knew only T).
+  BT::RegisterJsonDefinition<Vector3D>();
+  const auto points = BT::convertFromString<std::vector<Vector3D>>(
+      R"(json:[{"__type":"Vector3D","x":1,"y":2,"z":3},{"x":4,"y":5,"z":6}])");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].y, 2.0);
+  EXPECT_EQ(points[1].z, 6.0);
+  auto entry = BT::JsonExporter::get().fromJson(nlohmann::json::array(),
+                                                typeid(std::vector<Vector3D>));
+  ASSERT_TRUE(entry) << entry.error();
+  EXPECT_TRUE(entry->first.cast<std::vector<Vector3D>>().empty());
+}
