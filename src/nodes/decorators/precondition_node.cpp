@@ -42,8 +42,10 @@ void PreconditionNode::halt() {
 NodeStatus PreconditionNode::tick() {
   loadExecutor();
   NodeStatus else_return = NodeStatus::FAILURE;
-  if (!getInput("else", else_return)) {
-    throw RuntimeError("Missing parameter [else] in Precondition");
+  if (auto read = getInput("else", else_return); !read) {
+    // The 4.10 text, then why (a text that is not a status, as the other
+    // decorators tell their reasons).
+    throw RuntimeError("Missing parameter [else] in Precondition: ", read.error());
   }
   if (!children_running_) {
     Ast::Environment env = {detail::NodeConfigAccess::blackboard(*this),

@@ -525,6 +525,21 @@ TEST_F(Precondition, DoesNotSetRunningItself_WhenConditionFalse) {
   EXPECT_EQ(recorder.transitions.front(), "pre:IDLE->FAILURE");
 }
 
+TEST_F(Precondition, ElseThatIsNotAStatus_IsReportedWithItsText) {
+  auto tree = create(
+      R"(<Precondition name="pre" if="false" else="bogus"><SyncAction/></Precondition>)");
+  // tick | pre
+  //  1   | throws RuntimeError (wrapped): "else" is there but is not a status
+  try {
+    tree.tickExactlyOnce();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {
+    const std::string message = error.originalMessage();
+    EXPECT_EQ(message.rfind("Missing parameter [else] in Precondition: ", 0), 0u) << message;
+    EXPECT_NE(message.find("bogus"), std::string::npos) << message;
+  }
+}
+
 TEST_F(Precondition, ThrowsAtCreation_WhenIfMissing) {
   try {
     auto tree = create(R"(<Precondition name="pre"><SyncAction/></Precondition>)");
