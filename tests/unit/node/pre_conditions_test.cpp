@@ -252,6 +252,22 @@ TEST_F(PrePost, ReturnsSkippedFromRoot_WhenWhileTurnsFalseWhileRunning) {
   EXPECT_EQ(bb_->get<int64_t>("halted"), 1);
 }
 
+TEST_F(PrePost, ErrorOfTheHaltAWhileStarts_NamesTheNode) {
+  // docs/compat.md: the halt that `_while` starts is the node's own
+  // pre-condition at work, so its errors name the node, as script errors do.
+  bb_->set<bool>("go", true);
+  auto tree = build("<Sequence name=\"seq\">\n"
+                    "  <AsyncAction name=\"a\" _while=\"go\" _onHalted=\"nowhere = 1\"/>\n"
+                    "</Sequence>");
+  // tick 1: seq -> RUNNING; a -> RUNNING
+  // tick 2: a's _while is false: halted, its _onHalted script fails
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  bb_->set<bool>("go", false);
+  const std::string error = tickError(tree);
+  EXPECT_EQ(error.rfind("Exception in node 'a' [AsyncAction]: ", 0), 0u) << error;
+  EXPECT_NE(error.find("nowhere"), std::string::npos) << error;
+}
+
 TEST_F(PrePost, HaltsRunningChild_WhenParentWhileTurnsFalse) {
   bb_->set<bool>("go", true);
   auto tree = build("<Sequence name=\"outer\">\n"
