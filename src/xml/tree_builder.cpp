@@ -676,7 +676,7 @@ class TreeBuilder {
     }
     tree_.subtrees.push_back(subtree);
 
-    applyRemapping(element, tree_id, *new_bb, location);
+    applyRemapping(element, tree_id, node, *new_bb, location);
 
     chain_.push_back(tree_id);
     const std::string prefix = subtree->instance_name + "/";
@@ -717,7 +717,7 @@ class TreeBuilder {
   }
 
   void applyRemapping(const XmlElement* element, const std::string& tree_id,
-                      Blackboard& bb, const XmlLocation& location) {
+                      SubTreeNode& node, Blackboard& bb, const XmlLocation& location) {
     bool autoremap = false;
     if (const char* value = element->attribute("_autoremap")) {
       try {
@@ -749,6 +749,7 @@ class TreeBuilder {
                                "], but you are not remapping it")));
         }
         remapOne(port.name, *port.default_value, bb, location);
+        node.addModelDefault(port.name, *port.default_value);
       }
     }
     bb.enableAutoRemapping(autoremap);

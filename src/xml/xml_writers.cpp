@@ -143,7 +143,15 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
     return sorted;
   };
   const NodeConfig& config = node.config();
-  for (const auto* port : sortedPorts(config.input_ports)) {
+  PortsRemapping inputs = config.input_ports;
+  if (subtree != nullptr) {
+    // Defaults the subtree's model gave (Canopy: 4.x wrote none, and its
+    // output loaded without the model lost them).
+    for (const auto& [port, text] : subtree->modelDefaults()) {
+      inputs.emplace(port, text);
+    }
+  }
+  for (const auto* port : sortedPorts(inputs)) {
     if (port->first != "_autoremap") {
       element->SetAttribute(port->first.c_str(), port->second.c_str());
     }

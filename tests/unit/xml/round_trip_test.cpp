@@ -137,3 +137,33 @@ TEST(RoundTrip, DistinctDefinitionsWithOneIdAreStillAnError) {
                       </root>)"),
                BT::RuntimeError);
 }
+
+TEST(RoundTrip, SubtreeModelDefaultsAreWrittenOnTheSubTreeElement) {
+  // Ports of a <SubTree> model that the element does not remap take the
+  // model's default. Written back without them, the output loaded into a
+  // factory that has not seen the model lost both.
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main"><SubTree ID="Sub" other="{o}"/></BehaviorTree>
+      <BehaviorTree ID="Sub">
+        <Sequence><ScriptCondition code="p == 7"/><Script code="r := 5; other := 1"/></Sequence>
+      </BehaviorTree>
+      <TreeNodesModel>
+        <SubTree ID="Sub">
+          <input_port name="p" default="7"/>
+          <output_port name="r" default="{res}"/>
+          <input_port name="other" default="{unused}"/>
+        </SubTree>
+      </TreeNodesModel>
+    </root>)");
+  const std::string xml = BT::WriteTreeToXML(tree, false, false);
+  EXPECT_NE(xml.find(R"(<SubTree ID="Sub" other="{o}" p="7" r="{res}"/>)"), std::string::npos)
+      << xml;
+  BT::BehaviorTreeFactory fresh;
+  auto copy = fresh.createTreeFromText(xml);
+  // tick 1: Main -> SUCCESS; Sub: p == 7 is true, r (= res) := 5, other (= o) := 1
+  EXPECT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(copy.rootBlackboard()->get<int64_t>("res"), 5);
+  EXPECT_EQ(copy.rootBlackboard()->get<int64_t>("o"), 1);
+  EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+}
