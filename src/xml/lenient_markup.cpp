@@ -12,6 +12,111 @@ bool isHexDigit(char c) {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// The length of the UTF-8 sequence at text[at] (a byte >= 0x80), or 0 when
+// the bytes there are not one (overlong forms, surrogates and code points
+// above U+10FFFF are not).
+size_t utf8SequenceAt(std::string_view text, size_t at) {
+  const auto byte = [&](size_t k) {
+    return at + k < text.size() ? static_cast<unsigned char>(text[at + k]) : 0u;
+  };
+  const unsigned lead = byte(0);
+  size_t length = 0;
+  unsigned second_low = 0x80;
+  unsigned second_high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    second_low = lead == 0xE0 ? 0xA0 : 0x80;
+    second_high = lead == 0xED ? 0x9F : 0xBF;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    second_low = lead == 0xF0 ? 0x90 : 0x80;
+    second_high = lead == 0xF4 ? 0x8F : 0xBF;
+  } else {
+    return 0;
+  }
+  if (byte(1) < second_low || byte(1) > second_high) {
+    return 0;
+  }
+  for (size_t k = 2; k < length; k++) {
+    if (byte(k) < 0x80 || byte(k) > 0xBF) {
+      return 0;
+    }
+  }
+  return length;
+}
+
+// Copies text[at] (a byte >= 0x80) and what follows it of its UTF-8
+// sequence; a byte that starts none is taken for the Latin-1 character of
+// its value, as a tinyxml2 user's Latin-1 file meant it. Returns where the
+// copy stopped.
+size_t copyNonAscii(std::string_view text, size_t at, std::string& out, bool& changed) {
+  const size_t length = utf8SequenceAt(text, at);
+  if (length != 0) {
+    out.append(text.substr(at, length));
+    return at + length;
+  }
+  const auto value = static_cast<unsigned char>(text[at]);
+  out.push_back(static_cast<char>(0xC0 | (value >> 6)));
+  out.push_back(static_cast<char>(0x80 | (value & 0x3F)));
+  changed = true;
+  return at + 1;
+}
+
+// A comment's text as tinyxml2 read it: up to the first "-->", dashes
+// included ("<!-- ---- -->", "<!-- x --->"). XML allows no "--" inside one
+// and no '-' before its end: the dashes become spaces (the text is dropped
+// anyway), the newlines stay.
+size_t copyComment(std::string_view text, size_t at, std::string& out, bool& changed) {
+  constexpr std::string_view kOpen = "<!--";
+  const size_t body = at + kOpen.size();
+  const size_t close = text.find("-->", body);
+  const size_t end = close == std::string_view::npos ? text.size() : close;
+  const std::string_view content = text.substr(body, end - body);
+  out.append(kOpen);
+  const bool dashes = content.find("--") != std::string_view::npos ||
+                      (!content.empty() && content.back() == '-');
+  changed = changed || dashes;
+  for (size_t k = 0; k < content.size();) {
+    const char c = content[k];
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      k = copyNonAscii(content, k, out, changed);
+    } else {
+      out.push_back(dashes && c == '-' ? ' ' : c);
+      k++;
+    }
+  }
+  if (close == std::string_view::npos) {
+    return text.size();  // unclosed: Expat says so
+  }
+  out.append("-->");
+  return close + 3;
+}
+
+// tinyxml2 skipped blanks before the XML declaration; XML wants it first.
+// The blanks move after it, so every line keeps its number. Returns where
+// the copy stopped (`at` when there is nothing to move).
+size_t copyDeclarationFirst(std::string_view text, size_t at, std::string& out, bool& changed) {
+  size_t start = at;
+  while (start < text.size() && isBlank(text[start])) {
+    start++;
+  }
+  const bool declaration = start > at && text.substr(start, 5) == "<?xml" &&
+                           start + 5 < text.size() &&
+                           (isBlank(text[start + 5]) || text[start + 5] == '?');
+  const size_t close = declaration ? text.find("?>", start) : std::string_view::npos;
+  if (close == std::string_view::npos) {
+    return at;
+  }
+  out.append(text.substr(start, close + 2 - start));
+  out.append(text.substr(at, start - at));
+  changed = true;
+  return close + 2;
+}
+
 // Whether text[at] == '&' starts a reference XML defines: &amp; &lt; &gt;
 // &quot; &apos; &#NN; &#xHH; (tinyxml2 kept any other '&' as it was).
 bool startsReference(std::string_view text, size_t at) {
@@ -42,9 +147,6 @@ size_t endOfNonTag(std::string_view text, size_t at) {
     const size_t end = text.find(terminator, at);
     return end == std::string_view::npos ? text.size() : end + terminator.size();
   };
-  if (rest.substr(0, 4) == "<!--") {
-    return past("-->");
-  }
   if (rest.substr(0, 9) == "<![CDATA[") {
     return past("]]>");
   }
@@ -59,16 +161,36 @@ size_t endOfNonTag(std::string_view text, size_t at) {
 
 }  // namespace
 
-bool makeAttributesWellFormed(std::string_view text, std::string& out) {
+bool makeWellFormed(std::string_view text, std::string& out) {
   out.clear();
   out.reserve(text.size() + 64);
   bool changed = false;
   size_t i = 0;
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
+    out.append(kByteOrderMark);
+    i = kByteOrderMark.size();
+  }
+  i = copyDeclarationFirst(text, i, out, changed);
   while (i < text.size()) {
     const char c = text[i];
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      i = copyNonAscii(text, i, out, changed);
+      continue;
+    }
+    if (c == '&' && !startsReference(text, i)) {
+      out.append("&amp;");  // a bare '&' in text
+      changed = true;
+      i++;
+      continue;
+    }
     if (c != '<') {
       out.push_back(c);
       i++;
+      continue;
+    }
+    if (text.substr(i, 4) == "<!--") {
+      i = copyComment(text, i, out, changed);
       continue;
     }
     const size_t skip_to = endOfNonTag(text, i);
@@ -82,6 +204,10 @@ bool makeAttributesWellFormed(std::string_view text, std::string& out) {
     i++;
     while (i < text.size() && text[i] != '>') {
       const char quote = text[i];
+      if (static_cast<unsigned char>(quote) >= 0x80) {
+        i = copyNonAscii(text, i, out, changed);
+        continue;
+      }
       if (quote != '"' && quote != '\'') {
         out.push_back(quote);
         i++;
@@ -90,6 +216,10 @@ bool makeAttributesWellFormed(std::string_view text, std::string& out) {
       out.push_back(quote);
       i++;
       while (i < text.size() && text[i] != quote) {
+        if (static_cast<unsigned char>(text[i]) >= 0x80) {
+          i = copyNonAscii(text, i, out, changed);
+          continue;
+        }
         if (text[i] == '<') {
           out.append("&lt;");
           changed = true;
@@ -105,8 +235,7 @@ bool makeAttributesWellFormed(std::string_view text, std::string& out) {
         out.push_back(quote);
         i++;
         const char next = i < text.size() ? text[i] : ' ';
-        const bool separated = next == ' ' || next == '\t' || next == '\n' || next == '\r' ||
-                               next == '/' || next == '>' || next == '?';
+        const bool separated = isBlank(next) || next == '/' || next == '>' || next == '?';
         if (!separated) {
           out.push_back(' ');
           changed = true;

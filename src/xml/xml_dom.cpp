@@ -151,22 +151,25 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
   if (fast_scanned_) {
     return true;
   }
-  if (parseWithExpat(text)) {
+  // The document's own encoding declaration decides (ISO-8859-1 is read as
+  // such); none means UTF-8.
+  if (parseWithExpat(text, nullptr)) {
     return true;
   }
-  // What tinyxml2 (4.x's reader) accepted in attribute values is read as it
-  // read it. If the text is still not well-formed, that attempt's error is
-  // the one to report (same lines: the rewrite adds no newline): the first
-  // one may be about what is accepted now.
+  // What tinyxml2 (4.x's reader) accepted is read as it read it. If the
+  // text is still not well-formed, that attempt's error is the one to
+  // report (same lines: the rewrite adds no newline): the first one may be
+  // about what is accepted now. The rewritten text is UTF-8 whatever its
+  // declaration says.
   std::string lenient;
-  return makeAttributesWellFormed(text, lenient) && parseWithExpat(lenient);
+  return makeWellFormed(text, lenient) && parseWithExpat(lenient, "UTF-8");
 }
 
-bool XmlDocument::parseWithExpat(std::string_view text) {
+bool XmlDocument::parseWithExpat(std::string_view text, const char* encoding) {
   clear();
   error_.clear();
   error_line_ = 0;
-  XML_Parser parser = XML_ParserCreate("UTF-8");
+  XML_Parser parser = XML_ParserCreate(encoding);
   if (parser == nullptr) {
     error_ = "cannot create the XML parser";
     return false;

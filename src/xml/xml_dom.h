@@ -130,7 +130,8 @@ class XmlDocument {
 
  private:
   // One Expat pass over `text` (the document is cleared first).
-  bool parseWithExpat(std::string_view text);
+  /// `encoding` overrides the document's declaration; null lets it decide.
+  bool parseWithExpat(std::string_view text, const char* encoding);
   struct Builder;
   struct FastScanner;
   const char* store(const char* text, size_t length) { return storeCopy(text, length); }

@@ -620,3 +620,61 @@ TEST_F(XmlParsing, IgnoresRosPkgWithAWarning_WhenTheIncludePathIsAbsolute) {
       << printed;
   EXPECT_EQ(factory.createTree("Inner").tickWhileRunning(), BT::NodeStatus::SUCCESS);
 }
+
+// More of what tinyxml2 took and hand-written 4.x files use: "--" inside a
+// comment (separator lines) and a comment closed by "--->", whitespace
+// before the XML declaration, a bare '&' in element text, and bytes that are
+// not UTF-8 (a Latin-1 file, declared or not).
+TEST_F(XmlParsing, ReadsCommentsDeclarationsAndTextAsTinyxml2Did) {
+  auto tree = factory.createTreeFromText(
+      "\n  <?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<root BTCPP_format=\"4\">\n"
+      "<!-- ---------- main tree ---------- -->\n"
+      "<BehaviorTree ID=\"Main\">\n"
+      "  <Sequence>\n"
+      "    <!-- disabled: <Script code=\"x := 1\"/> --->\n"
+      "    <Script code=\"y := 2\"/>\n"
+      "  </Sequence>\n"
+      "</BehaviorTree>\n"
+      "<TreeNodesModel><Action ID=\"Say\">"
+      "<input_port name=\"text\">text & speech</input_port></Action></TreeNodesModel>\n"
+      "</root>");
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("y"), 2);
+  EXPECT_EQ(tree.rootBlackboard()->getEntry("x"), nullptr);  // it was in a comment
+}
+
+TEST_F(XmlParsing, ReadsLatin1Bytes_DeclaredOrNot) {
+  for (const std::string& declaration :
+       {std::string("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n"), std::string()}) {
+    SCOPED_TRACE(declaration);
+    auto tree = factory.createTreeFromText(
+        declaration +
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">"
+        "<Script name=\"K\xfc" "che\" code=\"t := 'caf\xe9'\"/></BehaviorTree></root>");
+    EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+    EXPECT_EQ(tree.rootNode()->name(), "K\xc3\xbc" "che");  // read as Latin-1, kept as UTF-8
+    EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "caf\xc3\xa9");
+  }
+  // UTF-8 text is untouched around a stray byte.
+  auto tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">"
+      "<Script code=\"t := '\xc3\xa9\xff'\"/></BehaviorTree></root>");
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "\xc3\xa9\xc3\xbf");
+}
+
+TEST_F(XmlParsing, LenientReadingKeepsLineNumbers) {
+  // The comment and the blank line before the declaration are rewritten:
+  // the error is still reported on its own line (7).
+  try {
+    (void)factory.createTreeFromText(
+        "\n<?xml version=\"1.0\"?>\n<root BTCPP_format=\"4\">\n<!-- a -- b\n c -->\n"
+        "<BehaviorTree ID=\"M\">\n<Nope/>\n</BehaviorTree>\n</root>");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find(":7:"), std::string::npos) << what;
+    EXPECT_NE(what.find("Nope"), std::string::npos) << what;
+  }
+}
