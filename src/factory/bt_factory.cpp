@@ -11,7 +11,9 @@
 #include "factory/factory_impl.h"
 #include "node/instantiation.h"
 #include "json/json_support.h"
+#include "util/strings.h"
 #include "xml/parser_access.h"
+#include "xml/xml_location.h"
 
 namespace BT {
 
@@ -208,6 +210,16 @@ std::shared_ptr<Clock> BehaviorTreeFactory::clock() const { return _p->clock; }
 std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   const detail::LoadResult& load = detail::lastLoadOf(*parser);
   if (!load.main_tree_to_execute.empty()) {
+    if (!detail::hasTree(*parser, load.main_tree_to_execute)) {
+      // The 4.10 text, located at the attribute that named the tree.
+      const std::vector<std::string> ids = parser->registeredBehaviorTrees();
+      const std::vector<std::string_view> known(ids.begin(), ids.end());
+      throw std::runtime_error(detail::locatedMessage(
+          {load.main_tree_file, load.main_tree_line, {}, {}},
+          "Can't find a tree with name: " + load.main_tree_to_execute +
+              " (main_tree_to_execute)",
+          detail::didYouMean(load.main_tree_to_execute, known)));
+    }
     return load.main_tree_to_execute;
   }
   // Rule 2 is about the XML's ID: "BehaviorTree_A" written there counts.

@@ -220,6 +220,8 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
   if (top != nullptr) {
     if (const char* main = root->attribute("main_tree_to_execute")) {
       top->main_tree_to_execute = main;
+      top->main_tree_file = doc.file;
+      top->main_tree_line = root->line();
     }
   }
   if (add_includes) {

@@ -13,6 +13,8 @@ namespace BT::detail {
 
 /// What the last loadFromText/loadFromFile found in its top document.
 const LoadResult& lastLoadOf(XMLParser& parser);
+/// Whether a tree with this ID is registered.
+bool hasTree(XMLParser& parser, const std::string& id);
 /// Warnings of the last instantiateTree.
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser);
 

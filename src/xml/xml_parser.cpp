@@ -134,6 +134,9 @@ void VerifyXML(const std::string& xml_text,
 
 namespace BT::detail {
 const LoadResult& lastLoadOf(XMLParser& parser) { return parser.impl().last_load; }
+bool hasTree(XMLParser& parser, const std::string& id) {
+  return parser.impl().state.trees.count(id) != 0;
+}
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser) {
   return parser.impl().state.warnings;
 }

@@ -443,6 +443,19 @@ TEST_F(XmlParsing, ThrowsStdRuntimeError_WhenTreeIdUnknown) {
   }
 }
 
+TEST_F(XmlParsing, MainTreeThatDoesNotExist_IsReportedAtItsAttribute) {
+  try {
+    (void)factory.createTreeFromText(
+        "\n<root BTCPP_format=\"4\" main_tree_to_execute=\"Mian\">\n"
+        "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n</root>");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("(xml text):2: Can't find a tree with name: Mian", 0), 0u) << what;
+    EXPECT_NE(what.find("did you mean 'Main'?"), std::string::npos) << what;
+  }
+}
+
 TEST_F(XmlParsing, ThrowsRuntimeError_WhenBlackboardIsNull) {
   factory.registerBehaviorTreeFromText(mainTree("<AlwaysSuccess/>"));
   EXPECT_THROW((void)factory.createTree("Main", nullptr), BT::RuntimeError);
