@@ -32,6 +32,7 @@ btcpp_unit_test(unit_script
 btcpp_unit_test(unit_async
   unit/async/concurrency_test.cpp
   unit/async/threaded_action_test.cpp
+  unit/async/timer_queue_test.cpp
   unit/async/wake_up_test.cpp)
 
 btcpp_unit_test(unit_node

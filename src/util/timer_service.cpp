@@ -81,7 +81,7 @@ void TimerService::waitIdle(std::unique_lock<std::mutex>& lock, uint64_t id) {
   cv_idle_.wait(lock, [&] { return running_id_ != id; });
 }
 
-size_t TimerService::cancel(uint64_t id, bool notify) {
+size_t TimerService::cancel(uint64_t id, bool notify, bool wait_running) {
   std::unique_lock<std::mutex> lock(mutex_);
   size_t removed = 0;
   auto it = deadlines_.find(id);
@@ -96,13 +96,13 @@ size_t TimerService::cancel(uint64_t id, bool notify) {
   if (removed != 0 && notify) {
     cv_.notify_all();
   }
-  if (running_id_ == id) {
+  if (wait_running && running_id_ == id) {
     waitIdle(lock, id);
   }
   return removed;
 }
 
-size_t TimerService::cancelAll(bool notify) {
+size_t TimerService::cancelAll(bool notify, bool wait_running) {
   std::unique_lock<std::mutex> lock(mutex_);
   const size_t removed = timers_.size();
   if (notify) {
@@ -115,10 +115,19 @@ size_t TimerService::cancelAll(bool notify) {
   if (notify && removed != 0) {
     cv_.notify_all();
   }
-  if (running_id_ != 0 && std::this_thread::get_id() != thread_.get_id()) {
+  if (wait_running && running_id_ != 0 && std::this_thread::get_id() != thread_.get_id()) {
     cv_idle_.wait(lock, [&] { return running_id_ == 0; });
   }
   return removed;
+}
+
+void TimerService::drain() {
+  cancelAll(true, false);
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (std::this_thread::get_id() == thread_.get_id()) {
+    return;  // the loop runs the aborted handlers after this one
+  }
+  cv_idle_.wait(lock, [&] { return stop_ || (running_id_ == 0 && aborted_.empty()); });
 }
 
 void TimerService::clockAdvanced(std::chrono::nanoseconds now) {
@@ -181,9 +190,11 @@ uint64_t timerServiceAdd(TimerService& service, std::chrono::nanoseconds delay,
 }
 
 size_t timerServiceCancel(TimerService& service, uint64_t id) {
-  return service.cancel(id, true);
+  return service.cancel(id, true, false);
 }
 
-size_t timerServiceCancelAll(TimerService& service) { return service.cancelAll(true); }
+size_t timerServiceCancelAll(TimerService& service) { return service.cancelAll(true, false); }
+
+void timerServiceDrain(TimerService& service) { service.drain(); }
 
 }  // namespace BT::detail

@@ -36,11 +36,20 @@ class TimerService final : public ClockListener {
   uint64_t add(std::chrono::nanoseconds delay, Handler handler);
 
   /// Removes a pending timer; with `notify` its handler is called with
-  /// aborted=true on the timer thread. When this returns, the handler of
-  /// `id` is not running (unless called from the handler itself), so the
-  /// owner may be destroyed. Returns 1 if the timer was pending. Thread-safe.
-  size_t cancel(uint64_t id, bool notify);
-  size_t cancelAll(bool notify);
+  /// aborted=true on the timer thread. With `wait_running`, when this
+  /// returns the handler of `id` is not running (unless called from the
+  /// handler itself), so the owner may be destroyed; without it (the public
+  /// TimerQueue, asynchronous as in 4.x) a handler already running may
+  /// still be. Returns 1 if the timer was pending. Thread-safe.
+  size_t cancel(uint64_t id, bool notify, bool wait_running = true);
+  size_t cancelAll(bool notify, bool wait_running = true);
+
+  /// Cancels every timer, then returns once each handler has been called
+  /// (the cancelled ones with aborted=true) and none is running: what
+  /// destroying the public TimerQueue does (4.x joins its thread after
+  /// running them). From a handler it cannot wait for itself, and returns
+  /// once the others are done.
+  void drain();
 
   /// A manual clock moved to `now`: runs the timers that became due and
   /// returns when they have run (immediately when called from a handler).

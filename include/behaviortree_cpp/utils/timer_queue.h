@@ -16,6 +16,7 @@ uint64_t timerServiceAdd(TimerService& service, std::chrono::nanoseconds delay,
                          std::function<void(bool)> handler);
 size_t timerServiceCancel(TimerService& service, uint64_t id);
 size_t timerServiceCancelAll(TimerService& service);
+void timerServiceDrain(TimerService& service);
 }  // namespace detail
 
 /// Runs handlers after a delay on one background thread. A cancelled
@@ -26,7 +27,9 @@ template <typename Clock = std::chrono::steady_clock,
 class TimerQueue {
  public:
   TimerQueue() : service_(detail::makeSteadyTimerService()) {}
-  ~TimerQueue() { cancelAll(); }
+  /// Cancels every pending timer and returns once every handler has been
+  /// called (the cancelled ones with aborted=true).
+  ~TimerQueue() { detail::timerServiceDrain(*service_); }
   TimerQueue(const TimerQueue&) = delete;
   TimerQueue& operator=(const TimerQueue&) = delete;
 
@@ -35,11 +38,13 @@ class TimerQueue {
     return detail::timerServiceAdd(*service_, delay, std::move(handler));
   }
 
-  /// Cancels a pending timer (its handler gets aborted=true). Returns 1 if it
-  /// was pending, 0 if it had already fired.
+  /// Cancels a pending timer (its handler gets aborted=true, on the queue's
+  /// thread). Returns 1 if it was pending, 0 if it had already fired.
+  /// Asynchronous, as in 4.x: it does not wait for a handler that is running.
   size_t cancel(uint64_t id) { return detail::timerServiceCancel(*service_, id); }
 
-  /// Cancels every pending timer. Returns how many were pending.
+  /// Cancels every pending timer, without waiting for one that is running.
+  /// Returns how many were pending.
   size_t cancelAll() { return detail::timerServiceCancelAll(*service_); }
 
  private:

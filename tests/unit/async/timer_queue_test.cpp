@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The public BT::TimerQueue<> (spec 07 §5): handlers run on its thread after
+// their delay; cancelling is asynchronous, and a cancelled handler is still
+// called, with aborted=true, also when the queue is destroyed.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <mutex>
+#include <thread>
+
+#include "behaviortree_cpp/utils/timer_queue.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(TimerQueue, RunsAHandlerAfterItsDelay_AndCancelAbortsAPendingOne) {
+  BT::TimerQueue<> queue;
+  std::promise<bool> fired;
+  std::promise<bool> cancelled;
+  queue.add(5ms, [&fired](bool aborted) { fired.set_value(aborted); });
+  const uint64_t id = queue.add(10s, [&cancelled](bool aborted) { cancelled.set_value(aborted); });
+  EXPECT_FALSE(fired.get_future().get());  // ran, not aborted
+  EXPECT_EQ(queue.cancel(id), 1u);
+  EXPECT_TRUE(cancelled.get_future().get());  // called, aborted
+  EXPECT_EQ(queue.cancel(id), 0u);            // no longer pending
+}
+
+TEST(TimerQueue, DestroyingTheQueueCallsEveryPendingHandlerAborted) {
+  // 4.x cancels everything and joins its thread, which runs the handlers
+  // with aborted=true first; dropping them broke the promises they held.
+  std::atomic<int> aborted_calls{0};
+  std::future<bool> result;
+  {
+    BT::TimerQueue<> queue;
+    for (int i = 0; i < 5; ++i) {
+      queue.add(10s, [&aborted_calls](bool aborted) { aborted_calls += aborted ? 1 : 0; });
+    }
+    auto promise = std::make_shared<std::promise<bool>>();
+    result = promise->get_future();
+    queue.add(10s, [promise](bool aborted) { promise->set_value(aborted); });
+  }
+  EXPECT_EQ(aborted_calls.load(), 5);
+  ASSERT_EQ(result.wait_for(0s), std::future_status::ready);
+  EXPECT_TRUE(result.get());
+}
+
+TEST(TimerQueue, CancelDoesNotWaitForARunningHandler) {
+  // The handler waits for a mutex the cancelling thread holds: a cancel that
+  // waited for the handler would never return.
+  BT::TimerQueue<> queue;
+  std::mutex shared;
+  std::promise<void> started;
+  std::atomic<bool> finished{false};
+  std::unique_lock<std::mutex> held(shared);
+  const uint64_t id = queue.add(1ms, [&](bool) {
+    started.set_value();
+    std::lock_guard<std::mutex> lock(shared);
+    finished = true;
+  });
+  started.get_future().wait();
+  EXPECT_EQ(queue.cancel(id), 0u);  // already running: not pending
+  EXPECT_EQ(queue.cancelAll(), 0u);
+  EXPECT_FALSE(finished.load());
+  held.unlock();
+  // The destructor waits for it.
+}
+
+}  // namespace
