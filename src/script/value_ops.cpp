@@ -323,7 +323,11 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
   if (value.isString() && !destination.isString()) {
     if (declared.isStronglyTyped() && declared.converter()) {
       Any converted = declared.converter()(value.rawString());
-      converted.setOriginalType(destination.type());
+      // The converter's value has the declared type; a string entry that
+      // held a number (its first write, N5) becomes a string again.
+      if (declared.type() != typeid(std::string)) {
+        converted.setOriginalType(destination.type());
+      }
       destination = std::move(converted);
       return;
     }

@@ -910,6 +910,16 @@ TEST(ScriptTypedEntries, FirstNumberIntoAStringEntryIsStoredAsTheNumber) {
   // Later writes follow the stored kind, as for any entry holding a number.
   EXPECT_EQ(runError(bb, "s := s + 1"), "");
   EXPECT_EQ(bb->get<double>("s"), 43.0);
+  // A string written later makes it a string entry again (10 §6.6 step 6.2:
+  // the declared type's converter), and the errors say so.
+  EXPECT_EQ(runError(bb, "s = 'abc'"), "");
+  EXPECT_TRUE(bb->getEntry("s")->value.isType<std::string>());
+  EXPECT_EQ(bb->get<std::string>("s"), "abc");
+  EXPECT_EQ(runError(bb, "s = 7"),
+            prefixed("s = 7",
+                     "Error assigning a value to entry [s] with type [std::string]. \n"
+                     "The right operand has type [long] and can't be converted to "
+                     "[std::string]"));
 }
 
 }  // namespace script_errors_test
