@@ -10,6 +10,10 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -54,6 +58,20 @@ class SchemaBuilder {
   Element* schema_ = nullptr;
 };
 
+constexpr const char* kNonFinitePattern =
+    "-?([Ii][Nn][Ff]([Ii][Nn][Ii][Tt][Yy])?|[Nn][Aa][Nn])";
+
+// Whether `text` matches kNonFinitePattern.
+bool isNonFiniteText(std::string text) {
+  if (!text.empty() && text[0] == '-') {
+    text.erase(0, 1);
+  }
+  for (char& c : text) {
+    c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  }
+  return text == "inf" || text == "infinity" || text == "nan";
+}
+
 void addSimpleTypes(SchemaBuilder& b) {
   Element* s = b.schema();
   auto* blackboard = b.add(s, "xs:simpleType", {{"name", "blackboardType"}});
@@ -69,7 +87,20 @@ void addSimpleTypes(SchemaBuilder& b) {
     const std::string members = std::string("xs:") + base +
                                 (std::string(base) == "decimal" ? " xs:double" : "") +
                                 " blackboardType";
-    b.add(type, "xs:union", {{"memberTypes", members.c_str()}});
+    auto* kinds = b.add(type, "xs:union", {{"memberTypes", members.c_str()}});
+    if (std::string(base) == "boolean") {
+      // convertFromString<bool> also takes these (04 §4.2); xs:boolean does not.
+      auto* spellings = b.add(b.add(kinds, "xs:simpleType"), "xs:restriction",
+                              {{"base", "xs:string"}});
+      for (const char* word : {"TRUE", "True", "FALSE", "False"}) {
+        b.add(spellings, "xs:enumeration", {{"value", word}});
+      }
+    } else if (std::string(base) == "decimal") {
+      // Infinity and NaN as from_chars reads them and a double default is
+      // printed ("inf", "-nan"); xs:double spells them only INF and NaN.
+      b.add(b.add(b.add(kinds, "xs:simpleType"), "xs:restriction", {{"base", "xs:string"}}),
+            "xs:pattern", {{"value", kNonFinitePattern}});
+    }
   }
   auto* description = b.add(s, "xs:simpleType", {{"name", "descriptionType"}});
   b.add(b.add(description, "xs:restriction", {{"base", "xs:string"}}), "xs:whiteSpace",
@@ -84,10 +115,9 @@ void addPortTypes(SchemaBuilder& b) {
         b.add(b.add(type, "xs:simpleContent"), "xs:extension", {{"base", "xs:string"}});
     b.add(extension, "xs:attribute", {{"name", "name"}, {"type", "xs:string"}, {"use", "required"}});
     b.add(extension, "xs:attribute", {{"name", "type"}, {"type", "xs:string"}, {"use", "optional"}});
-    if (std::string(name) != "outputPortType") {
-      b.add(extension, "xs:attribute",
-            {{"name", "default"}, {"type", "xs:string"}, {"use", "optional"}});
-    }
+    // Output ports have defaults too (a pointer: OutputPort<int>("r", "{r}", ...)).
+    b.add(extension, "xs:attribute",
+          {{"name", "default"}, {"type", "xs:string"}, {"use", "optional"}});
   }
 }
 
@@ -141,7 +171,31 @@ void addModelTypes(SchemaBuilder& b) {
   }
 }
 
-void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManifest*>& sorted) {
+// Node ID -> the name of its complex type: "<ID>Type" as in 4.10, with '_'
+// appended while that names one of the schema's own types (a node
+// registered as "explicitAction" or "inputPort" made the schema invalid).
+using TypeNames = std::map<std::string, std::string>;
+
+TypeNames nodeTypeNames(const std::vector<const TreeNodeManifest*>& sorted) {
+  std::set<std::string> taken = {
+      "blackboardType",        "booleanOrBlackboardType", "integerOrBlackboardType",
+      "decimalOrBlackboardType", "stringOrBlackboardType", "descriptionType",
+      "inputPortType",         "outputPortType",          "inoutPortType",
+      "treeNodesModelNodeType", "metadataFieldsType",     "explicitActionType",
+      "explicitConditionType", "explicitControlType",     "explicitDecoratorType"};
+  TypeNames names;
+  for (const TreeNodeManifest* manifest : sorted) {
+    std::string name = manifest->registration_ID + "Type";
+    while (!taken.insert(name).second) {
+      name += '_';
+    }
+    names.emplace(manifest->registration_ID, std::move(name));
+  }
+  return names;
+}
+
+void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManifest*>& sorted,
+                         const TypeNames& type_names) {
   Element* s = b.schema();
   // <root>: trees, includes and the model, in any order.
   auto* root = b.add(b.add(s, "xs:element", {{"name", "root"}}), "xs:complexType");
@@ -156,7 +210,7 @@ void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManif
   // One element per registered node, plus the explicit form.
   auto* nodes = b.add(b.add(s, "xs:group", {{"name", "oneNodeGroup"}}), "xs:choice");
   for (const TreeNodeManifest* manifest : sorted) {
-    const std::string type = manifest->registration_ID + "Type";
+    const std::string& type = type_names.at(manifest->registration_ID);
     b.add(nodes, "xs:element",
           {{"name", manifest->registration_ID.c_str()}, {"type", type.c_str()}});
   }
@@ -215,8 +269,71 @@ const char* portValueType(const PortInfo& info) {
   return nullptr;  // any text: a converter decides
 }
 
-void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest) {
-  const std::string name = manifest.registration_ID + "Type";
+// A port default as the schema's `default` constraint of the attribute's
+// type, or nothing when no value of that type spells it: a default that
+// does not fit its type makes the whole schema invalid.
+std::optional<std::string> schemaDefault(const char* value_type, const std::string& text) {
+  const bool pointer =
+      text == "=" || (text.size() >= 2 && text.front() == '{' && text.back() == '}');
+  if (value_type == nullptr || pointer || std::string(value_type) == "stringOrBlackboardType") {
+    return text;
+  }
+  const std::string type(value_type);
+  const auto digits = [](const std::string& s, size_t from) {
+    size_t end = from;
+    while (end < s.size() && s[end] >= '0' && s[end] <= '9') {
+      end++;
+    }
+    return end - from;
+  };
+  const size_t sign = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  if (type == "integerOrBlackboardType") {
+    if (digits(text, sign) > 0 && sign + digits(text, sign) == text.size()) {
+      return text;
+    }
+    return std::nullopt;
+  }
+  if (type == "decimalOrBlackboardType") {
+    if (isNonFiniteText(text)) {
+      return text;
+    }
+    // [sign] digits [. digits] [e [sign] digits], with a digit before or after the point.
+    size_t at = sign;
+    const size_t whole = digits(text, at);
+    at += whole;
+    size_t fraction = 0;
+    if (at < text.size() && text[at] == '.') {
+      fraction = digits(text, at + 1);
+      at += 1 + fraction;
+    }
+    if (whole + fraction == 0) {
+      return std::nullopt;
+    }
+    if (at < text.size() && (text[at] == 'e' || text[at] == 'E')) {
+      at++;
+      if (at < text.size() && (text[at] == '+' || text[at] == '-')) {
+        at++;
+      }
+      const size_t exponent = digits(text, at);
+      if (exponent == 0) {
+        return std::nullopt;
+      }
+      at += exponent;
+    }
+    return at == text.size() ? std::optional<std::string>(text) : std::nullopt;
+  }
+  if (type == "booleanOrBlackboardType") {
+    for (const char* word : {"true", "false", "1", "0", "TRUE", "True", "FALSE", "False"}) {
+      if (text == word) {
+        return text;
+      }
+    }
+    return std::nullopt;
+  }
+  return std::nullopt;  // blackboardType (an output port): only a pointer
+}
+
+void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::string& name) {
   auto* type = b.add(b.schema(), "xs:complexType", {{"name", name.c_str()}});
   if (manifest.type == NodeType::DECORATOR) {
     b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
@@ -232,11 +349,14 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest) {
             [](const auto* x, const auto* y) { return x->first < y->first; });
   for (const auto* port : ports) {
     auto* attribute = b.add(type, "xs:attribute", {{"name", port->first.c_str()}});
-    if (const char* value_type = portValueType(port->second)) {
+    const char* value_type = portValueType(port->second);
+    if (value_type != nullptr) {
       attribute->SetAttribute("type", value_type);
     }
     if (!port->second.defaultValue().empty()) {
-      attribute->SetAttribute("default", port->second.defaultValueString().c_str());
+      if (auto text = schemaDefault(value_type, port->second.defaultValueString())) {
+        attribute->SetAttribute("default", text->c_str());
+      }
     }
   }
   if (manifest.type == NodeType::SUBTREE) {
@@ -262,10 +382,11 @@ std::string writeTreeXSD(const BehaviorTreeFactory& factory) {
   addAttributeGroups(builder);
   addModelTypes(builder);
   builder.comment("Define the elements of a tree document");
-  addDocumentElements(builder, sorted);
+  const TypeNames type_names = nodeTypeNames(sorted);
+  addDocumentElements(builder, sorted, type_names);
   builder.comment("One type per registered node");
   for (const TreeNodeManifest* manifest : sorted) {
-    addNodeType(builder, *manifest);
+    addNodeType(builder, *manifest, type_names.at(manifest->registration_ID));
   }
   return builder.print();
 }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/xml_parsing.h"
@@ -38,6 +39,22 @@ class Tolerance : public BT::SyncActionNode {
       : BT::SyncActionNode(name, config) {}
   static BT::PortsList providedPorts() {
     return {BT::InputPort<double>("tol", 0.0001, "a small number")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+// Defaults that the schema spelled wrong (an output port's, infinity, NaN),
+// and a bool port for its spellings.
+class Limits : public BT::SyncActionNode {
+ public:
+  Limits(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::OutputPort<int>("result", "{result}", "where to write"),
+            BT::InputPort<double>("max", std::numeric_limits<double>::infinity(), "no limit"),
+            BT::InputPort<double>("min", -std::numeric_limits<double>::infinity(), ""),
+            BT::InputPort<double>("unset", std::numeric_limits<double>::quiet_NaN(), ""),
+            BT::InputPort<bool>("flag", true, "")};
   }
   NodeStatus tick() override { return NodeStatus::SUCCESS; }
 };
@@ -162,4 +179,30 @@ TEST_F(Xsd, AcceptsNumbersWithAnExponentAndTheEqualsPointer) {
   EXPECT_TRUE(validatesText(written, "exponent.xml")) << written;
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Tolerance tol="x1"/>)"), "bad_number.xml"));
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction out="=="/>)"), "equals2.xml"));
+}
+
+TEST_F(Xsd, SchemaStaysValid_ForOutputDefaultsInfinityNanAndNodeIdsLikeItsOwnTypes) {
+  // An output port's default was refused by the port model type, "inf" and
+  // "nan" are no xs:double, and a node registered as "explicitAction" or
+  // "inputPort" declared a second global type of that name: each made the
+  // schema (or the model it should accept) invalid.
+  factory.registerNodeType<Limits>("Limits");
+  for (const char* id : {"explicitAction", "inputPort", "metadataFields"}) {
+    factory.registerSimpleAction(id, [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+  }
+  std::ofstream(schema) << BT::writeTreeXSD(factory);
+  const std::string xsd = BT::writeTreeXSD(factory);
+  EXPECT_NE(xsd.find(R"(default="inf")"), std::string::npos);
+  EXPECT_NE(xsd.find(R"(default="-inf")"), std::string::npos);
+  EXPECT_NE(xsd.find(R"(name="explicitActionType_")"), std::string::npos);
+  // (xmllint fails to compile an invalid schema, and then validates nothing.)
+  EXPECT_TRUE(validatesText(BT::writeTreeNodesModelXML(factory, true), "models.xml"));
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><Limits flag="True"/><Limits max="2.5" flag="FALSE"/><explicitAction/>)"
+      R"(<inputPort/></Sequence>)"));
+  EXPECT_TRUE(validatesText(BT::WriteTreeToXML(tree, true, true), "limits.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Limits flag="yes"/>)"), "flag.xml"));
+  EXPECT_TRUE(validatesText(canopy_test::mainTree(R"(<Limits max="Infinity" min="-INF"/>)"),
+                            "spellings.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Limits max="infinite"/>)"), "inf.xml"));
 }
