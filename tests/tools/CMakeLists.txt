@@ -15,9 +15,9 @@ set(_no_symbol_plugin $<TARGET_FILE:canopy_no_symbol_plugin>)
 
 # canopy_tool_test(<name> TOOL <target> [ARGS ...] [RC <code>] [STDOUT_FILE <file>]
 #                  [STDOUT_HAS ...] [STDOUT_LACKS ...] [STDERR_HAS ...]
-#                  [STDERR_EMPTY] [NEEDS_LOGS])
+#                  [STDERR_EMPTY] [NEEDS_LOGS] [STDOUT_TO <file>])
 function(canopy_tool_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "STDERR_EMPTY;NEEDS_LOGS" "TOOL;RC;STDOUT_FILE"
+  cmake_parse_arguments(PARSE_ARGV 1 T "STDERR_EMPTY;NEEDS_LOGS" "TOOL;RC;STDOUT_FILE;STDOUT_TO"
                         "ARGS;STDOUT_HAS;STDOUT_LACKS;STDERR_HAS")
   set(defines -DTOOL=$<TARGET_FILE:${T_TOOL}>)
   foreach(key ARGS STDOUT_HAS STDOUT_LACKS STDERR_HAS)
@@ -26,7 +26,7 @@ function(canopy_tool_test name)
       list(APPEND defines "-D${key}=${joined}")
     endif()
   endforeach()
-  foreach(key RC STDOUT_FILE)
+  foreach(key RC STDOUT_FILE STDOUT_TO)
     if(DEFINED T_${key})
       list(APPEND defines "-D${key}=${T_${key}}")
     endif()
@@ -102,6 +102,14 @@ canopy_tool_test(Canopy.ListsCommands_WhenHelp
   STDOUT_HAS "Usage: " "validate" "replay" "nodes-model" "xsd" STDERR_EMPTY)
 canopy_tool_test(Canopy.ListsCommands_WhenHelpCommand
   TOOL canopy ARGS help STDOUT_HAS "validate" "replay" STDERR_EMPTY)
+canopy_tool_test(Canopy.ListsCommands_WhenHelpHelp
+  TOOL canopy ARGS help help STDOUT_HAS "validate" "replay" STDERR_EMPTY)
+canopy_tool_test(Canopy.Fails_WhenTheOutputCannotBeWritten
+  TOOL canopy ARGS --help STDOUT_TO /dev/full RC 1
+  STDERR_HAS "Error: cannot write the output")
+canopy_tool_test(Bt4NodesModel.Fails_WhenTheOutputCannotBeWritten
+  TOOL bt4_nodes_model ARGS --include-builtin STDOUT_TO /dev/full RC 1
+  STDERR_HAS "Error: cannot write the output")
 canopy_tool_test(Canopy.PrintsCommandOptions_WhenHelpCommandWithName
   TOOL canopy ARGS help replay STDOUT_HAS "--transitions-only" STDERR_EMPTY)
 canopy_tool_test(Canopy.Fails_WhenUnknownCommand
@@ -180,7 +188,7 @@ set_tests_properties(tools.CanopyValidate.Fails_WhenTreeIdIsEmpty PROPERTIES TIM
   PASS_REGULAR_EXPRESSION "^Error: --tree requires a non-empty ID\nrc=1\n$")
 canopy_tool_test(CanopyValidate.NamesTheFile_WhenTheMainTreeIsMissing
   TOOL canopy ARGS validate ${_data}/invalid/missing_main_tree.xml RC 1
-  STDERR_HAS "Error: ${_data}/invalid/missing_main_tree.xml: Can't find a tree with name: Nope")
+  STDERR_HAS "Error: ${_data}/invalid/missing_main_tree.xml:1: Can't find a tree with name: Nope")
 canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenRootIsEmpty
   TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml RC 1
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>")

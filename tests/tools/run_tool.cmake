@@ -4,7 +4,8 @@
 # Runs one command-line tool and checks what it did:
 #   cmake -DTOOL=<exe> [-DARGS=a|b|c] [-DRC=<exit code>] [-DSTDOUT_FILE=<file>]
 #         [-DSTDOUT_HAS=s1|s2] [-DSTDOUT_LACKS=s1|s2] [-DSTDERR_HAS=s1|s2]
-#         [-DSTDERR_EMPTY=ON] -P run_tool.cmake
+#         [-DSTDERR_EMPTY=ON] [-DSTDOUT_TO=<file>] -P run_tool.cmake
+# STDOUT_TO sends stdout to a file instead (/dev/full: a write that fails).
 # ARGS and the *_HAS / *_LACKS lists are separated by '|' (ctest would split
 # ';'). STDOUT_FILE must equal stdout byte for byte; *_HAS and *_LACKS are
 # literal substrings. A sanitizer report on stderr always fails the check,
@@ -16,8 +17,14 @@ set(arguments "")
 if(DEFINED ARGS AND NOT ARGS STREQUAL "")
   string(REPLACE "|" ";" arguments "${ARGS}")
 endif()
-execute_process(COMMAND ${TOOL} ${arguments}
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(DEFINED STDOUT_TO)
+  execute_process(COMMAND ${TOOL} ${arguments}
+    RESULT_VARIABLE rc OUTPUT_FILE ${STDOUT_TO} ERROR_VARIABLE err)
+  set(out "")
+else()
+  execute_process(COMMAND ${TOOL} ${arguments}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 
 set(problems "")
 if(NOT rc STREQUAL "${RC}")

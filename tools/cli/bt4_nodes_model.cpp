@@ -12,8 +12,8 @@
 int main(int argc, char** argv) {
   const std::string program = argc > 0 ? argv[0] : "bt4_nodes_model";
   try {
-    return BT::cli::runNodesModel(program,
-                                  BT::cli::Args(argv + (argc > 0 ? 1 : 0), argv + argc));
+    return BT::cli::checkedOutput(BT::cli::runNodesModel(
+        program, BT::cli::Args(argv + (argc > 0 ? 1 : 0), argv + argc)));
   } catch (const std::exception& error) {
     std::cerr << "Error: " << error.what() << std::endl;
     return BT::cli::kExitFailure;

@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    return BT::cli::checkedOutput(run(argc, argv));
   } catch (const std::exception& error) {
     std::cerr << "Error: " << error.what() << std::endl;
     return BT::cli::kExitFailure;

@@ -24,6 +24,15 @@ void reportUnknownOption(const std::string& arg) {
 
 bool isHelpOption(const std::string& arg) { return arg == "-h" || arg == "--help"; }
 
+int checkedOutput(int code) {
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "Error: cannot write the output" << std::endl;
+    return kExitFailure;
+  }
+  return code;
+}
+
 bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     try {

@@ -45,6 +45,11 @@ void reportUnknownOption(const std::string& arg);
 /// True for "-h" and "--help".
 bool isHelpOption(const std::string& arg);
 
+/// `code`, or kExitFailure (with a message on stderr) when standard output
+/// could not be written: `canopy xsd > trees.xsd` on a full disk must not
+/// report success.
+int checkedOutput(int code);
+
 /// Calls factory.registerFromPlugin for each path, left to right. On the
 /// first exception prints "Error loading plugin '<path>': <what()>" to stderr
 /// and returns false (the plugins loaded before it stay loaded).

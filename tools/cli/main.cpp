@@ -70,7 +70,7 @@ int dispatch(const std::string& program, const Args& args) {
   }
   const std::string& first = args.front();
   if (BT::cli::isHelpOption(first) || first == "help") {
-    if (first == "help" && args.size() > 1) {
+    if (first == "help" && args.size() > 1 && args[1] != "help") {
       const Command* command = findCommand(args[1]);
       if (command == nullptr) {
         return reportUnknownCommand(program, args[1]);
@@ -96,7 +96,7 @@ int dispatch(const std::string& program, const Args& args) {
 int main(int argc, char** argv) {
   const std::string program = argc > 0 ? argv[0] : "canopy";
   try {
-    return dispatch(program, Args(argv + (argc > 0 ? 1 : 0), argv + argc));
+    return BT::cli::checkedOutput(dispatch(program, Args(argv + (argc > 0 ? 1 : 0), argv + argc)));
   } catch (const std::exception& error) {
     // The commands catch the library's exceptions; this is for std::bad_alloc and the
     // like.
