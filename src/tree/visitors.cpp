@@ -4,6 +4,8 @@
 // Walking a tree: visitors, printing, status snapshots, version.
 #include "behaviortree_cpp/behavior_tree.h"
 
+#include <type_traits>
+
 namespace BT {
 
 namespace {
@@ -18,7 +20,10 @@ void visit(NodePtr node, const Visitor& visitor) {
       visit(static_cast<NodePtr>(child), visitor);
     }
   } else if (auto decorator = dynamic_cast<const DecoratorNode*>(node)) {
-    if (decorator->child() != nullptr) {
+    // As in 4.x (06 §2): the const walk refuses a decorator without a child,
+    // the other one (status snapshots, loggers) skips it.
+    constexpr bool kConstWalk = std::is_const_v<std::remove_pointer_t<NodePtr>>;
+    if (kConstWalk || decorator->child() != nullptr) {
       visit(const_cast<NodePtr>(decorator->child()), visitor);
     }
   }

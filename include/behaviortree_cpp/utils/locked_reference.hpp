@@ -68,9 +68,12 @@ class LockedPtr {
   const T* operator->() const { return ref_; }
   T* operator->() { return ref_; }
 
-  /// Assigns `other` to the referenced object. Note: writes through a locked
-  /// pointer do not update the blackboard entry's sequence id or timestamp.
-  /// Throws std::runtime_error("Empty LockedPtr reference") when empty.
+  /// Assigns `other` to the referenced object (04 §3): a value of the same
+  /// type is assigned; an Any is converted into a T; anything else makes a
+  /// T (so a LockedPtr<Any> takes the new value whatever its type, as in
+  /// 4.x). Note: writes through a locked pointer do not update the
+  /// blackboard entry's sequence id or timestamp. Throws
+  /// std::runtime_error("Empty LockedPtr reference") when empty.
   template <typename OtherT>
   void assign(const OtherT& other) {
     if (ref_ == nullptr) {
@@ -78,8 +81,8 @@ class LockedPtr {
     }
     if constexpr (std::is_same_v<T, OtherT>) {
       *ref_ = other;
-    } else if constexpr (std::is_same_v<T, Any>) {
-      Any(other).copyInto(*ref_);
+    } else if constexpr (std::is_same_v<OtherT, Any>) {
+      *ref_ = other.template cast<T>();
     } else {
       *ref_ = T(other);
     }

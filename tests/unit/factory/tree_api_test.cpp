@@ -152,6 +152,24 @@ TEST(TreeVisit, ApplyVisitor_IsPreOrderThroughSubtrees) {
   EXPECT_EQ(tree.subtrees[1]->nodes.front()->name(), "b");
 }
 
+TEST(TreeVisit, ConstVisitorRefusesADecoratorWithoutChild_TheOtherSkipsIt) {
+  // 06 §2: as in 4.x, only the const applyRecursiveVisitor throws there.
+  BT::InverterNode lonely("lonely");
+  std::vector<std::string> seen;
+  try {
+    BT::applyRecursiveVisitor(static_cast<const BT::TreeNode*>(&lonely),
+                              [&](const BT::TreeNode* node) { seen.push_back(node->name()); });
+    FAIL() << "no exception";
+  } catch (const BT::LogicError& error) {
+    EXPECT_STREQ(error.what(), "One of the children of a DecoratorNode or ControlNode is nullptr");
+  }
+  EXPECT_EQ(seen, std::vector<std::string>{"lonely"});
+  seen.clear();
+  BT::applyRecursiveVisitor(static_cast<BT::TreeNode*>(&lonely),
+                            [&](BT::TreeNode* node) { seen.push_back(node->name()); });
+  EXPECT_EQ(seen, std::vector<std::string>{"lonely"});
+}
+
 TEST(TreeVisit, GetNodesByPath_MatchesWildcardsAndType) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(mainTree(R"(

@@ -219,6 +219,24 @@ TEST(BlackboardGetAnyLocked, ModifiesValueWithoutBumpingSequence) {
   EXPECT_EQ(stamped->stamp.seq, 1u);
 }
 
+TEST(BlackboardGetAnyLocked, AssignReplacesTheValueWhateverItsType) {
+  // 04 §3: a value that is not an Any makes a new Any; it was converted into
+  // the old one, so 2.5 into an int entry threw.
+  auto bb = Blackboard::create();
+  bb->set("i", 5);
+  {
+    auto locked = bb->getAnyLocked("i");
+    locked.assign(2.5);
+    EXPECT_TRUE(locked->isType<double>());
+    EXPECT_EQ(locked->cast<double>(), 2.5);
+    locked.assign(std::string("hi"));
+    EXPECT_TRUE(locked->isType<std::string>());
+    locked.assign(BT::Any(7));  // an Any is assigned as it is
+    EXPECT_TRUE(locked->isType<int>());
+  }
+  EXPECT_EQ(bb->get<int>("i"), 7);
+}
+
 // Locking an entry again on the thread that holds it through a LockedPtr
 // throws (it waited forever before); another thread still waits its turn.
 TEST(BlackboardGetAnyLocked, ThrowsInsteadOfDeadlocking_WhenTheHolderLocksTheEntryAgain) {
