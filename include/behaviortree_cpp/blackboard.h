@@ -329,6 +329,14 @@ Expected<Timestamp> Blackboard::getStamped(const std::string& key, T& value) con
   }
   const detail::CastError err = entry->value.convertTo(value);
   if (err != detail::CastError::OK) {
+    if constexpr (detail::IsSharedPtr<T>::value) {
+      // The polymorphic fallback of get() (04 §7 (b)).
+      Any cast = detail::polymorphicCast(polymorphic_registry_, entry->value, typeid(T));
+      if (!cast.empty()) {
+        value = *cast.castPtr<T>();
+        return Timestamp{entry->sequence_id, entry->stamp};
+      }
+    }
     return nonstd::make_unexpected(
         detail::castErrorMessage(err, entry->value.type(), typeid(T), entry->value));
   }

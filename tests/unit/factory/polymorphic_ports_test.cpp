@@ -97,6 +97,11 @@ TEST_F(PolymorphicPorts, DerivedOutputFeedsBaseInput_Transitively) {
   // the blackboard reads it as a base too
   auto as_animal = tree.rootBlackboard()->get<std::shared_ptr<Animal>>("pet");
   EXPECT_EQ(as_animal->sound(), "mrrp");
+  // and so does getStamped (it had no fallback)
+  auto stamped = tree.rootBlackboard()->getStamped<std::shared_ptr<Animal>>("pet");
+  ASSERT_TRUE(stamped) << stamped.error();
+  EXPECT_EQ(stamped->value->sound(), "mrrp");
+  EXPECT_EQ(stamped->stamp.seq, 1u);
 }
 
 TEST_F(PolymorphicPorts, WithoutTheRelationTheConnectionIsRejectedAtCreation) {
