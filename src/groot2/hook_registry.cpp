@@ -126,8 +126,10 @@ void HookRegistry::insertOne(const Groot2Hook& parsed) {
   const Key key{parsed.position, parsed.uid};
   if (auto it = hooks_.find(key); it != hooks_.end()) {
     Groot2Hook& hook = *it->second;
-    const bool released =
-        hook.mode == HookMode::BREAKPOINT && parsed.mode == HookMode::REPLACE;
+    // Only a breakpoint a tick thread is stopped at is released (12 §9.4): a
+    // release kept for later let the next stop at the hook pass.
+    const bool released = hook.mode == HookMode::BREAKPOINT &&
+                          parsed.mode == HookMode::REPLACE && hook.stopped > 0;
     hook.mode = parsed.mode;
     hook.enabled = parsed.enabled;
     hook.once = parsed.once;
@@ -267,13 +269,21 @@ NodeStatus HookRegistry::run(HookPosition position, uint16_t uid, TreeNode& node
   }
   const std::shared_ptr<Groot2Hook> hook = it->second;
   running_++;
+  hook->stopped++;
+  // Under the lock, also when announce_ throws while it is released.
   struct Finish {
     HookRegistry& registry;
+    Groot2Hook& hook;
+    std::unique_lock<std::mutex>& lock;
     ~Finish() {
+      if (!lock.owns_lock()) {
+        lock.lock();
+      }
+      hook.stopped--;
       registry.running_--;
       registry.changed_.notify_all();
     }
-  } finish{*this};
+  } finish{*this, *hook, lock};
 
   lock.unlock();
   const bool announced = announce_(uid);

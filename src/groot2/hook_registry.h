@@ -29,6 +29,7 @@ struct Groot2Hook {
   bool once = false;
   NodeStatus desired_status = NodeStatus::SKIPPED;
   bool ready = false;                  // a breakpoint was released
+  int stopped = 0;  // tick threads at this hook (announced or waiting): "currently blocked"
   bool disabled_by_heartbeat = false;  // re-enabled when the client is back
 };
 

@@ -414,6 +414,27 @@ TEST_F(Groot2Publisher, Breakpoint_ChangedToReplace_ReleasedWithItsStatus) {
   EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 0);
 }
 
+TEST_F(Groot2Publisher, Breakpoint_ChangedToReplaceAndBackWhileNotBlocked_StillStops) {
+  // 12 §9.4: changing a breakpoint to REPLACE releases it only if a tick is
+  // stopped there. A release kept for later let the next stop pass.
+  load(kThreeActions);
+  Subscriber sub(port);
+  ASSERT_NO_FATAL_FAILURE(syncSubscriber(sub, uidOf("before")));
+  findNode<SyncAction>(tree, "target")->ticks = 0;  // syncSubscriber ticked the tree
+  const uint16_t target = uidOf("target");
+  ok('I', hookJson(target, kPre, kBreakpoint, "SKIPPED"));
+  ok('I', hookJson(target, kPre, kReplace, "FAILURE"));
+  ok('I', hookJson(target, kPre, kBreakpoint, "SKIPPED"));
+  ticker = std::make_unique<TickThread>(tree);
+  ASSERT_NO_FATAL_FAILURE(expectBreakpointReached(sub, target));
+  std::this_thread::sleep_for(milliseconds(30));
+  EXPECT_FALSE(ticker->done());
+  ok('U', unlockJson(target, "SUCCESS"));
+  ASSERT_TRUE(ticker->waitDone());
+  EXPECT_EQ(ticker->result(), NodeStatus::SUCCESS);
+  EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 0);
+}
+
 TEST_F(Groot2Publisher, Breakpoint_RemovedWhileBlocked_NodeTicksNormally) {
   load(kThreeActions);
   Subscriber sub(port);
