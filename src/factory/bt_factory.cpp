@@ -229,6 +229,14 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   if (load.new_ids.size() == 1) {
     return load.new_ids.front();
   }
+  if (!detail::choosesMainTree(*parser)) {
+    // The 4.10 text, located at the document that left the choice open.
+    throw RuntimeError(detail::locatedMessage(
+        {load.file, load.root_line, {}, {}}, "[main_tree_to_execute] was not specified correctly",
+        StrCat("; ", std::to_string(parser->registeredBehaviorTrees().size()),
+               " trees are registered and none is named by main_tree_to_execute: name one, "
+               "or create it with createTree(ID)")));
+  }
   return {};  // the parser decides (first document's main tree, or the only tree)
 }
 

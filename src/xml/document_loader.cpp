@@ -218,6 +218,8 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
               << std::endl;
   }
   if (top != nullptr) {
+    top->file = doc.file;
+    top->root_line = root->line();
     if (const char* main = root->attribute("main_tree_to_execute")) {
       top->main_tree_to_execute = main;
       top->main_tree_file = doc.file;

@@ -15,6 +15,9 @@ namespace BT::detail {
 const LoadResult& lastLoadOf(XMLParser& parser);
 /// Whether a tree with this ID is registered.
 bool hasTree(XMLParser& parser, const std::string& id);
+/// Whether instantiateTree() with no ID finds a main tree (the first
+/// document's main_tree_to_execute, or the only registered tree).
+bool choosesMainTree(XMLParser& parser);
 /// Warnings of the last instantiateTree.
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser);
 

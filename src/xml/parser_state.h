@@ -48,6 +48,9 @@ struct LoadResult {
   // Where main_tree_to_execute was read: its document and the <root> line.
   std::string main_tree_file;
   int main_tree_line = 0;
+  // The top document and its <root> line.
+  std::string file;
+  int root_line = 0;
   std::vector<std::string> tree_ids;  // IDs of the top document's trees
   // How many of them have an ID in the XML (the others are BehaviorTree_<k>).
   size_t named_trees = 0;

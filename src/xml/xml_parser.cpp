@@ -137,6 +137,10 @@ const LoadResult& lastLoadOf(XMLParser& parser) { return parser.impl().last_load
 bool hasTree(XMLParser& parser, const std::string& id) {
   return parser.impl().state.trees.count(id) != 0;
 }
+bool choosesMainTree(XMLParser& parser) {
+  const auto& state = parser.impl().state;
+  return (state.first_main_tree && !state.first_main_tree->empty()) || state.trees.size() == 1;
+}
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser) {
   return parser.impl().state.warnings;
 }

@@ -133,10 +133,10 @@ bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
 }
 
 // The exception createTreeFromFile throws when the file names no main tree
-// and has several trees (the 4.x message, kept by Canopy).
+// and has several trees (the 4.x message, which Canopy locates and explains).
 bool isNoMainTreeError(const std::exception& error) {
-  return std::string(error.what()) ==
-         "[main_tree_to_execute] was not specified correctly";
+  return std::string(error.what()).find("[main_tree_to_execute] was not specified correctly") !=
+         std::string::npos;
 }
 
 }  // namespace

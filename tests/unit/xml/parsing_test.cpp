@@ -205,6 +205,9 @@ TEST_F(XmlParsing, ThrowsRuntimeError_WhenMainTreeCannotBeChosen) {
         std::string(e.what()).find("[main_tree_to_execute] was not specified correctly"),
         std::string::npos)
         << e.what();
+    // located at the document's <root>, and told why
+    EXPECT_EQ(std::string(e.what()).rfind("(xml text):2: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 trees are registered"), std::string::npos) << e.what();
   }
 }
 
