@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "util/timer_service.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "behaviortree_cpp/utils/timer_queue.h"
@@ -31,7 +32,9 @@ void TimerService::ensureThread() {
 }
 
 uint64_t TimerService::add(std::chrono::nanoseconds delay, Handler handler) {
-  const auto deadline = clock_->now() + delay;
+  // At most ten years ahead: a deadline of now + nanoseconds::max() overflows.
+  constexpr std::chrono::nanoseconds kLongestDelay = std::chrono::hours(24 * 365 * 10);
+  const auto deadline = clock_->now() + std::min(delay, kLongestDelay);
   uint64_t id = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);

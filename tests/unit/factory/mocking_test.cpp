@@ -157,6 +157,19 @@ TEST(SubstitutionJson, BadDocumentsAreRejectedAndAddNoRule) {
   EXPECT_TRUE(factory.substitutionRules().empty());
 }
 
+TEST(SubstitutionJson, AHugeAsyncDelayIsTenYears_NotAnOverflow) {
+  // 9.3e15 ms overflowed the timer's nanoseconds (UBSan: signed overflow).
+  BT::BehaviorTreeFactory factory;
+  factory.loadSubstitutionRuleFromJSON(
+      R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "async_delay": 9300000000000000}},
+          "SubstitutionRules": {"X": "T"}})");
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(R"(<AlwaysSuccess name="X"/>)"));
+  // tick 1: X -> RUNNING (its delay has not passed); halting cancels the timer
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(tree.rootNode()->status(), BT::NodeStatus::IDLE);
+}
+
 TEST(SubstitutionJson, UnknownNodeIdIsReportedWhenTheTreeIsCreated) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<Hardware>("Hardware");
