@@ -4,6 +4,8 @@
 // Parse tree -> flat stack-machine code (post-order, with jumps for the
 // ternary and for the short-circuit of comparison chains).
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 
 #include "script/program.h"
 
@@ -22,13 +24,17 @@ class Compiler {
   }
 
  private:
+  // A map beside the list: a script of thousands of distinct names (a
+  // generated one) compiled in quadratic time with a linear search.
   uint32_t nameIndex(const std::string& name) {
-    auto it = std::find(program_.names.begin(), program_.names.end(), name);
-    if (it != program_.names.end()) {
-      return static_cast<uint32_t>(it - program_.names.begin());
+    auto it = index_.find(name);
+    if (it != index_.end()) {
+      return it->second;
     }
+    const auto index = static_cast<uint32_t>(program_.names.size());
     program_.names.push_back(name);
-    return static_cast<uint32_t>(program_.names.size() - 1);
+    index_.emplace(name, index);
+    return index;
   }
 
   void push() {
@@ -110,6 +116,7 @@ class Compiler {
     }
   }
 
+  std::unordered_map<std::string, uint32_t> index_;
   Program& program_;
   size_t depth_ = 0;
 };
