@@ -15,7 +15,7 @@ TreeContext::TreeContext(std::shared_ptr<Clock> clock,
 
 TreeContext::~TreeContext() { stopTimers(); }
 
-uint64_t TreeContext::addTimer(std::chrono::nanoseconds delay, TimerService::Handler handler) {
+uint64_t TreeContext::addTimer(std::chrono::milliseconds delay, TimerService::Handler handler) {
   std::shared_ptr<TimerService> service;
   {
     std::lock_guard<std::mutex> lock(timers_mutex_);

@@ -43,7 +43,7 @@ class TreeContext {
   /// Runs `handler(false)` on the tree's timer thread after `delay` of the
   /// tree clock (the thread starts on first use). Returns the timer id, or 0
   /// once the timers were stopped. Thread-safe.
-  uint64_t addTimer(std::chrono::nanoseconds delay, TimerService::Handler handler);
+  uint64_t addTimer(std::chrono::milliseconds delay, TimerService::Handler handler);
 
   /// Cancels a timer; when this returns its handler is not running. Thread-safe.
   void cancelTimer(uint64_t id);

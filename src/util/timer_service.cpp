@@ -31,10 +31,10 @@ void TimerService::ensureThread() {
   }
 }
 
-uint64_t TimerService::add(std::chrono::nanoseconds delay, Handler handler) {
-  // At most ten years ahead: a deadline of now + nanoseconds::max() overflows.
-  constexpr std::chrono::nanoseconds kLongestDelay = std::chrono::hours(24 * 365 * 10);
-  const auto deadline = clock_->now() + std::min(delay, kLongestDelay);
+uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
+  constexpr std::chrono::milliseconds kLongestDelay = std::chrono::hours(24 * 365 * 10);
+  const auto deadline =
+      clock_->now() + std::chrono::nanoseconds(std::min(delay, kLongestDelay));
   uint64_t id = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -187,7 +187,7 @@ std::shared_ptr<TimerService> makeSteadyTimerService() {
   return std::make_shared<TimerService>(SteadyClock::shared());
 }
 
-uint64_t timerServiceAdd(TimerService& service, std::chrono::nanoseconds delay,
+uint64_t timerServiceAdd(TimerService& service, std::chrono::milliseconds delay,
                          std::function<void(bool)> handler) {
   return service.add(delay, std::move(handler));
 }

@@ -32,8 +32,11 @@ class TimerService final : public ClockListener {
   TimerService& operator=(const TimerService&) = delete;
 
   /// Calls `handler(false)` on the timer thread once `delay` of the clock has
-  /// passed. Returns the timer's id (never 0). Thread-safe.
-  uint64_t add(std::chrono::nanoseconds delay, Handler handler);
+  /// passed; a delay above ten years is ten years. Returns the timer's id
+  /// (never 0). Thread-safe. Milliseconds, as every caller counts them: the
+  /// conversion to the clock's nanoseconds happens here, after the clamp
+  /// (near their maximum, milliseconds overflow nanoseconds).
+  uint64_t add(std::chrono::milliseconds delay, Handler handler);
 
   /// Removes a pending timer; with `notify` its handler is called with
   /// aborted=true on the timer thread. With `wait_running`, when this

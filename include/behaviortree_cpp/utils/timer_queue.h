@@ -12,7 +12,7 @@ namespace BT {
 namespace detail {
 class TimerService;
 std::shared_ptr<TimerService> makeSteadyTimerService();
-uint64_t timerServiceAdd(TimerService& service, std::chrono::nanoseconds delay,
+uint64_t timerServiceAdd(TimerService& service, std::chrono::milliseconds delay,
                          std::function<void(bool)> handler);
 size_t timerServiceCancel(TimerService& service, uint64_t id);
 size_t timerServiceCancelAll(TimerService& service);

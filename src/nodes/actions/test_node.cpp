@@ -2,9 +2,6 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "behaviortree_cpp/actions/test_node.h"
 
-#include <algorithm>
-#include <chrono>
-
 #include "node/tree_context.h"
 #include "script/script_errors.h"
 #include "node/building_node.h"
@@ -57,11 +54,7 @@ NodeStatus TestNode::onStart() {
   }
   cancelTimer();
   completed_ = false;
-  // A delay of more than ten years is ten years: milliseconds near their
-  // maximum overflow the nanoseconds of the timer (undefined behaviour).
-  constexpr std::chrono::milliseconds kLongestDelay = std::chrono::hours(24 * 365 * 10);
-  const auto delay = std::min(_config->async_delay, kLongestDelay);
-  timer_id_ = detail::contextOf(*this).addTimer(delay, [this](bool aborted) {
+  timer_id_ = detail::contextOf(*this).addTimer(_config->async_delay, [this](bool aborted) {
     if (!aborted) {
       completed_ = true;
       emitWakeUpSignal();
