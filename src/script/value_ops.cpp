@@ -322,13 +322,9 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
   const auto destination_type = [&destination] { return typeNameOf(destination); };
   if (value.isString() && !destination.isString()) {
     if (declared.isStronglyTyped() && declared.converter()) {
-      Any converted = declared.converter()(value.rawString());
-      // The converter's value has the declared type; a string entry that
-      // held a number (its first write, N5) becomes a string again.
-      if (declared.type() != typeid(std::string)) {
-        converted.setOriginalType(destination.type());
-      }
-      destination = std::move(converted);
+      // The converter's value has the declared type (a string entry that
+      // held a number, its N5 first write, becomes a string again).
+      destination = declared.converter()(value.rawString());
       return;
     }
     if (destination.isNumber()) {

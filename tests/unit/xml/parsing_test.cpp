@@ -20,6 +20,7 @@
 #include "behaviortree_cpp/decorators/subtree_node.h"
 #include "behaviortree_cpp/xml_parsing.h"
 #include "test_nodes.h"
+#include "xml_errors_fixture.h"
 
 namespace {
 
@@ -447,16 +448,13 @@ TEST_F(XmlParsing, ThrowsStdRuntimeError_WhenTreeIdUnknown) {
 }
 
 TEST_F(XmlParsing, MainTreeThatDoesNotExist_IsReportedAtItsAttribute) {
-  try {
+  const std::string what = canopy_test::messageOf<std::runtime_error>([&] {
     (void)factory.createTreeFromText(
         "\n<root BTCPP_format=\"4\" main_tree_to_execute=\"Mian\">\n"
         "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n</root>");
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind("(xml text):2: Can't find a tree with name: Mian", 0), 0u) << what;
-    EXPECT_NE(what.find("did you mean 'Main'?"), std::string::npos) << what;
-  }
+  });
+  EXPECT_EQ(what.rfind("(xml text):2: Can't find a tree with name: Mian", 0), 0u) << what;
+  EXPECT_NE(what.find("did you mean 'Main'?"), std::string::npos) << what;
 }
 
 TEST_F(XmlParsing, ThrowsRuntimeError_WhenBlackboardIsNull) {
@@ -603,18 +601,15 @@ TEST_F(XmlParsing, ReadsAttributeValuesAsTinyxml2Did) {
 }
 
 TEST_F(XmlParsing, StillRefusesMalformedDocuments_NamingTheirRealError) {
-  try {
+  const std::string what = canopy_test::messageOf<BT::RuntimeError>([&] {
     (void)factory.createTreeFromText(
         "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Script code=\"a < b\"/>\n"
         "<Sequence>\n</BehaviorTree>\n</root>");
-    FAIL() << "no exception";
-  } catch (const BT::RuntimeError& error) {
-    const std::string what = error.what();
-    EXPECT_NE(what.find("Error parsing the XML"), std::string::npos) << what;
-    // The unclosed <Sequence>, not the raw '<' that is accepted now.
-    EXPECT_NE(what.find(":5:"), std::string::npos) << what;
-    EXPECT_NE(what.find("mismatched tag"), std::string::npos) << what;
-  }
+  });
+  EXPECT_NE(what.find("Error parsing the XML"), std::string::npos) << what;
+  // The unclosed <Sequence>, not the raw '<' that is accepted now.
+  EXPECT_NE(what.find(":5:"), std::string::npos) << what;
+  EXPECT_NE(what.find("mismatched tag"), std::string::npos) << what;
 }
 
 TEST_F(XmlParsing, IgnoresRosPkgWithAWarning_WhenTheIncludePathIsAbsolute) {
@@ -683,14 +678,11 @@ TEST_F(XmlParsing, ReadsLatin1Bytes_DeclaredOrNot) {
 TEST_F(XmlParsing, LenientReadingKeepsLineNumbers) {
   // The comment and the blank line before the declaration are rewritten:
   // the error is still reported on its own line (7).
-  try {
+  const std::string what = canopy_test::messageOf<BT::RuntimeError>([&] {
     (void)factory.createTreeFromText(
         "\n<?xml version=\"1.0\"?>\n<root BTCPP_format=\"4\">\n<!-- a -- b\n c -->\n"
         "<BehaviorTree ID=\"M\">\n<Nope/>\n</BehaviorTree>\n</root>");
-    FAIL() << "no exception";
-  } catch (const BT::RuntimeError& error) {
-    const std::string what = error.what();
-    EXPECT_NE(what.find(":7:"), std::string::npos) << what;
-    EXPECT_NE(what.find("Nope"), std::string::npos) << what;
-  }
+  });
+  EXPECT_NE(what.find(":7:"), std::string::npos) << what;
+  EXPECT_NE(what.find("Nope"), std::string::npos) << what;
 }
