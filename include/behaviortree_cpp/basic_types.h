@@ -79,6 +79,22 @@ struct StampedValue {
 /// a trailing delimiter adds nothing, "" gives an empty vector.
 std::vector<StringView> splitString(const StringView& str, char delimiter);
 
+/// True when `str` begins with `prefix` (4.x helper, used in convertFromString
+/// specialisations: `if (StartWith(str, "json:")) ...`).
+bool StartWith(StringView str, StringView prefix);
+bool StartWith(StringView str, char prefix);
+
+/// Converts JSON text (without a "json:" prefix) into a value of `type` with
+/// the JSON exporter, which must know the type (JsonExporter::addConverter).
+/// Throws std::runtime_error when the type is unknown or the JSON is invalid.
+[[nodiscard]] Any convertFromJSON(StringView json_text, std::type_index type);
+
+/// Same, cast to T.
+template <typename T>
+[[nodiscard]] inline T convertFromJSON(StringView json_text) {
+  return convertFromJSON(json_text, std::type_index(typeid(T))).template cast<T>();
+}
+
 namespace detail {
 /// Converts `text` with the JSON exporter (text after a "json:" prefix).
 /// Throws std::runtime_error when the type is unknown or the JSON is invalid.

@@ -10,9 +10,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>  // ExportBlackboardToJSON returns a json
-
 #include "behaviortree_cpp/basic_types.h"
+#include "behaviortree_cpp/contrib/json.hpp"  // complete, as 4.x: users call .dump() on ExportTreeToJSON
 #include "behaviortree_cpp/exceptions.h"
 #include "behaviortree_cpp/utils/entry_mutex.h"
 #include "behaviortree_cpp/utils/locked_reference.hpp"
@@ -27,7 +26,16 @@ class PolymorphicCastRegistry;
 
 namespace detail {
 /// What kind of C++ value a write comes from; decides the checks of Blackboard::set.
-enum class WriteOrigin : uint8_t { STRING, ARITHMETIC, ANY, OTHER };
+/// STRING is a std::string, whose new entry stays untyped (4.x); TEXT is any other
+/// string-like value (a literal, a const char*, a string view): 4.x's Any(value)
+/// holds it as a std::string, so its new entry is a strongly typed string.
+enum class WriteOrigin : uint8_t { STRING, ARITHMETIC, ANY, OTHER, TEXT };
+
+/// The origin of a string-like value of type T.
+template <typename T>
+constexpr WriteOrigin textOrigin() {
+  return std::is_same_v<T, std::string> ? WriteOrigin::STRING : WriteOrigin::TEXT;
+}
 /// Time stamp for a blackboard write: the tree clock's time of the tick in
 /// progress on this thread, else the steady clock. Cheap: no clock read inside a tick.
 std::chrono::nanoseconds writeStamp() noexcept;
@@ -360,7 +368,7 @@ void Blackboard::set(const std::string& key, const T& value) {
     setValue(key, Any(value), value.type(), detail::WriteOrigin::ANY, &makeInfoFor<Any>);
   } else if constexpr (std::is_constructible_v<StringView, T>) {
     setValue(key, Any(std::string(StringView(value))), typeid(std::string),
-            detail::WriteOrigin::STRING, &makeInfoFor<std::string>);
+            detail::textOrigin<T>(), &makeInfoFor<std::string>);
   } else if constexpr (std::is_arithmetic_v<T>) {
     setValue(key, Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>);
   } else {

@@ -1085,7 +1085,7 @@ TreeNode::BoxedOutput TreeNode::boxOutput(const T& value) {
     return {Any(value), value.type(), detail::WriteOrigin::ANY, &makeInfoFor<Any>};
   } else if constexpr (std::is_constructible_v<StringView, T>) {
     return {Any(std::string(StringView(value))), typeid(std::string),
-            detail::WriteOrigin::STRING, &makeInfoFor<std::string>};
+            detail::textOrigin<T>(), &makeInfoFor<std::string>};
   } else if constexpr (std::is_arithmetic_v<T>) {
     return {Any(value), typeid(T), detail::WriteOrigin::ARITHMETIC, &makeInfoFor<T>};
   } else {

@@ -18,7 +18,7 @@ namespace BT::detail {
 
 namespace {
 
-Any fromJsonText(std::string_view text, const std::type_info& type) {
+Any fromJsonText(std::string_view text, std::type_index type) {
   const auto failed = [&](const std::string& reason) {
     return std::runtime_error(
         StrCat("Cannot convert json:", text, " to [", demangle(type), "]: ", reason));

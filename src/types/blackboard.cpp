@@ -277,7 +277,7 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
   // so that writes through a remapped key get the same checks as local ones.
   std::shared_ptr<Entry> entry = getEntry(key);
   if (!entry) {
-    TypeInfo info;  // strings create untyped entries, as in 4.x
+    TypeInfo info;  // a std::string creates an untyped entry, as in 4.x
     if (origin == detail::WriteOrigin::ANY) {
       info = TypeInfo(value.type(), {});
     } else if (origin != detail::WriteOrigin::STRING) {
@@ -313,7 +313,8 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
     const std::type_index& declared = entry.info.type();
     if (declared != value_type && declared != value.type()) {
       bool accepted = false;
-      if (origin == detail::WriteOrigin::STRING && entry.info.converter()) {
+      const bool text = origin == detail::WriteOrigin::STRING || origin == detail::WriteOrigin::TEXT;
+      if (text && entry.info.converter()) {
         Any converted;
         try {
           converted = entry.info.converter()(value.rawString());

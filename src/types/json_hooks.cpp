@@ -20,12 +20,7 @@ std::atomic<const JsonHooks*> g_hooks{nullptr};
 void installJsonHooks(const JsonHooks* hooks) { g_hooks.store(hooks); }
 
 Any convertFromJSON(StringView json_text, const std::type_info& type) {
-  const JsonHooks* hooks = g_hooks.load();
-  if (hooks == nullptr) {
-    throw std::runtime_error(StrCat("Cannot convert json:", json_text, " to [", demangle(type),
-                                    "]: the JSON exporter is not available"));
-  }
-  return hooks->from_json(json_text, type);
+  return BT::convertFromJSON(json_text, std::type_index(type));
 }
 
 std::string toJsonString(const Any& value) {
@@ -34,3 +29,16 @@ std::string toJsonString(const Any& value) {
 }
 
 }  // namespace BT::detail
+
+namespace BT {
+
+Any convertFromJSON(StringView json_text, std::type_index type) {
+  const detail::JsonHooks* hooks = detail::g_hooks.load();
+  if (hooks == nullptr) {
+    throw std::runtime_error(StrCat("Cannot convert json:", json_text, " to [", demangle(type),
+                                    "]: the JSON exporter is not available"));
+  }
+  return hooks->from_json(json_text, type);
+}
+
+}  // namespace BT

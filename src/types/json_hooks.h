@@ -3,7 +3,7 @@
 #pragma once
 
 #include <string>
-#include <typeinfo>
+#include <typeindex>
 
 #include "behaviortree_cpp/utils/safe_any.hpp"
 
@@ -11,7 +11,7 @@ namespace BT::detail {
 
 /// Functions the JSON module provides to the core conversions.
 struct JsonHooks {
-  Any (*from_json)(std::string_view json_text, const std::type_info& type);
+  Any (*from_json)(std::string_view json_text, std::type_index type);
   std::string (*to_json_string)(const Any& value);  // "" when not convertible
 };
 

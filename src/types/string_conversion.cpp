@@ -29,6 +29,12 @@ std::vector<StringView> splitString(const StringView& str, char delimiter) {
   return parts;
 }
 
+bool StartWith(StringView str, StringView prefix) {
+  return str.size() >= prefix.size() && str.substr(0, prefix.size()) == prefix;
+}
+
+bool StartWith(StringView str, char prefix) { return !str.empty() && str.front() == prefix; }
+
 namespace {
 
 int64_t parseInt64(StringView str) {

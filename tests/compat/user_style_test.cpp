@@ -193,3 +193,19 @@ TEST(UserStyle, FourXUtilityHeadersAndSignatures) {
   linb::any value = 5;
   EXPECT_EQ(linb::any_cast<int>(value), 5);
 }
+
+// The blackboard-backup tutorial (4.x t17) includes only the umbrella header
+// and prints the JSON it exports: nlohmann::json must be a complete type there.
+TEST(UserStyle, ExportedJsonIsUsableWithOnlyTheUmbrellaHeader) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Script code="counter := 41; name := 'canopy'"/>
+    </BehaviorTree></root>)");
+  tree.tickWhileRunning();
+  const nlohmann::json exported = BT::ExportTreeToJSON(tree);
+  const std::string text = exported.dump(2);
+  EXPECT_NE(text.find("\"counter\": 41"), std::string::npos) << text;
+  const nlohmann::json board = BT::ExportBlackboardToJSON(*tree.rootBlackboard());
+  EXPECT_EQ(board["name"], "canopy");
+}

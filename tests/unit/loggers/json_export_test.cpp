@@ -201,3 +201,50 @@ TEST(JsonExporter, AVectorOfARegisteredTypeReadsFromJsonText) {
   ASSERT_TRUE(entry) << entry.error();
   EXPECT_TRUE(entry->first.cast<std::vector<Vector3D>>().empty());
 }
+
+namespace {
+// The default-ports tutorial's pattern (4.x t12): a user type read from its own
+// text form, or from "json:" text through the public convertFromJSON.
+struct Point2D {
+  int x = 0;
+  int y = 0;
+};
+BT_JSON_CONVERTER(Point2D, point) {
+  add_field("x", &point.x);
+  add_field("y", &point.y);
+}
+}  // namespace
+
+namespace BT {
+template <>
+Point2D convertFromString<Point2D>(StringView str) {
+  if (StartWith(str, "json:")) {
+    str.remove_prefix(5);
+    return convertFromJSON<Point2D>(str);
+  }
+  const auto parts = splitString(str, ',');
+  if (parts.size() != 2) {
+    throw RuntimeError("invalid input");
+  }
+  return {convertFromString<int>(parts[0]), convertFromString<int>(parts[1])};
+}
+}  // namespace BT
+
+TEST(JsonExporter, PublicConvertFromJsonAndStartWith_AsTheTutorialUsesThem) {
+  BT::RegisterJsonDefinition<Point2D>();
+  EXPECT_TRUE(BT::StartWith("json:{}", "json:"));
+  EXPECT_FALSE(BT::StartWith("jso", "json:"));
+  EXPECT_TRUE(BT::StartWith("@key", '@'));
+  EXPECT_FALSE(BT::StartWith("", '@'));
+
+  const Point2D from_json = BT::convertFromString<Point2D>(R"(json:{"x":9,"y":10})");
+  EXPECT_EQ(from_json.x, 9);
+  EXPECT_EQ(from_json.y, 10);
+  const Point2D from_text = BT::convertFromString<Point2D>("1,2");
+  EXPECT_EQ(from_text.y, 2);
+
+  const BT::Any any = BT::convertFromJSON(R"({"x":3,"y":4})", typeid(Point2D));
+  EXPECT_EQ(any.cast<Point2D>().x, 3);
+  EXPECT_THROW((void)BT::convertFromJSON("{bad", typeid(Point2D)), std::runtime_error);
+  EXPECT_THROW((void)BT::convertFromJSON<Unregistered>("{}"), std::runtime_error);
+}

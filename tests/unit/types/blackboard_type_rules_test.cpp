@@ -120,6 +120,27 @@ TEST(BlackboardSet, LeavesEntryUntyped_WhenFirstWriteIsString) {
   EXPECT_THROW(bb->set("s", Point{}), BT::LogicError);
 }
 
+// Only a std::string value creates an untyped entry (04 §6.4 step 2): a string
+// literal, a const char* or a string view is typed by Any(value), which holds a
+// std::string, so the entry is a strongly typed string.
+TEST(BlackboardSet, TypesEntryAsString_WhenFirstWriteIsLiteralOrPointer) {
+  auto bb = Blackboard::create();
+  bb->set("lit", "literal");
+  const char* pointer = "pointer";
+  bb->set("ptr", pointer);
+  bb->set("view", BT::StringView("view"));
+  for (const char* key : {"lit", "ptr", "view"}) {
+    SCOPED_TRACE(key);
+    ASSERT_TRUE(bb->entryInfo(key)->isStronglyTyped());
+    EXPECT_EQ(bb->entryInfo(key)->type(), std::type_index(typeid(std::string)));
+  }
+  EXPECT_EQ(bb->get<std::string>("lit"), "literal");
+  EXPECT_THROW(bb->set("lit", 5), BT::LogicError);
+  EXPECT_THROW(bb->set("ptr", Point{}), BT::LogicError);
+  bb->set("view", std::string("again"));  // the same type is accepted
+  EXPECT_EQ(bb->get<std::string>("view"), "again");
+}
+
 TEST(BlackboardSet, TypesDeclaredEntry_WhenFirstWriteAfterUntypedCreate) {
   auto bb = Blackboard::create();
   bb->createEntry("k", TypeInfo());
