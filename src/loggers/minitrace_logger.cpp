@@ -41,7 +41,6 @@ struct MinitraceLogger::PImpl {
   std::vector<std::string> prefix_by_uid;
   // Per UID, the constant end of the event text: "name":"...","args":{}}
   std::vector<std::string> suffix_by_uid;
-  int64_t origin_us = 0;
   bool first_event = true;
   detail::RecordQueue<TraceRecord> queue;
   std::vector<TraceRecord> batch;  // owned by the writer
@@ -96,11 +95,10 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   _p->file << "{\"traceEvents\":[\n";
   _p->file.flush();
   enableTransitionToIdle(true);
-  subscribeToTreeChanges(tree.rootNode());
-  _p->origin_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                      firstTimestamp().time_since_epoch())
-                      .count();
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+  // Last: another thread may be ticking the tree, and its first transition
+  // may reach callback() before this constructor returns.
+  subscribeToTreeChanges(tree.rootNode());
 }
 
 MinitraceLogger::~MinitraceLogger() {
@@ -130,7 +128,11 @@ void MinitraceLogger::callback(Duration timestamp, const TreeNode& node,
   int64_t ts_us =
       std::chrono::duration_cast<std::chrono::microseconds>(timestamp).count();
   if (!relativeTimestamps()) {
-    ts_us -= _p->origin_us;
+    // The trace's time 0 is the subscription's time, which the subscription
+    // publishes to the ticking thread before any transition reaches us.
+    ts_us -= std::chrono::duration_cast<std::chrono::microseconds>(
+                 firstTimestamp().time_since_epoch())
+                 .count();
   }
   _p->queue.push(TraceRecord{ts_us, currentThreadId(), node.UID(), phase});
 }

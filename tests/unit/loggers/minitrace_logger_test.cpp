@@ -5,9 +5,12 @@
 // periods are B/E pairs, nodes that complete at once are instants.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
@@ -107,4 +110,35 @@ TEST(MinitraceLogger, ANodeNameThatIsNotUtf8IsWrittenWithReplacementCharacters) 
   ASSERT_FALSE(trace["traceEvents"].empty());
   EXPECT_EQ(trace["traceEvents"][0]["name"].get<std::string>(), "caf\xEF\xBF\xBD");
   std::filesystem::remove(path);
+}
+
+TEST(MinitraceLogger, AttachedWhileAnotherThreadTicks_EveryTimeIsRelativeToTheStart) {
+  // The trace's time 0 was stored after the subscription: a transition on the
+  // ticking thread in between was written with the absolute time (and raced
+  // with the store).
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Repeat num_cycles="-1"><Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence></Repeat>)"));
+  std::atomic<bool> stop{false};
+  std::thread ticker([&] {
+    while (!stop) {
+      tree.tickExactlyOnce();
+    }
+  });
+  const std::string path = tempJson("attach_live");
+  int files_with_absolute_times = 0;
+  for (int round = 0; round < 40; round++) {
+    { BT::MinitraceLogger logger(tree, path.c_str()); }
+    const nlohmann::json trace = load(path);
+    for (const auto& event : trace["traceEvents"]) {
+      if (std::llabs(event["ts"].get<int64_t>()) > 1000000000LL) {  // > 1000 s
+        files_with_absolute_times++;
+        break;
+      }
+    }
+  }
+  stop = true;
+  ticker.join();
+  std::filesystem::remove(path);
+  EXPECT_EQ(files_with_absolute_times, 0);
 }
