@@ -547,8 +547,9 @@ class TreeNode {
   /// The node's own work. Never returns IDLE.
   virtual NodeStatus tick() = 0;
 
-  /// Sets IDLE (notifying observers if it changed). Never throws.
-  void resetStatus() noexcept {
+  /// Sets IDLE (notifying observers if it changed). Throws only what an
+  /// observer throws, as 4.x does; the status is IDLE by then.
+  void resetStatus() {
     const NodeStatus prev = status_.load(std::memory_order_relaxed);
     if (prev != NodeStatus::IDLE) {
       status_.store(NodeStatus::IDLE, std::memory_order_release);

@@ -451,3 +451,42 @@ TEST(ThrowingHalt, InAReactiveSequencesResetIsReportedOnce) {
   EXPECT_EQ(canopy_test::findNode<CountsHalts>(tree, "counter")->halts, 1);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
 }
+
+// A status subscriber that throws when its node goes IDLE: the exception
+// reaches the caller of haltTree() or of the tick whose reactive reset halts
+// the node, as in 4.x (the reset was noexcept, so the process terminated).
+TEST(ThrowingObserver, OnTheTransitionToIdle_ReachesTheCaller) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<CountsHalts>("CountsHalts");
+  auto bb = BT::Blackboard::create();
+  bb->set("go", true);
+  auto tree = factory.createTreeFromText(
+      mainTree("<ReactiveSequence><ScriptCondition code=\"go\"/>"
+               "<CountsHalts name=\"watched\"/></ReactiveSequence>"),
+      bb);
+  auto* watched = canopy_test::findNode<CountsHalts>(tree, "watched");
+  auto subscription = watched->subscribeToStatusChange(
+      [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus now) {
+        if (now == NodeStatus::IDLE) {
+          throw std::runtime_error("observer failed");
+        }
+      });
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_ANY_THROW(tree.haltTree());
+  EXPECT_EQ(watched->status(), NodeStatus::IDLE);
+  EXPECT_EQ(watched->halts, 1);
+
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  bb->set("go", false);
+  try {
+    tree.tickOnce();
+    FAIL() << "no exception";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("observer failed"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(watched->status(), NodeStatus::IDLE);
+  EXPECT_EQ(watched->halts, 2);
+  subscription.reset();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
