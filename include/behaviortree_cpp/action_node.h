@@ -100,6 +100,10 @@ class ThreadedAction : public ActionNodeBase {
 
   std::atomic_bool halt_requested_{false};
   std::thread worker_;
+  // Held to join or replace worker_: a haltTree() from another thread (not
+  // thread-safe in 4.x either) and the tick collecting the result may both
+  // reach the join, and two joins of one std::thread hang.
+  std::mutex join_mutex_;
   std::mutex mutex_;
   std::exception_ptr exception_;
   std::atomic<NodeStatus> worker_result_{NodeStatus::IDLE};

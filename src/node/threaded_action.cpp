@@ -22,6 +22,7 @@ ThreadedAction::~ThreadedAction() {
 }
 
 void ThreadedAction::joinWorker() {
+  std::lock_guard<std::mutex> lock(join_mutex_);
   if (worker_.joinable()) {
     worker_.join();
   }
@@ -97,6 +98,7 @@ void ThreadedAction::startWorker() {
     exception_ = nullptr;
   }
   setStatus(NodeStatus::RUNNING);
+  std::lock_guard<std::mutex> lock(join_mutex_);
   worker_ = std::thread([this] {
     NodeStatus result = NodeStatus::FAILURE;
     try {

@@ -5,7 +5,10 @@
 // a gate, so every step is deterministic (no timing assumptions).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <thread>
 
@@ -252,4 +255,59 @@ TEST_F(ThreadedFixture, HaltFromTheTreeWhileTheWorkerRuns_DoesNotDeadlock) {
     EXPECT_EQ(worker->status(), NodeStatus::IDLE);
   }
   EXPECT_EQ(worker->stopped_by_halt.load(), 20);
+}
+
+namespace {
+class PollsHalt : public BT::ThreadedAction {
+ public:
+  PollsHalt(const std::string& name, const BT::NodeConfig& config)
+      : BT::ThreadedAction(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    while (!isHaltRequested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    halted_runs++;
+    return NodeStatus::SUCCESS;
+  }
+  static inline std::atomic<int> halted_runs{0};
+};
+}  // namespace
+
+// haltTree() from another thread is not thread-safe (07 §7: use
+// requestHalt()), but a common 4.x pattern: the halt and the tick collecting
+// the worker's result both joined the worker, which hung every time.
+TEST(ThreadedActionHaltedFromAnotherThread, TheLoopAndTheHaltBothReturn) {
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "racy by design (07 §7); ThreadSanitizer would report it";
+#endif
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<PollsHalt>("PollsHalt");
+  for (int round = 0; round < 5; round++) {
+    auto tree = factory.createTreeFromText(mainTree("<PollsHalt/>"));
+    std::atomic<bool> stop{false};
+    std::atomic<bool> finished{false};
+    std::thread watchdog([&finished] {
+      for (int i = 0; i < 3000 && !finished; i++) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (!finished) {
+        std::fprintf(stderr, "haltTree from another thread hung\n");
+        std::abort();
+      }
+    });
+    std::thread halter([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      tree.haltTree();
+      stop = true;
+    });
+    while (!stop) {
+      tree.tickOnce();
+      tree.sleep(std::chrono::milliseconds(5));
+    }
+    halter.join();
+    finished = true;
+    watchdog.join();
+    EXPECT_GE(PollsHalt::halted_runs.load(), round + 1);  // the halt reached the worker
+  }
 }
