@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "node/observer_list.h"
 #include "node/tree_context.h"
 
 namespace BT {
@@ -29,6 +30,7 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
     context->batch.addObserver(this);
     contexts_.push_back(context);
   }
+  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {
       node->addStatusObserver(this);
@@ -44,6 +46,10 @@ void StatusChangeLogger::unsubscribeFromTreeChanges() {
   }
   contexts_.clear();
   closed_ = true;
+  // Under the link lock: a node destroyed meanwhile on another thread waits
+  // in forgetObservers() instead of being freed under our feet, and erases
+  // itself from nodes_ (onNodeDestroyed) only before or after this loop.
+  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
   for (TreeNode* node : nodes_) {
     node->removeStatusObserver(this);
   }
@@ -57,6 +63,7 @@ void StatusChangeLogger::deliverRecordedTransitions() const {
 }
 
 void StatusChangeLogger::onNodeDestroyed(const TreeNode& node) {
+  // Called by the node's forgetObservers(), under the link lock.
   nodes_.erase(const_cast<TreeNode*>(&node));  // the tree went first
   nodeDestroyed(node);
 }

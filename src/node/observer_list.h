@@ -27,6 +27,13 @@ struct ObserverList {
 
 extern std::mutex g_observer_edit_mutex;  // serialises list swaps (attach/detach are rare)
 
+// Serialises the two ends of a node-observer link: a node's destruction
+// (TreeNode::forgetObservers) and a logger attaching to or detaching from its
+// nodes. A tree and its logger may be destroyed at once on two threads; each
+// side calls the other, so neither may be freed while the other is at work.
+// Taken before g_observer_edit_mutex, never while a notification runs.
+extern std::mutex g_observer_link_mutex;
+
 // Depth of notifications running on this thread: a detach from inside a
 // callback must not wait for its own notification to end. __thread with
 // initial-exec: one fs-relative access, not a __tls_get_addr call per

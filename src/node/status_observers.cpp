@@ -24,6 +24,7 @@ namespace BT {
 
 namespace detail {
 std::mutex g_observer_edit_mutex;
+std::mutex g_observer_link_mutex;
 __thread int t_notification_depth __attribute__((tls_model("initial-exec"))) = 0;
 }  // namespace detail
 
@@ -155,6 +156,9 @@ void TreeNode::removeStatusObserver(detail::StatusObserver* observer) {
 }
 
 void TreeNode::forgetObservers() {
+  // Also when the list is empty: a logger detaching on another thread may
+  // have swapped it out and still be working on this node.
+  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
   const detail::ObserverList* list = observers_.exchange(nullptr);
   if (list != nullptr) {
     for (detail::StatusObserver* observer : list->observers) {

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_cout_logger.h"
@@ -288,4 +289,38 @@ TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
   }
   EXPECT_EQ(stamps, (std::vector<std::string>{"[0.000]", "[1.235]", "[1.000]", "[42.000]",
                                               "[-0.002]"}));
+}
+
+// A tree and its logger destroyed at once on two threads (the tree owned by
+// the tick thread, the logger by main, at shutdown): each side detached from
+// the other without waiting, so one freed what the other was reading (ASan:
+// heap-use-after-free in ~TreeNode or in the logger's detach; TSan: races).
+TEST(StatusChangeLogger, TreeAndLoggerDestroyedAtOnceOnTwoThreads) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  const std::string text = mainTree(
+      "<Sequence><SyncAction/><SyncAction/><SyncAction/><SyncAction/>"
+      "<SyncAction/><SyncAction/><SyncAction/><SyncAction/></Sequence>");
+  size_t seen = 0;
+  for (int round = 0; round < 600; round++) {
+    auto tree = std::make_unique<BT::Tree>(factory.createTreeFromText(text));
+    std::unique_ptr<RecordingLogger> recording;
+    std::unique_ptr<BT::TreeObserver> observer;
+    if (round % 2 == 0) {
+      recording = std::make_unique<RecordingLogger>(*tree);
+    } else {
+      observer = std::make_unique<BT::TreeObserver>(*tree);
+    }
+    ASSERT_EQ(tree->tickOnce(), NodeStatus::SUCCESS);
+    seen += recording ? recording->transitions.size()
+                      : observer->getStatistics(tree->rootNode()->UID()).success_count;
+    std::thread tree_thread([&tree] { tree.reset(); });
+    std::thread logger_thread([&] {
+      recording.reset();
+      observer.reset();
+    });
+    tree_thread.join();
+    logger_thread.join();
+  }
+  EXPECT_EQ(seen, 300u * 19u + 300u * 1u);  // 19 transitions, or one root success
 }
