@@ -1,16 +1,37 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 The Canopy authors
-cmake_minimum_required(VERSION 3.25)
+# 3.16.3 is Ubuntu 20.04's, the oldest 4.x builds with; the policies are 3.25's
+# wherever that is available (it is what the project is tested with).
+cmake_minimum_required(VERSION 3.16.3...3.25)
 project(behaviortree_cpp VERSION 4.10.0 LANGUAGES CXX
         DESCRIPTION "Canopy: a drop-in BehaviorTree.CPP 4.x engine")
 
+# PROJECT_IS_TOP_LEVEL needs CMake 3.21.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_btcpp_top_level ON)
+else()
+  set(_btcpp_top_level OFF)
+endif()
+
 option(BTCPP_SHARED_LIBS "Build behaviortree_cpp as a shared library" ON)
-option(BTCPP_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
-option(BTCPP_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
-option(BTCPP_BUILD_TOOLS "Build bt4_nodes_model, bt4_plugin_manifest and canopy" ${PROJECT_IS_TOP_LEVEL})
+option(BTCPP_BUILD_TESTS "Build the test suite" ${_btcpp_top_level})
+option(BTCPP_BUILD_EXAMPLES "Build the examples" ${_btcpp_top_level})
+# 4.x's names for these two, which packaging recipes and Dockerfiles pass.
+if(DEFINED BTCPP_UNIT_TESTS)
+  set(BTCPP_BUILD_TESTS ${BTCPP_UNIT_TESTS} CACHE BOOL "Build the test suite" FORCE)
+endif()
+if(DEFINED BTCPP_EXAMPLES)
+  set(BTCPP_BUILD_EXAMPLES ${BTCPP_EXAMPLES} CACHE BOOL "Build the examples" FORCE)
+endif()
+option(BTCPP_BUILD_TOOLS "Build bt4_nodes_model, bt4_plugin_manifest and canopy" ${_btcpp_top_level})
 option(BTCPP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(BTCPP_BUILD_BENCHMARKS "Build the benchmark suite in bench/ (needs libbenchmark-dev)" OFF)
-option(BTCPP_INSTALL "Install headers, library and package config" ${PROJECT_IS_TOP_LEVEL})
+# On also in a parent project, as 4.x installs unconditionally: a parent that
+# exports its own targets linking BT::behaviortree_cpp needs ours exported.
+option(BTCPP_INSTALL "Install headers, library and package config" ON)
+# Off by default, so that a newer compiler's new warning does not break a
+# user's build; the project's own test command turns it on.
+option(BTCPP_WERROR "Treat compiler warnings as errors" OFF)
 option(BTCPP_SQLITE_LOGGING "Build SqliteLogger (needs libsqlite3-dev)" ON)
 option(BTCPP_GROOT_INTERFACE "Build Groot2Publisher (needs libzmq3-dev, cppzmq-dev)" ON)
 set(BTCPP_SANITIZE "" CACHE STRING "Sanitizers for our targets: address;undefined or thread")
@@ -33,7 +54,10 @@ endif()
 # Warnings and sanitizers apply to our own targets only (no global flags).
 add_library(btcpp_build_flags INTERFACE)
 target_compile_features(btcpp_build_flags INTERFACE cxx_std_17)
-target_compile_options(btcpp_build_flags INTERFACE -Wall -Wextra -Werror)
+target_compile_options(btcpp_build_flags INTERFACE -Wall -Wextra)
+if(BTCPP_WERROR)
+  target_compile_options(btcpp_build_flags INTERFACE -Werror)
+endif()
 if(BTCPP_BUILD_FUZZERS)
   # Coverage instrumentation of the library for libFuzzer (clang only).
   target_compile_options(btcpp_build_flags INTERFACE -fsanitize=fuzzer-no-link)

@@ -2,7 +2,7 @@
 # SPDX-FileCopyrightText: 2026 The Canopy authors
 #
 # Numbered tutorials. Each one is also a test: it must run and exit 0.
-set(BTCPP_EXAMPLES
+set(CANOPY_EXAMPLE_PROGRAMS
   t01_first_tree
   t02_basic_ports
   t03_generic_ports
@@ -10,7 +10,7 @@ set(BTCPP_EXAMPLES
   t05_crossdoor
   t06_subtree_port_remapping
 )
-foreach(example ${BTCPP_EXAMPLES})
+foreach(example ${CANOPY_EXAMPLE_PROGRAMS})
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE BT::behaviortree_cpp btcpp_build_flags)
   target_compile_definitions(${example} PRIVATE

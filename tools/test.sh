@@ -12,7 +12,8 @@ tools/setup.sh
 
 # Every test, with AddressSanitizer and UndefinedBehaviorSanitizer.
 build_dir=${CANOPY_TEST_BUILD_DIR:-build/asan}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE="address;undefined" >/dev/null
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE="address;undefined" \
+  -DBTCPP_WERROR=ON >/dev/null
 cmake --build "$build_dir" -j2
 ctest --test-dir "$build_dir" --output-on-failure -j2
 
@@ -20,7 +21,7 @@ ctest --test-dir "$build_dir" --output-on-failure -j2
 # loggers' writer threads, the Groot2 server and breakpoints, ManualClock timers.
 tsan_dir=${CANOPY_TSAN_BUILD_DIR:-build/tsan}
 cmake -S . -B "$tsan_dir" -DCMAKE_BUILD_TYPE=Debug -DBTCPP_SANITIZE=thread \
-  -DBTCPP_BUILD_EXAMPLES=OFF >/dev/null
+  -DBTCPP_BUILD_EXAMPLES=OFF -DBTCPP_WERROR=ON >/dev/null
 tsan_tests=(unit_async unit_loggers unit_groot2 unit_factory)
 cmake --build "$tsan_dir" -j2 --target "${tsan_tests[@]}"
 for t in "${tsan_tests[@]}"; do
@@ -36,7 +37,7 @@ done
 fuzz_dir=${CANOPY_FUZZ_BUILD_DIR:-build/fuzz}
 CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DBTCPP_BUILD_FUZZERS=ON -DBTCPP_BUILD_TESTS=OFF -DBTCPP_BUILD_EXAMPLES=OFF \
-  -DBTCPP_SANITIZE="address;undefined" >/dev/null
+  -DBTCPP_SANITIZE="address;undefined" -DBTCPP_WERROR=ON >/dev/null
 fuzz_targets=(script_fuzzer:script xml_fuzzer:xml xml_scan_fuzzer:xml btlog_fuzzer:btlog)
 cmake --build "$fuzz_dir" -j2 --target "${fuzz_targets[@]%%:*}"
 for entry in "${fuzz_targets[@]}"; do

@@ -15,9 +15,9 @@ set(_no_symbol_plugin $<TARGET_FILE:canopy_no_symbol_plugin>)
 
 # canopy_tool_test(<name> TOOL <target> [ARGS ...] [RC <code>] [STDOUT_FILE <file>]
 #                  [STDOUT_HAS ...] [STDOUT_LACKS ...] [STDERR_HAS ...]
-#                  [STDERR_EMPTY] [NEEDS_LOGS] [STDOUT_TO <file>])
+#                  [STDERR_EMPTY] [NEEDS_LOGS] [STDOUT_TO <file>] [ENV NAME=value])
 function(canopy_tool_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "STDERR_EMPTY;NEEDS_LOGS" "TOOL;RC;STDOUT_FILE;STDOUT_TO"
+  cmake_parse_arguments(PARSE_ARGV 1 T "STDERR_EMPTY;NEEDS_LOGS" "TOOL;RC;STDOUT_FILE;STDOUT_TO;ENV"
                         "ARGS;STDOUT_HAS;STDOUT_LACKS;STDERR_HAS")
   set(defines -DTOOL=$<TARGET_FILE:${T_TOOL}>)
   foreach(key ARGS STDOUT_HAS STDOUT_LACKS STDERR_HAS)
@@ -26,7 +26,7 @@ function(canopy_tool_test name)
       list(APPEND defines "-D${key}=${joined}")
     endif()
   endforeach()
-  foreach(key RC STDOUT_FILE STDOUT_TO)
+  foreach(key RC STDOUT_FILE STDOUT_TO ENV)
     if(DEFINED T_${key})
       list(APPEND defines "-D${key}=${T_${key}}")
     endif()
@@ -79,6 +79,13 @@ canopy_tool_test(Bt4NodesModel.Fails_WhenSamePluginLoadedTwice
   STDERR_HAS "Error loading plugin '${_plugin}': " "already registered")
 
 #---------------------------------------------------------------- bt4_plugin_manifest
+
+# A bare file name that is not in the current directory goes to dlopen as
+# given, which searches LD_LIBRARY_PATH (4.x's tools did no more than that).
+canopy_tool_test(Bt4PluginManifest.FindsABareNameThroughTheLibraryPath
+  TOOL bt4_plugin_manifest ARGS $<TARGET_FILE_NAME:canopy_test_plugin>
+  ENV LD_LIBRARY_PATH=$<TARGET_FILE_DIR:canopy_test_plugin>
+  STDOUT_FILE ${_data}/test_plugin_manifest.txt STDERR_EMPTY)
 
 canopy_tool_test(Bt4PluginManifest.PrintsSortedIdsAndPorts_WhenPlugin
   TOOL bt4_plugin_manifest ARGS ${_plugin}

@@ -4,8 +4,9 @@
 # Runs one command-line tool and checks what it did:
 #   cmake -DTOOL=<exe> [-DARGS=a|b|c] [-DRC=<exit code>] [-DSTDOUT_FILE=<file>]
 #         [-DSTDOUT_HAS=s1|s2] [-DSTDOUT_LACKS=s1|s2] [-DSTDERR_HAS=s1|s2]
-#         [-DSTDERR_EMPTY=ON] [-DSTDOUT_TO=<file>] -P run_tool.cmake
+#         [-DSTDERR_EMPTY=ON] [-DSTDOUT_TO=<file>] [-DENV=NAME=value] -P run_tool.cmake
 # STDOUT_TO sends stdout to a file instead (/dev/full: a write that fails).
+# ENV sets one environment variable for the tool.
 # ARGS and the *_HAS / *_LACKS lists are separated by '|' (ctest would split
 # ';'). STDOUT_FILE must equal stdout byte for byte; *_HAS and *_LACKS are
 # literal substrings. A sanitizer report on stderr always fails the check,
@@ -17,12 +18,16 @@ set(arguments "")
 if(DEFINED ARGS AND NOT ARGS STREQUAL "")
   string(REPLACE "|" ";" arguments "${ARGS}")
 endif()
+set(launcher "")
+if(DEFINED ENV)
+  set(launcher ${CMAKE_COMMAND} -E env ${ENV})
+endif()
 if(DEFINED STDOUT_TO)
-  execute_process(COMMAND ${TOOL} ${arguments}
+  execute_process(COMMAND ${launcher} ${TOOL} ${arguments}
     RESULT_VARIABLE rc OUTPUT_FILE ${STDOUT_TO} ERROR_VARIABLE err)
   set(out "")
 else()
-  execute_process(COMMAND ${TOOL} ${arguments}
+  execute_process(COMMAND ${launcher} ${TOOL} ${arguments}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 endif()
 

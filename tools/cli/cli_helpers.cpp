@@ -3,6 +3,7 @@
 #include "cli_helpers.h"
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -36,11 +37,12 @@ int checkedOutput(int code) {
 bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     try {
-      // A command-line argument is a file path: "libmy_nodes.so" is the file
-      // in the current directory, not a name for the loader to look up in
-      // the system's library path (which is what dlopen does without a '/').
+      // "libmy_nodes.so" is the file in the current directory when there is
+      // one (dlopen would not look there); otherwise the name goes to dlopen
+      // as given, which searches LD_LIBRARY_PATH as 4.x's tools did.
       const bool bare_name = !path.empty() && path.find('/') == std::string::npos;
-      factory.registerFromPlugin(bare_name ? "./" + path : path);
+      const bool here = bare_name && std::filesystem::is_regular_file(path);
+      factory.registerFromPlugin(here ? "./" + path : path);
     } catch (const std::exception& error) {
       std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;
       return false;
