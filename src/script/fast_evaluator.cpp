@@ -253,11 +253,11 @@ Evaluator::FastOutcome Evaluator::executeFast(const Statement& statement, Ast::E
         const bool done =
             ins.code == FastCode::ASSIGN_RESULT
                 ? storeInPlace(entry, assigned,
-                               [computed = stack[sp - 1].number](Any& value) {
-                                 return storeDoubleInPlace(value, computed);
+                               [computed = stack[sp - 1].number](Any& stored) {
+                                 return storeDoubleInPlace(stored, computed);
                                })
-                : storeInPlace(entry, assigned, [this, &ins](Any& value) {
-                    return storeNumberInPlace(value, program_->constants[ins.b]);
+                : storeInPlace(entry, assigned, [this, &ins](Any& stored) {
+                    return storeNumberInPlace(stored, program_->constants[ins.b]);
                   });
         return done ? FastOutcome::DONE : FastOutcome::GENERAL;
       }
