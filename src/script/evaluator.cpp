@@ -154,7 +154,7 @@ void Evaluator::forgetEntries(Ast::Environment& env) {
   slots_blackboard_owner_ = env.vars;
 }
 
-Any Evaluator::execute(Ast::Environment& env, const Statement& statement) {
+const Any& Evaluator::execute(Ast::Environment& env, const Statement& statement) {
   const Instruction* const code = program_->code.data();
   const size_t code_end = statement.end;
   const Any* const constants = program_->constants.data();

@@ -282,8 +282,9 @@ class Evaluator {
   }
   void forgetEntries(Ast::Environment& env);
   void checkEnums(const EnumsTable* enums);
-  // The general code of one statement; returns its value.
-  Any execute(Ast::Environment& env, const Statement& statement);
+  // The general code of one statement; returns its value, which stays in
+  // its stack slot until the next run (a caller that discards it copies nothing).
+  const Any& execute(Ast::Environment& env, const Statement& statement);
   // The fast form of `statement`. GENERAL: nothing was written, run the
   // general code. DONE: `value` holds the result, or, for an assignment,
   // `*assigned` (when not null) the entry's new value.

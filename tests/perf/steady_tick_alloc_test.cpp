@@ -231,6 +231,33 @@ const Case kCases[] = {
        bb.set("n", 0);
        bb.set("m", 0);
      }},
+    // Texts longer than the short-string buffer, as real trees have them: a
+    // copy per tick of any of them allocated (and so did the error text of
+    // the case_3 the Switch leaves out).
+    {"precondition_long_script",
+     [] {
+       return mainTree(R"(<Precondition if="battery_level &gt; 20" else="FAILURE">
+                            <Leaf/></Precondition>)");
+     },
+     [](BT::Blackboard& bb) { bb.set("battery_level", 50); }},
+    {"switch_long_texts",
+     [] {
+       return mainTree(R"(<Switch3 variable="{mission_state}" case_1="WAITING_FOR_GOAL"
+                            case_2="NAVIGATING_TO_GOAL"><Leaf/><Leaf/><Leaf/><Leaf/></Switch3>)");
+     },
+     [](BT::Blackboard& bb) { bb.set("mission_state", std::string("NAVIGATING_TO_GOAL")); }},
+    {"set_and_unset_long_keys",
+     [] {
+       return mainTree(R"(<Sequence>
+           <SetBlackboard value="1" output_key="navigation_goal_index"/>
+           <SetBlackboard value="{navigation_goal_index}" output_key="navigation_copy_index"/>
+           <UnsetBlackboard key="navigation_entry_never_set"/></Sequence>)");
+     }},
+    {"script_long_string_copy", [] { return mainTree(R"(<Script code="copy := text"/>)"); },
+     [](BT::Blackboard& bb) {
+       bb.set("text", std::string(64, 'x'));
+       bb.set("copy", std::string(64, 'y'));
+     }},
     {"tree_observer",
      [] { return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>"); },
      [](BT::Blackboard&) {},

@@ -17,6 +17,9 @@ class SetBlackboardNode : public SyncActionNode {
 
  private:
   NodeStatus tick() override;
+  // Kept across ticks, so that long keys reuse their capacity.
+  std::string output_key_;
+  std::string source_key_;
 };
 
 }  // namespace BT

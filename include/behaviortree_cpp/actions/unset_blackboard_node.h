@@ -15,6 +15,7 @@ class UnsetBlackboardNode : public SyncActionNode {
 
  private:
   NodeStatus tick() override;
+  std::string key_;  // kept across ticks: a long key reuses its capacity
 };
 
 }  // namespace BT

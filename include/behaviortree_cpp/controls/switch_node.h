@@ -30,6 +30,9 @@ class SwitchBase : public ControlNode {
 
   size_t num_cases_;
   int running_child_ = -1;
+  // Kept across ticks, so that reading long texts reuses their capacity.
+  std::string variable_;
+  std::string case_value_;
 };
 }  // namespace detail
 

@@ -20,7 +20,7 @@ PortsList SetBlackboardNode::providedPorts() {
 }
 
 NodeStatus SetBlackboardNode::tick() {
-  std::string output_key;
+  std::string& output_key = output_key_;
   if (!getInput("output_key", output_key)) {
     throw RuntimeError("missing port [output_key]");
   }
@@ -34,7 +34,8 @@ NodeStatus SetBlackboardNode::tick() {
   std::shared_ptr<Blackboard::Entry> dst_entry = bb->getEntry(output_key);
   StringView stripped_key;
   if (isBlackboardPointer(value_text, &stripped_key)) {
-    const auto src_entry = bb->getEntry(std::string(stripped_key));
+    source_key_.assign(stripped_key.data(), stripped_key.size());
+    const auto src_entry = bb->getEntry(source_key_);
     if (!src_entry) {
       throw RuntimeError("Can't find the port referred by [value]");
     }
@@ -75,11 +76,10 @@ PortsList UnsetBlackboardNode::providedPorts() {
 }
 
 NodeStatus UnsetBlackboardNode::tick() {
-  std::string key;
-  if (!getInput("key", key)) {
+  if (!getInput("key", key_)) {
     throw RuntimeError("missing input port [key]");
   }
-  detail::NodeConfigAccess::blackboard(*this)->unset(key);
+  detail::NodeConfigAccess::blackboard(*this)->unset(key_);
   return NodeStatus::SUCCESS;
 }
 

@@ -79,16 +79,19 @@ NodeStatus SwitchBase::tick() {
     throw LogicError("Wrong number of children in SwitchNode; must be (num_cases + default)");
   }
   size_t match_index = num_cases_;  // default branch
-  std::string variable;
-  if (getInput("variable", variable)) {
+  StringView unused;
+  if (detail::NodeConfigAccess::portText(*this, "variable", true, unused) &&
+      getInput("variable", variable_)) {
     const ScriptingEnumsRegistry* enums = detail::NodeConfigAccess::enums(*this).get();
-    std::string value;
     for (size_t index = 0; index < num_cases_; index++) {
-      // Port names are formatted on the stack: no allocation per tick.
+      // Port names are formatted on the stack: no allocation per tick. A case
+      // the XML leaves out is skipped before its read builds an error text.
       char port_name[32];
       const int length = std::snprintf(port_name, sizeof(port_name), "case_%zu", index + 1);
-      if (getInput(StringView(port_name, size_t(length)), value) &&
-          details::CheckStringEquality(variable, value, enums)) {
+      const StringView port(port_name, size_t(length));
+      if (detail::NodeConfigAccess::portText(*this, port, true, unused) &&
+          getInput(port, case_value_) &&
+          details::CheckStringEquality(variable_, case_value_, enums)) {
         match_index = index;
         break;
       }

@@ -19,6 +19,13 @@ PortsList PreconditionNode::providedPorts() {
 }
 
 void PreconditionNode::loadExecutor() {
+  // The usual literal `if` is compared where it lies, without a copy per
+  // tick (a script longer than the short-string buffer allocated).
+  StringView literal;
+  if (executor_ && detail::NodeConfigAccess::portText(*this, "if", true, literal) &&
+      !isBlackboardPointer(literal) && literal == script_) {
+    return;
+  }
   std::string script;
   if (!getInput("if", script)) {
     throw RuntimeError("Missing parameter [if] in Precondition");
