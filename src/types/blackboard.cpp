@@ -341,7 +341,7 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
     if (origin == detail::WriteOrigin::ANY) {
       entry.value = std::move(value);
     } else {
-      value.copyInto(entry.value);
+      value.moveInto(entry.value);  // ours to give: a heap value is not copied again
     }
   }
   entry.sequence_id++;

@@ -93,6 +93,19 @@ void* Any::rawPtr(const std::type_info& wanted) noexcept {
   }
 }
 
+void Any::moveInto(Any& dst) {
+  using detail::AnyKind;
+  const bool same_object =
+      kind_ == AnyKind::OTHER && dst.kind_ == AnyKind::OTHER && *ops_->stored == *dst.ops_->stored;
+  if (dst.empty() || same_object) {
+    const std::type_index original = dst.empty() ? original_ : dst.original_;
+    dst = std::move(*this);
+    dst.original_ = original;  // as copyInto: dst keeps its original type
+    return;
+  }
+  copyInto(dst);
+}
+
 void Any::copyInto(Any& dst) const {
   using detail::AnyKind;
   if (dst.empty()) {

@@ -353,6 +353,42 @@ TEST_P(SteadyStateTick, AllocatesNothing) {
               last == NodeStatus::RUNNING);
 }
 
+namespace {
+struct Pose7 {  // larger than Any's inline buffer: stored on the heap
+  double values[7] = {};
+};
+class WritesPose : public BT::SyncActionNode {
+ public:
+  WritesPose(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::OutputPort<Pose7>("pose")}; }
+  NodeStatus tick() override {
+    pose_.values[0] += 1;
+    return setOutput("pose", pose_) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+  Pose7 pose_;
+};
+}  // namespace
+
+// setOutput(key, const T&) of a heap-stored T must copy the value once (the
+// API hands it over by reference); the copy is then moved into the entry.
+// The entry's assignment copied it a second time (4.10 makes one).
+TEST(SteadyStateTickOfAHeapValue, SetOutputCopiesTheValueOnce) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<WritesPose>("WritesPose");
+  auto tree = factory.createTreeFromText(mainTree(R"(<WritesPose pose="{pose}"/>)"));
+  for (int i = 0; i < 20; i++) {
+    tree.tickExactlyOnce();
+  }
+  const auto counted = canopy_test::countAllocations([&] {
+    for (int i = 0; i < 100; i++) {
+      tree.tickExactlyOnce();
+    }
+  });
+  EXPECT_EQ(counted.allocations, 100u);
+  EXPECT_EQ(tree.rootBlackboard()->get<Pose7>("pose").values[0], 120.0);
+}
+
 // The counter itself works: otherwise every case above passes trivially.
 TEST(CountingAllocator, SeesAnAllocation) {
   const auto counted = canopy_test::countAllocations([] {

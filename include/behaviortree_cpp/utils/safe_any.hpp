@@ -386,6 +386,9 @@ class Any {
   /// numbers: convert to dst's storage with range checks. Throws
   /// std::runtime_error("Any::copyInto fails") otherwise.
   void copyInto(Any& dst) const;
+  /// The same for a value the caller gives up: a value stored on the heap
+  /// (a large struct, a vector) moves into dst instead of being copied.
+  void moveInto(Any& dst);
 
   /// Conversion without exceptions or allocation; out is written only on OK.
   template <typename T>
