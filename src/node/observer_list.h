@@ -31,7 +31,10 @@ extern std::mutex g_observer_edit_mutex;  // serialises list swaps (attach/detac
 // (TreeNode::forgetObservers) and a logger attaching to or detaching from its
 // nodes. A tree and its logger may be destroyed at once on two threads; each
 // side calls the other, so neither may be freed while the other is at work.
-// Taken before g_observer_edit_mutex, never while a notification runs.
+// Taken before g_observer_edit_mutex. A detach holds it while it waits for
+// the running notifications of the node's tree to end: a callback that
+// attaches or detaches a logger while another thread detaches one would wait
+// for it in turn (rare; not seen in any probe).
 extern std::mutex g_observer_link_mutex;
 
 // Depth of notifications running on this thread: a detach from inside a
