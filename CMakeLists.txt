@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: 2026 The Canopy authors
-# 3.16.3 is Ubuntu 20.04's, the oldest 4.x builds with; the policies are 3.25's
-# wherever that is available (it is what the project is tested with).
+# 3.16.3 is the minimum 4.x declares (older distributions need newer Boost and
+# nlohmann-json than they ship, too); the policies are 3.25's wherever that is
+# available (it is what the project is tested with).
 cmake_minimum_required(VERSION 3.16.3...3.25)
 project(behaviortree_cpp VERSION 4.10.0 LANGUAGES CXX
         DESCRIPTION "Canopy: a drop-in BehaviorTree.CPP 4.x engine")
@@ -17,11 +18,16 @@ option(BTCPP_SHARED_LIBS "Build behaviortree_cpp as a shared library" ON)
 option(BTCPP_BUILD_TESTS "Build the test suite" ${_btcpp_top_level})
 option(BTCPP_BUILD_EXAMPLES "Build the examples" ${_btcpp_top_level})
 # 4.x's names for these two, which packaging recipes and Dockerfiles pass.
+# Taken once and then dropped, so a later -DBTCPP_BUILD_TESTS=... still counts.
 if(DEFINED BTCPP_UNIT_TESTS)
   set(BTCPP_BUILD_TESTS ${BTCPP_UNIT_TESTS} CACHE BOOL "Build the test suite" FORCE)
+  unset(BTCPP_UNIT_TESTS CACHE)
+  unset(BTCPP_UNIT_TESTS)
 endif()
 if(DEFINED BTCPP_EXAMPLES)
   set(BTCPP_BUILD_EXAMPLES ${BTCPP_EXAMPLES} CACHE BOOL "Build the examples" FORCE)
+  unset(BTCPP_EXAMPLES CACHE)
+  unset(BTCPP_EXAMPLES)
 endif()
 option(BTCPP_BUILD_TOOLS "Build bt4_nodes_model, bt4_plugin_manifest and canopy" ${_btcpp_top_level})
 option(BTCPP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)

@@ -45,10 +45,10 @@ class DecoratorNode : public TreeNode {
  protected:
   /// resetChild() for a child that has just returned SUCCESS or FAILURE:
   /// there is nothing to halt.
-  void resetCompletedChild() noexcept { child_node_->resetStatus(); }
+  void resetCompletedChild() { child_node_->resetStatus(); }
   /// The same, for `child` (the child_node_ the caller read before ticking
   /// it: the member would be loaded again after the child's virtual call).
-  static void resetCompletedChild(TreeNode& child) noexcept { child.resetStatus(); }
+  static void resetCompletedChild(TreeNode& child) { child.resetStatus(); }
 
   /// The child, for a tick: a decorator built by hand without one (or whose
   /// tree was destroyed while it was kept) throws a LogicError naming it

@@ -30,7 +30,7 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
     context->batch.addObserver(this);
     contexts_.push_back(context);
   }
-  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
+  detail::LinkScope link;
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {
       node->addStatusObserver(this);
@@ -49,7 +49,7 @@ void StatusChangeLogger::unsubscribeFromTreeChanges() {
   // Under the link lock: a node destroyed meanwhile on another thread waits
   // in forgetObservers() instead of being freed under our feet, and erases
   // itself from nodes_ (onNodeDestroyed) only before or after this loop.
-  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
+  detail::LinkScope link;
   for (TreeNode* node : nodes_) {
     node->removeStatusObserver(this);
   }

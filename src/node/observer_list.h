@@ -31,11 +31,20 @@ extern std::mutex g_observer_edit_mutex;  // serialises list swaps (attach/detac
 // (TreeNode::forgetObservers) and a logger attaching to or detaching from its
 // nodes. A tree and its logger may be destroyed at once on two threads; each
 // side calls the other, so neither may be freed while the other is at work.
-// Taken before g_observer_edit_mutex. A detach holds it while it waits for
-// the running notifications of the node's tree to end: a callback that
-// attaches or detaches a logger while another thread detaches one would wait
-// for it in turn (rare; not seen in any probe).
+// Taken through LinkScope only, before g_observer_edit_mutex.
 extern std::mutex g_observer_link_mutex;
+
+// A list replaced while this thread holds the link lock, freed once the lock
+// is released (LinkScope): the lock is never held while a detach waits for a
+// tree's running notifications, so a callback that attaches or detaches a
+// logger meanwhile, on the ticking thread, only waits for a few list swaps.
+struct RetiredList {
+  const ObserverList* list;
+  TreeContext* context;                  // whose notifications may read it
+  std::shared_ptr<TreeContext> keep;     // keeps `context` alive until then
+};
+// Non-null while this thread is inside a LinkScope.
+extern __thread std::vector<RetiredList>* t_retired_under_link;
 
 // Depth of notifications running on this thread: a detach from inside a
 // callback must not wait for its own notification to end. __thread with
@@ -60,11 +69,20 @@ class NotificationScope {
   TreeContext& context_;
 };
 
+/// Frees `old` once no notification of `context` can be reading it.
+inline void freeWhenUnread(const ObserverList* old, TreeContext& context) {
+  while (context.notifications_running.load(std::memory_order_seq_cst) != 0) {
+    std::this_thread::yield();
+  }
+  delete old;
+}
+
 /// Replaces the list in `slot` by `edit(copy of the list)` and frees the old
-/// list once no notification of `context` can be reading it.
+/// list once no notification of `context` can be reading it (`keep` owns
+/// `context`, when it is not the standalone one).
 template <typename Edit>
 void editObserverList(std::atomic<const ObserverList*>& slot, TreeContext& context,
-                      Edit&& edit) {
+                      Edit&& edit, const std::shared_ptr<TreeContext>& keep = nullptr) {
   const ObserverList* old = nullptr;
   {
     std::lock_guard<std::mutex> lock(g_observer_edit_mutex);
@@ -87,10 +105,40 @@ void editObserverList(std::atomic<const ObserverList*>& slot, TreeContext& conte
     // Keeping a few bytes is better than freeing memory in use.
     return;
   }
-  while (context.notifications_running.load(std::memory_order_seq_cst) != 0) {
-    std::this_thread::yield();
+  if (t_retired_under_link != nullptr) {
+    t_retired_under_link->push_back({old, &context, keep});  // freed by the LinkScope
+    return;
   }
-  delete old;
+  freeWhenUnread(old, context);
 }
+
+/// Holds the link lock (once per thread: nested scopes, e.g. a logger
+/// detached from a nodeDestroyed() hook, share the outer one) and frees the
+/// lists retired meanwhile after releasing it.
+class LinkScope {
+ public:
+  LinkScope() {
+    if (t_retired_under_link == nullptr) {
+      lock_ = std::unique_lock<std::mutex>(g_observer_link_mutex);
+      t_retired_under_link = &retired_;
+    }
+  }
+  ~LinkScope() {
+    if (!lock_.owns_lock()) {
+      return;
+    }
+    t_retired_under_link = nullptr;
+    lock_.unlock();
+    for (const RetiredList& retired : retired_) {
+      freeWhenUnread(retired.list, *retired.context);
+    }
+  }
+  LinkScope(const LinkScope&) = delete;
+  LinkScope& operator=(const LinkScope&) = delete;
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+  std::vector<RetiredList> retired_;
+};
 
 }  // namespace BT::detail

@@ -25,6 +25,7 @@ namespace BT {
 namespace detail {
 std::mutex g_observer_edit_mutex;
 std::mutex g_observer_link_mutex;
+__thread std::vector<RetiredList>* t_retired_under_link = nullptr;
 __thread int t_notification_depth __attribute__((tls_model("initial-exec"))) = 0;
 }  // namespace detail
 
@@ -144,21 +145,24 @@ void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
   // no list (harmless), but one that sees the list always notifies.
   flags_.fetch_or(kObserved);
   detail::editObserverList(observers_, detail::contextOf(*this),
-                           [observer](auto& list) { list.push_back(observer); });
+                           [observer](auto& list) { list.push_back(observer); }, context_);
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
 }
 
 void TreeNode::removeStatusObserver(detail::StatusObserver* observer) {
-  detail::editObserverList(observers_, detail::contextOf(*this), [observer](auto& list) {
-    list.erase(std::remove(list.begin(), list.end(), observer), list.end());
-  });
+  detail::editObserverList(
+      observers_, detail::contextOf(*this),
+      [observer](auto& list) {
+        list.erase(std::remove(list.begin(), list.end(), observer), list.end());
+      },
+      context_);
   refreshObservedFlag();
 }
 
 void TreeNode::forgetObservers() {
   // Also when the list is empty: a logger detaching on another thread may
   // have swapped it out and still be working on this node.
-  std::lock_guard<std::mutex> link(detail::g_observer_link_mutex);
+  detail::LinkScope link;
   const detail::ObserverList* list = observers_.exchange(nullptr);
   if (list != nullptr) {
     for (detail::StatusObserver* observer : list->observers) {

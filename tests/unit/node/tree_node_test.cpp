@@ -490,3 +490,26 @@ TEST(ThrowingObserver, OnTheTransitionToIdle_ReachesTheCaller) {
   subscription.reset();
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
 }
+
+// The same where a decorator resets the child that has just completed
+// (Inverter, ForceSuccess, ForceFailure, RunOnce): that reset was noexcept too.
+TEST(ThrowingObserver, OnADecoratorsResetOfItsCompletedChild_ReachesTheCaller) {
+  for (const char* decorator : {"Inverter", "ForceSuccess", "ForceFailure"}) {
+    SCOPED_TRACE(decorator);
+    BT::BehaviorTreeFactory factory;
+    auto tree = factory.createTreeFromText(mainTree(std::string("<") + decorator +
+                                                    "><AlwaysSuccess name=\"watched\"/></" +
+                                                    decorator + ">"));
+    auto* watched = canopy_test::findNode<BT::TreeNode>(tree, "watched");
+    auto subscription = watched->subscribeToStatusChange(
+        [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus now) {
+          if (now == NodeStatus::IDLE) {
+            throw std::runtime_error("observer failed");
+          }
+        });
+    EXPECT_ANY_THROW(tree.tickOnce());
+    EXPECT_EQ(watched->status(), NodeStatus::IDLE);
+    subscription.reset();
+    EXPECT_NE(tree.tickOnce(), NodeStatus::RUNNING);
+  }
+}
