@@ -96,9 +96,6 @@ template <typename T>
 }
 
 namespace detail {
-/// Converts `text` with the JSON exporter (text after a "json:" prefix).
-/// Throws std::runtime_error when the type is unknown or the JSON is invalid.
-Any convertFromJSON(StringView json_text, const std::type_info& type);
 /// Prints the "missing specialisation" message to stderr and throws LogicError.
 [[noreturn]] void throwMissingConvertFromString(const std::type_info& type);
 }  // namespace detail
@@ -111,7 +108,7 @@ Any convertFromJSON(StringView json_text, const std::type_info& type);
 template <typename T>
 [[nodiscard]] inline T convertFromString(StringView str) {
   if (str.size() > 5 && str.substr(0, 5) == "json:") {
-    return detail::convertFromJSON(str.substr(5), typeid(T)).template cast<T>();
+    return convertFromJSON<T>(str.substr(5));
   }
   detail::throwMissingConvertFromString(typeid(T));
 }

@@ -19,10 +19,6 @@ std::atomic<const JsonHooks*> g_hooks{nullptr};
 
 void installJsonHooks(const JsonHooks* hooks) { g_hooks.store(hooks); }
 
-Any convertFromJSON(StringView json_text, const std::type_info& type) {
-  return BT::convertFromJSON(json_text, std::type_index(type));
-}
-
 std::string toJsonString(const Any& value) {
   const JsonHooks* hooks = g_hooks.load();
   return hooks == nullptr ? std::string() : hooks->to_json_string(value);
