@@ -154,8 +154,19 @@ CANOPY_PORT_INLINE bool samePortName(const char* a, const char* b, size_t size) 
 struct PortSlot {
   enum class Mode : uint8_t { LITERAL, ENTRY, DEFAULT_VALUE };
 
+  /// The last text of a string entry that the port read as another type,
+  /// and its conversion: the text is parsed again only when it changes.
+  /// Compared by content, not by the entry's sequence id, so a string
+  /// modified in place through a locked pointer is seen too.
+  struct TextConversion {
+    std::string text;
+    Any value;
+    std::type_index type{typeid(void)};
+  };
   /// An ENTRY slot's blackboard entry.
-  using EntryRef = CachedEntry;
+  struct EntryRef : CachedEntry {
+    mutable std::unique_ptr<TextConversion> converted;  // made at the first conversion
+  };
   /// A LITERAL or DEFAULT_VALUE slot's converted value.
   struct Literal {
     Any cache;
@@ -717,8 +728,10 @@ class TreeNode {
   template <typename T>
   static BoxedOutput boxOutput(const T& value);
   template <typename T>
-  Expected<Timestamp> readEntryInto(const Blackboard::Entry& entry, const PortInfo* info,
-                                    StringView key, StringView bb_key, T& destination) const;
+  Expected<Timestamp> readEntryInto(
+      const Blackboard::Entry& entry, const PortInfo* info, StringView key, StringView bb_key,
+      T& destination,
+      std::unique_ptr<detail::PortSlot::TextConversion>* conversion = nullptr) const;
   Result writeOutputSlow(StringView key, Any&& value, const std::type_index& type,
                          detail::WriteOrigin origin, TypeInfo (*make_info)(), bool is_any);
   template <typename T>
@@ -892,9 +905,9 @@ Expected<T> TreeNode::parsePortText(StringView text, const PortInfo* info) const
 }
 
 template <typename T>
-Expected<Timestamp> TreeNode::readEntryInto(const Blackboard::Entry& entry,
-                                            const PortInfo* info, StringView key,
-                                            StringView bb_key, T& destination) const {
+Expected<Timestamp> TreeNode::readEntryInto(
+    const Blackboard::Entry& entry, const PortInfo* info, StringView key, StringView bb_key,
+    T& destination, std::unique_ptr<detail::PortSlot::TextConversion>* conversion) const {
   std::unique_lock<EntryMutex> lock(entry.entry_mutex);
   const Timestamp stamp{entry.sequence_id, entry.stamp};
   if constexpr (std::is_same_v<T, Any>) {
@@ -908,9 +921,27 @@ Expected<Timestamp> TreeNode::readEntryInto(const Blackboard::Entry& entry,
     }
     if constexpr (!std::is_same_v<T, std::string>) {
       if (entry.value.isString()) {
-        auto parsed = parsePortText<T>(entry.value.rawString(), info);
+        const std::string& text = entry.value.rawString();
+        if constexpr (std::is_copy_constructible_v<T>) {
+          if (conversion != nullptr && *conversion &&
+              detail::sameType((*conversion)->type, typeid(T)) && (*conversion)->text == text &&
+              (*conversion)->value.convertTo(destination) == detail::CastError::OK) {
+            return stamp;
+          }
+        }
+        auto parsed = parsePortText<T>(text, info);
         if (!parsed) {
           return nonstd::make_unexpected(std::move(parsed.error()));
+        }
+        if constexpr (std::is_copy_constructible_v<T>) {
+          if (conversion != nullptr) {
+            if (!*conversion) {
+              *conversion = std::make_unique<detail::PortSlot::TextConversion>();
+            }
+            (*conversion)->text = text;  // reuses the capacity of the last text
+            (*conversion)->value = Any(*parsed);
+            (*conversion)->type = typeid(T);
+          }
         }
         destination = std::move(*parsed);
         return stamp;
@@ -941,7 +972,8 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
   // Fast path: the port was resolved when the tree was built.
   if (const detail::PortSlot* slot = findSlot(key); slot != nullptr && slot->is_input) {
     if (slot->entryValid()) {
-      return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination);
+      return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination,
+                           &slot->ref.converted);
     }
     if (slot->mode != detail::PortSlot::Mode::ENTRY) {
       detail::PortSlot::Literal& literal = slot->literal;

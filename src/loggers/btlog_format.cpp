@@ -44,12 +44,19 @@ BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
     throw RuntimeError("Invalid .btlog file ", name, " at byte ", std::to_string(offset),
                        ": ", what);
   };
-  if (bytes.size() < header ||
-      bytes.compare(0, detail::kBtLogMagic.size(), detail::kBtLogMagic) != 0) {
+  const size_t magic = detail::kBtLogMagic.size();
+  if (bytes.size() < magic || bytes.compare(0, magic, detail::kBtLogMagic) != 0) {
     fail(0, "not a BTCPP4-FileLogger2 file");
   }
-  if (data[detail::kBtLogMagic.size()] != detail::kBtLogVersion) {
-    fail(detail::kBtLogMagic.size(), "unsupported format version");
+  // The reason names the first field that is wrong or cut short.
+  if (bytes.size() == magic) {
+    fail(magic, "the header is truncated (no format version)");
+  }
+  if (data[magic] != detail::kBtLogVersion) {
+    fail(magic, "unsupported format version");
+  }
+  if (bytes.size() < header) {
+    fail(magic + 1, "the header is truncated (in the tree XML's length)");
   }
   const size_t xml_size = detail::readLittleEndian(data + header - 4, 4);
   if (bytes.size() - header < xml_size + 8) {

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "behaviortree_cpp/tree_node.h"
 #include "xml/parser_state.h"
@@ -29,15 +30,20 @@ struct DefinedTree {
 
 // Larger files are refused (readFile).
 constexpr size_t kMaxXmlFileBytes = size_t(256) << 20;
+// Deeper chains of <include> are refused: each level is a recursion of
+// loadInto, and thousands of them overflowed the stack. Real trees include
+// a few levels; 256 is the limit of element nesting too.
+constexpr size_t kMaxIncludeDepth = 256;
 
 // Everything one load call collects before committing it to the state.
 struct Batch {
   std::list<LoadedDocument> documents;
   std::vector<std::filesystem::path> include_stack;
-  // Every file this call has loaded (the same keys as include_stack): a
-  // file reached again through another include (a diamond, or the same
-  // include written twice) is not loaded a second time.
-  std::vector<std::filesystem::path> loaded_files;
+  // Every file this call has loaded (the same keys as include_stack, as
+  // text): a file reached again through another include (a diamond, or the
+  // same include written twice) is not loaded a second time. A hash set, so
+  // that a document with thousands of includes is not quadratic.
+  std::unordered_set<std::string> loaded_files;
   std::vector<DefinedTree> trees;
   // trees[i].id -> i, so that the duplicate test is not quadratic.
   std::unordered_map<std::string, size_t> tree_index;
@@ -181,9 +187,13 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     chain += key.filename().string();
     fail(doc, include->line(), StrCat("<include> cycle detected: ", chain));
   }
-  if (std::find(batch.loaded_files.begin(), batch.loaded_files.end(), key) !=
-      batch.loaded_files.end()) {
+  if (batch.loaded_files.count(key.native()) != 0) {
     return;  // its trees are already defined by this load (4.10 loads it again, same result)
+  }
+  if (batch.include_stack.size() >= kMaxIncludeDepth) {
+    fail(doc, include->line(),
+         StrCat("<include> nested too deeply: more than ", std::to_string(kMaxIncludeDepth),
+                " files, each included by the previous one"));
   }
   std::string problem;
   std::optional<std::string> text = detail::tryReadFile(path, kMaxXmlFileBytes, problem);
@@ -191,9 +201,9 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     fail(doc, include->line(),
          withProblem(StrCat("Cannot open the included file '", path.string(), "'"), problem));
   }
-  batch.loaded_files.push_back(key);
+  batch.loaded_files.insert(key.native());
   LoadedDocument& included = batch.documents.emplace_back();
-  included.file = path.string();
+  included.file = path.lexically_normal().string();  // messages name it without "dir/../"
   included.directory = path.parent_path();
   parseText(included, *text);
   batch.include_stack.push_back(key);
@@ -262,10 +272,12 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
     if (auto found = batch.tree_index.find(id); found != batch.tree_index.end()) {
       const DefinedTree& defined = batch.trees[found->second];
       // WriteTreeToXML writes one <BehaviorTree> per subtree *instance*,
-      // each marked with `_fullpath`: the later copies of one definition
-      // are skipped, so that its output loads back as the same tree.
+      // each marked with `_fullpath`, in one document: the later copies of
+      // one definition are skipped, so that its output loads back as the
+      // same tree. In two files they are two definitions: an error.
       if (tree->attribute("_fullpath") != nullptr &&
-          defined.definition.element->attribute("_fullpath") != nullptr) {
+          defined.definition.element->attribute("_fullpath") != nullptr &&
+          defined.definition.document == &doc) {
         instance_copy = true;
       } else {
         fail(doc, tree->line(),
@@ -305,7 +317,7 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
     file_text = readFile(*path);
     const auto canonical = std::filesystem::weakly_canonical(*path, ec);
     batch.include_stack.push_back(ec ? *path : canonical);
-    batch.loaded_files.push_back(batch.include_stack.back());
+    batch.loaded_files.insert(batch.include_stack.back().native());
   } else {
     doc.file = std::string(kTextDocumentName);
     std::error_code ec;
@@ -338,14 +350,12 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
 }
 
 void dropUnusedDocuments(ParserState& state) {
-  state.documents.remove_if([&state](const LoadedDocument& doc) {
-    for (const auto& [id, definition] : state.trees) {
-      if (definition.document == &doc) {
-        return false;
-      }
-    }
-    return true;
-  });
+  std::unordered_set<const LoadedDocument*> used;
+  for (const auto& [id, definition] : state.trees) {
+    used.insert(definition.document);
+  }
+  state.documents.remove_if(
+      [&used](const LoadedDocument& doc) { return used.count(&doc) == 0; });
 }
 
 }  // namespace BT::detail

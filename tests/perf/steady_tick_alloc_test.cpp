@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -25,6 +26,25 @@
 #include "behaviortree_cpp/loggers/groot2_publisher.h"
 #endif
 #include "counting_allocator.h"
+
+namespace canopy_perf {
+struct Goal2 {
+  double x = 0;
+  double y = 0;
+};
+}  // namespace canopy_perf
+
+namespace BT {
+// Like most user converters: splitString builds a vector of parts.
+template <>
+canopy_perf::Goal2 convertFromString<canopy_perf::Goal2>(StringView str) {
+  const auto parts = splitString(str, ';');
+  if (parts.size() != 2) {
+    throw RuntimeError("a Goal2 is 'x;y'");
+  }
+  return {convertFromString<double>(parts[0]), convertFromString<double>(parts[1])};
+}
+}  // namespace BT
 
 namespace {
 
@@ -86,6 +106,23 @@ class DoubleLiteral : public BT::SyncActionNode {
   static BT::PortsList providedPorts() { return {BT::InputPort<double>("value")}; }
   NodeStatus tick() override {
     return getInput<double>("value").value() > 0 ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+
+// Reads a user type from an entry that holds its text (a SubTree's literal
+// port, a SetBlackboard value): parsed when the text changes, not per read.
+class GoalReader : public BT::SyncActionNode {
+ public:
+  GoalReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<canopy_perf::Goal2>("goal"), BT::InputPort<int>("count")};
+  }
+  NodeStatus tick() override {
+    const auto goal = getInput<canopy_perf::Goal2>("goal");
+    const auto count = getInput<int>("count");
+    return goal && count && goal->x < goal->y && *count > 0 ? NodeStatus::SUCCESS
+                                                             : NodeStatus::FAILURE;
   }
 };
 
@@ -258,6 +295,31 @@ const Case kCases[] = {
        bb.set("text", std::string(64, 'x'));
        bb.set("copy", std::string(64, 'y'));
      }},
+    // A loop over a literal queue, and over a vector entry: each loop start
+    // copied the queue into a new shared deque (3 allocations); an empty
+    // vector entry did that on every tick.
+    {"loop_int_literal",
+     [] {
+       return mainTree(R"(<Sequence><LoopInt queue="1;2;3" value="{item}"><Leaf/></LoopInt>
+                            <Leaf/></Sequence>)");
+     }},
+    {"loop_double_vector_entry",
+     [] {
+       return mainTree(R"(<Sequence><LoopDouble queue="{values}" value="{item}"><Leaf/>
+                            </LoopDouble><LoopDouble queue="{none}" value="{item}"><Leaf/>
+                            </LoopDouble></Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("values", std::vector<double>{0.5, 1.5, 2.5, 3.5});
+       bb.set("none", std::vector<double>{});
+       bb.set("item", 0.0);
+     }},
+    {"user_type_from_string_entry",
+     [] {
+       return mainTree(R"(<SubTree ID="Go" target="1.5;2.5" count="3"/>)",
+                       R"(<BehaviorTree ID="Go"><GoalReader goal="{target}" count="{count}"/>
+                          </BehaviorTree>)");
+     }},
     {"tree_observer",
      [] { return mainTree("<Sequence>" + repeat("<Leaf/>", 100) + "</Sequence>"); },
      [](BT::Blackboard&) {},
@@ -294,6 +356,9 @@ const Case kCases[] = {
 #endif
 };
 
+// gtest prints a failing parameter with this instead of its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class SteadyStateTick : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
@@ -303,6 +368,7 @@ class SteadyStateTick : public ::testing::TestWithParam<Case> {
     factory.registerNodeType<StringPorts>("StringPorts");
     factory.registerNodeType<DoubleLiteral>("DoubleLiteral");
     factory.registerNodeType<Busy>("Busy");
+    factory.registerNodeType<GoalReader>("GoalReader");
   }
   void TearDown() override {
     for (const char* extension : {".btlog", ".json", ".db3"}) {

@@ -196,6 +196,10 @@ set_tests_properties(tools.CanopyValidate.Fails_WhenTreeIdIsEmpty PROPERTIES TIM
 canopy_tool_test(CanopyValidate.NamesTheFile_WhenTheMainTreeIsMissing
   TOOL canopy ARGS validate ${_data}/invalid/missing_main_tree.xml RC 1
   STDERR_HAS "Error: ${_data}/invalid/missing_main_tree.xml:1: Can't find a tree with name: Nope")
+# The message is located in the included file: no second location before it.
+canopy_tool_test(CanopyValidate.NamesOnlyTheIncludedFile_WhenTheErrorIsInIt
+  TOOL canopy ARGS validate ${_data}/invalid/includes_bad_tree.xml RC 1
+  STDERR_HAS "Error: ${_data}/invalid/included/bad_subtree.xml:4: Node not recognized: FlyToTheMoon")
 canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenRootIsEmpty
   TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml RC 1
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>")

@@ -112,9 +112,31 @@ void reportCreated(const BehaviorTreeFactory& factory, const std::string& file,
 // "Error: <message>", with the file named first when the message does not
 // name it (the 4.x texts the library keeps, e.g. "Can't find a tree with
 // name: X", carry no location).
+// The library's located messages begin with "file:line: " (the validated
+// file or one it includes) or "file: "; a file it cannot open is named
+// quoted. A mere substring is not enough: a file called "name" would be
+// found in "Can't find a tree with name: X".
+bool namesALocation(const std::string& message, const std::string& file) {
+  if (message.rfind(file + ":", 0) == 0 || message.find("'" + file + "'") != std::string::npos) {
+    return true;
+  }
+  const size_t end_of_first_part = message.find(": ");
+  for (size_t colon = message.find(':'); colon < end_of_first_part;
+       colon = message.find(':', colon + 1)) {
+    size_t digits = colon + 1;
+    while (digits < message.size() && message[digits] >= '0' && message[digits] <= '9') {
+      digits++;
+    }
+    if (digits > colon + 1 && digits == end_of_first_part) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void reportError(const std::string& file, const std::string& message) {
   std::cerr << "Error: ";
-  if (message.find(file) == std::string::npos) {
+  if (!namesALocation(message, file)) {
     std::cerr << file << ": ";
   }
   std::cerr << message << std::endl;

@@ -48,7 +48,9 @@ class LoopNode : public DecoratorNode {
   LoopNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {
     auto raw_port = getRawPortValue("queue");
     if (!isBlackboardPointer(raw_port)) {
-      static_queue_ = convertFromString<SharedQueue<T>>(raw_port);
+      const SharedQueue<T> parsed = convertFromString<SharedQueue<T>>(raw_port);
+      static_items_.assign(parsed->begin(), parsed->end());
+      is_static_ = true;
     }
   }
 
@@ -65,21 +67,16 @@ class LoopNode : public DecoratorNode {
     bool popped = false;
     if (status() == NodeStatus::IDLE) {
       child_running_ = false;
-      current_queue_.reset();
-      if (static_queue_) {
-        current_queue_ = std::make_shared<std::deque<T>>(*static_queue_);
+      forgetQueue();
+      if (is_static_) {
+        items_ = &static_items_;
       }
     }
     if (!child_running_) {
-      if (!static_queue_) {
+      if (!is_static_) {
         refreshQueueFromBlackboard();
       }
-      if (current_queue_ && !current_queue_->empty()) {
-        T value = std::move(current_queue_->front());
-        current_queue_->pop_front();
-        popped = true;
-        static_cast<void>(setOutput("value", value));
-      }
+      popped = popIntoValue();
     }
     if (!popped && !child_running_) {
       auto if_empty = getInput<NodeStatus>("if_empty");
@@ -101,6 +98,37 @@ class LoopNode : public DecoratorNode {
     return child_state == NodeStatus::FAILURE ? NodeStatus::FAILURE : NodeStatus::RUNNING;
   }
 
+  // 03 §4.10 copies a literal or vector queue into a fresh deque on every
+  // activation and pops from it. Walking an index over a copy kept in a
+  // member gives the same items without the three allocations of a new
+  // shared deque per loop: a literal needs no copy at all (it is never
+  // modified), a vector is copied into capacity that is reused.
+  void forgetQueue() {
+    shared_queue_.reset();
+    items_ = nullptr;
+    next_item_ = 0;
+  }
+
+  bool popIntoValue() {
+    if (shared_queue_ && !shared_queue_->empty()) {
+      T value = std::move(shared_queue_->front());
+      shared_queue_->pop_front();
+      static_cast<void>(setOutput("value", value));
+      return true;
+    }
+    if (items_ == nullptr || next_item_ >= items_->size()) {
+      return false;
+    }
+    if (items_ == &copied_items_) {
+      T value = std::move(copied_items_[next_item_++]);
+      static_cast<void>(setOutput("value", value));
+    } else {
+      T value = static_items_[next_item_++];
+      static_cast<void>(setOutput("value", value));
+    }
+    return true;
+  }
+
   void refreshQueueFromBlackboard() {
     auto any_ref = getLockedPortContent("queue");
     if (!any_ref) {
@@ -110,24 +138,32 @@ class LoopNode : public DecoratorNode {
       detail::throwLoopQueueEmpty();
     }
     if (auto* shared = any_ref->template castPtr<SharedQueue<T>>()) {
-      current_queue_ = *shared;
+      // Popped from the blackboard's own deque: the queue is consumed.
+      forgetQueue();
+      shared_queue_ = *shared;
       return;
     }
-    if (current_queue_) {
-      return;
+    if (shared_queue_ || items_ != nullptr) {
+      return;  // this loop's copy was taken when it started
     }
     if (auto* vec = any_ref->template castPtr<std::vector<T>>()) {
-      current_queue_ = std::make_shared<std::deque<T>>(vec->begin(), vec->end());
+      copied_items_.assign(vec->begin(), vec->end());
     } else if (any_ref->isString()) {
-      current_queue_ = convertFromString<SharedQueue<T>>(any_ref->rawString());
+      const SharedQueue<T> parsed = convertFromString<SharedQueue<T>>(any_ref->rawString());
+      copied_items_.assign(parsed->begin(), parsed->end());
     } else {
       detail::throwLoopQueueType();
     }
+    items_ = &copied_items_;
   }
 
   bool child_running_ = false;
-  SharedQueue<T> static_queue_;
-  SharedQueue<T> current_queue_;
+  bool is_static_ = false;
+  std::vector<T> static_items_;  // a literal queue, parsed once
+  std::vector<T> copied_items_;  // this loop's copy of a vector or string entry
+  const std::vector<T>* items_ = nullptr;
+  std::size_t next_item_ = 0;
+  SharedQueue<T> shared_queue_;  // a SharedQueue entry, consumed in place
 };
 
 }  // namespace BT

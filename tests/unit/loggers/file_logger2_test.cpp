@@ -375,6 +375,30 @@ TEST(BtLogReader, RejectsGarbageAndTruncatedHeadersNamingTheOffset) {
   EXPECT_THROW(BT::ReadBtLog("/nonexistent-dir/none.btlog"), BT::RuntimeError);
 }
 
+TEST(BtLogReader, HeaderCutShort_NamesTheFieldAndItsOffset) {
+  const std::string magic = "BTCPP4-FileLogger2";
+  const auto message = [](const std::string& bytes) {
+    try {
+      BT::ParseBtLog(bytes, "h.btlog");
+    } catch (const BT::RuntimeError& err) {
+      return std::string(err.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(message(magic.substr(0, 10)),
+            "Invalid .btlog file h.btlog at byte 0: not a BTCPP4-FileLogger2 file");
+  EXPECT_EQ(message(magic),
+            "Invalid .btlog file h.btlog at byte 18: the header is truncated (no format "
+            "version)");
+  EXPECT_EQ(message(magic + "\x02"),
+            "Invalid .btlog file h.btlog at byte 18: unsupported format version");
+  for (size_t length_bytes = 0; length_bytes < 4; length_bytes++) {
+    EXPECT_EQ(message(magic + "\x01" + std::string(length_bytes, '\0')),
+              "Invalid .btlog file h.btlog at byte 19: the header is truncated (in the tree "
+              "XML's length)");
+  }
+}
+
 TEST(BtLogReader, IgnoresATruncatedLastRecordAndRejectsBadStatusBytes) {
   std::string bytes = "BTCPP4-FileLogger2";
   bytes.push_back(1);

@@ -248,6 +248,63 @@ TEST(Ports, UserTypeLiteral_IsConvertedOnceNotOnEveryTick) {
   EXPECT_EQ(canopy_test::findNode<Reader>(tree, "r")->point->y, 2);
 }
 
+TEST(Ports, StringEntryReadAsUserType_IsParsedAgainOnlyWhenItsTextChanges) {
+  auto factory = makeFactory();
+  // An entry that holds text (a std::string written before the tree, as a
+  // SubTree's literal port is): a Point3 port reads it by converting it.
+  auto bb = BT::Blackboard::create();
+  bb->set("p", std::string("1;2;3"));
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" point="{p}"/>)"), bb);
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  const int before = g_point_conversions;
+  for (int i = 0; i < 5; i++) {
+    tree.tickOnce();
+  }
+  EXPECT_EQ(g_point_conversions, before + 1);
+  EXPECT_EQ(reader->point->z, 3);
+  // A new text (written, or changed in place through a locked pointer
+  // without a new sequence id) is parsed again.
+  bb->set("p", std::string("4;5;6"));
+  tree.tickOnce();
+  EXPECT_EQ(reader->point->x, 4);
+  {
+    auto locked = bb->getAnyLocked("p");
+    *locked.get() = BT::Any(std::string("7;8;9"));
+  }
+  tree.tickOnce();
+  EXPECT_EQ(reader->point->y, 8);
+  EXPECT_EQ(g_point_conversions, before + 3);
+  // A text that cannot be parsed is an error on every read, and the last
+  // good conversion is not returned for it.
+  bb->set("p", std::string("1;2"));
+  tree.tickOnce();
+  tree.tickOnce();
+  ASSERT_FALSE(reader->point);
+  EXPECT_NE(reader->point.error().find("a Point3 is 'x;y;z'"), std::string::npos)
+      << reader->point.error();
+  bb->set("p", std::string("7;8;9"));
+  tree.tickOnce();
+  EXPECT_EQ(reader->point->y, 8);
+}
+
+TEST(Ports, StringEntryReadAsTwoTypes_GivesEachItsOwnConversion) {
+  auto factory = makeFactory();
+  auto bb = BT::Blackboard::create();
+  bb->set("n", std::string("42"));
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" untyped="{n}"/>)"), bb);
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  tree.tickOnce();
+  EXPECT_EQ(*reader->untyped_as_int, 42);
+  BT::Expected<double> as_double = reader->getInput<double>("untyped");
+  ASSERT_TRUE(as_double) << as_double.error();
+  EXPECT_EQ(*as_double, 42.0);
+  tree.tickOnce();
+  EXPECT_EQ(*reader->untyped_as_int, 42);
+  tree.rootBlackboard()->set("n", std::string("43"));
+  tree.tickOnce();
+  EXPECT_EQ(*reader->untyped_as_int, 43);
+}
+
 TEST(Ports, MissingInput_IsAnErrorWhenRead_NotAtCreation) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r"/>)"));

@@ -226,6 +226,25 @@ TEST_F(LoopInt, CopiesVectorOnce_WhenEntryIsVector) {
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
 }
 
+TEST_F(LoopInt, CopiesTheCurrentVector_WhenReactivated) {
+  bb->set("q", std::vector<int>{4, 5});
+  auto tree = create(
+      R"(<LoopInt name="loop" queue="{q}" value="{v}"><SyncAction name="X"/></LoopInt>)");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  // The next activation copies the vector the entry holds then.
+  bb->set("q", std::vector<int>{7});
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(bb->get<int>("v"), 7);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  // An empty vector: if_empty at once, every time.
+  bb->set("q", std::vector<int>{});
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(bb->get<int>("v"), 7);
+}
+
 TEST_F(LoopInt, ConsumesBlackboardQueue_WhenEntryIsSharedQueue) {
   auto queue = std::make_shared<std::deque<int>>(std::deque<int>{7, 8});
   bb->set("q", queue);
@@ -373,6 +392,36 @@ TEST_F(LoopString, PopsEachItem_WhenQueueIsLiteral) {
     EXPECT_EQ(bb->get<std::string>("v"), expected);
   }
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(LoopString, GivesEveryItemOnEachActivation_WhenEntryIsVectorOfLongStrings) {
+  const std::string first(40, 'a');
+  const std::string second(40, 'b');
+  bb->set("q", std::vector<std::string>{first, second});
+  auto tree = create(
+      R"(<LoopString name="loop" queue="{q}" value="{v}"><SyncAction name="X"/></LoopString>)");
+  for (int activation = 0; activation < 2; activation++) {
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(bb->get<std::string>("v"), first);
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(bb->get<std::string>("v"), second);
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  }
+  // The items are taken from the loop's copy: the entry keeps them.
+  EXPECT_EQ(bb->get<std::vector<std::string>>("q"),
+            (std::vector<std::string>{first, second}));
+}
+
+TEST_F(LoopString, GivesEveryLiteralItemOnEachActivation) {
+  auto tree = create(
+      R"(<LoopString name="loop" queue="alpha;beta" value="{v}"><SyncAction name="X"/></LoopString>)");
+  for (int activation = 0; activation < 2; activation++) {
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(bb->get<std::string>("v"), "alpha");
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(bb->get<std::string>("v"), "beta");
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  }
 }
 
 TEST_F(LoopString, ConsumesBlackboardQueue_WhenEntryIsSharedQueue) {

@@ -45,6 +45,7 @@ class TempDir {
     std::ofstream(file) << text;
     return file;
   }
+  const fs::path& path() const { return path_; }
 
  private:
   fs::path path_;
@@ -191,6 +192,66 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeCycle) {
       messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(a); });
   EXPECT_TRUE(has(msg, ".xml:2:"));
   EXPECT_TRUE(has(msg, "a.xml"));
+}
+
+// A chain of includes is a recursion of the loader: thousands of levels
+// overflowed the stack. More than 256 files is refused at the <include>
+// that goes one level too deep.
+TEST_F(XmlErrors, RefusesAnIncludeChainDeeperThan256Files_NamingTheLastInclude) {
+  TempDir dir;
+  const auto chain = [&dir](int files) {
+    for (int i = 0; i < files; i++) {
+      const std::string include =
+          i + 1 < files ? "<include path=\"f" + std::to_string(i + 1) + ".xml\"/>\n" : "";
+      dir.write("f" + std::to_string(i) + ".xml",
+                "<root BTCPP_format=\"4\">\n" + include + "<BehaviorTree ID=\"T" +
+                    std::to_string(i) + "\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+    }
+    return dir.path() / "f0.xml";
+  };
+  factory.registerBehaviorTreeFromFile(chain(256));
+  EXPECT_EQ(factory.registeredBehaviorTrees().size(), 256u);
+  factory.clearRegisteredBehaviorTrees();
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(chain(3000)); });
+  EXPECT_TRUE(has(msg, "f255.xml:2: <include> nested too deeply: more than 256 files")) << msg;
+  EXPECT_TRUE(factory.registeredBehaviorTrees().empty());
+}
+
+// Two files that both define a tree marked with _fullpath (as WriteTreeToXML
+// writes them) define it twice: only copies within one document are the
+// writer's instance copies.
+TEST_F(XmlErrors, ThrowsOnTheSecondDefinition_WhenTwoIncludesDefineOneFullpathTree) {
+  TempDir dir;
+  dir.write("d1.xml",
+            "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"X\" _fullpath=\"a\"><AlwaysSuccess/>"
+            "</BehaviorTree>\n</root>\n");
+  dir.write("d2.xml",
+            "<root BTCPP_format=\"4\">\n\n<BehaviorTree ID=\"X\" _fullpath=\"b\"><AlwaysFailure/>"
+            "</BehaviorTree>\n</root>\n");
+  const fs::path main_file =
+      dir.write("main.xml",
+                "<root BTCPP_format=\"4\" main_tree_to_execute=\"X\">\n<include "
+                "path=\"d1.xml\"/>\n<include path=\"d2.xml\"/>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "d2.xml:3: Duplicate <BehaviorTree ID=\"X\">")) << msg;
+  EXPECT_TRUE(has(msg, "d1.xml:2")) << msg;
+}
+
+// An include reached through "dir/../" is named without it.
+TEST_F(XmlErrors, NamesAnIncludedFileWithoutDotDot_WhenItsErrorIsReported) {
+  TempDir dir;
+  dir.write("sub/deep/b.xml",
+            "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"B\">\n<FlyToTheMoon/>\n"
+            "</BehaviorTree>\n</root>\n");
+  const fs::path main_file =
+      dir.write("sub/main.xml",
+                "<root BTCPP_format=\"4\">\n<include path=\"../sub/deep/b.xml\"/>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, (dir.path() / "sub/deep/b.xml:3:").string())) << msg;
+  EXPECT_FALSE(has(msg, "..")) << msg;
 }
 
 TEST_F(XmlErrors, ThrowsRuntimeError_WhenFileIncludesItself) {
