@@ -4,6 +4,9 @@
 // loadSubstitutionRuleFromJSON: substitution rules and TestNode configs
 // from a JSON document (spec 06 §4.2), for mocking a tree's hardware nodes
 // without recompiling the test.
+#include <cmath>
+#include <limits>
+
 #include <nlohmann/json.hpp>
 
 #include "factory/factory_impl.h"
@@ -11,6 +14,36 @@
 namespace BT {
 
 namespace {
+
+// `async_delay` in milliseconds. A number beyond int64 (an unsigned above
+// 2^63, or a float such as 1e30) saturates instead of wrapping to a negative
+// delay (which completed the mock at once; the float conversion was
+// undefined behaviour); the timer then takes it as ten years, as it does
+// milliseconds::max() given in C++. A non-number is json's type_error.
+std::chrono::milliseconds readAsyncDelay(const nlohmann::ordered_json& value) {
+  using Millis = std::chrono::milliseconds;
+  constexpr auto kMax = std::numeric_limits<int64_t>::max();
+  if (value.is_number_unsigned()) {
+    const auto ms = value.get<uint64_t>();
+    return ms > static_cast<uint64_t>(kMax) ? Millis::max() : Millis(static_cast<int64_t>(ms));
+  }
+  if (value.is_number_float()) {
+    const double ms = value.get<double>();
+    // 2^63 as a double: the first value an int64 cannot hold.
+    constexpr double kLimit = 9223372036854775808.0;
+    if (std::isnan(ms)) {
+      return Millis(0);
+    }
+    if (ms >= kLimit) {
+      return Millis::max();
+    }
+    if (ms < -kLimit) {
+      return Millis::min();
+    }
+    return Millis(static_cast<int64_t>(ms));
+  }
+  return Millis(value.get<int64_t>());
+}
 
 std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
                                                     const nlohmann::ordered_json& json) {
@@ -30,8 +63,7 @@ std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
     config->return_status_script = json.at("return_status_script").get<std::string>();
   }
   if (json.contains("async_delay")) {
-    config->async_delay =
-        std::chrono::milliseconds(json.at("async_delay").get<int64_t>());
+    config->async_delay = readAsyncDelay(json.at("async_delay"));
   }
   if (json.contains("success_script")) {
     config->success_script = json.at("success_script").get<std::string>();

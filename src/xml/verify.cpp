@@ -72,16 +72,21 @@ class Verifier {
              id);
       }
     }
+    // The node a message names: its instance name if it has one (the
+    // element's ID says nothing about which of several Sequences it is).
+    const char* name_attr = element->attribute("name");
+    const std::string_view node =
+        name_attr != nullptr && name_attr[0] != '\0' ? std::string_view(name_attr) : id;
     const int children = countChildElements(element);
     const Known& known = knownAbout(id);
     if (element_name == "SubTree") {
       if (children > 0) {
-        fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), id);
+        fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), node);
       }
       if (known.type) {
         fail(element,
              "The attribute [ID] of tag <SubTree> must not use the name of a registered Node",
-             id);
+             node);
       }
       checkModelName(element, id, known.name_ok);
       return;
@@ -89,7 +94,7 @@ class Verifier {
     if (!explicit_form) {
       checkModelName(element, id, known.name_ok);
       if (id_attr != nullptr) {
-        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), id);
+        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), node);
       }
     }
     const std::optional<NodeType> type = known.type;
@@ -101,21 +106,21 @@ class Verifier {
       case NodeType::DECORATOR:
       case NodeType::SUBTREE:
         if (children != 1) {
-          fail(element, StrCat("The node '", id, "' must have exactly 1 child"), id);
+          fail(element, StrCat("The node '", id, "' must have exactly 1 child"), node);
         }
         break;
       case NodeType::CONTROL:
         if (children == 0) {
-          fail(element, StrCat("The node '", id, "' must have 1 or more children"), id);
+          fail(element, StrCat("The node '", id, "' must have 1 or more children"), node);
         }
         if (id == "TryCatch" && children < 2) {
-          fail(element, "The node 'TryCatch' must have at least 2 children", id);
+          fail(element, "The node 'TryCatch' must have at least 2 children", node);
         }
         break;
       case NodeType::ACTION:
       case NodeType::CONDITION:
         if (children != 0) {
-          fail(element, StrCat("The node '", id, "' must not have any child"), id);
+          fail(element, StrCat("The node '", id, "' must not have any child"), node);
         }
         break;
       case NodeType::UNDEFINED:

@@ -456,6 +456,28 @@ TEST(SteadyStateTickOfAHeapValue, SetOutputCopiesTheValueOnce) {
 }
 
 // The counter itself works: otherwise every case above passes trivially.
+// A mock whose status is a script naming a status: the table of status
+// names was copied from the node's enums at every completion.
+TEST(SteadyStateTickOfATestNode, StatusScriptAllocatesNothing) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Leaf>("Leaf");
+  BT::TestNodeConfig mock;
+  mock.return_status_script = "SUCCESS";
+  factory.addSubstitutionRule("mocked", mock);
+  auto tree = factory.createTreeFromText(mainTree(R"(<Sequence><Leaf name="mocked"/>
+                                                     <Leaf/></Sequence>)"));
+  for (int i = 0; i < 20; i++) {
+    ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  }
+  const auto counted = canopy_test::countAllocations([&] {
+    for (int i = 0; i < 100; i++) {
+      tree.tickExactlyOnce();
+    }
+  });
+  EXPECT_EQ(counted.allocations, 0u) << counted.bytes << " bytes";
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
 TEST(CountingAllocator, SeesAnAllocation) {
   const auto counted = canopy_test::countAllocations([] {
     auto value = std::make_unique<std::string>(100, 'x');

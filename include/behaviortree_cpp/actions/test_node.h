@@ -58,9 +58,14 @@ class TestNode : public StatefulActionNode {
 
  private:
   void cancelTimer();
+  const std::shared_ptr<EnumsTable>& statusEnums();
 
   std::atomic<bool> completed_{false};
   uint64_t timer_id_ = 0;
+  // The node's enums plus the status names, for return_status_script; made
+  // at the first completion, again only if the node's table grew since.
+  std::shared_ptr<EnumsTable> status_enums_;
+  size_t status_enums_source_size_ = 0;
 };
 
 }  // namespace BT

@@ -70,21 +70,33 @@ void TestNode::onHalted() {
   completed_ = false;
 }
 
-NodeStatus TestNode::onCompleted() {
-  NodeStatus status = _config->return_status;
-  if (_config->complete_func) {
-    status = _config->complete_func();
-  } else if (_status_executor) {
-    // The script may name statuses: add them to a copy of the enum table.
+const std::shared_ptr<EnumsTable>& TestNode::statusEnums() {
+  // The script may name statuses: they are added to a copy of the enum
+  // table, made once (a copy per completion grew with every registered
+  // enum), and again if enums were registered into the node's table since.
+  const auto& own = detail::NodeConfigAccess::enums(*this);
+  const size_t own_size = own ? own->size() : 0;
+  if (!status_enums_ || own_size != status_enums_source_size_) {
     auto enums = std::make_shared<EnumsTable>();
-    if (const auto& own = detail::NodeConfigAccess::enums(*this)) {
+    if (own) {
       *enums = *own;
     }
     for (const auto s : {NodeStatus::IDLE, NodeStatus::RUNNING, NodeStatus::SUCCESS,
                          NodeStatus::FAILURE, NodeStatus::SKIPPED}) {
       (*enums)[toStr(s)] = static_cast<int>(s);
     }
-    Ast::Environment env{detail::NodeConfigAccess::blackboard(*this), enums};
+    status_enums_ = std::move(enums);
+    status_enums_source_size_ = own_size;
+  }
+  return status_enums_;
+}
+
+NodeStatus TestNode::onCompleted() {
+  NodeStatus status = _config->return_status;
+  if (_config->complete_func) {
+    status = _config->complete_func();
+  } else if (_status_executor) {
+    Ast::Environment env{detail::NodeConfigAccess::blackboard(*this), statusEnums()};
     const Any result = _status_executor(env);
     if (result.empty()) {
       throw RuntimeError("TestNode [", name(), "]: return_status_script returned an empty value");

@@ -170,6 +170,42 @@ TEST(SubstitutionJson, AHugeAsyncDelayIsTenYears_NotAnOverflow) {
   EXPECT_EQ(tree.rootNode()->status(), BT::NodeStatus::IDLE);
 }
 
+TEST(SubstitutionJson, AnAsyncDelayBeyondInt64Saturates_NotWrapsToNegative) {
+  // 2^63, 2^64-1 (json unsigned) and 1e30 (a float; its conversion to int64
+  // was undefined behaviour) wrapped to a negative delay: the mock completed
+  // on its first tick. A fractional delay is truncated to whole milliseconds.
+  struct Case {
+    const char* delay;
+    std::chrono::milliseconds expected;
+  };
+  const Case cases[] = {{"9223372036854775808", std::chrono::milliseconds::max()},
+                        {"18446744073709551615", std::chrono::milliseconds::max()},
+                        {"1e30", std::chrono::milliseconds::max()},
+                        {"-1e30", std::chrono::milliseconds::min()},
+                        {"2500.9", std::chrono::milliseconds(2500)}};
+  for (const Case& c : cases) {
+    BT::BehaviorTreeFactory factory;
+    factory.loadSubstitutionRuleFromJSON(
+        std::string(R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "async_delay": )") +
+        c.delay + R"(}}, "SubstitutionRules": {"X": "T"}})");
+    const auto& rule = factory.substitutionRules().at("X");
+    const auto& config = std::get<std::shared_ptr<BT::TestNodeConfig>>(rule);
+    EXPECT_EQ(config->async_delay, c.expected) << c.delay;
+    auto tree =
+        factory.createTreeFromText(canopy_test::mainTree(R"(<AlwaysSuccess name="X"/>)"));
+    // tick 1: X -> RUNNING for a positive delay, SUCCESS at once for a negative one
+    EXPECT_EQ(tree.tickOnce(), c.expected.count() > 0 ? BT::NodeStatus::RUNNING
+                                                      : BT::NodeStatus::SUCCESS)
+        << c.delay;
+    tree.haltTree();
+  }
+  BT::BehaviorTreeFactory factory;
+  EXPECT_THROW(factory.loadSubstitutionRuleFromJSON(
+                   R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "async_delay": "5"}},
+                       "SubstitutionRules": {"X": "T"}})"),
+               nlohmann::json::type_error);
+}
+
 TEST(SubstitutionJson, UnknownNodeIdIsReportedWhenTheTreeIsCreated) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<Hardware>("Hardware");

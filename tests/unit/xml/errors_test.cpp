@@ -154,6 +154,14 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenControlHasNoChildren) {
   EXPECT_TRUE(has(msg, "in tree 'Main'"));
 }
 
+TEST_F(XmlErrors, NamesTheNodeByItsInstanceName_WhenItHasOne) {
+  const std::string msg = messageOf<BT::RuntimeError>(
+      create(mainTree("<Sequence name=\"patrol\">\n<Inverter name=\"not_docked\"/>\n</Sequence>")));
+  EXPECT_TRUE(has(msg, "The node 'Inverter' must have exactly 1 child (in tree 'Main', node "
+                       "'not_docked')"))
+      << msg;
+}
+
 TEST_F(XmlErrors, ThrowsRuntimeError_WhenTryCatchHasOneChild) {
   const std::string msg = messageOf<BT::RuntimeError>(
       create(mainTree("<TryCatch>\n<AlwaysSuccess/>\n</TryCatch>")));
