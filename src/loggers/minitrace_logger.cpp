@@ -33,6 +33,9 @@ struct TraceRecord {
   char phase;
 };
 
+// What the writer formats before it writes it out.
+constexpr size_t kWriteChunkBytes = size_t(1) << 16;
+
 }  // namespace
 
 struct MinitraceLogger::PImpl {
@@ -63,6 +66,13 @@ struct MinitraceLogger::PImpl {
                     record.tid, static_cast<long long>(record.ts_us), record.phase);
       text += numbers;
       text += suffix_by_uid[record.uid];
+      // Written in pieces: a backlog of millions of records (a writer that
+      // fell behind a tree ticked flat out) was formatted whole in memory
+      // first, about 3.4 times the queue's size at the logger's destruction.
+      if (text.size() >= kWriteChunkBytes) {
+        file << text;
+        text.clear();
+      }
     }
     file << text;
     file.flush();

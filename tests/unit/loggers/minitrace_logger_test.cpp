@@ -73,6 +73,37 @@ TEST(MinitraceLogger, WritesParsableTraceEventsWithPhasesPerTransition) {
   std::filesystem::remove(path);
 }
 
+// A backlog larger than one write chunk (64 KiB of text): every event is in
+// the file once, in order, and the file still parses.
+TEST(MinitraceLogger, ABacklogOfManyChunksIsWrittenWhole) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  std::string leaves;
+  for (int i = 0; i < 50; i++) {
+    leaves += "<SyncAction name=\"leaf_" + std::to_string(i) + "\"/>";
+  }
+  auto tree = factory.createTreeFromText(mainTree("<Sequence name=\"seq\">" + leaves + "</Sequence>"));
+  const std::string path = tempJson("trace_backlog");
+  constexpr int kTicks = 200;  // 52 events per tick, about 100 bytes each: 1 MB
+  {
+    BT::MinitraceLogger logger(tree, path.c_str());
+    for (int i = 0; i < kTicks; i++) {
+      tree.tickOnce();
+    }
+  }
+  const auto trace = load(path);
+  const auto& events = trace["traceEvents"];
+  ASSERT_EQ(events.size(), size_t(kTicks) * 52);
+  for (int tick = 0; tick < kTicks; tick++) {
+    const auto& first = events[size_t(tick) * 52];
+    const auto& leaf = events[size_t(tick) * 52 + 1 + 49];
+    ASSERT_EQ(first["name"], "seq");
+    ASSERT_EQ(first["ph"], "B");
+    ASSERT_EQ(leaf["name"], "leaf_49");
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(MinitraceLogger, FileHasTheSpecsFrameAndEmptyTraceIsValid) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
