@@ -811,6 +811,13 @@ namespace detail {
 /// libstdc++, libc++ and MSVC (the static_assert checks its size). Equal
 /// addresses always mean one type; two type_info objects of one type (across
 /// shared libraries) only cost the standard comparison.
+/// A string entry's conversion to T is kept for the next read only for
+/// value types: a cached pointer would give every read the same object,
+/// where 4.x parses a fresh one (a node may change what it was given).
+template <typename T>
+inline constexpr bool kCachesTextConversion =
+    std::is_copy_constructible_v<T> && !std::is_pointer_v<T> && !IsSharedPtr<T>::value;
+
 inline bool sameType(const std::type_index& a, const std::type_info& b) noexcept {
   static_assert(sizeof(std::type_index) == sizeof(const std::type_info*));
   const std::type_info* target = nullptr;
@@ -922,7 +929,7 @@ Expected<Timestamp> TreeNode::readEntryInto(
     if constexpr (!std::is_same_v<T, std::string>) {
       if (entry.value.isString()) {
         const std::string& text = entry.value.rawString();
-        if constexpr (std::is_copy_constructible_v<T>) {
+        if constexpr (detail::kCachesTextConversion<T>) {
           if (conversion != nullptr && *conversion &&
               detail::sameType((*conversion)->type, typeid(T)) && (*conversion)->text == text &&
               (*conversion)->value.convertTo(destination) == detail::CastError::OK) {
@@ -933,14 +940,18 @@ Expected<Timestamp> TreeNode::readEntryInto(
         if (!parsed) {
           return nonstd::make_unexpected(std::move(parsed.error()));
         }
-        if constexpr (std::is_copy_constructible_v<T>) {
+        if constexpr (detail::kCachesTextConversion<T>) {
           if (conversion != nullptr) {
             if (!*conversion) {
               *conversion = std::make_unique<detail::PortSlot::TextConversion>();
             }
-            (*conversion)->text = text;  // reuses the capacity of the last text
-            (*conversion)->value = Any(*parsed);
-            (*conversion)->type = typeid(T);
+            // Marked empty while it changes: if a copy throws, no later
+            // read pairs one text with another text's value.
+            detail::PortSlot::TextConversion& cache = **conversion;
+            cache.type = typeid(void);
+            cache.value = Any(*parsed);
+            cache.text = text;  // reuses the capacity of the last text
+            cache.type = typeid(T);
           }
         }
         destination = std::move(*parsed);

@@ -202,8 +202,9 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     }
     auto entry = blackboard.getEntry(key);
     if (!entry) {
-      blackboard.createEntry(key, (*decoded)->second);
-      entry = blackboard.getEntry(key);
+      // The entry created is the one written: looked up again, it may be
+      // gone already (unset by another thread).
+      entry = blackboard.createEntryImpl(key, (*decoded)->second);
     }
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
     entry->value = std::move((*decoded)->first);

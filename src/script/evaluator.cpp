@@ -124,15 +124,22 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   if (!env.vars) {
     throw RuntimeError("Variable not found: ", name);
   }
+  std::shared_ptr<Blackboard::Entry> created;
   Blackboard::Entry* entry = entryFor(slot, name_index, env.vars.get());
   if (entry == nullptr) {
     if (op != Op::ASSIGN_CREATE) {
       failMissingEntry(name);
     }
     // Created only now that the value is known: a failing right side
-    // leaves no empty entry behind (4.x created it first).
-    env.vars->createEntryImpl(name, TypeInfo());
+    // leaves no empty entry behind (4.x created it first). The entry made
+    // here is kept: another thread may unset the key before it is looked
+    // up again (the write then lands in the entry it removed, as if the
+    // unset had come just after it).
+    created = env.vars->createEntryImpl(name, TypeInfo());
     entry = resolveEntry(slot, name, *env.vars);
+    if (entry == nullptr) {
+      entry = created.get();
+    }
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   if (op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING) {

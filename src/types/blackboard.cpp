@@ -7,6 +7,7 @@
 
 #include "types/numeric_safety.h"
 #include "util/tick_time.h"
+#include "types/entry_read.h"
 
 namespace BT {
 
@@ -143,11 +144,19 @@ void Blackboard::addSubtreeRemapping(StringView internal, StringView external) {
 }
 
 void Blackboard::debugMessage() const {
-  std::shared_lock<std::shared_mutex> lock(storage_mutex_);
-  for (const auto& [key, entry] : storage_) {
-    std::cout << key << " (" << entry->info.typeName() << ")\n";
+  // Entries are read after the map lock is released (entries are locked
+  // first, never under a map lock), each type under its entry's lock.
+  std::vector<std::pair<std::string, std::shared_ptr<Entry>>> entries;
+  std::vector<std::pair<std::string, std::string>> remappings;
+  {
+    std::shared_lock<std::shared_mutex> lock(storage_mutex_);
+    entries.assign(storage_.begin(), storage_.end());
+    remappings.assign(internal_to_external_.begin(), internal_to_external_.end());
   }
-  for (const auto& [internal, external] : internal_to_external_) {
+  for (const auto& [key, entry] : entries) {
+    std::cout << key << " (" << detail::entryInfoSnapshot(*entry).typeName() << ")\n";
+  }
+  for (const auto& [internal, external] : remappings) {
     std::cout << "[" << internal << "] remapped to port of parent tree [" << external << "]\n";
   }
   std::cout.flush();
@@ -191,23 +200,13 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string
     return rootBlackboard()->createEntryImpl(key.substr(1), info);
   }
   std::string parent_key;
+  std::shared_ptr<Entry> existing;
   {
     std::unique_lock<std::shared_mutex> lock(storage_mutex_);
     auto it = storage_.find(key);
     if (it != storage_.end()) {
-      const auto& existing = it->second;
-      if (existing->info.isStronglyTyped() && info.isStronglyTyped() &&
-          existing->info.type() != info.type()) {
-        throw LogicError("Blackboard entry [", key,
-                         "]: once declared, the type of a port shall not change. "
-                         "Previously declared type [",
-                         existing->info.typeName(), "], current type [", info.typeName(),
-                         "]");
-      }
-      return existing;
-    }
-    auto remap = internal_to_external_.find(key);
-    if (remap != internal_to_external_.end()) {
+      existing = it->second;
+    } else if (auto remap = internal_to_external_.find(key); remap != internal_to_external_.end()) {
       parent_key = remap->second;
     } else if (autoremapping_ && !isPrivateKey(key)) {
       parent_key = key;
@@ -216,6 +215,25 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string
       storage_.emplace(key, entry);
       return entry;
     }
+  }
+  if (existing) {
+    // Its type is read under its own lock (a first typed write may be
+    // replacing it), taken after the map lock is released.
+    std::string previous_type;
+    {
+      detail::EntryReadLock entry_lock(*existing);
+      if (existing->info.isStronglyTyped() && info.isStronglyTyped() &&
+          existing->info.type() != info.type()) {
+        previous_type = existing->info.typeName();
+      }
+    }
+    if (!previous_type.empty()) {
+      throw LogicError("Blackboard entry [", key,
+                       "]: once declared, the type of a port shall not change. "
+                       "Previously declared type [",
+                       previous_type, "], current type [", info.typeName(), "]");
+    }
+    return existing;
   }
   // Remapped: the entry lives in the parent (which may remap it further).
   // Our lock is released first, so locks are never held across levels.

@@ -26,6 +26,7 @@
 #include "util/strings.h"
 #include "xml/verify.h"
 #include "xml/xml_location.h"
+#include "types/entry_read.h"
 
 namespace BT::detail {
 
@@ -362,16 +363,25 @@ class TreeBuilder {
     } catch (...) {
       rethrowLocated(location);
     }
-    const TypeInfo& prev = entry->info;
-    if (!prev.isStronglyTyped() || !info.isStronglyTyped() || prev.type() == info.type() ||
-        prev.type() == typeid(std::string) || literal_entries_.count(entry.get()) != 0) {
-      return;
+    // The entry's type, read under its lock: another tree sharing the
+    // blackboard may be making its first typed write, which replaces it.
+    std::type_index prev_type = typeid(void);
+    std::string prev_name;
+    {
+      detail::EntryReadLock entry_lock(*entry);
+      const TypeInfo& prev = entry->info;
+      if (!prev.isStronglyTyped() || !info.isStronglyTyped() || prev.type() == info.type() ||
+          prev.type() == typeid(std::string) || literal_entries_.count(entry.get()) != 0) {
+        return;
+      }
+      prev_type = prev.type();
+      prev_name = prev.typeName();
     }
     // An input may read a registered base or derived shared_ptr type (a
     // downcast is checked when read); outputs and in/outs need the same type.
     const auto& registry = scope.blackboard->polymorphicCastRegistryPtr();
     if (info.direction() == PortDirection::INPUT && registry &&
-        registry->isConvertible(prev.type(), info.type())) {
+        registry->isConvertible(prev_type, info.type())) {
       return;
     }
     std::string first;
@@ -381,7 +391,7 @@ class TreeBuilder {
     throw RuntimeError(locatedMessage(
         location,
         StrCat("The creation of the tree failed because the port [", key,
-               "] was initially created with type [", prev.typeName(), "] and, later type [",
+               "] was initially created with type [", prev_name, "] and, later type [",
                info.typeName(), "] was used somewhere else."),
         first));
   }

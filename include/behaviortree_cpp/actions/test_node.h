@@ -63,8 +63,9 @@ class TestNode : public StatefulActionNode {
   std::atomic<bool> completed_{false};
   uint64_t timer_id_ = 0;
   // The node's enums plus the status names, for return_status_script; made
-  // at the first completion, again only if the node's table grew since.
+  // at the first completion, again only if the node's table changed since.
   std::shared_ptr<EnumsTable> status_enums_;
+  const EnumsTable* status_enums_source_ = nullptr;
   size_t status_enums_source_size_ = 0;
 };
 

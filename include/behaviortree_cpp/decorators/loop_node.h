@@ -40,8 +40,9 @@ namespace detail {
 /// | child FAILURE | FAILURE |
 /// | child SUCCESS / SKIPPED / RUNNING | RUNNING (next item on the next tick) |
 ///
-/// `queue` is a ';' literal (copied on each activation) or a "{key}" holding a
-/// SharedQueue<T> (consumed in place), a std::vector<T> (copied) or a string.
+/// `queue` is a ';' literal (parsed once, given again from its first item on
+/// each activation) or a "{key}" holding a SharedQueue<T> (consumed in
+/// place), a std::vector<T> (copied at each activation) or a string.
 template <typename T = Any>
 class LoopNode : public DecoratorNode {
  public:

@@ -5,6 +5,7 @@
 #include "behaviortree_cpp/actions/set_blackboard_node.h"
 #include "behaviortree_cpp/actions/unset_blackboard_node.h"
 #include "node/building_node.h"
+#include "types/entry_read.h"
 
 namespace BT {
 
@@ -40,7 +41,7 @@ NodeStatus SetBlackboardNode::tick() {
       throw RuntimeError("Can't find the port referred by [value]");
     }
     if (!dst_entry) {
-      dst_entry = bb->createEntryImpl(output_key, src_entry->info);
+      dst_entry = bb->createEntryImpl(output_key, detail::entryInfoSnapshot(*src_entry));
     }
     std::unique_lock<EntryMutex> lock(src_entry->entry_mutex);
     out_value = src_entry->value;
@@ -52,14 +53,19 @@ NodeStatus SetBlackboardNode::tick() {
   }
   // Text written into a typed entry is converted with the entry's converter;
   // an entry without converter (untyped port) keeps the text (4.x emptied it).
-  if (dst_entry && out_value.isString() && dst_entry->info.type() != typeid(std::string) &&
-      dst_entry->info.converter()) {
-    const std::string text = out_value.rawString();
-    try {
-      out_value = dst_entry->info.parseString(text);
-    } catch (const std::exception& err) {
-      throw LogicError("Can't convert string [", text, "] to type [",
-                       dst_entry->info.typeName(), "]: ", err.what());
+  // The entry's type is read under its lock (a first typed write by another
+  // thread may be replacing it).
+  if (dst_entry && out_value.isString()) {
+    detail::EntryReadLock entry_lock(*dst_entry);
+    const TypeInfo& dst_info = dst_entry->info;
+    if (dst_info.type() != typeid(std::string) && dst_info.converter()) {
+      const std::string text = out_value.rawString();
+      try {
+        out_value = dst_info.parseString(text);
+      } catch (const std::exception& err) {
+        throw LogicError("Can't convert string [", text, "] to type [", dst_info.typeName(),
+                         "]: ", err.what());
+      }
     }
   }
   bb->set(output_key, out_value);

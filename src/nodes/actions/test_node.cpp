@@ -73,10 +73,11 @@ void TestNode::onHalted() {
 const std::shared_ptr<EnumsTable>& TestNode::statusEnums() {
   // The script may name statuses: they are added to a copy of the enum
   // table, made once (a copy per completion grew with every registered
-  // enum), and again if enums were registered into the node's table since.
+  // enum), and again if the node's table is another one or has grown since
+  // (registerScriptingEnum never changes a registered value).
   const auto& own = detail::NodeConfigAccess::enums(*this);
   const size_t own_size = own ? own->size() : 0;
-  if (!status_enums_ || own_size != status_enums_source_size_) {
+  if (!status_enums_ || own.get() != status_enums_source_ || own_size != status_enums_source_size_) {
     auto enums = std::make_shared<EnumsTable>();
     if (own) {
       *enums = *own;
@@ -86,6 +87,7 @@ const std::shared_ptr<EnumsTable>& TestNode::statusEnums() {
       (*enums)[toStr(s)] = static_cast<int>(s);
     }
     status_enums_ = std::move(enums);
+    status_enums_source_ = own.get();
     status_enums_source_size_ = own_size;
   }
   return status_enums_;

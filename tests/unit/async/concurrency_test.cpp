@@ -156,3 +156,113 @@ TEST(Concurrency, ThousandTreesOnTwoThreads_StressBounded) {
   EXPECT_EQ(global->get<int>("counter"), kTrees * kRounds);
   EXPECT_EQ(global->get<int>("scripts"), kTrees * kRounds);
 }
+
+namespace {
+// Runs `body` on this thread while `other` loops on a second thread; the
+// loop stops when the body returns (or throws).
+template <typename Body, typename Other>
+void whileAnotherThreadLoops(Body body, Other other) {
+  std::atomic<bool> stop{false};
+  std::atomic<bool> started{false};
+  std::thread second([&] {
+    while (!stop) {
+      other();
+      started = true;
+    }
+  });
+  while (!started) {
+    std::this_thread::yield();
+  }
+  try {
+    body();
+  } catch (...) {
+    stop = true;
+    second.join();
+    throw;
+  }
+  stop = true;
+  second.join();
+}
+}  // namespace
+
+// A script's `:=` creates its entry and looked it up again: an unset from a
+// callback thread in between left a null entry, dereferenced (a segfault
+// within a second). The write now lands in the entry it created.
+TEST(Concurrency, ScriptCreatingAnEntryWhileAnotherThreadUnsetsIt_DoesNotCrash) {
+  BT::BehaviorTreeFactory factory;
+  auto blackboard = BT::Blackboard::create();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Script code="flag := 1"/>)"), blackboard);
+  whileAnotherThreadLoops(
+      [&] {
+        // (The old code crashed in 2 of 5 runs of 3,000 ticks.)
+        for (int i = 0; i < 20000; i++) {
+          ASSERT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+        }
+      },
+      [&] { blackboard->unset("flag"); });
+  tree.tickWhileRunning();
+  EXPECT_EQ(blackboard->get<int>("flag"), 1);
+}
+
+// The same pattern in ImportBlackboardFromJSON.
+TEST(Concurrency, JsonImportCreatingAnEntryWhileAnotherThreadUnsetsIt_DoesNotCrash) {
+  auto blackboard = BT::Blackboard::create();
+  const nlohmann::json values = {{"speed", 1.5}};
+  whileAnotherThreadLoops(
+      [&] {
+        for (int i = 0; i < 10000; i++) {
+          BT::ImportBlackboardFromJSON(values, *blackboard);
+        }
+      },
+      [&] { blackboard->unset("speed"); });
+  BT::ImportBlackboardFromJSON(values, *blackboard);
+  EXPECT_EQ(blackboard->get<double>("speed"), 1.5);
+}
+
+// A tree built (and SetBlackboard ticked) over a root blackboard whose
+// entries a callback thread re-creates and writes: the first typed write
+// replaces an entry's type info under the entry's lock, and tree creation,
+// createEntry, SetBlackboard and debugMessage read it under that lock too
+// (ThreadSanitizer reported the unlocked reads).
+TEST(Concurrency, TypeInfoOfEntriesBeingWritten_IsReadUnderTheEntryLock) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  // Ticked: SetBlackboard writes into the entries. Only built (the Fallback
+  // stops at AlwaysSuccess): ports connected to them, whose entries may be
+  // gone by the time they would be read.
+  std::string written;
+  std::string connected;
+  for (int i = 0; i < 8; i++) {
+    const std::string key = "@k" + std::to_string(i);
+    written += "<SetBlackboard value=\"7\" output_key=\"" + key + "\"/>";
+    connected += "<SetBlackboard value=\"{" + key + "}\" output_key=\"copy" +
+                 std::to_string(i) + "\"/>";
+  }
+  const std::string body = "<Sequence>" + written + "<Fallback><AlwaysSuccess/>" + connected +
+                           "</Fallback></Sequence>";
+  auto root = BT::Blackboard::create();
+  root->set("stable", 1);  // never touched by the other thread
+  for (int i = 0; i < 8; i++) {
+    root->set("k" + std::to_string(i), std::string("1"));
+  }
+  whileAnotherThreadLoops(
+      [&] {
+        for (int round = 0; round < 100; round++) {
+          auto tree = factory.createTreeFromText(mainTree(body), BT::Blackboard::create(root));
+          ASSERT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+          root->createEntry("k0", BT::TypeInfo::Create<std::string>());
+          ::testing::internal::CaptureStdout();
+          root->debugMessage();
+          const std::string printed = ::testing::internal::GetCapturedStdout();
+          EXPECT_NE(printed.find("stable (int)"), std::string::npos) << printed;
+        }
+      },
+      [&] {
+        for (int i = 0; i < 8; i++) {
+          const std::string key = "k" + std::to_string(i);
+          root->unset(key);
+          root->set(key, std::string("1"));  // creates an untyped entry
+          root->set(key, std::string("2"));  // its first typed write replaces the type info
+        }
+      });
+}

@@ -287,6 +287,53 @@ TEST(Ports, StringEntryReadAsUserType_IsParsedAgainOnlyWhenItsTextChanges) {
   EXPECT_EQ(reader->point->y, 8);
 }
 
+namespace {
+struct Tally {
+  int count = 0;
+};
+class TallyBumper : public BT::SyncActionNode {
+ public:
+  TallyBumper(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::shared_ptr<Tally>>("tally")};
+  }
+  NodeStatus tick() override {
+    auto tally = getInput<std::shared_ptr<Tally>>("tally");
+    if (!tally) {
+      return NodeStatus::FAILURE;
+    }
+    seen = ++(*tally)->count;
+    return NodeStatus::SUCCESS;
+  }
+  int seen = 0;
+};
+}  // namespace
+namespace BT {
+template <>
+std::shared_ptr<::Tally> convertFromString<std::shared_ptr<::Tally>>(StringView str) {
+  auto tally = std::make_shared<::Tally>();
+  tally->count = convertFromString<int>(str);
+  return tally;
+}
+}  // namespace BT
+
+// A pointer parsed from text is not kept: every read gets a fresh object,
+// as in 4.x, so what a node does to it is not seen by the next read.
+TEST(Ports, StringEntryReadAsASharedPointer_IsParsedOnEveryRead) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TallyBumper>("TallyBumper");
+  auto bb = BT::Blackboard::create();
+  bb->set("t", std::string("10"));
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<TallyBumper name="b" tally="{t}"/>)"), bb);
+  auto* bumper = canopy_test::findNode<TallyBumper>(tree, "b");
+  for (int i = 0; i < 3; i++) {
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(bumper->seen, 11);
+  }
+}
+
 TEST(Ports, StringEntryReadAsTwoTypes_GivesEachItsOwnConversion) {
   auto factory = makeFactory();
   auto bb = BT::Blackboard::create();
