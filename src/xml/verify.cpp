@@ -64,7 +64,8 @@ class Verifier {
       fail(element, StrCat("The tag <", element_name, "> must have the attribute [ID]"));
     }
     const std::string_view id = explicit_form ? std::string_view(id_attr) : element_name;
-    if (const char* name = element->attribute("name")) {
+    const char* name_attr = element->attribute("name");
+    if (const char* name = name_attr) {
       if (const char bad = instanceNameControl(name); bad != '\0') {
         fail(element,
              StrCat("Instance name '", name, "' contains invalid control character (ASCII ",
@@ -74,19 +75,20 @@ class Verifier {
     }
     // The node a message names: its instance name if it has one (the
     // element's ID says nothing about which of several Sequences it is).
-    const char* name_attr = element->attribute("name");
-    const std::string_view node =
-        name_attr != nullptr && name_attr[0] != '\0' ? std::string_view(name_attr) : id;
+    // Only measured when a message needs it: this runs for every element.
+    const auto node = [name_attr, id] {
+      return name_attr != nullptr && name_attr[0] != '\0' ? std::string_view(name_attr) : id;
+    };
     const int children = countChildElements(element);
     const Known& known = knownAbout(id);
     if (element_name == "SubTree") {
       if (children > 0) {
-        fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), node);
+        fail(element, StrCat("<SubTree> with ID '", id, "' should not have any child"), node());
       }
       if (known.type) {
         fail(element,
              "The attribute [ID] of tag <SubTree> must not use the name of a registered Node",
-             node);
+             node());
       }
       checkModelName(element, id, known.name_ok);
       return;
@@ -94,7 +96,7 @@ class Verifier {
     if (!explicit_form) {
       checkModelName(element, id, known.name_ok);
       if (id_attr != nullptr) {
-        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), node);
+        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), node());
       }
     }
     const std::optional<NodeType> type = known.type;
@@ -106,21 +108,21 @@ class Verifier {
       case NodeType::DECORATOR:
       case NodeType::SUBTREE:
         if (children != 1) {
-          fail(element, StrCat("The node '", id, "' must have exactly 1 child"), node);
+          fail(element, StrCat("The node '", id, "' must have exactly 1 child"), node());
         }
         break;
       case NodeType::CONTROL:
         if (children == 0) {
-          fail(element, StrCat("The node '", id, "' must have 1 or more children"), node);
+          fail(element, StrCat("The node '", id, "' must have 1 or more children"), node());
         }
         if (id == "TryCatch" && children < 2) {
-          fail(element, "The node 'TryCatch' must have at least 2 children", node);
+          fail(element, "The node 'TryCatch' must have at least 2 children", node());
         }
         break;
       case NodeType::ACTION:
       case NodeType::CONDITION:
         if (children != 0) {
-          fail(element, StrCat("The node '", id, "' must not have any child"), node);
+          fail(element, StrCat("The node '", id, "' must not have any child"), node());
         }
         break;
       case NodeType::UNDEFINED:
