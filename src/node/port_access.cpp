@@ -12,6 +12,7 @@
 #include "node/known_ports.h"
 #include "util/node_block_arena.h"
 #include "util/strings.h"
+#include "types/entry_read.h"
 
 namespace BT {
 
@@ -403,7 +404,7 @@ AnyPtrLocked TreeNode::getLockedPortContent(const std::string& key) {
     }
     entry = blackboard->createEntryImpl(bb_key, info);
   }
-  return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+  return detail::lockedValue(std::move(entry));
 }
 
 }  // namespace BT

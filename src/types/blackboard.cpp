@@ -105,14 +105,14 @@ std::shared_ptr<Blackboard::Entry> Blackboard::getEntryWithOwner(const std::stri
 
 AnyPtrLocked Blackboard::getAnyLocked(const std::string& key) {
   if (auto entry = getEntry(key)) {
-    return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+    return detail::lockedValue(std::move(entry));
   }
   return {};
 }
 
 AnyPtrLocked Blackboard::getAnyLocked(const std::string& key) const {
   if (auto entry = getEntry(key)) {
-    return AnyPtrLocked(&entry->value, &entry->entry_mutex);
+    return detail::lockedValue(std::move(entry));
   }
   return {};
 }

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // Reading an entry's type info from cold code (tree creation, createEntry,
-// debugMessage, SetBlackboard). The first typed write to an untyped entry
+// debugMessage, SetBlackboard), and handing out an entry's value locked. The first typed write to an untyped entry
 // replaces `info` under the entry's lock, so a reader without that lock
 // races with it (a ThreadSanitizer report, and a torn TypeInfo copy).
 #pragma once
@@ -35,6 +35,15 @@ class EntryReadLock {
 inline TypeInfo entryInfoSnapshot(const Blackboard::Entry& entry) {
   EntryReadLock lock(entry);
   return entry.info;
+}
+
+/// The entry's value, locked, for getAnyLocked and getLockedPortContent:
+/// the result owns a reference to the entry, so an unset by another thread
+/// while it is held does not free the value and the lock under it.
+inline AnyPtrLocked lockedValue(std::shared_ptr<Blackboard::Entry> entry) {
+  Any* value = &entry->value;
+  EntryMutex* mutex = &entry->entry_mutex;
+  return AnyPtrLocked(value, mutex, std::move(entry));
 }
 
 }  // namespace BT::detail

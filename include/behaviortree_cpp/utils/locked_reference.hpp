@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #pragma once
 
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
@@ -21,6 +22,14 @@ class LockedPtr {
   LockedPtr() = default;
 
   LockedPtr(T* obj, EntryMutex* obj_mutex) : ref_(obj), mutex_(obj_mutex) {
+    ops_ = &kEntryOps;
+    lock();
+  }
+  /// Also keeps `owner` (the blackboard entry holding `obj` and its lock)
+  /// alive while the lock is held: another thread may unset the entry
+  /// meanwhile, which would otherwise free the object and the lock under it.
+  LockedPtr(T* obj, EntryMutex* obj_mutex, std::shared_ptr<const void> owner)
+      : ref_(obj), mutex_(obj_mutex), owner_(std::move(owner)) {
     ops_ = &kEntryOps;
     lock();
   }
@@ -106,12 +115,14 @@ class LockedPtr {
     std::swap(mutex_, other.mutex_);
     std::swap(ops_, other.ops_);
     std::swap(locked_, other.locked_);
+    owner_.swap(other.owner_);
   }
 
   T* ref_ = nullptr;
   void* mutex_ = nullptr;
   const MutexOps* ops_ = nullptr;
   bool locked_ = false;
+  std::shared_ptr<const void> owner_;  // destroyed after ~LockedPtr() unlocks
 };
 
 }  // namespace BT

@@ -266,3 +266,32 @@ TEST(Concurrency, TypeInfoOfEntriesBeingWritten_IsReadUnderTheEntryLock) {
         }
       });
 }
+
+// A locked pointer keeps its entry alive: an unset by another thread while
+// it was held freed the value and the lock under it (AddressSanitizer:
+// heap-use-after-free in the unlock; 4.10's LockedPtr has the same hole).
+TEST(Concurrency, LockedPointerHeldWhileAnotherThreadUnsetsTheEntry_StaysValid) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<CountingWorker>("CountingWorker");
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("k", 1);
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<CountingWorker counter="{k}"/>)"), blackboard);
+  auto* node = tree.rootNode();  // never ticked: only its port is used
+  long sum = 0;
+  whileAnotherThreadLoops(
+      [&] {
+        for (int i = 0; i < 50000; i++) {
+          auto locked = (i % 2 == 0) ? blackboard->getAnyLocked("k")
+                                     : node->getLockedPortContent("counter");
+          if (locked && !locked->empty()) {
+            sum += locked->cast<int>();
+          }
+        }
+      },
+      [&] {
+        blackboard->unset("k");
+        blackboard->set("k", 1);
+      });
+  EXPECT_GT(sum, 0);
+}
