@@ -804,13 +804,6 @@ T TreeNode::parseString(const std::string& str) const {
 }
 
 namespace detail {
-/// `a == b`, with the common case (one type_info object per type) as one
-/// inline pointer compare: g++ tends to call an out-of-line copy of
-/// type_index's operator== in a large tick(), and type_index::name() tests
-/// for a '*' prefix. A std::type_index holds exactly a `const type_info*` in
-/// libstdc++, libc++ and MSVC (the static_assert checks its size). Equal
-/// addresses always mean one type; two type_info objects of one type (across
-/// shared libraries) only cost the standard comparison.
 /// A string entry's conversion to T is kept for the next read only for
 /// value types: a cached pointer would give every read the same object,
 /// where 4.x parses a fresh one (a node may change what it was given).
@@ -818,6 +811,13 @@ template <typename T>
 inline constexpr bool kCachesTextConversion =
     std::is_copy_constructible_v<T> && !std::is_pointer_v<T> && !IsSharedPtr<T>::value;
 
+/// `a == b`, with the common case (one type_info object per type) as one
+/// inline pointer compare: g++ tends to call an out-of-line copy of
+/// type_index's operator== in a large tick(), and type_index::name() tests
+/// for a '*' prefix. A std::type_index holds exactly a `const type_info*` in
+/// libstdc++, libc++ and MSVC (the static_assert checks its size). Equal
+/// addresses always mean one type; two type_info objects of one type (across
+/// shared libraries) only cost the standard comparison.
 inline bool sameType(const std::type_index& a, const std::type_info& b) noexcept {
   static_assert(sizeof(std::type_index) == sizeof(const std::type_info*));
   const std::type_info* target = nullptr;
