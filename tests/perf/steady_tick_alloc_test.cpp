@@ -290,6 +290,19 @@ const Case kCases[] = {
            <SetBlackboard value="{navigation_goal_index}" output_key="navigation_copy_index"/>
            <UnsetBlackboard key="navigation_entry_never_set"/></Sequence>)");
      }},
+    // A long text written into a string entry, typed and untyped: the
+    // literal was copied into an Any and that Any again into the entry.
+    {"set_long_literal_text",
+     [] {
+       return mainTree(R"(<Sequence>
+           <SetBlackboard value="waiting for the docking station" output_key="status_text"/>
+           <SetBlackboard value="waiting for the charging station" output_key="@plain"/>
+           </Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("status_text", std::string("idle"));
+       bb.createEntry("plain", BT::TypeInfo());
+     }},
     {"script_long_string_copy", [] { return mainTree(R"(<Script code="copy := text"/>)"); },
      [](BT::Blackboard& bb) {
        bb.set("text", std::string(64, 'x'));
@@ -313,6 +326,20 @@ const Case kCases[] = {
        bb.set("values", std::vector<double>{0.5, 1.5, 2.5, 3.5});
        bb.set("none", std::vector<double>{});
        bb.set("item", 0.0);
+     }},
+    // A loop over an entry holding the queue's text: each loop start parsed
+    // it into a temporary deque and a vector of its parts (4 allocations).
+    {"loop_over_string_entries",
+     [] {
+       return mainTree(R"(<Sequence><LoopInt queue="{numbers}" value="{n}"><Leaf/></LoopInt>
+                            <LoopString queue="{words}" value="{word}"><Leaf/></LoopString>
+                            </Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("numbers", std::string("1;2;3"));
+       bb.set("words", std::string("left;right;;up"));
+       bb.set("n", 0);
+       bb.set("word", std::string());
      }},
     {"user_type_from_string_entry",
      [] {

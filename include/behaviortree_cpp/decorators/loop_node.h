@@ -5,6 +5,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "behaviortree_cpp/decorator_node.h"
@@ -29,6 +30,28 @@ namespace detail {
 [[noreturn]] void throwLoopQueueType();
 [[noreturn]] void throwLoopQueueEmpty();
 [[noreturn]] void throwLoopIfEmpty(const std::string& reason);
+
+template <typename T>
+constexpr bool kIsBuiltinLoopItem =
+    std::is_same_v<T, int> || std::is_same_v<T, bool> || std::is_same_v<T, double> ||
+    std::is_same_v<T, std::string>;
+
+/// The items of a ';' text (the parts splitString gives) converted into
+/// `items`. Its capacity is reused, and no list of parts or deque is built:
+/// a loop over an entry holding "1;2;3" parses it at every loop start.
+template <typename T>
+void parseLoopItems(StringView text, std::vector<T>& items) {
+  items.clear();
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(';', start);
+    if (end == StringView::npos) {
+      end = text.size();
+    }
+    items.push_back(convertFromString<T>(text.substr(start, end - start)));
+    start = end + 1;
+  }
+}
 }  // namespace detail
 
 /// LoopInt/LoopBool/LoopDouble/LoopString: pops one item of `queue` per
@@ -150,8 +173,13 @@ class LoopNode : public DecoratorNode {
     if (auto* vec = any_ref->template castPtr<std::vector<T>>()) {
       copied_items_.assign(vec->begin(), vec->end());
     } else if (any_ref->isString()) {
-      const SharedQueue<T> parsed = convertFromString<SharedQueue<T>>(any_ref->rawString());
-      copied_items_.assign(parsed->begin(), parsed->end());
+      if constexpr (detail::kIsBuiltinLoopItem<T>) {
+        detail::parseLoopItems(StringView(any_ref->rawString()), copied_items_);
+      } else {
+        // A user's item type may bring its own SharedQueue<T> conversion.
+        const SharedQueue<T> parsed = convertFromString<SharedQueue<T>>(any_ref->rawString());
+        copied_items_.assign(parsed->begin(), parsed->end());
+      }
     } else {
       detail::throwLoopQueueType();
     }

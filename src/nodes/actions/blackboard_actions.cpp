@@ -20,6 +20,26 @@ PortsList SetBlackboardNode::providedPorts() {
                                           "should be written")};
 }
 
+namespace {
+// A literal written into an entry that holds text and is declared as text or
+// not declared at all: what Blackboard::set would store, assigned in place so
+// that the entry's capacity is reused (a long literal allocated twice a tick).
+// Any other entry (typed, empty, holding another type) takes the general path.
+bool assignTextInPlace(Blackboard::Entry& entry, StringView text) {
+  std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+  if (!entry.value.isString()) {
+    return false;
+  }
+  if (entry.info.isStronglyTyped() && !detail::sameType(entry.info.type(), typeid(std::string))) {
+    return false;
+  }
+  entry.value.rawString().assign(text.data(), text.size());
+  entry.sequence_id++;
+  entry.stamp = detail::writeStamp();
+  return true;
+}
+}  // namespace
+
 NodeStatus SetBlackboardNode::tick() {
   std::string& output_key = output_key_;
   if (!getInput("output_key", output_key)) {
@@ -46,6 +66,9 @@ NodeStatus SetBlackboardNode::tick() {
     std::unique_lock<EntryMutex> lock(src_entry->entry_mutex);
     out_value = src_entry->value;
   } else {
+    if (dst_entry && assignTextInPlace(*dst_entry, value_text)) {
+      return NodeStatus::SUCCESS;
+    }
     out_value = Any(std::string(value_text));
   }
   if (out_value.empty()) {

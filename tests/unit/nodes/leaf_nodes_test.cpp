@@ -160,6 +160,31 @@ TEST_F(SetBlackboard, ConvertsString_WhenDestinationIsTyped) {
   EXPECT_EQ(bb->get<int>("k"), 42);
 }
 
+TEST_F(SetBlackboard, OverwritesTextEntriesAndCountsTheWrite_WhenDestinationHoldsText) {
+  // The in-place write of a literal into an entry that holds text: a string
+  // entry keeps its type, an untyped one stays untyped, and each write is a
+  // new version of the entry (what WasEntryUpdated and the loggers see).
+  bb->createEntry("typed", BT::TypeInfo::Create<std::string>());
+  bb->set("typed", std::string("idle"));
+  bb->set("plain", std::string("off"));  // a std::string creates an untyped entry
+  auto tree = create(R"(<Sequence>
+      <SetBlackboard value="waiting for the docking station" output_key="typed"/>
+      <SetBlackboard value="" output_key="plain"/></Sequence>)");
+  const auto typed_before = bb->getEntry("typed")->sequence_id;
+  const auto plain_before = bb->getEntry("plain")->sequence_id;
+  // tick | typed                              | plain
+  //  1   | "waiting for the docking station"  | ""
+  //  2   | same text, second write            | same, second write
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(bb->get<std::string>("typed"), "waiting for the docking station");
+  EXPECT_EQ(bb->get<std::string>("plain"), "");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(bb->getEntry("typed")->sequence_id, typed_before + 2);
+  EXPECT_EQ(bb->getEntry("plain")->sequence_id, plain_before + 2);
+  EXPECT_EQ(bb->entryInfo("typed")->type(), std::type_index(typeid(std::string)));
+  EXPECT_FALSE(bb->entryInfo("plain")->isStronglyTyped());
+}
+
 TEST_F(SetBlackboard, ThrowsLogicError_WhenStringCannotBeConverted) {
   bb->set("k", 1);
   auto tree = create(R"(<SetBlackboard name="set" value="abc" output_key="k"/>)");
