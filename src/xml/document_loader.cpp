@@ -195,15 +195,17 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
          StrCat("<include> nested too deeply: more than ", std::to_string(kMaxIncludeDepth),
                 " files, each included by the previous one"));
   }
+  // Messages name the file without "dir/../" steps, the file's own and this one's.
+  std::string shown_name = path.lexically_normal().string();
   std::string problem;
   std::optional<std::string> text = detail::tryReadFile(path, kMaxXmlFileBytes, problem);
   if (!text) {
     fail(doc, include->line(),
-         withProblem(StrCat("Cannot open the included file '", path.string(), "'"), problem));
+         withProblem(StrCat("Cannot open the included file '", shown_name, "'"), problem));
   }
   batch.loaded_files.insert(key.native());
   LoadedDocument& included = batch.documents.emplace_back();
-  included.file = path.lexically_normal().string();  // messages name it without "dir/../"
+  included.file = std::move(shown_name);
   included.directory = path.parent_path();
   parseText(included, *text);
   batch.include_stack.push_back(key);

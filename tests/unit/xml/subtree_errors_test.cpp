@@ -179,6 +179,20 @@ TEST_F(XmlErrors, SaysTheIncludeIsADirectory_WhenPathNamesOne) {
   EXPECT_TRUE(has(msg, "it is a directory")) << msg;
 }
 
+TEST_F(XmlErrors, NamesAMissingIncludeWithoutDotDotSteps_AsEveryOtherMessage) {
+  TempDir dir;
+  auto main_file = dir.write("sub/main.xml",
+                             "<root BTCPP_format=\"4\">\n<include path=\"../missing.xml\"/>\n"
+                             "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n"
+                             "</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  const std::string expected =
+      (main_file.parent_path().parent_path() / "missing.xml").lexically_normal().string();
+  EXPECT_TRUE(has(msg, "Cannot open the included file '" + expected + "'")) << msg;
+  EXPECT_FALSE(has(msg, "/../")) << msg;
+}
+
 TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeCycle) {
   TempDir dir;
   dir.write("b.xml",
