@@ -341,6 +341,23 @@ const Case kCases[] = {
        bb.set("n", 0);
        bb.set("word", std::string());
      }},
+    // Items longer than the short-string buffer: each item was copied out of
+    // the loop's queue before it was written, and the copy of a vector entry
+    // or the text's items were made afresh at each loop start.
+    {"loop_over_long_strings",
+     [] {
+       return mainTree(R"(<Sequence>
+           <LoopString queue="go to the kitchen door;go to the living room" value="{step}">
+             <Leaf/></LoopString>
+           <LoopString queue="{plan}" value="{step}"><Leaf/></LoopString>
+           <LoopString queue="{plan_text}" value="{step}"><Leaf/></LoopString></Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("plan", std::vector<std::string>{"open the gripper of the left arm",
+                                               "close the gripper of the left arm"});
+       bb.set("plan_text", std::string("wait for the operator's signal;wait again, longer"));
+       bb.set("step", std::string());
+     }},
     {"user_type_from_string_entry",
      [] {
        return mainTree(R"(<SubTree ID="Go" target="1.5;2.5" count="3"/>)",

@@ -37,20 +37,30 @@ constexpr bool kIsBuiltinLoopItem =
     std::is_same_v<T, std::string>;
 
 /// The items of a ';' text (the parts splitString gives) converted into
-/// `items`. Its capacity is reused, and no list of parts or deque is built:
-/// a loop over an entry holding "1;2;3" parses it at every loop start.
+/// `items`, over the items already there: a loop over an entry holding
+/// "1;2;3" parses it at every loop start, and this builds no list of parts or
+/// deque and reuses the vector's capacity and its strings' buffers.
 template <typename T>
 void parseLoopItems(StringView text, std::vector<T>& items) {
-  items.clear();
+  std::size_t count = 0;
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find(';', start);
     if (end == StringView::npos) {
       end = text.size();
     }
-    items.push_back(convertFromString<T>(text.substr(start, end - start)));
+    const StringView part = text.substr(start, end - start);
+    if (count == items.size()) {
+      items.push_back(convertFromString<T>(part));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      items[count].assign(part.data(), part.size());
+    } else {
+      items[count] = convertFromString<T>(part);
+    }
+    ++count;
     start = end + 1;
   }
+  items.erase(items.begin() + static_cast<std::ptrdiff_t>(count), items.end());
 }
 }  // namespace detail
 
@@ -126,7 +136,7 @@ class LoopNode : public DecoratorNode {
   // activation and pops from it. Walking an index over a copy kept in a
   // member gives the same items without the three allocations of a new
   // shared deque per loop: a literal needs no copy at all (it is never
-  // modified), a vector is copied into capacity that is reused.
+  // modified), a vector is copied into capacity (and strings) that are reused.
   void forgetQueue() {
     shared_queue_.reset();
     items_ = nullptr;
@@ -143,13 +153,9 @@ class LoopNode : public DecoratorNode {
     if (items_ == nullptr || next_item_ >= items_->size()) {
       return false;
     }
-    if (items_ == &copied_items_) {
-      T value = std::move(copied_items_[next_item_++]);
-      static_cast<void>(setOutput("value", value));
-    } else {
-      T value = static_items_[next_item_++];
-      static_cast<void>(setOutput("value", value));
-    }
+    // Written from the item itself: a copy of a long string would allocate,
+    // and the item keeps its buffer for the next loop's copy of the queue.
+    static_cast<void>(setOutput("value", (*items_)[next_item_++]));
     return true;
   }
 

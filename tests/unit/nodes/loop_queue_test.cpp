@@ -424,6 +424,32 @@ TEST_F(LoopString, GivesEveryLiteralItemOnEachActivation) {
   }
 }
 
+TEST_F(LoopString, ParsesTheEntrysCurrentText_OnEachActivation) {
+  // The text is parsed over the previous loop's items: a shorter text after a
+  // longer one gives only its own items, empty parts included, as splitString.
+  bb->set("q", std::string("first item of a long plan;second item;;"));
+  auto tree = create(
+      R"(<LoopString name="loop" queue="{q}" value="{v}"><SyncAction name="X"/></LoopString>)");
+  std::vector<std::string> seen;
+  auto run = [&] {
+    seen.clear();
+    while (tree.tickExactlyOnce() == NodeStatus::RUNNING) {
+      seen.push_back(bb->get<std::string>("v"));
+    }
+  };
+  run();
+  EXPECT_EQ(seen, (std::vector<std::string>{"first item of a long plan", "second item", ""}));
+  bb->set("q", std::string("only;"));
+  run();
+  EXPECT_EQ(seen, (std::vector<std::string>{"only"}));
+  bb->set("q", std::string(""));
+  run();
+  EXPECT_TRUE(seen.empty());
+  bb->set("q", std::string("a;b;c;d"));
+  run();
+  EXPECT_EQ(seen, (std::vector<std::string>{"a", "b", "c", "d"}));
+}
+
 TEST_F(LoopString, ConsumesBlackboardQueue_WhenEntryIsSharedQueue) {
   auto queue =
       std::make_shared<std::deque<std::string>>(std::deque<std::string>{"x", "y"});
