@@ -137,6 +137,10 @@ void HookRegistry::insertOne(const Groot2Hook& parsed) {
     hook.disabled_by_heartbeat = false;
     if (released) {
       hook.ready = true;
+    }
+    if (hook.stopped > 0) {
+      // A tick thread waiting here re-reads the hook: released, or disabled
+      // (12 §9.6 step 4), or still a breakpoint and waiting on.
       changed_.notify_all();
     }
     return;

@@ -414,6 +414,20 @@ TEST_F(Groot2Publisher, Breakpoint_ChangedToReplace_ReleasedWithItsStatus) {
   EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 0);
 }
 
+TEST_F(Groot2Publisher, Breakpoint_DisabledByInsertWhileBlocked_NodeTicksNormally) {
+  // 12 §9.6: a breakpoint blocks until it is marked ready or disabled. An `I`
+  // that disables it (its other fields unchanged) must wake the tick thread;
+  // it stayed stopped until some other request happened to notify.
+  load(kThreeActions);
+  Subscriber sub(port);
+  ASSERT_NO_FATAL_FAILURE(blockAtBreakpoint(sub, "target"));
+  std::this_thread::sleep_for(milliseconds(30));  // the tick thread is waiting
+  ok('I', hookJson(uidOf("target"), kPre, kBreakpoint, "SKIPPED", false, false));
+  ASSERT_TRUE(ticker->waitDone());
+  EXPECT_EQ(ticker->result(), NodeStatus::SUCCESS);
+  EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 1);
+}
+
 TEST_F(Groot2Publisher, Breakpoint_ChangedToReplaceAndBackWhileNotBlocked_StillStops) {
   // 12 §9.4: changing a breakpoint to REPLACE releases it only if a tick is
   // stopped there. A release kept for later let the next stop pass.
