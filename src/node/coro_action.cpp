@@ -181,9 +181,25 @@ NodeStatus CoroActionNode::executeTick() {
       throw NodeExecutionError({name(), fullPath(), registrationName()}, err.what(), error);
     }
   }
-  // Suspended: RUNNING (set by setStatusRunningAndYield). Returned: the
-  // algorithm's result, which may be SKIPPED (not a stored status).
-  return _p->running ? status() : _p->result;
+  if (!_p->running) {
+    return _p->result;  // the algorithm's, which may be SKIPPED (not a stored status)
+  }
+  // Suspended: RUNNING (set by setStatusRunningAndYield). The algorithm's
+  // post-tick step runs inside the coroutine only when tick() returns; a
+  // suspended tick gets it here (11 §2 step 6). A completed substitute ends
+  // the run: the suspended tick() is unwound.
+  if (hasTickExtras()) {
+    const auto callbacks = currentCallbacks();
+    const NodeStatus result = finishAfterTick(callbacks.get(), NodeStatus::RUNNING);
+    if (isStatusCompleted(result)) {
+      halt();
+      if (result != NodeStatus::SKIPPED) {
+        setStatus(result);
+      }
+      return result;
+    }
+  }
+  return status();
 }
 
 void CoroActionNode::halt() {

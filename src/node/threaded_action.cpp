@@ -34,6 +34,20 @@ NodeStatus ThreadedAction::executeTick() {
   // its result is collected (4.x ignored them for this node type).
   const bool extras = hasTickExtras();
   const auto callbacks = extras ? currentCallbacks() : nullptr;
+  // The post-tick hook sees every tick's result, RUNNING included (11 §2
+  // step 6), as a StatefulActionNode's does; a completed substitute ends the
+  // run, so the worker is stopped first (as when a pre-tick hook decides).
+  const auto running_tick = [&]() {
+    if (!extras) {
+      return NodeStatus::RUNNING;
+    }
+    const NodeStatus result = finishAfterTick(callbacks.get(), NodeStatus::RUNNING);
+    if (!isStatusCompleted(result)) {
+      return NodeStatus::RUNNING;
+    }
+    halt();
+    return publish(result);
+  };
   const NodeStatus current = status();
   if (current == NodeStatus::IDLE) {
     if (extras) {
@@ -42,7 +56,7 @@ NodeStatus ThreadedAction::executeTick() {
       }
     }
     startWorker();
-    return NodeStatus::RUNNING;
+    return running_tick();
   }
   if (current != NodeStatus::RUNNING) {
     return current;  // completed, not yet reset by the parent
@@ -54,7 +68,7 @@ NodeStatus ThreadedAction::executeTick() {
   }
   const NodeStatus result = worker_result_.load();
   if (result == kWorkerBusy) {
-    return NodeStatus::RUNNING;
+    return running_tick();
   }
   joinWorker();
   std::exception_ptr error;

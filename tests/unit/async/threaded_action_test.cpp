@@ -218,6 +218,39 @@ TEST_F(ThreadedFixture, PreConditionsAreCheckedBeforeTheWorkerStarts) {
   EXPECT_EQ(again.rootBlackboard()->get<int>("done"), 1);
 }
 
+TEST_F(ThreadedFixture, PostTickHookSeesEveryRunningTick_AndItsSubstituteStopsTheWorker) {
+  // 11 §2 step 6: the post-tick callback runs after every tick with its
+  // result, RUNNING included, as for a StatefulActionNode (it ran only when
+  // the worker's result was collected, so a Groot2 POST breakpoint or
+  // replacement never acted on a running worker).
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  std::vector<NodeStatus> seen;
+  NodeStatus substitute = NodeStatus::IDLE;  // IDLE: no substitution
+  worker->setPostTickFunction([&](BT::TreeNode&, NodeStatus status) {
+    seen.push_back(status);
+    return substitute;
+  });
+  // tick | worker       | post-tick hook sees | result
+  //  1   | started      | RUNNING             | RUNNING
+  //  2   | at the gate  | RUNNING             | RUNNING
+  //  3   | at the gate  | RUNNING -> FAILURE  | FAILURE, worker halted
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  substitute = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(seen, (std::vector<NodeStatus>(3, NodeStatus::RUNNING)));
+  EXPECT_EQ(worker->stopped_by_halt.load(), 1);
+  // The next activation starts a new worker; its result reaches the hook.
+  substitute = NodeStatus::IDLE;
+  seen.clear();
+  gate.open();
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->started.load(), 2);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), NodeStatus::SUCCESS);
+}
+
 TEST_F(ThreadedFixture, WhileTurningFalse_HaltsTheRunningWorker) {
   auto bb = BT::Blackboard::create();
   bb->set("keep", true);

@@ -255,3 +255,36 @@ TEST(CoroActionNode, WhileTurningFalse_HaltsTheSuspendedCoroutine) {
   EXPECT_EQ(node->progress, 1);
   tree.haltTree();
 }
+
+TEST(CoroActionNode, PostTickHookSeesEveryRunningTick_AndItsSubstituteUnwindsTheCoroutine) {
+  // 11 §2 step 6: the post-tick callback runs after every tick with its
+  // result, as for a StatefulActionNode. It ran inside the coroutine, so
+  // only when tick() returned: a suspended tick skipped it.
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Stepper name="s" steps="3"/>)"));
+  auto* node = canopy_test::findNode<Stepper>(tree, "s");
+  std::vector<NodeStatus> seen;
+  NodeStatus substitute = NodeStatus::IDLE;  // IDLE: no substitution
+  node->setPostTickFunction([&](BT::TreeNode&, NodeStatus status) {
+    seen.push_back(status);
+    return substitute;
+  });
+  // tick | coroutine  | post-tick hook sees | result
+  //  1-3 | yields     | RUNNING             | RUNNING
+  //  4   | returns    | SUCCESS             | SUCCESS
+  for (int tick = 1; tick <= 3; tick++) {
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING) << tick;
+  }
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(seen, (std::vector<NodeStatus>{NodeStatus::RUNNING, NodeStatus::RUNNING,
+                                           NodeStatus::RUNNING, NodeStatus::SUCCESS}));
+  // A substitute on a suspended tick ends the run: the stack is unwound.
+  seen.clear();
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(g_live_guards, 1);
+  substitute = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(g_live_guards, 0);
+  EXPECT_EQ(node->completions, 1);
+  EXPECT_EQ(seen, (std::vector<NodeStatus>{NodeStatus::RUNNING, NodeStatus::RUNNING}));
+}
