@@ -111,25 +111,30 @@ void ThreadedAction::startWorker() {
     std::lock_guard<std::mutex> lock(mutex_);
     exception_ = nullptr;
   }
-  setStatus(NodeStatus::RUNNING);
-  std::lock_guard<std::mutex> lock(join_mutex_);
-  worker_ = std::thread([this] {
-    NodeStatus result = NodeStatus::FAILURE;
-    try {
-      result = tick();
-      if (result == NodeStatus::IDLE) {
-        // Also the "not finished" mark: reported as the error it is (4.x
-        // threw from setStatus(IDLE)), never taken for FAILURE.
-        throw RuntimeError("ThreadedAction::tick() must not return IDLE");
+  {
+    std::lock_guard<std::mutex> lock(join_mutex_);
+    worker_ = std::thread([this] {
+      NodeStatus result = NodeStatus::FAILURE;
+      try {
+        result = tick();
+        if (result == NodeStatus::IDLE) {
+          // Also the "not finished" mark: reported as the error it is (4.x
+          // threw from setStatus(IDLE)), never taken for FAILURE.
+          throw RuntimeError("ThreadedAction::tick() must not return IDLE");
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        exception_ = std::current_exception();
+        result = NodeStatus::FAILURE;
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      exception_ = std::current_exception();
-      result = NodeStatus::FAILURE;
-    }
-    worker_result_.store(result);
-    emitWakeUpSignal();
-  });
+      worker_result_.store(result);
+      emitWakeUpSignal();
+    });
+  }
+  // After the worker exists: an observer of this change may throw, and the
+  // next tick then collects the result of a worker that runs (with RUNNING
+  // stored first, the node waited for a worker never started).
+  setStatus(NodeStatus::RUNNING);
 }
 
 void ThreadedAction::halt() {

@@ -28,7 +28,6 @@ NodeStatus SleepNode::onStart() {
   if (msec == 0) {
     return NodeStatus::SUCCESS;
   }
-  setStatus(NodeStatus::RUNNING);
   cancelTimer();
   timer_waiting_ = true;
   timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec),
@@ -38,6 +37,9 @@ NodeStatus SleepNode::onStart() {
                                                     emitWakeUpSignal();
                                                   }
                                                 });
+  // After the timer is armed: an observer of this change may throw, and the
+  // next tick must still wait (it found no timer and succeeded at once).
+  setStatus(NodeStatus::RUNNING);
   return NodeStatus::RUNNING;
 }
 

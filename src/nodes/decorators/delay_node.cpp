@@ -42,7 +42,6 @@ NodeStatus DelayNode::tick() {
     cancelTimer();  // a previous timer must not complete this new wait
     delay_complete_ = false;
     delay_started_ = true;
-    setStatus(NodeStatus::RUNNING);
     timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec_),
                                                   [this](bool aborted) {
                                                     if (!aborted) {
@@ -50,6 +49,9 @@ NodeStatus DelayNode::tick() {
                                                       emitWakeUpSignal();
                                                     }
                                                   });
+    // After the timer is armed: an observer of this change may throw, and
+    // the next tick then goes on waiting for a timer that exists.
+    setStatus(NodeStatus::RUNNING);
   }
   if (!delay_complete_) {
     return NodeStatus::RUNNING;  // the child is not ticked while waiting

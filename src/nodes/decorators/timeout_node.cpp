@@ -43,7 +43,6 @@ NodeStatus TimeoutNodeBase::tick() {
     cancelTimer();
     timeout_started_ = true;
     timeout_expired_ = false;
-    setStatus(NodeStatus::RUNNING);
     if (msec_ > 0) {
       // The timer only raises a flag; the child is halted here, on the
       // tick thread, so its halt() never races with its tick().
@@ -55,6 +54,9 @@ NodeStatus TimeoutNodeBase::tick() {
                                               }
                                             });
     }
+    // After the timer is armed: an observer of this change may throw, and
+    // the next tick then goes on with a timer that exists.
+    setStatus(NodeStatus::RUNNING);
   }
   if (timeout_expired_) {
     timeout_started_ = false;

@@ -251,6 +251,31 @@ TEST_F(ThreadedFixture, PostTickHookSeesEveryRunningTick_AndItsSubstituteStopsTh
   EXPECT_EQ(seen.back(), NodeStatus::SUCCESS);
 }
 
+TEST_F(ThreadedFixture, StartsItsWorkerBeforeAnObserverOfItsStartCanThrow) {
+  // A status observer that throws on IDLE -> RUNNING: the node was left
+  // RUNNING with "the worker is busy" stored and no worker, so every later
+  // tick returned RUNNING (tickWhileRunning hung).
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  bool thrown = false;
+  auto subscriber = worker->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus prev, NodeStatus status) {
+        if (prev == NodeStatus::IDLE && status == NodeStatus::RUNNING && !thrown) {
+          thrown = true;
+          throw std::runtime_error("observer failure");
+        }
+      });
+  EXPECT_THROW(tree.tickOnce(), std::exception);
+  gate.open();
+  NodeStatus status = tree.tickOnce();
+  for (int i = 0; i < 100 && status == NodeStatus::RUNNING; i++) {  // bounded: no hang
+    tree.sleep(std::chrono::milliseconds(20));
+    status = tree.tickOnce();
+  }
+  EXPECT_EQ(status, NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->started.load(), 1);
+}
+
 TEST_F(ThreadedFixture, WhileTurningFalse_HaltsTheRunningWorker) {
   auto bb = BT::Blackboard::create();
   bb->set("keep", true);

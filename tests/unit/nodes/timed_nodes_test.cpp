@@ -412,3 +412,59 @@ TEST_F(Sleep, ThrowsAtTick_WhenMsecMissing) {
 }
 
 }  // namespace
+
+// ------------------------------------- an observer that throws on a start
+
+namespace {
+// Throws the first time `node` goes from IDLE to RUNNING (a status observer
+// may throw; the exception leaves the tick, 02 §2.3).
+BT::TreeNode::StatusChangeSubscriber throwOnFirstStart(BT::TreeNode& node) {
+  auto thrown = std::make_shared<bool>(false);
+  return node.subscribeToStatusChange(
+      [thrown](BT::TimePoint, const BT::TreeNode&, NodeStatus prev, NodeStatus status) {
+        if (prev == NodeStatus::IDLE && status == NodeStatus::RUNNING && !*thrown) {
+          *thrown = true;
+          throw std::runtime_error("observer failure");
+        }
+      });
+}
+
+// Ticks while RUNNING, sleeping on the wake-up signal between ticks; bounded,
+// so a node whose timer was never armed fails the test instead of hanging it.
+NodeStatus tickWithBound(BT::Tree& tree) {
+  NodeStatus status = tree.tickOnce();
+  for (int i = 0; i < 100 && status == NodeStatus::RUNNING; i++) {
+    tree.sleep(milliseconds(20));
+    status = tree.tickOnce();
+  }
+  return status;
+}
+}  // namespace
+
+// The observer's exception came after the node had stored "started" and
+// RUNNING but before its timer was armed: the delay never ended and the
+// timeout never expired (tickWhileRunning hung).
+TEST_F(Delay, ArmsItsTimerBeforeAnObserverOfItsStartCanThrow) {
+  auto tree = create(R"(<Delay name="d" delay_msec="20"><SyncAction name="X"/></Delay>)");
+  auto subscriber = throwOnFirstStart(*findNode<BT::TreeNode>(tree, "d"));
+  EXPECT_THROW(tree.tickOnce(), std::exception);
+  EXPECT_EQ(tickWithBound(tree), NodeStatus::SUCCESS);
+  EXPECT_EQ(findNode<SyncAction>(tree, "X")->ticks, 1);
+}
+
+TEST_F(Timeout, ArmsItsTimerBeforeAnObserverOfItsStartCanThrow) {
+  auto tree = create(R"(<Timeout name="t" msec="20"><AsyncAction name="X"/></Timeout>)");
+  auto subscriber = throwOnFirstStart(*findNode<BT::TreeNode>(tree, "t"));
+  EXPECT_THROW(tree.tickOnce(), std::exception);
+  EXPECT_EQ(tickWithBound(tree), NodeStatus::FAILURE);
+  EXPECT_EQ(findNode<AsyncAction>(tree, "X")->halts, 1);
+}
+
+TEST_F(Sleep, ArmsItsTimerBeforeAnObserverOfItsStartCanThrow) {
+  // It went on with no timer and "not waiting": SUCCESS on the next tick.
+  auto tree = create(R"(<Sleep name="s" msec="300"/>)");
+  auto subscriber = throwOnFirstStart(*findNode<BT::TreeNode>(tree, "s"));
+  EXPECT_THROW(tree.tickOnce(), std::exception);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tickWithBound(tree), NodeStatus::SUCCESS);
+}
