@@ -184,8 +184,19 @@ void applyBinary(Op op, Any& left, const Any& right) {
   }
   if (op == Op::CONCAT && (left.isString() || right.isString()) &&
       (left.isString() || left.isNumber()) && (right.isString() || right.isNumber())) {
-    std::string joined = text(left);
-    joined += text(right);
+    if (left.isString()) {
+      // Appended in place: a stack slot keeps its string's capacity from one
+      // evaluation to the next, so 'prefix ' .. name allocates nothing once
+      // the slot has held a result that long.
+      if (right.isString()) {
+        left.rawString() += right.rawString();
+      } else {
+        left.rawString() += numberText(right);
+      }
+      return;
+    }
+    std::string joined = numberText(left);  // the left slot held a number: no buffer to reuse
+    joined += right.rawString();
     left = Any(std::move(joined));
     return;
   }

@@ -308,6 +308,26 @@ const Case kCases[] = {
        bb.set("text", std::string(64, 'x'));
        bb.set("copy", std::string(64, 'y'));
      }},
+    // Scripts that build a text longer than the short-string buffer from a
+    // text, a number, several parts: each `..` built its result in a new
+    // string. (A number on the left, `n .. ' long text'`, still allocates
+    // once: its stack slot held a number, so there is no buffer to reuse.)
+    {"script_long_concatenation",
+     [] {
+       return mainTree(R"(<Sequence>
+           <Script code="message := 'moving to the charging station ' .. target"/>
+           <Script code="report := 'obstacles seen around the robot: ' .. count"/>
+           <Script code="both := 'from ' .. target .. ' to ' .. other .. ' and back again'"/>
+           </Sequence>)");
+     },
+     [](BT::Blackboard& bb) {
+       bb.set("target", std::string("number 7 in the east wing"));
+       bb.set("other", std::string("the west wing"));
+       bb.set("count", 12);
+       bb.set("message", std::string());
+       bb.set("report", std::string());
+       bb.set("both", std::string());
+     }},
     // A loop over a literal queue, and over a vector entry: each loop start
     // copied the queue into a new shared deque (3 allocations); an empty
     // vector entry did that on every tick.

@@ -224,3 +224,28 @@ TEST(ScriptProgramCache, TheSameTextOnTwoBlackboardsKeepsThemApart) {
 }
 
 }  // namespace
+
+// `..` appends to its left operand's stack slot in place, and the slots keep
+// their strings between evaluations: every evaluation must start from the
+// operands again, never from the previous result.
+TEST(Concatenation, GivesTheSameTextOnEveryEvaluationOfOneScript) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <Sequence>
+        <Script code="a := 'moving to the charging station ' .. target .. ' (' .. n .. ')'"/>
+        <Script code="b := n .. ' obstacles seen around the robot'; c := b .. b"/>
+      </Sequence></BehaviorTree></root>)");
+  auto bb = tree.rootBlackboard();
+  bb->set("target", std::string("number 7"));
+  bb->set("n", 3);
+  for (int tick = 0; tick < 3; tick++) {
+    ASSERT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+    EXPECT_EQ(bb->get<std::string>("a"), "moving to the charging station number 7 (3)");
+    EXPECT_EQ(bb->get<std::string>("b"), "3 obstacles seen around the robot");
+    EXPECT_EQ(bb->get<std::string>("c"),
+              "3 obstacles seen around the robot3 obstacles seen around the robot");
+  }
+  bb->set("target", std::string("A"));
+  ASSERT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(bb->get<std::string>("a"), "moving to the charging station A (3)");
+}
