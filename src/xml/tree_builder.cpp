@@ -585,6 +585,12 @@ class TreeBuilder {
 
     const bool substituted =
         has_substitutions_ && factory_.hasSubstitutionFor(name, builder_id, config.path);
+    if (substituted && is_subtree) {
+      // The substitute is not a SubTreeNode: the ID the element names is
+      // kept here, where WriteTreeToXML finds it (without it, the written
+      // <SubTree> did not load back).
+      config.other_attributes.emplace("ID", registrationIdOf(element));
+    }
     // A built-in type that no substitution rule replaces: its attributes are
     // checked here.
     const bool builtin = type->builtin && !substituted;

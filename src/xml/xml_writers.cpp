@@ -7,9 +7,11 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
+#include "xml/xml_names.h"
 
 namespace BT {
 
@@ -90,10 +92,132 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
   root->InsertEndChild(models);
 }
 
+// A control character other than tab, newline and return: XML 1.0 has no
+// form for it, not even a character reference.
+const char* findUnwritable(const char* text) {
+  for (const char* c = text; *c != '\0'; c++) {
+    const auto byte = static_cast<unsigned char>(*c);
+    if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+      return c;
+    }
+  }
+  return nullptr;
+}
+
+std::string hexByte(char c) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  const auto byte = static_cast<unsigned char>(c);
+  return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+}
+
+// tinyxml2's printer gives the layout of spec 14 §1; this one also writes a
+// tab, newline or return in an attribute as a character reference. Written
+// raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
+// and the tree read back was not the tree written. A value or name that XML
+// cannot hold is an error naming it, not a document no reader accepts.
+class TreePrinter : public tinyxml2::XMLPrinter {
+ public:
+  bool VisitEnter(const tinyxml2::XMLElement& element,
+                  const tinyxml2::XMLAttribute* attribute) override {
+    if (!detail::isXmlName(element.Name())) {
+      throw RuntimeError("Cannot write the XML: the element name [", element.Name(),
+                         "] is not an XML name");
+    }
+    const tinyxml2::XMLNode* parent = element.Parent();
+    const tinyxml2::XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
+    OpenElement(element.Name(), parent_element != nullptr && CompactMode(*parent_element));
+    for (; attribute != nullptr; attribute = attribute->Next()) {
+      if (!detail::isXmlName(attribute->Name())) {
+        throw RuntimeError("Cannot write the XML: the attribute name [", attribute->Name(),
+                           "] of <", element.Name(), "> is not an XML name");
+      }
+      if (const char* bad = findUnwritable(attribute->Value())) {
+        throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(), "] of <",
+                           element.Name(), "> holds the control character ", hexByte(*bad),
+                           ", which XML 1.0 cannot represent");
+      }
+      Write(" ");
+      Write(attribute->Name());
+      Write("=\"");
+      writeAttributeValue(attribute->Value());
+      Write("\"");
+    }
+    return true;
+  }
+
+  bool Visit(const tinyxml2::XMLText& text) override {
+    const char* value = text.Value();
+    if (const char* bad = findUnwritable(value)) {
+      const tinyxml2::XMLElement* owner =
+          text.Parent() != nullptr ? text.Parent()->ToElement() : nullptr;
+      throw RuntimeError("Cannot write the XML: the text of <",
+                         owner != nullptr ? owner->Name() : "?",
+                         "> holds the control character ", hexByte(*bad),
+                         ", which XML 1.0 cannot represent");
+    }
+    // A return would be read back as a newline (XML 1.0 §2.11).
+    std::string segment;
+    for (const char* c = value;; c++) {
+      if (*c == '\r' || *c == '\0') {
+        PushText(segment.c_str());
+        segment.clear();
+        if (*c == '\0') {
+          break;
+        }
+        Write("&#13;");
+      } else {
+        segment += *c;
+      }
+    }
+    return true;
+  }
+
+ private:
+  void writeAttributeValue(const char* value) {
+    for (const char* c = value; *c != '\0'; c++) {
+      switch (*c) {
+        case '&': Write("&amp;"); break;
+        case '<': Write("&lt;"); break;
+        case '>': Write("&gt;"); break;
+        case '"': Write("&quot;"); break;
+        case '\'': Write("&apos;"); break;
+        case '\t': Write("&#9;"); break;
+        case '\n': Write("&#10;"); break;
+        case '\r': Write("&#13;"); break;
+        default: Write(c, 1); break;
+      }
+    }
+  }
+};
+
 std::string print(const tinyxml2::XMLDocument& doc) {
-  tinyxml2::XMLPrinter printer;
+  TreePrinter printer;
   doc.Print(&printer);
   return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
+}
+
+// The element of a node: its registration ID, or the explicit form
+// <Action ID="..."> (05 §3) when the ID is not an element name ("My Action",
+// "3D") or is itself one of the explicit forms' names.
+const char* explicitFormOf(const TreeNode& node) {
+  const std::string& id = node.registrationName();
+  const bool is_form_name =
+      id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
+  if (!is_form_name && detail::isXmlName(id)) {
+    return nullptr;
+  }
+  switch (node.type()) {
+    case NodeType::ACTION:
+      return "Action";
+    case NodeType::CONDITION:
+      return "Condition";
+    case NodeType::CONTROL:
+      return "Control";
+    case NodeType::DECORATOR:
+      return "Decorator";
+    default:
+      return nullptr;  // left to the printer's error
+  }
 }
 
 // Whether the SubTree element had a `name`. One equal to the ID gives the
@@ -115,8 +239,20 @@ bool hasExplicitName(const SubTreeNode& subtree) {
 
 void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const TreeNode& node,
              bool add_metadata) {
-  auto* element = doc.NewElement(node.registrationName().c_str());
+  const char* explicit_form = explicitFormOf(node);
+  auto* element =
+      doc.NewElement(explicit_form != nullptr ? explicit_form : node.registrationName().c_str());
+  if (explicit_form != nullptr) {
+    element->SetAttribute("ID", node.registrationName().c_str());
+  }
   const auto* subtree = dynamic_cast<const SubTreeNode*>(&node);
+  const NodeConfig& config = node.config();
+  if (subtree == nullptr && node.registrationName() == "SubTree") {
+    // A SubTree a substitution rule replaced: the builder kept its ID.
+    if (auto id = config.other_attributes.find("ID"); id != config.other_attributes.end()) {
+      element->SetAttribute("ID", id->second.c_str());
+    }
+  }
   if (subtree != nullptr) {
     element->SetAttribute("ID", subtree->subtreeID().c_str());
     // Canopy: the instance name is kept, so that the output loads back as
@@ -142,7 +278,6 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
               [](const auto* a, const auto* b) { return a->first < b->first; });
     return sorted;
   };
-  const NodeConfig& config = node.config();
   PortsRemapping inputs = config.input_ports;
   if (subtree != nullptr) {
     // Defaults the subtree's model gave (Canopy: 4.x wrote none, and its

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
+#include "xml/xml_names.h"
 
 namespace BT {
 
@@ -368,9 +369,16 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::
 }  // namespace
 
 std::string writeTreeXSD(const BehaviorTreeFactory& factory) {
+  // An ID that cannot be an element name ("My Action", "3D") or is one of
+  // the explicit forms' names gets no element of its own (it made the schema
+  // invalid): such nodes are written, and validated, in the explicit form.
   std::vector<const TreeNodeManifest*> sorted;
   for (const auto& [id, manifest] : factory.manifests()) {
-    sorted.push_back(&manifest);
+    const bool is_form_name =
+        id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
+    if (!is_form_name && detail::isXmlName(id, false)) {
+      sorted.push_back(&manifest);
+    }
   }
   std::sort(sorted.begin(), sorted.end(), [](const auto* x, const auto* y) {
     return x->registration_ID < y->registration_ID;

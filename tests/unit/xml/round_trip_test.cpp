@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -166,4 +167,124 @@ TEST(RoundTrip, SubtreeModelDefaultsAreWrittenOnTheSubTreeElement) {
   EXPECT_EQ(copy.rootBlackboard()->get<int64_t>("res"), 5);
   EXPECT_EQ(copy.rootBlackboard()->get<int64_t>("o"), 1);
   EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+}
+
+// ------------------------------------------------- values and names XML limits
+
+namespace {
+class TextPorts : public BT::SyncActionNode {
+ public:
+  TextPorts(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::string>("tabbed", "col1\tcol2", "two columns")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
+class Control01Default : public TextPorts {
+ public:
+  using TextPorts::TextPorts;
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::string>("odd", "a\x01" "b", "")};
+  }
+};
+
+std::string errorOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const BT::RuntimeError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(RoundTrip, NewlinesTabsAndReturnsInValuesSurvive) {
+  // The reader normalises a raw newline, tab or return in an attribute to a
+  // space (XML 1.0 §3.3.3), so the writer gives them as character
+  // references; written raw, the reloaded tree read "line1 line2".
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TextPorts>("TextPorts");
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence name="two&#10;lines">
+           <Script code="x := 1;&#10;y := 'a&#9;b'"/>
+           <SetBlackboard value="carriage&#13;return" output_key="r"/>
+           <TextPorts/>
+         </Sequence>)"));
+  const std::string xml = BT::WriteTreeToXML(tree, false, false);
+  EXPECT_NE(xml.find(R"(name="two&#10;lines")"), std::string::npos) << xml;
+  EXPECT_NE(xml.find(R"(tabbed="col1&#9;col2")"), std::string::npos) << xml;
+  auto copy = factory.createTreeFromText(xml);
+  EXPECT_EQ(structureOf(copy), structureOf(tree)) << xml;
+  EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+  ASSERT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(copy.rootBlackboard()->get<std::string>("y"), "a\tb");
+  EXPECT_EQ(copy.rootBlackboard()->get<std::string>("r"), "carriage\rreturn");
+}
+
+TEST(RoundTrip, AValueXmlCannotHoldIsAnErrorNamingIt_NotABrokenDocument) {
+  // XML 1.0 has no form for most control characters (not even &#1;): the
+  // output did not load ("not well-formed").
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<Control01Default>("Control01Default");
+  auto tree = factory.createTreeFromText(canopy_test::mainTree("<Control01Default/>"));
+  const std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
+  EXPECT_NE(error.find("attribute [odd] of <Control01Default>"), std::string::npos) << error;
+  EXPECT_NE(error.find("0x01"), std::string::npos) << error;
+  // In a model too: a description is element text.
+  BT::BehaviorTreeFactory described;
+  BT::PortsList ports = {BT::InputPort<int>("p", "bad \x02 text")};
+  described.registerSimpleAction(
+      "Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; }, ports);
+  const std::string model_error = errorOf([&] { (void)BT::writeTreeNodesModelXML(described); });
+  EXPECT_NE(model_error.find("0x02"), std::string::npos) << model_error;
+}
+
+TEST(RoundTrip, AMetadataKeyThatIsNotAnXmlNameIsAnErrorNamingIt) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TextPorts>("TextPorts");
+  factory.addMetadataToManifest("TextPorts", {{"my key", "v"}});
+  const std::string error = errorOf([&] { (void)BT::writeTreeNodesModelXML(factory); });
+  EXPECT_NE(error.find("[my key]"), std::string::npos) << error;
+  EXPECT_NE(error.find("not an XML name"), std::string::npos) << error;
+}
+
+TEST(RoundTrip, IdsThatAreNotElementNamesAreWrittenInTheExplicitForm) {
+  // The loader accepts <Action ID="My Action"/>; the writer wrote
+  // <My Action .../>, and <Action name=.../> for a node registered as
+  // "Action": neither loaded back.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TextPorts>("My Action");
+  factory.registerNodeType<TextPorts>("3D");
+  factory.registerNodeType<TextPorts>("Action");
+  factory.registerNodeType<BT::SequenceNode>("Control");
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Control ID="Control" name="all">
+           <Action ID="My Action"/><Action ID="3D" name="three"/><Action ID="Action"/>
+         </Control>)"));
+  const std::string xml = BT::WriteTreeToXML(tree, false, false);
+  EXPECT_NE(xml.find(R"(<Action ID="My Action" name="My Action")"), std::string::npos) << xml;
+  EXPECT_NE(xml.find(R"(<Action ID="3D" name="three")"), std::string::npos) << xml;
+  EXPECT_NE(xml.find(R"(<Control ID="Control" name="all">)"), std::string::npos) << xml;
+  auto copy = factory.createTreeFromText(xml);
+  EXPECT_EQ(structureOf(copy), structureOf(tree)) << xml;
+  EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+}
+
+TEST(RoundTrip, ASubTreeReplacedByASubstitutionKeepsItsId) {
+  // The substitute was written <SubTree name="mocked" p="1"/>, which no
+  // loader accepts (a SubTree needs its ID).
+  BT::BehaviorTreeFactory factory;
+  factory.addSubstitutionRule("mocked", "AlwaysSuccess");
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><SubTree ID="Sub" name="mocked" p="1"/></Sequence>)",
+      R"(<BehaviorTree ID="Sub"><AlwaysFailure/></BehaviorTree>)"));
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  const std::string xml = BT::WriteTreeToXML(tree, true, false);
+  EXPECT_NE(xml.find(R"(<SubTree ID="Sub" name="mocked" _uid="2" p="1"/>)"), std::string::npos)
+      << xml;
+  auto copy = factory.createTreeFromText(xml);
+  EXPECT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(BT::WriteTreeToXML(copy, true, false), xml);
 }

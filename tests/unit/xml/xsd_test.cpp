@@ -206,3 +206,19 @@ TEST_F(Xsd, SchemaStaysValid_ForOutputDefaultsInfinityNanAndNodeIdsLikeItsOwnTyp
                             "spellings.xml"));
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Limits max="infinite"/>)"), "inf.xml"));
 }
+
+TEST_F(Xsd, SchemaStaysValid_ForIdsThatAreNoElementNames) {
+  // "My Action" or "3D" as an element name made the schema fail to compile
+  // (not an xs:NCName), and an ID "Action" declared a second element of that
+  // name: one such registration and the schema validated nothing. They are
+  // written in the explicit form, which the schema accepts.
+  for (const char* id : {"My Action", "3D", "Action"}) {
+    factory.registerSimpleAction(id, [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+  }
+  std::ofstream(schema) << BT::writeTreeXSD(factory);
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><Action ID="My Action"/><Action ID="3D"/><Action ID="Action"/>)"
+      R"(<MyAction value="1"/></Sequence>)"));
+  EXPECT_TRUE(validatesText(BT::WriteTreeToXML(tree, true, true), "ids.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction value="x"/>)"), "bad.xml"));
+}
