@@ -9,8 +9,10 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 #include "behaviortree_cpp/tree_node.h"
 #include "xml/parser_state.h"
@@ -213,6 +215,44 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
   batch.include_stack.pop_back();
 }
 
+// Two copies of one tree written per subtree instance: the same elements
+// and attributes in the same order, but for the per-instance `_uid` and
+// `_fullpath`. (Nesting is bounded by the parser's depth limit.)
+bool sameInstanceCopy(const XmlElement& a, const XmlElement& b) {
+  if (a.name() != b.name()) {
+    return false;
+  }
+  const auto significant = [](const XmlElement& element) {
+    std::vector<const XmlAttribute*> kept;
+    for (const XmlAttribute& attr : element.attributes()) {
+      if (attr.name != "_uid" && attr.name != "_fullpath") {
+        kept.push_back(&attr);
+      }
+    }
+    return kept;
+  };
+  const auto a_attrs = significant(a);
+  const auto b_attrs = significant(b);
+  if (a_attrs.size() != b_attrs.size()) {
+    return false;
+  }
+  for (size_t i = 0; i < a_attrs.size(); i++) {
+    if (a_attrs[i]->name != b_attrs[i]->name ||
+        std::string_view(a_attrs[i]->value) != std::string_view(b_attrs[i]->value)) {
+      return false;
+    }
+  }
+  const XmlElement* a_child = a.firstChild();
+  const XmlElement* b_child = b.firstChild();
+  for (; a_child != nullptr && b_child != nullptr;
+       a_child = a_child->nextSibling(), b_child = b_child->nextSibling()) {
+    if (!sameInstanceCopy(*a_child, *b_child)) {
+      return false;
+    }
+  }
+  return a_child == nullptr && b_child == nullptr;
+}
+
 void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_includes,
               LoadResult* top) {
   const XmlElement* root = doc.doc.root();
@@ -280,6 +320,16 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
       if (tree->attribute("_fullpath") != nullptr &&
           defined.definition.element->attribute("_fullpath") != nullptr &&
           defined.definition.document == &doc) {
+        // Skipped only when it is a copy: an edited one was silently
+        // replaced by the first (its instance then ran the other tree).
+        if (!sameInstanceCopy(*tree, *defined.definition.element)) {
+          fail(doc, tree->line(),
+               StrCat("<BehaviorTree ID=\"", id, "\" _fullpath=\"", tree->attribute("_fullpath"),
+                      "\"> differs from the copy at line ", std::to_string(defined.line),
+                      ": the copies of one tree per subtree instance (as WriteTreeToXML writes "
+                      "them) must be identical but for _uid and _fullpath"),
+               id);
+        }
         instance_copy = true;
       } else {
         fail(doc, tree->line(),

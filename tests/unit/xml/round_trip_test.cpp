@@ -288,3 +288,25 @@ TEST(RoundTrip, ASubTreeReplacedByASubstitutionKeepsItsId) {
   EXPECT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(BT::WriteTreeToXML(copy, true, false), xml);
 }
+
+TEST(RoundTrip, InstanceCopiesThatDifferAreAnError_NotSilentlyReplaced) {
+  // The second copy of "A" was skipped unread: instance "two" ran the first
+  // copy's AlwaysSuccess. Copies may differ only in _uid and _fullpath.
+  BT::BehaviorTreeFactory factory;
+  const std::string edited = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main" _fullpath=""><Sequence>
+        <SubTree ID="A" name="one"/><SubTree ID="A" name="two"/></Sequence></BehaviorTree>
+      <BehaviorTree ID="A" _fullpath="one"><AlwaysSuccess _uid="3"/></BehaviorTree>
+      <BehaviorTree ID="A" _fullpath="two"><AlwaysFailure _uid="5"/></BehaviorTree>
+    </root>)";
+  const std::string error = errorOf([&] { (void)factory.createTreeFromText(edited); });
+  EXPECT_NE(error.find("(xml text):5:"), std::string::npos) << error;
+  EXPECT_NE(error.find("<BehaviorTree ID=\"A\" _fullpath=\"two\"> differs from the copy at line 4"),
+            std::string::npos)
+      << error;
+  // Copies that differ only in _uid and _fullpath still load, as one tree.
+  std::string copies = edited;
+  copies.replace(copies.find("AlwaysFailure _uid=\"5\""), 22, "AlwaysSuccess _uid=\"5\"");
+  auto tree = factory.createTreeFromText(copies);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
