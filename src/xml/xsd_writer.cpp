@@ -78,8 +78,9 @@ void addSimpleTypes(SchemaBuilder& b) {
   auto* blackboard = b.add(s, "xs:simpleType", {{"name", "blackboardType"}});
   // "=" is a pointer too (the port's own entry, 04 §2), and WriteTreeToXML
   // writes it back as given.
+  // Spaces around it are ignored, as isBlackboardPointer ignores them (04 §2).
   b.add(b.add(blackboard, "xs:restriction", {{"base", "xs:string"}}), "xs:pattern",
-        {{"value", "\\{.*\\}|="}});
+        {{"value", "\\s*(\\{.*\\}|=)\\s*"}});
   for (const char* base : {"boolean", "integer", "decimal", "string"}) {
     const std::string name = std::string(base) + "OrBlackboardType";
     auto* type = b.add(s, "xs:simpleType", {{"name", name.c_str()}});
@@ -119,6 +120,9 @@ void addPortTypes(SchemaBuilder& b) {
     // Output ports have defaults too (a pointer: OutputPort<int>("r", "{r}", ...)).
     b.add(extension, "xs:attribute",
           {{"name", "default"}, {"type", "xs:string"}, {"use", "optional"}});
+    // The loader also reads a port's description from this attribute (05 §7).
+    b.add(extension, "xs:attribute",
+          {{"name", "description"}, {"type", "xs:string"}, {"use", "optional"}});
   }
 }
 
@@ -148,15 +152,13 @@ void addAttributeGroups(SchemaBuilder& b) {
 void addModelTypes(SchemaBuilder& b) {
   Element* s = b.schema();
   auto* model = b.add(s, "xs:complexType", {{"name", "treeNodesModelNodeType"}});
-  auto* sequence = b.add(model, "xs:sequence");
-  auto* ports = b.add(sequence, "xs:choice", {{"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
-  b.add(ports, "xs:element", {{"name", "input_port"}, {"type", "inputPortType"}});
-  b.add(ports, "xs:element", {{"name", "output_port"}, {"type", "outputPortType"}});
-  b.add(ports, "xs:element", {{"name", "inout_port"}, {"type", "inoutPortType"}});
-  b.add(sequence, "xs:element",
-        {{"name", "MetadataFields"}, {"type", "metadataFieldsType"}, {"minOccurs", "0"}});
-  b.add(sequence, "xs:element",
-        {{"name", "description"}, {"type", "descriptionType"}, {"minOccurs", "0"}});
+  // In any order, as the loader reads them (a description before the ports).
+  auto* parts = b.add(model, "xs:choice", {{"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+  b.add(parts, "xs:element", {{"name", "input_port"}, {"type", "inputPortType"}});
+  b.add(parts, "xs:element", {{"name", "output_port"}, {"type", "outputPortType"}});
+  b.add(parts, "xs:element", {{"name", "inout_port"}, {"type", "inoutPortType"}});
+  b.add(parts, "xs:element", {{"name", "MetadataFields"}, {"type", "metadataFieldsType"}});
+  b.add(parts, "xs:element", {{"name", "description"}, {"type", "descriptionType"}});
   b.add(model, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "required"}});
 
   // <MetadataFields><Metadata key="value"/>...</MetadataFields>
@@ -228,6 +230,8 @@ void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManif
   b.add(tree, "xs:group", {{"ref", "oneNodeGroup"}});
   b.add(tree, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "optional"}});
   b.add(tree, "xs:attribute", {{"name", "_fullpath"}, {"type", "xs:string"}, {"use", "optional"}});
+  b.add(tree, "xs:attribute",
+        {{"name", "_description"}, {"type", "xs:string"}, {"use", "optional"}});
 
   auto* models = b.add(b.add(s, "xs:element", {{"name", "TreeNodesModel"}}), "xs:complexType");
   b.add(models, "xs:group",

@@ -222,3 +222,28 @@ TEST_F(Xsd, SchemaStaysValid_ForIdsThatAreNoElementNames) {
   EXPECT_TRUE(validatesText(BT::WriteTreeToXML(tree, true, true), "ids.xml"));
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction value="x"/>)"), "bad.xml"));
 }
+
+TEST_F(Xsd, AcceptsWhatTheLoaderReads_DescriptionsModelOrderAndSpacedPointers) {
+  // Each of these loads, and the schema refused it: a tree's _description, a
+  // port model's description attribute (05 §7), a model's description before
+  // its ports, a pointer with spaces around it (04 §2 ignores them).
+  const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main" _description="the main tree">
+    <Sequence><MyAction value=" {v} " out=" {o}"/></Sequence>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="Other">
+      <description>before the ports</description>
+      <input_port name="p" type="int" description="an attribute"/>
+      <MetadataFields><Metadata k="v"/></MetadataFields>
+      <output_port name="q"/>
+    </Action>
+  </TreeNodesModel>
+</root>
+)";
+  BT::BehaviorTreeFactory loader;
+  loader.registerNodeType<MyAction>("MyAction");
+  EXPECT_NO_THROW((void)loader.createTreeFromText(xml));
+  EXPECT_TRUE(validatesText(xml, "accepted.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction out="x {o}"/>)"), "bad.xml"));
+}
