@@ -55,13 +55,24 @@ add_test(NAME bench_smoke_gbench
 add_test(NAME bench_smoke_gbench_allocs
          COMMAND canopy_bench_allocs --benchmark_min_time=0.0001
                  --benchmark_filter=port_int/1$|create/100$|logger_file2)
-set(_canopy_bench_tests bench_smoke_instr bench_smoke_gbench bench_smoke_gbench_allocs)
+# A case that fails makes the driver exit with 1 (the smoke tests above would
+# pass over a broken case otherwise).
+add_test(NAME bench_smoke_failing_case_exits_1
+         COMMAND canopy_bench --benchmark_min_time=0.0001 sequence/1 no_such_case/1)
+set_tests_properties(bench_smoke_failing_case_exits_1 PROPERTIES WILL_FAIL TRUE)
+set(_canopy_bench_tests bench_smoke_instr bench_smoke_gbench bench_smoke_gbench_allocs
+    bench_smoke_failing_case_exits_1)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME bench_smoke_run_py
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
                    ${CMAKE_CURRENT_BINARY_DIR} --quick --no-callgrind
                    --cases port_int/1 sequence/10 tickloop_manual/100 create/100)
-  list(APPEND _canopy_bench_tests bench_smoke_run_py)
+  add_test(NAME bench_smoke_run_py_failing_case_exits_1
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
+                   ${CMAKE_CURRENT_BINARY_DIR} --quick --no-callgrind
+                   --cases sequence/1 no_such_case/1)
+  set_tests_properties(bench_smoke_run_py_failing_case_exits_1 PROPERTIES WILL_FAIL TRUE)
+  list(APPEND _canopy_bench_tests bench_smoke_run_py bench_smoke_run_py_failing_case_exits_1)
 endif()
 set_tests_properties(${_canopy_bench_tests} PROPERTIES LABELS bench TIMEOUT 300)

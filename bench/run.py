@@ -27,17 +27,18 @@ import subprocess
 import sys
 import tempfile
 
-# Instruction targets: (per, limit). "node" checks instr/node; "leaf" checks
-# instr/tick divided by the case size N (for N = 1 that is instr/tick).
+# Issue 6's instruction targets, for the cases it names (other sizes of a
+# family have none: sequence/1 is the floor of a tree tick, not 40 per node):
+# (per, limit), "node" checks instr/node, "tick" instr/tick.
 TARGETS = {
-    "sequence": ("node", 40), "fallback": ("node", 40), "reactive": ("node", 40),
-    "deep": ("node", 40), "parallel": ("node", 60),
-    "port_int": ("leaf", 150), "port_subtree3": ("leaf", 150),
-    "port_string64": ("leaf", 250), "port_double_literal": ("leaf", 100),
-    "script_assign": ("leaf", 200), "script_condition": ("leaf", 250),
-    "skipif_false": ("leaf", 150),
-    "logger_observer": ("node", 120), "logger_file2": ("node", 150),
-    "create": ("node", 4000),
+    "sequence/1000": ("node", 40), "fallback/1000": ("node", 40),
+    "reactive/1000": ("node", 40), "deep/100": ("node", 40), "parallel/1000": ("node", 60),
+    "port_int/1": ("tick", 150), "port_subtree3/1": ("tick", 150),
+    "port_string64/1": ("tick", 250), "port_double_literal/1": ("tick", 100),
+    "script_assign/1": ("tick", 200), "script_condition/1": ("tick", 250),
+    "skipif_false/1": ("tick", 150),
+    "logger_observer/100": ("node", 120), "logger_file2/100": ("node", 150),
+    "create/10000": ("node", 4000),
 }
 
 TOGGLE = "canopy_bench_measured_steps"
@@ -55,12 +56,17 @@ def find_binary(build_dir, name):
              "(configure with -DBTCPP_BUILD_BENCHMARKS=ON and build first)")
 
 
-def run(cmd, **kwargs):
+# Cases that failed in any pass: the table is still printed, then the script
+# exits with 1.
+FAILURES = []
+
+
+def run(cmd, check=True, **kwargs):
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             **kwargs)
-    if result.returncode != 0:
+    if check and result.returncode != 0:
         sys.exit(f"run.py: {' '.join(cmd)} failed ({result.returncode}):\n{result.stderr}")
-    return result.stdout
+    return result
 
 
 def gbench(binary, cases, out_json, min_time, repetitions):
@@ -69,18 +75,29 @@ def gbench(binary, cases, out_json, min_time, repetitions):
            "--benchmark_out_format=json", f"--benchmark_out={out_json}"]
     if repetitions > 1:
         cmd.append("--benchmark_report_aggregates_only=true")
-    run(cmd + cases)
-    with open(out_json) as f:
-        data = json.load(f)
+    # A failing case makes the driver exit with 1 after the others ran: the
+    # JSON still holds every case, the failed ones marked.
+    result = run(cmd + cases, check=False)
+    try:
+        with open(out_json) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as error:
+        sys.exit(f"run.py: {os.path.basename(binary)} failed ({result.returncode}), "
+                 f"no results ({error}):\n{result.stderr}")
     results = {}
     for entry in data["benchmarks"]:
         aggregate = entry.get("aggregate_name")
         if aggregate not in (None, "median"):
             continue
         if entry.get("error_occurred"):
-            log(f"  {entry['name']}: {entry.get('error_message')}")
+            message = f"{os.path.basename(binary)} {entry['name']}: {entry.get('error_message')}"
+            log("  " + message)
+            if message not in FAILURES:
+                FAILURES.append(message)
             continue
         results[entry.get("run_name", entry["name"])] = entry
+    if result.returncode != 0 and not FAILURES:
+        sys.exit(f"run.py: {' '.join(cmd)} failed ({result.returncode}):\n{result.stderr}")
     return results
 
 
@@ -102,7 +119,12 @@ def callgrind(instr, case, iterations, out_dir):
     cmd = ["valgrind", "--tool=callgrind", "--collect-atstart=no",
            f"--toggle-collect={TOGGLE}", f"--callgrind-out-file={out_file}",
            instr, case, str(iterations)]
-    run(cmd)
+    result = run(cmd, check=False)
+    if result.returncode != 0:
+        FAILURES.append(f"callgrind {case}: exit {result.returncode}: "
+                        f"{result.stderr.strip().splitlines()[-1:] or ''}")
+        log("  " + FAILURES[-1])
+        return None
     with open(out_file) as f:
         for line in f:
             if line.startswith(("summary:", "totals:")):
@@ -127,11 +149,14 @@ def count_instructions(instr, cases, times, out_dir, quick):
 
 def load_baseline(path):
     baseline = {}
-    with open(path) as f:
-        for line in f:
-            parts = line.split()
-            if len(parts) == 5 and parts[0] != "case":
-                baseline[parts[0]] = float(parts[4])
+    try:
+        with open(path) as f:
+            for line in f:
+                parts = line.split()
+                if len(parts) == 5 and parts[0] != "case":
+                    baseline[parts[0]] = float(parts[4])
+    except (OSError, ValueError) as error:
+        sys.exit(f"run.py: cannot read the baseline {path}: {error}")
     return baseline
 
 
@@ -144,13 +169,12 @@ def fmt(value, digits=0):
 
 
 def target_cell(case, instr_tick, instr_node):
-    family, _, size = case.partition("/")
-    if family not in TARGETS:
+    if case not in TARGETS:
         return ""
-    per, limit = TARGETS[family]
-    if instr_tick is None:
+    per, limit = TARGETS[case]
+    value = instr_node if per == "node" else instr_tick
+    if value is None:
         return f"≤{limit}/{per}"
-    value = instr_node if per == "node" else instr_tick / max(1, int(size))
     return f"≤{limit}/{per} {'✓' if value <= limit else '✗'}"
 
 
@@ -201,7 +225,9 @@ def main():
         log("run.py: valgrind not found; running without instruction counts")
         use_callgrind = False
 
-    cases = args.cases or run([instr, "list"]).split()
+    # Read first: a wrong path must not cost the whole run.
+    baseline = load_baseline(args.baseline) if args.baseline else None
+    cases = args.cases or run([instr, "list"]).stdout.split()
     out_dir = args.out or tempfile.mkdtemp(prefix="canopy_bench_")
     os.makedirs(out_dir, exist_ok=True)
     log(f"raw outputs in {out_dir}")
@@ -216,12 +242,16 @@ def main():
     instructions = count_instructions(instr, cases, times, out_dir, args.quick) \
         if use_callgrind else {}
 
-    baseline = load_baseline(args.baseline) if args.baseline else None
     print_table(cases, times, heap, instructions, baseline,
                 "cpu_time" if args.cpu_time else "real_time")
     log("ns/tick: median " + ("CPU" if args.cpu_time else "wall") + " time of Google Benchmark"
         " runs; instr: callgrind, ticking thread only; tick = one step (one creation for"
         " create/N, one loop iteration for tickloop_*)")
+    if FAILURES:
+        log(f"run.py: {len(FAILURES)} failure(s):")
+        for failure in FAILURES:
+            log("  " + failure)
+        sys.exit(1)
 
 
 if __name__ == "__main__":

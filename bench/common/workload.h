@@ -29,6 +29,11 @@ class Workload {
   /// Untimed cleanup after a batch of steps (creation: drops the created trees).
   virtual void settle() {}
 
+  /// Called (untimed) before `rounds` steps are measured in one batch, so
+  /// that what the steps keep is made room for first (creation: the vector
+  /// of created trees would otherwise grow inside the measured region).
+  virtual void prepare(long /*rounds*/) {}
+
   /// Steps run (and settled) before anything is measured: RUNNING nodes
   /// start, lazy caches fill.
   virtual int warmUpSteps() const { return 16; }

@@ -21,7 +21,6 @@ class CreationWorkload final : public Workload {
   explicit CreationWorkload(int node_count) : xml_(mixedTreeXml(node_count)) {
     registerBenchNodes(factory_);
     creates_trees = true;
-    made_.reserve(kKeep);
     step();
     nodes_per_step = static_cast<double>(countTreeNodes(made_.back()));
     settle();
@@ -36,11 +35,10 @@ class CreationWorkload final : public Workload {
   }
 
   void settle() override { made_.clear(); }
+  void prepare(long rounds) override { made_.reserve(static_cast<size_t>(rounds)); }
   int warmUpSteps() const override { return 1; }
 
  private:
-  static constexpr size_t kKeep = 64;  // trees kept without reallocating
-
   BT::BehaviorTreeFactory factory_;
   std::string xml_;
   std::vector<BT::Tree> made_;

@@ -74,11 +74,16 @@ void measureCase(benchmark::State& state, const std::string& name) {
   }
 }
 
+// Set by a case that failed: the run then exits with 1 (ctest's smoke tests
+// and run.py see it).
+bool g_failed = false;
+
 // A case that throws is reported as an error; the other cases still run.
 void runCase(benchmark::State& state, const std::string& name) {
   try {
     measureCase(state, name);
   } catch (const std::exception& error) {
+    g_failed = true;
     state.SkipWithError(error.what());
   }
 }
@@ -102,5 +107,5 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return canopy_bench::g_failed ? 1 : 0;
 }

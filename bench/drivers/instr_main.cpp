@@ -71,6 +71,7 @@ Row runOne(const std::string& name, long rounds) {
     workload->step();
   }
   workload->settle();
+  workload->prepare(rounds);
   const auto start = std::chrono::steady_clock::now();
   row.status_sum = canopy_bench_measured_steps(workload.get(), rounds);
   const auto stop = std::chrono::steady_clock::now();

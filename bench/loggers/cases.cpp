@@ -7,6 +7,7 @@
 //   logger_observer  TreeObserver (statistics per node)
 //   logger_file2     FileLogger2 writing a temp .btlog file
 //   logger_cout      StdCoutLogger, stdout sent to /dev/null
+//   logger_minitrace MinitraceLogger writing a temp .json trace
 //   logger_sqlite    SqliteLogger on a temp database   (if BTCPP_SQLITE_LOGGING)
 //   logger_groot2    Groot2Publisher, nobody connected (if BTCPP_GROOT_INTERFACE)
 //   logger_all       every one above except cout, at once
@@ -14,6 +15,7 @@
 
 #include <behaviortree_cpp/loggers/bt_cout_logger.h>
 #include <behaviortree_cpp/loggers/bt_file_logger_v2.h>
+#include <behaviortree_cpp/loggers/bt_minitrace_logger.h>
 #include <behaviortree_cpp/loggers/bt_observer.h>
 #if CANOPY_BENCH_HAVE_SQLITE
 #include <behaviortree_cpp/loggers/bt_sqlite_logger.h>
@@ -33,6 +35,7 @@ enum Observers : unsigned {
   kCout = 4,
   kSqlite = 8,
   kGroot2 = 16,
+  kMinitrace = 32,
 };
 
 #if CANOPY_BENCH_HAVE_GROOT2
@@ -54,6 +57,10 @@ WorkloadPtr observed(int n, unsigned which) {
   if (which & kFile2) {
     workload->attach(
         std::make_shared<BT::FileLogger2>(tree, workload->tempFile(".btlog")));
+  }
+  if (which & kMinitrace) {
+    workload->attach(std::make_shared<BT::MinitraceLogger>(
+        tree, workload->tempFile(".json").string().c_str()));
   }
   if (which & kCout) {
     workload->silenceStdout();
@@ -80,11 +87,12 @@ void add(FamilyList& out, const std::string& name, const std::string& summary,
 }  // namespace
 
 void addLoggerFamilies(FamilyList& out) {
-  unsigned all = kObserver | kFile2;
+  unsigned all = kObserver | kFile2 | kMinitrace;
   add(out, "logger_none", "sequence/N, nothing attached", 0);
   add(out, "logger_observer", "sequence/N + TreeObserver", kObserver);
   add(out, "logger_file2", "sequence/N + FileLogger2 (temp file)", kFile2);
   add(out, "logger_cout", "sequence/N + StdCoutLogger (to /dev/null)", kCout);
+  add(out, "logger_minitrace", "sequence/N + MinitraceLogger (temp file)", kMinitrace);
 #if CANOPY_BENCH_HAVE_SQLITE
   add(out, "logger_sqlite", "sequence/N + SqliteLogger (temp file)", kSqlite);
   all |= kSqlite;
