@@ -13,6 +13,7 @@
 #include "behaviortree_cpp/basic_types.h"
 #include "behaviortree_cpp/json_export.h"
 #include "types/json_hooks.h"
+#include "util/strings.h"
 
 namespace BT::detail {
 
@@ -21,7 +22,8 @@ namespace {
 Any fromJsonText(std::string_view text, std::type_index type) {
   const auto failed = [&](const std::string& reason) {
     return std::runtime_error(
-        StrCat("Cannot convert json:", text, " to [", demangle(type), "]: ", reason));
+        StrCat("Cannot convert json:", detail::shownInMessage(text), " to [", demangle(type),
+               "]: ", reason));
   };
   // nlohmann's own errors (malformed text, a wrong member type, a missing
   // field) are not std::runtime_error and name neither the text nor the

@@ -329,7 +329,7 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
         // all the same; the default value itself is used.
         // (The builder copies only a non-empty default text.)
         if (raw.empty() || raw != slot.info->defaultValueString()) {
-          throw LogicError("The port with name \"", name, "\" and value \"", raw,
+          throw LogicError("The port with name \"", name, "\" and value \"", detail::shownInMessage(raw),
                            "\" can not be converted to ", slot.info->typeName(), ": ",
                            err.what());
         }

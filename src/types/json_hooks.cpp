@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "behaviortree_cpp/basic_types.h"
+#include "util/strings.h"
 
 namespace BT::detail {
 
@@ -31,7 +32,8 @@ namespace BT {
 Any convertFromJSON(StringView json_text, std::type_index type) {
   const detail::JsonHooks* hooks = detail::g_hooks.load();
   if (hooks == nullptr) {
-    throw std::runtime_error(StrCat("Cannot convert json:", json_text, " to [", demangle(type),
+    throw std::runtime_error(StrCat("Cannot convert json:", detail::shownInMessage(json_text),
+                                    " to [", demangle(type),
                                     "]: the JSON exporter is not available"));
   }
   return hooks->from_json(json_text, type);

@@ -11,6 +11,7 @@
 
 #include "behaviortree_cpp/basic_types.h"
 #include "types/status_text.h"
+#include "util/strings.h"
 
 namespace BT {
 
@@ -41,7 +42,7 @@ int64_t parseInt64(StringView str) {
   int64_t value = 0;
   const auto res = std::from_chars(str.data(), str.data() + str.size(), value);
   if (res.ec != std::errc()) {
-    throw RuntimeError("Can't convert string [", str, "] to integer");
+    throw RuntimeError("Can't convert string [", detail::shownInMessage(str), "] to integer");
   }
   return value;
 }
@@ -50,7 +51,7 @@ uint64_t parseUint64(StringView str) {
   uint64_t value = 0;
   const auto res = std::from_chars(str.data(), str.data() + str.size(), value);
   if (res.ec != std::errc()) {
-    throw RuntimeError("Can't convert string [", str, "] to integer");
+    throw RuntimeError("Can't convert string [", detail::shownInMessage(str), "] to integer");
   }
   return value;
 }
@@ -65,7 +66,8 @@ T parseBoundedInt(StringView str) {
     const int64_t value = parseInt64(str);
     if (value < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
         value > static_cast<int64_t>(std::numeric_limits<T>::max())) {
-      throw RuntimeError("Value out of bound when converting [", str, "] to integer");
+      throw RuntimeError("Value out of bound when converting [", detail::shownInMessage(str),
+                         "] to integer");
     }
     return static_cast<T>(value);
   }
@@ -76,7 +78,7 @@ T parseFloating(StringView str, const char* type_name) {
   T value = 0;
   const auto res = std::from_chars(str.data(), str.data() + str.size(), value);
   if (res.ec != std::errc()) {
-    throw RuntimeError("Can't convert string [", str, "] to ", type_name);
+    throw RuntimeError("Can't convert string [", detail::shownInMessage(str), "] to ", type_name);
   }
   return value;
 }

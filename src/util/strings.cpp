@@ -26,11 +26,24 @@ size_t editDistance(std::string_view a, std::string_view b) {
 
 std::string closestName(std::string_view name,
                         const std::vector<std::string_view>& candidates) {
+  // A suggestion is for a typo in a name someone wrote. Past this length
+  // there is none to make, and the table would cost length x length per
+  // candidate (a 10,000-character ID took seconds to be refused).
+  constexpr size_t kLongestSuggested = 256;
+  if (name.size() > kLongestSuggested) {
+    return {};
+  }
   const size_t limit = std::max<size_t>(2, name.size() / 3);
   size_t best = limit + 1;
   std::string_view winner;
   for (const auto& candidate : candidates) {
     if (candidate == name) {
+      continue;
+    }
+    // The distance is at least the difference of the lengths.
+    const size_t length_gap = candidate.size() > name.size() ? candidate.size() - name.size()
+                                                             : name.size() - candidate.size();
+    if (length_gap >= best) {
       continue;
     }
     const size_t distance = editDistance(name, candidate);
@@ -40,6 +53,19 @@ std::string closestName(std::string_view name,
     }
   }
   return std::string(winner);
+}
+
+std::string shownInMessage(std::string_view text) {
+  constexpr size_t kShownWhole = 256;
+  constexpr size_t kShownStart = 200;
+  if (text.size() <= kShownWhole) {
+    return std::string(text);
+  }
+  std::string shown(text.substr(0, kShownStart));
+  shown += "... (";
+  shown += std::to_string(text.size());
+  shown += " characters)";
+  return shown;
 }
 
 std::string didYouMean(std::string_view name,

@@ -18,6 +18,11 @@ std::string closestName(std::string_view name, const std::vector<std::string_vie
 /// "; did you mean 'X'?" for the closest candidate, or "" when none is close.
 std::string didYouMean(std::string_view name, const std::vector<std::string_view>& candidates);
 
+/// `text` as an error message quotes it: whole up to 256 characters, else its
+/// first 200 and "... (N characters)". A message is read by a person (and
+/// copied into logs): a 50 MB attribute value made a 100 MB one.
+std::string shownInMessage(std::string_view text);
+
 /// `text` without leading and trailing blanks. Inline: every port of every
 /// node built goes through it (detail::remappedKey).
 inline std::string_view trim(std::string_view text) {

@@ -211,7 +211,7 @@ class TreeBuilder {
     for (const auto& [tree_id, def] : state_.trees) {
       known.emplace_back(tree_id);
     }
-    const std::string message = "Can't find a tree with name: " + id;
+    const std::string message = "Can't find a tree with name: " + shownInMessage(id);
     if (from == nullptr) {
       throw std::runtime_error(message + didYouMean(id, known));
     }
@@ -551,7 +551,7 @@ class TreeBuilder {
         known.emplace_back(known_id);
       }
       throw RuntimeError(locatedMessage(where(scope, element, {}),
-                                        StrCat(id_view, " is not a registered node"),
+                                        StrCat(shownInMessage(id_view), " is not a registered node"),
                                         didYouMean(id_view, known)));
     }
     // A SubTree's ID names its tree; any other element's is its type's.

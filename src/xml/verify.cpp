@@ -101,7 +101,7 @@ class Verifier {
     }
     const std::optional<NodeType> type = known.type;
     if (!type) {
-      fail(element, StrCat("Node not recognized: ", id), {},
+      fail(element, StrCat("Node not recognized: ", shownInMessage(id)), {},
            didYouMean(id, lookup_.all_ids()));
     }
     switch (*type) {

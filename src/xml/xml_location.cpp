@@ -3,6 +3,7 @@
 #include "xml/xml_location.h"
 
 #include "behaviortree_cpp/utils/strcat.hpp"
+#include "util/strings.h"
 
 namespace BT::detail {
 
@@ -14,10 +15,10 @@ std::string locatedMessage(const XmlLocation& where, std::string_view message,
   if (!where.tree.empty() || !where.node.empty()) {
     out += " (";
     if (!where.tree.empty()) {
-      StrAppend(out, "in tree '", where.tree, "'");
+      StrAppend(out, "in tree '", shownInMessage(where.tree), "'");
     }
     if (!where.node.empty()) {
-      StrAppend(out, where.tree.empty() ? "" : ", ", "node '", where.node, "'");
+      StrAppend(out, where.tree.empty() ? "" : ", ", "node '", shownInMessage(where.node), "'");
     }
     out += ")";
   }

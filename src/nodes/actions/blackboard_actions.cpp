@@ -6,6 +6,7 @@
 #include "behaviortree_cpp/actions/unset_blackboard_node.h"
 #include "node/building_node.h"
 #include "types/entry_read.h"
+#include "util/strings.h"
 
 namespace BT {
 
@@ -86,7 +87,8 @@ NodeStatus SetBlackboardNode::tick() {
       try {
         out_value = dst_info.parseString(text);
       } catch (const std::exception& err) {
-        throw LogicError("Can't convert string [", text, "] to type [", dst_info.typeName(),
+        throw LogicError("Can't convert string [", detail::shownInMessage(text), "] to type [",
+                         dst_info.typeName(),
                          "]: ", err.what());
       }
     }

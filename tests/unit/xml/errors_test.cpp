@@ -451,3 +451,33 @@ TEST(VerifyXml, RefusesASecondTreeNodesModel_AsTheLoaderDoes) {
   EXPECT_TRUE(has(msg, "Only a single node <TreeNodesModel> is supported"));
   EXPECT_TRUE(has(msg, ":3:"));
 }
+
+//------------------------------------------------------ long values in messages
+
+// A message quotes a value of the document whole up to 256 characters, else
+// its first 200 and its length: a 50 MB attribute made a 100 MB message
+// (quoted twice), and a 10,000-character ID took seconds to be refused (the
+// "did you mean" table, length x length per candidate).
+TEST_F(XmlErrors, QuotesLongValuesShortened_AndSuggestsNothingForAVeryLongName) {
+  const std::string long_id = "Unknown" + std::string(10000, 'x');
+  const std::string unknown = messageOf<BT::RuntimeError>(
+      create(mainTree("<Action ID=\"" + long_id + "\"/>")));
+  EXPECT_TRUE(has(unknown, "Node not recognized: Unknown" + std::string(193, 'x') +
+                               "... (10007 characters)"));
+  EXPECT_FALSE(has(unknown, "did you mean"));
+  EXPECT_LT(unknown.size(), 1000u) << unknown.size();
+
+  const std::string subtree = messageOf<std::runtime_error>(
+      create(mainTree("<SubTree ID=\"" + long_id + "\"/>")));
+  EXPECT_TRUE(has(subtree, "(10007 characters)"));
+  EXPECT_LT(subtree.size(), 1000u) << subtree.size();
+
+  const std::string value = messageOf<BT::LogicError>(create(mainTree(
+      "<Repeat num_cycles=\"" + std::string(100000, '7') + "z\"><AlwaysSuccess/></Repeat>")));
+  EXPECT_TRUE(has(value, "(100001 characters)"));
+  EXPECT_LT(value.size(), 1500u) << value.size();
+  // A value up to 256 characters is quoted whole, as before.
+  const std::string whole = messageOf<BT::LogicError>(create(mainTree(
+      "<Repeat num_cycles=\"" + std::string(250, '7') + "z\"><AlwaysSuccess/></Repeat>")));
+  EXPECT_TRUE(has(whole, "[" + std::string(250, '7') + "z]"));
+}
