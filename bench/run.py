@@ -122,7 +122,7 @@ def callgrind(instr, case, iterations, out_dir):
     result = run(cmd, check=False)
     if result.returncode != 0:
         FAILURES.append(f"callgrind {case}: exit {result.returncode}: "
-                        f"{result.stderr.strip().splitlines()[-1:] or ''}")
+                        f"{(result.stderr.strip().splitlines() or [''])[-1]}")
         log("  " + FAILURES[-1])
         return None
     with open(out_file) as f:

@@ -61,7 +61,16 @@ void VerifyXML(const std::string& xml_text,
 [[nodiscard]] std::string writeTreeXSD(const BehaviorTreeFactory& factory);
 
 /// The XML of an instantiated tree (one <BehaviorTree> per subtree).
+/// RuntimeError if a value holds a character XML cannot represent.
 [[nodiscard]] std::string WriteTreeToXML(const Tree& tree, bool add_metadata,
                                          bool add_builtin_models);
+
+namespace detail {
+/// WriteTreeToXML(tree, true, true) for the observers that embed the tree
+/// (FileLogger2, SqliteLogger, Groot2Publisher): a character XML cannot
+/// represent is written as U+FFFD and an attribute whose name is not an XML
+/// name is left out, so that a tree that runs can always be logged.
+[[nodiscard]] std::string writeTreeXmlForObservers(const Tree& tree);
+}  // namespace detail
 
 }  // namespace BT

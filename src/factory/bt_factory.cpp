@@ -216,7 +216,7 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
       const std::vector<std::string_view> known(ids.begin(), ids.end());
       throw std::runtime_error(detail::locatedMessage(
           {load.main_tree_file, load.main_tree_line, {}, {}},
-          "Can't find a tree with name: " + load.main_tree_to_execute +
+          "Can't find a tree with name: " + detail::shownInMessage(load.main_tree_to_execute) +
               " (main_tree_to_execute)",
           detail::didYouMean(load.main_tree_to_execute, known)));
     }

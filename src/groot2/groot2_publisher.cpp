@@ -284,7 +284,7 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     throw LogicError("Groot2Publisher: port ", std::to_string(server_port),
                      " cannot be used: it and the next one must be TCP ports (1 to 65535)");
   }
-  _p->tree_xml = WriteTreeToXML(tree, true, true);
+  _p->tree_xml = detail::writeTreeXmlForObservers(tree);
   _p->context = tree.context() ? tree.context() : detail::TreeContext::standalone();
 
   uint16_t max_uid = 0;

@@ -121,7 +121,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   const auto& clock = tree.context() ? tree.context()->clock()
                                      : detail::TreeContext::standalone()->clock();
   std::string header;
-  detail::appendBtLogHeader(header, WriteTreeToXML(tree, true, true), 0);
+  detail::appendBtLogHeader(header, detail::writeTreeXmlForObservers(tree), 0);
   _p->start_us = std::chrono::duration_cast<std::chrono::microseconds>(
                      clock.toTimePoint(clock.observerNow()).time_since_epoch())
                      .count();

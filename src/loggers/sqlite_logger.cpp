@@ -190,7 +190,7 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
     Statement insert(_p->db,
                      "INSERT into Definitions (date, xml_tree) "
                      "VALUES (datetime('now','localtime'), ?);");
-    const std::string xml = WriteTreeToXML(tree, true, true);
+    const std::string xml = detail::writeTreeXmlForObservers(tree);
     sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
                       SQLITE_TRANSIENT);
     insert.run();

@@ -61,7 +61,11 @@ std::string shownInMessage(std::string_view text) {
   if (text.size() <= kShownWhole) {
     return std::string(text);
   }
-  std::string shown(text.substr(0, kShownStart));
+  size_t cut = kShownStart;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    cut--;  // not inside a UTF-8 sequence
+  }
+  std::string shown(text.substr(0, cut));
   shown += "... (";
   shown += std::to_string(text.size());
   shown += " characters)";

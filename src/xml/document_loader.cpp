@@ -18,6 +18,7 @@
 #include "xml/parser_state.h"
 #include "xml/verify.h"
 #include "util/read_file.h"
+#include "util/strings.h"
 #include "xml/xml_location.h"
 
 namespace BT::detail {
@@ -324,7 +325,8 @@ void loadInto(ParserState& state, Batch& batch, LoadedDocument& doc, bool add_in
         // replaced by the first (its instance then ran the other tree).
         if (!sameInstanceCopy(*tree, *defined.definition.element)) {
           fail(doc, tree->line(),
-               StrCat("<BehaviorTree ID=\"", id, "\" _fullpath=\"", tree->attribute("_fullpath"),
+               StrCat("<BehaviorTree ID=\"", shownInMessage(id), "\" _fullpath=\"",
+                      shownInMessage(tree->attribute("_fullpath")),
                       "\"> differs from the copy at line ", std::to_string(defined.line),
                       ": the copies of one tree per subtree instance (as WriteTreeToXML writes "
                       "them) must be identical but for _uid and _fullpath"),

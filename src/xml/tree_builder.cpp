@@ -463,7 +463,8 @@ class TreeBuilder {
         }
         throw RuntimeError(locatedMessage(
             location,
-            StrCat("a port with name [", name, "] is found in the XML (", element->name(),
+            StrCat("a port with name [", shownInMessage(name), "] is found in the XML (",
+                   shownInMessage(element->name()),
                    ", line ", std::to_string(element->line()),
                    ") but not in the providedPorts() of its registered node type."),
             didYouMean(name, declared)));

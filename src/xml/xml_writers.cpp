@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// writeTreeNodesModelXML and WriteTreeToXML (spec 14). Printed with
-// tinyxml2's default printer, which gives the exact layout Groot2 and the
-// log formats expect; ports are sorted by name for deterministic output.
+// writeTreeNodesModelXML and WriteTreeToXML (spec 14). Printed by a subclass
+// of tinyxml2's printer, which keeps the exact layout Groot2 and the log
+// formats expect; ports are sorted by name for deterministic output.
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
+#include "util/strings.h"
 #include "xml/xml_names.h"
 
 namespace BT {
@@ -94,10 +95,14 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
 
 // A control character other than tab, newline and return: XML 1.0 has no
 // form for it, not even a character reference.
+bool isUnwritable(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  return byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r';
+}
+
 const char* findUnwritable(const char* text) {
   for (const char* c = text; *c != '\0'; c++) {
-    const auto byte = static_cast<unsigned char>(*c);
-    if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+    if (isUnwritable(*c)) {
       return c;
     }
   }
@@ -115,23 +120,35 @@ std::string hexByte(char c) {
 // raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
 // and the tree read back was not the tree written. A value or name that XML
 // cannot hold is an error naming it, not a document no reader accepts.
+// What the printer does with what XML cannot hold: an error for the public
+// writers, a replacement for the observers (a tree that runs must never be
+// kept from being logged or monitored by a port's "\x1b[31m").
+enum class Unwritable { THROW, REPLACE };
+
 class TreePrinter : public tinyxml2::XMLPrinter {
  public:
+  explicit TreePrinter(Unwritable policy) : policy_(policy) {}
+
   bool VisitEnter(const tinyxml2::XMLElement& element,
                   const tinyxml2::XMLAttribute* attribute) override {
     if (!detail::isXmlName(element.Name())) {
-      throw RuntimeError("Cannot write the XML: the element name [", element.Name(),
-                         "] is not an XML name");
+      throw RuntimeError("Cannot write the XML: the element name [",
+                         detail::shownInMessage(element.Name()), "] is not an XML name");
     }
     const tinyxml2::XMLNode* parent = element.Parent();
     const tinyxml2::XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
     OpenElement(element.Name(), parent_element != nullptr && CompactMode(*parent_element));
     for (; attribute != nullptr; attribute = attribute->Next()) {
       if (!detail::isXmlName(attribute->Name())) {
-        throw RuntimeError("Cannot write the XML: the attribute name [", attribute->Name(),
-                           "] of <", element.Name(), "> is not an XML name");
+        if (policy_ == Unwritable::REPLACE) {
+          continue;
+        }
+        throw RuntimeError("Cannot write the XML: the attribute name [",
+                           detail::shownInMessage(attribute->Name()), "] of <", element.Name(),
+                           "> is not an XML name");
       }
-      if (const char* bad = findUnwritable(attribute->Value())) {
+      if (const char* bad = findUnwritable(attribute->Value());
+          bad != nullptr && policy_ == Unwritable::THROW) {
         throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(), "] of <",
                            element.Name(), "> holds the control character ", hexByte(*bad),
                            ", which XML 1.0 cannot represent");
@@ -147,7 +164,7 @@ class TreePrinter : public tinyxml2::XMLPrinter {
 
   bool Visit(const tinyxml2::XMLText& text) override {
     const char* value = text.Value();
-    if (const char* bad = findUnwritable(value)) {
+    if (const char* bad = findUnwritable(value); bad != nullptr && policy_ == Unwritable::THROW) {
       const tinyxml2::XMLElement* owner =
           text.Parent() != nullptr ? text.Parent()->ToElement() : nullptr;
       throw RuntimeError("Cannot write the XML: the text of <",
@@ -165,6 +182,8 @@ class TreePrinter : public tinyxml2::XMLPrinter {
           break;
         }
         Write("&#13;");
+      } else if (isUnwritable(*c)) {
+        segment += kReplacement;  // only reached under Unwritable::REPLACE
       } else {
         segment += *c;
       }
@@ -184,14 +203,23 @@ class TreePrinter : public tinyxml2::XMLPrinter {
         case '\t': Write("&#9;"); break;
         case '\n': Write("&#10;"); break;
         case '\r': Write("&#13;"); break;
-        default: Write(c, 1); break;
+        default:
+          if (isUnwritable(*c)) {
+            Write(kReplacement);  // only reached under Unwritable::REPLACE
+          } else {
+            Write(c, 1);
+          }
+          break;
       }
     }
   }
+
+  static constexpr const char* kReplacement = "\xEF\xBF\xBD";  // U+FFFD in UTF-8
+  Unwritable policy_;
 };
 
-std::string print(const tinyxml2::XMLDocument& doc) {
-  TreePrinter printer;
+std::string print(const tinyxml2::XMLDocument& doc, Unwritable policy = Unwritable::THROW) {
+  TreePrinter printer(policy);
   doc.Print(&printer);
   return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
 }
@@ -291,8 +319,9 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
       element->SetAttribute(port->first.c_str(), port->second.c_str());
     }
   }
+  const bool is_subtree_element = subtree != nullptr || node.registrationName() == "SubTree";
   if (auto autoremap = config.input_ports.find("_autoremap");
-      subtree != nullptr && autoremap != config.input_ports.end()) {
+      is_subtree_element && autoremap != config.input_ports.end()) {
     element->SetAttribute("_autoremap", autoremap->second.c_str());  // kept (4.x lost it)
   }
   for (const auto* port : sortedPorts(config.output_ports)) {
@@ -337,7 +366,9 @@ std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory, bool incl
   return print(doc);
 }
 
-std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin_models) {
+namespace {
+std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_models,
+                      Unwritable policy) {
   tinyxml2::XMLDocument doc;
   auto* root = doc.NewElement("root");
   root->SetAttribute("BTCPP_format", "4");
@@ -356,7 +387,16 @@ std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin
     root->InsertEndChild(element);
   }
   addModels(doc, root, tree.manifests, defaultBuiltins(), add_builtin_models);
-  return print(doc);
+  return print(doc, policy);
+}
+}  // namespace
+
+std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin_models) {
+  return writeTree(tree, add_metadata, add_builtin_models, Unwritable::THROW);
+}
+
+std::string detail::writeTreeXmlForObservers(const Tree& tree) {
+  return writeTree(tree, true, true, Unwritable::REPLACE);
 }
 
 }  // namespace BT

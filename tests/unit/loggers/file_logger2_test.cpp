@@ -416,3 +416,37 @@ TEST(BtLogReader, IgnoresATruncatedLastRecordAndRejectsBadStatusBytes) {
   bytes[bytes.size() - 1] = 9;  // not a status
   EXPECT_THROW(BT::ParseBtLog(bytes), BT::RuntimeError);
 }
+
+namespace {
+// A port default with an ANSI colour escape: XML has no form for ESC.
+class ColouredPrefix : public BT::SyncActionNode {
+ public:
+  ColouredPrefix(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::string>("prefix", "\x1b[31m", "terminal colour")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+}  // namespace
+
+TEST(FileLogger2, LogsATreeWhoseValuesXmlCannotHold_WithTheCharacterReplaced) {
+  // WriteTreeToXML refuses such a tree (a clear error), but a tree that runs
+  // must never be kept from being logged: the embedded XML gets U+FFFD.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ColouredPrefix>("ColouredPrefix");
+  auto tree = factory.createTreeFromText(mainTree(R"(<ColouredPrefix name="c"/>)"));
+  EXPECT_THROW((void)BT::WriteTreeToXML(tree, true, true), BT::RuntimeError);
+  const auto path = tempFile("unwritable");
+  {
+    BT::FileLogger2 logger(tree, path);
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  }
+  const BT::BtLog log = BT::ReadBtLog(path);
+  EXPECT_NE(log.tree_xml.find("prefix=\"\xEF\xBF\xBD[31m\""), std::string::npos) << log.tree_xml;
+  EXPECT_FALSE(log.transitions.empty());
+  // The embedded XML loads back (it is XML).
+  auto copy = factory.createTreeFromText(log.tree_xml);
+  EXPECT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
+  std::filesystem::remove(path);
+}

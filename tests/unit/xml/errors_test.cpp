@@ -481,3 +481,17 @@ TEST_F(XmlErrors, QuotesLongValuesShortened_AndSuggestsNothingForAVeryLongName) 
       "<Repeat num_cycles=\"" + std::string(250, '7') + "z\"><AlwaysSuccess/></Repeat>")));
   EXPECT_TRUE(has(whole, "[" + std::string(250, '7') + "z]"));
 }
+
+TEST_F(XmlErrors, ShortensALongValueAtACharacterBoundary) {
+  std::string id = "x";
+  for (int i = 0; i < 200; i++) {
+    id += "\xC3\xA9";  // é: byte 200 falls inside one
+  }
+  const std::string msg =
+      messageOf<BT::RuntimeError>(create(mainTree("<Action ID=\"" + id + "\"/>")));
+  std::string shown = "x";
+  for (int i = 0; i < 99; i++) {
+    shown += "\xC3\xA9";
+  }
+  EXPECT_TRUE(has(msg, "Node not recognized: " + shown + "... (401 characters)")) << msg;
+}
