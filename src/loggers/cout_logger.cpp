@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -15,19 +17,17 @@ StdCoutLogger::~StdCoutLogger() { unsubscribeFromTreeChanges(); }
 
 namespace {
 
-// "[<seconds>.<3 decimals>]: " from integer milliseconds, rounded to the
-// nearest (printf's "%.3f" costs a thousand instructions per line).
+// "[<seconds>.<3 decimals>]: " exactly as 12 §3 prints it: the seconds as a
+// double, rounded by printf. (Rounding the integer nanoseconds instead gave
+// another last digit on about one line in 11,500, where the double of a
+// half millisecond falls just below it: 1.0005 s printed 1.001, not 1.000.)
 void appendStamp(std::string& line, Duration timestamp) {
-  int64_t ns = timestamp.count();
-  const bool negative = ns < 0;
-  if (negative) {
-    ns = -ns;
+  const double seconds = std::chrono::duration<double>(timestamp).count();
+  char buffer[48];
+  const int length = std::snprintf(buffer, sizeof(buffer), "[%.3f]: ", seconds);
+  if (length > 0) {
+    line.append(buffer, std::min(static_cast<size_t>(length), sizeof(buffer) - 1));
   }
-  const int64_t ms = (ns + 500000) / 1000000;
-  char buffer[32];
-  const int length = std::snprintf(buffer, sizeof(buffer), "[%s%lld.%03d]: ", negative ? "-" : "",
-                                   static_cast<long long>(ms / 1000), static_cast<int>(ms % 1000));
-  line.append(buffer, static_cast<size_t>(length));
 }
 
 }  // namespace

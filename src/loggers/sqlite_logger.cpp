@@ -263,9 +263,11 @@ void SqliteLogger::callback(Duration timestamp, const TreeNode& node,
     if (prev_status == NodeStatus::IDLE && status == NodeStatus::RUNNING) {
       since = ts;
     } else if (prev_status == NodeStatus::RUNNING && status != NodeStatus::RUNNING) {
-      // 4.x stored the absolute time when no start was recorded; 0 here.
+      // Since the last IDLE -> RUNNING (12 §5): the start is kept, so a
+      // node a user's control ticks again without a reset (SUCCESS ->
+      // RUNNING -> SUCCESS) measures from it too. 4.x stored the absolute
+      // time when no start was recorded; 0 here.
       duration = since >= 0 ? ts - since : 0;
-      since = -1;
     }
   }
   TransitionRow row{ts, duration, uid, status, {}};

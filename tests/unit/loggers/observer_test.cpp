@@ -278,7 +278,8 @@ TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
     const BT::TreeNode& node = *tree.rootNode();
     using std::chrono::nanoseconds;
     for (const int64_t ns : {int64_t(0), int64_t(1'234'567'890), int64_t(999'999'999),
-                             int64_t(42'000'499'999), int64_t(-1'500'000)}) {
+                             int64_t(42'000'499'999), int64_t(-1'500'000),
+                             int64_t(1'000'500'000)}) {
       logger.callback(nanoseconds(ns), node, NodeStatus::IDLE, NodeStatus::RUNNING);
     }
   });
@@ -287,8 +288,10 @@ TEST(StdCoutLogger, TimeStampsAreSecondsRoundedToTheMillisecond) {
   for (std::string text; std::getline(lines, text);) {
     stamps.push_back(text.substr(0, text.find(']') + 1));
   }
+  // 12 §3's printf("%.3f") of the seconds as a double: 1.0005 is just below
+  // the half as a double, so it prints 1.000 (rounding the integer 1.001).
   EXPECT_EQ(stamps, (std::vector<std::string>{"[0.000]", "[1.235]", "[1.000]", "[42.000]",
-                                              "[-0.002]"}));
+                                              "[-0.002]", "[1.000]"}));
 }
 
 // A tree and its logger destroyed at once on two threads (the tree owned by

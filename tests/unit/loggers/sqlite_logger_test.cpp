@@ -103,6 +103,71 @@ TEST(SqliteLogger, FillsNodesDefinitionsAndTransitionsWithDurations) {
   std::filesystem::remove(file);
 }
 
+namespace {
+// A user's control that ticks its child again without resetting it, and an
+// action that alternates RUNNING and SUCCESS: the child goes SUCCESS ->
+// RUNNING without passing through IDLE.
+class TickWithoutReset : public BT::ControlNode {
+ public:
+  TickWithoutReset(const std::string& name, const BT::NodeConfig& config)
+      : BT::ControlNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    setStatus(NodeStatus::RUNNING);
+    children_nodes_[0]->executeTick();
+    return NodeStatus::RUNNING;
+  }
+};
+
+class Alternating : public BT::ActionNodeBase {
+ public:
+  Alternating(const std::string& name, const BT::NodeConfig& config)
+      : BT::ActionNodeBase(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    running_ = !running_;
+    return running_ ? NodeStatus::RUNNING : NodeStatus::SUCCESS;
+  }
+  void halt() override { resetStatus(); }
+
+ private:
+  bool running_ = false;
+};
+}  // namespace
+
+TEST(SqliteLogger, DurationIsFromTheLastStartFromIdle_EvenAfterACompletion) {
+  // 12 §5: duration = ts minus the ts of the node's last IDLE -> RUNNING.
+  // The start was forgotten at the first completion, so a second run that
+  // did not pass through IDLE was stored with duration 0.
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TickWithoutReset>("TickWithoutReset");
+  factory.registerNodeType<Alternating>("Alternating");
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<TickWithoutReset><Alternating name="A"/></TickWithoutReset>)"));
+  const auto file = tempDb("restart");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    for (int tick = 0; tick < 4; tick++) {
+      tree.tickOnce();
+    }
+    tree.haltTree();
+  }
+  const auto rows = query(file,
+                          "SELECT timestamp, duration, state FROM Transitions WHERE node_uid = 2 "
+                          "ORDER BY timestamp;");
+  ASSERT_GE(rows.size(), 4u);
+  // IDLE->RUNNING, RUNNING->SUCCESS, SUCCESS->RUNNING, RUNNING->SUCCESS
+  EXPECT_EQ(rows[0][2], "1");
+  EXPECT_EQ(rows[1][2], "2");
+  EXPECT_EQ(rows[2][2], "1");
+  EXPECT_EQ(rows[3][2], "2");
+  const int64_t start = std::stoll(rows[0][0]);
+  EXPECT_EQ(std::stoll(rows[1][1]), std::stoll(rows[1][0]) - start);
+  EXPECT_EQ(std::stoll(rows[3][1]), std::stoll(rows[3][0]) - start);
+  std::filesystem::remove(file);
+}
+
 TEST(SqliteLogger, AppendKeepsEarlierSessionsAndFreshStartDeletesThem) {
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
