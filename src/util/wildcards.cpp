@@ -13,12 +13,14 @@ bool wildcards_match(std::string_view str, std::string_view pattern) {
   size_t star = std::string_view::npos;
   size_t star_match = 0;
   while (s < str.size()) {
-    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == str[s])) {
-      s++;
-      p++;
-    } else if (p < pattern.size() && pattern[p] == '*') {
+    // '*' first: a '*' in the text (a node may be named "*wip*") must not
+    // consume the pattern's '*' as a literal character.
+    if (p < pattern.size() && pattern[p] == '*') {
       star = p++;
       star_match = s;
+    } else if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == str[s])) {
+      s++;
+      p++;
     } else if (star != std::string_view::npos) {
       p = star + 1;
       s = ++star_match;

@@ -236,3 +236,23 @@ TEST(FreeFunctions, WildcardMatch_MatchesTheWholeStringAsSubstitutionRulesDo) {
   EXPECT_FALSE(BT::WildcardMatch("abc", "a?"));
   EXPECT_TRUE(BT::WildcardMatch("", "*"));
 }
+
+TEST(FreeFunctions, WildcardMatch_AStarInTheTextIsAnOrdinaryCharacter) {
+  // A node may be named "*wip*" (05 §8). The pattern's '*' met the text's '*'
+  // and was taken as that literal character: "*" did not match "*wip*", and
+  // getNodesByPath("sub/*") and a substitution rule "sub/*" missed "sub/*todo".
+  EXPECT_TRUE(BT::WildcardMatch("*wip*", "*"));
+  EXPECT_TRUE(BT::WildcardMatch("sub/*todo", "sub/*"));
+  EXPECT_TRUE(BT::WildcardMatch("*/", "*"));
+  EXPECT_TRUE(BT::WildcardMatch("a/*ab", "*/*b"));
+  EXPECT_TRUE(BT::WildcardMatch("x*y", "x?y"));
+  EXPECT_FALSE(BT::WildcardMatch("*wip", "*wip*x"));
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4" main_tree_to_execute="M">
+      <BehaviorTree ID="M"><Sequence><AlwaysSuccess name="*wip*"/>
+        <SubTree ID="S" name="sub"/></Sequence></BehaviorTree>
+      <BehaviorTree ID="S"><AlwaysSuccess name="*todo"/></BehaviorTree></root>)");
+  EXPECT_EQ(tree.getNodesByPath<BT::TreeNode>("*").size(), 4u);
+  ASSERT_EQ(tree.getNodesByPath<BT::TreeNode>("sub/*").size(), 1u);
+  EXPECT_EQ(tree.getNodesByPath<BT::TreeNode>("sub/*").front()->name(), "*todo");
+}
