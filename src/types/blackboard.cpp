@@ -309,11 +309,18 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
       entry->stamp = detail::writeStamp();
       return;
     }
-    assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
-    return;
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-  assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
+  try {
+    assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
+  } catch (const LogicError&) {
+    // 04 §6.4: a write that would change a declared type prints the
+    // blackboard, then throws. Printed with the entry unlocked: the dump
+    // locks every entry in turn.
+    lock.unlock();
+    debugMessage();
+    throw;
+  }
 }
 
 void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value,

@@ -206,6 +206,22 @@ TEST(BlackboardSet, ThrowsLogicError_WhenTypeMismatches) {
   EXPECT_EQ(bb->get<int>("i"), 5);
 }
 
+TEST(BlackboardSet, PrintsTheBlackboardBeforeThrowing_WhenTypeMismatches) {
+  // 04 §6.4: "debugMessage() is printed and LogicError(...) is thrown"; the
+  // print was missing. It is made with the entry unlocked (the dump locks
+  // every entry): a second write to the entry afterwards works.
+  auto bb = Blackboard::create();
+  bb->set("count", 5);
+  bb->set("other", 1.5);
+  testing::internal::CaptureStdout();
+  EXPECT_THROW(bb->set("count", Point{}), BT::LogicError);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("count"), std::string::npos) << out;
+  EXPECT_NE(out.find("other"), std::string::npos) << out;
+  bb->set("count", 6);
+  EXPECT_EQ(bb->get<int>("count"), 6);
+}
+
 TEST(BlackboardSet, ThrowsLogicError_WhenStringWrittenToCustomTypeWithoutConverter) {
   auto bb = Blackboard::create();
   bb->set("p", Point{});
