@@ -179,9 +179,17 @@ std::string toStr(NodeType type);
 std::string toStr(PortDirection direction);
 std::string toStr(bool value);
 std::string toStr(const std::string& value);
-/// Shortest text that reads back to the same double (not std::to_string's 6 decimals).
+/// std::to_string's text, as in 4.x ("2.500000").
 std::string toStr(double value);
 std::string toStr(float value);
+
+namespace detail {
+/// The shortest text that reads back to the same value ("0.0001" is "1e-04",
+/// 0.123456789 keeps its digits): what a port's default is written as (04 §1
+/// Note; std::to_string's six decimals lost them).
+std::string shortestText(double value);
+std::string shortestText(float value);
+}  // namespace detail
 
 std::ostream& operator<<(std::ostream& os, const NodeStatus& status);
 std::ostream& operator<<(std::ostream& os, const NodeType& type);
@@ -273,7 +281,11 @@ class PortInfo : public TypeInfo {
   void setDefaultValue(const T& default_value) {
     default_value_ = Any(default_value);
     try {
-      default_value_str_ = BT::toStr(default_value);
+      if constexpr (std::is_floating_point_v<T>) {
+        default_value_str_ = detail::shortestText(default_value);
+      } else {
+        default_value_str_ = BT::toStr(default_value);
+      }
     } catch (LogicError&) {
       default_value_str_.clear();
     }

@@ -295,13 +295,17 @@ std::string toStr(bool value) { return value ? "true" : "false"; }
 
 std::string toStr(const std::string& value) { return value; }
 
-std::string toStr(double value) {
+std::string toStr(double value) { return std::to_string(value); }
+
+std::string toStr(float value) { return std::to_string(value); }
+
+std::string detail::shortestText(double value) {
   char buffer[64];
   const auto res = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, res.ptr);
 }
 
-std::string toStr(float value) {
+std::string detail::shortestText(float value) {
   char buffer[64];
   const auto res = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, res.ptr);

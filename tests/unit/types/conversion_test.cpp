@@ -307,8 +307,22 @@ TEST(ToStr, WithAnExplicitTemplateArgument_ReachesTheLibraryTypesForms) {
   EXPECT_EQ(BT::toStr<bool>(true), "true");
   EXPECT_EQ(BT::toStr<bool>(false), "false");
   EXPECT_EQ(BT::toStr<int>(-4), "-4");
-  EXPECT_EQ(BT::toStr<float>(0.1f), BT::toStr(0.1f));  // "0.1", not the double's digits
-  EXPECT_EQ(BT::toStr<double>(0.25), "0.25");
+  EXPECT_EQ(BT::toStr<float>(0.1f), BT::toStr(0.1f));
+  EXPECT_EQ(BT::toStr<double>(0.25), "0.250000");
+}
+
+TEST(ToStr, PrintsFloatingPointAsStdToString_AndPortDefaultsInTheShortestForm) {
+  // 04 §4.3: arithmetic -> std::to_string, as 4.x prints it (a program
+  // comparing its text sees "2.500000"); a port's default keeps every digit
+  // in its shortest text (04 §1 Note).
+  EXPECT_EQ(BT::toStr(2.5f), "2.500000");
+  EXPECT_EQ(BT::toStr(0.123456789), "0.123457");
+  EXPECT_EQ(BT::toStr(2.5), BT::Any(2.5).cast<std::string>());
+  const BT::PortInfo port =
+      BT::InputPort<double>("tolerance", 0.123456789, "").second;
+  EXPECT_EQ(port.defaultValueString(), "0.123456789");
+  EXPECT_EQ(BT::InputPort<float>("f", 0.1f, "").second.defaultValueString(), "0.1");
+  EXPECT_EQ(BT::InputPort<double>("small", 0.0001, "").second.defaultValueString(), "1e-04");
 }
 
 TEST(ToStr, PrintsNamesOfLibraryEnums) {
@@ -354,9 +368,9 @@ TEST(ToStr, PrintsBoolsNumbersAndStrings) {
   EXPECT_EQ(BT::toStr(BT::StringView("view")), "view");
 }
 
-TEST(ToStr, RoundTrips_WhenDouble) {
+TEST(ToStr, APortDefaultsTextRoundTrips_WhenDouble) {
   for (double v : {0.5, 1.0, -2.25, 0.123456789, 1e-10, 12345678.901, 0.1}) {
-    const std::string text = BT::toStr(v);
+    const std::string text = BT::InputPort<double>("d", v, "").second.defaultValueString();
     EXPECT_DOUBLE_EQ(convertFromString<double>(text), v) << text;
     EXPECT_EQ(convertFromString<double>(text), v) << text;
   }
