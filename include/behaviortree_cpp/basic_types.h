@@ -281,8 +281,10 @@ class PortInfo : public TypeInfo {
   void setDefaultValue(const T& default_value) {
     default_value_ = Any(default_value);
     try {
-      if constexpr (std::is_floating_point_v<T>) {
+      if constexpr (std::is_same_v<T, float>) {
         default_value_str_ = detail::shortestText(default_value);
+      } else if constexpr (std::is_floating_point_v<T>) {  // double, long double
+        default_value_str_ = detail::shortestText(static_cast<double>(default_value));
       } else {
         default_value_str_ = BT::toStr(default_value);
       }

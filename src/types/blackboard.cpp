@@ -284,6 +284,16 @@ void Blackboard::throwCastFailure(const std::string& message) {
   throw std::runtime_error(message);
 }
 
+namespace {
+// The "type shall not change" error of a write: setValue prints the
+// blackboard before it reaches the caller (04 §6.4), and only for it (a
+// user converter's own LogicError is not that).
+class TypeChangeError final : public LogicError {
+ public:
+  explicit TypeChangeError(const std::string& message) : LogicError(std::string_view(message)) {}
+};
+}  // namespace
+
 void Blackboard::setValue(const std::string& key, Any&& value, const std::type_index& value_type,
                          detail::WriteOrigin origin, TypeInfo (*make_info)()) {
   requireEntryName(key);  // before the root's "" is reached through "@"
@@ -313,7 +323,7 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
   try {
     assignToEntry(*entry, key, std::move(value), value_type, origin, make_info);
-  } catch (const LogicError&) {
+  } catch (const TypeChangeError&) {
     // 04 §6.4: a write that would change a declared type prints the
     // blackboard, then throws. Printed with the entry unlocked: the dump
     // locks every entry in turn.
@@ -356,11 +366,11 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
         accepted = detail::isCastingSafe(declared, value);
       }
       if (!accepted) {
-        throw LogicError("Blackboard::set(", key,
-                         "): once declared, the type of a port shall not change. "
-                         "Previously declared type [",
-                         entry.info.typeName(), "], current type [", demangle(value_type),
-                         "]");
+        throw TypeChangeError(StrCat("Blackboard::set(", key,
+                                     "): once declared, the type of a port shall not change. "
+                                     "Previously declared type [",
+                                     entry.info.typeName(), "], current type [",
+                                     demangle(value_type), "]"));
       }
     }
     if (origin == detail::WriteOrigin::ANY) {

@@ -68,7 +68,7 @@ std::string shownInMessage(std::string_view text) {
   std::string shown(text.substr(0, cut));
   shown += "... (";
   shown += std::to_string(text.size());
-  shown += " characters)";
+  shown += " bytes)";
   return shown;
 }
 

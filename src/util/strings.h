@@ -19,7 +19,7 @@ std::string closestName(std::string_view name, const std::vector<std::string_vie
 std::string didYouMean(std::string_view name, const std::vector<std::string_view>& candidates);
 
 /// `text` as an error message quotes it: whole up to 256 characters, else its
-/// first 200 and "... (N characters)". A message is read by a person (and
+/// first 200 bytes (cut at a character boundary) and "... (N bytes)". A message is read by a person (and
 /// copied into logs): a 50 MB attribute value made a 100 MB one.
 std::string shownInMessage(std::string_view text);
 

@@ -220,6 +220,13 @@ TEST(BlackboardSet, PrintsTheBlackboardBeforeThrowing_WhenTypeMismatches) {
   EXPECT_NE(out.find("other"), std::string::npos) << out;
   bb->set("count", 6);
   EXPECT_EQ(bb->get<int>("count"), 6);
+  // A converter's own error is not a type change: nothing is printed.
+  bb->createEntry("point", BT::TypeInfo(typeid(Point), [](BT::StringView) -> BT::Any {
+                     throw BT::LogicError("not a point");
+                   }));
+  testing::internal::CaptureStdout();
+  EXPECT_THROW(bb->set("point", std::string("1;2")), BT::LogicError);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
 }
 
 TEST(BlackboardSet, ThrowsLogicError_WhenStringWrittenToCustomTypeWithoutConverter) {

@@ -623,3 +623,8 @@ TEST(PortNames, ClassifiesReservedAndForbidden) {
 }
 
 }  // namespace
+
+TEST(ToStr, ALongDoublePortDefaultCompilesAndKeepsItsShortestText) {
+  // 4.x builds InputPort<long double>; the shortest-text default must too.
+  EXPECT_EQ(BT::InputPort<long double>("x", 1.5L, "").second.defaultValueString(), "1.5");
+}

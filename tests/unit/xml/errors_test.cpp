@@ -463,18 +463,18 @@ TEST_F(XmlErrors, QuotesLongValuesShortened_AndSuggestsNothingForAVeryLongName) 
   const std::string unknown = messageOf<BT::RuntimeError>(
       create(mainTree("<Action ID=\"" + long_id + "\"/>")));
   EXPECT_TRUE(has(unknown, "Node not recognized: Unknown" + std::string(193, 'x') +
-                               "... (10007 characters)"));
+                               "... (10007 bytes)"));
   EXPECT_FALSE(has(unknown, "did you mean"));
   EXPECT_LT(unknown.size(), 1000u) << unknown.size();
 
   const std::string subtree = messageOf<std::runtime_error>(
       create(mainTree("<SubTree ID=\"" + long_id + "\"/>")));
-  EXPECT_TRUE(has(subtree, "(10007 characters)"));
+  EXPECT_TRUE(has(subtree, "(10007 bytes)"));
   EXPECT_LT(subtree.size(), 1000u) << subtree.size();
 
   const std::string value = messageOf<BT::LogicError>(create(mainTree(
       "<Repeat num_cycles=\"" + std::string(100000, '7') + "z\"><AlwaysSuccess/></Repeat>")));
-  EXPECT_TRUE(has(value, "(100001 characters)"));
+  EXPECT_TRUE(has(value, "(100001 bytes)"));
   EXPECT_LT(value.size(), 1500u) << value.size();
   // A value up to 256 characters is quoted whole, as before.
   const std::string whole = messageOf<BT::LogicError>(create(mainTree(
@@ -493,5 +493,5 @@ TEST_F(XmlErrors, ShortensALongValueAtACharacterBoundary) {
   for (int i = 0; i < 99; i++) {
     shown += "\xC3\xA9";
   }
-  EXPECT_TRUE(has(msg, "Node not recognized: " + shown + "... (401 characters)")) << msg;
+  EXPECT_TRUE(has(msg, "Node not recognized: " + shown + "... (401 bytes)")) << msg;
 }
