@@ -151,6 +151,7 @@ set(BTCPP_SOURCES
   # xml
   src/xml/builtin_checks.cpp
   src/xml/document_loader.cpp
+  src/xml/document_encoding.cpp
   src/xml/lenient_markup.cpp
   src/xml/tree_builder.cpp
   src/xml/verify.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "xml/document_encoding.h"
 #include "xml/lenient_markup.h"
 
 namespace BT::detail {
@@ -156,11 +157,36 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
   if (parseWithExpat(text, nullptr)) {
     return true;
   }
+  const std::string declared = declaredEncoding(text);
+  const bool ascii = isAsciiOnly(text);
+  if (error_ == XML_ErrorString(XML_ERROR_UNKNOWN_ENCODING)) {
+    // 4.x ignored the declaration. That reads a text that is all ASCII
+    // right in any encoding extending it ("windows-1252", "KOI8-R"), and
+    // "utf8" is UTF-8's misspelling; any other text would be decoded with a
+    // charset it does not declare, so it is refused.
+    if (!ascii && !isUtf8Misspelling(declared)) {
+      error_ = "the document declares the encoding '" + declared +
+               "', which this reader cannot decode (it reads UTF-8, UTF-16, ISO-8859-1 and "
+               "US-ASCII): convert the file to UTF-8";
+      error_line_ = 1;
+      return false;
+    }
+    if (parseWithExpat(text, "UTF-8")) {
+      return true;
+    }
+  }
   // What tinyxml2 (4.x's reader) accepted is read as it read it. If the
   // text is still not well-formed, that attempt's error is the one to
   // report (same lines: the rewrite adds no newline): the first one may be
   // about what is accepted now. The rewritten text is UTF-8 whatever its
-  // declaration says.
+  // declaration says. The rewrite works on 8-bit text and decodes stray
+  // bytes as Latin-1, and it knows no DTD: on a UTF-16 text, one declaring
+  // another encoding, or one declaring entities it would change what was
+  // written (an entity's nodes were dropped), so Expat's error stands.
+  if (isWideEncoding(text) || declaresEntities(text) ||
+      (!isRewritableEncoding(declared) && !ascii)) {
+    return false;
+  }
   std::string lenient;
   return makeWellFormed(text, lenient) && parseWithExpat(lenient, "UTF-8");
 }

@@ -675,6 +675,68 @@ TEST_F(XmlParsing, ReadsLatin1Bytes_DeclaredOrNot) {
   EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "\xc3\xa9\xc3\xbf");
 }
 
+// Encodings Expat does not know: 4.10 ignored the declaration.
+TEST_F(XmlParsing, AnEncodingExpatDoesNotKnow_ReadsAnAsciiText_AndRefusesAnyOther) {
+  const std::string body =
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">"
+      "<Script code=\"t := 'TEXT'\" _skipIf=\"false && false\"/></BehaviorTree></root>";
+  const auto with = [&](const std::string& encoding, const std::string& text) {
+    std::string xml = "<?xml version=\"1.0\" encoding=\"" + encoding + "\"?>\n" + body;
+    xml.replace(xml.find("TEXT"), 4, text);
+    return xml;
+  };
+  // All ASCII (the bare && too): the same text in any of them. It was
+  // refused ("unknown encoding").
+  for (const char* encoding : {"windows-1252", "KOI8-R", "latin1"}) {
+    auto tree = factory.createTreeFromText(with(encoding, "plain"));
+    EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS) << encoding;
+    EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "plain");
+  }
+  // "utf8" is UTF-8 misspelt: read as UTF-8.
+  auto utf8 = factory.createTreeFromText(with("utf8", "\xc3\xbc"));
+  EXPECT_EQ(utf8.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(utf8.rootBlackboard()->get<std::string>("t"), "\xc3\xbc");
+  // A byte those encodings give another meaning: refused, not read as
+  // Latin-1 (the euro sign of windows-1252 became a control character).
+  const std::string what = canopy_test::messageOf<BT::RuntimeError>(
+      [&] { (void)factory.createTreeFromText(with("windows-1252", "\x80")); });
+  EXPECT_NE(what.find("(xml text):1:"), std::string::npos) << what;
+  EXPECT_NE(what.find("the document declares the encoding 'windows-1252'"), std::string::npos)
+      << what;
+}
+
+TEST_F(XmlParsing, DocumentsDeclaringEntitiesOrInUtf16AreNotRewritten) {
+  // The 4.x-compatible rewrite knows no DTD: with a bare && elsewhere, a
+  // declared entity's reference was made literal text, and an entity's
+  // nodes were dropped. Expat's error stands instead.
+  const std::string entities =
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE root [<!ENTITY who \"world\">]>\n"
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><Sequence>\n"
+      "<Script code=\"t := 'hello &who;'\"/>\n<Script code=\"u := true && true\"/>\n"
+      "</Sequence></BehaviorTree></root>";
+  const std::string what =
+      canopy_test::messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromText(entities); });
+  EXPECT_NE(what.find("(xml text):5:"), std::string::npos) << what;
+  // Without the bare &&, the entity is expanded.
+  std::string valid = entities;
+  valid.replace(valid.find("true && true"), 12, "true");
+  auto tree = factory.createTreeFromText(valid);
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "hello world");
+  // UTF-16: the rewrite read its bytes as 8-bit text and reported line 1.
+  const std::string ascii =
+      "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n\n\n"
+      "<Script code=\"u := true && true\"/>\n</Sequence></BehaviorTree></root>";
+  std::string utf16 = "\xFF\xFE";
+  for (char c : ascii) {
+    utf16 += c;
+    utf16 += '\0';
+  }
+  const std::string wide =
+      canopy_test::messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromText(utf16); });
+  EXPECT_NE(wide.find("(xml text):6:"), std::string::npos) << wide;
+}
+
 TEST_F(XmlParsing, LenientReadingKeepsLineNumbers) {
   // The comment and the blank line before the declaration are rewritten:
   // the error is still reported on its own line (7).
