@@ -32,4 +32,11 @@ inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
   return true;
 }
 
+/// The element names of the explicit form <Action ID="...">: a node
+/// registered under one of them is written in that form, as is a node whose
+/// ID is not an element name.
+inline bool isExplicitFormName(std::string_view id) {
+  return id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
+}
+
 }  // namespace BT::detail

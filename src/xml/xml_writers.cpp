@@ -115,16 +115,17 @@ std::string hexByte(char c) {
   return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
 }
 
-// tinyxml2's printer gives the layout of spec 14 §1; this one also writes a
-// tab, newline or return in an attribute as a character reference. Written
-// raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
-// and the tree read back was not the tree written. A value or name that XML
-// cannot hold is an error naming it, not a document no reader accepts.
 // What the printer does with what XML cannot hold: an error for the public
 // writers, a replacement for the observers (a tree that runs must never be
 // kept from being logged or monitored by a port's "\x1b[31m").
 enum class Unwritable { THROW, REPLACE };
 
+// tinyxml2's printer gives the layout of spec 14 §1; this one also writes a
+// tab, newline or return in an attribute as a character reference. Written
+// raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
+// and the tree read back was not the tree written. A value or name that XML
+// cannot hold is an error naming it (or replaced, see Unwritable), not a
+// document no reader accepts.
 class TreePrinter : public tinyxml2::XMLPrinter {
  public:
   explicit TreePrinter(Unwritable policy) : policy_(policy) {}
@@ -229,9 +230,7 @@ std::string print(const tinyxml2::XMLDocument& doc, Unwritable policy = Unwritab
 // "3D") or is itself one of the explicit forms' names.
 const char* explicitFormOf(const TreeNode& node) {
   const std::string& id = node.registrationName();
-  const bool is_form_name =
-      id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
-  if (!is_form_name && detail::isXmlName(id)) {
+  if (!detail::isExplicitFormName(id) && detail::isXmlName(id)) {
     return nullptr;
   }
   switch (node.type()) {
@@ -275,7 +274,9 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
   }
   const auto* subtree = dynamic_cast<const SubTreeNode*>(&node);
   const NodeConfig& config = node.config();
-  if (subtree == nullptr && node.registrationName() == "SubTree") {
+  // A <SubTree> element: its node, or the substitute a rule put in its place.
+  const bool is_subtree_element = subtree != nullptr || node.registrationName() == "SubTree";
+  if (is_subtree_element && subtree == nullptr) {
     // A SubTree a substitution rule replaced: the builder kept its ID.
     if (auto id = config.other_attributes.find("ID"); id != config.other_attributes.end()) {
       element->SetAttribute("ID", id->second.c_str());
@@ -319,7 +320,6 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
       element->SetAttribute(port->first.c_str(), port->second.c_str());
     }
   }
-  const bool is_subtree_element = subtree != nullptr || node.registrationName() == "SubTree";
   if (auto autoremap = config.input_ports.find("_autoremap");
       is_subtree_element && autoremap != config.input_ports.end()) {
     element->SetAttribute("_autoremap", autoremap->second.c_str());  // kept (4.x lost it)

@@ -378,9 +378,7 @@ std::string writeTreeXSD(const BehaviorTreeFactory& factory) {
   // invalid): such nodes are written, and validated, in the explicit form.
   std::vector<const TreeNodeManifest*> sorted;
   for (const auto& [id, manifest] : factory.manifests()) {
-    const bool is_form_name =
-        id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
-    if (!is_form_name && detail::isXmlName(id, false)) {
+    if (!detail::isExplicitFormName(id) && detail::isXmlName(id, false)) {
       sorted.push_back(&manifest);
     }
   }
