@@ -678,6 +678,10 @@ class TreeNode {
   // through the post-checks and is stored (SKIPPED: left IDLE); nullopt: the
   // work goes on.
   std::optional<NodeStatus> decideWhileRunning();
+  // The same node's tick that leaves it RUNNING: its post-tick hook, with
+  // RUNNING (11 §2 step 6). A completed substitute stops the work (halt())
+  // and is stored (SKIPPED: left IDLE); nullopt: the work goes on.
+  std::optional<NodeStatus> decideAfterRunningTick();
   bool hasTickExtras() const noexcept {
     return (flags_.load(std::memory_order_relaxed) & (kHasScripts | kHasCallbacks)) != 0;
   }

@@ -189,14 +189,8 @@ NodeStatus CoroActionNode::executeTick() {
   // suspended tick gets it here (11 §2 step 6). A completed substitute ends
   // the run: the suspended tick() is unwound.
   if (hasTickExtras()) {
-    const auto callbacks = currentCallbacks();
-    const NodeStatus result = finishAfterTick(callbacks.get(), NodeStatus::RUNNING);
-    if (isStatusCompleted(result)) {
-      halt();
-      if (result != NodeStatus::SKIPPED) {
-        setStatus(result);
-      }
-      return result;
+    if (const auto decided = decideAfterRunningTick()) {
+      return *decided;
     }
   }
   return status();

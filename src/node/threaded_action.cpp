@@ -38,15 +38,12 @@ NodeStatus ThreadedAction::executeTick() {
   // step 6), as a StatefulActionNode's does; a completed substitute ends the
   // run, so the worker is stopped first (as when a pre-tick hook decides).
   const auto running_tick = [&]() {
-    if (!extras) {
-      return NodeStatus::RUNNING;
+    if (extras) {
+      if (const auto decided = decideAfterRunningTick()) {
+        return *decided;
+      }
     }
-    const NodeStatus result = finishAfterTick(callbacks.get(), NodeStatus::RUNNING);
-    if (!isStatusCompleted(result)) {
-      return NodeStatus::RUNNING;
-    }
-    halt();
-    return publish(result);
+    return NodeStatus::RUNNING;
   };
   const NodeStatus current = status();
   if (current == NodeStatus::IDLE) {

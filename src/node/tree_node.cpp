@@ -129,6 +129,21 @@ std::optional<NodeStatus> TreeNode::decideWhileRunning() {
   return result;
 }
 
+std::optional<NodeStatus> TreeNode::decideAfterRunningTick() {
+  const auto callbacks = currentCallbacks();
+  const NodeStatus result = finishAfterTick(callbacks.get(), NodeStatus::RUNNING);
+  if (!isStatusCompleted(result)) {
+    return std::nullopt;
+  }
+  halt();
+  if (result == NodeStatus::SKIPPED) {
+    resetStatus();
+  } else {
+    setStatus(result);
+  }
+  return result;
+}
+
 NodeStatus TreeNode::tickWithHooks() {
   const auto callbacks = currentCallbacks();
   if (auto decided = checkBeforeTick(callbacks.get())) {
