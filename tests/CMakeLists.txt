@@ -68,12 +68,14 @@ btcpp_unit_test(unit_xml
   unit/xml/xsd_test.cpp
   unit/xml/xml_fast_scan_test.cpp)
 
-# Plugins loaded by the factory tests: one as users write them, one without
-# the exported registration symbol.
+# Plugins loaded by the factory and tool tests: one as users write them, one
+# without the exported registration symbol, one whose registration throws an int.
 add_library(canopy_test_plugin MODULE plugins/test_plugin.cpp)
 target_compile_definitions(canopy_test_plugin PRIVATE BT_PLUGIN_EXPORT)
 add_library(canopy_no_symbol_plugin MODULE plugins/no_symbol_plugin.cpp)
-foreach(plugin canopy_test_plugin canopy_no_symbol_plugin)
+add_library(canopy_throwing_plugin MODULE plugins/throwing_plugin.cpp)
+target_compile_definitions(canopy_throwing_plugin PRIVATE BT_PLUGIN_EXPORT)
+foreach(plugin canopy_test_plugin canopy_no_symbol_plugin canopy_throwing_plugin)
   target_link_libraries(${plugin} PRIVATE BT::behaviortree_cpp btcpp_build_flags)
 endforeach()
 

@@ -12,6 +12,7 @@ set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(_logs ${CMAKE_CURRENT_BINARY_DIR}/logs)
 set(_plugin $<TARGET_FILE:canopy_test_plugin>)
 set(_no_symbol_plugin $<TARGET_FILE:canopy_no_symbol_plugin>)
+set(_throwing_plugin $<TARGET_FILE:canopy_throwing_plugin>)
 
 # canopy_tool_test(<name> TOOL <target> [ARGS ...] [RC <code>] [STDOUT_FILE <file>]
 #                  [STDOUT_HAS ...] [STDOUT_LACKS ...] [STDERR_HAS ...]
@@ -77,6 +78,12 @@ canopy_tool_test(Bt4NodesModel.Fails_WhenPluginFileIsMissing
 canopy_tool_test(Bt4NodesModel.Fails_WhenSamePluginLoadedTwice
   TOOL bt4_nodes_model ARGS --plugin ${_plugin} --plugin ${_plugin} RC 1
   STDERR_HAS "Error loading plugin '${_plugin}': " "already registered")
+# A registration that throws an int is a plugin that does not load, not abort().
+canopy_tool_test(Bt4NodesModel.Fails_WhenPluginThrowsANonException
+  TOOL bt4_nodes_model ARGS --plugin ${_throwing_plugin} RC 1
+  ENV CANOPY_THROW_AT=registration
+  STDERR_HAS "Error loading plugin '${_throwing_plugin}': unknown exception"
+  STDOUT_LACKS "<root")
 
 #---------------------------------------------------------------- bt4_plugin_manifest
 
@@ -100,6 +107,11 @@ canopy_tool_test(Bt4PluginManifest.Fails_WhenPluginLacksSymbol
   TOOL bt4_plugin_manifest ARGS ${_no_symbol_plugin} RC 1
   STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': "
              "can't find symbol [BT_RegisterNodesFromPlugin]"
+  STDOUT_LACKS "---------------")
+canopy_tool_test(Bt4PluginManifest.Fails_WhenPluginThrowsANonException
+  TOOL bt4_plugin_manifest ARGS ${_throwing_plugin} RC 1
+  ENV CANOPY_THROW_AT=registration
+  STDERR_HAS "Error loading plugin '${_throwing_plugin}': unknown exception"
   STDOUT_LACKS "---------------")
 
 #---------------------------------------------------------------- canopy
@@ -209,6 +221,15 @@ canopy_tool_test(CanopyValidate.Fails_WhenFileIsADirectory
 canopy_tool_test(CanopyValidate.Fails_WhenPluginLacksSymbol
   TOOL canopy ARGS validate ${_data}/replay_tree.xml --plugin ${_no_symbol_plugin} RC 1
   STDERR_HAS "Error loading plugin '${_no_symbol_plugin}': ")
+canopy_tool_test(CanopyValidate.Fails_WhenPluginThrowsANonException
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --plugin ${_throwing_plugin} RC 1
+  ENV CANOPY_THROW_AT=registration
+  STDERR_HAS "Error loading plugin '${_throwing_plugin}': unknown exception")
+canopy_tool_test(CanopyValidate.Fails_WhenANodeConstructorThrowsANonException
+  TOOL canopy ARGS validate ${_data}/needs_plugins/throwing_node_tree.xml
+                   --plugin ${_throwing_plugin} RC 1
+  STDERR_HAS "Error: ${_data}/needs_plugins/throwing_node_tree.xml: creating the tree threw "
+             "an exception that is not a std::exception")
 
 # replay: the logs are written by canopy_make_btlog first (a fixture).
 add_executable(canopy_make_btlog make_btlog.cpp)

@@ -69,5 +69,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& error) {
     std::cerr << "Error: " << error.what() << std::endl;
     return BT::cli::kExitFailure;
+  } catch (...) {
+    std::cerr << "Error: an exception that is not a std::exception" << std::endl;
+    return BT::cli::kExitFailure;
   }
 }

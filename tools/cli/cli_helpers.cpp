@@ -46,6 +46,11 @@ bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& p
     } catch (const std::exception& error) {
       std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;
       return false;
+    } catch (...) {
+      // A plugin's registration is user code and may throw anything; it is
+      // still a plugin that does not load (exit 1), not a terminated tool.
+      std::cerr << "Error loading plugin '" << path << "': unknown exception" << std::endl;
+      return false;
     }
   }
   return true;

@@ -102,5 +102,8 @@ int main(int argc, char** argv) {
     // like.
     std::cerr << "Error: " << error.what() << std::endl;
     return BT::cli::kExitFailure;
+  } catch (...) {
+    std::cerr << "Error: an exception that is not a std::exception" << std::endl;
+    return BT::cli::kExitFailure;
   }
 }

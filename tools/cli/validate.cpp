@@ -134,6 +134,10 @@ bool namesALocation(const std::string& message, const std::string& file) {
   return false;
 }
 
+// A plugin's node constructor is user code and may throw anything.
+constexpr const char* kNotAnException =
+    "creating the tree threw an exception that is not a std::exception";
+
 void reportError(const std::string& file, const std::string& message) {
   std::cerr << "Error: ";
   if (!namesALocation(message, file)) {
@@ -150,6 +154,9 @@ bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
     return true;
   } catch (const std::exception& error) {
     reportError(file, error.what());
+    return false;
+  } catch (...) {
+    reportError(file, kNotAnException);
     return false;
   }
 }
@@ -192,6 +199,9 @@ int runValidate(const std::string& program, const Args& args) {
       reportError(options.file, error.what());
       return kExitFailure;
     }
+  } catch (...) {
+    reportError(options.file, kNotAnException);
+    return kExitFailure;
   }
   // The file loaded but has no main tree: every tree must be creatable.
   bool all_ok = true;
