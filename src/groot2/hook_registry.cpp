@@ -297,8 +297,11 @@ NodeStatus HookRegistry::run(HookPosition position, uint16_t uid, TreeNode& node
   }
   if (hook->mode == HookMode::BREAKPOINT) {
     changed_.wait(lock, [&] { return hook->ready || !hook->enabled || closing_; });
-    hook->ready = false;
   }
+  // This stop uses up any release, also one an `I` gave while the stop was
+  // being announced by turning the hook into a replace hook: kept, it let
+  // the next stop pass once the hook was a breakpoint again.
+  hook->ready = false;
   if (!hook->enabled || closing_) {
     return NodeStatus::SKIPPED;
   }

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The publisher's hook registry (src/groot2/hook_registry.h) driven directly,
+// so that a request can be made to arrive at an exact point of a tick's stop:
+// the announcement callback is the registry's own seam, where the tick thread
+// holds no lock and a real client's request may land.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <future>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "groot2/hook_registry.h"
+
+using BT::NodeStatus;
+using BT::detail::HookMode;
+using BT::detail::HookPosition;
+using BT::detail::HookRegistry;
+
+namespace {
+
+nlohmann::json hookRequest(uint16_t uid, HookMode mode, const char* status) {
+  return {{"uid", uid},       {"position", 0},     {"mode", static_cast<int>(mode)},
+          {"enabled", true}, {"once", false},     {"desired_status", status}};
+}
+
+// A stop at a breakpoint released by an `I` that turns it into a replace hook
+// while the stop is being announced uses the release itself: the next stop,
+// once the hook is a breakpoint again, waits for its own `U` (12 §9.4, §9.6).
+TEST(HookRegistry, ReleaseGivenDuringTheAnnouncementIsNotKeptForTheNextStop) {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree tree = factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+  BT::TreeNode& node = *tree.rootNode();
+  const uint16_t uid = node.UID();
+
+  std::shared_ptr<HookRegistry> registry;
+  int announcements = 0;
+  registry = std::make_shared<HookRegistry>(
+      [&](uint16_t id, const std::function<void(BT::TreeNode&)>& action) {
+        if (id != uid) {
+          return false;
+        }
+        action(node);
+        return true;
+      },
+      [&](uint16_t) {
+        if (++announcements == 1) {
+          registry->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
+        }
+        return true;
+      });
+
+  registry->insert(hookRequest(uid, HookMode::BREAKPOINT, "SUCCESS"));
+  EXPECT_EQ(registry->run(HookPosition::PRE, uid, node), NodeStatus::FAILURE);
+
+  registry->insert(hookRequest(uid, HookMode::BREAKPOINT, "SUCCESS"));
+  auto second_stop = std::async(std::launch::async, [&] {
+    return registry->run(HookPosition::PRE, uid, node);
+  });
+  // Without the fix the stop returns at once; with it, it waits for the `U`
+  // below (the wait can only make a correct registry look correct).
+  EXPECT_EQ(second_stop.wait_for(std::chrono::milliseconds(200)),
+            std::future_status::timeout);
+  registry->unlock({{"uid", uid},
+                    {"position", 0},
+                    {"desired_status", "SUCCESS"},
+                    {"remove_when_done", false}});
+  EXPECT_EQ(second_stop.get(), NodeStatus::SUCCESS);
+  EXPECT_EQ(announcements, 2);
+  registry->close();
+}
+
+}  // namespace
