@@ -107,7 +107,7 @@ namespace detail {
 /// LogicError when no specialisation exists.
 template <typename T>
 [[nodiscard]] inline T convertFromString(StringView str) {
-  if (str.size() > 5 && str.substr(0, 5) == "json:") {
+  if (str.size() >= 5 && str.substr(0, 5) == "json:") {
     return convertFromJSON<T>(str.substr(5));
   }
   detail::throwMissingConvertFromString(typeid(T));

@@ -343,6 +343,21 @@ class StatusObserver {
 /// Integer in the whole of `text` (decimal), for enum ports given as numbers.
 bool parseWholeInt(StringView text, int64_t& out) noexcept;
 
+/// RuntimeError: `text` names a number that enum `type` cannot hold.
+[[noreturn]] void throwEnumOutOfRange(const std::string& text, int64_t number,
+                                      const std::type_info& type);
+
+/// `number` as enum E, checked against E's underlying type: a value cut to
+/// its low bits would be another enumerator.
+template <typename E>
+E enumFromNumber(int64_t number, const std::string& text) {
+  std::underlying_type_t<E> value{};
+  if (fromInt64(number, value) != CastError::OK) {
+    throwEnumOutOfRange(text, number, typeid(E));
+  }
+  return static_cast<E>(value);
+}
+
 /// TreeNode::getRemappedKey without building an error text: true and the
 /// blackboard key in `key` when `raw` ("{key}", "{=}" or "=") names one.
 bool remappedKey(StringView port_name, StringView raw, StringView& key) noexcept;
@@ -794,12 +809,12 @@ T TreeNode::parseString(const std::string& str) const {
     if (const auto& enums = configEnums()) {
       auto it = enums->find(str);
       if (it != enums->end()) {
-        return static_cast<T>(it->second);
+        return detail::enumFromNumber<T>(it->second, str);
       }
     }
     int64_t number = 0;
     if (detail::parseWholeInt(str, number)) {
-      return static_cast<T>(number);
+      return detail::enumFromNumber<T>(number, str);
     }
     return convertFromString<T>(str);
   } else {

@@ -24,6 +24,12 @@ bool parseWholeInt(StringView text, int64_t& out) noexcept {
   const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
   return res.ec == std::errc() && res.ptr == text.data() + text.size();
 }
+
+void throwEnumOutOfRange(const std::string& text, int64_t number, const std::type_info& type) {
+  throw RuntimeError(StrCat("Can't convert string [", shownInMessage(text), "] to enum [",
+                            demangle(type), "]: ", std::to_string(number),
+                            " is outside the range of its underlying type"));
+}
 }  // namespace detail
 
 namespace {

@@ -161,6 +161,11 @@ CastError stringToDouble(std::string_view text, double& out) noexcept {
   return res.ec == std::errc() ? CastError::OK : CastError::STRING_TO_NUMBER;
 }
 
+CastError stringToFloat(std::string_view text, float& out) noexcept {
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
+  return res.ec == std::errc() ? CastError::OK : CastError::STRING_TO_NUMBER;
+}
+
 CastError stringToInt64(std::string_view text, int64_t& out) noexcept {
   const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
   return res.ec == std::errc() ? CastError::OK : CastError::STRING_TO_NUMBER;

@@ -85,7 +85,7 @@ T parseFloating(StringView str, const char* type_name) {
 
 template <typename T>
 std::vector<T> parseVector(StringView str) {
-  if (str.size() > 5 && str.substr(0, 5) == "json:") {
+  if (str.size() >= 5 && str.substr(0, 5) == "json:") {
     return convertFromJSON(str.substr(5), typeid(std::vector<T>))
         .template cast<std::vector<T>>();
   }

@@ -4,18 +4,42 @@
 // Compile-time enumerator names, the subset of the magic_enum API that
 // BehaviorTree.CPP programs use (registerScriptingEnums<E>(), enum_name,
 // enum_cast, enum_entries, enum_values, enum_count). Written for Canopy:
-// names are read from __PRETTY_FUNCTION__ for values in [-128, 127] (or
-// [0, 255] for unsigned underlying types), like the original library.
+// names are read from __PRETTY_FUNCTION__ for values in a reflection range,
+// [-128, 127] unless MAGIC_ENUM_RANGE_MIN/MAX or a specialisation of
+// magic_enum::customize::enum_range<E> says otherwise, and clipped to what the
+// underlying type holds ([0, 127] for an unsigned one), like the original
+// library.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 
+#ifndef MAGIC_ENUM_RANGE_MIN
+#define MAGIC_ENUM_RANGE_MIN -128
+#endif
+#ifndef MAGIC_ENUM_RANGE_MAX
+#define MAGIC_ENUM_RANGE_MAX 127
+#endif
+
 namespace magic_enum {
+
+namespace customize {
+
+/// Specialise for an enum whose values lie outside the default range:
+/// `template <> struct magic_enum::customize::enum_range<Big> {
+///    static constexpr int min = 0; static constexpr int max = 1000; };`
+template <typename E>
+struct enum_range {
+  static constexpr int min = MAGIC_ENUM_RANGE_MIN;
+  static constexpr int max = MAGIC_ENUM_RANGE_MAX;
+};
+
+}  // namespace customize
 
 namespace detail {
 
@@ -35,32 +59,67 @@ constexpr std::string_view prettyValueName() noexcept {
     constexpr std::string_view rest = full.substr(key + 4);
     constexpr auto stop = rest.find_first_of(";]");
     constexpr std::string_view value = rest.substr(0, stop);
-    // An invalid enumerator prints as a cast, e.g. "(ns::Color)5" or "5".
-    if constexpr (value.empty() || value.front() == '(' ||
-                  (value.front() >= '0' && value.front() <= '9') || value.front() == '-') {
+    // A named value ends in its identifier ("ns::Color::Red", and with Clang
+    // "(anonymous namespace)::Color::Red"); an invalid one prints as a number
+    // or a cast ("5", "-5", "(ns::Color)5").
+    constexpr auto cut = value.find_last_of(":)");
+    constexpr std::string_view tail =
+        cut == std::string_view::npos ? value : value.substr(cut + 1);
+    if constexpr (tail.empty() ||
+                  !(tail.front() == '_' || (tail.front() >= 'a' && tail.front() <= 'z') ||
+                    (tail.front() >= 'A' && tail.front() <= 'Z'))) {
       return {};
     } else {
-      constexpr auto colon = value.rfind(':');
-      return colon == std::string_view::npos ? value : value.substr(colon + 1);
+      return tail;
     }
   }
 }
 
+// The reflection range of E: customize::enum_range<E>, clipped to the values
+// its underlying type holds.
 template <typename E>
-constexpr int rangeMin() noexcept {
-  return std::is_unsigned_v<std::underlying_type_t<E>> ? 0 : -128;
+constexpr long long rangeMin() noexcept {
+  using U = std::underlying_type_t<E>;
+  constexpr long long wanted = customize::enum_range<E>::min;
+  constexpr long long lowest = static_cast<long long>(std::numeric_limits<U>::min());
+  return wanted < lowest ? lowest : wanted;
 }
 
-inline constexpr int kRangeSize = 256;
+template <typename E>
+constexpr long long rangeMax() noexcept {
+  using U = std::underlying_type_t<E>;
+  constexpr long long wanted = customize::enum_range<E>::max;
+  // Compared unsigned: the highest value of an unsigned long long does not
+  // fit in a long long, and a wanted maximum at or below 0 is never clipped.
+  constexpr auto highest = static_cast<unsigned long long>(std::numeric_limits<U>::max());
+  if constexpr (wanted > 0 && static_cast<unsigned long long>(wanted) > highest) {
+    return static_cast<long long>(highest);
+  } else {
+    return wanted;
+  }
+}
+
+template <typename E>
+constexpr size_t rangeSize() noexcept {
+  static_assert(customize::enum_range<E>::max > customize::enum_range<E>::min,
+                "magic_enum::customize::enum_range requires max > min");
+  static_assert(static_cast<long long>(customize::enum_range<E>::max) -
+                        customize::enum_range<E>::min <
+                    65535,
+                "magic_enum::customize::enum_range: the range must hold fewer than 65535 "
+                "values");
+  return rangeMax<E>() < rangeMin<E>() ? 0
+                                       : static_cast<size_t>(rangeMax<E>() - rangeMin<E>() + 1);
+}
 
 template <typename E, size_t... I>
 constexpr auto allNames(std::index_sequence<I...>) noexcept {
   return std::array<std::string_view, sizeof...(I)>{
-      prettyValueName<E, static_cast<E>(static_cast<int>(I) + rangeMin<E>())>()...};
+      prettyValueName<E, static_cast<E>(static_cast<long long>(I) + rangeMin<E>())>()...};
 }
 
 template <typename E>
-inline constexpr auto kNames = allNames<E>(std::make_index_sequence<kRangeSize>{});
+inline constexpr auto kNames = allNames<E>(std::make_index_sequence<rangeSize<E>()>{});
 
 template <typename E>
 constexpr size_t countValid() noexcept {
@@ -78,7 +137,7 @@ constexpr auto buildEntries() noexcept {
   for (size_t i = 0; i < kNames<E>.size(); i++) {
     if (!kNames<E>[i].empty()) {
       // std::pair's assignment is not constexpr in C++17: set the members.
-      out[k].first = static_cast<E>(static_cast<int>(i) + rangeMin<E>());
+      out[k].first = static_cast<E>(static_cast<long long>(i) + rangeMin<E>());
       out[k].second = kNames<E>[i];
       k++;
     }

@@ -118,6 +118,8 @@ std::string castErrorMessage(CastError error, const std::type_index& from,
 
 /// Parses the longest numeric prefix of `text` (from_chars rules) as double.
 CastError stringToDouble(std::string_view text, double& out) noexcept;
+/// The same for float: a number outside float's range fails (from_chars<float>).
+CastError stringToFloat(std::string_view text, float& out) noexcept;
 /// Parses the longest integral prefix of `text` (from_chars rules).
 CastError stringToInt64(std::string_view text, int64_t& out) noexcept;
 CastError stringToUint64(std::string_view text, uint64_t& out) noexcept;
@@ -458,29 +460,30 @@ detail::CastError Any::convertTo(T& out) const {
     out = *this;
     return CastError::OK;
   } else if constexpr (std::is_enum_v<T>) {
+    // Through the enum's underlying type, range-checked: a number it cannot
+    // hold is an error, not a value cut to its low bits.
+    using Underlying = std::underlying_type_t<T>;
+    Underlying number{};
+    CastError err = CastError::TO_ENUM;
     if (kind_ == AnyKind::INT64) {
-      out = static_cast<T>(num_.i64);
-      return CastError::OK;
-    }
-    if (kind_ == AnyKind::UINT64) {
-      out = static_cast<T>(num_.u64);
-      return CastError::OK;
-    }
-    if (kind_ == AnyKind::DOUBLE) {
+      err = detail::fromInt64(num_.i64, number);
+    } else if (kind_ == AnyKind::UINT64) {
+      err = detail::fromUint64(num_.u64, number);
+    } else if (kind_ == AnyKind::DOUBLE) {
+      err = detail::fromDouble(num_.f64, number);
+    } else if (kind_ == AnyKind::STRING) {
       int64_t v = 0;
-      if (detail::fromDouble(num_.f64, v) != CastError::OK) {
+      err = detail::stringToInt64(rawString(), v);
+      if (err == CastError::OK) {
+        err = detail::fromInt64(v, number);
+      }
+    }
+    if (kind_ == AnyKind::INT64 || kind_ == AnyKind::UINT64 || kind_ == AnyKind::DOUBLE ||
+        kind_ == AnyKind::STRING) {
+      if (err != CastError::OK) {
         return CastError::TO_ENUM;
       }
-      out = static_cast<T>(v);
-      return CastError::OK;
-    }
-    if (kind_ == AnyKind::STRING) {
-      int64_t v = 0;
-      const std::string& s = rawString();
-      if (detail::stringToInt64(s, v) != CastError::OK) {
-        return CastError::TO_ENUM;
-      }
-      out = static_cast<T>(v);
+      out = static_cast<T>(number);
       return CastError::OK;
     }
     if (kind_ == AnyKind::OTHER && *ops_->stored == typeid(T)) {
@@ -499,6 +502,8 @@ detail::CastError Any::convertTo(T& out) const {
       case AnyKind::STRING:
         if constexpr (std::is_same_v<T, bool>) {
           return CastError::NO_SAFE_CONVERSION;
+        } else if constexpr (std::is_same_v<T, float>) {
+          return detail::stringToFloat(rawString(), out);
         } else if constexpr (std::is_floating_point_v<T>) {
           double d = 0;
           const CastError err = detail::stringToDouble(rawString(), d);
@@ -508,13 +513,21 @@ detail::CastError Any::convertTo(T& out) const {
           out = static_cast<T>(d);
           return CastError::OK;
         } else if constexpr (std::is_unsigned_v<T>) {
+          // from_chars<T> (04 §5): a number T cannot hold is a failed
+          // string conversion too.
           uint64_t u = 0;
-          const CastError err = detail::stringToUint64(rawString(), u);
-          return err != CastError::OK ? err : detail::fromUint64(u, out);
+          if (detail::stringToUint64(rawString(), u) != CastError::OK ||
+              detail::fromUint64(u, out) != CastError::OK) {
+            return CastError::STRING_TO_NUMBER;
+          }
+          return CastError::OK;
         } else {
           int64_t i = 0;
-          const CastError err = detail::stringToInt64(rawString(), i);
-          return err != CastError::OK ? err : detail::fromInt64(i, out);
+          if (detail::stringToInt64(rawString(), i) != CastError::OK ||
+              detail::fromInt64(i, out) != CastError::OK) {
+            return CastError::STRING_TO_NUMBER;
+          }
+          return CastError::OK;
         }
       case AnyKind::OTHER:
         if (*ops_->stored == typeid(T)) {

@@ -179,6 +179,30 @@ TEST(Ports, Literals_AreConvertedToTheDeclaredType) {
   EXPECT_EQ(*reader->gear, Gear::SECOND);
 }
 
+// An enum port given a number its underlying type (int) cannot hold is an
+// error; it was cut to its low bits (4294967298 read as SECOND).
+TEST(Ports, EnumLiteral_OutsideTheUnderlyingType_IsAnError) {
+  auto factory = makeFactory();
+  std::string message;
+  try {
+    auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" gear="4294967298"/>)"));
+    auto* reader = canopy_test::findNode<Reader>(tree, "r");
+    tree.tickOnce();
+    ASSERT_FALSE(reader->gear) << "read as " << static_cast<int>(*reader->gear);
+    message = reader->gear.error();
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  EXPECT_NE(message.find("4294967298 is outside the range of its underlying type"),
+            std::string::npos)
+      << message;
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" gear="-2"/>)"));
+  tree.tickOnce();
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  ASSERT_TRUE(reader->gear) << reader->gear.error();
+  EXPECT_EQ(static_cast<int>(*reader->gear), -2);
+}
+
 TEST(Ports, NumericLiteralsOfEveryWidth_ReadBackExactlyOnEveryTick) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(mainTree(

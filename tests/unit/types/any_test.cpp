@@ -276,8 +276,26 @@ TEST(AnyCast, FailsStringToNumber_WhenNotANumber) {
 }
 
 TEST(AnyCast, FailsStringToNumber_WhenOutOfRange) {
-  EXPECT_FALSE(Any("300").tryCast<uint8_t>().has_value());
+  // from_chars<T> (04 §5): a number T cannot hold is a failed string conversion.
+  for (const auto& res : {Any("300").tryCast<uint8_t>(), Any("-1").tryCast<uint8_t>()}) {
+    ASSERT_FALSE(res.has_value());
+    EXPECT_EQ(res.error(), "Any failed string to number conversion");
+  }
   EXPECT_FALSE(Any("-1").tryCast<unsigned>().has_value());
+  EXPECT_FALSE(Any("2147483648").tryCast<int>().has_value());
+  EXPECT_EQ(Any("2147483647").cast<int>(), 2147483647);
+}
+
+TEST(AnyCast, FailsStringToFloat_WhenOutsideFloatRange) {
+  // Parsed as float, not as a double cast to float (which gave inf or 0).
+  for (const char* text : {"1e39", "-1e39", "1e-50"}) {
+    const auto res = Any(text).tryCast<float>();
+    ASSERT_FALSE(res.has_value()) << text << " gave " << *res;
+    EXPECT_EQ(res.error(), "Any failed string to number conversion") << text;
+  }
+  EXPECT_FLOAT_EQ(Any("3.4e38").cast<float>(), 3.4e38f);
+  EXPECT_EQ(Any("0.1").cast<float>(), 0.1f);
+  EXPECT_DOUBLE_EQ(Any("1e39").cast<double>(), 1e39);
 }
 
 TEST(AnyCast, FailsStringToBool) {
@@ -326,6 +344,27 @@ TEST(AnyCast, FailsToEnum_WhenStringIsNotAnInteger) {
   EXPECT_NE(res.error().find("Any::cast failed to cast to enum type"), std::string::npos)
       << res.error();
   EXPECT_FALSE(Any(std::vector<int>{}).tryCast<Color>().has_value());
+}
+
+enum class Small : uint8_t { ZERO = 0, BIG = 200 };
+
+// Through the underlying type, range-checked: a value cut to its low bits
+// would silently be another enumerator.
+TEST(AnyCast, FailsToEnum_WhenNumberOutsideTheUnderlyingType) {
+  EXPECT_EQ(Any(int64_t(200)).cast<Small>(), Small::BIG);
+  EXPECT_EQ(Any(uint64_t(200)).cast<Small>(), Small::BIG);
+  EXPECT_EQ(Any(200.0).cast<Small>(), Small::BIG);
+  EXPECT_EQ(Any("200").cast<Small>(), Small::BIG);
+  for (const auto& res :
+       {Any(int64_t(456)).tryCast<Small>(), Any(int64_t(-1)).tryCast<Small>(),
+        Any(uint64_t(UINT64_MAX)).tryCast<Small>(), Any(456.0).tryCast<Small>(),
+        Any(2.5).tryCast<Small>(), Any("456").tryCast<Small>()}) {
+    ASSERT_FALSE(res.has_value()) << static_cast<int>(*res);
+    EXPECT_EQ(res.error(), "Any::cast failed to cast to enum type");
+  }
+  EXPECT_FALSE(Any(int64_t(1) << 40).tryCast<Color>().has_value());  // int: would be 0
+  EXPECT_FALSE(Any(int64_t(3000000000)).tryCast<Color>().has_value());
+  EXPECT_EQ(Any(int64_t(-7)).cast<Color>(), static_cast<Color>(-7));
 }
 
 TEST(AnyCast, ConvertsEnumToNumber) {

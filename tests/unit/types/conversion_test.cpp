@@ -241,6 +241,18 @@ TEST(ConvertFromString, ParsesJsonArray_WhenVectorTextStartsWithJson) {
             (std::vector<bool>{true, false}));
 }
 
+// "json:" with nothing after it is JSON text that does not parse, not a
+// one-element list holding "json:".
+TEST(ConvertFromString, Throws_WhenVectorTextIsAnEmptyJsonPrefix) {
+  try {
+    const auto parsed = convertFromString<std::vector<std::string>>("json:");
+    FAIL() << "parsed into " << parsed.size() << " elements";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("json:"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW((void)convertFromString<std::vector<int>>("json:"), std::exception);
+}
+
 TEST(ConvertFromString, SplitsOnSemicolon_WhenSharedQueue) {
   auto ints = convertFromString<BT::SharedQueue<int>>("1;2;3");
   ASSERT_NE(ints, nullptr);
