@@ -37,8 +37,10 @@ bool JsonExporter::toJson(const BT::Any& any, nlohmann::json& destination) const
       destination = any.rawString();
       return true;
     case AnyKind::INT64:
-      // Booleans are stored as integers: keep them booleans in JSON.
-      if (any.type() == typeid(bool)) {
+      // Booleans are stored as integers: keep them booleans in JSON. A script
+      // may have stored another number in a bool entry (`flag = 5`): that is
+      // written as the number, which a boolean would lose.
+      if (any.type() == typeid(bool) && (any.rawInt64() == 0 || any.rawInt64() == 1)) {
         destination = any.rawInt64() != 0;
       } else {
         destination = any.rawInt64();

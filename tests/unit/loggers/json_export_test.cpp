@@ -7,6 +7,7 @@
 
 #include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/json_export.h"
+#include "behaviortree_cpp/scripting/script_parser.hpp"
 
 namespace {
 
@@ -110,6 +111,21 @@ TEST(BlackboardJson, ExportImportRoundTripKeepsBoolsAnd64BitIntegers) {
   EXPECT_EQ(target->get<std::string>("s"), "txt");
   EXPECT_EQ(target->get<std::vector<double>>("vd"), (std::vector<double>{1.0, 2.5}));
   EXPECT_EQ(BT::ExportBlackboardToJSON(*target).dump(), exported.dump());
+}
+
+// A script may store any number in a bool entry (`flag = 5`, as in 4.10):
+// it is exported as that number, which `true` would lose on the way back.
+TEST(BlackboardJson, ExportsABoolEntryHoldingAnotherNumberAsTheNumber) {
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("flag", true);
+  blackboard->set("off", false);
+  BT::Ast::Environment env{blackboard, nullptr};
+  BT::ParseScriptAndExecute(env, "flag = 5");
+  ASSERT_EQ(blackboard->getEntry("flag")->value.cast<int64_t>(), 5);
+  const nlohmann::json exported = BT::ExportBlackboardToJSON(*blackboard);
+  EXPECT_TRUE(exported["flag"].is_number_integer()) << exported.dump();
+  EXPECT_EQ(exported["flag"], 5);
+  EXPECT_TRUE(exported["off"].is_boolean()) << exported.dump();
 }
 
 // Spec 12 §8.2: a member that cannot be converted is skipped, also when the
