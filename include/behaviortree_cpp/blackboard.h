@@ -149,9 +149,12 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   Blackboard* rootBlackboard();
   const Blackboard* rootBlackboard() const;
 
+  /// Safe while other threads read ports through this blackboard: a tree
+  /// created over it by another factory replaces the registry under them.
   void setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry);
-  const std::shared_ptr<PolymorphicCastRegistry>& polymorphicCastRegistryPtr() const {
-    return polymorphic_registry_;
+  /// A copy, which keeps the registry alive while it is used.
+  std::shared_ptr<PolymorphicCastRegistry> polymorphicCastRegistryPtr() const {
+    return std::atomic_load(&polymorphic_registry_);
   }
 
   // ---- Canopy internals (used by ports and scripts; not part of the 4.x API)
@@ -207,6 +210,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::unordered_map<std::string, std::shared_ptr<Entry>> storage_;
   std::weak_ptr<Blackboard> parent_bb_;
   std::unordered_map<std::string, std::string> internal_to_external_;
+  // Read and written with std::atomic_load/atomic_store only.
   std::shared_ptr<PolymorphicCastRegistry> polymorphic_registry_;
   std::atomic<uint64_t> epoch_{0};
   bool autoremapping_ = false;
@@ -292,7 +296,7 @@ bool Blackboard::get(const std::string& key, T& value) const {
     return true;
   }
   if constexpr (detail::IsSharedPtr<T>::value) {
-    Any cast = detail::polymorphicCast(polymorphic_registry_, entry->value, typeid(T));
+    Any cast = detail::polymorphicCast(polymorphicCastRegistryPtr(), entry->value, typeid(T));
     if (!cast.empty()) {
       value = *cast.castPtr<T>();
       return true;
@@ -339,7 +343,8 @@ Expected<Timestamp> Blackboard::getStamped(const std::string& key, T& value) con
   if (err != detail::CastError::OK) {
     if constexpr (detail::IsSharedPtr<T>::value) {
       // The polymorphic fallback of get() (04 §7 (b)).
-      Any cast = detail::polymorphicCast(polymorphic_registry_, entry->value, typeid(T));
+      Any cast =
+          detail::polymorphicCast(polymorphicCastRegistryPtr(), entry->value, typeid(T));
       if (!cast.empty()) {
         value = *cast.castPtr<T>();
         return Timestamp{entry->sequence_id, entry->stamp};

@@ -10,8 +10,10 @@
 
 namespace BT {
 
-StdCoutLogger::StdCoutLogger(const BT::Tree& tree)
-    : StatusChangeLogger(tree.rootNode()) {}
+// Subscribes in the body, once the object is complete: subscribed from the
+// base's constructor, a tree ticking on another thread could call callback()
+// before this class's vtable and members exist (a pure virtual call).
+StdCoutLogger::StdCoutLogger(const BT::Tree& tree) { subscribeToTreeChanges(tree.rootNode()); }
 
 StdCoutLogger::~StdCoutLogger() { unsubscribeFromTreeChanges(); }
 

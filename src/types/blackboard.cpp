@@ -277,7 +277,12 @@ void Blackboard::cloneInto(Blackboard& dst) const {
 void BlackboardClone(const Blackboard& src, Blackboard& dst) { src.cloneInto(dst); }
 
 void Blackboard::setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry) {
-  polymorphic_registry_ = std::move(registry);
+  // Every tree its factory creates over this blackboard sets the same one:
+  // no store, so that it costs nothing to the trees reading it meanwhile.
+  if (std::atomic_load(&polymorphic_registry_) == registry) {
+    return;
+  }
+  std::atomic_store(&polymorphic_registry_, std::move(registry));
 }
 
 void Blackboard::throwCastFailure(const std::string& message) {

@@ -6,7 +6,9 @@
 // connection is checked when the tree is created.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
@@ -184,4 +186,42 @@ TEST(PolymorphicCastRegistry, FindsChainsAndRejectsWrongDowncasts) {
   registry.clear();
   EXPECT_FALSE(registry.isConvertible(SP(typeid(std::shared_ptr<Dog>)),
                                       SP(typeid(std::shared_ptr<Animal>))));
+}
+
+// Trees created by other factories over a blackboard that a tree is reading
+// polymorphic ports through: each replaced the blackboard's cast registry
+// under the reader, which could use one whose factory had just freed it
+// (ASan: heap-use-after-free in the registry's path search).
+TEST(PolymorphicPortsThreads, ATreeCreatedOverABlackboardInUseDoesNotPullTheRegistryAway) {
+  const std::string text = mainTree(
+      "<Sequence><ListenAnimal name=\"a\" in=\"{pet}\"/>"
+      "<ListenAnimal name=\"b\" in=\"{pet}\"/></Sequence>");
+  const auto makeFactory = [] {
+    auto made = std::make_unique<BT::BehaviorTreeFactory>();
+    made->registerNodeType<Listen<Animal>>("ListenAnimal");
+    made->registerPolymorphicCast<Cat, Animal>();
+    return made;
+  };
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("pet", std::make_shared<Cat>());
+  auto reading_factory = makeFactory();
+  BT::Tree reading = reading_factory->createTreeFromText(text, blackboard);
+  std::atomic<bool> stop{false};
+  std::atomic<int> failures{0};
+  std::thread ticker([&] {
+    while (!stop) {
+      if (reading.tickOnce() != NodeStatus::SUCCESS) {
+        failures++;
+      }
+    }
+  });
+  for (int round = 0; round < 300; round++) {
+    auto other_factory = makeFactory();
+    BT::Tree other = other_factory->createTreeFromText(text, blackboard);
+    EXPECT_EQ(other.tickOnce(), NodeStatus::SUCCESS);
+  }
+  stop = true;
+  ticker.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(reading.tickOnce(), NodeStatus::SUCCESS);
 }

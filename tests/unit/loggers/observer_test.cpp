@@ -5,6 +5,7 @@
 // teardown), TreeObserver statistics and the StdCoutLogger line format.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -326,4 +327,35 @@ TEST(StatusChangeLogger, TreeAndLoggerDestroyedAtOnceOnTwoThreads) {
     logger_thread.join();
   }
   EXPECT_EQ(seen, 300u * 19u + 300u * 1u);  // 19 transitions, or one root success
+}
+
+// A StdCoutLogger attached while another thread ticks: it subscribed from its
+// base's constructor, before its own vtable and members existed, and the tick
+// thread's first callback was a pure virtual call (abort).
+TEST(StdCoutLogger, AttachedWhileAnotherThreadTicks_PrintsOnlyWholeLines) {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree tree = makeTree(factory, kTwoActions);
+  std::atomic<bool> stop{false};
+  const std::string printed = coutOf([&] {
+    std::thread ticker([&] {
+      while (!stop) {
+        tree.tickOnce();
+      }
+    });
+    for (int round = 0; round < 2000; round++) {
+      BT::StdCoutLogger logger(tree);
+    }
+    stop = true;
+    ticker.join();
+  });
+  std::istringstream lines(printed);
+  std::string line;
+  size_t count = 0;
+  while (std::getline(lines, line)) {
+    ASSERT_FALSE(line.empty());
+    ASSERT_EQ(line.front(), '[') << line;
+    ASSERT_NE(line.find("]: "), std::string::npos) << line;
+    count++;
+  }
+  EXPECT_GT(count, 0u);
 }
