@@ -166,6 +166,7 @@ set(BTCPP_SOURCES
   src/loggers/btlog_format.cpp
   src/loggers/cout_logger.cpp
   src/loggers/file_logger2.cpp
+  src/loggers/log_file.cpp
   src/loggers/minitrace_logger.cpp
   src/loggers/tree_observer.cpp
   # json

@@ -3,13 +3,13 @@
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 
 #include <algorithm>
-#include <fstream>
 #include <typeinfo>
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/btlog_format.h"
 #include "loggers/chunk_queue.h"
 #include "loggers/known_nodes.h"
+#include "loggers/log_file.h"
 #include "loggers/record_queue.h"
 #include "loggers/staged_transitions.h"
 #include "node/transition_stamps.h"
@@ -62,7 +62,7 @@ unsigned char* stageChanges(const detail::Transition* from, const detail::Transi
 }  // namespace
 
 struct FileLogger2::PImpl {
-  std::ofstream file;
+  detail::LogFile file{"FileLogger2", "transitions"};
   int64_t start_us = 0;  // T0: times in records are offsets from it
   detail::ChunkQueue queue;
   std::mutex file_mutex;
@@ -76,8 +76,8 @@ struct FileLogger2::PImpl {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.drain([this](const unsigned char* bytes, size_t size) {
       format(bytes, bytes + size);
-      file.write(reinterpret_cast<const char*>(records.data()),
-                 static_cast<std::streamsize>(records.size()));
+      file.write(reinterpret_cast<const char*>(records.data()), records.size(),
+                 records.size() / kRecordSize);
     });
     file.flush();
   }
@@ -112,8 +112,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   if (filepath.extension() != ".btlog") {
     throw RuntimeError("FileLogger2: the file extension must be [.btlog]");
   }
-  _p->file.open(filepath, std::ios::binary | std::ios::trunc);
-  if (!_p->file) {
+  if (!_p->file.open(filepath, std::ios::binary)) {
     throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(), "')");
   }
   // T0 and the record times come from the same clock (the tree's), so the
@@ -127,8 +126,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
                      .count();
   header.resize(header.size() - 8);
   detail::appendLittleEndian(header, static_cast<uint64_t>(_p->start_us), 8);
-  _p->file.write(header.data(), static_cast<std::streamsize>(header.size()));
-  _p->file.flush();
+  _p->file.writeHeader(header.data(), header.size());
 
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
@@ -158,6 +156,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
 FileLogger2::~FileLogger2() {
   unsubscribeFromTreeChanges();
   _p->writer.stop();  // writes the last records
+  _p->file.reportLost();
 }
 
 void FileLogger2::callback(Duration timestamp, const TreeNode& node, NodeStatus /*prev*/,

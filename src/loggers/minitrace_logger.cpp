@@ -6,10 +6,11 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <mutex>
+#include <string_view>
 #include <nlohmann/json.hpp>
 
+#include "loggers/log_file.h"
 #include "loggers/record_queue.h"
 
 namespace BT {
@@ -39,7 +40,7 @@ constexpr size_t kWriteChunkBytes = size_t(1) << 16;
 }  // namespace
 
 struct MinitraceLogger::PImpl {
-  std::ofstream file;
+  detail::LogFile file{"MinitraceLogger", "events"};
   // Per UID, the constant start of the event text: {"cat":"...","pid":N,
   std::vector<std::string> prefix_by_uid;
   // Per UID, the constant end of the event text: "name":"...","args":{}}
@@ -55,6 +56,7 @@ struct MinitraceLogger::PImpl {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.takeInto(batch);
     text.clear();
+    size_t events_in_text = 0;  // events formatted into `text`
     char numbers[96];
     for (const TraceRecord& record : batch) {
       if (!first_event) {
@@ -66,15 +68,17 @@ struct MinitraceLogger::PImpl {
                     record.tid, static_cast<long long>(record.ts_us), record.phase);
       text += numbers;
       text += suffix_by_uid[record.uid];
+      events_in_text++;
       // Written in pieces: a backlog of millions of records (a writer that
       // fell behind a tree ticked flat out) was formatted whole in memory
       // first, about 3.4 times the queue's size at the logger's destruction.
       if (text.size() >= kWriteChunkBytes) {
-        file << text;
+        file.write(text.data(), text.size(), events_in_text);
+        events_in_text = 0;
         text.clear();
       }
     }
-    file << text;
+    file.write(text.data(), text.size(), events_in_text);
     file.flush();
   }
 };
@@ -84,8 +88,7 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   if (filename_json == nullptr) {
     throw RuntimeError("MinitraceLogger: the file name is null");
   }
-  _p->file.open(filename_json, std::ios::trunc);
-  if (!_p->file) {
+  if (!_p->file.open(filename_json, std::ios::out)) {
     throw RuntimeError("MinitraceLogger: cannot open file [", filename_json, "]");
   }
   const std::string pid = std::to_string(::getpid());
@@ -102,8 +105,8 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
     _p->suffix_by_uid[node->UID()] =
         "\"name\":" + nlohmann::json(node->name()).dump(-1, ' ', false, kReplaceInvalid) + ",\"args\":{}}";
   });
-  _p->file << "{\"traceEvents\":[\n";
-  _p->file.flush();
+  constexpr std::string_view kHeader = "{\"traceEvents\":[\n";
+  _p->file.writeHeader(kHeader.data(), kHeader.size());
   enableTransitionToIdle(true);
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
   // Last: another thread may be ticking the tree, and its first transition
@@ -115,8 +118,10 @@ MinitraceLogger::~MinitraceLogger() {
   unsubscribeFromTreeChanges();
   _p->writer.stop();  // writes the last events
   std::lock_guard<std::mutex> lock(_p->file_mutex);
-  _p->file << "\n]}\n";
+  constexpr std::string_view kTrailer = "\n]}\n";
+  _p->file.write(kTrailer.data(), kTrailer.size(), 0);
   _p->file.flush();
+  _p->file.reportLost();
 }
 
 void MinitraceLogger::callback(Duration timestamp, const TreeNode& node,

@@ -92,6 +92,7 @@ void execOrThrow(sqlite3* db, const std::string& sql) {
 
 struct SqliteLogger::PImpl {
   sqlite3* db = nullptr;
+  std::string path;     // named in every message about the file
   std::mutex db_mutex;  // the writer thread and flush()/execSqlStatement()
   int64_t session_id = 0;
   std::unique_ptr<Statement> insert_transition;
@@ -115,6 +116,51 @@ struct SqliteLogger::PImpl {
     if (db != nullptr) {
       sqlite3_close(db);
     }
+  }
+
+  // The schema, this session's rows, the statements: everything that reads
+  // or writes the file before the first transition.
+  void prepareSession(const Tree& tree, bool append) {
+    sqlite3_busy_timeout(db, 1000);
+    execOrThrow(db, kSchema);
+    if (!append) {
+      execOrThrow(db,
+                  "DELETE from Transitions; DELETE from Definitions; DELETE from Nodes;");
+    }
+    {
+      Statement insert(db,
+                       "INSERT into Definitions (date, xml_tree) "
+                       "VALUES (datetime('now','localtime'), ?);");
+      const std::string xml = detail::writeTreeXmlForObservers(tree);
+      sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
+                        SQLITE_TRANSIENT);
+      insert.run();
+    }
+    // This connection's own row: MAX(session_id) could be another logger's,
+    // made in between on the same file.
+    session_id = sqlite3_last_insert_rowid(db);
+    {
+      execOrThrow(db, "BEGIN TRANSACTION;");
+      Statement insert(db, "INSERT INTO Nodes VALUES (?, ?, ?);");
+      uint16_t max_uid = 0;
+      for (const auto& subtree : tree.subtrees) {
+        for (const auto& node : subtree->nodes) {
+          const std::string& node_path = node->fullPath();
+          sqlite3_bind_int64(insert.get(), 1, session_id);
+          sqlite3_bind_text(insert.get(), 2, node_path.c_str(),
+                            static_cast<int>(node_path.size()), SQLITE_TRANSIENT);
+          sqlite3_bind_int(insert.get(), 3, node->UID());
+          insert.run();
+          max_uid = std::max(max_uid, node->UID());
+        }
+      }
+      execOrThrow(db, "COMMIT;");
+      running_since_by_uid.assign(size_t(max_uid) + 1, -1);
+    }
+    insert_transition = std::make_unique<Statement>(
+        db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
+    // A key from an earlier session of this file must stay unique.
+    last_timestamp_us = largestStoredTimestamp();
   }
 
   int64_t largestStoredTimestamp() {
@@ -160,8 +206,8 @@ struct SqliteLogger::PImpl {
     } catch (const std::exception& err) {
       // A background thread has nobody to throw to: report and go on.
       sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
-      std::fprintf(stderr, "SqliteLogger: %zu transitions lost: %s\n", batch.size(),
-                   err.what());
+      std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): %s\n", batch.size(),
+                   path.c_str(), err.what());
     }
   }
 };
@@ -180,50 +226,19 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
         _p->db != nullptr ? sqlite3_errmsg(_p->db) : "out of memory";
     throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
-  sqlite3_busy_timeout(_p->db, 1000);
-  execOrThrow(_p->db, kSchema);
-  if (!append) {
-    execOrThrow(_p->db,
-                "DELETE from Transitions; DELETE from Definitions; DELETE from Nodes;");
+  _p->path = file.string();
+  try {
+    _p->prepareSession(tree, append);
+  } catch (const RuntimeError& err) {
+    // SQLite opens the file lazily: that it is not a database, is locked or
+    // cannot be written shows here. The spec's texts, then the path.
+    throw RuntimeError(err.what(), " ('", _p->path, "')");
   }
-  {
-    Statement insert(_p->db,
-                     "INSERT into Definitions (date, xml_tree) "
-                     "VALUES (datetime('now','localtime'), ?);");
-    const std::string xml = detail::writeTreeXmlForObservers(tree);
-    sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
-                      SQLITE_TRANSIENT);
-    insert.run();
-  }
-  // This connection's own row: MAX(session_id) could be another logger's,
-  // made in between on the same file.
-  _p->session_id = sqlite3_last_insert_rowid(_p->db);
-  {
-    execOrThrow(_p->db, "BEGIN TRANSACTION;");
-    Statement insert(_p->db, "INSERT INTO Nodes VALUES (?, ?, ?);");
-    uint16_t max_uid = 0;
-    for (const auto& subtree : tree.subtrees) {
-      for (const auto& node : subtree->nodes) {
-        const std::string& path = node->fullPath();
-        sqlite3_bind_int64(insert.get(), 1, _p->session_id);
-        sqlite3_bind_text(insert.get(), 2, path.c_str(), static_cast<int>(path.size()),
-                          SQLITE_TRANSIENT);
-        sqlite3_bind_int(insert.get(), 3, node->UID());
-        insert.run();
-        max_uid = std::max(max_uid, node->UID());
-      }
-    }
-    execOrThrow(_p->db, "COMMIT;");
-    _p->running_since_by_uid.assign(size_t(max_uid) + 1, -1);
-  }
-  _p->insert_transition = std::make_unique<Statement>(
-      _p->db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
-  // A key from an earlier session of this file must stay unique.
-  _p->last_timestamp_us = _p->largestStoredTimestamp();
   enableTransitionToIdle(true);
   subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
 }
+
 
 SqliteLogger::~SqliteLogger() {
   unsubscribeFromTreeChanges();
@@ -232,8 +247,8 @@ SqliteLogger::~SqliteLogger() {
   sqlite3_db_cacheflush(_p->db);
   char* message = nullptr;
   if (sqlite3_exec(_p->db, "PRAGMA optimize;", nullptr, nullptr, &message) != SQLITE_OK) {
-    std::fprintf(stderr, "SqliteLogger: PRAGMA optimize failed: %s\n",
-                 message != nullptr ? message : "unknown error");
+    std::fprintf(stderr, "SqliteLogger: PRAGMA optimize failed ('%s'): %s\n",
+                 _p->path.c_str(), message != nullptr ? message : "unknown error");
   }
   sqlite3_free(message);
 }

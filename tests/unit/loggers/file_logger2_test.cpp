@@ -5,7 +5,9 @@
 // ReadBtLog gives back exactly the transitions a StatusChangeLogger saw.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,6 +17,7 @@
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/btlog_reader.h"
 #include "behaviortree_cpp/xml_parsing.h"
+#include "file_size_limit.h"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -354,6 +357,64 @@ TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
     // The spec's text, then the path (Canopy's addition).
     EXPECT_STREQ(err.what(), "problem opening file in FileLogger2 ('/nonexistent-dir/x.btlog')");
   }
+}
+
+// A file that takes no data (/dev/full) opens, but its header cannot be
+// written: an error naming the file, not a logger that writes nothing.
+TEST(FileLogger2, AFileThatTakesNoData_IsAnErrorNamingIt) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const auto path = tempFile("full");
+  std::filesystem::remove(path);
+  std::filesystem::create_symlink("/dev/full", path);
+  try {
+    BT::FileLogger2 logger(tree, path);
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_EQ(std::string(err.what()),
+              "FileLogger2: cannot write the file '" + path.string() + "': " +
+                  std::strerror(ENOSPC));
+  }
+  std::filesystem::remove(path);
+}
+
+// The disk fills up while the tree runs: the writer says so on stderr, naming
+// the file, keeps what it wrote, and counts what it could not write. It
+// dropped every later batch in silence.
+TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatWasWritten) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  const auto path = tempFile("filling");
+  CountingLogger counter(tree);
+  testing::internal::CaptureStderr();
+  {
+    const canopy_test::FileSizeLimit limit(20000);
+    BT::FileLogger2 logger(tree, path);
+    for (int round = 0; round < 1000; round++) {
+      slow->result = NodeStatus::RUNNING;
+      tree.tickOnce();
+      slow->result = NodeStatus::SUCCESS;
+      tree.tickOnce();
+      if (round % 100 == 0) {
+        logger.flush();
+      }
+    }
+  }
+  const std::string errors = testing::internal::GetCapturedStderr();
+  const std::string named = "'" + path.string() + "'";
+  EXPECT_NE(errors.find("FileLogger2: cannot write the file " + named), std::string::npos)
+      << errors;
+  const std::string lost_line = "FileLogger2: transitions not written to " + named + ": ";
+  const auto lost_at = errors.find(lost_line);
+  ASSERT_NE(lost_at, std::string::npos) << errors;
+  const size_t lost = std::stoul(errors.substr(lost_at + lost_line.size()));
+  const BT::BtLog log = BT::ReadBtLog(path);
+  EXPECT_LT(log.transitions.size(), counter.seen.size());
+  EXPECT_GT(log.transitions.size(), 0u);
+  EXPECT_GE(log.transitions.size() + lost, counter.seen.size());
+  std::filesystem::remove(path);
 }
 
 TEST(BtLogReader, RejectsGarbageAndTruncatedHeadersNamingTheOffset) {

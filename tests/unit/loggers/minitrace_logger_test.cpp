@@ -14,6 +14,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
+#include "file_size_limit.h"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -121,6 +122,32 @@ TEST(MinitraceLogger, UnwritablePathThrows) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
   EXPECT_THROW(BT::MinitraceLogger(tree, "/nonexistent-dir/t.json"), BT::RuntimeError);
+}
+
+// A disk that fills up while the tree runs is reported on stderr, naming the
+// file; the trace then lacks its end, which is said rather than silent.
+TEST(MinitraceLogger, ADiskThatFillsUp_IsReportedNamingTheFile) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/><AlwaysFailure/></Sequence>)"));
+  const std::string path = tempJson("filling");
+  testing::internal::CaptureStderr();
+  {
+    const canopy_test::FileSizeLimit limit(20000);
+    BT::MinitraceLogger logger(tree, path.c_str());
+    for (int round = 0; round < 2000; round++) {
+      tree.tickOnce();
+    }
+  }
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("MinitraceLogger: cannot write the file '" + path + "'"),
+            std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("MinitraceLogger: events not written to '" + path + "': "),
+            std::string::npos)
+      << errors;
+  EXPECT_LE(std::filesystem::file_size(path), 20000u);
+  std::filesystem::remove(path);
 }
 
 TEST(MinitraceLogger, ANodeNameThatIsNotUtf8IsWrittenWithReplacementCharacters) {

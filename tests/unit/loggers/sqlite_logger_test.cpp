@@ -7,10 +7,12 @@
 #include <sqlite3.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/clock.h"
 #include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
+#include "file_size_limit.h"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -315,4 +317,49 @@ TEST(SqliteLogger, BadExtensionAndUnopenableFileThrowTheSpecsMessages) {
     EXPECT_NE(std::string(err.what()).find("('/nonexistent-dir/x.btdb')"), std::string::npos)
         << err.what();
   }
+}
+
+// SQLite opens a file lazily: that it is not a database shows at the first
+// statement. The message then names the file too, as the open error does.
+TEST(SqliteLogger, AFileThatIsNotADatabase_IsAnErrorNamingIt) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const auto path = tempDb("not_a_database");
+  {
+    std::ofstream text(path);
+    text << "these are notes, not a database; long enough to fill SQLite's header page\n";
+  }
+  for (const bool append : {true, false}) {
+    try {
+      BT::SqliteLogger logger(tree, path, append);
+      FAIL() << "no exception";
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "SQL error: file is not a database ('" + path.string() + "')");
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+// A batch the background writer cannot store (the disk is full) is reported
+// with the file it was for: with two loggers, which one failed.
+TEST(SqliteLogger, ALostBatchIsReportedNamingTheFile) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>)"));
+  const auto path = tempDb("filling");
+  std::filesystem::remove(path);
+  testing::internal::CaptureStderr();
+  {
+    BT::SqliteLogger logger(tree, path);
+    const canopy_test::FileSizeLimit limit(std::filesystem::file_size(path) + 4096);
+    for (int round = 0; round < 3000; round++) {
+      tree.tickOnce();
+    }
+    logger.flush();
+  }
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("transitions lost ('" + path.string() + "'): "), std::string::npos)
+      << errors;
+  std::filesystem::remove(path);
 }
