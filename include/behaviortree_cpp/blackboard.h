@@ -153,9 +153,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   /// created over it by another factory replaces the registry under them.
   void setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry);
   /// A copy, which keeps the registry alive while it is used.
-  std::shared_ptr<PolymorphicCastRegistry> polymorphicCastRegistryPtr() const {
-    return std::atomic_load(&polymorphic_registry_);
-  }
+  std::shared_ptr<PolymorphicCastRegistry> polymorphicCastRegistryPtr() const;
 
   // ---- Canopy internals (used by ports and scripts; not part of the 4.x API)
 

@@ -276,6 +276,12 @@ void Blackboard::cloneInto(Blackboard& dst) const {
 
 void BlackboardClone(const Blackboard& src, Blackboard& dst) { src.cloneInto(dst); }
 
+// Out of line: the std::atomic_load/atomic_store overloads for shared_ptr are
+// deprecated from C++20 on, and a public header must not warn in a user's build.
+std::shared_ptr<PolymorphicCastRegistry> Blackboard::polymorphicCastRegistryPtr() const {
+  return std::atomic_load(&polymorphic_registry_);
+}
+
 void Blackboard::setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry) {
   // Every tree its factory creates over this blackboard sets the same one:
   // no store, so that it costs nothing to the trees reading it meanwhile.
