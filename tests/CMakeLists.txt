@@ -21,6 +21,7 @@ btcpp_unit_test(unit_types
   unit/types/blackboard_type_rules_test.cpp
   unit/types/conversion_test.cpp
   unit/types/enum_reflection_test.cpp
+  unit/types/expected_test.cpp
   unit/types/name_cache_test.cpp)
 
 btcpp_unit_test(unit_script

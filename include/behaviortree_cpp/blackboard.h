@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <shared_mutex>
 #include <string>
 #include <unordered_map>
@@ -152,8 +154,9 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   /// Safe while other threads read ports through this blackboard: a tree
   /// created over it by another factory replaces the registry under them.
   void setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry);
-  /// A copy, which keeps the registry alive while it is used.
-  std::shared_ptr<PolymorphicCastRegistry> polymorphicCastRegistryPtr() const;
+  /// The registry last set (an empty pointer before); the reference stays
+  /// valid while the blackboard lives.
+  const std::shared_ptr<PolymorphicCastRegistry>& polymorphicCastRegistryPtr() const;
 
   // ---- Canopy internals (used by ports and scripts; not part of the 4.x API)
 
@@ -208,8 +211,13 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::unordered_map<std::string, std::shared_ptr<Entry>> storage_;
   std::weak_ptr<Blackboard> parent_bb_;
   std::unordered_map<std::string, std::string> internal_to_external_;
-  // Read and written with std::atomic_load/atomic_store only.
-  std::shared_ptr<PolymorphicCastRegistry> polymorphic_registry_;
+  // Every registry this blackboard was given, kept until it is destroyed: a
+  // reader on another thread may still be using the one a newer tree
+  // replaced (one per factory that built a tree over it). Appended under
+  // `registries_mutex_`; `polymorphic_registry_` points at the current one.
+  std::deque<std::shared_ptr<PolymorphicCastRegistry>> kept_registries_;
+  std::mutex registries_mutex_;
+  std::atomic<const std::shared_ptr<PolymorphicCastRegistry>*> polymorphic_registry_{nullptr};
   std::atomic<uint64_t> epoch_{0};
   bool autoremapping_ = false;
 };

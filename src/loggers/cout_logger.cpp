@@ -13,7 +13,9 @@ namespace BT {
 // Subscribes in the body, once the object is complete: subscribed from the
 // base's constructor, a tree ticking on another thread could call callback()
 // before this class's vtable and members exist (a pure virtual call).
-StdCoutLogger::StdCoutLogger(const BT::Tree& tree) { subscribeToTreeChanges(tree.rootNode()); }
+StdCoutLogger::StdCoutLogger(const BT::Tree& tree) {
+  subscribeToTreeChanges(tree.rootNode());
+}
 
 StdCoutLogger::~StdCoutLogger() { unsubscribeFromTreeChanges(); }
 

@@ -76,10 +76,9 @@ struct FileLogger2::PImpl {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.drain([this](const unsigned char* bytes, size_t size) {
       format(bytes, bytes + size);
-      file.write(reinterpret_cast<const char*>(records.data()), records.size(),
-                 records.size() / kRecordSize);
+      file.writeRecords(reinterpret_cast<const char*>(records.data()), records.size(),
+                        kRecordSize);
     });
-    file.flush();
   }
 
   // The .btlog records of one chunk of staged changes (staged_transitions.h),
@@ -112,7 +111,7 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   if (filepath.extension() != ".btlog") {
     throw RuntimeError("FileLogger2: the file extension must be [.btlog]");
   }
-  if (!_p->file.open(filepath, std::ios::binary)) {
+  if (!_p->file.open(filepath)) {
     throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(), "')");
   }
   // T0 and the record times come from the same clock (the tree's), so the

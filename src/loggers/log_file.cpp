@@ -2,6 +2,10 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "loggers/log_file.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,57 +14,75 @@
 
 namespace BT::detail {
 
-bool LogFile::open(const std::filesystem::path& path, std::ios::openmode mode) {
-  path_ = path.string();
-  file_.open(path, mode | std::ios::trunc);
-  return static_cast<bool>(file_);
-}
-
-void LogFile::writeHeader(const char* data, size_t size) {
-  errno = 0;
-  file_.write(data, static_cast<std::streamsize>(size));
-  file_.flush();
-  if (!file_) {
-    const int error = errno;
-    throw RuntimeError(owner_, ": cannot write the file '", path_,
-                       "': ", error != 0 ? std::strerror(error) : "write failed");
+LogFile::~LogFile() {
+  if (fd_ >= 0) {
+    ::close(fd_);
   }
 }
 
-void LogFile::write(const char* data, size_t size, size_t items) {
+bool LogFile::open(const std::filesystem::path& path) {
+  path_ = path.string();
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  return fd_ >= 0;
+}
+
+size_t LogFile::writeAll(const char* data, size_t size) {
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t wrote = ::write(fd_, data + done, size - done);
+    if (wrote > 0) {
+      done += static_cast<size_t>(wrote);
+      continue;
+    }
+    if (wrote < 0 && errno == EINTR) {
+      continue;
+    }
+    // A write of 0 bytes makes no progress: take it as a failure too.
+    const int error = wrote < 0 ? errno : ENOSPC;
+    failed_ = true;
+    std::fprintf(stderr, "%s: cannot write the file '%s' (%s): the log ends here\n", owner_,
+                 path_.c_str(), std::strerror(error));
+    break;
+  }
+  return done;
+}
+
+void LogFile::writeHeader(const char* data, size_t size) {
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t wrote = ::write(fd_, data + done, size - done);
+    if (wrote > 0) {
+      done += static_cast<size_t>(wrote);
+    } else if (!(wrote < 0 && errno == EINTR)) {
+      const int error = wrote < 0 ? errno : ENOSPC;
+      throw RuntimeError(owner_, ": cannot write the file '", path_, "': ",
+                         std::strerror(error));
+    }
+  }
+}
+
+void LogFile::writeRecords(const char* data, size_t size, size_t item_size) {
+  const size_t items = item_size == 0 ? 0 : size / item_size;
   if (failed_) {
     lost_items_ += items;
     return;
   }
-  errno = 0;
-  file_.write(data, static_cast<std::streamsize>(size));
-  pending_items_ += items;
-  if (!file_) {
-    noteFailure(errno);
+  const size_t done = writeAll(data, size);
+  if (done < size) {
+    lost_items_ += items - done / item_size;  // a record cut short did not reach it
   }
 }
 
-void LogFile::flush() {
+void LogFile::writeItems(const char* data, size_t size, const std::vector<size_t>& item_ends) {
   if (failed_) {
+    lost_items_ += item_ends.size();
     return;
   }
-  errno = 0;
-  file_.flush();
-  if (!file_) {
-    noteFailure(errno);
-    return;
+  const size_t done = writeAll(data, size);
+  if (done < size) {
+    const auto whole = std::upper_bound(item_ends.begin(), item_ends.end(), done);
+    lost_items_ += static_cast<size_t>(item_ends.end() - whole);
   }
-  pending_items_ = 0;
-}
-
-void LogFile::noteFailure(int error) {
-  // What was buffered since the last good flush may be partly on disk; the
-  // readers ignore a record cut short at the end.
-  failed_ = true;
-  lost_items_ += pending_items_;
-  pending_items_ = 0;
-  std::fprintf(stderr, "%s: cannot write the file '%s' (%s): the log ends here\n", owner_,
-               path_.c_str(), error != 0 ? std::strerror(error) : "write failed");
 }
 
 void LogFile::reportLost() {

@@ -4,16 +4,20 @@
 // The output file of a logger whose writer runs in the background
 // (FileLogger2, MinitraceLogger). A write that fails (a full disk, a file
 // that cannot hold data such as /dev/full) has nobody to throw to, and an
-// unchecked std::ofstream dropped every later write in silence: the first
-// failure is reported on stderr, naming the file, the log is kept as written
-// up to there (nothing is appended after a gap), and at close the number of
-// items that were not written is reported.
+// unchecked std::ofstream dropped every later write in silence. Here the
+// first failure is reported on stderr, naming the file; the file keeps what
+// reached it and gets nothing after (a std::ofstream would write its buffer
+// again when closed, once the disk had room: a gap, then a stale fragment);
+// at close, the number of items that did not reach it is reported.
+//
+// Writes go straight to the file descriptor, unbuffered: the loggers hand
+// over whole batches, and each write's outcome is then known exactly.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <string>
+#include <vector>
 
 namespace BT::detail {
 
@@ -22,35 +26,36 @@ class LogFile {
   /// `owner` names the logger in messages ("FileLogger2"), `items` what it
   /// writes ("transitions").
   LogFile(const char* owner, const char* items) : owner_(owner), items_(items) {}
+  ~LogFile();
+  LogFile(const LogFile&) = delete;
+  LogFile& operator=(const LogFile&) = delete;
 
-  /// Opens `path` truncated; false if it cannot be opened.
-  bool open(const std::filesystem::path& path, std::ios::openmode mode);
+  /// Creates or truncates `path`; false if it cannot be opened.
+  bool open(const std::filesystem::path& path);
 
-  /// Writes and flushes what a constructor writes first: a RuntimeError
-  /// naming the file if it cannot be written.
+  /// What a constructor writes first: a RuntimeError naming the file if it
+  /// cannot be written.
   void writeHeader(const char* data, size_t size);
 
-  /// Writes `size` bytes holding `items` log items; after a failure they
-  /// only count as lost.
-  void write(const char* data, size_t size, size_t items);
-  /// Flushes; reports the first failure on stderr.
-  void flush();
+  /// Writes `size` bytes of items of `item_size` bytes each.
+  void writeRecords(const char* data, size_t size, size_t item_size);
+  /// Writes `size` bytes of items ending at the offsets `item_ends`
+  /// (increasing, the last one `size`).
+  void writeItems(const char* data, size_t size, const std::vector<size_t>& item_ends);
 
-  /// Reports, once, how many items were not written. Called by the logger's
-  /// destructor after its last write.
+  /// Reports, once, how many items did not reach the file. Called by the
+  /// logger's destructor after its last write.
   void reportLost();
 
-  bool failed() const noexcept { return failed_; }
-
  private:
-  void noteFailure(int error);
+  // Bytes of `data` that reached the file; reports a failure.
+  size_t writeAll(const char* data, size_t size);
 
   const char* owner_;
   const char* items_;
   std::string path_;
-  std::ofstream file_;
+  int fd_ = -1;
   bool failed_ = false;
-  size_t pending_items_ = 0;  // written since the last successful flush
   size_t lost_items_ = 0;
 };
 

@@ -49,6 +49,7 @@ struct MinitraceLogger::PImpl {
   detail::RecordQueue<TraceRecord> queue;
   std::vector<TraceRecord> batch;  // owned by the writer
   std::string text;                // owned by the writer
+  std::vector<size_t> event_ends;  // where each event of `text` ends
   std::mutex file_mutex;
   detail::PeriodicWriter writer;
 
@@ -56,7 +57,7 @@ struct MinitraceLogger::PImpl {
     std::lock_guard<std::mutex> lock(file_mutex);
     queue.takeInto(batch);
     text.clear();
-    size_t events_in_text = 0;  // events formatted into `text`
+    event_ends.clear();
     char numbers[96];
     for (const TraceRecord& record : batch) {
       if (!first_event) {
@@ -68,18 +69,17 @@ struct MinitraceLogger::PImpl {
                     record.tid, static_cast<long long>(record.ts_us), record.phase);
       text += numbers;
       text += suffix_by_uid[record.uid];
-      events_in_text++;
+      event_ends.push_back(text.size());
       // Written in pieces: a backlog of millions of records (a writer that
       // fell behind a tree ticked flat out) was formatted whole in memory
       // first, about 3.4 times the queue's size at the logger's destruction.
       if (text.size() >= kWriteChunkBytes) {
-        file.write(text.data(), text.size(), events_in_text);
-        events_in_text = 0;
+        file.writeItems(text.data(), text.size(), event_ends);
+        event_ends.clear();
         text.clear();
       }
     }
-    file.write(text.data(), text.size(), events_in_text);
-    file.flush();
+    file.writeItems(text.data(), text.size(), event_ends);
   }
 };
 
@@ -88,7 +88,7 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   if (filename_json == nullptr) {
     throw RuntimeError("MinitraceLogger: the file name is null");
   }
-  if (!_p->file.open(filename_json, std::ios::out)) {
+  if (!_p->file.open(filename_json)) {
     throw RuntimeError("MinitraceLogger: cannot open file [", filename_json, "]");
   }
   const std::string pid = std::to_string(::getpid());
@@ -119,8 +119,7 @@ MinitraceLogger::~MinitraceLogger() {
   _p->writer.stop();  // writes the last events
   std::lock_guard<std::mutex> lock(_p->file_mutex);
   constexpr std::string_view kTrailer = "\n]}\n";
-  _p->file.write(kTrailer.data(), kTrailer.size(), 0);
-  _p->file.flush();
+  _p->file.writeItems(kTrailer.data(), kTrailer.size(), {});
   _p->file.reportLost();
 }
 

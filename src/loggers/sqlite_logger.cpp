@@ -120,7 +120,7 @@ struct SqliteLogger::PImpl {
 
   // The schema, this session's rows, the statements: everything that reads
   // or writes the file before the first transition.
-  void prepareSession(const Tree& tree, bool append) {
+  void prepareSession(const Tree& tree, const std::string& xml, bool append) {
     sqlite3_busy_timeout(db, 1000);
     execOrThrow(db, kSchema);
     if (!append) {
@@ -131,7 +131,6 @@ struct SqliteLogger::PImpl {
       Statement insert(db,
                        "INSERT into Definitions (date, xml_tree) "
                        "VALUES (datetime('now','localtime'), ?);");
-      const std::string xml = detail::writeTreeXmlForObservers(tree);
       sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
                         SQLITE_TRANSIENT);
       insert.run();
@@ -227,8 +226,9 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
     throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
   _p->path = file.string();
+  const std::string xml = detail::writeTreeXmlForObservers(tree);
   try {
-    _p->prepareSession(tree, append);
+    _p->prepareSession(tree, xml, append);
   } catch (const RuntimeError& err) {
     // SQLite opens the file lazily: that it is not a database, is locked or
     // cannot be written shows here. The spec's texts, then the path.
@@ -238,7 +238,6 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
 }
-
 
 SqliteLogger::~SqliteLogger() {
   unsubscribeFromTreeChanges();

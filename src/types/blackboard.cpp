@@ -276,19 +276,26 @@ void Blackboard::cloneInto(Blackboard& dst) const {
 
 void BlackboardClone(const Blackboard& src, Blackboard& dst) { src.cloneInto(dst); }
 
-// Out of line: the std::atomic_load/atomic_store overloads for shared_ptr are
-// deprecated from C++20 on, and a public header must not warn in a user's build.
-std::shared_ptr<PolymorphicCastRegistry> Blackboard::polymorphicCastRegistryPtr() const {
-  return std::atomic_load(&polymorphic_registry_);
+const std::shared_ptr<PolymorphicCastRegistry>& Blackboard::polymorphicCastRegistryPtr() const {
+  static const std::shared_ptr<PolymorphicCastRegistry> kNone;
+  const auto* current = polymorphic_registry_.load(std::memory_order_acquire);
+  return current != nullptr ? *current : kNone;
 }
 
 void Blackboard::setPolymorphicCastRegistry(std::shared_ptr<PolymorphicCastRegistry> registry) {
-  // Every tree its factory creates over this blackboard sets the same one:
-  // no store, so that it costs nothing to the trees reading it meanwhile.
-  if (std::atomic_load(&polymorphic_registry_) == registry) {
-    return;
+  std::lock_guard<std::mutex> lock(registries_mutex_);
+  const auto* current = polymorphic_registry_.load(std::memory_order_relaxed);
+  if (current != nullptr && *current == registry) {
+    return;  // every tree its factory creates over this blackboard sets the same one
   }
-  std::atomic_store(&polymorphic_registry_, std::move(registry));
+  for (const auto& kept : kept_registries_) {
+    if (kept == registry) {
+      polymorphic_registry_.store(&kept, std::memory_order_release);
+      return;
+    }
+  }
+  kept_registries_.push_back(std::move(registry));  // a deque: earlier ones do not move
+  polymorphic_registry_.store(&kept_registries_.back(), std::memory_order_release);
 }
 
 void Blackboard::throwCastFailure(const std::string& message) {

@@ -54,11 +54,24 @@ class bad_expected_access : public std::logic_error {
   E error_;
 };
 
+/// Tag: construct an expected holding an error built from the arguments.
+struct unexpect_t {
+  explicit unexpect_t() = default;
+};
+inline constexpr unexpect_t unexpect{};
+
+template <typename T, typename E>
+class expected;
+
 namespace detail_expected {
 template <typename T>
 struct is_unexpected : std::false_type {};
 template <typename G>
 struct is_unexpected<unexpected_type<G>> : std::true_type {};
+template <typename T>
+struct is_expected : std::false_type {};
+template <typename U, typename G>
+struct is_expected<expected<U, G>> : std::true_type {};
 }  // namespace detail_expected
 
 /// Holds either a value of type T or an error of type E. Not thread-safe.
@@ -90,6 +103,10 @@ class expected {
   template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, const G&>>>
   expected(const unexpected_type<G>& error) : has_value_(false) {
     new (&error_) E(error.value());
+  }
+  template <typename... Args>
+  explicit expected(unexpect_t, Args&&... args) : has_value_(false) {
+    new (&error_) E(std::forward<Args>(args)...);
   }
   template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, G&&>>>
   expected(unexpected_type<G>&& error) : has_value_(false) {
@@ -208,6 +225,15 @@ class expected {
 
   unexpected_type<E> get_unexpected() const { return unexpected_type<E>(error_); }
 
+  /// Replaces the content with a value built from `args`.
+  template <typename... Args>
+  T& emplace(Args&&... args) {
+    destroy();
+    new (&value_) T(std::forward<Args>(args)...);
+    has_value_ = true;
+    return value_;
+  }
+
  private:
   void check() const {
     if (!has_value_) {
@@ -247,6 +273,143 @@ bool operator==(const expected<T, E>& a, const expected<T, E>& b) {
 template <typename T, typename E>
 bool operator!=(const expected<T, E>& a, const expected<T, E>& b) {
   return !(a == b);
+}
+
+/// Holds either nothing (success) or an error of type E.
+template <typename E>
+class expected<void, E> {
+ public:
+  using value_type = void;
+  using error_type = E;
+
+  expected() : has_value_(true) {}
+  template <typename G>
+  expected(const unexpected_type<G>& error) : has_value_(false) {
+    new (&error_) E(error.value());
+  }
+  template <typename G>
+  expected(unexpected_type<G>&& error) : has_value_(false) {
+    new (&error_) E(std::move(error).value());
+  }
+  template <typename... Args>
+  explicit expected(unexpect_t, Args&&... args) : has_value_(false) {
+    new (&error_) E(std::forward<Args>(args)...);
+  }
+  expected(const expected& other) : has_value_(other.has_value_) {
+    if (!has_value_) {
+      new (&error_) E(other.error_);
+    }
+  }
+  expected(expected&& other) noexcept(std::is_nothrow_move_constructible_v<E>)
+      : has_value_(other.has_value_) {
+    if (!has_value_) {
+      new (&error_) E(std::move(other.error_));
+    }
+  }
+  expected& operator=(const expected& other) {
+    if (this != &other) {
+      expected copy(other);
+      destroy();
+      new (this) expected(std::move(copy));
+    }
+    return *this;
+  }
+  expected& operator=(expected&& other) noexcept(std::is_nothrow_move_constructible_v<E>) {
+    if (this != &other) {
+      destroy();
+      new (this) expected(std::move(other));
+    }
+    return *this;
+  }
+  ~expected() { destroy(); }
+
+  constexpr bool has_value() const noexcept { return has_value_; }
+  constexpr explicit operator bool() const noexcept { return has_value_; }
+  /// Throws bad_expected_access<E> when this holds an error.
+  void value() const {
+    if (!has_value_) {
+      throw bad_expected_access<E>(error_);
+    }
+  }
+  void operator*() const noexcept {}
+  const E& error() const& { return error_; }
+  E& error() & { return error_; }
+  E&& error() && { return std::move(error_); }
+  unexpected_type<E> get_unexpected() const { return unexpected_type<E>(error_); }
+  /// Makes this a success.
+  void emplace() {
+    destroy();
+    has_value_ = true;
+  }
+
+ private:
+  void destroy() noexcept {
+    if (!has_value_) {
+      error_.~E();
+    }
+  }
+
+  union {
+    char none_;
+    E error_;
+  };
+  bool has_value_;
+};
+
+template <typename E>
+bool operator==(const expected<void, E>& a, const expected<void, E>& b) {
+  if (a.has_value() != b.has_value()) {
+    return false;
+  }
+  return a.has_value() || a.error() == b.error();
+}
+template <typename E>
+bool operator!=(const expected<void, E>& a, const expected<void, E>& b) {
+  return !(a == b);
+}
+
+// An expected against a value: equal when it holds an equal value.
+template <typename T, typename E, typename U,
+          typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
+                                      !detail_expected::is_unexpected<U>::value>>
+bool operator==(const expected<T, E>& a, const U& value) {
+  return a.has_value() && *a == value;
+}
+template <typename T, typename E, typename U,
+          typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
+                                      !detail_expected::is_unexpected<U>::value>>
+bool operator==(const U& value, const expected<T, E>& a) {
+  return a == value;
+}
+template <typename T, typename E, typename U,
+          typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
+                                      !detail_expected::is_unexpected<U>::value>>
+bool operator!=(const expected<T, E>& a, const U& value) {
+  return !(a == value);
+}
+template <typename T, typename E, typename U,
+          typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
+                                      !detail_expected::is_unexpected<U>::value>>
+bool operator!=(const U& value, const expected<T, E>& a) {
+  return !(a == value);
+}
+
+// An expected against an error: equal when it holds an equal error.
+template <typename T, typename E, typename G>
+bool operator==(const expected<T, E>& a, const unexpected_type<G>& error) {
+  return !a.has_value() && a.error() == error.value();
+}
+template <typename T, typename E, typename G>
+bool operator==(const unexpected_type<G>& error, const expected<T, E>& a) {
+  return a == error;
+}
+template <typename T, typename E, typename G>
+bool operator!=(const expected<T, E>& a, const unexpected_type<G>& error) {
+  return !(a == error);
+}
+template <typename T, typename E, typename G>
+bool operator!=(const unexpected_type<G>& error, const expected<T, E>& a) {
+  return !(a == error);
 }
 
 }  // namespace nonstd

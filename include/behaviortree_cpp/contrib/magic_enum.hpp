@@ -10,6 +10,10 @@
 // underlying type holds ([0, 127] for an unsigned one), like the original
 // library.
 #pragma once
+// The original library's guard: a program that also includes it gets one
+// definition (whichever header comes first).
+#ifndef NEARGYE_MAGIC_ENUM_HPP
+#define NEARGYE_MAGIC_ENUM_HPP
 
 #include <array>
 #include <cstddef>
@@ -65,9 +69,11 @@ constexpr std::string_view prettyValueName() noexcept {
     constexpr auto cut = value.find_last_of(":)");
     constexpr std::string_view tail =
         cut == std::string_view::npos ? value : value.substr(cut + 1);
+    // (A byte above 0x7F starts a UTF-8 letter: `Ärger` is a name.)
     if constexpr (tail.empty() ||
                   !(tail.front() == '_' || (tail.front() >= 'a' && tail.front() <= 'z') ||
-                    (tail.front() >= 'A' && tail.front() <= 'Z'))) {
+                    (tail.front() >= 'A' && tail.front() <= 'Z') ||
+                    static_cast<unsigned char>(tail.front()) >= 0x80)) {
       return {};
     } else {
       return tail;
@@ -75,12 +81,36 @@ constexpr std::string_view prettyValueName() noexcept {
   }
 }
 
+// One constant evaluation per value: computed in one expression, the names
+// of a wide range exhaust Clang's constexpr step budget.
+template <typename E, E V>
+inline constexpr std::string_view kValueName = prettyValueName<E, V>();
+
+// A specialisation of customize::enum_range may give min, max, both (or
+// neither, e.g. only is_flags): what it lacks is the default.
+template <typename R, typename = void>
+struct RangeMinOf {
+  static constexpr long long value = MAGIC_ENUM_RANGE_MIN;
+};
+template <typename R>
+struct RangeMinOf<R, std::void_t<decltype(R::min)>> {
+  static constexpr long long value = R::min;
+};
+template <typename R, typename = void>
+struct RangeMaxOf {
+  static constexpr long long value = MAGIC_ENUM_RANGE_MAX;
+};
+template <typename R>
+struct RangeMaxOf<R, std::void_t<decltype(R::max)>> {
+  static constexpr long long value = R::max;
+};
+
 // The reflection range of E: customize::enum_range<E>, clipped to the values
 // its underlying type holds.
 template <typename E>
 constexpr long long rangeMin() noexcept {
   using U = std::underlying_type_t<E>;
-  constexpr long long wanted = customize::enum_range<E>::min;
+  constexpr long long wanted = RangeMinOf<customize::enum_range<E>>::value;
   constexpr long long lowest = static_cast<long long>(std::numeric_limits<U>::min());
   return wanted < lowest ? lowest : wanted;
 }
@@ -88,7 +118,7 @@ constexpr long long rangeMin() noexcept {
 template <typename E>
 constexpr long long rangeMax() noexcept {
   using U = std::underlying_type_t<E>;
-  constexpr long long wanted = customize::enum_range<E>::max;
+  constexpr long long wanted = RangeMaxOf<customize::enum_range<E>>::value;
   // Compared unsigned: the highest value of an unsigned long long does not
   // fit in a long long, and a wanted maximum at or below 0 is never clipped.
   constexpr auto highest = static_cast<unsigned long long>(std::numeric_limits<U>::max());
@@ -101,31 +131,31 @@ constexpr long long rangeMax() noexcept {
 
 template <typename E>
 constexpr size_t rangeSize() noexcept {
-  static_assert(customize::enum_range<E>::max > customize::enum_range<E>::min,
-                "magic_enum::customize::enum_range requires max > min");
-  static_assert(static_cast<long long>(customize::enum_range<E>::max) -
-                        customize::enum_range<E>::min <
-                    65535,
+  constexpr long long wanted_min = RangeMinOf<customize::enum_range<E>>::value;
+  constexpr long long wanted_max = RangeMaxOf<customize::enum_range<E>>::value;
+  static_assert(wanted_max > wanted_min, "magic_enum::customize::enum_range requires max > min");
+  static_assert(wanted_max - wanted_min < 65535,
                 "magic_enum::customize::enum_range: the range must hold fewer than 65535 "
                 "values");
   return rangeMax<E>() < rangeMin<E>() ? 0
                                        : static_cast<size_t>(rangeMax<E>() - rangeMin<E>() + 1);
 }
 
-template <typename E, size_t... I>
+template <typename E, long long Low, size_t... I>
 constexpr auto allNames(std::index_sequence<I...>) noexcept {
   return std::array<std::string_view, sizeof...(I)>{
-      prettyValueName<E, static_cast<E>(static_cast<long long>(I) + rangeMin<E>())>()...};
+      kValueName<E, static_cast<E>(static_cast<long long>(I) + Low)>...};
 }
 
 template <typename E>
-inline constexpr auto kNames = allNames<E>(std::make_index_sequence<rangeSize<E>()>{});
+inline constexpr auto kNames =
+    allNames<E, rangeMin<E>()>(std::make_index_sequence<rangeSize<E>()>{});
 
 template <typename E>
 constexpr size_t countValid() noexcept {
   size_t count = 0;
   for (const auto& name : kNames<E>) {
-    count += name.empty() ? 0 : 1;
+    count += name.empty() ? 0U : 1U;
   }
   return count;
 }
@@ -193,4 +223,83 @@ constexpr std::optional<E> enum_cast(std::string_view name) noexcept {
   return std::nullopt;
 }
 
+/// The named enumerator whose value is `value`, if any.
+template <typename E>
+constexpr std::optional<E> enum_cast(std::underlying_type_t<E> value) noexcept {
+  for (const auto& entry : detail::kEntries<E>) {
+    if (static_cast<std::underlying_type_t<E>>(entry.first) == value) {
+      return entry.first;
+    }
+  }
+  return std::nullopt;
+}
+
+/// The value of `value` as its underlying type.
+template <typename E>
+constexpr std::underlying_type_t<E> enum_integer(E value) noexcept {
+  return static_cast<std::underlying_type_t<E>>(value);
+}
+
+/// The names of the enumerators, by value.
+template <typename E>
+constexpr auto enum_names() noexcept {
+  std::array<std::string_view, enum_count<E>()> out{};
+  for (size_t i = 0; i < out.size(); i++) {
+    out[i] = detail::kEntries<E>[i].second;
+  }
+  return out;
+}
+
+/// The position of `value` among enum_values<E>(), if it is named.
+template <typename E>
+constexpr std::optional<size_t> enum_index(E value) noexcept {
+  for (size_t i = 0; i < detail::kEntries<E>.size(); i++) {
+    if (detail::kEntries<E>[i].first == value) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+/// The enumerator at `index` of enum_values<E>().
+template <typename E>
+constexpr E enum_value(size_t index) noexcept {
+  return detail::kEntries<E>[index].first;
+}
+
+template <typename E>
+constexpr bool enum_contains(E value) noexcept {
+  return enum_index(value).has_value();
+}
+template <typename E>
+constexpr bool enum_contains(std::underlying_type_t<E> value) noexcept {
+  return enum_cast<E>(value).has_value();
+}
+template <typename E>
+constexpr bool enum_contains(std::string_view name) noexcept {
+  return enum_cast<E>(name).has_value();
+}
+
+namespace detail {
+template <typename E>
+constexpr std::string_view prettyTypeName() noexcept {
+  // GCC: "... [with E = ns::Color; ...]"; Clang: "... [E = ns::Color]"
+  constexpr std::string_view full = __PRETTY_FUNCTION__;
+  constexpr auto key = full.find("E = ");
+  constexpr std::string_view rest = full.substr(key + 4);
+  constexpr std::string_view type = rest.substr(0, rest.find_first_of(";]"));
+  constexpr auto colon = type.rfind(':');
+  return colon == std::string_view::npos ? type : type.substr(colon + 1);
+}
+}  // namespace detail
+
+/// The enum's name without its scope ("Color" for ns::Color).
+template <typename E>
+constexpr std::string_view enum_type_name() noexcept {
+  static_assert(std::is_enum_v<E>, "magic_enum requires an enum type");
+  return detail::prettyTypeName<E>();
+}
+
 }  // namespace magic_enum
+
+#endif  // NEARGYE_MAGIC_ENUM_HPP

@@ -466,7 +466,14 @@ detail::CastError Any::convertTo(T& out) const {
     Underlying number{};
     CastError err = CastError::TO_ENUM;
     if (kind_ == AnyKind::INT64) {
-      err = detail::fromInt64(num_.i64, number);
+      if constexpr (std::is_unsigned_v<Underlying> && sizeof(Underlying) == 8) {
+        // Any(E) stores such an enum's value as int64 bits (a mask's ~0ull is
+        // -1): every int64 is a value of a 64-bit unsigned enum.
+        number = static_cast<Underlying>(num_.i64);
+        err = CastError::OK;
+      } else {
+        err = detail::fromInt64(num_.i64, number);
+      }
     } else if (kind_ == AnyKind::UINT64) {
       err = detail::fromUint64(num_.u64, number);
     } else if (kind_ == AnyKind::DOUBLE) {

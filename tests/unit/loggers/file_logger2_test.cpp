@@ -359,40 +359,46 @@ TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
   }
 }
 
+// Removes a test's file however the test ends.
+struct RemovedAtExit {
+  std::filesystem::path path;
+  ~RemovedAtExit() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
 // A file that takes no data (/dev/full) opens, but its header cannot be
 // written: an error naming the file, not a logger that writes nothing.
 TEST(FileLogger2, AFileThatTakesNoData_IsAnErrorNamingIt) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
-  const auto path = tempFile("full");
-  std::filesystem::remove(path);
-  std::filesystem::create_symlink("/dev/full", path);
+  const RemovedAtExit file{tempFile("full")};
+  std::filesystem::remove(file.path);
+  std::filesystem::create_symlink("/dev/full", file.path);
   try {
-    BT::FileLogger2 logger(tree, path);
+    BT::FileLogger2 logger(tree, file.path);
     FAIL() << "no exception";
   } catch (const BT::RuntimeError& err) {
     EXPECT_EQ(std::string(err.what()),
-              "FileLogger2: cannot write the file '" + path.string() + "': " +
+              "FileLogger2: cannot write the file '" + file.path.string() + "': " +
                   std::strerror(ENOSPC));
   }
-  std::filesystem::remove(path);
 }
 
 // The disk fills up while the tree runs: the writer says so on stderr, naming
-// the file, keeps what it wrote, and counts what it could not write. It
-// dropped every later batch in silence.
-TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatWasWritten) {
+// the file, keeps what reached it, writes nothing after it (also once there
+// is room again: the file would have a gap), and counts exactly what it
+// could not write. It dropped every later batch in silence.
+TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatReachedIt) {
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
   auto tree = factory.createTreeFromText(mainTree(kTree));
   auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
-  const auto path = tempFile("filling");
+  const RemovedAtExit file{tempFile("filling")};
   CountingLogger counter(tree);
-  testing::internal::CaptureStderr();
-  {
-    const canopy_test::FileSizeLimit limit(20000);
-    BT::FileLogger2 logger(tree, path);
-    for (int round = 0; round < 1000; round++) {
+  const auto run = [&](int rounds, BT::FileLogger2& logger) {
+    for (int round = 0; round < rounds; round++) {
       slow->result = NodeStatus::RUNNING;
       tree.tickOnce();
       slow->result = NodeStatus::SUCCESS;
@@ -401,20 +407,35 @@ TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatWasWritten) {
         logger.flush();
       }
     }
+    logger.flush();
+  };
+  testing::internal::CaptureStderr();
+  uintmax_t size_when_full = 0;
+  {
+    BT::FileLogger2 logger(tree, file.path);
+    {
+      const canopy_test::FileSizeLimit limit(std::filesystem::file_size(file.path) + 1003);
+      run(500, logger);
+    }
+    size_when_full = std::filesystem::file_size(file.path);
+    run(500, logger);  // room again
   }
   const std::string errors = testing::internal::GetCapturedStderr();
-  const std::string named = "'" + path.string() + "'";
+  const std::string named = "'" + file.path.string() + "'";
   EXPECT_NE(errors.find("FileLogger2: cannot write the file " + named), std::string::npos)
       << errors;
   const std::string lost_line = "FileLogger2: transitions not written to " + named + ": ";
   const auto lost_at = errors.find(lost_line);
   ASSERT_NE(lost_at, std::string::npos) << errors;
   const size_t lost = std::stoul(errors.substr(lost_at + lost_line.size()));
-  const BT::BtLog log = BT::ReadBtLog(path);
-  EXPECT_LT(log.transitions.size(), counter.seen.size());
-  EXPECT_GT(log.transitions.size(), 0u);
-  EXPECT_GE(log.transitions.size() + lost, counter.seen.size());
-  std::filesystem::remove(path);
+  EXPECT_EQ(std::filesystem::file_size(file.path), size_when_full);
+  const BT::BtLog log = BT::ReadBtLog(file.path);
+  ASSERT_GT(log.transitions.size(), 0u);
+  EXPECT_EQ(log.transitions.size() + lost, counter.seen.size());
+  for (size_t i = 0; i < log.transitions.size(); i++) {
+    EXPECT_EQ(log.transitions[i].uid, counter.seen[i].uid) << i;
+    EXPECT_EQ(log.transitions[i].status, counter.seen[i].status) << i;
+  }
 }
 
 TEST(BtLogReader, RejectsGarbageAndTruncatedHeadersNamingTheOffset) {

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -125,19 +127,25 @@ TEST(MinitraceLogger, UnwritablePathThrows) {
 }
 
 // A disk that fills up while the tree runs is reported on stderr, naming the
-// file; the trace then lacks its end, which is said rather than silent.
+// file; nothing is written after the failure (no closing "]}": the trace is
+// cut where the disk filled, which is said rather than silent).
 TEST(MinitraceLogger, ADiskThatFillsUp_IsReportedNamingTheFile) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(
       mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/><AlwaysFailure/></Sequence>)"));
   const std::string path = tempJson("filling");
+  struct RemovedAtExit {
+    std::string path;
+    ~RemovedAtExit() { std::remove(path.c_str()); }
+  } removed{path};
   testing::internal::CaptureStderr();
   {
-    const canopy_test::FileSizeLimit limit(20000);
     BT::MinitraceLogger logger(tree, path.c_str());
+    const canopy_test::FileSizeLimit limit(20000);
     for (int round = 0; round < 2000; round++) {
       tree.tickOnce();
     }
+    logger.flush();
   }
   const std::string errors = testing::internal::GetCapturedStderr();
   EXPECT_NE(errors.find("MinitraceLogger: cannot write the file '" + path + "'"),
@@ -146,8 +154,10 @@ TEST(MinitraceLogger, ADiskThatFillsUp_IsReportedNamingTheFile) {
   EXPECT_NE(errors.find("MinitraceLogger: events not written to '" + path + "': "),
             std::string::npos)
       << errors;
-  EXPECT_LE(std::filesystem::file_size(path), 20000u);
-  std::filesystem::remove(path);
+  std::ifstream in(path);
+  const std::string written{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_EQ(written.rfind("{\"traceEvents\":[\n", 0), 0u);
+  EXPECT_EQ(written.find("]}"), std::string::npos);
 }
 
 TEST(MinitraceLogger, ANodeNameThatIsNotUtf8IsWrittenWithReplacementCharacters) {

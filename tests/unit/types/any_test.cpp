@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/utils/safe_any.hpp"
 
 namespace {
@@ -365,6 +366,19 @@ TEST(AnyCast, FailsToEnum_WhenNumberOutsideTheUnderlyingType) {
   EXPECT_FALSE(Any(int64_t(1) << 40).tryCast<Color>().has_value());  // int: would be 0
   EXPECT_FALSE(Any(int64_t(3000000000)).tryCast<Color>().has_value());
   EXPECT_EQ(Any(int64_t(-7)).cast<Color>(), static_cast<Color>(-7));
+}
+
+enum class Mask : uint64_t { NONE = 0, HIGH = uint64_t(1) << 63, ALL = ~uint64_t(0) };
+
+// Any(E) stores a 64-bit unsigned enum's value as int64 bits: it reads back,
+// as in 4.10 (the range check refused ALL and HIGH, stored as negatives).
+TEST(AnyCast, RoundTripsA64BitUnsignedEnum) {
+  EXPECT_EQ(Any(Mask::ALL).cast<Mask>(), Mask::ALL);
+  EXPECT_EQ(Any(Mask::HIGH).cast<Mask>(), Mask::HIGH);
+  EXPECT_EQ(Any(uint64_t(UINT64_MAX)).cast<Mask>(), Mask::ALL);
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("mask", Mask::HIGH);
+  EXPECT_EQ(blackboard->get<Mask>("mask"), Mask::HIGH);
 }
 
 TEST(AnyCast, ConvertsEnumToNumber) {

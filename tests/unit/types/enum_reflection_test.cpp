@@ -99,3 +99,27 @@ TEST(EnumReflection, NamesEnumeratorsOfAnAnonymousNamespace) {
 }
 
 }  // namespace
+
+namespace {
+
+enum class Byte : uint8_t { LOW = 1, MID = 5, TOP = 9 };
+
+// The rest of magic_enum's API that 4.x programs call (spec 01 lists the
+// header as public): all of it usable in constant expressions, as upstream.
+TEST(EnumReflection, OffersTheIntegerIndexAndTypeNameFunctions) {
+  static_assert(magic_enum::enum_integer(Byte::MID) == 5);
+  static_assert(magic_enum::enum_cast<Byte>(9) == Byte::TOP);
+  static_assert(!magic_enum::enum_cast<Byte>(2).has_value());
+  static_assert(magic_enum::enum_names<Byte>()[1] == "MID");
+  static_assert(magic_enum::enum_index(Byte::TOP) == 2);
+  static_assert(magic_enum::enum_value<Byte>(0) == Byte::LOW);
+  static_assert(magic_enum::enum_contains(Byte::LOW));
+  static_assert(!magic_enum::enum_contains<Byte>(3));
+  static_assert(magic_enum::enum_contains<Byte>("TOP"));
+  static_assert(!magic_enum::enum_contains<Byte>("NONE"));
+  EXPECT_EQ(magic_enum::enum_type_name<Byte>(), "Byte");
+  EXPECT_EQ(magic_enum::enum_type_name<reflected::Color>(), "Color");
+  EXPECT_FALSE(magic_enum::enum_index(static_cast<Byte>(4)).has_value());
+}
+
+}  // namespace

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// contrib/expected.hpp (nonstd::expected, BT::Expected's template): the parts
+// of the expected-lite API that 4.x programs use beyond has_value/value/error.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "behaviortree_cpp/contrib/expected.hpp"
+
+namespace {
+
+using Result = nonstd::expected<int, std::string>;
+using Done = nonstd::expected<void, std::string>;
+
+TEST(Expected, ComparesWithAValueAndWithAnError) {
+  const Result five = 5;
+  const Result failed = nonstd::make_unexpected(std::string("no"));
+  EXPECT_TRUE(five == 5);
+  EXPECT_TRUE(5 == five);
+  EXPECT_TRUE(five != 6);
+  EXPECT_FALSE(failed == 5);
+  EXPECT_TRUE(failed == nonstd::make_unexpected(std::string("no")));
+  EXPECT_TRUE(five != nonstd::make_unexpected(std::string("no")));
+  EXPECT_TRUE(failed != nonstd::make_unexpected(std::string("other")));
+  EXPECT_TRUE(five == Result(5));
+}
+
+TEST(Expected, EmplaceReplacesAnErrorWithAValue) {
+  Result result(nonstd::unexpect, "bad");
+  ASSERT_FALSE(result.has_value());
+  EXPECT_EQ(result.error(), "bad");
+  EXPECT_EQ(result.emplace(3), 3);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(*result, 3);
+}
+
+TEST(Expected, VoidHoldsSuccessOrAnError) {
+  Done done;
+  EXPECT_TRUE(done.has_value());
+  EXPECT_NO_THROW(done.value());
+  Done failed = nonstd::make_unexpected(std::string("stuck"));
+  ASSERT_FALSE(failed);
+  EXPECT_EQ(failed.error(), "stuck");
+  try {
+    failed.value();
+    FAIL() << "no exception";
+  } catch (const nonstd::bad_expected_access<std::string>& error) {
+    EXPECT_EQ(error.error(), "stuck");
+  }
+  done = failed;
+  EXPECT_TRUE(done == failed);
+  done.emplace();
+  EXPECT_TRUE(done.has_value());
+  EXPECT_TRUE(done != failed);
+  const Done moved(std::move(failed));
+  EXPECT_EQ(moved.error(), "stuck");
+}
+
+}  // namespace
