@@ -218,6 +218,8 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   if (extension != ".db3" && extension != ".btdb") {
     throw RuntimeError("SqliteLogger: the file extension must be [.db3] or [.btdb]");
   }
+  // Before the open: a tree that cannot be written leaves no empty file.
+  const std::string xml = detail::writeTreeXmlForObservers(tree);
   if (sqlite3_open_v2(file.string().c_str(), &_p->db,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -226,7 +228,6 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
     throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
   _p->path = file.string();
-  const std::string xml = detail::writeTreeXmlForObservers(tree);
   try {
     _p->prepareSession(tree, xml, append);
   } catch (const RuntimeError& err) {

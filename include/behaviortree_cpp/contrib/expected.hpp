@@ -94,6 +94,7 @@ class expected {
                 !std::is_same_v<std::decay_t<U>, expected> &&
                 !std::is_same_v<std::decay_t<U>, T> &&
                 !std::is_same_v<std::decay_t<U>, std::in_place_t> &&
+                !std::is_same_v<std::decay_t<U>, unexpect_t> &&
                 !detail_expected::is_unexpected<std::decay_t<U>>::value>,
             typename = void>
   expected(U&& value) : has_value_(true) {
@@ -176,6 +177,7 @@ class expected {
             typename = std::enable_if_t<
                 std::is_constructible_v<T, U&&> &&
                 !std::is_same_v<std::decay_t<U>, expected> &&
+                !std::is_same_v<std::decay_t<U>, unexpect_t> &&
                 !detail_expected::is_unexpected<std::decay_t<U>>::value>>
   expected& operator=(U&& value) {
     T tmp(std::forward<U>(value));
@@ -228,8 +230,11 @@ class expected {
   /// Replaces the content with a value built from `args`.
   template <typename... Args>
   T& emplace(Args&&... args) {
+    // Built before the content is destroyed: a throwing constructor leaves
+    // this object as it was (as the converting assignment does).
+    T made(std::forward<Args>(args)...);
     destroy();
-    new (&value_) T(std::forward<Args>(args)...);
+    new (&value_) T(std::move(made));
     has_value_ = true;
     return value_;
   }
@@ -283,11 +288,11 @@ class expected<void, E> {
   using error_type = E;
 
   expected() : has_value_(true) {}
-  template <typename G>
+  template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, const G&>>>
   expected(const unexpected_type<G>& error) : has_value_(false) {
     new (&error_) E(error.value());
   }
-  template <typename G>
+  template <typename G, typename = std::enable_if_t<std::is_constructible_v<E, G&&>>>
   expected(unexpected_type<G>&& error) : has_value_(false) {
     new (&error_) E(std::move(error).value());
   }
@@ -306,18 +311,36 @@ class expected<void, E> {
       new (&error_) E(std::move(other.error_));
     }
   }
+  // If building the error throws, this object stays a success (has_value_
+  // is only cleared once the error exists).
   expected& operator=(const expected& other) {
-    if (this != &other) {
-      expected copy(other);
+    if (this == &other) {
+      return *this;
+    }
+    if (other.has_value_) {
       destroy();
-      new (this) expected(std::move(copy));
+      has_value_ = true;
+    } else if (!has_value_) {
+      error_ = other.error_;
+    } else {
+      new (&error_) E(other.error_);
+      has_value_ = false;
     }
     return *this;
   }
-  expected& operator=(expected&& other) noexcept(std::is_nothrow_move_constructible_v<E>) {
-    if (this != &other) {
+  expected& operator=(expected&& other) noexcept(std::is_nothrow_move_constructible_v<E> &&
+                                                 std::is_nothrow_move_assignable_v<E>) {
+    if (this == &other) {
+      return *this;
+    }
+    if (other.has_value_) {
       destroy();
-      new (this) expected(std::move(other));
+      has_value_ = true;
+    } else if (!has_value_) {
+      error_ = std::move(other.error_);
+    } else {
+      new (&error_) E(std::move(other.error_));
+      has_value_ = false;
     }
     return *this;
   }
@@ -371,25 +394,29 @@ bool operator!=(const expected<void, E>& a, const expected<void, E>& b) {
 // An expected against a value: equal when it holds an equal value.
 template <typename T, typename E, typename U,
           typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
-                                      !detail_expected::is_unexpected<U>::value>>
+                                      !detail_expected::is_unexpected<U>::value &&
+                                      !std::is_base_of_v<expected<T, E>, U>>>
 bool operator==(const expected<T, E>& a, const U& value) {
   return a.has_value() && *a == value;
 }
 template <typename T, typename E, typename U,
           typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
-                                      !detail_expected::is_unexpected<U>::value>>
+                                      !detail_expected::is_unexpected<U>::value &&
+                                      !std::is_base_of_v<expected<T, E>, U>>>
 bool operator==(const U& value, const expected<T, E>& a) {
   return a == value;
 }
 template <typename T, typename E, typename U,
           typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
-                                      !detail_expected::is_unexpected<U>::value>>
+                                      !detail_expected::is_unexpected<U>::value &&
+                                      !std::is_base_of_v<expected<T, E>, U>>>
 bool operator!=(const expected<T, E>& a, const U& value) {
   return !(a == value);
 }
 template <typename T, typename E, typename U,
           typename = std::enable_if_t<!detail_expected::is_expected<U>::value &&
-                                      !detail_expected::is_unexpected<U>::value>>
+                                      !detail_expected::is_unexpected<U>::value &&
+                                      !std::is_base_of_v<expected<T, E>, U>>>
 bool operator!=(const U& value, const expected<T, E>& a) {
   return !(a == value);
 }

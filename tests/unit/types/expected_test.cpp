@@ -5,6 +5,7 @@
 // of the expected-lite API that 4.x programs use beyond has_value/value/error.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "behaviortree_cpp/contrib/expected.hpp"
@@ -56,6 +57,36 @@ TEST(Expected, VoidHoldsSuccessOrAnError) {
   EXPECT_TRUE(done != failed);
   const Done moved(std::move(failed));
   EXPECT_EQ(moved.error(), "stuck");
+}
+
+struct Fragile {
+  explicit Fragile(int value) : value(value) {
+    if (value < 0) {
+      throw std::invalid_argument("negative");
+    }
+  }
+  int value;
+};
+
+// A constructor that throws inside emplace leaves the old content in place
+// (it was destroyed first, then destroyed again by the destructor).
+TEST(Expected, EmplaceThatThrowsKeepsTheOldContent) {
+  nonstd::expected<Fragile, std::string> held(Fragile(4));
+  EXPECT_THROW(held.emplace(-1), std::invalid_argument);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(held->value, 4);
+}
+
+// The value comparisons leave a type derived from expected to the
+// same-type comparison (they made `a == b` ambiguous).
+struct Derived : nonstd::expected<int, std::string> {
+  using expected::expected;
+};
+TEST(Expected, DerivedTypesStillCompareWithEachOther) {
+  const Derived a(1);
+  const Derived b(1);
+  EXPECT_TRUE(a == b);
+  EXPECT_TRUE(a == 1);
 }
 
 }  // namespace
