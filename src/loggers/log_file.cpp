@@ -26,38 +26,37 @@ bool LogFile::open(const std::filesystem::path& path) {
   return fd_ >= 0;
 }
 
-size_t LogFile::writeAll(const char* data, size_t size) {
-  size_t done = 0;
-  while (done < size) {
-    const ssize_t wrote = ::write(fd_, data + done, size - done);
-    if (wrote > 0) {
-      done += static_cast<size_t>(wrote);
-      continue;
-    }
-    if (wrote < 0 && errno == EINTR) {
-      continue;
-    }
-    // A write of 0 bytes makes no progress: take it as a failure too.
-    const int error = wrote < 0 ? errno : ENOSPC;
-    failed_ = true;
-    std::fprintf(stderr, "%s: cannot write the file '%s' (%s): the log ends here\n", owner_,
-                 path_.c_str(), std::strerror(error));
-    break;
-  }
-  return done;
-}
-
-void LogFile::writeHeader(const char* data, size_t size) {
+size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const {
+  error = 0;
   size_t done = 0;
   while (done < size) {
     const ssize_t wrote = ::write(fd_, data + done, size - done);
     if (wrote > 0) {
       done += static_cast<size_t>(wrote);
     } else if (!(wrote < 0 && errno == EINTR)) {
-      const int error = wrote < 0 ? errno : ENOSPC;
-      throw RuntimeError(owner_, ": cannot write the file '", path_, "': ",
-                         std::strerror(error));
+      // A write of 0 bytes makes no progress: a failure too.
+      error = wrote < 0 ? errno : ENOSPC;
+      break;
     }
+  }
+  return done;
+}
+
+size_t LogFile::writeAll(const char* data, size_t size) {
+  int error = 0;
+  const size_t done = writeUntilError(data, size, error);
+  if (done < size) {
+    failed_ = true;
+    std::fprintf(stderr, "%s: cannot write the file '%s' (%s): the log ends here\n", owner_,
+                 path_.c_str(), std::strerror(error));
+  }
+  return done;
+}
+
+void LogFile::writeHeader(const char* data, size_t size) {
+  int error = 0;
+  if (writeUntilError(data, size, error) < size) {
+    throw RuntimeError(owner_, ": cannot write the file '", path_, "': ", std::strerror(error));
   }
 }
 

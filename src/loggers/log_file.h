@@ -48,7 +48,10 @@ class LogFile {
   void reportLost();
 
  private:
-  // Bytes of `data` that reached the file; reports a failure.
+  // Bytes of `data` that reached the file; `error` the errno that stopped
+  // the rest (0 when all did).
+  size_t writeUntilError(const char* data, size_t size, int& error) const;
+  // The same, reporting a failure once on stderr.
   size_t writeAll(const char* data, size_t size);
 
   const char* owner_;

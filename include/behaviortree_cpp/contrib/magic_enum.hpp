@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// Compile-time enumerator names, the subset of the magic_enum API that
-// BehaviorTree.CPP programs use (registerScriptingEnums<E>(), enum_name,
-// enum_cast, enum_entries, enum_values, enum_count). Written for Canopy:
+// Compile-time enumerator names, the part of the magic_enum API that
+// BehaviorTree.CPP programs use (registerScriptingEnums<E>() and the
+// functions at the end of this file; docs/scripting.md lists them). Written
+// for Canopy:
 // names are read from __PRETTY_FUNCTION__ for values in a reflection range,
 // [-128, 127] unless MAGIC_ENUM_RANGE_MIN/MAX or a specialisation of
 // magic_enum::customize::enum_range<E> says otherwise, and clipped to what the
