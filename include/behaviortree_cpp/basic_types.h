@@ -233,7 +233,11 @@ class TypeInfo {
  public:
   template <typename T>
   static TypeInfo Create() {
-    return TypeInfo(typeid(T), GetAnyFromStringFunctor<T>());
+    TypeInfo info(typeid(T), GetAnyFromStringFunctor<T>());
+    if constexpr (std::is_enum_v<T>) {
+      info.enum_accepts_ = &acceptsAsEnum<T>;
+    }
+    return info;
   }
 
   TypeInfo() : type_info_(typeid(AnyTypeAllowed)), type_str_("AnyTypeAllowed") {}
@@ -256,10 +260,25 @@ class TypeInfo {
 
   const StringConverter& converter() const { return converter_; }
 
+  /// Canopy: for an enum type made by Create<T>() (every typed port), whether
+  /// `value` is one of its values by the rule of Any's conversion to it (the
+  /// underlying type's range); true for any other type. A script's first
+  /// write into an enum entry is checked with it.
+  bool acceptsEnumValue(int64_t value) const {
+    return enum_accepts_ == nullptr || enum_accepts_(value);
+  }
+
  private:
+  template <typename E>
+  static bool acceptsAsEnum(int64_t value) noexcept {
+    E out{};
+    return detail::enumFromInt64(value, out) == detail::CastError::OK;
+  }
+
   std::type_index type_info_;
   StringConverter converter_;
   std::string type_str_;
+  bool (*enum_accepts_)(int64_t) noexcept = nullptr;
   bool strongly_typed_ = false;
 };
 
@@ -270,6 +289,8 @@ class PortInfo : public TypeInfo {
       : TypeInfo(), direction_(direction) {}
   PortInfo(PortDirection direction, std::type_index type_info, StringConverter conv)
       : TypeInfo(type_info, std::move(conv)), direction_(direction) {}
+  PortInfo(PortDirection direction, TypeInfo type)
+      : TypeInfo(std::move(type)), direction_(direction) {}
 
   PortDirection direction() const { return direction_; }
   const std::string& description() const { return description_; }
@@ -328,7 +349,7 @@ std::pair<std::string, PortInfo> CreatePort(PortDirection direction, StringView 
   if constexpr (std::is_same_v<T, void>) {
     out = {std::string(name), PortInfo(direction)};
   } else {
-    out = {std::string(name), PortInfo(direction, typeid(T), GetAnyFromStringFunctor<T>())};
+    out = {std::string(name), PortInfo(direction, TypeInfo::Create<T>())};
   }
   if (!description.empty()) {
     out.second.setDescription(description);

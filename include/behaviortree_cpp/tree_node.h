@@ -347,15 +347,14 @@ bool parseWholeInt(StringView text, int64_t& out) noexcept;
 [[noreturn]] void throwEnumOutOfRange(const std::string& text, int64_t number,
                                       const std::type_info& type);
 
-/// `number` as enum E, checked against E's underlying type: a value cut to
-/// its low bits would be another enumerator.
+/// `number` as enum E, by the rule of Any's conversion (enumFromInt64).
 template <typename E>
 E enumFromNumber(int64_t number, const std::string& text) {
-  std::underlying_type_t<E> value{};
-  if (fromInt64(number, value) != CastError::OK) {
+  E value{};
+  if (enumFromInt64(number, value) != CastError::OK) {
     throwEnumOutOfRange(text, number, typeid(E));
   }
-  return static_cast<E>(value);
+  return value;
 }
 
 /// TreeNode::getRemappedKey without building an error text: true and the

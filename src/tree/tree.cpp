@@ -348,7 +348,7 @@ void Tree::applyVisitor(const std::function<void(TreeNode*)>& visitor) {
 
 uint16_t Tree::getUID() {
   if (uid_counter_ == 0xFFFF) {
-    throw RuntimeError("A tree cannot have more than 65534 nodes (node UIDs are 16 bits)");
+    throw RuntimeError("A tree cannot have more than 65535 nodes (node UIDs are 16 bits, from 1)");
   }
   return ++uid_counter_;
 }

@@ -6,26 +6,70 @@
 // schema, instead of giving a document no reader accepts.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
 
 namespace BT::detail {
 
+/// Length (2 to 4) of the well-formed UTF-8 sequence that starts `text[at]`
+/// and encodes an XML 1.0 Char (§2.2: not a surrogate, U+FFFE or U+FFFF),
+/// or 0. A byte that starts no such sequence has no form in a UTF-8
+/// document: written as it is, a reader refuses it or reads another text.
+inline size_t xmlCharSequenceLength(std::string_view text, size_t at) {
+  const auto byte = [&](size_t i) -> unsigned {
+    return at + i < text.size() ? static_cast<unsigned char>(text[at + i]) : 0u;
+  };
+  const unsigned lead = byte(0);
+  size_t length = 0;
+  unsigned low = 0x80;  // the second byte's range, narrowed for overlong forms
+  unsigned high = 0xBF;  // and for surrogates or code points above U+10FFFF
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    low = lead == 0xE0 ? 0xA0 : 0x80;
+    high = lead == 0xED ? 0x9F : 0xBF;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    low = lead == 0xF0 ? 0x90 : 0x80;
+    high = lead == 0xF4 ? 0x8F : 0xBF;
+  } else {
+    return 0;
+  }
+  if (byte(1) < low || byte(1) > high) {
+    return 0;
+  }
+  for (size_t i = 2; i < length; i++) {
+    if (byte(i) < 0x80 || byte(i) > 0xBF) {
+      return 0;
+    }
+  }
+  if (lead == 0xEF && byte(1) == 0xBF && (byte(2) == 0xBE || byte(2) == 0xBF)) {
+    return 0;  // U+FFFE, U+FFFF
+  }
+  return length;
+}
+
 /// XML 1.0 "Name" (§2.3), or "NCName" (no ':') when `colon_allowed` is
-/// false, with every byte of a multi-byte UTF-8 sequence taken as a name
-/// character.
+/// false, with every character of a multi-byte UTF-8 sequence taken as a
+/// name character (a byte that is not UTF-8 is not).
 inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
   const auto start = [colon_allowed](unsigned char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c >= 0x80 ||
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' ||
            (c == ':' && colon_allowed);
   };
-  const auto rest = [&start](unsigned char c) {
-    return start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
-  };
-  if (name.empty() || !start(static_cast<unsigned char>(name.front()))) {
+  if (name.empty()) {
     return false;
   }
-  for (size_t i = 1; i < name.size(); i++) {
-    if (!rest(static_cast<unsigned char>(name[i]))) {
+  for (size_t i = 0; i < name.size(); i++) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c >= 0x80) {
+      const size_t length = xmlCharSequenceLength(name, i);
+      if (length == 0) {
+        return false;
+      }
+      i += length - 1;
+    } else if (!start(c) && (i == 0 || !((c >= '0' && c <= '9') || c == '-' || c == '.'))) {
       return false;
     }
   }

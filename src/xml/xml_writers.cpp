@@ -93,26 +93,38 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
   root->InsertEndChild(models);
 }
 
-// A control character other than tab, newline and return: XML 1.0 has no
-// form for it, not even a character reference.
-bool isUnwritable(char c) {
-  const auto byte = static_cast<unsigned char>(c);
-  return byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r';
-}
-
-const char* findUnwritable(const char* text) {
-  for (const char* c = text; *c != '\0'; c++) {
-    if (isUnwritable(*c)) {
-      return c;
-    }
+// Bytes of the character at text[at] if XML 1.0 can hold it, or 0: a
+// control character other than tab, newline and return has no form, not even
+// a character reference, and neither has a byte that is not part of a UTF-8
+// character (the document is UTF-8; written raw, a reader refuses it, or
+// reads it as Latin-1, another text).
+size_t writableLength(std::string_view text, size_t at) {
+  const auto byte = static_cast<unsigned char>(text[at]);
+  if (byte >= 0x80) {
+    return detail::xmlCharSequenceLength(text, at);
   }
-  return nullptr;
+  return byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r' ? 0 : 1;
 }
 
-std::string hexByte(char c) {
+size_t findUnwritable(std::string_view text) {
+  for (size_t at = 0; at < text.size();) {
+    const size_t length = writableLength(text, at);
+    if (length == 0) {
+      return at;
+    }
+    at += length;
+  }
+  return std::string_view::npos;
+}
+
+// "the control character 0x1B" or "the byte 0xFC, which is not UTF-8", for
+// "... holds <this>, which XML 1.0 cannot represent".
+std::string describeUnwritable(char c) {
   static constexpr char kDigits[] = "0123456789ABCDEF";
   const auto byte = static_cast<unsigned char>(c);
-  return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+  const std::string hex = std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+  return byte < 0x80 ? "the control character " + hex
+                     : "the byte " + hex + ", not part of a UTF-8 character";
 }
 
 // What the printer does with what XML cannot hold: an error for the public
@@ -148,10 +160,11 @@ class TreePrinter : public tinyxml2::XMLPrinter {
                            detail::shownInMessage(attribute->Name()), "] of <", element.Name(),
                            "> is not an XML name");
       }
-      if (const char* bad = findUnwritable(attribute->Value());
-          bad != nullptr && policy_ == Unwritable::THROW) {
+      const std::string_view value = attribute->Value();
+      if (const size_t bad = findUnwritable(value);
+          bad != std::string_view::npos && policy_ == Unwritable::THROW) {
         throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(), "] of <",
-                           element.Name(), "> holds the control character ", hexByte(*bad),
+                           element.Name(), "> holds ", describeUnwritable(value[bad]),
                            ", which XML 1.0 cannot represent");
       }
       Write(" ");
@@ -164,38 +177,46 @@ class TreePrinter : public tinyxml2::XMLPrinter {
   }
 
   bool Visit(const tinyxml2::XMLText& text) override {
-    const char* value = text.Value();
-    if (const char* bad = findUnwritable(value); bad != nullptr && policy_ == Unwritable::THROW) {
+    const std::string_view value = text.Value();
+    if (const size_t bad = findUnwritable(value);
+        bad != std::string_view::npos && policy_ == Unwritable::THROW) {
       const tinyxml2::XMLElement* owner =
           text.Parent() != nullptr ? text.Parent()->ToElement() : nullptr;
       throw RuntimeError("Cannot write the XML: the text of <",
-                         owner != nullptr ? owner->Name() : "?",
-                         "> holds the control character ", hexByte(*bad),
-                         ", which XML 1.0 cannot represent");
+                         owner != nullptr ? owner->Name() : "?", "> holds ",
+                         describeUnwritable(value[bad]), ", which XML 1.0 cannot represent");
     }
     // A return would be read back as a newline (XML 1.0 §2.11).
     std::string segment;
-    for (const char* c = value;; c++) {
-      if (*c == '\r' || *c == '\0') {
+    for (size_t at = 0; at < value.size();) {
+      const size_t length = writableLength(value, at);
+      if (length == 0) {
+        segment += kReplacement;  // only reached under Unwritable::REPLACE
+        at++;
+      } else if (value[at] == '\r') {
         PushText(segment.c_str());
         segment.clear();
-        if (*c == '\0') {
-          break;
-        }
         Write("&#13;");
-      } else if (isUnwritable(*c)) {
-        segment += kReplacement;  // only reached under Unwritable::REPLACE
+        at++;
       } else {
-        segment += *c;
+        segment.append(value, at, length);
+        at += length;
       }
     }
+    PushText(segment.c_str());
     return true;
   }
 
  private:
-  void writeAttributeValue(const char* value) {
-    for (const char* c = value; *c != '\0'; c++) {
-      switch (*c) {
+  void writeAttributeValue(std::string_view value) {
+    for (size_t at = 0; at < value.size();) {
+      const size_t length = writableLength(value, at);
+      if (length == 0) {
+        Write(kReplacement);  // only reached under Unwritable::REPLACE
+        at++;
+        continue;
+      }
+      switch (value[at]) {
         case '&': Write("&amp;"); break;
         case '<': Write("&lt;"); break;
         case '>': Write("&gt;"); break;
@@ -204,14 +225,9 @@ class TreePrinter : public tinyxml2::XMLPrinter {
         case '\t': Write("&#9;"); break;
         case '\n': Write("&#10;"); break;
         case '\r': Write("&#13;"); break;
-        default:
-          if (isUnwritable(*c)) {
-            Write(kReplacement);  // only reached under Unwritable::REPLACE
-          } else {
-            Write(c, 1);
-          }
-          break;
+        default: Write(value.data() + at, length); break;
       }
+      at += length;
     }
   }
 

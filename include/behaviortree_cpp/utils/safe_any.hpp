@@ -178,6 +178,23 @@ CastError fromUint64(uint64_t v, T& out) noexcept {
   return CastError::OK;
 }
 
+/// `v` as enum E, checked against E's underlying type: a number cut to its
+/// low bits would be another enumerator. A 64-bit unsigned enum takes every
+/// int64 as its bits, because Any(E) stores such an enum that way (a mask's
+/// ~0ull is -1); so a script's -1 and a port literal "-1" both give ~0.
+template <typename E>
+CastError enumFromInt64(int64_t v, E& out) noexcept {
+  using Underlying = std::underlying_type_t<E>;
+  Underlying number{};
+  if constexpr (std::is_unsigned_v<Underlying> && sizeof(Underlying) == 8) {
+    number = static_cast<Underlying>(v);
+  } else if (fromInt64(v, number) != CastError::OK) {
+    return CastError::TO_ENUM;
+  }
+  out = static_cast<E>(number);
+  return CastError::OK;
+}
+
 template <typename T>
 CastError fromDouble(double v, T& out) noexcept {
   if constexpr (std::is_same_v<T, bool>) {
@@ -462,31 +479,19 @@ detail::CastError Any::convertTo(T& out) const {
   } else if constexpr (std::is_enum_v<T>) {
     // Through the enum's underlying type, range-checked: a number it cannot
     // hold is an error, not a value cut to its low bits.
-    using Underlying = std::underlying_type_t<T>;
-    Underlying number{};
-    CastError err = CastError::TO_ENUM;
     if (kind_ == AnyKind::INT64) {
-      if constexpr (std::is_unsigned_v<Underlying> && sizeof(Underlying) == 8) {
-        // Any(E) stores such an enum's value as int64 bits (a mask's ~0ull is
-        // -1): every int64 is a value of a 64-bit unsigned enum.
-        number = static_cast<Underlying>(num_.i64);
-        err = CastError::OK;
-      } else {
-        err = detail::fromInt64(num_.i64, number);
-      }
-    } else if (kind_ == AnyKind::UINT64) {
-      err = detail::fromUint64(num_.u64, number);
-    } else if (kind_ == AnyKind::DOUBLE) {
-      err = detail::fromDouble(num_.f64, number);
-    } else if (kind_ == AnyKind::STRING) {
-      int64_t v = 0;
-      err = detail::stringToInt64(rawString(), v);
-      if (err == CastError::OK) {
-        err = detail::fromInt64(v, number);
-      }
+      return detail::enumFromInt64(num_.i64, out);
     }
-    if (kind_ == AnyKind::INT64 || kind_ == AnyKind::UINT64 || kind_ == AnyKind::DOUBLE ||
-        kind_ == AnyKind::STRING) {
+    if (kind_ == AnyKind::STRING) {
+      int64_t v = 0;
+      return detail::stringToInt64(rawString(), v) == CastError::OK
+                 ? detail::enumFromInt64(v, out)
+                 : CastError::TO_ENUM;
+    }
+    if (kind_ == AnyKind::UINT64 || kind_ == AnyKind::DOUBLE) {
+      std::underlying_type_t<T> number{};
+      const CastError err = kind_ == AnyKind::UINT64 ? detail::fromUint64(num_.u64, number)
+                                                     : detail::fromDouble(num_.f64, number);
       if (err != CastError::OK) {
         return CastError::TO_ENUM;
       }

@@ -203,6 +203,29 @@ TEST(Ports, EnumLiteral_OutsideTheUnderlyingType_IsAnError) {
   EXPECT_EQ(static_cast<int>(*reader->gear), -2);
 }
 
+// A 64-bit unsigned enum takes a literal's int64 as its bits, as Any and
+// scripts do (a mask's ~0ull is stored as -1): "-1" is ALL, not an error.
+TEST(Ports, EnumLiteralOfA64BitUnsignedEnum_FollowsAnysRule) {
+  enum class Mask : uint64_t { NONE = 0, ALL = ~uint64_t(0) };
+  BT::BehaviorTreeFactory factory;
+  Mask literal = Mask::NONE;
+  Mask scripted = Mask::NONE;
+  factory.registerSimpleAction(
+      "ReadMask",
+      [&](BT::TreeNode& node) {
+        literal = node.getInput<Mask>("literal").value();
+        scripted = node.getInput<Mask>("scripted").value();
+        return NodeStatus::SUCCESS;
+      },
+      {BT::InputPort<Mask>("literal"), BT::InputPort<Mask>("scripted")});
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<Sequence><Script code="m := -1"/>)"
+      R"(<ReadMask literal="-1" scripted="{m}"/></Sequence>)"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(literal, Mask::ALL);
+  EXPECT_EQ(scripted, Mask::ALL);
+}
+
 TEST(Ports, NumericLiteralsOfEveryWidth_ReadBackExactlyOnEveryTick) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(mainTree(

@@ -868,6 +868,56 @@ TEST(ScriptTypedEntries, FirstWriteIntoBoolAndFloatEntriesIsWhatTheyReadBack) {
   EXPECT_NE(runError(bb, "two := 2"), "");
 }
 
+// A whole double written first into an integer entry is stored as an
+// integer: kept as a double, it made the next write of a fraction a write of
+// the same kind, accepted (`n := 10 * 3; n = n / 4` stored 7.5 in an int).
+TEST(ScriptTypedEntries, FirstWriteOfAWholeDoubleIntoAnIntegerEntryKeepsItAnInteger) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("n", BT::TypeInfo::Create<int>());
+  bb->createEntry("retries", BT::TypeInfo::Create<int>());
+  bb->createEntry("small", BT::TypeInfo::Create<uint8_t>());
+  bb->createEntry("big", BT::TypeInfo::Create<uint64_t>());
+  EXPECT_EQ(runError(bb, "n := 10 * 3"), "");
+  EXPECT_EQ(bb->get<int>("n"), 30);
+  EXPECT_NE(runError(bb, "n = n / 4"), "");
+  EXPECT_EQ(bb->get<int>("n"), 30);
+  EXPECT_EQ(runError(bb, "retries := -1"), "");  // -1 is a double literal
+  EXPECT_NE(runError(bb, "retries = 0.5"), "");
+  EXPECT_EQ(bb->get<int>("retries"), -1);
+  EXPECT_EQ(runError(bb, "small := 3 * 50"), "");
+  EXPECT_NE(runError(bb, "small = 2.5"), "");
+  EXPECT_EQ(bb->get<uint8_t>("small"), 150);
+  EXPECT_EQ(runError(bb, "big := 1e19"), "");  // above int64, held by uint64
+  EXPECT_EQ(bb->get<uint64_t>("big"), 10000000000000000000ull);
+  EXPECT_NE(runError(bb, "big = 0.5"), "");
+}
+
+// The first write into an enum entry is checked against the enum's
+// underlying type, as every later read is (Any's rule): 300 in a uint8_t
+// enum was stored, and every getInput then failed.
+TEST(ScriptTypedEntries, FirstWriteIntoAnEnumEntryMustFitItsUnderlyingType) {
+  enum class Small : uint8_t { A = 1, B = 200 };
+  enum class Signed : int8_t { LOW = -100 };
+  auto bb = BT::Blackboard::create();
+  for (const char* key : {"s1", "s2", "s3", "s4"}) {
+    bb->createEntry(key, BT::TypeInfo::Create<Small>());
+  }
+  bb->createEntry("i1", BT::TypeInfo::Create<Signed>());
+  bb->createEntry("i2", BT::TypeInfo::Create<Signed>());
+  EXPECT_NE(runError(bb, "s1 := 300"), "");
+  EXPECT_NE(runError(bb, "s2 := -1"), "");
+  EXPECT_NE(runError(bb, "s3 := 3000000000"), "");
+  EXPECT_EQ(runError(bb, "s4 := 200"), "");
+  EXPECT_EQ(bb->get<Small>("s4"), Small::B);
+  EXPECT_NE(runError(bb, "i1 := 128"), "");
+  EXPECT_EQ(runError(bb, "i2 := -100"), "");
+  EXPECT_EQ(bb->get<Signed>("i2"), Signed::LOW);
+  EXPECT_TRUE(bb->getAnyLocked("s1")->empty());
+  // Through a port's declaration too (InputPort<E> makes the entry).
+  EXPECT_TRUE(BT::InputPort<Small>("p").second.acceptsEnumValue(255));
+  EXPECT_FALSE(BT::InputPort<Small>("p").second.acceptsEnumValue(256));
+}
+
 TEST(ScriptParse, ARealLiteralTooSmallForADoubleIsZero) {
   auto bb = BT::Blackboard::create();
   EXPECT_EQ(runError(bb, "x := 1e-400; y := 2.5E+3"), "");

@@ -376,6 +376,9 @@ TEST(AnyCast, RoundTripsA64BitUnsignedEnum) {
   EXPECT_EQ(Any(Mask::ALL).cast<Mask>(), Mask::ALL);
   EXPECT_EQ(Any(Mask::HIGH).cast<Mask>(), Mask::HIGH);
   EXPECT_EQ(Any(uint64_t(UINT64_MAX)).cast<Mask>(), Mask::ALL);
+  // Every int64 is its bits, whether a number or a text (one rule, enumFromInt64).
+  EXPECT_EQ(Any(int64_t(-1)).cast<Mask>(), Mask::ALL);
+  EXPECT_EQ(Any(std::string("-1")).cast<Mask>(), Mask::ALL);
   auto blackboard = BT::Blackboard::create();
   blackboard->set("mask", Mask::HIGH);
   EXPECT_EQ(blackboard->get<Mask>("mask"), Mask::HIGH);

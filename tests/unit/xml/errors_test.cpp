@@ -387,7 +387,7 @@ TEST_F(XmlErrors, NamesTheElement_WhenTheTreeHasTooManyNodesForItsUids) {
   }
   body += "</Sequence>";
   const std::string msg = messageOf<BT::RuntimeError>(create(mainTree(body)));
-  EXPECT_TRUE(has(msg, "A tree cannot have more than 65534 nodes")) << msg.substr(0, 300);
+  EXPECT_TRUE(has(msg, "A tree cannot have more than 65535 nodes")) << msg.substr(0, 300);
   // mainTree's body starts on line 3: the Sequence (UID 1), then children 2..65535.
   EXPECT_TRUE(startsWith(msg, "(xml text):65538:")) << msg.substr(0, 300);
   EXPECT_TRUE(has(msg, "in tree 'Main'")) << msg.substr(0, 300);

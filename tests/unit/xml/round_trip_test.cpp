@@ -241,6 +241,39 @@ TEST(RoundTrip, AValueXmlCannotHoldIsAnErrorNamingIt_NotABrokenDocument) {
   EXPECT_NE(model_error.find("0x02"), std::string::npos) << model_error;
 }
 
+// A byte that is not part of a UTF-8 character has no form in the UTF-8
+// document either: written raw, a reader refused it or read it as Latin-1
+// ("K\xfcche" came back as "Küche", another text).
+TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
+  BT::BehaviorTreeFactory factory;
+  BT::PortsList latin1 = {BT::InputPort<std::string>("room", "K\xfc" "che", "")};
+  factory.registerSimpleAction(
+      "Latin1Default", [](BT::TreeNode&) { return NodeStatus::SUCCESS; }, latin1);
+  auto tree = factory.createTreeFromText(canopy_test::mainTree("<Latin1Default/>"));
+  const std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
+  EXPECT_NE(error.find("attribute [room] of <Latin1Default> holds the byte 0xFC, not part of a "
+                       "UTF-8 character"),
+            std::string::npos)
+      << error;
+  // A description (element text), a stray continuation byte, an overlong
+  // form, a surrogate and U+FFFF: each refused; valid UTF-8 is written as it is.
+  for (const char* bad : {"f\xfcr", "a\x80", "\xC0\xAF", "\xED\xA0\x80", "\xEF\xBF\xBF", "\xF4\x90\x80\x80"}) {
+    BT::BehaviorTreeFactory described;
+    BT::PortsList ports = {BT::InputPort<int>("p", bad)};
+    described.registerSimpleAction(
+        "Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; }, ports);
+    const std::string model_error = errorOf([&] { (void)BT::writeTreeNodesModelXML(described); });
+    EXPECT_NE(model_error.find("not part of a UTF-8 character"), std::string::npos)
+        << model_error;
+  }
+  BT::BehaviorTreeFactory fine;
+  BT::PortsList ports = {BT::InputPort<int>("p", "K\xC3\xBC" "che \xE2\x82\xAC \xF0\x9F\x8C\xB2 \xEF\xBF\xBD")};
+  fine.registerSimpleAction("Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                            ports);
+  EXPECT_NE(BT::writeTreeNodesModelXML(fine).find("K\xC3\xBC" "che \xE2\x82\xAC \xF0\x9F\x8C\xB2 \xEF\xBF\xBD"),
+            std::string::npos);
+}
+
 TEST(RoundTrip, AMetadataKeyThatIsNotAnXmlNameIsAnErrorNamingIt) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<TextPorts>("TextPorts");
