@@ -45,7 +45,9 @@ set(BTCPP_SANITIZE "" CACHE STRING "Sanitizers for our targets: address;undefine
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-find_package(EXPAT REQUIRED)
+# MODULE: Debian also ships an expat-config.cmake (target expat::expat), which
+# CMAKE_FIND_PACKAGE_PREFER_CONFIG would pick instead of EXPAT::EXPAT.
+find_package(EXPAT MODULE REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS context)

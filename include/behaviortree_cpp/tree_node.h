@@ -273,8 +273,10 @@ class PortSlots {
   size_t size() const noexcept { return size_; }
 
   /// Destroys the slots and makes room for `capacity` new ones, taken from
-  /// `arena` (nullptr: the heap).
-  void reset(NodeBlockArena* arena, size_t capacity);
+  /// `arena` (nullptr: the heap), and for `text_bytes` of the texts they
+  /// view, returned (nullptr for none): the slots own their texts, since a
+  /// node may change its NodeConfig's port maps after it was built.
+  char* reset(NodeBlockArena* arena, size_t capacity, size_t text_bytes = 0);
   /// At most the capacity given to reset().
   void push_back(PortSlot&& slot);
 

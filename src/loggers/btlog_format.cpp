@@ -59,8 +59,11 @@ BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
     fail(magic + 1, "the header is truncated (in the tree XML's length)");
   }
   const size_t xml_size = detail::readLittleEndian(data + header - 4, 4);
-  if (bytes.size() - header < xml_size + 8) {
-    fail(header, "the tree XML or the start time is truncated");
+  if (bytes.size() - header < xml_size) {
+    fail(header, "the tree XML is truncated (shorter than its length)");
+  }
+  if (bytes.size() - header - xml_size < 8) {
+    fail(header + xml_size, "the start time is truncated");
   }
   BtLog log;
   log.tree_xml = bytes.substr(header, xml_size);

@@ -179,28 +179,33 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
   return entry;
 }
 
-void detail::PortSlots::reset(NodeBlockArena* arena, size_t capacity) {
+char* detail::PortSlots::reset(NodeBlockArena* arena, size_t capacity, size_t text_bytes) {
   static_assert(alignof(PortSlot) <= NodeBlockArena::kAlign,
                 "the arena aligns to a pointer");
+  static_assert(alignof(PortSlot) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
   for (PortSlot& slot : *this) {
     slot.~PortSlot();
   }
   if (data_ != nullptr && on_heap_) {
-    std::allocator<PortSlot>().deallocate(data_, capacity_);
+    ::operator delete(static_cast<void*>(data_));
   }  // (arena memory goes with the arena)
   data_ = nullptr;
   size_ = 0;
   capacity_ = 0;
   on_heap_ = arena == nullptr;
-  if (capacity > 0) {
-    if (capacity > 0x7FFFFFFF) {
-      throw LogicError("PortSlots: too many ports");
-    }
-    capacity_ = static_cast<uint32_t>(capacity);
-    data_ = arena != nullptr
-                ? static_cast<PortSlot*>(arena->allocate(capacity * sizeof(PortSlot)))
-                : std::allocator<PortSlot>().allocate(capacity);
+  if (capacity > 0x7FFFFFFF) {
+    throw LogicError("PortSlots: too many ports");
   }
+  const size_t bytes = capacity * sizeof(PortSlot) + text_bytes;
+  if (bytes == 0) {
+    return nullptr;
+  }
+  // One block: the slots, then their texts.
+  char* block = static_cast<char*>(arena != nullptr ? arena->allocate(bytes)
+                                                    : ::operator new(bytes));
+  capacity_ = static_cast<uint32_t>(capacity);
+  data_ = reinterpret_cast<PortSlot*>(block);
+  return text_bytes > 0 ? block + capacity * sizeof(PortSlot) : nullptr;
 }
 
 void detail::PortSlots::push_back(PortSlot&& slot) {
@@ -222,14 +227,13 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
   //
   // The ports come from the node's NodeConfig, or, for a node the builder is
   // building that keeps no NodeConfig (node/building_node.h), from the
-  // builder's: the slots then keep copies of the texts in the arena, since
-  // the builder's config serves the next node.
+  // builder's, which serves the next node. Either way the slots keep copies
+  // of the texts: a node may change its own NodeConfig's port maps after it
+  // was built (views into them dangled then).
   const NodeConfig* source = config_.load(std::memory_order_acquire);
-  bool copy_texts = false;
   if (source == nullptr) {
     source = detail::buildingConfigOf(this);
-    copy_texts = source != nullptr && known_ports.arena != nullptr;
-    if (!copy_texts) {
+    if (source == nullptr || known_ports.arena == nullptr) {
       source = &config();
     }
   }
@@ -245,25 +249,18 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
       defaults += needs_default_slot(name, info) ? 1 : 0;
     }
   }
-  port_slots_.reset(known_ports.arena,
-                    ports.input_ports.size() + ports.output_ports.size() + defaults);
-  // One block of the arena for all the texts the slots keep.
-  char* texts = nullptr;
-  if (copy_texts) {
-    size_t bytes = 0;
-    for (const PortsRemapping* map : {&ports.input_ports, &ports.output_ports}) {
-      for (const auto& [name, raw] : *map) {
-        bytes += name.size() + raw.size();
-      }
+  size_t text_bytes = 0;
+  for (const PortsRemapping* map : {&ports.input_ports, &ports.output_ports}) {
+    for (const auto& [name, raw] : *map) {
+      text_bytes += name.size() + raw.size();
     }
-    texts = bytes > 0 ? static_cast<char*>(known_ports.arena->allocate(bytes)) : nullptr;
   }
-  const auto keep = [&texts, copy_texts](const std::string& text) -> StringView {
-    if (!copy_texts) {
-      return text;
-    }
+  char* texts = port_slots_.reset(
+      known_ports.arena, ports.input_ports.size() + ports.output_ports.size() + defaults,
+      text_bytes);
+  const auto keep = [&texts](const std::string& text) -> StringView {
     if (text.empty()) {
-      return StringView();  // not a view into the builder's config, reused next
+      return StringView();  // not a view into a config that may change
     }
     char* copy = texts;
     std::memcpy(copy, text.data(), text.size());

@@ -19,15 +19,16 @@ namespace {
 struct MandatoryPorts {
   std::string_view id;
   std::string_view ports[2];
+  std::string_view thrown;  // how the node's error starts, before "[port]"
 };
 constexpr MandatoryPorts kMandatoryPorts[] = {
-    {"Repeat", {"num_cycles", {}}},
-    {"RetryUntilSuccessful", {"num_attempts", {}}},
-    {"Delay", {"delay_msec", {}}},
-    {"Timeout", {"msec", {}}},
-    {"Sleep", {"msec", {}}},
-    {"SetBlackboard", {"value", "output_key"}},
-    {"UnsetBlackboard", {"key", {}}},
+    {"Repeat", {"num_cycles", {}}, "Missing parameter "},
+    {"RetryUntilSuccessful", {"num_attempts", {}}, "Missing parameter "},
+    {"Delay", {"delay_msec", {}}, "Missing parameter "},
+    {"Timeout", {"msec", {}}, "Missing parameter "},
+    {"Sleep", {"msec", {}}, "Missing parameter "},
+    {"SetBlackboard", {"value", "output_key"}, "missing port "},
+    {"UnsetBlackboard", {"key", {}}, "missing input port "},
 };
 
 // The literal integer of a port, if the XML gives one.
@@ -75,7 +76,7 @@ std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeCo
     for (const std::string_view port : mandatory.ports) {
       if (!port.empty() && config.input_ports.count(std::string(port)) == 0) {
         problems.push_back(StrCat("<", id, "> has no port [", port,
-                                  "]: it throws \"Missing parameter [", port,
+                                  "]: it throws \"", mandatory.thrown, "[", port,
                                   "]\" when it is ticked"));
       }
     }

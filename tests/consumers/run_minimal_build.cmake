@@ -3,7 +3,8 @@
 #
 # The core library builds and installs without the optional dependencies:
 #   cmake -DPROJECT_DIR=... -DWORK_DIR=... -P run_minimal_build.cmake
-# Configures Canopy with BTCPP_GROOT_INTERFACE and BTCPP_SQLITE_LOGGING off,
+# Configures Canopy with BTCPP_GROOT_INTERFACE and BTCPP_SQLITE_LOGGING off
+# (and config packages preferred),
 # builds the library and the first tutorial, runs it, and checks that the
 # library does not link ZeroMQ or SQLite and that their headers are not installed.
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -18,7 +19,10 @@ endfunction()
 
 run(${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${WORK_DIR}/build -G "${GENERATOR}"
     -DCMAKE_BUILD_TYPE=Debug -DBTCPP_GROOT_INTERFACE=OFF -DBTCPP_SQLITE_LOGGING=OFF
-    -DBTCPP_BUILD_TESTS=OFF -DBTCPP_BUILD_EXAMPLES=ON)
+    -DBTCPP_BUILD_TESTS=OFF -DBTCPP_BUILD_EXAMPLES=ON
+    # Config packages first (vcpkg/conan-style setups): Debian's
+    # expat-config.cmake must not replace FindEXPAT's EXPAT::EXPAT.
+    -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build --target t01_first_tree -j2)
 run(${WORK_DIR}/build/examples/t01_first_tree)
 if(NOT last_output MATCHES "SUCCESS")

@@ -2,7 +2,9 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // A plugin, as users write them: node types and a port type whose string
-// converter exists only inside this library.
+// converter exists only inside this library (and, with CANOPY_PLUGIN_TREE
+// set, a tree).
+#include <cstdlib>
 #include <string>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -61,4 +63,11 @@ class PluginCheck : public BT::ConditionNode {
 BT_REGISTER_NODES(factory) {
   factory.registerNodeType<PluginDrive>("PluginDrive");
   factory.registerNodeType<PluginCheck>("PluginCheck");
+  // A plugin may bring trees of its own; `canopy validate` must not take
+  // them for the file's.
+  if (std::getenv("CANOPY_PLUGIN_TREE") != nullptr) {
+    factory.registerBehaviorTreeFromText(
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"PluginTree\"><AlwaysSuccess/>"
+        "</BehaviorTree></root>");
+  }
 }

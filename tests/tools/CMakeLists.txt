@@ -215,6 +215,19 @@ canopy_tool_test(CanopyValidate.NamesOnlyTheIncludedFile_WhenTheErrorIsInIt
 canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenRootIsEmpty
   TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml RC 1
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>")
+# A tree a plugin registered is not the file's (it was validated, and counted
+# as the file's only tree).
+canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenOnlyAPluginRegisteredOne
+  TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml --plugin ${_plugin} RC 1
+  ENV CANOPY_PLUGIN_TREE=1
+  STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>"
+  STDOUT_LACKS "PluginTree")
+canopy_tool_test(CanopyValidate.CreatesOnlyTheFilesTrees_WhenAPluginRegisteredOne
+  TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin}
+  ENV CANOPY_PLUGIN_TREE=1
+  STDOUT_HAS "OK: ${_data}/two_trees.xml: 3 nodes in tree 'First'\n"
+             "OK: ${_data}/two_trees.xml: 2 nodes in tree 'Second'\n"
+  STDOUT_LACKS "PluginTree")
 canopy_tool_test(CanopyValidate.Fails_WhenFileIsADirectory
   TOOL canopy ARGS validate ${_data}/invalid RC 1
   STDERR_HAS "Error: Cannot open the XML file '${_data}/invalid': it is a directory")

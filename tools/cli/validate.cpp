@@ -4,6 +4,7 @@
 // `canopy validate <tree.xml>`: loads a tree file (and its includes) and
 // creates its main tree, a given tree, or every tree when there is no main
 // tree, the way an application would, without ticking anything.
+#include <algorithm>
 #include <cstddef>
 #include <exception>
 #include <iostream>
@@ -180,6 +181,18 @@ int runValidate(const std::string& program, const Args& args) {
   if (!loadPlugins(factory, options.plugins)) {
     return kExitFailure;
   }
+  // Trees a plugin registered are not the file's: they are neither
+  // validated nor counted as the file's trees.
+  const std::vector<std::string> plugin_trees = factory.registeredBehaviorTrees();
+  const auto file_trees = [&factory, &plugin_trees] {
+    std::vector<std::string> ids;
+    for (const std::string& id : factory.registeredBehaviorTrees()) {
+      if (std::find(plugin_trees.begin(), plugin_trees.end(), id) == plugin_trees.end()) {
+        ids.push_back(id);
+      }
+    }
+    return ids;
+  };
   try {
     if (!options.tree_id.empty()) {
       factory.registerBehaviorTreeFromFile(options.file);
@@ -188,10 +201,15 @@ int runValidate(const std::string& program, const Args& args) {
     }
     // createTreeFromFile picks the main tree exactly as applications do.
     const Tree tree = factory.createTreeFromFile(options.file);
+    if (file_trees().empty()) {
+      // It picked a plugin's tree, the only one registered.
+      reportError(options.file, "the file defines no <BehaviorTree>");
+      return kExitFailure;
+    }
     reportCreated(factory, options.file, tree);
     return kExitOk;
   } catch (const std::exception& error) {
-    if (isNoMainTreeError(error) && factory.registeredBehaviorTrees().empty()) {
+    if (isNoMainTreeError(error) && file_trees().empty()) {
       reportError(options.file, "the file defines no <BehaviorTree>");
       return kExitFailure;
     }
@@ -205,7 +223,7 @@ int runValidate(const std::string& program, const Args& args) {
   }
   // The file loaded but has no main tree: every tree must be creatable.
   bool all_ok = true;
-  for (const std::string& id : factory.registeredBehaviorTrees()) {
+  for (const std::string& id : file_trees()) {
     all_ok = createAndReport(factory, options.file, id) && all_ok;
   }
   return all_ok ? kExitOk : kExitFailure;

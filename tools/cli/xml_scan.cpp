@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "xml_scan.h"
 
+#include <cctype>
 #include <cstdint>
 #include <unordered_set>
 
@@ -196,8 +197,14 @@ class Scanner {
 
   // REQUIRES: text_[pos_] == '&'.
   void readEntity(std::string& out) {
-    const size_t end = text_.find(';', pos_);
-    if (end == std::string_view::npos || end - pos_ > 10) {
+    // The reference's own characters, then its ';' (leading zeros make a
+    // character reference as long as it likes: &#x0000000041; is 'A').
+    size_t end = pos_ + 1;
+    while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) != 0 ||
+                                  text_[end] == '#')) {
+      end++;
+    }
+    if (end >= text_.size() || text_[end] != ';') {
       fail("unterminated entity");
     }
     const std::string_view entity = text_.substr(pos_ + 1, end - pos_ - 1);
@@ -227,9 +234,18 @@ class Scanner {
         if (digit >= (hex ? 16u : 10u)) {
           fail("bad character reference &" + std::string(entity) + ";");
         }
-        code = code * (hex ? 16 : 10) + digit;  // at most 8 digits: no overflow
+        if (code <= 0x10FFFF) {  // beyond it the code stays invalid: no overflow
+          code = code * (hex ? 16 : 10) + digit;
+        }
       }
-      if (digits.empty() || code == 0 || code > 0x10FFFF) {
+      // XML 1.0 §2.2 Char: what the library's reader accepts too. Anything
+      // else (a control character, a surrogate, U+FFFE) would reach the
+      // terminal as it is, or as bytes that are not UTF-8.
+      const bool is_char = code == 0x9 || code == 0xA || code == 0xD ||
+                           (code >= 0x20 && code <= 0xD7FF) ||
+                           (code >= 0xE000 && code <= 0xFFFD) ||
+                           (code >= 0x10000 && code <= 0x10FFFF);
+      if (digits.empty() || !is_char) {
         fail("bad character reference &" + std::string(entity) + ";");
       }
       appendUtf8(out, code);

@@ -314,33 +314,15 @@ class expected<void, E> {
   // If building the error throws, this object stays a success (has_value_
   // is only cleared once the error exists).
   expected& operator=(const expected& other) {
-    if (this == &other) {
-      return *this;
-    }
-    if (other.has_value_) {
-      destroy();
-      has_value_ = true;
-    } else if (!has_value_) {
-      error_ = other.error_;
-    } else {
-      new (&error_) E(other.error_);
-      has_value_ = false;
+    if (this != &other) {
+      assignFrom(other);
     }
     return *this;
   }
   expected& operator=(expected&& other) noexcept(std::is_nothrow_move_constructible_v<E> &&
                                                  std::is_nothrow_move_assignable_v<E>) {
-    if (this == &other) {
-      return *this;
-    }
-    if (other.has_value_) {
-      destroy();
-      has_value_ = true;
-    } else if (!has_value_) {
-      error_ = std::move(other.error_);
-    } else {
-      new (&error_) E(std::move(other.error_));
-      has_value_ = false;
+    if (this != &other) {
+      assignFrom(std::move(other));
     }
     return *this;
   }
@@ -369,6 +351,20 @@ class expected<void, E> {
   void destroy() noexcept {
     if (!has_value_) {
       error_.~E();
+    }
+  }
+  // The copy and the move assignment; `Other` is `const expected&` or
+  // `expected`, and the error is copied or moved accordingly.
+  template <typename Other>
+  void assignFrom(Other&& other) {
+    if (other.has_value_) {
+      destroy();
+      has_value_ = true;
+    } else if (!has_value_) {
+      error_ = std::forward<Other>(other).error_;
+    } else {
+      new (&error_) E(std::forward<Other>(other).error_);
+      has_value_ = false;
     }
   }
 

@@ -3,7 +3,9 @@
 #include "behaviortree_cpp/controls/if_then_else_node.h"
 
 #include <stdexcept>
+
 #include "node/inline_tick.h"
+#include "nodes/child_status.h"
 
 namespace BT {
 
@@ -33,6 +35,9 @@ NodeStatus IfThenElseNode::tick() {
     const NodeStatus condition_status = detail::InlineTick::run(*children_nodes_[0]);
     if (condition_status == NodeStatus::RUNNING) {
       return condition_status;
+    }
+    if (condition_status == NodeStatus::IDLE) {
+      detail::throwChildReturnedIdle(*this);  // not "was skipped", below
     }
     if (condition_status == NodeStatus::SUCCESS) {
       child_idx_ = 1;

@@ -3,7 +3,9 @@
 #include "behaviortree_cpp/controls/while_do_else_node.h"
 
 #include <stdexcept>
+
 #include "node/inline_tick.h"
+#include "nodes/child_status.h"
 
 namespace BT {
 
@@ -29,6 +31,9 @@ NodeStatus WhileDoElseNode::tick() {
   const NodeStatus condition_status = detail::InlineTick::run(*children_nodes_[0]);
   if (condition_status == NodeStatus::RUNNING) {
     return condition_status;
+  }
+  if (condition_status == NodeStatus::IDLE) {
+    detail::throwChildReturnedIdle(*this);  // as every other parent (it was taken for SKIPPED)
   }
   NodeStatus status = NodeStatus::SKIPPED;  // a skipped condition skips the node (4.x threw)
   if (condition_status == NodeStatus::SUCCESS) {

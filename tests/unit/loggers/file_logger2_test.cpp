@@ -479,6 +479,17 @@ TEST(BtLogReader, HeaderCutShort_NamesTheFieldAndItsOffset) {
               "Invalid .btlog file h.btlog at byte 19: the header is truncated (in the tree "
               "XML's length)");
   }
+  // The XML (3 bytes said, 2 given; or a length of 4 GiB), then T0 cut: each
+  // at its own offset (both were "at byte 23", the XML's).
+  const std::string length3 = magic + "\x01" + std::string("\x03\x00\x00\x00", 4);
+  EXPECT_EQ(message(length3 + "<a"),
+            "Invalid .btlog file h.btlog at byte 23: the tree XML is truncated (shorter than "
+            "its length)");
+  EXPECT_EQ(message(magic + "\x01" + std::string("\xFF\xFF\xFF\xFF", 4) + "<a/>"),
+            "Invalid .btlog file h.btlog at byte 23: the tree XML is truncated (shorter than "
+            "its length)");
+  EXPECT_EQ(message(length3 + "<a>" + std::string(7, '\0')),
+            "Invalid .btlog file h.btlog at byte 26: the start time is truncated");
 }
 
 TEST(BtLogReader, IgnoresATruncatedLastRecordAndRejectsBadStatusBytes) {

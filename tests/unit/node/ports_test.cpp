@@ -203,6 +203,64 @@ TEST(Ports, EnumLiteral_OutsideTheUnderlyingType_IsAnError) {
   EXPECT_EQ(static_cast<int>(*reader->gear), -2);
 }
 
+namespace {
+// Makes its NodeConfig in its constructor (4.x code reads config().uid or
+// config().blackboard there), then edits its own port maps when ticked.
+class EditsItsPorts : public BT::SyncActionNode {
+ public:
+  EditsItsPorts(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {
+    (void)this->config().uid;
+  }
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<std::string>("text"), BT::InputPort<int>("number")};
+  }
+  NodeStatus tick() override {
+    config().input_ports["text"] = std::string(200, 'Z');  // frees the old text
+    config().input_ports.erase("number");                  // frees "{...}"
+    text = getInput<std::string>("text").value();
+    const auto read = getInput<int>("number");
+    if (!read) {
+      throw BT::RuntimeError(read.error());
+    }
+    number = *read;
+    return NodeStatus::SUCCESS;
+  }
+  std::string text;
+  int number = 0;
+};
+}  // namespace
+
+// The slots of a node that had made its NodeConfig viewed the maps' strings:
+// an edit of the maps left them dangling (ASan: use after free). The slots
+// keep copies, and the ports read as built (docs/compat.md).
+TEST(Ports, ANodeEditingItsPortMapsAfterTheBuild_ReadsThePortsAsBuilt) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<EditsItsPorts>("EditsItsPorts");
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("a_key_longer_than_the_short_string_buffer", 4);
+  const std::string literal = "a literal longer than the short-string buffer of std::string";
+  auto tree = factory.createTreeFromText(
+      mainTree("<EditsItsPorts name=\"e\" text=\"" + literal +
+               "\" number=\"{a_key_longer_than_the_short_string_buffer}\"/>"),
+      blackboard);
+  auto* node = canopy_test::findNode<EditsItsPorts>(tree, "e");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(node->text, literal);
+  EXPECT_EQ(node->number, 4);
+  // The entry re-created: the slot is resolved again, from the maps as they
+  // are now, which no longer have the port.
+  blackboard->unset("a_key_longer_than_the_short_string_buffer");
+  blackboard->set("a_key_longer_than_the_short_string_buffer", 5);
+  std::string message;
+  try {
+    tree.tickOnce();
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  EXPECT_NE(message.find("contain the key: [number]"), std::string::npos) << message;
+}
+
 // A 64-bit unsigned enum takes a literal's int64 as its bits, as Any and
 // scripts do (a mask's ~0ull is stored as -1): "-1" is ALL, not an error.
 TEST(Ports, EnumLiteralOfA64BitUnsignedEnum_FollowsAnysRule) {

@@ -185,6 +185,26 @@ TEST_F(IfThenElse, ThrowsLogicErrorNamingNode_WhenConditionSkipped) {
   EXPECT_EQ(findNode<SyncAction>(tree, "E")->ticks, 0);
 }
 
+// A condition that returns IDLE is the error every parent gives; it was
+// reported as a skipped condition (IfThenElse) and taken for SKIPPED
+// (WhileDoElse, which let its parent carry on).
+TEST_F(IfThenElse, ThrowsTheIdleError_WhenConditionReturnsIdle) {
+  auto tree = create(R"(<IfThenElse name="ite"><IdleNode/><SyncAction name="T"/></IfThenElse>)");
+  // tick | ite    | IdleNode | T
+  //  1   | throws | IDLE     | -
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "ite", "A children should not return IDLE");
+  EXPECT_EQ(findNode<SyncAction>(tree, "T")->ticks, 0);
+}
+
+TEST_F(IfThenElse, WhileDoElseThrowsTheIdleError_WhenConditionReturnsIdle) {
+  auto tree = create(R"(<Sequence><WhileDoElse name="wde"><IdleNode/><SyncAction name="T"/>
+                        <SyncAction name="E"/></WhileDoElse><SyncAction name="after"/></Sequence>)");
+  // tick | wde    | IdleNode | T, E | after
+  //  1   | throws | IDLE     | -    | -
+  expectNodeError([&] { tree.tickExactlyOnce(); }, "wde", "A children should not return IDLE");
+  EXPECT_EQ(findNode<SyncAction>(tree, "after")->ticks, 0);
+}
+
 TEST_F(IfThenElse, ThrowsAtTick_WhenChildCountIsNotTwoOrThree) {
   for (const char* body :
        {R"(<IfThenElse name="ite"><SyncAction/></IfThenElse>)",

@@ -95,6 +95,28 @@ TEST_F(XmlErrors, RecordsRepeatWarningText_AndThrowsWhenTicked) {
   EXPECT_THROW(tree.tickWhileRunning(), BT::RuntimeError);
 }
 
+// The warning quotes the error the node throws when ticked (it quoted
+// "Missing parameter [...]" for every node, which SetBlackboard and
+// UnsetBlackboard never throw).
+TEST_F(XmlErrors, MissingPortWarnings_QuoteTheErrorTheNodeThrows) {
+  struct Case {
+    const char* body;
+    const char* quoted;
+  };
+  for (const Case& c : {Case{"<Repeat>\n<AlwaysSuccess/>\n</Repeat>", "Missing parameter [num_cycles]"},
+                        Case{"<SetBlackboard value=\"1\"/>", "missing port [output_key]"},
+                        Case{"<SetBlackboard output_key=\"k\"/>", "missing port [value]"},
+                        Case{"<UnsetBlackboard/>", "missing input port [key]"}}) {
+    auto tree = factory.createTreeFromText(mainTree(c.body));
+    ASSERT_EQ(factory.creationWarnings().size(), 1u) << c.body;
+    const std::string& warning = factory.creationWarnings()[0].message;
+    EXPECT_TRUE(has(warning, std::string("it throws \"") + c.quoted + "\" when it is ticked"))
+        << warning;
+    const std::string msg = messageOf<BT::RuntimeError>([&] { tree.tickWhileRunning(); });
+    EXPECT_TRUE(has(msg, c.quoted)) << msg;
+  }
+}
+
 TEST_F(XmlErrors, WarnsOfSetBlackboardsEmptyKey_AndTheBlackboardRefusesItWhenTicked) {
   auto tree = factory.createTreeFromText(
       mainTree("<SetBlackboard name=\"w\" value=\"1\" output_key=\"\"/>"));
