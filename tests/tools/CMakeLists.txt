@@ -266,7 +266,8 @@ canopy_tool_test(CanopyReplay.PrintsTransitionsInOrder_WhenTransitionsOnly NEEDS
 # <test name suffix>:<file written by canopy_make_btlog>
 foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
              UnknownUid:unknown_uid NulInTreeXml:nul_xml BadUtf8InTreeXml:bad_utf8_xml
-             RepeatedAttributeInTreeXml:repeated_attr)
+             RepeatedAttributeInTreeXml:repeated_attr ControlCharacterReference:control_ref
+             SurrogateReference:surrogate_ref NonCharacterReference:nonchar_ref)
   string(REPLACE ":" ";" case "${case}")
   list(GET case 0 suffix)
   list(GET case 1 log)
@@ -274,6 +275,9 @@ foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
     TOOL canopy ARGS replay ${_logs}/${log}.btlog RC 1
     STDERR_HAS "Error: Invalid .btlog file ${_logs}/${log}.btlog")
 endforeach()
+canopy_tool_test(CanopyReplay.ReadsACharacterReferenceWithLeadingZeros NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/leading_zeros_ref.btlog
+  STDOUT_HAS "xA" STDERR_EMPTY)
 canopy_tool_test(CanopyReplay.SkipsDoctype_WhenItHasAnInternalSubset NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/doctype.btlog
   STDOUT_HAS "${_logs}/doctype.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)

@@ -11,6 +11,8 @@
 // * unknown_uid.btlog: the tree of mission.btlog and a record for UID 999;
 // * nul_xml.btlog, bad_utf8_xml.btlog: a NUL byte, a broken UTF-8 sequence
 //   in the tree's XML (not well formed);
+// * control_ref, surrogate_ref, nonchar_ref.btlog: character references to
+//   what is no XML character; leading_zeros_ref.btlog: &#x0000000041; ('A');
 // * doctype.btlog: the tree of mission.btlog after a DOCTYPE whose internal
 //   subset holds a '>' (well formed: it is skipped);
 // * repeated_attr.btlog: an element whose 20th attribute repeats its 2nd
@@ -119,6 +121,21 @@ int main(int argc, char** argv) {
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));
     writeFile(dir / "bad_utf8_xml.btlog",
               btlogHeader(one_node + "\xC3\x28\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    // Character references XML has no character for (a control character,
+    // a surrogate, U+FFFE): replay printed them raw, or as bytes that are not
+    // UTF-8. A reference with leading zeros is a valid 'A'.
+    writeFile(dir / "control_ref.btlog",
+              btlogHeader(one_node + "&#1;&#x1b;[31m\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "surrogate_ref.btlog",
+              btlogHeader(one_node + "&#xD800;\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "nonchar_ref.btlog",
+              btlogHeader(one_node + "&#xFFFE;\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "leading_zeros_ref.btlog",
+              btlogHeader(one_node + "&#x0000000041;\"/></BehaviorTree></root>") +
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));
     writeFile(dir / "doctype.btlog",
               btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +
