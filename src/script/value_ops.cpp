@@ -283,23 +283,8 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
         return;
       }
       if (detail::isCastingSafe(declared.type(), value)) {
-        int64_t whole = 0;
-        uint64_t above_int64 = 0;
-        if (declared.type() == typeid(double) || declared.type() == typeid(float)) {
-          destination = Any(toDouble(value));
-        } else if (value.kind() != detail::AnyKind::DOUBLE) {
-          destination = value;
-        } else if (detail::fromDouble(value.rawDouble(), whole) == detail::CastError::OK) {
-          // An integer type's value is stored as an integer, as its own
-          // writes store it: a whole double (`n := 10 * 3`) kept as a double
-          // let the next write of 7.5 through, as a number of the same kind.
-          destination = Any(whole);
-        } else if (detail::fromDouble(value.rawDouble(), above_int64) == detail::CastError::OK) {
-          destination = Any(above_int64);
-        } else {
-          destination = value;
-        }
-        destination.setOriginalType(declared.type());
+        // `n := 10 * 3` into an int entry: an integer, not a whole double.
+        destination = detail::inDeclaredKind(declared.type(), value);
         return;
       }
       // bool and float take what they read back as (4.x stored any number

@@ -393,6 +393,10 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
     }
     if (origin == detail::WriteOrigin::ANY) {
       entry.value = std::move(value);
+    } else if (entry.value.empty() && origin == detail::WriteOrigin::ARITHMETIC &&
+               declared != value.type()) {
+      // `set("speed", 3)` into a declared double entry: a double 3.0.
+      entry.value = detail::inDeclaredKind(declared, value);
     } else {
       value.moveInto(entry.value);  // ours to give: a heap value is not copied again
     }

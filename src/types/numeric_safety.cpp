@@ -51,4 +51,25 @@ bool isCastingSafe(const std::type_index& declared, const Any& value) {
   return false;
 }
 
+Any inDeclaredKind(const std::type_index& declared, const Any& value) {
+  Any stored;
+  double real = 0;
+  int64_t whole = 0;
+  uint64_t above_int64 = 0;
+  if (declared == typeid(double) || declared == typeid(float)) {
+    if (value.convertTo(real) == CastError::OK) {
+      stored = Any(real);
+    }
+  } else if (value.convertTo(whole) == CastError::OK) {
+    stored = Any(whole);
+  } else if (value.convertTo(above_int64) == CastError::OK) {
+    stored = Any(above_int64);
+  }
+  if (stored.empty()) {
+    return value;  // (not reached for a value isCastingSafe accepted)
+  }
+  stored.setOriginalType(declared);
+  return stored;
+}
+
 }  // namespace BT::detail

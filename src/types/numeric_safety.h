@@ -15,6 +15,14 @@ namespace BT::detail {
 /// not). False for non-numeric declared types.
 bool isCastingSafe(const std::type_index& declared, const Any& value);
 
+/// `value`, for which isCastingSafe(declared, value) holds, in the stored
+/// kind of `declared` (double for a floating type, else int64, or uint64
+/// above int64's range) and tagged `declared`: the first value of an entry
+/// declared with another number type. Kept in its own kind, a first int in
+/// a double entry made every later 2.5 a failed conversion to integer, and a
+/// first whole double in an int entry let a later 7.5 in.
+Any inDeclaredKind(const std::type_index& declared, const Any& value);
+
 /// The polymorphic shared_ptr conversion (no registry: empty result).
 Any polymorphicCastImpl(const std::shared_ptr<PolymorphicCastRegistry>& registry,
                         const Any& value, const std::type_info& wanted);

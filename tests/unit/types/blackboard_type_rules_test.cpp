@@ -149,6 +149,29 @@ TEST(BlackboardSet, TypesDeclaredEntry_WhenFirstWriteAfterUntypedCreate) {
   EXPECT_THROW(bb->set("k", Point{}), BT::LogicError);
 }
 
+// A declared double entry first given an int holds a double: kept as an
+// int, every later 2.5 failed ("Invalid floating point to integer
+// conversion", naming no entry). Likewise for a script's first write.
+TEST(BlackboardSet, FirstNumberIntoADeclaredNumberEntry_IsStoredAsTheDeclaredKind) {
+  auto bb = Blackboard::create();
+  bb->createEntry("d", TypeInfo::Create<double>());
+  bb->set("d", 3);
+  bb->set("d", 2.5);
+  EXPECT_EQ(bb->get<double>("d"), 2.5);
+  bb->createEntry("f", TypeInfo::Create<float>());
+  bb->set("f", 4);
+  bb->set("f", 0.5);
+  EXPECT_EQ(bb->get<float>("f"), 0.5f);
+  bb->createEntry("i", TypeInfo::Create<int>());
+  bb->set("i", int64_t(7));
+  EXPECT_EQ(bb->get<int>("i"), 7);
+  EXPECT_THROW(bb->set("i", 7.5), BT::LogicError);  // a fraction does not fit an int
+  EXPECT_EQ(bb->get<int>("i"), 7);
+  bb->createEntry("u", TypeInfo::Create<uint64_t>());
+  bb->set("u", 1e19);  // whole, above int64: held by a uint64
+  EXPECT_EQ(bb->get<uint64_t>("u"), 10000000000000000000ull);
+}
+
 TEST(BlackboardSet, AcceptsSameType_WhenAlreadyDeclared) {
   auto bb = Blackboard::create();
   bb->set("i", 1);
