@@ -160,7 +160,9 @@ set(BTCPP_SOURCES
   src/xml/xml_dom.cpp
   src/xml/xml_fast_scan.cpp
   src/xml/xml_location.cpp
+  src/xml/xml_names.cpp
   src/xml/xml_parser.cpp
+  src/xml/xml_printer.cpp
   src/xml/xml_writers.cpp
   src/xml/xsd_writer.cpp
   # loggers

@@ -50,9 +50,16 @@ inline size_t xmlCharSequenceLength(std::string_view text, size_t at) {
   return length;
 }
 
+/// Whether the XML reader (expat) takes `name`, well-formed UTF-8 with a
+/// byte above 0x7F, as an element name. Which non-ASCII characters a name
+/// may hold depends on the XML edition a reader follows; the writers must
+/// give only what Canopy's own reader reads back.
+bool readerAcceptsName(std::string_view name);
+
 /// XML 1.0 "Name" (§2.3), or "NCName" (no ':') when `colon_allowed` is
-/// false, with every character of a multi-byte UTF-8 sequence taken as a
-/// name character (a byte that is not UTF-8 is not).
+/// false, as Canopy's reader reads it: ASCII by the grammar, a name with
+/// other characters as expat decides (readerAcceptsName); a byte that is not
+/// UTF-8 is no name character.
 inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
   const auto start = [colon_allowed](unsigned char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' ||
@@ -61,6 +68,7 @@ inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
   if (name.empty()) {
     return false;
   }
+  bool non_ascii = false;
   for (size_t i = 0; i < name.size(); i++) {
     const auto c = static_cast<unsigned char>(name[i]);
     if (c >= 0x80) {
@@ -68,12 +76,13 @@ inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
       if (length == 0) {
         return false;
       }
+      non_ascii = true;
       i += length - 1;
     } else if (!start(c) && (i == 0 || !((c >= '0' && c <= '9') || c == '-' || c == '.'))) {
       return false;
     }
   }
-  return true;
+  return !non_ascii || readerAcceptsName(name);
 }
 
 /// The element names of the explicit form <Action ID="...">: a node

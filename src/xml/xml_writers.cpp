@@ -13,6 +13,7 @@
 #include "behaviortree_cpp/xml_parsing.h"
 #include "util/strings.h"
 #include "xml/xml_names.h"
+#include "xml/xml_printer.h"
 
 namespace BT {
 
@@ -93,153 +94,6 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
   root->InsertEndChild(models);
 }
 
-// Bytes of the character at text[at] if XML 1.0 can hold it, or 0: a
-// control character other than tab, newline and return has no form, not even
-// a character reference, and neither has a byte that is not part of a UTF-8
-// character (the document is UTF-8; written raw, a reader refuses it, or
-// reads it as Latin-1, another text).
-size_t writableLength(std::string_view text, size_t at) {
-  const auto byte = static_cast<unsigned char>(text[at]);
-  if (byte >= 0x80) {
-    return detail::xmlCharSequenceLength(text, at);
-  }
-  return byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r' ? 0 : 1;
-}
-
-size_t findUnwritable(std::string_view text) {
-  for (size_t at = 0; at < text.size();) {
-    const size_t length = writableLength(text, at);
-    if (length == 0) {
-      return at;
-    }
-    at += length;
-  }
-  return std::string_view::npos;
-}
-
-// "the control character 0x1B" or "the byte 0xFC, which is not UTF-8", for
-// "... holds <this>, which XML 1.0 cannot represent".
-std::string describeUnwritable(char c) {
-  static constexpr char kDigits[] = "0123456789ABCDEF";
-  const auto byte = static_cast<unsigned char>(c);
-  const std::string hex = std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
-  return byte < 0x80 ? "the control character " + hex
-                     : "the byte " + hex + ", not part of a UTF-8 character";
-}
-
-// What the printer does with what XML cannot hold: an error for the public
-// writers, a replacement for the observers (a tree that runs must never be
-// kept from being logged or monitored by a port's "\x1b[31m").
-enum class Unwritable { THROW, REPLACE };
-
-// tinyxml2's printer gives the layout of spec 14 §1; this one also writes a
-// tab, newline or return in an attribute as a character reference. Written
-// raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
-// and the tree read back was not the tree written. A value or name that XML
-// cannot hold is an error naming it (or replaced, see Unwritable), not a
-// document no reader accepts.
-class TreePrinter : public tinyxml2::XMLPrinter {
- public:
-  explicit TreePrinter(Unwritable policy) : policy_(policy) {}
-
-  bool VisitEnter(const tinyxml2::XMLElement& element,
-                  const tinyxml2::XMLAttribute* attribute) override {
-    if (!detail::isXmlName(element.Name())) {
-      throw RuntimeError("Cannot write the XML: the element name [",
-                         detail::shownInMessage(element.Name()), "] is not an XML name");
-    }
-    const tinyxml2::XMLNode* parent = element.Parent();
-    const tinyxml2::XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
-    OpenElement(element.Name(), parent_element != nullptr && CompactMode(*parent_element));
-    for (; attribute != nullptr; attribute = attribute->Next()) {
-      if (!detail::isXmlName(attribute->Name())) {
-        if (policy_ == Unwritable::REPLACE) {
-          continue;
-        }
-        throw RuntimeError("Cannot write the XML: the attribute name [",
-                           detail::shownInMessage(attribute->Name()), "] of <", element.Name(),
-                           "> is not an XML name");
-      }
-      const std::string_view value = attribute->Value();
-      if (const size_t bad = findUnwritable(value);
-          bad != std::string_view::npos && policy_ == Unwritable::THROW) {
-        throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(), "] of <",
-                           element.Name(), "> holds ", describeUnwritable(value[bad]),
-                           ", which XML 1.0 cannot represent");
-      }
-      Write(" ");
-      Write(attribute->Name());
-      Write("=\"");
-      writeAttributeValue(attribute->Value());
-      Write("\"");
-    }
-    return true;
-  }
-
-  bool Visit(const tinyxml2::XMLText& text) override {
-    const std::string_view value = text.Value();
-    if (const size_t bad = findUnwritable(value);
-        bad != std::string_view::npos && policy_ == Unwritable::THROW) {
-      const tinyxml2::XMLElement* owner =
-          text.Parent() != nullptr ? text.Parent()->ToElement() : nullptr;
-      throw RuntimeError("Cannot write the XML: the text of <",
-                         owner != nullptr ? owner->Name() : "?", "> holds ",
-                         describeUnwritable(value[bad]), ", which XML 1.0 cannot represent");
-    }
-    // A return would be read back as a newline (XML 1.0 §2.11).
-    std::string segment;
-    for (size_t at = 0; at < value.size();) {
-      const size_t length = writableLength(value, at);
-      if (length == 0) {
-        segment += kReplacement;  // only reached under Unwritable::REPLACE
-        at++;
-      } else if (value[at] == '\r') {
-        PushText(segment.c_str());
-        segment.clear();
-        Write("&#13;");
-        at++;
-      } else {
-        segment.append(value, at, length);
-        at += length;
-      }
-    }
-    PushText(segment.c_str());
-    return true;
-  }
-
- private:
-  void writeAttributeValue(std::string_view value) {
-    for (size_t at = 0; at < value.size();) {
-      const size_t length = writableLength(value, at);
-      if (length == 0) {
-        Write(kReplacement);  // only reached under Unwritable::REPLACE
-        at++;
-        continue;
-      }
-      switch (value[at]) {
-        case '&': Write("&amp;"); break;
-        case '<': Write("&lt;"); break;
-        case '>': Write("&gt;"); break;
-        case '"': Write("&quot;"); break;
-        case '\'': Write("&apos;"); break;
-        case '\t': Write("&#9;"); break;
-        case '\n': Write("&#10;"); break;
-        case '\r': Write("&#13;"); break;
-        default: Write(value.data() + at, length); break;
-      }
-      at += length;
-    }
-  }
-
-  static constexpr const char* kReplacement = "\xEF\xBF\xBD";  // U+FFFD in UTF-8
-  Unwritable policy_;
-};
-
-std::string print(const tinyxml2::XMLDocument& doc, Unwritable policy = Unwritable::THROW) {
-  TreePrinter printer(policy);
-  doc.Print(&printer);
-  return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
-}
 
 // The element of a node: its registration ID, or the explicit form
 // <Action ID="..."> (05 §3) when the ID is not an element name ("My Action",
@@ -379,12 +233,12 @@ std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory, bool incl
   root->SetAttribute("BTCPP_format", "4");
   doc.InsertFirstChild(root);
   addModels(doc, root, factory.manifests(), factory.builtinNodes(), include_builtin);
-  return print(doc);
+  return detail::printXml(doc);
 }
 
 namespace {
 std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_models,
-                      Unwritable policy) {
+                      detail::Unwritable policy) {
   tinyxml2::XMLDocument doc;
   auto* root = doc.NewElement("root");
   root->SetAttribute("BTCPP_format", "4");
@@ -403,16 +257,16 @@ std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_mode
     root->InsertEndChild(element);
   }
   addModels(doc, root, tree.manifests, defaultBuiltins(), add_builtin_models);
-  return print(doc, policy);
+  return detail::printXml(doc, policy);
 }
 }  // namespace
 
 std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin_models) {
-  return writeTree(tree, add_metadata, add_builtin_models, Unwritable::THROW);
+  return writeTree(tree, add_metadata, add_builtin_models, detail::Unwritable::THROW);
 }
 
 std::string detail::writeTreeXmlForObservers(const Tree& tree) {
-  return writeTree(tree, true, true, Unwritable::REPLACE);
+  return writeTree(tree, true, true, detail::Unwritable::REPLACE);
 }
 
 }  // namespace BT

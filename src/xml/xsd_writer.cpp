@@ -18,6 +18,7 @@
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "xml/xml_names.h"
+#include "xml/xml_printer.h"
 
 namespace BT {
 
@@ -48,11 +49,9 @@ class SchemaBuilder {
   Element* schema() { return schema_; }
   void comment(const char* text) { schema_->InsertEndChild(doc_.NewComment(text)); }
 
-  std::string print() {
-    tinyxml2::XMLPrinter printer;
-    doc_.Print(&printer);
-    return std::string(printer.CStr(), size_t(printer.CStrSize() - 1));
-  }
+  // The trees' printer: a port name or description that is not UTF-8 is
+  // an error naming it, not a schema no reader accepts.
+  std::string print() { return detail::printXml(doc_); }
 
  private:
   tinyxml2::XMLDocument doc_;

@@ -4,15 +4,16 @@
 // `canopy validate <tree.xml>`: loads a tree file (and its includes) and
 // creates its main tree, a given tree, or every tree when there is no main
 // tree, the way an application would, without ticking anything.
-#include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/xml_parsing.h"
 #include "cli_helpers.h"
 
 namespace BT::cli {
@@ -169,6 +170,33 @@ bool isNoMainTreeError(const std::exception& error) {
          std::string::npos;
 }
 
+// The IDs of the trees the file and its includes define, read by a parser of
+// their own: the factory's also holds the trees a plugin registered, which
+// are not the file's (a file's tree may also replace one of the same ID).
+// Nothing if that load fails (the factory's load reports why) or the file is
+// not a regular file (a FIFO cannot be read twice); the caller then takes
+// every tree the factory has. The loader's stdout notes are left to the
+// factory's load, so that each is printed once.
+std::optional<std::vector<std::string>> fileTreeIds(const BehaviorTreeFactory& factory,
+                                                    const std::string& file) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    return std::nullopt;
+  }
+  std::streambuf* const out = std::cout.rdbuf(nullptr);
+  std::optional<std::vector<std::string>> ids;
+  try {
+    XMLParser own_trees(factory);
+    own_trees.loadFromFile(file);
+    ids = own_trees.registeredBehaviorTrees();
+  } catch (...) {
+    ids.reset();
+  }
+  std::cout.rdbuf(out);
+  std::cout.clear();
+  return ids;
+}
+
 }  // namespace
 
 int runValidate(const std::string& program, const Args& args) {
@@ -181,17 +209,10 @@ int runValidate(const std::string& program, const Args& args) {
   if (!loadPlugins(factory, options.plugins)) {
     return kExitFailure;
   }
-  // Trees a plugin registered are not the file's: they are neither
-  // validated nor counted as the file's trees.
-  const std::vector<std::string> plugin_trees = factory.registeredBehaviorTrees();
-  const auto file_trees = [&factory, &plugin_trees] {
-    std::vector<std::string> ids;
-    for (const std::string& id : factory.registeredBehaviorTrees()) {
-      if (std::find(plugin_trees.begin(), plugin_trees.end(), id) == plugin_trees.end()) {
-        ids.push_back(id);
-      }
-    }
-    return ids;
+  const std::optional<std::vector<std::string>> file_tree_ids =
+      fileTreeIds(factory, options.file);
+  const auto file_trees = [&file_tree_ids, &factory] {
+    return file_tree_ids ? *file_tree_ids : factory.registeredBehaviorTrees();
   };
   try {
     if (!options.tree_id.empty()) {

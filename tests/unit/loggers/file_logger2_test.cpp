@@ -518,7 +518,8 @@ class ColouredPrefix : public BT::SyncActionNode {
       : BT::SyncActionNode(name, config) {}
   static BT::PortsList providedPorts() {
     return {BT::InputPort<std::string>("prefix", "\x1b[31m", "terminal colour"),
-            BT::InputPort<std::string>("room", "K\xfc" "che", "Latin-1, not UTF-8")};
+            BT::InputPort<std::string>("room", "K\xfc" "che", "Latin-1, not UTF-8"),
+            BT::InputPort<std::string>("mark", "a\xEF\xBF\xBE" "b", "U+FFFE")};
   }
   NodeStatus tick() override { return NodeStatus::SUCCESS; }
 };
@@ -539,6 +540,8 @@ TEST(FileLogger2, LogsATreeWhoseValuesXmlCannotHold_WithTheCharacterReplaced) {
   const BT::BtLog log = BT::ReadBtLog(path);
   EXPECT_NE(log.tree_xml.find("prefix=\"\xEF\xBF\xBD[31m\""), std::string::npos) << log.tree_xml;
   EXPECT_NE(log.tree_xml.find("room=\"K\xEF\xBF\xBD" "che\""), std::string::npos) << log.tree_xml;
+  // U+FFFE is one character: one U+FFFD.
+  EXPECT_NE(log.tree_xml.find("mark=\"a\xEF\xBF\xBD" "b\""), std::string::npos) << log.tree_xml;
   EXPECT_FALSE(log.transitions.empty());
   // The embedded XML loads back (it is XML).
   auto copy = factory.createTreeFromText(log.tree_xml);

@@ -257,7 +257,7 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
       << error;
   // A description (element text), a stray continuation byte, an overlong
   // form, a surrogate and U+FFFF: each refused; valid UTF-8 is written as it is.
-  for (const char* bad : {"f\xfcr", "a\x80", "\xC0\xAF", "\xED\xA0\x80", "\xEF\xBF\xBF", "\xF4\x90\x80\x80"}) {
+  for (const char* bad : {"f\xfcr", "a\x80", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80"}) {
     BT::BehaviorTreeFactory described;
     BT::PortsList ports = {BT::InputPort<int>("p", bad)};
     described.registerSimpleAction(
@@ -266,6 +266,20 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
     EXPECT_NE(model_error.find("not part of a UTF-8 character"), std::string::npos)
         << model_error;
   }
+  // U+FFFF is UTF-8, but no XML character: named as a character.
+  BT::BehaviorTreeFactory non_character;
+  BT::PortsList ffff = {BT::InputPort<int>("p", "x\xEF\xBF\xBFy")};
+  non_character.registerSimpleAction(
+      "Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; }, ffff);
+  const std::string ffff_error =
+      errorOf([&] { (void)BT::writeTreeNodesModelXML(non_character); });
+  EXPECT_NE(ffff_error.find("holds the character U+FFFF"), std::string::npos) << ffff_error;
+  // The schema is written by the same printer: a port name that is not UTF-8.
+  BT::BehaviorTreeFactory schema;
+  schema.registerSimpleAction("Latin1Port", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                              {BT::InputPort<int>("K\xfc" "che")});
+  const std::string xsd_error = errorOf([&] { (void)BT::writeTreeXSD(schema); });
+  EXPECT_NE(xsd_error.find("not part of a UTF-8 character"), std::string::npos) << xsd_error;
   BT::BehaviorTreeFactory fine;
   BT::PortsList ports = {BT::InputPort<int>("p", "K\xC3\xBC" "che \xE2\x82\xAC \xF0\x9F\x8C\xB2 \xEF\xBF\xBD")};
   fine.registerSimpleAction("Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
@@ -303,6 +317,27 @@ TEST(RoundTrip, IdsThatAreNotElementNamesAreWrittenInTheExplicitForm) {
   auto copy = factory.createTreeFromText(xml);
   EXPECT_EQ(structureOf(copy), structureOf(tree)) << xml;
   EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+}
+
+// An ID with a character that is not a name character for the reader
+// (U+00D7, U+00B7 first, U+3000) is written in the explicit form: written as
+// an element name, the output did not load back. A non-ASCII ID the reader
+// takes stays an element name.
+TEST(RoundTrip, NonAsciiIdsTheReaderRefusesAsNamesAreWrittenInTheExplicitForm) {
+  BT::BehaviorTreeFactory factory;
+  for (const char* id : {"Move\xC3\x97To", "\xC2\xB7Move", "Move\xE3\x80\x80To",
+                         "Gr\xC3\xBC\xC3\x9F"}) {
+    factory.registerNodeType<TextPorts>(id);
+  }
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      "<Sequence><Action ID=\"Move\xC3\x97To\"/><Action ID=\"\xC2\xB7Move\"/>"
+      "<Action ID=\"Move\xE3\x80\x80To\"/><Action ID=\"Gr\xC3\xBC\xC3\x9F\"/></Sequence>"));
+  const std::string xml = BT::WriteTreeToXML(tree, false, false);
+  EXPECT_NE(xml.find("<Action ID=\"Move\xC3\x97To\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<Action ID=\"\xC2\xB7Move\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<Gr\xC3\xBC\xC3\x9F "), std::string::npos) << xml;
+  auto copy = factory.createTreeFromText(xml);
+  EXPECT_EQ(structureOf(copy), structureOf(tree)) << xml;
 }
 
 TEST(RoundTrip, ASubTreeReplacedByASubstitutionKeepsItsId) {

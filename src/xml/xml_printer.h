@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The printer of every XML Canopy writes (trees, models, the schema): the
+// layout of spec 14 §1, and nothing a reader would refuse or read back as
+// another text.
+#pragma once
+
+#include <tinyxml2.h>
+
+#include <string>
+
+namespace BT::detail {
+
+/// What the printer does with what XML cannot hold (a control character, a
+/// byte that is not UTF-8, U+FFFE, a name that is not an XML name): an error
+/// for the public writers, a replacement for the observers (a tree that runs
+/// must never be kept from being logged or monitored by a port's
+/// "\x1b[31m"): U+FFFD for a character, an attribute left out for a name.
+enum class Unwritable { THROW, REPLACE };
+
+/// `doc` as text. Throws RuntimeError naming the element and attribute under
+/// Unwritable::THROW.
+std::string printXml(const tinyxml2::XMLDocument& doc, Unwritable policy = Unwritable::THROW);
+
+}  // namespace BT::detail
