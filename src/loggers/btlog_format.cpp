@@ -87,7 +87,7 @@ BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
 }
 
 namespace {
-// ≈28 million transitions: far beyond any recorded run, and a bound on what
+// ≈29.8 million transitions: far beyond any recorded run, and a bound on what
 // a pipe that never ends can make the reader hold.
 constexpr size_t kMaxBtLogBytes = size_t(256) << 20;
 }  // namespace

@@ -267,7 +267,8 @@ canopy_tool_test(CanopyReplay.PrintsTransitionsInOrder_WhenTransitionsOnly NEEDS
 foreach(case Garbage:garbage Truncated:truncated MalformedTreeXml:bad_xml
              UnknownUid:unknown_uid NulInTreeXml:nul_xml BadUtf8InTreeXml:bad_utf8_xml
              RepeatedAttributeInTreeXml:repeated_attr ControlCharacterReference:control_ref
-             SurrogateReference:surrogate_ref NonCharacterReference:nonchar_ref)
+             SurrogateReference:surrogate_ref NonCharacterReference:nonchar_ref
+             RawControlCharacter:raw_control RawNonCharacter:raw_nonchar)
   string(REPLACE ":" ";" case "${case}")
   list(GET case 0 suffix)
   list(GET case 1 log)

@@ -12,7 +12,8 @@
 // * nul_xml.btlog, bad_utf8_xml.btlog: a NUL byte, a broken UTF-8 sequence
 //   in the tree's XML (not well formed);
 // * control_ref, surrogate_ref, nonchar_ref.btlog: character references to
-//   what is no XML character; leading_zeros_ref.btlog: &#x0000000041; ('A');
+//   what is no XML character, and raw_control, raw_nonchar.btlog: the same
+//   characters written raw; leading_zeros_ref.btlog: &#x0000000041; ('A');
 // * doctype.btlog: the tree of mission.btlog after a DOCTYPE whose internal
 //   subset holds a '>' (well formed: it is skipped);
 // * repeated_attr.btlog: an element whose 20th attribute repeats its 2nd
@@ -133,6 +134,12 @@ int main(int argc, char** argv) {
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));
     writeFile(dir / "nonchar_ref.btlog",
               btlogHeader(one_node + "&#xFFFE;\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "raw_control.btlog",
+              btlogHeader(one_node + "\x1b[31m\"/></BehaviorTree></root>") +
+                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    writeFile(dir / "raw_nonchar.btlog",
+              btlogHeader(one_node + "\xEF\xBF\xBE\"/></BehaviorTree></root>") +
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));
     writeFile(dir / "leading_zeros_ref.btlog",
               btlogHeader(one_node + "&#x0000000041;\"/></BehaviorTree></root>") +

@@ -98,9 +98,19 @@ class Scanner {
       if (c == 0) {
         throw RuntimeError("line ", std::to_string(line), ": NUL byte");
       }
+      // XML 1.0 §2.2 Char, as for a character reference (readEntity): a
+      // control character would reach the terminal as it is.
+      if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+        throw RuntimeError("line ", std::to_string(line), ": control character ",
+                           std::to_string(c), " (not an XML character)");
+      }
       if (c < 0x80) {
         i++;
         continue;
+      }
+      if (c == 0xEF && byte(i + 1) == 0xBF && (byte(i + 2) == 0xBE || byte(i + 2) == 0xBF)) {
+        throw RuntimeError("line ", std::to_string(line), ": U+FFFE or U+FFFF (not an XML ",
+                           "character)");
       }
       // The second byte's range depends on the first (no overlong forms,
       // no surrogates, nothing above U+10FFFF); the others are 80..BF.

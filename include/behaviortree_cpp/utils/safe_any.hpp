@@ -482,6 +482,10 @@ detail::CastError Any::convertTo(T& out) const {
     if (kind_ == AnyKind::INT64) {
       return detail::enumFromInt64(num_.i64, out);
     }
+    if (int64_t whole = 0;
+        kind_ == AnyKind::DOUBLE && detail::fromDouble(num_.f64, whole) == CastError::OK) {
+      return detail::enumFromInt64(whole, out);  // a script's -1 is a double
+    }
     if (kind_ == AnyKind::STRING) {
       int64_t v = 0;
       return detail::stringToInt64(rawString(), v) == CastError::OK

@@ -379,6 +379,9 @@ TEST(AnyCast, RoundTripsA64BitUnsignedEnum) {
   // Every int64 is its bits, whether a number or a text (one rule, enumFromInt64).
   EXPECT_EQ(Any(int64_t(-1)).cast<Mask>(), Mask::ALL);
   EXPECT_EQ(Any(std::string("-1")).cast<Mask>(), Mask::ALL);
+  EXPECT_EQ(Any(-1.0).cast<Mask>(), Mask::ALL);  // a script's -1 in an untyped entry
+  EXPECT_EQ(Any(9223372036854775808.0).cast<Mask>(), Mask::HIGH);
+  EXPECT_FALSE(Any(0.5).tryCast<Mask>().has_value());
   auto blackboard = BT::Blackboard::create();
   blackboard->set("mask", Mask::HIGH);
   EXPECT_EQ(blackboard->get<Mask>("mask"), Mask::HIGH);
