@@ -164,6 +164,11 @@ class TreePrinter : public tinyxml2::XMLPrinter {
 
 }  // namespace
 
+std::string unwritablePartOf(std::string_view text) {
+  const size_t bad = findUnwritable(text);
+  return bad == std::string_view::npos ? std::string() : describeUnwritable(text, bad);
+}
+
 std::string printXml(const tinyxml2::XMLDocument& doc, Unwritable policy) {
   TreePrinter printer(policy);
   doc.Print(&printer);

@@ -9,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include <string>
+#include <string_view>
 
 namespace BT::detail {
 
@@ -18,6 +19,11 @@ namespace BT::detail {
 /// must never be kept from being logged or monitored by a port's
 /// "\x1b[31m"): U+FFFD for a character, an attribute left out for a name.
 enum class Unwritable { THROW, REPLACE };
+
+/// Empty if a UTF-8 XML document can hold `text`, else what it cannot
+/// hold: "the control character 0x1B", "the character U+FFFE" or "the byte
+/// 0xFC, not part of a UTF-8 character".
+std::string unwritablePartOf(std::string_view text);
 
 /// `doc` as text. Throws RuntimeError naming the element and attribute under
 /// Unwritable::THROW.

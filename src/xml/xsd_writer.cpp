@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
+#include "util/strings.h"
 #include "xml/xml_names.h"
 #include "xml/xml_printer.h"
 
@@ -49,8 +50,8 @@ class SchemaBuilder {
   Element* schema() { return schema_; }
   void comment(const char* text) { schema_->InsertEndChild(doc_.NewComment(text)); }
 
-  // The trees' printer: a port name or description that is not UTF-8 is
-  // an error naming it, not a schema no reader accepts.
+  // The trees' printer: what XML cannot hold is an error, not a schema no
+  // reader accepts (addNodeType names the port first, or leaves a default out).
   std::string print() { return detail::printXml(doc_); }
 
  private:
@@ -352,13 +353,20 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::
   std::sort(ports.begin(), ports.end(),
             [](const auto* x, const auto* y) { return x->first < y->first; });
   for (const auto* port : ports) {
+    if (const std::string bad = detail::unwritablePartOf(port->first); !bad.empty()) {
+      throw RuntimeError("Cannot write the schema: the port [", detail::shownInMessage(port->first),
+                         "] of node type [", detail::shownInMessage(manifest.registration_ID),
+                         "] holds ", bad, ", which XML 1.0 cannot represent");
+    }
     auto* attribute = b.add(type, "xs:attribute", {{"name", port->first.c_str()}});
     const char* value_type = portValueType(port->second);
     if (value_type != nullptr) {
       attribute->SetAttribute("type", value_type);
     }
     if (!port->second.defaultValue().empty()) {
-      if (auto text = schemaDefault(value_type, port->second.defaultValueString())) {
+      // A default XML cannot hold ("\x1b[31m") is left out: it is optional.
+      if (auto text = schemaDefault(value_type, port->second.defaultValueString());
+          text && detail::unwritablePartOf(*text).empty()) {
         attribute->SetAttribute("default", text->c_str());
       }
     }

@@ -4,16 +4,15 @@
 // `canopy validate <tree.xml>`: loads a tree file (and its includes) and
 // creates its main tree, a given tree, or every tree when there is no main
 // tree, the way an application would, without ticking anything.
+#include <algorithm>
 #include <cstddef>
 #include <exception>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
-#include "behaviortree_cpp/xml_parsing.h"
 #include "cli_helpers.h"
 
 namespace BT::cli {
@@ -170,33 +169,6 @@ bool isNoMainTreeError(const std::exception& error) {
          std::string::npos;
 }
 
-// The IDs of the trees the file and its includes define, read by a parser of
-// their own: the factory's also holds the trees a plugin registered, which
-// are not the file's (a file's tree may also replace one of the same ID).
-// Nothing if that load fails (the factory's load reports why) or the file is
-// not a regular file (a FIFO cannot be read twice); the caller then takes
-// every tree the factory has. The loader's stdout notes are left to the
-// factory's load, so that each is printed once.
-std::optional<std::vector<std::string>> fileTreeIds(const BehaviorTreeFactory& factory,
-                                                    const std::string& file) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
-    return std::nullopt;
-  }
-  std::streambuf* const out = std::cout.rdbuf(nullptr);
-  std::optional<std::vector<std::string>> ids;
-  try {
-    XMLParser own_trees(factory);
-    own_trees.loadFromFile(file);
-    ids = own_trees.registeredBehaviorTrees();
-  } catch (...) {
-    ids.reset();
-  }
-  std::cout.rdbuf(out);
-  std::cout.clear();
-  return ids;
-}
-
 }  // namespace
 
 int runValidate(const std::string& program, const Args& args) {
@@ -209,10 +181,19 @@ int runValidate(const std::string& program, const Args& args) {
   if (!loadPlugins(factory, options.plugins)) {
     return kExitFailure;
   }
-  const std::optional<std::vector<std::string>> file_tree_ids =
-      fileTreeIds(factory, options.file);
-  const auto file_trees = [&file_tree_ids, &factory] {
-    return file_tree_ids ? *file_tree_ids : factory.registeredBehaviorTrees();
+  // Trees a plugin registered are not the file's: they are neither
+  // validated nor counted as the file's trees. (A file's tree with the ID of
+  // a plugin's replaces it, and is then taken for the plugin's: tools.md.)
+  // The file is read once: it may be a FIFO, and so may its includes.
+  const std::vector<std::string> plugin_trees = factory.registeredBehaviorTrees();
+  const auto file_trees = [&factory, &plugin_trees] {
+    std::vector<std::string> ids;
+    for (const std::string& id : factory.registeredBehaviorTrees()) {
+      if (std::find(plugin_trees.begin(), plugin_trees.end(), id) == plugin_trees.end()) {
+        ids.push_back(id);
+      }
+    }
+    return ids;
   };
   try {
     if (!options.tree_id.empty()) {

@@ -279,7 +279,17 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
   schema.registerSimpleAction("Latin1Port", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
                               {BT::InputPort<int>("K\xfc" "che")});
   const std::string xsd_error = errorOf([&] { (void)BT::writeTreeXSD(schema); });
-  EXPECT_NE(xsd_error.find("not part of a UTF-8 character"), std::string::npos) << xsd_error;
+  EXPECT_NE(xsd_error.find("] of node type [Latin1Port] holds the byte 0xFC"),
+            std::string::npos)
+      << xsd_error;
+  // A default the schema cannot hold is left out (it is optional there).
+  BT::BehaviorTreeFactory coloured;
+  coloured.registerSimpleAction("Coloured", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                                {BT::InputPort<std::string>("prefix", "\x1b[31m", "")});
+  const std::string xsd = BT::writeTreeXSD(coloured);
+  EXPECT_NE(xsd.find("<xs:attribute name=\"prefix\" type=\"stringOrBlackboardType\"/>"),
+            std::string::npos)
+      << xsd;
   BT::BehaviorTreeFactory fine;
   BT::PortsList ports = {BT::InputPort<int>("p", "K\xC3\xBC" "che \xE2\x82\xAC \xF0\x9F\x8C\xB2 \xEF\xBF\xBD")};
   fine.registerSimpleAction("Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
