@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "xml/lenient_markup.h"
 
+#include "util/utf8.h"
+
 namespace BT::detail {
 
 namespace {
@@ -14,47 +16,12 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-// The length of the UTF-8 sequence at text[at] (a byte >= 0x80), or 0 when
-// the bytes there are not one (overlong forms, surrogates and code points
-// above U+10FFFF are not).
-size_t utf8SequenceAt(std::string_view text, size_t at) {
-  const auto byte = [&](size_t k) {
-    return at + k < text.size() ? static_cast<unsigned char>(text[at + k]) : 0u;
-  };
-  const unsigned lead = byte(0);
-  size_t length = 0;
-  unsigned second_low = 0x80;
-  unsigned second_high = 0xBF;
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    second_low = lead == 0xE0 ? 0xA0 : 0x80;
-    second_high = lead == 0xED ? 0x9F : 0xBF;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    second_low = lead == 0xF0 ? 0x90 : 0x80;
-    second_high = lead == 0xF4 ? 0x8F : 0xBF;
-  } else {
-    return 0;
-  }
-  if (byte(1) < second_low || byte(1) > second_high) {
-    return 0;
-  }
-  for (size_t k = 2; k < length; k++) {
-    if (byte(k) < 0x80 || byte(k) > 0xBF) {
-      return 0;
-    }
-  }
-  return length;
-}
-
 // Copies text[at] (a byte >= 0x80) and what follows it of its UTF-8
 // sequence; a byte that starts none is taken for the Latin-1 character of
 // its value, as a tinyxml2 user's Latin-1 file meant it. Returns where the
 // copy stopped.
 size_t copyNonAscii(std::string_view text, size_t at, std::string& out, bool& changed) {
-  const size_t length = utf8SequenceAt(text, at);
+  const size_t length = utf8SequenceLength(text, at);
   if (length != 0) {
     out.append(text.substr(at, length));
     return at + length;

@@ -9,43 +9,19 @@
 #include <cstddef>
 #include <string_view>
 
+#include "util/utf8.h"
+
 namespace BT::detail {
 
 /// Length (2 to 4) of the well-formed UTF-8 sequence that starts `text[at]`
-/// and encodes an XML 1.0 Char (§2.2: not a surrogate, U+FFFE or U+FFFF),
-/// or 0. A byte that starts no such sequence has no form in a UTF-8
-/// document: written as it is, a reader refuses it or reads another text.
+/// and encodes an XML 1.0 Char (§2.2: U+FFFE and U+FFFF are none), or 0. A
+/// byte that starts no such sequence has no form in a UTF-8 document:
+/// written as it is, a reader refuses it or reads another text.
 inline size_t xmlCharSequenceLength(std::string_view text, size_t at) {
-  const auto byte = [&](size_t i) -> unsigned {
-    return at + i < text.size() ? static_cast<unsigned char>(text[at + i]) : 0u;
-  };
-  const unsigned lead = byte(0);
-  size_t length = 0;
-  unsigned low = 0x80;  // the second byte's range, narrowed for overlong forms
-  unsigned high = 0xBF;  // and for surrogates or code points above U+10FFFF
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    low = lead == 0xE0 ? 0xA0 : 0x80;
-    high = lead == 0xED ? 0x9F : 0xBF;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    low = lead == 0xF0 ? 0x90 : 0x80;
-    high = lead == 0xF4 ? 0x8F : 0xBF;
-  } else {
+  const size_t length = utf8SequenceLength(text, at);
+  if (length == 3 && text[at] == '\xEF' && text[at + 1] == '\xBF' &&
+      (text[at + 2] == '\xBE' || text[at + 2] == '\xBF')) {
     return 0;
-  }
-  if (byte(1) < low || byte(1) > high) {
-    return 0;
-  }
-  for (size_t i = 2; i < length; i++) {
-    if (byte(i) < 0x80 || byte(i) > 0xBF) {
-      return 0;
-    }
-  }
-  if (lead == 0xEF && byte(1) == 0xBF && (byte(2) == 0xBE || byte(2) == 0xBF)) {
-    return 0;  // U+FFFE, U+FFFF
   }
   return length;
 }
