@@ -116,34 +116,25 @@ int main(int argc, char** argv) {
         btlogHeader("<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x\">") +
             btlogRecord(0, 1, BT::NodeStatus::RUNNING));
 
-    const std::string one_node = "<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x";
-    writeFile(dir / "nul_xml.btlog",
-              btlogHeader(one_node + std::string(1, '\0') + "\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "bad_utf8_xml.btlog",
-              btlogHeader(one_node + "\xC3\x28\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    // A one-node tree whose name is "x" followed by `name_tail`, and one record.
+    const auto writeOneNode = [&dir](const char* file, const std::string& name_tail) {
+      writeFile(dir / file,
+                btlogHeader("<root><BehaviorTree ID=\"A\"><Sequence _uid=\"1\" name=\"x" +
+                            name_tail + "\"/></BehaviorTree></root>") +
+                    btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    };
+    writeOneNode("nul_xml.btlog", std::string(1, '\0'));
+    writeOneNode("bad_utf8_xml.btlog", "\xC3\x28");
     // Character references XML has no character for (a control character,
-    // a surrogate, U+FFFE): replay printed them raw, or as bytes that are not
-    // UTF-8. A reference with leading zeros is a valid 'A'.
-    writeFile(dir / "control_ref.btlog",
-              btlogHeader(one_node + "&#1;&#x1b;[31m\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "surrogate_ref.btlog",
-              btlogHeader(one_node + "&#xD800;\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "nonchar_ref.btlog",
-              btlogHeader(one_node + "&#xFFFE;\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "raw_control.btlog",
-              btlogHeader(one_node + "\x1b[31m\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "raw_nonchar.btlog",
-              btlogHeader(one_node + "\xEF\xBF\xBE\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
-    writeFile(dir / "leading_zeros_ref.btlog",
-              btlogHeader(one_node + "&#x0000000041;\"/></BehaviorTree></root>") +
-                  btlogRecord(0, 1, BT::NodeStatus::RUNNING));
+    // a surrogate, U+FFFE), and such characters written raw: replay printed
+    // them, or bytes that are not UTF-8. A reference with leading zeros is a
+    // valid 'A'.
+    writeOneNode("control_ref.btlog", "&#1;&#x1b;[31m");
+    writeOneNode("surrogate_ref.btlog", "&#xD800;");
+    writeOneNode("nonchar_ref.btlog", "&#xFFFE;");
+    writeOneNode("raw_control.btlog", "\x1b[31m");
+    writeOneNode("raw_nonchar.btlog", "\xEF\xBF\xBE");
+    writeOneNode("leading_zeros_ref.btlog", "&#x0000000041;");
     writeFile(dir / "doctype.btlog",
               btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));
