@@ -6,42 +6,59 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
 namespace BT::detail {
 
 namespace {
-bool expatTakesName(std::string_view name) {
+// Whether expat parses a one-element document with that name: true or
+// false, or nothing when it could not be asked (no memory for a parser).
+std::optional<bool> expatTakesName(std::string_view name) {
   std::unique_ptr<XML_ParserStruct, void (*)(XML_Parser)> parser(XML_ParserCreate("UTF-8"),
                                                                    &XML_ParserFree);
   if (!parser) {
-    return false;
+    return std::nullopt;
   }
   const std::string document = "<" + std::string(name) + "/>";
   return XML_Parse(parser.get(), document.data(), static_cast<int>(document.size()),
                    XML_TRUE) == XML_STATUS_OK;
 }
+
+// Expat's answers, by name. Never destroyed: a static object's destructor
+// may still write a tree's XML at exit.
+struct NameAnswers {
+  std::mutex mutex;
+  std::unordered_map<std::string, bool> accepted;
+};
+NameAnswers& nameAnswers() {
+  static NameAnswers* const answers = new NameAnswers();
+  return *answers;
+}
 }  // namespace
 
 bool readerAcceptsName(std::string_view name) {
-  // The reader itself decides, once per name: a one-element document with
-  // that name. A tree written with a non-ASCII ID asks for every node that
-  // has it, and writers run on any thread (the observers'), so the answers
-  // are kept, under a lock. The names are the registered IDs and port and
-  // metadata names: a set that does not grow with the trees written.
-  static std::mutex mutex;
-  static std::unordered_map<std::string, bool> answers;
+  // The reader itself decides, once per name: a tree written with a
+  // non-ASCII ID asks for every node that has it, and writers run on any
+  // thread (the observers'), so the answers are kept, under a lock. The
+  // names are the registered IDs, port and metadata names and the names a
+  // SubTree remaps: a set that grows with the trees loaded, not with the
+  // number of times they are written.
+  NameAnswers& answers = nameAnswers();
   {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = answers.find(std::string(name)); it != answers.end()) {
+    std::lock_guard<std::mutex> lock(answers.mutex);
+    if (auto it = answers.accepted.find(std::string(name)); it != answers.accepted.end()) {
       return it->second;
     }
   }
-  const bool accepted = expatTakesName(name);
-  std::lock_guard<std::mutex> lock(mutex);
-  answers.emplace(std::string(name), accepted);
-  return accepted;
+  const std::optional<bool> accepted = expatTakesName(name);
+  if (!accepted) {
+    return false;  // this write only: not kept
+  }
+  std::lock_guard<std::mutex> lock(answers.mutex);
+  answers.accepted.emplace(std::string(name), *accepted);
+  return *accepted;
 }
 
 }  // namespace BT::detail
