@@ -60,6 +60,11 @@ Any inDeclaredKind(const std::type_index& declared, const Any& value) {
     if (value.convertTo(real) == CastError::OK) {
       stored = Any(real);
     }
+  } else if (declared == typeid(uint64_t) || declared == typeid(unsigned long long)) {
+    // Stored as Any(uint64_t) stores it: a later UINT64_MAX is the same kind.
+    if (value.convertTo(above_int64) == CastError::OK) {
+      stored = Any(above_int64);
+    }
   } else if (value.convertTo(whole) == CastError::OK) {
     stored = Any(whole);
   } else if (value.convertTo(above_int64) == CastError::OK) {

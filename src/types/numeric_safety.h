@@ -16,8 +16,9 @@ namespace BT::detail {
 bool isCastingSafe(const std::type_index& declared, const Any& value);
 
 /// `value`, for which isCastingSafe(declared, value) holds, in the stored
-/// kind of `declared` (double for a floating type, else int64, or uint64
-/// above int64's range) and tagged `declared`: the first value of an entry
+/// kind of `declared` (double for a floating type, uint64 for a 64-bit
+/// unsigned one, else int64, or uint64 above int64's range) and tagged
+/// `declared`: the first value of an entry
 /// declared with another number type. Kept in its own kind, a first int in
 /// a double entry made every later 2.5 a failed conversion to integer, and a
 /// first whole double in an int entry let a later 7.5 in.

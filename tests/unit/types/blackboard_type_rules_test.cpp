@@ -170,6 +170,12 @@ TEST(BlackboardSet, FirstNumberIntoADeclaredNumberEntry_IsStoredAsTheDeclaredKin
   bb->createEntry("u", TypeInfo::Create<uint64_t>());
   bb->set("u", 1e19);  // whole, above int64: held by a uint64
   EXPECT_EQ(bb->get<uint64_t>("u"), 10000000000000000000ull);
+  // A first small int in a uint64 entry is held as a uint64 too, so that a
+  // later value above int64's range fits.
+  bb->createEntry("u2", TypeInfo::Create<uint64_t>());
+  bb->set("u2", 5);
+  bb->set("u2", UINT64_MAX);
+  EXPECT_EQ(bb->get<uint64_t>("u2"), UINT64_MAX);
 }
 
 TEST(BlackboardSet, AcceptsSameType_WhenAlreadyDeclared) {
