@@ -113,7 +113,8 @@ class Tree {
 
   /// Waits up to `timeout` for a wake-up signal; true if woken. Consumes the
   /// signal. On a ManualClock, advances the clock by `timeout` instead of
-  /// waiting (unless a signal is pending).
+  /// waiting (unless a signal is pending); while a ThreadedAction worker of
+  /// this tree runs, waits for its signal first, and advances only if none came.
   bool sleep(std::chrono::system_clock::duration timeout);
 
   /// Canopy extension: the clock every timed behaviour of this tree reads

@@ -91,6 +91,9 @@ class SteadyClock final : public Clock {
 ///   the next tick sees their effect.
 /// * Tree::sleep() (the pause of tickWhileRunning) advances the clock by the
 ///   requested time instead of waiting, unless a wake-up signal is pending.
+///   While a ThreadedAction worker of the tree runs (real work, real time),
+///   it waits up to that time for the worker's signal, and advances the
+///   clock only if none came.
 /// * Observers see `origin + now()` as time points.
 class ManualClock final : public Clock {
  public:

@@ -5,6 +5,7 @@
 // result and wakes the tree; the tick thread publishes the status, so
 // observers are always called on the tree's thread.
 #include "behaviortree_cpp/action_node.h"
+#include "node/tree_context.h"
 
 namespace BT {
 
@@ -108,9 +109,15 @@ void ThreadedAction::startWorker() {
     std::lock_guard<std::mutex> lock(mutex_);
     exception_ = nullptr;
   }
-  {
+  // Counted from before the thread exists until its result is stored, so a
+  // ManualClock's sleep that follows this tick sees it (src/tree/tree.cpp).
+  // The worker holds the context it counted in, and counts down in that one.
+  std::shared_ptr<detail::TreeContext> context =
+      treeContext() ? treeContext() : detail::TreeContext::standalone();
+  context->workers_running.fetch_add(1, std::memory_order_relaxed);
+  try {
     std::lock_guard<std::mutex> lock(join_mutex_);
-    worker_ = std::thread([this] {
+    worker_ = std::thread([this, context] {
       NodeStatus result = NodeStatus::FAILURE;
       try {
         result = tick();
@@ -125,8 +132,13 @@ void ThreadedAction::startWorker() {
         result = NodeStatus::FAILURE;
       }
       worker_result_.store(result);
+      // Before the signal: a sleep that finds no worker then finds it.
+      context->workers_running.fetch_sub(1, std::memory_order_release);
       emitWakeUpSignal();
     });
+  } catch (...) {
+    context->workers_running.fetch_sub(1, std::memory_order_relaxed);
+    throw;
   }
   // After the worker exists: an observer of this change may throw, and the
   // next tick then collects the result of a worker that runs (with RUNNING

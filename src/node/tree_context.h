@@ -77,6 +77,11 @@ class TreeContext {
             kHaltRequested) != 0;
   }
 
+  /// ThreadedAction workers of this tree's nodes running now: a ManualClock's
+  /// Tree::sleep waits in real time while one runs (its work takes real
+  /// time), instead of letting virtual time run ahead of it.
+  std::atomic<uint32_t> workers_running{0};
+
   /// Status notifications of this tree's nodes running now (a grace period
   /// for detaching observers, see src/node/status_observers.cpp).
   std::atomic<uint32_t> notifications_running{0};

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -80,6 +81,37 @@ TEST_F(ManualClockTest, TickWhileRunningLetsVirtualTimePassInsteadOfWaiting) {
   const auto wall_start = std::chrono::steady_clock::now();
   EXPECT_EQ(tree.tickWhileRunning(milliseconds(1000)), NodeStatus::SUCCESS);
   EXPECT_EQ(clock->now(), std::chrono::hours(2));  // 7200 sleeps of one second
+  EXPECT_LT(std::chrono::steady_clock::now() - wall_start, seconds(60));
+}
+
+// Real work on a worker thread: virtual time must not run ahead of it. Before,
+// each sleep advanced the clock at once, the loop spun, and the Timeout
+// expired in virtual time long before the worker's 30 ms had passed.
+class RealWorkOnAWorker : public BT::ThreadedAction {
+ public:
+  RealWorkOnAWorker(const std::string& name, const BT::NodeConfig& config)
+      : BT::ThreadedAction(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    std::this_thread::sleep_for(milliseconds(30));
+    return NodeStatus::SUCCESS;
+  }
+};
+
+TEST_F(ManualClockTest, TickWhileRunningWaitsInRealTimeWhileAWorkerRuns) {
+  factory.registerNodeType<RealWorkOnAWorker>("RealWorkOnAWorker");
+  // Then, with the worker done (no longer counted), two hours of Sleep pass
+  // at once again: 7200 sleeps, each a second of real time if it were.
+  auto tree = create(R"(<Sequence>
+                          <Timeout msec="60000"><RealWorkOnAWorker/></Timeout>
+                          <Sleep msec="7200000"/>
+                        </Sequence>)");
+  const auto wall_start = std::chrono::steady_clock::now();
+  EXPECT_EQ(tree.tickWhileRunning(milliseconds(1000)), NodeStatus::SUCCESS);
+  // The worker's signal ended the first sleep (a second of real time at
+  // most): the clock moved by whole seconds only while no signal came.
+  EXPECT_GE(clock->now(), std::chrono::hours(2));
+  EXPECT_LT(clock->now(), std::chrono::hours(2) + seconds(60));
   EXPECT_LT(std::chrono::steady_clock::now() - wall_start, seconds(60));
 }
 
