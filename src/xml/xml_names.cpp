@@ -10,6 +10,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "xml/verify.h"
+
 namespace BT::detail {
 
 namespace {
@@ -59,6 +61,12 @@ bool readerAcceptsName(std::string_view name) {
   std::lock_guard<std::mutex> lock(answers.mutex);
   answers.accepted.emplace(std::string(name), *accepted);
   return *accepted;
+}
+
+bool isCompactFormName(std::string_view id) {
+  const bool explicit_form_name =
+      id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
+  return !explicit_form_name && isXmlName(id) && modelNameOk(id);
 }
 
 }  // namespace BT::detail

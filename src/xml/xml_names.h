@@ -61,11 +61,11 @@ inline bool isXmlName(std::string_view name, bool colon_allowed = true) {
   return !non_ascii || readerAcceptsName(name);
 }
 
-/// The element names of the explicit form <Action ID="...">: a node
-/// registered under one of them is written in that form, as is a node whose
-/// ID is not an element name.
-inline bool isExplicitFormName(std::string_view id) {
-  return id == "Action" || id == "Condition" || id == "Control" || id == "Decorator";
-}
+/// Whether a node registered as `id` may be written as the element <id>: an
+/// element name, not one of the names of the explicit form <Action ID="...">
+/// (05 §3), and a name the loader takes as a node type in that place
+/// (modelNameOk refuses "root", "a.b", "Nav::MoveTo"). Any other node is
+/// written, and validated by the schema, in the explicit form.
+bool isCompactFormName(std::string_view id);
 
 }  // namespace BT::detail

@@ -97,10 +97,10 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
 
 // The element of a node: its registration ID, or the explicit form
 // <Action ID="..."> (05 §3) when the ID is not an element name ("My Action",
-// "3D") or is itself one of the explicit forms' names.
+// "3D"), is itself one of the explicit forms' names, or is one the loader
+// refuses as an element ("root", "a.b"; written so, the output did not load).
 const char* explicitFormOf(const TreeNode& node) {
-  const std::string& id = node.registrationName();
-  if (!detail::isExplicitFormName(id) && detail::isXmlName(id)) {
+  if (detail::isCompactFormName(node.registrationName())) {
     return nullptr;
   }
   switch (node.type()) {

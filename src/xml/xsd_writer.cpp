@@ -73,35 +73,45 @@ bool isNonFiniteText(std::string text) {
   return text == "inf" || text == "infinity" || text == "nan";
 }
 
+// The literals the loader's converters read (04 §4.2), as patterns on
+// xs:string: xs:integer, xs:decimal and xs:boolean collapse white space and
+// take a leading '+', which std::from_chars refuses, so a tree the schema
+// accepted failed to load (" 5", "+1.5", "true ").
+constexpr const char* kIntegerPattern = "-?[0-9]+";
+constexpr const char* kDecimalPattern = "-?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+\\-]?[0-9]+)?";
+
 void addSimpleTypes(SchemaBuilder& b) {
   Element* s = b.schema();
   auto* blackboard = b.add(s, "xs:simpleType", {{"name", "blackboardType"}});
   // "=" is a pointer too (the port's own entry, 04 §2), and WriteTreeToXML
-  // writes it back as given.
-  // Spaces around it are ignored, as isBlackboardPointer ignores them (04 §2).
+  // writes it back as given; "{}" names no entry. Spaces around it are
+  // ignored, as isBlackboardPointer ignores them (04 §2).
   b.add(b.add(blackboard, "xs:restriction", {{"base", "xs:string"}}), "xs:pattern",
-        {{"value", "\\s*(\\{.*\\}|=)\\s*"}});
+        {{"value", "\\s*(\\{.+\\}|=)\\s*"}});
   for (const char* base : {"boolean", "integer", "decimal", "string"}) {
     const std::string name = std::string(base) + "OrBlackboardType";
     auto* type = b.add(s, "xs:simpleType", {{"name", name.c_str()}});
-    // Numbers are written in their shortest form, "1e-04" for 0.0001 (a
-    // port's default too): xs:decimal has no exponent, xs:double has.
-    const std::string members = std::string("xs:") + base +
-                                (std::string(base) == "decimal" ? " xs:double" : "") +
-                                " blackboardType";
+    const std::string members =
+        std::string(base) == "string" ? "xs:string blackboardType" : "blackboardType";
     auto* kinds = b.add(type, "xs:union", {{"memberTypes", members.c_str()}});
+    if (std::string(base) == "string") {
+      continue;
+    }
+    auto* literal = b.add(b.add(kinds, "xs:simpleType"), "xs:restriction",
+                          {{"base", "xs:string"}});
     if (std::string(base) == "boolean") {
-      // convertFromString<bool> also takes these (04 §4.2); xs:boolean does not.
-      auto* spellings = b.add(b.add(kinds, "xs:simpleType"), "xs:restriction",
-                              {{"base", "xs:string"}});
-      for (const char* word : {"TRUE", "True", "FALSE", "False"}) {
-        b.add(spellings, "xs:enumeration", {{"value", word}});
+      // What convertFromString<bool> takes (04 §4.2), xs:boolean's four and more.
+      for (const char* word : {"true", "false", "1", "0", "TRUE", "True", "FALSE", "False"}) {
+        b.add(literal, "xs:enumeration", {{"value", word}});
       }
-    } else if (std::string(base) == "decimal") {
-      // Infinity and NaN as from_chars reads them and a double default is
-      // printed ("inf", "-nan"); xs:double spells them only INF and NaN.
-      b.add(b.add(b.add(kinds, "xs:simpleType"), "xs:restriction", {{"base", "xs:string"}}),
-            "xs:pattern", {{"value", kNonFinitePattern}});
+    } else if (std::string(base) == "integer") {
+      b.add(literal, "xs:pattern", {{"value", kIntegerPattern}});
+    } else {
+      // Numbers are written in their shortest form, "1e-04" for 0.0001 (a
+      // port's default too); infinity and NaN as from_chars reads them and a
+      // double default is printed ("inf", "-nan").
+      const std::string either = std::string(kDecimalPattern) + "|" + kNonFinitePattern;
+      b.add(literal, "xs:pattern", {{"value", either.c_str()}});
     }
   }
   auto* description = b.add(s, "xs:simpleType", {{"name", "descriptionType"}});
@@ -242,7 +252,7 @@ void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManif
     const std::string name = std::string("explicit") + form + "Type";
     auto* type = b.add(s, "xs:complexType", {{"name", name.c_str()}});
     if (std::string(form) == "Control") {
-      b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+      b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "unbounded"}});
     } else if (std::string(form) == "Decorator") {
       b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
     }
@@ -259,7 +269,8 @@ const char* portValueType(const PortInfo& info) {
   if (type == typeid(int) || type == typeid(unsigned) || type == typeid(long) ||
       type == typeid(unsigned long) || type == typeid(long long) ||
       type == typeid(unsigned long long) || type == typeid(short) ||
-      type == typeid(unsigned short)) {
+      type == typeid(unsigned short) || type == typeid(signed char) ||
+      type == typeid(unsigned char)) {
     return "integerOrBlackboardType";
   }
   if (type == typeid(double) || type == typeid(float)) {
@@ -279,7 +290,7 @@ const char* portValueType(const PortInfo& info) {
 // does not fit its type makes the whole schema invalid.
 std::optional<std::string> schemaDefault(const char* value_type, const std::string& text) {
   const bool pointer =
-      text == "=" || (text.size() >= 2 && text.front() == '{' && text.back() == '}');
+      text == "=" || (text.size() >= 3 && text.front() == '{' && text.back() == '}');
   if (value_type == nullptr || pointer || std::string(value_type) == "stringOrBlackboardType") {
     return text;
   }
@@ -291,7 +302,7 @@ std::optional<std::string> schemaDefault(const char* value_type, const std::stri
     }
     return end - from;
   };
-  const size_t sign = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  const size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;  // no '+' (from_chars)
   if (type == "integerOrBlackboardType") {
     if (digits(text, sign) > 0 && sign + digits(text, sign) == text.size()) {
       return text;
@@ -343,7 +354,10 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::
   if (manifest.type == NodeType::DECORATOR) {
     b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
   } else if (manifest.type == NodeType::CONTROL) {
-    b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "0"}, {"maxOccurs", "unbounded"}});
+    // As many children as the loader asks for (src/xml/verify.cpp).
+    const char* least = manifest.registration_ID == "TryCatch" ? "2" : "1";
+    b.add(type, "xs:group",
+          {{"ref", "oneNodeGroup"}, {"minOccurs", least}, {"maxOccurs", "unbounded"}});
   }
   b.add(type, "xs:attributeGroup", {{"ref", "commonAttributeGroup"}});
   std::vector<const std::pair<const std::string, PortInfo>*> ports;
@@ -353,10 +367,12 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::
   std::sort(ports.begin(), ports.end(),
             [](const auto* x, const auto* y) { return x->first < y->first; });
   for (const auto* port : ports) {
-    if (const std::string bad = detail::unwritablePartOf(port->first); !bad.empty()) {
-      throw RuntimeError("Cannot write the schema: the port [", detail::shownInMessage(port->first),
-                         "] of node type [", detail::shownInMessage(manifest.registration_ID),
-                         "] holds ", bad, ", which XML 1.0 cannot represent");
+    // IsAllowedPortName takes "a+b", "a:b" or "xmlns"; a schema cannot
+    // declare such an attribute (not an xs:NCName, or the namespace
+    // declaration), and one declaration of it made the schema invalid for
+    // every tree. No document a schema validates holds it either: left out.
+    if (!detail::isXmlName(port->first, false) || port->first == "xmlns") {
+      continue;
     }
     auto* attribute = b.add(type, "xs:attribute", {{"name", port->first.c_str()}});
     const char* value_type = portValueType(port->second);
@@ -380,12 +396,14 @@ void addNodeType(SchemaBuilder& b, const TreeNodeManifest& manifest, const std::
 }  // namespace
 
 std::string writeTreeXSD(const BehaviorTreeFactory& factory) {
-  // An ID that cannot be an element name ("My Action", "3D") or is one of
-  // the explicit forms' names gets no element of its own (it made the schema
-  // invalid): such nodes are written, and validated, in the explicit form.
+  // An ID that cannot be an element name ("My Action", "3D"), is one of the
+  // explicit forms' names, or one the loader refuses as an element ("root",
+  // "a.b") gets no element of its own (it made the schema invalid, or valid
+  // for a tree that does not load): such nodes are written, and validated,
+  // in the explicit form.
   std::vector<const TreeNodeManifest*> sorted;
   for (const auto& [id, manifest] : factory.manifests()) {
-    if (!detail::isExplicitFormName(id) && detail::isXmlName(id, false)) {
+    if (detail::isCompactFormName(id)) {
       sorted.push_back(&manifest);
     }
   }

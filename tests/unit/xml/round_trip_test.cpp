@@ -274,14 +274,6 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
   const std::string ffff_error =
       errorOf([&] { (void)BT::writeTreeNodesModelXML(non_character); });
   EXPECT_NE(ffff_error.find("holds the character U+FFFF"), std::string::npos) << ffff_error;
-  // The schema is written by the same printer: a port name that is not UTF-8.
-  BT::BehaviorTreeFactory schema;
-  schema.registerSimpleAction("Latin1Port", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
-                              {BT::InputPort<int>("K\xfc" "che")});
-  const std::string xsd_error = errorOf([&] { (void)BT::writeTreeXSD(schema); });
-  EXPECT_NE(xsd_error.find("] of node type [Latin1Port] holds the byte 0xFC"),
-            std::string::npos)
-      << xsd_error;
   // A default the schema cannot hold is left out (it is optional there).
   BT::BehaviorTreeFactory coloured;
   coloured.registerSimpleAction("Coloured", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },

@@ -5,7 +5,7 @@
 // WriteTreeToXML. Ports are emitted sorted by name. Canopy documents one
 // difference: Tree::manifests holds only the manifests the tree uses, so the
 // TreeNodesModel written by WriteTreeToXML lists only used node types.
-// writeTreeXSD (§5) is not implemented yet and is not tested here.
+// writeTreeXSD (§5) is tested in xsd_test.cpp.
 #include <gtest/gtest.h>
 
 #include <sstream>

@@ -247,3 +247,87 @@ TEST_F(Xsd, AcceptsWhatTheLoaderReads_DescriptionsModelOrderAndSpacedPointers) {
   EXPECT_TRUE(validatesText(xml, "accepted.xml"));
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<MyAction out="x {o}"/>)"), "bad.xml"));
 }
+
+// Each of these validated, and the loader refused it: std::from_chars takes
+// no '+' and no spaces (xs:integer, xs:decimal and xs:boolean collapse
+// spaces and take '+'), "{}" names no entry, int8_t and uint8_t ports had no
+// type, a control needs a child (TryCatch two).
+TEST_F(Xsd, RejectsWhatTheLoaderRefuses_SignsSpacesEmptyPointersAndTooFewChildren) {
+  using canopy_test::mainTree;
+  factory.registerNodeType<Limits>("Limits");
+  factory.registerSimpleAction("Bytes", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                               {BT::InputPort<uint8_t>("u8"), BT::InputPort<int8_t>("i8")});
+  std::ofstream(schema) << BT::writeTreeXSD(factory);
+  const std::vector<std::string> refused = {
+      R"(<MyAction value="+5"/>)",  R"(<MyAction value=" 5"/>)",  R"(<Tolerance tol="+1.5"/>)",
+      R"(<Tolerance tol=" 1.5"/>)", R"(<Limits flag=" true"/>)",  R"(<Limits flag="true "/>)",
+      R"(<MyAction value="{}"/>)",  R"(<Bytes u8="abc"/>)",       R"(<Bytes i8="x"/>)",
+      R"(<Sleep msec="+5"/>)",
+      R"(<Sequence/>)",             R"(<TryCatch><AlwaysSuccess/></TryCatch>)",
+      R"(<Control ID="Sequence"/>)"};
+  int n = 0;
+  for (const std::string& body : refused) {
+    const std::string xml = mainTree(body);
+    EXPECT_FALSE(validatesText(xml, "refused" + std::to_string(n++) + ".xml")) << body;
+    BT::BehaviorTreeFactory loader;
+    canopy_test::registerTestNodes(loader);
+    loader.registerNodeType<MyAction>("MyAction");
+    loader.registerNodeType<Tolerance>("Tolerance");
+    loader.registerNodeType<Limits>("Limits");
+    loader.registerSimpleAction("Bytes", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                                {BT::InputPort<uint8_t>("u8"), BT::InputPort<int8_t>("i8")});
+    EXPECT_ANY_THROW((void)loader.createTreeFromText(xml)) << body;
+  }
+  const std::vector<std::string> accepted = {
+      R"(<MyAction value="-5"/>)", R"(<Tolerance tol="-1.5e3"/>)", R"(<Tolerance tol=".5"/>)",
+      R"(<Tolerance tol="5."/>)",  R"(<Limits flag="0"/>)",        R"(<Bytes u8="200" i8="-3"/>)",
+      R"(<TryCatch><AlwaysSuccess/><AlwaysFailure/></TryCatch>)",
+      R"(<Control ID="Sequence"><AlwaysSuccess/></Control>)"};
+  for (const std::string& body : accepted) {
+    EXPECT_TRUE(validatesText(mainTree(body), "accepted" + std::to_string(n++) + ".xml")) << body;
+  }
+}
+
+// IsAllowedPortName takes names no schema can declare as attributes ("a+b",
+// "xmlns", a byte that is not UTF-8; the schema writer threw for it): one
+// such port made the whole schema invalid (xmllint: not an xs:NCName), so
+// nothing validated. They are left out of their node's type.
+TEST_F(Xsd, PortNamesNoSchemaCanDeclareAreLeftOut_TheSchemaStaysValid) {
+  factory.registerSimpleAction(
+      "OddPorts", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+      {BT::InputPort<int>("a+b"), BT::InputPort<int>("a@b"), BT::InputPort<int>("xmlns"),
+       BT::InputPort<int>("K\xfc" "che"), BT::InputPort<int>("fine")});
+  const std::string xsd = BT::writeTreeXSD(factory);
+  std::ofstream(schema) << xsd;
+  EXPECT_EQ(xsd.find(R"(name="a+b")"), std::string::npos);
+  EXPECT_EQ(xsd.find(R"(name="xmlns")"), std::string::npos);
+  EXPECT_TRUE(validatesText(canopy_test::mainTree(R"(<OddPorts fine="1"/>)"), "odd.xml"));
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<OddPorts fine="x"/>)"), "odd_bad.xml"));
+}
+
+// The loader refuses "root", "a.b" and "Nav::MoveTo" as element names
+// (05 §8) but takes them in the explicit form: the writer wrote them as
+// elements, and the output did not load back (the schema declared them too,
+// so it validated a tree that did not load).
+TEST_F(Xsd, IdsTheLoaderRefusesAsElementsAreWrittenAndValidatedInTheExplicitForm) {
+  for (const char* id : {"root", "a.b", "Nav::MoveTo"}) {
+    factory.registerSimpleAction(id, [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                                 {BT::InputPort<int>("v")});
+  }
+  const std::string xsd = BT::writeTreeXSD(factory);
+  std::ofstream(schema) << xsd;
+  EXPECT_EQ(xsd.find(R"(<xs:element name="a.b")"), std::string::npos);
+  EXPECT_EQ(xsd.find(R"(name="rootType")"), std::string::npos);
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><Action ID="root" v="1"/><Action ID="a.b" v="2"/>)"
+      R"(<Action ID="Nav::MoveTo" v="3"/></Sequence>)"));
+  const std::string xml = BT::WriteTreeToXML(tree, false, false);
+  EXPECT_NE(xml.find(R"(<Action ID="root")"), std::string::npos) << xml;
+  EXPECT_NE(xml.find(R"(<Action ID="a.b")"), std::string::npos) << xml;
+  EXPECT_NE(xml.find(R"(<Action ID="Nav::MoveTo")"), std::string::npos) << xml;
+  auto copy = factory.createTreeFromText(xml);
+  EXPECT_EQ(BT::WriteTreeToXML(copy, false, false), xml);
+  EXPECT_TRUE(validatesText(xml, "explicit_ids.xml")) << xml;
+  EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Sequence><a.b v="1"/></Sequence>)"),
+                             "compact_dot.xml"));
+}
