@@ -2,8 +2,10 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // Tutorial 5: subtrees. A robot crosses a door: if it is closed it tries to
-// open it, three times to pick the lock, and then smashes it. The trees are
-// in crossdoor.xml; every status change is printed, tick by tick.
+// open it, then up to five times to pick the lock (it gives way at the
+// third attempt), and smashes it only if that fails. The trees are in
+// crossdoor.xml; every status change except those back to IDLE is printed,
+// tick by tick.
 #include <iostream>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -23,7 +25,8 @@ class CrossDoor {
       return door_open_ ? BT::NodeStatus::SUCCESS : BT::NodeStatus::FAILURE;
     });
     factory.registerSimpleAction("OpenDoor", [this](BT::TreeNode&) {
-      std::cout << "  (the door is locked)" << std::endl;
+      std::cout << "  (opening: the door is " << (door_locked_ ? "locked" : "not locked") << ")"
+                << std::endl;
       return door_locked_ ? BT::NodeStatus::FAILURE : BT::NodeStatus::SUCCESS;
     });
     factory.registerSimpleAction("PickLock", [this](BT::TreeNode&) {

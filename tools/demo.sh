@@ -4,7 +4,7 @@
 #
 # The demo command: installs the Debian packages, builds the library and the
 # door-crossing tutorial, and runs it: it prints the tree, then every status
-# change, tick by tick.
+# change (except back to IDLE), tick by tick.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
