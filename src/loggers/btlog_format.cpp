@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "loggers/btlog_format.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -87,15 +88,20 @@ BtLog ParseBtLog(const std::string& bytes, const std::string& name) {
 }
 
 namespace {
-// ≈29.8 million transitions: far beyond any recorded run, and a bound on what
-// a pipe that never ends can make the reader hold.
-constexpr size_t kMaxBtLogBytes = size_t(256) << 20;
+// A bound on what a pipe or a device that never ends (/dev/zero) can make
+// the reader hold. Not on a regular file: its size bounds the read, and a
+// logger writes 256 MiB in a few hours of a large tree (≈29.8 million
+// transitions; the cap made such logs unreadable by the tools).
+constexpr size_t kMaxStreamedBtLogBytes = size_t(256) << 20;
 }  // namespace
 
 BtLog ReadBtLog(const std::filesystem::path& filepath) {
-  // Bounded: a device or a pipe named as the log may never end (/dev/zero).
+  std::error_code ec;
+  const size_t limit = std::filesystem::is_regular_file(filepath, ec)
+                           ? std::numeric_limits<size_t>::max()
+                           : kMaxStreamedBtLogBytes;
   std::string problem;
-  const std::optional<std::string> bytes = detail::tryReadFile(filepath, kMaxBtLogBytes, problem);
+  const std::optional<std::string> bytes = detail::tryReadFile(filepath, limit, problem);
   if (!bytes) {
     throw RuntimeError("Cannot open the .btlog file ", filepath.string(), ": ", problem);
   }

@@ -132,9 +132,11 @@ void ThreadedAction::startWorker() {
         result = NodeStatus::FAILURE;
       }
       worker_result_.store(result);
-      // Before the signal: a sleep that finds no worker then finds it.
-      context->workers_running.fetch_sub(1, std::memory_order_release);
+      // The signal first: a sleep that still counts this worker then finds
+      // it pending, and one that counts none (acquire) sees it sent. Counted
+      // down first, a sleep in between found neither and moved the clock.
       emitWakeUpSignal();
+      context->workers_running.fetch_sub(1, std::memory_order_release);
     });
   } catch (...) {
     context->workers_running.fetch_sub(1, std::memory_order_relaxed);

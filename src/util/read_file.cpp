@@ -23,8 +23,16 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
                          : "it cannot be opened";
     return std::nullopt;
   }
-  // In blocks up to the bound: a device or a pipe may never end.
+  // In blocks up to the bound: a device or a pipe may never end. A regular
+  // file's size is known: reserved, the string does not grow by doubling
+  // (a log of hundreds of MiB needed twice its size on the way).
   std::string bytes;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size <= max_bytes) {
+      bytes.reserve(static_cast<size_t>(size));
+    }
+  }
   char block[64 * 1024];
   while (stream) {
     stream.read(block, sizeof block);

@@ -150,7 +150,7 @@ void TimerService::run() {
   while (!stop_) {
     if (!aborted_.empty()) {
       Pending item = std::move(aborted_.front());
-      aborted_.erase(aborted_.begin());
+      aborted_.pop_front();
       running_id_ = item.id;
       lock.unlock();
       item.handler(true);

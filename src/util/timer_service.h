@@ -8,6 +8,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -86,7 +87,10 @@ class TimerService final : public ClockListener {
   DeadlineMap deadlines_;
   std::vector<TimerMap::node_type> spare_timers_;
   std::vector<DeadlineMap::node_type> spare_deadlines_;
-  std::vector<Pending> aborted_;  // cancelled with notify, to call on the thread
+  // Cancelled with notify, to call on the thread, first in first out (a
+  // deque: popped one by one, a vector's erase at the front made the drain
+  // of n cancelled timers quadratic).
+  std::deque<Pending> aborted_;
   uint64_t next_id_ = 1;
   uint64_t running_id_ = 0;
   bool stop_ = false;

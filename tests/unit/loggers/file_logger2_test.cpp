@@ -510,6 +510,25 @@ TEST(BtLogReader, IgnoresATruncatedLastRecordAndRejectsBadStatusBytes) {
   EXPECT_THROW(BT::ParseBtLog(bytes), BT::RuntimeError);
 }
 
+// A regular file is read whole, however large: FileLogger2 writes 256 MiB in
+// a few hours of a large tree, and the reader's bound for pipes (256 MiB)
+// made such a log unreadable. A sparse file: its zeros are IDLE records.
+TEST(BtLogReader, ReadsARegularFileLargerThanThePipeBound) {
+  const auto path = tempFile("large");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "BTCPP4-FileLogger2" << '\x01' << std::string(4, '\0')  // empty XML
+        << std::string("\x07\x00\x00\x00\x00\x00\x00\x00", 8);  // T0 = 7
+  }
+  const uintmax_t size = (uintmax_t(257) << 20) + 31;  // 31: the header
+  std::filesystem::resize_file(path, size);
+  const BT::BtLog log = BT::ReadBtLog(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(log.start_time_us, 7);
+  EXPECT_EQ(log.transitions.size(), (size - 31) / 9);
+  EXPECT_EQ(log.transitions.back().status, NodeStatus::IDLE);
+}
+
 namespace {
 // A port default with an ANSI colour escape: XML has no form for ESC.
 class ColouredPrefix : public BT::SyncActionNode {
