@@ -211,14 +211,8 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   const detail::LoadResult& load = detail::lastLoadOf(*parser);
   if (!load.main_tree_to_execute.empty()) {
     if (!detail::hasTree(*parser, load.main_tree_to_execute)) {
-      // The 4.10 text, located at the attribute that named the tree.
-      const std::vector<std::string> ids = parser->registeredBehaviorTrees();
-      const std::vector<std::string_view> known(ids.begin(), ids.end());
-      throw std::runtime_error(detail::locatedMessage(
-          {load.main_tree_file, load.main_tree_line, {}, {}},
-          "Can't find a tree with name: " + detail::shownInMessage(load.main_tree_to_execute) +
-              " (main_tree_to_execute)",
-          detail::didYouMean(load.main_tree_to_execute, known)));
+      detail::throwMissingMainTree(*parser, load.main_tree_to_execute, load.main_tree_file,
+                                   load.main_tree_line);
     }
     return load.main_tree_to_execute;
   }

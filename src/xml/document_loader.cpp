@@ -387,6 +387,8 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
   if (!state.first_main_tree) {
     const char* main = root->attribute("main_tree_to_execute");
     state.first_main_tree = main != nullptr ? std::string(main) : std::string();
+    state.first_main_tree_file = doc.file;
+    state.first_main_tree_line = root->line();
   }
   for (auto& defined : batch.trees) {
     if (state.trees.count(defined.id) == 0) {

@@ -18,6 +18,10 @@ bool hasTree(XMLParser& parser, const std::string& id);
 /// Whether instantiateTree() with no ID finds a main tree (the first
 /// document's main_tree_to_execute, or the only registered tree).
 bool choosesMainTree(XMLParser& parser);
+/// Throws the 4.10 "Can't find a tree with name: <id>" (std::runtime_error,
+/// as every unknown tree) located at the main_tree_to_execute that named it.
+[[noreturn]] void throwMissingMainTree(XMLParser& parser, const std::string& id,
+                                       const std::string& file, int line);
 /// Warnings of the last instantiateTree.
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser);
 

@@ -64,6 +64,9 @@ struct ParserState {
   std::unordered_map<std::string, SubtreeModel> subtree_models;  // survive clearing
   int anonymous_count = 0;
   std::optional<std::string> first_main_tree;  // of the first document ever loaded
+  // Where first_main_tree was read (its document, the <root> line).
+  std::string first_main_tree_file;
+  int first_main_tree_line = 0;
   std::vector<CreationWarning> warnings;       // of the last instantiation
 };
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "util/strings.h"
+#include "xml/parser_access.h"
 #include "xml/parser_state.h"
 #include "xml/tree_builder.h"
 #include "xml/verify.h"
@@ -56,6 +58,11 @@ Tree XMLParser::instantiateTree(const Blackboard::Ptr& root_blackboard,
     const auto& state = _p->state;
     if (state.first_main_tree && !state.first_main_tree->empty()) {
       main_tree_to_execute = *state.first_main_tree;
+      if (state.trees.count(main_tree_to_execute) == 0) {
+        // Located: the caller asked for no tree by name.
+        detail::throwMissingMainTree(*this, main_tree_to_execute, state.first_main_tree_file,
+                                     state.first_main_tree_line);
+      }
     } else if (state.trees.size() == 1) {
       main_tree_to_execute = state.trees.begin()->first;
     } else {
@@ -71,6 +78,8 @@ void XMLParser::clearInternalState() {
   state.documents.clear();
   state.anonymous_count = 0;
   state.first_main_tree.reset();
+  state.first_main_tree_file.clear();
+  state.first_main_tree_line = 0;
   state.warnings.clear();
 }
 
@@ -140,6 +149,17 @@ bool hasTree(XMLParser& parser, const std::string& id) {
 bool choosesMainTree(XMLParser& parser) {
   const auto& state = parser.impl().state;
   return (state.first_main_tree && !state.first_main_tree->empty()) || state.trees.size() == 1;
+}
+void throwMissingMainTree(XMLParser& parser, const std::string& id, const std::string& file,
+                          int line) {
+  std::vector<std::string_view> known;
+  for (const auto& [tree_id, definition] : parser.impl().state.trees) {
+    known.emplace_back(tree_id);
+  }
+  throw std::runtime_error(locatedMessage(
+      {file, line, {}, {}},
+      "Can't find a tree with name: " + shownInMessage(id) + " (main_tree_to_execute)",
+      didYouMean(id, known)));
 }
 const std::vector<CreationWarning>& warningsOf(XMLParser& parser) {
   return parser.impl().state.warnings;

@@ -457,6 +457,21 @@ TEST_F(XmlParsing, MainTreeThatDoesNotExist_IsReportedAtItsAttribute) {
   EXPECT_NE(what.find("did you mean 'Main'?"), std::string::npos) << what;
 }
 
+// createTree("") takes the first document's main tree: when it is missing,
+// the error named only the tree, nowhere (the caller asked for none by name).
+TEST_F(XmlParsing, FirstDocumentsMissingMainTree_IsReportedAtItsAttributeByCreateTree) {
+  factory.registerBehaviorTreeFromText(
+      "\n\n<root BTCPP_format=\"4\" main_tree_to_execute=\"Mian\">\n"
+      "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n</root>");
+  const std::string what =
+      canopy_test::messageOf<std::runtime_error>([&] { (void)factory.createTree(""); });
+  EXPECT_EQ(what.rfind("(xml text):3: Can't find a tree with name: Mian (main_tree_to_execute)",
+                       0),
+            0u)
+      << what;
+  EXPECT_NE(what.find("did you mean 'Main'?"), std::string::npos) << what;
+}
+
 TEST_F(XmlParsing, ThrowsRuntimeError_WhenBlackboardIsNull) {
   factory.registerBehaviorTreeFromText(mainTree("<AlwaysSuccess/>"));
   EXPECT_THROW((void)factory.createTree("Main", nullptr), BT::RuntimeError);
