@@ -4,9 +4,9 @@
 // JsonExporter and the blackboard / tree JSON export and import.
 #include "behaviortree_cpp/json_export.h"
 
-#include <optional>
-
+#include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "behaviortree_cpp/bt_factory.h"
 
@@ -94,6 +94,46 @@ JsonExporter::Entry vectorEntry(const nlohmann::json& source) {
   return {Any(source.get<std::vector<T>>()), TypeInfo::Create<std::vector<T>>()};
 }
 
+// The first element of `source` that is no integer of int's range, or npos.
+// nlohmann's get<int> casts: 3000000000 became -1294967296, 2.5 became 2.
+size_t firstElementNotAnInt(const nlohmann::json& source) {
+  for (size_t i = 0; i < source.size(); i++) {
+    const auto& element = source[i];
+    const bool fits =
+        element.is_number_unsigned()
+            ? element.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())
+            : element.is_number_integer() &&
+                  element.get<int64_t>() >= std::numeric_limits<int>::min() &&
+                  element.get<int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
+JsonExporter::ExpectedEntry intVectorEntry(const nlohmann::json& source) {
+  if (!source.is_array()) {
+    return nonstd::make_unexpected(StrCat("not an array: ", source.dump()));
+  }
+  if (const size_t bad = firstElementNotAnInt(source); bad != std::string::npos) {
+    return nonstd::make_unexpected(StrCat("element ", std::to_string(bad), " (",
+                                          source[bad].dump(), ") is not an int"));
+  }
+  return vectorEntry<int>(source);
+}
+
+// An array whose first element is an integer: ints, or doubles when an
+// element is a number with a fraction or an exponent ([1, 2.5]).
+JsonExporter::ExpectedEntry integerArrayEntry(const nlohmann::json& source) {
+  const size_t bad = firstElementNotAnInt(source);
+  if (bad != std::string::npos && source[bad].is_number_float() &&
+      std::all_of(source.begin(), source.end(), [](const auto& e) { return e.is_number(); })) {
+    return vectorEntry<double>(source);
+  }
+  return intVectorEntry(source);
+}
+
 }  // namespace
 
 JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source) const {
@@ -122,7 +162,7 @@ JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source)
         return vectorEntry<bool>(source);
       }
       if (first.is_number_integer()) {
-        return vectorEntry<int>(source);
+        return integerArrayEntry(source);
       }
       if (first.is_number_float()) {
         return vectorEntry<double>(source);
@@ -158,7 +198,7 @@ JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source,
     return it->second(source);
   }
   if (type == typeid(std::vector<int>)) {
-    return vectorEntry<int>(source);
+    return intVectorEntry(source);
   }
   if (type == typeid(std::vector<double>)) {
     return vectorEntry<double>(source);
@@ -213,12 +253,17 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
   }
 }
 
+namespace {
+// The member of ExportTreeToJSON's document that holds a subtree's blackboard.
+const std::string& memberNameOf(const Tree::Subtree& subtree) {
+  return subtree.instance_name.empty() ? subtree.tree_ID : subtree.instance_name;
+}
+}  // namespace
+
 nlohmann::json ExportTreeToJSON(const Tree& tree) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& subtree : tree.subtrees) {
-    const std::string& name =
-        subtree->instance_name.empty() ? subtree->tree_ID : subtree->instance_name;
-    out[name] = ExportBlackboardToJSON(*subtree->blackboard);
+    out[memberNameOf(*subtree)] = ExportBlackboardToJSON(*subtree->blackboard);
   }
   return out;
 }
@@ -226,6 +271,20 @@ nlohmann::json ExportTreeToJSON(const Tree& tree) {
 void ImportTreeFromJSON(const nlohmann::json& json, Tree& tree) {
   if (json.size() != tree.subtrees.size()) {
     throw std::runtime_error("Number of blackboards don't match:");
+  }
+  // ExportTreeToJSON's document names each member after its subtree, and
+  // nlohmann keeps members sorted by name: taken in that order (4.10), the
+  // subtree "Arm" got the main tree's values and the main tree Arm's. By
+  // name when every subtree has its member; in order for any other document.
+  const bool by_name = json.is_object() && std::all_of(tree.subtrees.begin(), tree.subtrees.end(),
+                                                       [&](const auto& subtree) {
+                                                         return json.contains(memberNameOf(*subtree));
+                                                       });
+  if (by_name) {
+    for (const auto& subtree : tree.subtrees) {
+      ImportBlackboardFromJSON(json.at(memberNameOf(*subtree)), *subtree->blackboard);
+    }
+    return;
   }
   size_t index = 0;
   for (const auto& [name, content] : json.items()) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "behaviortree_cpp/blackboard.h"
+#include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/json_export.h"
 #include "behaviortree_cpp/scripting/script_parser.hpp"
 
@@ -264,3 +265,70 @@ TEST(JsonExporter, PublicConvertFromJsonAndStartWith_AsTheTutorialUsesThem) {
   EXPECT_THROW((void)BT::convertFromJSON("{bad", typeid(Point2D)), std::runtime_error);
   EXPECT_THROW((void)BT::convertFromJSON<Unregistered>("{}"), std::runtime_error);
 }
+
+// nlohmann's get<std::vector<int>> casts each element: 5000000000 became
+// 705032704 and 2.5 became 2, silently, while a scalar 5000000000 stays an
+// int64 and the ';' text form refuses the value.
+TEST(BlackboardJson, IntegerArraysAreNeverCut_BeyondIntIsSkipped_AFractionMakesDoubles) {
+  const nlohmann::json json =
+      nlohmann::json::parse(R"({"ids": [1, 5000000000], "mix": [1, 2.5], "small": [1, -2]})");
+  auto target = BT::Blackboard::create();
+  BT::ImportBlackboardFromJSON(json, *target);
+  EXPECT_EQ(target->getEntry("ids"), nullptr);
+  EXPECT_EQ(target->get<std::vector<double>>("mix"), (std::vector<double>{1.0, 2.5}));
+  EXPECT_EQ(target->get<std::vector<int>>("small"), (std::vector<int>{1, -2}));
+
+  const auto typed = BT::JsonExporter::get().fromJson(nlohmann::json::parse("[1, 2.5]"),
+                                                      typeid(std::vector<int>));
+  ASSERT_FALSE(typed.has_value());
+  EXPECT_EQ(typed.error(), "element 1 (2.5) is not an int");
+  const auto huge = BT::JsonExporter::get().fromJson(
+      nlohmann::json::parse("[18446744073709551615]"), typeid(std::vector<int>));
+  ASSERT_FALSE(huge.has_value());
+  EXPECT_EQ(huge.error(), "element 0 (18446744073709551615) is not an int");
+}
+
+namespace {
+class IntList : public BT::SyncActionNode {
+ public:
+  IntList(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<std::vector<int>>("values")}; }
+  BT::NodeStatus tick() override { return BT::NodeStatus::SUCCESS; }
+};
+}  // namespace
+
+TEST(JsonExporter, AnIntVectorLiteralWithAValueBeyondIntIsACreationError) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<IntList>("IntList");
+  const std::string xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <IntList values="json:[1, 3000000000]"/></BehaviorTree></root>)";
+  try {
+    (void)factory.createTreeFromText(xml);
+    FAIL() << "no exception";
+  } catch (const std::exception& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("(xml text):2"), std::string::npos) << what;
+    EXPECT_NE(what.find("element 1 (3000000000) is not an int"), std::string::npos) << what;
+  }
+}
+
+// ExportTreeToJSON names each member after its subtree; nlohmann sorts them
+// by name. Taken in that order, the subtree "Arm" (sorted first) got the main
+// tree's entries and the main tree Arm's.
+TEST(BlackboardJson, ATreesExportImportsBackIntoTheSubtreesItCameFrom) {
+  BT::BehaviorTreeFactory factory;
+  const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main"><Sequence><Script code="main_var := 1"/>
+        <SubTree ID="Child" name="Arm"/></Sequence></BehaviorTree>
+      <BehaviorTree ID="Child"><Script code="child_var := 2"/></BehaviorTree></root>)";
+  auto tree = factory.createTreeFromText(xml);
+  ASSERT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  const nlohmann::json saved = BT::ExportTreeToJSON(tree);
+  auto fresh = factory.createTreeFromText(xml);
+  BT::ImportTreeFromJSON(saved, fresh);
+  EXPECT_EQ(BT::ExportTreeToJSON(fresh), saved);
+  EXPECT_EQ(fresh.subtrees[0]->blackboard->getEntry("child_var"), nullptr);
+  EXPECT_EQ(fresh.subtrees[1]->blackboard->get<int>("child_var"), 2);
+}
+
