@@ -70,9 +70,40 @@ namespace detail {
 namespace {
 // Longer lines are shown as a window around the error's column, and longer
 // scripts quoted by their start: a generated script may be megabytes long.
+// Counted in characters, cut between them: a script's strings may hold any
+// UTF-8 text, and a message must not end inside a character.
 constexpr size_t kShownLine = 160;
 constexpr size_t kShownAround = 60;
 constexpr size_t kQuotedScript = 200;
+
+bool continuesACharacter(char byte) { return (static_cast<unsigned char>(byte) & 0xC0) == 0x80; }
+
+size_t countCharacters(std::string_view text) {
+  return static_cast<size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return !continuesACharacter(c); }));
+}
+
+// The byte offset `count` characters before `at` (or 0).
+size_t charactersBefore(std::string_view text, size_t at, size_t count) {
+  while (at > 0 && count > 0) {
+    at--;
+    if (!continuesACharacter(text[at])) {
+      count--;
+    }
+  }
+  return at;
+}
+
+// The byte offset `count` characters after `at` (or the end).
+size_t charactersAfter(std::string_view text, size_t at, size_t count) {
+  for (; at < text.size() && count > 0; count--) {
+    at++;
+    while (at < text.size() && continuesACharacter(text[at])) {
+      at++;
+    }
+  }
+  return at;
+}
 }  // namespace
 
 std::string describeScriptError(std::string_view script, std::string_view message,
@@ -90,34 +121,41 @@ std::string describeScriptError(std::string_view script, std::string_view messag
   }
   std::string_view prefix;
   std::string_view suffix;
-  if (line_end - line_start > kShownLine) {
-    if (position - line_start > kShownAround) {
-      line_start = position - kShownAround;
+  if (countCharacters(script.substr(line_start, line_end - line_start)) > kShownLine) {
+    if (countCharacters(script.substr(line_start, position - line_start)) > kShownAround) {
+      line_start = charactersBefore(script, position, kShownAround);
       prefix = "...";
     }
-    if (line_end - position > kShownAround) {
-      line_end = position + kShownAround;
+    if (countCharacters(script.substr(position, line_end - position)) > kShownAround) {
+      line_end = charactersAfter(script, position, kShownAround);
       suffix = "...";
     }
   }
-  const size_t column = prefix.size() + (position - line_start);
   std::string out(message);
   out += "\n    ";
   out += prefix;
   out += script.substr(line_start, line_end - line_start);
   out += suffix;
   out += "\n    ";
-  out += std::string(column, ' ');
+  // One pad per character before the caret; a tab stays a tab, so that the
+  // caret lines up under it wherever the terminal's tab stops are.
+  out.append(prefix.size(), ' ');
+  for (size_t i = line_start; i < position; i++) {
+    if (!continuesACharacter(script[i])) {
+      out += script[i] == '\t' ? '\t' : ' ';
+    }
+  }
   out += '^';
   return out;
 }
 
 std::string scriptErrorText(std::string_view script, std::string_view error) {
-  if (script.size() <= kQuotedScript) {
+  const size_t characters = countCharacters(script);
+  if (characters <= kQuotedScript) {
     return StrCat("Error in the script \"", script, "\"\n", error);
   }
-  return StrCat("Error in the script \"", script.substr(0, kQuotedScript), "...\" (",
-                std::to_string(script.size()), " characters)\n", error);
+  return StrCat("Error in the script \"", script.substr(0, charactersAfter(script, 0, kQuotedScript)),
+                "...\" (", std::to_string(characters), " characters)\n", error);
 }
 
 namespace {

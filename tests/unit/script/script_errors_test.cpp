@@ -481,6 +481,67 @@ TEST(XmlScriptErrors, QuotesTheStartOfALongScript_WhenItHasAnError) {
   }
 }
 
+namespace {
+std::string scriptCreationError(const std::string& code) {
+  BT::BehaviorTreeFactory factory;
+  try {
+    auto tree =
+        factory.createTreeFromText(canopy_test::mainTree("<Script code=\"" + code + "\"/>"));
+  } catch (const BT::RuntimeError& err) {
+    return err.what();
+  }
+  return "tree created";
+}
+
+// Whether every multi-byte sequence of `text` is complete (lead byte, then
+// as many continuation bytes as it announces).
+bool wholeUtf8Characters(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const size_t length = lead < 0x80 ? 1 : lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
+    if (length == 0 || i + length > text.size()) {
+      return false;
+    }
+    for (size_t k = 1; k < length; k++) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) {
+        return false;
+      }
+    }
+    i += length;
+  }
+  return true;
+}
+}  // namespace
+
+// The caret, the window around it and the quoted script count characters,
+// not bytes: a script's string may hold any UTF-8 text. The caret sat five
+// columns past a line of five 'é', and a window or quote cut inside a
+// character made the message invalid UTF-8.
+TEST(XmlScriptErrors, CaretWindowAndQuoteCountCharacters_NotBytes) {
+  const std::string e5 = "\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9";  // ééééé
+  const std::string short_error = scriptCreationError("msg := '" + e5 + "' +");
+  EXPECT_NE(short_error.find("\n    msg := '" + e5 + "' +\n    " + std::string(16, ' ') + "^"),
+            std::string::npos)
+      << short_error;
+  // A tab before the error stays a tab in the caret line.
+  const std::string tab_error = scriptCreationError("a := 1;&#9;b := +");
+  EXPECT_NE(tab_error.find("\n    a := 1;\tb := +\n    " + std::string(7, ' ') + "\t" +
+                           std::string(5, ' ') + "^"),
+            std::string::npos)
+      << tab_error;
+  std::string many;
+  for (int i = 0; i < 250; i++) {
+    many += "\xC3\xA9";
+  }
+  const std::string code = "msg := 'x" + many + "' +";  // 262 characters, 512 bytes
+  const std::string long_error = scriptCreationError(code);
+  EXPECT_TRUE(wholeUtf8Characters(long_error)) << long_error;
+  EXPECT_NE(long_error.find("...\" (262 characters)"), std::string::npos) << long_error;
+  EXPECT_NE(long_error.find("\n    ...\xC3\xA9"), std::string::npos) << long_error;
+  EXPECT_NE(long_error.find("\n    " + std::string(63, ' ') + "^"), std::string::npos)
+      << long_error;
+}
+
 // ---------------------------------------------------------------------------
 // Run-time errors inside Script nodes reach tickOnce() as NodeExecutionError.
 
