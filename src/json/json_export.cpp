@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <set>
+#include <string_view>
 
 #include "behaviortree_cpp/bt_factory.h"
 
@@ -89,49 +91,64 @@ JsonExporter::Entry integerEntry(const nlohmann::json& source) {
   return {Any(value), TypeInfo::Create<int64_t>()};
 }
 
+// Whether a JSON value is an element of a std::vector<T> as it is: nlohmann's
+// get<std::vector<int>> casts, so 3000000000 became -1294967296 and 2.5
+// became 2, and it threw type_error for a string among numbers.
 template <typename T>
-JsonExporter::Entry vectorEntry(const nlohmann::json& source) {
-  return {Any(source.get<std::vector<T>>()), TypeInfo::Create<std::vector<T>>()};
-}
-
-// The first element of `source` that is no integer of int's range, or npos.
-// nlohmann's get<int> casts: 3000000000 became -1294967296, 2.5 became 2.
-size_t firstElementNotAnInt(const nlohmann::json& source) {
-  for (size_t i = 0; i < source.size(); i++) {
-    const auto& element = source[i];
-    const bool fits =
-        element.is_number_unsigned()
-            ? element.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())
-            : element.is_number_integer() &&
-                  element.get<int64_t>() >= std::numeric_limits<int>::min() &&
-                  element.get<int64_t>() <= std::numeric_limits<int>::max();
-    if (!fits) {
-      return i;
+bool holdsElementOf(const nlohmann::json& element) {
+  if constexpr (std::is_same_v<T, int>) {
+    if (element.is_number_unsigned()) {
+      return element.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max());
     }
+    return element.is_number_integer() &&
+           element.get<int64_t>() >= std::numeric_limits<int>::min() &&
+           element.get<int64_t>() <= std::numeric_limits<int>::max();
+  } else if constexpr (std::is_same_v<T, double>) {
+    return element.is_number();
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return element.is_boolean();
+  } else {
+    return element.is_string();
   }
-  return std::string::npos;
 }
 
-JsonExporter::ExpectedEntry intVectorEntry(const nlohmann::json& source) {
+template <typename T>
+const char* elementName() {
+  if constexpr (std::is_same_v<T, int>) {
+    return "an int";
+  } else if constexpr (std::is_same_v<T, double>) {
+    return "a number";
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return "a bool";
+  } else {
+    return "a string";
+  }
+}
+
+// A std::vector<T> of the JSON array `source`, or which element is none.
+template <typename T>
+JsonExporter::ExpectedEntry vectorEntry(const nlohmann::json& source) {
   if (!source.is_array()) {
     return nonstd::make_unexpected(StrCat("not an array: ", source.dump()));
   }
-  if (const size_t bad = firstElementNotAnInt(source); bad != std::string::npos) {
-    return nonstd::make_unexpected(StrCat("element ", std::to_string(bad), " (",
-                                          source[bad].dump(), ") is not an int"));
+  for (size_t i = 0; i < source.size(); i++) {
+    if (!holdsElementOf<T>(source[i])) {
+      return nonstd::make_unexpected(StrCat("element ", std::to_string(i), " (",
+                                            source[i].dump(), ") is not ", elementName<T>()));
+    }
   }
-  return vectorEntry<int>(source);
+  return JsonExporter::Entry{Any(source.get<std::vector<T>>()),
+                             TypeInfo::Create<std::vector<T>>()};
 }
 
-// An array whose first element is an integer: ints, or doubles when an
+// An array whose first element is an integer: ints, or doubles when one
 // element is a number with a fraction or an exponent ([1, 2.5]).
 JsonExporter::ExpectedEntry integerArrayEntry(const nlohmann::json& source) {
-  const size_t bad = firstElementNotAnInt(source);
-  if (bad != std::string::npos && source[bad].is_number_float() &&
-      std::all_of(source.begin(), source.end(), [](const auto& e) { return e.is_number(); })) {
+  const auto is_float = [](const nlohmann::json& e) { return e.is_number_float(); };
+  if (std::any_of(source.begin(), source.end(), is_float)) {
     return vectorEntry<double>(source);
   }
-  return intVectorEntry(source);
+  return vectorEntry<int>(source);
 }
 
 }  // namespace
@@ -198,7 +215,7 @@ JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source,
     return it->second(source);
   }
   if (type == typeid(std::vector<int>)) {
-    return intVectorEntry(source);
+    return vectorEntry<int>(source);
   }
   if (type == typeid(std::vector<double>)) {
     return vectorEntry<double>(source);
@@ -276,10 +293,16 @@ void ImportTreeFromJSON(const nlohmann::json& json, Tree& tree) {
   // nlohmann keeps members sorted by name: taken in that order (4.10), the
   // subtree "Arm" got the main tree's values and the main tree Arm's. By
   // name when every subtree has its member; in order for any other document.
-  const bool by_name = json.is_object() && std::all_of(tree.subtrees.begin(), tree.subtrees.end(),
-                                                       [&](const auto& subtree) {
-                                                         return json.contains(memberNameOf(*subtree));
-                                                       });
+  // Only when the names tell the subtrees apart: a SubTree named like the
+  // main tree shares its member (ExportTreeToJSON kept one of the two).
+  std::set<std::string_view> names;
+  for (const auto& subtree : tree.subtrees) {
+    names.insert(memberNameOf(*subtree));
+  }
+  const bool by_name = json.is_object() && names.size() == tree.subtrees.size() &&
+                       std::all_of(names.begin(), names.end(), [&](std::string_view name) {
+                         return json.contains(std::string(name));
+                       });
   if (by_name) {
     for (const auto& subtree : tree.subtrees) {
       ImportBlackboardFromJSON(json.at(memberNameOf(*subtree)), *subtree->blackboard);

@@ -13,6 +13,7 @@
 
 #include "script/compiled_script.h"
 #include "script/script_errors.h"
+#include "util/utf8.h"
 
 namespace BT {
 
@@ -76,33 +77,31 @@ constexpr size_t kShownLine = 160;
 constexpr size_t kShownAround = 60;
 constexpr size_t kQuotedScript = 200;
 
-bool continuesACharacter(char byte) { return (static_cast<unsigned char>(byte) & 0xC0) == 0x80; }
+// The offset of the character after the one at `at`: a well-formed UTF-8
+// sequence is one character, any other byte one of its own (a script may
+// hold bytes that are no UTF-8; each then counts, so the limits still hold).
+size_t nextCharacter(std::string_view text, size_t at) {
+  if (static_cast<unsigned char>(text[at]) < 0x80) {
+    return at + 1;
+  }
+  const size_t length = utf8SequenceLength(text, at);
+  return at + (length > 0 ? length : 1);
+}
 
 size_t countCharacters(std::string_view text) {
-  return static_cast<size_t>(
-      std::count_if(text.begin(), text.end(), [](char c) { return !continuesACharacter(c); }));
-}
-
-// The byte offset `count` characters before `at` (or 0).
-size_t charactersBefore(std::string_view text, size_t at, size_t count) {
-  while (at > 0 && count > 0) {
-    at--;
-    if (!continuesACharacter(text[at])) {
-      count--;
-    }
+  size_t count = 0;
+  for (size_t at = 0; at < text.size(); at = nextCharacter(text, at)) {
+    count++;
   }
-  return at;
+  return count;
 }
 
-// The byte offset `count` characters after `at` (or the end).
+// The offset `count` characters after `at` (or the end).
 size_t charactersAfter(std::string_view text, size_t at, size_t count) {
   for (; at < text.size() && count > 0; count--) {
-    at++;
-    while (at < text.size() && continuesACharacter(text[at])) {
-      at++;
-    }
+    at = nextCharacter(text, at);
   }
-  return at;
+  return std::min(at, text.size());
 }
 }  // namespace
 
@@ -119,11 +118,23 @@ std::string describeScriptError(std::string_view script, std::string_view messag
   if (line_end == std::string_view::npos) {
     line_end = script.size();
   }
+  // A position inside a character (a byte the lexer quoted) points at it.
+  size_t character_start = line_start;
+  size_t column = 0;  // characters from line_start to position
+  while (character_start < position) {
+    const size_t next = nextCharacter(script, character_start);
+    if (next > position) {
+      break;
+    }
+    character_start = next;
+    column++;
+  }
+  position = character_start;
   std::string_view prefix;
   std::string_view suffix;
   if (countCharacters(script.substr(line_start, line_end - line_start)) > kShownLine) {
-    if (countCharacters(script.substr(line_start, position - line_start)) > kShownAround) {
-      line_start = charactersBefore(script, position, kShownAround);
+    if (column > kShownAround) {
+      line_start = charactersAfter(script, line_start, column - kShownAround);
       prefix = "...";
     }
     if (countCharacters(script.substr(position, line_end - position)) > kShownAround) {
@@ -140,10 +151,8 @@ std::string describeScriptError(std::string_view script, std::string_view messag
   // One pad per character before the caret; a tab stays a tab, so that the
   // caret lines up under it wherever the terminal's tab stops are.
   out.append(prefix.size(), ' ');
-  for (size_t i = line_start; i < position; i++) {
-    if (!continuesACharacter(script[i])) {
-      out += script[i] == '\t' ? '\t' : ' ';
-    }
+  for (size_t at = line_start; at < position; at = nextCharacter(script, at)) {
+    out += script[at] == '\t' ? '\t' : ' ';
   }
   out += '^';
   return out;

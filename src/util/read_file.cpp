@@ -3,6 +3,8 @@
 #include "util/read_file.h"
 
 #include <cerrno>
+#include <new>
+#include <stdexcept>
 #include <system_error>
 #include <fstream>
 
@@ -25,22 +27,31 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
   }
   // In blocks up to the bound: a device or a pipe may never end. A regular
   // file's size is known: reserved, the string does not grow by doubling
-  // (a log of hundreds of MiB needed twice its size on the way).
+  // (a log of hundreds of MiB needed twice its size on the way). A file too
+  // large for the memory is a reason like the others, not std::bad_alloc.
   std::string bytes;
-  if (std::filesystem::is_regular_file(path, ec)) {
-    const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size <= max_bytes) {
-      bytes.reserve(static_cast<size_t>(size));
+  try {
+    if (std::filesystem::is_regular_file(path, ec)) {
+      const auto size = std::filesystem::file_size(path, ec);
+      if (!ec && size <= max_bytes) {
+        bytes.reserve(static_cast<size_t>(size));
+      }
     }
-  }
-  char block[64 * 1024];
-  while (stream) {
-    stream.read(block, sizeof block);
-    bytes.append(block, static_cast<size_t>(stream.gcount()));
-    if (bytes.size() > max_bytes) {
-      problem = "it is larger than " + std::to_string(max_bytes >> 20) + " MiB";
-      return std::nullopt;
+    char block[64 * 1024];
+    while (stream) {
+      stream.read(block, sizeof block);
+      bytes.append(block, static_cast<size_t>(stream.gcount()));
+      if (bytes.size() > max_bytes) {
+        problem = "it is larger than " + std::to_string(max_bytes >> 20) + " MiB";
+        return std::nullopt;
+      }
     }
+  } catch (const std::bad_alloc&) {
+    problem = "it is too large to be read into memory";
+    return std::nullopt;
+  } catch (const std::length_error&) {
+    problem = "it is too large to be read into memory";
+    return std::nullopt;
   }
   if (stream.bad()) {
     problem = "it cannot be read";

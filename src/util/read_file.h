@@ -15,8 +15,8 @@ namespace BT::detail {
 
 /// The file's bytes, or nullopt with `problem` saying why: the system's
 /// reason when it cannot be opened ("No such file or directory"), "it is a
-/// directory", "it is larger than N MiB" (more than `max_bytes`), or "it
-/// cannot be read".
+/// directory", "it is larger than N MiB" (more than `max_bytes`), "it is
+/// too large to be read into memory", or "it cannot be read".
 std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t max_bytes,
                                        std::string& problem);
 

@@ -282,6 +282,16 @@ TEST(BlackboardJson, IntegerArraysAreNeverCut_BeyondIntIsSkipped_AFractionMakesD
                                                       typeid(std::vector<int>));
   ASSERT_FALSE(typed.has_value());
   EXPECT_EQ(typed.error(), "element 1 (2.5) is not an int");
+  // Whatever the order of the elements; a wrong element is an error, not a throw.
+  const auto doubles = BT::JsonExporter::get().fromJson(nlohmann::json::parse("[1, 3000000000, 2.5]"));
+  ASSERT_TRUE(doubles.has_value());
+  EXPECT_EQ(doubles->first.cast<std::vector<double>>(), (std::vector<double>{1, 3e9, 2.5}));
+  const auto mixed = BT::JsonExporter::get().fromJson(nlohmann::json::parse(R"([1, "a"])"));
+  ASSERT_FALSE(mixed.has_value());
+  EXPECT_EQ(mixed.error(), R"(element 1 ("a") is not an int)");
+  const auto strings = BT::JsonExporter::get().fromJson(nlohmann::json::parse(R"(["a", 1])"));
+  ASSERT_FALSE(strings.has_value());
+  EXPECT_EQ(strings.error(), "element 1 (1) is not a string");
   const auto huge = BT::JsonExporter::get().fromJson(
       nlohmann::json::parse("[18446744073709551615]"), typeid(std::vector<int>));
   ASSERT_FALSE(huge.has_value());
@@ -330,5 +340,18 @@ TEST(BlackboardJson, ATreesExportImportsBackIntoTheSubtreesItCameFrom) {
   EXPECT_EQ(BT::ExportTreeToJSON(fresh), saved);
   EXPECT_EQ(fresh.subtrees[0]->blackboard->getEntry("child_var"), nullptr);
   EXPECT_EQ(fresh.subtrees[1]->blackboard->get<int>("child_var"), 2);
+
+  // A SubTree named like the main tree shares its member: the names do not
+  // tell the blackboards apart, so the members are taken in order (each
+  // subtree got the one member, and a third was dropped).
+  const std::string clash = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main"><SubTree ID="Child" name="Main"/></BehaviorTree>
+      <BehaviorTree ID="Child"><AlwaysSuccess/></BehaviorTree></root>)";
+  auto clashing = factory.createTreeFromText(clash);
+  BT::ImportTreeFromJSON(nlohmann::json::parse(R"({"Main": {"m": 10}, "Zzz": {"z": 1}})"),
+                         clashing);
+  EXPECT_EQ(clashing.subtrees[0]->blackboard->get<int>("m"), 10);
+  EXPECT_EQ(clashing.subtrees[0]->blackboard->getEntry("z"), nullptr);
+  EXPECT_EQ(clashing.subtrees[1]->blackboard->get<int>("z"), 1);
 }
 

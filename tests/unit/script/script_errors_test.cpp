@@ -540,6 +540,16 @@ TEST(XmlScriptErrors, CaretWindowAndQuoteCountCharacters_NotBytes) {
   EXPECT_NE(long_error.find("\n    ...\xC3\xA9"), std::string::npos) << long_error;
   EXPECT_NE(long_error.find("\n    " + std::string(63, ' ') + "^"), std::string::npos)
       << long_error;
+  // A character outside a string: its first byte is the invalid token (10
+  // §2, 4.10's text); the caret stands under the character, shown whole.
+  const std::string token_error = scriptCreationError("x := \xC3\xA9;");
+  EXPECT_NE(token_error.find("Invalid token '\xC3' at position 5"), std::string::npos)
+      << token_error;
+  EXPECT_NE(token_error.find("\n    x := \xC3\xA9;\n         ^"), std::string::npos) << token_error;
+  // Bytes that are no UTF-8 count one each: the window still bounds the line.
+  const std::string bytes_error =
+      BT::ParseScript("x := '" + std::string(100000, '\x80') + "' + )").error();
+  EXPECT_LT(bytes_error.size(), 1000u);
 }
 
 // ---------------------------------------------------------------------------
