@@ -26,6 +26,7 @@ namespace {
 constexpr size_t kMaxRecordedTransitions = 1000;
 // Larger requests are dropped by ZeroMQ itself (the peer is disconnected).
 constexpr int64_t kMaxRequestBytes = 16 * 1024 * 1024;
+constexpr int64_t kMaxSubscriptionBytes = 256;
 
 using Parts = std::vector<std::string>;
 
@@ -268,7 +269,11 @@ struct Groot2Publisher::PImpl {
       heartbeat_cv.wait_for(lock, std::chrono::milliseconds(10));
       const bool now_alive =
           steadyNowMs() - last_request_ms.load() < max_heartbeat_ms.load();
-      if (now_alive != alive) {
+      // While the client is gone, every period: a hook inserted meanwhile
+      // (a request, then silence longer than the delay; or any request when
+      // the delay is 0) is disabled too. Acting only on the change, such a
+      // breakpoint paused the tree for good.
+      if (now_alive != alive || !now_alive) {
         alive = now_alive;
         hooks->setClientAlive(alive);
       }
@@ -325,6 +330,10 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     socket->set(zmq::sockopt::sndtimeo, 1000);
   }
   _p->server.set(zmq::sockopt::maxmsgsize, kMaxRequestBytes);
+  // What a PUB socket receives is subscriptions (Groot2 sends one, empty),
+  // processed inside the tick thread's send of a breakpoint: unbounded, one
+  // peer's 17 MB subscription took seconds of that tick and a GB of memory.
+  _p->publisher.set(zmq::sockopt::maxmsgsize, kMaxSubscriptionBytes);
   // A port in use throws zmq::error_t (EADDRINUSE), as in 4.x: callers
   // catch it to try another port.
   _p->server.bind("tcp://*:" + std::to_string(server_port));

@@ -243,16 +243,21 @@ nlohmann::json HookRegistry::dump() const {
 
 void HookRegistry::setClientAlive(bool alive) {
   std::lock_guard<std::mutex> lock(mutex_);
+  bool changed = false;  // called every 10 ms while the client is gone
   for (auto& [key, hook] : hooks_) {
     if (!alive && hook->enabled) {
       hook->enabled = false;
       hook->disabled_by_heartbeat = true;
+      changed = true;
     } else if (alive && hook->disabled_by_heartbeat) {
       hook->enabled = true;
       hook->disabled_by_heartbeat = false;
+      changed = true;
     }
   }
-  changed_.notify_all();
+  if (changed) {
+    changed_.notify_all();
+  }
 }
 
 void HookRegistry::close() {

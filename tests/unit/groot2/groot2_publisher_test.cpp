@@ -6,6 +6,8 @@
 // the transition recorder and the heartbeat (docs/formats/groot2.md).
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -692,6 +694,55 @@ TEST_F(Groot2Publisher, Recording_TransitionsAreNineByteRecordsMovedOutByT) {
 }
 
 //---------------------------------------------------------------- heartbeat
+
+// With a delay of 0 the client is "gone" before any hook exists: acting only
+// when that changed, the heartbeat never disabled the breakpoint inserted
+// next, and the tick waited there for good (docs: a breakpoint never
+// deadlocks the program).
+TEST_F(Groot2Publisher, Heartbeat_ZeroDelay_ABreakpointInsertedLaterIsReleased) {
+  load(kThreeActions);
+  publisher->setMaxHeartbeatDelay(milliseconds(0));
+  std::this_thread::sleep_for(milliseconds(50));  // the heartbeat has seen it
+  ok('I', hookJson(uidOf("target"), kPre, kBreakpoint, "SKIPPED"));
+  ticker = std::make_unique<TickThread>(tree);
+  ASSERT_TRUE(ticker->waitDone(milliseconds(5000)));
+  EXPECT_EQ(ticker->result(), NodeStatus::SUCCESS);  // disabled: no substitution
+}
+
+// A PUB socket receives subscriptions; unbounded, one peer's 17 MB
+// subscription took seconds of the tick thread's send and a GB of memory.
+// Such a peer is now disconnected (by the size limit) as it sends it.
+TEST_F(Groot2Publisher, APeerSendingAHugeSubscriptionIsDisconnected) {
+  load(kThreeActions);
+  zmq::socket_t peer(groot2_test::clientContext(), zmq::socket_type::sub);
+  peer.set(zmq::sockopt::linger, 0);
+  peer.set(zmq::sockopt::reconnect_ivl, 10000);  // one connection to watch
+  zmq::socket_t events(groot2_test::clientContext(), zmq::socket_type::pair);
+  const std::string address = "inproc://huge_subscription_monitor";
+  ASSERT_EQ(zmq_socket_monitor(peer.handle(), address.c_str(),
+                               ZMQ_EVENT_CONNECTED | ZMQ_EVENT_DISCONNECTED),
+            0);
+  events.connect(address);
+  events.set(zmq::sockopt::rcvtimeo, 5000);
+  peer.connect("tcp://127.0.0.1:" + std::to_string(port + 1));
+  const auto next_event = [&]() -> int {
+    zmq::message_t header;
+    if (!events.recv(header) || header.size() < 2) {
+      return 0;
+    }
+    zmq::message_t endpoint;
+    (void)events.recv(endpoint);
+    uint16_t event = 0;
+    std::memcpy(&event, header.data(), sizeof event);
+    return event;
+  };
+  ASSERT_EQ(next_event(), ZMQ_EVENT_CONNECTED);
+  // 4 KB: over the limit (a SUB keeps its topics in a trie, one level per
+  // byte; the 17 MB one would overflow the stack of this socket's own reaper).
+  peer.set(zmq::sockopt::subscribe, std::string(4096, 'x'));
+  EXPECT_EQ(next_event(), ZMQ_EVENT_DISCONNECTED);
+  zmq_socket_monitor(peer.handle(), nullptr, 0);
+}
 
 TEST_F(Groot2Publisher, Heartbeat_ClientSilent_BlockedBreakpointReleased) {
   load(kThreeActions);
