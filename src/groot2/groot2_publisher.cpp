@@ -330,7 +330,8 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     socket->set(zmq::sockopt::sndtimeo, 1000);
   }
   _p->server.set(zmq::sockopt::maxmsgsize, kMaxRequestBytes);
-  // What a PUB socket receives is subscriptions (Groot2 sends one, empty),
+  // What a PUB socket receives is subscriptions (Groot2 sends one, empty;
+  // the limit is on a frame: a topic and its one-byte prefix),
   // processed inside the tick thread's send of a breakpoint: unbounded, one
   // peer's 17 MB subscription took seconds of that tick and a GB of memory.
   _p->publisher.set(zmq::sockopt::maxmsgsize, kMaxSubscriptionBytes);

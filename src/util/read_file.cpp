@@ -47,9 +47,11 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
       }
     }
   } catch (const std::bad_alloc&) {
+    std::string().swap(bytes);  // the memory back first: the reason allocates too
     problem = "it is too large to be read into memory";
     return std::nullopt;
   } catch (const std::length_error&) {
+    std::string().swap(bytes);
     problem = "it is too large to be read into memory";
     return std::nullopt;
   }

@@ -336,14 +336,25 @@ TEST(StdCoutLogger, AttachedWhileAnotherThreadTicks_PrintsOnlyWholeLines) {
   BT::BehaviorTreeFactory factory;
   BT::Tree tree = makeTree(factory, kTwoActions);
   std::atomic<bool> stop{false};
+  std::atomic<int> ticks{0};
   const std::string printed = coutOf([&] {
     std::thread ticker([&] {
       while (!stop) {
         tree.tickOnce();
+        ticks++;
       }
     });
     for (int round = 0; round < 2000; round++) {
       BT::StdCoutLogger logger(tree);
+    }
+    {
+      // On a loaded machine the ticker may not have run while the loggers
+      // above lived: one more stays for two whole ticks, so lines exist.
+      BT::StdCoutLogger logger(tree);
+      const int target = ticks.load() + 2;
+      while (ticks.load() < target) {
+        std::this_thread::yield();
+      }
     }
     stop = true;
     ticker.join();
