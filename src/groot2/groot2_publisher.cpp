@@ -40,7 +40,22 @@ int64_t toMicroseconds(Duration d) {
   return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
 }
 
-Parts errorReply(const std::string& message) { return {"error", message}; }
+// A reason quotes what it refuses (nlohmann's parse error quotes what it read
+// of the token): a 15 MB unterminated JSON string came back whole. The text is
+// cut on a character boundary.
+constexpr size_t kMaxErrorReplyBytes = 1024;
+
+Parts errorReply(const std::string& message) {
+  if (message.size() <= kMaxErrorReplyBytes) {
+    return {"error", message};
+  }
+  size_t cut = kMaxErrorReplyBytes;
+  while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) {
+    cut--;  // a UTF-8 continuation byte: the character starts before it
+  }
+  return {"error", message.substr(0, cut) + "... (" +
+                       std::to_string(message.size() - cut) + " more bytes)"};
+}
 
 struct RecordedTransition {
   int64_t time_us;
@@ -267,15 +282,18 @@ struct Groot2Publisher::PImpl {
     std::unique_lock<std::mutex> lock(heartbeat_mutex);
     while (!stopping) {
       heartbeat_cv.wait_for(lock, std::chrono::milliseconds(10));
-      const bool now_alive =
-          steadyNowMs() - last_request_ms.load() < max_heartbeat_ms.load();
+      const auto client_alive = [this] {
+        return steadyNowMs() - last_request_ms.load() < max_heartbeat_ms.load();
+      };
+      const bool now_alive = client_alive();
       // While the client is gone, every period: a hook inserted meanwhile
       // (a request, then silence longer than the delay; or any request when
       // the delay is 0) is disabled too. Acting only on the change, such a
       // breakpoint paused the tree for good.
+      // The registry asks again under its lock: an `I` arriving after the
+      // check above was disabled for one period.
       if (now_alive != alive || !now_alive) {
-        alive = now_alive;
-        hooks->setClientAlive(alive);
+        alive = hooks->setClientAlive(client_alive);
       }
     }
   }

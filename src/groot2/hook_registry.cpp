@@ -241,8 +241,9 @@ nlohmann::json HookRegistry::dump() const {
   return out;
 }
 
-void HookRegistry::setClientAlive(bool alive) {
+bool HookRegistry::setClientAlive(const std::function<bool()>& client_alive) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const bool alive = client_alive();
   bool changed = false;  // called every 10 ms while the client is gone
   for (auto& [key, hook] : hooks_) {
     if (!alive && hook->enabled) {
@@ -258,6 +259,7 @@ void HookRegistry::setClientAlive(bool alive) {
   if (changed) {
     changed_.notify_all();
   }
+  return alive;
 }
 
 void HookRegistry::close() {

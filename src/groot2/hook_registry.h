@@ -64,9 +64,12 @@ class HookRegistry : public std::enable_shared_from_this<HookRegistry> {
   /// `D`: PRE hooks then POST hooks.
   nlohmann::json dump() const;
 
-  /// Heartbeat: false disables every enabled hook (releasing breakpoints),
-  /// true re-enables only the hooks that the loss disabled.
-  void setClientAlive(bool alive);
+  /// Heartbeat: `client_alive()` is asked under the registry's lock, so an
+  /// `I` that lands after the heartbeat's own check, whose request time is
+  /// stored before its insert takes the lock, is seen. False disables every
+  /// enabled hook (releasing breakpoints), true re-enables only the hooks
+  /// that the loss disabled. Returns what `client_alive()` said.
+  bool setClientAlive(const std::function<bool()>& client_alive);
 
   /// Shutdown: new hook runs return SKIPPED, blocked ones are released,
   /// waits until running ones return, then removes every hook.

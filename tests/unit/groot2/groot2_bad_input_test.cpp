@@ -13,6 +13,7 @@
 #include <random>
 
 #include "groot2_client.h"
+#include "util/utf8.h"
 
 using BT::NodeStatus;
 using canopy_test::mainTree;
@@ -245,6 +246,54 @@ TEST_F(Groot2BadInput, BlackboardWithEmptyOrOddNames_NilReply) {
     ASSERT_EQ(reply.size(), 2u);
     EXPECT_EQ(reply[1], std::string(1, '\xC0'));
   }
+}
+
+// A name given many times, or millions of empty names, is the request of
+// the name once (one string per name made a 15 MiB request of ';' cost
+// about 640 MB).
+TEST_F(Groot2BadInput, BlackboardWithNamesRepeatedOrEmpty_SameReplyAsTheNameOnce) {
+  ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  const Parts once = client->request('B', "Main");
+  ASSERT_EQ(once.size(), 2u);
+  ASSERT_NE(once[1], std::string(1, '\xC0'));  // Main's blackboard, not nil
+  std::string repeated = std::string(1 << 20, ';') + "Main";
+  for (int i = 0; i < 1000; i++) {
+    repeated += ";Main;;nonexistent";
+  }
+  const Parts many = client->request('B', repeated);
+  ASSERT_EQ(many.size(), 2u);
+  EXPECT_EQ(many[1], once[1]);
+  expectStillServing();
+}
+
+// An error reply quotes at most about a kilobyte of its reason, cut where a
+// character starts: nlohmann's parse error quotes the token it read, and a
+// 100 kB unterminated string came back whole.
+TEST_F(Groot2BadInput, ErrorReplyForAHugeBadPayload_IsCutOnACharacterBoundary) {
+  for (const std::string& lead : {std::string("\""), std::string("\"a")}) {
+    std::string payload = lead;
+    for (int i = 0; i < 50000; i++) {
+      payload += "\xC3\xA9";  // é
+    }
+    const Parts reply = client->request('I', payload);
+    ASSERT_EQ(reply.size(), 2u);
+    EXPECT_EQ(reply[0], "error");
+    const std::string& text = reply[1];
+    EXPECT_EQ(text.rfind("[json.exception.parse_error", 0), 0u) << text.substr(0, 80);
+    EXPECT_LE(text.size(), 1100u);
+    const size_t dots = text.rfind("... (");
+    ASSERT_NE(dots, std::string::npos) << text.substr(text.size() - 40);
+    EXPECT_EQ(text.substr(text.size() - 12), " more bytes)");
+    // Every byte before the cut belongs to a whole character.
+    for (size_t at = 0; at < dots;) {
+      const auto byte = static_cast<unsigned char>(text[at]);
+      const size_t length = byte < 0x80 ? 1 : BT::detail::utf8SequenceLength(text, at);
+      ASSERT_NE(length, 0u) << "not UTF-8 at byte " << at;
+      ASSERT_LE(at + length, dots) << "a character cut at byte " << at;
+      at += length;
+    }
+  }
+  expectStillServing();
 }
 
 // Requests made of random pieces: every type letter (and others), zero to

@@ -74,4 +74,41 @@ TEST(HookRegistry, ReleaseGivenDuringTheAnnouncementIsNotKeptForTheNextStop) {
   registry->close();
 }
 
+// The heartbeat's question is asked under the registry's lock and its answer
+// is what counts: an `I` that stored its request time after the heartbeat's
+// own check (so "alive" now) keeps its hook enabled; "gone" disables it, and
+// "alive" again restores what the loss disabled.
+TEST(HookRegistry, ClientAliveIsDecidedByTheAnswerGivenUnderTheLock) {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree tree = factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+  BT::TreeNode& node = *tree.rootNode();
+  const uint16_t uid = node.UID();
+  auto registry = std::make_shared<HookRegistry>(
+      [&](uint16_t id, const std::function<void(BT::TreeNode&)>& action) {
+        if (id != uid) {
+          return false;
+        }
+        action(node);
+        return true;
+      },
+      [](uint16_t) { return true; });
+  registry->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
+  const auto enabled = [&] { return registry->dump().at(0).at("enabled").get<bool>(); };
+
+  int asked = 0;
+  EXPECT_TRUE(registry->setClientAlive([&] { return ++asked, true; }));
+  EXPECT_EQ(asked, 1);
+  EXPECT_TRUE(enabled());
+  EXPECT_EQ(registry->run(HookPosition::PRE, uid, node), NodeStatus::FAILURE);
+
+  EXPECT_FALSE(registry->setClientAlive([] { return false; }));
+  EXPECT_FALSE(enabled());
+  EXPECT_EQ(registry->run(HookPosition::PRE, uid, node), NodeStatus::SKIPPED);
+
+  EXPECT_TRUE(registry->setClientAlive([] { return true; }));
+  EXPECT_TRUE(enabled());
+  registry->close();
+}
+
 }  // namespace
