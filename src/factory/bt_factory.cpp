@@ -211,8 +211,8 @@ std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   const detail::LoadResult& load = detail::lastLoadOf(*parser);
   if (!load.main_tree_to_execute.empty()) {
     if (!detail::hasTree(*parser, load.main_tree_to_execute)) {
-      detail::throwMissingMainTree(*parser, load.main_tree_to_execute, load.main_tree_file,
-                                   load.main_tree_line);
+      detail::throwMissingMainTree(*parser, load.main_tree_to_execute,
+                                   load.main_tree_file, load.main_tree_line);
     }
     return load.main_tree_to_execute;
   }

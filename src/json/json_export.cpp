@@ -98,7 +98,8 @@ template <typename T>
 bool holdsElementOf(const nlohmann::json& element) {
   if constexpr (std::is_same_v<T, int>) {
     if (element.is_number_unsigned()) {
-      return element.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max());
+      return element.get<uint64_t>() <=
+             static_cast<uint64_t>(std::numeric_limits<int>::max());
     }
     return element.is_number_integer() &&
            element.get<int64_t>() >= std::numeric_limits<int>::min() &&
@@ -134,7 +135,8 @@ JsonExporter::ExpectedEntry vectorEntry(const nlohmann::json& source) {
   for (size_t i = 0; i < source.size(); i++) {
     if (!holdsElementOf<T>(source[i])) {
       return nonstd::make_unexpected(StrCat("element ", std::to_string(i), " (",
-                                            source[i].dump(), ") is not ", elementName<T>()));
+                                            source[i].dump(), ") is not ",
+                                            elementName<T>()));
     }
   }
   return JsonExporter::Entry{Any(source.get<std::vector<T>>()),
@@ -299,10 +301,11 @@ void ImportTreeFromJSON(const nlohmann::json& json, Tree& tree) {
   for (const auto& subtree : tree.subtrees) {
     names.insert(memberNameOf(*subtree));
   }
-  const bool by_name = json.is_object() && names.size() == tree.subtrees.size() &&
-                       std::all_of(names.begin(), names.end(), [&](std::string_view name) {
-                         return json.contains(std::string(name));
-                       });
+  const bool by_name =
+      json.is_object() && names.size() == tree.subtrees.size() &&
+      std::all_of(names.begin(), names.end(), [&](std::string_view name) {
+        return json.contains(std::string(name));
+      });
   if (by_name) {
     for (const auto& subtree : tree.subtrees) {
       ImportBlackboardFromJSON(json.at(memberNameOf(*subtree)), *subtree->blackboard);

@@ -163,8 +163,9 @@ std::string scriptErrorText(std::string_view script, std::string_view error) {
   if (characters <= kQuotedScript) {
     return StrCat("Error in the script \"", script, "\"\n", error);
   }
-  return StrCat("Error in the script \"", script.substr(0, charactersAfter(script, 0, kQuotedScript)),
-                "...\" (", std::to_string(characters), " characters)\n", error);
+  return StrCat("Error in the script \"",
+                script.substr(0, charactersAfter(script, 0, kQuotedScript)), "...\" (",
+                std::to_string(characters), " characters)\n", error);
 }
 
 namespace {

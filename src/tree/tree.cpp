@@ -211,9 +211,10 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
     // ThreadedAction worker runs: its work takes real time, so the sleep
     // waits for its signal in real time, and the clock moves by the time
     // waited only when no signal came (virtual time never outruns it).
-    const auto pause = context_->workers_running.load(std::memory_order_acquire) == 0
-                           ? std::chrono::microseconds(0)
-                           : std::chrono::duration_cast<std::chrono::microseconds>(timeout);
+    const auto pause =
+        context_->workers_running.load(std::memory_order_acquire) == 0
+            ? std::chrono::microseconds(0)
+            : std::chrono::duration_cast<std::chrono::microseconds>(timeout);
     if (wake_up.waitFor(pause)) {
       return true;
     }

@@ -3,10 +3,10 @@
 #include "util/read_file.h"
 
 #include <cerrno>
+#include <fstream>
 #include <new>
 #include <stdexcept>
 #include <system_error>
-#include <fstream>
 
 namespace BT::detail {
 

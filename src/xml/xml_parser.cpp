@@ -60,7 +60,8 @@ Tree XMLParser::instantiateTree(const Blackboard::Ptr& root_blackboard,
       main_tree_to_execute = *state.first_main_tree;
       if (state.trees.count(main_tree_to_execute) == 0) {
         // Located: the caller asked for no tree by name.
-        detail::throwMissingMainTree(*this, main_tree_to_execute, state.first_main_tree_file,
+        detail::throwMissingMainTree(*this, main_tree_to_execute,
+                                     state.first_main_tree_file,
                                      state.first_main_tree_line);
       }
     } else if (state.trees.size() == 1) {
@@ -150,8 +151,8 @@ bool choosesMainTree(XMLParser& parser) {
   const auto& state = parser.impl().state;
   return (state.first_main_tree && !state.first_main_tree->empty()) || state.trees.size() == 1;
 }
-void throwMissingMainTree(XMLParser& parser, const std::string& id, const std::string& file,
-                          int line) {
+void throwMissingMainTree(XMLParser& parser, const std::string& id,
+                          const std::string& file, int line) {
   std::vector<std::string_view> known;
   for (const auto& [tree_id, definition] : parser.impl().state.trees) {
     known.emplace_back(tree_id);

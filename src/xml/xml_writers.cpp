@@ -94,7 +94,6 @@ void addModels(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root,
   root->InsertEndChild(models);
 }
 
-
 // The element of a node: its registration ID, or the explicit form
 // <Action ID="..."> (05 §3) when the ID is not an element name ("My Action",
 // "3D"), is itself one of the explicit forms' names, or is one the loader

@@ -78,7 +78,8 @@ bool isNonFiniteText(std::string text) {
 // take a leading '+', which std::from_chars refuses, so a tree the schema
 // accepted failed to load (" 5", "+1.5", "true ").
 constexpr const char* kIntegerPattern = "-?[0-9]+";
-constexpr const char* kDecimalPattern = "-?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+\\-]?[0-9]+)?";
+constexpr const char* kDecimalPattern =
+    "-?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+\\-]?[0-9]+)?";
 
 void addSimpleTypes(SchemaBuilder& b) {
   Element* s = b.schema();
@@ -97,11 +98,12 @@ void addSimpleTypes(SchemaBuilder& b) {
     if (std::string(base) == "string") {
       continue;
     }
-    auto* literal = b.add(b.add(kinds, "xs:simpleType"), "xs:restriction",
-                          {{"base", "xs:string"}});
+    auto* literal =
+        b.add(b.add(kinds, "xs:simpleType"), "xs:restriction", {{"base", "xs:string"}});
     if (std::string(base) == "boolean") {
       // What convertFromString<bool> takes (04 §4.2), xs:boolean's four and more.
-      for (const char* word : {"true", "false", "1", "0", "TRUE", "True", "FALSE", "False"}) {
+      for (const char* word :
+           {"true", "false", "1", "0", "TRUE", "True", "FALSE", "False"}) {
         b.add(literal, "xs:enumeration", {{"value", word}});
       }
     } else if (std::string(base) == "integer") {
@@ -252,7 +254,8 @@ void addDocumentElements(SchemaBuilder& b, const std::vector<const TreeNodeManif
     const std::string name = std::string("explicit") + form + "Type";
     auto* type = b.add(s, "xs:complexType", {{"name", name.c_str()}});
     if (std::string(form) == "Control") {
-      b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "unbounded"}});
+      b.add(type, "xs:group",
+            {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "unbounded"}});
     } else if (std::string(form) == "Decorator") {
       b.add(type, "xs:group", {{"ref", "oneNodeGroup"}, {"minOccurs", "1"}, {"maxOccurs", "1"}});
     }
