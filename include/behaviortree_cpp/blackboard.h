@@ -190,6 +190,12 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   static void assignToEntry(Entry& entry, const std::string& key, Any&& value,
                             const std::type_index& value_type, detail::WriteOrigin origin,
                             TypeInfo (*make_info)());
+  /// assignToEntry(), and on a type conflict what set() does (04 §6.4):
+  /// `lock` (the entry's) released, `printed.debugMessage()`, the LogicError.
+  static void assignToEntry(std::unique_lock<EntryMutex>& lock, const Blackboard& printed,
+                            Entry& entry, const std::string& key, Any&& value,
+                            const std::type_index& value_type, detail::WriteOrigin origin,
+                            TypeInfo (*make_info)());
 
   /// Reads the value of `entry` as T, with the polymorphic fallback. Returns
   /// an error text on failure. REQUIRES: the entry's mutex is held.

@@ -94,7 +94,8 @@ class SteadyClock final : public Clock {
 ///   While a ThreadedAction worker of the tree runs (real work, real time),
 ///   it waits up to that time for the worker's signal, and advances the
 ///   clock only if none came.
-/// * Observers see `origin + now()` as time points.
+/// * Observers see `origin + now()` as time points (a logger attached before
+///   Tree::setClock() keeps its own time line, docs/observability.md).
 class ManualClock final : public Clock {
  public:
   explicit ManualClock(TimePoint origin = TimePoint{});

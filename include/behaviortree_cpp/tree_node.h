@@ -337,6 +337,12 @@ class StatusObserver {
   /// include nodes this observer is not attached to: skip those.
   virtual void onTransitions(const Transition* /*first*/, size_t /*count*/,
                              const TransitionStamps& /*stamps*/) {}
+  /// Canopy: Tree::setClock() replaced the tree context `from`, whose
+  /// batches this observer takes, by `to`; `shift` is how far the old clock
+  /// was ahead of the new one at that moment.
+  virtual void contextReplaced(const std::shared_ptr<TreeContext>& /*from*/,
+                               const std::shared_ptr<TreeContext>& /*to*/,
+                               Duration /*shift*/) {}
 
  protected:
   ~StatusObserver() = default;
@@ -733,8 +739,9 @@ class TreeNode {
   template <typename T>
   __attribute__((noinline)) void readInputSlow(StringView key, Expected<T>& result) const;
   template <typename T>
-  __attribute__((noinline)) static void assignLockedSlow(Blackboard::Entry& entry,
-                                                         StringView bb_key, const T& value);
+  __attribute__((noinline)) void assignLockedSlow(std::unique_lock<EntryMutex>& lock,
+                                                  Blackboard::Entry& entry, StringView bb_key,
+                                                  const T& value) const;
   template <typename T>
   __attribute__((noinline)) Result writeUnresolvedSlow(StringView key, const T& value);
   // A value written to an output port as both slow paths hand it to the
@@ -1120,7 +1127,7 @@ Result TreeNode::setOutput(StringView key, const T& value) {
         return {};
       }
     }
-    assignLockedSlow(entry, slot->key, value);
+    assignLockedSlow(lock, entry, slot->key, value);
     return {};
   }
   return writeUnresolvedSlow(key, value);
@@ -1158,10 +1165,12 @@ TreeNode::BoxedOutput TreeNode::boxOutput(const T& value) {
 }
 
 template <typename T>
-void TreeNode::assignLockedSlow(Blackboard::Entry& entry, StringView bb_key, const T& value) {
+void TreeNode::assignLockedSlow(std::unique_lock<EntryMutex>& lock, Blackboard::Entry& entry,
+                                StringView bb_key, const T& value) const {
   BoxedOutput out = boxOutput(value);
-  Blackboard::assignToEntry(entry, std::string(bb_key), std::move(out.value), out.type,
-                            out.origin, out.make_info);
+  // A type conflict prints the node's blackboard, as its set() does (04 §6.4).
+  Blackboard::assignToEntry(lock, *configBlackboard(), entry, std::string(bb_key),
+                            std::move(out.value), out.type, out.origin, out.make_info);
 }
 
 template <typename T>

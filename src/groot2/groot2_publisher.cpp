@@ -68,7 +68,6 @@ struct RecordedTransition {
 struct Groot2Publisher::PImpl {
   std::string tree_xml;
   Monitor::TreeUniqueUUID tree_uuid{};
-  std::shared_ptr<detail::TreeContext> context;
 
   // Status buffer (3 bytes per node) and the transition recorder, written by
   // the tick thread, read by the server thread.
@@ -100,10 +99,10 @@ struct Groot2Publisher::PImpl {
   std::thread server_thread;
   std::thread heartbeat_thread;
 
-  int64_t nowUs() const {
-    const auto& clock = context->clock();
-    return toMicroseconds(clock.toTimePoint(clock.observerNow()).time_since_epoch());
-  }
+  // On the publisher's time line, which the transitions' stamps are on: the
+  // tree's clock now, or after Tree::setClock() the new one, shifted.
+  const Groot2Publisher* owner = nullptr;
+  int64_t nowUs() const { return toMicroseconds(owner->currentTime().time_since_epoch()); }
 
   bool announceBreakpoint(uint16_t uid) {
     const Monitor::RequestHeader header(Monitor::BREAKPOINT_REACHED);
@@ -308,7 +307,7 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
                      " cannot be used: it and the next one must be TCP ports (1 to 65535)");
   }
   _p->tree_xml = detail::writeTreeXmlForObservers(tree);
-  _p->context = tree.context() ? tree.context() : detail::TreeContext::standalone();
+  _p->owner = this;
 
   uint16_t max_uid = 0;
   tree.applyVisitor(

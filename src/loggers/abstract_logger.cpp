@@ -16,21 +16,28 @@ StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
 
 void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
+  const std::shared_ptr<detail::TreeContext> context =
+      root_node != nullptr ? root_node->treeContext() : nullptr;
   // The time base of the nodes' time stamps: their tree's clock.
   const Clock& clock =
       root_node != nullptr ? detail::contextOf(*root_node).clock() : *SteadyClock::shared();
-  first_timestamp_ = clock.toTimePoint(clock.observerNow());
+  // On this logger's time line: with the shift of a clock replaced since
+  // it first subscribed to this tree.
+  first_timestamp_ = clock.toTimePoint(clock.observerNow()) + clockShift(context.get());
   closed_ = false;
   // Registered with the tree before the nodes: a node records only once its
   // own list shows this logger, and the tree then knows where to deliver.
-  // Once per tree, however often a subclass subscribes.
-  const std::shared_ptr<detail::TreeContext> context =
-      root_node != nullptr ? root_node->treeContext() : nullptr;
-  if (context && std::find(contexts_.begin(), contexts_.end(), context) == contexts_.end()) {
-    context->batch.addObserver(this);
-    contexts_.push_back(context);
-  }
+  // Once per tree, however often a subclass subscribes. Under the link lock,
+  // as Tree::setClock() moves the loggers of a tree (see contextReplaced).
   detail::LinkScope link;
+  if (context) {
+    std::lock_guard<std::mutex> lock(shift_mutex_);
+    if (std::find(contexts_.begin(), contexts_.end(), context) == contexts_.end()) {
+      context->batch.addObserver(this);
+      contexts_.push_back(context);
+      shifts_.push_back(Duration{});
+    }
+  }
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
     if (nodes_.insert(node).second) {
       node->addStatusObserver(this);
@@ -41,23 +48,41 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
 void StatusChangeLogger::unsubscribeFromTreeChanges() {
   // Unsubscribing inside a tick: the changes so far still reach us.
   deliverRecordedTransitions();
-  for (const auto& context : contexts_) {
-    context->batch.removeObserver(this);
-  }
-  contexts_.clear();
   closed_ = true;
   // Under the link lock: a node destroyed meanwhile on another thread waits
   // in forgetObservers() instead of being freed under our feet, and erases
-  // itself from nodes_ (onNodeDestroyed) only before or after this loop.
-  detail::LinkScope link;
-  for (TreeNode* node : nodes_) {
-    node->removeStatusObserver(this);
+  // itself from nodes_ (onNodeDestroyed) only before or after this loop; a
+  // Tree::setClock() on another thread moves this logger before or after.
+  {
+    detail::LinkScope link;
+    {
+      std::lock_guard<std::mutex> lock(shift_mutex_);
+      for (const auto& context : contexts_) {
+        context->batch.removeObserver(this);
+      }
+    }
+    for (TreeNode* node : nodes_) {
+      node->removeStatusObserver(this);
+    }
+    nodes_.clear();
   }
-  nodes_.clear();
+  // Once no notification can reach this logger (the lists it was in are
+  // freed when unread): a tick thread may read the shifts until then.
+  std::lock_guard<std::mutex> lock(shift_mutex_);
+  contexts_.clear();
+  shifts_.clear();
+  shifted_.store(false, std::memory_order_relaxed);
 }
 
 void StatusChangeLogger::deliverRecordedTransitions() const {
-  for (const auto& context : contexts_) {
+  // A copy: delivering calls this logger's onTransitions(), which may ask
+  // for its clock shift.
+  std::vector<std::shared_ptr<detail::TreeContext>> contexts;
+  {
+    std::lock_guard<std::mutex> lock(shift_mutex_);
+    contexts = contexts_;
+  }
+  for (const auto& context : contexts) {
     detail::deliverRecordedTransitions(context.get());
   }
 }
@@ -75,10 +100,68 @@ void StatusChangeLogger::onStatusChange(TimePoint timestamp, const TreeNode& nod
       (status == NodeStatus::IDLE && !show_idle_.load(std::memory_order_relaxed))) {
     return;
   }
-  const Duration when = relative_.load(std::memory_order_relaxed)
-                            ? timestamp - first_timestamp_
-                            : timestamp.time_since_epoch();
+  Duration when = relative_.load(std::memory_order_relaxed)
+                      ? timestamp - first_timestamp_
+                      : timestamp.time_since_epoch();
+  if (shifted_.load(std::memory_order_relaxed)) {
+    when += clockShift(node.treeContext().get());
+  }
   callback(when, node, prev, status);
+}
+
+Duration StatusChangeLogger::clockShift(const void* context) const {
+  if (!shifted_.load(std::memory_order_relaxed)) {
+    return Duration{};
+  }
+  std::lock_guard<std::mutex> lock(shift_mutex_);
+  for (size_t i = 0; i < contexts_.size(); i++) {
+    if (contexts_[i].get() == context) {
+      return shifts_[i];
+    }
+  }
+  return Duration{};
+}
+
+TimePoint StatusChangeLogger::currentTime() const {
+  std::shared_ptr<detail::TreeContext> context;
+  Duration shift{};
+  {
+    std::lock_guard<std::mutex> lock(shift_mutex_);
+    if (!contexts_.empty()) {
+      context = contexts_.front();
+      shift = shifts_.front();
+    }
+  }
+  const Clock& clock = context ? context->clock() : *SteadyClock::shared();
+  return clock.toTimePoint(clock.observerNow()) + shift;
+}
+
+// Tree::setClock() gives the tree a new context, whose clock may read
+// anything (a ManualClock starts at its origin, the epoch by default). A
+// logger attached before keeps its time line: T0 of a .btlog, the trace's
+// time 0, the order of the SQLite keys were taken from the old clock, and
+// new times read against them came out negative (clamped to 0) or decades
+// off. From the switch on, the logger adds what the old clock was ahead of
+// the new one, and takes the new context's batches.
+void StatusChangeLogger::contextReplaced(const std::shared_ptr<detail::TreeContext>& from,
+                                         const std::shared_ptr<detail::TreeContext>& to,
+                                         Duration shift) {
+  // Called under the link lock (Tree::setClock), like subscribing and
+  // unsubscribing: never while this logger is half attached or detached.
+  std::lock_guard<std::mutex> lock(shift_mutex_);
+  for (size_t i = 0; i < contexts_.size(); i++) {
+    if (contexts_[i] != from) {
+      continue;
+    }
+    to->batch.addObserver(this);
+    from->batch.removeObserver(this);
+    contexts_[i] = to;
+    shifts_[i] += shift;
+    if (shifts_[i] != Duration{}) {
+      shifted_.store(true, std::memory_order_relaxed);
+    }
+    return;
+  }
 }
 
 }  // namespace BT

@@ -187,7 +187,8 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
     // A subclass built while another thread ticked (see TreeObserver's
     // onTransitions): its callback() per change, late but complete.
     const Duration origin =
-        relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{};
+        (relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{}) -
+        clockShift(stamps.context);
     for (const detail::Transition* t = first; t != first + count; ++t) {
       const uint16_t uid = t->node->UID();
       if (uid < _p->node_of_uid.size() && _p->node_of_uid[uid] == t->node &&
@@ -214,6 +215,9 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
       {stageChanges<false, false>, stageChanges<true, false>},
       {stageChanges<false, true>, stageChanges<true, true>}};
   const Stage stage = kStages[_p->known_nodes.coverBatch(stamps) ? 0 : 1][idle_too ? 1 : 0];
+  const int64_t shift =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(clockShift(stamps.context))
+          .count();
   constexpr size_t kPerPush = (detail::ChunkQueue::kChunkBytes - sizeof(detail::StagedGroup)) /
                               sizeof(detail::StagedChange);
   for (const detail::Transition* from = first; from != first + count;) {
@@ -231,6 +235,11 @@ void FileLogger2::onTransitions(const detail::Transition* first, size_t count,
                        return size_t{0};  // nothing shown: no empty group for the writer
                      }
                      detail::StagedGroup group = detail::stagedGroupOf(stamps, base);
+                     if (shift != 0) {
+                       // A replaced clock (abstract_logger.h): the stamps are
+                       // the new clock's, T0 was the old one's.
+                       (group.tsc_counts ? group.base_ns : group.base_stamp) += shift;
+                     }
                      group.count =
                          static_cast<uint32_t>((end - changes) / sizeof(detail::StagedChange));
                      detail::putStaged(out, group);

@@ -105,6 +105,8 @@ struct SqliteLogger::PImpl {
 
   detail::RecordQueue<TransitionRow> queue;
   std::vector<TransitionRow> batch;  // owned by the writer
+  std::vector<TransitionRow> retained;  // rows a locked file kept back (writer)
+  static constexpr size_t kMaxRetainedRows = 1 << 20;
   // The writer's lowest free timestamp: rows are stored at
   // max(their time, this), so that a shift made after a collision (below)
   // keeps this logger's keys increasing.
@@ -167,15 +169,52 @@ struct SqliteLogger::PImpl {
     return sqlite3_step(last.get()) == SQLITE_ROW ? sqlite3_column_int64(last.get(), 0) : 0;
   }
 
-  void drain() {
+  // Returns false when the rows stay for a later call (the file was locked).
+  bool drain() {
     std::lock_guard<std::mutex> lock(db_mutex);
     queue.takeInto(batch);
+    if (!retained.empty()) {
+      // The rows a locked file kept back go first, in their order.
+      retained.insert(retained.end(), batch.begin(), batch.end());
+      batch.swap(retained);
+      retained.clear();
+    }
     if (batch.empty()) {
-      return;
+      return true;
     }
     // One transaction per batch: one disk sync instead of one per row.
+    // IMMEDIATE takes the write lock at the start, waiting for it in the
+    // busy handler: a deferred transaction that read a key (a collision,
+    // below) and then wrote got SQLITE_BUSY at once while another
+    // connection wrote, with no wait.
+    const int64_t next_free_before = next_free_us;  // the rollback's too
+    const auto locked = [](int rc) {
+      return (rc & 0xFF) == SQLITE_BUSY || (rc & 0xFF) == SQLITE_LOCKED;
+    };
+    const auto keep_for_later = [&] {
+      sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
+      next_free_us = next_free_before;
+      if (batch.size() > kMaxRetainedRows) {
+        std::fprintf(stderr,
+                     "SqliteLogger: %zu transitions lost ('%s'): the file stays locked\n",
+                     batch.size(), path.c_str());
+        return true;
+      }
+      // Other writers held the file longer than the busy timeout (two
+      // processes ticking flat out on one file lost thousands of rows
+      // here): the rows wait for the next drain, bounded in number.
+      retained.swap(batch);
+      return false;
+    };
     try {
-      execOrThrow(db, "BEGIN TRANSACTION;");
+      const int begin =
+          sqlite3_exec(db, "BEGIN IMMEDIATE TRANSACTION;", nullptr, nullptr, nullptr);
+      if (locked(begin)) {
+        return keep_for_later();
+      }
+      if (begin != SQLITE_OK) {
+        throw RuntimeError("SQL error: ", sqlite3_errmsg(db));
+      }
       sqlite3_stmt* stmt = insert_transition->get();
       for (const TransitionRow& row : batch) {
         int64_t timestamp = std::max(row.timestamp_us, next_free_us);
@@ -201,13 +240,20 @@ struct SqliteLogger::PImpl {
         }
         next_free_us = timestamp + 1;
       }
-      execOrThrow(db, "COMMIT;");
+      const int commit = sqlite3_exec(db, "COMMIT;", nullptr, nullptr, nullptr);
+      if (locked(commit)) {
+        return keep_for_later();  // readers kept the file past the timeout
+      }
+      if (commit != SQLITE_OK) {
+        throw RuntimeError("SQL error: ", sqlite3_errmsg(db));
+      }
     } catch (const std::exception& err) {
-      // A background thread has nobody to throw to: report and go on.
       sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
+      // A background thread has nobody to throw to: report and go on.
       std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): %s\n", batch.size(),
                    path.c_str(), err.what());
     }
+    return true;
   }
 };
 
@@ -243,6 +289,14 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
 SqliteLogger::~SqliteLogger() {
   unsubscribeFromTreeChanges();
   _p->writer.stop();  // inserts the last rows
+  // Rows a locked file kept back: a few more tries, each waiting up to the
+  // busy timeout, then they are reported lost.
+  for (int attempt = 0; attempt < 5 && !_p->drain(); attempt++) {
+  }
+  if (!_p->retained.empty()) {
+    std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): the file stayed locked\n",
+                 _p->retained.size(), _p->path.c_str());
+  }
   std::lock_guard<std::mutex> lock(_p->db_mutex);
   sqlite3_db_cacheflush(_p->db);
   char* message = nullptr;

@@ -99,8 +99,11 @@ void TreeObserver::onTransitions(const detail::Transition* first, size_t count_o
     return;
   }
   const bool idle_too = showsTransitionToIdle();
+  // What time_of() subtracts: the subscription's time when relative, less
+  // the clock shift of a replaced clock (abstract_logger.h).
   const Duration origin =
-      relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{};
+      (relativeTimestamps() ? firstTimestamp().time_since_epoch() : Duration{}) -
+      clockShift(stamps.context);
   const TreeNode* const* nodes = node_by_uid_.data();
   NodeStatistics* const* stats = stats_by_uid_.data();
   const size_t slot_count = node_by_uid_.size();

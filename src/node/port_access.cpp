@@ -167,9 +167,13 @@ std::shared_ptr<Blackboard::Entry> TreeNode::lookupEntry(StringView port,
   auto entry = configBlackboard()->getEntryWithOwner(std::string(bb_key), &owner, &epoch);
   if (entry) {
     // The entry exists now: later reads and writes of this port take the
-    // resolved path.
+    // resolved path. Only the slots of this port that name that entry: an
+    // output port read with getInput() reads its manifest default ({dflt}),
+    // and caching that entry in the output slot of {real} sent every later
+    // setOutput() to dflt.
     for (auto& slot : port_slots_) {
-      if (slot.name == port && slot.mode == detail::PortSlot::Mode::ENTRY) {
+      if (slot.name == port && slot.mode == detail::PortSlot::Mode::ENTRY &&
+          slot.key == bb_key) {
         slot.ref.entry = entry;
         slot.ref.owner = owner;
         slot.ref.epoch = epoch;
@@ -341,6 +345,17 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
           slot.literal.cache = fallback;
           slot.literal.cache_type = slot.info->type();
         }
+      }
+    } else if (slot.info != nullptr && !raw.empty() &&
+               raw == slot.info->defaultValueString()) {
+      // A port with no converter (an enum, 04 §1.1) left out of the XML:
+      // its default text is the value's JSON ("json:2" for Color::Green),
+      // which nothing reads back; the default value itself is used, as for
+      // the typed ports above.
+      const Any& fallback = slot.info->defaultValue();
+      if (!fallback.empty() && !fallback.isString() && fallback.type() == slot.info->type()) {
+        slot.literal.cache = fallback;
+        slot.literal.cache_type = slot.info->type();
       }
     }
     port_slots_.push_back(std::move(slot));

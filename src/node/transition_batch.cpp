@@ -47,6 +47,12 @@ void TransitionBatch::publishObserverPresence() {
   }
 }
 
+std::vector<StatusObserver*> TransitionBatch::observers() const {
+  std::lock_guard<std::mutex> lock(g_observer_edit_mutex);
+  const ObserverList* list = observers_.load(std::memory_order_acquire);
+  return list != nullptr ? list->observers : std::vector<StatusObserver*>{};
+}
+
 bool TransitionBatch::contains(const StatusObserver* observer) const {
   const ObserverList* list = observers_.load(std::memory_order_seq_cst);
   return list != nullptr && std::find(list->observers.begin(), list->observers.end(),

@@ -48,6 +48,8 @@ class TransitionBatch {
     // visible to the tick that starts recording.
     return observers_.load(std::memory_order_acquire) != nullptr;
   }
+  /// The observers registered now (a copy, for Tree::setClock).
+  std::vector<StatusObserver*> observers() const;
   /// Whether `observer` receives this tree's batches. Call inside a
   /// NotificationScope of this tree (the list may be replaced meanwhile).
   bool contains(const StatusObserver* observer) const;

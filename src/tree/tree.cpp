@@ -9,6 +9,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "node/inline_tick.h"
+#include "node/observer_list.h"
 #include "node/tree_context.h"
 #include "util/node_block_arena.h"
 #include "util/tick_time.h"
@@ -252,8 +253,29 @@ void Tree::setClock(std::shared_ptr<Clock> clock) {
   if (context_) {
     context_->stopTimers();
   }
+  const std::shared_ptr<detail::TreeContext> old_context = context_;
   context_ = std::make_shared<detail::TreeContext>(std::move(clock), std::move(wake_up));
   initialize();
+  if (old_context) {
+    // The loggers attached before keep their time line and take the new
+    // context's batches (src/loggers/abstract_logger.cpp). Under the link
+    // lock, which a logger's attach and detach take too: one destroyed on
+    // another thread meanwhile is moved whole or not at all.
+    const detail::LinkScope link;
+    const std::vector<detail::StatusObserver*> observers = old_context->batch.observers();
+    if (!observers.empty()) {
+      const Clock& from = old_context->clock();
+      const Clock& to = context_->clock();
+      // The same clock again (setClock(tree.clock())): two reads would make
+      // a shift of a few nanoseconds back.
+      const Duration shift = &from == &to ? Duration{}
+                                          : from.toTimePoint(from.observerNow()) -
+                                                to.toTimePoint(to.observerNow());
+      for (detail::StatusObserver* observer : observers) {
+        observer->contextReplaced(old_context, context_, shift);
+      }
+    }
+  }
 }
 
 NodeStatus Tree::tickExactlyOnce() { return tickRoot(EXACTLY_ONCE, std::chrono::milliseconds(0)); }

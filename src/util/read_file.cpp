@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace BT::detail {
 
 std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t max_bytes,
@@ -33,6 +35,16 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
   try {
     if (std::filesystem::is_regular_file(path, ec)) {
       const auto size = std::filesystem::file_size(path, ec);
+      // Larger than the machine's memory: said at once. Reserved, it made
+      // a sanitizer's allocator abort instead of throwing bad_alloc (a
+      // 2 TiB sparse file), and read, a sparse file's zeros took hours.
+      const long pages = ::sysconf(_SC_PHYS_PAGES);
+      const long page_size = ::sysconf(_SC_PAGE_SIZE);
+      if (!ec && pages > 0 && page_size > 0 &&
+          size / static_cast<uintmax_t>(page_size) >= static_cast<uintmax_t>(pages)) {
+        problem = "it is too large to be read into memory";
+        return std::nullopt;
+      }
       if (!ec && size <= max_bytes) {
         bytes.reserve(static_cast<size_t>(size));
       }

@@ -133,6 +133,10 @@ canopy_tool_test(Canopy.PrintsCommandOptions_WhenHelpCommandWithName
   TOOL canopy ARGS help replay STDOUT_HAS "--transitions-only" STDERR_EMPTY)
 canopy_tool_test(Canopy.Fails_WhenUnknownCommand
   TOOL canopy ARGS frobnicate RC 1 STDERR_HAS "Error: Unknown command 'frobnicate'")
+# --version, --help and help <command> take nothing more (the rest was dropped, exit 0).
+canopy_tool_test(Canopy.Fails_WhenAnArgumentFollowsVersion
+  TOOL canopy ARGS --version --bogus RC 1 STDERR_HAS "Error: unexpected argument '--bogus'"
+  STDOUT_LACKS "canopy 4")
 canopy_tool_test(Canopy.Fails_WhenNoCommand
   TOOL canopy RC 1 STDERR_HAS "Error: missing command" STDOUT_HAS "Usage: ")
 canopy_tool_test(Canopy.NodesModelMatchesBt4NodesModel_WhenNoArguments
@@ -222,6 +226,17 @@ canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenOnlyAPluginRegisteredOn
   ENV CANOPY_PLUGIN_TREE=1
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>"
   STDOUT_LACKS "PluginTree")
+# The same with --tree naming the plugin's tree (it was reported OK as the file's).
+canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenTreeNamesAPluginsTree
+  TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml --plugin ${_plugin} --tree PluginTree
+  RC 1 ENV CANOPY_PLUGIN_TREE=1
+  STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>"
+  STDOUT_LACKS "PluginTree")
+canopy_tool_test(CanopyValidate.Fails_WhenTreeNamesAPluginsTree
+  TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin} --tree PluginTree
+  RC 1 ENV CANOPY_PLUGIN_TREE=1
+  STDERR_HAS "Error: ${_data}/two_trees.xml: the tree 'PluginTree' is a plugin's, not the file's"
+  STDOUT_LACKS "OK:")
 canopy_tool_test(CanopyValidate.CreatesOnlyTheFilesTrees_WhenAPluginRegisteredOne
   TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin}
   ENV CANOPY_PLUGIN_TREE=1

@@ -69,6 +69,15 @@ int dispatch(const std::string& program, const Args& args) {
     return BT::cli::kExitFailure;
   }
   const std::string& first = args.front();
+  // `--version`, `--help` and `help [command]` take nothing more: an extra
+  // argument is a bad command line (exit 1), as in every subcommand.
+  const size_t takes = first == "help" && args.size() > 1 ? 2 : 1;
+  if ((BT::cli::isHelpOption(first) || first == "help" || first == "--version") &&
+      args.size() > takes) {
+    std::cerr << "Error: unexpected argument '" << args[takes] << "'" << std::endl;
+    printUsage(program);
+    return BT::cli::kExitFailure;
+  }
   if (BT::cli::isHelpOption(first) || first == "help") {
     if (first == "help" && args.size() > 1 && args[1] != "help") {
       const Command* command = findCommand(args[1]);

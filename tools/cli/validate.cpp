@@ -198,6 +198,19 @@ int runValidate(const std::string& program, const Args& args) {
   try {
     if (!options.tree_id.empty()) {
       factory.registerBehaviorTreeFromFile(options.file);
+      // The same rules as without --tree: the file must define a tree, and
+      // a plugin's tree is not the file's (it was reported OK as the file's).
+      if (file_trees().empty()) {
+        reportError(options.file, "the file defines no <BehaviorTree>");
+        return kExitFailure;
+      }
+      if (std::find(plugin_trees.begin(), plugin_trees.end(), options.tree_id) !=
+          plugin_trees.end()) {
+        reportError(options.file, "the tree '" + options.tree_id +
+                                      "' is a plugin's, not the file's (a tree of the "
+                                      "file with a plugin tree's ID is taken for it)");
+        return kExitFailure;
+      }
       return createAndReport(factory, options.file, options.tree_id) ? kExitOk
                                                                      : kExitFailure;
     }

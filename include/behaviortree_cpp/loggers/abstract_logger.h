@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <mutex>
 #include <unordered_set>
 #include <vector>
 
@@ -63,6 +64,16 @@ class StatusChangeLogger : public detail::StatusObserver {
   /// one of them is being ticked on this thread (see batchesTransitions()).
   void deliverRecordedTransitions() const;
   bool relativeTimestamps() const { return relative_.load(std::memory_order_relaxed); }
+  /// Canopy: what this logger adds to the time stamps of the tree context
+  /// `context` (a batch's TransitionStamps::context) because the tree's clock
+  /// was replaced after it subscribed: its times go on from where the old
+  /// clock was, at the new clock's pace (docs/observability.md). Zero unless
+  /// Tree::setClock() ran while this logger was attached. callback() gets
+  /// times with it added; a logger that reads batches adds it itself.
+  Duration clockShift(const void* context) const;
+  /// Canopy: now, on this logger's time line (its first tree's clock, with
+  /// that tree's clockShift()): what a time stamp made now would read.
+  TimePoint currentTime() const;
 
   /// Canopy: `node` is being destroyed while this logger is attached (the
   /// tree went first). Loggers that keep node pointers forget it here.
@@ -82,6 +93,15 @@ class StatusChangeLogger : public detail::StatusObserver {
   // The trees this logger is registered with, for their batches (see
   // StatusObserver::batchesTransitions); usually one.
   std::vector<std::shared_ptr<detail::TreeContext>> contexts_;
+  // contexts_[i]'s clock shift (see clockShift()), changed by
+  // Tree::setClock(). Both vectors under shift_mutex_ once a tree may read
+  // them on its thread (the shifts), read only when shifted_ is true.
+  std::vector<Duration> shifts_;
+  mutable std::mutex shift_mutex_;
+  std::atomic<bool> shifted_{false};  // some shift is not zero
+  void contextReplaced(const std::shared_ptr<detail::TreeContext>& from,
+                       const std::shared_ptr<detail::TreeContext>& to,
+                       Duration shift) final;
 };
 
 }  // namespace BT

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <thread>
 #include <vector>
@@ -497,6 +498,22 @@ TEST(BatchedTransitions, ALoggerAttachedBeforeSetClockStillCountsEverything) {
   }
   expectSameStatistics(before, after);
   EXPECT_EQ(before.getStatistics("first").success_count, 10u);
+  // The observer attached before keeps its time line (the steady clock's,
+  // decades after the manual clock's epoch), shifted by one constant.
+  std::optional<BT::Duration> shift;
+  for (const auto& [uid, stats] : after.statistics()) {
+    if (stats.transitions_count == 0) {
+      continue;
+    }
+    const BT::Duration difference = before.getStatistics(uid).last_timestamp -
+                                    stats.last_timestamp;
+    if (!shift) {
+      shift = difference;
+    }
+    EXPECT_EQ(difference, *shift) << after.uidToPath().at(uid);
+  }
+  ASSERT_TRUE(shift.has_value());
+  EXPECT_GT(*shift, std::chrono::hours(24 * 365));
 }
 
 namespace {

@@ -288,7 +288,9 @@ class AdvancesTheClock : public BT::SyncActionNode {
       : BT::SyncActionNode(name, config) {}
   static BT::PortsList providedPorts() { return {}; }
   NodeStatus tick() override {
-    clock->advance(step);
+    if (clock) {  // none yet: the tree's on another clock
+      clock->advance(step);
+    }
     return NodeStatus::SUCCESS;
   }
   std::shared_ptr<BT::ManualClock> clock;
@@ -339,6 +341,65 @@ TEST(FileLogger2, StampsInsideATickAndFarApartKeepTheirExactOffsets) {
     }
   }
   std::filesystem::remove(path);
+}
+
+// A logger attached before Tree::setClock() keeps its time line: T0 was
+// read from the old clock (the steady clock, decades after the epoch), and
+// the new clock (a ManualClock at the epoch) put every record before it,
+// clamped to offset 0. The records now go on from T0 at the new clock's
+// pace: exact steps, in order. Both paths: batched (the plain FileLogger2)
+// and live (a subclass gets callback() per change).
+class LiveFileLogger2 : public BT::FileLogger2 {
+ public:
+  using BT::FileLogger2::FileLogger2;
+};
+
+TEST(FileLogger2, AttachedBeforeSetClock_RecordsKeepTheNewClocksStepsAfterT0) {
+  for (const bool live : {false, true}) {
+    SCOPED_TRACE(live ? "live" : "batched");
+    BT::BehaviorTreeFactory factory;
+    factory.registerNodeType<AdvancesTheClock>("AdvancesTheClock");
+    auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <AdvancesTheClock name="a"/>
+      <AdvancesTheClock name="b"/>
+    </Sequence>)"));
+    const auto path = tempFile(live ? "setclock_live" : "setclock_batched");
+    {
+      std::unique_ptr<BT::FileLogger2> logger =
+          live ? std::make_unique<LiveFileLogger2>(tree, path)
+               : std::make_unique<BT::FileLogger2>(tree, path);
+      tree.tickOnce();  // on the steady clock
+      auto clock = std::make_shared<BT::ManualClock>();
+      tree.setClock(clock);
+      for (const char* name : {"a", "b"}) {
+        auto* node = canopy_test::findNode<AdvancesTheClock>(tree, name);
+        node->clock = clock;
+        node->step = std::chrono::milliseconds(250);
+      }
+      tree.tickOnce();
+      tree.tickOnce();
+    }
+    const BT::BtLog log = BT::ReadBtLog(path);
+    // Per tick: Sequence RUNNING, a, b SUCCESS, a, b IDLE, Sequence SUCCESS, IDLE.
+    ASSERT_EQ(log.transitions.size(), 21u);
+    for (size_t i = 1; i < log.transitions.size(); i++) {
+      EXPECT_GE(log.transitions[i].time_us, log.transitions[i - 1].time_us) << i;
+    }
+    // The first tick on the manual clock starts at most a minute after T0
+    // (it was clamped to 0, as every record after it).
+    const uint64_t start = log.transitions[7].time_us;
+    EXPECT_GT(start, 0u);
+    EXPECT_LT(start, 60'000'000u);
+    for (uint64_t tick = 0; tick < 2; tick++) {
+      const uint64_t t0 = start + tick * 500'000;
+      const uint64_t expected[] = {t0, t0 + 250'000, t0 + 500'000};
+      for (size_t i = 0; i < 3; i++) {
+        EXPECT_EQ(log.transitions[7 + tick * 7 + i].time_us, expected[i]) << tick << " " << i;
+      }
+    }
+    std::filesystem::remove(path);
+  }
 }
 
 TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
@@ -527,6 +588,32 @@ TEST(BtLogReader, ReadsARegularFileLargerThanThePipeBound) {
   EXPECT_EQ(log.start_time_us, 7);
   EXPECT_EQ(log.transitions.size(), (size - 31) / 9);
   EXPECT_EQ(log.transitions.back().status, NodeStatus::IDLE);
+}
+
+// A regular file larger than the machine's memory is refused at once, with
+// the reader's reason: reserving its size made ASan's allocator abort the
+// process (a 2 TiB sparse file), where a plain build threw bad_alloc.
+TEST(BtLogReader, AFileLargerThanTheMemory_IsRefusedWithItsReason) {
+  const auto path = tempFile("huge");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "BTCPP4-FileLogger2" << '\x01';
+  }
+  std::error_code ec;
+  std::filesystem::resize_file(path, uintmax_t(2) << 40, ec);  // 2 TiB, sparse
+  if (ec) {
+    std::filesystem::remove(path);
+    GTEST_SKIP() << "no sparse 2 TiB file here: " << ec.message();
+  }
+  try {
+    BT::ReadBtLog(path);
+    ADD_FAILURE() << "read";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("it is too large to be read into memory"),
+              std::string::npos)
+        << error.what();
+  }
+  std::filesystem::remove(path);
 }
 
 namespace {

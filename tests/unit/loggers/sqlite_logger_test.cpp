@@ -363,3 +363,97 @@ TEST(SqliteLogger, ALostBatchIsReportedNamingTheFile) {
       << errors;
   std::filesystem::remove(path);
 }
+
+namespace {
+class StepsTheClock : public BT::SyncActionNode {
+ public:
+  StepsTheClock(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    if (clock) {
+      clock->advance(std::chrono::milliseconds(250));
+    }
+    return NodeStatus::SUCCESS;
+  }
+  std::shared_ptr<BT::ManualClock> clock;
+};
+}  // namespace
+
+// A logger attached before Tree::setClock() keeps its time line: its rows so
+// far hold the steady clock's time (decades after the epoch), and the new
+// ManualClock's times (near the epoch) were below them, so every later row
+// was stored at "the last key + 1" and the durations were lost. The rows go
+// on from the switch at the new clock's pace.
+TEST(SqliteLogger, AttachedBeforeSetClock_RowsKeepTheNewClocksSteps) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<StepsTheClock>("StepsTheClock");
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <StepsTheClock name="a"/>
+      <StepsTheClock name="b"/>
+    </Sequence>)"));
+  const auto file = tempDb("setclock");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();  // on the steady clock
+    auto clock = std::make_shared<BT::ManualClock>();
+    tree.setClock(clock);
+    for (const char* name : {"a", "b"}) {
+      canopy_test::findNode<StepsTheClock>(tree, name)->clock = clock;
+    }
+    tree.tickOnce();
+    tree.tickOnce();
+  }
+  const auto rows = query(file, "SELECT timestamp FROM Transitions ORDER BY timestamp;");
+  // Per tick: Sequence RUNNING, a, b SUCCESS, a, b IDLE, Sequence SUCCESS, IDLE.
+  ASSERT_EQ(rows.size(), 21u);
+  const auto at = [&](size_t i) { return std::stoll(rows.at(i).at(0)); };
+  // The steps of a and b, each 250 ms on the manual clock: a1 - the
+  // Sequence's start, b1 - a1, a2 - b1, b2 - a2. (Rows of one instant get
+  // keys one µs apart, so the second Sequence RUNNING is not compared.)
+  const size_t a1 = 8;
+  const size_t b1 = 9;
+  const size_t a2 = 15;
+  const size_t b2 = 16;
+  EXPECT_EQ(at(a1) - at(7), 250'000);
+  EXPECT_EQ(at(b1) - at(a1), 250'000);
+  EXPECT_EQ(at(a2) - at(b1), 250'000);
+  EXPECT_EQ(at(b2) - at(a2), 250'000);
+  // The switch itself: later than the steady clock's rows, by little.
+  EXPECT_GT(at(7), at(6));
+  EXPECT_LT(at(7) - at(6), 60'000'000);
+  std::filesystem::remove(file);
+}
+
+// Another connection holding the file's write lock for longer than the busy
+// timeout (two processes ticking flat out on one file): the rows wait for the
+// lock instead of being lost (thousands were, reported on stderr).
+TEST(SqliteLogger, AFileLockedLongerThanTheBusyTimeout_LosesNoRow) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>)"));
+  const auto file = tempDb("locked");
+  std::filesystem::remove(file);
+  constexpr int kTicks = 20;
+  testing::internal::CaptureStderr();
+  {
+    BT::SqliteLogger logger(tree, file);
+    sqlite3* other = nullptr;
+    EXPECT_EQ(sqlite3_open(file.string().c_str(), &other), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr), SQLITE_OK);
+    for (int i = 0; i < kTicks; i++) {
+      tree.tickOnce();
+    }
+    logger.flush();  // waits for the lock up to the busy timeout (1 s), in vain
+    EXPECT_EQ(sqlite3_exec(other, "COMMIT;", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(other);
+  }
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(errors, "");
+  // Per tick: Sequence RUNNING, two SUCCESS, two IDLE, Sequence SUCCESS, IDLE.
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"),
+            (std::vector<Row>{{std::to_string(kTicks * 7)}}));
+  std::filesystem::remove(file);
+}

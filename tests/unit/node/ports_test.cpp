@@ -809,3 +809,124 @@ TEST(Ports, SetOutputOfAnAny_IsRefusedOnlyWhereItWouldReachARemappedEntry) {
   EXPECT_TRUE(run(R"(any="{y}")", "any", blackboard));
   EXPECT_EQ(blackboard->get<int>("y"), 5);
 }
+
+namespace {
+
+// Reads its output port (which reads the manifest default's entry, as in
+// 4.x: the port is not an input), then writes it.
+class ReadsItsOutput : public BT::SyncActionNode {
+ public:
+  ReadsItsOutput(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::OutputPort<int>("out", "{dflt}", "an output with a default entry")};
+  }
+  BT::NodeStatus tick() override {
+    read = getInput<int>("out");
+    written = setOutput("out", ++counter);
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<int> read = 0;
+  BT::Result written;
+  int counter = 0;
+};
+
+enum class Shade { DARK = 1, LIGHT = 2, NEON = 10 };
+
+class ShadeReader : public BT::SyncActionNode {
+ public:
+  ShadeReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<Shade>("shade", Shade::LIGHT, "an enum with a default")};
+  }
+  BT::NodeStatus tick() override {
+    shade = getInput<Shade>("shade");
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<Shade> shade = Shade::DARK;
+};
+
+}  // namespace
+
+// Reading an output port must not change where it writes: the read found
+// the default's entry {dflt} and cached it in the port's output slot, so
+// every later setOutput() went to dflt and {real} was never written.
+TEST(Ports, ReadingAnOutputPort_DoesNotRedirectItsWrites) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ReadsItsOutput>("ReadsItsOutput");
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("dflt", 100);
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<ReadsItsOutput name="w" out="{real}"/>)"), blackboard);
+  auto* node = canopy_test::findNode<ReadsItsOutput>(tree, "w");
+  for (int round = 1; round <= 3; round++) {
+    SCOPED_TRACE(round);
+    ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+    ASSERT_TRUE(node->read) << node->read.error();
+    EXPECT_EQ(*node->read, 100);  // the default entry's value, as 4.x reads it
+    ASSERT_TRUE(node->written) << node->written.error();
+    EXPECT_EQ(blackboard->get<int>("real"), round);
+    EXPECT_EQ(blackboard->get<int>("dflt"), 100);
+  }
+}
+
+// An enum port left out of the XML reads its default value: its default
+// text is the value's JSON ("json:2"), which no enum conversion reads, and
+// every read failed with "Type not found in registered list".
+TEST(Ports, EnumPortLeftOutOfTheXml_ReadsItsDefaultValue) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ShadeReader>("ShadeReader");
+  factory.registerScriptingEnums<Shade>();
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence>
+      <ShadeReader name="left_out"/>
+      <ShadeReader name="given" shade="NEON"/>
+    </Sequence>)"));
+  ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  const auto* left_out = canopy_test::findNode<ShadeReader>(tree, "left_out");
+  ASSERT_TRUE(left_out->shade) << left_out->shade.error();
+  EXPECT_EQ(*left_out->shade, Shade::LIGHT);
+  const auto* given = canopy_test::findNode<ShadeReader>(tree, "given");
+  ASSERT_TRUE(given->shade) << given->shade.error();
+  EXPECT_EQ(*given->shade, Shade::NEON);
+}
+
+namespace {
+class WritesAReal : public BT::SyncActionNode {
+ public:
+  WritesAReal(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  // Declared int, as the entry: only the written value's type differs.
+  static BT::PortsList providedPorts() { return {BT::OutputPort<int>("out")}; }
+  BT::NodeStatus tick() override {
+    auto written = setOutput("out", 2.5);
+    return written ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+}  // namespace
+
+// A setOutput() that would change an entry's declared type prints the
+// blackboard before the LogicError, as Blackboard::set() does (04 §6.4): the
+// resolved port's write printed nothing.
+TEST(Ports, SetOutputChangingTheEntrysType_PrintsTheBlackboardThenThrows) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<WritesAReal>("WritesAReal");
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("counter", 1);
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<WritesAReal out="{counter}"/>)"), blackboard);
+  testing::internal::CaptureStdout();
+  std::string message;
+  try {
+    tree.tickExactlyOnce();
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  const std::string printed = testing::internal::GetCapturedStdout();
+  EXPECT_NE(message.find("once declared, the type of a port shall not change"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(printed.find("counter (int)"), std::string::npos) << printed;
+  EXPECT_EQ(blackboard->get<int>("counter"), 1);
+}
