@@ -740,7 +740,8 @@ class TreeNode {
   __attribute__((noinline)) void readInputSlow(StringView key, Expected<T>& result) const;
   template <typename T>
   __attribute__((noinline)) void assignLockedSlow(std::unique_lock<EntryMutex>& lock,
-                                                  Blackboard::Entry& entry, StringView bb_key,
+                                                  Blackboard::Entry& entry,
+                                                  StringView bb_key,
                                                   const T& value) const;
   template <typename T>
   __attribute__((noinline)) Result writeUnresolvedSlow(StringView key, const T& value);
@@ -1165,8 +1166,9 @@ TreeNode::BoxedOutput TreeNode::boxOutput(const T& value) {
 }
 
 template <typename T>
-void TreeNode::assignLockedSlow(std::unique_lock<EntryMutex>& lock, Blackboard::Entry& entry,
-                                StringView bb_key, const T& value) const {
+void TreeNode::assignLockedSlow(std::unique_lock<EntryMutex>& lock,
+                                Blackboard::Entry& entry, StringView bb_key,
+                                const T& value) const {
   BoxedOutput out = boxOutput(value);
   // A type conflict prints the node's blackboard, as its set() does (04 §6.4).
   Blackboard::assignToEntry(lock, *configBlackboard(), entry, std::string(bb_key),

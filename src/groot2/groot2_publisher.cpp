@@ -102,7 +102,9 @@ struct Groot2Publisher::PImpl {
   // On the publisher's time line, which the transitions' stamps are on: the
   // tree's clock now, or after Tree::setClock() the new one, shifted.
   const Groot2Publisher* owner = nullptr;
-  int64_t nowUs() const { return toMicroseconds(owner->currentTime().time_since_epoch()); }
+  int64_t nowUs() const {
+    return toMicroseconds(owner->currentTime().time_since_epoch());
+  }
 
   bool announceBreakpoint(uint16_t uid) {
     const Monitor::RequestHeader header(Monitor::BREAKPOINT_REACHED);

@@ -294,7 +294,8 @@ SqliteLogger::~SqliteLogger() {
   for (int attempt = 0; attempt < 5 && !_p->drain(); attempt++) {
   }
   if (!_p->retained.empty()) {
-    std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): the file stayed locked\n",
+    std::fprintf(stderr,
+                 "SqliteLogger: %zu transitions lost ('%s'): the file stayed locked\n",
                  _p->retained.size(), _p->path.c_str());
   }
   std::lock_guard<std::mutex> lock(_p->db_mutex);

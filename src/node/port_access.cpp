@@ -353,7 +353,8 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
       // which nothing reads back; the default value itself is used, as for
       // the typed ports above.
       const Any& fallback = slot.info->defaultValue();
-      if (!fallback.empty() && !fallback.isString() && fallback.type() == slot.info->type()) {
+      if (!fallback.empty() && !fallback.isString() &&
+          fallback.type() == slot.info->type()) {
         slot.literal.cache = fallback;
         slot.literal.cache_type = slot.info->type();
       }

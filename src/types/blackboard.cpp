@@ -351,10 +351,11 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
   }
 }
 
-void Blackboard::assignToEntry(std::unique_lock<EntryMutex>& lock, const Blackboard& printed,
-                               Entry& entry, const std::string& key, Any&& value,
-                               const std::type_index& value_type, detail::WriteOrigin origin,
-                               TypeInfo (*make_info)()) {
+void Blackboard::assignToEntry(std::unique_lock<EntryMutex>& lock,
+                               const Blackboard& printed, Entry& entry,
+                               const std::string& key, Any&& value,
+                               const std::type_index& value_type,
+                               detail::WriteOrigin origin, TypeInfo (*make_info)()) {
   try {
     assignToEntry(entry, key, std::move(value), value_type, origin, make_info);
   } catch (const TypeChangeError&) {

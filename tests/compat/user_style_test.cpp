@@ -14,6 +14,7 @@
 
 #include <mutex>
 #include <sstream>
+#include <type_traits>
 
 namespace {
 
@@ -164,6 +165,18 @@ TEST(UserStyle, OldNamesAndHelpers_StillExist) {
   EXPECT_EQ(BT::StrCat("a", std::string("b"), BT::StringView("c")), "abc");
   BT::RuntimeError error("multi ", "part ", std::string("message"));
   EXPECT_STREQ(error.what(), "multi part message");
+}
+
+// A node template with default arguments built by hand, its arguments
+// deduced (C++17): `BT::TimeoutNode timeout("t", 20)` did not compile.
+TEST(UserStyle, DefaultedNodeTemplatesAreDeducedFromTheirConstructors) {
+  BT::TimeoutNode timeout("limit", 20u);
+  EXPECT_EQ(timeout.name(), "limit");
+  static_assert(std::is_same_v<decltype(timeout), BT::TimeoutNode<>>);
+  BT::NodeConfig config;
+  BT::TimeoutNode from_config("limit", config);
+  static_assert(std::is_same_v<decltype(from_config), BT::TimeoutNode<>>);
+  EXPECT_EQ(from_config.name(), "limit");
 }
 
 // Helpers of 4.x headers that user code calls directly.

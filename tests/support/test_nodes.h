@@ -54,6 +54,23 @@ class SyncAction : public BT::SyncActionNode {
 };
 
 /// A condition returning `result` (SUCCESS by default), counting ticks.
+/// Advances `clock` by `step` in its tick: time passing inside a tick, on a
+/// ManualClock (no clock set: the tree runs on another, nothing moves).
+class AdvancesTheClock : public BT::SyncActionNode {
+ public:
+  AdvancesTheClock(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override {
+    if (clock) {
+      clock->advance(step);
+    }
+    return BT::NodeStatus::SUCCESS;
+  }
+  std::shared_ptr<BT::ManualClock> clock;
+  std::chrono::nanoseconds step{0};
+};
+
 class TestCondition : public BT::ConditionNode {
  public:
   TestCondition(const std::string& name, const BT::NodeConfig& config)

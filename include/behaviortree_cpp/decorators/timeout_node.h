@@ -44,7 +44,12 @@ template <typename Clock = std::chrono::steady_clock,
           typename TimeDuration = std::chrono::steady_clock::duration>
 class TimeoutNode : public detail::TimeoutNodeBase {
  public:
-  using detail::TimeoutNodeBase::TimeoutNodeBase;
+  // Declared, not inherited: C++17 deduces `TimeoutNode node("t", 20);` (as
+  // TimeoutNode<>, 4.x code does it) only from constructors of the class.
+  TimeoutNode(const std::string& name, unsigned milliseconds)
+      : detail::TimeoutNodeBase(name, milliseconds) {}
+  TimeoutNode(const std::string& name, const NodeConfig& config)
+      : detail::TimeoutNodeBase(name, config) {}
 };
 
 }  // namespace BT

@@ -19,15 +19,23 @@ class Signal {
   using Subscriber = std::shared_ptr<CallableFunction>;
 
   /// Calls every live subscriber, in subscription order.
+  /// Writes the list only to prune an expired subscriber: two threads that
+  /// change one node's status (a worker's setStatus while the tick thread
+  /// resets it) only read it then, as in 4.x.
   void notify(CallableArgs... args) {
     size_t kept = 0;
     for (size_t i = 0; i < subscribers_.size(); i++) {
       if (auto sub = subscribers_[i].lock()) {
         (*sub)(args...);
-        subscribers_[kept++] = subscribers_[i];
+        if (kept != i) {
+          subscribers_[kept] = subscribers_[i];
+        }
+        kept++;
       }
     }
-    subscribers_.resize(kept);
+    if (kept != subscribers_.size()) {
+      subscribers_.resize(kept);
+    }
   }
 
   void subscribe(const Subscriber& sub) { subscribers_.emplace_back(sub); }

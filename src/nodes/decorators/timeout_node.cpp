@@ -58,7 +58,11 @@ NodeStatus TimeoutNodeBase::tick() {
     // the next tick then goes on with a timer that exists.
     setStatus(NodeStatus::RUNNING);
   }
-  if (timeout_expired_) {
+  // Only a child that is RUNNING times out (03 §4.7): a timer that fired
+  // before the child's first tick (the tick thread held up between the
+  // timer's start and the child, ≥ msec) failed a child never ticked. It is
+  // then ticked; RUNNING, it is halted on the next tick.
+  if (timeout_expired_ && child()->status() == NodeStatus::RUNNING) {
     timeout_started_ = false;
     resetChild();  // halts the RUNNING child
     return NodeStatus::FAILURE;

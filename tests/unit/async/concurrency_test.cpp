@@ -295,3 +295,48 @@ TEST(Concurrency, LockedPointerHeldWhileAnotherThreadUnsetsTheEntry_StaysValid) 
       });
   EXPECT_GT(sum, 0);
 }
+
+namespace {
+// setStatus is public in 4.x's StatefulActionNode users' code: a helper
+// thread of the node reports its result while the tick thread resets it.
+class SetFromOutside : public BT::StatefulActionNode {
+ public:
+  SetFromOutside(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override { return NodeStatus::RUNNING; }
+  NodeStatus onRunning() override { return NodeStatus::RUNNING; }
+  void onHalted() override {}
+  void set(NodeStatus status) { setStatus(status); }
+};
+}  // namespace
+
+// Two threads changing one node's status notify its subscriber at once: the
+// subscriber list is only read then (it was written on every notification,
+// a data race ThreadSanitizer reports; CI runs this binary under TSan).
+TEST(Concurrency, TwoThreadsChangingOneNodesStatus_NotifyItsSubscriberWithoutARace) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<SetFromOutside>("SetFromOutside");
+  auto tree = factory.createTreeFromText(mainTree(R"(<SetFromOutside name="n"/>)"));
+  auto* node = canopy_test::findNode<SetFromOutside>(tree, "n");
+  std::atomic<int> calls{0};
+  auto subscriber = node->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus) { calls++; });
+  constexpr int kChanges = 2000;
+  std::thread one([&] {
+    for (int i = 0; i < kChanges; i++) {
+      node->set(i % 2 ? NodeStatus::SUCCESS : NodeStatus::FAILURE);
+    }
+  });
+  std::thread two([&] {
+    for (int i = 0; i < kChanges; i++) {
+      node->set(i % 2 ? NodeStatus::RUNNING : NodeStatus::FAILURE);
+    }
+  });
+  one.join();
+  two.join();
+  // Every change to another status was delivered (some writes repeat the
+  // status the other thread just stored, and notify nobody).
+  EXPECT_GT(calls.load(), 0);
+  EXPECT_LE(calls.load(), 2 * kChanges);
+}

@@ -22,6 +22,21 @@ using BT::detail::HookRegistry;
 
 namespace {
 
+// A registry whose only node is `node`, announcing stops through `announce`.
+std::shared_ptr<HookRegistry> registryFor(BT::TreeNode& node,
+                                          HookRegistry::Announce announce) {
+  const uint16_t uid = node.UID();
+  return std::make_shared<HookRegistry>(
+      [&node, uid](uint16_t id, const std::function<void(BT::TreeNode&)>& action) {
+        if (id != uid) {
+          return false;
+        }
+        action(node);
+        return true;
+      },
+      std::move(announce));
+}
+
 nlohmann::json hookRequest(uint16_t uid, HookMode mode, const char* status) {
   return {{"uid", uid},       {"position", 0},     {"mode", static_cast<int>(mode)},
           {"enabled", true}, {"once", false},     {"desired_status", status}};
@@ -39,20 +54,12 @@ TEST(HookRegistry, ReleaseGivenDuringTheAnnouncementIsNotKeptForTheNextStop) {
 
   std::shared_ptr<HookRegistry> registry;
   int announcements = 0;
-  registry = std::make_shared<HookRegistry>(
-      [&](uint16_t id, const std::function<void(BT::TreeNode&)>& action) {
-        if (id != uid) {
-          return false;
-        }
-        action(node);
-        return true;
-      },
-      [&](uint16_t) {
-        if (++announcements == 1) {
-          registry->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
-        }
-        return true;
-      });
+  registry = registryFor(node, [&](uint16_t) {
+    if (++announcements == 1) {
+      registry->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
+    }
+    return true;
+  });
 
   registry->insert(hookRequest(uid, HookMode::BREAKPOINT, "SUCCESS"));
   EXPECT_EQ(registry->run(HookPosition::PRE, uid, node), NodeStatus::FAILURE);
@@ -84,15 +91,7 @@ TEST(HookRegistry, ClientAliveIsDecidedByTheAnswerGivenUnderTheLock) {
     <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
   BT::TreeNode& node = *tree.rootNode();
   const uint16_t uid = node.UID();
-  auto registry = std::make_shared<HookRegistry>(
-      [&](uint16_t id, const std::function<void(BT::TreeNode&)>& action) {
-        if (id != uid) {
-          return false;
-        }
-        action(node);
-        return true;
-      },
-      [](uint16_t) { return true; });
+  auto registry = registryFor(node, [](uint16_t) { return true; });
   registry->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
   const auto enabled = [&] { return registry->dump().at(0).at("enabled").get<bool>(); };
 

@@ -505,8 +505,8 @@ TEST(BatchedTransitions, ALoggerAttachedBeforeSetClockStillCountsEverything) {
     if (stats.transitions_count == 0) {
       continue;
     }
-    const BT::Duration difference = before.getStatistics(uid).last_timestamp -
-                                    stats.last_timestamp;
+    const BT::Duration difference =
+        before.getStatistics(uid).last_timestamp - stats.last_timestamp;
     if (!shift) {
       shift = difference;
     }

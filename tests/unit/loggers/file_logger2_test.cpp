@@ -280,23 +280,7 @@ TEST(FileLogger2, WithAManualClockTheRecordsHoldItsExactOffsets) {
   std::filesystem::remove(path);
 }
 
-namespace {
-// Moves its tree's ManualClock forward by `step` when ticked.
-class AdvancesTheClock : public BT::SyncActionNode {
- public:
-  AdvancesTheClock(const std::string& name, const BT::NodeConfig& config)
-      : BT::SyncActionNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-  NodeStatus tick() override {
-    if (clock) {  // none yet: the tree's on another clock
-      clock->advance(step);
-    }
-    return NodeStatus::SUCCESS;
-  }
-  std::shared_ptr<BT::ManualClock> clock;
-  std::chrono::nanoseconds step{0};
-};
-}  // namespace
+using canopy_test::AdvancesTheClock;  // moves a ManualClock by `step` when ticked
 
 TEST(FileLogger2, StampsInsideATickAndFarApartKeepTheirExactOffsets) {
   // Changes of one tick are staged as offsets from the tick's first stamp;
@@ -395,7 +379,8 @@ TEST(FileLogger2, AttachedBeforeSetClock_RecordsKeepTheNewClocksStepsAfterT0) {
       const uint64_t t0 = start + tick * 500'000;
       const uint64_t expected[] = {t0, t0 + 250'000, t0 + 500'000};
       for (size_t i = 0; i < 3; i++) {
-        EXPECT_EQ(log.transitions[7 + tick * 7 + i].time_us, expected[i]) << tick << " " << i;
+        EXPECT_EQ(log.transitions[7 + tick * 7 + i].time_us, expected[i])
+            << tick << " " << i;
       }
     }
     std::filesystem::remove(path);

@@ -364,22 +364,6 @@ TEST(SqliteLogger, ALostBatchIsReportedNamingTheFile) {
   std::filesystem::remove(path);
 }
 
-namespace {
-class StepsTheClock : public BT::SyncActionNode {
- public:
-  StepsTheClock(const std::string& name, const BT::NodeConfig& config)
-      : BT::SyncActionNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-  NodeStatus tick() override {
-    if (clock) {
-      clock->advance(std::chrono::milliseconds(250));
-    }
-    return NodeStatus::SUCCESS;
-  }
-  std::shared_ptr<BT::ManualClock> clock;
-};
-}  // namespace
-
 // A logger attached before Tree::setClock() keeps its time line: its rows so
 // far hold the steady clock's time (decades after the epoch), and the new
 // ManualClock's times (near the epoch) were below them, so every later row
@@ -387,11 +371,11 @@ class StepsTheClock : public BT::SyncActionNode {
 // on from the switch at the new clock's pace.
 TEST(SqliteLogger, AttachedBeforeSetClock_RowsKeepTheNewClocksSteps) {
   BT::BehaviorTreeFactory factory;
-  factory.registerNodeType<StepsTheClock>("StepsTheClock");
+  factory.registerNodeType<canopy_test::AdvancesTheClock>("AdvancesTheClock");
   auto tree = factory.createTreeFromText(mainTree(R"(
     <Sequence>
-      <StepsTheClock name="a"/>
-      <StepsTheClock name="b"/>
+      <AdvancesTheClock name="a"/>
+      <AdvancesTheClock name="b"/>
     </Sequence>)"));
   const auto file = tempDb("setclock");
   std::filesystem::remove(file);
@@ -401,7 +385,9 @@ TEST(SqliteLogger, AttachedBeforeSetClock_RowsKeepTheNewClocksSteps) {
     auto clock = std::make_shared<BT::ManualClock>();
     tree.setClock(clock);
     for (const char* name : {"a", "b"}) {
-      canopy_test::findNode<StepsTheClock>(tree, name)->clock = clock;
+      auto* node = canopy_test::findNode<canopy_test::AdvancesTheClock>(tree, name);
+      node->clock = clock;
+      node->step = std::chrono::milliseconds(250);
     }
     tree.tickOnce();
     tree.tickOnce();
@@ -442,7 +428,8 @@ TEST(SqliteLogger, AFileLockedLongerThanTheBusyTimeout_LosesNoRow) {
     BT::SqliteLogger logger(tree, file);
     sqlite3* other = nullptr;
     EXPECT_EQ(sqlite3_open(file.string().c_str(), &other), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr),
+              SQLITE_OK);
     for (int i = 0; i < kTicks; i++) {
       tree.tickOnce();
     }

@@ -914,8 +914,8 @@ TEST(Ports, SetOutputChangingTheEntrysType_PrintsTheBlackboardThenThrows) {
   factory.registerNodeType<WritesAReal>("WritesAReal");
   auto blackboard = BT::Blackboard::create();
   blackboard->set("counter", 1);
-  auto tree =
-      factory.createTreeFromText(mainTree(R"(<WritesAReal out="{counter}"/>)"), blackboard);
+  auto tree = factory.createTreeFromText(mainTree(R"(<WritesAReal out="{counter}"/>)"),
+                                         blackboard);
   testing::internal::CaptureStdout();
   std::string message;
   try {

@@ -468,3 +468,33 @@ TEST_F(Sleep, ArmsItsTimerBeforeAnObserverOfItsStartCanThrow) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tickWithBound(tree), NodeStatus::SUCCESS);
 }
+
+// A timer that fires before the child's first tick (here: an observer of the
+// Timeout's start moves the manual clock past msec; on a loaded machine, the
+// tick thread held up that long) does not fail a child that never ran: the
+// child is ticked, and only a RUNNING child is halted on the next tick.
+TEST_F(Timeout, ExpiringBeforeTheChildsFirstTick_StillTicksTheChild) {
+  auto clock = std::make_shared<BT::ManualClock>();
+  factory.setClock(clock);
+  for (const bool child_keeps_running : {false, true}) {
+    SCOPED_TRACE(child_keeps_running ? "async child" : "sync child");
+    auto tree = create(child_keeps_running
+                           ? R"(<Timeout name="t" msec="5"><AsyncAction name="X"/></Timeout>)"
+                           : R"(<Timeout name="t" msec="5"><SyncAction name="X"/></Timeout>)");
+    auto subscriber = findNode<BT::TreeNode>(tree, "t")->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+          if (status == NodeStatus::RUNNING) {
+            clock->advance(milliseconds(20));  // the timer fires before this returns
+          }
+        });
+    if (!child_keeps_running) {
+      EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+      EXPECT_EQ(findNode<SyncAction>(tree, "X")->ticks, 1);
+      continue;
+    }
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+    EXPECT_EQ(findNode<AsyncAction>(tree, "X")->starts, 1);
+    EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);  // past msec: halted
+    EXPECT_EQ(findNode<AsyncAction>(tree, "X")->halts, 1);
+  }
+}
