@@ -6,6 +6,8 @@
 // without recompiling the test.
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -45,34 +47,83 @@ std::chrono::milliseconds readAsyncDelay(const nlohmann::ordered_json& value) {
   return Millis(value.get<int64_t>());
 }
 
+// A JSON value in a message: short, so a huge bad value stays readable.
+std::string shown(const nlohmann::ordered_json& value) {
+  std::string text = value.dump();
+  if (text.size() > 60) {
+    text.resize(57);
+    text += "...";
+  }
+  return text;
+}
+
+constexpr const char* kConfigFields =
+    "return_status, return_status_script, async_delay, success_script, failure_script, "
+    "post_script";
+
+// Every message names the config and the field: nlohmann's own ("type must
+// be string, but is number") said neither, and a misspelled field (a mock
+// whose "asynk_delay" was ignored completed at once) said nothing.
 std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
                                                     const nlohmann::ordered_json& json) {
   if (!json.is_object()) {
     throw RuntimeError("TestNodeConfig [", name, "] must be a JSON object");
   }
+  static const std::set<std::string> kKnown = {"return_status",  "return_status_script",
+                                               "async_delay",    "success_script",
+                                               "failure_script", "post_script"};
+  for (const auto& [key, value] : json.items()) {
+    if (kKnown.count(key) == 0) {
+      throw RuntimeError("TestNodeConfig [", name, "]: unknown field [", key,
+                         "]; the fields are ", kConfigFields);
+    }
+  }
   if (!json.contains("return_status") && !json.contains("return_status_script")) {
     throw RuntimeError("TestNodeConfig [", name,
                        "] must contain return_status or return_status_script");
   }
+  const auto text = [&](const char* key) {
+    const auto& value = json.at(key);
+    if (!value.is_string()) {
+      throw RuntimeError("TestNodeConfig [", name, "]: [", key,
+                         "] must be a string, not ", shown(value));
+    }
+    return value.get<std::string>();
+  };
   auto config = std::make_shared<TestNodeConfig>();
   if (json.contains("return_status")) {
-    config->return_status =
-        convertFromString<NodeStatus>(json.at("return_status").get<std::string>());
+    const std::string status = text("return_status");
+    try {
+      config->return_status = convertFromString<NodeStatus>(status);
+    } catch (const std::exception& err) {
+      throw RuntimeError("TestNodeConfig [", name, "]: [return_status] ", err.what());
+    }
+    if (config->return_status == NodeStatus::IDLE) {
+      throw RuntimeError(
+          "TestNodeConfig [", name,
+          "]: [return_status] must be SUCCESS, FAILURE, RUNNING or SKIPPED, "
+          "not IDLE");
+    }
   }
   if (json.contains("return_status_script")) {
-    config->return_status_script = json.at("return_status_script").get<std::string>();
+    config->return_status_script = text("return_status_script");
   }
   if (json.contains("async_delay")) {
+    if (!json.at("async_delay").is_number()) {
+      throw RuntimeError("TestNodeConfig [", name,
+                         "]: [async_delay] must be a number of milliseconds, not ",
+                         shown(json.at("async_delay")));
+    }
     config->async_delay = readAsyncDelay(json.at("async_delay"));
   }
   if (json.contains("success_script")) {
-    config->success_script = json.at("success_script").get<std::string>();
+    config->success_script = text("success_script");
   }
   if (json.contains("failure_script")) {
-    config->failure_script = json.at("failure_script").get<std::string>();
+    config->failure_script = text("failure_script");
   }
   if (json.contains("post_script")) {
-    config->post_script = json.at("post_script").get<std::string>();
+    config->post_script = text("post_script");
   }
   return config;
 }
@@ -85,13 +136,30 @@ void BehaviorTreeFactory::loadSubstitutionRuleFromJSON(const std::string& json_t
 
   // Parse everything first: a bad document adds no rule at all.
   std::unordered_map<std::string, std::shared_ptr<TestNodeConfig>> configs;
+  // An array or a string here was read as rules named "0", "1" or "".
   if (json.contains("TestNodeConfigs")) {
+    if (!json.at("TestNodeConfigs").is_object()) {
+      throw RuntimeError("[TestNodeConfigs] must be a JSON object of named configs, not ",
+                         shown(json.at("TestNodeConfigs")));
+    }
     for (const auto& [name, value] : json.at("TestNodeConfigs").items()) {
       configs[name] = parseTestNodeConfig(name, value);
     }
   }
+  const auto& rules_json =
+      json.at("SubstitutionRules");  // out_of_range if missing (06 §4.2)
+  if (!rules_json.is_object()) {
+    throw RuntimeError(
+        "[SubstitutionRules] must be a JSON object of \"filter\": \"substitute\", not ",
+        shown(rules_json));
+  }
   std::vector<std::pair<std::string, SubstitutionRule>> rules;
-  for (const auto& [filter, value] : json.at("SubstitutionRules").items()) {
+  for (const auto& [filter, value] : rules_json.items()) {
+    if (!value.is_string()) {
+      throw RuntimeError("substitution rule [", filter,
+                         "] must name a TestNodeConfig or a registered node ID, not ",
+                         shown(value));
+    }
     const auto target = value.get<std::string>();
     if (auto it = configs.find(target); it != configs.end()) {
       rules.emplace_back(filter, it->second);

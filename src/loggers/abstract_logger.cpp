@@ -16,6 +16,10 @@ StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
 
 void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
+  // Under the link lock from the start: Tree::setClock() replaces the
+  // nodes' context and moves the loggers under it, so the context read here
+  // is the one this logger registers with (src/tree/tree.cpp).
+  detail::LinkScope link;
   const std::shared_ptr<detail::TreeContext> context =
       root_node != nullptr ? root_node->treeContext() : nullptr;
   // The time base of the nodes' time stamps: their tree's clock.
@@ -27,9 +31,7 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
   closed_ = false;
   // Registered with the tree before the nodes: a node records only once its
   // own list shows this logger, and the tree then knows where to deliver.
-  // Once per tree, however often a subclass subscribes. Under the link lock,
-  // as Tree::setClock() moves the loggers of a tree (see contextReplaced).
-  detail::LinkScope link;
+  // Once per tree, however often a subclass subscribes.
   if (context) {
     std::lock_guard<std::mutex> lock(shift_mutex_);
     if (std::find(contexts_.begin(), contexts_.end(), context) == contexts_.end()) {

@@ -235,6 +235,9 @@ struct SqliteLogger::PImpl {
           sqlite3_bind_int64(stmt, 1, timestamp);
           rc = insert_transition->tryRun();
         }
+        if (locked(rc)) {
+          return keep_for_later();  // a spilled cache needed readers gone
+        }
         if (rc != SQLITE_DONE) {
           insert_transition->throwFailed(rc);
         }
@@ -249,6 +252,7 @@ struct SqliteLogger::PImpl {
       }
     } catch (const std::exception& err) {
       sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
+      next_free_us = next_free_before;
       // A background thread has nobody to throw to: report and go on.
       std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): %s\n", batch.size(),
                    path.c_str(), err.what());

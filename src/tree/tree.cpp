@@ -253,15 +253,19 @@ void Tree::setClock(std::shared_ptr<Clock> clock) {
   if (context_) {
     context_->stopTimers();
   }
+  // Kept until the link lock below is released: the observer lists it
+  // retires are freed then, and they name this context.
   const std::shared_ptr<detail::TreeContext> old_context = context_;
+  // Under the link lock, which a logger's attach and detach take too, from
+  // the nodes' new context on: a logger attached or destroyed on another
+  // thread meanwhile reads the nodes' context, and is moved whole or not at
+  // all (src/loggers/abstract_logger.cpp).
+  const detail::LinkScope link;
   context_ = std::make_shared<detail::TreeContext>(std::move(clock), std::move(wake_up));
   initialize();
   if (old_context) {
     // The loggers attached before keep their time line and take the new
-    // context's batches (src/loggers/abstract_logger.cpp). Under the link
-    // lock, which a logger's attach and detach take too: one destroyed on
-    // another thread meanwhile is moved whole or not at all.
-    const detail::LinkScope link;
+    // context's batches.
     const std::vector<detail::StatusObserver*> observers = old_context->batch.observers();
     if (!observers.empty()) {
       const Clock& from = old_context->clock();

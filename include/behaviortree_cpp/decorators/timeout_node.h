@@ -31,6 +31,7 @@ class TimeoutNodeBase : public DecoratorNode {
   unsigned msec_ = 0;
   bool read_parameter_from_ports_ = false;
   bool timeout_started_ = false;
+  bool child_ticked_ = false;  // in this run: only then does an expiry count
   std::atomic<bool> timeout_expired_{false};
   uint64_t timer_id_ = 0;
 };

@@ -31,6 +31,15 @@ TestNode::TestNode(const std::string& name, const NodeConfig& config,
   if (_config->return_status_script.empty() && _config->return_status == NodeStatus::IDLE) {
     throw RuntimeError("TestNode return_status resolved to invalid status (integer value: 0)");
   }
+  // A number no status has (a cast in C++) passed for a status: the tree
+  // returned 7, or a parent took it for SUCCESS. return_status_script
+  // already refuses such values.
+  const auto code = static_cast<int>(_config->return_status);
+  if (_config->return_status_script.empty() && (code < 0 || code > 4)) {
+    throw RuntimeError(
+        "TestNode [", name,
+        "]: return_status is not a status (integer value: ", std::to_string(code), ")");
+  }
   _success_executor = compileOrThrow(_config->success_script);
   _failure_executor = compileOrThrow(_config->failure_script);
   _post_executor = compileOrThrow(_config->post_script);

@@ -42,6 +42,7 @@ NodeStatus TimeoutNodeBase::tick() {
   if (!timeout_started_) {
     cancelTimer();
     timeout_started_ = true;
+    child_ticked_ = false;
     timeout_expired_ = false;
     if (msec_ > 0) {
       // The timer only raises a flag; the child is halted here, on the
@@ -58,16 +59,19 @@ NodeStatus TimeoutNodeBase::tick() {
     // the next tick then goes on with a timer that exists.
     setStatus(NodeStatus::RUNNING);
   }
-  // Only a child that is RUNNING times out (03 §4.7): a timer that fired
-  // before the child's first tick (the tick thread held up between the
-  // timer's start and the child, ≥ msec) failed a child never ticked. It is
-  // then ticked; RUNNING, it is halted on the next tick.
-  if (timeout_expired_ && child()->status() == NodeStatus::RUNNING) {
+  // Only a child ticked in this run times out (03 §4.7: the timer acts on a
+  // RUNNING child): a timer that fired before the child's first tick (the
+  // tick thread held up between the timer's start and the child, ≥ msec)
+  // failed a child never ticked. It is then ticked; RUNNING, it is halted on
+  // the next tick. (A child whose own thread completed it after the deadline
+  // still gets FAILURE, as 4.x's timer halted it.)
+  if (timeout_expired_ && child_ticked_) {
     timeout_started_ = false;
     resetChild();  // halts the RUNNING child
     return NodeStatus::FAILURE;
   }
   const NodeStatus child_status = detail::InlineTick::run(tickedChild());
+  child_ticked_ = true;
   // SKIPPED ends the run too: this node is then left IDLE without a halt,
   // and a timer still armed would act on its next run.
   if (child_status != NodeStatus::RUNNING) {

@@ -199,11 +199,71 @@ TEST(SubstitutionJson, AnAsyncDelayBeyondInt64Saturates_NotWrapsToNegative) {
         << c.delay;
     tree.haltTree();
   }
+}
+
+// Every error names the config and the field, or the rule (nlohmann's "type
+// must be string, but is number" named neither), a document of the wrong
+// shape is refused (an array of rules was read as filters "0" and "1"), and
+// so is a misspelled field (an ignored "asynk_delay" completed the mock at
+// once). Nothing is added.
+TEST(SubstitutionJson, WrongFieldsAndShapesAreErrorsNamingTheConfigOrRule) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "async_delay": "5"}},
+           "SubstitutionRules": {"X": "T"}})",
+       "TestNodeConfig [T]: [async_delay] must be a number of milliseconds, not \"5\""},
+      {R"({"TestNodeConfigs": {"T": {"return_status": 2}}, "SubstitutionRules": {}})",
+       "TestNodeConfig [T]: [return_status] must be a string, not 2"},
+      {R"({"TestNodeConfigs": {"T": {"return_status": "BOGUS"}}, "SubstitutionRules": {}})",
+       "TestNodeConfig [T]: [return_status] "},
+      {R"({"TestNodeConfigs": {"T": {"return_status": "IDLE"}}, "SubstitutionRules": {}})",
+       "TestNodeConfig [T]: [return_status] must be SUCCESS, FAILURE, RUNNING or "
+       "SKIPPED"},
+      {R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "post_script": 5}},
+           "SubstitutionRules": {}})",
+       "TestNodeConfig [T]: [post_script] must be a string, not 5"},
+      {R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "asynk_delay": 100}},
+           "SubstitutionRules": {}})",
+       "TestNodeConfig [T]: unknown field [asynk_delay]; the fields are return_status, "},
+      {R"({"TestNodeConfigs": [{"return_status": "SUCCESS"}], "SubstitutionRules": {}})",
+       "[TestNodeConfigs] must be a JSON object of named configs, not [{"},
+      {R"({"SubstitutionRules": ["m", "AlwaysSuccess"]})",
+       "[SubstitutionRules] must be a JSON object of \"filter\": \"substitute\", not "},
+      {R"({"SubstitutionRules": "AlwaysSuccess"})",
+       "[SubstitutionRules] must be a JSON object"},
+      {R"({"SubstitutionRules": {"arm": 5}})",
+       "substitution rule [arm] must name a TestNodeConfig or a registered node ID, not "
+       "5"},
+  };
+  for (const auto& [document, message] : cases) {
+    SCOPED_TRACE(document);
+    BT::BehaviorTreeFactory factory;
+    try {
+      factory.loadSubstitutionRuleFromJSON(document);
+      ADD_FAILURE() << "no exception";
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_EQ(std::string(err.what()).rfind(message, 0), 0u) << err.what();
+    }
+    EXPECT_TRUE(factory.substitutionRules().empty());
+  }
+}
+
+// A return_status that is no status (a cast in C++) is refused when the mock
+// is made: the tree returned 7, or a Sequence took it for SUCCESS.
+TEST(SubstitutionJson, AReturnStatusThatIsNoStatusIsRefusedWhenTheTreeIsCreated) {
   BT::BehaviorTreeFactory factory;
-  EXPECT_THROW(factory.loadSubstitutionRuleFromJSON(
-                   R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "async_delay": "5"}},
-                       "SubstitutionRules": {"X": "T"}})"),
-               nlohmann::json::type_error);
+  auto config = std::make_shared<BT::TestNodeConfig>();
+  config->return_status = static_cast<NodeStatus>(7);
+  factory.addSubstitutionRule("arm", config);
+  factory.registerNodeType<Hardware>("Hardware");
+  try {
+    auto tree = factory.createTreeFromText(mainTree(R"(<Hardware name="arm"/>)"));
+    ADD_FAILURE() << "no exception";
+  } catch (const std::exception& err) {
+    EXPECT_NE(
+        std::string(err.what()).find("return_status is not a status (integer value: 7)"),
+        std::string::npos)
+        << err.what();
+  }
 }
 
 TEST(SubstitutionJson, UnknownNodeIdIsReportedWhenTheTreeIsCreated) {
