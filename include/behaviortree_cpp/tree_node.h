@@ -739,10 +739,8 @@ class TreeNode {
   template <typename T>
   __attribute__((noinline)) void readInputSlow(StringView key, Expected<T>& result) const;
   template <typename T>
-  __attribute__((noinline)) void assignLockedSlow(std::unique_lock<EntryMutex>& lock,
-                                                  Blackboard::Entry& entry,
-                                                  StringView bb_key,
-                                                  const T& value) const;
+  __attribute__((noinline)) void assignSlow(Blackboard::Entry& entry, StringView bb_key,
+                                            const T& value) const;
   template <typename T>
   __attribute__((noinline)) Result writeUnresolvedSlow(StringView key, const T& value);
   // A value written to an output port as both slow paths hand it to the
@@ -890,6 +888,44 @@ CANOPY_PORT_INLINE bool readEntryFast(const Blackboard::Entry& entry, T& destina
     return readNumberFast(entry.value, destination);
   } else {
     return false;
+  }
+}
+// setOutput()'s fast path: same declared type, same representation, so the
+// value is overwritten in place (for strings reusing the entry's capacity:
+// nothing is allocated). False: the general assignment must decide.
+template <typename T>
+CANOPY_PORT_INLINE bool assignEntryFast(Blackboard::Entry& entry, const T& value) {
+  constexpr bool is_string = std::is_same_v<T, std::string>;
+  constexpr bool is_int = std::is_integral_v<T> && !std::is_same_v<T, uint64_t> &&
+                          !std::is_same_v<T, unsigned long long>;
+  constexpr bool is_real = std::is_floating_point_v<T>;
+  if constexpr (!is_string && !is_int && !is_real) {
+    return false;
+  } else {
+    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+    if constexpr (is_string) {
+      if (!entry.value.isString() || !sameType(entry.info.type(), typeid(std::string))) {
+        return false;
+      }
+      entry.value.rawString() = value;
+    } else if constexpr (is_int) {
+      if (entry.value.kind() != AnyKind::INT64 ||
+          !sameType(entry.info.type(), typeid(T)) ||
+          !sameType(entry.value.type(), typeid(T))) {
+        return false;
+      }
+      entry.value.setRawInt64(static_cast<int64_t>(value));
+    } else {
+      if (entry.value.kind() != AnyKind::DOUBLE ||
+          !sameType(entry.info.type(), typeid(T)) ||
+          !sameType(entry.value.type(), typeid(T))) {
+        return false;
+      }
+      entry.value.setRawDouble(static_cast<double>(value));
+    }
+    entry.sequence_id++;
+    entry.stamp = writeStamp();
+    return true;
   }
 }
 }  // namespace detail
@@ -1097,38 +1133,13 @@ Result TreeNode::setOutput(StringView key, const T& value) {
   const detail::PortSlot* slot = findSlot(key);
   if (slot != nullptr && slot->entry_output && slot->ref.current()) {
     Blackboard::Entry& entry = *slot->ref.entry;
-    std::unique_lock<EntryMutex> lock(entry.entry_mutex);
-    // Same declared type, same representation: overwrite in place. For
-    // strings this reuses the entry's capacity, so nothing is allocated.
-    if constexpr (std::is_same_v<T, std::string>) {
-      if (entry.value.isString() &&
-          detail::sameType(entry.info.type(), typeid(std::string))) {
-        entry.value.rawString() = value;
-        entry.sequence_id++;
-        entry.stamp = detail::writeStamp();
-        return {};
-      }
-    } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, uint64_t> &&
-                         !std::is_same_v<T, unsigned long long>) {
-      if (entry.value.kind() == detail::AnyKind::INT64 &&
-          detail::sameType(entry.info.type(), typeid(T)) &&
-          detail::sameType(entry.value.type(), typeid(T))) {
-        entry.value.setRawInt64(static_cast<int64_t>(value));
-        entry.sequence_id++;
-        entry.stamp = detail::writeStamp();
-        return {};
-      }
-    } else if constexpr (std::is_floating_point_v<T>) {
-      if (entry.value.kind() == detail::AnyKind::DOUBLE &&
-          detail::sameType(entry.info.type(), typeid(T)) &&
-          detail::sameType(entry.value.type(), typeid(T))) {
-        entry.value.setRawDouble(static_cast<double>(value));
-        entry.sequence_id++;
-        entry.stamp = detail::writeStamp();
-        return {};
-      }
+    if (detail::assignEntryFast(entry, value)) {
+      return {};
     }
-    assignLockedSlow(lock, entry, slot->key, value);
+    // Locks the entry again rather than being handed the fast path's lock:
+    // the lock's address, taken by a call, would keep it on the stack in
+    // every node's tick (6 instructions on port_int/1).
+    assignSlow(entry, slot->key, value);
     return {};
   }
   return writeUnresolvedSlow(key, value);
@@ -1166,10 +1177,10 @@ TreeNode::BoxedOutput TreeNode::boxOutput(const T& value) {
 }
 
 template <typename T>
-void TreeNode::assignLockedSlow(std::unique_lock<EntryMutex>& lock,
-                                Blackboard::Entry& entry, StringView bb_key,
-                                const T& value) const {
+void TreeNode::assignSlow(Blackboard::Entry& entry, StringView bb_key,
+                          const T& value) const {
   BoxedOutput out = boxOutput(value);
+  std::unique_lock<EntryMutex> lock(entry.entry_mutex);
   // A type conflict prints the node's blackboard, as its set() does (04 §6.4).
   Blackboard::assignToEntry(lock, *configBlackboard(), entry, std::string(bb_key),
                             std::move(out.value), out.type, out.origin, out.make_info);

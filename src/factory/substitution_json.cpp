@@ -4,9 +4,10 @@
 // loadSubstitutionRuleFromJSON: substitution rules and TestNode configs
 // from a JSON document (spec 06 §4.2), for mocking a tree's hardware nodes
 // without recompiling the test.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -57,9 +58,24 @@ std::string shown(const nlohmann::ordered_json& value) {
   return text;
 }
 
-constexpr const char* kConfigFields =
-    "return_status, return_status_script, async_delay, success_script, failure_script, "
-    "post_script";
+// The fields of a TestNodeConfig, in the order the messages list them.
+constexpr std::array<const char*, 6> kConfigFields = {
+    "return_status",  "return_status_script", "async_delay",
+    "success_script", "failure_script",       "post_script"};
+
+bool isConfigField(const std::string& key) {
+  return std::any_of(kConfigFields.begin(), kConfigFields.end(),
+                     [&](const char* field) { return key == field; });
+}
+
+std::string configFieldList() {
+  std::string list;
+  for (const char* field : kConfigFields) {
+    list += list.empty() ? "" : ", ";
+    list += field;
+  }
+  return list;
+}
 
 // Every message names the config and the field: nlohmann's own ("type must
 // be string, but is number") said neither, and a misspelled field (a mock
@@ -69,13 +85,10 @@ std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
   if (!json.is_object()) {
     throw RuntimeError("TestNodeConfig [", name, "] must be a JSON object");
   }
-  static const std::set<std::string> kKnown = {"return_status",  "return_status_script",
-                                               "async_delay",    "success_script",
-                                               "failure_script", "post_script"};
   for (const auto& [key, value] : json.items()) {
-    if (kKnown.count(key) == 0) {
+    if (!isConfigField(key)) {
       throw RuntimeError("TestNodeConfig [", name, "]: unknown field [", key,
-                         "]; the fields are ", kConfigFields);
+                         "]; the fields are ", configFieldList());
     }
   }
   if (!json.contains("return_status") && !json.contains("return_status_script")) {

@@ -34,10 +34,10 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
   // Once per tree, however often a subclass subscribes.
   if (context) {
     std::lock_guard<std::mutex> lock(shift_mutex_);
-    if (std::find(contexts_.begin(), contexts_.end(), context) == contexts_.end()) {
+    auto same = [&](const Subscription& s) { return s.context == context; };
+    if (std::none_of(subscriptions_.begin(), subscriptions_.end(), same)) {
       context->batch.addObserver(this);
-      contexts_.push_back(context);
-      shifts_.push_back(Duration{});
+      subscriptions_.push_back({context, Duration{}});
     }
   }
   applyRecursiveVisitor(root_node, [this](TreeNode* node) {
@@ -59,8 +59,8 @@ void StatusChangeLogger::unsubscribeFromTreeChanges() {
     detail::LinkScope link;
     {
       std::lock_guard<std::mutex> lock(shift_mutex_);
-      for (const auto& context : contexts_) {
-        context->batch.removeObserver(this);
+      for (const auto& subscription : subscriptions_) {
+        subscription.context->batch.removeObserver(this);
       }
     }
     for (TreeNode* node : nodes_) {
@@ -71,8 +71,7 @@ void StatusChangeLogger::unsubscribeFromTreeChanges() {
   // Once no notification can reach this logger (the lists it was in are
   // freed when unread): a tick thread may read the shifts until then.
   std::lock_guard<std::mutex> lock(shift_mutex_);
-  contexts_.clear();
-  shifts_.clear();
+  subscriptions_.clear();
   shifted_.store(false, std::memory_order_relaxed);
 }
 
@@ -82,7 +81,9 @@ void StatusChangeLogger::deliverRecordedTransitions() const {
   std::vector<std::shared_ptr<detail::TreeContext>> contexts;
   {
     std::lock_guard<std::mutex> lock(shift_mutex_);
-    contexts = contexts_;
+    for (const auto& subscription : subscriptions_) {
+      contexts.push_back(subscription.context);
+    }
   }
   for (const auto& context : contexts) {
     detail::deliverRecordedTransitions(context.get());
@@ -116,9 +117,9 @@ Duration StatusChangeLogger::clockShift(const void* context) const {
     return Duration{};
   }
   std::lock_guard<std::mutex> lock(shift_mutex_);
-  for (size_t i = 0; i < contexts_.size(); i++) {
-    if (contexts_[i].get() == context) {
-      return shifts_[i];
+  for (const auto& subscription : subscriptions_) {
+    if (subscription.context.get() == context) {
+      return subscription.shift;
     }
   }
   return Duration{};
@@ -129,9 +130,9 @@ TimePoint StatusChangeLogger::currentTime() const {
   Duration shift{};
   {
     std::lock_guard<std::mutex> lock(shift_mutex_);
-    if (!contexts_.empty()) {
-      context = contexts_.front();
-      shift = shifts_.front();
+    if (!subscriptions_.empty()) {
+      context = subscriptions_.front().context;
+      shift = subscriptions_.front().shift;
     }
   }
   const Clock& clock = context ? context->clock() : *SteadyClock::shared();
@@ -151,15 +152,15 @@ void StatusChangeLogger::contextReplaced(const std::shared_ptr<detail::TreeConte
   // Called under the link lock (Tree::setClock), like subscribing and
   // unsubscribing: never while this logger is half attached or detached.
   std::lock_guard<std::mutex> lock(shift_mutex_);
-  for (size_t i = 0; i < contexts_.size(); i++) {
-    if (contexts_[i] != from) {
+  for (auto& subscription : subscriptions_) {
+    if (subscription.context != from) {
       continue;
     }
     to->batch.addObserver(this);
     from->batch.removeObserver(this);
-    contexts_[i] = to;
-    shifts_[i] += shift;
-    if (shifts_[i] != Duration{}) {
+    subscription.context = to;
+    subscription.shift += shift;
+    if (subscription.shift != Duration{}) {
       shifted_.store(true, std::memory_order_relaxed);
     }
     return;

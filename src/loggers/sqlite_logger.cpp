@@ -191,9 +191,12 @@ struct SqliteLogger::PImpl {
     const auto locked = [](int rc) {
       return (rc & 0xFF) == SQLITE_BUSY || (rc & 0xFF) == SQLITE_LOCKED;
     };
-    const auto keep_for_later = [&] {
+    const auto roll_back = [&] {
       sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
       next_free_us = next_free_before;
+    };
+    const auto keep_for_later = [&] {
+      roll_back();
       if (batch.size() > kMaxRetainedRows) {
         std::fprintf(stderr,
                      "SqliteLogger: %zu transitions lost ('%s'): the file stays locked\n",
@@ -251,8 +254,7 @@ struct SqliteLogger::PImpl {
         throw RuntimeError("SQL error: ", sqlite3_errmsg(db));
       }
     } catch (const std::exception& err) {
-      sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
-      next_free_us = next_free_before;
+      roll_back();
       // A background thread has nobody to throw to: report and go on.
       std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): %s\n", batch.size(),
                    path.c_str(), err.what());

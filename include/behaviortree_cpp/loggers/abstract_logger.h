@@ -90,13 +90,16 @@ class StatusChangeLogger : public detail::StatusObserver {
   std::atomic<bool> closed_{false};
   TimePoint first_timestamp_{};
   std::unordered_set<TreeNode*> nodes_;  // the nodes this logger is attached to
-  // The trees this logger is registered with, for their batches (see
-  // StatusObserver::batchesTransitions); usually one.
-  std::vector<std::shared_ptr<detail::TreeContext>> contexts_;
-  // contexts_[i]'s clock shift (see clockShift()), changed by
-  // Tree::setClock(). Both vectors under shift_mutex_ once a tree may read
-  // them on its thread (the shifts), read only when shifted_ is true.
-  std::vector<Duration> shifts_;
+  // A tree this logger is registered with, for its batches (see
+  // StatusObserver::batchesTransitions), and the clock shift of its times
+  // (see clockShift()), changed by Tree::setClock().
+  struct Subscription {
+    std::shared_ptr<detail::TreeContext> context;
+    Duration shift{};
+  };
+  // Usually one. Under shift_mutex_, since a tree may read the shifts on its
+  // thread; they are read only when shifted_ is true.
+  std::vector<Subscription> subscriptions_;
   mutable std::mutex shift_mutex_;
   std::atomic<bool> shifted_{false};  // some shift is not zero
   void contextReplaced(const std::shared_ptr<detail::TreeContext>& from,
