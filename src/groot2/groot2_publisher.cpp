@@ -18,6 +18,7 @@
 #include "groot2/hook_registry.h"
 #include "loggers/btlog_format.h"
 #include "node/tree_context.h"
+#include "util/utf8.h"
 
 namespace BT {
 
@@ -45,7 +46,10 @@ int64_t toMicroseconds(Duration d) {
 // cut on a character boundary.
 constexpr size_t kMaxErrorReplyBytes = 1024;
 
-Parts errorReply(const std::string& message) {
+// The message is UTF-8 (12 §9.3), even where it quotes the request's bytes
+// (nlohmann's parse error shows the bad byte itself: "last read: '"\xff'").
+Parts errorReply(const std::string& raw_message) {
+  const std::string message = detail::withValidUtf8(raw_message);
   if (message.size() <= kMaxErrorReplyBytes) {
     return {"error", message};
   }

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <system_error>
 
+#include "behaviortree_cpp/basic_types.h"
 #include "behaviortree_cpp/exceptions.h"
 #include "behaviortree_cpp/utils/demangle_util.h"
 
@@ -184,7 +185,9 @@ std::string valueText(const Any& value) {
     case AnyKind::UINT64:
       return std::to_string(value.rawUint64());
     case AnyKind::DOUBLE:
-      return std::to_string(value.rawDouble());
+      // Shortest exact text: std::to_string's "%f" wrote 1e300 with 300
+      // digits into the message and 1e-9 as 0.000000.
+      return shortestText(value.rawDouble());
     case AnyKind::STRING:
       return "'" + value.rawString() + "'";
     default:

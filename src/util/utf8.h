@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// Well-formed UTF-8, for the XML reader's Latin-1 fallback and the writers'
-// refusal of what a UTF-8 document cannot hold.
+// Well-formed UTF-8, for the XML reader's Latin-1 fallback, the writers'
+// refusal of what a UTF-8 document cannot hold and the messages that quote
+// input.
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace BT::detail {
@@ -43,6 +45,28 @@ inline size_t utf8SequenceLength(std::string_view text, size_t at) {
     }
   }
   return length;
+}
+
+/// `text` with U+FFFD in place of each byte that starts no well-formed
+/// UTF-8 sequence: for messages that must be UTF-8 but quote input.
+inline std::string withValidUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t at = 0; at < text.size();) {
+    if (static_cast<unsigned char>(text[at]) < 0x80) {
+      out += text[at++];
+      continue;
+    }
+    const size_t length = utf8SequenceLength(text, at);
+    if (length == 0) {
+      out += "\xEF\xBF\xBD";
+      at++;
+    } else {
+      out.append(text, at, length);
+      at += length;
+    }
+  }
+  return out;
 }
 
 }  // namespace BT::detail

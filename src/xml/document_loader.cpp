@@ -201,6 +201,18 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
   // Messages name the file without "dir/../" steps, the file's own and this one's.
   std::string shown_name = path.lexically_normal().string();
   std::string problem;
+  // An include names a file of trees. A named pipe nobody writes to blocked
+  // the load for ever in open(), and a device is no tree file either; the
+  // top-level file may be a pipe (the caller chose it, as `cat` would read
+  // it), an included one is refused.
+  std::error_code status_error;
+  const auto type = std::filesystem::status(path, status_error).type();
+  if (!status_error && type != std::filesystem::file_type::regular &&
+      type != std::filesystem::file_type::directory) {
+    fail(doc, include->line(),
+         StrCat("Cannot open the included file '", shown_name,
+                "': it is not a regular file (a pipe, a socket or a device)"));
+  }
   std::optional<std::string> text = detail::tryReadFile(path, kMaxXmlFileBytes, problem);
   if (!text) {
     fail(doc, include->line(),

@@ -555,6 +555,13 @@ class TreeBuilder {
                                         StrCat(shownInMessage(id_view), " is not a registered node"),
                                         didYouMean(id_view, known)));
     }
+    if (const std::string error = instantiationError(element); !error.empty()) {
+      const char* name_attr = element->attribute("name");
+      throw RuntimeError(locatedMessage(
+          where(scope, element,
+                name_attr != nullptr && name_attr[0] != '\0' ? name_attr : id_view),
+          error));
+    }
     // A SubTree's ID names its tree; any other element's is its type's.
     const std::string subtree_id = is_subtree ? std::string(id_view) : std::string();
     const std::string& id = is_subtree ? subtree_id : type->id;
@@ -591,6 +598,13 @@ class TreeBuilder {
       // kept here, where WriteTreeToXML finds it (without it, the written
       // <SubTree> did not load back).
       config.other_attributes.emplace("ID", registrationIdOf(element));
+      // And its name, if it had one: a name equal to the ID gives the node
+      // the name and path no name gives, so only this tells the writer
+      // (whose copies of the enclosing tree must match an unreplaced
+      // instance's, where the subtree's instance name tells).
+      if (name_attr != nullptr) {
+        config.other_attributes.emplace("name", name_attr);
+      }
     }
     // A built-in type that no substitution rule replaces: its attributes are
     // checked here.

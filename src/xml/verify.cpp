@@ -65,14 +65,6 @@ class Verifier {
     }
     const std::string_view id = explicit_form ? std::string_view(id_attr) : element_name;
     const char* name_attr = element->attribute("name");
-    if (const char* name = name_attr) {
-      if (const char bad = instanceNameControl(name); bad != '\0') {
-        fail(element,
-             StrCat("Instance name '", name, "' contains invalid control character (ASCII ",
-                    std::to_string(int(static_cast<unsigned char>(bad))), ")"),
-             id);
-      }
-    }
     // The node a message names: its instance name if it has one (the
     // element's ID says nothing about which of several Sequences it is).
     // Only measured when a message needs it: this runs for every element.
@@ -95,9 +87,6 @@ class Verifier {
     }
     if (!explicit_form) {
       checkModelName(element, id, known.name_ok);
-      if (id_attr != nullptr) {
-        fail(element, StrCat("Attribute [ID] is not allowed in <", element_name, ">"), node());
-      }
     }
     const std::optional<NodeType> type = known.type;
     if (!type) {
@@ -158,6 +147,21 @@ class Verifier {
 };
 
 }  // namespace
+
+std::string instantiationError(const XmlElement* element) {
+  const std::string_view element_name = element->name();
+  if (!isExplicitCategory(element_name) && element->attribute("ID") != nullptr) {
+    return StrCat("Attribute [ID] is not allowed in <", element_name, ">");
+  }
+  if (const char* name = element->attribute("name")) {
+    if (const char bad = instanceNameControl(name); bad != '\0') {
+      return StrCat("Instance name '", name,
+                    "' contains invalid control character (ASCII ",
+                    std::to_string(int(static_cast<unsigned char>(bad))), ")");
+    }
+  }
+  return {};
+}
 
 bool isExplicitCategory(std::string_view element_name) {
   return element_name == "Action" || element_name == "Condition" ||

@@ -33,6 +33,12 @@ std::string modelNameError(std::string_view name);
 /// modelNameError(name).empty(), without building a string.
 bool modelNameOk(std::string_view name);
 
+/// What refuses `element` when its node is created, not when the document
+/// is loaded (05 §1, §6: a tree that is never instantiated may carry it):
+/// an ID attribute on a compact element, a control character in the
+/// instance name. Empty if none.
+std::string instantiationError(const XmlElement* element);
+
 /// True for Action, Condition, Control, Decorator and SubTree.
 bool isExplicitCategory(std::string_view element_name);
 

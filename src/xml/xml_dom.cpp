@@ -113,11 +113,14 @@ struct XmlDocument::Builder {
   // its last call one by one (a tenth of a tree's creation). Elements come in
   // document order, so counting from the previous element gives the same
   // numbers. A text with any CR keeps Expat's count: the fast scanner counts
-  // those with LineCounter, and the differential tests compare the two.
+  // those with LineCounter, and the differential tests compare the two. So
+  // does a UTF-16 text, whose byte 0x0A is often half of a character (上 is
+  // 0A 4E): counted as newlines, they put every later line too far.
   LineCounter lines;
+  bool wide = false;
 
   int currentLine() {
-    if (lines.hasCarriageReturn()) {
+    if (wide || lines.hasCarriageReturn()) {
       return static_cast<int>(XML_GetCurrentLineNumber(parser));
     }
     return lines.lineAt(static_cast<size_t>(XML_GetCurrentByteIndex(parser)));
@@ -200,7 +203,7 @@ bool XmlDocument::parseWithExpat(std::string_view text, const char* encoding) {
     error_ = "cannot create the XML parser";
     return false;
   }
-  Builder builder{*this, parser, {}, {}, LineCounter(text)};
+  Builder builder{*this, parser, {}, {}, LineCounter(text), isWideEncoding(text)};
   XML_SetUserData(parser, &builder);
   XML_SetElementHandler(parser, &Builder::onStart, &Builder::onEnd);
   // Expat takes an int length: feed very large texts in pieces.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -116,25 +117,36 @@ const char* explicitFormOf(const TreeNode& node) {
   }
 }
 
-// Whether the SubTree element had a `name`. One equal to the ID gives the
-// node the same name and path as no name does, but the subtree instance is
-// then "ID", not "ID::<uid>": the instance's nodes' paths tell.
-bool hasExplicitName(const SubTreeNode& subtree) {
+// What addNode() needs besides the node: the instance name of the subtree
+// whose nodes it writes, and every subtree's instance name by its root node.
+struct WriteScope {
+  bool add_metadata;
+  const std::string& instance;
+  const std::unordered_map<const TreeNode*, const std::string*>& instance_of_root;
+};
+
+// Whether the <SubTree> element had a name: the builder names an unnamed
+// instance "<ID>::<UID>" in its subtree's instance name, the last segment of
+// it. Read from there exactly: a guess from the root node's path took an
+// explicit name for a generated one when a parent instance's name looked
+// like the generated one ("S::5" holding the SubTree S of UID 5).
+bool hasExplicitName(const SubTreeNode& subtree, const WriteScope& scope) {
   if (subtree.name() != subtree.subtreeID()) {
     return true;
   }
-  const TreeNode* root = subtree.child();
-  if (root == nullptr) {
+  const auto found = scope.instance_of_root.find(subtree.child());
+  if (found == scope.instance_of_root.end()) {
     return false;
   }
-  const std::string generated =
-      subtree.subtreeID() + "::" + std::to_string(subtree.UID()) + "/";
-  const std::string& path = root->fullPath();
-  return path.rfind(generated, 0) != 0 && path.find("/" + generated) == std::string::npos;
+  const std::string_view instance = *found->second;
+  const size_t parent = scope.instance.empty() ? 0 : scope.instance.size() + 1;
+  const std::string_view own = instance.substr(std::min(parent, instance.size()));
+  return own != subtree.subtreeID() + "::" + std::to_string(subtree.UID());
 }
 
-void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const TreeNode& node,
-             bool add_metadata) {
+void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
+             const TreeNode& node, const WriteScope& scope) {
+  const bool add_metadata = scope.add_metadata;
   const char* explicit_form = explicitFormOf(node);
   auto* element =
       doc.NewElement(explicit_form != nullptr ? explicit_form : node.registrationName().c_str());
@@ -146,22 +158,30 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
   // A <SubTree> element: its node, or the substitute a rule put in its place.
   const bool is_subtree_element = subtree != nullptr || node.registrationName() == "SubTree";
   if (is_subtree_element && subtree == nullptr) {
-    // A SubTree a substitution rule replaced: the builder kept its ID.
-    if (auto id = config.other_attributes.find("ID"); id != config.other_attributes.end()) {
+    // A SubTree a substitution rule replaced: the builder kept its ID, and
+    // its name if the element had one. Written only then, as for a
+    // SubTreeNode: the copies of the enclosing tree (one per instance) must
+    // stay alike for the document to load back, and a sibling instance's
+    // SubTree may be unreplaced.
+    const auto& kept = config.other_attributes;
+    if (const auto id = kept.find("ID"); id != kept.end()) {
       element->SetAttribute("ID", id->second.c_str());
+    }
+    if (const auto name = kept.find("name"); name != kept.end()) {
+      element->SetAttribute("name", name->second.c_str());
     }
   }
   if (subtree != nullptr) {
     element->SetAttribute("ID", subtree->subtreeID().c_str());
     // Canopy: the instance name is kept, so that the output loads back as
     // the same tree (4.x wrote none; Groot2 reads `_fullpath`).
-    if (hasExplicitName(*subtree)) {
+    if (hasExplicitName(*subtree, scope)) {
       element->SetAttribute("name", node.name().c_str());
     }
     if (add_metadata) {
       element->SetAttribute("_fullpath", node.fullPath().c_str());
     }
-  } else {
+  } else if (!is_subtree_element) {
     element->SetAttribute("name", node.name().c_str());
   }
   if (add_metadata) {
@@ -210,11 +230,11 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
   }
   if (const auto* control = dynamic_cast<const ControlNode*>(&node)) {
     for (const TreeNode* child : control->children()) {
-      addNode(doc, element, *child, add_metadata);
+      addNode(doc, element, *child, scope);
     }
   } else if (const auto* decorator = dynamic_cast<const DecoratorNode*>(&node)) {
     if (decorator->child() != nullptr) {
-      addNode(doc, element, *decorator->child(), add_metadata);
+      addNode(doc, element, *decorator->child(), scope);
     }
   }
 }
@@ -246,12 +266,19 @@ std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_mode
     root->SetAttribute("main_tree_to_execute", tree.subtrees.front()->tree_ID.c_str());
   }
   doc.InsertFirstChild(root);
+  std::unordered_map<const TreeNode*, const std::string*> instance_of_root;
+  for (const auto& subtree : tree.subtrees) {
+    if (!subtree->nodes.empty()) {
+      instance_of_root.emplace(subtree->nodes.front().get(), &subtree->instance_name);
+    }
+  }
   for (const auto& subtree : tree.subtrees) {
     auto* element = doc.NewElement("BehaviorTree");
     element->SetAttribute("ID", subtree->tree_ID.c_str());
     element->SetAttribute("_fullpath", subtree->instance_name.c_str());
     if (!subtree->nodes.empty()) {
-      addNode(doc, element, *subtree->nodes.front(), add_metadata);
+      const WriteScope scope{add_metadata, subtree->instance_name, instance_of_root};
+      addNode(doc, element, *subtree->nodes.front(), scope);
     }
     root->InsertEndChild(element);
   }

@@ -10,10 +10,14 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
+#include <system_error>
+#include <type_traits>
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -74,12 +78,93 @@ bool isNonFiniteText(std::string text) {
 }
 
 // The literals the loader's converters read (04 §4.2), as patterns on
-// xs:string: xs:integer, xs:decimal and xs:boolean collapse white space and
-// take a leading '+', which std::from_chars refuses, so a tree the schema
+// xs:string (integers: kIntegerKinds): xs:integer, xs:decimal and xs:boolean collapse
+// white space and take a leading '+', which std::from_chars refuses, so a tree the schema
 // accepted failed to load (" 5", "+1.5", "true ").
-constexpr const char* kIntegerPattern = "-?[0-9]+";
 constexpr const char* kDecimalPattern =
     "-?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+\\-]?[0-9]+)?";
+
+// The integer types of ports, one schema type each: the loader refuses a
+// literal outside its port type's range ("-1" for an unsigned, "256" for a
+// uint8_t), so one pattern for every width let the schema accept trees that
+// did not load. `int` keeps 4.10's name.
+struct IntegerKind {
+  const char* schema_type;
+  uint64_t max;           // the largest value
+  uint64_t negative_max;  // the magnitude of the lowest, 0 for unsigned types
+  // "-0" reads as 0: the narrow unsigned types are read as int64_t, then
+  // range-checked (04 §4.2); uint64_t's own parse refuses any sign.
+  bool minus_zero;
+};
+
+constexpr IntegerKind kIntegerKinds[] = {
+    {"int8OrBlackboardType", 127, 128, false},
+    {"int16OrBlackboardType", 32767, 32768, false},
+    {"integerOrBlackboardType", 2147483647, 2147483648, false},
+    {"int64OrBlackboardType", 9223372036854775807ull, 9223372036854775808ull, false},
+    {"uint8OrBlackboardType", 255, 0, true},
+    {"uint16OrBlackboardType", 65535, 0, true},
+    {"uint32OrBlackboardType", 4294967295ull, 0, true},
+    {"uint64OrBlackboardType", 18446744073709551615ull, 0, false},
+};
+
+template <typename T>
+const IntegerKind* integerKindOf() {
+  constexpr int bytes = static_cast<int>(sizeof(T));
+  constexpr int index = (bytes == 1   ? 0
+                         : bytes == 2 ? 1
+                         : bytes == 4 ? 2
+                                      : 3) +
+                        (std::is_signed_v<T> ? 0 : 4);
+  return &kIntegerKinds[index];
+}
+
+// The decimal numbers 0..max as an XSD pattern, leading zeros allowed (as
+// std::from_chars reads them): the shorter numbers, then per digit of max
+// the numbers that share its first digits and are smaller at that one.
+std::string upToPattern(uint64_t max) {
+  const std::string digits = std::to_string(max);
+  const size_t length = digits.size();
+  std::string alternatives;
+  const auto add = [&alternatives](const std::string& alternative) {
+    alternatives += (alternatives.empty() ? "" : "|") + alternative;
+  };
+  if (length > 1) {
+    add("[0-9]{1," + std::to_string(length - 1) + "}");
+  }
+  for (size_t i = 0; i < length; i++) {
+    const char lowest = i == 0 && length > 1 ? '1' : '0';
+    if (digits[i] > lowest) {
+      std::string alternative = digits.substr(0, i) + "[" + lowest + "-" +
+                                static_cast<char>(digits[i] - 1) + "]";
+      if (const size_t rest = length - i - 1; rest > 0) {
+        alternative += "[0-9]{" + std::to_string(rest) + "}";
+      }
+      add(alternative);
+    }
+  }
+  add(digits);
+  return "0*(" + alternatives + ")";
+}
+
+std::string integerPattern(const IntegerKind& kind) {
+  std::string pattern = upToPattern(kind.max);
+  if (kind.negative_max != 0) {
+    pattern += "|-" + upToPattern(kind.negative_max);
+  } else if (kind.minus_zero) {
+    pattern += "|-0+";
+  }
+  return pattern;
+}
+
+const IntegerKind* integerKindNamed(const std::string& schema_type) {
+  for (const IntegerKind& kind : kIntegerKinds) {
+    if (schema_type == kind.schema_type) {
+      return &kind;
+    }
+  }
+  return nullptr;
+}
 
 void addSimpleTypes(SchemaBuilder& b) {
   Element* s = b.schema();
@@ -89,7 +174,14 @@ void addSimpleTypes(SchemaBuilder& b) {
   // ignored, as isBlackboardPointer ignores them (04 §2).
   b.add(b.add(blackboard, "xs:restriction", {{"base", "xs:string"}}), "xs:pattern",
         {{"value", "\\s*(\\{.+\\}|=)\\s*"}});
-  for (const char* base : {"boolean", "integer", "decimal", "string"}) {
+  for (const IntegerKind& kind : kIntegerKinds) {
+    auto* type = b.add(s, "xs:simpleType", {{"name", kind.schema_type}});
+    auto* kinds = b.add(type, "xs:union", {{"memberTypes", "blackboardType"}});
+    const std::string pattern = integerPattern(kind);
+    b.add(b.add(b.add(kinds, "xs:simpleType"), "xs:restriction", {{"base", "xs:string"}}),
+          "xs:pattern", {{"value", pattern.c_str()}});
+  }
+  for (const char* base : {"boolean", "decimal", "string"}) {
     const std::string name = std::string(base) + "OrBlackboardType";
     auto* type = b.add(s, "xs:simpleType", {{"name", name.c_str()}});
     const std::string members =
@@ -106,8 +198,6 @@ void addSimpleTypes(SchemaBuilder& b) {
            {"true", "false", "1", "0", "TRUE", "True", "FALSE", "False"}) {
         b.add(literal, "xs:enumeration", {{"value", word}});
       }
-    } else if (std::string(base) == "integer") {
-      b.add(literal, "xs:pattern", {{"value", kIntegerPattern}});
     } else {
       // Numbers are written in their shortest form, "1e-04" for 0.0001 (a
       // port's default too); infinity and NaN as from_chars reads them and a
@@ -193,11 +283,14 @@ using TypeNames = std::map<std::string, std::string>;
 
 TypeNames nodeTypeNames(const std::vector<const TreeNodeManifest*>& sorted) {
   std::set<std::string> taken = {
-      "blackboardType",        "booleanOrBlackboardType", "integerOrBlackboardType",
-      "decimalOrBlackboardType", "stringOrBlackboardType", "descriptionType",
-      "inputPortType",         "outputPortType",          "inoutPortType",
-      "treeNodesModelNodeType", "metadataFieldsType",     "explicitActionType",
-      "explicitConditionType", "explicitControlType",     "explicitDecoratorType"};
+      "blackboardType",         "booleanOrBlackboardType", "integerOrBlackboardType",
+      "int8OrBlackboardType",   "int16OrBlackboardType",   "int64OrBlackboardType",
+      "uint8OrBlackboardType",  "uint16OrBlackboardType",  "uint32OrBlackboardType",
+      "uint64OrBlackboardType", "decimalOrBlackboardType", "stringOrBlackboardType",
+      "descriptionType",        "inputPortType",           "outputPortType",
+      "inoutPortType",          "treeNodesModelNodeType",  "metadataFieldsType",
+      "explicitActionType",     "explicitConditionType",   "explicitControlType",
+      "explicitDecoratorType"};
   TypeNames names;
   for (const TreeNodeManifest* manifest : sorted) {
     std::string name = manifest->registration_ID + "Type";
@@ -269,12 +362,30 @@ const char* portValueType(const PortInfo& info) {
     return "blackboardType";
   }
   const std::type_index type = info.type();
-  if (type == typeid(int) || type == typeid(unsigned) || type == typeid(long) ||
-      type == typeid(unsigned long) || type == typeid(long long) ||
-      type == typeid(unsigned long long) || type == typeid(short) ||
-      type == typeid(unsigned short) || type == typeid(signed char) ||
-      type == typeid(unsigned char)) {
-    return "integerOrBlackboardType";
+  const IntegerKind* integer = nullptr;
+  if (type == typeid(int)) {
+    integer = integerKindOf<int>();
+  } else if (type == typeid(unsigned)) {
+    integer = integerKindOf<unsigned>();
+  } else if (type == typeid(long)) {
+    integer = integerKindOf<long>();
+  } else if (type == typeid(unsigned long)) {
+    integer = integerKindOf<unsigned long>();
+  } else if (type == typeid(long long)) {
+    integer = integerKindOf<long long>();
+  } else if (type == typeid(unsigned long long)) {
+    integer = integerKindOf<unsigned long long>();
+  } else if (type == typeid(short)) {
+    integer = integerKindOf<short>();
+  } else if (type == typeid(unsigned short)) {
+    integer = integerKindOf<unsigned short>();
+  } else if (type == typeid(signed char)) {
+    integer = integerKindOf<signed char>();
+  } else if (type == typeid(unsigned char)) {
+    integer = integerKindOf<unsigned char>();
+  }
+  if (integer != nullptr) {
+    return integer->schema_type;
   }
   if (type == typeid(double) || type == typeid(float)) {
     return "decimalOrBlackboardType";
@@ -306,11 +417,20 @@ std::optional<std::string> schemaDefault(const char* value_type, const std::stri
     return end - from;
   };
   const size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;  // no '+' (from_chars)
-  if (type == "integerOrBlackboardType") {
-    if (digits(text, sign) > 0 && sign + digits(text, sign) == text.size()) {
-      return text;
+  if (const IntegerKind* kind = integerKindNamed(type)) {
+    if (digits(text, sign) == 0 || sign + digits(text, sign) != text.size()) {
+      return std::nullopt;
     }
-    return std::nullopt;
+    uint64_t magnitude = 0;
+    const char* first = text.data() + sign;
+    const auto read = std::from_chars(first, text.data() + text.size(), magnitude);
+    const uint64_t bound = sign != 0 ? kind->negative_max : kind->max;
+    const bool minus_zero = sign != 0 && kind->minus_zero && magnitude == 0;
+    if (read.ec != std::errc() || (sign != 0 && bound == 0 && !minus_zero) ||
+        magnitude > bound) {
+      return std::nullopt;
+    }
+    return text;
   }
   if (type == "decimalOrBlackboardType") {
     if (isNonFiniteText(text)) {

@@ -65,9 +65,13 @@ BT_REGISTER_NODES(factory) {
   factory.registerNodeType<PluginCheck>("PluginCheck");
   // A plugin may bring trees of its own; `canopy validate` must not take
   // them for the file's.
-  if (std::getenv("CANOPY_PLUGIN_TREE") != nullptr) {
+  // CANOPY_PLUGIN_TREE=main: its document names it the main tree, which a
+  // file naming none falls back on (06 §1).
+  if (const char* tree = std::getenv("CANOPY_PLUGIN_TREE")) {
+    const bool main = std::string(tree) == "main";
     factory.registerBehaviorTreeFromText(
-        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"PluginTree\"><AlwaysSuccess/>"
-        "</BehaviorTree></root>");
+        std::string("<root BTCPP_format=\"4\"") +
+        (main ? " main_tree_to_execute=\"PluginTree\"" : "") +
+        "><BehaviorTree ID=\"PluginTree\"><AlwaysSuccess/></BehaviorTree></root>");
   }
 }

@@ -7,9 +7,11 @@
 
 #include <atomic>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/clock.h"
 
 namespace canopy_test {
 
@@ -103,6 +105,17 @@ T* findNode(BT::Tree& tree, const std::string& name) {
     }
   });
   return found;
+}
+
+/// Makes each AdvancesTheClock node named in `steps` move `clock` by its step.
+inline void moveClockOnTick(
+    BT::Tree& tree, const std::shared_ptr<BT::ManualClock>& clock,
+    const std::vector<std::pair<std::string, std::chrono::nanoseconds>>& steps) {
+  for (const auto& [name, step] : steps) {
+    auto* node = findNode<AdvancesTheClock>(tree, name);
+    node->clock = clock;
+    node->step = step;
+  }
 }
 
 /// Wraps a tree body in <root> with a main tree "Main" and optional extra trees.

@@ -237,6 +237,15 @@ canopy_tool_test(CanopyValidate.Fails_WhenTreeNamesAPluginsTree
   RC 1 ENV CANOPY_PLUGIN_TREE=1
   STDERR_HAS "Error: ${_data}/two_trees.xml: the tree 'PluginTree' is a plugin's, not the file's"
   STDOUT_LACKS "OK:")
+# The plugin's document names its tree the main one: createTreeFromFile fell
+# back on it for a file naming none, and "OK ... PluginTree" was all validate
+# said (the file's trees were never created).
+canopy_tool_test(CanopyValidate.CreatesTheFilesTrees_WhenAPluginsDocumentNamesAMainTree
+  TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin}
+  ENV CANOPY_PLUGIN_TREE=main
+  STDOUT_HAS "OK: ${_data}/two_trees.xml: 3 nodes in tree 'First'\n"
+             "OK: ${_data}/two_trees.xml: 2 nodes in tree 'Second'\n"
+  STDOUT_LACKS "PluginTree")
 canopy_tool_test(CanopyValidate.CreatesOnlyTheFilesTrees_WhenAPluginRegisteredOne
   TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin}
   ENV CANOPY_PLUGIN_TREE=1

@@ -157,7 +157,7 @@ bool createAndReport(BehaviorTreeFactory& factory, const std::string& file,
     reportError(file, error.what());
     return false;
   } catch (...) {
-    reportError(file, kNotAnException);
+    reportError(file, std::string(kNotAnException) + " (in tree '" + id + "')");
     return false;
   }
 }
@@ -221,8 +221,15 @@ int runValidate(const std::string& program, const Args& args) {
       reportError(options.file, "the file defines no <BehaviorTree>");
       return kExitFailure;
     }
-    reportCreated(factory, options.file, tree);
-    return kExitOk;
+    const std::string& created = tree.subtrees.front()->tree_ID;
+    if (std::find(plugin_trees.begin(), plugin_trees.end(), created) ==
+        plugin_trees.end()) {
+      reportCreated(factory, options.file, tree);
+      return kExitOk;
+    }
+    // The file names no main tree, and the choice fell back on a plugin's
+    // document that names one (06 §1): the file's own trees were never
+    // created. Every one of them is, as when nothing names a main tree.
   } catch (const std::exception& error) {
     if (isNoMainTreeError(error) && file_trees().empty()) {
       reportError(options.file, "the file defines no <BehaviorTree>");

@@ -296,6 +296,27 @@ TEST_F(Groot2BadInput, ErrorReplyForAHugeBadPayload_IsCutOnACharacterBoundary) {
   expectStillServing();
 }
 
+// The reply's message is UTF-8 (12 §9.3): nlohmann's parse error quotes the
+// byte it stopped at, and a payload that is not UTF-8 came back in it raw.
+TEST_F(Groot2BadInput, ErrorReplyQuotingBytesThatAreNotUtf8_IsUtf8) {
+  for (const std::string& payload :
+       {std::string("\"\xFF\xFE"), std::string("{\"uid\xC3\"")}) {
+    const Parts reply = client->request('I', payload);
+    ASSERT_EQ(reply.size(), 2u);
+    EXPECT_EQ(reply[0], "error");
+    const std::string& text = reply[1];
+    EXPECT_EQ(text.rfind("[json.exception.parse_error", 0), 0u) << text;
+    EXPECT_NE(text.find("\xEF\xBF\xBD"), std::string::npos) << text;  // U+FFFD
+    for (size_t at = 0; at < text.size();) {
+      const auto byte = static_cast<unsigned char>(text[at]);
+      const size_t length = byte < 0x80 ? 1 : BT::detail::utf8SequenceLength(text, at);
+      ASSERT_NE(length, 0u) << "not UTF-8 at byte " << at << ": " << text;
+      at += length;
+    }
+  }
+  expectStillServing();
+}
+
 // Requests made of random pieces: every type letter (and others), zero to
 // three parts, payloads that are valid hook objects with one field changed,
 // cut short, or random bytes. Every request gets a reply of the protocol (the

@@ -37,6 +37,13 @@ std::shared_ptr<HookRegistry> registryFor(BT::TreeNode& node,
       std::move(announce));
 }
 
+// A tree of one AlwaysSuccess: the node the registry serves.
+BT::Tree oneNodeTree() {
+  BT::BehaviorTreeFactory factory;
+  return factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+}
+
 nlohmann::json hookRequest(uint16_t uid, HookMode mode, const char* status) {
   return {{"uid", uid},       {"position", 0},     {"mode", static_cast<int>(mode)},
           {"enabled", true}, {"once", false},     {"desired_status", status}};
@@ -46,9 +53,7 @@ nlohmann::json hookRequest(uint16_t uid, HookMode mode, const char* status) {
 // while the stop is being announced uses the release itself: the next stop,
 // once the hook is a breakpoint again, waits for its own `U` (12 §9.4, §9.6).
 TEST(HookRegistry, ReleaseGivenDuringTheAnnouncementIsNotKeptForTheNextStop) {
-  BT::BehaviorTreeFactory factory;
-  BT::Tree tree = factory.createTreeFromText(R"(
-    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+  BT::Tree tree = oneNodeTree();
   BT::TreeNode& node = *tree.rootNode();
   const uint16_t uid = node.UID();
 
@@ -86,9 +91,7 @@ TEST(HookRegistry, ReleaseGivenDuringTheAnnouncementIsNotKeptForTheNextStop) {
 // own check (so "alive" now) keeps its hook enabled; "gone" disables it, and
 // "alive" again restores what the loss disabled.
 TEST(HookRegistry, ClientAliveIsDecidedByTheAnswerGivenUnderTheLock) {
-  BT::BehaviorTreeFactory factory;
-  BT::Tree tree = factory.createTreeFromText(R"(
-    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+  BT::Tree tree = oneNodeTree();
   BT::TreeNode& node = *tree.rootNode();
   const uint16_t uid = node.UID();
   auto registry = registryFor(node, [](uint16_t) { return true; });

@@ -20,6 +20,8 @@
 #include "file_size_limit.h"
 #include "test_nodes.h"
 
+using namespace std::chrono_literals;
+
 using BT::NodeStatus;
 using canopy_test::mainTree;
 
@@ -297,13 +299,8 @@ TEST(FileLogger2, StampsInsideATickAndFarApartKeepTheirExactOffsets) {
     </Sequence>)"));
   auto clock = std::make_shared<BT::ManualClock>();
   tree.setClock(clock);
-  const std::pair<const char*, int64_t> steps_us[] = {
-      {"a", 1000}, {"b", 1000}, {"c", 5'000'000}, {"d", 1000}};
-  for (const auto& [name, us] : steps_us) {
-    auto* node = canopy_test::findNode<AdvancesTheClock>(tree, name);
-    node->clock = clock;
-    node->step = std::chrono::microseconds(us);
-  }
+  canopy_test::moveClockOnTick(tree, clock,
+                               {{"a", 1ms}, {"b", 1ms}, {"c", 5s}, {"d", 1ms}});
   const auto path = tempFile("offsets");
   {
     BT::FileLogger2 logger(tree, path);
@@ -356,11 +353,7 @@ TEST(FileLogger2, AttachedBeforeSetClock_RecordsKeepTheNewClocksStepsAfterT0) {
       tree.tickOnce();  // on the steady clock
       auto clock = std::make_shared<BT::ManualClock>();
       tree.setClock(clock);
-      for (const char* name : {"a", "b"}) {
-        auto* node = canopy_test::findNode<AdvancesTheClock>(tree, name);
-        node->clock = clock;
-        node->step = std::chrono::milliseconds(250);
-      }
+      canopy_test::moveClockOnTick(tree, clock, {{"a", 250ms}, {"b", 250ms}});
       tree.tickOnce();
       tree.tickOnce();
     }

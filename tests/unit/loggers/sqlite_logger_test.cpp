@@ -15,6 +15,8 @@
 #include "file_size_limit.h"
 #include "test_nodes.h"
 
+using namespace std::chrono_literals;
+
 using BT::NodeStatus;
 using canopy_test::mainTree;
 
@@ -384,11 +386,7 @@ TEST(SqliteLogger, AttachedBeforeSetClock_RowsKeepTheNewClocksSteps) {
     tree.tickOnce();  // on the steady clock
     auto clock = std::make_shared<BT::ManualClock>();
     tree.setClock(clock);
-    for (const char* name : {"a", "b"}) {
-      auto* node = canopy_test::findNode<canopy_test::AdvancesTheClock>(tree, name);
-      node->clock = clock;
-      node->step = std::chrono::milliseconds(250);
-    }
+    canopy_test::moveClockOnTick(tree, clock, {{"a", 250ms}, {"b", 250ms}});
     tree.tickOnce();
     tree.tickOnce();
   }

@@ -201,6 +201,20 @@ TEST(ScriptRuntimeErrors, CompoundAssignmentMentionsEqualsOperator_WhenEntryIsMi
   EXPECT_EQ(bb->getEntry("y"), nullptr);
 }
 
+// A double too large for the entry is quoted in its shortest exact text:
+// std::to_string's "%f" wrote 1e300 with about 300 digits.
+TEST(ScriptRuntimeErrors, QuotesAnOutOfRangeResultShortly_WhenItCannotBeWrittenBack) {
+  auto bb = BT::Blackboard::create();
+  bb->set<int64_t>("x", 5);
+  const std::string what = runError(bb, "x *= 1e300");
+  EXPECT_NE(
+      what.find("Value outside the max numerical limit: 5e+300 does not fit in [long]"),
+      std::string::npos)
+      << what;
+  EXPECT_LT(what.size(), 120u) << what;
+  EXPECT_EQ(bb->get<int64_t>("x"), 5);
+}
+
 TEST(ScriptRuntimeErrors, NamesCompoundOperator_WhenRightSideIsEmpty) {
   auto bb = BT::Blackboard::create();
   bb->set<int>("x", 1);

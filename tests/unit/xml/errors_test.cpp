@@ -347,6 +347,32 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenInstanceNameHasControlCharacter) {
   EXPECT_TRUE(has(msg, ":4:"));
 }
 
+// Both are instantiation errors (05 §1, §6): a document whose unused tree
+// has one loads, and its other trees can be created; creating that tree
+// fails at its line. (They were load-time checks, so the whole file was
+// refused.)
+TEST_F(XmlErrors, IdAttributeAndBadInstanceNameFailOnlyTheTreeThatHasThem) {
+  const std::string xml =
+      "<root BTCPP_format=\"4\">\n"
+      "<BehaviorTree ID=\"Good\"><AlwaysSuccess/></BehaviorTree>\n"
+      "<BehaviorTree ID=\"WithId\"><Sequence>\n<SyncAction ID=\"x\"/>\n</Sequence>"
+      "</BehaviorTree>\n"
+      "<BehaviorTree ID=\"WithDel\"><Sequence>\n\n<AlwaysSuccess name=\"a&#x7F;b\"/>\n"
+      "</Sequence></BehaviorTree>\n"
+      "</root>";
+  ASSERT_NO_THROW(factory.registerBehaviorTreeFromText(xml));
+  EXPECT_EQ(factory.createTree("Good").tickOnce(), BT::NodeStatus::SUCCESS);
+  const std::string id =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTree("WithId"); });
+  EXPECT_TRUE(startsWith(id, "(xml text):4:")) << id;
+  EXPECT_TRUE(has(id, "Attribute [ID] is not allowed in <SyncAction>")) << id;
+  EXPECT_TRUE(has(id, "in tree 'WithId'")) << id;
+  const std::string del =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTree("WithDel"); });
+  EXPECT_TRUE(startsWith(del, "(xml text):8:")) << del;
+  EXPECT_TRUE(has(del, "contains invalid control character (ASCII 127)")) << del;
+}
+
 //---------------------------------------------------------------- VerifyXML
 
 TEST(VerifyXml, ChecksStructureAgainstGivenNodeTypes) {

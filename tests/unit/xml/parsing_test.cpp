@@ -6,6 +6,7 @@
 // TreeNodesModel, files and includes, clearing and replacing definitions,
 // node paths, UIDs and default port values.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -750,6 +751,50 @@ TEST_F(XmlParsing, DocumentsDeclaringEntitiesOrInUtf16AreNotRewritten) {
   const std::string wide =
       canopy_test::messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromText(utf16); });
   EXPECT_NE(wide.find("(xml text):6:"), std::string::npos) << wide;
+}
+
+// In UTF-16 a 0x0A byte is often half of a character (上 is U+4E0A): the
+// element lines were counted from those bytes, one line too far for each.
+TEST_F(XmlParsing, Utf16LinesAreNotCountedFromTheBytesOfCharacters) {
+  const std::u16string text =
+      u"<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n<root BTCPP_format=\"4\">\n"
+      u"<!-- \u4E0A\u4E0A\u4E0A\u4E0A \u010A -->\n<BehaviorTree "
+      u"ID=\"Main\">\n<Sequence>\n"
+      u"<Nope/>\n</Sequence></BehaviorTree></root>\n";
+  for (const bool little_endian : {true, false}) {
+    std::string bytes = little_endian ? "\xFF\xFE" : "\xFE\xFF";
+    for (const char16_t c : text) {
+      const char low = static_cast<char>(c & 0xFF);
+      const char high = static_cast<char>(c >> 8);
+      bytes += little_endian ? low : high;
+      bytes += little_endian ? high : low;
+    }
+    const std::string what = canopy_test::messageOf<BT::RuntimeError>(
+        [&] { (void)factory.createTreeFromText(bytes); });
+    EXPECT_NE(what.find("(xml text):6: Node not recognized: Nope"), std::string::npos)
+        << (little_endian ? "LE: " : "BE: ") << what;
+  }
+}
+
+// A named pipe nobody writes to blocked the load for ever; an include names
+// a file of trees, and anything else is refused at the include's line.
+TEST_F(XmlParsing, IncludeOfANamedPipeIsRefusedWithoutBlocking) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("canopy_fifo_include_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto fifo = dir / "pipe.xml";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto main_file = dir / "main.xml";
+  std::ofstream(main_file)
+      << "<root BTCPP_format=\"4\">\n\n  <include path=\"pipe.xml\"/>\n"
+         "<BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree>\n"
+         "</root>\n";
+  const std::string what = canopy_test::messageOf<BT::RuntimeError>(
+      [&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_NE(what.find(main_file.string() + ":3:"), std::string::npos) << what;
+  EXPECT_NE(what.find("it is not a regular file"), std::string::npos) << what;
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(XmlParsing, LenientReadingKeepsLineNumbers) {

@@ -359,6 +359,51 @@ TEST(RoundTrip, ASubTreeReplacedByASubstitutionKeepsItsId) {
   EXPECT_EQ(BT::WriteTreeToXML(copy, true, false), xml);
 }
 
+// A SubTree replaced in one instance only of its enclosing tree: its copy
+// for that instance said name="Leaf" where the other instance's said none,
+// and the loader refuses copies of one tree that differ.
+TEST(RoundTrip, ASubTreeReplacedInOneInstanceOnlyKeepsTheCopiesAlike) {
+  const auto make = [](BT::BehaviorTreeFactory& factory) {
+    factory.addSubstitutionRule("A/Leaf::*", "AlwaysSuccess");
+  };
+  // Unnamed, and named like its ID (which gives the node the name and path
+  // no name gives, but the instance "A/Leaf", not "A/Leaf::<uid>").
+  for (const char* leaf :
+       {R"(<SubTree ID="Leaf"/>)", R"(<SubTree ID="Leaf" name="Leaf"/>)"}) {
+    SCOPED_TRACE(leaf);
+    BT::BehaviorTreeFactory factory;
+    make(factory);
+    auto tree = factory.createTreeFromText(canopy_test::mainTree(
+        R"(<Sequence><SubTree ID="Mid" name="A"/><SubTree ID="Mid" name="B"/></Sequence>)",
+        std::string(R"(<BehaviorTree ID="Mid">)") + leaf +
+            R"(</BehaviorTree><BehaviorTree ID="Leaf"><AlwaysFailure/></BehaviorTree>)"));
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::FAILURE);  // B's Leaf is the real one
+    for (const bool metadata : {false, true}) {
+      const std::string xml = BT::WriteTreeToXML(tree, metadata, false);
+      BT::BehaviorTreeFactory reader;
+      make(reader);
+      auto copy = reader.createTreeFromText(xml);
+      EXPECT_EQ(structureOf(copy), structureOf(tree)) << xml;
+      EXPECT_EQ(copy.tickOnce(), NodeStatus::FAILURE);
+      EXPECT_EQ(BT::WriteTreeToXML(copy, metadata, false), xml);
+    }
+  }
+}
+
+// The name of a SubTree was taken for a generated one when a parent
+// instance's name looked like it ("S::5" holding the SubTree S of UID 5):
+// written without it, the copy's instance was "S::5/S::5".
+TEST(RoundTrip, ASubTreeNameIsKeptWhenAParentInstanceLooksGenerated) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/><SubTree ID="X" name="S::5"/></Sequence>)",
+      R"(<BehaviorTree ID="X"><SubTree ID="S" name="S"/></BehaviorTree>
+         <BehaviorTree ID="S"><AlwaysSuccess/></BehaviorTree>)"));
+  ASSERT_EQ(tree.subtrees.size(), 3u);
+  ASSERT_EQ(tree.subtrees[2]->instance_name, "S::5/S");
+  expectRoundTrip(tree);
+}
+
 TEST(RoundTrip, InstanceCopiesThatDifferAreAnError_NotSilentlyReplaced) {
   // The second copy of "A" was skipped unread: instance "two" ran the first
   // copy's AlwaysSuccess. Copies may differ only in _uid and _fullpath.

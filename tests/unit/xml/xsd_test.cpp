@@ -59,6 +59,20 @@ class Limits : public BT::SyncActionNode {
   NodeStatus tick() override { return NodeStatus::SUCCESS; }
 };
 
+// An integer port of every width and signedness.
+class Widths : public BT::SyncActionNode {
+ public:
+  Widths(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<int8_t>("i8"),   BT::InputPort<uint8_t>("u8"),
+            BT::InputPort<int16_t>("i16"), BT::InputPort<uint16_t>("u16"),
+            BT::InputPort<int>("i32"),     BT::InputPort<unsigned>("u32"),
+            BT::InputPort<int64_t>("i64"), BT::InputPort<uint64_t>("u64")};
+  }
+  NodeStatus tick() override { return NodeStatus::SUCCESS; }
+};
+
 class Xsd : public ::testing::Test {
  protected:
   Xsd() {
@@ -330,4 +344,60 @@ TEST_F(Xsd, IdsTheLoaderRefusesAsElementsAreWrittenAndValidatedInTheExplicitForm
   EXPECT_TRUE(validatesText(xml, "explicit_ids.xml")) << xml;
   EXPECT_FALSE(validatesText(canopy_test::mainTree(R"(<Sequence><a.b v="1"/></Sequence>)"),
                              "compact_dot.xml"));
+}
+
+// The schema and the loader agree on every integer literal of every width:
+// one pattern for all of them accepted "-1" for an unsigned port and "256"
+// for a uint8_t, which the loader refuses. (Not compared: a number followed
+// by other text, "1e3" or "0x10", which the loader reads by its prefix, 04 §4.2, and
+// the schema refuses.)
+TEST_F(Xsd, IntegerPortsAcceptExactlyTheLiteralsTheLoaderReads) {
+  factory.registerNodeType<Widths>("Widths");
+  std::ofstream(schema) << BT::writeTreeXSD(factory);
+  const char* literals[] = {"0",
+                            "-0",
+                            "007",
+                            "127",
+                            "128",
+                            "-128",
+                            "-129",
+                            "255",
+                            "256",
+                            "-1",
+                            "32767",
+                            "32768",
+                            "-32769",
+                            "65535",
+                            "65536",
+                            "2147483647",
+                            "2147483648",
+                            "-2147483648",
+                            "-2147483649",
+                            "4294967295",
+                            "4294967296",
+                            "9223372036854775807",
+                            "9223372036854775808",
+                            "-9223372036854775808",
+                            "-9223372036854775809",
+                            "18446744073709551615",
+                            "18446744073709551616",
+                            "+5",
+                            "-000"};
+  int accepted = 0;
+  for (const char* port : {"i8", "u8", "i16", "u16", "i32", "u32", "i64", "u64"}) {
+    for (const char* literal : literals) {
+      const std::string xml = canopy_test::mainTree(std::string("<Widths ") + port +
+                                                    "=\"" + literal + "\"/>");
+      bool loads = true;
+      try {
+        (void)factory.createTreeFromText(xml);
+      } catch (const std::exception&) {
+        loads = false;
+      }
+      accepted += loads ? 1 : 0;
+      EXPECT_EQ(validatesText(xml, "width.xml"), loads)
+          << port << "=\"" << literal << "\"";
+    }
+  }
+  EXPECT_GT(accepted, 40);  // both verdicts occur
 }
