@@ -126,6 +126,20 @@ size_t endOfNonTag(std::string_view text, size_t at) {
   return std::string_view::npos;
 }
 
+// Copies text[from, to) with copyNonAscii's reading of the bytes that are
+// not UTF-8 (a Latin-1 "K\xfcche" in a CDATA section or a processing
+// instruction, which tinyxml2 kept as they were).
+void copyTranscoding(std::string_view text, size_t from, size_t to, std::string& out,
+                     bool& changed) {
+  for (size_t k = from; k < to;) {
+    if (static_cast<unsigned char>(text[k]) >= 0x80) {
+      k = copyNonAscii(text, k, out, changed);
+    } else {
+      out.push_back(text[k++]);
+    }
+  }
+}
+
 }  // namespace
 
 bool makeWellFormed(std::string_view text, std::string& out) {
@@ -151,6 +165,12 @@ bool makeWellFormed(std::string_view text, std::string& out) {
       i++;
       continue;
     }
+    if (c == ']' && text.substr(i, 3) == "]]>") {
+      out.append("]]&gt;");  // only a CDATA section's end in XML; text to tinyxml2
+      changed = true;
+      i += 3;
+      continue;
+    }
     if (c != '<') {
       out.push_back(c);
       i++;
@@ -162,7 +182,7 @@ bool makeWellFormed(std::string_view text, std::string& out) {
     }
     const size_t skip_to = endOfNonTag(text, i);
     if (skip_to != std::string_view::npos) {
-      out.append(text.substr(i, skip_to - i));
+      copyTranscoding(text, i, skip_to, out, changed);
       i = skip_to;
       continue;
     }

@@ -691,6 +691,33 @@ TEST_F(XmlParsing, ReadsLatin1Bytes_DeclaredOrNot) {
   EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "\xc3\xa9\xc3\xbf");
 }
 
+// Two more things tinyxml2 (4.10's reader) took: "]]>" in element text, and
+// a Latin-1 byte inside a CDATA section (outside one it was already read as
+// Latin-1). Both documents were refused.
+TEST_F(XmlParsing, ReadsCdataEndInTextAndLatin1InCdataAsTinyxml2Did) {
+  for (const char* description : {"a ]]> b",
+                                  "<![CDATA[ K\xfc"
+                                  "che ]]>",
+                                  "<![CDATA[ x ]]> and ]]> y"}) {
+    SCOPED_TRACE(description);
+    auto tree = factory.createTreeFromText(
+        std::string("<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">"
+                    "<Script code=\"t := 'caf\xe9'\"/></BehaviorTree>\n"
+                    "<TreeNodesModel><Action ID=\"Say\"><input_port name=\"text\">") +
+        description + "</input_port></Action></TreeNodesModel></root>");
+    EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+    EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "caf\xc3\xa9");
+  }
+  // Lines are kept: an error after them is reported on its own line.
+  const std::string what = canopy_test::messageOf<BT::RuntimeError>([&] {
+    (void)factory.createTreeFromText(
+        "<root BTCPP_format=\"4\">\n<!-- ]]> -->\n<TreeNodesModel><Action ID=\"Say\">"
+        "<input_port name=\"t\">x ]]> <![CDATA[\xe9\n]]></input_port></Action>"
+        "</TreeNodesModel>\n<BehaviorTree ID=\"Main\">\n<Nope/></BehaviorTree></root>");
+  });
+  EXPECT_NE(what.find("(xml text):6:"), std::string::npos) << what;
+}
+
 // Encodings Expat does not know: 4.10 ignored the declaration.
 TEST_F(XmlParsing, AnEncodingExpatDoesNotKnow_ReadsAnAsciiText_AndRefusesAnyOther) {
   const std::string body =
