@@ -103,7 +103,7 @@ class TickLoopWorkload final : public TreeWorkload {
 
  private:
   std::shared_ptr<BT::ManualClock> manual_;
-  std::shared_ptr<BT::Clock> clock_;
+  std::shared_ptr<BT::TreeClock> clock_;
   std::chrono::nanoseconds deadline_{0};
 };
 }  // namespace

@@ -119,12 +119,12 @@ class Tree {
 
   /// Canopy extension: the clock every timed behaviour of this tree reads
   /// (behaviortree_cpp/clock.h); SteadyClock unless one was set.
-  [[nodiscard]] std::shared_ptr<Clock> clock() const;
+  [[nodiscard]] std::shared_ptr<TreeClock> clock() const;
   /// Canopy extension: replaces the clock (and the timer thread). Only while
   /// no node is RUNNING and no tick of this tree is in progress (a call from
   /// inside one, also through a tree ticked by one of its nodes): LogicError
   /// otherwise.
-  void setClock(std::shared_ptr<Clock> clock);
+  void setClock(std::shared_ptr<TreeClock> clock);
 
   /// One tick of the root, ignoring wake-up signals. Throws RuntimeError("Empty Tree").
   NodeStatus tickExactlyOnce();
@@ -375,8 +375,8 @@ class BehaviorTreeFactory {
 
   /// Canopy extension: the clock of the trees created from now on (nullptr:
   /// each tree uses the steady clock). See behaviortree_cpp/clock.h.
-  void setClock(std::shared_ptr<Clock> clock);
-  [[nodiscard]] std::shared_ptr<Clock> clock() const;
+  void setClock(std::shared_ptr<TreeClock> clock);
+  [[nodiscard]] std::shared_ptr<TreeClock> clock() const;
 
   /// Warnings found by the last createTree* call (each also printed once to stderr).
   [[nodiscard]] const std::vector<CreationWarning>& creationWarnings() const;

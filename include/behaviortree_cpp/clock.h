@@ -38,9 +38,12 @@ class ClockListener {
 };
 }  // namespace detail
 
-class Clock {
+/// The time source of a tree (Tree::setClock). Not named `Clock`: 4.x has no
+/// such name in BT, and programs written for it declare their own `Clock`
+/// next to `using namespace BT;` (the name was ambiguous there).
+class TreeClock {
  public:
-  virtual ~Clock() = default;
+  virtual ~TreeClock() = default;
 
   /// Monotonic time since an arbitrary origin. Thread-safe.
   virtual std::chrono::nanoseconds now() const = 0;
@@ -63,7 +66,7 @@ class Clock {
 
 /// std::chrono::steady_clock, shifted to the system clock for time points
 /// (so that logged times are wall-clock times that never jump backwards).
-class SteadyClock final : public Clock {
+class SteadyClock final : public TreeClock {
  public:
   SteadyClock();
   std::chrono::nanoseconds now() const override;
@@ -96,7 +99,7 @@ class SteadyClock final : public Clock {
 ///   clock only if none came.
 /// * Observers see `origin + now()` as time points (a logger attached before
 ///   Tree::setClock() keeps its own time line, docs/observability.md).
-class ManualClock final : public Clock {
+class ManualClock final : public TreeClock {
  public:
   explicit ManualClock(TimePoint origin = TimePoint{});
 

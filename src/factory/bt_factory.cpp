@@ -190,7 +190,9 @@ Tree BehaviorTreeFactory::createTree(const std::string& tree_name, Blackboard::P
   return tree;
 }
 
-void BehaviorTreeFactory::setClock(std::shared_ptr<Clock> clock) { _p->clock = std::move(clock); }
+void BehaviorTreeFactory::setClock(std::shared_ptr<TreeClock> clock) {
+  _p->clock = std::move(clock);
+}
 
 PolymorphicCastRegistry& BehaviorTreeFactory::polymorphicCastRegistry() {
   return *_p->polymorphic_registry;
@@ -205,7 +207,7 @@ std::shared_ptr<PolymorphicCastRegistry> BehaviorTreeFactory::polymorphicCastReg
   return _p->polymorphic_registry;
 }
 
-std::shared_ptr<Clock> BehaviorTreeFactory::clock() const { return _p->clock; }
+std::shared_ptr<TreeClock> BehaviorTreeFactory::clock() const { return _p->clock; }
 
 std::string BehaviorTreeFactory::PImpl::mainTreeOfLastLoad() const {
   const detail::LoadResult& load = detail::lastLoadOf(*parser);

@@ -24,7 +24,7 @@ struct BehaviorTreeFactory::PImpl {
   std::vector<std::string> substitution_order;  // rules are tried in insertion order
   std::unique_ptr<XMLParser> parser;
   bool strict = false;
-  std::shared_ptr<Clock> clock;  // for new trees; null: the steady clock
+  std::shared_ptr<TreeClock> clock;  // for new trees; null: the steady clock
   std::vector<CreationWarning> warnings;
   std::unordered_set<std::string> warned;  // each warning is printed once
 

@@ -23,8 +23,8 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
   const std::shared_ptr<detail::TreeContext> context =
       root_node != nullptr ? root_node->treeContext() : nullptr;
   // The time base of the nodes' time stamps: their tree's clock.
-  const Clock& clock =
-      root_node != nullptr ? detail::contextOf(*root_node).clock() : *SteadyClock::shared();
+  const TreeClock& clock = root_node != nullptr ? detail::contextOf(*root_node).clock()
+                                                : *SteadyClock::shared();
   // On this logger's time line: with the shift of a clock replaced since
   // it first subscribed to this tree.
   first_timestamp_ = clock.toTimePoint(clock.observerNow()) + clockShift(context.get());
@@ -135,7 +135,7 @@ TimePoint StatusChangeLogger::currentTime() const {
       shift = subscriptions_.front().shift;
     }
   }
-  const Clock& clock = context ? context->clock() : *SteadyClock::shared();
+  const TreeClock& clock = context ? context->clock() : *SteadyClock::shared();
   return clock.toTimePoint(clock.observerNow()) + shift;
 }
 

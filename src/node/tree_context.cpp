@@ -6,7 +6,7 @@
 
 namespace BT::detail {
 
-TreeContext::TreeContext(std::shared_ptr<Clock> clock,
+TreeContext::TreeContext(std::shared_ptr<TreeClock> clock,
                          std::shared_ptr<WakeUpSignal> wake_up)
     : clock_(std::move(clock)),
       clock_is_steady_(isExactlySteadyClock(*clock_)),

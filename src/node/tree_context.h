@@ -25,7 +25,7 @@ namespace BT::detail {
 
 class TreeContext {
  public:
-  explicit TreeContext(std::shared_ptr<Clock> clock = SteadyClock::shared(),
+  explicit TreeContext(std::shared_ptr<TreeClock> clock = SteadyClock::shared(),
                        std::shared_ptr<WakeUpSignal> wake_up = nullptr);
   ~TreeContext();
 
@@ -33,10 +33,10 @@ class TreeContext {
   TreeContext& operator=(const TreeContext&) = delete;
 
   const std::shared_ptr<WakeUpSignal>& wakeUp() const { return wake_up_; }
-  const Clock& clock() const { return *clock_; }
+  const TreeClock& clock() const { return *clock_; }
   /// The clock is exactly a SteadyClock (fixed for the context's lifetime).
   bool clockIsSteady() const { return clock_is_steady_; }
-  const std::shared_ptr<Clock>& clockPtr() const { return clock_; }
+  const std::shared_ptr<TreeClock>& clockPtr() const { return clock_; }
   /// The time stamp of this tree's tick in progress (see TickTimeScope).
   TickTime& tickTime() { return tick_time_; }
 
@@ -101,7 +101,7 @@ class TreeContext {
   static const std::shared_ptr<TreeContext>& standalone();
 
  private:
-  std::shared_ptr<Clock> clock_;
+  std::shared_ptr<TreeClock> clock_;
   bool clock_is_steady_;
   TickTime tick_time_;
   std::shared_ptr<WakeUpSignal> wake_up_;

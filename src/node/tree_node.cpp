@@ -151,7 +151,7 @@ NodeStatus TreeNode::tickWithHooks() {
   }
   NodeStatus result;
   if (callbacks && callbacks->monitor) {
-    const Clock& clock = detail::contextOf(*this).clock();
+    const TreeClock& clock = detail::contextOf(*this).clock();
     const auto start = clock.now();
     result = tickAndWrap();
     const auto elapsed = std::chrono::duration_cast<std::chrono::microseconds>(

@@ -205,7 +205,7 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
   WakeUpSignal& wake_up = *context_->wakeUp();
   // ManualClock is final: a typeid test is exact, and cheaper than a
   // dynamic_cast in a loop that sleeps every tick.
-  Clock& clock = *context_->clockPtr();
+  TreeClock& clock = *context_->clockPtr();
   if (typeid(clock) == typeid(ManualClock)) {
     auto* manual = static_cast<ManualClock*>(&clock);
     // Virtual time: sleeping is letting the time pass, at once. Not while a
@@ -226,11 +226,11 @@ bool Tree::sleep(std::chrono::system_clock::duration timeout) {
   return wake_up.waitFor(std::chrono::duration_cast<std::chrono::microseconds>(ms));
 }
 
-std::shared_ptr<Clock> Tree::clock() const {
+std::shared_ptr<TreeClock> Tree::clock() const {
   return context_ ? context_->clockPtr() : SteadyClock::shared();
 }
 
-void Tree::setClock(std::shared_ptr<Clock> clock) {
+void Tree::setClock(std::shared_ptr<TreeClock> clock) {
   if (!clock) {
     clock = SteadyClock::shared();
   }
@@ -268,8 +268,8 @@ void Tree::setClock(std::shared_ptr<Clock> clock) {
     // context's batches.
     const std::vector<detail::StatusObserver*> observers = old_context->batch.observers();
     if (!observers.empty()) {
-      const Clock& from = old_context->clock();
-      const Clock& to = context_->clock();
+      const TreeClock& from = old_context->clock();
+      const TreeClock& to = context_->clock();
       // The same clock again (setClock(tree.clock())): two reads would make
       // a shift of a few nanoseconds back.
       const Duration shift = &from == &to ? Duration{}

@@ -11,12 +11,11 @@
 #include "behaviortree_cpp/clock.h"
 
 namespace BT::detail {
-using Clock = ::BT::Clock;
 using SteadyClock = ::BT::SteadyClock;
 
 /// `clock` is a SteadyClock itself, not a subclass that may override its
 /// time: the fast paths (the TSC, no virtual call) apply to it.
-inline bool isExactlySteadyClock(const Clock& clock) noexcept {
+inline bool isExactlySteadyClock(const TreeClock& clock) noexcept {
   return typeid(clock) == typeid(SteadyClock);
 }
 }  // namespace BT::detail

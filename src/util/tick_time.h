@@ -15,7 +15,7 @@
 namespace BT::detail {
 
 struct TickTime {
-  const Clock* clock;  // the tree's clock
+  const TreeClock* clock;  // the tree's clock
   int64_t time_ns;
   bool valid;          // time_ns was read during this tick
   bool steady;         // clock is a SteadyClock: read the TSC, no virtual call
@@ -58,7 +58,7 @@ class TickTimeScope {
 /// `clock.toTimePoint(clock.observerNow())`, with the default clock's two
 /// virtual calls replaced by the inline TSC read (observers take one per
 /// status change).
-inline TimePoint observerTimePoint(const Clock& clock) noexcept {
+inline TimePoint observerTimePoint(const TreeClock& clock) noexcept {
   if (isExactlySteadyClock(clock)) {
     const auto& steady = static_cast<const SteadyClock&>(clock);
     return TimePoint(std::chrono::duration_cast<TimePoint::duration>(fastSteadyNow() +

@@ -9,7 +9,8 @@
 
 namespace BT::detail {
 
-TimerService::TimerService(std::shared_ptr<const Clock> clock) : clock_(std::move(clock)) {}
+TimerService::TimerService(std::shared_ptr<const TreeClock> clock)
+    : clock_(std::move(clock)) {}
 
 TimerService::~TimerService() {
   {

@@ -25,7 +25,7 @@ class TimerService final : public ClockListener {
  public:
   using Handler = std::function<void(bool aborted)>;
 
-  explicit TimerService(std::shared_ptr<const Clock> clock);
+  explicit TimerService(std::shared_ptr<const TreeClock> clock);
   /// Drops pending timers without calling them and joins the thread.
   ~TimerService();
 
@@ -59,7 +59,7 @@ class TimerService final : public ClockListener {
   /// returns when they have run (immediately when called from a handler).
   void clockAdvanced(std::chrono::nanoseconds now) override;
 
-  const Clock& clock() const { return *clock_; }
+  const TreeClock& clock() const { return *clock_; }
 
  private:
   struct Pending {
@@ -78,7 +78,7 @@ class TimerService final : public ClockListener {
   // only for its first ones. REQUIRES: mutex_ held.
   void removeTimer(TimerMap::iterator timer, DeadlineMap::iterator deadline);
 
-  std::shared_ptr<const Clock> clock_;
+  std::shared_ptr<const TreeClock> clock_;
   std::mutex mutex_;
   std::condition_variable cv_;       // work arrived / clock changed / stop
   std::condition_variable cv_idle_;  // a handler finished

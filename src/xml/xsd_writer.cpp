@@ -130,7 +130,13 @@ std::string upToPattern(uint64_t max) {
     alternatives += (alternatives.empty() ? "" : "|") + alternative;
   };
   if (length > 1) {
-    add("[0-9]{1," + std::to_string(length - 1) + "}");
+    // [0-9] then optional digits, not [0-9]{1,N}: libxml2 (xmllint) takes
+    // ([0-9]{1,2}|[1-2][0-9]{2}) for "1234", and the range was lost.
+    std::string shorter = "[0-9]";
+    for (size_t k = 1; k + 1 < length; k++) {
+      shorter += "[0-9]?";
+    }
+    add(shorter);
   }
   for (size_t i = 0; i < length; i++) {
     const char lowest = i == 0 && length > 1 ? '1' : '0';

@@ -12,6 +12,7 @@
 #include <behaviortree_cpp/utils/convert_impl.hpp>
 #include <behaviortree_cpp/utils/simple_string.hpp>
 
+#include <chrono>
 #include <mutex>
 #include <sstream>
 #include <type_traits>
@@ -221,4 +222,20 @@ TEST(UserStyle, ExportedJsonIsUsableWithOnlyTheUmbrellaHeader) {
   EXPECT_NE(text.find("\"counter\": 41"), std::string::npos) << text;
   const nlohmann::json board = BT::ExportBlackboardToJSON(*tree.rootBlackboard());
   EXPECT_EQ(board["name"], "canopy");
+}
+
+// A user's own `Clock` beside `using namespace BT;` (4.x tutorials start
+// with it): Canopy's clock base class was `BT::Clock`, and `Clock::now()`
+// was ambiguous. A compile test: this file does not build if it comes back.
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double secondsSince(Clock::time_point start) {
+  using namespace BT;
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+}  // namespace
+
+TEST(UserStyle, AUserClockAliasBesideUsingNamespaceBT_Compiles) {
+  EXPECT_GE(secondsSince(Clock::now()), 0.0);
 }

@@ -227,9 +227,11 @@ int runValidate(const std::string& program, const Args& args) {
       reportCreated(factory, options.file, tree);
       return kExitOk;
     }
-    // The file names no main tree, and the choice fell back on a plugin's
-    // document that names one (06 §1): the file's own trees were never
-    // created. Every one of them is, as when nothing names a main tree.
+    // The tree created is a plugin's: the file named none of its own (the
+    // choice fell back on a plugin's document that names one, 06 §1), or it
+    // named a plugin's tree or one with a plugin tree's ID (taken for the
+    // plugin's, tools.md). The file's own trees were not all created: every
+    // one of them is, as when nothing names a main tree.
   } catch (const std::exception& error) {
     if (isNoMainTreeError(error) && file_trees().empty()) {
       reportError(options.file, "the file defines no <BehaviorTree>");

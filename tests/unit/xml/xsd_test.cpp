@@ -346,7 +346,7 @@ TEST_F(Xsd, IdsTheLoaderRefusesAsElementsAreWrittenAndValidatedInTheExplicitForm
                              "compact_dot.xml"));
 }
 
-// The schema and the loader agree on every integer literal of every width:
+// The schema and the loader agree on these integer literals of every width:
 // one pattern for all of them accepted "-1" for an unsigned port and "256"
 // for a uint8_t, which the loader refuses. (Not compared: a number followed
 // by other text, "1e3" or "0x10", which the loader reads by its prefix, 04 §4.2, and
@@ -354,35 +354,16 @@ TEST_F(Xsd, IdsTheLoaderRefusesAsElementsAreWrittenAndValidatedInTheExplicitForm
 TEST_F(Xsd, IntegerPortsAcceptExactlyTheLiteralsTheLoaderReads) {
   factory.registerNodeType<Widths>("Widths");
   std::ofstream(schema) << BT::writeTreeXSD(factory);
-  const char* literals[] = {"0",
-                            "-0",
-                            "007",
-                            "127",
-                            "128",
-                            "-128",
-                            "-129",
-                            "255",
-                            "256",
-                            "-1",
-                            "32767",
-                            "32768",
-                            "-32769",
-                            "65535",
-                            "65536",
-                            "2147483647",
-                            "2147483648",
-                            "-2147483648",
-                            "-2147483649",
-                            "4294967295",
-                            "4294967296",
-                            "9223372036854775807",
-                            "9223372036854775808",
-                            "-9223372036854775808",
-                            "-9223372036854775809",
-                            "18446744073709551615",
-                            "18446744073709551616",
-                            "+5",
-                            "-000"};
+  const char* literals[] = {
+      "0", "-0", "007", "127", "128", "-128", "-129", "255", "256", "-1", "32767",
+      "32768", "-32769", "65535", "65536", "2147483647", "2147483648", "-2147483648",
+      "-2147483649", "4294967295", "4294967296", "9223372036854775807",
+      "9223372036854775808", "-9223372036854775808", "-9223372036854775809",
+      "18446744073709551615", "18446744073709551616", "+5", "-000",
+      // beyond a range with leading zeros or by digit count,
+      // which a {1,N} quantifier let xmllint accept
+      "2101", "-02101", "00123456", "-000327679", "00655359", "922337203685477580",
+      "0000000000000000000000255"};
   int accepted = 0;
   for (const char* port : {"i8", "u8", "i16", "u16", "i32", "u32", "i64", "u64"}) {
     for (const char* literal : literals) {
