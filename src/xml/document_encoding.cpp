@@ -68,4 +68,6 @@ bool isRewritableEncoding(std::string_view name) {
          low == "us-ascii";
 }
 
+bool isLatin1Name(std::string_view name) { return lowered(name) == "iso-8859-1"; }
+
 }  // namespace BT::detail

@@ -30,6 +30,8 @@ bool declaresEntities(std::string_view text);
 /// Whether `name` (any case) is one the rewrite reads correctly: none,
 /// UTF-8 (also spelled "utf8"), ISO-8859-1 or US-ASCII.
 bool isRewritableEncoding(std::string_view name);
+/// `name` is ISO-8859-1 (any case): every byte of the text is a character.
+bool isLatin1Name(std::string_view name);
 
 /// "utf8" in any case: a common misspelling of UTF-8 that Expat refuses.
 bool isUtf8Misspelling(std::string_view name);

@@ -18,10 +18,12 @@ bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 // Copies text[at] (a byte >= 0x80) and what follows it of its UTF-8
 // sequence; a byte that starts none is taken for the Latin-1 character of
-// its value, as a tinyxml2 user's Latin-1 file meant it. Returns where the
-// copy stopped.
-size_t copyNonAscii(std::string_view text, size_t at, std::string& out, bool& changed) {
-  const size_t length = utf8SequenceLength(text, at);
+// its value, as a tinyxml2 user's Latin-1 file meant it, and so is every
+// byte of a document that declares ISO-8859-1 (`latin1`: "\xc3\xa9" there is
+// two characters, as Expat reads it). Returns where the copy stopped.
+size_t copyNonAscii(std::string_view text, size_t at, std::string& out, bool& changed,
+                    bool latin1) {
+  const size_t length = latin1 ? 0 : utf8SequenceLength(text, at);
   if (length != 0) {
     out.append(text.substr(at, length));
     return at + length;
@@ -37,7 +39,8 @@ size_t copyNonAscii(std::string_view text, size_t at, std::string& out, bool& ch
 // included ("<!-- ---- -->", "<!-- x --->"). XML allows no "--" inside one
 // and no '-' before its end: the dashes become spaces (the text is dropped
 // anyway), the newlines stay.
-size_t copyComment(std::string_view text, size_t at, std::string& out, bool& changed) {
+size_t copyComment(std::string_view text, size_t at, std::string& out, bool& changed,
+                   bool latin1) {
   constexpr std::string_view kOpen = "<!--";
   const size_t body = at + kOpen.size();
   const size_t close = text.find("-->", body);
@@ -50,7 +53,7 @@ size_t copyComment(std::string_view text, size_t at, std::string& out, bool& cha
   for (size_t k = 0; k < content.size();) {
     const char c = content[k];
     if (static_cast<unsigned char>(c) >= 0x80) {
-      k = copyNonAscii(content, k, out, changed);
+      k = copyNonAscii(content, k, out, changed, latin1);
     } else {
       out.push_back(dashes && c == '-' ? ' ' : c);
       k++;
@@ -130,10 +133,10 @@ size_t endOfNonTag(std::string_view text, size_t at) {
 // not UTF-8 (a Latin-1 "K\xfcche" in a CDATA section or a processing
 // instruction, which tinyxml2 kept as they were).
 void copyTranscoding(std::string_view text, size_t from, size_t to, std::string& out,
-                     bool& changed) {
+                     bool& changed, bool latin1) {
   for (size_t k = from; k < to;) {
     if (static_cast<unsigned char>(text[k]) >= 0x80) {
-      k = copyNonAscii(text, k, out, changed);
+      k = copyNonAscii(text, k, out, changed, latin1);
     } else {
       out.push_back(text[k++]);
     }
@@ -142,7 +145,7 @@ void copyTranscoding(std::string_view text, size_t from, size_t to, std::string&
 
 }  // namespace
 
-bool makeWellFormed(std::string_view text, std::string& out) {
+bool makeWellFormed(std::string_view text, std::string& out, bool latin1) {
   out.clear();
   out.reserve(text.size() + 64);
   bool changed = false;
@@ -156,7 +159,7 @@ bool makeWellFormed(std::string_view text, std::string& out) {
   while (i < text.size()) {
     const char c = text[i];
     if (static_cast<unsigned char>(c) >= 0x80) {
-      i = copyNonAscii(text, i, out, changed);
+      i = copyNonAscii(text, i, out, changed, latin1);
       continue;
     }
     if (c == '&' && !startsReference(text, i)) {
@@ -177,12 +180,12 @@ bool makeWellFormed(std::string_view text, std::string& out) {
       continue;
     }
     if (text.substr(i, 4) == "<!--") {
-      i = copyComment(text, i, out, changed);
+      i = copyComment(text, i, out, changed, latin1);
       continue;
     }
     const size_t skip_to = endOfNonTag(text, i);
     if (skip_to != std::string_view::npos) {
-      copyTranscoding(text, i, skip_to, out, changed);
+      copyTranscoding(text, i, skip_to, out, changed, latin1);
       i = skip_to;
       continue;
     }
@@ -192,7 +195,7 @@ bool makeWellFormed(std::string_view text, std::string& out) {
     while (i < text.size() && text[i] != '>') {
       const char quote = text[i];
       if (static_cast<unsigned char>(quote) >= 0x80) {
-        i = copyNonAscii(text, i, out, changed);
+        i = copyNonAscii(text, i, out, changed, latin1);
         continue;
       }
       if (quote != '"' && quote != '\'') {
@@ -204,7 +207,7 @@ bool makeWellFormed(std::string_view text, std::string& out) {
       i++;
       while (i < text.size() && text[i] != quote) {
         if (static_cast<unsigned char>(text[i]) >= 0x80) {
-          i = copyNonAscii(text, i, out, changed);
+          i = copyNonAscii(text, i, out, changed, latin1);
           continue;
         }
         if (text[i] == '<') {

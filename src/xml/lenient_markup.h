@@ -21,12 +21,14 @@ namespace BT::detail {
 /// reference as "&amp;"; a space between an attribute's closing quote and a
 /// name that follows it; the dashes of a comment that holds "--" or ends
 /// with '-' as spaces; blanks before the XML declaration moved after it; and
-/// each byte outside CDATA sections, processing instructions and DOCTYPEs
-/// that starts no UTF-8 sequence as the UTF-8
+/// `]]>` in text as "]]&gt;"; and each byte that starts no UTF-8 sequence
+/// (in CDATA sections, processing instructions and DOCTYPEs too) as the UTF-8
 /// form of the Latin-1 character of its value (the result is UTF-8: parse
 /// it as UTF-8, whatever its declaration says). Newlines are kept, so line
-/// numbers do not change. Returns false (and `out` is unspecified) when
-/// nothing needed a change.
-bool makeWellFormed(std::string_view text, std::string& out);
+/// numbers do not change. With `latin1` (the document declares ISO-8859-1)
+/// every byte >= 0x80 is a Latin-1 character, also where it and the next
+/// would form a UTF-8 sequence. Returns false (and `out` is unspecified)
+/// when nothing needed a change.
+bool makeWellFormed(std::string_view text, std::string& out, bool latin1 = false);
 
 }  // namespace BT::detail

@@ -191,7 +191,8 @@ bool XmlDocument::parse(std::string_view text, bool fast_scan) {
     return false;
   }
   std::string lenient;
-  return makeWellFormed(text, lenient) && parseWithExpat(lenient, "UTF-8");
+  return makeWellFormed(text, lenient, isLatin1Name(declared)) &&
+         parseWithExpat(lenient, "UTF-8");
 }
 
 bool XmlDocument::parseWithExpat(std::string_view text, const char* encoding) {

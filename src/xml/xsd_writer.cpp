@@ -130,10 +130,14 @@ std::string upToPattern(uint64_t max) {
     alternatives += (alternatives.empty() ? "" : "|") + alternative;
   };
   if (length > 1) {
-    // [0-9] then optional digits, not [0-9]{1,N}: libxml2 (xmllint) takes
-    // ([0-9]{1,2}|[1-2][0-9]{2}) for "1234", and the range was lost.
-    std::string shorter = "[0-9]";
-    for (size_t k = 1; k + 1 < length; k++) {
+    // 0, or a nonzero digit and optional ones, not [0-9]{1,N}: libxml2
+    // (xmllint) takes ([0-9]{1,2}|[1-2][0-9]{2}) for "1234", and the range
+    // was lost. No leading zero here: "0*" takes them all, and a branch
+    // that could take them too made libxml2's matcher give up ("internal
+    // error") on a bad literal with 80 leading zeros.
+    add("0");
+    std::string shorter = "[1-9]";
+    for (size_t k = 2; k < length; k++) {
       shorter += "[0-9]?";
     }
     add(shorter);

@@ -718,6 +718,22 @@ TEST_F(XmlParsing, ReadsCdataEndInTextAndLatin1InCdataAsTinyxml2Did) {
   EXPECT_NE(what.find("(xml text):6:"), std::string::npos) << what;
 }
 
+// A document declaring ISO-8859-1 that needs the tinyxml2 rewrite (a bare
+// "&&") is read in its encoding there too: "\xc3\xa9" is two characters,
+// as Expat reads it without the rewrite, not the UTF-8 "é".
+TEST_F(XmlParsing, TheRewriteOfADeclaredLatin1DocumentReadsEveryByteAsLatin1) {
+  for (const char* script : {"t := '\xc3\xa9'", "t := '\xc3\xa9'; u := true && true"}) {
+    SCOPED_TRACE(script);
+    auto tree = factory.createTreeFromText(
+        std::string(
+            "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n"
+            "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><Script code=\"") +
+        script + "\"/></BehaviorTree></root>");
+    EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+    EXPECT_EQ(tree.rootBlackboard()->get<std::string>("t"), "\xc3\x83\xc2\xa9");  // "Ã©"
+  }
+}
+
 // Encodings Expat does not know: 4.10 ignored the declaration.
 TEST_F(XmlParsing, AnEncodingExpatDoesNotKnow_ReadsAnAsciiText_AndRefusesAnyOther) {
   const std::string body =
