@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "factory/factory_impl.h"
+#include "json/json_text.h"
 
 namespace BT {
 
@@ -50,12 +51,7 @@ std::chrono::milliseconds readAsyncDelay(const nlohmann::ordered_json& value) {
 
 // A JSON value in a message: short, so a huge bad value stays readable.
 std::string shown(const nlohmann::ordered_json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) {
-    text.resize(57);
-    text += "...";
-  }
-  return text;
+  return detail::shownJson(value, 60);
 }
 
 // The fields of a TestNodeConfig, in the order the messages list them.

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "json/json_text.h"
+
 namespace BT::detail {
 
 namespace {
@@ -15,8 +17,8 @@ int64_t integerFrom(const nlohmann::json& object, const char* key, int64_t low,
                     int64_t high, const char* meaning) {
   const nlohmann::json& value = object.at(key);
   const auto refuse = [&] {
-    throw std::out_of_range(std::string("hook ") + key + " must be " + meaning + ", not " +
-                            value.dump());
+    throw std::out_of_range(std::string("hook ") + key + " must be " + meaning +
+                            ", not " + detail::shownJson(value));
   };
   if (value.is_number_unsigned()) {
     const auto number = value.get<uint64_t>();

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "json/json_text.h"
 
 namespace BT {
 
@@ -130,12 +131,12 @@ const char* elementName() {
 template <typename T>
 JsonExporter::ExpectedEntry vectorEntry(const nlohmann::json& source) {
   if (!source.is_array()) {
-    return nonstd::make_unexpected(StrCat("not an array: ", source.dump()));
+    return nonstd::make_unexpected(StrCat("not an array: ", detail::shownJson(source)));
   }
   for (size_t i = 0; i < source.size(); i++) {
     if (!holdsElementOf<T>(source[i])) {
       return nonstd::make_unexpected(StrCat("element ", std::to_string(i), " (",
-                                            source[i].dump(), ") is not ",
+                                            detail::shownJson(source[i]), ") is not ",
                                             elementName<T>()));
     }
   }

@@ -355,3 +355,25 @@ TEST(BlackboardJson, ATreesExportImportsBackIntoTheSubtreesItCameFrom) {
   EXPECT_EQ(clashing.subtrees[1]->blackboard->get<int>("z"), 1);
 }
 
+// An element nested 100,000 levels deep, in a `json:` port literal of a tree
+// file or in an import: its error message dumped it recursively and
+// overflowed the stack. The literal is an error naming the element; the
+// import skips the member and imports the rest (12 §8.2).
+TEST(JsonExport, ADeeplyNestedElementIsAnErrorNotAStackOverflow) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  try {
+    (void)BT::convertFromString<std::vector<int>>("json:[1," + deep + "]");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::exception& err) {
+    EXPECT_NE(std::string(err.what())
+                  .find("element 1 (an array of 1 elements nested more than 16 levels) "
+                        "is not an int"),
+              std::string::npos)
+        << std::string(err.what()).substr(0, 300);
+  }
+  auto bb = BT::Blackboard::create();
+  BT::ImportBlackboardFromJSON(
+      nlohmann::json::parse(R"({"a": [1, )" + deep + R"(], "b": 1})"), *bb);
+  EXPECT_EQ(bb->getEntry("a"), nullptr);
+  EXPECT_EQ(bb->get<int>("b"), 1);
+}
