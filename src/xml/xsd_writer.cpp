@@ -18,6 +18,7 @@
 #include <string>
 #include <system_error>
 #include <type_traits>
+#include <typeindex>
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -117,6 +118,15 @@ const IntegerKind* integerKindOf() {
                                       : 3) +
                         (std::is_signed_v<T> ? 0 : 4);
   return &kIntegerKinds[index];
+}
+
+// The kind of the port type `type` among Ints, or nullptr.
+template <typename... Ints>
+const IntegerKind* integerKindFor(const std::type_index& type) {
+  const IntegerKind* found = nullptr;
+  ((found = found == nullptr && type == typeid(Ints) ? integerKindOf<Ints>() : found),
+   ...);
+  return found;
 }
 
 // The decimal numbers 0..max as an XSD pattern, leading zeros allowed (as
@@ -372,28 +382,9 @@ const char* portValueType(const PortInfo& info) {
     return "blackboardType";
   }
   const std::type_index type = info.type();
-  const IntegerKind* integer = nullptr;
-  if (type == typeid(int)) {
-    integer = integerKindOf<int>();
-  } else if (type == typeid(unsigned)) {
-    integer = integerKindOf<unsigned>();
-  } else if (type == typeid(long)) {
-    integer = integerKindOf<long>();
-  } else if (type == typeid(unsigned long)) {
-    integer = integerKindOf<unsigned long>();
-  } else if (type == typeid(long long)) {
-    integer = integerKindOf<long long>();
-  } else if (type == typeid(unsigned long long)) {
-    integer = integerKindOf<unsigned long long>();
-  } else if (type == typeid(short)) {
-    integer = integerKindOf<short>();
-  } else if (type == typeid(unsigned short)) {
-    integer = integerKindOf<unsigned short>();
-  } else if (type == typeid(signed char)) {
-    integer = integerKindOf<signed char>();
-  } else if (type == typeid(unsigned char)) {
-    integer = integerKindOf<unsigned char>();
-  }
+  const IntegerKind* integer =
+      integerKindFor<int, unsigned, long, unsigned long, long long, unsigned long long,
+                     short, unsigned short, signed char, unsigned char>(type);
   if (integer != nullptr) {
     return integer->schema_type;
   }
