@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "factory/factory_impl.h"
+#include "json/json_depth.h"
 #include "json/json_text.h"
 
 namespace BT {
@@ -140,6 +141,17 @@ std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
 }  // namespace
 
 void BehaviorTreeFactory::loadSubstitutionRuleFromJSON(const std::string& json_text) {
+  // The document is three levels deep (configs, a config, its fields) and
+  // its values are strings and numbers; a deeper one is refused before the
+  // parse, which would copy it recursively (json/json_depth.h).
+  constexpr int kMaxNesting = 64;
+  if (const auto at = detail::firstJsonNestingBeyond(json_text, kMaxNesting)) {
+    throw RuntimeError(
+        "loadSubstitutionRuleFromJSON: the document nests arrays or objects "
+        "more than ",
+        std::to_string(kMaxNesting), " levels deep (at byte ", std::to_string(*at),
+        "); a TestNodeConfig's fields are strings and numbers");
+  }
   // ordered_json: rules keep the order of the document (they are tried in order).
   const auto json = nlohmann::ordered_json::parse(json_text);  // parse_error if malformed
 

@@ -245,6 +245,17 @@ nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
   return dest;
 }
 
+namespace {
+// The keys Blackboard::createEntryImpl accepts: a name, or "@" and a name
+// without another '@' for the root's entry.
+bool isEntryKey(const std::string& key) {
+  if (!key.empty() && key.front() == '@') {
+    return key.size() > 1 && key.find('@', 1) == std::string::npos;
+  }
+  return !key.empty();
+}
+}  // namespace
+
 void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard) {
   if (!json.is_object()) {
     return;
@@ -262,11 +273,22 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     if (!*decoded) {
       continue;
     }
+    // A key no entry can have ("", "@", "@@x": createEntryImpl refuses
+    // them) is skipped too: it threw half-way, and the members after it
+    // were lost. ("@@x" would otherwise find the root's "x" if it existed.)
+    if (!isEntryKey(key)) {
+      continue;
+    }
     auto entry = blackboard.getEntry(key);
     if (!entry) {
       // The entry created is the one written: looked up again, it may be
-      // gone already (unset by another thread).
-      entry = blackboard.createEntryImpl(key, (*decoded)->second);
+      // gone already (unset by another thread). It cannot be created when
+      // the key is remapped into a parent blackboard that is gone.
+      try {
+        entry = blackboard.createEntryImpl(key, (*decoded)->second);
+      } catch (const BehaviorTreeException&) {
+        continue;
+      }
     }
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
     entry->value = std::move((*decoded)->first);

@@ -157,6 +157,34 @@ TEST(SubstitutionJson, BadDocumentsAreRejectedAndAddNoRule) {
   EXPECT_TRUE(factory.substitutionRules().empty());
 }
 
+// A value nested 100,000 levels overflowed the stack inside nlohmann's
+// ordered_json parse (it copies a member's value recursively when an
+// object's members grow); the depth is checked before the parse.
+TEST(SubstitutionJson, ADeeplyNestedValueIsRefusedBeforeTheParse) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string document = R"({"TestNodeConfigs": {"T": {"return_status": )" + deep +
+                               R"(}}, "SubstitutionRules": {"a": "T"}})";
+  BT::BehaviorTreeFactory factory;
+  try {
+    factory.loadSubstitutionRuleFromJSON(document);
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    // Byte 105 is the 62nd '[' (the document's own three levels come first).
+    EXPECT_STREQ(err.what(),
+                 "loadSubstitutionRuleFromJSON: the document nests arrays or objects "
+                 "more than 64 levels deep (at byte 105); a TestNodeConfig's fields are "
+                 "strings and numbers");
+  }
+  EXPECT_TRUE(factory.substitutionRules().empty());
+
+  // Brackets inside strings are text: a script full of them loads.
+  const std::string brackets(200, '[');
+  factory.loadSubstitutionRuleFromJSON(
+      R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "post_script": "s := ')" +
+      brackets + R"(\"{'"}}, "SubstitutionRules": {"a": "T"}})");
+  EXPECT_EQ(factory.substitutionRules().size(), 1u);
+}
+
 TEST(SubstitutionJson, AHugeAsyncDelayIsTenYears_NotAnOverflow) {
   // 9.3e15 ms overflowed the timer's nanoseconds (UBSan: signed overflow).
   BT::BehaviorTreeFactory factory;

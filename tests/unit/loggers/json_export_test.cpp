@@ -141,6 +141,24 @@ TEST(BlackboardJson, ImportSkipsAMemberThatFailsToConvert_AndImportsTheRest) {
   EXPECT_EQ(target->get<std::string>("z"), "last");
 }
 
+// A key no entry can have threw LogicError half-way through the import,
+// and the members sorted after it were lost. "@@x" must not reach the
+// root's "x" either.
+TEST(BlackboardJson, ImportSkipsAKeyNoEntryCanHave_AndImportsTheRest) {
+  auto root = BT::Blackboard::create();
+  root->set("x", 5);
+  auto child = BT::Blackboard::create(root);
+  const nlohmann::json json = nlohmann::json::parse(
+      R"({"": 1, "@": 2, "@@x": 3, "@root_new": 4, "a@b": 6, "z": "last"})");
+  BT::ImportBlackboardFromJSON(json, *child);
+  EXPECT_EQ(root->get<int>("x"), 5);
+  EXPECT_EQ(root->get<int64_t>("root_new"), 4);
+  EXPECT_EQ(child->get<int64_t>("a@b"), 6);
+  EXPECT_EQ(child->get<std::string>("z"), "last");
+  EXPECT_EQ(child->getEntry(""), nullptr);
+  EXPECT_EQ(root->getEntry(""), nullptr);
+}
+
 TEST(BlackboardJson, EmptyBlackboardExportsNull_ParentsAreNotIncluded) {
   auto parent = BT::Blackboard::create();
   parent->set("outer", 1);
