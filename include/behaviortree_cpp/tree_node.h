@@ -680,6 +680,8 @@ class TreeNode {
   /// kNotifyBatched when every observer in `list` batches and nobody else listens.
   uint8_t decideNotifyMode(const detail::ObserverList* list) const;
   void refreshObservedFlag();
+  /// Sets kObserved; keeps the status for status_at_attach_ when it was clear.
+  void markObserved();
   /// Destructor: tells the observers, frees the list.
   void forgetObservers();
   /// The whole executeTick algorithm (src/node/execute_tick.cpp), shared by
@@ -779,6 +781,14 @@ class TreeNode {
   static constexpr uint8_t kPathOfNameAndUID = 2;  // prefix + name + "::" + uid
   static constexpr uint8_t kPathHeld = 3;          // path_ owns its own string
   uint8_t path_form_ = kPathInConfig;
+  // The status the node had when it went from unobserved to observed, until
+  // its next notification (kNoStatusAtAttach otherwise). An observer
+  // attached during the node's own tick, or a descendant's, comes after the
+  // parent's one test of kObserved: the parent stores the result without
+  // notifying it, and that notification reports the change first
+  // (status_observers.cpp). In the padding byte: the node does not grow.
+  static constexpr uint8_t kNoStatusAtAttach = 0xff;
+  std::atomic<uint8_t> status_at_attach_{kNoStatusAtAttach};
   std::atomic<uint16_t> waiters_{0};
   uint16_t uid_ = 0;
 

@@ -81,14 +81,29 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
     if (list != nullptr || has_subscribers) {
       // One time stamp for everybody: the tree clock's cheap observer time.
       const TimePoint now = detail::observerTimePoint(context.clock());
-      if (list != nullptr) {
-        for (detail::StatusObserver* observer : list->observers) {
-          observer->onStatusChange(now, *this, prev, status);
+      const auto tell = [&](NodeStatus from, NodeStatus to) {
+        if (list != nullptr) {
+          for (detail::StatusObserver* observer : list->observers) {
+            observer->onStatusChange(now, *this, from, to);
+          }
+        }
+        if (has_subscribers) {
+          hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, from, to);
+        }
+      };
+      // The first notification since the node became observed: a change
+      // its parent stored unnotified since then (the observer was attached
+      // during this node's tick) is told first, as 4.x's setStatus() told
+      // it, so that `prev` is always a status the observer was told of.
+      if (status_at_attach_.load(std::memory_order_relaxed) != kNoStatusAtAttach) {
+        const uint8_t at_attach =
+            status_at_attach_.exchange(kNoStatusAtAttach, std::memory_order_relaxed);
+        if (at_attach != kNoStatusAtAttach &&
+            static_cast<NodeStatus>(at_attach) != prev) {
+          tell(static_cast<NodeStatus>(at_attach), prev);
         }
       }
-      if (has_subscribers) {
-        hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, prev, status);
-      }
+      tell(prev, status);
     }
     if (notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
       // The observers are fully constructed by now (they are being called):
@@ -134,16 +149,24 @@ void TreeNode::refreshObservedFlag() {
                         hasSubscribers() ||
                         waiters_.load(std::memory_order_acquire) > 0;
   if (observed) {
-    flags_.fetch_or(kObserved);
+    markObserved();
   } else {
     flags_.fetch_and(static_cast<uint8_t>(~kObserved));
+  }
+}
+
+void TreeNode::markObserved() {
+  const uint8_t before = flags_.fetch_or(kObserved);
+  if ((before & kObserved) == 0) {
+    status_at_attach_.store(static_cast<uint8_t>(status_.load(std::memory_order_acquire)),
+                            std::memory_order_relaxed);
   }
 }
 
 void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
   // Set before the list is visible: a tick that sees the flag may still see
   // no list (harmless), but one that sees the list always notifies.
-  flags_.fetch_or(kObserved);
+  markObserved();
   detail::editObserverList(observers_, detail::contextOf(*this),
                            [observer](auto& list) { list.push_back(observer); }, context_);
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
@@ -182,7 +205,7 @@ TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
   detail::NodeHooks& hooks = detail::ensureHooks(hooks_, detail::hooksCreationMutex());
   auto subscriber = hooks.signal.subscribe(std::move(callback));
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
-  flags_.fetch_or(kObserved);
+  markObserved();
   return subscriber;
 }
 

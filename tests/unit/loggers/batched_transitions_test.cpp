@@ -1045,3 +1045,76 @@ TEST(BatchedTransitions, HaltRequestsAndObserversFromOtherThreadsWhileATreeTicks
   tree.haltTree();
   EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
 }
+
+// An observer attached during a tick, by a node of the tree on the tick
+// thread, was not told the completion of the nodes already ticking (their
+// parents had tested kObserved before): it got `top SUCCESS->IDLE` without
+// `top RUNNING->SUCCESS`, and TreeObserver counted no transition of `top`.
+// Each one now hears of the change before the next one (4.x's setStatus()
+// tested its subscribers at every change).
+TEST(BatchedTransitions, AnObserverAttachedDuringATickHearsOfTheNodesAlreadyTicking) {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree* tree = nullptr;
+  std::vector<std::string> heard;
+  BT::TreeNode::StatusChangeSubscriber subscriber;
+  std::unique_ptr<BT::TreeObserver> observer;
+  std::unique_ptr<BT::FileLogger2> file_logger;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("late_attach_" + std::to_string(::getpid()) + ".btlog");
+  factory.registerSimpleAction("Attach", [&](BT::TreeNode&) {
+    if (!observer) {
+      subscriber = tree->rootNode()->subscribeToStatusChange(
+          [&heard](BT::TimePoint, const BT::TreeNode& node, NodeStatus prev,
+                   NodeStatus status) { heard.push_back(line(node, prev, status)); });
+      observer = std::make_unique<BT::TreeObserver>(*tree);
+      file_logger = std::make_unique<BT::FileLogger2>(*tree, path);
+    }
+    return NodeStatus::SUCCESS;
+  });
+  BT::Tree made = factory.createTreeFromText(mainTree(R"(
+      <Sequence name="top">
+        <Sequence name="inner">
+          <AlwaysSuccess name="before"/>
+          <Attach name="attach"/>
+          <AlwaysSuccess name="after"/>
+        </Sequence>
+      </Sequence>)"));
+  tree = &made;
+  EXPECT_EQ(made.tickOnce(), NodeStatus::SUCCESS);
+
+  EXPECT_EQ(heard,
+            (std::vector<std::string>{"top:RUNNING->SUCCESS", "top:SUCCESS->IDLE"}));
+  // TreeObserver counts the changes to a status other than IDLE: the
+  // completion of the nodes ticking at the attach (`attach`, a simple
+  // action, was RUNNING then), and of `after`; `before` had completed.
+  for (const char* name : {"top", "inner", "attach", "after"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(observer->getStatistics(name).transitions_count, 1u);
+    EXPECT_EQ(observer->getStatistics(name).success_count, 1u);
+  }
+  EXPECT_EQ(observer->getStatistics("before").transitions_count, 0u);
+
+  // The second tick is seen whole, nothing told twice.
+  heard.clear();
+  EXPECT_EQ(made.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(heard, (std::vector<std::string>{"top:IDLE->RUNNING", "top:RUNNING->SUCCESS",
+                                             "top:SUCCESS->IDLE"}));
+  EXPECT_EQ(observer->getStatistics("top").transitions_count, 3u);
+  EXPECT_EQ(observer->getStatistics("inner").transitions_count, 3u);
+  EXPECT_EQ(observer->getStatistics("before").transitions_count, 1u);
+  EXPECT_EQ(observer->getStatistics("after").transitions_count, 2u);
+
+  file_logger.reset();
+  const BT::BtLog log = BT::ReadBtLog(path);
+  const uint16_t top_uid = made.rootNode()->UID();
+  std::vector<NodeStatus> top_records;
+  for (const auto& record : log.transitions) {
+    if (record.uid == top_uid) {
+      top_records.push_back(record.status);
+    }
+  }
+  EXPECT_EQ(top_records, (std::vector<NodeStatus>{
+                             NodeStatus::SUCCESS, NodeStatus::IDLE, NodeStatus::RUNNING,
+                             NodeStatus::SUCCESS, NodeStatus::IDLE}));
+  std::filesystem::remove(path);
+}
