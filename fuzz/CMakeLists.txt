@@ -4,7 +4,7 @@
 # Fuzz targets. With BTCPP_BUILD_FUZZERS=ON and clang they are linked with
 # libFuzzer (see docs/fuzzing.md); otherwise they are built with a small
 # standalone driver and the test suite runs a short smoke pass.
-set(BTCPP_FUZZ_TARGETS script_fuzzer xml_fuzzer xml_scan_fuzzer)
+set(BTCPP_FUZZ_TARGETS script_fuzzer xml_fuzzer xml_scan_fuzzer json_fuzzer)
 
 foreach(target ${BTCPP_FUZZ_TARGETS})
   if(BTCPP_BUILD_FUZZERS)
@@ -34,10 +34,13 @@ endif()
 if(NOT BTCPP_BUILD_FUZZERS AND BTCPP_BUILD_TESTS)
   file(GLOB script_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/script/*)
   file(GLOB xml_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/xml/*)
+  file(GLOB json_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/json/*)
   add_test(NAME fuzz_smoke_script COMMAND script_fuzzer ${script_seeds} --mutations 20000)
   add_test(NAME fuzz_smoke_xml COMMAND xml_fuzzer ${xml_seeds} --mutations 3000)
   add_test(NAME fuzz_smoke_xml_scan COMMAND xml_scan_fuzzer ${xml_seeds} --mutations 20000)
-  set_tests_properties(fuzz_smoke_script fuzz_smoke_xml fuzz_smoke_xml_scan PROPERTIES TIMEOUT 300)
+  add_test(NAME fuzz_smoke_json COMMAND json_fuzzer ${json_seeds} --mutations 20000)
+  set_tests_properties(fuzz_smoke_script fuzz_smoke_xml fuzz_smoke_xml_scan fuzz_smoke_json
+                       PROPERTIES TIMEOUT 300)
   if(TARGET btlog_fuzzer)
     file(GLOB btlog_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/btlog/*)
     add_test(NAME fuzz_smoke_btlog COMMAND btlog_fuzzer ${btlog_seeds} --mutations 3000)

@@ -38,7 +38,7 @@ fuzz_dir=${CANOPY_FUZZ_BUILD_DIR:-build/fuzz}
 CC=clang CXX=clang++ cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DBTCPP_BUILD_FUZZERS=ON -DBTCPP_BUILD_TESTS=OFF -DBTCPP_BUILD_EXAMPLES=OFF \
   -DBTCPP_SANITIZE="address;undefined" -DBTCPP_WERROR=ON >/dev/null
-fuzz_targets=(script_fuzzer:script xml_fuzzer:xml xml_scan_fuzzer:xml btlog_fuzzer:btlog)
+fuzz_targets=(script_fuzzer:script xml_fuzzer:xml xml_scan_fuzzer:xml btlog_fuzzer:btlog json_fuzzer:json)
 cmake --build "$fuzz_dir" -j2 --target "${fuzz_targets[@]%%:*}"
 for entry in "${fuzz_targets[@]}"; do
   target=${entry%%:*}

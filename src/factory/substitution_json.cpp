@@ -141,16 +141,17 @@ std::shared_ptr<TestNodeConfig> parseTestNodeConfig(const std::string& name,
 }  // namespace
 
 void BehaviorTreeFactory::loadSubstitutionRuleFromJSON(const std::string& json_text) {
-  // The document is three levels deep (configs, a config, its fields) and
-  // its values are strings and numbers; a deeper one is refused before the
-  // parse, which would copy it recursively (json/json_depth.h).
-  constexpr int kMaxNesting = 64;
+  // The rules and configs are three levels deep and their values strings
+  // and numbers; a document nested much deeper (in a member this ignores,
+  // too) is refused before the parse, which would copy it recursively
+  // (json/json_depth.h). The byte is counted from 1, as nlohmann's are.
+  constexpr int kMaxNesting = 1000;
   if (const auto at = detail::firstJsonNestingBeyond(json_text, kMaxNesting)) {
     throw RuntimeError(
         "loadSubstitutionRuleFromJSON: the document nests arrays or objects "
         "more than ",
-        std::to_string(kMaxNesting), " levels deep (at byte ", std::to_string(*at),
-        "); a TestNodeConfig's fields are strings and numbers");
+        std::to_string(kMaxNesting), " levels deep (at byte ", std::to_string(*at + 1),
+        ")");
   }
   // ordered_json: rules keep the order of the document (they are tried in order).
   const auto json = nlohmann::ordered_json::parse(json_text);  // parse_error if malformed

@@ -85,6 +85,12 @@ struct InlineTick {
   /// is rethrown at the end. Defined in node/execute_tick.cpp.
   static void resetChildrenFromHalt(TreeNode* const* first, TreeNode* const* last);
 
+  /// Tells the observers of `node` a change made since it became observed
+  /// that no notification has told them yet, and forgets the status kept
+  /// for that (TreeNode::status_at_attach_). Defined in
+  /// node/status_observers.cpp.
+  static void tellChangeSinceAttach(TreeNode& node);
+
   /// `node.setStatus(RUNNING)` when the caller has just read the status
   /// (`prev`): no second load, and an observed change recorded inline.
   /// Defined in node/notify_transition.h.

@@ -51,7 +51,8 @@ __attribute__((noinline)) void TreeNode::notifyLive(NodeStatus prev, NodeStatus 
   // subclass): no waiter, no 4.x subscriber, the notification mode decided.
   // Kept small, so that it saves few registers; the rest is out of line.
   if (waiters_.load(std::memory_order_acquire) > 0 || hasSubscribers() ||
-      notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided) {
+      notify_mode_.load(std::memory_order_relaxed) == kNotifyUndecided ||
+      status_at_attach_.load(std::memory_order_relaxed) != kNoStatusAtAttach) {
     notifyLiveGeneral(prev, status);
     return;
   }
@@ -94,7 +95,7 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
       // The first notification since the node became observed: a change
       // its parent stored unnotified since then (the observer was attached
       // during this node's tick) is told first, as 4.x's setStatus() told
-      // it, so that `prev` is always a status the observer was told of.
+      // it, so that `prev` is always the status the node had before.
       if (status_at_attach_.load(std::memory_order_relaxed) != kNoStatusAtAttach) {
         const uint8_t at_attach =
             status_at_attach_.exchange(kNoStatusAtAttach, std::memory_order_relaxed);
@@ -158,8 +159,28 @@ void TreeNode::refreshObservedFlag() {
 void TreeNode::markObserved() {
   const uint8_t before = flags_.fetch_or(kObserved);
   if ((before & kObserved) == 0) {
+    // Kept before the tick loop is told, which then tells what changed.
     status_at_attach_.store(static_cast<uint8_t>(status_.load(std::memory_order_acquire)),
                             std::memory_order_relaxed);
+    if (context_) {
+      context_->tick_attention.fetch_or(detail::TreeContext::kObserversAttached,
+                                        std::memory_order_release);
+    }
+  }
+}
+
+void detail::InlineTick::tellChangeSinceAttach(TreeNode& node) {
+  if (node.status_at_attach_.load(std::memory_order_relaxed) ==
+      TreeNode::kNoStatusAtAttach) {
+    return;
+  }
+  const NodeStatus now = node.status_.load(std::memory_order_acquire);
+  const uint8_t at_attach = node.status_at_attach_.exchange(TreeNode::kNoStatusAtAttach,
+                                                            std::memory_order_relaxed);
+  if (at_attach != TreeNode::kNoStatusAtAttach &&
+      static_cast<NodeStatus>(at_attach) != now &&
+      (node.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved)) {
+    node.notifyLiveGeneral(static_cast<NodeStatus>(at_attach), now);
   }
 }
 
@@ -212,7 +233,7 @@ TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
 NodeStatus TreeNode::waitValidStatus() {
   waiters_.fetch_add(1);
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
-  flags_.fetch_or(kObserved);
+  markObserved();
   std::unique_lock<std::mutex> lock(g_wait_mutex);
   // The status seen, not read again: a parent may reset it to IDLE between
   // two reads (a leaf that completed), and IDLE is what this never returns.

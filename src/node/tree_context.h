@@ -59,8 +59,14 @@ class TreeContext {
   /// and cleared by TransitionBatch after each edit of its list: a tick that
   /// starts between the edit and the bit's update notifies that pass's
   /// changes live, one by one, instead of batched; none is lost).
+  /// kObserversAttached: a node became observed (TreeNode::markObserved);
+  /// the tick loop then tells the observers what changed since then that no
+  /// notification told them (a completion its parent stored unnotified, the
+  /// observer having been attached during that node's tick), before the
+  /// next tick (Tree::tickPassRecording).
   static constexpr uint8_t kHaltRequested = 1;
   static constexpr uint8_t kBatchObservers = 2;
+  static constexpr uint8_t kObserversAttached = 4;
   std::atomic<uint8_t> tick_attention{0};
 
   void requestHalt() noexcept {

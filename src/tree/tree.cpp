@@ -290,6 +290,26 @@ NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds sleep_time) {
   return tickRoot(WHILE_RUNNING, sleep_time);
 }
 
+namespace {
+// TreeContext::kObserversAttached: every node's change since an observer
+// was attached that no notification told (InlineTick::tellChangeSinceAttach).
+void tellChangesSinceAttach(detail::TreeContext& context, const Tree& tree) {
+  context.tick_attention.fetch_and(
+      static_cast<uint8_t>(~detail::TreeContext::kObserversAttached),
+      std::memory_order_acq_rel);
+  for (const auto& subtree : tree.subtrees) {
+    for (const auto& node : subtree->nodes) {
+      detail::InlineTick::tellChangeSinceAttach(*node);
+    }
+  }
+}
+
+bool observersAttached(const detail::TreeContext& context) {
+  return (context.tick_attention.load(std::memory_order_acquire) &
+          detail::TreeContext::kObserversAttached) != 0;
+}
+}  // namespace
+
 // `context` is *context_, read once by the caller: setClock (the only thing
 // that replaces the context) is refused while a tick of this tree runs.
 inline __attribute__((always_inline)) NodeStatus Tree::tickPass(detail::TreeContext& context,
@@ -319,9 +339,24 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickPass(detail::TreeCont
 
 __attribute__((noinline)) NodeStatus Tree::tickPassRecording(detail::TreeContext& context,
                                                             TreeNode& root, TickOption opt) {
-  // The batching observers have this pass's changes when it returns.
-  const detail::RecordingScope recording(context);
-  return tickPass(context, root, opt);
+  // Observers attached since the last pass: what changed meanwhile without
+  // a notification (an observer attached during a node's tick, whose parent
+  // stored its completion unnotified) is told before this pass's changes.
+  if (observersAttached(context)) {
+    tellChangesSinceAttach(context, *this);
+  }
+  NodeStatus status;
+  {
+    // The batching observers have this pass's changes when it returns.
+    const detail::RecordingScope recording(context);
+    status = tickPass(context, root, opt);
+  }
+  // Attached during this pass, with a node completed under a parent still
+  // RUNNING (not reset, so not notified, before that parent completes).
+  if (status == NodeStatus::RUNNING && observersAttached(context)) {
+    tellChangesSinceAttach(context, *this);
+  }
+  return status;
 }
 
 // Inlined into each of the three tick functions, so that tickExactlyOnce()
@@ -350,9 +385,12 @@ inline __attribute__((always_inline)) NodeStatus Tree::tickRoot(
         return NodeStatus::IDLE;
       }
       // The bit may lag an edit made meanwhile on another thread; the list
-      // itself decides.
-      status = context.batch.hasObservers() ? tickPassRecording(context, *root, opt)
-                                            : tickPass(context, *root, opt);
+      // itself decides. Observers attached since the last pass take the
+      // out-of-line pass too (it tells them what they missed).
+      status = context.batch.hasObservers() ||
+                       (attention & detail::TreeContext::kObserversAttached)
+                   ? tickPassRecording(context, *root, opt)
+                   : tickPass(context, *root, opt);
     } else {
       status = tickPass(context, *root, opt);
     }

@@ -169,15 +169,19 @@ TEST(SubstitutionJson, ADeeplyNestedValueIsRefusedBeforeTheParse) {
     factory.loadSubstitutionRuleFromJSON(document);
     FAIL() << "no exception";
   } catch (const BT::RuntimeError& err) {
-    // Byte 105 is the 62nd '[' (the document's own three levels come first).
+    // Byte 1042 (from 1) is the 998th '[': the document's own three levels
+    // come first.
     EXPECT_STREQ(err.what(),
                  "loadSubstitutionRuleFromJSON: the document nests arrays or objects "
-                 "more than 64 levels deep (at byte 105); a TestNodeConfig's fields are "
-                 "strings and numbers");
+                 "more than 1000 levels deep (at byte 1042)");
   }
   EXPECT_TRUE(factory.substitutionRules().empty());
 
-  // Brackets inside strings are text: a script full of them loads.
+  // 1000 levels load (here in a member the loader ignores), and brackets
+  // inside strings are text: a script full of them loads.
+  const std::string levels = std::string(999, '[') + std::string(999, ']');
+  factory.loadSubstitutionRuleFromJSON(R"({"Other": )" + levels +
+                                       R"(, "SubstitutionRules": {}, "More": 1})");
   const std::string brackets(200, '[');
   factory.loadSubstitutionRuleFromJSON(
       R"({"TestNodeConfigs": {"T": {"return_status": "SUCCESS", "post_script": "s := ')" +

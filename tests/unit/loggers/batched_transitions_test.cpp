@@ -1118,3 +1118,66 @@ TEST(BatchedTransitions, AnObserverAttachedDuringATickHearsOfTheNodesAlreadyTick
                              NodeStatus::SUCCESS, NodeStatus::IDLE}));
   std::filesystem::remove(path);
 }
+
+// The same when the tick leaves the root RUNNING: `inner` completes under
+// `top`, which goes on RUNNING with `async`, so nothing resets (and
+// notifies) `inner` until `top` completes, ticks later. Its completion is
+// told at the start of the next tick, before that tick's changes.
+TEST(BatchedTransitions,
+     AnObserverAttachedDuringATickHearsOfACompletionUnderARunningParent) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<canopy_test::AsyncAction>("Async");
+  BT::Tree* tree = nullptr;
+  std::vector<std::string> heard;
+  std::vector<BT::TreeNode::StatusChangeSubscriber> subscribers;
+  std::unique_ptr<BT::TreeObserver> observer;
+  factory.registerSimpleAction("Attach", [&](BT::TreeNode&) {
+    if (!observer) {
+      tree->applyVisitor([&](BT::TreeNode* node) {
+        subscribers.push_back(node->subscribeToStatusChange(
+            [&heard](BT::TimePoint, const BT::TreeNode& changed, NodeStatus prev,
+                     NodeStatus status) {
+              heard.push_back(line(changed, prev, status));
+            }));
+      });
+      observer = std::make_unique<BT::TreeObserver>(*tree);
+    }
+    return NodeStatus::SUCCESS;
+  });
+  BT::Tree made = factory.createTreeFromText(mainTree(R"(
+      <Sequence name="top">
+        <Sequence name="inner"><Attach name="attach"/></Sequence>
+        <Async name="async"/>
+      </Sequence>)"));
+  tree = &made;
+  EXPECT_EQ(made.tickOnce(), NodeStatus::RUNNING);
+  // `attach` (a simple action, RUNNING during its call) and `async` were
+  // ticked through paths that test the flag after the tick.
+  EXPECT_EQ(heard,
+            (std::vector<std::string>{"attach:RUNNING->SUCCESS", "attach:SUCCESS->IDLE",
+                                      "async:IDLE->RUNNING"}));
+  EXPECT_EQ(observer->getStatistics("inner").success_count, 0u);
+  heard.clear();
+  EXPECT_EQ(made.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(heard, (std::vector<std::string>{"inner:RUNNING->SUCCESS"}));
+  EXPECT_EQ(observer->getStatistics("inner").success_count, 1u);
+  EXPECT_EQ(observer->getStatistics("inner").current_status, NodeStatus::SUCCESS);
+
+  // Nothing is told twice when `top` completes.
+  heard.clear();
+  BT::TreeNode* async = nullptr;
+  made.applyVisitor([&](BT::TreeNode* node) {
+    if (node->name() == "async") {
+      async = node;
+    }
+  });
+  ASSERT_NE(async, nullptr);
+  static_cast<canopy_test::AsyncAction*>(async)->result = NodeStatus::SUCCESS;
+  EXPECT_EQ(made.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(heard,
+            (std::vector<std::string>{"async:RUNNING->SUCCESS", "inner:SUCCESS->IDLE",
+                                      "async:SUCCESS->IDLE", "top:RUNNING->SUCCESS",
+                                      "top:SUCCESS->IDLE"}));
+  EXPECT_EQ(observer->getStatistics("inner").success_count, 1u);
+  EXPECT_EQ(observer->getStatistics("top").success_count, 1u);
+}
