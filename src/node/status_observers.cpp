@@ -150,15 +150,17 @@ void TreeNode::refreshObservedFlag() {
                         hasSubscribers() ||
                         waiters_.load(std::memory_order_acquire) > 0;
   if (observed) {
-    markObserved();
+    flags_.fetch_or(kObserved);
   } else {
     flags_.fetch_and(static_cast<uint8_t>(~kObserved));
   }
 }
 
-void TreeNode::markObserved() {
+void TreeNode::markObserved(bool had_listeners) {
   const uint8_t before = flags_.fetch_or(kObserved);
-  if ((before & kObserved) == 0) {
+  // Also when only waitValidStatus() waiters had set the flag: nobody was
+  // told of the changes since, and a status kept then would be stale.
+  if ((before & kObserved) == 0 || !had_listeners) {
     // Kept before the tick loop is told, which then tells what changed.
     status_at_attach_.store(static_cast<uint8_t>(status_.load(std::memory_order_acquire)),
                             std::memory_order_relaxed);
@@ -187,7 +189,7 @@ void detail::InlineTick::tellChangeSinceAttach(TreeNode& node) {
 void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
   // Set before the list is visible: a tick that sees the flag may still see
   // no list (harmless), but one that sees the list always notifies.
-  markObserved();
+  markObserved(observers_.load(std::memory_order_acquire) != nullptr || hasSubscribers());
   detail::editObserverList(observers_, detail::contextOf(*this),
                            [observer](auto& list) { list.push_back(observer); }, context_);
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
@@ -223,17 +225,21 @@ bool TreeNode::hasSubscribers() const noexcept {
 
 TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
     StatusChangeCallback callback) {
+  const bool had_listeners =
+      observers_.load(std::memory_order_acquire) != nullptr || hasSubscribers();
   detail::NodeHooks& hooks = detail::ensureHooks(hooks_, detail::hooksCreationMutex());
   auto subscriber = hooks.signal.subscribe(std::move(callback));
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
-  markObserved();
+  markObserved(had_listeners);
   return subscriber;
 }
 
 NodeStatus TreeNode::waitValidStatus() {
   waiters_.fetch_add(1);
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
-  markObserved();
+  // Not markObserved(): a waiter takes no `prev`, and this may run on any
+  // thread (the tree's context is not read here).
+  flags_.fetch_or(kObserved);
   std::unique_lock<std::mutex> lock(g_wait_mutex);
   // The status seen, not read again: a parent may reset it to IDLE between
   // two reads (a leaf that completed), and IDLE is what this never returns.

@@ -1181,3 +1181,44 @@ TEST(BatchedTransitions,
   EXPECT_EQ(observer->getStatistics("inner").success_count, 1u);
   EXPECT_EQ(observer->getStatistics("top").success_count, 1u);
 }
+
+// A waitValidStatus() waiter sets the observed flag too, and nobody is told
+// the changes it sees: a status kept for an observer before it was stale
+// when the next observer came, which then heard `a: SUCCESS -> IDLE` while
+// `a` had been IDLE at the attach.
+TEST(BatchedTransitions, AnObserverAttachedAfterAWaiterHearsOnlyWhatHappened) {
+  BT::BehaviorTreeFactory factory;
+  BT::Tree* tree = nullptr;
+  factory.registerSimpleAction("A", [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+  factory.registerSimpleAction("B", [&](BT::TreeNode&) {
+    tree->applyVisitor([](BT::TreeNode* node) {
+      if (node->name() == "a") {
+        EXPECT_EQ(node->waitValidStatus(), NodeStatus::SUCCESS);
+      }
+    });
+    return NodeStatus::SUCCESS;
+  });
+  BT::Tree made = factory.createTreeFromText(
+      mainTree(R"(<Sequence name="top"><A name="a"/><B name="b"/></Sequence>)"));
+  tree = &made;
+  BT::TreeNode* a = nullptr;
+  made.applyVisitor([&](BT::TreeNode* node) {
+    if (node->name() == "a") {
+      a = node;
+    }
+  });
+  ASSERT_NE(a, nullptr);
+  {
+    // An observer that comes and goes first, with nothing told to it.
+    auto gone = a->subscribeToStatusChange(
+        [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus) {});
+  }
+  EXPECT_EQ(made.tickOnce(), NodeStatus::SUCCESS);
+  std::vector<std::string> heard;
+  auto subscriber = a->subscribeToStatusChange(
+      [&heard](BT::TimePoint, const BT::TreeNode& node, NodeStatus prev,
+               NodeStatus status) { heard.push_back(line(node, prev, status)); });
+  EXPECT_EQ(made.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(heard, (std::vector<std::string>{"a:IDLE->RUNNING", "a:RUNNING->SUCCESS",
+                                             "a:SUCCESS->IDLE"}));
+}
