@@ -680,9 +680,9 @@ class TreeNode {
   /// kNotifyBatched when every observer in `list` batches and nobody else listens.
   uint8_t decideNotifyMode(const detail::ObserverList* list) const;
   void refreshObservedFlag();
-  /// Sets kObserved for a new observer or subscriber; keeps the status in
-  /// status_at_attach_ when the node had none (`had_listeners` false).
-  void markObserved(bool had_listeners);
+  /// Sets kObserved for a new observer or subscriber (called before it is
+  /// added); keeps the status in status_at_attach_ when the node had none.
+  void markObserved();
   /// Destructor: tells the observers, frees the list.
   void forgetObservers();
   /// The whole executeTick algorithm (src/node/execute_tick.cpp), shared by

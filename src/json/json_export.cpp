@@ -12,6 +12,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "json/json_text.h"
+#include "types/entry_key.h"
 
 namespace BT {
 
@@ -245,17 +246,6 @@ nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
   return dest;
 }
 
-namespace {
-// The keys Blackboard::createEntryImpl accepts: a name, or "@" and a name
-// without another '@' for the root's entry.
-bool isEntryKey(const std::string& key) {
-  if (!key.empty() && key.front() == '@') {
-    return key.size() > 1 && key.find('@', 1) == std::string::npos;
-  }
-  return !key.empty();
-}
-}  // namespace
-
 void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard) {
   if (!json.is_object()) {
     return;
@@ -276,7 +266,7 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     // A key no entry can have ("", "@", "@@x": createEntryImpl refuses
     // them) is skipped too: it threw half-way, and the members after it
     // were lost. ("@@x" would otherwise find the root's "x" if it existed.)
-    if (!isEntryKey(key)) {
+    if (!detail::isEntryKey(key)) {
       continue;
     }
     auto entry = blackboard.getEntry(key);

@@ -11,6 +11,8 @@
 // out-of-line function that also records (or notifies) its change.
 #pragma once
 
+#include <optional>
+
 #include "behaviortree_cpp/tree_node.h"
 
 namespace BT::detail {
@@ -90,6 +92,8 @@ struct InlineTick {
   /// for that (TreeNode::status_at_attach_). Defined in
   /// node/status_observers.cpp.
   static void tellChangeSinceAttach(TreeNode& node);
+  /// TreeNode::status_at_attach_, taken (left empty), if one was kept.
+  static std::optional<NodeStatus> takeStatusAtAttach(TreeNode& node);
 
   /// `node.setStatus(RUNNING)` when the caller has just read the status
   /// (`prev`): no second load, and an observed change recorded inline.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -96,13 +97,9 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
       // its parent stored unnotified since then (the observer was attached
       // during this node's tick) is told first, as 4.x's setStatus() told
       // it, so that `prev` is always the status the node had before.
-      if (status_at_attach_.load(std::memory_order_relaxed) != kNoStatusAtAttach) {
-        const uint8_t at_attach =
-            status_at_attach_.exchange(kNoStatusAtAttach, std::memory_order_relaxed);
-        if (at_attach != kNoStatusAtAttach &&
-            static_cast<NodeStatus>(at_attach) != prev) {
-          tell(static_cast<NodeStatus>(at_attach), prev);
-        }
+      if (const auto at_attach = detail::InlineTick::takeStatusAtAttach(*this);
+          at_attach && *at_attach != prev) {
+        tell(*at_attach, prev);
       }
       tell(prev, status);
     }
@@ -156,7 +153,9 @@ void TreeNode::refreshObservedFlag() {
   }
 }
 
-void TreeNode::markObserved(bool had_listeners) {
+void TreeNode::markObserved() {
+  const bool had_listeners =
+      observers_.load(std::memory_order_acquire) != nullptr || hasSubscribers();
   const uint8_t before = flags_.fetch_or(kObserved);
   // Also when only waitValidStatus() waiters had set the flag: nobody was
   // told of the changes since, and a status kept then would be stale.
@@ -171,25 +170,32 @@ void TreeNode::markObserved(bool had_listeners) {
   }
 }
 
-void detail::InlineTick::tellChangeSinceAttach(TreeNode& node) {
+std::optional<NodeStatus> detail::InlineTick::takeStatusAtAttach(TreeNode& node) {
   if (node.status_at_attach_.load(std::memory_order_relaxed) ==
       TreeNode::kNoStatusAtAttach) {
-    return;
+    return std::nullopt;  // the common case: no exchange
   }
+  const uint8_t kept = node.status_at_attach_.exchange(TreeNode::kNoStatusAtAttach,
+                                                       std::memory_order_relaxed);
+  if (kept == TreeNode::kNoStatusAtAttach) {
+    return std::nullopt;
+  }
+  return static_cast<NodeStatus>(kept);
+}
+
+void detail::InlineTick::tellChangeSinceAttach(TreeNode& node) {
   const NodeStatus now = node.status_.load(std::memory_order_acquire);
-  const uint8_t at_attach = node.status_at_attach_.exchange(TreeNode::kNoStatusAtAttach,
-                                                            std::memory_order_relaxed);
-  if (at_attach != TreeNode::kNoStatusAtAttach &&
-      static_cast<NodeStatus>(at_attach) != now &&
+  if (const auto at_attach = takeStatusAtAttach(node);
+      at_attach && *at_attach != now &&
       (node.flags_.load(std::memory_order_relaxed) & TreeNode::kObserved)) {
-    node.notifyLiveGeneral(static_cast<NodeStatus>(at_attach), now);
+    node.notifyLiveGeneral(*at_attach, now);
   }
 }
 
 void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
   // Set before the list is visible: a tick that sees the flag may still see
   // no list (harmless), but one that sees the list always notifies.
-  markObserved(observers_.load(std::memory_order_acquire) != nullptr || hasSubscribers());
+  markObserved();
   detail::editObserverList(observers_, detail::contextOf(*this),
                            [observer](auto& list) { list.push_back(observer); }, context_);
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
@@ -225,12 +231,12 @@ bool TreeNode::hasSubscribers() const noexcept {
 
 TreeNode::StatusChangeSubscriber TreeNode::subscribeToStatusChange(
     StatusChangeCallback callback) {
-  const bool had_listeners =
-      observers_.load(std::memory_order_acquire) != nullptr || hasSubscribers();
+  // Before the subscription, as addStatusObserver does: markObserved asks
+  // whether anybody listened until now.
+  markObserved();
   detail::NodeHooks& hooks = detail::ensureHooks(hooks_, detail::hooksCreationMutex());
   auto subscriber = hooks.signal.subscribe(std::move(callback));
   notify_mode_.store(kNotifyLive, std::memory_order_relaxed);
-  markObserved(had_listeners);
   return subscriber;
 }
 

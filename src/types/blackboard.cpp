@@ -5,9 +5,10 @@
 #include <iostream>
 #include <mutex>
 
+#include "types/entry_key.h"
+#include "types/entry_read.h"
 #include "types/numeric_safety.h"
 #include "util/tick_time.h"
-#include "types/entry_read.h"
 
 namespace BT {
 
@@ -192,11 +193,11 @@ void Blackboard::createEntry(const std::string& key, const TypeInfo& info) {
 
 std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string& key,
                                                               const TypeInfo& info) {
-  requireEntryName(key);
+  if (!detail::isEntryKey(key)) {
+    requireEntryName(key);
+    throw LogicError("Character '@' used multiple times in the key");
+  }
   if (key.front() == '@') {
-    if (key.find('@', 1) != std::string::npos) {
-      throw LogicError("Character '@' used multiple times in the key");
-    }
     return rootBlackboard()->createEntryImpl(key.substr(1), info);
   }
   std::string parent_key;
