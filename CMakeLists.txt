@@ -71,7 +71,14 @@ if(BTCPP_BUILD_FUZZERS)
   target_compile_options(btcpp_build_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 if(BTCPP_SANITIZE)
-  string(REPLACE ";" "," _btcpp_sanitizers "${BTCPP_SANITIZE}")
+  # "undefined" leaves out float-cast-overflow in GCC and clang: a double
+  # beyond an integer's range cast to it (a JSON number, a script result) is
+  # undefined behaviour we want reported too.
+  set(_btcpp_sanitize_list ${BTCPP_SANITIZE})
+  if("undefined" IN_LIST _btcpp_sanitize_list)
+    list(APPEND _btcpp_sanitize_list float-cast-overflow)
+  endif()
+  string(REPLACE ";" "," _btcpp_sanitizers "${_btcpp_sanitize_list}")
   target_compile_options(btcpp_build_flags INTERFACE
     -fsanitize=${_btcpp_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(btcpp_build_flags INTERFACE -fsanitize=${_btcpp_sanitizers})

@@ -5,8 +5,12 @@
 // and helpers to define their conversion.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 #include <unordered_map>
 #include <utility>
@@ -152,21 +156,82 @@ inline void RegisterJsonDefinition() {
 
 }  // namespace BT
 
+namespace BT::detail {
+
+/// Whether the JSON number `value` converts to T without leaving its range.
+template <typename T>
+bool fitsJsonNumber(const nlohmann::json& value) {
+  using Limits = std::numeric_limits<T>;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!value.is_number_float()) {
+      return true;  // every 64-bit integer is within a float's range
+    }
+    const double number = value.get<double>();
+    return !std::isfinite(number) || (number >= -static_cast<double>(Limits::max()) &&
+                                      number <= static_cast<double>(Limits::max()));
+  } else {
+    if (value.is_number_unsigned()) {
+      return value.get<uint64_t>() <= static_cast<uint64_t>(Limits::max());
+    }
+    if (value.is_number_integer()) {
+      const auto number = value.get<int64_t>();
+      if constexpr (Limits::is_signed) {
+        return number >= static_cast<int64_t>(Limits::min()) &&
+               number <= static_cast<int64_t>(Limits::max());
+      } else {
+        return number >= 0 && static_cast<uint64_t>(number) <= Limits::max();
+      }
+    }
+    // A double: its integer part must lie in [min, max], so min - 1 <
+    // number < max + 1, with max + 1 = 2^digits exact (-2^63 itself is
+    // refused for an int64: -2^63 - 1 rounds to it). False for NaN.
+    const double number = value.get<double>();
+    const double high = std::ldexp(1.0, Limits::digits);
+    const double low = Limits::is_signed ? -high : 0.0;
+    return number > low - 1.0 && number < high;
+  }
+}
+
+/// One field of a BT_JSON_CONVERTER struct: `js.at(name).get_to(field)`, but
+/// a number the arithmetic field cannot hold is nlohmann's out_of_range
+/// (406) naming the field. nlohmann casts, and a double beyond an integer's
+/// or a float's range (`1.5e300` into an `int`) made that cast undefined
+/// behaviour; an integer beyond a narrower one wrapped. A fraction into an
+/// integer is still truncated, as in 4.x.
+template <typename T>
+void readJsonField(const nlohmann::json& js, const char* name, T& field) {
+  const nlohmann::json& value = js.at(name);
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    if (value.is_number() && !fitsJsonNumber<T>(value)) {
+      throw nlohmann::json::out_of_range::create(
+          406,
+          std::string("field \"") + name + "\": " + value.dump() + " does not fit in [" +
+              demangle(typeid(T)) + "]",
+          &value);
+    }
+  }
+  value.get_to(field);
+}
+
+}  // namespace BT::detail
+
 /// Defines to_json/from_json for a struct from a list of fields:
 ///   BT_JSON_CONVERTER(Point, p) { add_field("x", &p.x); add_field("y", &p.y); }
 /// to_json writes every field and "__type": "Point"; from_json reads every
 /// field (a missing one throws).
-#define BT_JSON_CONVERTER(Type, var)                                                    \
-  template <class AddField>                                                             \
-  void _JsonTypeDefinition(Type&, AddField&);                                           \
-  inline void to_json(nlohmann::json& js, const Type& value) {                          \
-    auto writer = [&js](const char* name, auto* field) { js[name] = *field; };          \
-    _JsonTypeDefinition(const_cast<Type&>(value), writer);                              \
-    js["__type"] = #Type;                                                               \
-  }                                                                                     \
-  inline void from_json(const nlohmann::json& js, Type& value) {                        \
-    auto reader = [&js](const char* name, auto* field) { js.at(name).get_to(*field); }; \
-    _JsonTypeDefinition(value, reader);                                                 \
-  }                                                                                     \
-  template <class AddField>                                                             \
+#define BT_JSON_CONVERTER(Type, var)                                           \
+  template <class AddField>                                                    \
+  void _JsonTypeDefinition(Type&, AddField&);                                  \
+  inline void to_json(nlohmann::json& js, const Type& value) {                 \
+    auto writer = [&js](const char* name, auto* field) { js[name] = *field; }; \
+    _JsonTypeDefinition(const_cast<Type&>(value), writer);                     \
+    js["__type"] = #Type;                                                      \
+  }                                                                            \
+  inline void from_json(const nlohmann::json& js, Type& value) {               \
+    auto reader = [&js](const char* name, auto* field) {                       \
+      BT::detail::readJsonField(js, name, *field);                             \
+    };                                                                         \
+    _JsonTypeDefinition(value, reader);                                        \
+  }                                                                            \
+  template <class AddField>                                                    \
   inline void _JsonTypeDefinition(Type& var, AddField& add_field)

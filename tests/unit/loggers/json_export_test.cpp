@@ -5,6 +5,9 @@
 // user types, and the blackboard export/import round trip.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/json_export.h"
@@ -394,4 +397,82 @@ TEST(JsonExport, ADeeplyNestedElementIsAnErrorNotAStackOverflow) {
       nlohmann::json::parse(R"({"a": [1, )" + deep + R"(], "b": 1})"), *bb);
   EXPECT_EQ(bb->getEntry("a"), nullptr);
   EXPECT_EQ(bb->get<int>("b"), 1);
+}
+
+namespace {
+struct Narrow {
+  int i = 0;
+  uint8_t small = 0;
+  float f = 0;
+  int64_t wide = 0;
+};
+BT_JSON_CONVERTER(Narrow, n) {
+  add_field("i", &n.i);
+  add_field("small", &n.small);
+  add_field("f", &n.f);
+  add_field("wide", &n.wide);
+}
+
+nlohmann::json narrowJson(const char* field, const nlohmann::json& value) {
+  nlohmann::json js = {{"i", 1}, {"small", 2}, {"f", 3.5}, {"wide", 4}};
+  js[field] = value;
+  return js;
+}
+
+// The message of the exception a Narrow read from `js` throws; "" if none.
+std::string narrowError(const nlohmann::json& js) {
+  try {
+    (void)js.get<Narrow>();
+  } catch (const nlohmann::json::out_of_range& err) {
+    return err.what();
+  }
+  return "";
+}
+}  // namespace
+
+// nlohmann casts a number into the field: a double beyond an int's range was
+// undefined behaviour (1.5e300 into an int), an integer beyond a uint8_t wrapped.
+TEST(JsonConverter, ANumberBeyondAFieldsRangeIsOutOfRangeNamingTheField) {
+  EXPECT_EQ(
+      narrowError(narrowJson("i", 1.5e300)),
+      "[json.exception.out_of_range.406] field \"i\": 1.5e+300 does not fit in [int]");
+  EXPECT_NE(narrowError(narrowJson("i", 2147483648.0)), "");
+  EXPECT_NE(narrowError(narrowJson("i", -2147483649.0)), "");
+  EXPECT_NE(narrowError(narrowJson("i", 3000000000LL)), "");
+  EXPECT_NE(narrowError(narrowJson("i", std::nan(""))), "");
+  EXPECT_EQ(narrowError(narrowJson("small", 256)),
+            "[json.exception.out_of_range.406] field \"small\": 256 does not fit in "
+            "[unsigned char]");
+  EXPECT_NE(narrowError(narrowJson("small", -1)), "");
+  EXPECT_NE(narrowError(narrowJson("small", 256.0)), "");
+  EXPECT_NE(narrowError(narrowJson("f", 1e39)), "");
+  EXPECT_NE(narrowError(narrowJson("wide", 9.3e18)), "");
+  EXPECT_NE(narrowError(narrowJson("wide", 18446744073709551615ULL)), "");
+
+  // What fits converts as before: a fraction is truncated, as in 4.x.
+  const auto fits = nlohmann::json{
+      {"i", -2147483648.9},
+      {"small", 255.5},
+      {"f", -3.4e38},
+      {"wide", -9.2e18}}.get<Narrow>();
+  EXPECT_EQ(fits.i, std::numeric_limits<int>::min());
+  EXPECT_EQ(fits.small, 255);
+  EXPECT_FLOAT_EQ(fits.f, -3.4e38f);
+  EXPECT_EQ(fits.wide, static_cast<int64_t>(-9.2e18));
+  EXPECT_EQ(narrowJson("small", 255).get<Narrow>().small, 255);
+  EXPECT_EQ(narrowJson("i", 2147483647.5).get<Narrow>().i, 2147483647);
+}
+
+TEST(JsonConverter, ImportSkipsAStructWhoseFieldDoesNotFit_AndImportsTheRest) {
+  BT::RegisterJsonDefinition<Narrow>();
+  auto blackboard = BT::Blackboard::create();
+  auto bad = narrowJson("i", 1.5e300);
+  bad["__type"] = "Narrow";
+  auto good = narrowJson("i", 7);
+  good["__type"] = "Narrow";
+  BT::ImportBlackboardFromJSON(nlohmann::json{{"a_bad", bad}, {"b_good", good}},
+                               *blackboard);
+  EXPECT_EQ(blackboard->getEntry("a_bad"), nullptr);
+  ASSERT_NE(blackboard->getEntry("b_good"), nullptr);
+  EXPECT_EQ(blackboard->get<Narrow>("b_good").i, 7);
 }
