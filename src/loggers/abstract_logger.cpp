@@ -16,6 +16,19 @@ StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
 
 void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
+  // Attached during a tick of a tree that batches for another observer: what
+  // the batch holds was recorded before this logger existed, and a delivery
+  // gives a batch to every observer attached then. Delivered first, outside
+  // the link lock (observers run there). Only the tick's own thread delivers
+  // anything, and setClock is refused during a tick: the context stays.
+  if (root_node != nullptr) {
+    std::shared_ptr<detail::TreeContext> ticking;
+    {
+      detail::LinkScope link;
+      ticking = root_node->treeContext();
+    }
+    detail::deliverRecordedTransitions(ticking.get());
+  }
   // Under the link lock from the start: Tree::setClock() replaces the
   // nodes' context and moves the loggers under it, so the context read here
   // is the one this logger registers with (src/tree/tree.cpp).

@@ -1222,3 +1222,58 @@ TEST(BatchedTransitions, AnObserverAttachedAfterAWaiterHearsOnlyWhatHappened) {
   EXPECT_EQ(heard, (std::vector<std::string>{"a:IDLE->RUNNING", "a:RUNNING->SUCCESS",
                                              "a:SUCCESS->IDLE"}));
 }
+
+namespace {
+
+std::unique_ptr<BatchProbe> g_late_probe;
+BT::Tree* g_attach_tree = nullptr;
+
+// Attaches a batching observer to its own tree from inside its tick.
+class AttachBatching : public BT::SyncActionNode {
+ public:
+  AttachBatching(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  BT::NodeStatus tick() override {
+    g_late_probe = std::make_unique<BatchProbe>(g_attach_tree->rootNode());
+    return NodeStatus::SUCCESS;
+  }
+};
+
+}  // namespace
+
+// The tree batches for an observer attached before; a second one attached
+// during the tick got the whole batch at its delivery, with the changes
+// made before it existed (a sibling's RUNNING->SUCCESS; a .btlog's first
+// record then lay before its start).
+TEST(BatchedTransitions, AnObserverAttachedDuringATickGetsNoChangeMadeBeforeIt) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  factory.registerNodeType<AttachBatching>("AttachBatching");
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence name="seq">
+      <AsyncAction name="first"/>
+      <AttachBatching name="attach"/>
+    </Sequence>)"));
+  g_attach_tree = &tree;
+  BatchProbe early(tree.rootNode());
+  tree.tickOnce();  // first RUNNING: attach is not ticked yet
+  ASSERT_EQ(g_late_probe, nullptr);
+  canopy_test::findNode<canopy_test::AsyncAction>(tree, "first")->result =
+      NodeStatus::SUCCESS;
+  tree.tickOnce();  // first RUNNING->SUCCESS, recorded; then attach
+  g_attach_tree = nullptr;
+  ASSERT_NE(g_late_probe, nullptr);
+  const auto& late = g_late_probe->arrived;
+  EXPECT_EQ(
+      std::count(early.arrived.begin(), early.arrived.end(), "first:RUNNING->SUCCESS"),
+      1);
+  EXPECT_EQ(std::count(late.begin(), late.end(), "first:RUNNING->SUCCESS"), 0);
+  // What came after the attach reaches it: the attaching node's completion,
+  // the Sequence's, and the reset of both children.
+  for (const char* expected : {"attach:IDLE->SUCCESS", "seq:RUNNING->SUCCESS",
+                               "first:SUCCESS->IDLE", "attach:SUCCESS->IDLE"}) {
+    EXPECT_EQ(std::count(late.begin(), late.end(), expected), 1) << expected;
+  }
+  g_late_probe.reset();
+}

@@ -12,6 +12,7 @@
 #include "behaviortree_cpp/controls/sequence_node.h"
 #include "behaviortree_cpp/decorators/inverter_node.h"
 #include "behaviortree_cpp/decorators/repeat_node.h"
+#include "behaviortree_cpp/utils/signal.h"
 #include "behaviortree_cpp/utils/wakeup_signal.hpp"
 #include "test_nodes.h"
 
@@ -166,6 +167,58 @@ TEST(TreeNode, StatusSubscription_SeesTransitionsAndEndsWhenDropped) {
   subscriber.reset();
   tree.tickOnce();
   EXPECT_EQ(seen.size(), 2u);
+}
+
+// A subscriber that notifies again (changes the node's status from its
+// callback) while an expired subscription is pruned: notify compacted the
+// list during its loop, and the nested prune made the outer loop copy the
+// next subscriber over a live one, which never heard anything again.
+TEST(Signal, ANestedNotifyThatPrunes_LosesNoSubscriberAndNoCall) {
+  BT::Signal<int> signal;
+  std::vector<int> c_saw;
+  std::vector<int> d_saw;
+  auto expired = signal.subscribe([](int) {});
+  auto c = signal.subscribe([&](int value) {
+    c_saw.push_back(value);
+    if (value == 1) {
+      signal.notify(2);
+    }
+  });
+  auto d = signal.subscribe([&](int value) { d_saw.push_back(value); });
+  expired.reset();
+  signal.notify(1);
+  signal.notify(3);
+  EXPECT_EQ(c_saw, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(d_saw, (std::vector<int>{2, 1, 3}));
+}
+
+TEST(TreeNode, StatusSubscription_ASubscriberThatHaltsTheTreeKeepsItsSubscription) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<AsyncAction name="x"/>)"));
+  BT::TreeNode* node = tree.rootNode();
+  std::vector<NodeStatus> c_saw;
+  std::vector<NodeStatus> d_saw;
+  auto expired = node->subscribeToStatusChange(
+      [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus) {});
+  auto c = node->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus next) {
+        c_saw.push_back(next);
+        if (next == NodeStatus::RUNNING) {
+          tree.haltTree();  // RUNNING -> IDLE, told from inside this call
+        }
+      });
+  auto d =
+      node->subscribeToStatusChange([&](BT::TimePoint, const BT::TreeNode&, NodeStatus,
+                                        NodeStatus next) { d_saw.push_back(next); });
+  expired.reset();
+  tree.tickOnce();
+  tree.tickOnce();
+  const std::vector<NodeStatus> twice{NodeStatus::RUNNING, NodeStatus::IDLE,
+                                      NodeStatus::RUNNING, NodeStatus::IDLE};
+  EXPECT_EQ(c_saw, twice);
+  // D hears the halt (told first, from inside C) before the tick's RUNNING.
+  EXPECT_EQ(d_saw, (std::vector<NodeStatus>{NodeStatus::IDLE, NodeStatus::RUNNING,
+                                            NodeStatus::IDLE, NodeStatus::RUNNING}));
 }
 
 TEST(TreeNode, WaitValidStatus_ReturnsWhenAnotherThreadTicks) {
