@@ -88,6 +88,7 @@ btcpp_unit_test(unit_factory
   unit/factory/node_config_test.cpp
   unit/factory/plugin_test.cpp
   unit/factory/polymorphic_ports_test.cpp
+  unit/factory/reentrant_build_test.cpp
   unit/factory/tree_api_test.cpp)
 add_dependencies(unit_factory canopy_test_plugin canopy_no_symbol_plugin)
 target_compile_definitions(unit_factory PRIVATE

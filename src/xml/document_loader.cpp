@@ -102,6 +102,19 @@ NodeTypeLookup lookupFor(const BehaviorTreeFactory& factory) {
   return lookup;
 }
 
+// Models of one SubTree ID merge, port by port, the last one read winning
+// (4.x keys them by name). A list held a repeated port twice: the first
+// default was written by WriteTreeToXML, the last one used, and a port
+// without a default followed by one with it was refused as not remapped.
+void mergePortModel(SubtreeModel& model, SubtreePortModel&& port) {
+  const auto [known, fresh] = model.port_index.try_emplace(port.name, model.ports.size());
+  if (fresh) {
+    model.ports.push_back(std::move(port));
+  } else {
+    model.ports[known->second] = std::move(port);
+  }
+}
+
 void readSubtreeModels(const LoadedDocument& doc, const XmlElement* models,
                        Batch& batch) {
   for (auto model = models->firstChild("SubTree"); model != nullptr;
@@ -114,7 +127,7 @@ void readSubtreeModels(const LoadedDocument& doc, const XmlElement* models,
     if (std::string_view(id) == "SubTree") {
       continue;  // the model of the SubTree node itself (WriteTreeToXML writes it)
     }
-    SubtreeModel result;
+    SubtreeModel& result = batch.models[id];
     for (auto port = model->firstChild(); port != nullptr;
          port = port->nextSibling()) {
       const std::string_view kind = port->name();
@@ -148,9 +161,8 @@ void readSubtreeModels(const LoadedDocument& doc, const XmlElement* models,
       if (const char* description = port->attribute("description")) {
         port_model.description = description;
       }
-      result.ports.push_back(std::move(port_model));
+      mergePortModel(result, std::move(port_model));
     }
-    batch.models[id] = std::move(result);
   }
 }
 
@@ -409,7 +421,10 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
     state.trees[defined.id] = defined.definition;
   }
   for (auto& [id, model] : batch.models) {
-    state.subtree_models[id] = std::move(model);
+    SubtreeModel& merged = state.subtree_models[id];
+    for (SubtreePortModel& port : model.ports) {
+      mergePortModel(merged, std::move(port));
+    }
   }
   state.anonymous_count += batch.anonymous_count;
   state.documents.splice(state.documents.end(), batch.documents);
@@ -418,6 +433,9 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
 }
 
 void dropUnusedDocuments(ParserState& state) {
+  if (state.builds_in_progress > 0) {
+    return;
+  }
   std::unordered_set<const LoadedDocument*> used;
   for (const auto& [id, definition] : state.trees) {
     used.insert(definition.document);

@@ -39,7 +39,8 @@ struct SubtreePortModel {
 };
 
 struct SubtreeModel {
-  std::vector<SubtreePortModel> ports;
+  std::vector<SubtreePortModel> ports;                 // in the order first read
+  std::unordered_map<std::string, size_t> port_index;  // by name, into ports
 };
 
 /// What one load call found in its top-level document.
@@ -68,13 +69,19 @@ struct ParserState {
   std::string first_main_tree_file;
   int first_main_tree_line = 0;
   std::vector<CreationWarning> warnings;       // of the last instantiation
+  // Trees being built from these documents (a node's constructor may build
+  // another tree, or load a document that replaces the trees of the one
+  // being built): documents are freed only when none is (dropUnusedDocuments).
+  int builds_in_progress = 0;
 };
 
 /// Loads a document (text, or a file when `path` is set) and its includes.
 LoadResult loadDocument(ParserState& state, const std::string& text,
                         const std::filesystem::path* path, bool add_includes);
 
-/// Removes documents that no registered tree refers to any more.
+/// Removes documents that no registered tree refers to any more; none while
+/// a tree is being built, whose builder still reads them (buildTree drops
+/// them once the last build ends).
 void dropUnusedDocuments(ParserState& state);
 
 }  // namespace BT::detail

@@ -156,6 +156,10 @@ class TreeBuilder {
   TreeBuilder(const TreeBuilder&) = delete;
   TreeBuilder& operator=(const TreeBuilder&) = delete;
 
+  /// The warnings of this build (state.warnings once it ends: a tree built
+  /// by a node's constructor meanwhile sets its own there).
+  std::vector<CreationWarning> takeWarnings() { return std::move(warnings_); }
+
   void build(const std::string& main_id, const Blackboard::Ptr& blackboard) {
     tree_.shareNodeArena(node_blocks_.get());
     const TreeDefinition& definition = findTree(main_id, nullptr);
@@ -331,7 +335,7 @@ class TreeBuilder {
     if (factory_.strictValidation()) {
       throw RuntimeError(message);
     }
-    state_.warnings.push_back({std::move(message)});
+    warnings_.push_back({std::move(message)});
   }
 
   // Type rules between ports sharing a blackboard entry (04 §8); creates
@@ -769,8 +773,19 @@ class TreeBuilder {
     }
     auto model = state_.subtree_models.find(tree_id);
     if (model != state_.subtree_models.end() && !autoremap) {
+      // A scan for the few remappings a SubTree has; a set when both lists
+      // are long (thousands of each made the scans take seconds).
+      std::unordered_set<std::string_view> remapped_set;
+      if (remapped.size() > 16 && model->second.ports.size() > 16) {
+        remapped_set.insert(remapped.begin(), remapped.end());
+      }
+      const auto isRemapped = [&](const std::string& name) {
+        return remapped_set.empty()
+                   ? std::find(remapped.begin(), remapped.end(), name) != remapped.end()
+                   : remapped_set.count(name) != 0;
+      };
       for (const auto& port : model->second.ports) {
-        if (std::find(remapped.begin(), remapped.end(), port.name) != remapped.end()) {
+        if (isRemapped(port.name)) {
           continue;
         }
         if (!port.default_value) {
@@ -790,6 +805,7 @@ class TreeBuilder {
   const BehaviorTreeFactory& factory_;
   Tree& tree_;
   std::vector<std::string> chain_;  // tree IDs being expanded, outermost first
+  std::vector<CreationWarning> warnings_;
   std::unordered_set<const Blackboard::Entry*> literal_entries_;
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
@@ -821,11 +837,27 @@ Tree buildTree(ParserState& state, const Blackboard::Ptr& root_blackboard,
   if (!root_blackboard) {
     throw RuntimeError("XMLParser::instantiateTree needs a non-empty root_blackboard");
   }
-  state.warnings.clear();
+  // While the builder runs, a node's constructor may load documents, clear
+  // the trees or build another tree with this parser (its own build, its own
+  // warnings): the documents stay until the last build ends.
+  struct BuildInProgress {
+    ParserState& state;
+    explicit BuildInProgress(ParserState& s) : state(s) { state.builds_in_progress++; }
+    ~BuildInProgress() {
+      if (--state.builds_in_progress == 0) {
+        try {
+          dropUnusedDocuments(state);
+        } catch (...) {
+          // Out of memory for the set of used documents: the next load drops them.
+        }
+      }
+    }
+  } in_progress(state);
   Tree tree;
   TreeBuilder builder(state, tree);
   builder.build(main_id, root_blackboard);
   tree.initialize();
+  state.warnings = builder.takeWarnings();
   return tree;
 }
 

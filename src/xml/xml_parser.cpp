@@ -76,7 +76,9 @@ Tree XMLParser::instantiateTree(const Blackboard::Ptr& root_blackboard,
 void XMLParser::clearInternalState() {
   auto& state = _p->state;
   state.trees.clear();
-  state.documents.clear();
+  // Called from a node's constructor, the tree being built still reads its
+  // documents: the build drops them when it ends, as no tree refers to them.
+  detail::dropUnusedDocuments(state);
   state.anonymous_count = 0;
   state.first_main_tree.reset();
   state.first_main_tree_file.clear();

@@ -19,7 +19,11 @@
 // * repeated_attr.btlog: an element whose 20th attribute repeats its 2nd
 //   (past the scanner's linear search, which gives way to a set);
 // * many_doctypes.btlog: 300,000 DOCTYPEs before the tree (each one made the
-//   scanner look for a '[' to the end of the text: minutes, now linear).
+//   scanner look for a '[' to the end of the text: minutes, now linear);
+// * explicit_form.btlog: a node registered as "My Node", which the writer
+//   stores as <Action ID="My Node">, logged by FileLogger2;
+// * newline_ref.btlog: a name with &#10; and &#13; (replay printed them raw:
+//   a name could fake a transition line).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +93,20 @@ std::string writeMissionLog(const std::filesystem::path& tree_file,
   return BT::WriteTreeToXML(tree, true, true);
 }
 
+// A tree whose action has an ID no element can be named after.
+void writeExplicitFormLog(const std::filesystem::path& out) {
+  BT::BehaviorTreeFactory factory;
+  factory.setClock(std::make_shared<BT::ManualClock>());
+  factory.registerSimpleAction("My Node",
+                               [](BT::TreeNode&) { return BT::NodeStatus::SUCCESS; });
+  BT::Tree tree = factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence name="seq"><Action ID="My Node"/></Sequence>
+    </BehaviorTree></root>)");
+  BT::FileLogger2 logger(tree, out);
+  tree.tickWhileRunning();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,6 +153,8 @@ int main(int argc, char** argv) {
     writeOneNode("raw_control.btlog", "\x1b[31m");
     writeOneNode("raw_nonchar.btlog", "\xEF\xBF\xBE");
     writeOneNode("leading_zeros_ref.btlog", "&#x0000000041;");
+    writeOneNode("newline_ref.btlog", "&#10;[9.999]: fake&#13;&#9;");
+    writeExplicitFormLog(dir / "explicit_form.btlog");
     writeFile(dir / "doctype.btlog",
               btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +
                   btlogRecord(0, 1, BT::NodeStatus::RUNNING));

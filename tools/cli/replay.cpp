@@ -62,21 +62,58 @@ uint16_t parseUid(const std::string& text, int line) {
 }
 
 // TreeNode::fullPath() of a logged node: the subtree instance path (the
-// `_fullpath` of its <BehaviorTree>), '/', its name, and "::<uid>" when the
-// name is the registration ID. A SubTree node carries its own `_fullpath`.
-std::string nodePath(const ScannedElement& element, const std::string& name, uint16_t uid,
-                     const ScannedElement* tree) {
+// `_fullpath` of its <BehaviorTree>, `prefix`), '/', its name, and "::<uid>"
+// when the name is the registration ID. A SubTree node carries its own
+// `_fullpath`.
+std::string nodePath(const ScannedElement& element, const LoggedNode& node, uint16_t uid,
+                     const std::string* prefix) {
   if (element.name == "SubTree") {
     if (const std::string* path = element.attribute("_fullpath")) {
       return *path;
     }
   }
-  const std::string* prefix = tree != nullptr ? tree->attribute("_fullpath") : nullptr;
-  std::string path = prefix != nullptr && !prefix->empty() ? *prefix + "/" + name : name;
-  if (name == element.name) {
+  std::string path =
+      prefix != nullptr && !prefix->empty() ? *prefix + "/" + node.name : node.name;
+  if (node.name == node.id) {
     path += "::" + std::to_string(uid);
   }
   return path;
+}
+
+// `text` for a terminal line: a control character decoded from the log's
+// XML (`name="a&#10;[9.999]: fake"`, the scanner refuses the raw bytes but
+// not a character reference) is written as an escape, so no name can start
+// a line of its own or overwrite one.
+std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7F) {
+      char escape[8];
+      std::snprintf(escape, sizeof(escape), "\\x%02x", byte);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// WriteTreeToXML's explicit form, <Action ID="My Node">, for an ID that is
+// no plain element name (or is a category's): the element names the type.
+bool isExplicitForm(const ScannedElement& element) {
+  static const char* const kCategories[] = {"Action", "Condition", "Control",
+                                            "Decorator"};
+  return element.attribute("ID") != nullptr &&
+         std::any_of(std::begin(kCategories), std::end(kCategories),
+                     [&](const char* category) { return element.name == category; });
 }
 
 // Node type by registration ID, from the <TreeNodesModel> entries.
@@ -115,17 +152,18 @@ LoggedTree readLoggedTree(const std::string& tree_xml) {
     throw RuntimeError("line 1: the document element is not <root>");
   }
   LoggedTree tree;
-  tree.main_tree = mainTreeId(elements);
+  tree.main_tree = printable(mainTreeId(elements));
   const std::map<std::string, std::string> types = modelTypes(elements);
-  // enclosing[i]: index of the <BehaviorTree> around element i, or -1
-  // (parents come before their children).
-  std::vector<int> enclosing(elements.size(), -1);
+  // prefix[i]: the `_fullpath` of the <BehaviorTree> around element i, or
+  // null (parents come before their children). Looked up once per tree: a
+  // tree element with 40,000 attributes made a lookup per node quadratic.
+  std::vector<const std::string*> prefix(elements.size(), nullptr);
   for (std::size_t i = 0; i < elements.size(); i++) {
     const ScannedElement& element = elements[i];
     if (element.name == "BehaviorTree") {
-      enclosing[i] = static_cast<int>(i);
+      prefix[i] = element.attribute("_fullpath");
     } else if (element.parent >= 0) {
-      enclosing[i] = enclosing[static_cast<std::size_t>(element.parent)];
+      prefix[i] = prefix[static_cast<std::size_t>(element.parent)];
     }
     const std::string* uid_text = element.attribute("_uid");
     if (uid_text == nullptr) {
@@ -133,16 +171,21 @@ LoggedTree readLoggedTree(const std::string& tree_xml) {
     }
     const uint16_t uid = parseUid(*uid_text, element.line);
     LoggedNode node;
-    const std::string* subtree_id = element.attribute("ID");
+    const std::string* id = element.attribute("ID");
     const bool subtree = element.name == "SubTree";
-    node.id = subtree && subtree_id != nullptr ? *subtree_id : element.name;
+    const bool explicit_form = !subtree && isExplicitForm(element);
+    node.id = (subtree || explicit_form) && id != nullptr ? *id : element.name;
     const std::string* name = element.attribute("name");
     node.name = name != nullptr ? *name : node.id;
-    node.path = nodePath(
-        element, node.name, uid,
-        enclosing[i] < 0 ? nullptr : &elements[static_cast<std::size_t>(enclosing[i])]);
-    const auto type = types.find(element.name);
-    node.type = subtree ? "SubTree" : (type != types.end() ? type->second : "?");
+    node.path = nodePath(element, node, uid, prefix[i]);
+    const auto type = types.find(node.id);
+    node.type = subtree               ? "SubTree"
+                : type != types.end() ? type->second
+                : explicit_form       ? element.name
+                                      : "?";
+    for (std::string* field : {&node.id, &node.name, &node.path, &node.type}) {
+      *field = printable(*field);
+    }
     if (!tree.nodes.emplace(uid, std::move(node)).second) {
       throw RuntimeError("line ", std::to_string(element.line), ": _uid ", *uid_text,
                          " used twice");

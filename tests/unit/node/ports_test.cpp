@@ -930,3 +930,66 @@ TEST(Ports, SetOutputChangingTheEntrysType_PrintsTheBlackboardThenThrows) {
   EXPECT_NE(printed.find("counter (int)"), std::string::npos) << printed;
   EXPECT_EQ(blackboard->get<int>("counter"), 1);
 }
+
+namespace {
+// More inputs than resolvePorts scans for an in/out port's slot: the output
+// side of "both" finds the input's slot through its index.
+class ManyInputs : public BT::SyncActionNode {
+ public:
+  ManyInputs(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    BT::PortsList ports;
+    for (int i = 0; i < 40; i++) {
+      ports.insert(BT::InputPort<int>("in" + std::to_string(i)));
+    }
+    ports.insert(BT::BidirectionalPort<int>("both"));
+    ports.insert(BT::OutputPort<int>("sum"));
+    return ports;
+  }
+  NodeStatus tick() override {
+    int sum = 0;
+    for (int i = 0; i < 40; i++) {
+      sum += getInput<int>("in" + std::to_string(i)).value();
+    }
+    int both = getInput<int>("both").value();
+    if (!setOutput("both", both + 1) || !setOutput("sum", sum)) {
+      return NodeStatus::FAILURE;
+    }
+    return NodeStatus::SUCCESS;
+  }
+};
+}  // namespace
+
+TEST(Ports, AnInOutPortAmongManyInputsIsOneSlotForBothDirections) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ManyInputs>("ManyInputs");
+  std::string attributes;
+  for (int i = 0; i < 40; i++) {
+    attributes += " in" + std::to_string(i) + "=\"" + std::to_string(i) + "\"";
+  }
+  auto tree = factory.createTreeFromText(
+      mainTree("<ManyInputs" + attributes + R"( both="{b}" sum="{s}"/>)"));
+  tree.rootBlackboard()->set("b", 5);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("b"), 7);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("s"), 780);
+}
+
+// A SubTree takes one port per remapping attribute: looking each one up
+// among the others made 80,000 of them take seconds (docs/compat.md).
+TEST(Ports, ASubTreeWithThousandsOfRemappingsPassesEachEntry) {
+  BT::BehaviorTreeFactory factory;
+  std::string attributes;
+  for (int i = 0; i < 5000; i++) {
+    attributes += " p" + std::to_string(i) + "=\"{v" + std::to_string(i) + "}\"";
+  }
+  auto tree = factory.createTreeFromText(mainTree(
+      "<SubTree ID=\"S\"" + attributes + "/>",
+      R"(<BehaviorTree ID="S"><Script code="p0 := 1; p4999 := p1 + 2"/></BehaviorTree>)"));
+  tree.rootBlackboard()->set("v1", 40);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("v0"), 1);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("v4999"), 42);
+}

@@ -12,6 +12,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/decorators/subtree_node.h"
+#include "behaviortree_cpp/xml_parsing.h"
 #include "test_nodes.h"
 
 namespace {
@@ -375,6 +376,37 @@ TEST_F(XmlSubTree, UsesModelDefaults_WhenPortsNotRemapped) {
   EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
   EXPECT_EQ(canopy_test::findNode<ReadInt>(tree, "reader")->value, 7);
   EXPECT_EQ(tree.rootBlackboard()->get<int>("res"), 7);
+}
+
+// A port repeated in a model, or a second model of the same ID (here or in a
+// later document), is merged by name, the last one read winning, as in 4.x:
+// the list held both, the last default was used, the first written by
+// WriteTreeToXML, and a port without a default followed by one with it was
+// refused as not remapped.
+TEST_F(XmlSubTree, ModelsOfOneIdMergeByPortName_TheLastReadWins) {
+  const char* sub =
+      R"(<BehaviorTree ID="Sub"><ReadInt name="reader" in="{goal}"/></BehaviorTree>)";
+  auto repeated =
+      factory.createTreeFromText(mainTree(R"(<SubTree ID="Sub"/>)", std::string(sub) + R"(
+      <TreeNodesModel>
+        <SubTree ID="Sub"><input_port name="goal"/><input_port name="goal" default="5"/></SubTree>
+      </TreeNodesModel>)"));
+  EXPECT_EQ(repeated.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<ReadInt>(repeated, "reader")->value, 5);
+  const std::string written = BT::WriteTreeToXML(repeated, false, false);
+  EXPECT_NE(written.find(R"(goal="5")"), std::string::npos) << written;
+
+  // A later document's model of the same ID: its port replaces this one's,
+  // a port it does not name stays required.
+  factory.registerBehaviorTreeFromText(R"(<root BTCPP_format="4"><TreeNodesModel>
+      <SubTree ID="Sub"><input_port name="goal" default="8"/>
+                        <input_port name="extra"/></SubTree>
+    </TreeNodesModel></root>)");
+  EXPECT_THROW(factory.createTree("Main"), BT::RuntimeError);  // extra is not remapped
+  auto merged = factory.createTreeFromText(
+      mainTree(R"(<SubTree ID="Sub" extra="1"/>)", std::string(sub)));
+  EXPECT_EQ(merged.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(canopy_test::findNode<ReadInt>(merged, "reader")->value, 8);
 }
 
 TEST_F(XmlSubTree, PrefersElementRemapping_OverModelDefaults) {
