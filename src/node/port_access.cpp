@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cstring>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "behaviortree_cpp/tree_node.h"
 #include "node/building_node.h"
@@ -285,37 +284,20 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     auto it = ports.manifest->ports.find(name);
     return it == ports.manifest->ports.end() ? nullptr : &it->second;
   };
-  // An in/out port appears in both maps: its output finds the slot its
-  // input made. By a scan when the node has few inputs; by an index beyond
-  // that (a SubTree takes as many ports as its element has attributes, and
-  // the scan made 80,000 remappings take seconds).
-  constexpr size_t kScannedInputs = 16;
-  std::unordered_map<StringView, size_t> input_slot_of;
-  const auto inputSlot = [&](const std::string& name) -> detail::PortSlot* {
-    if (ports.input_ports.count(name) == 0) {
-      return nullptr;
-    }
-    if (ports.input_ports.size() <= kScannedInputs) {
+  const auto add = [&](const std::string& name, const std::string& raw, bool is_input) {
+    // An in/out port appears in both maps: its output finds the slot its
+    // input made. The inputs' names are the keys of one map, so only an
+    // output looks (a SubTree has as many inputs as its element has
+    // remapping attributes, and a search for each made 80,000 of them take
+    // seconds; its outputs are none).
+    if (!is_input) {
       for (auto& slot : port_slots_) {
         if (slot.name == name) {
-          return &slot;
+          slot.is_output = true;
+          slot.updateEntryAccess();
+          return;
         }
       }
-      return nullptr;
-    }
-    if (input_slot_of.empty()) {
-      for (size_t i = 0; i < port_slots_.size(); i++) {
-        input_slot_of.emplace(port_slots_.begin()[i].name, i);
-      }
-    }
-    const auto found = input_slot_of.find(name);
-    return found == input_slot_of.end() ? nullptr : port_slots_.begin() + found->second;
-  };
-  const auto add = [&](const std::string& name, const std::string& raw, bool is_input) {
-    if (detail::PortSlot* slot = is_input ? nullptr : inputSlot(name)) {
-      slot->is_output = true;
-      slot->updateEntryAccess();
-      return;
     }
     detail::KnownPort* hint = known != nullptr ? known->find(name, raw) : nullptr;
     const StringView kept_name = keep(name);

@@ -932,8 +932,9 @@ TEST(Ports, SetOutputChangingTheEntrysType_PrintsTheBlackboardThenThrows) {
 }
 
 namespace {
-// More inputs than resolvePorts scans for an in/out port's slot: the output
-// side of "both" finds the input's slot through its index.
+// An in/out port among many inputs is one slot for both directions: only
+// the output side of "both" looks for a slot made before (the inputs'
+// names are unique).
 class ManyInputs : public BT::SyncActionNode {
  public:
   ManyInputs(const std::string& name, const BT::NodeConfig& config)
