@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "loggers/btlog_format.h"
 
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -97,9 +98,21 @@ constexpr size_t kMaxStreamedBtLogBytes = size_t(256) << 20;
 
 BtLog ReadBtLog(const std::filesystem::path& filepath) {
   std::error_code ec;
-  const size_t limit = std::filesystem::is_regular_file(filepath, ec)
-                           ? std::numeric_limits<size_t>::max()
-                           : kMaxStreamedBtLogBytes;
+  const bool regular = std::filesystem::is_regular_file(filepath, ec);
+  const size_t limit =
+      regular ? std::numeric_limits<size_t>::max() : kMaxStreamedBtLogBytes;
+  if (regular) {
+    // A file that does not start with the magic is refused before it is
+    // read whole (a 1 GiB file took 18 s and 1.3 GB of memory to be told it
+    // is no log). Only a regular file: a pipe's bytes cannot be read twice.
+    std::ifstream head_stream(filepath, std::ios::binary);
+    std::string head(detail::kBtLogMagic.size(), '\0');
+    head_stream.read(head.data(), static_cast<std::streamsize>(head.size()));
+    if (head_stream.gcount() == static_cast<std::streamsize>(head.size()) &&
+        head != detail::kBtLogMagic) {
+      ParseBtLog(head, filepath.string());  // throws the error of the magic
+    }
+  }
   std::string problem;
   const std::optional<std::string> bytes = detail::tryReadFile(filepath, limit, problem);
   if (!bytes) {
