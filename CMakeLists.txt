@@ -74,7 +74,7 @@ if(BTCPP_SANITIZE)
   # "undefined" leaves out float-cast-overflow in GCC and clang: a double
   # beyond an integer's range cast to it (a JSON number, a script result) is
   # undefined behaviour we want reported too.
-  set(_btcpp_sanitize_list ${BTCPP_SANITIZE})
+  string(REPLACE "," ";" _btcpp_sanitize_list "${BTCPP_SANITIZE}")  # both spellings
   if("undefined" IN_LIST _btcpp_sanitize_list)
     list(APPEND _btcpp_sanitize_list float-cast-overflow)
   endif()

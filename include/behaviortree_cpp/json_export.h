@@ -158,6 +158,13 @@ inline void RegisterJsonDefinition() {
 
 namespace BT::detail {
 
+/// Whether T is a std::vector of an arithmetic type other than bool.
+template <typename T>
+struct IsVectorOfNumbers : std::false_type {};
+template <typename E, typename A>
+struct IsVectorOfNumbers<std::vector<E, A>>
+    : std::bool_constant<std::is_arithmetic_v<E> && !std::is_same_v<E, bool>> {};
+
 /// Whether the JSON number `value` converts to T without leaving its range.
 template <typename T>
 bool fitsJsonNumber(const nlohmann::json& value) {
@@ -183,31 +190,52 @@ bool fitsJsonNumber(const nlohmann::json& value) {
       }
     }
     // A double: its integer part must lie in [min, max], so min - 1 <
-    // number < max + 1, with max + 1 = 2^digits exact (-2^63 itself is
-    // refused for an int64: -2^63 - 1 rounds to it). False for NaN.
+    // number < max + 1, with max + 1 = 2^digits exact (for an int64, -2^63
+    // - 1 rounds to -2^63: that one is tested as equal). False for NaN.
     const double number = value.get<double>();
     const double high = std::ldexp(1.0, Limits::digits);
     const double low = Limits::is_signed ? -high : 0.0;
-    return number > low - 1.0 && number < high;
+    return (number > low - 1.0 || number == low) && number < high;
   }
 }
 
+/// nlohmann's out_of_range 406 for a number `value` that `field` (a name,
+/// with its element's index when in an array) of type T cannot hold.
+template <typename T>
+[[noreturn]] void throwJsonNumberOutOfRange(const nlohmann::json& value,
+                                            const std::string& field) {
+  const std::string message = "field \"" + field + "\": " + value.dump() +
+                              " does not fit in [" + demangle(typeid(T)) + "]";
+#if NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR < 11
+  throw nlohmann::json::out_of_range::create(406, message, value);
+#else
+  throw nlohmann::json::out_of_range::create(406, message, &value);
+#endif
+}
+
 /// One field of a BT_JSON_CONVERTER struct: `js.at(name).get_to(field)`, but
-/// a number the arithmetic field cannot hold is nlohmann's out_of_range
-/// (406) naming the field. nlohmann casts, and a double beyond an integer's
-/// or a float's range (`1.5e300` into an `int`) made that cast undefined
-/// behaviour; an integer beyond a narrower one wrapped. A fraction into an
-/// integer is still truncated, as in 4.x.
+/// a number an arithmetic field, or an element of a std::vector of them,
+/// cannot hold is nlohmann's out_of_range (406) naming the field. nlohmann
+/// casts, and a double beyond an integer's or a float's range (`1.5e300`
+/// into an `int`) made that cast undefined behaviour; an integer beyond a
+/// narrower one wrapped. A fraction into an integer is still truncated, as
+/// in 4.x. Other containers of numbers are nlohmann's as before.
 template <typename T>
 void readJsonField(const nlohmann::json& js, const char* name, T& field) {
   const nlohmann::json& value = js.at(name);
   if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
     if (value.is_number() && !fitsJsonNumber<T>(value)) {
-      throw nlohmann::json::out_of_range::create(
-          406,
-          std::string("field \"") + name + "\": " + value.dump() + " does not fit in [" +
-              demangle(typeid(T)) + "]",
-          &value);
+      throwJsonNumberOutOfRange<T>(value, name);
+    }
+  } else if constexpr (IsVectorOfNumbers<T>::value) {
+    using Element = typename T::value_type;
+    if (value.is_array()) {
+      for (size_t i = 0; i < value.size(); i++) {
+        if (value[i].is_number() && !fitsJsonNumber<Element>(value[i])) {
+          throwJsonNumberOutOfRange<Element>(
+              value[i], std::string(name) + "[" + std::to_string(i) + "]");
+        }
+      }
     }
   }
   value.get_to(field);

@@ -309,10 +309,12 @@ canopy_tool_test(CanopyReplay.ReadsTheExplicitFormOfANode NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/explicit_form.btlog
   STDOUT_HAS "    2  Action     My Node::2 (My Node)\n" "[0.000]: My Node RUNNING -> SUCCESS\n"
   STDERR_EMPTY)
-# A name's newline, carriage return and tab are escaped, not printed.
+# A name's newline, carriage return, tab, C1 controls and separators are
+# escaped, not printed, and a backslash is doubled.
 canopy_tool_test(CanopyReplay.EscapesControlCharactersOfANameDecodedFromReferences NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/newline_ref.btlog
-  STDOUT_HAS "[0.000]: x\\n[9.999]: fake\\r\\t IDLE -> RUNNING\n" STDERR_EMPTY)
+  STDOUT_HAS "[0.000]: x\\n[9.999]: fake\\r\\t\\u0085\\u2028\\\\ IDLE -> RUNNING\n"
+  STDERR_EMPTY)
 canopy_tool_test(CanopyReplay.SkipsDoctype_WhenItHasAnInternalSubset NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/doctype.btlog
   STDOUT_HAS "${_logs}/doctype.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)

@@ -22,8 +22,8 @@
 //   scanner look for a '[' to the end of the text: minutes, now linear);
 // * explicit_form.btlog: a node registered as "My Node", which the writer
 //   stores as <Action ID="My Node">, logged by FileLogger2;
-// * newline_ref.btlog: a name with &#10; and &#13; (replay printed them raw:
-//   a name could fake a transition line).
+// * newline_ref.btlog: a name with &#10;, &#13;, &#9;, U+0085, U+2028 and a
+//   backslash (replay printed them raw: a name could fake a transition line).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     writeOneNode("raw_control.btlog", "\x1b[31m");
     writeOneNode("raw_nonchar.btlog", "\xEF\xBF\xBE");
     writeOneNode("leading_zeros_ref.btlog", "&#x0000000041;");
-    writeOneNode("newline_ref.btlog", "&#10;[9.999]: fake&#13;&#9;");
+    writeOneNode("newline_ref.btlog", "&#10;[9.999]: fake&#13;&#9;&#x85;&#x2028;\\");
     writeExplicitFormLog(dir / "explicit_form.btlog");
     writeFile(dir / "doctype.btlog",
               btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +

@@ -82,25 +82,41 @@ std::string nodePath(const ScannedElement& element, const LoggedNode& node, uint
 
 // `text` for a terminal line: a control character decoded from the log's
 // XML (`name="a&#10;[9.999]: fake"`, the scanner refuses the raw bytes but
-// not a character reference) is written as an escape, so no name can start
-// a line of its own or overwrite one.
+// not a character reference), C0 or C1 (U+0085 is a line break and U+009B
+// starts an escape sequence on some terminals), or a line or paragraph
+// separator, is written as an escape, so no name can start a line of its
+// own or rewrite one; a backslash is doubled, so that an escape is told
+// from a name's own text.
 std::string printable(const std::string& text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
+  for (std::size_t i = 0; i < text.size(); i++) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const auto next = [&](std::size_t k) {
+      return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0;
+    };
+    char escape[16];
+    if (byte == '\\') {
+      out += "\\\\";
+    } else if (byte == '\n') {
       out += "\\n";
-    } else if (c == '\r') {
+    } else if (byte == '\r') {
       out += "\\r";
-    } else if (c == '\t') {
+    } else if (byte == '\t') {
       out += "\\t";
     } else if (byte < 0x20 || byte == 0x7F) {
-      char escape[8];
       std::snprintf(escape, sizeof(escape), "\\x%02x", byte);
       out += escape;
+    } else if (byte == 0xC2 && next(1) >= 0x80 && next(1) <= 0x9F) {
+      std::snprintf(escape, sizeof(escape), "\\u%04x", next(1));
+      out += escape;
+      i += 1;
+    } else if (byte == 0xE2 && next(1) == 0x80 && (next(2) == 0xA8 || next(2) == 0xA9)) {
+      std::snprintf(escape, sizeof(escape), "\\u20%02x", next(2) - 0x80);
+      out += escape;
+      i += 2;
     } else {
-      out += c;
+      out += text[i];
     }
   }
   return out;

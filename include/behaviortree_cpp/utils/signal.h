@@ -31,15 +31,16 @@ class Signal {
   void notify(CallableArgs... args) {
     bool expired = false;
     for (size_t i = 0; i < subscribers_.size(); i++) {
-      auto sub = subscribers_[i].lock();
+      auto sub = subscribers_[i].callback.lock();
       if (!sub) {
         expired = true;
         continue;
       }
       const uint64_t prunes = prunes_;
+      const uint64_t serial = subscribers_[i].serial;
       (*sub)(args...);
       if (prunes_ != prunes) {
-        i = indexOf(sub, i);
+        i = indexOf(serial, i);
       }
     }
     if (expired) {
@@ -47,11 +48,11 @@ class Signal {
     }
   }
 
-  void subscribe(const Subscriber& sub) { subscribers_.emplace_back(sub); }
+  void subscribe(const Subscriber& sub) { subscribers_.push_back({sub, next_serial_++}); }
 
   Subscriber subscribe(CallableFunction func) {
     Subscriber sub = std::make_shared<CallableFunction>(std::move(func));
-    subscribers_.emplace_back(sub);
+    subscribe(sub);
     return sub;
   }
 
@@ -59,12 +60,18 @@ class Signal {
   bool hasSubscribers() const { return !subscribers_.empty(); }
 
  private:
-  // Where `sub` is now: at or before `from`, since a prune only removes
-  // entries (the nearest to `from` when it was subscribed twice). Past the
-  // end when it is gone (nothing removes a live one).
-  size_t indexOf(const Subscriber& sub, size_t from) const {
+  struct Entry {
+    std::weak_ptr<CallableFunction> callback;
+    // Grows with every subscription: an entry's identity also when one
+    // callback is subscribed twice, and the entries stay sorted by it.
+    uint64_t serial;
+  };
+
+  // Where the entry `serial` is now: at or before `from`, since a prune only
+  // removes entries. Past the end when it is gone (nothing removes a live one).
+  size_t indexOf(uint64_t serial, size_t from) const {
     for (size_t j = std::min(from + 1, subscribers_.size()); j-- > 0;) {
-      if (!subscribers_[j].owner_before(sub) && !sub.owner_before(subscribers_[j])) {
+      if (subscribers_[j].serial == serial) {
         return j;
       }
     }
@@ -72,13 +79,15 @@ class Signal {
   }
 
   void prune() {
-    subscribers_.erase(std::remove_if(subscribers_.begin(), subscribers_.end(),
-                                      [](const auto& sub) { return sub.expired(); }),
-                       subscribers_.end());
+    subscribers_.erase(
+        std::remove_if(subscribers_.begin(), subscribers_.end(),
+                       [](const Entry& entry) { return entry.callback.expired(); }),
+        subscribers_.end());
     prunes_++;
   }
 
-  std::vector<std::weak_ptr<CallableFunction>> subscribers_;
+  std::vector<Entry> subscribers_;
+  uint64_t next_serial_ = 0;
   uint64_t prunes_ = 0;  // how often prune() ran: tells a loop its place moved
 };
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "behaviortree_cpp/blackboard.h"
 #include "behaviortree_cpp/bt_factory.h"
@@ -405,16 +406,18 @@ struct Narrow {
   uint8_t small = 0;
   float f = 0;
   int64_t wide = 0;
+  std::vector<int> list;
 };
 BT_JSON_CONVERTER(Narrow, n) {
   add_field("i", &n.i);
   add_field("small", &n.small);
   add_field("f", &n.f);
   add_field("wide", &n.wide);
+  add_field("list", &n.list);
 }
 
 nlohmann::json narrowJson(const char* field, const nlohmann::json& value) {
-  nlohmann::json js = {{"i", 1}, {"small", 2}, {"f", 3.5}, {"wide", 4}};
+  nlohmann::json js = {{"i", 1}, {"small", 2}, {"f", 3.5}, {"wide", 4}, {"list", {5}}};
   js[field] = value;
   return js;
 }
@@ -448,13 +451,21 @@ TEST(JsonConverter, ANumberBeyondAFieldsRangeIsOutOfRangeNamingTheField) {
   EXPECT_NE(narrowError(narrowJson("f", 1e39)), "");
   EXPECT_NE(narrowError(narrowJson("wide", 9.3e18)), "");
   EXPECT_NE(narrowError(narrowJson("wide", 18446744073709551615ULL)), "");
+  EXPECT_EQ(narrowError(narrowJson("list", {1, 1e300})),
+            "[json.exception.out_of_range.406] field \"list[1]\": 1e+300 does not fit in "
+            "[int]");
+  EXPECT_EQ(narrowJson("list", {1, 2.5}).get<Narrow>().list, (std::vector<int>{1, 2}));
+  // The lowest int64 is a double exactly: it fits.
+  EXPECT_EQ(narrowJson("wide", -9223372036854775808.0).get<Narrow>().wide,
+            std::numeric_limits<int64_t>::min());
 
   // What fits converts as before: a fraction is truncated, as in 4.x.
   const auto fits = nlohmann::json{
       {"i", -2147483648.9},
       {"small", 255.5},
       {"f", -3.4e38},
-      {"wide", -9.2e18}}.get<Narrow>();
+      {"wide", -9.2e18},
+      {"list", {1}}}.get<Narrow>();
   EXPECT_EQ(fits.i, std::numeric_limits<int>::min());
   EXPECT_EQ(fits.small, 255);
   EXPECT_FLOAT_EQ(fits.f, -3.4e38f);

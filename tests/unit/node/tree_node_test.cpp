@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/controls/sequence_node.h"
@@ -190,6 +192,29 @@ TEST(Signal, ANestedNotifyThatPrunes_LosesNoSubscriberAndNoCall) {
   signal.notify(3);
   EXPECT_EQ(c_saw, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(d_saw, (std::vector<int>{2, 1, 3}));
+}
+
+// One callback subscribed twice: the loop finds its own entry again, not
+// the other copy (which made it skip the entries in between).
+TEST(Signal, ANestedNotifyThatPrunes_KeepsItsPlaceWhenACallbackIsSubscribedTwice) {
+  BT::Signal<int> signal;
+  std::vector<std::string> calls;
+  auto expired_1 = signal.subscribe([](int) {});
+  auto expired_2 = signal.subscribe([](int) {});
+  auto a = signal.subscribe([&](int value) {
+    calls.push_back("A" + std::to_string(value));
+    if (value == 1) {
+      signal.notify(2);
+    }
+  });
+  auto b =
+      signal.subscribe([&](int value) { calls.push_back("B" + std::to_string(value)); });
+  signal.subscribe(a);
+  expired_1.reset();
+  expired_2.reset();
+  signal.notify(1);
+  EXPECT_EQ(calls, (std::vector<std::string>{"A1", "A2", "B2", "A2", "B1", "A1", "A2",
+                                             "B2", "A2"}));
 }
 
 TEST(TreeNode, StatusSubscription_ASubscriberThatHaltsTheTreeKeepsItsSubscription) {

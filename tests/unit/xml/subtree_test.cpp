@@ -385,11 +385,13 @@ TEST_F(XmlSubTree, UsesModelDefaults_WhenPortsNotRemapped) {
 // refused as not remapped.
 TEST_F(XmlSubTree, ModelsOfOneIdMergeByPortName_TheLastReadWins) {
   const char* sub =
-      R"(<BehaviorTree ID="Sub"><ReadInt name="reader" in="{goal}"/></BehaviorTree>)";
+      R"(<BehaviorTree ID="Sub"><Sequence><ReadInt name="reader" in="{goal}"/>
+           <ReadInt name="kept_reader" in="{kept}"/></Sequence></BehaviorTree>)";
   auto repeated =
       factory.createTreeFromText(mainTree(R"(<SubTree ID="Sub"/>)", std::string(sub) + R"(
       <TreeNodesModel>
-        <SubTree ID="Sub"><input_port name="goal"/><input_port name="goal" default="5"/></SubTree>
+        <SubTree ID="Sub"><input_port name="goal"/><input_port name="goal" default="5"/>
+                          <input_port name="kept" default="3"/></SubTree>
       </TreeNodesModel>)"));
   EXPECT_EQ(repeated.tickWhileRunning(), BT::NodeStatus::SUCCESS);
   EXPECT_EQ(canopy_test::findNode<ReadInt>(repeated, "reader")->value, 5);
@@ -397,7 +399,7 @@ TEST_F(XmlSubTree, ModelsOfOneIdMergeByPortName_TheLastReadWins) {
   EXPECT_NE(written.find(R"(goal="5")"), std::string::npos) << written;
 
   // A later document's model of the same ID: its port replaces this one's,
-  // a port it does not name stays required.
+  // a port it does not name stays, and its new port is required.
   factory.registerBehaviorTreeFromText(R"(<root BTCPP_format="4"><TreeNodesModel>
       <SubTree ID="Sub"><input_port name="goal" default="8"/>
                         <input_port name="extra"/></SubTree>
@@ -407,6 +409,7 @@ TEST_F(XmlSubTree, ModelsOfOneIdMergeByPortName_TheLastReadWins) {
       mainTree(R"(<SubTree ID="Sub" extra="1"/>)", std::string(sub)));
   EXPECT_EQ(merged.tickWhileRunning(), BT::NodeStatus::SUCCESS);
   EXPECT_EQ(canopy_test::findNode<ReadInt>(merged, "reader")->value, 8);
+  EXPECT_EQ(canopy_test::findNode<ReadInt>(merged, "kept_reader")->value, 3);
 }
 
 TEST_F(XmlSubTree, PrefersElementRemapping_OverModelDefaults) {
