@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <typeindex>
@@ -199,11 +200,16 @@ bool fitsJsonNumber(const nlohmann::json& value) {
   }
 }
 
-/// nlohmann's out_of_range 406 for a number `value` that `field` (a name,
-/// with its element's index when in an array) of type T cannot hold.
+/// nlohmann's out_of_range 406 when `value` is a number that the field
+/// `name` of type T (its element `index`, when one is given) cannot hold.
 template <typename T>
-[[noreturn]] void throwJsonNumberOutOfRange(const nlohmann::json& value,
-                                            const std::string& field) {
+void checkJsonNumber(const nlohmann::json& value, const char* name,
+                     std::optional<size_t> index = std::nullopt) {
+  if (!value.is_number() || fitsJsonNumber<T>(value)) {
+    return;
+  }
+  const std::string field =
+      index ? std::string(name) + "[" + std::to_string(*index) + "]" : std::string(name);
   const std::string message = "field \"" + field + "\": " + value.dump() +
                               " does not fit in [" + demangle(typeid(T)) + "]";
 #if NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR < 11
@@ -224,17 +230,11 @@ template <typename T>
 void readJsonField(const nlohmann::json& js, const char* name, T& field) {
   const nlohmann::json& value = js.at(name);
   if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-    if (value.is_number() && !fitsJsonNumber<T>(value)) {
-      throwJsonNumberOutOfRange<T>(value, name);
-    }
+    checkJsonNumber<T>(value, name);
   } else if constexpr (IsVectorOfNumbers<T>::value) {
-    using Element = typename T::value_type;
     if (value.is_array()) {
       for (size_t i = 0; i < value.size(); i++) {
-        if (value[i].is_number() && !fitsJsonNumber<Element>(value[i])) {
-          throwJsonNumberOutOfRange<Element>(
-              value[i], std::string(name) + "[" + std::to_string(i) + "]");
-        }
+        checkJsonNumber<typename T::value_type>(value[i], name, i);
       }
     }
   }

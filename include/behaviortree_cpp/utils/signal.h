@@ -36,11 +36,10 @@ class Signal {
         expired = true;
         continue;
       }
-      const uint64_t prunes = prunes_;
       const uint64_t serial = subscribers_[i].serial;
       (*sub)(args...);
-      if (prunes_ != prunes) {
-        i = indexOf(serial, i);
+      if (i >= subscribers_.size() || subscribers_[i].serial != serial) {
+        i = indexOf(serial, i);  // a nested notify pruned the list
       }
     }
     if (expired) {
@@ -63,7 +62,8 @@ class Signal {
   struct Entry {
     std::weak_ptr<CallableFunction> callback;
     // Grows with every subscription: an entry's identity also when one
-    // callback is subscribed twice, and the entries stay sorted by it.
+    // callback is subscribed twice, and the entries stay sorted by it. A
+    // loop sees its place moved when its slot holds another serial.
     uint64_t serial;
   };
 
@@ -83,12 +83,10 @@ class Signal {
         std::remove_if(subscribers_.begin(), subscribers_.end(),
                        [](const Entry& entry) { return entry.callback.expired(); }),
         subscribers_.end());
-    prunes_++;
   }
 
   std::vector<Entry> subscribers_;
   uint64_t next_serial_ = 0;
-  uint64_t prunes_ = 0;  // how often prune() ran: tells a loop its place moved
 };
 
 }  // namespace BT
