@@ -547,8 +547,10 @@ class TreeBuilder {
           "Maximum XML nesting depth exceeded during tree instantiation (limit: 256). The XML "
           "is too deeply nested."));
     }
-    const bool is_subtree = std::string_view(element->name()) == "SubTree";
-    const std::string_view id_view = registrationIdView(element);
+    const ElementIdentity identity = identityOf(element);
+    const bool is_subtree = identity.explicit_form && identity.element_name == "SubTree";
+    const std::string_view id_view = identity.registrationId();
+    const char* name_attr = identity.name_attr;
     const NodeTypeInfo* type = typeOf(is_subtree ? std::string_view(kSubTreeId) : id_view);
     if (type == nullptr) {
       std::vector<std::string_view> known;
@@ -559,18 +561,17 @@ class TreeBuilder {
                                         StrCat(shownInMessage(id_view), " is not a registered node"),
                                         didYouMean(id_view, known)));
     }
-    if (const std::string error = instantiationError(element); !error.empty()) {
-      const char* name_attr = element->attribute("name");
+    if (const InstantiationProblem problem = instantiationProblem(identity);
+        problem != InstantiationProblem::NONE) {
       throw RuntimeError(locatedMessage(
           where(scope, element,
                 name_attr != nullptr && name_attr[0] != '\0' ? name_attr : id_view),
-          error));
+          describe(problem, identity)));
     }
     // A SubTree's ID names its tree; any other element's is its type's.
     const std::string subtree_id = is_subtree ? std::string(id_view) : std::string();
     const std::string& id = is_subtree ? subtree_id : type->id;
     const std::string& builder_id = type->id;
-    const char* name_attr = element->attribute("name");
     const std::string name = name_attr != nullptr ? name_attr : id;
     const TreeNodeManifest* manifest = type->manifest;
     // One config object serves every node of the tree, in turn: the node
@@ -601,7 +602,7 @@ class TreeBuilder {
       // The substitute is not a SubTreeNode: the ID the element names is
       // kept here, where WriteTreeToXML finds it (without it, the written
       // <SubTree> did not load back).
-      config.other_attributes.emplace("ID", registrationIdOf(element));
+      config.other_attributes.emplace("ID", id_view);
       // And its name, if it had one: a name equal to the ID gives the node
       // the name and path no name gives, so only this tells the writer
       // (whose copies of the enclosing tree must match an unreplaced

@@ -148,17 +148,42 @@ class Verifier {
 
 }  // namespace
 
-std::string instantiationError(const XmlElement* element) {
-  const std::string_view element_name = element->name();
-  if (!isExplicitCategory(element_name) && element->attribute("ID") != nullptr) {
-    return StrCat("Attribute [ID] is not allowed in <", element_name, ">");
+ElementIdentity identityOf(const XmlElement* element) {
+  ElementIdentity identity;
+  identity.element_name = element->name();
+  identity.explicit_form = isExplicitCategory(identity.element_name);
+  for (const XmlAttribute& attr : element->attributes()) {
+    if (attr.name == "ID") {
+      identity.id_attr = attr.value;
+    } else if (attr.name == "name") {
+      identity.name_attr = attr.value;
+    }
   }
-  if (const char* name = element->attribute("name")) {
-    if (const char bad = instanceNameControl(name); bad != '\0') {
-      return StrCat("Instance name '", name,
+  return identity;
+}
+
+InstantiationProblem instantiationProblem(const ElementIdentity& identity) {
+  if (!identity.explicit_form && identity.id_attr != nullptr) {
+    return InstantiationProblem::ID_ON_COMPACT_ELEMENT;
+  }
+  if (identity.name_attr != nullptr && instanceNameControl(identity.name_attr) != '\0') {
+    return InstantiationProblem::CONTROL_IN_NAME;
+  }
+  return InstantiationProblem::NONE;
+}
+
+std::string describe(InstantiationProblem problem, const ElementIdentity& identity) {
+  switch (problem) {
+    case InstantiationProblem::ID_ON_COMPACT_ELEMENT:
+      return StrCat("Attribute [ID] is not allowed in <", identity.element_name, ">");
+    case InstantiationProblem::CONTROL_IN_NAME: {
+      const char bad = instanceNameControl(identity.name_attr);
+      return StrCat("Instance name '", identity.name_attr,
                     "' contains invalid control character (ASCII ",
                     std::to_string(int(static_cast<unsigned char>(bad))), ")");
     }
+    case InstantiationProblem::NONE:
+      break;
   }
   return {};
 }
@@ -169,16 +194,8 @@ bool isExplicitCategory(std::string_view element_name) {
          element_name == "SubTree";
 }
 
-std::string_view registrationIdView(const XmlElement* element) {
-  if (isExplicitCategory(element->name())) {
-    const char* id = element->attribute("ID");
-    return id != nullptr ? id : "";
-  }
-  return element->name();
-}
-
 std::string registrationIdOf(const XmlElement* element) {
-  return std::string(registrationIdView(element));
+  return std::string(identityOf(element).registrationId());
 }
 
 bool modelNameOk(std::string_view name) {

@@ -33,18 +33,41 @@ std::string modelNameError(std::string_view name);
 /// modelNameError(name).empty(), without building a string.
 bool modelNameOk(std::string_view name);
 
-/// What refuses `element` when its node is created, not when the document
-/// is loaded (05 §1, §6: a tree that is never instantiated may carry it):
-/// an ID attribute on a compact element, a control character in the
-/// instance name. Empty if none.
-std::string instantiationError(const XmlElement* element);
+/// What the builder reads of a node element for every node it creates,
+/// found with one pass over the attributes (a lookup per attribute and per
+/// use cost create/10000 ≈75 instructions per node).
+struct ElementIdentity {
+  std::string_view element_name;
+  bool explicit_form = false;       // Action, Condition, Control, Decorator, SubTree
+  const char* id_attr = nullptr;    // nullptr when absent
+  const char* name_attr = nullptr;  // nullptr when absent
+  /// The registration ID: the ID attribute in explicit form ("" if absent),
+  /// the element's name otherwise.
+  std::string_view registrationId() const {
+    if (explicit_form) {
+      return id_attr != nullptr ? id_attr : "";
+    }
+    return element_name;
+  }
+};
+ElementIdentity identityOf(const XmlElement* element);
+
+/// What refuses an element when its node is created, not when the document
+/// is loaded (05 §1, §6: a tree that is never instantiated may carry it).
+/// A byte, not the message: the test runs for every node created.
+enum class InstantiationProblem : uint8_t {
+  NONE,
+  ID_ON_COMPACT_ELEMENT,  // <MyAction ID="..."/>
+  CONTROL_IN_NAME,        // a control character other than tab, CR, LF
+};
+InstantiationProblem instantiationProblem(const ElementIdentity& identity);
+/// The message of a problem instantiationProblem() found.
+std::string describe(InstantiationProblem problem, const ElementIdentity& identity);
 
 /// True for Action, Condition, Control, Decorator and SubTree.
 bool isExplicitCategory(std::string_view element_name);
 
 /// The registration ID of a node element (its ID attribute in explicit form).
 std::string registrationIdOf(const XmlElement* element);
-/// The same, viewing the document.
-std::string_view registrationIdView(const XmlElement* element);
 
 }  // namespace BT::detail
