@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 
 #include <algorithm>
+#include <cstring>
 #include <typeinfo>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -111,22 +112,10 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   if (filepath.extension() != ".btlog") {
     throw RuntimeError("FileLogger2: the file extension must be [.btlog]");
   }
-  if (!_p->file.open(filepath)) {
-    throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(), "')");
-  }
-  // T0 and the record times come from the same clock (the tree's), so the
-  // offsets are consistent whatever the platform's clocks do.
-  const auto& clock = tree.context() ? tree.context()->clock()
-                                     : detail::TreeContext::standalone()->clock();
+  // Everything that can refuse the tree (an empty one) before the open,
+  // which truncates the file: a logger that throws leaves it as it was.
   std::string header;
   detail::appendBtLogHeader(header, detail::writeTreeXmlForObservers(tree), 0);
-  _p->start_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                     clock.toTimePoint(clock.observerNow()).time_since_epoch())
-                     .count();
-  header.resize(header.size() - 8);
-  detail::appendLittleEndian(header, static_cast<uint64_t>(_p->start_us), 8);
-  _p->file.writeHeader(header.data(), header.size());
-
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
       if (node->UID() >= _p->node_of_uid.size()) {
@@ -144,6 +133,20 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
     }
   }
   _p->known_nodes.settle(tree);
+  if (const int error = _p->file.open(filepath); error != 0) {
+    throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(),
+                       "'): ", std::strerror(error));
+  }
+  // T0 and the record times come from the same clock (the tree's), so the
+  // offsets are consistent whatever the platform's clocks do.
+  const auto& clock = tree.context() ? tree.context()->clock()
+                                     : detail::TreeContext::standalone()->clock();
+  _p->start_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                     clock.toTimePoint(clock.observerNow()).time_since_epoch())
+                     .count();
+  header.resize(header.size() - 8);
+  detail::appendLittleEndian(header, static_cast<uint64_t>(_p->start_us), 8);
+  _p->file.writeHeader(header.data(), header.size());
   // The most one chunk of staged changes makes: the writer never grows it.
   _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
                       kRecordSize);

@@ -20,10 +20,10 @@ LogFile::~LogFile() {
   }
 }
 
-bool LogFile::open(const std::filesystem::path& path) {
+int LogFile::open(const std::filesystem::path& path) {
   path_ = path.string();
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  return fd_ >= 0;
+  return fd_ >= 0 ? 0 : errno;
 }
 
 size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const {

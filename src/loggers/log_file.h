@@ -30,8 +30,9 @@ class LogFile {
   LogFile(const LogFile&) = delete;
   LogFile& operator=(const LogFile&) = delete;
 
-  /// Creates or truncates `path`; false if it cannot be opened.
-  bool open(const std::filesystem::path& path);
+  /// Creates or truncates `path`: 0, or the errno that refused it (named
+  /// in the caller's message: a missing directory, a permission).
+  int open(const std::filesystem::path& path);
 
   /// What a constructor writes first: a RuntimeError naming the file if it
   /// cannot be written.

@@ -6,9 +6,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <mutex>
-#include <string_view>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "loggers/log_file.h"
 #include "loggers/record_queue.h"
@@ -88,9 +89,6 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   if (filename_json == nullptr) {
     throw RuntimeError("MinitraceLogger: the file name is null");
   }
-  if (!_p->file.open(filename_json)) {
-    throw RuntimeError("MinitraceLogger: cannot open file [", filename_json, "]");
-  }
   const std::string pid = std::to_string(::getpid());
   uint16_t max_uid = 0;
   tree.applyVisitor(
@@ -105,6 +103,11 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
     _p->suffix_by_uid[node->UID()] =
         "\"name\":" + nlohmann::json(node->name()).dump(-1, ' ', false, kReplaceInvalid) + ",\"args\":{}}";
   });
+  // After the walks, which refuse an empty tree: the open truncates the file.
+  if (const int error = _p->file.open(filename_json); error != 0) {
+    throw RuntimeError("MinitraceLogger: cannot open file [", filename_json,
+                       "]: ", std::strerror(error));
+  }
   constexpr std::string_view kHeader = "{\"traceEvents\":[\n";
   _p->file.writeHeader(kHeader.data(), kHeader.size());
   enableTransitionToIdle(true);
@@ -129,12 +132,14 @@ void MinitraceLogger::callback(Duration timestamp, const TreeNode& node,
   const bool completed = isStatusCompleted(status);
   if (status == NodeStatus::RUNNING) {
     phase = 'B';
-  } else if (completed && prev_status == NodeStatus::RUNNING) {
+  } else if (prev_status == NodeStatus::RUNNING) {
+    // Completed or halted (to IDLE; 4.x wrote nothing there, and the open
+    // slice then took the parent's end, every later slice one level off).
     phase = 'E';
   } else if (completed && prev_status == NodeStatus::IDLE) {
     phase = 'I';
   } else {
-    return;  // to IDLE or SKIPPED: nothing to draw
+    return;  // reset after completing, or SKIPPED: nothing to draw
   }
   if (node.UID() >= _p->prefix_by_uid.size()) {
     return;

@@ -97,7 +97,7 @@ struct SqliteLogger::PImpl {
   int64_t session_id = 0;
   std::unique_ptr<Statement> insert_transition;
 
-  // Tick-thread state.
+  // Tick-thread state: the times rows are measured with (durations).
   int64_t last_timestamp_us = 0;
   std::vector<int64_t> running_since_by_uid;
   ExtraCallback extra_callback;
@@ -121,9 +121,23 @@ struct SqliteLogger::PImpl {
   }
 
   // The schema, this session's rows, the statements: everything that reads
-  // or writes the file before the first transition.
+  // or writes the file before the first transition, in one transaction, so
+  // that a file refused here (a Transitions table of another shape) keeps
+  // its rows and gains no session.
   void prepareSession(const Tree& tree, const std::string& xml, bool append) {
     sqlite3_busy_timeout(db, 1000);
+    execOrThrow(db, "BEGIN IMMEDIATE TRANSACTION;");
+    try {
+      writeSession(tree, xml, append);
+      execOrThrow(db, "COMMIT;");
+    } catch (...) {
+      insert_transition.reset();
+      sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);
+      throw;
+    }
+  }
+
+  void writeSession(const Tree& tree, const std::string& xml, bool append) {
     execOrThrow(db, kSchema);
     if (!append) {
       execOrThrow(db,
@@ -141,7 +155,6 @@ struct SqliteLogger::PImpl {
     // made in between on the same file.
     session_id = sqlite3_last_insert_rowid(db);
     {
-      execOrThrow(db, "BEGIN TRANSACTION;");
       Statement insert(db, "INSERT INTO Nodes VALUES (?, ?, ?);");
       uint16_t max_uid = 0;
       for (const auto& subtree : tree.subtrees) {
@@ -155,13 +168,15 @@ struct SqliteLogger::PImpl {
           max_uid = std::max(max_uid, node->UID());
         }
       }
-      execOrThrow(db, "COMMIT;");
       running_since_by_uid.assign(size_t(max_uid) + 1, -1);
     }
     insert_transition = std::make_unique<Statement>(
         db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
-    // A key from an earlier session of this file must stay unique.
-    last_timestamp_us = largestStoredTimestamp();
+    // A key from an earlier session of this file must stay unique. The
+    // writer's keys start after it, not the tick side's times: a file whose
+    // keys lie ahead of this clock (a simulated clock's session) would have
+    // given every row 1 µs after the previous one, and durations of 1 µs.
+    next_free_us = largestStoredTimestamp() + 1;
   }
 
   int64_t largestStoredTimestamp() {

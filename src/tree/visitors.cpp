@@ -6,6 +6,8 @@
 
 #include <type_traits>
 
+#include "tree/require_root.h"
+
 namespace BT {
 
 namespace {
@@ -28,23 +30,24 @@ void visit(NodePtr node, const Visitor& visitor) {
     }
   }
 }
+}  // namespace
+
 // A null root is not a null child: an empty tree (or one not yet created)
 // is what the loggers and Tree::applyVisitor are then given.
-void requireRoot(const TreeNode* root_node) {
+void detail::requireRoot(const TreeNode* root_node) {
   if (root_node == nullptr) {
     throw LogicError("The tree has no root node: it is empty (default-constructed or moved from)");
   }
 }
-}  // namespace
 
 void applyRecursiveVisitor(const TreeNode* root_node,
                            const std::function<void(const TreeNode*)>& visitor) {
-  requireRoot(root_node);
+  detail::requireRoot(root_node);
   visit(root_node, visitor);
 }
 
 void applyRecursiveVisitor(TreeNode* root_node, const std::function<void(TreeNode*)>& visitor) {
-  requireRoot(root_node);
+  detail::requireRoot(root_node);
   visit(root_node, visitor);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/xml_parsing.h"
+#include "tree/require_root.h"
 #include "util/strings.h"
 #include "xml/xml_names.h"
 #include "xml/xml_printer.h"
@@ -292,6 +293,7 @@ std::string WriteTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin
 }
 
 std::string detail::writeTreeXmlForObservers(const Tree& tree) {
+  requireRoot(tree.rootNode());  // an observer of an empty tree is refused
   return writeTree(tree, true, true, detail::Unwritable::REPLACE);
 }
 

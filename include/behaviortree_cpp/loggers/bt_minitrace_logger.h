@@ -11,7 +11,8 @@ namespace BT {
 
 /// Writes the transitions of a tree as a Chrome trace-event JSON file, which
 /// opens in chrome://tracing and Perfetto: RUNNING begins a slice, leaving
-/// RUNNING ends it, a node that completes without running is an instant.
+/// RUNNING (completed or halted) ends it, a node that completes without
+/// running is an instant.
 /// The tick thread only queues a small record; a background thread formats
 /// and writes it. The file is complete (closed with "]}") when the logger is
 /// destroyed. Unlike 4.x, several instances may be active at once and no

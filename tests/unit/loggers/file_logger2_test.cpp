@@ -393,9 +393,24 @@ TEST(FileLogger2, WrongExtensionOrUnwritablePathThrowTheSpecsMessages) {
     BT::FileLogger2 logger(tree, "/nonexistent-dir/x.btlog");
     FAIL() << "no exception";
   } catch (const BT::RuntimeError& err) {
-    // The spec's text, then the path (Canopy's addition).
-    EXPECT_STREQ(err.what(), "problem opening file in FileLogger2 ('/nonexistent-dir/x.btlog')");
+    // The spec's text, then the path and the reason (Canopy's addition).
+    EXPECT_STREQ(err.what(),
+                 "problem opening file in FileLogger2 ('/nonexistent-dir/x.btlog'): "
+                 "No such file or directory");
   }
+}
+
+// An empty tree is refused before the file is opened: the refusal does not
+// truncate the file it was given (a header was written, then the throw).
+TEST(FileLogger2, AnEmptyTreeIsRefusedAndTheFileIsLeftAsItWas) {
+  const auto path = tempFile("empty_tree");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "an earlier run's log";
+  }
+  EXPECT_THROW(BT::FileLogger2(BT::Tree{}, path), BT::LogicError);
+  EXPECT_EQ(readAll(path), "an earlier run's log");
+  std::filesystem::remove(path);
 }
 
 // Removes a test's file however the test ends.

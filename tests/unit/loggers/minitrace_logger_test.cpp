@@ -120,10 +120,58 @@ TEST(MinitraceLogger, FileHasTheSpecsFrameAndEmptyTraceIsValid) {
   std::filesystem::remove(path);
 }
 
-TEST(MinitraceLogger, UnwritablePathThrows) {
+TEST(MinitraceLogger, UnwritablePathThrowsNamingItAndTheReason) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
-  EXPECT_THROW(BT::MinitraceLogger(tree, "/nonexistent-dir/t.json"), BT::RuntimeError);
+  try {
+    BT::MinitraceLogger logger(tree, "/nonexistent-dir/t.json");
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_STREQ(err.what(),
+                 "MinitraceLogger: cannot open file [/nonexistent-dir/t.json]: "
+                 "No such file or directory");
+  }
+}
+
+// An empty tree is refused before the open, which would truncate the file.
+TEST(MinitraceLogger, AnEmptyTreeIsRefusedAndTheFileIsLeftAsItWas) {
+  const std::string path = tempJson("empty_tree");
+  {
+    std::ofstream out(path);
+    out << "an earlier trace";
+  }
+  EXPECT_THROW(BT::MinitraceLogger(BT::Tree{}, path.c_str()), BT::LogicError);
+  std::ifstream in(path);
+  EXPECT_EQ(
+      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+      "an earlier trace");
+  std::filesystem::remove(path);
+}
+
+// A halted node's slice ends (RUNNING -> IDLE writes "E"): 4.x wrote nothing
+// there, so the viewer closed the open slice with the parent's end, and
+// every later slice was drawn one level off.
+TEST(MinitraceLogger, AHaltedNodeEndsItsSlice_BeginsAndEndsNest) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Sequence name="seq">
+      <AsyncAction name="slow"/>
+    </Sequence>)"));
+  const std::string path = tempJson("halted");
+  {
+    BT::MinitraceLogger logger(tree, path.c_str());
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+    tree.haltTree();
+  }
+  const nlohmann::json trace = load(path);
+  std::vector<std::string> events;
+  for (const auto& event : trace["traceEvents"]) {
+    events.push_back(event["ph"].get<std::string>() + " " +
+                     event["name"].get<std::string>());
+  }
+  EXPECT_EQ(events, (std::vector<std::string>{"B seq", "B slow", "E slow", "E seq"}));
+  std::filesystem::remove(path);
 }
 
 // A disk that fills up while the tree runs is reported on stderr, naming the

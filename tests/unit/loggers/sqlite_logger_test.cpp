@@ -201,6 +201,52 @@ TEST(SqliteLogger, AppendKeepsEarlierSessionsAndFreshStartDeletesThem) {
   std::filesystem::remove(file);
 }
 
+// Appending to a file whose keys lie ahead of this session's clock (an
+// earlier session on a simulated clock, dated 2030): the new rows get keys
+// after the stored ones, and their durations stay the measured ones (they
+// were the keys' 1 µs steps: the tick side's times continued from the file).
+TEST(SqliteLogger, AppendAfterKeysAheadOfTheClock_DurationsAreTheMeasuredOnes) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<canopy_test::AdvancesTheClock>("AdvancesTheClock");
+  const std::string xml = mainTree(R"(
+    <Sequence>
+      <AdvancesTheClock name="a"/>
+      <AdvancesTheClock name="b"/>
+    </Sequence>)");
+  const auto file = tempDb("append_ahead");
+  std::filesystem::remove(file);
+  {
+    auto tree = factory.createTreeFromText(xml);
+    tree.setClock(std::make_shared<BT::ManualClock>(
+        BT::TimePoint(std::chrono::seconds(1893456000))));
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();
+  }
+  {
+    auto tree = factory.createTreeFromText(xml);
+    auto clock = std::make_shared<BT::ManualClock>(
+        BT::TimePoint(std::chrono::seconds(1797000000)));
+    tree.setClock(clock);
+    canopy_test::moveClockOnTick(tree, clock, {{"a", 250ms}, {"b", 250ms}});
+    BT::SqliteLogger logger(tree, file, true);
+    tree.tickOnce();
+  }
+  const auto first_max =
+      query(file, "SELECT MAX(timestamp) FROM Transitions WHERE session_id = 1;");
+  const auto second_min =
+      query(file, "SELECT MIN(timestamp) FROM Transitions WHERE session_id = 2;");
+  EXPECT_GT(std::stoll(second_min.at(0).at(0)), std::stoll(first_max.at(0).at(0)));
+  // The Sequence's RUNNING -> SUCCESS row (its uid is 1): both leaves'
+  // 250 ms, and the few µs of the rows stamped at one instant.
+  const auto sequence = query(file,
+                              "SELECT duration FROM Transitions WHERE session_id = 2 AND "
+                              "node_uid = 1 AND state = 2;");
+  ASSERT_EQ(sequence.size(), 1u);
+  EXPECT_GE(std::stoll(sequence[0][0]), 500'000);
+  EXPECT_LT(std::stoll(sequence[0][0]), 500'100);
+  std::filesystem::remove(file);
+}
+
 // Two loggers on one file (two trees, or two processes): the timestamp is
 // the Transitions table's key, and trees on clocks with the same origin give
 // both loggers the same timestamps. Every row is still stored, each logger
@@ -341,6 +387,48 @@ TEST(SqliteLogger, AFileThatIsNotADatabase_IsAnErrorNamingIt) {
     }
   }
   std::filesystem::remove(path);
+}
+
+// A file the logger refuses while it prepares its session (a Transitions
+// table of another shape, an empty tree) is left as it was: the session's
+// rows and tables are one transaction, and the tree is checked before the
+// open. The rows were deleted (append = false), or a session of a
+// Definitions row and a Nodes row per node was added, before the throw.
+TEST(SqliteLogger, AFileOrTreeRefusedAtConstruction_LeavesTheFileAsItWas) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const auto file = tempDb("other_schema");
+  std::filesystem::remove(file);
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "CREATE TABLE Transitions(a, b, c); "
+                           "INSERT INTO Transitions VALUES (1, 2, 3);",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  for (const bool append : {true, false}) {
+    try {
+      BT::SqliteLogger logger(tree, file, append);
+      FAIL() << "no exception";
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_NE(std::string(err.what()).find("Failed to prepare statement: "),
+                std::string::npos)
+          << err.what();
+    }
+    EXPECT_EQ(query(file, "SELECT name FROM sqlite_master ORDER BY name;"),
+              (std::vector<Row>{{"Transitions"}}));
+    EXPECT_EQ(query(file, "SELECT a, b, c FROM Transitions;"),
+              (std::vector<Row>{{"1", "2", "3"}}));
+  }
+  const auto before = std::filesystem::file_size(file);
+  EXPECT_THROW(BT::SqliteLogger(BT::Tree{}, file, true), BT::LogicError);
+  EXPECT_EQ(std::filesystem::file_size(file), before);
+  EXPECT_EQ(query(file, "SELECT name FROM sqlite_master ORDER BY name;"),
+            (std::vector<Row>{{"Transitions"}}));
+  std::filesystem::remove(file);
 }
 
 // A batch the background writer cannot store (the disk is full) is reported

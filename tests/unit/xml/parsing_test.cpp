@@ -345,6 +345,25 @@ TEST_F(XmlParsing, ResolvesIncludesRelativeToIncludingFile) {
             (std::vector<std::string>{"Leaf", "Main", "Middle"}));
 }
 
+// A load is all-or-nothing (compat.md): a document whose own tree is wrong
+// registers neither its trees nor its includes' (4.10 left the included
+// file's trees registered), so the factory is the one before the load.
+TEST_F(XmlParsing, RegistersNothing_WhenTheIncludingDocumentFails) {
+  TempDir dir;
+  dir.write("good.xml", R"(
+<root BTCPP_format="4"><BehaviorTree ID="Good"><AlwaysSuccess/></BehaviorTree></root>)");
+  auto top = dir.write("top.xml", R"(
+<root BTCPP_format="4">
+  <include path="good.xml"/>
+  <BehaviorTree ID="Fine"><AlwaysSuccess/></BehaviorTree>
+  <BehaviorTree ID="Top"><NoSuchNode/></BehaviorTree>
+</root>)");
+  factory.registerBehaviorTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Before"><AlwaysSuccess/></BehaviorTree></root>)");
+  EXPECT_THROW(factory.registerBehaviorTreeFromFile(top), BT::RuntimeError);
+  EXPECT_EQ(factory.registeredBehaviorTrees(), (std::vector<std::string>{"Before"}));
+}
+
 TEST_F(XmlParsing, LoadsIncludeWithAbsolutePath_WhenDocumentIsText) {
   TempDir dir;
   auto inc = dir.write("inc.xml", R"(
