@@ -16,8 +16,10 @@
 #include "behaviortree_cpp/xml_parsing.h"
 #include "groot2/blackboard_dump.h"
 #include "groot2/hook_registry.h"
+#include "json/json_depth.h"
 #include "loggers/btlog_format.h"
 #include "node/tree_context.h"
+#include "util/strings.h"
 #include "util/utf8.h"
 
 namespace BT {
@@ -28,6 +30,33 @@ constexpr size_t kMaxRecordedTransitions = 1000;
 // Larger requests are dropped by ZeroMQ itself (the peer is disconnected).
 constexpr int64_t kMaxRequestBytes = 16 * 1024 * 1024;
 constexpr int64_t kMaxSubscriptionBytes = 256;
+
+// A hook request (I, R, U) is a hook object or an array of them, a few
+// hundred bytes each. One that is larger than the tree's hooks could fill, or
+// nested deeper than any hook, is refused before nlohmann builds it (≈75
+// bytes of memory per byte of `[[[...`: a 15 MiB request held the server
+// thread for seconds, every other client waited, and the heartbeat, which
+// hears no request meanwhile, released the breakpoints of a live client).
+constexpr size_t kHookRequestBytesPerHook = 1024;
+constexpr size_t kMinHookRequestLimit = 64 * 1024;
+constexpr int kMaxHookRequestNesting = 16;
+
+nlohmann::json parseHookRequest(const std::string& text, size_t uid_slots) {
+  // Two positions (pre, post) per node.
+  const size_t limit =
+      std::max(kMinHookRequestLimit, 2 * uid_slots * kHookRequestBytesPerHook);
+  if (text.size() > limit) {
+    throw std::runtime_error(StrCat("hook request of ", std::to_string(text.size()),
+                                    " bytes refused: at most ", std::to_string(limit),
+                                    " for this tree"));
+  }
+  if (const auto at = detail::firstJsonNestingBeyond(text, kMaxHookRequestNesting)) {
+    throw std::runtime_error(StrCat("hook request refused: nested deeper than ",
+                                    std::to_string(kMaxHookRequestNesting),
+                                    " levels at byte ", std::to_string(*at + 1)));
+  }
+  return nlohmann::json::parse(text);
+}
 
 using Parts = std::vector<std::string>;
 
@@ -206,13 +235,13 @@ struct Groot2Publisher::PImpl {
           return {head[0], std::string(packed.begin(), packed.end())};
         }
         case Monitor::HOOK_INSERT:
-          hooks->insert(nlohmann::json::parse(payload()));
+          hooks->insert(parseHookRequest(payload(), status_offset_by_uid.size()));
           return head;
         case Monitor::HOOK_REMOVE:
-          hooks->remove(nlohmann::json::parse(payload()));
+          hooks->remove(parseHookRequest(payload(), status_offset_by_uid.size()));
           return head;
         case Monitor::BREAKPOINT_UNLOCK:
-          hooks->unlock(nlohmann::json::parse(payload()));
+          hooks->unlock(parseHookRequest(payload(), status_offset_by_uid.size()));
           return head;
         case Monitor::HOOKS_DUMP:
           return {head[0], hooks->dump().dump()};

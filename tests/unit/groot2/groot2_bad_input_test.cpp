@@ -272,7 +272,7 @@ TEST_F(Groot2BadInput, BlackboardWithNamesRepeatedOrEmpty_SameReplyAsTheNameOnce
 TEST_F(Groot2BadInput, ErrorReplyForAHugeBadPayload_IsCutOnACharacterBoundary) {
   for (const std::string& lead : {std::string("\""), std::string("\"a")}) {
     std::string payload = lead;
-    for (int i = 0; i < 50000; i++) {
+    for (int i = 0; i < 20000; i++) {  // 40 kB, under the hook request bound
       payload += "\xC3\xA9";  // é
     }
     const Parts reply = client->request('I', payload);
@@ -293,6 +293,33 @@ TEST_F(Groot2BadInput, ErrorReplyForAHugeBadPayload_IsCutOnACharacterBoundary) {
       at += length;
     }
   }
+  expectStillServing();
+}
+
+// A hook request larger than the tree's hooks could fill, or nested deeper
+// than any hook, is refused before it is parsed: 15 MiB of '[' held the
+// server thread for seconds (about 2 GB under ASan), every other client
+// waited and the heartbeat released a live client's breakpoints. The server
+// answers at once and goes on serving; a valid array of hooks still works.
+TEST_F(Groot2BadInput, HookRequestsTooLargeOrTooDeep_RefusedBeforeParsing) {
+  for (const char type : {'I', 'R', 'U'}) {
+    const Parts large = client->request(type, std::string(5 << 20, '['));
+    expectError(large,
+                "hook request of 5242880 bytes refused: at most 65536 for this tree");
+    const Parts deep = client->request(type, std::string(17, '[') + std::string(17, ']'));
+    expectError(deep, "hook request refused: nested deeper than 16 levels at byte 17");
+  }
+  // Brackets inside a string are not nesting: nlohmann reads it (and the
+  // hook is refused for what it is).
+  const Parts quoted = client->request('I', "\"" + std::string(100, '[') + "\"");
+  ASSERT_EQ(quoted.size(), 2u);
+  EXPECT_EQ(quoted[1].rfind("[json.exception.type_error", 0), 0u) << quoted[1];
+  const std::string one =
+      hook(R"("uid":2,"position":0,"mode":1,"enabled":true,"once":false,)"
+           R"("desired_status":"FAILURE")");
+  const Parts array = client->request('I', "[" + one + "," + one + "]");
+  ASSERT_EQ(array.size(), 1u);
+  EXPECT_EQ(array[0][1], 'I');
   expectStillServing();
 }
 
