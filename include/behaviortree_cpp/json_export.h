@@ -5,10 +5,14 @@
 // and helpers to define their conversion.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <limits>
+#include <list>
+#include <map>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -159,12 +163,65 @@ inline void RegisterJsonDefinition() {
 
 namespace BT::detail {
 
-/// Whether T is a std::vector of an arithmetic type other than bool.
+/// The containers whose numbers readJsonField checks, element by element:
+/// sequences (from a JSON array) and maps with string keys (from a JSON
+/// object). nlohmann 3.11.2 reads no std::optional.
+enum class JsonNumberShape { NONE, SEQUENCE, STRING_MAP };
 template <typename T>
-struct IsVectorOfNumbers : std::false_type {};
+struct JsonNumberContainer {
+  static constexpr JsonNumberShape shape = JsonNumberShape::NONE;
+};
 template <typename E, typename A>
-struct IsVectorOfNumbers<std::vector<E, A>>
-    : std::bool_constant<std::is_arithmetic_v<E> && !std::is_same_v<E, bool>> {};
+struct JsonNumberContainer<std::vector<E, A>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
+  using Element = E;
+};
+template <typename E, size_t N>
+struct JsonNumberContainer<std::array<E, N>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
+  using Element = E;
+};
+template <typename E, typename A>
+struct JsonNumberContainer<std::deque<E, A>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
+  using Element = E;
+};
+template <typename E, typename A>
+struct JsonNumberContainer<std::list<E, A>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
+  using Element = E;
+};
+template <typename E, typename C, typename A>
+struct JsonNumberContainer<std::map<std::string, E, C, A>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::STRING_MAP;
+  using Element = E;
+};
+template <typename E, typename H, typename Q, typename A>
+struct JsonNumberContainer<std::unordered_map<std::string, E, H, Q, A>> {
+  static constexpr JsonNumberShape shape = JsonNumberShape::STRING_MAP;
+  using Element = E;
+};
+
+/// Where a checked value sits in its field ("list[1]", "table[\"a\"][0]"),
+/// kept on the stack and spelled out only for an error.
+struct JsonFieldPath {
+  const JsonFieldPath* parent = nullptr;
+  const char* field = nullptr;       // the outermost step: the field's name
+  size_t index = 0;                  // a sequence's element
+  const std::string* key = nullptr;  // a map's member
+
+  std::string text() const {
+    std::string out = parent != nullptr ? parent->text() : std::string();
+    if (field != nullptr) {
+      out += field;
+    } else if (key != nullptr) {
+      out += "[\"" + *key + "\"]";
+    } else {
+      out += "[" + std::to_string(index) + "]";
+    }
+    return out;
+  }
+};
 
 /// Whether the JSON number `value` converts to T without leaving its range.
 template <typename T>
@@ -200,17 +257,14 @@ bool fitsJsonNumber(const nlohmann::json& value) {
   }
 }
 
-/// nlohmann's out_of_range 406 when `value` is a number that the field
-/// `name` of type T (its element `index`, when one is given) cannot hold.
+/// nlohmann's out_of_range 406 when `value` is a number that T cannot
+/// hold, naming where it is.
 template <typename T>
-void checkJsonNumber(const nlohmann::json& value, const char* name,
-                     std::optional<size_t> index = std::nullopt) {
+void checkJsonNumber(const nlohmann::json& value, const JsonFieldPath& path) {
   if (!value.is_number() || fitsJsonNumber<T>(value)) {
     return;
   }
-  const std::string field =
-      index ? std::string(name) + "[" + std::to_string(*index) + "]" : std::string(name);
-  const std::string message = "field \"" + field + "\": " + value.dump() +
+  const std::string message = "field \"" + path.text() + "\": " + value.dump() +
                               " does not fit in [" + demangle(typeid(T)) + "]";
 #if NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR < 11
   throw nlohmann::json::out_of_range::create(406, message, value);
@@ -219,25 +273,42 @@ void checkJsonNumber(const nlohmann::json& value, const char* name,
 #endif
 }
 
-/// One field of a BT_JSON_CONVERTER struct: `js.at(name).get_to(field)`, but
-/// a number an arithmetic field, or an element of a std::vector of them,
-/// cannot hold is nlohmann's out_of_range (406) naming the field. nlohmann
-/// casts, and a double beyond an integer's or a float's range (`1.5e300`
-/// into an `int`) made that cast undefined behaviour; an integer beyond a
-/// narrower one wrapped. A fraction into an integer is still truncated, as
-/// in 4.x. Other containers of numbers are nlohmann's as before.
+/// checkJsonNumber for T, or for every number a container T holds, at any
+/// depth (a std::vector<std::array<int, 3>> too). A value of another shape
+/// is left to nlohmann, whose conversion reports it.
 template <typename T>
-void readJsonField(const nlohmann::json& js, const char* name, T& field) {
-  const nlohmann::json& value = js.at(name);
+void checkJsonNumbers(const nlohmann::json& value, const JsonFieldPath& path) {
+  using Container = JsonNumberContainer<T>;
   if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-    checkJsonNumber<T>(value, name);
-  } else if constexpr (IsVectorOfNumbers<T>::value) {
+    checkJsonNumber<T>(value, path);
+  } else if constexpr (Container::shape == JsonNumberShape::SEQUENCE) {
     if (value.is_array()) {
       for (size_t i = 0; i < value.size(); i++) {
-        checkJsonNumber<typename T::value_type>(value[i], name, i);
+        checkJsonNumbers<typename Container::Element>(value[i],
+                                                      {&path, nullptr, i, nullptr});
+      }
+    }
+  } else if constexpr (Container::shape == JsonNumberShape::STRING_MAP) {
+    if (value.is_object()) {
+      for (auto member = value.begin(); member != value.end(); ++member) {
+        const std::string& key = member.key();
+        checkJsonNumbers<typename Container::Element>(*member, {&path, nullptr, 0, &key});
       }
     }
   }
+}
+
+/// One field of a BT_JSON_CONVERTER struct: `js.at(name).get_to(field)`, but
+/// a number the field cannot hold (an arithmetic field, or a number inside a
+/// sequence or string-keyed map of them, at any depth) is
+/// nlohmann's out_of_range (406) naming where it is. nlohmann casts, and a
+/// double beyond an integer's or a float's range (`1.5e300` into an `int`)
+/// made that cast undefined behaviour; an integer beyond a narrower one
+/// wrapped. A fraction into an integer is still truncated, as in 4.x.
+template <typename T>
+void readJsonField(const nlohmann::json& js, const char* name, T& field) {
+  const nlohmann::json& value = js.at(name);
+  checkJsonNumbers<T>(value, JsonFieldPath{nullptr, name, 0, nullptr});
   value.get_to(field);
 }
 

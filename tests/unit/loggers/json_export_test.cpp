@@ -433,6 +433,74 @@ std::string narrowError(const nlohmann::json& js) {
 }
 }  // namespace
 
+namespace {
+struct Containers {
+  std::array<int, 2> pair{};
+  std::deque<uint8_t> bytes;
+  std::list<float> floats;
+  std::map<std::string, int> table;
+  std::unordered_map<std::string, std::vector<int16_t>> lists;
+  std::vector<std::array<int, 2>> grid;
+  std::vector<bool> flags;
+};
+BT_JSON_CONVERTER(Containers, c) {
+  add_field("pair", &c.pair);
+  add_field("bytes", &c.bytes);
+  add_field("floats", &c.floats);
+  add_field("table", &c.table);
+  add_field("lists", &c.lists);
+  add_field("grid", &c.grid);
+  add_field("flags", &c.flags);
+}
+
+nlohmann::json containersJson(const char* field, const nlohmann::json& value) {
+  nlohmann::json js = {{"pair", {1, 2}},      {"bytes", {3}},          {"floats", {4.5}},
+                       {"table", {{"a", 5}}}, {"lists", {{"b", {6}}}}, {"grid", {{7, 8}}},
+                       {"flags", {true}}};
+  js[field] = value;
+  return js;
+}
+
+std::string containersError(const nlohmann::json& js) {
+  try {
+    (void)js.get<Containers>();
+  } catch (const nlohmann::json::out_of_range& err) {
+    return err.what();
+  }
+  return "";
+}
+}  // namespace
+
+// The numbers inside std::array, std::deque, std::list, string-keyed maps and
+// containers of containers are checked too (nlohmann's cast of 1e300 into an
+// int there was the same undefined behaviour), each error naming the place.
+TEST(JsonConverter, ANumberBeyondItsRangeInsideAnyContainerIsOutOfRangeNamingThePlace) {
+  const std::string prefix = "[json.exception.out_of_range.406] field ";
+  EXPECT_EQ(containersError(containersJson("pair", {1, 1e300})),
+            prefix + "\"pair[1]\": 1e+300 does not fit in [int]");
+  EXPECT_EQ(containersError(containersJson("bytes", {0, 256})),
+            prefix + "\"bytes[1]\": 256 does not fit in [unsigned char]");
+  EXPECT_EQ(containersError(containersJson("floats", {1e39})),
+            prefix + "\"floats[0]\": 1e+39 does not fit in [float]");
+  EXPECT_EQ(containersError(containersJson("table", {{"a", 1}, {"z", 3000000000LL}})),
+            prefix + "\"table[\"z\"]\": 3000000000 does not fit in [int]");
+  EXPECT_EQ(containersError(containersJson("lists", {{"k", {1, 2, 40000}}})),
+            prefix + "\"lists[\"k\"][2]\": 40000 does not fit in [short]");
+  EXPECT_EQ(containersError(containersJson("grid", {{1, 2}, {3, -1e20}})),
+            prefix + "\"grid[1][1]\": -1e+20 does not fit in [int]");
+  // What fits reads as before; a bool vector is not a vector of numbers.
+  const auto fits = containersJson("grid", {{1, 2}, {3, 4}}).get<Containers>();
+  EXPECT_EQ(fits.pair, (std::array<int, 2>{1, 2}));
+  EXPECT_EQ(fits.bytes, (std::deque<uint8_t>{3}));
+  EXPECT_EQ(fits.table.at("a"), 5);
+  EXPECT_EQ(fits.lists.at("b"), (std::vector<int16_t>{6}));
+  EXPECT_EQ(fits.grid.size(), 2u);
+  EXPECT_EQ(fits.flags, (std::vector<bool>{true}));
+  // Another shape is nlohmann's own error, as before.
+  EXPECT_THROW(containersJson("table", {1, 2}).get<Containers>(),
+               nlohmann::json::exception);
+}
+
 // nlohmann casts a number into the field: a double beyond an int's range was
 // undefined behaviour (1.5e300 into an int), an integer beyond a uint8_t wrapped.
 TEST(JsonConverter, ANumberBeyondAFieldsRangeIsOutOfRangeNamingTheField) {
