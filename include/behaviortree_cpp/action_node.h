@@ -94,9 +94,14 @@ class ThreadedAction : public ActionNodeBase {
   void halt() override;
 
  private:
+  friend struct detail::InlineTick;
   void joinWorker();
   void startWorker();
   NodeStatus publish(NodeStatus result);
+  // The worker's result, published on the tick thread with the post-checks
+  // (executeTick, or a halt that finds the work done).
+  NodeStatus publishWorkerResult(NodeStatus result,
+                                 const detail::TickCallbacks* callbacks);
 
   std::atomic_bool halt_requested_{false};
   std::thread worker_;

@@ -401,7 +401,10 @@ class TreeNode {
   /// NodeExecutionError naming this node. The only entry point parents use.
   virtual NodeStatus executeTick();
 
-  /// Stops the node (halt()) and runs its `_onHalted` script.
+  /// Stops the node (halt()) and runs its `_onHalted` script. A
+  /// ThreadedAction whose worker has already finished is not halted: its
+  /// result is published instead (4.x's worker had stored it, and the parent
+  /// only reset a completed child); the caller resets it.
   void haltNode();
 
   /// True when the status is IDLE.
@@ -626,7 +629,9 @@ class TreeNode {
   // "call executeTick()") so that a plain node is one whose low four flags
   // are all clear: the parent's test is one test-and-branch.
   static constexpr uint8_t kVirtualTick = 8;
-  // 16 is free.
+  // A ThreadedAction: its worker may finish on its own thread before a tick
+  // publishes the result (haltNode() and Timeout's timer look for that).
+  static constexpr uint8_t kOffThreadWork = 16;
   // The node's family, found (with dynamic_cast) the first time a SKIPPED
   // result needs it and kept: kKindKnown, then kIsControl or kIsDecorator.
   static constexpr uint8_t kKindKnown = 32;
@@ -638,6 +643,9 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
+  // haltNode() without the look for finished work: a node that halts itself
+  // (a `_while` that became false stops the work, finished or not).
+  void haltRunning();
   bool hasSubscribers() const noexcept;  // 4.x status-change subscribers
   // The config's fields, read without making a NodeConfig: once config()
   // made one, that object holds them (a subclass may change them there).

@@ -67,6 +67,18 @@ struct InlineTick {
   enum class Family : uint8_t { OTHER, CONTROL, DECORATOR };
   static Family familyOf(const TreeNode& node);
 
+  /// A ThreadedAction whose worker has stored a result that no tick has
+  /// published yet; any thread (Timeout's timer asks, as 4.x's read the
+  /// status the worker had stored). Defined in node/threaded_action.cpp.
+  static bool finishedOffThread(const TreeNode& node);
+  /// For haltNode() of a ThreadedAction: publishes the result its worker
+  /// has stored, as a tick would, and returns true; false, with nothing
+  /// done, when there is none (or it is an error: the node is halted then).
+  static bool publishFinishedWork(TreeNode& node);
+  /// haltNode() of a node halting itself (a `_while` that became false):
+  /// halt() and `_onHalted`, finished work or not.
+  static void haltSelf(TreeNode& node) { node.haltRunning(); }
+
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);
 

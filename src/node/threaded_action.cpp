@@ -5,6 +5,7 @@
 // result and wakes the tree; the tick thread publishes the status, so
 // observers are always called on the tree's thread.
 #include "behaviortree_cpp/action_node.h"
+#include "node/inline_tick.h"
 #include "node/tree_context.h"
 
 namespace BT {
@@ -15,7 +16,9 @@ constexpr NodeStatus kWorkerBusy = NodeStatus::IDLE;
 }  // namespace
 
 ThreadedAction::ThreadedAction(const std::string& name, const NodeConfig& config)
-    : ActionNodeBase(name, config) {}
+    : ActionNodeBase(name, config) {
+  flags_.fetch_or(kOffThreadWork, std::memory_order_relaxed);
+}
 
 ThreadedAction::~ThreadedAction() {
   halt_requested_.store(true);
@@ -89,7 +92,39 @@ NodeStatus ThreadedAction::executeTick() {
     throw NodeExecutionError({name(), fullPath(), registrationName()},
                              "ThreadedAction::tick() must not return RUNNING");
   }
-  return publish(extras ? finishAfterTick(callbacks.get(), result) : result);
+  return publishWorkerResult(result, callbacks.get());
+}
+
+NodeStatus ThreadedAction::publishWorkerResult(NodeStatus result,
+                                               const detail::TickCallbacks* callbacks) {
+  return publish(hasTickExtras() ? finishAfterTick(callbacks, result) : result);
+}
+
+bool detail::InlineTick::finishedOffThread(const TreeNode& node) {
+  if ((node.flags_.load(std::memory_order_relaxed) & TreeNode::kOffThreadWork) == 0) {
+    return false;
+  }
+  const auto& action = static_cast<const ThreadedAction&>(node);
+  return action.status() == NodeStatus::RUNNING &&
+         action.worker_result_.load() != kWorkerBusy;
+}
+
+bool detail::InlineTick::publishFinishedWork(TreeNode& node) {
+  auto& action = static_cast<ThreadedAction&>(node);
+  if (!finishedOffThread(node)) {
+    return false;
+  }
+  const NodeStatus result = action.worker_result_.load();
+  {
+    std::lock_guard<std::mutex> lock(action.mutex_);
+    if (action.exception_ || result == NodeStatus::RUNNING) {
+      return false;  // an error, which a tick would throw: halted instead
+    }
+  }
+  action.joinWorker();
+  const auto callbacks = action.hasTickExtras() ? action.currentCallbacks() : nullptr;
+  action.publishWorkerResult(result, callbacks.get());
+  return true;
 }
 
 NodeStatus ThreadedAction::publish(NodeStatus result) {

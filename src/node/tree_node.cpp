@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <optional>
 
+#include "node/inline_tick.h"
 #include "node/node_extras.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
@@ -164,6 +165,14 @@ NodeStatus TreeNode::tickWithHooks() {
 }
 
 void TreeNode::haltNode() {
+  if ((flags_.load(std::memory_order_relaxed) & kOffThreadWork) != 0 &&
+      detail::InlineTick::publishFinishedWork(*this)) {
+    return;
+  }
+  haltRunning();
+}
+
+void TreeNode::haltRunning() {
   try {
     halt();
   } catch (...) {

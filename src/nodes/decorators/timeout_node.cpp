@@ -46,14 +46,19 @@ NodeStatus TimeoutNodeBase::tick() {
     timeout_expired_ = false;
     if (msec_ > 0) {
       // The timer only raises a flag; the child is halted here, on the
-      // tick thread, so its halt() never races with its tick().
-      timer_id_ = contextOf(*this).addTimer(std::chrono::milliseconds(msec_),
-                                            [this](bool aborted) {
-                                              if (!aborted) {
-                                                timeout_expired_ = true;
-                                                emitWakeUpSignal();
-                                              }
-                                            });
+      // tick thread, so its halt() never races with its tick(). A
+      // ThreadedAction whose worker finished before the deadline has not
+      // timed out (4.x's timer found the status its worker had stored): the
+      // next tick publishes its result.
+      timer_id_ = contextOf(*this).addTimer(
+          std::chrono::milliseconds(msec_), [this](bool aborted) {
+            const TreeNode* watched = child();
+            if (!aborted && (watched == nullptr ||
+                             !detail::InlineTick::finishedOffThread(*watched))) {
+              timeout_expired_ = true;
+              emitWakeUpSignal();
+            }
+          });
     }
     // After the timer is armed: an observer of this change may throw, and
     // the next tick then goes on with a timer that exists.
@@ -64,7 +69,8 @@ NodeStatus TimeoutNodeBase::tick() {
   // tick thread held up between the timer's start and the child, ≥ msec)
   // failed a child never ticked. It is then ticked; RUNNING, it is halted on
   // the next tick. (A child whose own thread completed it after the deadline
-  // still gets FAILURE, as 4.x's timer halted it.)
+  // still gets FAILURE, as 4.x's timer halted it; one completed before it
+  // raised no flag.)
   if (timeout_expired_ && child_ticked_) {
     timeout_started_ = false;
     resetChild();  // halts the RUNNING child

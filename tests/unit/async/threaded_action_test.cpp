@@ -11,8 +11,11 @@
 #include <cstdlib>
 #include <mutex>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/clock.h"
 #include "test_nodes.h"
 
 using BT::NodeStatus;
@@ -72,8 +75,13 @@ class GatedWorker : public BT::ThreadedAction {
     }
     return outcome;
   }
+  void halt() override {
+    halts++;
+    BT::ThreadedAction::halt();
+  }
 
   Gate* gate_;
+  std::atomic<int> halts{0};
   std::atomic<int> started{0};
   std::atomic<int> stopped_by_halt{0};
   std::thread::id worker_thread;
@@ -287,6 +295,77 @@ TEST_F(ThreadedFixture, WhileTurningFalse_HaltsTheRunningWorker) {
   bb->set("keep", false);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SKIPPED);
   EXPECT_EQ(worker->stopped_by_halt.load(), 1);
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+// Waits until the worker has stored its result (it wakes the tree after).
+void waitForTheWorkersResult(BT::Tree& tree) {
+  ASSERT_TRUE(tree.wakeUpSignal()->waitFor(std::chrono::seconds(10)));
+}
+
+// A worker that finished inside its Timeout: its result, not FAILURE, when
+// the next tick comes after the deadline (a fixed-rate loop's tick). 4.x's
+// timer found the SUCCESS its worker had stored; the timer here found the
+// node still RUNNING (results are published on the tick thread) and failed
+// it, halting work that was done.
+TEST_F(ThreadedFixture,
+       FinishedInsideItsTimeout_KeepsItsResultWhenTickedAfterTheDeadline) {
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Timeout msec="300"><GatedWorker name="w"/></Timeout>)"));
+  auto clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(clock);
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  gate.open();
+  waitForTheWorkersResult(tree);
+  clock->advance(std::chrono::milliseconds(400));  // the deadline passes
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->halts.load(), 0);
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+// Finished after the deadline: FAILURE, as 4.x's timer halted it.
+TEST_F(ThreadedFixture, FinishedAfterItsTimeout_Fails) {
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Timeout msec="300"><GatedWorker name="w"/></Timeout>)"));
+  auto clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(clock);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(std::chrono::milliseconds(400));
+  gate.open();
+  waitForTheWorkersResult(tree);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
+
+// A parent that stops a worker whose work is done does not halt it: 4.x's
+// parent found the result the worker had stored and only reset the child,
+// so neither halt() nor `_onHalted` ran. The result is published first.
+TEST_F(ThreadedFixture,
+       AParentStoppingAFinishedWorker_PublishesItsResultAndHaltsNothing) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <GatedWorker name="w" _onHalted="halted := true" _onSuccess="succeeded := true"/>
+    </ReactiveSequence>)"));
+  auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  std::vector<std::pair<NodeStatus, NodeStatus>> changes;
+  auto subscriber = worker->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus prev, NodeStatus status) {
+        changes.emplace_back(prev, status);
+      });
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  gate.open();
+  waitForTheWorkersResult(tree);
+  ok->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(worker->halts.load(), 0);
+  EXPECT_FALSE(tree.rootBlackboard()->getEntry("halted"));
+  EXPECT_TRUE(tree.rootBlackboard()->get<bool>("succeeded"));
+  EXPECT_EQ(changes, (std::vector<std::pair<NodeStatus, NodeStatus>>{
+                         {NodeStatus::IDLE, NodeStatus::RUNNING},
+                         {NodeStatus::RUNNING, NodeStatus::SUCCESS},
+                         {NodeStatus::SUCCESS, NodeStatus::IDLE}}));
   EXPECT_EQ(worker->status(), NodeStatus::IDLE);
 }
 
