@@ -1069,6 +1069,19 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
       return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination,
                            &slot->ref.converted);
     }
+    if constexpr (!detail::kCachesTextConversion<T>) {
+      if (slot->mode == detail::PortSlot::Mode::LITERAL) {
+        // A pointer parsed from the literal: a fresh object on every read,
+        // as 4.x parses it on every read (the one converted at the build
+        // only checked the text; handing it out, every read shared it).
+        auto parsed = parsePortText<T>(slot->raw, slot->info);
+        if (!parsed) {
+          return nonstd::make_unexpected(std::move(parsed.error()));
+        }
+        destination = std::move(*parsed);
+        return Timestamp{};
+      }
+    }
     if (slot->mode != detail::PortSlot::Mode::ENTRY) {
       detail::PortSlot::Literal& literal = slot->literal;
       if (literal.cache_type != typeid(T)) {

@@ -289,10 +289,16 @@ void TreeNode::resolvePorts(const detail::KnownPorts& known_ports) {
     // input made. The inputs' names are the keys of one map, so only an
     // output looks (a SubTree has as many inputs as its element has
     // remapping attributes, and a search for each made 80,000 of them take
-    // seconds; its outputs are none).
+    // seconds; its outputs are none). An output remapped elsewhere than its
+    // input (a node's constructor or builder edited output_ports) gets a
+    // slot of its own: findSlot() finds the input's, so its writes take the
+    // slow path, which writes the output's entry (it wrote the input's).
     if (!is_input) {
       for (auto& slot : port_slots_) {
         if (slot.name == name) {
+          if (slot.raw != StringView(raw)) {
+            break;
+          }
           slot.is_output = true;
           slot.updateEntryAccess();
           return;

@@ -439,6 +439,25 @@ TEST(Ports, StringEntryReadAsASharedPointer_IsParsedOnEveryRead) {
   }
 }
 
+// The same for a literal (`tally="10"`): it was converted once when the tree
+// was built and that object handed to every read, so a node's change to it
+// was seen by the next tick (11, 12, 13).
+TEST(Ports, LiteralReadAsASharedPointer_IsParsedOnEveryRead) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<TallyBumper>("TallyBumper");
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<TallyBumper name="b" tally="10"/>)"));
+  auto* bumper = canopy_test::findNode<TallyBumper>(tree, "b");
+  for (int i = 0; i < 3; i++) {
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(bumper->seen, 11);
+  }
+  auto first = bumper->getInput<std::shared_ptr<Tally>>("tally");
+  auto second = bumper->getInput<std::shared_ptr<Tally>>("tally");
+  ASSERT_TRUE(first && second);
+  EXPECT_NE(first->get(), second->get());
+}
+
 TEST(Ports, StringEntryReadAsTwoTypes_GivesEachItsOwnConversion) {
   auto factory = makeFactory();
   auto bb = BT::Blackboard::create();
@@ -961,6 +980,42 @@ class ManyInputs : public BT::SyncActionNode {
   }
 };
 }  // namespace
+
+namespace {
+// Reads its in/out port from {a} and writes it to {b}: the constructor
+// remaps the output side (4.x's setOutput reads output_ports).
+class SplitInOut : public BT::SyncActionNode {
+ public:
+  SplitInOut(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {
+    this->config().output_ports["io"] = "{b}";
+  }
+  static BT::PortsList providedPorts() { return {BT::BidirectionalPort<int>("io")}; }
+  NodeStatus tick() override {
+    read = getInput<int>("io");
+    return setOutput("io", *read + 99) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+  BT::Expected<int> read;
+};
+}  // namespace
+
+// An in/out port whose output side a node remapped elsewhere than its input
+// side writes where its output_ports say: the two shared one slot, and the
+// write went to the input's entry ({a} = 100, {b} never made).
+TEST(Ports, AnInOutPortWhoseOutputIsRemappedElsewhere_WritesItsOutputsEntry) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<SplitInOut>("SplitInOut");
+  auto bb = BT::Blackboard::create();
+  bb->set("a", 1);
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<SplitInOut name="s" io="{a}"/>)"), bb);
+  for (int i = 0; i < 2; i++) {  // the second write goes to the entry the first made
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+    EXPECT_EQ(bb->get<int>("a"), 1);
+    EXPECT_EQ(bb->get<int>("b"), 100);
+  }
+  EXPECT_EQ(canopy_test::findNode<SplitInOut>(tree, "s")->read.value(), 1);
+}
 
 TEST(Ports, AnInOutPortAmongManyInputsIsOneSlotForBothDirections) {
   BT::BehaviorTreeFactory factory;
