@@ -167,40 +167,31 @@ namespace BT::detail {
 /// sequences (from a JSON array) and maps with string keys (from a JSON
 /// object). nlohmann 3.11.2 reads no std::optional.
 enum class JsonNumberShape { NONE, SEQUENCE, STRING_MAP };
+template <JsonNumberShape kShape, typename E>
+struct JsonNumberShapeOf {
+  static constexpr JsonNumberShape shape = kShape;
+  using Element = E;
+};
 template <typename T>
-struct JsonNumberContainer {
-  static constexpr JsonNumberShape shape = JsonNumberShape::NONE;
-};
+struct JsonNumberContainer : JsonNumberShapeOf<JsonNumberShape::NONE, void> {};
 template <typename E, typename A>
-struct JsonNumberContainer<std::vector<E, A>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
-  using Element = E;
-};
+struct JsonNumberContainer<std::vector<E, A>>
+    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
 template <typename E, size_t N>
-struct JsonNumberContainer<std::array<E, N>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
-  using Element = E;
-};
+struct JsonNumberContainer<std::array<E, N>>
+    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
 template <typename E, typename A>
-struct JsonNumberContainer<std::deque<E, A>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
-  using Element = E;
-};
+struct JsonNumberContainer<std::deque<E, A>>
+    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
 template <typename E, typename A>
-struct JsonNumberContainer<std::list<E, A>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::SEQUENCE;
-  using Element = E;
-};
+struct JsonNumberContainer<std::list<E, A>>
+    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
 template <typename E, typename C, typename A>
-struct JsonNumberContainer<std::map<std::string, E, C, A>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::STRING_MAP;
-  using Element = E;
-};
+struct JsonNumberContainer<std::map<std::string, E, C, A>>
+    : JsonNumberShapeOf<JsonNumberShape::STRING_MAP, E> {};
 template <typename E, typename H, typename Q, typename A>
-struct JsonNumberContainer<std::unordered_map<std::string, E, H, Q, A>> {
-  static constexpr JsonNumberShape shape = JsonNumberShape::STRING_MAP;
-  using Element = E;
-};
+struct JsonNumberContainer<std::unordered_map<std::string, E, H, Q, A>>
+    : JsonNumberShapeOf<JsonNumberShape::STRING_MAP, E> {};
 
 /// Where a checked value sits in its field ("list[1]", "table[\"a\"][0]"),
 /// kept on the stack and spelled out only for an error.
