@@ -37,7 +37,7 @@ void registerBuiltinNodes(BehaviorTreeFactory& factory) {
   factory.registerNodeType<RetryNode>("RetryUntilSuccessful");
   registerWithConfig<KeepRunningUntilFailureNode>(factory, "KeepRunningUntilFailure");
   factory.registerNodeType<RepeatNode>("Repeat");
-  factory.registerNodeType<TimeoutNode<>>("Timeout");
+  factory.registerNodeType<TimeoutNode>("Timeout");
   factory.registerNodeType<DelayNode>("Delay");
   factory.registerNodeType<RunOnceNode>("RunOnce");
   registerWithConfig<ForceSuccessNode>(factory, "ForceSuccess");

@@ -168,16 +168,31 @@ TEST(UserStyle, OldNamesAndHelpers_StillExist) {
   EXPECT_STREQ(error.what(), "multi part message");
 }
 
-// A node template with default arguments built by hand, its arguments
-// deduced (C++17): `BT::TimeoutNode timeout("t", 20)` did not compile.
-TEST(UserStyle, DefaultedNodeTemplatesAreDeducedFromTheirConstructors) {
-  BT::TimeoutNode timeout("limit", 20u);
-  EXPECT_EQ(timeout.name(), "limit");
-  static_assert(std::is_same_v<decltype(timeout), BT::TimeoutNode<>>);
+// TimeoutNode is a class, as in 4.x (3.x's was a template): user code names
+// it as a type, derives from it, registers and casts to it. It was a
+// template with defaulted clock parameters, and all of these failed.
+class LoggingTimeout : public BT::TimeoutNode {
+ public:
+  using BT::TimeoutNode::TimeoutNode;
+};
+TEST(UserStyle, TimeoutNodeIsAClassAsIn4x) {
+  struct Fixture {
+    BT::TimeoutNode root{"deadline", 300u};
+  } fixture;
+  EXPECT_EQ(fixture.root.name(), "deadline");
+  EXPECT_EQ(fixture.root.registrationName(), "Timeout");
   BT::NodeConfig config;
   BT::TimeoutNode from_config("limit", config);
-  static_assert(std::is_same_v<decltype(from_config), BT::TimeoutNode<>>);
   EXPECT_EQ(from_config.name(), "limit");
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<LoggingTimeout>("MyTimeout");
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+           <MyTimeout msec="100"><Timeout msec="50"><AlwaysSuccess/></Timeout></MyTimeout>
+         </BehaviorTree></root>)");
+  EXPECT_NE(dynamic_cast<LoggingTimeout*>(tree.rootNode()), nullptr);
+  EXPECT_EQ(tree.getNodesByPath<BT::TimeoutNode>("*").size(), 2u);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
 }
 
 // Helpers of 4.x headers that user code calls directly.
@@ -206,6 +221,29 @@ TEST(UserStyle, FourXUtilityHeadersAndSignatures) {
 
   linb::any value = 5;
   EXPECT_EQ(linb::any_cast<int>(value), 5);
+
+  // 4.x's spellings: SafeAny::SimpleString, SafeAny::details (01 §1).
+  const SafeAny::SimpleString same("hello");
+  EXPECT_TRUE(same == word);
+  int64_t wide = 0;
+  SafeAny::details::convertNumber<int, int64_t>(42, wide);
+  EXPECT_EQ(wide, 42);
+
+  // expected-lite's member swap, both ways and for the void form.
+  BT::Expected<int> good = 1;
+  BT::Expected<int> bad = nonstd::make_unexpected(std::string("e"));
+  good.swap(bad);
+  ASSERT_FALSE(good);
+  EXPECT_EQ(good.error(), "e");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(*bad, 1);
+  good.swap(good);
+  EXPECT_EQ(good.error(), "e");
+  BT::Result ok;
+  BT::Result failed = nonstd::make_unexpected(std::string("f"));
+  ok.swap(failed);
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(failed);
 }
 
 // The blackboard-backup tutorial (4.x t17) includes only the umbrella header

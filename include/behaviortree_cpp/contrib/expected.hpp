@@ -239,6 +239,16 @@ class expected {
     return value_;
   }
 
+  /// Exchanges the contents (expected-lite's member; std::swap works too).
+  void swap(expected& other) {
+    if (this == &other) {
+      return;
+    }
+    expected kept(std::move(other));
+    other = std::move(*this);
+    *this = std::move(kept);
+  }
+
  private:
   void check() const {
     if (!has_value_) {
@@ -345,6 +355,15 @@ class expected<void, E> {
   void emplace() {
     destroy();
     has_value_ = true;
+  }
+  /// Exchanges the contents.
+  void swap(expected& other) {
+    if (this == &other) {
+      return;
+    }
+    expected kept(std::move(other));
+    other = std::move(*this);
+    *this = std::move(kept);
   }
 
  private:

@@ -39,3 +39,8 @@ void convertNumber(const From& source, To& target) {
 }
 
 }  // namespace BT::details
+
+/// 4.x's spelling of the numeric helpers (01 §1: `SafeAny::details`).
+namespace SafeAny::details {
+using BT::details::convertNumber;
+}  // namespace SafeAny::details

@@ -40,3 +40,8 @@ class SimpleString {
 };
 
 }  // namespace BT
+
+/// 4.x's spelling: its Any was built on SafeAny::SimpleString (01 §1).
+namespace SafeAny {
+using SimpleString = BT::SimpleString;
+}  // namespace SafeAny

@@ -5,35 +5,35 @@
 #include "node/tree_context.h"
 #include "node/inline_tick.h"
 
-namespace BT::detail {
+namespace BT {
 
-TimeoutNodeBase::TimeoutNodeBase(const std::string& name, unsigned milliseconds)
+TimeoutNode::TimeoutNode(const std::string& name, unsigned milliseconds)
     : DecoratorNode(name, {}), msec_(milliseconds) {
   setRegistrationID("Timeout");
 }
 
-TimeoutNodeBase::TimeoutNodeBase(const std::string& name, const NodeConfig& config)
+TimeoutNode::TimeoutNode(const std::string& name, const NodeConfig& config)
     : DecoratorNode(name, config), read_parameter_from_ports_(true) {}
 
-TimeoutNodeBase::~TimeoutNodeBase() { cancelTimer(); }
+TimeoutNode::~TimeoutNode() { cancelTimer(); }
 
-PortsList TimeoutNodeBase::providedPorts() {
+PortsList TimeoutNode::providedPorts() {
   return {InputPort<unsigned>("msec", "After a certain amount of time, halt() the child if "
                                       "it is still running.")};
 }
 
-void TimeoutNodeBase::cancelTimer() {
-  contextOf(*this).cancelTimer(timer_id_);
+void TimeoutNode::cancelTimer() {
+  detail::contextOf(*this).cancelTimer(timer_id_);
   timer_id_ = 0;
 }
 
-void TimeoutNodeBase::halt() {
+void TimeoutNode::halt() {
   timeout_started_ = false;
   cancelTimer();
   DecoratorNode::halt();
 }
 
-NodeStatus TimeoutNodeBase::tick() {
+NodeStatus TimeoutNode::tick() {
   if (read_parameter_from_ports_) {
     if (auto read = getInput("msec", msec_); !read) {
       throw RuntimeError("Missing parameter [msec] in TimeoutNode: ", read.error());
@@ -50,7 +50,7 @@ NodeStatus TimeoutNodeBase::tick() {
       // ThreadedAction whose worker finished before the deadline has not
       // timed out (4.x's timer found the status its worker had stored): the
       // next tick publishes its result.
-      timer_id_ = contextOf(*this).addTimer(
+      timer_id_ = detail::contextOf(*this).addTimer(
           std::chrono::milliseconds(msec_), [this](bool aborted) {
             const TreeNode* watched = child();
             if (!aborted && (watched == nullptr ||
@@ -88,4 +88,4 @@ NodeStatus TimeoutNodeBase::tick() {
   return child_status;
 }
 
-}  // namespace BT::detail
+}  // namespace BT
