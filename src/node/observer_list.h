@@ -11,6 +11,7 @@
 // the old list or be calling the detached observer.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,26 @@ namespace BT::detail {
 struct ObserverList {
   std::vector<StatusObserver*> observers;
 };
+
+/// Calls `call(observer)` for each observer of `list`, a snapshot of what
+/// `current` holds (loaded again before each call). An observer's call
+/// may detach another one (a logger destroyed by another logger's callback):
+/// the holder then has a new list, and the rest of the snapshot is called
+/// only where the new list still holds them, since a detached observer may
+/// be freed already (4.x's weak subscriptions skipped it too). One load per
+/// observer when nothing changes.
+template <typename Holder, typename Call>
+void callEachObserver(const ObserverList& list, const Holder& current, Call&& call) {
+  for (StatusObserver* observer : list.observers) {
+    const ObserverList* now = current.load(std::memory_order_seq_cst);
+    if (now != &list &&
+        (now == nullptr || std::find(now->observers.begin(), now->observers.end(),
+                                     observer) == now->observers.end())) {
+      continue;
+    }
+    call(observer);
+  }
+}
 
 extern std::mutex g_observer_edit_mutex;  // serialises list swaps (attach/detach are rare)
 
@@ -52,6 +73,15 @@ extern __thread std::vector<RetiredList>* t_retired_under_link;
 // transition (the library is loaded at start-up, see util/tick_time.h).
 extern __thread int t_notification_depth __attribute__((tls_model("initial-exec")));
 
+// Lists replaced from inside a callback on this thread (a logger attached
+// or destroyed by another one's callback), which the notification may still
+// be iterating: freed when this thread's outermost notification ends.
+extern __thread std::vector<RetiredList>* t_retired_in_notification
+    __attribute__((tls_model("initial-exec")));
+/// Frees (or hands to the LinkScope) the lists t_retired_in_notification
+/// holds. Defined in node/status_observers.cpp.
+void freeRetiredInNotification() noexcept;
+
 class NotificationScope {
  public:
   explicit NotificationScope(TreeContext& context) : context_(context) {
@@ -59,8 +89,11 @@ class NotificationScope {
     t_notification_depth++;
   }
   ~NotificationScope() {
-    t_notification_depth--;
+    const int depth = --t_notification_depth;
     context_.notifications_running.fetch_sub(1, std::memory_order_release);
+    if (__builtin_expect(depth == 0 && t_retired_in_notification != nullptr, 0)) {
+      freeRetiredInNotification();
+    }
   }
   NotificationScope(const NotificationScope&) = delete;
   NotificationScope& operator=(const NotificationScope&) = delete;
@@ -101,8 +134,16 @@ void editObserverList(std::atomic<const ObserverList*>& slot, TreeContext& conte
     return;
   }
   if (t_notification_depth > 0) {
-    // Called from a callback: our own notification may be iterating `old`.
-    // Keeping a few bytes is better than freeing memory in use.
+    // Called from a callback: our own notification may be iterating `old`,
+    // which is freed once it ends. (Out of memory for that record, the few
+    // bytes are kept: better than freeing memory in use.)
+    try {
+      if (t_retired_in_notification == nullptr) {
+        t_retired_in_notification = new std::vector<RetiredList>();
+      }
+      t_retired_in_notification->push_back({old, &context, keep});
+    } catch (...) {  // NOLINT(bugprone-empty-catch): see above
+    }
     return;
   }
   if (t_retired_under_link != nullptr) {

@@ -28,6 +28,24 @@ std::mutex g_observer_edit_mutex;
 std::mutex g_observer_link_mutex;
 __thread std::vector<RetiredList>* t_retired_under_link = nullptr;
 __thread int t_notification_depth __attribute__((tls_model("initial-exec"))) = 0;
+__thread std::vector<RetiredList>* t_retired_in_notification
+    __attribute__((tls_model("initial-exec"))) = nullptr;
+
+void freeRetiredInNotification() noexcept {
+  std::unique_ptr<std::vector<RetiredList>> retired(t_retired_in_notification);
+  t_retired_in_notification = nullptr;
+  for (RetiredList& entry : *retired) {
+    if (t_retired_under_link != nullptr) {
+      try {
+        t_retired_under_link->push_back(std::move(entry));  // freed by the LinkScope
+        continue;
+      } catch (...) {  // NOLINT(bugprone-empty-catch): freed below instead
+      }
+    }
+    // No notification of this thread runs any more; another thread's may.
+    freeWhenUnread(entry.list, *entry.context);
+  }
+}
 }  // namespace detail
 
 namespace {
@@ -62,9 +80,9 @@ __attribute__((noinline)) void TreeNode::notifyLive(NodeStatus prev, NodeStatus 
   detail::NotificationScope scope(context);
   if (const detail::ObserverList* list = observers_.load(std::memory_order_seq_cst)) {
     const TimePoint now = detail::observerTimePoint(context.clock());
-    for (detail::StatusObserver* observer : list->observers) {
+    detail::callEachObserver(*list, observers_, [&](detail::StatusObserver* observer) {
       observer->onStatusChange(now, *this, prev, status);
-    }
+    });
   }
 }
 
@@ -85,9 +103,10 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
       const TimePoint now = detail::observerTimePoint(context.clock());
       const auto tell = [&](NodeStatus from, NodeStatus to) {
         if (list != nullptr) {
-          for (detail::StatusObserver* observer : list->observers) {
-            observer->onStatusChange(now, *this, from, to);
-          }
+          detail::callEachObserver(*list, observers_,
+                                   [&](detail::StatusObserver* observer) {
+                                     observer->onStatusChange(now, *this, from, to);
+                                   });
         }
         if (has_subscribers) {
           hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, from, to);

@@ -116,12 +116,12 @@ void TransitionBatch::deliver() noexcept {
   if (list == nullptr) {
     return;
   }
-  for (StatusObserver* observer : list->observers) {
+  callEachObserver(*list, observers_, [&](StatusObserver* observer) {
     try {
       observer->onTransitions(first_, count, stamps);
     } catch (...) {  // NOLINT(bugprone-empty-catch): see deliver()'s contract
     }
-  }
+  });
 }
 
 }  // namespace BT::detail

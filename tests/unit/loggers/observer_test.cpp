@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -369,4 +370,90 @@ TEST(StdCoutLogger, AttachedWhileAnotherThreadTicks_PrintsOnlyWholeLines) {
     count++;
   }
   EXPECT_GT(count, 0u);
+}
+
+namespace {
+// Runs `on_change` from its callback (live) or its batch delivery.
+class ActingLogger : public BT::StatusChangeLogger {
+ public:
+  ActingLogger(const BT::Tree& tree, bool batches) : batches_(batches) {
+    subscribeToTreeChanges(tree.rootNode());
+  }
+  ~ActingLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration, const BT::TreeNode&, NodeStatus, NodeStatus) override {
+    act();
+  }
+  void flush() override {}
+  bool batchesTransitions() const override { return batches_; }
+  void onTransitions(const BT::detail::Transition*, size_t,
+                     const BT::detail::TransitionStamps&) override {
+    act();
+  }
+  std::function<void()> on_change;
+
+ private:
+  void act() {
+    if (on_change) {
+      on_change();
+    }
+  }
+  bool batches_;
+};
+
+// Counts the callbacks it gets.
+class CountingLogger : public BT::StatusChangeLogger {
+ public:
+  explicit CountingLogger(const BT::Tree& tree) {
+    subscribeToTreeChanges(tree.rootNode());
+  }
+  ~CountingLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration, const BT::TreeNode&, NodeStatus, NodeStatus) override {
+    calls++;
+  }
+  void flush() override {}
+  int calls = 0;
+};
+}  // namespace
+
+// A logger destroyed by another logger's callback gets no more callbacks,
+// also not the rest of the notification in progress (12 §2 teardown): the
+// notification called the observers of its snapshot, the destroyed one
+// included (ASan: heap-use-after-free), on the first change of a node, on a
+// later one, and in a batch delivery.
+TEST(StatusChangeLogger, ALoggerDestroyedByAnotherLoggersCallbackIsNotCalledAgain) {
+  for (const int delete_on_tick : {1, 2}) {
+    BT::BehaviorTreeFactory factory;
+    auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess/>"));
+    ActingLogger first(tree, false);
+    auto* second = new CountingLogger(tree);
+    int tick = 0;
+    int calls_at_delete = -1;
+    first.on_change = [&] {
+      if (tick == delete_on_tick && second != nullptr) {
+        calls_at_delete = second->calls;
+        delete second;
+        second = nullptr;
+      }
+    };
+    for (tick = 1; tick <= 3; tick++) {
+      EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+    }
+    EXPECT_EQ(second, nullptr);
+    EXPECT_EQ(calls_at_delete, 2 * (delete_on_tick - 1));
+  }
+  // Batches: a TreeObserver attached after a batching logger that destroys it.
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>"));
+  ActingLogger batching(tree, true);
+  auto* observer = new BT::TreeObserver(tree);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  batching.on_change = [&] {
+    delete observer;
+    observer = nullptr;
+  };
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(observer, nullptr);
+  batching.on_change = nullptr;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
 }
