@@ -5,6 +5,7 @@
 // and helpers to define their conversion.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -167,10 +168,13 @@ namespace BT::detail {
 /// sequences (from a JSON array) and maps with string keys (from a JSON
 /// object). nlohmann 3.11.2 reads no std::optional.
 enum class JsonNumberShape { NONE, SEQUENCE, STRING_MAP };
-template <JsonNumberShape kShape, typename E>
+template <JsonNumberShape kShape, typename E,
+          size_t kMaxElements = std::numeric_limits<size_t>::max()>
 struct JsonNumberShapeOf {
   static constexpr JsonNumberShape shape = kShape;
   using Element = E;
+  // The elements nlohmann reads (a std::array takes the first N).
+  static constexpr size_t max_elements = kMaxElements;
 };
 template <typename T>
 struct JsonNumberContainer : JsonNumberShapeOf<JsonNumberShape::NONE, void> {};
@@ -179,7 +183,7 @@ struct JsonNumberContainer<std::vector<E, A>>
     : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
 template <typename E, size_t N>
 struct JsonNumberContainer<std::array<E, N>>
-    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
+    : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E, N> {};
 template <typename E, typename A>
 struct JsonNumberContainer<std::deque<E, A>>
     : JsonNumberShapeOf<JsonNumberShape::SEQUENCE, E> {};
@@ -274,7 +278,8 @@ void checkJsonNumbers(const nlohmann::json& value, const JsonFieldPath& path) {
     checkJsonNumber<T>(value, path);
   } else if constexpr (Container::shape == JsonNumberShape::SEQUENCE) {
     if (value.is_array()) {
-      for (size_t i = 0; i < value.size(); i++) {
+      const size_t read = std::min(value.size(), Container::max_elements);
+      for (size_t i = 0; i < read; i++) {
         checkJsonNumbers<typename Container::Element>(value[i],
                                                       {&path, nullptr, i, nullptr});
       }

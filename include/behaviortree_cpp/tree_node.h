@@ -643,8 +643,8 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
-  // haltNode() without the look for finished work: a node that halts itself
-  // (a `_while` that became false stops the work, finished or not).
+  // haltNode() without the look for finished work: the work stops, finished
+  // or not (detail::InlineTick::haltEvenIfFinished).
   void haltRunning();
   bool hasSubscribers() const noexcept;  // 4.x status-change subscribers
   // The config's fields, read without making a NodeConfig: once config()
@@ -1075,10 +1075,16 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
         // as 4.x parses it on every read (the one converted at the build
         // only checked the text; handing it out, every read shared it).
         auto parsed = parsePortText<T>(slot->raw, slot->info);
-        if (!parsed) {
+        if (parsed) {
+          destination = std::move(*parsed);
+          return Timestamp{};
+        }
+        // A default text the converter cannot read: the build kept the
+        // port's default value itself, which every read gets (as before).
+        if (!detail::sameType(slot->literal.cache_type, typeid(T)) ||
+            slot->literal.cache.convertTo(destination) != detail::CastError::OK) {
           return nonstd::make_unexpected(std::move(parsed.error()));
         }
-        destination = std::move(*parsed);
         return Timestamp{};
       }
     }

@@ -75,9 +75,10 @@ struct InlineTick {
   /// has stored, as a tick would, and returns true; false, with nothing
   /// done, when there is none (or it is an error: the node is halted then).
   static bool publishFinishedWork(TreeNode& node);
-  /// haltNode() of a node halting itself (a `_while` that became false):
-  /// halt() and `_onHalted`, finished work or not.
-  static void haltSelf(TreeNode& node) { node.haltRunning(); }
+  /// haltNode() that stops the work, finished or not: halt() and
+  /// `_onHalted` (a `_while` that became false; a Timeout whose deadline
+  /// came first, as 4.x's timer halted the child then).
+  static void haltEvenIfFinished(TreeNode& node) { node.haltRunning(); }
 
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);

@@ -122,8 +122,14 @@ bool detail::InlineTick::publishFinishedWork(TreeNode& node) {
     }
   }
   action.joinWorker();
-  const auto callbacks = action.hasTickExtras() ? action.currentCallbacks() : nullptr;
-  action.publishWorkerResult(result, callbacks.get());
+  try {
+    // Post-conditions only: the post-tick hook (a Groot2 POST breakpoint)
+    // would pause a halt, and its substitute is reset by the caller anyway.
+    action.publishWorkerResult(result, nullptr);
+  } catch (...) {
+    action.resetStatus();  // a halt ends the run, as haltRunning() does
+    throw;
+  }
   return true;
 }
 

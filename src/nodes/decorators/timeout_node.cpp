@@ -73,7 +73,13 @@ NodeStatus TimeoutNode::tick() {
   // raised no flag.)
   if (timeout_expired_ && child_ticked_) {
     timeout_started_ = false;
-    resetChild();  // halts the RUNNING child
+    // The deadline came first: halted (halt(), `_onHalted`) even if its
+    // worker finished since, as 4.x's timer halted it at the deadline.
+    TreeNode& late = tickedChild();
+    if (late.status() == NodeStatus::RUNNING) {
+      detail::InlineTick::haltEvenIfFinished(late);
+    }
+    resetCompletedChild();  // then IDLE, as resetChild() leaves it
     return NodeStatus::FAILURE;
   }
   const NodeStatus child_status = detail::InlineTick::run(tickedChild());

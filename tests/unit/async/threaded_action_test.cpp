@@ -324,17 +324,45 @@ TEST_F(ThreadedFixture,
   EXPECT_EQ(worker->status(), NodeStatus::IDLE);
 }
 
-// Finished after the deadline: FAILURE, as 4.x's timer halted it.
-TEST_F(ThreadedFixture, FinishedAfterItsTimeout_Fails) {
-  auto tree = factory.createTreeFromText(
-      mainTree(R"(<Timeout msec="300"><GatedWorker name="w"/></Timeout>)"));
+// Finished after the deadline: FAILURE, and halted (halt(), `_onHalted`),
+// as 4.x's timer halted it at the deadline; its success is not published.
+TEST_F(ThreadedFixture, FinishedAfterItsTimeout_FailsAndIsHalted) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Timeout msec="300">
+      <GatedWorker name="w" _onHalted="halted := true" _onSuccess="succeeded := true"/>
+    </Timeout>)"));
   auto clock = std::make_shared<BT::ManualClock>();
   tree.setClock(clock);
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   clock->advance(std::chrono::milliseconds(400));
   gate.open();
   waitForTheWorkersResult(tree);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(worker->halts.load(), 1);
+  EXPECT_TRUE(tree.rootBlackboard()->get<bool>("halted"));
+  EXPECT_FALSE(tree.rootBlackboard()->getEntry("succeeded"));
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+// A post-condition that throws while a parent stops a finished worker: the
+// error reaches the tick and the node is still left IDLE, as a halt that
+// throws leaves it (it stayed RUNNING, and the next tick took it for done).
+TEST_F(ThreadedFixture, AFinishedWorkersPostConditionThrowingWhileStopped_LeavesItIdle) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <GatedWorker name="w" _onSuccess="x := missing_entry"/>
+    </ReactiveSequence>)"));
+  auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  gate.open();
+  waitForTheWorkersResult(tree);
+  ok->result = NodeStatus::FAILURE;
+  EXPECT_ANY_THROW(tree.tickOnce());
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  EXPECT_EQ(worker->halts.load(), 0);
 }
 
 // A parent that stops a worker whose work is done does not halt it: 4.x's

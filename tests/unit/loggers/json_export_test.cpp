@@ -488,6 +488,9 @@ TEST(JsonConverter, ANumberBeyondItsRangeInsideAnyContainerIsOutOfRangeNamingThe
             prefix + "\"lists[\"k\"][2]\": 40000 does not fit in [short]");
   EXPECT_EQ(containersError(containersJson("grid", {{1, 2}, {3, -1e20}})),
             prefix + "\"grid[1][1]\": -1e+20 does not fit in [int]");
+  // A std::array reads its first N elements: what follows is not checked.
+  EXPECT_EQ(containersJson("pair", {1, 2, 1e300}).get<Containers>().pair,
+            (std::array<int, 2>{1, 2}));
   // What fits reads as before; a bool vector is not a vector of numbers.
   const auto fits = containersJson("grid", {{1, 2}, {3, 4}}).get<Containers>();
   EXPECT_EQ(fits.pair, (std::array<int, 2>{1, 2}));
