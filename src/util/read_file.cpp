@@ -12,6 +12,14 @@
 
 namespace BT::detail {
 
+namespace {
+
+std::string tooLarge(size_t max_bytes) {
+  return "it is larger than " + std::to_string(max_bytes >> 20) + " MiB";
+}
+
+}  // namespace
+
 std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t max_bytes,
                                        std::string& problem) {
   std::error_code ec;
@@ -38,6 +46,11 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
       // Larger than the machine's memory: said at once. Reserved, it made
       // a sanitizer's allocator abort instead of throwing bad_alloc (a
       // 2 TiB sparse file), and read, a sparse file's zeros took hours.
+      // Larger than the bound: said at once too, not after reading up to it.
+      if (!ec && size > max_bytes) {
+        problem = tooLarge(max_bytes);
+        return std::nullopt;
+      }
       const long pages = ::sysconf(_SC_PHYS_PAGES);
       const long page_size = ::sysconf(_SC_PAGE_SIZE);
       if (!ec && pages > 0 && page_size > 0 &&
@@ -45,16 +58,17 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
         problem = "it is too large to be read into memory";
         return std::nullopt;
       }
-      if (!ec && size <= max_bytes) {
+      if (!ec) {
         bytes.reserve(static_cast<size_t>(size));
       }
     }
     char block[64 * 1024];
     while (stream) {
+      errno = 0;  // what a failing read() leaves is the reason given below
       stream.read(block, sizeof block);
       bytes.append(block, static_cast<size_t>(stream.gcount()));
       if (bytes.size() > max_bytes) {
-        problem = "it is larger than " + std::to_string(max_bytes >> 20) + " MiB";
+        problem = tooLarge(max_bytes);
         return std::nullopt;
       }
     }
@@ -68,7 +82,8 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
     return std::nullopt;
   }
   if (stream.bad()) {
-    problem = "it cannot be read";
+    problem = errno != 0 ? std::error_code(errno, std::generic_category()).message()
+                         : "it cannot be read";
     return std::nullopt;
   }
   return bytes;

@@ -129,6 +129,13 @@ canopy_tool_test(Canopy.Fails_WhenTheOutputCannotBeWritten
 canopy_tool_test(Bt4NodesModel.Fails_WhenTheOutputCannotBeWritten
   TOOL bt4_nodes_model ARGS --include-builtin STDOUT_TO /dev/full RC 1
   STDERR_HAS "Error: cannot write the output")
+canopy_tool_test(Canopy.ListsCommands_WhenHelpDashDashHelp
+  TOOL canopy ARGS help --help STDOUT_HAS "validate" "replay" STDERR_EMPTY)
+canopy_tool_test(Canopy.UsageListsVersionOption_WhenHelp
+  TOOL canopy ARGS -h STDOUT_HAS "--version" "--help" STDERR_EMPTY)
+canopy_tool_test(Canopy.Fails_WhenUnknownOption
+  TOOL canopy ARGS --bogus RC 1 STDERR_HAS "Error: Unknown option '--bogus'"
+  STDOUT_HAS "Usage: ")
 canopy_tool_test(Canopy.PrintsCommandOptions_WhenHelpCommandWithName
   TOOL canopy ARGS help replay STDOUT_HAS "--transitions-only" STDERR_EMPTY)
 canopy_tool_test(Canopy.Fails_WhenUnknownCommand

@@ -43,6 +43,10 @@ void printUsage(const std::string& program) {
   }
   std::cout << "  help [command]  print this list, or the options of a command\n"
             << "\n"
+            << "Options:\n"
+            << "  -h, --help      print this list\n"
+            << "  --version       print the version\n"
+            << "\n"
             << "'" << program << " <command> --help' lists the options of a command.\n"
             << "Exit code: 0 on success, 1 on any error.\n";
 }
@@ -57,6 +61,13 @@ const Command* findCommand(const std::string& name) {
 }
 
 int reportUnknownCommand(const std::string& program, const std::string& name) {
+  // A dash first is an option: said and followed by the usage, as
+  // bt4_nodes_model does (docs/tools.md).
+  if (!name.empty() && name.front() == '-') {
+    std::cerr << "Error: Unknown option '" << name << "'" << std::endl;
+    printUsage(program);
+    return BT::cli::kExitFailure;
+  }
   std::cerr << "Error: Unknown command '" << name << "'\n"
             << "Run '" << program << " --help' for the list of commands." << std::endl;
   return BT::cli::kExitFailure;
@@ -79,7 +90,8 @@ int dispatch(const std::string& program, const Args& args) {
     return BT::cli::kExitFailure;
   }
   if (BT::cli::isHelpOption(first) || first == "help") {
-    if (first == "help" && args.size() > 1 && args[1] != "help") {
+    if (first == "help" && args.size() > 1 && args[1] != "help" &&
+        !BT::cli::isHelpOption(args[1])) {
       const Command* command = findCommand(args[1]);
       if (command == nullptr) {
         return reportUnknownCommand(program, args[1]);

@@ -179,6 +179,23 @@ TEST_F(XmlErrors, SaysTheIncludeIsADirectory_WhenPathNamesOne) {
   EXPECT_TRUE(has(msg, "it is a directory")) << msg;
 }
 
+// A regular file over the loader's bound is refused by its size, before any
+// read, with the bound's reason (compat.md), also when it is larger than the
+// memory (that reason came first, "too large to be read into memory").
+TEST_F(XmlErrors, SaysTheFileIsLargerThanTheBound_WhenASparseFileIsHuge) {
+  TempDir dir;
+  auto main_file = dir.write("huge.xml", "<root BTCPP_format=\"4\">");
+  std::error_code ec;
+  std::filesystem::resize_file(main_file, uintmax_t(2) << 40, ec);  // 2 TiB, sparse
+  if (ec) {
+    GTEST_SKIP() << "no sparse 2 TiB file here: " << ec.message();
+  }
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, "it is larger than 256 MiB")) << msg;
+  std::filesystem::resize_file(main_file, 0, ec);
+}
+
 TEST_F(XmlErrors, NamesAMissingIncludeWithoutDotDotSteps_AsEveryOtherMessage) {
   TempDir dir;
   auto main_file = dir.write("sub/main.xml",
