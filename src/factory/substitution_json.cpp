@@ -156,6 +156,13 @@ void BehaviorTreeFactory::loadSubstitutionRuleFromJSON(const std::string& json_t
   // ordered_json: rules keep the order of the document (they are tried in order).
   const auto json = nlohmann::ordered_json::parse(json_text);  // parse_error if malformed
 
+  // A root array, string or number: said, not nlohmann's "cannot use at()".
+  if (!json.is_object()) {
+    throw RuntimeError(
+        "the substitution rules document must be a JSON object with "
+        "[SubstitutionRules], not ",
+        shown(json));
+  }
   // Parse everything first: a bad document adds no rule at all.
   std::unordered_map<std::string, std::shared_ptr<TestNodeConfig>> configs;
   // An array or a string here was read as rules named "0", "1" or "".

@@ -104,7 +104,15 @@ const char* explicitFormOf(const TreeNode& node) {
   if (detail::isCompactFormName(node.registrationName())) {
     return nullptr;
   }
-  switch (node.type()) {
+  // The category of the ID written, which a substitute (a TestNode is an
+  // Action) does not share: the element must agree with the document's
+  // TreeNodesModel, where the original's is written.
+  const TreeNodeManifest* manifest = node.config().manifest;
+  const NodeType type =
+      manifest != nullptr && manifest->registration_ID == node.registrationName()
+          ? manifest->type
+          : node.type();
+  switch (type) {
     case NodeType::ACTION:
       return "Action";
     case NodeType::CONDITION:

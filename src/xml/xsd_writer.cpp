@@ -282,6 +282,9 @@ void addModelTypes(SchemaBuilder& b) {
   b.add(parts, "xs:element", {{"name", "MetadataFields"}, {"type", "metadataFieldsType"}});
   b.add(parts, "xs:element", {{"name", "description"}, {"type", "descriptionType"}});
   b.add(model, "xs:attribute", {{"name", "ID"}, {"type", "xs:string"}, {"use", "required"}});
+  // Other attributes as the loader takes them: Groot2 marks a SubTree's
+  // model `editable="true"` in the files it saves.
+  b.add(model, "xs:anyAttribute", {{"processContents", "skip"}});
 
   // <MetadataFields><Metadata key="value"/>...</MetadataFields>
   auto* fields = b.add(s, "xs:complexType", {{"name", "metadataFieldsType"}});

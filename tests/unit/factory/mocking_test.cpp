@@ -262,6 +262,12 @@ TEST(SubstitutionJson, WrongFieldsAndShapesAreErrorsNamingTheConfigOrRule) {
        "[SubstitutionRules] must be a JSON object of \"filter\": \"substitute\", not "},
       {R"({"SubstitutionRules": "AlwaysSuccess"})",
        "[SubstitutionRules] must be a JSON object"},
+      {"[]",
+       "the substitution rules document must be a JSON object with [SubstitutionRules], "
+       "not []"},
+      {"42",
+       "the substitution rules document must be a JSON object with [SubstitutionRules], "
+       "not 42"},
       {R"({"SubstitutionRules": {"arm": 5}})",
        "substitution rule [arm] must name a TestNodeConfig or a registered node ID, not "
        "5"},

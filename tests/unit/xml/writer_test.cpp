@@ -367,4 +367,18 @@ TEST(WriteTreeToXml, WritesOriginalId_WhenNodeSubstituted) {
   EXPECT_EQ(out[2], "        <SyncAction name=\"act\"/>");
 }
 
+// An ID that needs the explicit form is written under its own category, the
+// one its TreeNodesModel entry has, not the substitute's (TestNode: Action).
+TEST(WriteTreeToXml, WritesOriginalCategory_WhenExplicitFormNodeSubstituted) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerSimpleCondition("Is Ready",
+                                  [](BT::TreeNode&) { return BT::NodeStatus::SUCCESS; });
+  factory.addSubstitutionRule("ready", BT::TestNodeConfig{});
+  auto tree =
+      factory.createTreeFromText(mainTree("<Condition ID=\"Is Ready\" name=\"ready\"/>"));
+  const auto out = lines(BT::WriteTreeToXML(tree, false, false));
+  ASSERT_GE(out.size(), 3u);
+  EXPECT_EQ(out[2], "        <Condition ID=\"Is Ready\" name=\"ready\"/>");
+}
+
 }  // namespace

@@ -240,7 +240,8 @@ TEST_F(Xsd, SchemaStaysValid_ForIdsThatAreNoElementNames) {
 TEST_F(Xsd, AcceptsWhatTheLoaderReads_DescriptionsModelOrderAndSpacedPointers) {
   // Each of these loads, and the schema refused it: a tree's _description, a
   // port model's description attribute (05 §7), a model's description before
-  // its ports, a pointer with spaces around it (04 §2 ignores them).
+  // its ports, a pointer with spaces around it (04 §2 ignores them), the
+  // `editable` attribute Groot2 writes on a SubTree's model.
   const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main" _description="the main tree">
     <Sequence><MyAction value=" {v} " out=" {o}"/></Sequence>
@@ -252,6 +253,7 @@ TEST_F(Xsd, AcceptsWhatTheLoaderReads_DescriptionsModelOrderAndSpacedPointers) {
       <MetadataFields><Metadata k="v"/></MetadataFields>
       <output_port name="q"/>
     </Action>
+    <SubTree ID="Saved" editable="true"><input_port name="x" default="9"/></SubTree>
   </TreeNodesModel>
 </root>
 )";
