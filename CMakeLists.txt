@@ -158,6 +158,7 @@ set(BTCPP_SOURCES
   src/tree/tree.cpp
   src/tree/visitors.cpp
   # xml
+  src/xml/attribute_typos.cpp
   src/xml/builtin_checks.cpp
   src/xml/document_loader.cpp
   src/xml/document_encoding.cpp

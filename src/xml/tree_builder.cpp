@@ -445,6 +445,10 @@ class TreeBuilder {
           config.post_conditions[*post] = attr.value;
           continue;
         }
+        if (const std::string typo = misspeltConditionProblem(name, is_subtree);
+            !typo.empty()) {
+          warn(location, typo);
+        }
       }
       if (is_subtree) {
         // Every port-like attribute of a SubTree is a remapping.

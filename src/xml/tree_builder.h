@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "xml/parser_state.h"
 
@@ -20,5 +21,10 @@ Tree buildTree(ParserState& state, const Blackboard::Ptr& root_blackboard,
 /// is ticked. Returns the warning texts (not yet located).
 std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeConfig& config,
                                              size_t children);
+
+/// The warning for attribute `name` (which starts with '_' and is no
+/// condition) when it is one or two edits from a pre- or post-condition's
+/// name (or, on a SubTree, `_autoremap`); empty otherwise.
+std::string misspeltConditionProblem(std::string_view name, bool is_subtree);
 
 }  // namespace BT::detail

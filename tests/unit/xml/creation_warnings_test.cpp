@@ -80,12 +80,34 @@ INSTANTIATE_TEST_SUITE_P(
                     4},
         WarningCase{"SetBlackboardWritingToTheRootsEmptyKey",
                     "<SetBlackboard value=\"1\" output_key=\"@\"/>", 3},
+        WarningCase{"MisspeltSkipIf", "<AlwaysSuccess _skipif=\"true\"/>", 3},
         WarningCase{
             "Switch2WithTwoChildren",
             "<Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\">\n<AlwaysSuccess/>\n"
             "<AlwaysSuccess/>\n</Switch2>",
             3}),
     [](const ::testing::TestParamInfo<WarningCase>& info) { return info.param.label; });
+
+// A near miss names the condition meant; the writers' metadata and a
+// program's own underscore attributes are no typo.
+TEST_F(XmlErrors, MisspeltConditionWarning_NamesTheConditionAndSparesOtherAttributes) {
+  (void)factory.createTreeFromText(mainTree("<AlwaysSuccess _onsuccess=\"x := 1\"/>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings()[0].message,
+                  "the attribute [_onsuccess] is no pre- or post-condition and is ignored; "
+                  "did you mean '_onSuccess'?"))
+      << factory.creationWarnings()[0].message;
+  (void)factory.createTreeFromText(mainTree(
+      "<AlwaysSuccess _uid=\"1\" _fullpath=\"x\" _my_tool_tag=\"7\" _foo=\"1\"/>"));
+  EXPECT_TRUE(factory.creationWarnings().empty()) << factory.creationWarnings()[0].message;
+  (void)factory.createTreeFromText(
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "<BehaviorTree ID=\"Main\"><SubTree ID=\"Sub\" _autoRemap=\"true\"/></BehaviorTree>\n"
+      "<BehaviorTree ID=\"Sub\"><AlwaysSuccess/></BehaviorTree>\n</root>");
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings()[0].message, "did you mean '_autoremap'?"))
+      << factory.creationWarnings()[0].message;
+}
 
 TEST_F(XmlErrors, RecordsRepeatWarningText_AndThrowsWhenTicked) {
   auto tree =
