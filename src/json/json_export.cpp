@@ -12,6 +12,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "json/json_text.h"
+#include "types/numeric_safety.h"
 #include "types/entry_key.h"
 
 namespace BT {
@@ -246,6 +247,48 @@ nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
   return dest;
 }
 
+namespace {
+
+// `decoded` (the JSON member `source` as the exporter reads it untyped) into
+// `entry`. An entry declared with another type keeps values of its type:
+// a number in the declared kind when it fits, as set()'s first write stores
+// it, or the member decoded as the declared type; else the member is skipped
+// like one no converter takes. Stored as it came, `{"speed": 3}` made a
+// double entry hold an int (every later setOutput(2.5) threw "Invalid
+// floating point to integer conversion"), and a string in an int entry
+// made every write of an int fail.
+void storeImported(Blackboard::Entry& entry, const nlohmann::json& source, Any&& decoded) {
+  std::unique_lock<EntryMutex> lock(entry.entry_mutex);
+  if (!entry.info.isStronglyTyped() || entry.info.type() == decoded.type()) {
+    entry.value = std::move(decoded);
+    return;
+  }
+  const std::type_index declared = entry.info.type();
+  if (decoded.isNumber()) {
+    if (detail::isCastingSafe(declared, decoded)) {
+      entry.value = detail::inDeclaredKind(declared, decoded);
+    }
+    return;
+  }
+  // A user's converter runs with the entry unlocked.
+  lock.unlock();
+  std::optional<JsonExporter::ExpectedEntry> typed;
+  try {
+    typed = JsonExporter::get().fromJson(source, declared);
+  } catch (const nlohmann::json::exception&) {
+    return;
+  }
+  if (!*typed || (*typed)->first.type() != declared) {
+    return;
+  }
+  lock.lock();
+  if (entry.info.type() == declared) {  // unless retyped meanwhile
+    entry.value = std::move((*typed)->first);
+  }
+}
+
+}  // namespace
+
 void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard) {
   if (!json.is_object()) {
     return;
@@ -280,8 +323,7 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
         continue;
       }
     }
-    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-    entry->value = std::move((*decoded)->first);
+    storeImported(*entry, value, std::move((*decoded)->first));
   }
 }
 

@@ -332,7 +332,11 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
     }
     entry = createEntryImpl(key, info);
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-    if (entry->value.empty() && entry->sequence_id == 0) {
+    // The value goes in unchecked only into an entry of the type it was
+    // created with: another thread may have created the key first, with
+    // another type (a string then landed in an int entry, unconverted).
+    if (entry->value.empty() && entry->sequence_id == 0 &&
+        entry->info.type() == info.type()) {
       entry->value = std::move(value);
       entry->sequence_id++;
       entry->stamp = detail::writeStamp();

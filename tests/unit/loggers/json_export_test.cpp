@@ -163,6 +163,42 @@ TEST(BlackboardJson, ImportSkipsAKeyNoEntryCanHave_AndImportsTheRest) {
   EXPECT_EQ(root->getEntry(""), nullptr);
 }
 
+// An entry declared with a type keeps values of that type: a number in the
+// declared kind when it fits, else the member is skipped. Stored as it came,
+// {"speed": 3} made a double entry hold an int, and setOutput(2.5) threw.
+TEST(BlackboardJson, ImportIntoADeclaredEntryKeepsItsType_OrSkipsTheMember) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("speed", BT::TypeInfo::Create<double>());
+  bb->createEntry("count", BT::TypeInfo::Create<int>());
+  bb->set("count", 4);
+  bb->createEntry("label", BT::TypeInfo::Create<std::string>());
+  bb->set("label", std::string("kept"));
+  bb->createEntry("small", BT::TypeInfo::Create<uint8_t>());
+  BT::ImportBlackboardFromJSON(
+      nlohmann::json::parse(
+          R"({"speed": 3, "count": "notnum", "label": 5, "small": 300, "free": 3})"),
+      *bb);
+  EXPECT_EQ(bb->getEntry("speed")->value.type(), typeid(double));
+  EXPECT_EQ(bb->get<double>("speed"), 3.0);
+  EXPECT_NO_THROW(bb->set("speed", 2.5));
+  EXPECT_EQ(bb->get<double>("speed"), 2.5);
+  EXPECT_EQ(bb->get<int>("count"), 4);  // "notnum" is no int: skipped
+  EXPECT_NO_THROW(bb->set("count", 7));
+  EXPECT_EQ(bb->get<std::string>("label"), "kept");
+  EXPECT_TRUE(bb->getEntry("small")->value.empty());  // 300 does not fit
+  EXPECT_EQ(bb->get<int64_t>("free"), 3);             // undeclared: as it came
+  BT::ImportBlackboardFromJSON(nlohmann::json::parse(R"({"count": 9})"), *bb);
+  EXPECT_EQ(bb->get<int>("count"), 9);
+  // The null exported for a type no converter knows does not empty it.
+  struct Unregistered {
+    int x = 0;
+  };
+  bb->set("pose", Unregistered{5});
+  BT::ImportBlackboardFromJSON(BT::ExportBlackboardToJSON(*bb), *bb);
+  EXPECT_EQ(bb->get<Unregistered>("pose").x, 5);
+  EXPECT_EQ(bb->get<double>("speed"), 2.5);
+}
+
 TEST(BlackboardJson, EmptyBlackboardExportsNull_ParentsAreNotIncluded) {
   auto parent = BT::Blackboard::create();
   parent->set("outer", 1);

@@ -478,6 +478,56 @@ TEST(BlackboardThreads, KeepsValuesConsistent_WhenTwoThreadsSetAndGet) {
   EXPECT_EQ(stamped->stamp.seq, 1u + 2u * kRounds);
 }
 
+// A set() of a new key whose entry another thread creates at that moment
+// with a type: the value goes through the type's checks. It was stored
+// unchecked (an int entry holding the string "abc", and every later write
+// of an int failed with "Any::copyInto fails").
+TEST(BlackboardThreads, KeepsADeclaredType_WhenASetRacesACreateEntry) {
+  auto bb = Blackboard::create();
+  constexpr int kKeys = 20000;
+  // Both threads start on each key together: the one that finds the other
+  // ahead races nothing.
+  std::atomic<int> arrived{0};
+  const auto together = [&arrived](int round) {
+    arrived.fetch_add(1);
+    while (arrived.load() < 2 * round) {
+      std::this_thread::yield();
+    }
+  };
+  std::thread creator([&] {
+    for (int i = 0; i < kKeys; ++i) {
+      together(i + 1);
+      try {
+        bb->createEntry("k" + std::to_string(i), BT::TypeInfo::Create<int>());
+      } catch (const std::exception&) {
+        // the string came first: the entry is not retyped
+      }
+    }
+  });
+  std::thread writer([&] {
+    for (int i = 0; i < kKeys; ++i) {
+      together(i + 1);
+      try {
+        bb->set("k" + std::to_string(i), std::string("abc"));
+      } catch (const BT::RuntimeError&) {
+        // the int entry came first: "abc" is no int
+      }
+    }
+  });
+  creator.join();
+  writer.join();
+  int unchecked = 0;
+  for (int i = 0; i < kKeys; ++i) {
+    auto entry = bb->getEntry("k" + std::to_string(i));
+    ASSERT_NE(entry, nullptr);
+    if (entry->info.type() == typeid(int) && !entry->value.empty() &&
+        entry->value.type() != typeid(int)) {
+      unchecked++;
+    }
+  }
+  EXPECT_EQ(unchecked, 0);
+}
+
 TEST(BlackboardThreads, CreatesEachKeyOnce_WhenTwoThreadsWriteNewKeys) {
   auto bb = Blackboard::create();
   constexpr int kKeys = 300;
