@@ -351,14 +351,17 @@ void SqliteLogger::callback(Duration timestamp, const TreeNode& node,
   int64_t duration = 0;
   if (uid < _p->running_since_by_uid.size()) {
     int64_t& since = _p->running_since_by_uid[uid];
+    // Measured on the clock's times, not the keys: transitions that share a
+    // time (every one of a tick on a ManualClock) get keys 1 µs apart, and
+    // the keys' difference made a 1.5 s Sleep last 1,499,997 µs.
     if (prev_status == NodeStatus::IDLE && status == NodeStatus::RUNNING) {
-      since = ts;
+      since = now_us;
     } else if (prev_status == NodeStatus::RUNNING && status != NodeStatus::RUNNING) {
       // Since the last IDLE -> RUNNING (12 §5): the start is kept, so a
       // node a user's control ticks again without a reset (SUCCESS ->
       // RUNNING -> SUCCESS) measures from it too. 4.x stored the absolute
       // time when no start was recorded; 0 here.
-      duration = since >= 0 ? ts - since : 0;
+      duration = since >= 0 ? now_us - since : 0;
     }
   }
   TransitionRow row{ts, duration, uid, status, {}};

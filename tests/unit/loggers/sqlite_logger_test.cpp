@@ -94,10 +94,12 @@ TEST(SqliteLogger, FillsNodesDefinitionsAndTransitionsWithDurations) {
   const std::vector<std::string> expected = {"1:1", "2:1", "2:2", "3:2",
                                              "2:0", "3:0", "1:2", "1:0"};
   EXPECT_EQ(states, expected);
-  // C: RUNNING -> SUCCESS has duration = ts(success) - ts(running); others 0
+  // C: RUNNING -> SUCCESS has the time between them as its duration (the
+  // keys' difference within the 1 µs steps given to rows of one instant);
+  // others 0
   const int64_t c_running = std::stoll(rows[1][0]);
   const int64_t c_success = std::stoll(rows[2][0]);
-  EXPECT_EQ(std::stoll(rows[2][2]), c_success - c_running);
+  EXPECT_NEAR(std::stoll(rows[2][2]), c_success - c_running, 8);
   EXPECT_GT(std::stoll(rows[2][2]), 0);
   EXPECT_EQ(rows[3][2], "0");
   // timestamps are strictly increasing (they are the primary key)
@@ -237,13 +239,13 @@ TEST(SqliteLogger, AppendAfterKeysAheadOfTheClock_DurationsAreTheMeasuredOnes) {
       query(file, "SELECT MIN(timestamp) FROM Transitions WHERE session_id = 2;");
   EXPECT_GT(std::stoll(second_min.at(0).at(0)), std::stoll(first_max.at(0).at(0)));
   // The Sequence's RUNNING -> SUCCESS row (its uid is 1): both leaves'
-  // 250 ms, and the few µs of the rows stamped at one instant.
+  // 250 ms, measured on the clock (not the keys, 1 µs apart for the rows
+  // of one instant: 500,003 until 2026-12-24).
   const auto sequence = query(file,
                               "SELECT duration FROM Transitions WHERE session_id = 2 AND "
                               "node_uid = 1 AND state = 2;");
   ASSERT_EQ(sequence.size(), 1u);
-  EXPECT_GE(std::stoll(sequence[0][0]), 500'000);
-  EXPECT_LT(std::stoll(sequence[0][0]), 500'100);
+  EXPECT_EQ(std::stoll(sequence[0][0]), 500'000);
   std::filesystem::remove(file);
 }
 
