@@ -29,6 +29,13 @@ if(DEFINED BTCPP_EXAMPLES)
   unset(BTCPP_EXAMPLES CACHE)
   unset(BTCPP_EXAMPLES)
 endif()
+# CTest's standard switch, which colcon, ament and distribution packaging
+# pass: BUILD_TESTING=OFF turns the test suite off (and with it the need for
+# GoogleTest). Read only at the top level: a parent's include(CTest) sets it
+# ON for its own tests, which must not turn ours on.
+if(_btcpp_top_level AND DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
+  set(BTCPP_BUILD_TESTS OFF)
+endif()
 option(BTCPP_BUILD_TOOLS "Build bt4_nodes_model, bt4_plugin_manifest and canopy" ${_btcpp_top_level})
 option(BTCPP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(BTCPP_BUILD_BENCHMARKS "Build the benchmark suite in bench/ (needs libbenchmark-dev)" OFF)

@@ -195,6 +195,34 @@ TEST(UserStyle, TimeoutNodeIsAClassAsIn4x) {
   EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
 }
 
+// The umbrella header gives every node class, the deprecated ConsumeQueue
+// too (it gave none); controls/manual_node.h exists, as 4.x installs it, and
+// a ManualSelectorNode, which Canopy does not provide, says so when created.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+TEST(UserStyle, UmbrellaHeaderDeclaresConsumeQueueAndManualSelector) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<BT::ConsumeQueue<int>>("ConsumeQueue");
+  factory.registerNodeType<BT::ManualSelectorNode>("ManualSelector");
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+           <ConsumeQueue queue="{q}" popped_item="{item}"><AlwaysSuccess/></ConsumeQueue>
+         </BehaviorTree></root>)");
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);  // no queue: SUCCESS
+  try {
+    (void)factory.createTreeFromText(
+        R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+             <ManualSelector><AlwaysSuccess/></ManualSelector>
+           </BehaviorTree></root>)");
+    ADD_FAILURE() << "created";
+  } catch (const BT::RuntimeError& error) {
+    EXPECT_NE(std::string(error.what()).find("ManualSelectorNode [ManualSelector]: not provided"),
+              std::string::npos)
+        << error.what();
+  }
+}
+#pragma GCC diagnostic pop
+
 // Helpers of 4.x headers that user code calls directly.
 TEST(UserStyle, FourXUtilityHeadersAndSignatures) {
   std::string text = "a";
