@@ -34,6 +34,9 @@ endif()
 # GoogleTest). Read only at the top level: a parent's include(CTest) sets it
 # ON for its own tests, which must not turn ours on.
 if(_btcpp_top_level AND DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
+  if(BTCPP_BUILD_TESTS)
+    message(STATUS "BUILD_TESTING is OFF: the test suite is not built (BTCPP_BUILD_TESTS ignored)")
+  endif()
   set(BTCPP_BUILD_TESTS OFF)
 endif()
 option(BTCPP_BUILD_TOOLS "Build bt4_nodes_model, bt4_plugin_manifest and canopy" ${_btcpp_top_level})

@@ -250,40 +250,46 @@ nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
 namespace {
 
 // `decoded` (the JSON member `source` as the exporter reads it untyped) into
-// `entry`. An entry declared with another type keeps values of its type:
-// a number in the declared kind when it fits, as set()'s first write stores
-// it, or the member decoded as the declared type; else the member is skipped
+// `entry`. An entry declared with another type keeps values of its type: a
+// number as a script's first write stores it (the declared kind when it
+// fits, a bool, a float, an enum's value), a string through the type's
+// converter, anything else decoded as the declared type (a registered
+// converter, a built-in vector); a member none of these takes is skipped,
 // like one no converter takes. Stored as it came, `{"speed": 3}` made a
 // double entry hold an int (every later setOutput(2.5) threw "Invalid
-// floating point to integer conversion"), and a string in an int entry
-// made every write of an int fail.
+// floating point to integer conversion"), and a string in an int entry made
+// every write of an int fail.
 void storeImported(Blackboard::Entry& entry, const nlohmann::json& source, Any&& decoded) {
   std::unique_lock<EntryMutex> lock(entry.entry_mutex);
   if (!entry.info.isStronglyTyped() || entry.info.type() == decoded.type()) {
     entry.value = std::move(decoded);
     return;
   }
-  const std::type_index declared = entry.info.type();
-  if (decoded.isNumber()) {
-    if (detail::isCastingSafe(declared, decoded)) {
-      entry.value = detail::inDeclaredKind(declared, decoded);
-    }
-    return;
-  }
-  // A user's converter runs with the entry unlocked.
+  const TypeInfo declared = entry.info;  // a copy: the lock is released below
   lock.unlock();
-  std::optional<JsonExporter::ExpectedEntry> typed;
+  // Converters are a user's code: they run with the entry unlocked.
+  Any stored;
   try {
-    typed = JsonExporter::get().fromJson(source, declared);
-  } catch (const nlohmann::json::exception&) {
-    return;
+    if (decoded.isNumber()) {
+      stored = detail::numberForDeclaredEntry(declared, decoded);
+    } else if (decoded.isString() && declared.converter()) {
+      stored = declared.converter()(decoded.rawString());
+    }
+    if (stored.empty()) {
+      if (auto typed = JsonExporter::get().fromJson(source, declared.type());
+          typed && typed->first.type() == declared.type()) {
+        stored = std::move(typed->first);
+      }
+    }
+  } catch (const std::exception&) {
+    return;  // "notnum" for an int, or a converter's own error: skipped
   }
-  if (!*typed || (*typed)->first.type() != declared) {
+  if (stored.empty()) {
     return;
   }
   lock.lock();
-  if (entry.info.type() == declared) {  // unless retyped meanwhile
-    entry.value = std::move((*typed)->first);
+  if (entry.info.type() == declared.type()) {  // unless retyped meanwhile
+    entry.value = std::move(stored);
   }
 }
 
@@ -318,7 +324,12 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
       // gone already (unset by another thread). It cannot be created when
       // the key is remapped into a parent blackboard that is gone.
       try {
-        entry = blackboard.createEntryImpl(key, (*decoded)->second);
+        // A null (what the export writes for a type with no converter)
+        // declares nothing: as a nullptr_t entry it refused every later
+        // value, and a port of the type it stood for.
+        const TypeInfo& info = (*decoded)->second;
+        entry = blackboard.createEntryImpl(
+            key, info.type() == typeid(std::nullptr_t) ? TypeInfo() : info);
       } catch (const BehaviorTreeException&) {
         continue;
       }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -14,6 +15,10 @@
 namespace BT {
 
 namespace {
+
+// No IDLE -> RUNNING recorded for a node: a clock's times may be negative
+// (a ManualClock before its epoch), so no time can mean it.
+constexpr int64_t kNoStart = std::numeric_limits<int64_t>::min();
 
 struct TransitionRow {
   int64_t timestamp_us;
@@ -99,7 +104,7 @@ struct SqliteLogger::PImpl {
 
   // Tick-thread state: the times rows are measured with (durations).
   int64_t last_timestamp_us = 0;
-  std::vector<int64_t> running_since_by_uid;
+  std::vector<int64_t> running_since_by_uid;  // kNoStart: none recorded
   ExtraCallback extra_callback;
   std::mutex extra_mutex;
 
@@ -168,7 +173,7 @@ struct SqliteLogger::PImpl {
           max_uid = std::max(max_uid, node->UID());
         }
       }
-      running_since_by_uid.assign(size_t(max_uid) + 1, -1);
+      running_since_by_uid.assign(size_t(max_uid) + 1, kNoStart);
     }
     insert_transition = std::make_unique<Statement>(
         db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
@@ -361,7 +366,9 @@ void SqliteLogger::callback(Duration timestamp, const TreeNode& node,
       // node a user's control ticks again without a reset (SUCCESS ->
       // RUNNING -> SUCCESS) measures from it too. 4.x stored the absolute
       // time when no start was recorded; 0 here.
-      duration = since >= 0 ? now_us - since : 0;
+      // (Never negative: a user's clock may be set back, a simulation
+      // restarted.)
+      duration = since != kNoStart ? std::max<int64_t>(0, now_us - since) : 0;
     }
   }
   TransitionRow row{ts, duration, uid, status, {}};

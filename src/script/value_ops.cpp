@@ -274,45 +274,8 @@ void storeAssignment(Blackboard::Entry& entry, const std::string& key, const Any
                  "The right operand is a string, can't convert to " + declared.typeName());
     }
     if (value.isNumber()) {
-      if (declared.type() == typeid(std::string)) {
-        // 4.x stored the number as it is, and trees rely on it: a string
-        // port's reader gets its text (std::to_string), which a Switch
-        // matches with an enum name or a number (`color := BLUE` before a
-        // Switch whose `variable` port declared the entry).
-        destination = value;
-        return;
-      }
-      if (detail::isCastingSafe(declared.type(), value)) {
-        // `n := 10 * 3` into an int entry: an integer, not a whole double.
-        destination = detail::inDeclaredKind(declared.type(), value);
-        return;
-      }
-      // bool and float take what they read back as (4.x stored any number
-      // here, and these are the writes that worked: `flag := true` into a
-      // bool port's entry, `ratio := 0.1` into a float's, which no exact
-      // round trip allows).
-      if (declared.type() == typeid(bool)) {
-        bool truth = false;
-        if (value.convertTo(truth) == detail::CastError::OK) {
-          destination = Any(truth);
-          return;
-        }
-      } else if (declared.type() == typeid(float)) {
-        float narrow = 0;
-        if (value.convertTo(narrow) == detail::CastError::OK) {
-          destination = Any(toDouble(value));
-          destination.setOriginalType(declared.type());
-          return;
-        }
-      }
-      int64_t integral = 0;
-      if (!declared.converter() && value.convertTo(integral) == detail::CastError::OK &&
-          declared.acceptsEnumValue(integral)) {
-        // Enum declarations have no converter: an integral number (such as
-        // the value of a registered enum name) is stored as the enumerator,
-        // if the enum's underlying type holds it.
-        destination = Any(integral);
-        destination.setOriginalType(declared.type());
+      if (Any stored = detail::numberForDeclaredEntry(declared, value); !stored.empty()) {
+        destination = std::move(stored);
         return;
       }
       failAssign(key, declared.typeName(),

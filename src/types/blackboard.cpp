@@ -330,7 +330,16 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
     } else if (origin != detail::WriteOrigin::STRING) {
       info = make_info();
     }
-    entry = createEntryImpl(key, info);
+    try {
+      entry = createEntryImpl(key, info);
+    } catch (const LogicError&) {
+      // Declared with another type by another thread since getEntry(): the
+      // write goes through that type's checks below, as if it came after.
+      entry = getEntry(key);
+      if (!entry) {
+        throw;
+      }
+    }
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
     // The value goes in unchecked only into an entry of the type it was
     // created with: another thread may have created the key first, with

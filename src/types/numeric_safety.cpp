@@ -77,4 +77,47 @@ Any inDeclaredKind(const std::type_index& declared, const Any& value) {
   return stored;
 }
 
+Any numberForDeclaredEntry(const TypeInfo& declared, const Any& value) {
+  const std::type_index& type = declared.type();
+  if (type == typeid(std::string)) {
+    return value;
+  }
+  if (isCastingSafe(type, value)) {
+    // `n := 10 * 3` into an int entry: an integer, not a whole double.
+    return inDeclaredKind(type, value);
+  }
+  // bool and float take what they read back as (4.x stored any number here,
+  // and these are the writes that worked: `flag := true` into a bool port's
+  // entry, `ratio := 0.1` into a float's, which no exact round trip allows).
+  if (type == typeid(bool)) {
+    bool truth = false;
+    if (value.convertTo(truth) == CastError::OK) {
+      return Any(truth);
+    }
+    return {};
+  }
+  if (type == typeid(float)) {
+    float narrow = 0;
+    double real = 0;
+    if (value.convertTo(narrow) == CastError::OK &&
+        value.convertTo(real) == CastError::OK) {
+      Any stored(real);
+      stored.setOriginalType(type);
+      return stored;
+    }
+    return {};
+  }
+  int64_t integral = 0;
+  if (!declared.converter() && value.convertTo(integral) == CastError::OK &&
+      declared.acceptsEnumValue(integral)) {
+    // Enum declarations have no converter: an integral number (such as the
+    // value of a registered enum name) is stored as the enumerator, if the
+    // enum's underlying type holds it.
+    Any stored(integral);
+    stored.setOriginalType(type);
+    return stored;
+  }
+  return {};
+}
+
 }  // namespace BT::detail

@@ -24,6 +24,15 @@ bool isCastingSafe(const std::type_index& declared, const Any& value);
 /// first whole double in an int entry let a later 7.5 in.
 Any inDeclaredKind(const std::type_index& declared, const Any& value);
 
+/// The number `value` as the first value of an entry strongly typed
+/// `declared` (another type than the value's), as a script's first write and
+/// a JSON import store it: its text's number as it is for a std::string entry
+/// (4.x stored it, a string port's reader gets its text), the declared kind
+/// when it fits (inDeclaredKind), a bool or float as it reads back, an
+/// integral number the enum's underlying type holds for an enum. Empty when
+/// the declared type cannot take it.
+Any numberForDeclaredEntry(const TypeInfo& declared, const Any& value);
+
 /// The polymorphic shared_ptr conversion (no registry: empty result).
 Any polymorphicCastImpl(const std::shared_ptr<PolymorphicCastRegistry>& registry,
                         const Any& value, const std::type_info& wanted);

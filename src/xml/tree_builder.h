@@ -23,8 +23,9 @@ std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeCo
                                              size_t children);
 
 /// The warning for attribute `name` (which starts with '_' and is no
-/// condition) when it is one or two edits from a pre- or post-condition's
-/// name (or, on a SubTree, `_autoremap`); empty otherwise.
+/// condition) when it looks like a typo of a pre- or post-condition's name
+/// (or, on a SubTree, of `_autoremap`): the same letters in another case, or
+/// one edit from a name of 8 characters or more; empty otherwise.
 std::string misspeltConditionProblem(std::string_view name, bool is_subtree);
 
 }  // namespace BT::detail

@@ -209,10 +209,11 @@ TEST(UserStyle, UmbrellaHeaderDeclaresConsumeQueueAndManualSelector) {
            <ConsumeQueue queue="{q}" popped_item="{item}"><AlwaysSuccess/></ConsumeQueue>
          </BehaviorTree></root>)");
   EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);  // no queue: SUCCESS
+  EXPECT_STREQ(BT::ManualSelectorNode::REPEAT_LAST_SELECTION, "repeat_last_selection");
   try {
     (void)factory.createTreeFromText(
         R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
-             <ManualSelector><AlwaysSuccess/></ManualSelector>
+             <ManualSelector repeat_last_selection="true"><AlwaysSuccess/></ManualSelector>
            </BehaviorTree></root>)");
     ADD_FAILURE() << "created";
   } catch (const BT::RuntimeError& error) {

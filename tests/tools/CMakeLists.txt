@@ -131,6 +131,8 @@ canopy_tool_test(Bt4NodesModel.Fails_WhenTheOutputCannotBeWritten
   STDERR_HAS "Error: cannot write the output")
 canopy_tool_test(Canopy.ListsCommands_WhenHelpDashDashHelp
   TOOL canopy ARGS help --help STDOUT_HAS "validate" "replay" STDERR_EMPTY)
+canopy_tool_test(Canopy.ListsCommands_WhenHelpDashDashVersion
+  TOOL canopy ARGS help --version STDOUT_HAS "validate" "--version" STDERR_EMPTY)
 canopy_tool_test(Canopy.UsageListsVersionOption_WhenHelp
   TOOL canopy ARGS -h STDOUT_HAS "--version" "--help" STDERR_EMPTY)
 canopy_tool_test(Canopy.Fails_WhenUnknownOption

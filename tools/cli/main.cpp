@@ -64,7 +64,7 @@ int reportUnknownCommand(const std::string& program, const std::string& name) {
   // A dash first is an option: said and followed by the usage, as
   // bt4_nodes_model does (docs/tools.md).
   if (!name.empty() && name.front() == '-') {
-    std::cerr << "Error: Unknown option '" << name << "'" << std::endl;
+    BT::cli::reportUnknownOption(name);
     printUsage(program);
     return BT::cli::kExitFailure;
   }
@@ -90,8 +90,9 @@ int dispatch(const std::string& program, const Args& args) {
     return BT::cli::kExitFailure;
   }
   if (BT::cli::isHelpOption(first) || first == "help") {
+    // `help` about one of the usage's own options is the usage.
     if (first == "help" && args.size() > 1 && args[1] != "help" &&
-        !BT::cli::isHelpOption(args[1])) {
+        !BT::cli::isHelpOption(args[1]) && args[1] != "--version") {
       const Command* command = findCommand(args[1]);
       if (command == nullptr) {
         return reportUnknownCommand(program, args[1]);

@@ -23,7 +23,13 @@ class ManualSelectorNode : public ControlNode {
                        "see docs/compat.md)");
   }
 
-  static PortsList providedPorts() { return {}; }
+  /// 4.x's port: select again the child chosen last time, without asking.
+  static constexpr const char* REPEAT_LAST_SELECTION = "repeat_last_selection";
+
+  static PortsList providedPorts() {
+    return {InputPort<bool>(REPEAT_LAST_SELECTION, false,
+                            "If true, tick again the child selected last time")};
+  }
 
  private:
   NodeStatus tick() override { return NodeStatus::FAILURE; }  // never constructed

@@ -166,6 +166,33 @@ TEST(BlackboardJson, ImportSkipsAKeyNoEntryCanHave_AndImportsTheRest) {
 // An entry declared with a type keeps values of that type: a number in the
 // declared kind when it fits, else the member is skipped. Stored as it came,
 // {"speed": 3} made a double entry hold an int, and setOutput(2.5) threw.
+enum class ImportColor : uint8_t { Red = 1, Dark = 2 };
+
+// Numbers and texts into declared entries as a script's first write takes
+// them: an enum's value (an export writes an enum as its number), 0/1 into a
+// bool (4.x's export writes booleans so), 0.1 into a float, "42" into an
+// int through its converter; a null declares nothing.
+TEST(BlackboardJson, ImportIntoDeclaredEntries_TakesWhatAScriptsFirstWriteTakes) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("color", BT::TypeInfo::Create<ImportColor>());
+  bb->set("color", ImportColor::Dark);
+  const nlohmann::json exported = BT::ExportBlackboardToJSON(*bb);
+  bb->set("color", ImportColor::Red);
+  BT::ImportBlackboardFromJSON(exported, *bb);
+  EXPECT_EQ(bb->get<ImportColor>("color"), ImportColor::Dark);
+  bb->createEntry("flag", BT::TypeInfo::Create<bool>());
+  bb->createEntry("gain", BT::TypeInfo::Create<float>());
+  bb->createEntry("count", BT::TypeInfo::Create<int>());
+  BT::ImportBlackboardFromJSON(
+      nlohmann::json::parse(R"({"flag": 1, "gain": 0.1, "count": "42", "none": null})"),
+      *bb);
+  EXPECT_EQ(bb->get<bool>("flag"), true);
+  EXPECT_FLOAT_EQ(bb->get<float>("gain"), 0.1f);
+  EXPECT_EQ(bb->get<int>("count"), 42);
+  BT::ImportBlackboardFromJSON(nlohmann::json::parse(R"({"none": 5})"), *bb);
+  EXPECT_EQ(bb->get<int64_t>("none"), 5);
+}
+
 TEST(BlackboardJson, ImportIntoADeclaredEntryKeepsItsType_OrSkipsTheMember) {
   auto bb = BT::Blackboard::create();
   bb->createEntry("speed", BT::TypeInfo::Create<double>());
@@ -184,7 +211,7 @@ TEST(BlackboardJson, ImportIntoADeclaredEntryKeepsItsType_OrSkipsTheMember) {
   EXPECT_EQ(bb->get<double>("speed"), 2.5);
   EXPECT_EQ(bb->get<int>("count"), 4);  // "notnum" is no int: skipped
   EXPECT_NO_THROW(bb->set("count", 7));
-  EXPECT_EQ(bb->get<std::string>("label"), "kept");
+  EXPECT_EQ(bb->get<std::string>("label"), "5");  // a number's text, as `label := 5`
   EXPECT_TRUE(bb->getEntry("small")->value.empty());  // 300 does not fit
   EXPECT_EQ(bb->get<int64_t>("free"), 3);             // undeclared: as it came
   BT::ImportBlackboardFromJSON(nlohmann::json::parse(R"({"count": 9})"), *bb);

@@ -249,6 +249,33 @@ TEST(SqliteLogger, AppendAfterKeysAheadOfTheClock_DurationsAreTheMeasuredOnes) {
   std::filesystem::remove(file);
 }
 
+// A clock set back while a node runs (a simulation restarted): the node's
+// duration is 0, not negative; measured on the clock, it was -500,000.
+TEST(SqliteLogger, ADurationIsNeverNegative_WhenTheClockGoesBack) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<canopy_test::AdvancesTheClock>("AdvancesTheClock");
+  const auto file = tempDb("backwards");
+  std::filesystem::remove(file);
+  {
+    auto tree = factory.createTreeFromText(mainTree(R"(
+      <Sequence>
+        <AdvancesTheClock name="a"/>
+        <AdvancesTheClock name="b"/>
+      </Sequence>)"));
+    auto clock = std::make_shared<BT::ManualClock>(
+        BT::TimePoint(std::chrono::seconds(1797000000)));
+    tree.setClock(clock);
+    canopy_test::moveClockOnTick(tree, clock, {{"a", -250ms}, {"b", -250ms}});
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();
+  }
+  const auto sequence =
+      query(file, "SELECT duration FROM Transitions WHERE node_uid = 1 AND state = 2;");
+  ASSERT_EQ(sequence.size(), 1u);
+  EXPECT_EQ(sequence[0][0], "0");
+  std::filesystem::remove(file);
+}
+
 // Two loggers on one file (two trees, or two processes): the timestamp is
 // the Transitions table's key, and trees on clocks with the same origin give
 // both loggers the same timestamps. Every row is still stored, each logger

@@ -97,9 +97,14 @@ TEST_F(XmlErrors, MisspeltConditionWarning_NamesTheConditionAndSparesOtherAttrib
                   "the attribute [_onsuccess] is no pre- or post-condition and is ignored; "
                   "did you mean '_onSuccess'?"))
       << factory.creationWarnings()[0].message;
-  (void)factory.createTreeFromText(mainTree(
-      "<AlwaysSuccess _uid=\"1\" _fullpath=\"x\" _my_tool_tag=\"7\" _foo=\"1\"/>"));
+  (void)factory.createTreeFromText(
+      mainTree("<AlwaysSuccess _uid=\"1\" _fullpath=\"x\" _my_tool_tag=\"7\" _pose=\"1\" "
+               "_port=\"2\" _file=\"3\" _successful=\"4\" _description=\"5\"/>"));
   EXPECT_TRUE(factory.creationWarnings().empty()) << factory.creationWarnings()[0].message;
+  (void)factory.createTreeFromText(mainTree("<AlwaysSuccess _sucessIf=\"true\"/>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings()[0].message, "did you mean '_successIf'?"))
+      << factory.creationWarnings()[0].message;
   (void)factory.createTreeFromText(
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
       "<BehaviorTree ID=\"Main\"><SubTree ID=\"Sub\" _autoRemap=\"true\"/></BehaviorTree>\n"
