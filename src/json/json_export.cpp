@@ -260,17 +260,32 @@ namespace {
 // floating point to integer conversion"), and a string in an int entry made
 // every write of an int fail.
 void storeImported(Blackboard::Entry& entry, const nlohmann::json& source, Any&& decoded) {
+  // A null (what the export writes for a value no converter takes) leaves
+  // an existing entry as it is: imported back, a tree's own export emptied
+  // such values.
+  if (source.is_null()) {
+    return;
+  }
   std::unique_lock<EntryMutex> lock(entry.entry_mutex);
-  if (!entry.info.isStronglyTyped() || entry.info.type() == decoded.type()) {
+  if (!decoded.empty() &&
+      (!entry.info.isStronglyTyped() || entry.info.type() == decoded.type())) {
     entry.value = std::move(decoded);
     return;
   }
+  if (!entry.info.isStronglyTyped()) {
+    return;  // nothing the untyped reading took, nothing to read it as
+  }
   const TypeInfo declared = entry.info;  // a copy: the lock is released below
   lock.unlock();
-  // Converters are a user's code: they run with the entry unlocked.
+  // Converters are a user's code: they run with the entry unlocked, and
+  // whatever they throw skips the member.
   Any stored;
   try {
-    if (decoded.isNumber()) {
+    if (decoded.isNumber() && declared.type() == typeid(std::string)) {
+      // The number's JSON text, a string: kept as a number (what a script's
+      // `name := 5` stores), the entry refused every later string write.
+      stored = Any(source.dump());
+    } else if (decoded.isNumber()) {
       stored = detail::numberForDeclaredEntry(declared, decoded);
     } else if (decoded.isString() && declared.converter()) {
       stored = declared.converter()(decoded.rawString());
@@ -281,7 +296,7 @@ void storeImported(Blackboard::Entry& entry, const nlohmann::json& source, Any&&
         stored = std::move(typed->first);
       }
     }
-  } catch (const std::exception&) {
+  } catch (...) {
     return;  // "notnum" for an int, or a converter's own error: skipped
   }
   if (stored.empty()) {
@@ -300,25 +315,31 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     return;
   }
   for (const auto& [key, value] : json.items()) {
-    // Members the exporter cannot decode are skipped (spec 12 §8.2), also
-    // when a converter throws on them (nlohmann's type_error for an array
-    // of mixed types): the members after them are still imported.
-    std::optional<JsonExporter::ExpectedEntry> decoded;
-    try {
-      decoded = JsonExporter::get().fromJson(value);
-    } catch (const nlohmann::json::exception&) {
-      continue;
-    }
-    if (!*decoded) {
-      continue;
-    }
     // A key no entry can have ("", "@", "@@x": createEntryImpl refuses
-    // them) is skipped too: it threw half-way, and the members after it
-    // were lost. ("@@x" would otherwise find the root's "x" if it existed.)
+    // them) is skipped: it threw half-way, and the members after it were
+    // lost. ("@@x" would otherwise find the root's "x" if it existed.)
     if (!detail::isEntryKey(key)) {
       continue;
     }
+    // Members the exporter cannot decode are skipped (spec 12 §8.2), also
+    // when a converter throws on them (nlohmann's type_error for an array
+    // of mixed types, or a user's converter): the members after them are
+    // still imported. One the untyped reading refuses (an object without
+    // "__type", an empty array) may still be read as an existing entry's
+    // declared type.
+    std::optional<JsonExporter::ExpectedEntry> decoded;
+    try {
+      decoded = JsonExporter::get().fromJson(value);
+    } catch (...) {
+      decoded = JsonExporter::ExpectedEntry(nonstd::make_unexpected(std::string()));
+    }
     auto entry = blackboard.getEntry(key);
+    if (!*decoded) {
+      if (entry) {
+        storeImported(*entry, value, Any());
+      }
+      continue;
+    }
     if (!entry) {
       // The entry created is the one written: looked up again, it may be
       // gone already (unset by another thread). It cannot be created when
@@ -330,7 +351,14 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
         const TypeInfo& info = (*decoded)->second;
         entry = blackboard.createEntryImpl(
             key, info.type() == typeid(std::nullptr_t) ? TypeInfo() : info);
+      } catch (const LogicError&) {
+        // Declared with another type by another thread since getEntry():
+        // the member goes in as that type, as if it came after.
+        entry = blackboard.getEntry(key);
       } catch (const BehaviorTreeException&) {
+        continue;
+      }
+      if (!entry) {
         continue;
       }
     }

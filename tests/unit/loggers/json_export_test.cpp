@@ -191,6 +191,20 @@ TEST(BlackboardJson, ImportIntoDeclaredEntries_TakesWhatAScriptsFirstWriteTakes)
   EXPECT_EQ(bb->get<int>("count"), 42);
   BT::ImportBlackboardFromJSON(nlohmann::json::parse(R"({"none": 5})"), *bb);
   EXPECT_EQ(bb->get<int64_t>("none"), 5);
+  // A null leaves an entry as it is, declared BT::Any or untyped; an empty
+  // array (no "__type" to read untyped) is read as the declared vector.
+  struct NoConverter {
+    int v = 0;
+  };
+  bb->createEntry("any", BT::TypeInfo::Create<BT::Any>());
+  bb->set<BT::Any>("any", BT::Any(NoConverter{9}));
+  bb->createEntry("list", BT::TypeInfo::Create<std::vector<double>>());
+  bb->set("list", std::vector<double>{9.0});
+  BT::ImportBlackboardFromJSON(
+      nlohmann::json::parse(R"({"any": null, "none": null, "list": []})"), *bb);
+  EXPECT_EQ(bb->get<BT::Any>("any").cast<NoConverter>().v, 9);
+  EXPECT_EQ(bb->get<int64_t>("none"), 5);
+  EXPECT_TRUE(bb->get<std::vector<double>>("list").empty());
 }
 
 TEST(BlackboardJson, ImportIntoADeclaredEntryKeepsItsType_OrSkipsTheMember) {
@@ -211,7 +225,8 @@ TEST(BlackboardJson, ImportIntoADeclaredEntryKeepsItsType_OrSkipsTheMember) {
   EXPECT_EQ(bb->get<double>("speed"), 2.5);
   EXPECT_EQ(bb->get<int>("count"), 4);  // "notnum" is no int: skipped
   EXPECT_NO_THROW(bb->set("count", 7));
-  EXPECT_EQ(bb->get<std::string>("label"), "5");  // a number's text, as `label := 5`
+  EXPECT_EQ(bb->get<std::string>("label"), "5");            // the number's JSON text
+  EXPECT_NO_THROW(bb->set<std::string>("label", "later"));  // "Any::copyInto fails"
   EXPECT_TRUE(bb->getEntry("small")->value.empty());  // 300 does not fit
   EXPECT_EQ(bb->get<int64_t>("free"), 3);             // undeclared: as it came
   BT::ImportBlackboardFromJSON(nlohmann::json::parse(R"({"count": 9})"), *bb);
