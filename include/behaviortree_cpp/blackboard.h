@@ -176,8 +176,13 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
                 detail::WriteOrigin origin, TypeInfo (*make_info)());
 
   /// Creates (or finds) the entry for `key`, following '@', remapping and
-  /// autoremapping exactly like a write would.
+  /// autoremapping exactly like a write would. Throws LogicError when the
+  /// entry found is declared with another strong type than `info`.
   std::shared_ptr<Entry> createEntryImpl(const std::string& key, const TypeInfo& info);
+  /// createEntryImpl() that returns an entry found whatever its type: for a
+  /// write that checks its value against the entry's type itself (another
+  /// thread may declare the key between the write's lookup and here).
+  std::shared_ptr<Entry> findOrCreateEntry(const std::string& key, const TypeInfo& info);
 
   /// Incremented whenever an entry is removed, so that cached entry pointers
   /// (resolved ports) know they must look up again.
@@ -206,6 +211,8 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   explicit Blackboard(Ptr parent) : parent_bb_(std::move(parent)) {}
 
  private:
+  std::shared_ptr<Entry> createEntryAt(const std::string& key, const TypeInfo& info,
+                                       bool refuse_other_type);
   template <typename T>
   static TypeInfo makeInfoFor() {
     return TypeInfo::Create<T>();

@@ -348,17 +348,12 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
         // A null (what the export writes for a type with no converter)
         // declares nothing: as a nullptr_t entry it refused every later
         // value, and a port of the type it stood for.
-        const TypeInfo& info = (*decoded)->second;
-        entry = blackboard.createEntryImpl(
-            key, info.type() == typeid(std::nullptr_t) ? TypeInfo() : info);
-      } catch (const LogicError&) {
         // Declared with another type by another thread since getEntry():
         // the member goes in as that type, as if it came after.
-        entry = blackboard.getEntry(key);
+        const TypeInfo& info = (*decoded)->second;
+        entry = blackboard.findOrCreateEntry(
+            key, info.type() == typeid(std::nullptr_t) ? TypeInfo() : info);
       } catch (const BehaviorTreeException&) {
-        continue;
-      }
-      if (!entry) {
         continue;
       }
     }

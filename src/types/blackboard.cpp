@@ -193,12 +193,23 @@ void Blackboard::createEntry(const std::string& key, const TypeInfo& info) {
 
 std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string& key,
                                                               const TypeInfo& info) {
+  return createEntryAt(key, info, true);
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::findOrCreateEntry(const std::string& key,
+                                                                 const TypeInfo& info) {
+  return createEntryAt(key, info, false);
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::createEntryAt(const std::string& key,
+                                                             const TypeInfo& info,
+                                                             bool refuse_other_type) {
   if (!detail::isEntryKey(key)) {
     requireEntryName(key);
     throw LogicError("Character '@' used multiple times in the key");
   }
   if (key.front() == '@') {
-    return rootBlackboard()->createEntryImpl(key.substr(1), info);
+    return rootBlackboard()->createEntryAt(key.substr(1), info, refuse_other_type);
   }
   std::string parent_key;
   std::shared_ptr<Entry> existing;
@@ -218,6 +229,9 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string
     }
   }
   if (existing) {
+    if (!refuse_other_type) {
+      return existing;
+    }
     // Its type is read under its own lock (a first typed write may be
     // replacing it), taken after the map lock is released.
     std::string previous_type;
@@ -242,7 +256,7 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string
   if (!parent) {
     throw RuntimeError("Missing parent blackboard");
   }
-  return parent->createEntryImpl(parent_key, info);
+  return parent->createEntryAt(parent_key, info, refuse_other_type);
 }
 
 void Blackboard::cloneInto(Blackboard& dst) const {
@@ -330,20 +344,13 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
     } else if (origin != detail::WriteOrigin::STRING) {
       info = make_info();
     }
-    try {
-      entry = createEntryImpl(key, info);
-    } catch (const LogicError&) {
-      // Declared with another type by another thread since getEntry(): the
-      // write goes through that type's checks below, as if it came after.
-      entry = getEntry(key);
-      if (!entry) {
-        throw;
-      }
-    }
+    // Another thread may have declared the key since getEntry(), with
+    // another type: the write then goes through that type's checks below,
+    // as if it came after.
+    entry = findOrCreateEntry(key, info);
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
     // The value goes in unchecked only into an entry of the type it was
-    // created with: another thread may have created the key first, with
-    // another type (a string then landed in an int entry, unconverted).
+    // created with (a string landed in such an int entry, unconverted).
     if (entry->value.empty() && entry->sequence_id == 0 &&
         entry->info.type() == info.type()) {
       entry->value = std::move(value);
