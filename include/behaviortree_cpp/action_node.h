@@ -119,8 +119,11 @@ using AsyncActionNode = ThreadedAction;
 /// An action written as a coroutine: its tick() calls
 /// setStatusRunningAndYield() to give control back to the tree (the node is
 /// RUNNING), and continues from there on the next tick. Runs on the tick
-/// thread, on its own stack (Boost.Context). Halting it unwinds that stack
-/// (destructors of its locals run) and releases it.
+/// thread, on its own 128 KiB stack (Boost.Context), with its own exception
+/// state. Halting it unwinds that stack (destructors of its locals run).
+/// Destroyed on its own while suspended (a tree halts its nodes first), it
+/// drops the stack without unwinding it, as the subclass is gone by then: a
+/// subclass whose locals must be destroyed calls halt() in its destructor.
 class CoroActionNode : public ActionNodeBase {
  public:
   CoroActionNode(const std::string& name, const NodeConfig& config);

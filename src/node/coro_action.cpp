@@ -4,20 +4,16 @@
 // CoroActionNode on Boost.Context fibers. The whole executeTick algorithm
 // (pre/post conditions, hooks, tick()) runs inside the fiber; exceptions are
 // caught there and re-thrown on the tick thread after the switch back, so no
-// exception ever crosses a context switch.
+// exception ever crosses a context switch, and the fiber has an exception
+// state of its own (node/exception_state.h) for its catch blocks.
 #include <boost/context/fiber.hpp>
-#include <boost/context/fixedsize_stack.hpp>
+#include <new>
 
 #include "behaviortree_cpp/action_node.h"
+#include "node/coroutine_stack.h"
+#include "node/exception_state.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CANOPY_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CANOPY_ASAN 1
-#endif
-#endif
-#if defined(CANOPY_ASAN)
+#if defined(CANOPY_COROUTINE_ASAN)
 #include <sanitizer/common_interface_defs.h>
 #endif
 
@@ -26,6 +22,8 @@ namespace BT {
 namespace ctx = boost::context;
 
 struct CoroActionNode::Pimpl {
+  // Lent to each run's fiber; first, so that it is unmapped after the rest.
+  detail::CoroutineStack memory;
   ctx::fiber coroutine;  // suspended inside tick(), or empty
   ctx::fiber caller;     // valid while the coroutine runs
   std::exception_ptr error;
@@ -36,10 +34,24 @@ struct CoroActionNode::Pimpl {
   // entry to switch back; swallowed, it left the fiber nowhere to return to.
   std::exception_ptr unwinding;
   NodeStatus result = NodeStatus::IDLE;  // of the algorithm, once it returned
+  detail::ExceptionState exceptions;     // the fiber's, while it is switched out
+  // A fiber abandoned by the node's destructor: never destroyed, which would
+  // unwind it (see ~CoroActionNode); its record lives on `memory`.
+  alignas(ctx::fiber) unsigned char abandoned[sizeof(ctx::fiber)];
+
+  // Switches into the fiber (to start, resume or unwind it: `step` resumes
+  // or destroys `coroutine`) and back, with the fiber's exception state.
+  template <typename Step>
+  void enter(Step&& step) {
+    const detail::ExceptionStateSwap own_exceptions(exceptions);
+    toFiber();
+    step();
+    backOnCaller();
+  }
 
   // AddressSanitizer must be told about every stack switch (Debian's
   // Boost.Context backend does not do it). The fiber's stack bounds come from
-  // the allocator below; the tick thread's are learned at the first switch.
+  // the stack lent to it; the tick thread's are learned at the first switch.
   ctx::stack_context stack{};
   const void* caller_bottom = nullptr;
   size_t caller_size = 0;
@@ -47,18 +59,18 @@ struct CoroActionNode::Pimpl {
   void* fiber_fake_stack = nullptr;
 
   void toFiber() {
-#if defined(CANOPY_ASAN)
+#if defined(CANOPY_COROUTINE_ASAN)
     __sanitizer_start_switch_fiber(&caller_fake_stack,
                                    static_cast<char*>(stack.sp) - stack.size, stack.size);
 #endif
   }
   void backOnCaller() {
-#if defined(CANOPY_ASAN)
+#if defined(CANOPY_COROUTINE_ASAN)
     __sanitizer_finish_switch_fiber(caller_fake_stack, nullptr, nullptr);
 #endif
   }
   void inFiber(bool first) {
-#if defined(CANOPY_ASAN)
+#if defined(CANOPY_COROUTINE_ASAN)
     __sanitizer_finish_switch_fiber(first ? nullptr : fiber_fake_stack, &caller_bottom,
                                     &caller_size);
 #else
@@ -90,7 +102,7 @@ struct CoroActionNode::Pimpl {
   }
 
   void toCaller(bool fiber_ends) {
-#if defined(CANOPY_ASAN)
+#if defined(CANOPY_COROUTINE_ASAN)
     __sanitizer_start_switch_fiber(fiber_ends ? nullptr : &fiber_fake_stack, caller_bottom,
                                    caller_size);
 #else
@@ -99,32 +111,17 @@ struct CoroActionNode::Pimpl {
   }
 };
 
-namespace {
-// fixedsize_stack that remembers the stack it handed out (for ASan).
-class RecordingStack {
- public:
-  explicit RecordingStack(ctx::stack_context* record) : record_(record) {}
-  ctx::stack_context allocate() {
-    *record_ = stack_.allocate();
-    return *record_;
-  }
-  void deallocate(ctx::stack_context& sctx) noexcept { stack_.deallocate(sctx); }
-
- private:
-  ctx::fixedsize_stack stack_;
-  ctx::stack_context* record_;
-};
-}  // namespace
-
 CoroActionNode::CoroActionNode(const std::string& name, const NodeConfig& config)
     : ActionNodeBase(name, config), _p(std::make_unique<Pimpl>()) {}
 
 CoroActionNode::~CoroActionNode() {
   if (_p->coroutine) {
-    _p->toFiber();
-    _p->coroutine = ctx::fiber();  // unwinds the suspended stack
-    _p->backOnCaller();
-    _p->unwinding = nullptr;
+    // Suspended, outside a tree (a tree halts its nodes before destroying
+    // them): the subclass is already destroyed, and unwinding tick() would
+    // run its locals' destructors on a half-destroyed node. The stack is
+    // dropped as it is, as 4.x did; a subclass that needs its locals
+    // destroyed calls halt() in its own destructor.
+    new (_p->abandoned) ctx::fiber(std::move(_p->coroutine));
   }
 }
 
@@ -155,10 +152,9 @@ NodeStatus CoroActionNode::executeTick() {
   }
   if (!_p->running) {
     try {
-      _p->coroutine = ctx::fiber(std::allocator_arg, RecordingStack(&_p->stack),
-                                 [this](ctx::fiber&& caller) {
-                                   return _p->run(*this, std::move(caller));
-                                 });
+      _p->coroutine = ctx::fiber(
+          std::allocator_arg, detail::LentCoroutineStack(_p->memory, &_p->stack),
+          [this](ctx::fiber&& caller) { return _p->run(*this, std::move(caller)); });
     } catch (const std::exception& err) {
       // The stack could not be allocated: nothing started, the next tick tries again.
       throw RuntimeError("CoroActionNode [", fullPath(),
@@ -166,9 +162,7 @@ NodeStatus CoroActionNode::executeTick() {
     }
     _p->running = true;
   }
-  _p->toFiber();
-  _p->coroutine = std::move(_p->coroutine).resume();
-  _p->backOnCaller();
+  _p->enter([this] { _p->coroutine = std::move(_p->coroutine).resume(); });
   if (_p->error) {
     std::exception_ptr error;
     std::swap(error, _p->error);
@@ -198,9 +192,7 @@ NodeStatus CoroActionNode::executeTick() {
 
 void CoroActionNode::halt() {
   if (_p->coroutine) {
-    _p->toFiber();
-    _p->coroutine = ctx::fiber();  // unwinds the suspended tick()
-    _p->backOnCaller();
+    _p->enter([this] { _p->coroutine = ctx::fiber(); });  // unwinds the suspended tick()
     _p->unwinding = nullptr;
   }
   _p->running = false;

@@ -13,6 +13,20 @@ namespace BT {
 namespace {
 // Marks "the worker has not finished yet" in worker_result_.
 constexpr NodeStatus kWorkerBusy = NodeStatus::IDLE;
+
+// What escaped the worker's tick(), thrown on the tick thread with the
+// node's path.
+[[noreturn]] void throwWorkerError(const ThreadedAction& node,
+                                   const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (NodeExecutionError&) {
+    throw;
+  } catch (std::exception& err) {
+    throw NodeExecutionError({node.name(), node.fullPath(), node.registrationName()},
+                             err.what(), error);
+  }
+}
 }  // namespace
 
 ThreadedAction::ThreadedAction(const std::string& name, const NodeConfig& config)
@@ -51,6 +65,18 @@ NodeStatus ThreadedAction::executeTick() {
   };
   const NodeStatus current = status();
   if (current == NodeStatus::IDLE) {
+    // The error of work halted after it failed, before a tick collected it
+    // (a reactive parent, a Parallel's threshold, a Timeout stopped the
+    // node): thrown now, before anything new starts, as 4.x threw it at the
+    // node's next tick.
+    std::exception_ptr error;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::swap(error, exception_);
+    }
+    if (error) {
+      throwWorkerError(*this, error);
+    }
     if (extras) {
       if (auto decided = checkBeforeTick(callbacks.get())) {
         return publish(finishAfterTick(callbacks.get(), *decided));
@@ -79,13 +105,7 @@ NodeStatus ThreadedAction::executeTick() {
   }
   if (error) {
     resetStatus();
-    try {
-      std::rethrow_exception(error);
-    } catch (NodeExecutionError&) {
-      throw;
-    } catch (std::exception& err) {
-      throw NodeExecutionError({name(), fullPath(), registrationName()}, err.what(), error);
-    }
+    throwWorkerError(*this, error);
   }
   if (result == NodeStatus::RUNNING) {
     resetStatus();
@@ -146,10 +166,6 @@ void ThreadedAction::startWorker() {
   joinWorker();
   halt_requested_.store(false);
   worker_result_.store(kWorkerBusy);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    exception_ = nullptr;
-  }
   // Counted from before the thread exists until its result is stored, so a
   // ManualClock's sleep that follows this tick sees it (src/tree/tree.cpp).
   // The worker holds the context it counted in, and counts down in that one.
@@ -190,8 +206,17 @@ void ThreadedAction::startWorker() {
 }
 
 void ThreadedAction::halt() {
+  // An error the work ended with before the halt was asked for stays for the
+  // next tick (executeTick); one thrown by work that was still running is
+  // how that work answered the halt (a tick() that throws when it sees
+  // isHaltRequested()), and is dropped with it.
+  const bool finished_before_halt = worker_result_.load() != kWorkerBusy;
   halt_requested_.store(true);
   joinWorker();
+  if (!finished_before_halt) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    exception_ = nullptr;
+  }
   resetStatus();
 }
 

@@ -67,6 +67,9 @@ class GatedWorker : public BT::ThreadedAction {
     started++;
     if (!gate_->wait([this] { return isHaltRequested(); })) {
       stopped_by_halt++;
+      if (throw_when_halted) {
+        throw std::runtime_error("cancelled");  // some workers answer a halt so
+      }
       return NodeStatus::FAILURE;  // ignored: the node was halted
     }
     static_cast<void>(setOutput("result", 42));  // a write from the worker thread
@@ -87,6 +90,7 @@ class GatedWorker : public BT::ThreadedAction {
   std::thread::id worker_thread;
   NodeStatus outcome = NodeStatus::SUCCESS;
   bool throw_in_tick = false;
+  bool throw_when_halted = false;
 };
 
 struct ThreadedFixture : ::testing::Test {
@@ -395,6 +399,53 @@ TEST_F(ThreadedFixture,
                          {NodeStatus::RUNNING, NodeStatus::SUCCESS},
                          {NodeStatus::SUCCESS, NodeStatus::IDLE}}));
   EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+// Work that failed with an exception, stopped by its parent before a tick
+// collected the result: the error is thrown by the node's next tick, before
+// new work starts (it was lost: the next start cleared it), as 4.x threw it
+// at the next tick.
+TEST_F(ThreadedFixture, ErrorOfWorkStoppedBeforeItWasCollected_IsThrownByTheNextTick) {
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <GatedWorker name="w"/>
+    </ReactiveSequence>)"));
+  auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  worker->throw_in_tick = true;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  gate.open();
+  waitForTheWorkersResult(tree);
+  ok->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);  // w stopped, its error not collected
+  ok->result = NodeStatus::SUCCESS;
+  try {
+    tree.tickOnce();
+    FAIL() << "expected the stopped work's error";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "w");
+    EXPECT_EQ(err.originalMessage(), "worker failure");
+  }
+  EXPECT_EQ(worker->started.load(), 1);  // nothing new started before the throw
+  tree.haltTree();
+  worker->throw_in_tick = false;
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);  // thrown once
+  EXPECT_EQ(worker->started.load(), 2);
+}
+
+// An exception thrown by work that was still running when the halt came is
+// how it answered the halt: dropped with it, not thrown by the next tick.
+TEST_F(ThreadedFixture, ErrorThrownByWorkAnsweringAHalt_IsDropped) {
+  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  worker->throw_when_halted = true;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  EXPECT_EQ(worker->stopped_by_halt.load(), 1);
+  worker->throw_when_halted = false;
+  gate.open();
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
 }
 
 TEST_F(ThreadedFixture, DestroyingTheTree_HaltsAndJoinsTheWorker) {

@@ -5,6 +5,13 @@
 // tick; halting it unwinds its stack.
 #include <gtest/gtest.h>
 
+#include <exception>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
 
@@ -287,4 +294,225 @@ TEST(CoroActionNode, PostTickHookSeesEveryRunningTick_AndItsSubstituteUnwindsThe
   EXPECT_EQ(g_live_guards, 0);
   EXPECT_EQ(node->completions, 1);
   EXPECT_EQ(seen, (std::vector<NodeStatus>{NodeStatus::RUNNING, NodeStatus::RUNNING}));
+}
+
+// ---- Exceptions handled inside a coroutine (each stack has its own) -------
+
+namespace {
+
+// A coroutine whose tick() is given by the test.
+class Scripted : public BT::CoroActionNode {
+ public:
+  Scripted(const std::string& name, const BT::NodeConfig& config)
+      : BT::CoroActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override { return body(*this); }
+  std::function<NodeStatus(Scripted&)> body;
+};
+
+class ThrowsAtOnce : public BT::SyncActionNode {
+ public:
+  ThrowsAtOnce(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override { throw std::runtime_error("thrown by the action"); }
+};
+
+BT::BehaviorTreeFactory makeScriptedFactory() {
+  BT::BehaviorTreeFactory factory = makeFactory();
+  factory.registerNodeType<Scripted>("Scripted");
+  factory.registerNodeType<ThrowsAtOnce>("ThrowsAtOnce");
+  return factory;
+}
+
+}  // namespace
+
+// The usual recovery (06: catch the tick's exception, haltTree()) done in
+// the catch block, while a coroutine waits inside a catch block of its own:
+// the halt's unwinding ended the coroutine's handler, which took the
+// caller's exception off the thread's chain and freed it under the caller.
+TEST(CoroActionNode, HaltingInsideTheCallersCatchBlock_KeepsTheCaughtExceptionAlive) {
+  auto factory = makeScriptedFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Parallel success_count="2" failure_count="1">
+      <Scripted name="c"/>
+      <ThrowsAtOnce/>
+    </Parallel>)"));
+  canopy_test::findNode<Scripted>(tree, "c")->body = [](Scripted& node) {
+    for (;;) {
+      try {
+        throw std::runtime_error("the coroutine's own");
+      } catch (const std::exception&) {
+        node.setStatusRunningAndYield();  // retries at the next tick
+      }
+    }
+    return NodeStatus::FAILURE;
+  };
+  std::string message;
+  try {
+    tree.tickOnce();
+  } catch (const std::exception& error) {
+    tree.haltTree();
+    message = error.what();
+  }
+  EXPECT_NE(message.find("thrown by the action"), std::string::npos) << message;
+  EXPECT_FALSE(std::current_exception());
+  EXPECT_EQ(std::uncaught_exceptions(), 0);
+}
+
+// Two coroutines each inside a catch block across a yield: the second one's
+// exception was linked above the first's, and the first handler's end freed it.
+TEST(CoroActionNode, EachCoroutineKeepsItsOwnCaughtException) {
+  auto factory = makeScriptedFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(
+    <Parallel success_count="2" failure_count="1">
+      <Scripted name="a"/>
+      <Scripted name="b"/>
+    </Parallel>)"));
+  std::map<std::string, std::string> seen;
+  for (const char* name : {"a", "b"}) {
+    canopy_test::findNode<Scripted>(tree, name)->body = [&seen](Scripted& node) {
+      try {
+        node.setStatusRunningAndYield();
+        throw std::runtime_error(node.name());
+      } catch (const std::exception& error) {
+        node.setStatusRunningAndYield();  // both handlers are open here
+        seen[node.name()] = error.what();
+      }
+      return NodeStatus::SUCCESS;
+    };
+  }
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);  // both yield
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);  // both throw, catch and yield
+  EXPECT_FALSE(std::current_exception());           // theirs, not the tick thread's
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(seen, (std::map<std::string, std::string>{{"a", "a"}, {"b", "b"}}));
+}
+
+// `throw;` in a coroutine's handler re-throws the coroutine's exception,
+// also when the coroutine is resumed from inside a handler of the caller's
+// (it re-threw the caller's).
+TEST(CoroActionNode,
+     RethrowInsideItsHandler_IsItsOwnException_WhenResumedFromTheCallersHandler) {
+  auto factory = makeScriptedFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Scripted name="c"/>)"));
+  std::string rethrown;
+  canopy_test::findNode<Scripted>(tree, "c")->body = [&rethrown](Scripted& node) {
+    try {
+      throw std::runtime_error("inner");
+    } catch (...) {
+      node.setStatusRunningAndYield();
+      try {
+        throw;
+      } catch (const std::exception& error) {
+        rethrown = error.what();
+      }
+    }
+    return NodeStatus::SUCCESS;
+  };
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_FALSE(std::current_exception());
+  try {
+    throw std::runtime_error("outer");
+  } catch (...) {
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  }
+  EXPECT_EQ(rethrown, "inner");
+}
+
+// ---- Destroyed outside a tree while suspended ------------------------------
+
+namespace {
+
+// Its tick() keeps a local whose destructor writes into the node.
+class WritesIntoItselfOnUnwind : public BT::CoroActionNode {
+ public:
+  WritesIntoItselfOnUnwind(const std::string& name, int* unwound,
+                           bool halt_when_destroyed)
+      : BT::CoroActionNode(name, BT::NodeConfig{}),
+        unwound_(unwound),
+        halt_when_destroyed_(halt_when_destroyed) {
+    log_.reserve(4);
+  }
+  ~WritesIntoItselfOnUnwind() override {
+    if (halt_when_destroyed_) {
+      halt();  // while this subclass is alive: tick()'s locals are destroyed
+    }
+  }
+  NodeStatus tick() override {
+    struct Writer {
+      WritesIntoItselfOnUnwind* node;
+      ~Writer() {
+        node->log_.push_back(1);
+        (*node->unwound_)++;
+      }
+    } writer{this};
+    setStatusRunningAndYield();
+    return NodeStatus::SUCCESS;
+  }
+
+ private:
+  std::vector<int> log_;
+  int* unwound_;
+  bool halt_when_destroyed_;
+};
+
+}  // namespace
+
+// A tree halts its nodes before destroying them; a node destroyed on its own
+// while suspended has lost its subclass by the time ~CoroActionNode runs, and
+// unwinding tick() wrote into the destroyed members (ASan: use after free).
+// Its stack is dropped as it is (4.x did the same), unless the subclass
+// halts in its own destructor.
+TEST(CoroActionNode,
+     DestroyedOnItsOwnWhileSuspended_DoesNotUnwindIntoTheDestroyedSubclass) {
+  int unwound = 0;
+  auto dropped = std::make_unique<WritesIntoItselfOnUnwind>("dropped", &unwound, false);
+  EXPECT_EQ(dropped->executeTick(), NodeStatus::RUNNING);
+  dropped.reset();
+  EXPECT_EQ(unwound, 0);
+
+  auto halted = std::make_unique<WritesIntoItselfOnUnwind>("halted", &unwound, true);
+  EXPECT_EQ(halted->executeTick(), NodeStatus::RUNNING);
+  halted.reset();
+  EXPECT_EQ(unwound, 1);
+}
+
+// ---- The coroutine's stack ---------------------------------------------------
+
+namespace {
+volatile int g_deeper_than_any_stack =
+    1 << 30;  // volatile: a bound the compiler cannot see
+
+__attribute__((noinline)) int recurseFarTooDeep(int depth) {
+  volatile char frame[1024];
+  frame[0] = static_cast<char>(depth);
+  if (depth >= g_deeper_than_any_stack) {
+    return frame[0];
+  }
+  return recurseFarTooDeep(depth + 1) + frame[0];  // not a tail call
+}
+}  // namespace
+
+// A tick() that needs more than its stack (128 KiB, docs/async.md) stops at
+// the guard page under the stack: a stack overflow, not a write into the
+// memory below (the stack was a plain heap block; under ASan the process
+// died in the allocator's own checks).
+TEST(CoroActionNodeDeathTest, RecursionDeeperThanItsStack_StopsAtTheStacksEnd) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+#if defined(__SANITIZE_ADDRESS__)
+  const char* expected = "stack-overflow";
+#else
+  const char* expected = "";
+#endif
+  EXPECT_DEATH(
+      {
+        Scripted node("deep", BT::NodeConfig{});
+        node.body = [](Scripted&) {
+          recurseFarTooDeep(0);
+          return NodeStatus::SUCCESS;
+        };
+        node.executeTick();
+      },
+      expected);
 }

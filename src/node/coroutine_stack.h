@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// The stack of one CoroActionNode: mapped at its first run, reused by every
+// later run, unmapped with the node. Below it, a page no access is allowed
+// to: a tick() that recurses too deep stops on it (SIGSEGV) instead of
+// writing over whatever memory lies under the stack (Boost's fixedsize_stack
+// is a plain malloc block, fresh for every run).
+#pragma once
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <boost/context/stack_context.hpp>
+#include <cstddef>
+#include <new>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CANOPY_COROUTINE_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CANOPY_COROUTINE_ASAN 1
+#endif
+#endif
+#if defined(CANOPY_COROUTINE_ASAN)
+#include <sanitizer/asan_interface.h>
+#endif
+
+namespace BT::detail {
+
+class CoroutineStack {
+ public:
+  /// What tick() and the functions it calls may use (docs/async.md).
+  static constexpr size_t kUsableBytes = 128 * 1024;
+
+  CoroutineStack() = default;
+  ~CoroutineStack() {
+    if (mapping_ != nullptr) {
+      munmap(mapping_, mapped_bytes_);
+    }
+  }
+  CoroutineStack(const CoroutineStack&) = delete;
+  CoroutineStack& operator=(const CoroutineStack&) = delete;
+
+  /// The stack for a new run (no run may still be on it). Throws
+  /// std::bad_alloc when it cannot be mapped; the next run tries again.
+  boost::context::stack_context lend() {
+    if (mapping_ == nullptr) {
+      map();
+    }
+#if defined(CANOPY_COROUTINE_ASAN)
+    // A run ended by a halt's unwinding leaves its frames' redzones marked.
+    __asan_unpoison_memory_region(usableBottom(), kUsableBytes);
+#endif
+    boost::context::stack_context stack{};
+    stack.size = kUsableBytes;
+    stack.sp = usableBottom() + kUsableBytes;  // stacks grow down from here
+    return stack;
+  }
+
+ private:
+  char* usableBottom() const { return static_cast<char*>(mapping_) + guard_bytes_; }
+
+  void map() {
+    const long page = sysconf(_SC_PAGESIZE);
+    guard_bytes_ = page > 0 ? static_cast<size_t>(page) : 4096;
+    const size_t bytes = guard_bytes_ + kUsableBytes;
+    void* mapping = mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                         MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+    if (mapping == MAP_FAILED) {
+      throw std::bad_alloc();
+    }
+    if (mprotect(mapping, guard_bytes_, PROT_NONE) != 0) {
+      munmap(mapping, bytes);
+      throw std::bad_alloc();
+    }
+    mapping_ = mapping;
+    mapped_bytes_ = bytes;
+  }
+
+  void* mapping_ = nullptr;
+  size_t mapped_bytes_ = 0;
+  size_t guard_bytes_ = 0;
+};
+
+/// Boost.Context stack allocator that lends a CoroutineStack: the fiber's
+/// end gives nothing back, the node keeps the memory for its next run.
+class LentCoroutineStack {
+ public:
+  explicit LentCoroutineStack(CoroutineStack& stack,
+                              boost::context::stack_context* record)
+      : stack_(&stack), record_(record) {}
+  boost::context::stack_context allocate() {
+    *record_ = stack_->lend();
+    return *record_;
+  }
+  void deallocate(boost::context::stack_context&) noexcept {}
+
+ private:
+  CoroutineStack* stack_;
+  boost::context::stack_context* record_;  // the bounds, for ASan's switch annotations
+};
+
+}  // namespace BT::detail
