@@ -4,6 +4,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -107,10 +108,7 @@ class LoopNode : public DecoratorNode {
       }
     }
     if (!child_running_) {
-      if (!is_static_) {
-        refreshQueueFromBlackboard();
-      }
-      popped = popIntoValue();
+      popped = is_static_ ? writeNextItem() : takeNextFromBlackboard();
     }
     if (!popped && !child_running_) {
       auto if_empty = getInput<NodeStatus>("if_empty");
@@ -143,13 +141,30 @@ class LoopNode : public DecoratorNode {
     next_item_ = 0;
   }
 
-  bool popIntoValue() {
-    if (shared_queue_ && !shared_queue_->empty()) {
-      T value = std::move(shared_queue_->front());
-      shared_queue_->pop_front();
-      static_cast<void>(setOutput("value", value));
+  // The next item of the entry's queue: a SharedQueue is popped under the
+  // entry's lock, which producers and Groot2's blackboard dump take too
+  // (03 §4.10); the item is written to `value` after the lock is released,
+  // so a `value` remapped to the queue's own entry does not wait on it.
+  bool takeNextFromBlackboard() {
+    std::optional<T> taken;
+    {
+      auto any_ref = getLockedPortContent("queue");
+      if (any_ref) {
+        refreshQueue(*any_ref.get());
+      }
+      if (shared_queue_ && !shared_queue_->empty()) {
+        taken.emplace(std::move(shared_queue_->front()));
+        shared_queue_->pop_front();
+      }
+    }
+    if (taken) {
+      static_cast<void>(setOutput("value", *taken));
       return true;
     }
+    return writeNextItem();
+  }
+
+  bool writeNextItem() {
     if (items_ == nullptr || next_item_ >= items_->size()) {
       return false;
     }
@@ -159,15 +174,11 @@ class LoopNode : public DecoratorNode {
     return true;
   }
 
-  void refreshQueueFromBlackboard() {
-    auto any_ref = getLockedPortContent("queue");
-    if (!any_ref) {
-      return;
-    }
-    if (any_ref->empty()) {
+  void refreshQueue(const Any& queue) {
+    if (queue.empty()) {
       detail::throwLoopQueueEmpty();
     }
-    if (auto* shared = any_ref->template castPtr<SharedQueue<T>>()) {
+    if (auto* shared = queue.template castPtr<SharedQueue<T>>()) {
       // Popped from the blackboard's own deque: the queue is consumed.
       forgetQueue();
       shared_queue_ = *shared;
@@ -176,14 +187,15 @@ class LoopNode : public DecoratorNode {
     if (shared_queue_ || items_ != nullptr) {
       return;  // this loop's copy was taken when it started
     }
-    if (auto* vec = any_ref->template castPtr<std::vector<T>>()) {
+    if (auto* vec = queue.template castPtr<std::vector<T>>()) {
       copied_items_.assign(vec->begin(), vec->end());
-    } else if (any_ref->isString()) {
+    } else if (queue.isString()) {
       if constexpr (detail::kIsBuiltinLoopItem<T>) {
-        detail::parseLoopItems(StringView(any_ref->rawString()), copied_items_);
+        detail::parseLoopItems(StringView(queue.rawString()), copied_items_);
       } else {
         // A user's item type may bring its own SharedQueue<T> conversion.
-        const SharedQueue<T> parsed = convertFromString<SharedQueue<T>>(any_ref->rawString());
+        const SharedQueue<T> parsed =
+            convertFromString<SharedQueue<T>>(queue.rawString());
         copied_items_.assign(parsed->begin(), parsed->end());
       }
     } else {

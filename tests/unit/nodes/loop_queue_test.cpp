@@ -467,6 +467,46 @@ TEST_F(LoopString, ConsumesBlackboardQueue_WhenEntryIsSharedQueue) {
   EXPECT_TRUE(queue->empty());
 }
 
+// An item that records, when it is moved, whether the queue's entry is locked.
+struct LockWitness {
+  static inline BT::Blackboard::Entry* queue_entry = nullptr;
+  static inline int moved_under_lock = 0;
+  int id = 0;
+  LockWitness() = default;
+  explicit LockWitness(int item_id) : id(item_id) {}
+  LockWitness(const LockWitness&) = default;
+  LockWitness& operator=(const LockWitness&) = default;
+  LockWitness(LockWitness&& other) noexcept : id(other.id) {
+    if (queue_entry != nullptr && !queue_entry->entry_mutex.try_lock()) {
+      moved_under_lock++;  // the entry's lock is held (single thread: by the loop)
+    } else if (queue_entry != nullptr) {
+      queue_entry->entry_mutex.unlock();
+    }
+  }
+  LockWitness& operator=(LockWitness&&) = default;
+};
+
+// 03 §4.10: the item is taken off a SharedQueue entry under the entry's lock,
+// which a producer pushing through getLockedPortContent and Groot2's
+// blackboard dump take too (the deque was popped unlocked).
+TEST_F(LoopFixture, PopsASharedQueueEntryUnderTheEntrysLock) {
+  factory.registerNodeType<BT::LoopNode<LockWitness>>("LoopWitness");
+  auto queue = std::make_shared<std::deque<LockWitness>>();
+  for (int id = 1; id <= 3; id++) {
+    queue->emplace_back(id);
+  }
+  bb->set("q", queue);
+  LockWitness::queue_entry = bb->getEntry("q").get();
+  LockWitness::moved_under_lock = 0;
+  auto tree =
+      create(R"(<LoopWitness queue="{q}" value="{v}"><SyncAction/></LoopWitness>)");
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), NodeStatus::SUCCESS);
+  LockWitness::queue_entry = nullptr;
+  EXPECT_TRUE(queue->empty());
+  EXPECT_EQ(LockWitness::moved_under_lock, 3);  // each item, as it was taken off
+  EXPECT_EQ(bb->get<LockWitness>("v").id, 3);
+}
+
 // ------------------------------------------------- PopFromQueue / QueueSize
 
 TEST_F(PopFromQueue, PopsFrontItemThenFails_WhenQueueDrains) {
