@@ -45,9 +45,12 @@ struct CoroActionNode::Pimpl {
   void enter(Step&& step) {
     const detail::ExceptionStateSwap own_exceptions(exceptions);
     toFiber();
+    inside = true;
     step();
+    inside = false;
     backOnCaller();
   }
+  bool inside = false;  // the fiber runs (this node's code is on its stack)
 
   // AddressSanitizer must be told about every stack switch (Debian's
   // Boost.Context backend does not do it). The fiber's stack bounds come from
@@ -191,6 +194,19 @@ NodeStatus CoroActionNode::executeTick() {
 }
 
 void CoroActionNode::halt() {
+  if (_p->inside) {
+    if (_p->unwinding) {
+      return;  // a local's destructor, while a halt unwinds this very stack
+    }
+    // From the coroutine's own stack (its tick(), or a status subscriber of
+    // its RUNNING that halts the tree): the stack cannot be unwound from
+    // inside, and forgetting it left a fiber that the next run destroyed on
+    // top of its own (an ASan abort; the node returned IDLE meanwhile).
+    throw LogicError(
+        "CoroActionNode [", fullPath(),
+        "]: halt() called while its coroutine runs (from its own tick(), or a "
+        "callback it triggered); a coroutine cannot be unwound from its own stack");
+  }
   if (_p->coroutine) {
     _p->enter([this] { _p->coroutine = ctx::fiber(); });  // unwinds the suspended tick()
     _p->unwinding = nullptr;

@@ -2,14 +2,16 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // The stack of one CoroActionNode: mapped at its first run, reused by every
-// later run, unmapped with the node. Below it, a page no access is allowed
-// to: a tick() that recurses too deep stops on it (SIGSEGV) instead of
-// writing over whatever memory lies under the stack (Boost's fixedsize_stack
-// is a plain malloc block, fresh for every run).
+// later run, unmapped with the node. Below it, 64 KiB that no access is
+// allowed to: a tick() that recurses too deep stops there (SIGSEGV) instead
+// of writing over whatever memory lies under the stack (Boost's
+// fixedsize_stack is a plain malloc block, fresh for every run). One page
+// would do for small frames only: a frame larger than the guard steps over
+// it into the mapping below (often another coroutine's stack), and the
+// guard costs address space, not memory.
 #pragma once
 
 #include <sys/mman.h>
-#include <unistd.h>
 
 #include <boost/context/stack_context.hpp>
 #include <cstddef>
@@ -32,11 +34,18 @@ class CoroutineStack {
  public:
   /// What tick() and the functions it calls may use (docs/async.md).
   static constexpr size_t kUsableBytes = 128 * 1024;
+  static constexpr size_t kGuardBytes = 64 * 1024;
 
   CoroutineStack() = default;
   ~CoroutineStack() {
     if (mapping_ != nullptr) {
-      munmap(mapping_, mapped_bytes_);
+#if defined(CANOPY_COROUTINE_ASAN)
+      // Frames that never returned (the fiber's entry, a dropped stack) leave
+      // redzones marked, and ASan does not clear them on munmap: a later
+      // mapping at this address would report them.
+      __asan_unpoison_memory_region(usableBottom(), kUsableBytes);
+#endif
+      munmap(mapping_, kGuardBytes + kUsableBytes);
     }
   }
   CoroutineStack(const CoroutineStack&) = delete;
@@ -59,28 +68,24 @@ class CoroutineStack {
   }
 
  private:
-  char* usableBottom() const { return static_cast<char*>(mapping_) + guard_bytes_; }
+  char* usableBottom() const { return static_cast<char*>(mapping_) + kGuardBytes; }
 
+  // Both sizes are multiples of every page size Linux uses (4 KiB to 64 KiB).
   void map() {
-    const long page = sysconf(_SC_PAGESIZE);
-    guard_bytes_ = page > 0 ? static_cast<size_t>(page) : 4096;
-    const size_t bytes = guard_bytes_ + kUsableBytes;
+    const size_t bytes = kGuardBytes + kUsableBytes;
     void* mapping = mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
                          MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
     if (mapping == MAP_FAILED) {
       throw std::bad_alloc();
     }
-    if (mprotect(mapping, guard_bytes_, PROT_NONE) != 0) {
+    if (mprotect(mapping, kGuardBytes, PROT_NONE) != 0) {
       munmap(mapping, bytes);
       throw std::bad_alloc();
     }
     mapping_ = mapping;
-    mapped_bytes_ = bytes;
   }
 
   void* mapping_ = nullptr;
-  size_t mapped_bytes_ = 0;
-  size_t guard_bytes_ = 0;
 };
 
 /// Boost.Context stack allocator that lends a CoroutineStack: the fiber's

@@ -4,8 +4,12 @@
 // CoroActionNode: a coroutine that yields RUNNING and resumes on the next
 // tick; halting it unwinds its stack.
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <exception>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -14,6 +18,10 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "test_nodes.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/asan_interface.h>
+#endif
 
 using BT::NodeStatus;
 using canopy_test::mainTree;
@@ -420,6 +428,64 @@ TEST(CoroActionNode,
   EXPECT_EQ(rethrown, "inner");
 }
 
+// halt() from the coroutine's own stack cannot unwind it: a clear error
+// through the tick (it forgot the running fiber, returned IDLE, and the next
+// run aborted under ASan destroying the old fiber on top of the new one).
+TEST(CoroActionNode, HaltFromItsOwnRun_IsAnErrorOfTheTick_AndTheNodeWorksAgain) {
+  auto factory = makeScriptedFactory();
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><Scripted name="c"/></Sequence>)"));
+  auto* node = canopy_test::findNode<Scripted>(tree, "c");
+  node->body = [](Scripted& self) {
+    self.halt();
+    self.setStatusRunningAndYield();
+    return NodeStatus::SUCCESS;
+  };
+  try {
+    tree.tickOnce();
+    FAIL() << "expected the halt's error";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "c");
+    EXPECT_NE(err.originalMessage().find("halt() called while its coroutine runs"),
+              std::string::npos)
+        << err.what();
+  }
+  EXPECT_EQ(node->status(), NodeStatus::IDLE);
+  tree.haltTree();
+  node->body = [](Scripted& self) {
+    self.setStatusRunningAndYield();
+    return NodeStatus::SUCCESS;
+  };
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+// The same from a status subscriber that halts the tree when the coroutine
+// yields RUNNING (its callback runs on the coroutine's stack).
+TEST(CoroActionNode, HaltOfTheTreeFromACallbackOfItsYield_IsAnErrorOfTheTick) {
+  auto factory = makeScriptedFactory();
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><Scripted name="c"/></Sequence>)"));
+  auto* node = canopy_test::findNode<Scripted>(tree, "c");
+  node->body = [](Scripted& self) {
+    self.setStatusRunningAndYield();
+    return NodeStatus::SUCCESS;
+  };
+  bool halt_on_running = true;
+  auto subscriber = node->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+        if (status == NodeStatus::RUNNING && halt_on_running) {
+          halt_on_running = false;
+          tree.haltTree();
+        }
+      });
+  EXPECT_THROW(tree.tickOnce(), BT::NodeExecutionError);
+  EXPECT_EQ(node->status(), NodeStatus::IDLE);
+  tree.haltTree();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
 // ---- Destroyed outside a tree while suspended ------------------------------
 
 namespace {
@@ -484,20 +550,28 @@ namespace {
 volatile int g_deeper_than_any_stack =
     1 << 30;  // volatile: a bound the compiler cannot see
 
+// Frames of 16 KiB: larger than a page, so a one-page guard is stepped over.
 __attribute__((noinline)) int recurseFarTooDeep(int depth) {
-  volatile char frame[1024];
+  volatile char frame[16 * 1024];
   frame[0] = static_cast<char>(depth);
+  frame[sizeof(frame) - 1] = static_cast<char>(depth);
   if (depth >= g_deeper_than_any_stack) {
     return frame[0];
   }
   return recurseFarTooDeep(depth + 1) + frame[0];  // not a tail call
 }
+
+NodeStatus yieldOnce(Scripted& node) {
+  node.setStatusRunningAndYield();
+  return NodeStatus::SUCCESS;
+}
 }  // namespace
 
-// A tick() that needs more than its stack (128 KiB, docs/async.md) stops at
-// the guard page under the stack: a stack overflow, not a write into the
-// memory below (the stack was a plain heap block; under ASan the process
-// died in the allocator's own checks).
+// A tick() that needs more than its stack (128 KiB, docs/async.md) stops in
+// the guard region under the stack: a stack overflow, not a write into the
+// memory below, which is often the stack of the coroutine that mapped its
+// stack next (a plain heap block before; then a one-page guard, which frames
+// larger than a page stepped over).
 TEST(CoroActionNodeDeathTest, RecursionDeeperThanItsStack_StopsAtTheStacksEnd) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
 #if defined(__SANITIZE_ADDRESS__)
@@ -507,12 +581,102 @@ TEST(CoroActionNodeDeathTest, RecursionDeeperThanItsStack_StopsAtTheStacksEnd) {
 #endif
   EXPECT_DEATH(
       {
-        Scripted node("deep", BT::NodeConfig{});
-        node.body = [](Scripted&) {
+        Scripted deep("deep", BT::NodeConfig{});
+        Scripted below("below", BT::NodeConfig{});
+        deep.body = yieldOnce;
+        below.body = yieldOnce;
+        deep.executeTick();   // maps deep's stack,
+        below.executeTick();  // then below's, under it
+        deep.body = [](Scripted&) {
           recurseFarTooDeep(0);
           return NodeStatus::SUCCESS;
         };
-        node.executeTick();
+        deep.halt();
+        deep.executeTick();
+        below.executeTick();
       },
       expected);
 }
+
+namespace {
+struct Mapping {
+  uintptr_t start = 0;
+  uintptr_t end = 0;
+  std::string permissions;
+};
+
+std::vector<Mapping> processMappings() {
+  std::vector<Mapping> mappings;
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    Mapping mapping;
+    char perms[5] = {};
+    unsigned long start = 0;
+    unsigned long end = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx %4s", &start, &end, perms) == 3) {
+      mapping.start = start;
+      mapping.end = end;
+      mapping.permissions = perms;
+      mappings.push_back(mapping);
+    }
+  }
+  return mappings;
+}
+}  // namespace
+
+// Deterministic form of the test above: the stack a tick() runs on is a
+// mapping of its own with at least 64 KiB of no access right under it (one
+// page before, which frames larger than a page stepped over; a heap block
+// before that).
+TEST(CoroActionNode, ItsStackHasANoAccessRegionOf64KiBUnderIt) {
+  Scripted node("n", BT::NodeConfig{});
+  uintptr_t local_address = 0;
+  node.body = [&local_address](Scripted& self) {
+    int local = 0;
+    local_address = reinterpret_cast<uintptr_t>(&local);
+    self.setStatusRunningAndYield();
+    return NodeStatus::SUCCESS;
+  };
+  EXPECT_EQ(node.executeTick(), NodeStatus::RUNNING);
+  const auto mappings = processMappings();
+  const Mapping* stack = nullptr;
+  for (const auto& mapping : mappings) {
+    if (mapping.start <= local_address && local_address < mapping.end) {
+      stack = &mapping;
+    }
+  }
+  ASSERT_NE(stack, nullptr);
+  EXPECT_EQ(stack->permissions.substr(0, 2), "rw");
+  EXPECT_GE(stack->end - stack->start, 128u * 1024);
+  const Mapping* guard = nullptr;
+  for (const auto& mapping : mappings) {
+    if (mapping.end == stack->start) {
+      guard = &mapping;
+    }
+  }
+  ASSERT_NE(guard, nullptr) << "nothing mapped right under the stack";
+  EXPECT_EQ(guard->permissions.substr(0, 3), "---");
+  EXPECT_GE(guard->end - guard->start, 64u * 1024);
+  EXPECT_EQ(node.executeTick(), NodeStatus::SUCCESS);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+// ASan does not clear its marks on munmap: the redzones of frames that never
+// returned (the fiber's entry) stayed marked, and a later mapping at the same
+// address reported a write into it as a stack-buffer-underflow.
+TEST(CoroActionNode, ReleasedStack_LeavesNoAddressSanitizerMarksBehind) {
+  constexpr size_t kMappedBytes = (64 + 128) * 1024;  // guard and stack
+  {
+    Scripted node("n", BT::NodeConfig{});
+    node.body = yieldOnce;
+    EXPECT_EQ(node.executeTick(), NodeStatus::RUNNING);
+    EXPECT_EQ(node.executeTick(), NodeStatus::SUCCESS);
+  }
+  void* mapping = mmap(nullptr, kMappedBytes, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(mapping, MAP_FAILED);
+  EXPECT_EQ(__asan_region_is_poisoned(mapping, kMappedBytes), nullptr);
+  munmap(mapping, kMappedBytes);
+}
+#endif
