@@ -193,6 +193,70 @@ TEST_F(XmlSubTree, PassesLiteralToInnerPort) {
   EXPECT_EQ(canopy_test::findNode<ReadInt>(tree, "reader")->value, 21);
 }
 
+namespace {
+/// Reads `in` as a std::vector<int>.
+class ReadVector : public BT::SyncActionNode {
+ public:
+  ReadVector(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<std::vector<int>>("in")}; }
+  BT::NodeStatus tick() override {
+    auto res = getInput<std::vector<int>>("in");
+    if (!res) {
+      error = res.error();
+      return BT::NodeStatus::FAILURE;
+    }
+    value = *res;
+    return BT::NodeStatus::SUCCESS;
+  }
+  std::vector<int> value;
+  std::string error;
+};
+}  // namespace
+
+// A numeric literal read by ports of a type the number does not convert to
+// is parsed by that type's converter, as on a node (`<ReadVector in="5"/>`
+// reads [5]); every read failed with "no known safe conversion between [int]
+// and [std::vector<int>]". Also through a nested remapping; ports of two
+// types, or a string port, keep the number.
+TEST_F(XmlSubTree, NumericLiteral_ReadByAnotherTypeOnly_IsParsedByThatTypesConverter) {
+  factory.registerNodeType<ReadVector>("ReadVector");
+  auto tree = factory.createTreeFromText(mainTree(
+      R"(<Sequence>
+           <SubTree ID="Sub" name="direct" v="5"/>
+           <SubTree ID="Outer" name="nested" v="7"/>
+           <SubTree ID="Mixed" name="mixed" v="9"/>
+         </Sequence>)",
+      R"(<BehaviorTree ID="Sub"><ReadVector name="reader" in="{v}"/></BehaviorTree>
+         <BehaviorTree ID="Outer"><SubTree ID="Sub" name="inner" v="{v}"/></BehaviorTree>
+         <BehaviorTree ID="Mixed"><Sequence>
+           <ReadInt name="int_reader" in="{v}"/>
+           <ReadVector name="vector_reader" in="{v}"/>
+         </Sequence></BehaviorTree>)"));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::FAILURE);  // Mixed's vector reader
+  const auto reader = [&](const std::string& path) {
+    for (const auto& subtree : tree.subtrees) {
+      for (const auto& node : subtree->nodes) {
+        if (node->fullPath() == path) {
+          return dynamic_cast<ReadVector*>(node.get());
+        }
+      }
+    }
+    return static_cast<ReadVector*>(nullptr);
+  };
+  ASSERT_NE(reader("direct/reader"), nullptr);
+  EXPECT_EQ(reader("direct/reader")->value, std::vector<int>{5})
+      << reader("direct/reader")->error;
+  ASSERT_NE(reader("nested/inner/reader"), nullptr);
+  EXPECT_EQ(reader("nested/inner/reader")->value, std::vector<int>{7})
+      << reader("nested/inner/reader")->error;
+  EXPECT_EQ(typeOf(tree.subtrees[1]->blackboard, "v"),
+            std::type_index(typeid(std::vector<int>)));
+  // Two types: the number stays, the int reader reads it.
+  EXPECT_EQ(canopy_test::findNode<ReadInt>(tree, "int_reader")->value, 9);
+  EXPECT_NE(reader("mixed/vector_reader")->error, "");
+}
+
 TEST_F(XmlSubTree, KeepsRawRemappingInSubTreeNodePorts) {
   auto tree = factory.createTreeFromText(
       mainTree(R"(<SubTree ID="Sub" name="sub" a="{x}" b="5"/>)",
