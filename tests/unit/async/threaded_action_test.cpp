@@ -93,6 +93,13 @@ class GatedWorker : public BT::ThreadedAction {
   bool throw_when_halted = false;
 };
 
+// A reactive parent whose condition `ok` can stop the worker `w`.
+constexpr const char* kConditionOverWorker = R"(
+    <ReactiveSequence>
+      <TestCondition name="ok"/>
+      <GatedWorker name="w"/>
+    </ReactiveSequence>)";
+
 struct ThreadedFixture : ::testing::Test {
   Gate gate;
   BT::BehaviorTreeFactory factory;
@@ -148,11 +155,7 @@ TEST_F(ThreadedFixture, StatusChangesAreObservedOnTheTreeThread) {
 }
 
 TEST_F(ThreadedFixture, ReactiveParentHaltsTheWorker) {
-  auto tree = factory.createTreeFromText(mainTree(R"(
-    <ReactiveSequence>
-      <TestCondition name="ok"/>
-      <GatedWorker name="w"/>
-    </ReactiveSequence>)"));
+  auto tree = factory.createTreeFromText(mainTree(kConditionOverWorker));
   auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
   auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
   // tick 1: ok SUCCESS, w RUNNING (worker waits at the gate)
@@ -406,11 +409,7 @@ TEST_F(ThreadedFixture,
 // new work starts (it was lost: the next start cleared it), as 4.x threw it
 // at the next tick.
 TEST_F(ThreadedFixture, ErrorOfWorkStoppedBeforeItWasCollected_IsThrownByTheNextTick) {
-  auto tree = factory.createTreeFromText(mainTree(R"(
-    <ReactiveSequence>
-      <TestCondition name="ok"/>
-      <GatedWorker name="w"/>
-    </ReactiveSequence>)"));
+  auto tree = factory.createTreeFromText(mainTree(kConditionOverWorker));
   auto* ok = canopy_test::findNode<canopy_test::TestCondition>(tree, "ok");
   auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
   worker->throw_in_tick = true;
