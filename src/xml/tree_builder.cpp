@@ -79,14 +79,6 @@ const std::string kSubTreeId = "SubTree";
   }
 }
 
-// An entry made by a SubTree literal, and what the ports connected to it declare.
-struct LiteralUse {
-  std::shared_ptr<Blackboard::Entry> entry;
-  std::string text;
-  const PortInfo* port = nullptr;  // the strongly typed ports' one type
-  bool ports_disagree = false;
-};
-
 // A SubTree literal keeps a numeric type when the text is a number.
 Any typedLiteral(const std::string& text) {
   const char* begin = text.data();
@@ -382,13 +374,8 @@ class TreeBuilder {
     {
       detail::EntryReadLock entry_lock(*entry);
       const TypeInfo& prev = entry->info;
-      if (auto literal = literal_entries_.find(entry.get());
-          literal != literal_entries_.end()) {
-        noteLiteralPort(literal->second, info);
-        return;
-      }
-      if (!prev.isStronglyTyped() || !info.isStronglyTyped() ||
-          prev.type() == info.type() || prev.type() == typeid(std::string)) {
+      if (!prev.isStronglyTyped() || !info.isStronglyTyped() || prev.type() == info.type() ||
+          prev.type() == typeid(std::string) || literal_entries_.count(entry.get()) != 0) {
         return;
       }
       prev_type = prev.type();
@@ -729,7 +716,6 @@ class TreeBuilder {
     }
     tree_.subtrees.push_back(subtree);
 
-    const size_t first_literal = open_literals_.size();
     applyRemapping(element, tree_id, node, *new_bb, location);
 
     chain_.push_back(tree_id);
@@ -738,55 +724,6 @@ class TreeBuilder {
     subtree->nodes.reserve(nodesIn(definition.element->firstChild()));
     buildElement(definition.element->firstChild(), inner, ParentLink::of(&node), depth + 1);
     chain_.pop_back();
-    retypeLiterals(first_literal);
-  }
-
-  static void noteLiteralPort(LiteralUse& use, const PortInfo& info) {
-    if (!info.isStronglyTyped()) {
-      return;
-    }
-    if (use.port == nullptr) {
-      use.port = &info;
-    } else if (use.port->type() != info.type()) {
-      use.ports_disagree = true;
-    }
-  }
-
-  // A numeric SubTree literal (`v="5"`, stored as an int) whose ports all
-  // declare one type the number does not convert to at a read (a
-  // std::vector<int>, a user type with convertFromString) takes that type,
-  // its text parsed by the port's converter, as the same literal written on
-  // a node is: every read failed with "no known safe conversion". A string
-  // port keeps the number (a script may compute with it), and so does a
-  // text the converter refuses. Done once the subtree's nodes are built, so
-  // every port that reaches the entry, through nested remappings too, is known.
-  void retypeLiterals(size_t first) {
-    for (size_t i = first; i < open_literals_.size(); i++) {
-      auto use = literal_entries_.find(open_literals_[i]);
-      if (use == literal_entries_.end() || use->second.port == nullptr ||
-          use->second.ports_disagree) {
-        continue;
-      }
-      const PortInfo& port = *use->second.port;
-      Blackboard::Entry& entry = *use->second.entry;
-      detail::EntryReadLock entry_lock(entry);
-      if (port.type() == entry.info.type() || port.type() == typeid(std::string) ||
-          !port.converter() || !entry.value.isNumber()) {
-        continue;
-      }
-      Any value;
-      try {
-        value = port.parseString(use->second.text);
-      } catch (...) {
-        continue;  // the read's own error, at the tick, as before
-      }
-      if (value.empty() || value.isNumber() || value.type() != port.type()) {
-        continue;  // a number type: the stored number already converts
-      }
-      entry.value = std::move(value);
-      entry.info = port;
-    }
-    open_literals_.resize(first);
   }
 
   void remapOne(const std::string& port, const std::string& value, Blackboard& bb,
@@ -811,10 +748,7 @@ class TreeBuilder {
           bb.set(port, value);
         }
         if (auto entry = bb.getEntry(port)) {
-          literal_entries_[entry.get()] = LiteralUse{entry, value};
-          if (!literal.isString()) {  // stored as the number it reads as (05 §5)
-            open_literals_.push_back(entry.get());
-          }
+          literal_entries_.insert(entry.get());
         }
       } catch (...) {
         rethrowLocated(location);
@@ -877,11 +811,7 @@ class TreeBuilder {
   Tree& tree_;
   std::vector<std::string> chain_;  // tree IDs being expanded, outermost first
   std::vector<CreationWarning> warnings_;
-  // Entries made by SubTree literals (exempt from the port type check), and
-  // what their ports declare.
-  std::unordered_map<const Blackboard::Entry*, LiteralUse> literal_entries_;
-  // The numeric literals of the SubTrees being built, innermost last.
-  std::vector<const Blackboard::Entry*> open_literals_;
+  std::unordered_set<const Blackboard::Entry*> literal_entries_;
   std::unordered_map<const Blackboard::Entry*, std::string> origins_;
   std::unordered_set<std::string> subtree_paths_;  // instance names of tree_.subtrees
   std::deque<NodeTypeInfo> type_store_;  // stable addresses: types_ views their IDs
