@@ -53,9 +53,8 @@ struct CoroActionNode::Pimpl {
   bool inside = false;  // the fiber runs (this node's code is on its stack)
 
   // AddressSanitizer must be told about every stack switch (Debian's
-  // Boost.Context backend does not do it). The fiber's stack bounds come from
-  // the stack lent to it; the tick thread's are learned at the first switch.
-  ctx::stack_context stack{};
+  // Boost.Context backend does not do it). The fiber's stack bounds are
+  // `memory`'s; the tick thread's are learned at the first switch.
   const void* caller_bottom = nullptr;
   size_t caller_size = 0;
   void* caller_fake_stack = nullptr;
@@ -63,8 +62,8 @@ struct CoroActionNode::Pimpl {
 
   void toFiber() {
 #if defined(CANOPY_COROUTINE_ASAN)
-    __sanitizer_start_switch_fiber(&caller_fake_stack,
-                                   static_cast<char*>(stack.sp) - stack.size, stack.size);
+    __sanitizer_start_switch_fiber(&caller_fake_stack, memory.usableBottom(),
+                                   detail::CoroutineStack::kUsableBytes);
 #endif
   }
   void backOnCaller() {
@@ -156,7 +155,7 @@ NodeStatus CoroActionNode::executeTick() {
   if (!_p->running) {
     try {
       _p->coroutine = ctx::fiber(
-          std::allocator_arg, detail::LentCoroutineStack(_p->memory, &_p->stack),
+          std::allocator_arg, detail::LentCoroutineStack(_p->memory),
           [this](ctx::fiber&& caller) { return _p->run(*this, std::move(caller)); });
     } catch (const std::exception& err) {
       // The stack could not be allocated: nothing started, the next tick tries again.

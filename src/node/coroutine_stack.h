@@ -67,9 +67,11 @@ class CoroutineStack {
     return stack;
   }
 
- private:
+  /// The lowest address of the stack (for ASan's switch annotations); valid
+  /// once lend() has mapped it.
   char* usableBottom() const { return static_cast<char*>(mapping_) + kGuardBytes; }
 
+ private:
   // Both sizes are multiples of every page size Linux uses (4 KiB to 64 KiB).
   void map() {
     const size_t bytes = kGuardBytes + kUsableBytes;
@@ -92,18 +94,12 @@ class CoroutineStack {
 /// end gives nothing back, the node keeps the memory for its next run.
 class LentCoroutineStack {
  public:
-  explicit LentCoroutineStack(CoroutineStack& stack,
-                              boost::context::stack_context* record)
-      : stack_(&stack), record_(record) {}
-  boost::context::stack_context allocate() {
-    *record_ = stack_->lend();
-    return *record_;
-  }
+  explicit LentCoroutineStack(CoroutineStack& stack) : stack_(&stack) {}
+  boost::context::stack_context allocate() { return stack_->lend(); }
   void deallocate(boost::context::stack_context&) noexcept {}
 
  private:
   CoroutineStack* stack_;
-  boost::context::stack_context* record_;  // the bounds, for ASan's switch annotations
 };
 
 }  // namespace BT::detail
