@@ -98,6 +98,10 @@ template <typename T>
 namespace detail {
 /// Prints the "missing specialisation" message to stderr and throws LogicError.
 [[noreturn]] void throwMissingConvertFromString(const std::type_info& type);
+/// RuntimeError: `text` is no enumerator of enum `type` that Canopy can read
+/// (the enum ports read registered names and integers before calling
+/// convertFromString, so reaching it means the text is neither).
+[[noreturn]] void throwUnreadableEnumText(StringView text, const std::type_info& type);
 }  // namespace detail
 
 /// Converts text into T. Built-in specialisations cover numbers, bool,
@@ -109,6 +113,9 @@ template <typename T>
 [[nodiscard]] inline T convertFromString(StringView str) {
   if (str.size() >= 5 && str.substr(0, 5) == "json:") {
     return convertFromJSON<T>(str.substr(5));
+  }
+  if constexpr (std::is_enum_v<T>) {
+    detail::throwUnreadableEnumText(str, typeid(T));
   }
   detail::throwMissingConvertFromString(typeid(T));
 }

@@ -330,6 +330,18 @@ void throwMissingConvertFromString(const std::type_info& type) {
                    name);
 }
 
+void throwUnreadableEnumText(StringView text, const std::type_info& type) {
+  // No stderr line here, unlike a missing specialisation: for an enum the
+  // usual cause is a typo in the XML, not a missing piece of code.
+  const std::string name = demangle(type);
+  throw RuntimeError(StrCat("Can't convert string [", shownInMessage(text), "] to enum [",
+                            name,
+                            "]: it is not an enumerator registered with "
+                            "registerScriptingEnum(s) nor an integer, and there is no "
+                            "convertFromString<",
+                            name, "> specialisation"));
+}
+
 }  // namespace detail
 
 }  // namespace BT

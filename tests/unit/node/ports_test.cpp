@@ -203,6 +203,32 @@ TEST(Ports, EnumLiteral_OutsideTheUnderlyingType_IsAnError) {
   EXPECT_EQ(static_cast<int>(*reader->gear), -2);
 }
 
+// An enum port given a name no registered enumerator has (a typo in the XML)
+// says so, naming the text and the enum; it gave the "you didn't implement
+// the template specialization" text of a missing converter, with a line on
+// stderr.
+TEST(Ports, EnumLiteral_ThatNamesNoEnumerator_SaysSo) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<Reader name="r" gear="PURPLE"/>)"));
+  auto* reader = canopy_test::findNode<Reader>(tree, "r");
+  std::string message;
+  testing::internal::CaptureStderr();
+  try {
+    tree.tickOnce();
+    ASSERT_FALSE(reader->gear) << "read as " << static_cast<int>(*reader->gear);
+    message = reader->gear.error();
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_NE(
+      message.find("Can't convert string [PURPLE] to enum [(anonymous namespace)::Gear]: "
+                   "it is not an enumerator registered"),
+      std::string::npos)
+      << message;
+  EXPECT_EQ(printed, "");
+}
+
 namespace {
 // Makes its NodeConfig in its constructor (4.x code reads config().uid or
 // config().blackboard there), then edits its own port maps when ticked.
