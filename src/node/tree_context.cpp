@@ -23,7 +23,7 @@ uint64_t TreeContext::addTimer(std::chrono::milliseconds delay, TimerService::Ha
       return 0;
     }
     if (!timers_) {
-      timers_ = std::make_shared<TimerService>(clock_);
+      timers_ = std::make_shared<TimerService>(clock_, /*process_unique_ids=*/true);
       clock_->addListener(timers_);  // a manual clock runs due timers as it moves
     }
     service = timers_;
@@ -55,9 +55,18 @@ void TreeContext::stopTimers() {
   timers.reset();  // joins the thread outside our lock
 }
 
+void TreeContext::resumeTimers() {
+  std::lock_guard<std::mutex> lock(timers_mutex_);
+  timers_stopped_ = false;
+}
+
 const std::shared_ptr<TreeContext>& TreeContext::standalone() {
-  static const std::shared_ptr<TreeContext> instance = std::make_shared<TreeContext>();
-  return instance;
+  // Never destroyed: a node in static storage, built before the first call
+  // here, would otherwise outlive it and cancel its timer in a freed context
+  // at exit. The timer thread, if any, ends with the process.
+  static const auto* const instance =
+      new std::shared_ptr<TreeContext>(std::make_shared<TreeContext>());
+  return *instance;
 }
 
 }  // namespace BT::detail

@@ -41,16 +41,21 @@ class TreeContext {
   TickTime& tickTime() { return tick_time_; }
 
   /// Runs `handler(false)` on the tree's timer thread after `delay` of the
-  /// tree clock (the thread starts on first use). Returns the timer id, or 0
-  /// once the timers were stopped. Thread-safe.
+  /// tree clock (the thread starts on first use). Returns the timer id
+  /// (unique in the process), or 0 while the timers are stopped. Thread-safe.
   uint64_t addTimer(std::chrono::milliseconds delay, TimerService::Handler handler);
 
   /// Cancels a timer; when this returns its handler is not running. Thread-safe.
   void cancelTimer(uint64_t id);
 
-  /// Stops the timer thread for good (pending timers are dropped). Called by
-  /// ~Tree before the nodes are destroyed.
+  /// Stops the timer thread (pending timers are dropped) and refuses new
+  /// timers. Called by ~Tree before the nodes are destroyed.
   void stopTimers();
+
+  /// Accepts timers again (a new thread on first use). Called by ~Tree once
+  /// the nodes it owned alone are gone: a node kept past its tree (a Sleep,
+  /// a Delay) still has this context, and must still be able to wait.
+  void resumeTimers();
 
   /// What the tick loop must look at before a tick, in one byte so that a
   /// tick with nothing to look at tests it once: a halt asked by

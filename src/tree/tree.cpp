@@ -74,6 +74,9 @@ void Tree::release() noexcept {
   detachChildrenOfKeptNodes();
   subtrees.clear();
   manifests.clear();
+  if (context_) {
+    context_->resumeTimers();  // for the nodes kept past the tree, if any
+  }
   context_.reset();
   if (node_arena_ != nullptr) {
     detail::NodeBlockArena::dropOwner(std::exchange(node_arena_, nullptr));

@@ -3,14 +3,20 @@
 #include "util/timer_service.h"
 
 #include <algorithm>
+#include <atomic>
 #include <utility>
 
 #include "behaviortree_cpp/utils/timer_queue.h"
 
 namespace BT::detail {
 
-TimerService::TimerService(std::shared_ptr<const TreeClock> clock)
-    : clock_(std::move(clock)) {}
+namespace {
+std::atomic<uint64_t> g_next_unique_id{1};
+}  // namespace
+
+TimerService::TimerService(std::shared_ptr<const TreeClock> clock,
+                           bool process_unique_ids)
+    : clock_(std::move(clock)), process_unique_ids_(process_unique_ids) {}
 
 TimerService::~TimerService() {
   {
@@ -39,7 +45,8 @@ uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
   uint64_t id = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    id = next_id_++;
+    id = process_unique_ids_ ? g_next_unique_id.fetch_add(1, std::memory_order_relaxed)
+                             : next_id_++;
     if (!spare_timers_.empty() && !spare_deadlines_.empty()) {
       TimerMap::node_type timer = std::move(spare_timers_.back());
       spare_timers_.pop_back();

@@ -25,7 +25,14 @@ class TimerService final : public ClockListener {
  public:
   using Handler = std::function<void(bool aborted)>;
 
-  explicit TimerService(std::shared_ptr<const TreeClock> clock);
+  /// With `process_unique_ids`, ids come from one counter shared by every
+  /// such service of the process (a tree's: a node may hold the id of a
+  /// timer of its tree's previous service, after setClock or a kept node's
+  /// new service, and cancels it before arming the next; a per-service
+  /// count would give that id to another node's pending timer). Without
+  /// it, ids count from 1 per service (the public TimerQueue, as in 4.x).
+  explicit TimerService(std::shared_ptr<const TreeClock> clock,
+                        bool process_unique_ids = false);
   /// Drops pending timers without calling them and joins the thread.
   ~TimerService();
 
@@ -92,6 +99,7 @@ class TimerService final : public ClockListener {
   // of n cancelled timers quadratic).
   std::deque<Pending> aborted_;
   uint64_t next_id_ = 1;
+  bool process_unique_ids_;
   uint64_t running_id_ = 0;
   bool stop_ = false;
   std::thread thread_;

@@ -10,11 +10,15 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 
+#include "behaviortree_cpp/actions/always_success_node.h"
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/decorators/delay_node.h"
 #include "test_nodes.h"
 
 namespace {
@@ -497,4 +501,75 @@ TEST_F(Timeout, ExpiringBeforeTheChildsFirstTick_StillTicksTheChild) {
     EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);  // past msec: halted
     EXPECT_EQ(findNode<AsyncAction>(tree, "X")->halts, 1);
   }
+}
+
+// A node keeps the id of its last timer after it fired, and cancels it
+// before arming the next. After setClock the tree's timers start over in a
+// new service; with ids counted per service, the Delay's old id was the id
+// of the Sleep's new timer, which the Delay cancelled: the Sleep never woke
+// and tickWhileRunning never returned.
+TEST_F(Sleep, ATimerIdFromBeforeSetClock_CancelsNoOtherNodesTimer) {
+  auto blackboard = BT::Blackboard::create();
+  blackboard->set("sleep_ms", 0u);
+  auto tree = factory.createTreeFromText(mainTree(R"(
+      <Parallel success_count="-1">
+        <Sleep name="s" msec="{sleep_ms}"/>
+        <Delay delay_msec="10"><AlwaysSuccess/></Delay>
+      </Parallel>)"),
+                                         blackboard);
+  auto first_clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(first_clock);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  first_clock->advance(milliseconds(10));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+
+  auto second_clock = std::make_shared<BT::ManualClock>();
+  tree.setClock(second_clock);
+  blackboard->set("sleep_ms", 100u);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // the Sleep arms first
+  second_clock->advance(milliseconds(100));
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS)
+      << "the Sleep's timer was cancelled";
+}
+
+// A Sleep kept past its tree (a shared_ptr copied out of `subtrees`) still
+// waits and wakes; its timers were refused once the tree had stopped them
+// for its destruction, and it stayed RUNNING for ever.
+TEST_F(Sleep, KeptPastItsTree_StillWakes) {
+  auto clock = std::make_shared<BT::ManualClock>();
+  factory.setClock(clock);
+  std::shared_ptr<BT::TreeNode> kept;
+  {
+    auto tree = create(R"(<Sleep name="s" msec="30"/>)");
+    kept = tree.subtrees.at(0)->nodes.at(0);
+  }
+  ASSERT_EQ(kept->name(), "s");
+  for (int run = 0; run < 2; ++run) {
+    SCOPED_TRACE(run);
+    EXPECT_EQ(kept->executeTick(), NodeStatus::RUNNING);
+    clock->advance(milliseconds(30));
+    EXPECT_EQ(kept->executeTick(), NodeStatus::SUCCESS);
+    kept->haltNode();  // what a parent does to its completed child: IDLE again
+  }
+}
+
+// A Delay in static storage, built before any node outside a tree had used a
+// timer, is destroyed at exit after the context shared by such nodes was:
+// its destructor cancelled its timer in freed memory (ASan:
+// heap-use-after-free; a build without ASan may not notice). The context is
+// never destroyed now.
+TEST(TimedNodesDeathTest, ANodeOutsideATreeInStaticStorage_ExitsCleanly) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // a fresh process: no context yet
+  EXPECT_EXIT(
+      {
+        static std::unique_ptr<BT::DelayNode> delay;
+        static BT::AlwaysSuccessNode child("child");
+        delay = std::make_unique<BT::DelayNode>("delay", 5000);
+        delay->setChild(&child);
+        if (delay->executeTick() == NodeStatus::RUNNING) {  // arms its timer
+          std::exit(0);
+        }
+        std::exit(2);
+      },
+      testing::ExitedWithCode(0), "");
 }
