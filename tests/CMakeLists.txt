@@ -22,7 +22,8 @@ btcpp_unit_test(unit_types
   unit/types/conversion_test.cpp
   unit/types/enum_reflection_test.cpp
   unit/types/expected_test.cpp
-  unit/types/name_cache_test.cpp)
+  unit/types/name_cache_test.cpp
+  unit/types/value_type_requirements_test.cpp)
 
 btcpp_unit_test(unit_script
   unit/script/conformance_test.cpp

@@ -386,8 +386,12 @@ std::pair<std::string, PortInfo> PortWithDefault(PortDirection direction, String
                                                  const DefaultT& default_value,
                                                  StringView description) {
   auto out = CreatePort<T>(direction, name, description);
+  // A bool is constructible from the pointer a string literal decays to:
+  // InputPort<bool>("flag", "false") would be true. A text is a text.
+  constexpr bool text_for_bool =
+      std::is_same_v<T, bool> && std::is_constructible_v<StringView, const DefaultT&>;
   if constexpr (std::is_constructible_v<T, const DefaultT&> &&
-                !std::is_same_v<T, AnyTypeAllowed>) {
+                !std::is_same_v<T, AnyTypeAllowed> && !text_for_bool) {
     out.second.setDefaultValue(T(default_value));
   } else if constexpr (std::is_constructible_v<StringView, const DefaultT&>) {
     out.second.setDefaultValue(std::string(StringView(default_value)));

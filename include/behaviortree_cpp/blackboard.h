@@ -292,13 +292,17 @@ Expected<T> Blackboard::readEntry(const Entry& entry) {
   if (entry.value.empty()) {
     return nonstd::make_unexpected(std::string("the entry hasn't been initialized, yet"));
   }
-  T out{};
-  const detail::CastError err = entry.value.convertTo(out);
-  if (err == detail::CastError::OK) {
-    return out;
+  if constexpr (!detail::kAnyConvertsTo<T>) {
+    return entry.value.tryCast<T>();  // a copy: no default constructor needed
+  } else {
+    T out{};
+    const detail::CastError err = entry.value.convertTo(out);
+    if (err == detail::CastError::OK) {
+      return out;
+    }
+    return nonstd::make_unexpected(
+        detail::castErrorMessage(err, entry.value.type(), typeid(T), entry.value));
   }
-  return nonstd::make_unexpected(
-      detail::castErrorMessage(err, entry.value.type(), typeid(T), entry.value));
 }
 
 template <typename T>
@@ -337,13 +341,20 @@ T Blackboard::get(const std::string& key) const {
       throw RuntimeError("Blackboard::get() error. Entry [", key,
                          "] hasn't been initialized, yet");
     }
+    if constexpr (!detail::kAnyConvertsTo<T> && !detail::IsSharedPtr<T>::value) {
+      // Copied out, as 4.x does: a type without a default constructor or an
+      // assignment can be read (a shared_ptr may need a polymorphic cast).
+      return entry->value.cast<T>();
+    }
   }
-  T out{};
-  if (!get(key, out)) {
-    throw RuntimeError("Blackboard::get() error. Entry [", key,
-                       "] hasn't been initialized, yet");
+  if constexpr (detail::kAnyConvertsTo<T> || detail::IsSharedPtr<T>::value) {
+    T out{};
+    if (!get(key, out)) {
+      throw RuntimeError("Blackboard::get() error. Entry [", key,
+                         "] hasn't been initialized, yet");
+    }
+    return out;
   }
-  return out;
 }
 
 template <typename T>

@@ -235,6 +235,15 @@ CastError fromDouble(double v, T& out) noexcept {
   return CastError::OK;
 }
 
+/// The types an Any converts a value into (numbers, enums, strings, Any).
+/// Every other type is only ever copied out of an Any that holds exactly it:
+/// copy construction is all it needs, as in 4.x (a type without a default
+/// constructor or an assignment is a valid blackboard value).
+template <typename T>
+inline constexpr bool kAnyConvertsTo =
+    std::is_arithmetic_v<T> || std::is_enum_v<T> || std::is_same_v<T, std::string> ||
+    std::is_same_v<T, Any>;
+
 }  // namespace detail
 
 /// Type-erased value. Copyable and movable; not thread-safe (the blackboard
@@ -366,12 +375,21 @@ class Any {
     if (empty()) {
       throw std::runtime_error("Any::cast failed because it is empty");
     }
-    T out{};
-    const detail::CastError err = convertTo(out);
-    if (err != detail::CastError::OK) {
-      return nonstd::make_unexpected(detail::castErrorMessage(err, type(), typeid(T), *this));
+    if constexpr (!detail::kAnyConvertsTo<T>) {
+      if (const T* stored = storedAs<T>()) {
+        return *stored;
+      }
+      return nonstd::make_unexpected(detail::castErrorMessage(
+          detail::CastError::NO_SAFE_CONVERSION, type(), typeid(T), *this));
+    } else {
+      T out{};
+      const detail::CastError err = convertTo(out);
+      if (err != detail::CastError::OK) {
+        return nonstd::make_unexpected(
+            detail::castErrorMessage(err, type(), typeid(T), *this));
+      }
+      return out;
     }
-    return out;
   }
 
   /// Like tryCast, but throws std::runtime_error on any failure.
@@ -380,12 +398,20 @@ class Any {
     if (empty()) {
       throw std::runtime_error("Any::cast failed because it is empty");
     }
-    T out{};
-    const detail::CastError err = convertTo(out);
-    if (err != detail::CastError::OK) {
-      throw std::runtime_error(detail::castErrorMessage(err, type(), typeid(T), *this));
+    if constexpr (!detail::kAnyConvertsTo<T>) {
+      if (const T* stored = storedAs<T>()) {
+        return *stored;
+      }
+      throw std::runtime_error(detail::castErrorMessage(
+          detail::CastError::NO_SAFE_CONVERSION, type(), typeid(T), *this));
+    } else {
+      T out{};
+      const detail::CastError err = convertTo(out);
+      if (err != detail::CastError::OK) {
+        throw std::runtime_error(detail::castErrorMessage(err, type(), typeid(T), *this));
+      }
+      return out;
     }
-    return out;
   }
 
   /// Pointer to the stored object when its storage type is exactly T, else nullptr.
@@ -432,6 +458,17 @@ class Any {
   void assignSameKind(const Any& other);
 
  private:
+  /// The stored object when this holds exactly a T of a type that is not
+  /// converted (detail::kAnyConvertsTo).
+  template <typename T>
+  const T* storedAs() const noexcept {
+    static_assert(!detail::kAnyConvertsTo<T>, "numbers, enums and strings are converted");
+    if (kind_ == detail::AnyKind::OTHER && *ops_->stored == typeid(T)) {
+      return static_cast<const T*>(ops_->get(const_cast<unsigned char*>(buf_)));
+    }
+    return nullptr;
+  }
+
   void reset() noexcept;
   Any& assignSlow(const Any& other);
   void copyFrom(const Any& other);  // REQUIRES: other.ops_ != nullptr
@@ -574,8 +611,8 @@ detail::CastError Any::convertTo(T& out) const {
         return CastError::EMPTY;
     }
   } else {
-    if (kind_ == AnyKind::OTHER && *ops_->stored == typeid(T)) {
-      out = *static_cast<const T*>(ops_->get(const_cast<unsigned char*>(buf_)));
+    if (const T* stored = storedAs<T>()) {
+      out = *stored;
       return CastError::OK;
     }
     return kind_ == AnyKind::EMPTY ? CastError::EMPTY : CastError::NO_SAFE_CONVERSION;

@@ -230,6 +230,50 @@ TEST(Ports, EnumLiteral_ThatNamesNoEnumerator_SaysSo) {
 }
 
 namespace {
+class FlagReader : public BT::SyncActionNode {
+ public:
+  FlagReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<bool>("off", "false", "text default"),
+            BT::InputPort<bool>("zero", "0", "text default"),
+            BT::InputPort<bool>("on", std::string("true"), "text default"),
+            BT::InputPort<bool>("value", true, "value default")};
+  }
+  NodeStatus tick() override {
+    off = getInput<bool>("off");
+    zero = getInput<bool>("zero");
+    on = getInput<bool>("on");
+    value = getInput<bool>("value");
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<bool> off = true, zero = true, on = false, value = false;
+};
+}  // namespace
+
+// A bool port's default given as text is read as text: "false" was the
+// pointer the literal decays to, converted to bool (true), as in 4.10.
+TEST(Ports, ABoolPortsTextDefault_IsReadAsText) {
+  const BT::PortsList ports = FlagReader::providedPorts();
+  EXPECT_EQ(ports.at("off").defaultValueString(), "false");
+  EXPECT_EQ(ports.at("zero").defaultValueString(), "0");
+  EXPECT_EQ(ports.at("value").defaultValueString(), "true");
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<FlagReader>("FlagReader");
+  auto tree = factory.createTreeFromText(mainTree(R"(<FlagReader name="f"/>)"));
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  auto* reader = canopy_test::findNode<FlagReader>(tree, "f");
+  ASSERT_TRUE(reader->off) << reader->off.error();
+  EXPECT_FALSE(*reader->off);
+  ASSERT_TRUE(reader->zero) << reader->zero.error();
+  EXPECT_FALSE(*reader->zero);
+  ASSERT_TRUE(reader->on) << reader->on.error();
+  EXPECT_TRUE(*reader->on);
+  ASSERT_TRUE(reader->value) << reader->value.error();
+  EXPECT_TRUE(*reader->value);
+}
+
+namespace {
 // Makes its NodeConfig in its constructor (4.x code reads config().uid or
 // config().blackboard there), then edits its own port maps when ticked.
 class EditsItsPorts : public BT::SyncActionNode {
