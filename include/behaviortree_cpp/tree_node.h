@@ -107,6 +107,14 @@ void finishInstantiation(const std::unique_ptr<TreeNode>& node, const std::strin
                          const std::shared_ptr<ScriptingEnumsRegistry>& enums,
                          const NodeConfig& conditions);
 class TreeContext;
+/// A timer a node (Sleep, Delay, Timeout, TestNode) armed in its context,
+/// kept with that context: the node cancels it there even once it has
+/// another one (setWakeUpInstance while it waits), and an id never reaches
+/// another context's timers. Armed and cancelled by node/tree_context.h.
+struct NodeTimer {
+  std::shared_ptr<TreeContext> context;
+  uint64_t id = 0;
+};
 struct ObserverList;
 struct NodeHooks;
 struct NodeScripts;

@@ -60,6 +60,22 @@ void TreeContext::resumeTimers() {
   timers_stopped_ = false;
 }
 
+void armNodeTimer(NodeTimer& timer, const TreeNode& node, std::chrono::milliseconds delay,
+                  TimerService::Handler handler) {
+  cancelNodeTimer(timer);
+  const auto& context = node.treeContext();
+  timer.context = context ? context : TreeContext::standalone();
+  timer.id = timer.context->addTimer(delay, std::move(handler));
+}
+
+void cancelNodeTimer(NodeTimer& timer) {
+  if (timer.context) {
+    timer.context->cancelTimer(timer.id);
+  }
+  timer.context.reset();
+  timer.id = 0;
+}
+
 const std::shared_ptr<TreeContext>& TreeContext::standalone() {
   // Never destroyed: a node in static storage, built before the first call
   // here, would otherwise outlive it and cancel its timer in a freed context

@@ -127,6 +127,16 @@ inline TreeContext& contextOf(const TreeNode& node) {
   return context ? *context : *TreeContext::standalone();
 }
 
+/// Arms `timer` for `node` in the node's context (a timer it still held is
+/// cancelled first): `handler(false)` runs on that context's timer thread
+/// after `delay`. A context whose timers are stopped arms nothing.
+void armNodeTimer(NodeTimer& timer, const TreeNode& node, std::chrono::milliseconds delay,
+                  TimerService::Handler handler);
+
+/// Cancels `timer` in the context that armed it; when this returns, its
+/// handler is not running.
+void cancelNodeTimer(NodeTimer& timer);
+
 /// While alive, the tick thread records the changes of `context`'s nodes
 /// that only batching observers watch, and delivers them when it ends (see
 /// node/transition_batch.h). Costs one load when no such observer exists.

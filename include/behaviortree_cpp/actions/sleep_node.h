@@ -26,7 +26,7 @@ class SleepNode : public StatefulActionNode {
   void cancelTimer();
 
   std::atomic<bool> timer_waiting_{false};
-  uint64_t timer_id_ = 0;
+  detail::NodeTimer timer_;
 };
 
 }  // namespace BT

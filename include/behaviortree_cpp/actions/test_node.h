@@ -61,7 +61,7 @@ class TestNode : public StatefulActionNode {
   const std::shared_ptr<EnumsTable>& statusEnums();
 
   std::atomic<bool> completed_{false};
-  uint64_t timer_id_ = 0;
+  detail::NodeTimer timer_;
   // The node's enums plus the status names, for return_status_script; made
   // at the first completion, again only if the node's table changed since.
   std::shared_ptr<EnumsTable> status_enums_;

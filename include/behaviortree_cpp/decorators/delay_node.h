@@ -31,7 +31,7 @@ class DelayNode : public DecoratorNode {
   bool read_parameter_from_ports_ = false;
   bool delay_started_ = false;
   std::atomic<bool> delay_complete_{false};
-  uint64_t timer_id_ = 0;
+  detail::NodeTimer timer_;
 };
 
 }  // namespace BT

@@ -35,7 +35,7 @@ class TimeoutNode : public DecoratorNode {
   bool timeout_started_ = false;
   bool child_ticked_ = false;  // in this run: only then does an expiry count
   std::atomic<bool> timeout_expired_{false};
-  uint64_t timer_id_ = 0;
+  detail::NodeTimer timer_;
 };
 
 }  // namespace BT

@@ -15,10 +15,7 @@ PortsList SleepNode::providedPorts() {
   return {InputPort<unsigned>("msec", "Time to sleep, in milliseconds")};
 }
 
-void SleepNode::cancelTimer() {
-  detail::contextOf(*this).cancelTimer(timer_id_);
-  timer_id_ = 0;
-}
+void SleepNode::cancelTimer() { detail::cancelNodeTimer(timer_); }
 
 NodeStatus SleepNode::onStart() {
   unsigned msec = 0;
@@ -30,13 +27,13 @@ NodeStatus SleepNode::onStart() {
   }
   cancelTimer();
   timer_waiting_ = true;
-  timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec),
-                                                [this](bool aborted) {
-                                                  if (!aborted) {
-                                                    timer_waiting_ = false;
-                                                    emitWakeUpSignal();
-                                                  }
-                                                });
+  detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec),
+                       [this](bool aborted) {
+                         if (!aborted) {
+                           timer_waiting_ = false;
+                           emitWakeUpSignal();
+                         }
+                       });
   // After the timer is armed: an observer of this change may throw, and the
   // next tick must still wait (it found no timer and succeeded at once).
   setStatus(NodeStatus::RUNNING);

@@ -52,10 +52,7 @@ TestNode::TestNode(const std::string& name, const NodeConfig& config,
 
 TestNode::~TestNode() { cancelTimer(); }
 
-void TestNode::cancelTimer() {
-  detail::contextOf(*this).cancelTimer(timer_id_);
-  timer_id_ = 0;
-}
+void TestNode::cancelTimer() { detail::cancelNodeTimer(timer_); }
 
 NodeStatus TestNode::onStart() {
   if (_config->async_delay <= std::chrono::milliseconds(0)) {
@@ -63,7 +60,7 @@ NodeStatus TestNode::onStart() {
   }
   cancelTimer();
   completed_ = false;
-  timer_id_ = detail::contextOf(*this).addTimer(_config->async_delay, [this](bool aborted) {
+  detail::armNodeTimer(timer_, *this, _config->async_delay, [this](bool aborted) {
     if (!aborted) {
       completed_ = true;
       emitWakeUpSignal();

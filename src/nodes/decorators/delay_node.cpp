@@ -21,10 +21,7 @@ PortsList DelayNode::providedPorts() {
   return {InputPort<unsigned>("delay_msec", "Tick the child after a few milliseconds")};
 }
 
-void DelayNode::cancelTimer() {
-  detail::contextOf(*this).cancelTimer(timer_id_);
-  timer_id_ = 0;
-}
+void DelayNode::cancelTimer() { detail::cancelNodeTimer(timer_); }
 
 void DelayNode::halt() {
   delay_started_ = false;
@@ -42,13 +39,13 @@ NodeStatus DelayNode::tick() {
     cancelTimer();  // a previous timer must not complete this new wait
     delay_complete_ = false;
     delay_started_ = true;
-    timer_id_ = detail::contextOf(*this).addTimer(std::chrono::milliseconds(msec_),
-                                                  [this](bool aborted) {
-                                                    if (!aborted) {
-                                                      delay_complete_ = true;
-                                                      emitWakeUpSignal();
-                                                    }
-                                                  });
+    detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec_),
+                         [this](bool aborted) {
+                           if (!aborted) {
+                             delay_complete_ = true;
+                             emitWakeUpSignal();
+                           }
+                         });
     // After the timer is armed: an observer of this change may throw, and
     // the next tick then goes on waiting for a timer that exists.
     setStatus(NodeStatus::RUNNING);

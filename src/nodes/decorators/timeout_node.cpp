@@ -22,10 +22,7 @@ PortsList TimeoutNode::providedPorts() {
                                       "it is still running.")};
 }
 
-void TimeoutNode::cancelTimer() {
-  detail::contextOf(*this).cancelTimer(timer_id_);
-  timer_id_ = 0;
-}
+void TimeoutNode::cancelTimer() { detail::cancelNodeTimer(timer_); }
 
 void TimeoutNode::halt() {
   timeout_started_ = false;
@@ -50,8 +47,8 @@ NodeStatus TimeoutNode::tick() {
       // ThreadedAction whose worker finished before the deadline has not
       // timed out (4.x's timer found the status its worker had stored): the
       // next tick publishes its result.
-      timer_id_ = detail::contextOf(*this).addTimer(
-          std::chrono::milliseconds(msec_), [this](bool aborted) {
+      detail::armNodeTimer(
+          timer_, *this, std::chrono::milliseconds(msec_), [this](bool aborted) {
             const TreeNode* watched = child();
             if (!aborted && (watched == nullptr ||
                              !detail::InlineTick::finishedOffThread(*watched))) {

@@ -573,3 +573,28 @@ TEST(TimedNodesDeathTest, ANodeOutsideATreeInStaticStorage_ExitsCleanly) {
       },
       testing::ExitedWithCode(0), "");
 }
+
+// A Delay given another wake-up signal (a new context) while it waits keeps
+// its timer in the context that armed it: it still wakes, and once destroyed
+// its timer is cancelled there. The cancel went to the new context, which
+// did not have the timer: it fired on the destroyed node (ASan:
+// heap-use-after-free on the timer thread).
+TEST(TimedNodes, ADelayGivenANewWakeUpSignalWhileWaiting_KeepsItsTimer) {
+  BT::AlwaysSuccessNode child("child");
+  {
+    BT::DelayNode delay("delay", 20);
+    delay.setChild(&child);
+    ASSERT_EQ(delay.executeTick(), NodeStatus::RUNNING);
+    auto signal = std::make_shared<BT::WakeUpSignal>();
+    delay.setWakeUpInstance(signal);
+    EXPECT_TRUE(signal->waitFor(kWakeUpBound)) << "the new signal was not emitted";
+    EXPECT_EQ(delay.executeTick(), NodeStatus::SUCCESS);
+  }
+  {
+    BT::DelayNode delay("delay", 20);
+    delay.setChild(&child);
+    ASSERT_EQ(delay.executeTick(), NodeStatus::RUNNING);
+    delay.setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+  }
+  std::this_thread::sleep_for(kQuietWindow);  // when its timer would have fired
+}
