@@ -5,6 +5,8 @@
 // cycles detected), verification, TreeNodesModel, and the registration of
 // every <BehaviorTree>. A load call is all-or-nothing: trees are registered
 // only when the document and all its includes are valid.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -38,14 +40,48 @@ constexpr size_t kMaxXmlFileBytes = size_t(256) << 20;
 // a few levels; 256 is the limit of element nesting too.
 constexpr size_t kMaxIncludeDepth = 256;
 
+// A file of the include chain: what identifies it, and how messages name it.
+struct OpenFile {
+  std::string identity;
+  std::string shown;
+};
+
+// One file has one identity however it is reached: its device and inode (a
+// hard link, a bind mount or a symbolic link give another path to the same
+// file), or its canonical path when it cannot be examined.
+std::string fileIdentity(const std::filesystem::path& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0) {
+    return StrCat("inode ", std::to_string(info.st_dev), ":",
+                  std::to_string(info.st_ino));
+  }
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return (ec ? path : canonical).native();
+}
+
+// How a message names an included file: without "dir/../" steps, unless
+// they matter ("link/../x.xml" with link a symbolic link to a directory is
+// not "x.xml": the system follows the link first), then by its real path.
+std::string shownName(const std::filesystem::path& path) {
+  const std::filesystem::path normal = path.lexically_normal();
+  std::error_code ec;
+  if (normal == path || std::filesystem::equivalent(path, normal, ec) || ec) {
+    return normal.string();
+  }
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path.string() : canonical.string();
+}
+
 // Everything one load call collects before committing it to the state.
 struct Batch {
   std::list<LoadedDocument> documents;
-  std::vector<std::filesystem::path> include_stack;
-  // Every file this call has loaded (the same keys as include_stack, as
-  // text): a file reached again through another include (a diamond, or the
-  // same include written twice) is not loaded a second time. A hash set, so
-  // that a document with thousands of includes is not quadratic.
+  // The files being loaded, each included by the one before it.
+  std::vector<OpenFile> include_stack;
+  // Every file this call has loaded, by identity (fileIdentity): a file
+  // reached again through another include (a diamond, the same include
+  // written twice, a link to it) is not loaded a second time. A hash set,
+  // so that a document with thousands of includes is not quadratic.
   std::unordered_set<std::string> loaded_files;
   std::vector<DefinedTree> trees;
   // trees[i].id -> i, so that the duplicate test is not quadratic.
@@ -190,19 +226,21 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
   if (path.is_relative()) {
     path = doc.directory / path;
   }
-  std::error_code ec;
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-  const std::filesystem::path& key = ec ? path : canonical;
-  if (std::find(batch.include_stack.begin(), batch.include_stack.end(), key) !=
-      batch.include_stack.end()) {
+  const std::string key = fileIdentity(path);
+  // Messages name the file without "dir/../" steps, the file's own and this one's.
+  std::string shown_name = shownName(path);
+  const auto open =
+      std::find_if(batch.include_stack.begin(), batch.include_stack.end(),
+                   [&](const OpenFile& file) { return file.identity == key; });
+  if (open != batch.include_stack.end()) {
     std::string chain;
-    for (const auto& p : batch.include_stack) {
-      StrAppend(chain, p.filename().string(), " -> ");
+    for (auto file = open; file != batch.include_stack.end(); ++file) {
+      StrAppend(chain, file->shown, " -> ");
     }
-    chain += key.filename().string();
+    chain += shown_name;
     fail(doc, include->line(), StrCat("<include> cycle detected: ", chain));
   }
-  if (batch.loaded_files.count(key.native()) != 0) {
+  if (batch.loaded_files.count(key) != 0) {
     return;  // its trees are already defined by this load (4.10 loads it again, same result)
   }
   if (batch.include_stack.size() >= kMaxIncludeDepth) {
@@ -210,8 +248,6 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
          StrCat("<include> nested too deeply: more than ", std::to_string(kMaxIncludeDepth),
                 " files, each included by the previous one"));
   }
-  // Messages name the file without "dir/../" steps, the file's own and this one's.
-  std::string shown_name = path.lexically_normal().string();
   std::string problem;
   // An include names a file of trees. A named pipe nobody writes to blocked
   // the load for ever in open(), and a device is no tree file either; the
@@ -230,12 +266,12 @@ void processInclude(ParserState& state, Batch& batch, const LoadedDocument& doc,
     fail(doc, include->line(),
          withProblem(StrCat("Cannot open the included file '", shown_name, "'"), problem));
   }
-  batch.loaded_files.insert(key.native());
+  batch.loaded_files.insert(key);
   LoadedDocument& included = batch.documents.emplace_back();
-  included.file = std::move(shown_name);
+  included.file = shown_name;
   included.directory = path.parent_path();
   parseText(included, *text);
-  batch.include_stack.push_back(key);
+  batch.include_stack.push_back({key, std::move(shown_name)});
   loadInto(state, batch, included, true, nullptr);
   batch.include_stack.pop_back();
 }
@@ -393,9 +429,8 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
     const auto absolute = std::filesystem::absolute(*path, ec);
     doc.directory = (ec ? *path : absolute).parent_path();
     file_text = readFile(*path);
-    const auto canonical = std::filesystem::weakly_canonical(*path, ec);
-    batch.include_stack.push_back(ec ? *path : canonical);
-    batch.loaded_files.insert(batch.include_stack.back().native());
+    batch.include_stack.push_back({fileIdentity(*path), doc.file});
+    batch.loaded_files.insert(batch.include_stack.back().identity);
   } else {
     doc.file = std::string(kTextDocumentName);
     std::error_code ec;

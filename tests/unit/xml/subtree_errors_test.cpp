@@ -225,6 +225,74 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenIncludeCycle) {
   EXPECT_TRUE(has(msg, "a.xml"));
 }
 
+// The cycle is shown as the files of the loop, by their paths: two files of
+// one name in two directories gave "main.xml -> main.xml -> main.xml".
+TEST_F(XmlErrors, NamesTheFilesOfAnIncludeCycleByTheirPaths) {
+  TempDir dir;
+  dir.write("b/main.xml",
+            "<root BTCPP_format=\"4\">\n<include path=\"../a/main.xml\"/>\n"
+            "<BehaviorTree ID=\"B\"><AlwaysSuccess/></BehaviorTree>\n</root>\n");
+  const fs::path a =
+      dir.write("a/main.xml",
+                "<root BTCPP_format=\"4\">\n<include path=\"../b/main.xml\"/>\n"
+                "<BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>\n"
+                "</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(a); });
+  const std::string a_path = a.string();
+  const std::string b_path = (dir.path() / "b" / "main.xml").string();
+  EXPECT_TRUE(has(msg, b_path + ":2: <include> cycle detected: " + a_path + " -> " +
+                           b_path + " -> " + a_path))
+      << msg;
+}
+
+// An include through a symbolic link to a directory and "..": the system
+// follows the link, so "link/../x.xml" is the x.xml beside the link's target,
+// which messages name; they named the x.xml beside the link, never read.
+TEST_F(XmlErrors, NamesTheFileReadThroughALinkAndDotDot) {
+  TempDir dir;
+  const fs::path read =
+      dir.write("elsewhere/x.xml",
+                "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"X\">\n"
+                "<Sequence>\n<Bogus/>\n</Sequence>\n</BehaviorTree>\n</root>\n");
+  dir.write("elsewhere/sub/placeholder.txt", "");
+  dir.write("proj/x.xml",
+            "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"X\"><AlwaysSuccess/>"
+            "</BehaviorTree>\n</root>\n");
+  fs::create_directory_symlink("../elsewhere/sub", dir.path() / "proj" / "link_dir");
+  const fs::path main_file = dir.write(
+      "proj/main.xml",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "<include path=\"link_dir/../x.xml\"/>\n"
+      "<BehaviorTree ID=\"Main\"><SubTree ID=\"X\"/></BehaviorTree>\n</root>\n");
+  const std::string msg =
+      messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
+  EXPECT_TRUE(has(msg, fs::weakly_canonical(read).string() + ":4:")) << msg;
+  EXPECT_TRUE(has(msg, "Bogus")) << msg;
+}
+
+// One file reached by two paths (a hard link) is loaded once, as a file
+// reached twice by one path: it was a "Duplicate <BehaviorTree>" of itself.
+TEST_F(XmlErrors, LoadsAFileReachedThroughAHardLinkOnce) {
+  TempDir dir;
+  const fs::path common =
+      dir.write("real/common.xml",
+                "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Common\"><AlwaysSuccess/>"
+                "</BehaviorTree>\n</root>\n");
+  std::error_code ec;
+  fs::create_hard_link(common, dir.path() / "hard.xml", ec);
+  if (ec) {
+    GTEST_SKIP() << "no hard link here: " << ec.message();
+  }
+  const fs::path main_file = dir.write(
+      "main.xml",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "<include path=\"real/common.xml\"/>\n<include path=\"hard.xml\"/>\n"
+      "<BehaviorTree ID=\"Main\"><SubTree ID=\"Common\"/></BehaviorTree>\n</root>\n");
+  auto tree = factory.createTreeFromFile(main_file);
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+}
+
 // A chain of includes is a recursion of the loader: thousands of levels
 // overflowed the stack. More than 256 files is refused at the <include>
 // that goes one level too deep.
