@@ -388,8 +388,9 @@ std::pair<std::string, PortInfo> PortWithDefault(PortDirection direction, String
   auto out = CreatePort<T>(direction, name, description);
   // A bool is constructible from the pointer a string literal decays to:
   // InputPort<bool>("flag", "false") would be true. A text is a text.
-  constexpr bool text_for_bool =
-      std::is_same_v<T, bool> && std::is_constructible_v<StringView, const DefaultT&>;
+  constexpr bool text_for_bool = std::is_same_v<T, bool> &&
+                                 !std::is_same_v<DefaultT, std::nullptr_t> &&
+                                 std::is_constructible_v<StringView, const DefaultT&>;
   if constexpr (std::is_constructible_v<T, const DefaultT&> &&
                 !std::is_same_v<T, AnyTypeAllowed> && !text_for_bool) {
     out.second.setDefaultValue(T(default_value));

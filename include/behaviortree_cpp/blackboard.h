@@ -202,11 +202,6 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
                             const std::type_index& value_type, detail::WriteOrigin origin,
                             TypeInfo (*make_info)());
 
-  /// Reads the value of `entry` as T, with the polymorphic fallback. Returns
-  /// an error text on failure. REQUIRES: the entry's mutex is held.
-  template <typename T>
-  static Expected<T> readEntry(const Entry& entry);
-
  protected:
   explicit Blackboard(Ptr parent) : parent_bb_(std::move(parent)) {}
 
@@ -288,24 +283,6 @@ struct IsSharedPtr<std::shared_ptr<T>> : std::true_type {};
 //---------------------------------------------------------------- templates
 
 template <typename T>
-Expected<T> Blackboard::readEntry(const Entry& entry) {
-  if (entry.value.empty()) {
-    return nonstd::make_unexpected(std::string("the entry hasn't been initialized, yet"));
-  }
-  if constexpr (!detail::kAnyConvertsTo<T>) {
-    return entry.value.tryCast<T>();  // a copy: no default constructor needed
-  } else {
-    T out{};
-    const detail::CastError err = entry.value.convertTo(out);
-    if (err == detail::CastError::OK) {
-      return out;
-    }
-    return nonstd::make_unexpected(
-        detail::castErrorMessage(err, entry.value.type(), typeid(T), entry.value));
-  }
-}
-
-template <typename T>
 bool Blackboard::get(const std::string& key, T& value) const {
   auto entry = getEntry(key);
   if (!entry) {
@@ -335,20 +312,25 @@ T Blackboard::get(const std::string& key) const {
   if (!entry) {
     throw RuntimeError("Blackboard::get() error. Missing key [", key, "]");
   }
-  {
+  using Value = std::remove_cv_t<T>;  // get<const std::string>: a copy anyway
+  if constexpr (!detail::kAnyConvertsTo<Value> && !detail::IsSharedPtr<Value>::value) {
+    // Copied out, as 4.x does: a type without a default constructor or an
+    // assignment can be read (a shared_ptr may need a polymorphic cast).
     std::unique_lock<EntryMutex> lock(entry->entry_mutex);
     if (entry->value.empty()) {
       throw RuntimeError("Blackboard::get() error. Entry [", key,
                          "] hasn't been initialized, yet");
     }
-    if constexpr (!detail::kAnyConvertsTo<T> && !detail::IsSharedPtr<T>::value) {
-      // Copied out, as 4.x does: a type without a default constructor or an
-      // assignment can be read (a shared_ptr may need a polymorphic cast).
-      return entry->value.cast<T>();
+    return entry->value.cast<Value>();
+  } else {
+    {
+      std::unique_lock<EntryMutex> lock(entry->entry_mutex);
+      if (entry->value.empty()) {
+        throw RuntimeError("Blackboard::get() error. Entry [", key,
+                           "] hasn't been initialized, yet");
+      }
     }
-  }
-  if constexpr (detail::kAnyConvertsTo<T> || detail::IsSharedPtr<T>::value) {
-    T out{};
+    Value out{};
     if (!get(key, out)) {
       throw RuntimeError("Blackboard::get() error. Entry [", key,
                          "] hasn't been initialized, yet");

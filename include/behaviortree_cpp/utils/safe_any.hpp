@@ -375,14 +375,15 @@ class Any {
     if (empty()) {
       throw std::runtime_error("Any::cast failed because it is empty");
     }
-    if constexpr (!detail::kAnyConvertsTo<T>) {
-      if (const T* stored = storedAs<T>()) {
+    using Value = std::remove_cv_t<T>;  // tryCast<const std::string>: a copy anyway
+    if constexpr (!detail::kAnyConvertsTo<Value>) {
+      if (const Value* stored = storedAs<Value>()) {
         return *stored;
       }
       return nonstd::make_unexpected(detail::castErrorMessage(
           detail::CastError::NO_SAFE_CONVERSION, type(), typeid(T), *this));
     } else {
-      T out{};
+      Value out{};
       const detail::CastError err = convertTo(out);
       if (err != detail::CastError::OK) {
         return nonstd::make_unexpected(
@@ -398,14 +399,15 @@ class Any {
     if (empty()) {
       throw std::runtime_error("Any::cast failed because it is empty");
     }
-    if constexpr (!detail::kAnyConvertsTo<T>) {
-      if (const T* stored = storedAs<T>()) {
+    using Value = std::remove_cv_t<T>;
+    if constexpr (!detail::kAnyConvertsTo<Value>) {
+      if (const Value* stored = storedAs<Value>()) {
         return *stored;
       }
       throw std::runtime_error(detail::castErrorMessage(
           detail::CastError::NO_SAFE_CONVERSION, type(), typeid(T), *this));
     } else {
-      T out{};
+      Value out{};
       const detail::CastError err = convertTo(out);
       if (err != detail::CastError::OK) {
         throw std::runtime_error(detail::castErrorMessage(err, type(), typeid(T), *this));

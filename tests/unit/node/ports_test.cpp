@@ -258,6 +258,10 @@ TEST(Ports, ABoolPortsTextDefault_IsReadAsText) {
   EXPECT_EQ(ports.at("off").defaultValueString(), "false");
   EXPECT_EQ(ports.at("zero").defaultValueString(), "0");
   EXPECT_EQ(ports.at("value").defaultValueString(), "true");
+  // A null pointer is no text: false, as before (a string built from it is
+  // undefined behaviour).
+  EXPECT_EQ(BT::InputPort<bool>("null", nullptr, "").second.defaultValueString(),
+            "false");
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<FlagReader>("FlagReader");
   auto tree = factory.createTreeFromText(mainTree(R"(<FlagReader name="f"/>)"));

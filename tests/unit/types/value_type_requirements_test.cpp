@@ -74,6 +74,11 @@ TEST(ValueTypeRequirements, AnyCopiesOutATypeWithoutDefaultConstructorOrAssignme
   const BT::Any handle(Handle(7));
   EXPECT_EQ(handle.cast<Handle>().id, 7);
 
+  // A const type reads as the type (it did not compile).
+  EXPECT_EQ(BT::Any(std::string("text")).cast<const std::string>(), "text");
+  EXPECT_EQ(goal.cast<const Goal>().frame, "odom");
+  EXPECT_EQ(BT::Any(5).cast<const int>(), 5);
+
   // A different stored type is still an error, with the cast's message.
   EXPECT_FALSE(BT::Any(3).tryCast<Trajectory>());
   EXPECT_THROW((void)goal.cast<Handle>(), std::runtime_error);
@@ -94,6 +99,9 @@ TEST(ValueTypeRequirements, BlackboardStoresAndReturnsThem) {
     ASSERT_TRUE(locked);
     EXPECT_EQ(locked->cast<Goal>().frame, "map");
   }
+  blackboard->set("text", std::string("hello"));
+  EXPECT_EQ(blackboard->get<const std::string>("text"), "hello");
+  EXPECT_EQ(blackboard->get<const Goal>("goal").frame, "map");
   EXPECT_THROW((void)blackboard->get<Handle>("goal"), std::runtime_error);
   EXPECT_THROW((void)blackboard->get<Goal>("missing"), BT::RuntimeError);
 }
