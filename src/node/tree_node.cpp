@@ -255,8 +255,11 @@ void TreeNode::setTickMonitorCallback(TickMonitorCallback callback) {
 //---------------------------------------------------------------- tree context
 
 void TreeNode::emitWakeUpSignal() {
-  if (context_) {
-    context_->wakeUp()->emitSignal();
+  // Called from timer and worker threads too, while the tick thread may give
+  // the node another context (setWakeUpInstance): the copy, taken under the
+  // same lock as that store, keeps the context it names alive.
+  if (const std::shared_ptr<detail::TreeContext> context = std::atomic_load(&context_)) {
+    context->wakeUp()->emitSignal();
   }
 }
 
@@ -269,11 +272,11 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
   if (context_) {
     context_->members.fetch_sub(1, std::memory_order_relaxed);
   }
-  context_ = std::move(context);
-  if (context_) {
-    context_->members.fetch_add(1, std::memory_order_relaxed);
-    context_->joins.fetch_add(1, std::memory_order_relaxed);
+  if (context) {
+    context->members.fetch_add(1, std::memory_order_relaxed);
+    context->joins.fetch_add(1, std::memory_order_relaxed);
   }
+  std::atomic_store(&context_, std::move(context));  // see emitWakeUpSignal
   // Batched notifications go to the batch of the context the mode was
   // decided with: decide again (node/notify_transition.h relies on it).
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);
