@@ -391,6 +391,12 @@ std::pair<std::string, PortInfo> PortWithDefault(PortDirection direction, String
   constexpr bool text_for_bool = std::is_same_v<T, bool> &&
                                  !std::is_same_v<DefaultT, std::nullptr_t> &&
                                  std::is_constructible_v<StringView, const DefaultT&>;
+  if constexpr (text_for_bool && std::is_pointer_v<DefaultT>) {
+    if (default_value == nullptr) {  // no text: false, as T(value) gives
+      out.second.setDefaultValue(false);
+      return out;
+    }
+  }
   if constexpr (std::is_constructible_v<T, const DefaultT&> &&
                 !std::is_same_v<T, AnyTypeAllowed> && !text_for_bool) {
     out.second.setDefaultValue(T(default_value));

@@ -806,6 +806,10 @@ class TreeNode {
   // (status_observers.cpp). In the padding byte: the node does not grow.
   static constexpr uint8_t kNoStatusAtAttach = 0xff;
   std::atomic<uint8_t> status_at_attach_{kNoStatusAtAttach};
+  // Held (a spin lock, for a shared_ptr copy or swap) while context_ is
+  // replaced (setTreeContext) and while another thread, a timer's or a
+  // worker's, copies it to emit the wake-up signal. In a padding byte.
+  mutable std::atomic<bool> context_guard_{false};
   std::atomic<uint16_t> waiters_{0};
   uint16_t uid_ = 0;
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <optional>
+#include <thread>
 
 #include "node/inline_tick.h"
 #include "node/node_extras.h"
@@ -254,11 +255,27 @@ void TreeNode::setTickMonitorCallback(TickMonitorCallback callback) {
 
 //---------------------------------------------------------------- tree context
 
+namespace {
+// context_guard_: a few instructions uncontended (every node of a tree being
+// built takes it once; std::atomic_store's lock pool cost ≈160 per node).
+void lockGuard(std::atomic<bool>& guard) noexcept {
+  while (guard.exchange(true, std::memory_order_acquire)) {
+    while (guard.load(std::memory_order_relaxed)) {
+      std::this_thread::yield();
+    }
+  }
+}
+}  // namespace
+
 void TreeNode::emitWakeUpSignal() {
   // Called from timer and worker threads too, while the tick thread may give
-  // the node another context (setWakeUpInstance): the copy, taken under the
-  // same lock as that store, keeps the context it names alive.
-  if (const std::shared_ptr<detail::TreeContext> context = std::atomic_load(&context_)) {
+  // the node another context (setWakeUpInstance): the copy keeps the context
+  // it names alive.
+  std::shared_ptr<detail::TreeContext> context;
+  lockGuard(context_guard_);
+  context = context_;
+  context_guard_.store(false, std::memory_order_release);
+  if (context) {
     context->wakeUp()->emitSignal();
   }
 }
@@ -276,7 +293,10 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
     context->members.fetch_add(1, std::memory_order_relaxed);
     context->joins.fetch_add(1, std::memory_order_relaxed);
   }
-  std::atomic_store(&context_, std::move(context));  // see emitWakeUpSignal
+  lockGuard(context_guard_);  // see emitWakeUpSignal
+  context_.swap(context);
+  context_guard_.store(false, std::memory_order_release);
+  // The old context, in `context`, goes outside the guard.
   // Batched notifications go to the batch of the context the mode was
   // decided with: decide again (node/notify_transition.h relies on it).
   notify_mode_.store(kNotifyUndecided, std::memory_order_seq_cst);

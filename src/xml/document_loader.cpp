@@ -65,12 +65,17 @@ std::string fileIdentity(const std::filesystem::path& path) {
 // not "x.xml": the system follows the link first), then by its real path.
 std::string shownName(const std::filesystem::path& path) {
   const std::filesystem::path normal = path.lexically_normal();
-  std::error_code ec;
-  if (normal == path || std::filesystem::equivalent(path, normal, ec) || ec) {
+  if (normal == path) {
     return normal.string();
   }
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-  return ec ? path.string() : canonical.string();
+  // Resolved as far as the files exist: also right for a missing file.
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
+  if (ec) {
+    return normal.string();
+  }
+  const std::filesystem::path real_normal = std::filesystem::weakly_canonical(normal, ec);
+  return !ec && real_normal == real ? normal.string() : real.string();
 }
 
 // Everything one load call collects before committing it to the state.

@@ -371,7 +371,7 @@ class Any {
   /// std::runtime_error("Any::cast failed because it is empty") when empty;
   /// other failures are returned as the error.
   template <typename T>
-  Expected<T> tryCast() const {
+  Expected<std::remove_cv_t<T>> tryCast() const {
     if (empty()) {
       throw std::runtime_error("Any::cast failed because it is empty");
     }

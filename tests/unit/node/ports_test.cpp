@@ -262,6 +262,9 @@ TEST(Ports, ABoolPortsTextDefault_IsReadAsText) {
   // undefined behaviour).
   EXPECT_EQ(BT::InputPort<bool>("null", nullptr, "").second.defaultValueString(),
             "false");
+  const char* no_text = nullptr;
+  EXPECT_EQ(BT::InputPort<bool>("null_text", no_text, "").second.defaultValueString(),
+            "false");
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<FlagReader>("FlagReader");
   auto tree = factory.createTreeFromText(mainTree(R"(<FlagReader name="f"/>)"));

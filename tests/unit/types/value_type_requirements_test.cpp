@@ -78,6 +78,9 @@ TEST(ValueTypeRequirements, AnyCopiesOutATypeWithoutDefaultConstructorOrAssignme
   EXPECT_EQ(BT::Any(std::string("text")).cast<const std::string>(), "text");
   EXPECT_EQ(goal.cast<const Goal>().frame, "odom");
   EXPECT_EQ(BT::Any(5).cast<const int>(), 5);
+  const auto text = BT::Any(std::string("text")).tryCast<const std::string>();
+  ASSERT_TRUE(text) << text.error();
+  EXPECT_EQ(*text, "text");
 
   // A different stored type is still an error, with the cast's message.
   EXPECT_FALSE(BT::Any(3).tryCast<Trajectory>());

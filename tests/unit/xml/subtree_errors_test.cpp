@@ -269,6 +269,16 @@ TEST_F(XmlErrors, NamesTheFileReadThroughALinkAndDotDot) {
       messageOf<BT::RuntimeError>([&] { (void)factory.createTreeFromFile(main_file); });
   EXPECT_TRUE(has(msg, fs::weakly_canonical(read).string() + ":4:")) << msg;
   EXPECT_TRUE(has(msg, "Bogus")) << msg;
+  // A missing file is named where the system looked for it too.
+  const fs::path missing = dir.write(
+      "proj/missing.xml",
+      "<root BTCPP_format=\"4\">\n<include path=\"link_dir/../absent.xml\"/>\n</root>\n");
+  const std::string missing_msg =
+      messageOf<BT::RuntimeError>([&] { factory.registerBehaviorTreeFromFile(missing); });
+  const std::string looked_at =
+      (fs::weakly_canonical(dir.path() / "elsewhere") / "absent.xml").string();
+  EXPECT_TRUE(has(missing_msg, "Cannot open the included file '" + looked_at + "'"))
+      << missing_msg;
 }
 
 // One file reached by two paths (a hard link) is loaded once, as a file
