@@ -62,7 +62,6 @@ void TreeContext::resumeTimers() {
 
 void armNodeTimer(NodeTimer& timer, const TreeNode& node, std::chrono::milliseconds delay,
                   TimerService::Handler handler) {
-  cancelNodeTimer(timer);
   const auto& context = node.treeContext();
   timer.context = context ? context : TreeContext::standalone();
   timer.id = timer.context->addTimer(delay, std::move(handler));

@@ -127,9 +127,10 @@ inline TreeContext& contextOf(const TreeNode& node) {
   return context ? *context : *TreeContext::standalone();
 }
 
-/// Arms `timer` for `node` in the node's context (a timer it still held is
-/// cancelled first): `handler(false)` runs on that context's timer thread
-/// after `delay`. A context whose timers are stopped arms nothing.
+/// Arms `timer` for `node` in the node's context: `handler(false)` runs on
+/// that context's timer thread after `delay`. A context whose timers are
+/// stopped arms nothing. REQUIRES: `timer` is not armed (the nodes cancel
+/// their previous timer before they reset the flag its handler sets).
 void armNodeTimer(NodeTimer& timer, const TreeNode& node, std::chrono::milliseconds delay,
                   TimerService::Handler handler);
 
