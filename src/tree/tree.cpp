@@ -153,7 +153,10 @@ void Tree::haltTree() {
   // RUNNING afterwards (a user control node that forgot to halt a child) is
   // halted too. Only RUNNING nodes are halted, so `_onHalted` runs only for
   // them (4.x halted every node; see docs/compat.md). Finally every node is
-  // set IDLE, so the tree starts afresh on the next tick.
+  // set IDLE, so the tree starts afresh on the next tick; a control node or
+  // decorator that is not RUNNING gets its halt() too (no `_onHalted`), as
+  // 4.x halted it: one left IDLE by a SKIPPED result keeps its memory for
+  // its next run (a Repeat's count), which halt() forgets.
   // A halt that throws stops nothing else: the tree still ends IDLE, and
   // the first exception is rethrown at the end (haltNode sets the node that
   // threw IDLE).
@@ -179,6 +182,13 @@ void Tree::haltTree() {
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
+      collect([&node] {
+        const NodeType type = node->type();
+        if (node->status() != NodeStatus::RUNNING &&
+            (type == NodeType::CONTROL || type == NodeType::DECORATOR)) {
+          node->halt();
+        }
+      });
       collect([&node] { node->resetStatus(); });
     }
   }

@@ -175,6 +175,28 @@ TEST_F(Repeat, ResetsCount_WhenHalted) {
   EXPECT_EQ(x->ticks, 4);
 }
 
+TEST_F(Repeat, ResetsCount_WhenHaltedAfterASkippedTick) {
+  bb->set("skip", false);
+  auto tree = create(
+      R"(<Repeat name="rep" num_cycles="3"><SyncAction name="X" _skipIf="skip"/></Repeat>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  // tick | rep               | X
+  //  1   | RUNNING           | SUCCESS (count 1)
+  //  2   | SKIPPED (-> IDLE) | SKIPPED (count kept for the next run)
+  // halt | IDLE              | IDLE    (count 0: 4.x halted the idle Repeat too)
+  //  3-4 | RUNNING           | SUCCESS (count 1, 2)
+  //  5   | SUCCESS           | SUCCESS (count 3)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  bb->set("skip", true);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  tree.haltTree();
+  bb->set("skip", false);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(x->ticks, 4);
+}
+
 TEST_F(Repeat, ReadsNumCyclesEveryTick_WhenPortRemapped) {
   bb->set("n", 5);
   auto tree =
@@ -359,6 +381,30 @@ TEST_F(RetryUntilSuccessful, ResetsAttempts_WhenHalted) {
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
   EXPECT_EQ(x->ticks, 3);
+}
+
+TEST_F(RetryUntilSuccessful, ResetsAttempts_WhenHaltedAfterASkippedTick) {
+  bb->set("skip", false);
+  auto tree = create(
+      R"(<RetryUntilSuccessful name="retry" num_attempts="3">
+          <SyncAction name="X" _skipIf="skip"/></RetryUntilSuccessful>)");
+  auto* x = findNode<SyncAction>(tree, "X");
+  x->result = NodeStatus::FAILURE;
+  // tick | retry             | X
+  //  1   | RUNNING           | FAILURE (attempt 1)
+  //  2   | SKIPPED (-> IDLE) | SKIPPED (attempts kept for the next run)
+  // halt | IDLE              | IDLE    (attempts 0)
+  //  3-4 | RUNNING           | FAILURE (attempts 1, 2)
+  //  5   | FAILURE           | FAILURE (attempt 3)
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  bb->set("skip", true);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SKIPPED);
+  tree.haltTree();
+  bb->set("skip", false);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(x->ticks, 4);
 }
 
 TEST_F(RetryUntilSuccessful, ThrowsAtTick_WhenNumAttemptsMissing) {
