@@ -4,6 +4,7 @@
 // BehaviorTreeFactory (node registration, tree creation) and Tree.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -183,8 +184,13 @@ class Tree {
   void release() noexcept;
   void detachChildrenOfKeptNodes() noexcept;
 
+  // The context as other threads read it (requestHalt, emitWakeUpSignal,
+  // wakeUpSignal), under context_guard_, while setClock replaces it.
+  std::shared_ptr<detail::TreeContext> sharedContext() const;
+
   std::shared_ptr<detail::TreeContext> context_;
   uint16_t uid_counter_ = 0;
+  mutable std::atomic<bool> context_guard_{false};  // see sharedContext()
   detail::NodeBlockArena* node_arena_ = nullptr;  // one of its owners
 };
 

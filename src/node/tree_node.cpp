@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <condition_variable>
 #include <optional>
-#include <thread>
 
 #include "node/inline_tick.h"
 #include "node/node_extras.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
 #include "util/interned_names.h"
+#include "util/spin_guard.h"
 
 namespace BT {
 
@@ -255,26 +255,15 @@ void TreeNode::setTickMonitorCallback(TickMonitorCallback callback) {
 
 //---------------------------------------------------------------- tree context
 
-namespace {
-// context_guard_: a few instructions uncontended (every node of a tree being
-// built takes it once; std::atomic_store's lock pool cost ≈160 per node).
-void lockGuard(std::atomic<bool>& guard) noexcept {
-  while (guard.exchange(true, std::memory_order_acquire)) {
-    while (guard.load(std::memory_order_relaxed)) {
-      std::this_thread::yield();
-    }
-  }
-}
-}  // namespace
-
 void TreeNode::emitWakeUpSignal() {
   // Called from timer and worker threads too, while the tick thread may give
   // the node another context (setWakeUpInstance): the copy keeps the context
   // it names alive.
   std::shared_ptr<detail::TreeContext> context;
-  lockGuard(context_guard_);
-  context = context_;
-  context_guard_.store(false, std::memory_order_release);
+  {
+    const detail::SpinGuard guard(context_guard_);
+    context = context_;
+  }
   if (context) {
     context->wakeUp()->emitSignal();
   }
@@ -293,9 +282,10 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
     context->members.fetch_add(1, std::memory_order_relaxed);
     context->joins.fetch_add(1, std::memory_order_relaxed);
   }
-  lockGuard(context_guard_);  // see emitWakeUpSignal
-  context_.swap(context);
-  context_guard_.store(false, std::memory_order_release);
+  {
+    const detail::SpinGuard guard(context_guard_);  // see emitWakeUpSignal
+    context_.swap(context);
+  }
   // The old context, in `context`, goes outside the guard.
   // Batched notifications go to the batch of the context the mode was
   // decided with: decide again (node/notify_transition.h relies on it).
@@ -303,8 +293,12 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
 }
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
-  setTreeContext(std::make_shared<detail::TreeContext>(detail::SteadyClock::shared(),
-                                                       std::move(instance)));
+  // The node keeps the clock of the tree it is in: its Sleep or Timeout
+  // still reads the tree's ManualClock.
+  std::shared_ptr<TreeClock> clock =
+      context_ ? context_->clockPtr() : detail::SteadyClock::shared();
+  setTreeContext(
+      std::make_shared<detail::TreeContext>(std::move(clock), std::move(instance)));
 }
 
 void TreeNode::setRegistrationID(StringView ID) {

@@ -12,6 +12,7 @@
 #include "node/observer_list.h"
 #include "node/tree_context.h"
 #include "util/node_block_arena.h"
+#include "util/spin_guard.h"
 #include "util/tick_time.h"
 
 namespace BT {
@@ -262,6 +263,15 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
     throw LogicError("Tree::setClock: called while the tree is being ticked; "
                      "set the clock before ticking or between ticks");
   }
+  // A status callback or a logger's delivery (during haltTree(), or the
+  // reset of the completed root after a tick) reads the context it was
+  // called for until it returns.
+  if (context_ && context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
+    throw LogicError(
+        "Tree::setClock: called while a status change of the tree is being "
+        "notified (from a status callback or a logger); set the clock "
+        "before ticking or between ticks");
+  }
   auto wake_up = context_ ? context_->wakeUp() : nullptr;
   if (context_) {
     context_->stopTimers();
@@ -274,7 +284,17 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
   // thread meanwhile reads the nodes' context, and is moved whole or not at
   // all (src/loggers/abstract_logger.cpp).
   const detail::LinkScope link;
-  context_ = std::make_shared<detail::TreeContext>(std::move(clock), std::move(wake_up));
+  auto replacement =
+      std::make_shared<detail::TreeContext>(std::move(clock), std::move(wake_up));
+  {
+    // A halt requested from another thread and not yet taken goes with the
+    // new context (requestHalt sets it under this guard).
+    const detail::SpinGuard guard(context_guard_);
+    if (old_context && old_context->haltRequested()) {
+      replacement->requestHalt();
+    }
+    context_ = std::move(replacement);
+  }
   initialize();
   if (old_context) {
     // The loggers attached before keep their time line and take the new
@@ -437,22 +457,38 @@ uint16_t Tree::getUID() {
   return ++uid_counter_;
 }
 
+// These three are called from other threads while the tick thread may
+// replace the context (setClock): they copy it under the guard, and the
+// copy keeps it alive while they use it.
+std::shared_ptr<detail::TreeContext> Tree::sharedContext() const {
+  const detail::SpinGuard guard(context_guard_);
+  return context_;
+}
+
 void Tree::requestHalt() {
-  if (!context_) {
-    return;  // an empty tree has nothing to halt
+  std::shared_ptr<detail::TreeContext> context;
+  {
+    // Set under the guard: setClock carries the request over to the
+    // context that replaces this one, under the guard too.
+    const detail::SpinGuard guard(context_guard_);
+    if (!context_) {
+      return;  // an empty tree has nothing to halt
+    }
+    context_->requestHalt();
+    context = context_;
   }
-  context_->requestHalt();
-  context_->wakeUp()->emitSignal();
+  context->wakeUp()->emitSignal();
 }
 
 void Tree::emitWakeUpSignal() {
-  if (context_) {
-    context_->wakeUp()->emitSignal();
+  if (const auto context = sharedContext()) {
+    context->wakeUp()->emitSignal();
   }
 }
 
 std::shared_ptr<WakeUpSignal> Tree::wakeUpSignal() const {
-  return context_ ? context_->wakeUp() : nullptr;
+  const auto context = sharedContext();
+  return context ? context->wakeUp() : nullptr;
 }
 
 std::vector<Blackboard::Ptr> BlackboardBackup(const Tree& tree) {

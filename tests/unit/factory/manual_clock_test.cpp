@@ -7,6 +7,7 @@
 // microseconds and every tick is deterministic.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -253,6 +254,86 @@ TEST_F(ManualClockTest, SetClockFromATreeTickedInsideTheTreesTickIsRefused) {
   EXPECT_NE(inner_leaf->error.find("called while the tree is being ticked"), std::string::npos)
       << inner_leaf->error;
   EXPECT_EQ(outer.clock(), clock);
+}
+
+TEST_F(ManualClockTest, SetClockFromAStatusCallbackIsRefused) {
+  // The callbacks of haltTree() and of the completed root's reset run outside
+  // the tick; they still read the context setClock would free.
+  for (const bool halted : {true, false}) {
+    auto tree = create(halted ? R"(<Sequence><Sleep msec="1000"/></Sequence>)"
+                              : R"(<Sequence><AlwaysSuccess/></Sequence>)");
+    std::string error;
+    auto subscription = tree.rootNode()->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus now) {
+          if (now == NodeStatus::IDLE) {
+            try {
+              tree.setClock(BT::SteadyClock::shared());
+            } catch (const BT::LogicError& e) {
+              error = e.what();
+            }
+          }
+        });
+    EXPECT_EQ(tree.tickOnce(), halted ? NodeStatus::RUNNING : NodeStatus::SUCCESS);
+    if (halted) {
+      tree.haltTree();
+    }
+    EXPECT_NE(error.find("while a status change of the tree is being notified"),
+              std::string::npos)
+        << halted << ": " << error;
+    EXPECT_EQ(tree.clock(), clock) << halted;
+    subscription.reset();
+    tree.setClock(BT::SteadyClock::shared());  // afterwards: fine
+    EXPECT_EQ(tree.clock(), BT::SteadyClock::shared());
+  }
+}
+
+TEST_F(ManualClockTest, AHaltRequestedBeforeSetClockIsStillCarriedOut) {
+  auto tree = create(R"(<Script code="ran := true"/>)");
+  std::thread([&tree] { tree.requestHalt(); }).join();
+  tree.setClock(std::make_shared<BT::ManualClock>());
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::IDLE);  // the halt, not a tick
+  EXPECT_FALSE(tree.rootBlackboard()->getEntry("ran"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(ManualClockTest, OtherThreadsWakingOrHaltingTheTreeDuringSetClockAreSafe) {
+  // requestHalt() and emitWakeUpSignal() are thread-safe; setClock, between
+  // ticks, replaces the context they use (ASan saw them read the freed one).
+  auto tree = create(R"(<AlwaysSuccess/>)");
+  std::atomic<bool> stop{false};
+  std::atomic<int> calls{0};
+  std::thread other([&] {
+    while (!stop.load()) {
+      if (calls.fetch_add(1) % 2 == 0) {
+        tree.emitWakeUpSignal();
+      } else {
+        tree.requestHalt();
+      }
+      EXPECT_NE(tree.wakeUpSignal(), nullptr);
+    }
+  });
+  int completed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    tree.setClock(i % 2 == 0 ? std::shared_ptr<BT::TreeClock>(clock)
+                             : BT::SteadyClock::shared());
+    const NodeStatus status = tree.tickOnce();
+    EXPECT_TRUE(status == NodeStatus::SUCCESS || status == NodeStatus::IDLE);
+    completed += status == NodeStatus::SUCCESS ? 1 : 0;
+  }
+  stop = true;
+  other.join();
+  EXPECT_GT(calls.load(), 0);
+  EXPECT_LE(completed, 20000);
+}
+
+TEST_F(ManualClockTest, SetWakeUpInstanceKeepsTheTreesClock) {
+  // 4.x's setWakeUpInstance gives a node a signal; its Sleep still reads the
+  // tree's clock (it waited in real time, and a ManualClock tree hung).
+  auto tree = create(R"(<Sleep name="nap" msec="60000"/>)");
+  tree.rootNode()->setWakeUpInstance(tree.wakeUpSignal());
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  clock->advance(seconds(61));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
 }
 
 TEST(ManualClock, NegativeAdvanceIsIgnoredAndOriginShiftsTimePoints) {
