@@ -187,6 +187,9 @@ class Tree {
   // The context as other threads read it (requestHalt, emitWakeUpSignal,
   // wakeUpSignal), under context_guard_, while setClock replaces it.
   std::shared_ptr<detail::TreeContext> sharedContext() const;
+  // Replaces context_ under the guard and returns the old value.
+  std::shared_ptr<detail::TreeContext> exchangeContext(
+      std::shared_ptr<detail::TreeContext> next) noexcept;
 
   std::shared_ptr<detail::TreeContext> context_;
   uint16_t uid_counter_ = 0;

@@ -28,7 +28,7 @@ Tree::Tree() = default;
 Tree::Tree(Tree&& other) noexcept
     : subtrees(std::move(other.subtrees)),
       manifests(std::move(other.manifests)),
-      context_(std::move(other.context_)),
+      context_(other.exchangeContext(nullptr)),
       uid_counter_(other.uid_counter_),
       node_arena_(std::exchange(other.node_arena_, nullptr)) {}
 
@@ -37,7 +37,7 @@ Tree& Tree::operator=(Tree&& other) noexcept {
     release();
     subtrees = std::move(other.subtrees);
     manifests = std::move(other.manifests);
-    context_ = std::move(other.context_);
+    exchangeContext(other.exchangeContext(nullptr));
     uid_counter_ = other.uid_counter_;
     node_arena_ = std::exchange(other.node_arena_, nullptr);
   }
@@ -78,7 +78,7 @@ void Tree::release() noexcept {
   if (context_) {
     context_->resumeTimers();  // for the nodes kept past the tree, if any
   }
-  context_.reset();
+  exchangeContext(nullptr);  // destroyed here, outside the guard
   if (node_arena_ != nullptr) {
     detail::NodeBlockArena::dropOwner(std::exchange(node_arena_, nullptr));
   }
@@ -136,7 +136,7 @@ void Tree::shareNodeArena(detail::NodeBlockArena* arena) noexcept {
 
 void Tree::initialize() {
   if (!context_) {
-    context_ = std::make_shared<detail::TreeContext>();
+    exchangeContext(std::make_shared<detail::TreeContext>());
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
@@ -248,12 +248,23 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
   if (!clock) {
     clock = SteadyClock::shared();
   }
+  // A status callback or a logger's delivery (during haltTree(), or the
+  // reset of the completed root after a tick) reads the context it was
+  // called for until it returns: the tree's, or a node's own (given by
+  // setWakeUpInstance), which initialize() below replaces too.
+  const auto notifying = [](const detail::TreeContext* context) {
+    return context != nullptr &&
+           context->notifications_running.load(std::memory_order_seq_cst) != 0;
+  };
+  bool notified = notifying(context_.get());
   for (const auto& subtree : subtrees) {
     for (const auto& node : subtree->nodes) {
       if (node->status() == NodeStatus::RUNNING) {
         throw LogicError("Tree::setClock: node '", node->fullPath(),
                          "' is RUNNING; set the clock before ticking or after haltTree()");
       }
+      const detail::TreeContext* own = node->treeContext().get();
+      notified = notified || (own != context_.get() && notifying(own));
     }
   }
   // A tree whose root is a leaf is not RUNNING during the leaf's tick, nor
@@ -263,10 +274,7 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
     throw LogicError("Tree::setClock: called while the tree is being ticked; "
                      "set the clock before ticking or between ticks");
   }
-  // A status callback or a logger's delivery (during haltTree(), or the
-  // reset of the completed root after a tick) reads the context it was
-  // called for until it returns.
-  if (context_ && context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
+  if (notified) {
     throw LogicError(
         "Tree::setClock: called while a status change of the tree is being "
         "notified (from a status callback or a logger); set the clock "
@@ -293,7 +301,7 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
     if (old_context && old_context->haltRequested()) {
       replacement->requestHalt();
     }
-    context_ = std::move(replacement);
+    context_.swap(replacement);  // `replacement` now holds old_context's copy
   }
   initialize();
   if (old_context) {
@@ -463,6 +471,16 @@ uint16_t Tree::getUID() {
 std::shared_ptr<detail::TreeContext> Tree::sharedContext() const {
   const detail::SpinGuard guard(context_guard_);
   return context_;
+}
+
+// Every write of context_ once the tree exists goes through here (or
+// setClock's own guarded swap); the caller destroys the old value, outside
+// the guard.
+std::shared_ptr<detail::TreeContext> Tree::exchangeContext(
+    std::shared_ptr<detail::TreeContext> next) noexcept {
+  const detail::SpinGuard guard(context_guard_);
+  context_.swap(next);
+  return next;
 }
 
 void Tree::requestHalt() {

@@ -287,6 +287,29 @@ TEST_F(ManualClockTest, SetClockFromAStatusCallbackIsRefused) {
   }
 }
 
+TEST_F(ManualClockTest, SetClockFromTheCallbackOfANodeWithItsOwnSignalIsRefused) {
+  // A node given a signal by setWakeUpInstance has a context of its own,
+  // which its notification reads and setClock's initialize() replaces.
+  auto tree = create(R"(<AlwaysSuccess name="leaf"/>)");
+  tree.rootNode()->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+  std::string error;
+  auto subscription = tree.rootNode()->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus now) {
+        if (now == NodeStatus::IDLE) {
+          try {
+            tree.setClock(std::make_shared<BT::ManualClock>());
+          } catch (const BT::LogicError& e) {
+            error = e.what();
+          }
+        }
+      });
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_NE(error.find("while a status change of the tree is being notified"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(tree.clock(), clock);
+}
+
 TEST_F(ManualClockTest, AHaltRequestedBeforeSetClockIsStillCarriedOut) {
   auto tree = create(R"(<Script code="ran := true"/>)");
   std::thread([&tree] { tree.requestHalt(); }).join();
@@ -324,6 +347,28 @@ TEST_F(ManualClockTest, OtherThreadsWakingOrHaltingTheTreeDuringSetClockAreSafe)
   other.join();
   EXPECT_GT(calls.load(), 0);
   EXPECT_LE(completed, 20000);
+}
+
+TEST_F(ManualClockTest, OtherThreadsHaltingATreeBeingReplacedAreSafe) {
+  // The reload pattern: a watchdog halts the tree while the tick thread
+  // assigns a newly created one to it (ASan saw the freed context read).
+  BT::Tree tree = create(R"(<AlwaysSuccess/>)");
+  std::atomic<bool> stop{false};
+  std::thread watchdog([&] {
+    while (!stop.load()) {
+      tree.requestHalt();
+      tree.emitWakeUpSignal();
+    }
+  });
+  int ticks = 0;
+  for (int i = 0; i < 2000; ++i) {
+    tree = create(R"(<AlwaysSuccess/>)");
+    ticks += tree.tickOnce() == NodeStatus::SUCCESS ? 1 : 0;
+  }
+  stop = true;
+  watchdog.join();
+  EXPECT_LE(ticks, 2000);
+  EXPECT_NE(tree.wakeUpSignal(), nullptr);
 }
 
 TEST_F(ManualClockTest, SetWakeUpInstanceKeepsTheTreesClock) {
