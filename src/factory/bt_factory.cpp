@@ -247,7 +247,10 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   }
   std::unique_ptr<TreeNode> node = _p->buildSubstitute(name, ID, config);
   if (!node) {
-    node = builder->second(name, config);
+    // Called through a copy: the node's constructor may unregister or
+    // replace this very builder, which destroys the factory's entry.
+    const NodeBuilder make = builder->second;
+    node = make(name, config);
   }
   detail::finishInstantiation(node, ID, _p->scripting_enums, config);
   return node;

@@ -302,11 +302,14 @@ class TreeBuilder {
   }
 
   // What the builder needs of a node type, found once per type and tree:
-  // the tree's copy of its manifest, its builder, whether it is built in.
+  // the tree's copy of its manifest, a copy of its builder, whether it is
+  // built in. A copy: a node's constructor may unregister or replace a
+  // builder (its own too) while the build goes on, and the factory's entry
+  // is then destroyed.
   struct NodeTypeInfo {
     std::string id;  // the registration ID
     const TreeNodeManifest* manifest = nullptr;
-    const NodeBuilder* builder = nullptr;
+    NodeBuilder builder;  // empty when the factory has none
     bool builtin = false;
   };
 
@@ -324,7 +327,9 @@ class TreeBuilder {
     info.id = id;
     info.manifest = manifest;
     auto builder = factory_.builders().find(id);
-    info.builder = builder != factory_.builders().end() ? &builder->second : nullptr;
+    if (builder != factory_.builders().end()) {
+      info.builder = builder->second;
+    }
     // builtinNodes() is a std::set of strings (the 4.x type).
     info.builtin = factory_.builtinNodes().count(id) != 0;
     return types_.insert(info.id, &info);  // the key views the stored ID
@@ -635,11 +640,11 @@ class TreeBuilder {
           config.other_attributes.empty()) {
         building.emplace(config, sharedFields(config, scope.prefix));
       }
-      if (substituted || type->builder == nullptr) {
+      if (substituted || !type->builder) {
         created = factory_.instantiateTreeNode(name, builder_id, config);
       } else {
         // What instantiateTreeNode does, with the builder found once per type.
-        created = (*type->builder)(name, config);
+        created = type->builder(name, config);
         finishInstantiation(created, builder_id, enums_, config);
       }
       KnownPorts known;

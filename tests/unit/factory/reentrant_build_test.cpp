@@ -18,7 +18,7 @@ namespace {
 BT::BehaviorTreeFactory* g_factory = nullptr;
 
 // What the node's constructor does with the factory.
-enum class Action { kReplaceMain, kClear, kBuildInner };
+enum class Action { kReplaceMain, kClear, kBuildInner, kReplaceOther, kUnregisterItself };
 Action g_action = Action::kReplaceMain;
 
 class UsesTheFactory : public BT::SyncActionNode {
@@ -35,6 +35,14 @@ class UsesTheFactory : public BT::SyncActionNode {
         break;
       case Action::kBuildInner:
         inner_ = g_factory->createTree("Inner");
+        break;
+      case Action::kReplaceOther:
+        g_factory->unregisterBuilder("Other");
+        g_factory->registerSimpleAction(
+            "Other", [](BT::TreeNode&) { return NodeStatus::FAILURE; });
+        break;
+      case Action::kUnregisterItself:
+        g_factory->unregisterBuilder("UsesTheFactory");
         break;
     }
   }
@@ -109,4 +117,35 @@ TEST_F(ReentrantBuild, ATreeBuiltByAConstructor_KeepsTheOuterTreesWarnings) {
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].message.find("Repeat"), std::string::npos) << warnings[0].message;
   EXPECT_NE(warnings[1].message.find("Parallel"), std::string::npos) << warnings[1].message;
+}
+
+// The builder of a node type is found once per tree build, and the build
+// keeps its own copy: a constructor that unregisters or replaces a builder
+// changes the trees built after this one (ASan: heap-use-after-free of the
+// factory's erased entry, also when the builder running is the one erased).
+TEST_F(ReentrantBuild, AConstructorReplacingABuilder_TheBuildKeepsTheBuilderItFound) {
+  g_action = Action::kReplaceOther;
+  factory.registerSimpleAction("Other",
+                               [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+  const char* const xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence><Other/><UsesTheFactory/><Other/></Sequence></BehaviorTree></root>)";
+  auto tree = factory.createTreeFromText(xml);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);  // both Other: the old builder
+  g_action = Action::kClear;  // the next build's constructor leaves the builders alone
+  auto next = factory.createTreeFromText(xml);
+  EXPECT_EQ(next.tickWhileRunning(), NodeStatus::FAILURE);  // the new one
+}
+
+TEST_F(ReentrantBuild, AConstructorUnregisteringItsOwnBuilder_TheBuildFinishes) {
+  g_action = Action::kUnregisterItself;
+  auto tree =
+      factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence><UsesTheFactory/><UsesTheFactory/></Sequence></BehaviorTree></root>)");
+  EXPECT_EQ(tree.subtrees[0]->nodes.size(), 3u);
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(factory.builders().count("UsesTheFactory"), 0u);
+  EXPECT_THROW(
+      factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <UsesTheFactory/></BehaviorTree></root>)"),
+      BT::RuntimeError);
 }
