@@ -28,7 +28,10 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::PImpl::buildSubstitute(
     if (builder == builders.end()) {
       throw RuntimeError("Substituted Node ID [", *substitute_id, "] not found");
     }
-    return builder->second(name, config);
+    // Called through a copy: the node's constructor may unregister or
+    // replace this very builder, which destroys the factory's entry.
+    const NodeBuilder make = builder->second;
+    return make(name, config);
   }
   std::shared_ptr<TestNodeConfig> test_config;
   if (const auto* by_value = std::get_if<TestNodeConfig>(rule)) {

@@ -13,6 +13,7 @@
 #include "loggers/log_file.h"
 #include "loggers/record_queue.h"
 #include "loggers/staged_transitions.h"
+#include "node/observer_list.h"
 #include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
@@ -116,6 +117,10 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   // which truncates the file: a logger that throws leaves it as it was.
   std::string header;
   detail::appendBtLogHeader(header, detail::writeTreeXmlForObservers(tree), 0);
+  // The nodes' contexts, the tree's clock and the subscription are read as
+  // one: Tree::setClock on the tick thread replaces them under this lock
+  // (a logger built on another thread read a freed context).
+  const detail::LinkScope link;
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
       if (node->UID() >= _p->node_of_uid.size()) {

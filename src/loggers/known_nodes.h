@@ -22,6 +22,10 @@
 
 namespace BT::detail {
 
+// indexed() and settle() read the tree's and the nodes' contexts, which
+// Tree::setClock replaces on the tick thread under the link lock: call them
+// under a detail::LinkScope (node/observer_list.h) held until the logger is
+// subscribed, so that what they saw is what the subscription sees.
 class KnownNodes {
  public:
   /// Adds a node the logger indexed (call once per distinct node).

@@ -5,6 +5,7 @@
 #include <typeinfo>
 
 #include "loggers/known_nodes.h"
+#include "node/observer_list.h"
 #include "node/transition_stamps.h"
 #include "node/tree_context.h"
 
@@ -25,6 +26,9 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
   node_by_uid_.assign(size_t(max_uid) + 1, nullptr);
   stats_by_uid_.assign(size_t(max_uid) + 1, nullptr);
   known_nodes_ = std::make_unique<detail::KnownNodes>();
+  // The nodes' contexts and the subscription are read as one: Tree::setClock
+  // on the tick thread replaces them under this lock (loggers/known_nodes.h).
+  const detail::LinkScope link;
   for (const auto& subtree : tree.subtrees) {
     for (const auto& node : subtree->nodes) {
       const TreeNode*& slot = node_by_uid_[node->UID()];

@@ -149,3 +149,36 @@ TEST_F(ReentrantBuild, AConstructorUnregisteringItsOwnBuilder_TheBuildFinishes) 
       <UsesTheFactory/></BehaviorTree></root>)"),
       BT::RuntimeError);
 }
+
+// A node a substitution rule builds goes through the factory's builder too.
+class UnregistersItselfWhenSubstituted : public BT::SyncActionNode {
+ public:
+  UnregistersItselfWhenSubstituted(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {
+    g_factory->unregisterBuilder("Substitute");
+  }
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus tick() override {
+    return label == "kept" ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+  std::string label;
+};
+
+TEST_F(ReentrantBuild, ASubstituteUnregisteringItsOwnBuilder_TheBuildFinishes) {
+  const std::string label = "kept";  // read by the builder after the constructor
+  factory.registerBuilder(
+      BT::CreateManifest<UnregistersItselfWhenSubstituted>("Substitute"),
+      [label](const std::string& name, const BT::NodeConfig& config) {
+        auto node = std::make_unique<UnregistersItselfWhenSubstituted>(name, config);
+        node->label = label;
+        return node;
+      });
+  factory.registerSimpleAction("Target",
+                               [](BT::TreeNode&) { return NodeStatus::FAILURE; });
+  factory.addSubstitutionRule("Target", "Substitute");
+  auto tree =
+      factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence><Target/></Sequence></BehaviorTree></root>)");
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(factory.builders().count("Substitute"), 0u);
+}

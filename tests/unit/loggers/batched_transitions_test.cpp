@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -481,6 +483,40 @@ TEST(BatchedTransitions, FileLogger2KeepsEveryRecordOfABacklogOfSeveralChunks) {
   for (size_t i = 1; i < log.transitions.size(); i++) {
     ASSERT_GE(log.transitions[i].time_us, log.transitions[i - 1].time_us) << i;
   }
+  std::filesystem::remove(path);
+}
+
+TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetClockAreSafe) {
+  // A logger may be created on another thread while the tick thread sets the
+  // clock between ticks; its constructor read the tree's context and clock,
+  // which setClock freed (ASan: heap-use-after-free in the constructor).
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kMixedTree, kSideTree));
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("canopy_setclock_race_" + std::to_string(::getpid()) + ".btlog");
+  std::atomic<bool> stop{false};
+  std::atomic<int> built{0};
+  std::thread loggers([&] {
+    while (!stop.load()) {
+      BT::TreeObserver observer(tree);
+      if (built.fetch_add(1) % 8 == 0) {
+        BT::FileLogger2 file(tree, path);
+      }
+    }
+  });
+  for (int i = 0; i < 20000 || built.load() < 50; ++i) {
+    tree.setClock(std::make_shared<BT::ManualClock>());
+    if (i % 100 == 0) {
+      tree.tickOnce();
+    }
+  }
+  stop = true;
+  loggers.join();
+  // A logger attached now counts every change of the tree's current context.
+  BT::TreeObserver last(tree);
+  tree.tickOnce();
+  EXPECT_EQ(last.getStatistics("first").success_count, 1u);
   std::filesystem::remove(path);
 }
 
