@@ -247,6 +247,12 @@ namespace detail {
 /// registry; empty Any when not possible.
 Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, const Any& value,
                     const std::type_info& wanted);
+/// The error of a failed read of `value` as the shared_ptr type `wanted`
+/// (conversion error `error`): for types the registry relates, that the
+/// object is not a `wanted` (a failed downcast), else castErrorMessage's.
+std::string polymorphicCastFailure(
+    const std::shared_ptr<PolymorphicCastRegistry>& registry, CastError error,
+    const Any& value, const std::type_info& wanted);
 /// The owner a port slot's or a script name's cached entry has before the
 /// entry is found: a blackboard that exists, so that the test "is the
 /// cached entry still valid" (owner's structureEpoch() equals the one
@@ -292,7 +298,8 @@ bool Blackboard::get(const std::string& key, T& value) const {
   if (entry->value.empty()) {
     return false;
   }
-  if (entry->value.convertTo(value) == detail::CastError::OK) {
+  const detail::CastError err = entry->value.convertTo(value);
+  if (err == detail::CastError::OK) {
     return true;
   }
   if constexpr (detail::IsSharedPtr<T>::value) {
@@ -301,6 +308,8 @@ bool Blackboard::get(const std::string& key, T& value) const {
       value = *cast.castPtr<T>();
       return true;
     }
+    throw std::runtime_error(detail::polymorphicCastFailure(
+        polymorphicCastRegistryPtr(), err, entry->value, typeid(T)));
   }
   value = entry->value.cast<T>();  // throws std::runtime_error with the reason
   return true;
@@ -361,6 +370,8 @@ Expected<Timestamp> Blackboard::getStamped(const std::string& key, T& value) con
         value = *cast.castPtr<T>();
         return Timestamp{entry->sequence_id, entry->stamp};
       }
+      return nonstd::make_unexpected(detail::polymorphicCastFailure(
+          polymorphicCastRegistryPtr(), err, entry->value, typeid(T)));
     }
     return nonstd::make_unexpected(
         detail::castErrorMessage(err, entry->value.type(), typeid(T), entry->value));

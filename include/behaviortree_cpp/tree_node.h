@@ -1066,6 +1066,8 @@ Expected<Timestamp> TreeNode::readEntryInto(
           destination = *cast.template castPtr<T>();
           return stamp;
         }
+        return nonstd::make_unexpected(detail::polymorphicCastFailure(
+            bb->polymorphicCastRegistryPtr(), err, entry.value, typeid(T)));
       }
     }
     return nonstd::make_unexpected(

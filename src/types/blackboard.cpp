@@ -5,6 +5,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "behaviortree_cpp/utils/polymorphic_cast_registry.hpp"
 #include "types/entry_key.h"
 #include "types/entry_read.h"
 #include "types/numeric_safety.h"
@@ -446,6 +447,20 @@ std::chrono::nanoseconds writeStamp() noexcept { return currentTickTime(); }
 Any polymorphicCast(const std::shared_ptr<PolymorphicCastRegistry>& registry, const Any& value,
                     const std::type_info& wanted) {
   return polymorphicCastImpl(registry, value, wanted);
+}
+
+std::string polymorphicCastFailure(
+    const std::shared_ptr<PolymorphicCastRegistry>& registry, CastError error,
+    const Any& value, const std::type_info& wanted) {
+  // "No known conversion" would be wrong where one is registered: the
+  // object held is of another class (a Cat read as a Dog).
+  if (registry && !value.empty() && registry->isConvertible(value.type(), wanted)) {
+    return StrCat("[Any::convert]: the object the [", demangle(value.type()),
+                  "] points to is not of the type [", demangle(wanted),
+                  "] wants (registerPolymorphicCast relates the two types; the "
+                  "dynamic_pointer_cast failed)");
+  }
+  return castErrorMessage(error, value.type(), wanted, value);
 }
 }  // namespace detail
 

@@ -141,7 +141,27 @@ TEST_F(PolymorphicPorts, BaseEntryIntoDerivedInputIsCheckedWhenRead) {
   // accepted at creation (a downcast may succeed) but the Animal is no Cat
   EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
   auto* listen = canopy_test::findNode<Listen<Cat>>(tree, "listen");
-  EXPECT_FALSE(listen->last_error.empty());
+  // It says the object is of another class, not that no conversion is known
+  // (the relation is registered); the same through the blackboard's getters.
+  const std::string not_a_cat = "points to is not of the type [std::shared_ptr<";
+  EXPECT_NE(listen->last_error.find(not_a_cat), std::string::npos) << listen->last_error;
+  EXPECT_NE(listen->last_error.find("Cat>]"), std::string::npos) << listen->last_error;
+  EXPECT_EQ(listen->last_error.find("no known safe conversion"), std::string::npos);
+  const auto stamped = tree.rootBlackboard()->getStamped<std::shared_ptr<Cat>>("pet");
+  ASSERT_FALSE(stamped);
+  EXPECT_NE(stamped.error().find(not_a_cat), std::string::npos) << stamped.error();
+  try {
+    const auto cat = tree.rootBlackboard()->get<std::shared_ptr<Cat>>("pet");
+    ADD_FAILURE() << "no exception: " << cat.get();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(not_a_cat), std::string::npos) << e.what();
+  }
+  // A type the registry does not relate keeps the conversion's own text.
+  tree.rootBlackboard()->set("number", 5);
+  const auto unrelated =
+      tree.rootBlackboard()->getStamped<std::shared_ptr<Cat>>("number");
+  ASSERT_FALSE(unrelated);
+  EXPECT_EQ(unrelated.error().find(not_a_cat), std::string::npos) << unrelated.error();
 
   // an Animal entry that holds a Cat downcasts fine
   auto blackboard = BT::Blackboard::create();
