@@ -245,11 +245,12 @@ std::unique_ptr<TreeNode> BehaviorTreeFactory::instantiateTreeNode(
   if (builder == _p->builders.end()) {
     throw RuntimeError("BehaviorTreeFactory: ID [", ID, "] not registered");
   }
+  // A copy, taken before any user code runs: a substitute's or the node's
+  // constructor may unregister or replace this very builder, which destroys
+  // the factory's entry.
+  const NodeBuilder make = builder->second;
   std::unique_ptr<TreeNode> node = _p->buildSubstitute(name, ID, config);
   if (!node) {
-    // Called through a copy: the node's constructor may unregister or
-    // replace this very builder, which destroys the factory's entry.
-    const NodeBuilder make = builder->second;
     node = make(name, config);
   }
   detail::finishInstantiation(node, ID, _p->scripting_enums, config);

@@ -19,8 +19,10 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
   // Attached during a tick of a tree that batches for another observer: what
   // the batch holds was recorded before this logger existed, and a delivery
   // gives a batch to every observer attached then. Delivered first, outside
-  // the link lock (observers run there). Only the tick's own thread delivers
-  // anything, and setClock is refused during a tick: the context stays.
+  // this function's link lock (observers run there; TreeObserver and
+  // FileLogger2 hold one of their own around this call, and deliver under
+  // it). Only the tick's own thread delivers anything, and setClock is
+  // refused during a tick: the context stays.
   if (root_node != nullptr) {
     std::shared_ptr<detail::TreeContext> ticking;
     {

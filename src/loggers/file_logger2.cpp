@@ -117,46 +117,58 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   // which truncates the file: a logger that throws leaves it as it was.
   std::string header;
   detail::appendBtLogHeader(header, detail::writeTreeXmlForObservers(tree), 0);
-  // The nodes' contexts, the tree's clock and the subscription are read as
-  // one: Tree::setClock on the tick thread replaces them under this lock
-  // (a logger built on another thread read a freed context).
-  const detail::LinkScope link;
-  for (const auto& subtree : tree.subtrees) {
-    for (const auto& node : subtree->nodes) {
-      if (node->UID() >= _p->node_of_uid.size()) {
-        _p->node_of_uid.resize(size_t(node->UID()) + 1, nullptr);
-      }
-      const TreeNode*& known = _p->node_of_uid[node->UID()];
-      if (known == node.get()) {
-        continue;  // listed twice
-      }
-      if (known != nullptr) {
-        _p->known_nodes.sharedUID();
-      }
-      known = node.get();
-      _p->known_nodes.indexed(tree, *node);
-    }
-  }
-  _p->known_nodes.settle(tree);
+  // Opened before the link lock below is taken: an open may block (a FIFO,
+  // a slow file system), and every attach, detach and node destruction of
+  // the process waits for that lock.
   if (const int error = _p->file.open(filepath); error != 0) {
     throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(),
                        "'): ", std::strerror(error));
   }
-  // T0 and the record times come from the same clock (the tree's), so the
-  // offsets are consistent whatever the platform's clocks do.
-  const auto& clock = tree.context() ? tree.context()->clock()
-                                     : detail::TreeContext::standalone()->clock();
-  _p->start_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                     clock.toTimePoint(clock.observerNow()).time_since_epoch())
-                     .count();
+  {
+    // The nodes' contexts, the tree's clock and the subscription are read
+    // as one: Tree::setClock on the tick thread replaces them under this
+    // lock (a logger built on another thread read a freed context).
+    const detail::LinkScope link;
+    for (const auto& subtree : tree.subtrees) {
+      for (const auto& node : subtree->nodes) {
+        if (node->UID() >= _p->node_of_uid.size()) {
+          _p->node_of_uid.resize(size_t(node->UID()) + 1, nullptr);
+        }
+        const TreeNode*& known = _p->node_of_uid[node->UID()];
+        if (known == node.get()) {
+          continue;  // listed twice
+        }
+        if (known != nullptr) {
+          _p->known_nodes.sharedUID();
+        }
+        known = node.get();
+        _p->known_nodes.indexed(tree, *node);
+      }
+    }
+    _p->known_nodes.settle(tree);
+    // T0 and the record times come from the same clock (the tree's), so the
+    // offsets are consistent whatever the platform's clocks do.
+    const auto& clock = tree.context() ? tree.context()->clock()
+                                       : detail::TreeContext::standalone()->clock();
+    _p->start_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                       clock.toTimePoint(clock.observerNow()).time_since_epoch())
+                       .count();
+    enableTransitionToIdle(true);
+    subscribeToTreeChanges(tree.rootNode());
+  }
+  // Outside the lock too. Changes meanwhile wait in the queue: only the
+  // writer, started below, writes records.
   header.resize(header.size() - 8);
   detail::appendLittleEndian(header, static_cast<uint64_t>(_p->start_us), 8);
-  _p->file.writeHeader(header.data(), header.size());
+  try {
+    _p->file.writeHeader(header.data(), header.size());
+  } catch (...) {
+    unsubscribeFromTreeChanges();  // no destructor runs for a constructor that throws
+    throw;
+  }
   // The most one chunk of staged changes makes: the writer never grows it.
   _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
                       kRecordSize);
-  enableTransitionToIdle(true);
-  subscribeToTreeChanges(tree.rootNode());
   _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
 }
 

@@ -11,6 +11,7 @@
 
 #include "node/inline_tick.h"
 #include "node/node_extras.h"
+#include "node/observer_list.h"
 #include "node/tree_context.h"
 #include "script/compiled_script.h"
 #include "util/interned_names.h"
@@ -293,6 +294,9 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
 }
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
+  // Under the link lock, as Tree::setClock replaces contexts: a logger
+  // attached or detached on another thread reads the node's context there.
+  const detail::LinkScope link;
   // The node keeps the clock of the tree it is in: its Sleep or Timeout
   // still reads the tree's ManualClock.
   std::shared_ptr<TreeClock> clock =

@@ -182,3 +182,22 @@ TEST_F(ReentrantBuild, ASubstituteUnregisteringItsOwnBuilder_TheBuildFinishes) {
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
   EXPECT_EQ(factory.builders().count("Substitute"), 0u);
 }
+
+TEST_F(ReentrantBuild,
+       ASubstituteBuilderUnregisteringTheOriginal_TheOriginalStillBuildsTheNode) {
+  // A substitute's builder that returns no node leaves the node to the
+  // original type's builder, which that builder's own code just erased.
+  factory.registerSimpleAction("Target",
+                               [](BT::TreeNode&) { return NodeStatus::FAILURE; });
+  factory.registerBuilder(BT::CreateManifest<BT::AlwaysSuccessNode>("GivesNothing"),
+                          [](const std::string&, const BT::NodeConfig&) {
+                            g_factory->unregisterBuilder("Target");
+                            return std::unique_ptr<BT::TreeNode>();
+                          });
+  factory.addSubstitutionRule("Target", "GivesNothing");
+  auto tree =
+      factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+      <Sequence><Target/></Sequence></BehaviorTree></root>)");
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::FAILURE);  // Target's own action
+  EXPECT_EQ(factory.builders().count("Target"), 0u);
+}

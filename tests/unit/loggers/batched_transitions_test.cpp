@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -518,6 +520,63 @@ TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetClockAreSafe) {
   tree.tickOnce();
   EXPECT_EQ(last.getStatistics("first").success_count, 1u);
   std::filesystem::remove(path);
+}
+
+TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetWakeUpInstanceAreSafe) {
+  // setWakeUpInstance replaces a node's context as setClock does (ASan:
+  // heap-use-after-free of the replaced context in a logger's detach).
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
+  std::atomic<bool> stop{false};
+  std::atomic<int> built{0};
+  std::thread loggers([&] {
+    while (!stop.load()) {
+      BT::TreeObserver observer(tree);
+      built++;
+    }
+  });
+  for (int i = 0; i < 20000 || built.load() < 200; ++i) {
+    leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+  }
+  stop = true;
+  loggers.join();
+  BT::TreeObserver last(tree);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(last.getStatistics("a").success_count, 1u);
+}
+
+TEST(BatchedTransitions, AFileLoggerWaitingToOpenItsFileBlocksNoOtherTree) {
+  // The open of a FIFO blocks until a reader comes; the process-wide lock
+  // that attaches, detaches and node destructions take is not held then.
+  const auto fifo = std::filesystem::temp_directory_path() /
+                    ("canopy_fifo_" + std::to_string(::getpid()) + ".btlog");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  BT::BehaviorTreeFactory factory;
+  const char* const xml = R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <AlwaysSuccess/></BehaviorTree></root>)";
+  auto logged = factory.createTreeFromText(xml);
+  std::thread logger_thread([&] { BT::FileLogger2 logger(logged, fifo); });
+  std::atomic<bool> destroyed{false};
+  std::thread other([&] {
+    {
+      auto unrelated = factory.createTreeFromText(xml);
+      BT::TreeObserver observer(unrelated);
+    }  // a detach and a destruction of observed nodes
+    destroyed = true;
+  });
+  for (int i = 0; i < 1000 && !destroyed.load(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(destroyed.load());  // before the logger's file had a reader
+  {
+    std::ifstream reader(fifo, std::ios::binary);  // lets the logger's open return
+    other.join();
+    logger_thread.join();
+  }
+  std::filesystem::remove(fifo);
 }
 
 TEST(BatchedTransitions, ALoggerAttachedBeforeSetClockStillCountsEverything) {
