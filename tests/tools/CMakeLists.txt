@@ -324,6 +324,11 @@ canopy_tool_test(CanopyReplay.EscapesControlCharactersOfANameDecodedFromReferenc
   TOOL canopy ARGS replay ${_logs}/newline_ref.btlog
   STDOUT_HAS "[0.000]: x\\n[9.999]: fake\\r\\t\\u0085\\u2028\\\\ IDLE -> RUNNING\n"
   STDERR_EMPTY)
+# Raw line ends and tabs in a value are spaces, as XML and the library read them.
+canopy_tool_test(CanopyReplay.ReadsRawLineEndsAndTabsOfAValueAsSpaces NEEDS_LOGS
+  TOOL canopy ARGS replay ${_logs}/raw_whitespace.btlog
+  STDOUT_HAS "[0.000]: xa  b c IDLE -> RUNNING\n"
+  STDERR_EMPTY)
 canopy_tool_test(CanopyReplay.SkipsDoctype_WhenItHasAnInternalSubset NEEDS_LOGS
   TOOL canopy ARGS replay ${_logs}/doctype.btlog
   STDOUT_HAS "${_logs}/doctype.btlog: tree 'Mission', 6 nodes, " STDERR_EMPTY)

@@ -23,7 +23,8 @@
 // * explicit_form.btlog: a node registered as "My Node", which the writer
 //   stores as <Action ID="My Node">, logged by FileLogger2;
 // * newline_ref.btlog: a name with &#10;, &#13;, &#9;, U+0085, U+2028 and a
-//   backslash (replay printed them raw: a name could fake a transition line).
+//   backslash (replay printed them raw: a name could fake a transition line);
+//   raw_whitespace.btlog: a raw newline, tab and CR LF in a name (spaces).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -154,6 +155,7 @@ int main(int argc, char** argv) {
     writeOneNode("raw_nonchar.btlog", "\xEF\xBF\xBE");
     writeOneNode("leading_zeros_ref.btlog", "&#x0000000041;");
     writeOneNode("newline_ref.btlog", "&#10;[9.999]: fake&#13;&#9;&#x85;&#x2028;\\");
+    writeOneNode("raw_whitespace.btlog", "a\n\tb\r\nc");
     writeExplicitFormLog(dir / "explicit_form.btlog");
     writeFile(dir / "doctype.btlog",
               btlogHeader("<!DOCTYPE root [ <!ELEMENT root ANY> ]>\n" + tree_xml) +

@@ -277,8 +277,15 @@ class Scanner {
         fail("'<' in an attribute value");
       } else if (text_[pos_] == '&') {
         readEntity(value);
+      } else if (text_[pos_] == '\r' && pos_ + 1 < text_.size() &&
+                 text_[pos_ + 1] == '\n') {
+        advance(1);  // one line end (XML 1.0 §2.11), made a space below
       } else {
-        value.push_back(text_[pos_]);
+        // Attribute-value normalisation (XML 1.0 §3.3.3), as the library's
+        // reader does: a raw line end or tab is a space; one written as a
+        // character reference (&#10;) stays what it is.
+        const char c = text_[pos_];
+        value.push_back(c == '\n' || c == '\r' || c == '\t' ? ' ' : c);
         advance(1);
       }
     }
