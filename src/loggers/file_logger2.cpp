@@ -162,14 +162,17 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   detail::appendLittleEndian(header, static_cast<uint64_t>(_p->start_us), 8);
   try {
     _p->file.writeHeader(header.data(), header.size());
+    // The most one chunk of staged changes makes: the writer never grows it.
+    _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
+                        kRecordSize);
+    _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
   } catch (...) {
-    unsubscribeFromTreeChanges();  // no destructor runs for a constructor that throws
+    // ~FileLogger2 does not run for a constructor that throws, and _p goes
+    // before the base's destructor unsubscribes: a tick meanwhile would
+    // reach a freed _p.
+    unsubscribeFromTreeChanges();
     throw;
   }
-  // The most one chunk of staged changes makes: the writer never grows it.
-  _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
-                      kRecordSize);
-  _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
 }
 
 FileLogger2::~FileLogger2() {

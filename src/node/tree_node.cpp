@@ -294,6 +294,15 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
 }
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
+  // A notification of this node (a status callback calling this) reads the
+  // context until it returns.
+  if (context_ && context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
+    throw LogicError("setWakeUpInstance: called while a status change of node '",
+                     fullPath(),
+                     "' is being notified (from a status callback or a logger)");
+  }
+  // Kept until after the link lock: the lists retired under it name it.
+  const std::shared_ptr<detail::TreeContext> previous = context_;
   // Under the link lock, as Tree::setClock replaces contexts: a logger
   // attached or detached on another thread reads the node's context there.
   const detail::LinkScope link;

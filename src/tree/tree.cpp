@@ -135,11 +135,21 @@ void Tree::shareNodeArena(detail::NodeBlockArena* arena) noexcept {
 }
 
 void Tree::initialize() {
+  // A node's own context (setWakeUpInstance) that this replaces is kept
+  // until the link lock is released: a logger attached or detached on
+  // another thread reads the nodes' contexts under it, and the observer
+  // lists retired meanwhile, freed after it, name them.
+  std::vector<std::shared_ptr<detail::TreeContext>> replaced;
+  const detail::LinkScope link;
   if (!context_) {
     exchangeContext(std::make_shared<detail::TreeContext>());
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
+      const std::shared_ptr<detail::TreeContext>& own = node->treeContext();
+      if (own && own != context_) {
+        replaced.push_back(own);
+      }
       node->setTreeContext(context_);
     }
   }

@@ -539,12 +539,39 @@ TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetWakeUpInstanceAreSa
   });
   for (int i = 0; i < 20000 || built.load() < 200; ++i) {
     leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+    if (i % 2 == 1) {
+      tree.initialize();  // gives the leaf the tree's context again
+    }
   }
   stop = true;
   loggers.join();
   BT::TreeObserver last(tree);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(last.getStatistics("a").success_count, 1u);
+}
+
+TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
+  // The notification in progress reads the context the call would free.
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
+  leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+  std::string error;
+  auto subscription = leaf->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode& node, NodeStatus, NodeStatus) {
+        try {
+          const_cast<BT::TreeNode&>(node).setWakeUpInstance(
+              std::make_shared<BT::WakeUpSignal>());
+        } catch (const BT::LogicError& e) {
+          error = e.what();
+        }
+      });
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_NE(error.find("is being notified"), std::string::npos) << error;
+  subscription.reset();
+  leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());  // outside: fine
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
 }
 
 TEST(BatchedTransitions, AFileLoggerWaitingToOpenItsFileBlocksNoOtherTree) {
