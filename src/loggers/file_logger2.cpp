@@ -154,7 +154,12 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
                        clock.toTimePoint(clock.observerNow()).time_since_epoch())
                        .count();
     enableTransitionToIdle(true);
-    subscribeToTreeChanges(tree.rootNode());
+    try {
+      subscribeToTreeChanges(tree.rootNode());
+    } catch (...) {
+      unsubscribeFromTreeChanges();  // from the nodes it reached (see below)
+      throw;
+    }
   }
   // Outside the lock too. Changes meanwhile wait in the queue: only the
   // writer, started below, writes records.

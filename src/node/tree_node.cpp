@@ -295,8 +295,11 @@ void TreeNode::setTreeContext(std::shared_ptr<detail::TreeContext> context) {
 
 void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
   // A notification of this node (a status callback calling this) reads the
-  // context until it returns.
-  if (context_ && context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
+  // context until it returns; the swap below frees a context that only
+  // this node holds (its own, from an earlier call: a tree, a timer or a
+  // logger holding it keeps it alive).
+  if (context_ && context_.use_count() == 1 &&
+      context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
     throw LogicError("setWakeUpInstance: called while a status change of node '",
                      fullPath(),
                      "' is being notified (from a status callback or a logger)");

@@ -570,6 +570,25 @@ TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_NE(error.find("is being notified"), std::string::npos) << error;
   subscription.reset();
+  // On the tree's context (which the tree keeps alive) it is allowed.
+  tree.initialize();
+  error.clear();
+  int calls = 0;
+  auto on_tree_context = leaf->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode& node, NodeStatus, NodeStatus) {
+        if (calls++ == 0) {
+          try {
+            const_cast<BT::TreeNode&>(node).setWakeUpInstance(
+                std::make_shared<BT::WakeUpSignal>());
+          } catch (const BT::LogicError& e) {
+            error = e.what();
+          }
+        }
+      });
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(error, "");
+  EXPECT_GT(calls, 0);
+  on_tree_context.reset();
   leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());  // outside: fine
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
 }
