@@ -558,15 +558,18 @@ TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
   BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
   leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
   std::string error;
-  auto subscription = leaf->subscribeToStatusChange(
-      [&](BT::TimePoint, const BT::TreeNode& node, NodeStatus, NodeStatus) {
-        try {
-          const_cast<BT::TreeNode&>(node).setWakeUpInstance(
-              std::make_shared<BT::WakeUpSignal>());
-        } catch (const BT::LogicError& e) {
-          error = e.what();
-        }
-      });
+  // Gives the notified node a new signal, keeping the refusal's text.
+  const auto newSignal = [&error](const BT::TreeNode& node) {
+    try {
+      const_cast<BT::TreeNode&>(node).setWakeUpInstance(
+          std::make_shared<BT::WakeUpSignal>());
+    } catch (const BT::LogicError& e) {
+      error = e.what();
+    }
+  };
+  auto subscription =
+      leaf->subscribeToStatusChange([&](BT::TimePoint, const BT::TreeNode& node,
+                                        NodeStatus, NodeStatus) { newSignal(node); });
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_NE(error.find("is being notified"), std::string::npos) << error;
   subscription.reset();
@@ -577,12 +580,7 @@ TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
   auto on_tree_context = leaf->subscribeToStatusChange(
       [&](BT::TimePoint, const BT::TreeNode& node, NodeStatus, NodeStatus) {
         if (calls++ == 0) {
-          try {
-            const_cast<BT::TreeNode&>(node).setWakeUpInstance(
-                std::make_shared<BT::WakeUpSignal>());
-          } catch (const BT::LogicError& e) {
-            error = e.what();
-          }
+          newSignal(node);
         }
       });
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
