@@ -104,7 +104,7 @@ class NotificationScope {
 
 /// Frees `old` once no notification of `context` can be reading it.
 inline void freeWhenUnread(const ObserverList* old, TreeContext& context) {
-  while (context.notifications_running.load(std::memory_order_seq_cst) != 0) {
+  while (context.notifying()) {
     std::this_thread::yield();
   }
   delete old;

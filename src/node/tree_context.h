@@ -96,6 +96,10 @@ class TreeContext {
   /// Status notifications of this tree's nodes running now (a grace period
   /// for detaching observers, see src/node/status_observers.cpp).
   std::atomic<uint32_t> notifications_running{0};
+  /// A notification reads this context now: it must not be freed.
+  bool notifying() const noexcept {
+    return notifications_running.load(std::memory_order_seq_cst) != 0;
+  }
 
   /// Nodes whose context this is now, and how many times a node was given
   /// it (TreeNode::setTreeContext, ~TreeNode). A logger that knew every

@@ -298,8 +298,7 @@ void TreeNode::setWakeUpInstance(std::shared_ptr<WakeUpSignal> instance) {
   // context until it returns; the swap below frees a context that only
   // this node holds (its own, from an earlier call: a tree, a timer or a
   // logger holding it keeps it alive).
-  if (context_ && context_.use_count() == 1 &&
-      context_->notifications_running.load(std::memory_order_seq_cst) != 0) {
+  if (context_ && context_.use_count() == 1 && context_->notifying()) {
     throw LogicError("setWakeUpInstance: called while a status change of node '",
                      fullPath(),
                      "' is being notified (from a status callback or a logger)");

@@ -262,11 +262,7 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
   // reset of the completed root after a tick) reads the context it was
   // called for until it returns: the tree's, or a node's own (given by
   // setWakeUpInstance), which initialize() below replaces too.
-  const auto notifying = [](const detail::TreeContext* context) {
-    return context != nullptr &&
-           context->notifications_running.load(std::memory_order_seq_cst) != 0;
-  };
-  bool notified = notifying(context_.get());
+  bool notified = context_ && context_->notifying();
   for (const auto& subtree : subtrees) {
     for (const auto& node : subtree->nodes) {
       if (node->status() == NodeStatus::RUNNING) {
@@ -274,7 +270,8 @@ void Tree::setClock(std::shared_ptr<TreeClock> clock) {
                          "' is RUNNING; set the clock before ticking or after haltTree()");
       }
       const detail::TreeContext* own = node->treeContext().get();
-      notified = notified || (own != context_.get() && notifying(own));
+      notified =
+          notified || (own != nullptr && own != context_.get() && own->notifying());
     }
   }
   // A tree whose root is a leaf is not RUNNING during the leaf's tick, nor
