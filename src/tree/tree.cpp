@@ -140,6 +140,19 @@ void Tree::initialize() {
   // another thread reads the nodes' contexts under it, and the observer
   // lists retired meanwhile, freed after it, name them.
   std::vector<std::shared_ptr<detail::TreeContext>> replaced;
+  // A node's own context that only the node holds is freed here: refused,
+  // before anything changes, while a notification reads it (a status
+  // callback of that node calling this), as setWakeUpInstance refuses it.
+  for (const auto& subtree : subtrees) {
+    for (const auto& node : subtree->nodes) {
+      const std::shared_ptr<detail::TreeContext>& own = node->treeContext();
+      if (own && own != context_ && own.use_count() == 1 && own->notifying()) {
+        throw LogicError("Tree::initialize: called while a status change of node '",
+                         node->fullPath(),
+                         "' is being notified (from a status callback or a logger)");
+      }
+    }
+  }
   const detail::LinkScope link;
   if (!context_) {
     exchangeContext(std::make_shared<detail::TreeContext>());

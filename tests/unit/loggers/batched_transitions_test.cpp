@@ -591,6 +591,33 @@ TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
 }
 
+TEST(BatchedTransitions, InitializeFromACallbackOfANodeWithItsOwnContextIsRefused) {
+  // initialize() gives the node the tree's context again, which frees the
+  // node's own one: the notification in progress reads it (ASan before).
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
+  leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
+  std::string error;
+  auto subscription = leaf->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus) {
+        try {
+          tree.initialize();
+        } catch (const BT::LogicError& e) {
+          error = e.what();
+        }
+      });
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_NE(error.find("Tree::initialize"), std::string::npos) << error;
+  EXPECT_NE(error.find("'a'"), std::string::npos) << error;
+  subscription.reset();
+  tree.initialize();  // outside a notification: fine
+  BT::TreeObserver observer(tree);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(observer.getStatistics("a").success_count, 1u);
+}
+
 TEST(BatchedTransitions, AFileLoggerWaitingToOpenItsFileBlocksNoOtherTree) {
   // The open of a FIFO blocks until a reader comes; the process-wide lock
   // that attaches, detaches and node destructions take is not held then.
