@@ -49,6 +49,7 @@ btcpp_unit_test(unit_node
 btcpp_unit_test(unit_nodes
   unit/nodes/sequence_test.cpp
   unit/nodes/fallback_test.cpp
+  unit/nodes/halt_during_tick_test.cpp
   unit/nodes/reactive_test.cpp
   unit/nodes/parallel_test.cpp
   unit/nodes/if_then_else_while_test.cpp

@@ -144,6 +144,14 @@ void CoroActionNode::setStatusRunningAndYield() {
 }
 
 NodeStatus CoroActionNode::executeTick() {
+  if (_p->inside) {
+    // Its own tree ticked from its tick() (or a callback it triggered): the
+    // running coroutine has no suspended fiber to resume (an assertion in
+    // Boost.Context, a null resume without it).
+    throw LogicError("CoroActionNode [", fullPath(),
+                     "]: ticked while its coroutine runs (its tree ticked from its own "
+                     "tick(), or a callback it triggered); a coroutine cannot resume itself");
+  }
   if (_p->running && hasTickExtras()) {
     // A resumed coroutine is past the algorithm's pre-checks: they run here,
     // as a RUNNING node of any other kind gets them (`_while`, which halts it

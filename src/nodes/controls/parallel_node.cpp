@@ -98,15 +98,16 @@ NodeStatus ParallelNode::tick() {
     return tickWithDegenerateThresholds(success_needed, failure_allowed);
   }
   // The thresholds can only be reached when a counter changes, so they are
-  // tested after a completion or a skip, not after every child. `counted`
-  // is what the success threshold compares: the successes, plus this tick's
-  // skips when they count as successes (success_count < 0); a local, so the
-  // common case (a child succeeds) tests it without reloading the members.
+  // tested after a completion or a skip, not after every child. What the
+  // success threshold compares is the successes, plus this tick's skips
+  // when they count as successes (success_count < 0). The counts are the
+  // members, read after each child: a halt during a child's tick (a
+  // haltTree() from it) clears them, as it cleared 4.x's.
   const bool skips_count_as_successes = success_threshold_ < 0;
   TreeNode* const* children = children_nodes_.data();
   uint8_t* completed = completed_.data();
   size_t skipped_count = 0;
-  size_t counted = success_count_;
+  size_t skips_counted = 0;
   for (size_t i = 0; i < children_count; i++) {
     if (completed[i] != 0) {
       continue;
@@ -115,7 +116,6 @@ NodeStatus ParallelNode::tick() {
     if (__builtin_expect(child_status == NodeStatus::SUCCESS, 1)) {
       completed[i] = 1;
       success_count_++;
-      counted++;
     } else if (child_status == NodeStatus::RUNNING) {
       continue;
     } else if (child_status == NodeStatus::FAILURE) {
@@ -130,11 +130,11 @@ NodeStatus ParallelNode::tick() {
       continue;
     } else if (child_status == NodeStatus::SKIPPED) {
       skipped_count++;
-      counted += skips_count_as_successes ? 1 : 0;
+      skips_counted += skips_count_as_successes ? 1 : 0;
     } else {
       detail::throwChildReturnedIdle(*this);
     }
-    if (counted >= success_needed) {
+    if (success_count_ + skips_counted >= success_needed) {
       clear();
       detail::resetAllChildren(*this);
       return NodeStatus::SUCCESS;

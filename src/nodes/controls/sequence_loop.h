@@ -8,14 +8,15 @@
 #pragma once
 
 #include "behaviortree_cpp/control_node.h"
-#include "nodes/child_status.h"
 #include "node/notify_transition.h"
+#include "nodes/child_status.h"
 
 namespace BT::detail {
 
 /// The start of a Sequence or Fallback tick: a new run (the node was IDLE
 /// or SKIPPED) forgets the skipped children, and the node is RUNNING.
-inline __attribute__((always_inline)) void startRun(TreeNode& node, size_t& skipped_count) {
+inline __attribute__((always_inline)) void startRun(TreeNode& node,
+                                                    size_t& skipped_count) {
   const NodeStatus prev = node.status();
   if (!isStatusActive(prev)) {
     skipped_count = 0;
@@ -46,10 +47,12 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
       if constexpr (kYield) {
         prev_status = child->status();
       }
-      const NodeStatus child_status = detail::InlineTick::runRecordingInline<kNext>(*child);
+      const NodeStatus child_status =
+          detail::InlineTick::runRecordingInline<kNext>(*child);
       if (__builtin_expect(child_status == kNext, 1)) {
         if constexpr (kYield) {
-          if (prev_status == NodeStatus::IDLE && i + 1 < count && parent.requiresWakeUp()) {
+          if (prev_status == NodeStatus::IDLE && i + 1 < count &&
+              parent.requiresWakeUp()) {
             // Advanced first: if the signal throws, the handler below keeps
             // the completed child behind the index.
             ++i;
@@ -82,6 +85,58 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
 inline __attribute__((always_inline)) void resetAllChildren(const ControlNode& node) {
   const std::vector<TreeNode*>& children = node.children();
   InlineTick::resetChildren(children.data(), children.data() + children.size());
+}
+
+/// The tick of a Sequence (`kNext` SUCCESS) or a Fallback (`kNext` FAILURE):
+/// the children from `current_child_idx` on while they return `kNext`.
+/// `current_child_idx` and `skipped_count` are the node's members.
+template <NodeStatus kNext>
+inline __attribute__((always_inline)) NodeStatus tickSequenceOrFallback(
+    ControlNode& node, size_t& current_child_idx, size_t& skipped_count, bool async) {
+  constexpr NodeStatus kOther =
+      kNext == NodeStatus::SUCCESS ? NodeStatus::FAILURE : NodeStatus::SUCCESS;
+  const std::vector<TreeNode*>& children = node.children();
+  const size_t children_count = children.size();
+  startRun(node, skipped_count);
+
+  // The index is a local: a member cannot stay in a register across the
+  // children's virtual calls. The skipped count is the member itself: it
+  // changes only on a SKIPPED child, and as a local it took a register
+  // (spilled to the stack) for the whole loop.
+  size_t index = current_child_idx;
+  NodeStatus stop;
+  try {
+    stop = async ? tickChildrenWhile<kNext, true>(node, children.data(), children_count,
+                                                  index, skipped_count)
+                 : tickChildrenWhile<kNext, false>(node, children.data(), children_count,
+                                                   index, skipped_count);
+  } catch (...) {
+    // As 4.x's members would be: the next tick resumes at the child that threw.
+    if (node.status() != NodeStatus::IDLE) {
+      current_child_idx = index;
+    }
+    throw;
+  }
+  if (stop == NodeStatus::RUNNING) {
+    // Unless this node was halted during the child's tick (a haltTree()
+    // from the child or from a status callback): the halt left it IDLE with
+    // the index 0, which 4.x's member index kept, so the next tick starts
+    // from the first child.
+    if (node.status() != NodeStatus::IDLE) {
+      current_child_idx = index;
+    }
+    return NodeStatus::RUNNING;
+  }
+  if (stop == kOther) {
+    resetAllChildren(node);
+    current_child_idx = 0;
+    return kOther;
+  }
+  const bool all_skipped = (skipped_count == children_count);
+  resetAllChildren(node);
+  current_child_idx = 0;
+  skipped_count = 0;
+  return all_skipped ? NodeStatus::SKIPPED : kNext;
 }
 
 }  // namespace BT::detail
