@@ -124,7 +124,8 @@ class Tree {
   /// Canopy extension: replaces the clock (and the timer thread). Only while
   /// no node is RUNNING and no tick of this tree is in progress (a call from
   /// inside one, also through a tree ticked by one of its nodes): LogicError
-  /// otherwise.
+  /// otherwise. Call it on the thread that ticks the tree, or while none
+  /// does (docs/testing.md).
   void setClock(std::shared_ptr<TreeClock> clock);
 
   /// One tick of the root, ignoring wake-up signals. Throws RuntimeError("Empty Tree").

@@ -24,6 +24,8 @@ class SleepNode : public StatefulActionNode {
 
  private:
   void cancelTimer();
+  /// Arms the timer of a new sleep of `msec`.
+  void startTimer(unsigned msec);
 
   std::atomic<bool> timer_waiting_{false};
   detail::NodeTimer timer_;

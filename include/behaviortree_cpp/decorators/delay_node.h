@@ -26,6 +26,8 @@ class DelayNode : public DecoratorNode {
  private:
   NodeStatus tick() override;
   void cancelTimer();
+  /// Arms the timer of a new wait.
+  void startDelay();
 
   unsigned msec_ = 0;
   bool read_parameter_from_ports_ = false;

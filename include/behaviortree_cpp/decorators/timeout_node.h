@@ -29,6 +29,8 @@ class TimeoutNode : public DecoratorNode {
  private:
   NodeStatus tick() override;
   void cancelTimer();
+  /// Arms the timer of a new run (the flags of the run reset).
+  void startTimeout();
 
   unsigned msec_ = 0;
   bool read_parameter_from_ports_ = false;

@@ -25,18 +25,8 @@ NodeStatus SleepNode::onStart() {
   if (msec == 0) {
     return NodeStatus::SUCCESS;
   }
-  const auto start_timer = [this, msec] {
-    cancelTimer();
-    timer_waiting_ = true;
-    detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec),
-                         [this](bool aborted) {
-                           if (!aborted) {
-                             timer_waiting_ = false;
-                             emitWakeUpSignal();
-                           }
-                         });
-  };
-  start_timer();
+
+  startTimer(msec);
   // After the timer is armed: an observer of this change may throw, and the
   // next tick must still wait (it found no timer and succeeded at once).
   setStatus(NodeStatus::RUNNING);
@@ -45,9 +35,21 @@ NodeStatus SleepNode::onStart() {
     // callback), which cancelled the timer: the sleep starts again, as in
     // 4.x, which armed its timer after the notification (this Sleep
     // returned SUCCESS at the next tick without sleeping).
-    start_timer();
+    startTimer(msec);
   }
   return NodeStatus::RUNNING;
+}
+
+void SleepNode::startTimer(unsigned msec) {
+  cancelTimer();
+  timer_waiting_ = true;
+  detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec),
+                       [this](bool aborted) {
+                         if (!aborted) {
+                           timer_waiting_ = false;
+                           emitWakeUpSignal();
+                         }
+                       });
 }
 
 NodeStatus SleepNode::onRunning() {

@@ -30,11 +30,14 @@ inline __attribute__((always_inline)) void startRun(TreeNode& node,
 /// `index` and `skipped` are updated, also when a child throws: `index` is
 /// then the child that threw, where 4.x's member index stops, so a tick
 /// after the exception resumes there instead of ticking again the children
-/// that completed before it.
+/// that completed before it. `published`, when given, is the parent's
+/// member index: each child's index is stored there before its tick (one
+/// store), so that a halt of the parent during that tick, which sets it
+/// to 0, is not undone (see tickSequenceOrFallback).
 template <NodeStatus kNext, bool kYield>
 inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
     TreeNode& parent, TreeNode* const* children, size_t count, size_t& index,
-    size_t& skipped) {
+    size_t& skipped, size_t* published = nullptr) {
   // A counted for loop with `continue` for the common case: g++ then
   // closes the loop with one compare and branch, where a while loop that
   // increments on two paths made it jump back through a shared block.
@@ -43,6 +46,9 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
   try {
     for (; i < count; ++i) {
       TreeNode* child = children[i];
+      if (published != nullptr) {
+        *published = i;
+      }
       NodeStatus prev_status = NodeStatus::IDLE;
       if constexpr (kYield) {
         prev_status = child->status();
@@ -57,6 +63,9 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
             // the completed child behind the index.
             ++i;
             index = i;
+            if (published != nullptr && *published == i - 1) {
+              *published = i;  // unless a halt during the child's tick set it to 0
+            }
             parent.emitWakeUpSignal();
             return NodeStatus::RUNNING;
           }
@@ -90,6 +99,16 @@ inline __attribute__((always_inline)) void resetAllChildren(const ControlNode& n
 /// The tick of a Sequence (`kNext` SUCCESS) or a Fallback (`kNext` FAILURE):
 /// the children from `current_child_idx` on while they return `kNext`.
 /// `current_child_idx` and `skipped_count` are the node's members.
+///
+/// The index is a local in the loop (a member cannot stay in a register
+/// across the children's virtual calls), published to the member before
+/// each child's tick. A halt of this node during a child's tick (haltTree()
+/// from the child or from a status callback) sets the member to 0; since
+/// nothing writes the local back, the next tick starts from the first
+/// child, as with 4.x's member index. A halt during an earlier child is
+/// overwritten by the next child's index: the tick goes on to the child
+/// that stops it, where the next tick resumes (4.x too, for a halt in the
+/// first child; its member counted on from 0 after a later one).
 template <NodeStatus kNext>
 inline __attribute__((always_inline)) NodeStatus tickSequenceOrFallback(
     ControlNode& node, size_t& current_child_idx, size_t& skipped_count, bool async) {
@@ -99,33 +118,18 @@ inline __attribute__((always_inline)) NodeStatus tickSequenceOrFallback(
   const size_t children_count = children.size();
   startRun(node, skipped_count);
 
-  // The index is a local: a member cannot stay in a register across the
-  // children's virtual calls. The skipped count is the member itself: it
-  // changes only on a SKIPPED child, and as a local it took a register
-  // (spilled to the stack) for the whole loop.
+  // The skipped count is the member itself: it changes only on a SKIPPED
+  // child, and as a local it took a register (spilled to the stack) for the
+  // whole loop. A child that throws leaves the member index at itself (the
+  // next tick resumes there, as 4.x's), or at 0 after a halt.
   size_t index = current_child_idx;
-  NodeStatus stop;
-  try {
-    stop = async ? tickChildrenWhile<kNext, true>(node, children.data(), children_count,
-                                                  index, skipped_count)
-                 : tickChildrenWhile<kNext, false>(node, children.data(), children_count,
-                                                   index, skipped_count);
-  } catch (...) {
-    // As 4.x's members would be: the next tick resumes at the child that threw.
-    if (node.status() != NodeStatus::IDLE) {
-      current_child_idx = index;
-    }
-    throw;
-  }
+  const NodeStatus stop =
+      async ? tickChildrenWhile<kNext, true>(node, children.data(), children_count, index,
+                                             skipped_count, &current_child_idx)
+            : tickChildrenWhile<kNext, false>(node, children.data(), children_count,
+                                              index, skipped_count, &current_child_idx);
   if (stop == NodeStatus::RUNNING) {
-    // Unless this node was halted during the child's tick (a haltTree()
-    // from the child or from a status callback): the halt left it IDLE with
-    // the index 0, which 4.x's member index kept, so the next tick starts
-    // from the first child.
-    if (node.status() != NodeStatus::IDLE) {
-      current_child_idx = index;
-    }
-    return NodeStatus::RUNNING;
+    return NodeStatus::RUNNING;  // the member: the running child, or 0 after a halt
   }
   if (stop == kOther) {
     resetAllChildren(node);

@@ -29,6 +29,19 @@ void DelayNode::halt() {
   DecoratorNode::halt();
 }
 
+void DelayNode::startDelay() {
+  cancelTimer();  // a previous timer must not complete this new wait
+  delay_complete_ = false;
+  delay_started_ = true;
+  detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec_),
+                       [this](bool aborted) {
+                         if (!aborted) {
+                           delay_complete_ = true;
+                           emitWakeUpSignal();
+                         }
+                       });
+}
+
 NodeStatus DelayNode::tick() {
   if (read_parameter_from_ports_) {
     if (auto read = getInput("delay_msec", msec_); !read) {
@@ -36,19 +49,16 @@ NodeStatus DelayNode::tick() {
     }
   }
   if (!delay_started_) {
-    cancelTimer();  // a previous timer must not complete this new wait
-    delay_complete_ = false;
-    delay_started_ = true;
-    detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec_),
-                         [this](bool aborted) {
-                           if (!aborted) {
-                             delay_complete_ = true;
-                             emitWakeUpSignal();
-                           }
-                         });
+    startDelay();
     // After the timer is armed: an observer of this change may throw, and
     // the next tick then goes on waiting for a timer that exists.
     setStatus(NodeStatus::RUNNING);
+    if (!delay_started_) {
+      // Halted by an observer of that change (a haltTree() from its
+      // callback), which cancelled the timer: the wait starts again (it
+      // waited for no timer until a later tick).
+      startDelay();
+    }
   }
   if (!delay_complete_) {
     return NodeStatus::RUNNING;  // the child is not ticked while waiting

@@ -30,6 +30,29 @@ void TimeoutNode::halt() {
   DecoratorNode::halt();
 }
 
+void TimeoutNode::startTimeout() {
+  cancelTimer();
+  timeout_started_ = true;
+  child_ticked_ = false;
+  timeout_expired_ = false;
+  if (msec_ > 0) {
+    // The timer only raises a flag; the child is halted in tick(), on the
+    // tick thread, so its halt() never races with its tick(). A
+    // ThreadedAction whose worker finished before the deadline has not
+    // timed out (4.x's timer found the status its worker had stored): the
+    // next tick publishes its result.
+    detail::armNodeTimer(
+        timer_, *this, std::chrono::milliseconds(msec_), [this](bool aborted) {
+          const TreeNode* watched = child();
+          if (!aborted &&
+              (watched == nullptr || !detail::InlineTick::finishedOffThread(*watched))) {
+            timeout_expired_ = true;
+            emitWakeUpSignal();
+          }
+        });
+  }
+}
+
 NodeStatus TimeoutNode::tick() {
   if (read_parameter_from_ports_) {
     if (auto read = getInput("msec", msec_); !read) {
@@ -37,29 +60,16 @@ NodeStatus TimeoutNode::tick() {
     }
   }
   if (!timeout_started_) {
-    cancelTimer();
-    timeout_started_ = true;
-    child_ticked_ = false;
-    timeout_expired_ = false;
-    if (msec_ > 0) {
-      // The timer only raises a flag; the child is halted here, on the
-      // tick thread, so its halt() never races with its tick(). A
-      // ThreadedAction whose worker finished before the deadline has not
-      // timed out (4.x's timer found the status its worker had stored): the
-      // next tick publishes its result.
-      detail::armNodeTimer(
-          timer_, *this, std::chrono::milliseconds(msec_), [this](bool aborted) {
-            const TreeNode* watched = child();
-            if (!aborted && (watched == nullptr ||
-                             !detail::InlineTick::finishedOffThread(*watched))) {
-              timeout_expired_ = true;
-              emitWakeUpSignal();
-            }
-          });
-    }
+    startTimeout();
     // After the timer is armed: an observer of this change may throw, and
     // the next tick then goes on with a timer that exists.
     setStatus(NodeStatus::RUNNING);
+    if (!timeout_started_) {
+      // Halted by an observer of that change (a haltTree() from its
+      // callback), which cancelled the timer: the run starts again, as 4.x
+      // armed its timer after the notification (the child ran with none).
+      startTimeout();
+    }
   }
   // Only a child ticked in this run times out (03 §4.7: the timer acts on a
   // RUNNING child): a timer that fired before the child's first tick (the

@@ -58,12 +58,14 @@ class HaltsThenSucceeds : public BT::SyncActionNode {
       : BT::SyncActionNode(name, config) {}
   static BT::PortsList providedPorts() { return {}; }
   NodeStatus tick() override {
+    ticks++;
     if (halt_target != nullptr) {
       halt_target->haltTree();
     }
     return NodeStatus::SUCCESS;
   }
   BT::Tree* halt_target = nullptr;
+  int ticks = 0;
 };
 
 /// A coroutine that ticks `*tree` (its own) from its first step.
@@ -136,6 +138,25 @@ TEST_F(HaltDuringTick, SequencesAndFallbacksStartAgainFromTheirFirstChild) {
   }
 }
 
+TEST_F(HaltDuringTick, AHaltDuringAnEarlierChildLetsTheSequenceResumeAtTheRunningOne) {
+  // As 4.x's member index did: the halt set it to 0, the completed child
+  // moved it on to the child that returned RUNNING.
+  for (const std::string control : {"Sequence", "Fallback"}) {
+    const std::string first = control == "Sequence"
+                                  ? "<HaltsThenSucceeds/>"
+                                  : "<Inverter><HaltsThenSucceeds/></Inverter>";
+    auto tree =
+        create("<" + control + ">" + first + "<HaltsThenRuns/></" + control + ">");
+    auto* halting = find<HaltsThenSucceeds>(tree);
+    halting->halt_target = &tree;
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << control;
+    halting->halt_target = nullptr;
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << control;
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << control;
+    EXPECT_EQ(halting->ticks, 1) << control;
+  }
+}
+
 TEST_F(HaltDuringTick, AHaltFromAStatusCallbackRestartsTheSequenceToo) {
   auto tree = create("<Sequence><Counted/><HaltsThenRuns name=\"run\"/></Sequence>");
   BT::TreeNode* running = find<HaltsThenRuns>(tree);
@@ -192,6 +213,43 @@ TEST_F(HaltDuringTick, ASleepHaltedByTheCallbackOfItsRunningSleepsItsWholeTime) 
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   clock->advance(std::chrono::milliseconds(1));
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(HaltDuringTick, ATimeoutAndADelayHaltedByTheCallbackOfTheirRunningStartAgain) {
+  // The halt cancelled the timer just armed: the Timeout never timed out,
+  // the Delay waited for no timer until a later tick started another.
+  auto clock = std::make_shared<BT::ManualClock>();
+  factory.setClock(clock);
+  for (const std::string node : {"Timeout msec", "Delay delay_msec"}) {
+    const std::string id = node.substr(0, node.find(' '));
+    auto tree =
+        create("<" + node + "=\"100\" name=\"timed\"><HaltsThenRuns/></" + id + ">");
+    BT::TreeNode* timed = nullptr;
+    tree.applyVisitor([&timed](BT::TreeNode* each) {
+      if (each->name() == "timed") {
+        timed = each;
+      }
+    });
+    ASSERT_NE(timed, nullptr);
+    bool halted = false;
+    auto subscription = timed->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus to) {
+          if (to == NodeStatus::RUNNING && !halted) {
+            halted = true;
+            tree.haltTree();
+          }
+        });
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << id;
+    EXPECT_TRUE(halted) << id;
+    clock->advance(std::chrono::milliseconds(100));
+    auto* child = find<HaltsThenRuns>(tree);
+    EXPECT_EQ(tree.tickOnce(),
+              id == "Timeout" ? NodeStatus::FAILURE : NodeStatus::RUNNING)
+        << id;
+    // The Delay's child was ticked once its time was over.
+    EXPECT_EQ(child->status(), id == "Timeout" ? NodeStatus::IDLE : NodeStatus::RUNNING)
+        << id;
+  }
 }
 
 TEST_F(HaltDuringTick, ACoroutineTickingItsOwnTreeIsALogicError) {
