@@ -36,10 +36,19 @@ size_t findUnwritable(std::string_view text) {
   return std::string_view::npos;
 }
 
+// A NUL as carriedForXml() carries it through tinyxml2.
+bool isCarriedNul(std::string_view text, size_t at) {
+  return text.size() - at >= 2 && text[at] == '\xC0' && text[at + 1] == '\x80';
+}
+
 // How many bytes a character XML cannot hold takes at text[at] (for which
 // writableLength gave 0): 3 for U+FFFE and U+FFFF, well-formed UTF-8 that is
-// no XML character, 1 for a control character or a byte that is not UTF-8.
+// no XML character, 2 for a carried NUL, 1 for a control character or a byte
+// that is not UTF-8.
 size_t unwritableLength(std::string_view text, size_t at) {
+  if (isCarriedNul(text, at)) {
+    return 2;
+  }
   const bool non_character = text.size() - at >= 3 && text.substr(at, 2) == "\xEF\xBF" &&
                              (text[at + 2] == '\xBE' || text[at + 2] == '\xBF');
   return non_character ? 3 : 1;
@@ -50,6 +59,9 @@ size_t unwritableLength(std::string_view text, size_t at) {
 // represent".
 std::string describeUnwritable(std::string_view text, size_t at) {
   static constexpr char kDigits[] = "0123456789ABCDEF";
+  if (isCarriedNul(text, at)) {
+    return "the control character 0x00";
+  }
   const auto byte = static_cast<unsigned char>(text[at]);
   if (unwritableLength(text, at) == 3) {
     return text[at + 2] == '\xBE' ? "the character U+FFFE" : "the character U+FFFF";
@@ -163,6 +175,19 @@ class TreePrinter : public tinyxml2::XMLPrinter {
 };
 
 }  // namespace
+
+std::string carriedForXml(std::string_view text) {
+  std::string carried;
+  carried.reserve(text.size());
+  for (const char c : text) {
+    if (c == '\0') {
+      carried += "\xC0\x80";
+    } else {
+      carried += c;
+    }
+  }
+  return carried;
+}
 
 std::string unwritablePartOf(std::string_view text) {
   const size_t bad = findUnwritable(text);

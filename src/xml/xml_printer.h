@@ -25,6 +25,13 @@ enum class Unwritable { THROW, REPLACE };
 /// 0xFC, not part of a UTF-8 character".
 std::string unwritablePartOf(std::string_view text);
 
+/// `text` as a tinyxml2 node can hold it. tinyxml2 takes C strings, so a
+/// NUL would end the value there and another value would be written without
+/// a word; a NUL is carried as the bytes C0 80 instead (its "modified UTF-8"
+/// form, which no UTF-8 text holds), which the printer then refuses or
+/// replaces as the control character 0x00 it stands for.
+std::string carriedForXml(std::string_view text);
+
 /// `doc` as text. Throws RuntimeError naming the element and attribute under
 /// Unwritable::THROW.
 std::string printXml(const tinyxml2::XMLDocument& doc, Unwritable policy = Unwritable::THROW);

@@ -21,6 +21,15 @@ namespace BT {
 
 namespace {
 
+// Every name and value of the document goes through carriedForXml: a NUL in
+// a port default, a description or a node name given in C++ would end the
+// C string tinyxml2 takes, and a shorter value would be written silently.
+void setAttribute(tinyxml2::XMLElement* element, std::string_view name,
+                  std::string_view value) {
+  element->SetAttribute(detail::carriedForXml(name).c_str(),
+                        detail::carriedForXml(value).c_str());
+}
+
 const char* portElementName(PortDirection direction) {
   switch (direction) {
     case PortDirection::INPUT:
@@ -43,7 +52,7 @@ std::string typeNameForModel(const PortInfo& info) {
 void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
               const TreeNodeManifest& manifest) {
   auto* element = doc.NewElement(toStr(manifest.type).c_str());
-  element->SetAttribute("ID", manifest.registration_ID.c_str());
+  setAttribute(element, "ID", manifest.registration_ID);
   std::vector<const std::pair<const std::string, PortInfo>*> ports;
   for (const auto& port : manifest.ports) {
     ports.push_back(&port);
@@ -53,15 +62,15 @@ void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
   for (const auto* port : ports) {
     const PortInfo& info = port->second;
     auto* port_element = doc.NewElement(portElementName(info.direction()));
-    port_element->SetAttribute("name", port->first.c_str());
+    setAttribute(port_element, "name", port->first);
     if (info.type() != typeid(void)) {
-      port_element->SetAttribute("type", typeNameForModel(info).c_str());
+      setAttribute(port_element, "type", typeNameForModel(info));
     }
     if (!info.defaultValue().empty()) {
-      port_element->SetAttribute("default", info.defaultValueString().c_str());
+      setAttribute(port_element, "default", info.defaultValueString());
     }
     if (!info.description().empty()) {
-      port_element->SetText(info.description().c_str());
+      port_element->SetText(detail::carriedForXml(info.description()).c_str());
     }
     element->InsertEndChild(port_element);
   }
@@ -69,7 +78,7 @@ void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
     auto* fields = doc.NewElement("MetadataFields");
     for (const auto& [key, value] : manifest.metadata) {
       auto* metadata = doc.NewElement("Metadata");
-      metadata->SetAttribute(key.c_str(), value.c_str());
+      setAttribute(metadata, key, value);
       fields->InsertEndChild(metadata);
     }
     element->InsertEndChild(fields);
@@ -160,7 +169,7 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
   auto* element =
       doc.NewElement(explicit_form != nullptr ? explicit_form : node.registrationName().c_str());
   if (explicit_form != nullptr) {
-    element->SetAttribute("ID", node.registrationName().c_str());
+    setAttribute(element, "ID", node.registrationName());
   }
   const auto* subtree = dynamic_cast<const SubTreeNode*>(&node);
   const NodeConfig& config = node.config();
@@ -174,24 +183,24 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
     // SubTree may be unreplaced.
     const auto& kept = config.other_attributes;
     if (const auto id = kept.find("ID"); id != kept.end()) {
-      element->SetAttribute("ID", id->second.c_str());
+      setAttribute(element, "ID", id->second);
     }
     if (const auto name = kept.find("name"); name != kept.end()) {
-      element->SetAttribute("name", name->second.c_str());
+      setAttribute(element, "name", name->second);
     }
   }
   if (subtree != nullptr) {
-    element->SetAttribute("ID", subtree->subtreeID().c_str());
+    setAttribute(element, "ID", subtree->subtreeID());
     // Canopy: the instance name is kept, so that the output loads back as
     // the same tree (4.x wrote none; Groot2 reads `_fullpath`).
     if (hasExplicitName(*subtree, scope)) {
-      element->SetAttribute("name", node.name().c_str());
+      setAttribute(element, "name", node.name());
     }
     if (add_metadata) {
-      element->SetAttribute("_fullpath", node.fullPath().c_str());
+      setAttribute(element, "_fullpath", node.fullPath());
     }
   } else if (!is_subtree_element) {
-    element->SetAttribute("name", node.name().c_str());
+    setAttribute(element, "name", node.name());
   }
   if (add_metadata) {
     element->SetAttribute("_uid", node.UID());
@@ -215,23 +224,23 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
   }
   for (const auto* port : sortedPorts(inputs)) {
     if (port->first != "_autoremap") {
-      element->SetAttribute(port->first.c_str(), port->second.c_str());
+      setAttribute(element, port->first, port->second);
     }
   }
   if (auto autoremap = config.input_ports.find("_autoremap");
       is_subtree_element && autoremap != config.input_ports.end()) {
-    element->SetAttribute("_autoremap", autoremap->second.c_str());  // kept (4.x lost it)
+    setAttribute(element, "_autoremap", autoremap->second);  // kept (4.x lost it)
   }
   for (const auto* port : sortedPorts(config.output_ports)) {
     if (config.input_ports.count(port->first) == 0) {
-      element->SetAttribute(port->first.c_str(), port->second.c_str());
+      setAttribute(element, port->first, port->second);
     }
   }
   for (const auto& [cond, script] : config.pre_conditions) {
-    element->SetAttribute(toStr(cond).c_str(), script.c_str());
+    setAttribute(element, toStr(cond), script);
   }
   for (const auto& [cond, script] : config.post_conditions) {
-    element->SetAttribute(toStr(cond).c_str(), script.c_str());
+    setAttribute(element, toStr(cond), script);
   }
   parent->InsertEndChild(element);
   if (subtree != nullptr) {
@@ -272,7 +281,7 @@ std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_mode
   root->SetAttribute("BTCPP_format", "4");
   if (!tree.subtrees.empty()) {
     // Canopy: names the main tree, so that the document loads back alone.
-    root->SetAttribute("main_tree_to_execute", tree.subtrees.front()->tree_ID.c_str());
+    setAttribute(root, "main_tree_to_execute", tree.subtrees.front()->tree_ID);
   }
   doc.InsertFirstChild(root);
   std::unordered_map<const TreeNode*, const std::string*> instance_of_root;
@@ -283,8 +292,8 @@ std::string writeTree(const Tree& tree, bool add_metadata, bool add_builtin_mode
   }
   for (const auto& subtree : tree.subtrees) {
     auto* element = doc.NewElement("BehaviorTree");
-    element->SetAttribute("ID", subtree->tree_ID.c_str());
-    element->SetAttribute("_fullpath", subtree->instance_name.c_str());
+    setAttribute(element, "ID", subtree->tree_ID);
+    setAttribute(element, "_fullpath", subtree->instance_name);
     if (!subtree->nodes.empty()) {
       const WriteScope scope{add_metadata, subtree->instance_name, instance_of_root};
       addNode(doc, element, *subtree->nodes.front(), scope);

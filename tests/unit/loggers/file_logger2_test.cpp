@@ -617,8 +617,15 @@ class ColouredPrefix : public BT::SyncActionNode {
       : BT::SyncActionNode(name, config) {}
   static BT::PortsList providedPorts() {
     return {BT::InputPort<std::string>("prefix", "\x1b[31m", "terminal colour"),
-            BT::InputPort<std::string>("room", "K\xfc" "che", "Latin-1, not UTF-8"),
-            BT::InputPort<std::string>("mark", "a\xEF\xBF\xBE" "b", "U+FFFE")};
+            BT::InputPort<std::string>("room",
+                                       "K\xfc"
+                                       "che",
+                                       "Latin-1, not UTF-8"),
+            BT::InputPort<std::string>("mark",
+                                       "a\xEF\xBF\xBE"
+                                       "b",
+                                       "U+FFFE"),
+            BT::InputPort<std::string>("nul", std::string("a\0b", 3), "a NUL")};
   }
   NodeStatus tick() override { return NodeStatus::SUCCESS; }
 };
@@ -641,6 +648,11 @@ TEST(FileLogger2, LogsATreeWhoseValuesXmlCannotHold_WithTheCharacterReplaced) {
   EXPECT_NE(log.tree_xml.find("room=\"K\xEF\xBF\xBD" "che\""), std::string::npos) << log.tree_xml;
   // U+FFFE is one character: one U+FFFD.
   EXPECT_NE(log.tree_xml.find("mark=\"a\xEF\xBF\xBD" "b\""), std::string::npos) << log.tree_xml;
+  // A NUL too (the value was cut there: "a").
+  EXPECT_NE(log.tree_xml.find("nul=\"a\xEF\xBF\xBD"
+                              "b\""),
+            std::string::npos)
+      << log.tree_xml;
   EXPECT_FALSE(log.transitions.empty());
   // The embedded XML loads back (it is XML).
   auto copy = factory.createTreeFromText(log.tree_xml);

@@ -299,6 +299,41 @@ TEST(RoundTrip, AMetadataKeyThatIsNotAnXmlNameIsAnErrorNamingIt) {
   EXPECT_NE(error.find("not an XML name"), std::string::npos) << error;
 }
 
+TEST(RoundTrip, ANulInAValueIsAnErrorNotACutValue) {
+  // tinyxml2 takes C strings: the value ended at the NUL, and "a" was
+  // written for "a\0b" without a word (the tree loaded back read "a").
+  const std::string with_nul("a\0b", 3);
+  BT::BehaviorTreeFactory factory;
+  factory.registerSimpleAction("Nul", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                               {BT::InputPort<std::string>("s", with_nul, "text")});
+  auto tree = factory.createTreeFromText(canopy_test::mainTree("<Nul/>"));
+  std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
+  EXPECT_NE(error.find("attribute [s] of <Nul> holds the control character 0x00"),
+            std::string::npos)
+      << error;
+  error = errorOf([&] { (void)BT::writeTreeNodesModelXML(factory); });
+  EXPECT_NE(
+      error.find("attribute [default] of <input_port> holds the control character 0x00"),
+      std::string::npos)
+      << error;
+  // In a description (element text) and in a metadata value.
+  BT::BehaviorTreeFactory described;
+  described.registerSimpleAction(
+      "Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+      {BT::InputPort<int>("p", 1, std::string("desc\0hidden", 11))});
+  error = errorOf([&] { (void)BT::writeTreeNodesModelXML(described); });
+  EXPECT_NE(error.find("the text of <input_port> holds the control character 0x00"),
+            std::string::npos)
+      << error;
+  BT::BehaviorTreeFactory tagged;
+  tagged.registerNodeType<TextPorts>("TextPorts");
+  tagged.addMetadataToManifest("TextPorts", {{"k", with_nul}});
+  error = errorOf([&] { (void)BT::writeTreeNodesModelXML(tagged); });
+  EXPECT_NE(error.find("attribute [k] of <Metadata> holds the control character 0x00"),
+            std::string::npos)
+      << error;
+}
+
 TEST(RoundTrip, IdsThatAreNotElementNamesAreWrittenInTheExplicitForm) {
   // The loader accepts <Action ID="My Action"/>; the writer wrote
   // <My Action .../>, and <Action name=.../> for a node registered as
