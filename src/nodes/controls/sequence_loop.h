@@ -63,8 +63,10 @@ inline __attribute__((always_inline)) NodeStatus tickChildrenWhile(
             // the completed child behind the index.
             ++i;
             index = i;
-            if (published != nullptr && *published == i - 1) {
-              *published = i;  // unless a halt during the child's tick set it to 0
+            if (published != nullptr) {
+              // Also after a halt during the completed child's tick, as for
+              // the next child of a plain Sequence (tickSequenceOrFallback).
+              *published = i;
             }
             parent.emitWakeUpSignal();
             return NodeStatus::RUNNING;

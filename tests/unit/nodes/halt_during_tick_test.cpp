@@ -11,6 +11,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/clock.h"
@@ -51,7 +52,8 @@ class HaltsThenRuns : public BT::StatefulActionNode {
   bool halted = false;
 };
 
-/// Calls `*halt_target`'s haltTree() (when set) from its tick, then returns SUCCESS.
+/// Calls `*halt_target`'s haltTree() (when set, once) from its tick, then returns
+/// SUCCESS.
 class HaltsThenSucceeds : public BT::SyncActionNode {
  public:
   HaltsThenSucceeds(const std::string& name, const BT::NodeConfig& config)
@@ -60,7 +62,7 @@ class HaltsThenSucceeds : public BT::SyncActionNode {
   NodeStatus tick() override {
     ticks++;
     if (halt_target != nullptr) {
-      halt_target->haltTree();
+      std::exchange(halt_target, nullptr)->haltTree();  // once
     }
     return NodeStatus::SUCCESS;
   }
@@ -153,6 +155,27 @@ TEST_F(HaltDuringTick, AHaltDuringAnEarlierChildLetsTheSequenceResumeAtTheRunnin
     halting->halt_target = nullptr;
     EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << control;
     EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << control;
+    EXPECT_EQ(halting->ticks, 1) << control;
+  }
+}
+
+TEST_F(HaltDuringTick, TheAsyncFormsYieldAfterTheHaltingChildAndGoOn) {
+  // The halting child comes after one that completed: the yield after it
+  // kept the halt's 0, and the next tick started again at the first child.
+  for (const std::string control : {"AsyncSequence", "AsyncFallback"}) {
+    const bool sequence = control == "AsyncSequence";
+    const auto child = [sequence](const std::string& leaf) {
+      return sequence ? leaf : "<Inverter>" + leaf + "</Inverter>";
+    };
+    auto tree =
+        create("<" + control + ">" + child("<Counted/>") + child("<HaltsThenSucceeds/>") +
+               "<HaltsThenRuns/></" + control + ">");
+    auto* halting = find<HaltsThenSucceeds>(tree);
+    halting->halt_target = &tree;
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING) << control;
+    }
+    EXPECT_EQ(find<Counted>(tree)->ticks, 1) << control;
     EXPECT_EQ(halting->ticks, 1) << control;
   }
 }
