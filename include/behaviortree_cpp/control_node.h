@@ -64,7 +64,7 @@ class ControlNode : public TreeNode {
   static void resetChildNode(TreeNode* child) {
     const NodeStatus status = child->status_.load(std::memory_order_relaxed);
     if (status == NodeStatus::RUNNING) {
-      child->haltNode();
+      child->haltFromParent();
       child->resetStatus();
       return;
     }

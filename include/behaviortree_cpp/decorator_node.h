@@ -37,7 +37,7 @@ class DecoratorNode : public TreeNode {
       return;
     }
     if (child_node_->status() == NodeStatus::RUNNING) {
-      child_node_->haltNode();
+      child_node_->haltFromParent();
     }
     child_node_->resetStatus();
   }

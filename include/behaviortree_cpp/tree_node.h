@@ -409,10 +409,10 @@ class TreeNode {
   /// NodeExecutionError naming this node. The only entry point parents use.
   virtual NodeStatus executeTick();
 
-  /// Stops the node (halt()) and runs its `_onHalted` script. A
-  /// ThreadedAction whose worker has already finished is not halted: its
-  /// result is published instead (4.x's worker had stored it, and the parent
-  /// only reset a completed child); the caller resets it.
+  /// Stops the node (halt()) and runs its `_onHalted` script, whatever its
+  /// status, as 4.x's did. (A parent's reset of a RUNNING child goes
+  /// another way for a ThreadedAction whose worker has finished: see
+  /// docs/async.md.)
   void haltNode();
 
   /// True when the status is IDLE.
@@ -638,7 +638,7 @@ class TreeNode {
   // are all clear: the parent's test is one test-and-branch.
   static constexpr uint8_t kVirtualTick = 8;
   // A ThreadedAction: its worker may finish on its own thread before a tick
-  // publishes the result (haltNode() and Timeout's timer look for that).
+  // publishes the result (haltFromParent() and Timeout's timer look for that).
   static constexpr uint8_t kOffThreadWork = 16;
   // The node's family, found (with dynamic_cast) the first time a SKIPPED
   // result needs it and kept: kKindKnown, then kIsControl or kIsDecorator.
@@ -651,9 +651,13 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
-  // haltNode() without the look for finished work: the work stops, finished
-  // or not (detail::InlineTick::haltEvenIfFinished).
+  // halt() and `_onHalted` (haltNode(); detail::InlineTick::haltEvenIfFinished).
   void haltRunning();
+  // The halt of a RUNNING child by its parent's reset (haltChild, resetChild,
+  // haltTree): a ThreadedAction whose worker has finished publishes its
+  // result instead, as 4.x's parent found the status that worker had stored
+  // and halted nothing; the parent then sets it IDLE.
+  void haltFromParent();
   bool hasSubscribers() const noexcept;  // 4.x status-change subscribers
   // The config's fields, read without making a NodeConfig: once config()
   // made one, that object holds them (a subclass may change them there).

@@ -276,7 +276,7 @@ void detail::InlineTick::resetChildrenFromHalt(TreeNode* const* first, TreeNode*
     TreeNode& child = **it;
     try {
       if (child.status_.load(std::memory_order_relaxed) == NodeStatus::RUNNING) {
-        child.haltNode();  // sets the child IDLE also when its halt throws
+        child.haltFromParent();  // sets the child IDLE also when its halt throws
       }
       child.resetStatus();
     } catch (...) {

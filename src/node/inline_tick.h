@@ -71,11 +71,11 @@ struct InlineTick {
   /// published yet; any thread (Timeout's timer asks, as 4.x's read the
   /// status the worker had stored). Defined in node/threaded_action.cpp.
   static bool finishedOffThread(const TreeNode& node);
-  /// For haltNode() of a ThreadedAction: publishes the result its worker
+  /// For haltFromParent() of a ThreadedAction: publishes the result its worker
   /// has stored, as a tick would, and returns true; false, with nothing
   /// done, when there is none (or it is an error: the node is halted then).
   static bool publishFinishedWork(TreeNode& node);
-  /// haltNode() that stops the work, finished or not: halt() and
+  /// A halt that stops the work, finished or not (haltNode()): halt() and
   /// `_onHalted` (a `_while` that became false; a Timeout whose deadline
   /// came first, as 4.x's timer halted the child then).
   static void haltEvenIfFinished(TreeNode& node) { node.haltRunning(); }

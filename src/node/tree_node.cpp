@@ -167,6 +167,13 @@ NodeStatus TreeNode::tickWithHooks() {
 }
 
 void TreeNode::haltNode() {
+  // As 4.x's: halt() and `_onHalted`, whatever the status; a ThreadedAction
+  // whose worker finished is halted too (its result dropped), as 4.x's
+  // halt() joined the worker and reset the status it had stored.
+  haltRunning();
+}
+
+void TreeNode::haltFromParent() {
   if ((flags_.load(std::memory_order_relaxed) & kOffThreadWork) != 0 &&
       detail::InlineTick::publishFinishedWork(*this)) {
     return;

@@ -182,7 +182,7 @@ void Tree::haltTree() {
   // 4.x halted it: one left IDLE by a SKIPPED result keeps its memory for
   // its next run (a Repeat's count), which halt() forgets.
   // A halt that throws stops nothing else: the tree still ends IDLE, and
-  // the first exception is rethrown at the end (haltNode sets the node that
+  // the first exception is rethrown at the end (a halt sets the node that
   // threw IDLE).
   std::exception_ptr first_error;
   const auto collect = [&first_error](const auto& step) {
@@ -195,12 +195,12 @@ void Tree::haltTree() {
     }
   };
   if (root->status() == NodeStatus::RUNNING) {
-    collect([root] { root->haltNode(); });
+    collect([root] { root->haltFromParent(); });
   }
   for (auto& subtree : subtrees) {
     for (auto& node : subtree->nodes) {
       if (node->status() == NodeStatus::RUNNING) {
-        collect([&node] { node->haltNode(); });
+        collect([&node] { node->haltFromParent(); });
       }
     }
   }

@@ -125,7 +125,8 @@ NodeStatus tickUntilDone(BT::Tree& tree) {
 }  // namespace
 
 TEST_F(ThreadedFixture, TickRunsOnAWorkerAndNeverBlocksTheTree) {
-  auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w" result="{r}"/>)"));
+  auto tree =
+      factory.createTreeFromText(mainTree(R"(<GatedWorker name="w" result="{r}"/>)"));
   auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
   // tick 1: the worker starts and waits at the gate: RUNNING at once
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
@@ -402,6 +403,26 @@ TEST_F(ThreadedFixture,
                          {NodeStatus::RUNNING, NodeStatus::SUCCESS},
                          {NodeStatus::SUCCESS, NodeStatus::IDLE}}));
   EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+}
+
+// haltNode() called by user code (a custom control restarting its child)
+// halts a finished worker as 4.x's did: halt(), `_onHalted`, IDLE, and the
+// next tick starts new work. It published the stale SUCCESS instead, so the
+// next tick returned it without running the work again.
+TEST_F(ThreadedFixture, HaltNodeOfAFinishedWorker_HaltsItAndTheNextTickStartsAgain) {
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<GatedWorker name="w" _onHalted="halted := true"/>)"));
+  auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+  EXPECT_EQ(worker->executeTick(), NodeStatus::RUNNING);
+  gate.open();
+  waitForTheWorkersResult(tree);
+  worker->haltNode();
+  EXPECT_EQ(worker->halts.load(), 1);
+  EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  EXPECT_TRUE(tree.rootBlackboard()->get<bool>("halted"));
+  EXPECT_EQ(worker->executeTick(), NodeStatus::RUNNING);  // new work
+  EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
+  EXPECT_EQ(worker->started.load(), 2);
 }
 
 // Work that failed with an exception, stopped by its parent before a tick
