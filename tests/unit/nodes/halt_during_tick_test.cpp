@@ -108,6 +108,29 @@ class HaltDuringTick : public ::testing::Test {
     return found;
   }
 
+  /// Makes the first change of the node named `node_name` to RUNNING halt
+  /// the whole tree, from the node's status callback; `halted` records it.
+  static BT::TreeNode::StatusChangeSubscriber haltOnFirstRunning(
+      BT::Tree& tree, const std::string& node_name, bool& halted) {
+    BT::TreeNode* node = nullptr;
+    tree.applyVisitor([&](BT::TreeNode* each) {
+      if (each->name() == node_name) {
+        node = each;
+      }
+    });
+    EXPECT_NE(node, nullptr) << node_name;
+    if (node == nullptr) {
+      return nullptr;
+    }
+    return node->subscribeToStatusChange(
+        [&tree, &halted](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus to) {
+          if (to == NodeStatus::RUNNING && !halted) {
+            halted = true;
+            tree.haltTree();
+          }
+        });
+  }
+
   BT::BehaviorTreeFactory factory;
 };
 
@@ -182,15 +205,8 @@ TEST_F(HaltDuringTick, TheAsyncFormsYieldAfterTheHaltingChildAndGoOn) {
 
 TEST_F(HaltDuringTick, AHaltFromAStatusCallbackRestartsTheSequenceToo) {
   auto tree = create("<Sequence><Counted/><HaltsThenRuns name=\"run\"/></Sequence>");
-  BT::TreeNode* running = find<HaltsThenRuns>(tree);
   bool halted = false;
-  auto subscription = running->subscribeToStatusChange(
-      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus to) {
-        if (to == NodeStatus::RUNNING && !halted) {
-          halted = true;
-          tree.haltTree();
-        }
-      });
+  auto subscription = haltOnFirstRunning(tree, "run", halted);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_TRUE(halted);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
@@ -214,21 +230,8 @@ TEST_F(HaltDuringTick, ASleepHaltedByTheCallbackOfItsRunningSleepsItsWholeTime) 
   auto clock = std::make_shared<BT::ManualClock>();
   factory.setClock(clock);
   auto tree = create(R"(<Sequence><Sleep name="nap" msec="500"/></Sequence>)");
-  BT::TreeNode* sleep = nullptr;
-  tree.applyVisitor([&sleep](BT::TreeNode* node) {
-    if (node->name() == "nap") {
-      sleep = node;
-    }
-  });
-  ASSERT_NE(sleep, nullptr);
   bool halted = false;
-  auto subscription = sleep->subscribeToStatusChange(
-      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus to) {
-        if (to == NodeStatus::RUNNING && !halted) {
-          halted = true;
-          tree.haltTree();
-        }
-      });
+  auto subscription = haltOnFirstRunning(tree, "nap", halted);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_TRUE(halted);
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);  // it returned SUCCESS: no timer
@@ -247,21 +250,8 @@ TEST_F(HaltDuringTick, ATimeoutAndADelayHaltedByTheCallbackOfTheirRunningStartAg
     const std::string id = node.substr(0, node.find(' '));
     auto tree =
         create("<" + node + "=\"100\" name=\"timed\"><HaltsThenRuns/></" + id + ">");
-    BT::TreeNode* timed = nullptr;
-    tree.applyVisitor([&timed](BT::TreeNode* each) {
-      if (each->name() == "timed") {
-        timed = each;
-      }
-    });
-    ASSERT_NE(timed, nullptr);
     bool halted = false;
-    auto subscription = timed->subscribeToStatusChange(
-        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus to) {
-          if (to == NodeStatus::RUNNING && !halted) {
-            halted = true;
-            tree.haltTree();
-          }
-        });
+    auto subscription = haltOnFirstRunning(tree, "timed", halted);
     EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING) << id;
     EXPECT_TRUE(halted) << id;
     clock->advance(std::chrono::milliseconds(100));
