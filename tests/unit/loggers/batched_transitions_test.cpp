@@ -522,12 +522,15 @@ TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetClockAreSafe) {
   std::filesystem::remove(path);
 }
 
+// The trees of the setWakeUpInstance tests: its leaf "a" is nodes[1].
+constexpr const char* kSequenceOfA = R"(<root BTCPP_format="4"><BehaviorTree ID="M">
+      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)";
+
 TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetWakeUpInstanceAreSafe) {
   // setWakeUpInstance replaces a node's context as setClock does (ASan:
   // heap-use-after-free of the replaced context in a logger's detach).
   BT::BehaviorTreeFactory factory;
-  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
-      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(kSequenceOfA);
   BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
   std::atomic<bool> stop{false};
   std::atomic<int> built{0};
@@ -553,8 +556,7 @@ TEST(BatchedTransitions, LoggersBuiltOnAnotherThreadDuringSetWakeUpInstanceAreSa
 TEST(BatchedTransitions, SetWakeUpInstanceFromTheNodesOwnCallbackIsRefused) {
   // The notification in progress reads the context the call would free.
   BT::BehaviorTreeFactory factory;
-  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
-      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(kSequenceOfA);
   BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
   leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
   std::string error;
@@ -595,8 +597,7 @@ TEST(BatchedTransitions, InitializeFromACallbackOfANodeWithItsOwnContextIsRefuse
   // initialize() gives the node the tree's context again, which frees the
   // node's own one: the notification in progress reads it (ASan before).
   BT::BehaviorTreeFactory factory;
-  auto tree = factory.createTreeFromText(R"(<root BTCPP_format="4"><BehaviorTree ID="M">
-      <Sequence><AlwaysSuccess name="a"/></Sequence></BehaviorTree></root>)");
+  auto tree = factory.createTreeFromText(kSequenceOfA);
   BT::TreeNode* leaf = tree.subtrees[0]->nodes[1].get();
   leaf->setWakeUpInstance(std::make_shared<BT::WakeUpSignal>());
   std::string error;
