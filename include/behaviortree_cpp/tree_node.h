@@ -651,8 +651,6 @@ class TreeNode {
   static constexpr uint8_t kNotifyBatched = 2;
 
   [[noreturn]] void throwSetIdle() const;
-  // halt() and `_onHalted` (haltNode(); detail::InlineTick::haltEvenIfFinished).
-  void haltRunning();
   // The halt of a RUNNING child by its parent's reset (haltChild, resetChild,
   // haltTree): a ThreadedAction whose worker has finished publishes its
   // result instead, as 4.x's parent found the status that worker had stored

@@ -75,10 +75,6 @@ struct InlineTick {
   /// has stored, as a tick would, and returns true; false, with nothing
   /// done, when there is none (or it is an error: the node is halted then).
   static bool publishFinishedWork(TreeNode& node);
-  /// A halt that stops the work, finished or not (haltNode()): halt() and
-  /// `_onHalted` (a `_while` that became false; a Timeout whose deadline
-  /// came first, as 4.x's timer halted the child then).
-  static void haltEvenIfFinished(TreeNode& node) { node.haltRunning(); }
 
   /// Wraps the exception in flight into a NodeExecutionError naming `node`.
   [[noreturn]] static void rethrowTickError(const TreeNode& node);

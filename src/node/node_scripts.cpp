@@ -66,7 +66,7 @@ __attribute__((always_inline)) inline NodeStatus NodeScripts::decideByPreConditi
         }
       }
       if (single_kind == PreCond::WHILE_TRUE && !single_pre->truth(env)) {
-        InlineTick::haltEvenIfFinished(node);
+        node.haltNode();  // finished work too, as 4.x's `_while` halted it
         return NodeStatus::SKIPPED;
       }
     } catch (...) {
@@ -93,7 +93,7 @@ __attribute__((always_inline)) inline NodeStatus NodeScripts::decideByPreConditi
                                                : NodeStatus::SKIPPED;
         }
       } else if (kind == PreCond::WHILE_TRUE && !pre_evaluators[i]->truth(env)) {
-        InlineTick::haltEvenIfFinished(node);
+        node.haltNode();  // finished work too, as 4.x's `_while` halted it
         return NodeStatus::SKIPPED;
       }
     }
@@ -129,7 +129,7 @@ std::optional<NodeStatus> NodeScripts::checkPreConditionsGeneral(TreeNode& node,
           return NodeStatus::SKIPPED;
         }
       } else if (kind == PreCond::WHILE_TRUE && !script::truthOf(compiledPre(i), script, env)) {
-        InlineTick::haltEvenIfFinished(node);
+        node.haltNode();  // finished work too, as 4.x's `_while` halted it
         return NodeStatus::SKIPPED;
       }
     }

@@ -147,7 +147,7 @@ bool detail::InlineTick::publishFinishedWork(TreeNode& node) {
     // would pause a halt, and its substitute is reset by the caller anyway.
     action.publishWorkerResult(result, nullptr);
   } catch (...) {
-    action.resetStatus();  // a halt ends the run, as haltRunning() does
+    action.resetStatus();  // a halt ends the run, as haltNode() does
     throw;
   }
   return true;

@@ -170,18 +170,6 @@ void TreeNode::haltNode() {
   // As 4.x's: halt() and `_onHalted`, whatever the status; a ThreadedAction
   // whose worker finished is halted too (its result dropped), as 4.x's
   // halt() joined the worker and reset the status it had stored.
-  haltRunning();
-}
-
-void TreeNode::haltFromParent() {
-  if ((flags_.load(std::memory_order_relaxed) & kOffThreadWork) != 0 &&
-      detail::InlineTick::publishFinishedWork(*this)) {
-    return;
-  }
-  haltRunning();
-}
-
-void TreeNode::haltRunning() {
   try {
     halt();
   } catch (...) {
@@ -193,6 +181,14 @@ void TreeNode::haltRunning() {
   if (scripts_) {
     scripts_->runOnHalted(*this);
   }
+}
+
+void TreeNode::haltFromParent() {
+  if ((flags_.load(std::memory_order_relaxed) & kOffThreadWork) != 0 &&
+      detail::InlineTick::publishFinishedWork(*this)) {
+    return;
+  }
+  haltNode();
 }
 
 TreeNode::PreScripts& TreeNode::preConditionsScripts() {

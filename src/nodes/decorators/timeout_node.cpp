@@ -84,7 +84,7 @@ NodeStatus TimeoutNode::tick() {
     // worker finished since, as 4.x's timer halted it at the deadline.
     TreeNode& late = tickedChild();
     if (late.status() == NodeStatus::RUNNING) {
-      detail::InlineTick::haltEvenIfFinished(late);
+      late.haltNode();
     }
     resetCompletedChild();  // then IDLE, as resetChild() leaves it
     return NodeStatus::FAILURE;
