@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/blackboard.h"
 
 #include <iostream>
+#include <iterator>
 #include <mutex>
 
 #include "behaviortree_cpp/utils/polymorphic_cast_registry.hpp"
@@ -286,7 +287,27 @@ void Blackboard::cloneInto(Blackboard& dst) const {
     result.emplace(key, std::move(dst_entry));
   }
   std::unique_lock<std::shared_mutex> lock(dst.storage_mutex_);
-  dst.storage_ = std::move(result);
+  // In place, as 4.x: a key dst keeps keeps its map node, so the views of
+  // its name that getKeys() handed out stay valid (replacing the map freed
+  // every name). The buckets are reserved before anything changes; the new
+  // keys' nodes move over from `result`, so nothing below allocates.
+  size_t added = 0;
+  for (const auto& [key, entry] : result) {
+    added += dst.storage_.count(key) == 0 ? 1 : 0;
+  }
+  dst.storage_.reserve(dst.storage_.size() + added);
+  for (auto it = dst.storage_.begin(); it != dst.storage_.end();) {
+    it = result.count(it->first) == 0 ? dst.storage_.erase(it) : std::next(it);
+  }
+  while (!result.empty()) {
+    auto node = result.extract(result.begin());
+    const auto kept = dst.storage_.find(node.key());
+    if (kept != dst.storage_.end()) {
+      kept->second = std::move(node.mapped());
+    } else {
+      dst.storage_.insert(std::move(node));
+    }
+  }
   dst.epoch_.fetch_add(1, std::memory_order_acq_rel);
 }
 

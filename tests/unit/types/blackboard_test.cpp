@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <typeindex>
@@ -370,6 +371,42 @@ TEST(BlackboardCloneInto, BumpsSequenceOfExistingEntryAndStartsNewAtZero) {
   src->cloneInto(*dst);
   EXPECT_EQ(dst->getEntry("b")->sequence_id, 2u);
   EXPECT_EQ(dst->getEntry("a")->sequence_id, 0u);
+}
+
+// getKeys() returns views of the map's own key strings. A key that
+// cloneInto keeps must keep its string (4.x edits dst's map in place); a
+// new map freed every name, and ASan caught the views reading freed memory.
+TEST(BlackboardCloneInto, KeepsTheNamesOfKeysItKeepsForGetKeysViews) {
+  auto src = Blackboard::create();
+  src->set("kept_one_long_enough_for_the_heap", 1);
+  src->set("kept_two_long_enough_for_the_heap", 2);
+  src->set("added", 3);
+  auto dst = Blackboard::create();
+  dst->set("kept_one_long_enough_for_the_heap", 10);
+  dst->set("kept_two_long_enough_for_the_heap", 20);
+  dst->set("removed", 30);
+  const std::vector<BT::StringView> before = dst->getKeys();
+  // The view of "removed" goes stale, as in 4.x: it is not read after.
+  std::vector<BT::StringView> kept_views;
+  std::copy_if(before.begin(), before.end(), std::back_inserter(kept_views),
+               [](BT::StringView key) { return key != "removed"; });
+
+  src->cloneInto(*dst);
+
+  std::vector<std::string> kept(kept_views.begin(), kept_views.end());
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(kept, (std::vector<std::string>{"kept_one_long_enough_for_the_heap",
+                                            "kept_two_long_enough_for_the_heap"}));
+  std::vector<std::string> after;
+  for (const BT::StringView key : dst->getKeys()) {
+    after.emplace_back(key);
+  }
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(after, (std::vector<std::string>{"added", "kept_one_long_enough_for_the_heap",
+                                             "kept_two_long_enough_for_the_heap"}));
+  EXPECT_EQ(dst->get<int>("kept_one_long_enough_for_the_heap"), 1);
+  EXPECT_EQ(dst->get<int>("added"), 3);
+  EXPECT_EQ(dst->getEntry("removed"), nullptr);
 }
 
 // An entry named "" (or the root's "", "@") could be read by no port and
