@@ -78,6 +78,12 @@ canopy_tool_test(Bt4NodesModel.Fails_WhenPluginFileIsMissing
 canopy_tool_test(Bt4NodesModel.Fails_WhenSamePluginLoadedTwice
   TOOL bt4_nodes_model ARGS --plugin ${_plugin} --plugin ${_plugin} RC 1
   STDERR_HAS "Error loading plugin '${_plugin}': " "already registered")
+# A bare name that is a directory here is that directory: it went to the
+# library search, and the error named "/lib/x86_64-linux-gnu/.".
+canopy_tool_test(Bt4NodesModel.Fails_WhenPluginIsTheCurrentDirectory
+  TOOL bt4_nodes_model ARGS --plugin . RC 1
+  STDERR_HAS "Error loading plugin '.': Could not load library: ./.:"
+  STDOUT_LACKS "<root")
 # A registration that throws an int is a plugin that does not load, not abort().
 canopy_tool_test(Bt4NodesModel.Fails_WhenPluginThrowsANonException
   TOOL bt4_nodes_model ARGS --plugin ${_throwing_plugin} RC 1
@@ -241,6 +247,13 @@ canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenTreeNamesAPluginsTree
   RC 1 ENV CANOPY_PLUGIN_TREE=1
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>"
   STDOUT_LACKS "PluginTree")
+# The file's only tree has the plugin tree's ID: it replaced that tree and is
+# taken for it; "defines no <BehaviorTree>" alone denied a tree the file has.
+canopy_tool_test(CanopyValidate.SaysWhy_WhenTheFilesOnlyTreeHasAPluginTreesId
+  TOOL canopy ARGS validate ${_data}/invalid/only_a_plugin_trees_id.xml --plugin ${_plugin}
+  RC 1 ENV CANOPY_PLUGIN_TREE=1
+  STDERR_HAS "Error: ${_data}/invalid/only_a_plugin_trees_id.xml: the file defines no <BehaviorTree> of its own (a tree of the file with a plugin tree's ID is taken for it)"
+  STDOUT_LACKS "OK:")
 canopy_tool_test(CanopyValidate.Fails_WhenTreeNamesAPluginsTree
   TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin} --tree PluginTree
   RC 1 ENV CANOPY_PLUGIN_TREE=1

@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "behaviortree_cpp/bt_factory.h"
 
@@ -39,9 +40,12 @@ bool loadPlugins(BehaviorTreeFactory& factory, const std::vector<std::string>& p
     try {
       // "libmy_nodes.so" is the file in the current directory when there is
       // one (dlopen would not look there); otherwise the name goes to dlopen
-      // as given, which searches LD_LIBRARY_PATH as 4.x's tools did.
+      // as given, which searches LD_LIBRARY_PATH as 4.x's tools did. Any
+      // entry of that name here counts: a directory `.` went to the search,
+      // and the error named a path the user never gave (/lib/.../.).
       const bool bare_name = !path.empty() && path.find('/') == std::string::npos;
-      const bool here = bare_name && std::filesystem::is_regular_file(path);
+      std::error_code no_entry;
+      const bool here = bare_name && std::filesystem::exists(path, no_entry);
       factory.registerFromPlugin(here ? "./" + path : path);
     } catch (const std::exception& error) {
       std::cerr << "Error loading plugin '" << path << "': " << error.what() << std::endl;

@@ -195,13 +195,22 @@ int runValidate(const std::string& program, const Args& args) {
     }
     return ids;
   };
+  // With plugin trees, "no tree" may be a file whose trees all have a
+  // plugin tree's ID: the message says so rather than deny the file's trees.
+  const auto report_no_tree = [&options, &plugin_trees] {
+    reportError(options.file,
+                plugin_trees.empty()
+                    ? "the file defines no <BehaviorTree>"
+                    : "the file defines no <BehaviorTree> of its own (a tree of the file "
+                      "with a plugin tree's ID is taken for it)");
+  };
   try {
     if (!options.tree_id.empty()) {
       factory.registerBehaviorTreeFromFile(options.file);
       // The same rules as without --tree: the file must define a tree, and
       // a plugin's tree is not the file's (it was reported OK as the file's).
       if (file_trees().empty()) {
-        reportError(options.file, "the file defines no <BehaviorTree>");
+        report_no_tree();
         return kExitFailure;
       }
       if (std::find(plugin_trees.begin(), plugin_trees.end(), options.tree_id) !=
@@ -218,7 +227,7 @@ int runValidate(const std::string& program, const Args& args) {
     const Tree tree = factory.createTreeFromFile(options.file);
     if (file_trees().empty()) {
       // It picked a plugin's tree, the only one registered.
-      reportError(options.file, "the file defines no <BehaviorTree>");
+      report_no_tree();
       return kExitFailure;
     }
     const std::string& created = tree.subtrees.front()->tree_ID;
@@ -234,7 +243,7 @@ int runValidate(const std::string& program, const Args& args) {
     // one of them is, as when nothing names a main tree.
   } catch (const std::exception& error) {
     if (isNoMainTreeError(error) && file_trees().empty()) {
-      reportError(options.file, "the file defines no <BehaviorTree>");
+      report_no_tree();
       return kExitFailure;
     }
     if (!isNoMainTreeError(error)) {
