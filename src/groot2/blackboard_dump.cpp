@@ -7,7 +7,7 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "behaviortree_cpp/json_export.h"
+#include "json/blackboard_export.h"
 
 namespace BT::detail {
 
@@ -42,8 +42,8 @@ std::vector<size_t> requestedSubtrees(std::string_view text,
 
 }  // namespace
 
-nlohmann::json dumpBlackboards(const std::string& names,
-                               const NamedBlackboards& subtrees) {
+nlohmann::json dumpBlackboards(const std::string& names, const NamedBlackboards& subtrees,
+                               std::chrono::nanoseconds lock_wait) {
   nlohmann::json doc;  // null until something matches
   const Blackboard* exported_root = nullptr;
   for (const size_t index : requestedSubtrees(names, subtrees)) {
@@ -55,7 +55,7 @@ nlohmann::json dumpBlackboards(const std::string& names,
           "blackboard dump request uses reserved name [ROOT] together with an external "
           "root blackboard export");
     }
-    doc[name] = ExportBlackboardToJSON(*blackboard);
+    doc[name] = exportBlackboardWaitingAtMost(*blackboard, lock_wait);
     if (root != blackboard.get() && root != exported_root) {
       if (exported_root != nullptr) {
         throw std::runtime_error(
@@ -66,7 +66,7 @@ nlohmann::json dumpBlackboards(const std::string& names,
             "blackboard dump request would overwrite subtree [ROOT] with an external "
             "root blackboard export");
       }
-      doc["ROOT"] = ExportBlackboardToJSON(*root);
+      doc["ROOT"] = exportBlackboardWaitingAtMost(*root, lock_wait);
       exported_root = root;
     }
   }

@@ -41,6 +41,18 @@ constexpr size_t kHookRequestBytesPerHook = 1024;
 constexpr size_t kMinHookRequestLimit = 64 * 1024;
 constexpr int kMaxHookRequestNesting = 16;
 
+// How long a `B` request waits, in all, for entries another thread holds
+// locked. The tick thread may hold one for as long as it stays at a
+// breakpoint (a LockedPtr kept across a child's tick): waiting for it, the
+// server answered no `U` that would release it.
+constexpr std::chrono::milliseconds kBlackboardLockWait(100);
+
+// The heartbeat takes the client for alive while the server answers a
+// request, for at most this long: no handler should wait for the tick
+// thread, but one that did (a user's JSON converter taking a lock a node
+// holds at a breakpoint) would otherwise hold the breakpoint for good.
+constexpr int64_t kLongestRequestMs = 60 * 1000;
+
 nlohmann::json parseHookRequest(const std::string& text, size_t uid_slots) {
   // Two positions (pre, post) per node.
   const size_t limit =
@@ -125,6 +137,8 @@ struct Groot2Publisher::PImpl {
   std::mutex publisher_mutex;
 
   std::atomic<int64_t> last_request_ms{steadyNowMs()};
+  // When the server thread started answering the request it is on, or -1.
+  std::atomic<int64_t> handling_since_ms{-1};
   std::atomic<int64_t> max_heartbeat_ms{5000};
   std::mutex heartbeat_mutex;
   std::condition_variable heartbeat_cv;
@@ -230,7 +244,8 @@ struct Groot2Publisher::PImpl {
           return {head[0], status_buffer};
         }
         case Monitor::BLACKBOARD: {
-          const auto doc = detail::dumpBlackboards(payload(), blackboards);
+          const auto doc =
+              detail::dumpBlackboards(payload(), blackboards, kBlackboardLockWait);
           const std::vector<uint8_t> packed = nlohmann::json::to_msgpack(doc);
           return {head[0], std::string(packed.begin(), packed.end())};
         }
@@ -263,6 +278,26 @@ struct Groot2Publisher::PImpl {
     }
   }
 
+  // While this scope lives, the heartbeat takes the client for alive (up to
+  // kLongestRequestMs); its delay counts from the end. The stamp is stored
+  // before the start is cleared, and the heartbeat reads them in the other
+  // order: it never sees neither.
+  class BusyScope {
+   public:
+    explicit BusyScope(PImpl& impl) : impl_(impl) {
+      impl_.handling_since_ms.store(steadyNowMs());
+    }
+    ~BusyScope() {
+      impl_.last_request_ms.store(steadyNowMs());
+      impl_.handling_since_ms.store(-1);
+    }
+    BusyScope(const BusyScope&) = delete;
+    BusyScope& operator=(const BusyScope&) = delete;
+
+   private:
+    PImpl& impl_;
+  };
+
   // The request socket is a ROUTER doing the REP envelope by hand: a libzmq
   // REP socket loses its next reply after a request without an empty
   // delimiter from a peer that is already gone (raw TCP garbage is taken for
@@ -290,6 +325,10 @@ struct Groot2Publisher::PImpl {
         if (request.empty()) {
           continue;
         }
+        // The requests that queue up meanwhile are not heard: the client
+        // counts as alive while a request is answered (a `B` of a large
+        // blackboard takes seconds), and the delay runs from the reply.
+        const BusyScope busy(*this);
         sendReply(message, handle(request));
       } catch (const zmq::error_t& err) {
         if (err.num() == ETERM) {
@@ -317,7 +356,13 @@ struct Groot2Publisher::PImpl {
     while (!stopping) {
       heartbeat_cv.wait_for(lock, std::chrono::milliseconds(10));
       const auto client_alive = [this] {
-        return steadyNowMs() - last_request_ms.load() < max_heartbeat_ms.load();
+        // A delay of 0 disables every hook, also during a request. `since`
+        // is read before the stamp (see BusyScope).
+        const int64_t delay = max_heartbeat_ms.load();
+        const int64_t since = handling_since_ms.load();
+        const int64_t now = steadyNowMs();
+        return (since >= 0 && delay > 0 && now - since < kLongestRequestMs) ||
+               now - last_request_ms.load() < delay;
       };
       const bool now_alive = client_alive();
       // While the client is gone, every period: a hook inserted meanwhile

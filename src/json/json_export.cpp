@@ -5,15 +5,19 @@
 #include "behaviortree_cpp/json_export.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string_view>
+#include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "json/blackboard_export.h"
 #include "json/json_text.h"
-#include "types/numeric_safety.h"
 #include "types/entry_key.h"
+#include "types/numeric_safety.h"
 
 namespace BT {
 
@@ -234,18 +238,64 @@ JsonExporter::ExpectedEntry JsonExporter::fromJson(const nlohmann::json& source,
   return nonstd::make_unexpected(std::string("Type not found in registered list"));
 }
 
-nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
+namespace {
+
+// The export of both forms: `lock` takes an entry's mutex, or says it could
+// not (the entry is then exported as null).
+template <typename LockEntry>
+nlohmann::json exportEntries(const Blackboard& blackboard, const LockEntry& lock_entry) {
   nlohmann::json dest;  // stays null when there is no entry
   for (const auto& [name, entry] : blackboard.localEntries()) {
     nlohmann::json value;
-    std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-    if (!JsonExporter::get().toJson(entry->value, value)) {
-      value = nullptr;
+    if (lock_entry(entry->entry_mutex)) {
+      const std::unique_lock<EntryMutex> lock(entry->entry_mutex, std::adopt_lock);
+      if (!JsonExporter::get().toJson(entry->value, value)) {
+        value = nullptr;
+      }
     }
     dest[name] = std::move(value);
   }
   return dest;
 }
+
+}  // namespace
+
+nlohmann::json ExportBlackboardToJSON(const Blackboard& blackboard) {
+  return exportEntries(blackboard, [](EntryMutex& mutex) {
+    mutex.lock();
+    return true;
+  });
+}
+
+namespace detail {
+
+nlohmann::json exportBlackboardWaitingAtMost(const Blackboard& blackboard,
+                                             std::chrono::nanoseconds& budget) {
+  using std::chrono::steady_clock;
+  return exportEntries(blackboard, [&budget](EntryMutex& mutex) {
+    // A write holds an entry for microseconds: a few tries find it free and
+    // cost nothing from the budget, which only a longer hold (a LockedPtr)
+    // spends. EntryMutex has no timed lock, hence the polling.
+    for (int attempt = 0; attempt < 64; attempt++) {
+      if (mutex.try_lock()) {
+        return true;
+      }
+      std::this_thread::yield();
+    }
+    const steady_clock::time_point start = steady_clock::now();
+    while (!mutex.try_lock()) {
+      if (steady_clock::now() - start >= budget) {
+        budget = std::chrono::nanoseconds(0);
+        return false;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    budget -= std::min<std::chrono::nanoseconds>(budget, steady_clock::now() - start);
+    return true;
+  });
+}
+
+}  // namespace detail
 
 namespace {
 

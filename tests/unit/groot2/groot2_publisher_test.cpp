@@ -766,3 +766,110 @@ TEST_F(Groot2Publisher, Heartbeat_ClientSilent_BlockedBreakpointReleased) {
     return hooks.size() == 1 && hooks[0].find("\"enabled\":true") != std::string::npos;
   }));
 }
+
+//---------------------------------------------------------------- entries held at a
+// breakpoint
+
+namespace {
+
+// Holds its port's entry locked while it ticks its child, as a node that
+// edits a shared structure in place (getLockedPortContent) does.
+class HoldEntryWhileTicking : public BT::DecoratorNode {
+ public:
+  HoldEntryWhileTicking(const std::string& name, const BT::NodeConfig& config)
+      : DecoratorNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::BidirectionalPort<int>("value")}; }
+  NodeStatus tick() override {
+    const auto held = getLockedPortContent("value");
+    const NodeStatus status = child()->executeTick();
+    if (status != NodeStatus::RUNNING) {
+      resetChild();
+    }
+    return status;
+  }
+};
+
+const std::string kHeldEntry = mainTree(R"(
+  <Sequence>
+    <Script code="held := 1; free := 2"/>
+    <SyncAction name="before"/>
+    <HoldEntry value="{held}">
+      <SyncAction name="target"/>
+    </HoldEntry>
+    <SyncAction name="after"/>
+  </Sequence>)");
+
+}  // namespace
+
+// The tick thread stopped at a breakpoint under that node keeps the entry
+// for as long as the breakpoint waits. `B` waited for it: the server
+// answered nothing else, the heartbeat released the breakpoint 5 s later,
+// and the `U` queued behind the `B` then let the next stop pass.
+TEST_F(Groot2Publisher,
+       Blackboard_EntryLockedAtABreakpoint_ExportedAsNullAfterTheLockWait) {
+  factory.registerNodeType<HoldEntryWhileTicking>("HoldEntry");
+  load(kHeldEntry);
+  Subscriber sub(port);
+  ASSERT_NO_FATAL_FAILURE(blockAtBreakpoint(sub, "target"));
+
+  const auto start = std::chrono::steady_clock::now();
+  const Parts held = ok('B', "Main");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, milliseconds(2000));
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(nlohmann::json::from_msgpack(held[0]),
+            nlohmann::json::parse(R"({"Main":{"held":null,"free":2}})"));
+  EXPECT_FALSE(ticker->done());  // still stopped at the breakpoint
+
+  ok('U', unlockJson(uidOf("target"), "FAILURE"));
+  ASSERT_TRUE(ticker->waitDone());
+  EXPECT_EQ(ticker->result(), NodeStatus::FAILURE);
+  EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 0);
+  const Parts free = ok('B', "Main");  // the entry is free again
+  ASSERT_EQ(free.size(), 1u);
+  EXPECT_EQ(nlohmann::json::from_msgpack(free[0]),
+            nlohmann::json::parse(R"({"Main":{"held":1,"free":2}})"));
+}
+
+// The client counts as alive while the server answers a request (a `B` of a
+// large blackboard takes seconds), and the delay runs from the reply. Here
+// the `B` waits 100 ms for the held entry, longer than the delay: the
+// heartbeat released the breakpoint during it, and the `U` queued behind it
+// came too late. A run tests this only if its `B` ran while the tick was
+// stopped (the held entry is null in the reply); a thread stalled for longer
+// than the delay (before the `B`, or between its reply and the `U`) makes a
+// release legitimate, so such a run is tried again.
+TEST_F(Groot2Publisher, Heartbeat_ClientAliveWhileARequestIsAnswered) {
+  factory.registerNodeType<HoldEntryWhileTicking>("HoldEntry");
+  load(kHeldEntry);
+  Subscriber sub(port);
+  Client second(port);
+  const uint16_t target = uidOf("target");
+  bool held_until_unlocked = false;
+  for (int attempt = 0; attempt < 5 && !held_until_unlocked; attempt++) {
+    publisher->setMaxHeartbeatDelay(milliseconds(5000));
+    ok('A');
+    ASSERT_NO_FATAL_FAILURE(blockAtBreakpoint(sub, "target"));
+    std::atomic<bool> sending{false};
+    std::thread unlock([&] {
+      while (!sending.load()) {
+        std::this_thread::sleep_for(milliseconds(1));
+      }
+      std::this_thread::sleep_for(milliseconds(15));  // queued behind the `B`
+      second.request('U', unlockJson(target, "FAILURE"));
+    });
+    ok('S');
+    publisher->setMaxHeartbeatDelay(milliseconds(30));
+    sending = true;
+    const Parts reply = ok('B', "Main");
+    unlock.join();
+    ASSERT_TRUE(ticker->waitDone());
+    const bool answered_while_stopped =
+        reply.size() == 1 &&
+        nlohmann::json::from_msgpack(reply[0]) ==
+            nlohmann::json::parse(R"({"Main":{"held":null,"free":2}})");
+    held_until_unlocked =
+        answered_while_stopped && ticker->result() == NodeStatus::FAILURE;
+    ticker->join();
+  }
+  EXPECT_TRUE(held_until_unlocked);
+}
