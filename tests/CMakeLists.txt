@@ -102,8 +102,10 @@ btcpp_unit_test(unit_loggers
   unit/loggers/batched_transitions_test.cpp
   unit/loggers/file_logger2_test.cpp
   unit/loggers/minitrace_logger_test.cpp
+  unit/loggers/record_queue_test.cpp
   $<$<BOOL:${BTCPP_SQLITE_LOGGING}>:unit/loggers/sqlite_logger_test.cpp>
   unit/loggers/json_export_test.cpp)
+target_include_directories(unit_loggers PRIVATE ${PROJECT_SOURCE_DIR}/src)
 if(BTCPP_SQLITE_LOGGING)
   target_link_libraries(unit_loggers PRIVATE SQLite::SQLite3)
 endif()

@@ -3,11 +3,11 @@
 //
 // Bytes from the tick thread to a writer thread, in fixed-size chunks.
 //
-// RecordQueue's single vector is copied whenever it grows: if the writer
-// falls behind (a slow disk, or a scheduler that starves it, as valgrind's
-// does), every growth copies the whole backlog on the tick thread. Here a
-// full chunk is only linked into a list; the writer hands written chunks
-// back for reuse, so a steady state allocates nothing and a deeper backlog
+// A single vector is copied whenever it grows: if the writer falls behind
+// (a slow disk, or a scheduler that starves it, as valgrind's does), every
+// growth copies the whole backlog on the tick thread. Here a full chunk is
+// only linked into a list (RecordQueue does so for typed records); the writer hands
+// written chunks back for reuse, so a steady state allocates nothing and a deeper backlog
 // than ever before costs one allocation per chunk, never a copy. A 64 KiB chunk
 // holds about 8,000 of FileLogger2's staged changes (loggers/staged_transitions.h).
 #pragma once

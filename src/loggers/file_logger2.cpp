@@ -3,7 +3,6 @@
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 
 #include <algorithm>
-#include <cstring>
 #include <typeinfo>
 
 #include "behaviortree_cpp/xml_parsing.h"
@@ -120,9 +119,9 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
   // Opened before the link lock below is taken: an open may block (a FIFO,
   // a slow file system), and every attach, detach and node destruction of
   // the process waits for that lock.
-  if (const int error = _p->file.open(filepath); error != 0) {
+  if (const std::string error = _p->file.open(filepath); !error.empty()) {
     throw RuntimeError("problem opening file in FileLogger2 ('", filepath.string(),
-                       "'): ", std::strerror(error));
+                       "'): ", error);
   }
   {
     // The nodes' contexts, the tree's clock and the subscription are read

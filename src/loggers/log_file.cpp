@@ -3,12 +3,19 @@
 #include "loggers/log_file.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <ctime>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "behaviortree_cpp/exceptions.h"
 
@@ -20,14 +27,94 @@ LogFile::~LogFile() {
   }
 }
 
-int LogFile::open(const std::filesystem::path& path) {
+namespace {
+
+// While alive, SIGPIPE is blocked on this thread, and the one a write here
+// raised (EPIPE: the pipe's reader went away) is consumed: a failed write,
+// reported like any other, not the end of the whole program with no word.
+// Only that one: a SIGPIPE another process sends meanwhile is left pending,
+// and reaches the program's handler when the mask is restored (Linux takes
+// the thread's own pending signal first).
+class SigpipeBlocked {
+ public:
+  SigpipeBlocked() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_, &previous_);
+  }
+  ~SigpipeBlocked() {
+    if (raised_ && sigismember(&previous_, SIGPIPE) == 0) {
+      const timespec no_wait{0, 0};
+      // Retried when another signal's handler interrupts it: left pending,
+      // the SIGPIPE would end the program once the mask is restored.
+      while (sigtimedwait(&pipe_, nullptr, &no_wait) < 0 && errno == EINTR) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
+  SigpipeBlocked(const SigpipeBlocked&) = delete;
+  SigpipeBlocked& operator=(const SigpipeBlocked&) = delete;
+
+  void writeFailedOnABrokenPipe() { raised_ = true; }
+
+ private:
+  sigset_t pipe_;
+  sigset_t previous_;
+  bool raised_ = false;
+};
+
+}  // namespace
+
+std::string LogFile::open(const std::filesystem::path& path) {
+  if (fd_ >= 0) {
+    return "the log file is already open";  // one file per LogFile
+  }
   path_ = path.string();
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  return fd_ >= 0 ? 0 : errno;
+  // Not truncated by open(): a regular file another logger writes (in this
+  // process or another) is refused first. Truncated under it, the other
+  // logger went on writing at its offset, after a hole of NUL bytes, and
+  // neither log could be read.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    return std::strerror(errno);
+  }
+  struct stat info {};
+  if (::fstat(fd_, &info) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    return std::strerror(error);
+  }
+  // A regular file raises no SIGPIPE: its writes need no signal mask.
+  regular_ = S_ISREG(info.st_mode);
+  if (regular_) {
+    // Only regular files: two loggers may well share /dev/null.
+    // Another failure (ENOLCK on a file system without locks) leaves the
+    // file unlocked, as before: only a lock held elsewhere refuses it.
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+      ::close(fd_);
+      fd_ = -1;
+      return "another logger is writing it (it holds a lock on the file)";
+    }
+    if (::ftruncate(fd_, 0) != 0) {
+      const int error = errno;
+      ::close(fd_);
+      fd_ = -1;
+      return std::strerror(error);
+    }
+  }
+  return {};
 }
 
 size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const {
   error = 0;
+  if (size == 0) {
+    return 0;
+  }
+  std::optional<SigpipeBlocked> no_sigpipe;
+  if (!regular_) {
+    no_sigpipe.emplace();
+  }
   size_t done = 0;
   while (done < size) {
     const ssize_t wrote = ::write(fd_, data + done, size - done);
@@ -36,6 +123,9 @@ size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const
     } else if (!(wrote < 0 && errno == EINTR)) {
       // A write of 0 bytes makes no progress: a failure too.
       error = wrote < 0 ? errno : ENOSPC;
+      if (error == EPIPE && no_sigpipe) {
+        no_sigpipe->writeFailedOnABrokenPipe();
+      }
       break;
     }
   }

@@ -30,9 +30,10 @@ class LogFile {
   LogFile(const LogFile&) = delete;
   LogFile& operator=(const LogFile&) = delete;
 
-  /// Creates or truncates `path`: 0, or the errno that refused it (named
-  /// in the caller's message: a missing directory, a permission).
-  int open(const std::filesystem::path& path);
+  /// Creates or truncates `path`: empty, or why it was refused (for the
+  /// caller's message: a missing directory, a permission, a regular file
+  /// that another logger holds locked).
+  std::string open(const std::filesystem::path& path);
 
   /// What a constructor writes first: a RuntimeError naming the file if it
   /// cannot be written.
@@ -59,6 +60,7 @@ class LogFile {
   const char* items_;
   std::string path_;
   int fd_ = -1;
+  bool regular_ = false;  // a regular file (writes raise no SIGPIPE)
   bool failed_ = false;
   size_t lost_items_ = 0;
 };

@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstring>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string_view>
@@ -104,9 +103,9 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
         "\"name\":" + nlohmann::json(node->name()).dump(-1, ' ', false, kReplaceInvalid) + ",\"args\":{}}";
   });
   // After the walks, which refuse an empty tree: the open truncates the file.
-  if (const int error = _p->file.open(filename_json); error != 0) {
+  if (const std::string error = _p->file.open(filename_json); !error.empty()) {
     throw RuntimeError("MinitraceLogger: cannot open file [", filename_json,
-                       "]: ", std::strerror(error));
+                       "]: ", error);
   }
   constexpr std::string_view kHeader = "{\"traceEvents\":[\n";
   _p->file.writeHeader(kHeader.data(), kHeader.size());

@@ -4,13 +4,22 @@
 // Hands records from the tick thread to a logger's writer thread. push() is
 // a short critical section under an EntryMutex (one atomic instruction each
 // way, no notification: the writer wakes on its own every few milliseconds)
-// into a vector whose capacity is reused, so logging allocates nothing in
-// steady state and the tick thread never waits for the disk.
+// into a chunk of reserved capacity, so logging allocates nothing in steady
+// state and the tick thread never waits for the disk.
+//
+// Chunks, not one vector: a vector is copied whenever it grows, so a writer
+// that fell behind (a slow disk, a locked SQLite file, a pipe nobody reads)
+// made every growth copy the whole backlog on the tick thread: ticks of
+// hundreds of milliseconds once millions of records were waiting. A full
+// chunk is only linked into a list (as ChunkQueue does for bytes), and the
+// writer hands the chunks back for reuse.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -22,41 +31,82 @@ namespace BT::detail {
 template <typename Record>
 class RecordQueue {
  public:
+  static constexpr size_t kChunkRecords = 4096;
+
+  RecordQueue() {
+    full_.reserve(kListRoom);
+    taken_.reserve(kListRoom);
+    spare_.reserve(kListRoom);
+    current_.reserve(kChunkRecords);
+    spare_.emplace_back().reserve(kChunkRecords);
+  }
+
   void push(Record record) {
     std::lock_guard<EntryMutex> lock(mutex_);
-    pending_.push_back(std::move(record));
+    // Full, or taken by the writer (empty, no capacity): the next chunk.
+    if (current_.size() == kChunkRecords || current_.capacity() == 0) {
+      startChunk();
+    }
+    current_.push_back(std::move(record));
   }
-  /// Appends several records in one critical section: `fill(pending)`
-  /// push_backs them into the queue's vector.
-  template <typename Fill>
-  void pushBatch(Fill&& fill) {
-    std::lock_guard<EntryMutex> lock(mutex_);
-    fill(pending_);
-  }
-  /// Moves the pending records into `out` (cleared first; the buffers are
-  /// exchanged). Call from one thread at a time.
+
+  /// Moves the pending records into `out` (cleared first), in order. Call
+  /// from one thread at a time (the writer's).
   void takeInto(std::vector<Record>& out) {
     out.clear();
-    // The buffer handed to the tick thread is at least as large as any it
-    // has filled before, so push() only allocates when a batch is bigger
-    // than every earlier one: never, in a steady state. The reservation is
-    // made here, on the writer's side, outside the lock.
-    if (out.capacity() < largest_capacity_) {
-      out.reserve(largest_capacity_);
-    }
     {
       std::lock_guard<EntryMutex> lock(mutex_);
-      out.swap(pending_);
+      taken_.swap(full_);
+      if (!current_.empty()) {
+        // The next push takes a spare (or makes the chunk): no allocation
+        // here, under the lock the tick thread waits for.
+        taken_.push_back(std::move(current_));
+        current_ = std::vector<Record>();
+      }
     }
-    if (out.capacity() > largest_capacity_) {
-      largest_capacity_ = out.capacity();
+    size_t count = 0;
+    for (const auto& chunk : taken_) {
+      count += chunk.size();
     }
+    out.reserve(count);
+    for (auto& chunk : taken_) {
+      std::move(chunk.begin(), chunk.end(), std::back_inserter(out));
+      chunk.clear();  // moved-from shells; the records' memory goes with `out`
+    }
+    std::lock_guard<EntryMutex> lock(mutex_);
+    for (auto& chunk : taken_) {
+      spare_.push_back(std::move(chunk));
+    }
+    taken_.clear();
   }
 
  private:
+  static constexpr size_t kListRoom = 16;
+
+  // Under the lock. A spare chunk, or a new one: the backlog is deeper than
+  // ever before (one chunk's allocation, never a copy of the backlog).
+  std::vector<Record> takeSpare() {
+    std::vector<Record> chunk;
+    if (!spare_.empty()) {
+      chunk = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    chunk.reserve(kChunkRecords);
+    return chunk;
+  }
+
+  void startChunk() {
+    if (!current_.empty()) {
+      full_.push_back(std::move(current_));
+    }
+    current_ = takeSpare();
+  }
+
   EntryMutex mutex_;
-  std::vector<Record> pending_;
-  size_t largest_capacity_ = 0;  // used by takeInto() only
+  std::vector<Record> current_;
+  std::vector<std::vector<Record>> full_;
+  std::vector<std::vector<Record>> spare_;
+  std::vector<std::vector<Record>> taken_;  // takeInto() only
 };
 
 /// A thread that calls `drain()` every `period` and once more when stopped.

@@ -181,12 +181,20 @@ struct SqliteLogger::PImpl {
     // writer's keys start after it, not the tick side's times: a file whose
     // keys lie ahead of this clock (a simulated clock's session) would have
     // given every row 1 µs after the previous one, and durations of 1 µs.
-    next_free_us = largestStoredTimestamp() + 1;
+    next_free_us = afterLargestStoredTimestamp();
   }
 
-  int64_t largestStoredTimestamp() {
+  // The key after `key`; the largest key itself when `key` is that (a
+  // hand-made file: the next insert then fails and is reported as lost,
+  // where the increment overflowed).
+  static int64_t keyAfter(int64_t key) {
+    return key == std::numeric_limits<int64_t>::max() ? key : key + 1;
+  }
+
+  int64_t afterLargestStoredTimestamp() {
     Statement last(db, "SELECT MAX(timestamp) FROM Transitions;");
-    return sqlite3_step(last.get()) == SQLITE_ROW ? sqlite3_column_int64(last.get(), 0) : 0;
+    return keyAfter(
+        sqlite3_step(last.get()) == SQLITE_ROW ? sqlite3_column_int64(last.get(), 0) : 0);
   }
 
   // Returns false when the rows stay for a later call (the file was locked).
@@ -254,7 +262,7 @@ struct SqliteLogger::PImpl {
           // logger of this file (another tree, another process) took it.
           // The row moves past every stored one instead of being lost; the
           // durations stay the measured ones.
-          timestamp = largestStoredTimestamp() + 1;
+          timestamp = afterLargestStoredTimestamp();
           sqlite3_bind_int64(stmt, 1, timestamp);
           rc = insert_transition->tryRun();
         }
@@ -264,7 +272,7 @@ struct SqliteLogger::PImpl {
         if (rc != SQLITE_DONE) {
           insert_transition->throwFailed(rc);
         }
-        next_free_us = timestamp + 1;
+        next_free_us = keyAfter(timestamp);
       }
       const int commit = sqlite3_exec(db, "COMMIT;", nullptr, nullptr, nullptr);
       if (locked(commit)) {

@@ -3,7 +3,10 @@
 //
 // FileLogger2 writes the .btlog layout of spec 12 §4 byte by byte, and
 // ReadBtLog gives back exactly the transitions a StatusChangeLogger saw.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -658,4 +661,85 @@ TEST(FileLogger2, LogsATreeWhoseValuesXmlCannotHold_WithTheCharacterReplaced) {
   auto copy = factory.createTreeFromText(log.tree_xml);
   EXPECT_EQ(copy.tickOnce(), NodeStatus::SUCCESS);
   std::filesystem::remove(path);
+}
+
+// A second logger on the file a first one writes (in this process or
+// another) is refused. It truncated the file, the first went on writing at
+// its offset after a hole of NUL bytes, and neither log could be read.
+TEST(FileLogger2, ASecondLoggerOnTheSameFile_IsRefusedAndTheFirstLogStaysWhole) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  const RemovedAtExit file{tempFile("shared")};
+  CountingLogger counter(tree);
+  const auto run = [&](int rounds, BT::FileLogger2& logger) {
+    for (int round = 0; round < rounds; round++) {
+      slow->result = NodeStatus::RUNNING;
+      tree.tickOnce();
+      slow->result = NodeStatus::SUCCESS;
+      tree.tickOnce();
+    }
+    logger.flush();
+  };
+  {
+    BT::FileLogger2 first(tree, file.path);
+    run(200, first);
+    try {
+      BT::FileLogger2 second(tree, file.path);
+      FAIL() << "no exception";
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "problem opening file in FileLogger2 ('" + file.path.string() +
+                    "'): another logger is writing it (it holds a lock on the file)");
+    }
+    run(200, first);
+  }
+  const BT::BtLog log = BT::ReadBtLog(file.path);
+  ASSERT_EQ(log.transitions.size(), counter.seen.size());
+  ASSERT_GT(counter.seen.size(), 1000u);
+  for (size_t i = 0; i < counter.seen.size(); i++) {
+    EXPECT_EQ(log.transitions[i].uid, counter.seen[i].uid) << i;
+    EXPECT_EQ(log.transitions[i].status, counter.seen[i].status) << i;
+  }
+  // Once the first logger is gone, the file is free for another.
+  EXPECT_NO_THROW(BT::FileLogger2(tree, file.path));
+}
+
+// A pipe whose reader went away is a failed write, reported as any other:
+// the write's SIGPIPE ended the whole program, with no message.
+TEST(FileLogger2, APipeWhoseReaderLeaves_IsReportedAndTheProgramGoesOn) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  const RemovedAtExit fifo{tempFile("pipe")};
+  std::filesystem::remove(fifo.path);
+  ASSERT_EQ(::mkfifo(fifo.path.c_str(), 0600), 0) << std::strerror(errno);
+  // Opened for reading first (without waiting for a writer), so that the
+  // logger's open() returns at once; the reader takes the header's first
+  // bytes and leaves.
+  const int reader = ::open(fifo.path.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  testing::internal::CaptureStderr();
+  {
+    BT::FileLogger2 logger(tree, fifo.path);
+    char some[16];
+    EXPECT_GT(::read(reader, some, sizeof some), 0);
+    ::close(reader);
+    for (int round = 0; round < 200; round++) {
+      slow->result = NodeStatus::RUNNING;
+      tree.tickOnce();
+      slow->result = NodeStatus::SUCCESS;
+      tree.tickOnce();
+      if (round % 50 == 0) {
+        logger.flush();
+      }
+    }
+  }
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("FileLogger2: cannot write the file '" + fifo.path.string() + "' (" +
+                     std::strerror(EPIPE) + "): the log ends here"),
+            std::string::npos)
+      << err;
 }

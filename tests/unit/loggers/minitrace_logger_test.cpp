@@ -120,6 +120,40 @@ TEST(MinitraceLogger, FileHasTheSpecsFrameAndEmptyTraceIsValid) {
   std::filesystem::remove(path);
 }
 
+// As FileLogger2: a file another logger writes is refused, not truncated
+// under it (the first trace then had a hole of NUL bytes and did not parse).
+TEST(MinitraceLogger, ASecondLoggerOnTheSameFile_IsRefusedAndTheFirstTraceParses) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const std::string path = tempJson("shared");
+  {
+    BT::MinitraceLogger first(tree, path.c_str());
+    tree.tickOnce();
+    try {
+      BT::MinitraceLogger second(tree, path.c_str());
+      FAIL() << "no exception";
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "MinitraceLogger: cannot open file [" + path +
+                    "]: another logger is writing it (it holds a lock on the file)");
+    }
+    tree.tickOnce();
+  }
+  const nlohmann::json trace = load(path);
+  EXPECT_EQ(trace["traceEvents"].size(), 2u)
+      << trace.dump();  // one instant event per tick
+  std::filesystem::remove(path);
+}
+
+// The lock is taken on regular files only: loggers may share /dev/null.
+TEST(MinitraceLogger, TwoLoggersMayShareAFileThatIsNotRegular) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  BT::MinitraceLogger first(tree, "/dev/null");
+  EXPECT_NO_THROW(BT::MinitraceLogger(tree, "/dev/null"));
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+}
+
 TEST(MinitraceLogger, UnwritablePathThrowsNamingItAndTheReason) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));

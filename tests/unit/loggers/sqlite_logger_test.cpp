@@ -559,3 +559,37 @@ TEST(SqliteLogger, AFileLockedLongerThanTheBusyTimeout_LosesNoRow) {
             (std::vector<Row>{{std::to_string(kTicks * 7)}}));
   std::filesystem::remove(file);
 }
+
+// A hand-made file whose largest key is INT64_MAX: no key is left after it,
+// so the new session's rows are reported lost (the key after it overflowed,
+// undefined behaviour, which UBSan stops at).
+TEST(SqliteLogger, AppendAfterTheLargestPossibleKey_ReportsTheRowsLost) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="a"/>)"));
+  const auto file = tempDb("largest_key");
+  std::filesystem::remove(file);
+  {
+    BT::SqliteLogger logger(tree, file);
+    tree.tickOnce();
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "INSERT INTO Transitions VALUES "
+                         "(9223372036854775807, 1, 1, 0, 2, '');",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  testing::internal::CaptureStderr();
+  {
+    BT::SqliteLogger logger(tree, file, true);
+    tree.tickOnce();
+  }
+  const std::string err = testing::internal::GetCapturedStderr();
+  // One report per batch the writer took (the tick's two rows may be two).
+  EXPECT_NE(err.find(" transitions lost ('" + file.string() + "')"), std::string::npos)
+      << err;
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"), (std::vector<Row>{{"3"}}));
+  std::filesystem::remove(file);
+}
