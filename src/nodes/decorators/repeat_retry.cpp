@@ -64,6 +64,10 @@ NodeStatus RepeatNode::tick() {
         detail::throwChildReturnedIdle(*this);
     }
   }
+  // A limit lowered to the count while the child ran (a blackboard entry)
+  // ends the loop before the child is ticked: the child ends with it (4.x
+  // left it RUNNING under a completed Repeat, beside its parent's next child).
+  resetChild();
   repeat_count_ = 0;
   return NodeStatus::SUCCESS;
 }
@@ -126,6 +130,7 @@ NodeStatus RetryNode::tick() {
         detail::throwChildReturnedIdle(*this);
     }
   }
+  resetChild();  // as in Repeat: a limit lowered while the child ran
   try_count_ = 0;
   return NodeStatus::FAILURE;
 }

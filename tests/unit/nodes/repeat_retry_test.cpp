@@ -209,6 +209,28 @@ TEST_F(Repeat, ReadsNumCyclesEveryTick_WhenPortRemapped) {
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
 }
 
+// The limit lowered to the count while the child runs: the Repeat succeeds
+// without ticking it again, and halts it (4.x left it RUNNING, and a
+// Sequence above went on to its next child beside it).
+TEST_F(Repeat, HaltsItsRunningChild_WhenTheLimitIsLoweredToTheCount) {
+  bb->set("n", 3);
+  auto tree = create(R"(
+    <Sequence>
+      <Repeat name="rep" num_cycles="{n}"><AsyncAction name="A"/></Repeat>
+      <AsyncAction name="B"/>
+    </Sequence>)");
+  auto* a = findNode<AsyncAction>(tree, "A");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(status(tree, "A"), NodeStatus::RUNNING);
+  bb->set("n", 0);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // now B runs
+  EXPECT_EQ(status(tree, "rep"), NodeStatus::SUCCESS);
+  EXPECT_EQ(status(tree, "A"), NodeStatus::IDLE);
+  EXPECT_EQ(a->halts, 1);
+  EXPECT_EQ(a->runnings, 0);
+  EXPECT_EQ(status(tree, "B"), NodeStatus::RUNNING);
+}
+
 // A value that is there but cannot be read is reported with getInput's
 // reason after the spec's text (which says "Missing" in either case).
 TEST_F(Repeat, SaysWhyTheValueCannotBeRead_WhenNumCyclesIsNotANumber) {
@@ -363,6 +385,27 @@ TEST_F(RetryUntilSuccessful, RereadsNumAttempts_WhenChildFails) {
   // tick | retry   | child
   //  1   | FAILURE | FAILURE (the child set n = 1: re-read after the failure)
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+}
+
+// As in Repeat: the limit lowered to the attempts made while the child
+// runs fails the Retry and halts the child (4.x left it RUNNING under an
+// IDLE Retry once its parent reset it).
+TEST_F(RetryUntilSuccessful, HaltsItsRunningChild_WhenTheLimitIsLoweredToTheAttempts) {
+  bb->set("n", 3);
+  auto tree = create(R"(
+    <RetryUntilSuccessful name="retry" num_attempts="{n}">
+      <AsyncAction name="A"/>
+    </RetryUntilSuccessful>)");
+  auto* a = findNode<AsyncAction>(tree, "A");
+  a->result = NodeStatus::FAILURE;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // attempt 1 failed: yield
+  a->result = NodeStatus::RUNNING;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);  // attempt 2 runs
+  EXPECT_EQ(status(tree, "A"), NodeStatus::RUNNING);
+  bb->set("n", 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(status(tree, "A"), NodeStatus::IDLE);
+  EXPECT_EQ(a->halts, 1);
 }
 
 TEST_F(RetryUntilSuccessful, ResetsAttempts_WhenHalted) {
