@@ -15,7 +15,6 @@
 // writer hands the chunks back for reuse.
 #pragma once
 
-#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -70,7 +69,9 @@ class RecordQueue {
     }
     out.reserve(count);
     for (auto& chunk : taken_) {
-      std::move(chunk.begin(), chunk.end(), std::back_inserter(out));
+      // One range insert: plain records are copied as one block.
+      out.insert(out.end(), std::make_move_iterator(chunk.begin()),
+                 std::make_move_iterator(chunk.end()));
       chunk.clear();  // moved-from shells; the records' memory goes with `out`
     }
     std::lock_guard<EntryMutex> lock(mutex_);
