@@ -144,9 +144,9 @@ inline bool compareNumbers(Op op, double a, double b) {
     case Op::GREATER:
       return a > b;
     case Op::LESS_EQUAL:
-      return !(a > b);
+      return !(a > b);  // "not greater" (10 §6.4): true with a NaN
     default:
-      return !(a < b);
+      return a >= b;  // exact: false with a NaN ("not less" was true)
   }
 }
 

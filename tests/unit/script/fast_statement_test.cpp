@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <utility>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/scripting/script_parser.hpp"
@@ -145,6 +147,31 @@ TEST_F(FastTruth, ConditionsFollowTheirEntries) {
   EXPECT_EQ(tickCondition("flag"), BT::NodeStatus::FAILURE);
   bb->set("x", 0.25);
   EXPECT_EQ(tickCondition("x * 2"), BT::NodeStatus::SUCCESS);  // any non-zero double
+}
+
+// 10 §6.4: `<`, `>` and `>=` are exact double comparisons, `<=` is "not
+// greater": with a NaN only `<=` holds, on every path (a condition's fused
+// test of a name with a number, the general code for the others). `>=` was
+// "not less", true as well.
+TEST_F(FastTruth, ANaNSatisfiesOnlyLessEqual) {
+  bb->set("x", std::numeric_limits<double>::quiet_NaN());
+  bb->set("one", 1.0);
+  const std::pair<const char*, BT::NodeStatus> cases[] = {
+      {"x &lt; 1", BT::NodeStatus::FAILURE},
+      {"x &gt; 1", BT::NodeStatus::FAILURE},
+      {"x &lt;= 1", BT::NodeStatus::SUCCESS},
+      {"x &gt;= 1", BT::NodeStatus::FAILURE},
+      {"one &gt;= x", BT::NodeStatus::FAILURE},
+      {"one &lt;= x", BT::NodeStatus::SUCCESS},
+      {"x &gt;= x", BT::NodeStatus::FAILURE},
+      {"x + 0 &gt;= 1", BT::NodeStatus::FAILURE},
+      {"1 &lt; 2 &amp;&amp; x &gt;= 1", BT::NodeStatus::FAILURE}};
+  for (const auto& [code, expected] : cases) {
+    EXPECT_EQ(tickCondition(code), expected) << code;
+  }
+  BT::Ast::Environment env{bb, nullptr};
+  EXPECT_FALSE(BT::ParseScript("x >= 1").value()(env).cast<bool>());
+  EXPECT_TRUE(BT::ParseScript("x <= 1").value()(env).cast<bool>());
 }
 
 TEST_F(FastTruth, AnIntegerOtherThanZeroOrOneIsTheSameErrorAsTheCast) {
