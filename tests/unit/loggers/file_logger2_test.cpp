@@ -425,6 +425,27 @@ struct RemovedAtExit {
   }
 };
 
+namespace {
+
+// `rounds` times, the tree of kTree with its slow action RUNNING for one
+// tick and SUCCESS for the next; the logger is flushed every `flush_every`
+// rounds (0: never) and at the end.
+void runRounds(BT::Tree& tree, canopy_test::AsyncAction& slow, int rounds,
+               BT::FileLogger2& logger, int flush_every) {
+  for (int round = 0; round < rounds; round++) {
+    slow.result = NodeStatus::RUNNING;
+    tree.tickOnce();
+    slow.result = NodeStatus::SUCCESS;
+    tree.tickOnce();
+    if (flush_every > 0 && round % flush_every == 0) {
+      logger.flush();
+    }
+  }
+  logger.flush();
+}
+
+}  // namespace
+
 // A file that takes no data (/dev/full) opens, but its header cannot be
 // written: an error naming the file, not a logger that writes nothing.
 TEST(FileLogger2, AFileThatTakesNoData_IsAnErrorNamingIt) {
@@ -454,28 +475,16 @@ TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatReachedIt) {
   auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
   const RemovedAtExit file{tempFile("filling")};
   CountingLogger counter(tree);
-  const auto run = [&](int rounds, BT::FileLogger2& logger) {
-    for (int round = 0; round < rounds; round++) {
-      slow->result = NodeStatus::RUNNING;
-      tree.tickOnce();
-      slow->result = NodeStatus::SUCCESS;
-      tree.tickOnce();
-      if (round % 100 == 0) {
-        logger.flush();
-      }
-    }
-    logger.flush();
-  };
   testing::internal::CaptureStderr();
   uintmax_t size_when_full = 0;
   {
     BT::FileLogger2 logger(tree, file.path);
     {
       const canopy_test::FileSizeLimit limit(std::filesystem::file_size(file.path) + 1003);
-      run(500, logger);
+      runRounds(tree, *slow, 500, logger, 100);
     }
     size_when_full = std::filesystem::file_size(file.path);
-    run(500, logger);  // room again
+    runRounds(tree, *slow, 500, logger, 100);  // room again
   }
   const std::string errors = testing::internal::GetCapturedStderr();
   const std::string named = "'" + file.path.string() + "'";
@@ -673,18 +682,9 @@ TEST(FileLogger2, ASecondLoggerOnTheSameFile_IsRefusedAndTheFirstLogStaysWhole) 
   auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
   const RemovedAtExit file{tempFile("shared")};
   CountingLogger counter(tree);
-  const auto run = [&](int rounds, BT::FileLogger2& logger) {
-    for (int round = 0; round < rounds; round++) {
-      slow->result = NodeStatus::RUNNING;
-      tree.tickOnce();
-      slow->result = NodeStatus::SUCCESS;
-      tree.tickOnce();
-    }
-    logger.flush();
-  };
   {
     BT::FileLogger2 first(tree, file.path);
-    run(200, first);
+    runRounds(tree, *slow, 200, first, 0);
     try {
       BT::FileLogger2 second(tree, file.path);
       FAIL() << "no exception";
@@ -693,7 +693,7 @@ TEST(FileLogger2, ASecondLoggerOnTheSameFile_IsRefusedAndTheFirstLogStaysWhole) 
                 "problem opening file in FileLogger2 ('" + file.path.string() +
                     "'): another logger is writing it (it holds a lock on the file)");
     }
-    run(200, first);
+    runRounds(tree, *slow, 200, first, 0);
   }
   const BT::BtLog log = BT::ReadBtLog(file.path);
   ASSERT_EQ(log.transitions.size(), counter.seen.size());
@@ -727,15 +727,7 @@ TEST(FileLogger2, APipeWhoseReaderLeaves_IsReportedAndTheProgramGoesOn) {
     char some[16];
     EXPECT_GT(::read(reader, some, sizeof some), 0);
     ::close(reader);
-    for (int round = 0; round < 200; round++) {
-      slow->result = NodeStatus::RUNNING;
-      tree.tickOnce();
-      slow->result = NodeStatus::SUCCESS;
-      tree.tickOnce();
-      if (round % 50 == 0) {
-        logger.flush();
-      }
-    }
+    runRounds(tree, *slow, 200, logger, 50);
   }
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("FileLogger2: cannot write the file '" + fifo.path.string() + "' (" +
