@@ -119,6 +119,7 @@ struct ObserverList;
 struct NodeHooks;
 struct NodeScripts;
 struct TickCallbacks;
+struct TickCallbacksAccess;
 struct InlineTick;
 struct NodeConfigAccess;
 
@@ -581,6 +582,7 @@ class TreeNode {
   friend class Tree;
   friend struct detail::InlineTick;
   friend struct detail::NodeConfigAccess;
+  friend struct detail::TickCallbacksAccess;
   friend void detail::finishInstantiation(const std::unique_ptr<TreeNode>& node,
                                           const std::string& ID,
                                           const std::shared_ptr<ScriptingEnumsRegistry>& enums,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "json/json_text.h"
+#include "node/node_extras.h"
 
 namespace BT::detail {
 
@@ -145,6 +146,15 @@ void HookRegistry::insertOne(const Groot2Hook& parsed) {
       // (12 §9.6 step 4), or still a breakpoint and waiting on.
       changed_.notify_all();
     }
+    // The node's slot may have been taken since (another publisher, the
+    // program): the latest to set it wins, and that is this `I` now.
+    with_node_(parsed.uid, [&](TreeNode& node) {
+      if (!TickCallbacksAccess::holds(node, [&](const TickCallbacks& callbacks) {
+            return holdsOwnHook(callbacks, parsed.position, parsed.uid);
+          })) {
+        install(node, parsed.position, parsed.uid);
+      }
+    });
     return;
   }
   // A hook for a node that does not exist is dropped, and the reply is still
@@ -156,33 +166,68 @@ void HookRegistry::insertOne(const Groot2Hook& parsed) {
   }
 }
 
+// The callbacks a registry installs are these named types, not lambdas, so
+// that it can recognise its own in a node's slot: a node has one pre and one
+// post slot, and another publisher (or the user) may have replaced ours.
+struct HookRegistry::PreTickHook {
+  std::shared_ptr<HookRegistry> registry;
+  uint16_t uid;
+  NodeStatus operator()(TreeNode& node) const {
+    return registry->run(HookPosition::PRE, uid, node);
+  }
+};
+
+struct HookRegistry::PostTickHook {
+  std::shared_ptr<HookRegistry> registry;
+  uint16_t uid;
+  NodeStatus operator()(TreeNode& node, NodeStatus /*status*/) const {
+    return registry->run(HookPosition::POST, uid, node);
+  }
+};
+
 void HookRegistry::install(TreeNode& node, HookPosition position, uint16_t uid) {
   // The callbacks keep the registry alive (a tick may run one after the
   // publisher is gone; it then sees `closing_` and does nothing).
-  auto self = shared_from_this();
   if (position == HookPosition::PRE) {
-    node.setPreTickFunction(
-        [self, uid](TreeNode& n) { return self->run(HookPosition::PRE, uid, n); });
+    node.setPreTickFunction(PreTickHook{shared_from_this(), uid});
   } else {
-    node.setPostTickFunction([self, uid](TreeNode& n, NodeStatus) {
-      return self->run(HookPosition::POST, uid, n);
-    });
+    node.setPostTickFunction(PostTickHook{shared_from_this(), uid});
   }
 }
 
-void HookRegistry::uninstall(TreeNode& node, HookPosition position) {
+bool HookRegistry::holdsOwnHook(const TickCallbacks& callbacks, HookPosition position,
+                                uint16_t uid) const {
   if (position == HookPosition::PRE) {
-    node.setPreTickFunction({});
-  } else {
-    node.setPostTickFunction({});
+    const auto* ours = callbacks.pre_tick.target<PreTickHook>();
+    return ours != nullptr && ours->registry.get() == this && ours->uid == uid;
   }
+  const auto* ours = callbacks.post_tick.target<PostTickHook>();
+  return ours != nullptr && ours->registry.get() == this && ours->uid == uid;
+}
+
+void HookRegistry::uninstall(TreeNode& node, HookPosition position) const {
+  // Only our own callback is cleared: clearing the slot whatever it held
+  // removed the hook of a second publisher on the same tree.
+  TickCallbacksAccess::updateIf(
+      node,
+      [&](const TickCallbacks& callbacks) {
+        return holdsOwnHook(callbacks, position, node.UID());
+      },
+      [&](TickCallbacks& callbacks) {
+        if (position == HookPosition::PRE) {
+          callbacks.pre_tick = nullptr;
+        } else {
+          callbacks.post_tick = nullptr;
+        }
+      });
 }
 
 void HookRegistry::removeLocked(std::map<Key, std::shared_ptr<Groot2Hook>>::iterator it) {
   const auto [position, uid] = it->first;
   it->second->enabled = false;
   hooks_.erase(it);
-  with_node_(uid, [position = position](TreeNode& node) { uninstall(node, position); });
+  with_node_(uid,
+             [this, position = position](TreeNode& node) { uninstall(node, position); });
   changed_.notify_all();
 }
 

@@ -83,7 +83,11 @@ class HookRegistry : public std::enable_shared_from_this<HookRegistry> {
   void insertOne(const Groot2Hook& parsed);
   void removeLocked(std::map<Key, std::shared_ptr<Groot2Hook>>::iterator it);
   void install(TreeNode& node, HookPosition position, uint16_t uid);
-  static void uninstall(TreeNode& node, HookPosition position);
+  void uninstall(TreeNode& node, HookPosition position) const;
+  bool holdsOwnHook(const TickCallbacks& callbacks, HookPosition position,
+                    uint16_t uid) const;
+  struct PreTickHook;
+  struct PostTickHook;
 
   WithNode with_node_;
   Announce announce_;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include "behaviortree_cpp/tree_node.h"
 
@@ -34,6 +35,38 @@ struct NodeHooks {
   // The 4.x status-change subscribers (subscribeToStatusChange): here, not
   // in every node, since few nodes have any.
   TreeNode::StatusChangeSignal signal;
+};
+
+/// A node's callbacks tested, and replaced only where a test says so, under
+/// the callbacks' lock: an owner that removes its callback tests that the
+/// slot still holds it, so a callback someone else set since is kept.
+struct TickCallbacksAccess {
+  /// Whether `test(callbacks)` holds; false for a node that has none.
+  template <typename Test>
+  static bool holds(const TreeNode& node, Test&& test) {
+    NodeHooks* hooks = node.hooks_.load(std::memory_order_acquire);
+    if (hooks == nullptr) {
+      return false;
+    }
+    std::lock_guard<std::mutex> lock(hooks->mutex);
+    return test(*hooks->callbacks);
+  }
+  /// Applies `change` to a copy of the callbacks if `test` holds for them.
+  template <typename Test, typename Change>
+  static void updateIf(TreeNode& node, Test&& test, Change&& change) {
+    NodeHooks* hooks = node.hooks_.load(std::memory_order_acquire);
+    if (hooks == nullptr) {
+      return;
+    }
+    std::shared_ptr<const TickCallbacks> replaced;  // freed after the unlock
+    std::lock_guard<std::mutex> lock(hooks->mutex);
+    if (!test(*hooks->callbacks)) {
+      return;
+    }
+    auto updated = std::make_shared<TickCallbacks>(*hooks->callbacks);
+    change(*updated);
+    replaced = std::exchange(hooks->callbacks, std::move(updated));
+  }
 };
 
 /// Serialises the creation of every node's hooks (rare: once per node).

@@ -113,4 +113,61 @@ TEST(HookRegistry, ClientAliveIsDecidedByTheAnswerGivenUnderTheLock) {
   registry->close();
 }
 
+// A node has one pre-tick slot. Two registries (two publishers on one tree)
+// take turns in it: the later insert wins, and the earlier registry going
+// away must not clear the later one's hook, nor a callback the user set.
+TEST(HookRegistry, RemovingAHookLeavesACallbackSomeoneElseInstalled) {
+  BT::Tree tree = oneNodeTree();
+  BT::TreeNode& node = *tree.rootNode();
+  const uint16_t uid = node.UID();
+  const auto announce = [](uint16_t) { return true; };
+  auto first = registryFor(node, announce);
+  auto second = registryFor(node, announce);
+
+  first->insert(hookRequest(uid, HookMode::REPLACE, "SUCCESS"));
+  second->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  first->close();  // what destroying the first publisher does
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  second->remove({{"uid", uid}, {"position", 0}});
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+
+  second->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
+  int user_calls = 0;
+  node.setPreTickFunction([&](BT::TreeNode&) {
+    ++user_calls;
+    return NodeStatus::FAILURE;
+  });
+  second->close();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(user_calls, 1);
+}
+
+// The same for the post-tick slot, and an `I` for a hook the registry has
+// whose slot was taken since takes it back (the latest to set it wins).
+TEST(HookRegistry, AnInsertForAHookWhoseSlotWasTakenTakesItBack) {
+  BT::Tree tree = oneNodeTree();
+  BT::TreeNode& node = *tree.rootNode();
+  const uint16_t uid = node.UID();
+  const auto announce = [](uint16_t) { return true; };
+  auto first = registryFor(node, announce);
+  auto second = registryFor(node, announce);
+  auto post_hook = [&](const char* status) {
+    auto request = hookRequest(uid, HookMode::REPLACE, status);
+    request["position"] = 1;
+    return request;
+  };
+
+  first->insert(post_hook("FAILURE"));
+  second->insert(post_hook("SUCCESS"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  first->insert(post_hook("FAILURE"));  // known to `first`: an update, and the slot again
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  second->close();
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  first->remove({{"uid", uid}, {"position", 1}});
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  first->close();
+}
+
 }  // namespace
