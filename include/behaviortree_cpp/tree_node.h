@@ -1084,55 +1084,74 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
   // Fast path: the port was resolved when the tree was built.
   if (const detail::PortSlot* slot = findSlot(key); slot != nullptr && slot->is_input) {
     if (slot->entryValid()) {
-      return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination,
-                           &slot->ref.converted);
+      // 04 §3 step 3: what the entry's value throws as it is copied,
+      // converted or cast (a user type's copy) is the error, as on the
+      // general path; locking an entry this thread holds stays a throw.
+      try {
+        return readEntryInto(*slot->ref.entry, slot->info, key, slot->key, destination,
+                             &slot->ref.converted);
+      } catch (const detail::EntryHeldHereError&) {
+        throw;
+      } catch (std::exception& err) {
+        return nonstd::make_unexpected(std::string(err.what()));
+      }
     }
-    if constexpr (!detail::kCachesTextConversion<T>) {
-      if (slot->mode == detail::PortSlot::Mode::LITERAL) {
-        // A pointer parsed from the literal: a fresh object on every read,
-        // as 4.x parses it on every read (the one converted at the build
-        // only checked the text; handing it out, every read shared it).
-        auto parsed = parsePortText<T>(slot->raw, slot->info);
-        if (parsed) {
+    // Step 2 for a literal (also a default given as text): what the parsed
+    // value's copy throws is the error, as its parse's; a default value of
+    // another type is step 1, whose failing copy throws.
+    try {
+      if constexpr (!detail::kCachesTextConversion<T>) {
+        if (slot->mode == detail::PortSlot::Mode::LITERAL) {
+          // A pointer parsed from the literal: a fresh object on every read,
+          // as 4.x parses it on every read (the one converted at the build
+          // only checked the text; handing it out, every read shared it).
+          auto parsed = parsePortText<T>(slot->raw, slot->info);
+          if (parsed) {
+            destination = std::move(*parsed);
+            return Timestamp{};
+          }
+          // A default text the converter cannot read: the build kept the
+          // port's default value itself, which every read gets (as before).
+          if (!detail::sameType(slot->literal.cache_type, typeid(T)) ||
+              slot->literal.cache.convertTo(destination) != detail::CastError::OK) {
+            return nonstd::make_unexpected(std::move(parsed.error()));
+          }
+          return Timestamp{};
+        }
+      }
+      if (slot->mode != detail::PortSlot::Mode::ENTRY) {
+        detail::PortSlot::Literal& literal = slot->literal;
+        if (literal.cache_type != typeid(T)) {
+          if (slot->mode == detail::PortSlot::Mode::DEFAULT_VALUE) {
+            T out{};
+            const detail::CastError err = literal.cache.convertTo(out);
+            if (err != detail::CastError::OK) {
+              return nonstd::make_unexpected(detail::castErrorMessage(
+                  err, literal.cache.type(), typeid(T), literal.cache));
+            }
+            destination = std::move(out);
+            return Timestamp{};
+          }
+          auto parsed = parsePortText<T>(slot->raw, slot->info);
+          if (!parsed) {
+            return nonstd::make_unexpected(std::move(parsed.error()));
+          }
+          if constexpr (std::is_copy_constructible_v<T>) {
+            literal.cache = Any(*parsed);
+            literal.cache_type = typeid(T);
+          }
           destination = std::move(*parsed);
           return Timestamp{};
         }
-        // A default text the converter cannot read: the build kept the
-        // port's default value itself, which every read gets (as before).
-        if (!detail::sameType(slot->literal.cache_type, typeid(T)) ||
-            slot->literal.cache.convertTo(destination) != detail::CastError::OK) {
-          return nonstd::make_unexpected(std::move(parsed.error()));
-        }
-        return Timestamp{};
-      }
-    }
-    if (slot->mode != detail::PortSlot::Mode::ENTRY) {
-      detail::PortSlot::Literal& literal = slot->literal;
-      if (literal.cache_type != typeid(T)) {
-        if (slot->mode == detail::PortSlot::Mode::DEFAULT_VALUE) {
-          T out{};
-          const detail::CastError err = literal.cache.convertTo(out);
-          if (err != detail::CastError::OK) {
-            return nonstd::make_unexpected(detail::castErrorMessage(
-                err, literal.cache.type(), typeid(T), literal.cache));
-          }
-          destination = std::move(out);
+        if (literal.cache.convertTo(destination) == detail::CastError::OK) {
           return Timestamp{};
         }
-        auto parsed = parsePortText<T>(slot->raw, slot->info);
-        if (!parsed) {
-          return nonstd::make_unexpected(std::move(parsed.error()));
-        }
-        if constexpr (std::is_copy_constructible_v<T>) {
-          literal.cache = Any(*parsed);
-          literal.cache_type = typeid(T);
-        }
-        destination = std::move(*parsed);
-        return Timestamp{};
       }
-      if (literal.cache.convertTo(destination) == detail::CastError::OK) {
-        return Timestamp{};
+    } catch (std::exception& err) {
+      if (slot->mode != detail::PortSlot::Mode::LITERAL) {
+        throw;
       }
+      return nonstd::make_unexpected(StrCat("getInput(): ", err.what()));
     }
   }
 
@@ -1160,7 +1179,11 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
     if (!parsed) {
       return nonstd::make_unexpected(std::move(parsed.error()));
     }
-    destination = std::move(*parsed);
+    try {
+      destination = std::move(*parsed);
+    } catch (std::exception& err) {
+      return nonstd::make_unexpected(StrCat("getInput(): ", err.what()));
+    }
     return Timestamp{};
   }
   auto bb_key = getRemappedKey(key, *raw);
@@ -1176,6 +1199,8 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
                  "] remapped to [", *bb_key, "]"));
     }
     return readEntryInto(*entry, info, key, *bb_key, destination);
+  } catch (const detail::EntryHeldHereError&) {
+    throw;
   } catch (std::exception& err) {
     return nonstd::make_unexpected(std::string(err.what()));
   }

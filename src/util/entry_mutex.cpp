@@ -77,7 +77,7 @@ bool EntryMutex::lockContended(uint32_t seen) noexcept {
 }
 
 void EntryMutex::throwHeldHere() {
-  throw LogicError(
+  throw detail::EntryHeldHereError(
       "A blackboard entry is already locked by this thread: a LockedPtr of it "
       "(getLockedPortContent, getAnyLocked) is still alive");
 }

@@ -11,7 +11,20 @@
 #include <atomic>
 #include <cstdint>
 
+#include "behaviortree_cpp/exceptions.h"
+
 namespace BT {
+
+namespace detail {
+/// What EntryMutex::lock() throws on the thread that holds the entry through
+/// a LockedPtr: a LogicError, of its own class so that getInput, which
+/// returns what reading an entry throws as its error, lets this misuse of
+/// the lock through (docs/compat.md).
+class EntryHeldHereError : public LogicError {
+ public:
+  using LogicError::LogicError;
+};
+}  // namespace detail
 
 /// Satisfies Lockable (lock/try_lock/unlock): std::unique_lock,
 /// std::lock_guard<EntryMutex> and std::scoped_lock work with it. Not recursive.

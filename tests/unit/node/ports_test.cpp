@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/json_export.h"
@@ -597,6 +598,92 @@ TEST(Ports, UnsetEntry_IsLookedUpAgain) {
   bb->set("n", 2);  // a new entry object: the port must find it
   tree.tickOnce();
   EXPECT_EQ(*reader->number, 2);
+}
+
+namespace {
+
+// A user type whose copy and copy assignment throw while `armed`.
+struct Fragile {
+  static inline bool armed = false;
+  int value = 1;
+  Fragile() = default;
+  Fragile(const Fragile& other) : value(other.value) {
+    if (armed) {
+      throw std::runtime_error("Fragile copy refused");
+    }
+  }
+  Fragile& operator=(const Fragile& other) {
+    if (armed) {
+      throw std::runtime_error("Fragile assignment refused");
+    }
+    value = other.value;
+    return *this;
+  }
+};
+
+}  // namespace
+
+namespace BT {
+template <>
+Fragile convertFromString<Fragile>(StringView text) {
+  Fragile parsed;
+  parsed.value = convertFromString<int>(text);
+  return parsed;
+}
+}  // namespace BT
+
+namespace {
+
+class FragileReader : public BT::SyncActionNode {
+ public:
+  FragileReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<Fragile>("in"), BT::InputPort<Fragile>("literal")};
+  }
+  NodeStatus tick() override {
+    as_expected = getInput<Fragile>("in");
+    Fragile out;
+    into_out = getInput("in", out);
+    stamped = getInputStamped("in", out);
+    literal = getInput("literal", out);
+    return NodeStatus::SUCCESS;
+  }
+  BT::Expected<Fragile> as_expected;
+  BT::Result into_out;
+  BT::Expected<BT::Timestamp> stamped;
+  BT::Result literal;
+};
+
+}  // namespace
+
+// 04 §3: an exception thrown while a blackboard entry is read (here the user
+// type's copy) is getInput's error, not an exception out of the node's tick;
+// so is one thrown by the copy of a literal's value (prefixed as its parse).
+TEST(Ports, EntryWhoseValueThrowsWhenCopied_IsAnErrorOfGetInput) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<FragileReader>("FragileReader");
+  auto tree = factory.createTreeFromText(
+      mainTree(R"(<FragileReader name="r" in="{f}" literal="7"/>)"));
+  auto* reader = canopy_test::findNode<FragileReader>(tree, "r");
+  tree.rootBlackboard()->set("f", Fragile{});
+  tree.tickOnce();
+  EXPECT_TRUE(reader->as_expected && reader->into_out && reader->stamped &&
+              reader->literal);
+
+  Fragile::armed = true;
+  BT::NodeStatus status = BT::NodeStatus::IDLE;
+  EXPECT_NO_THROW(status = tree.tickOnce());
+  Fragile::armed = false;
+  EXPECT_EQ(status, BT::NodeStatus::SUCCESS);
+  ASSERT_FALSE(reader->into_out);
+  EXPECT_EQ(reader->into_out.error(), "Fragile assignment refused");
+  ASSERT_FALSE(reader->stamped);
+  EXPECT_EQ(reader->stamped.error(), "Fragile assignment refused");
+  ASSERT_FALSE(reader->as_expected);
+  EXPECT_EQ(reader->as_expected.error(), "Fragile assignment refused");
+  ASSERT_FALSE(reader->literal);
+  EXPECT_EQ(reader->literal.error(), "getInput(): Fragile assignment refused");
 }
 
 TEST(Ports, SetOutput_WritesTheEntryAndBumpsTheSequence) {

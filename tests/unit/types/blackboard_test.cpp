@@ -302,6 +302,42 @@ TEST(BlackboardGetAnyLocked, NamesTheNode_WhenATickWritesThePortItHoldsLocked) {
   EXPECT_EQ(bb->get<int>("v"), 1);  // the held lock was released by the throw
 }
 
+namespace {
+/// Holds its input's locked content, then reads the port: the same misuse.
+class RereadsItsPort : public BT::SyncActionNode {
+ public:
+  RereadsItsPort(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {BT::InputPort<int>("value")}; }
+  BT::NodeStatus tick() override {
+    auto held = getLockedPortContent("value");
+    read = getInput<int>("value");
+    return BT::NodeStatus::SUCCESS;
+  }
+  BT::Expected<int> read = 0;
+};
+}  // namespace
+
+// getInput returns what reading an entry throws as its error (04 §3), but
+// not this: it is a misuse of the lock, thrown (docs/compat.md).
+TEST(BlackboardGetAnyLocked, GetInputOfThePortATickHoldsLocked_Throws) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<RereadsItsPort>("RereadsItsPort");
+  auto bb = Blackboard::create();
+  bb->set("v", 1);
+  auto tree = factory.createTreeFromText(
+      canopy_test::mainTree("<RereadsItsPort name=\"reread\" value=\"{v}\"/>"), bb);
+  try {
+    tree.tickOnce();
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& error) {
+    EXPECT_NE(std::string(error.what()).find("already locked by this thread"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(bb->get<int>("v"), 1);
+}
+
 TEST(BlackboardSet, NamesTheKey_WhenAStringCannotBeConvertedToTheEntrysType) {
   auto bb = Blackboard::create();
   bb->set("i", 5);
