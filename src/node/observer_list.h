@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -26,6 +27,17 @@ struct ObserverList {
   std::vector<StatusObserver*> observers;
 };
 
+/// Whether `observer` of the snapshot `list` is still attached: `current`
+/// holds the snapshot, or a newer list that still holds it.
+template <typename Holder>
+bool stillObserving(const ObserverList& list, const Holder& current,
+                    const StatusObserver* observer) {
+  const ObserverList* now = current.load(std::memory_order_seq_cst);
+  return now == &list ||
+         (now != nullptr && std::find(now->observers.begin(), now->observers.end(),
+                                      observer) != now->observers.end());
+}
+
 /// Calls `call(observer)` for each observer of `list`, a snapshot of what
 /// `current` holds (loaded again before each call). An observer's call
 /// may detach another one (a logger destroyed by another logger's callback):
@@ -33,16 +45,34 @@ struct ObserverList {
 /// only where the new list still holds them, since a detached observer may
 /// be freed already (4.x's weak subscriptions skipped it too). One load per
 /// observer when nothing changes.
+///
+/// An observer that throws does not keep the transition from the others
+/// (4.x stopped at it: a user's logger attached first that threw left a
+/// hole in every file logger after it, and their replays showed a node go
+/// from IDLE to IDLE). They are called, their own errors dropped, and the
+/// first error goes on to the tick's caller. Only std::exception: a
+/// coroutine's forced unwinding must pass untouched.
 template <typename Holder, typename Call>
 void callEachObserver(const ObserverList& list, const Holder& current, Call&& call) {
-  for (StatusObserver* observer : list.observers) {
-    const ObserverList* now = current.load(std::memory_order_seq_cst);
-    if (now != &list &&
-        (now == nullptr || std::find(now->observers.begin(), now->observers.end(),
-                                     observer) == now->observers.end())) {
+  const std::vector<StatusObserver*>& observers = list.observers;
+  for (size_t i = 0; i < observers.size(); ++i) {
+    if (!stillObserving(list, current, observers[i])) {
       continue;
     }
-    call(observer);
+    try {
+      call(observers[i]);
+    } catch (const std::exception&) {
+      for (size_t rest = i + 1; rest < observers.size(); ++rest) {
+        if (stillObserving(list, current, observers[rest])) {
+          try {
+            call(observers[rest]);
+          } catch (const std::exception&) {
+            // The first error is the one reported.
+          }
+        }
+      }
+      throw;
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 // see node/observer_list.h.
 #include <algorithm>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -56,6 +57,13 @@ namespace {
 std::mutex g_wait_mutex;
 std::condition_variable g_wait_cv;
 
+// Inside a handler: keeps the exception being handled unless one was kept.
+void keepFirstError(std::exception_ptr& first) {
+  if (!first) {
+    first = std::current_exception();
+  }
+}
+
 }  // namespace
 
 void TreeNode::notifyStatusChange(NodeStatus prev, NodeStatus status) {
@@ -87,6 +95,7 @@ __attribute__((noinline)) void TreeNode::notifyLive(NodeStatus prev, NodeStatus 
 }
 
 void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
+  std::exception_ptr first_error;
   if (waiters_.load(std::memory_order_acquire) > 0) {
     std::lock_guard<std::mutex> lock(g_wait_mutex);
     g_wait_cv.notify_all();
@@ -101,15 +110,25 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
     if (list != nullptr || has_subscribers) {
       // One time stamp for everybody: the tree clock's cheap observer time.
       const TimePoint now = detail::observerTimePoint(context.clock());
+      // An observer or subscriber that throws keeps the change from nobody
+      // else (callEachObserver): the first error is thrown once all were told.
       const auto tell = [&](NodeStatus from, NodeStatus to) {
         if (list != nullptr) {
-          detail::callEachObserver(*list, observers_,
-                                   [&](detail::StatusObserver* observer) {
-                                     observer->onStatusChange(now, *this, from, to);
-                                   });
+          try {
+            detail::callEachObserver(*list, observers_,
+                                     [&](detail::StatusObserver* observer) {
+                                       observer->onStatusChange(now, *this, from, to);
+                                     });
+          } catch (const std::exception&) {
+            keepFirstError(first_error);
+          }
         }
         if (has_subscribers) {
-          hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, from, to);
+          try {
+            hooks_.load(std::memory_order_acquire)->signal.notify(now, *this, from, to);
+          } catch (const std::exception&) {
+            keepFirstError(first_error);
+          }
         }
       };
       // The first notification since the node became observed: a change
@@ -139,6 +158,9 @@ void TreeNode::notifyLiveGeneral(NodeStatus prev, NodeStatus status) {
   }
   if (has_subscribers && !hasSubscribers()) {
     refreshObservedFlag();  // the last subscriber expired
+  }
+  if (first_error) {
+    std::rethrow_exception(first_error);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -456,4 +457,57 @@ TEST(StatusChangeLogger, ALoggerDestroyedByAnotherLoggersCallbackIsNotCalledAgai
   EXPECT_EQ(observer, nullptr);
   batching.on_change = nullptr;
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+// A logger whose callback throws does not keep the transition from the
+// loggers attached after it (their files would have a hole, and a replay a
+// node going from IDLE to IDLE); the first logger's error is what the tick
+// throws, a later one's is dropped.
+TEST(StatusChangeLogger, ALoggerThatThrowsDoesNotHideTheTransitionFromTheOthers) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess name=\"leaf\"/>"));
+  ActingLogger first(tree, false);
+  ActingLogger second(tree, false);
+  RecordingLogger recorder(tree);
+  first.on_change = [] { throw std::runtime_error("the first logger failed"); };
+  second.on_change = [] { throw std::runtime_error("the second logger failed"); };
+  try {
+    tree.tickOnce();
+    ADD_FAILURE() << "the first logger's error was not thrown";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("the first logger failed"),
+              std::string::npos)
+        << error.what();
+  }
+  ASSERT_EQ(recorder.transitions.size(), 1u);
+  EXPECT_EQ(recorder.transitions[0].name, "leaf");
+  EXPECT_EQ(recorder.transitions[0].prev, NodeStatus::IDLE);
+  EXPECT_EQ(recorder.transitions[0].status, NodeStatus::SUCCESS);
+}
+
+// The same with a 4.x subscriber of the node, told after the loggers, and
+// with a thrower that first destroys a logger attached after it: that one
+// is not called (ASan: use after free) and the others still are.
+TEST(StatusChangeLogger, ALoggerThatThrowsDoesNotHideTheTransitionFromSubscribers) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree("<AlwaysSuccess name=\"leaf\"/>"));
+  ActingLogger thrower(tree, false);
+  auto* destroyed = new CountingLogger(tree);
+  RecordingLogger recorder(tree);
+  std::vector<NodeStatus> told;
+  auto subscription = tree.rootNode()->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+        told.push_back(status);
+      });
+  thrower.on_change = [&] {
+    delete destroyed;
+    destroyed = nullptr;
+    throw std::runtime_error("the logger failed");
+  };
+  EXPECT_THROW(tree.tickOnce(), std::exception);
+  EXPECT_EQ(destroyed, nullptr);
+  ASSERT_EQ(recorder.transitions.size(), 1u);
+  EXPECT_EQ(recorder.transitions[0].status, NodeStatus::SUCCESS);
+  EXPECT_EQ(told, std::vector<NodeStatus>{NodeStatus::SUCCESS});
+  thrower.on_change = nullptr;
 }
