@@ -115,7 +115,8 @@ if(BTCPP_GROOT_INTERFACE)
   btcpp_unit_test(unit_groot2
     unit/groot2/groot2_publisher_test.cpp
     unit/groot2/groot2_bad_input_test.cpp
-    unit/groot2/hook_registry_test.cpp)
+    unit/groot2/hook_registry_test.cpp
+    unit/groot2/groot2_start_failure_test.cpp)
   target_link_libraries(unit_groot2 PRIVATE cppzmq)
   # hook_registry_test drives the registry's internal header directly.
   target_include_directories(unit_groot2 PRIVATE ${PROJECT_SOURCE_DIR}/src)

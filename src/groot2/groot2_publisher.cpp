@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
 #include <thread>
 #include <zmq.hpp>
-#include <zmq_addon.hpp>
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
 #include "behaviortree_cpp/xml_parsing.h"
@@ -102,6 +102,42 @@ Parts errorReply(const std::string& raw_message) {
                        std::to_string(message.size() - cut) + " more bytes)"};
 }
 
+// A signal handled on a thread interrupts its ZeroMQ send or receive with
+// EINTR before the frame is taken (a send keeps its message), so the call
+// is made again: a program's timer signal or SIGCHLD lost a reply (the
+// client waited for its timeout) or let a tick pass a hook.
+template <typename Call>
+auto retryInterrupted(Call&& call) -> decltype(call()) {
+  while (true) {
+    try {
+      return call();
+    } catch (const zmq::error_t& err) {
+      if (err.num() != EINTR) {
+        throw;
+      }
+    }
+  }
+}
+
+// One whole message. False when its first frame did not come within the
+// receive timeout (ZeroMQ delivers the frames of a message together, so a
+// later frame never times out). Unlike zmq::recv_multipart, an EINTR on a
+// later frame does not leave the rest to be read as another message.
+bool receiveMessage(zmq::socket_t& socket, std::vector<zmq::message_t>& message) {
+  message.clear();
+  while (true) {
+    zmq::message_t frame;
+    if (!retryInterrupted([&] { return socket.recv(frame, zmq::recv_flags::none); })) {
+      return false;
+    }
+    const bool more = frame.more();
+    message.push_back(std::move(frame));
+    if (!more) {
+      return true;
+    }
+  }
+}
+
 struct RecordedTransition {
   int64_t time_us;
   uint16_t uid;
@@ -145,6 +181,9 @@ struct Groot2Publisher::PImpl {
   bool stopping = false;
   std::thread server_thread;
   std::thread heartbeat_thread;
+  /// Stops and joins the threads (those that were started) and closes the
+  /// sockets: the destructor, or a constructor that failed half way.
+  void stop();
 
   // On the publisher's time line, which the transitions' stamps are on: the
   // tree's clock now, or after Tree::setClock() the new one, shifted.
@@ -159,10 +198,14 @@ struct Groot2Publisher::PImpl {
     const std::string body = std::to_string(uid);
     std::lock_guard<std::mutex> lock(publisher_mutex);
     try {
-      if (!publisher.send(zmq::buffer(head), zmq::send_flags::sndmore)) {
+      if (!retryInterrupted([&] {
+            return publisher.send(zmq::buffer(head), zmq::send_flags::sndmore);
+          })) {
         return false;
       }
-      return publisher.send(zmq::buffer(body), zmq::send_flags::none).has_value();
+      return retryInterrupted(
+                 [&] { return publisher.send(zmq::buffer(body), zmq::send_flags::none); })
+          .has_value();
     } catch (const zmq::error_t&) {
       return false;
     }
@@ -306,7 +349,7 @@ struct Groot2Publisher::PImpl {
     while (true) {
       try {
         std::vector<zmq::message_t> message;
-        if (!zmq::recv_multipart(server, std::back_inserter(message))) {
+        if (!receiveMessage(server, message)) {
           continue;  // receive timeout: check again
         }
         // [routing id, more envelope frames..., empty delimiter, request...]
@@ -341,12 +384,12 @@ struct Groot2Publisher::PImpl {
   // A ROUTER drops a reply to a peer that is gone; it does not block.
   void sendReply(std::vector<zmq::message_t>& envelope, const Parts& parts) {
     for (zmq::message_t& frame : envelope) {
-      server.send(frame, zmq::send_flags::sndmore);
+      retryInterrupted([&] { return server.send(frame, zmq::send_flags::sndmore); });
     }
     for (size_t i = 0; i < parts.size(); i++) {
       const auto flags =
           i + 1 < parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none;
-      server.send(zmq::buffer(parts[i]), flags);
+      retryInterrupted([&] { return server.send(zmq::buffer(parts[i]), flags); });
     }
   }
 
@@ -438,27 +481,44 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
   _p->publisher.bind("tcp://*:" + std::to_string(server_port + 1));
 
   _p->tree_uuid = Monitor::CreateRandomUUID();
-  _p->server_thread = std::thread([impl] { impl->serve(); });
-  _p->heartbeat_thread = std::thread([impl] { impl->heartbeat(); });
-  enableTransitionToIdle(true);
-  subscribeToTreeChanges(tree.rootNode());
+  try {
+    _p->server_thread = std::thread([impl] { impl->serve(); });
+    _p->heartbeat_thread = std::thread([impl] { impl->heartbeat(); });
+    enableTransitionToIdle(true);
+    subscribeToTreeChanges(tree.rootNode());
+  } catch (...) {
+    // No destructor runs for a publisher whose constructor threw: the
+    // server thread left running in its std::thread ended the program
+    // (std::terminate) when the heartbeat's could not be started.
+    _p->stop();
+    unsubscribeFromTreeChanges();
+    throw;
+  }
+}
+
+void Groot2Publisher::PImpl::stop() {
+  // Releases a blocked breakpoint and waits for running hooks first: the
+  // tick thread must not be left waiting on a publisher that is gone.
+  hooks->close();
+  {
+    std::lock_guard<std::mutex> lock(heartbeat_mutex);
+    stopping = true;
+  }
+  heartbeat_cv.notify_all();
+  if (heartbeat_thread.joinable()) {
+    heartbeat_thread.join();
+  }
+  zmq_context.shutdown();  // the server's recv returns ETERM
+  if (server_thread.joinable()) {
+    server_thread.join();
+  }
+  server.close();
+  publisher.close();
 }
 
 Groot2Publisher::~Groot2Publisher() {
   unsubscribeFromTreeChanges();
-  // Releases a blocked breakpoint and waits for running hooks first: the
-  // tick thread must not be left waiting on a publisher that is gone.
-  _p->hooks->close();
-  {
-    std::lock_guard<std::mutex> lock(_p->heartbeat_mutex);
-    _p->stopping = true;
-  }
-  _p->heartbeat_cv.notify_all();
-  _p->heartbeat_thread.join();
-  _p->zmq_context.shutdown();  // the server's recv returns ETERM
-  _p->server_thread.join();
-  _p->server.close();
-  _p->publisher.close();
+  _p->stop();
 }
 
 void Groot2Publisher::setMaxHeartbeatDelay(std::chrono::milliseconds delay) {

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The Canopy authors
+//
+// A Groot2Publisher whose threads cannot all be started (a thread limit, a
+// full process table) throws and leaves nothing running: pthread_create is
+// interposed here and made to fail for the publisher's server thread, then
+// for its heartbeat's. ZeroMQ's own threads are not counted: libzmq aborts
+// the program when it cannot start them (docs/observability.md).
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <pthread.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <memory>
+#include <system_error>
+
+#include "behaviortree_cpp/bt_factory.h"
+#include "groot2_client.h"
+
+namespace {
+std::atomic<int> g_fail_on_call{0};  // 0: never
+std::atomic<int> g_calls{0};         // threads started but ZeroMQ's
+
+bool startsInLibzmq(void* (*start)(void*)) {
+  Dl_info info{};
+  return dladdr(reinterpret_cast<void*>(start), &info) != 0 &&
+         info.dli_fname != nullptr && std::strstr(info.dli_fname, "libzmq") != nullptr;
+}
+}  // namespace
+
+// GCC's sanitizer runtimes are shared libraries after the executable, so
+// the real function found next is their interceptor. Clang links them into
+// the executable, where this definition would replace the interceptor.
+#if !defined(__clang__)
+extern "C" int pthread_create(pthread_t* thread, const pthread_attr_t* attributes,
+                              void* (*start)(void*), void* argument) noexcept {
+  using Create = int (*)(pthread_t*, const pthread_attr_t*, void* (*)(void*), void*);
+  static const auto real = reinterpret_cast<Create>(dlsym(RTLD_NEXT, "pthread_create"));
+  const int fail_on = g_fail_on_call.load();
+  if (fail_on > 0 && !startsInLibzmq(start) && g_calls.fetch_add(1) + 1 == fail_on) {
+    return EAGAIN;
+  }
+  return real(thread, attributes, start, argument);
+}
+#endif
+
+TEST(Groot2PublisherStart, ThrowsAndStopsWhatItStarted_WhenAThreadCannotBeStarted) {
+#if defined(__clang__)
+  GTEST_SKIP() << "pthread_create is interposed with GCC's runtime layout only";
+#endif
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(
+    <root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)");
+  // The server's thread first, the heartbeat's second (then nothing else).
+  g_calls = 0;
+  g_fail_on_call = 1000;
+  unsigned port = 0;
+  groot2_test::startPublisher(tree, port).reset();
+  g_fail_on_call = 0;
+  ASSERT_EQ(g_calls.load(), 2);
+
+  for (const int fail_on : {2, 1}) {
+    g_calls = 0;
+    g_fail_on_call = fail_on;
+    try {
+      groot2_test::startPublisher(tree, port);
+      ADD_FAILURE() << "no exception when thread " << fail_on << " cannot start";
+    } catch (const std::system_error& error) {
+      EXPECT_EQ(error.code().value(), EAGAIN) << error.what();
+    }
+    g_fail_on_call = 0;
+  }
+  // Nothing was left bound or running: the last port tried serves again.
+  auto publisher = std::make_unique<BT::Groot2Publisher>(tree, port);
+  groot2_test::Client client(port);
+  EXPECT_FALSE(client.request('T').empty());
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+}
