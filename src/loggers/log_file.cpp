@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -28,39 +29,53 @@ LogFile::~LogFile() {
 
 namespace {
 
-// While alive, SIGPIPE is blocked on this thread, and the one a write here
-// raised (EPIPE: the pipe's reader went away) is consumed: a failed write,
-// reported like any other, not the end of the whole program with no word.
-// Only that one: a SIGPIPE another process sends meanwhile is left pending,
-// and reaches the program's handler when the mask is restored (Linux takes
-// the thread's own pending signal first).
-class SigpipeBlocked {
+// While alive, `signal` is blocked on this thread, and the one a write here
+// raised is consumed: SIGPIPE (EPIPE: the pipe's reader went away) or
+// SIGXFSZ (EFBIG: the file reached the process's file size limit) is a
+// failed write, reported like any other, not the end of the whole program
+// with no word. Only that one: the same signal another process sends
+// meanwhile is left pending, and reaches the program's handler when the
+// mask is restored (Linux takes the thread's own pending signal first).
+// (An EFBIG of the file system's own maximum, which raises nothing, may
+// consume such a SIGXFSZ from elsewhere; so may a limit another thread sets
+// between the test and the write be missed: both accepted, both rare.)
+class SignalBlocked {
  public:
-  SigpipeBlocked() {
-    sigemptyset(&pipe_);
-    sigaddset(&pipe_, SIGPIPE);
-    pthread_sigmask(SIG_BLOCK, &pipe_, &previous_);
+  explicit SignalBlocked(int signal) : signal_(signal) {
+    sigemptyset(&blocked_);
+    sigaddset(&blocked_, signal_);
+    pthread_sigmask(SIG_BLOCK, &blocked_, &previous_);
   }
-  ~SigpipeBlocked() {
-    if (raised_ && sigismember(&previous_, SIGPIPE) == 0) {
+  ~SignalBlocked() {
+    if (raised_ && sigismember(&previous_, signal_) == 0) {
       const timespec no_wait{0, 0};
       // Retried when another signal's handler interrupts it: left pending,
-      // the SIGPIPE would end the program once the mask is restored.
-      while (sigtimedwait(&pipe_, nullptr, &no_wait) < 0 && errno == EINTR) {
+      // the signal would end the program once the mask is restored.
+      while (sigtimedwait(&blocked_, nullptr, &no_wait) < 0 && errno == EINTR) {
       }
     }
     pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
   }
-  SigpipeBlocked(const SigpipeBlocked&) = delete;
-  SigpipeBlocked& operator=(const SigpipeBlocked&) = delete;
+  SignalBlocked(const SignalBlocked&) = delete;
+  SignalBlocked& operator=(const SignalBlocked&) = delete;
 
-  void writeFailedOnABrokenPipe() { raised_ = true; }
+  /// A write failed with `error`: the signal it raised, if it is ours, is consumed.
+  void writeFailed(int error) {
+    raised_ = raised_ || (signal_ == SIGPIPE && error == EPIPE) ||
+              (signal_ == SIGXFSZ && error == EFBIG);
+  }
 
  private:
-  sigset_t pipe_;
+  int signal_;
+  sigset_t blocked_;
   sigset_t previous_;
   bool raised_ = false;
 };
+
+bool underFileSizeLimit() {
+  struct rlimit limit {};
+  return ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY;
+}
 
 }  // namespace
 
@@ -77,6 +92,18 @@ std::string LogFile::open(const std::filesystem::path& path) {
   if (fd_ < 0) {
     return std::strerror(errno);
   }
+  if (fd_ <= STDERR_FILENO) {
+    // A program started with stdout or stderr closed gets the lowest free
+    // descriptor here: the file then took what the program printed there
+    // (a StdCoutLogger's lines, the library's warnings) and was unreadable.
+    const int above = ::fcntl(fd_, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    const int error = errno;
+    ::close(fd_);
+    fd_ = above;
+    if (fd_ < 0) {
+      return std::strerror(error);
+    }
+  }
   struct stat info {};
   if (::fstat(fd_, &info) != 0) {
     const int error = errno;
@@ -84,7 +111,6 @@ std::string LogFile::open(const std::filesystem::path& path) {
     fd_ = -1;
     return std::strerror(error);
   }
-  // A regular file raises no SIGPIPE: its writes need no signal mask.
   regular_ = S_ISREG(info.st_mode);
   if (regular_) {
     // Only regular files: two loggers may well share /dev/null.
@@ -110,9 +136,14 @@ size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const
   if (size == 0) {
     return 0;
   }
-  std::optional<SigpipeBlocked> no_sigpipe;
+  // A regular file raises no SIGPIPE, and SIGXFSZ only under a file size
+  // limit (ulimit -f, or one set since the file was opened: one system call
+  // per batch): usually its writes need no signal mask.
+  std::optional<SignalBlocked> no_signal;
   if (!regular_) {
-    no_sigpipe.emplace();
+    no_signal.emplace(SIGPIPE);
+  } else if (underFileSizeLimit()) {
+    no_signal.emplace(SIGXFSZ);
   }
   size_t done = 0;
   while (done < size) {
@@ -122,8 +153,8 @@ size_t LogFile::writeUntilError(const char* data, size_t size, int& error) const
     } else if (!(wrote < 0 && errno == EINTR)) {
       // A write of 0 bytes makes no progress: a failure too.
       error = wrote < 0 ? errno : ENOSPC;
-      if (error == EPIPE && no_sigpipe) {
-        no_sigpipe->writeFailedOnABrokenPipe();
+      if (no_signal) {
+        no_signal->writeFailed(error);
       }
       break;
     }

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <fstream>
+#include <memory>
 #include <new>
 #include <stdexcept>
 #include <system_error>
@@ -62,11 +63,14 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
         bytes.reserve(static_cast<size_t>(size));
       }
     }
-    char block[64 * 1024];
+    // On the heap: 64 KiB on the stack made a file load need more stack
+    // than a small thread has (a text load needs 9 KiB).
+    constexpr size_t kBlock = 64 * 1024;
+    const std::unique_ptr<char[]> block(new char[kBlock]);
     while (stream) {
       errno = 0;  // what a failing read() leaves is the reason given below
-      stream.read(block, sizeof block);
-      bytes.append(block, static_cast<size_t>(stream.gcount()));
+      stream.read(block.get(), kBlock);
+      bytes.append(block.get(), static_cast<size_t>(stream.gcount()));
       if (bytes.size() > max_bytes) {
         problem = tooLarge(max_bytes);
         return std::nullopt;

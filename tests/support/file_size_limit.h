@@ -3,7 +3,8 @@
 //
 // A disk that fills up, for the tests of the loggers' write errors: while a
 // FileSizeLimit lives, no file of the process may grow past `bytes` (a write
-// beyond fails with EFBIG instead of raising SIGXFSZ). The previous limit and
+// beyond fails with EFBIG, and its SIGXFSZ is ignored, or left to end the
+// process for the tests of code that must block it). The previous limit and
 // signal disposition come back at its end.
 #pragma once
 
@@ -15,9 +16,11 @@ namespace canopy_test {
 
 class FileSizeLimit {
  public:
-  explicit FileSizeLimit(rlim_t bytes) {
+  /// `ignore_signal` false keeps SIGXFSZ's default action (the end of the
+  /// process): for the tests of the code that must not raise it.
+  explicit FileSizeLimit(rlim_t bytes, bool ignore_signal = true) {
     getrlimit(RLIMIT_FSIZE, &previous_);
-    previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    previous_handler_ = std::signal(SIGXFSZ, ignore_signal ? SIG_IGN : SIG_DFL);
     rlimit limited = previous_;
     limited.rlim_cur = bytes;
     setrlimit(RLIMIT_FSIZE, &limited);

@@ -504,6 +504,51 @@ TEST(FileLogger2, ADiskThatFillsUp_IsReportedAndTheLogKeepsWhatReachedIt) {
   }
 }
 
+// The same under a file size limit with SIGXFSZ left to its default action,
+// which ends the process: the write that reaches the limit is a failed write,
+// reported, not the end of the program without a word.
+TEST(FileLogger2, AFileSizeLimit_IsAFailedWriteNotTheEndOfTheProgram) {
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  auto tree = factory.createTreeFromText(mainTree(kTree));
+  auto* slow = canopy_test::findNode<canopy_test::AsyncAction>(tree, "slow");
+  const RemovedAtExit file{tempFile("size_limit")};
+  testing::internal::CaptureStderr();
+  {
+    BT::FileLogger2 logger(tree, file.path);
+    const canopy_test::FileSizeLimit limit(std::filesystem::file_size(file.path) + 1003,
+                                           /*ignore_signal=*/false);
+    runRounds(tree, *slow, 500, logger, 100);
+  }
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("FileLogger2: cannot write the file '" + file.path.string() +
+                        "' (" + std::strerror(EFBIG) + ")"),
+            std::string::npos)
+      << errors;
+  EXPECT_GT(BT::ReadBtLog(file.path).transitions.size(), 0u);
+}
+
+// A program started with stderr closed: the log file does not take fd 2,
+// where the library's warnings (and the program's own lines) would land.
+TEST(FileLogger2, WithStderrClosed_TheFileDoesNotTakeItsDescriptor) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const RemovedAtExit file{tempFile("stderr_closed")};
+  const int saved = ::dup(STDERR_FILENO);
+  ASSERT_GE(saved, 0);
+  ::close(STDERR_FILENO);
+  bool descriptor_free = false;
+  {
+    BT::FileLogger2 logger(tree, file.path);
+    descriptor_free = ::fcntl(STDERR_FILENO, F_GETFD) < 0 && errno == EBADF;
+    tree.tickOnce();
+  }
+  ::dup2(saved, STDERR_FILENO);
+  ::close(saved);
+  EXPECT_TRUE(descriptor_free);
+  EXPECT_EQ(BT::ReadBtLog(file.path).transitions.size(), 2u);
+}
+
 TEST(BtLogReader, RejectsGarbageAndTruncatedHeadersNamingTheOffset) {
   EXPECT_THROW(BT::ParseBtLog("hello"), BT::RuntimeError);
   std::string bytes = "BTCPP4-FileLogger2";
