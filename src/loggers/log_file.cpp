@@ -3,9 +3,7 @@
 #include "loggers/log_file.h"
 
 #include <fcntl.h>
-#include <pthread.h>
 #include <sys/file.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,10 +12,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <optional>
 
 #include "behaviortree_cpp/exceptions.h"
+#include "loggers/write_signals.h"
 
 namespace BT::detail {
 
@@ -26,58 +24,6 @@ LogFile::~LogFile() {
     ::close(fd_);
   }
 }
-
-namespace {
-
-// While alive, `signal` is blocked on this thread, and the one a write here
-// raised is consumed: SIGPIPE (EPIPE: the pipe's reader went away) or
-// SIGXFSZ (EFBIG: the file reached the process's file size limit) is a
-// failed write, reported like any other, not the end of the whole program
-// with no word. Only that one: the same signal another process sends
-// meanwhile is left pending, and reaches the program's handler when the
-// mask is restored (Linux takes the thread's own pending signal first).
-// (An EFBIG of the file system's own maximum, which raises nothing, may
-// consume such a SIGXFSZ from elsewhere; so may a limit another thread sets
-// between the test and the write be missed: both accepted, both rare.)
-class SignalBlocked {
- public:
-  explicit SignalBlocked(int signal) : signal_(signal) {
-    sigemptyset(&blocked_);
-    sigaddset(&blocked_, signal_);
-    pthread_sigmask(SIG_BLOCK, &blocked_, &previous_);
-  }
-  ~SignalBlocked() {
-    if (raised_ && sigismember(&previous_, signal_) == 0) {
-      const timespec no_wait{0, 0};
-      // Retried when another signal's handler interrupts it: left pending,
-      // the signal would end the program once the mask is restored.
-      while (sigtimedwait(&blocked_, nullptr, &no_wait) < 0 && errno == EINTR) {
-      }
-    }
-    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
-  }
-  SignalBlocked(const SignalBlocked&) = delete;
-  SignalBlocked& operator=(const SignalBlocked&) = delete;
-
-  /// A write failed with `error`: the signal it raised, if it is ours, is consumed.
-  void writeFailed(int error) {
-    raised_ = raised_ || (signal_ == SIGPIPE && error == EPIPE) ||
-              (signal_ == SIGXFSZ && error == EFBIG);
-  }
-
- private:
-  int signal_;
-  sigset_t blocked_;
-  sigset_t previous_;
-  bool raised_ = false;
-};
-
-bool underFileSizeLimit() {
-  struct rlimit limit {};
-  return ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY;
-}
-
-}  // namespace
 
 std::string LogFile::open(const std::filesystem::path& path) {
   if (fd_ >= 0) {

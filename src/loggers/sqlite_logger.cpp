@@ -11,6 +11,7 @@
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/record_queue.h"
+#include "loggers/write_signals.h"
 
 namespace BT {
 
@@ -200,6 +201,10 @@ struct SqliteLogger::PImpl {
   // Returns false when the rows stay for a later call (the file was locked).
   bool drain() {
     std::lock_guard<std::mutex> lock(db_mutex);
+    // SQLite's write past a file size limit (ulimit -f) fails (EFBIG, "disk
+    // I/O error") once its SIGXFSZ is blocked: the batch is reported lost,
+    // as on a full disk, instead of the program ending (exit 153).
+    const detail::FileSizeSignalGuard no_sigxfsz;
     queue.takeInto(batch);
     if (!retained.empty()) {
       // The rows a locked file kept back go first, in their order.
@@ -309,6 +314,7 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   }
   _p->path = file.string();
   try {
+    const detail::FileSizeSignalGuard no_sigxfsz;  // an error naming the file
     _p->prepareSession(tree, xml, append);
   } catch (const RuntimeError& err) {
     // SQLite opens the file lazily: that it is not a database, is locked or
@@ -391,6 +397,7 @@ void SqliteLogger::callback(Duration timestamp, const TreeNode& node,
 
 void SqliteLogger::execSqlStatement(std::string statement) {
   std::lock_guard<std::mutex> lock(_p->db_mutex);
+  const detail::FileSizeSignalGuard no_sigxfsz;
   execOrThrow(_p->db, statement);
 }
 

@@ -461,26 +461,31 @@ TEST(SqliteLogger, AFileOrTreeRefusedAtConstruction_LeavesTheFileAsItWas) {
 }
 
 // A batch the background writer cannot store (the disk is full) is reported
-// with the file it was for: with two loggers, which one failed.
+// with the file it was for: with two loggers, which one failed. Also with
+// SIGXFSZ left to its default action, which ended the program (exit 153).
 TEST(SqliteLogger, ALostBatchIsReportedNamingTheFile) {
-  BT::BehaviorTreeFactory factory;
-  auto tree = factory.createTreeFromText(
-      mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>)"));
-  const auto path = tempDb("filling");
-  std::filesystem::remove(path);
-  testing::internal::CaptureStderr();
-  {
-    BT::SqliteLogger logger(tree, path);
-    const canopy_test::FileSizeLimit limit(std::filesystem::file_size(path) + 4096);
-    for (int round = 0; round < 3000; round++) {
-      tree.tickOnce();
+  for (const bool ignore_signal : {true, false}) {
+    BT::BehaviorTreeFactory factory;
+    auto tree = factory.createTreeFromText(
+        mainTree(R"(<Sequence><AlwaysSuccess/><AlwaysSuccess/></Sequence>)"));
+    const auto path = tempDb("filling");
+    std::filesystem::remove(path);
+    testing::internal::CaptureStderr();
+    {
+      BT::SqliteLogger logger(tree, path);
+      const canopy_test::FileSizeLimit limit(std::filesystem::file_size(path) + 4096,
+                                             ignore_signal);
+      for (int round = 0; round < 3000; round++) {
+        tree.tickOnce();
+      }
+      logger.flush();
     }
-    logger.flush();
+    const std::string errors = testing::internal::GetCapturedStderr();
+    EXPECT_NE(errors.find("transitions lost ('" + path.string() + "'): "),
+              std::string::npos)
+        << errors;
+    std::filesystem::remove(path);
   }
-  const std::string errors = testing::internal::GetCapturedStderr();
-  EXPECT_NE(errors.find("transitions lost ('" + path.string() + "'): "), std::string::npos)
-      << errors;
-  std::filesystem::remove(path);
 }
 
 // A logger attached before Tree::setClock() keeps its time line: its rows so
