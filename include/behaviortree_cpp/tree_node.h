@@ -1123,13 +1123,10 @@ Expected<Timestamp> TreeNode::getInputStamped(StringView key, T& destination) co
         detail::PortSlot::Literal& literal = slot->literal;
         if (literal.cache_type != typeid(T)) {
           if (slot->mode == detail::PortSlot::Mode::DEFAULT_VALUE) {
-            T out{};
-            const detail::CastError err = literal.cache.convertTo(out);
-            if (err != detail::CastError::OK) {
-              return nonstd::make_unexpected(detail::castErrorMessage(
-                  err, literal.cache.type(), typeid(T), literal.cache));
-            }
-            destination = std::move(out);
+            // Step 1: a default of another type is cast, and a failing cast
+            // throws out of getInput, as on the general path (it was an
+            // error here, a throw for the same node built by hand).
+            destination = literal.cache.cast<T>();
             return Timestamp{};
           }
           auto parsed = parsePortText<T>(slot->raw, slot->info);

@@ -686,6 +686,44 @@ TEST(Ports, EntryWhoseValueThrowsWhenCopied_IsAnErrorOfGetInput) {
   EXPECT_EQ(reader->literal.error(), "getInput(): Fragile assignment refused");
 }
 
+namespace {
+struct Opaque {
+  int value = 3;
+};
+
+// Reads its port, whose default is of a type no number converts from, as an int.
+class OpaqueDefaultReader : public BT::SyncActionNode {
+ public:
+  OpaqueDefaultReader(const std::string& name, const BT::NodeConfig& config)
+      : BT::SyncActionNode(name, config) {}
+  static BT::PortsList providedPorts() {
+    return {BT::InputPort<Opaque>("in", Opaque{}, "a default of a user type")};
+  }
+  NodeStatus tick() override {
+    try {
+      static_cast<void>(getInput<int>("in"));
+      threw = false;
+    } catch (const std::exception&) {
+      threw = true;
+    }
+    return NodeStatus::SUCCESS;
+  }
+  bool threw = false;
+};
+}  // namespace
+
+// 04 §3 step 1: a default of another type read as a type it cannot be cast
+// to throws out of getInput, as the general path's cast does (the resolved
+// port of a node the factory built returned an error).
+TEST(Ports, DefaultOfAnotherTypeThatCannotBeCast_Throws) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<OpaqueDefaultReader>("OpaqueDefaultReader");
+  auto tree = factory.createTreeFromText(mainTree(R"(<OpaqueDefaultReader name="r"/>)"));
+  auto* reader = canopy_test::findNode<OpaqueDefaultReader>(tree, "r");
+  tree.tickOnce();
+  EXPECT_TRUE(reader->threw);
+}
+
 TEST(Ports, SetOutput_WritesTheEntryAndBumpsTheSequence) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(
