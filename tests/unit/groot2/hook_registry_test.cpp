@@ -113,16 +113,21 @@ TEST(HookRegistry, ClientAliveIsDecidedByTheAnswerGivenUnderTheLock) {
   registry->close();
 }
 
+// The one node of a tree served by two registries, as by two publishers.
+struct TwoRegistries {
+  BT::Tree tree = oneNodeTree();
+  BT::TreeNode& node = *tree.rootNode();
+  uint16_t uid = node.UID();
+  std::shared_ptr<HookRegistry> first = registryFor(node, [](uint16_t) { return true; });
+  std::shared_ptr<HookRegistry> second = registryFor(node, [](uint16_t) { return true; });
+};
+
 // A node has one pre-tick slot. Two registries (two publishers on one tree)
 // take turns in it: the later insert wins, and the earlier registry going
 // away must not clear the later one's hook, nor a callback the user set.
 TEST(HookRegistry, RemovingAHookLeavesACallbackSomeoneElseInstalled) {
-  BT::Tree tree = oneNodeTree();
-  BT::TreeNode& node = *tree.rootNode();
-  const uint16_t uid = node.UID();
-  const auto announce = [](uint16_t) { return true; };
-  auto first = registryFor(node, announce);
-  auto second = registryFor(node, announce);
+  TwoRegistries two;
+  auto& [tree, node, uid, first, second] = two;
 
   first->insert(hookRequest(uid, HookMode::REPLACE, "SUCCESS"));
   second->insert(hookRequest(uid, HookMode::REPLACE, "FAILURE"));
@@ -146,13 +151,9 @@ TEST(HookRegistry, RemovingAHookLeavesACallbackSomeoneElseInstalled) {
 // The same for the post-tick slot, and an `I` for a hook the registry has
 // whose slot was taken since takes it back (the latest to set it wins).
 TEST(HookRegistry, AnInsertForAHookWhoseSlotWasTakenTakesItBack) {
-  BT::Tree tree = oneNodeTree();
-  BT::TreeNode& node = *tree.rootNode();
-  const uint16_t uid = node.UID();
-  const auto announce = [](uint16_t) { return true; };
-  auto first = registryFor(node, announce);
-  auto second = registryFor(node, announce);
-  auto post_hook = [&](const char* status) {
+  TwoRegistries two;
+  auto& [tree, node, uid, first, second] = two;
+  auto post_hook = [uid = uid](const char* status) {  // (C++17 captures no binding)
     auto request = hookRequest(uid, HookMode::REPLACE, status);
     request["position"] = 1;
     return request;
