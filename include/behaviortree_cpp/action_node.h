@@ -133,8 +133,11 @@ class CoroActionNode : public ActionNodeBase {
   /// REQUIRES: called from inside tick().
   void setStatusRunningAndYield();
 
-  /// Resumes (or starts) the coroutine; an exception thrown inside it is
-  /// re-thrown here, wrapped with this node's path.
+  /// Resumes (or starts) the coroutine. An exception escaping its tick()
+  /// (or the node's own condition scripts) is re-thrown here wrapped with
+  /// this node's path; one from outside tick() (a tick hook, the tick
+  /// monitor, an observer of its change, an IDLE result) is re-thrown as
+  /// thrown, for the parent to wrap, as for any other node.
   NodeStatus executeTick() override final;
 
   /// Unwinds the suspended coroutine and resets the status. Overrides must

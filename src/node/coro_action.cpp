@@ -12,6 +12,7 @@
 #include "behaviortree_cpp/action_node.h"
 #include "node/coroutine_stack.h"
 #include "node/exception_state.h"
+#include "node/inline_tick.h"
 
 #if defined(CANOPY_COROUTINE_ASAN)
 #include <sanitizer/common_interface_defs.h>
@@ -174,16 +175,19 @@ NodeStatus CoroActionNode::executeTick() {
   }
   _p->enter([this] { _p->coroutine = std::move(_p->coroutine).resume(); });
   if (_p->error) {
+    // Thrown as the algorithm threw it: it wrapped what escaped tick() (and
+    // the node's own scripts) with this node's path; what came from outside
+    // tick() (a tick hook or the tick monitor that throws, an IDLE result,
+    // an observer of the node's change) is the parent's to wrap (02 §3), as
+    // for any other node. Wrapped here too, it named this node, and the
+    // reset showed a completed node's observers one change more.
     std::exception_ptr error;
     std::swap(error, _p->error);
-    resetStatus();
-    try {
-      std::rethrow_exception(error);
-    } catch (NodeExecutionError&) {
-      throw;
-    } catch (std::exception& err) {
-      throw NodeExecutionError({name(), fullPath(), registrationName()}, err.what(), error);
+    if (status() == NodeStatus::RUNNING) {
+      // The run failed after a yield: no coroutine is left to resume.
+      detail::InlineTick::resetAfterError(*this);
     }
+    std::rethrow_exception(error);
   }
   if (!_p->running) {
     return _p->result;  // the algorithm's, which may be SKIPPED (not a stored status)

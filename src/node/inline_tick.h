@@ -41,6 +41,17 @@ struct InlineTick {
     return runOn<true, kLikely>(child);
   }
 
+  /// `node.resetStatus()` after an error of the node's own (its halt, its
+  /// work), which is the error that goes on: an observer's std::exception on
+  /// this reset is dropped, as the later errors of one change are
+  /// (callEachObserver). It replaced the node's error before.
+  static void resetAfterError(TreeNode& node) {
+    try {
+      node.resetStatus();
+    } catch (const std::exception&) {
+    }
+  }
+
   /// `node.resetStatus()` after a completed tick, for the tree's root: an
   /// unobserved node (the flag is read after its tick, which may have
   /// attached an observer) needs no test of its status before the store.

@@ -104,11 +104,11 @@ NodeStatus ThreadedAction::executeTick() {
     std::swap(error, exception_);
   }
   if (error) {
-    resetStatus();
+    detail::InlineTick::resetAfterError(*this);
     throwWorkerError(*this, error);
   }
   if (result == NodeStatus::RUNNING) {
-    resetStatus();
+    detail::InlineTick::resetAfterError(*this);
     throw NodeExecutionError({name(), fullPath(), registrationName()},
                              "ThreadedAction::tick() must not return RUNNING");
   }
@@ -147,7 +147,7 @@ bool detail::InlineTick::publishFinishedWork(TreeNode& node) {
     // would pause a halt, and its substitute is reset by the caller anyway.
     action.publishWorkerResult(result, nullptr);
   } catch (...) {
-    action.resetStatus();  // a halt ends the run, as haltNode() does
+    resetAfterError(action);  // a halt ends the run, as haltNode() does
     throw;
   }
   return true;

@@ -175,7 +175,7 @@ void TreeNode::haltNode() {
   } catch (...) {
     // A halt that throws still ends the node's run: left RUNNING, every
     // later halt (and every tick of a reactive parent) would throw again.
-    resetStatus();
+    detail::InlineTick::resetAfterError(*this);
     throw;
   }
   if (scripts_) {

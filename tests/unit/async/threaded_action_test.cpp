@@ -194,6 +194,40 @@ TEST_F(ThreadedFixture, ExceptionInTheWorker_IsRethrownWithTheNodePath) {
   EXPECT_EQ(tickUntilDone(tree), NodeStatus::SUCCESS);
 }
 
+// An observer that throws when the node is reset after its worker's error
+// (what tick() threw, or the RUNNING it must not return): the worker's error
+// reaches the caller (the first error wins, as among observers); the
+// observer's replaced it.
+TEST_F(ThreadedFixture, AnObserversErrorOnTheResetAfterTheWorkersError_DoesNotReplaceIt) {
+  for (const bool throws : {true, false}) {
+    SCOPED_TRACE(throws ? "tick() throws" : "tick() returns RUNNING");
+    gate.reset();
+    auto tree = factory.createTreeFromText(mainTree(R"(<GatedWorker name="w"/>)"));
+    auto* worker = canopy_test::findNode<GatedWorker>(tree, "w");
+    worker->throw_in_tick = throws;
+    worker->outcome = NodeStatus::RUNNING;
+    auto subscriber = worker->subscribeToStatusChange(
+        [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+          if (status == NodeStatus::IDLE) {
+            throw std::runtime_error("observer failure");
+          }
+        });
+    gate.open();
+    try {
+      tickUntilDone(tree);
+      FAIL() << "expected NodeExecutionError";
+    } catch (const BT::NodeExecutionError& err) {
+      EXPECT_EQ(err.failedNode().node_name, "w");
+      EXPECT_EQ(
+          err.originalMessage(),
+          throws ? "worker failure" : "ThreadedAction::tick() must not return RUNNING");
+    } catch (const std::exception& err) {
+      FAIL() << "the observer's error: " << err.what();
+    }
+    EXPECT_EQ(worker->status(), NodeStatus::IDLE);
+  }
+}
+
 TEST_F(ThreadedFixture, TickReturningIdle_IsAnErrorNamingTheNode) {
   // IDLE is not a result (4.x threw from setStatus); it was taken for FAILURE.
   auto tree = factory.createTreeFromText(

@@ -183,6 +183,101 @@ TEST(CoroActionNode, ExceptionInsideTheCoroutine_IsWrappedOnTheTickThread) {
   tree.haltTree();
 }
 
+// An observer of the node's change that throws is outside tick(): the
+// parent, whose tick it escapes, wraps its error (02 §3), exactly as for a
+// synchronous action in the same place, and the node keeps the status it
+// had. So is a post-tick hook that throws. The coroutine wrapped them as its
+// own error, and reset the node, so its observers saw SUCCESS -> IDLE as
+// well. A post-condition script's error is the node's own (compat.md) for both.
+TEST(CoroActionNode, ErrorsFromOutsideItsTick_AreWrappedAsForAnyOtherNode) {
+  enum class Thrower { Observer, PostTickHook, Script };
+  struct Case {
+    const char* what;
+    const char* attributes;
+    Thrower thrower;
+    const char* failed_node;
+  };
+  for (const Case& c :
+       {Case{"observer", "", Thrower::Observer, "seq"},
+        Case{"post-tick hook", "", Thrower::PostTickHook, "seq"},
+        Case{"_onSuccess", R"( _onSuccess="text * 2")", Thrower::Script, "n"}}) {
+    for (const char* id : {"Stepper", "AlwaysSuccess"}) {
+      SCOPED_TRACE(std::string(c.what) + " on " + id);
+      auto factory = makeFactory();
+      auto bb = BT::Blackboard::create();
+      bb->set("text", std::string("not a number"));
+      auto tree = factory.createTreeFromText(
+          mainTree(std::string(R"(<Sequence name="seq"><)") + id + R"( name="n")" +
+                   c.attributes + "/></Sequence>"),
+          bb);
+      auto* node = canopy_test::findNode<BT::TreeNode>(tree, "n");
+      std::vector<NodeStatus> seen;
+      auto subscriber = node->subscribeToStatusChange(
+          [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+            seen.push_back(status);
+            if (c.thrower == Thrower::Observer && status == NodeStatus::SUCCESS) {
+              throw std::runtime_error("observer failure");
+            }
+          });
+      if (c.thrower == Thrower::PostTickHook) {
+        node->setPostTickFunction([](BT::TreeNode&, NodeStatus status) -> NodeStatus {
+          if (status == NodeStatus::SUCCESS) {
+            throw std::runtime_error("hook failure");
+          }
+          return NodeStatus::IDLE;  // no substitute
+        });
+      }
+      try {
+        for (int i = 0; i < 5; i++) {  // the Stepper yields 3 times
+          ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+        }
+        FAIL() << "no exception";
+      } catch (const BT::NodeExecutionError& err) {
+        EXPECT_EQ(err.failedNode().node_name, c.failed_node) << err.what();
+      }
+      if (c.thrower == Thrower::Observer) {
+        EXPECT_EQ(node->status(), NodeStatus::SUCCESS);
+        ASSERT_FALSE(seen.empty());
+        EXPECT_EQ(seen.back(), NodeStatus::SUCCESS);
+      } else {
+        // The script and the hook run before the status is stored (02 §3
+        // steps 5-6); a coroutine's run ended there, nothing is left to resume.
+        EXPECT_EQ(node->status(), NodeStatus::IDLE);
+      }
+      EXPECT_EQ(g_live_guards, 0);
+      subscriber.reset();
+      tree.haltTree();
+      EXPECT_EQ(node->status(), NodeStatus::IDLE);
+    }
+  }
+}
+
+// An observer that throws when the node is reset after its coroutine's own
+// error: the coroutine's error reaches the caller (the first error wins, as
+// among observers); the observer's replaced it.
+TEST(CoroActionNode, AnObserversErrorOnTheResetAfterItsError_DoesNotReplaceIt) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<ThrowsAfterYield name="t"/>)"));
+  auto subscriber = tree.rootNode()->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+        if (status == NodeStatus::IDLE) {
+          throw std::runtime_error("observer failure");
+        }
+      });
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  try {
+    tree.tickExactlyOnce();
+    FAIL() << "expected an exception";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_EQ(err.failedNode().node_name, "t");
+    EXPECT_EQ(err.originalMessage(), "coroutine failure");
+  } catch (const std::exception& err) {
+    FAIL() << "the observer's error: " << err.what();
+  }
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+  EXPECT_EQ(g_live_guards, 0);
+}
+
 TEST(CoroActionNode, PreConditionsApply) {
   auto factory = makeFactory();
   auto tree = factory.createTreeFromText(mainTree(

@@ -508,6 +508,29 @@ TEST(ThrowingHalt, IsReportedOnce_AndTheRestOfTheTreeIsStillHalted) {
   EXPECT_EQ(counter->halts, 1);
 }
 
+// An observer that throws on the reset after a halt that threw: the halt's
+// error reaches the caller (the first error wins, as among observers); the
+// observer's replaced it.
+TEST(ThrowingHalt, AnObserversErrorOnTheResetAfterIt_DoesNotReplaceIt) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<ThrowsOnHalt>("ThrowsOnHalt");
+  auto tree = factory.createTreeFromText(mainTree("<ThrowsOnHalt name=\"thrower\"/>"));
+  auto subscription = tree.rootNode()->subscribeToStatusChange(
+      [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus now) {
+        if (now == NodeStatus::IDLE) {
+          throw std::runtime_error("observer failed");
+        }
+      });
+  ASSERT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  try {
+    tree.rootNode()->haltNode();
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "halt boom");
+  }
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+}
+
 // The same in a reactive parent's reset sweep: the tick that halts the
 // child reports the exception, the next tick does not.
 TEST(ThrowingHalt, InAReactiveSequencesResetIsReportedOnce) {
