@@ -130,10 +130,12 @@ add_subdirectory(tools)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME module_layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py)
 
-# Issue 6: steady-state ticks of the benchmark trees allocate nothing. Its own
-# binary: it replaces the global operator new.
+# Issue 6: steady-state ticks of the benchmark trees allocate nothing; and
+# out of memory, what a failed operation leaves behind. Its own binary: it
+# replaces the global operator new.
 btcpp_unit_test(perf_allocs
   perf/steady_tick_alloc_test.cpp
+  perf/allocation_failure_test.cpp
   perf/counting_allocator.cpp)
 target_compile_definitions(perf_allocs PRIVATE
   CANOPY_HAS_SQLITE=$<BOOL:${BTCPP_SQLITE_LOGGING}>

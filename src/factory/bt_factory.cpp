@@ -64,8 +64,15 @@ void BehaviorTreeFactory::registerBuilder(const TreeNodeManifest& manifest,
   if (_p->builders.count(manifest.registration_ID) != 0) {
     throw BehaviorTreeException("ID [", manifest.registration_ID, "] already registered");
   }
-  _p->builders.insert({manifest.registration_ID, builder});
+  // Both or neither: out of memory between the two inserts, the ID had a
+  // builder and no manifest, and could be neither used nor registered again.
   _p->manifests.insert({manifest.registration_ID, manifest});
+  try {
+    _p->builders.insert({manifest.registration_ID, builder});
+  } catch (...) {
+    _p->manifests.erase(manifest.registration_ID);
+    throw;
+  }
 }
 
 void BehaviorTreeFactory::registerSimpleCondition(

@@ -5,6 +5,8 @@
 // the first time it is used against a blackboard and kept until that
 // blackboard's structure changes, so a steady-state evaluation does no
 // lookup by name and, for numbers, no allocation.
+#include <new>
+#include <optional>
 #include "script/program.h"
 #include "script/value_ops.h"
 #include "util/tick_time.h"
@@ -125,6 +127,9 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
     throw RuntimeError("Variable not found: ", name);
   }
   std::shared_ptr<Blackboard::Entry> created;
+  // A new entry's value, copied before the entry exists and moved into it:
+  // out of memory, no empty entry is left (copied into the entry, it was).
+  std::optional<Any> first_value;
   Blackboard::Entry* entry = entryFor(slot, name_index, env.vars.get());
   if (entry == nullptr) {
     if (op != Op::ASSIGN_CREATE) {
@@ -135,14 +140,24 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
     // here is kept: another thread may unset the key before it is looked
     // up again (the write then lands in the entry it removed, as if the
     // unset had come just after it).
+    first_value.emplace(value);
     created = env.vars->createEntryImpl(name, TypeInfo());
-    entry = resolveEntry(slot, name, *env.vars);
+    try {
+      entry = resolveEntry(slot, name, *env.vars);
+    } catch (const std::bad_alloc&) {
+      entry = nullptr;  // written into the entry made here, found again later
+    }
     if (entry == nullptr) {
       entry = created.get();
     }
   }
   std::unique_lock<EntryMutex> lock(entry->entry_mutex);
-  if (op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING) {
+  // Unless another thread has written it first (then the usual rules).
+  const bool store_first =
+      first_value && entry->value.empty() && !entry->info.isStronglyTyped();
+  if (store_first) {
+    entry->value = std::move(*first_value);  // `value` is already its new value
+  } else if (op == Op::ASSIGN_CREATE || op == Op::ASSIGN_EXISTING) {
     if (!storeNumberInPlace(entry->value, value)) {
       storeAssignment(*entry, name, value, env.enums.get());
     }
@@ -151,7 +166,9 @@ void Evaluator::assign(Any& value, Op op, uint32_t name_index, Ast::Environment&
   }
   entry->sequence_id++;
   entry->stamp = detail::currentTickTime();  // writeStamp(), inline
-  value = entry->value;  // the value of an assignment is the entry's new value
+  if (!store_first) {
+    value = entry->value;  // the value of an assignment is the entry's new value
+  }
 }
 
 void Evaluator::forgetEntries(Ast::Environment& env) {

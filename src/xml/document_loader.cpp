@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <new>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -147,12 +150,21 @@ NodeTypeLookup lookupFor(const BehaviorTreeFactory& factory) {
 // (4.x keys them by name). A list held a repeated port twice: the first
 // default was written by WriteTreeToXML, the last one used, and a port
 // without a default followed by one with it was refused as not remapped.
+// A port is added before its index entry, and taken back if that fails
+// (out of memory): indexed first, a failed append left the index naming a
+// port that did not exist.
 void mergePortModel(SubtreeModel& model, SubtreePortModel&& port) {
-  const auto [known, fresh] = model.port_index.try_emplace(port.name, model.ports.size());
-  if (fresh) {
-    model.ports.push_back(std::move(port));
-  } else {
+  if (const auto known = model.port_index.find(port.name);
+      known != model.port_index.end()) {
     model.ports[known->second] = std::move(port);
+    return;
+  }
+  model.ports.push_back(std::move(port));
+  try {
+    model.port_index.emplace(model.ports.back().name, model.ports.size() - 1);
+  } catch (...) {
+    model.ports.pop_back();
+    throw;
   }
 }
 
@@ -446,25 +458,71 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
   LoadResult result;
   loadInto(state, batch, doc, add_includes, &result);
 
-  // Commit: everything was valid.
+  // Commit: everything was valid. What allocates is prepared first, away
+  // from the state, which then changes only by steps that cannot throw: a
+  // load that fails (out of memory) leaves the factory as it was. Changed
+  // one tree at a time, it left trees registered whose document the failure
+  // freed (a later build read freed memory).
   const XmlElement* root = doc.doc.root();
+  std::optional<std::string> first_main_tree;
+  std::string first_main_tree_file;
   if (!state.first_main_tree) {
     const char* main = root->attribute("main_tree_to_execute");
-    state.first_main_tree = main != nullptr ? std::string(main) : std::string();
-    state.first_main_tree_file = doc.file;
-    state.first_main_tree_line = root->line();
+    first_main_tree.emplace(main != nullptr ? main : "");
+    first_main_tree_file = doc.file;
   }
-  for (auto& defined : batch.trees) {
+  // The new IDs' map nodes, moved into the state below without allocating.
+  std::map<std::string, TreeDefinition> added_trees;
+  for (const DefinedTree& defined : batch.trees) {
     if (state.trees.count(defined.id) == 0) {
       result.new_ids.push_back(defined.id);
+      added_trees.emplace(defined.id, defined.definition);
     }
-    state.trees[defined.id] = defined.definition;
   }
+  // Each model merged into a copy of the one registered under its ID.
+  std::unordered_map<std::string, SubtreeModel> merged_models;
   for (auto& [id, model] : batch.models) {
-    SubtreeModel& merged = state.subtree_models[id];
+    const auto registered = state.subtree_models.find(id);
+    SubtreeModel merged =
+        registered != state.subtree_models.end() ? registered->second : SubtreeModel{};
     for (SubtreePortModel& port : model.ports) {
       mergePortModel(merged, std::move(port));
     }
+    merged_models.emplace(id, std::move(merged));
+  }
+  // No rehash (an allocation) when the new models' nodes go in below; only
+  // when there are new IDs (libstdc++'s reserve may also shrink the table).
+  const size_t new_models = static_cast<size_t>(std::count_if(
+      merged_models.begin(), merged_models.end(),
+      [&](const auto& model) { return state.subtree_models.count(model.first) == 0; }));
+  if (new_models > 0) {
+    state.subtree_models.reserve(state.subtree_models.size() + new_models);
+  }
+
+  // From here on nothing throws.
+  for (const DefinedTree& defined : batch.trees) {
+    if (const auto registered = state.trees.find(defined.id);
+        registered != state.trees.end()) {
+      registered->second = defined.definition;
+    }
+  }
+  while (!added_trees.empty()) {
+    state.trees.insert(added_trees.extract(added_trees.begin()));
+  }
+  while (!merged_models.empty()) {
+    auto node = merged_models.extract(merged_models.begin());
+    if (const auto registered = state.subtree_models.find(node.key());
+        registered != state.subtree_models.end()) {
+      static_assert(std::is_nothrow_move_assignable_v<SubtreeModel>);
+      registered->second = std::move(node.mapped());
+    } else {
+      state.subtree_models.insert(std::move(node));
+    }
+  }
+  if (first_main_tree) {
+    state.first_main_tree = std::move(first_main_tree);
+    state.first_main_tree_file = std::move(first_main_tree_file);
+    state.first_main_tree_line = root->line();
   }
   state.anonymous_count += batch.anonymous_count;
   state.documents.splice(state.documents.end(), batch.documents);
@@ -476,12 +534,17 @@ void dropUnusedDocuments(ParserState& state) {
   if (state.builds_in_progress > 0) {
     return;
   }
-  std::unordered_set<const LoadedDocument*> used;
-  for (const auto& [id, definition] : state.trees) {
-    used.insert(definition.document);
+  // Only memory is at stake: out of memory, the documents stay until a
+  // later call frees them (a committed load must not report a failure).
+  try {
+    std::unordered_set<const LoadedDocument*> used;
+    for (const auto& [id, definition] : state.trees) {
+      used.insert(definition.document);
+    }
+    state.documents.remove_if(
+        [&used](const LoadedDocument& doc) { return used.count(&doc) == 0; });
+  } catch (const std::bad_alloc&) {
   }
-  state.documents.remove_if(
-      [&used](const LoadedDocument& doc) { return used.count(&doc) == 0; });
 }
 
 }  // namespace BT::detail

@@ -3,8 +3,9 @@
 //
 // Replaces the global operator new/delete of the test binary with versions
 // that count the allocations made by the calling thread while counting is
-// on. Every variant is replaced, so that new and delete always pair up (the
-// sanitizers check that), and everything still goes to malloc/free.
+// on, or fail the one chosen by failNthAllocation. Every variant is replaced, so that new
+// and delete always pair up (the sanitizers check that), and everything still goes to
+// malloc/free.
 #include "counting_allocator.h"
 
 #include <cstdlib>
@@ -16,12 +17,23 @@ namespace {
 thread_local bool t_counting = false;
 thread_local size_t t_allocations = 0;
 thread_local size_t t_bytes = 0;
+// Allocations left before the one that fails; 0: none fails.
+thread_local size_t t_until_failure = 0;
+thread_local bool t_failed = false;
 
-void* allocate(size_t size) {
+void countOrFail(size_t size) {
   if (t_counting) {
     t_allocations++;
     t_bytes += size;
   }
+  if (t_until_failure != 0 && --t_until_failure == 0) {
+    t_failed = true;
+    throw std::bad_alloc();
+  }
+}
+
+void* allocate(size_t size) {
+  countOrFail(size);
   void* memory = std::malloc(size == 0 ? 1 : size);
   if (memory == nullptr) {
     throw std::bad_alloc();
@@ -30,10 +42,7 @@ void* allocate(size_t size) {
 }
 
 void* allocateAligned(size_t size, std::align_val_t alignment) {
-  if (t_counting) {
-    t_allocations++;
-    t_bytes += size;
-  }
+  countOrFail(size);
   const size_t align = static_cast<size_t>(alignment);
   const size_t rounded = (size + align - 1) / align * align;
   void* memory = std::aligned_alloc(align, rounded == 0 ? align : rounded);
@@ -56,6 +65,19 @@ AllocationCount countAllocations(const std::function<void()>& work) {
   }
   t_counting = false;
   return {t_allocations - allocations_before, t_bytes - bytes_before};
+}
+
+bool failNthAllocation(size_t n, const std::function<void()>& work) {
+  t_failed = false;
+  t_until_failure = n;
+  try {
+    work();
+  } catch (...) {
+    t_until_failure = 0;
+    throw;
+  }
+  t_until_failure = 0;
+  return t_failed;
 }
 
 }  // namespace canopy_test

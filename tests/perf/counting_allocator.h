@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
-// Allocation counting for the steady-state tick tests: the test binary's
-// global operator new is replaced (counting_allocator.cpp).
+// Allocation counting for the steady-state tick tests, and allocation
+// failures injected for the out-of-memory tests: the test binary's global
+// operator new is replaced (counting_allocator.cpp).
 #pragma once
 
 #include <cstddef>
@@ -18,5 +19,11 @@ struct AllocationCount {
 /// Runs `work` and returns the allocations it made on the calling thread
 /// (other threads, e.g. a logger's writer, are not counted).
 AllocationCount countAllocations(const std::function<void()>& work);
+
+/// Runs `work` with the `n`-th allocation (from 1) it makes on the calling
+/// thread throwing std::bad_alloc, as when memory runs out there. Returns
+/// whether that allocation came (false: `work` made fewer, and none failed);
+/// what `work` throws goes on to the caller.
+bool failNthAllocation(size_t n, const std::function<void()>& work);
 
 }  // namespace canopy_test

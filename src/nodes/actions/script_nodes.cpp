@@ -16,8 +16,10 @@ namespace {
 void compile(const TreeNode& node, const char* node_kind, std::string& cached_text,
              ScriptFunction& executor, const script::CompiledScript*& compiled) {
   std::string script;
-  if (!node.getInput("code", script)) {
-    throw RuntimeError("Missing port [code] in ", node_kind);
+  // With getInput's reason: an entry that is not there, or is not text, or
+  // no memory for the copy (reported as a missing port alone before).
+  if (const auto read = node.getInput("code", script); !read) {
+    throw RuntimeError("Missing port [code] in ", node_kind, ": ", read.error());
   }
   if (executor && script == cached_text) {
     return;
