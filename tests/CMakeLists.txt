@@ -116,8 +116,12 @@ if(BTCPP_GROOT_INTERFACE)
     unit/groot2/groot2_publisher_test.cpp
     unit/groot2/groot2_bad_input_test.cpp
     unit/groot2/hook_registry_test.cpp
-    unit/groot2/groot2_start_failure_test.cpp)
+    unit/groot2/groot2_start_failure_test.cpp
+    unit/groot2/groot2_out_of_memory_test.cpp
+    perf/counting_allocator.cpp)
   target_link_libraries(unit_groot2 PRIVATE cppzmq)
+  # groot2_out_of_memory_test fails the publisher's allocations (counting_allocator).
+  target_include_directories(unit_groot2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/perf)
   # hook_registry_test drives the registry's internal header directly.
   target_include_directories(unit_groot2 PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
@@ -137,6 +141,8 @@ btcpp_unit_test(perf_allocs
   perf/steady_tick_alloc_test.cpp
   perf/allocation_failure_test.cpp
   perf/counting_allocator.cpp)
+# allocation_failure_test drives the loggers' queues (src/loggers) directly.
+target_include_directories(perf_allocs PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(perf_allocs PRIVATE
   CANOPY_HAS_SQLITE=$<BOOL:${BTCPP_SQLITE_LOGGING}>
   CANOPY_HAS_GROOT2=$<BOOL:${BTCPP_GROOT_INTERFACE}>)

@@ -9,6 +9,8 @@
 #include <atomic>
 #include <cerrno>
 #include <condition_variable>
+#include <iterator>
+#include <new>
 #include <thread>
 #include <zmq.hpp>
 
@@ -131,7 +133,21 @@ bool receiveMessage(zmq::socket_t& socket, std::vector<zmq::message_t>& message)
       return false;
     }
     const bool more = frame.more();
-    message.push_back(std::move(frame));
+    try {
+      message.push_back(std::move(frame));
+    } catch (const std::bad_alloc&) {
+      // The rest of this message is read and dropped: left in the socket,
+      // its frames were taken for the next message.
+      for (bool rest = more; rest;) {
+        zmq::message_t dropped;
+        if (!retryInterrupted(
+                [&] { return socket.recv(dropped, zmq::recv_flags::none); })) {
+          break;
+        }
+        rest = dropped.more();
+      }
+      throw;
+    }
     if (!more) {
       return true;
     }
@@ -346,9 +362,12 @@ struct Groot2Publisher::PImpl {
   // delimiter from a peer that is already gone (raw TCP garbage is taken for
   // a ZMTP 1.0 peer and delivers such messages). Same wire format for REQ.
   void serve() {
+    // Kept across requests: its room is reused (no allocation per request).
+    std::vector<zmq::message_t> message;
     while (true) {
+      // The envelope's frames (up to the empty delimiter), once found.
+      size_t envelope_frames = 0;
       try {
-        std::vector<zmq::message_t> message;
         if (!receiveMessage(server, message)) {
           continue;  // receive timeout: check again
         }
@@ -359,6 +378,8 @@ struct Groot2Publisher::PImpl {
         if (delimiter == message.begin() || delimiter == message.end()) {
           continue;  // not from a REQ socket: dropped (as REP does)
         }
+        envelope_frames =
+            static_cast<size_t>(std::distance(message.begin(), delimiter)) + 1;
         std::vector<zmq::message_t> request;
         for (auto it = std::next(delimiter); it != message.end(); ++it) {
           request.push_back(std::move(*it));
@@ -377,19 +398,82 @@ struct Groot2Publisher::PImpl {
         if (err.num() == ETERM) {
           return;  // the context is shutting down
         }
+        if (err.num() == ENOMEM && envelope_frames > 0 &&
+            envelope_frames <= message.size()) {
+          sendOutOfMemoryReply(message,
+                               envelope_frames);  // ZeroMQ's own allocation failed
+        }
+      } catch (const std::exception&) {
+        // Out of memory for a request: it costs that request, answered with
+        // an error when its envelope is known (a REQ client waits for a
+        // reply); an escape from this thread ended the program.
+        if (envelope_frames > 0 && envelope_frames <= message.size()) {
+          sendOutOfMemoryReply(message, envelope_frames);
+        }
       }
     }
   }
 
-  // A ROUTER drops a reply to a peer that is gone; it does not block.
-  void sendReply(std::vector<zmq::message_t>& envelope, const Parts& parts) {
-    for (zmq::message_t& frame : envelope) {
-      retryInterrupted([&] { return server.send(frame, zmq::send_flags::sndmore); });
+  // Static frames: nothing to allocate but ZeroMQ's own small messages.
+  void sendOutOfMemoryReply(std::vector<zmq::message_t>& message,
+                            size_t envelope_frames) noexcept {
+    if (message.empty() || message[0].size() == 0) {
+      return;  // the envelope went out with a reply already (a send empties a frame)
     }
-    for (size_t i = 0; i < parts.size(); i++) {
-      const auto flags =
-          i + 1 < parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none;
-      retryInterrupted([&] { return server.send(zmq::buffer(parts[i]), flags); });
+    try {
+      for (size_t i = 0; i < envelope_frames; i++) {
+        retryInterrupted(
+            [&] { return server.send(message[i], zmq::send_flags::sndmore); });
+      }
+      static constexpr char kError[] = "error";
+      static constexpr char kReason[] = "out of memory";
+      retryInterrupted([&] {
+        return server.send(zmq::const_buffer(kError, sizeof(kError) - 1),
+                           zmq::send_flags::sndmore);
+      });
+      retryInterrupted([&] {
+        return server.send(zmq::const_buffer(kReason, sizeof(kReason) - 1),
+                           zmq::send_flags::none);
+      });
+    } catch (...) {  // NOLINT(bugprone-empty-catch): the client's timeout covers it
+    }
+  }
+
+  // A ROUTER drops a reply to a peer that is gone; it does not block. The
+  // reply's frames are made before the first is sent: out of memory for one
+  // (a large tree or blackboard), nothing has gone out and the request gets
+  // the out-of-memory reply. A send that fails once frames went out ends the
+  // message with an empty frame: left open, the next reply's frames were
+  // appended to it, for the wrong client.
+  void sendReply(std::vector<zmq::message_t>& envelope, const Parts& parts) {
+    std::vector<zmq::message_t> frames;
+    frames.reserve(parts.size());
+    for (const std::string& part : parts) {
+      frames.emplace_back(part.data(), part.size());
+    }
+    bool open = false;
+    try {
+      for (zmq::message_t& frame : envelope) {
+        retryInterrupted([&] { return server.send(frame, zmq::send_flags::sndmore); });
+        open = true;
+      }
+      for (size_t i = 0; i < frames.size(); i++) {
+        const bool last = i + 1 == frames.size();
+        retryInterrupted([&] {
+          return server.send(frames[i],
+                             last ? zmq::send_flags::none : zmq::send_flags::sndmore);
+        });
+        open = !last;
+      }
+    } catch (...) {
+      if (open) {
+        try {
+          zmq::message_t end;
+          retryInterrupted([&] { return server.send(end, zmq::send_flags::none); });
+        } catch (...) {  // NOLINT(bugprone-empty-catch): nothing else can close it
+        }
+      }
+      throw;
     }
   }
 

@@ -10,7 +10,15 @@
 namespace BT {
 
 StatusChangeLogger::StatusChangeLogger(TreeNode* root_node) {
-  subscribeToTreeChanges(root_node);
+  // A constructor that throws runs no destructor: what the subscription
+  // linked so far is unlinked here (a derived constructor's subscription is
+  // unlinked by this class's destructor).
+  try {
+    subscribeToTreeChanges(root_node);
+  } catch (...) {
+    unsubscribeFromTreeChanges();
+    throw;
+  }
 }
 
 StatusChangeLogger::~StatusChangeLogger() { unsubscribeFromTreeChanges(); }
@@ -51,6 +59,10 @@ void StatusChangeLogger::subscribeToTreeChanges(TreeNode* root_node) {
     std::lock_guard<std::mutex> lock(shift_mutex_);
     auto same = [&](const Subscription& s) { return s.context == context; };
     if (std::none_of(subscriptions_.begin(), subscriptions_.end(), same)) {
+      // Room first: registered with the batch but not listed here (out of
+      // memory for the list), the logger was never unregistered, and the
+      // tree delivered to it once it was freed.
+      subscriptions_.reserve(subscriptions_.size() + 1);
       context->batch.addObserver(this);
       subscriptions_.push_back({context, Duration{}});
     }
@@ -91,16 +103,18 @@ void StatusChangeLogger::unsubscribeFromTreeChanges() {
 }
 
 void StatusChangeLogger::deliverRecordedTransitions() const {
-  // A copy: delivering calls this logger's onTransitions(), which may ask
-  // for its clock shift.
-  std::vector<std::shared_ptr<detail::TreeContext>> contexts;
-  {
-    std::lock_guard<std::mutex> lock(shift_mutex_);
-    for (const auto& subscription : subscriptions_) {
-      contexts.push_back(subscription.context);
+  // One context at a time, outside the lock: delivering calls this logger's
+  // onTransitions(), which may ask for its clock shift. No copy of the list:
+  // this runs in the destructor, where a failed allocation ended the program.
+  for (size_t i = 0;; i++) {
+    std::shared_ptr<detail::TreeContext> context;
+    {
+      std::lock_guard<std::mutex> lock(shift_mutex_);
+      if (i >= subscriptions_.size()) {
+        return;
+      }
+      context = subscriptions_[i].context;
     }
-  }
-  for (const auto& context : contexts) {
     detail::deliverRecordedTransitions(context.get());
   }
 }

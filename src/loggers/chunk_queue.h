@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
@@ -52,26 +53,45 @@ class ChunkQueue {
   }
 
   /// Writer side: calls `write(bytes, size)` for everything queued, in
-  /// order, outside the lock. One drain at a time.
+  /// order, outside the lock. One drain at a time. A drain that throws (out
+  /// of memory; or `write`) leaves what it did not write queued, in order,
+  /// for the next one: a chunk once written is emptied, so none is written
+  /// twice.
   template <typename Write>
   void drain(Write&& write) {
     {
       std::lock_guard<EntryMutex> lock(mutex_);
-      taken_.swap(full_);
+      if (taken_.empty()) {
+        taken_.swap(full_);
+      } else {
+        // A failed drain's chunks go first. Moved one by one: a failure
+        // here leaves null shells in full_, before the chunks not moved.
+        for (auto& chunk : full_) {
+          taken_.push_back(std::move(chunk));
+        }
+        full_.clear();
+      }
       if (current_ && current_->size > 0) {
         taken_.push_back(std::move(current_));
       }
     }
     for (const auto& chunk : taken_) {
-      write(chunk->bytes, chunk->size);
+      if (chunk && chunk->size > 0) {
+        write(chunk->bytes, chunk->size);
+        chunk->size = 0;
+      }
     }
     // Every chunk is kept for reuse: the queue holds on to its largest
     // backlog, as a vector keeps its capacity, so a writer that is always
     // the same distance behind makes the tick thread allocate nothing.
     std::lock_guard<EntryMutex> lock(mutex_);
     for (auto& chunk : taken_) {
-      chunk->size = 0;
-      spare_.push_back(std::move(chunk));
+      if (chunk) {
+        try {
+          spare_.push_back(std::move(chunk));
+        } catch (const std::bad_alloc&) {  // NOLINT(bugprone-empty-catch): freed below
+        }
+      }
     }
     taken_.clear();
   }

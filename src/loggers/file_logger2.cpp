@@ -169,7 +169,8 @@ FileLogger2::FileLogger2(const Tree& tree, std::filesystem::path const& filepath
     // The most one chunk of staged changes makes: the writer never grows it.
     _p->records.reserve(detail::ChunkQueue::kChunkBytes / sizeof(detail::StagedChange) *
                         kRecordSize);
-    _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+    _p->writer.start(
+        std::chrono::milliseconds(10), [this] { _p->drain(); }, "FileLogger2");
   } catch (...) {
     // ~FileLogger2 does not run for a constructor that throws, and _p goes
     // before the base's destructor unsubscribes: a tick meanwhile would

@@ -55,31 +55,47 @@ struct MinitraceLogger::PImpl {
 
   void drain() {
     std::lock_guard<std::mutex> lock(file_mutex);
-    queue.takeInto(batch);
+    queue.takeInto(batch);  // out of memory, the records stay queued (and it throws)
     text.clear();
     event_ends.clear();
-    char numbers[96];
-    for (const TraceRecord& record : batch) {
-      if (!first_event) {
-        text += ",\n";
+    // Out of memory while formatting, the events not yet written are
+    // reported lost, and the file stays valid JSON.
+    size_t written = 0;
+    const bool first_event_before = first_event;
+    try {
+      char numbers[96];
+      for (size_t i = 0; i < batch.size(); i++) {
+        const TraceRecord& record = batch[i];
+        if (!first_event) {
+          text += ",\n";
+        }
+        first_event = false;
+        text += prefix_by_uid[record.uid];
+        std::snprintf(numbers, sizeof(numbers), "\"tid\":%d,\"ts\":%lld,\"ph\":\"%c\",",
+                      record.tid, static_cast<long long>(record.ts_us), record.phase);
+        text += numbers;
+        text += suffix_by_uid[record.uid];
+        event_ends.push_back(text.size());
+        // Written in pieces: a backlog of millions of records (a writer that
+        // fell behind a tree ticked flat out) was formatted whole in memory
+        // first, about 3.4 times the queue's size at the logger's destruction.
+        if (text.size() >= kWriteChunkBytes) {
+          file.writeItems(text.data(), text.size(), event_ends);
+          written = i + 1;
+          event_ends.clear();
+          text.clear();
+        }
       }
-      first_event = false;
-      text += prefix_by_uid[record.uid];
-      std::snprintf(numbers, sizeof(numbers), "\"tid\":%d,\"ts\":%lld,\"ph\":\"%c\",",
-                    record.tid, static_cast<long long>(record.ts_us), record.phase);
-      text += numbers;
-      text += suffix_by_uid[record.uid];
-      event_ends.push_back(text.size());
-      // Written in pieces: a backlog of millions of records (a writer that
-      // fell behind a tree ticked flat out) was formatted whole in memory
-      // first, about 3.4 times the queue's size at the logger's destruction.
-      if (text.size() >= kWriteChunkBytes) {
-        file.writeItems(text.data(), text.size(), event_ends);
-        event_ends.clear();
-        text.clear();
+      file.writeItems(text.data(), text.size(), event_ends);
+    } catch (const std::bad_alloc&) {
+      if (written == 0) {
+        first_event = first_event_before;  // nothing written: no separator owed
       }
+      std::fprintf(stderr, "MinitraceLogger: %zu events lost: out of memory\n",
+                   batch.size() - written);
     }
-    file.writeItems(text.data(), text.size(), event_ends);
+    text.clear();
+    event_ends.clear();
   }
 };
 
@@ -110,15 +126,26 @@ MinitraceLogger::MinitraceLogger(const BT::Tree& tree, const char* filename_json
   constexpr std::string_view kHeader = "{\"traceEvents\":[\n";
   _p->file.writeHeader(kHeader.data(), kHeader.size());
   enableTransitionToIdle(true);
-  _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+  _p->writer.start(
+      std::chrono::milliseconds(10), [this] { _p->drain(); }, "MinitraceLogger");
   // Last: another thread may be ticking the tree, and its first transition
-  // may reach callback() before this constructor returns.
-  subscribeToTreeChanges(tree.rootNode());
+  // may reach callback() before this constructor returns. Unsubscribed here
+  // if it fails part-way: the base class's destructor comes after `_p` is
+  // freed, which such a transition would use meanwhile.
+  try {
+    subscribeToTreeChanges(tree.rootNode());
+  } catch (...) {
+    unsubscribeFromTreeChanges();
+    throw;
+  }
 }
 
 MinitraceLogger::~MinitraceLogger() {
   unsubscribeFromTreeChanges();
   _p->writer.stop();  // writes the last events
+  if (const size_t unwritten = _p->queue.pending(); unwritten > 0) {
+    std::fprintf(stderr, "MinitraceLogger: %zu events lost: out of memory\n", unwritten);
+  }
   std::lock_guard<std::mutex> lock(_p->file_mutex);
   constexpr std::string_view kTrailer = "\n]}\n";
   _p->file.writeItems(kTrailer.data(), kTrailer.size(), {});

@@ -17,9 +17,12 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
+#include <exception>
 #include <functional>
 #include <iterator>
 #include <mutex>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -49,13 +52,35 @@ class RecordQueue {
     current_.push_back(std::move(record));
   }
 
+  /// How many records wait (none allocated: a destructor reports them lost).
+  size_t pending() {
+    std::lock_guard<EntryMutex> lock(mutex_);
+    size_t count = current_.size();
+    for (const auto* list : {&full_, &taken_}) {
+      for (const auto& chunk : *list) {
+        count += chunk.size();
+      }
+    }
+    return count;
+  }
+
   /// Moves the pending records into `out` (cleared first), in order. Call
-  /// from one thread at a time (the writer's).
+  /// from one thread at a time (the writer's). Out of memory (std::bad_alloc
+  /// for `out`), the records stay queued, in order, for the next call.
   void takeInto(std::vector<Record>& out) {
     out.clear();
     {
       std::lock_guard<EntryMutex> lock(mutex_);
-      taken_.swap(full_);
+      if (taken_.empty()) {
+        taken_.swap(full_);
+      } else {
+        // What a failed call took goes first. Moved one by one: a failure
+        // here leaves empty shells in full_, before the chunks not moved.
+        for (auto& chunk : full_) {
+          taken_.push_back(std::move(chunk));
+        }
+        full_.clear();
+      }
       if (!current_.empty()) {
         // The next push takes a spare (or makes the chunk): no allocation
         // here, under the lock the tick thread waits for.
@@ -76,7 +101,10 @@ class RecordQueue {
     }
     std::lock_guard<EntryMutex> lock(mutex_);
     for (auto& chunk : taken_) {
-      spare_.push_back(std::move(chunk));
+      try {
+        spare_.push_back(std::move(chunk));
+      } catch (const std::bad_alloc&) {  // NOLINT(bugprone-empty-catch): a spare less
+      }
     }
     taken_.clear();
   }
@@ -118,14 +146,17 @@ class PeriodicWriter {
   PeriodicWriter(const PeriodicWriter&) = delete;
   PeriodicWriter& operator=(const PeriodicWriter&) = delete;
 
-  void start(std::chrono::milliseconds period, std::function<void()> drain) {
+  /// `owner` names the logger in the report of a drain that throws.
+  void start(std::chrono::milliseconds period, std::function<void()> drain,
+             const char* owner) {
     drain_ = std::move(drain);
+    owner_ = owner;
     thread_ = std::thread([this, period] {
       std::unique_lock<std::mutex> lock(mutex_);
       while (!stopping_) {
         cv_.wait_for(lock, period);
         lock.unlock();
-        drain_();
+        drainReporting();
         lock.lock();
       }
     });
@@ -143,11 +174,38 @@ class PeriodicWriter {
     }
     cv_.notify_all();
     thread_.join();
-    drain_();
+    // The last drain: nothing tries again after it, so its failure is
+    // always told (the owner reports what it could not write).
+    failing_ = false;
+    drainReporting("the last write failed");
   }
 
  private:
+  // A thread's function and a destructor have nobody to throw to (an escape
+  // ended the program): what a drain throws (out of memory) is reported, and
+  // the next drain tries again. The drains report the records they lose.
+  // Once per run of failures: the writer tries every period.
+  void drainReporting(
+      const char* failure = "writing failed (tried again until it works)") noexcept {
+    try {
+      drain_();
+      failing_ = false;
+      return;
+    } catch (const std::exception& err) {
+      if (!failing_) {
+        std::fprintf(stderr, "%s: %s: %s\n", owner_, failure, err.what());
+      }
+    } catch (...) {
+      if (!failing_) {
+        std::fprintf(stderr, "%s: %s\n", owner_, failure);
+      }
+    }
+    failing_ = true;
+  }
+
   std::function<void()> drain_;
+  const char* owner_ = "logger";
+  bool failing_ = false;  // the writer thread's, then stop()'s (after the join)
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable cv_;

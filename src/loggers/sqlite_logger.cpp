@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <mutex>
 
@@ -205,10 +206,18 @@ struct SqliteLogger::PImpl {
     // I/O error") once its SIGXFSZ is blocked: the batch is reported lost,
     // as on a full disk, instead of the program ending (exit 153).
     const detail::FileSizeSignalGuard no_sigxfsz;
-    queue.takeInto(batch);
+    queue.takeInto(batch);  // out of memory, the rows stay queued (and it throws)
     if (!retained.empty()) {
       // The rows a locked file kept back go first, in their order.
-      retained.insert(retained.end(), batch.begin(), batch.end());
+      try {
+        retained.insert(retained.end(), std::make_move_iterator(batch.begin()),
+                        std::make_move_iterator(batch.end()));
+      } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): out of memory\n",
+                     batch.size(), path.c_str());
+        batch.clear();  // the kept-back rows stay first
+        return true;
+      }
       batch.swap(retained);
       retained.clear();
     }
@@ -322,8 +331,17 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
     throw RuntimeError(err.what(), " ('", _p->path, "')");
   }
   enableTransitionToIdle(true);
-  subscribeToTreeChanges(tree.rootNode());
-  _p->writer.start(std::chrono::milliseconds(10), [this] { _p->drain(); });
+  // Unsubscribed here if either fails: the base class's destructor comes
+  // after `_p` is freed, which a transition of another thread's tick would
+  // use meanwhile.
+  try {
+    subscribeToTreeChanges(tree.rootNode());
+    _p->writer.start(
+        std::chrono::milliseconds(10), [this] { _p->drain(); }, "SqliteLogger");
+  } catch (...) {
+    unsubscribeFromTreeChanges();
+    throw;
+  }
 }
 
 SqliteLogger::~SqliteLogger() {
@@ -331,12 +349,22 @@ SqliteLogger::~SqliteLogger() {
   _p->writer.stop();  // inserts the last rows
   // Rows a locked file kept back: a few more tries, each waiting up to the
   // busy timeout, then they are reported lost.
-  for (int attempt = 0; attempt < 5 && !_p->drain(); attempt++) {
+  for (int attempt = 0; attempt < 5; attempt++) {
+    try {
+      if (_p->drain()) {
+        break;
+      }
+    } catch (const std::bad_alloc&) {  // NOLINT(bugprone-empty-catch): counted below
+    }
   }
   if (!_p->retained.empty()) {
     std::fprintf(stderr,
                  "SqliteLogger: %zu transitions lost ('%s'): the file stayed locked\n",
                  _p->retained.size(), _p->path.c_str());
+  }
+  if (const size_t unwritten = _p->queue.pending(); unwritten > 0) {
+    std::fprintf(stderr, "SqliteLogger: %zu transitions lost ('%s'): out of memory\n",
+                 unwritten, _p->path.c_str());
   }
   std::lock_guard<std::mutex> lock(_p->db_mutex);
   sqlite3_db_cacheflush(_p->db);

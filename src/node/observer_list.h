@@ -177,7 +177,13 @@ void editObserverList(std::atomic<const ObserverList*>& slot, TreeContext& conte
     return;
   }
   if (t_retired_under_link != nullptr) {
-    t_retired_under_link->push_back({old, &context, keep});  // freed by the LinkScope
+    // Out of memory for the record, the few bytes are kept, as above: the
+    // edit is made, and throwing now would tell the caller it was not (a
+    // logger whose constructor failed so stayed in the list, then freed).
+    try {
+      t_retired_under_link->push_back({old, &context, keep});  // freed by the LinkScope
+    } catch (...) {  // NOLINT(bugprone-empty-catch): see above
+    }
     return;
   }
   freeWhenUnread(old, context);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <new>
 #include <utility>
 
 #include "behaviortree_cpp/utils/timer_queue.h"
@@ -53,35 +54,56 @@ uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
       timer.key() = std::make_pair(deadline, id);
       timer.mapped() = std::move(handler);
       timers_.insert(std::move(timer));
-      DeadlineMap::node_type entry = std::move(spare_deadlines_.back());
-      spare_deadlines_.pop_back();
-      entry.key() = id;
-      entry.mapped() = deadline;
-      deadlines_.insert(std::move(entry));
     } else {
       timers_.emplace(std::make_pair(deadline, id), std::move(handler));
-      deadlines_.emplace(id, deadline);
     }
-    ensureThread();
+    // Armed whole or not at all: out of memory for the deadline's entry (a
+    // rehash) or the thread, the timer is taken back, as the caller is told
+    // it was not armed (it fired later, with what it captured maybe gone).
+    try {
+      if (!spare_deadlines_.empty()) {
+        DeadlineMap::node_type entry = std::move(spare_deadlines_.back());
+        spare_deadlines_.pop_back();
+        entry.key() = id;
+        entry.mapped() = deadline;
+        deadlines_.insert(std::move(entry));
+      } else {
+        deadlines_.emplace(id, deadline);
+      }
+      ensureThread();
+    } catch (...) {
+      deadlines_.erase(id);
+      timers_.erase(std::make_pair(deadline, id));
+      throw;
+    }
   }
   cv_.notify_all();
   return id;
 }
 
-void TimerService::removeTimer(TimerMap::iterator timer, DeadlineMap::iterator deadline) {
+namespace {
+// The spare map nodes are a cache: out of memory for the list, the node is
+// freed instead (on the timer thread, a bad_alloc ended the program).
+template <typename Node>
+void keepSpare(std::vector<Node>& spares, Node&& node) {
   constexpr size_t kMaxSpare = 64;  // what a tree's timed nodes plausibly arm at once
+  if (spares.size() < kMaxSpare) {
+    try {
+      spares.push_back(std::move(node));
+    } catch (const std::bad_alloc&) {  // NOLINT(bugprone-empty-catch): see above
+    }
+  }
+}
+}  // namespace
+
+void TimerService::removeTimer(TimerMap::iterator timer, DeadlineMap::iterator deadline) {
   if (timer != timers_.end()) {
     TimerMap::node_type node = timers_.extract(timer);
     node.mapped() = nullptr;  // the handler's captures go now, not at the next add()
-    if (spare_timers_.size() < kMaxSpare) {
-      spare_timers_.push_back(std::move(node));
-    }
+    keepSpare(spare_timers_, std::move(node));
   }
   if (deadline != deadlines_.end()) {
-    DeadlineMap::node_type node = deadlines_.extract(deadline);
-    if (spare_deadlines_.size() < kMaxSpare) {
-      spare_deadlines_.push_back(std::move(node));
-    }
+    keepSpare(spare_deadlines_, deadlines_.extract(deadline));
   }
 }
 
@@ -99,7 +121,10 @@ size_t TimerService::cancel(uint64_t id, bool notify, bool wait_running) {
   if (it != deadlines_.end()) {
     auto node = timers_.find(std::make_pair(it->second, id));
     if (node != timers_.end() && notify) {
-      aborted_.push_back({id, std::move(node->second), true});
+      // The handler moves only once its place exists: out of memory, the
+      // timer stays armed with it (a moved-out handler was called empty).
+      aborted_.push_back({id, nullptr, true});
+      aborted_.back().handler = std::move(node->second);
     }
     removeTimer(node, it);
     removed = 1;
@@ -117,8 +142,14 @@ size_t TimerService::cancelAll(bool notify, bool wait_running) {
   std::unique_lock<std::mutex> lock(mutex_);
   const size_t removed = timers_.size();
   if (notify) {
-    for (auto& [key, handler] : timers_) {
-      aborted_.push_back({key.second, std::move(handler), true});
+    // One timer at a time, each removed once its handler moved: out of
+    // memory part-way, the others stay armed, with their handlers.
+    while (!timers_.empty()) {
+      const auto first = timers_.begin();
+      aborted_.push_back({first->first.second, nullptr, true});  // as in cancel()
+      aborted_.back().handler = std::move(first->second);
+      deadlines_.erase(first->first.second);
+      timers_.erase(first);
     }
   }
   timers_.clear();
@@ -161,7 +192,9 @@ void TimerService::run() {
       aborted_.pop_front();
       running_id_ = item.id;
       lock.unlock();
-      item.handler(true);
+      if (item.handler) {  // cannot be empty; a call would end the program
+        item.handler(true);
+      }
       lock.lock();
       running_id_ = 0;
       cv_idle_.notify_all();
@@ -182,7 +215,9 @@ void TimerService::run() {
     removeTimer(first, deadlines_.find(id));
     running_id_ = id;
     lock.unlock();
-    handler(false);
+    if (handler) {  // cannot be empty; a call would end the program
+      handler(false);
+    }
     lock.lock();
     running_id_ = 0;
     cv_idle_.notify_all();

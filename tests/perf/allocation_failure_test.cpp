@@ -8,13 +8,26 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <exception>
+#include <fstream>
 #include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
+#include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
+#include "behaviortree_cpp/loggers/bt_observer.h"
 #include "counting_allocator.h"
+#include "loggers/chunk_queue.h"
+#include "loggers/record_queue.h"
 
 using BT::NodeStatus;
 
@@ -45,6 +58,18 @@ size_t forEachFailingAllocation(const std::function<void()>& setup,
   }
   ADD_FAILURE() << "the operation never completed";
   return 0;
+}
+
+// Polls `condition` for up to 5 s.
+bool waitFor(const std::function<bool()>& condition) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
 }
 
 std::vector<std::string> sorted(std::vector<std::string> ids) {
@@ -238,3 +263,185 @@ TEST(OutOfMemory, AScriptWhoseCodeCannotBeReadSaysWhy) {
   }
   EXPECT_GT(missing_port_errors, 0u);  // the case this test is about was reached
 }
+
+namespace {
+constexpr const char* kTwoLeaves = R"(
+<root BTCPP_format="4"><BehaviorTree ID="M">
+  <Sequence><AlwaysSuccess name="a"/><AlwaysSuccess name="b"/></Sequence>
+</BehaviorTree></root>)";
+}  // namespace
+
+// A logger whose constructor ran out of memory is attached to nothing: it
+// stayed registered with the tree's batch (registered before it was listed
+// for unregistering), and the next tick delivered to it once it was freed
+// (ASan: heap-use-after-free).
+TEST(OutOfMemory, ALoggerWhoseConstructionFailedIsAttachedToNothing) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(kTwoLeaves);
+  const std::string btlog = testing::TempDir() + "canopy_oom_logger.btlog";
+  using Make = std::function<std::shared_ptr<void>()>;
+  const std::vector<std::pair<const char*, Make>> loggers{
+      {"TreeObserver", [&] { return std::make_shared<BT::TreeObserver>(tree); }},
+      {"FileLogger2", [&] { return std::make_shared<BT::FileLogger2>(tree, btlog); }}};
+  for (const auto& [name, make] : loggers) {
+    SCOPED_TRACE(name);
+    std::shared_ptr<void> logger;
+    const size_t allocations = forEachFailingAllocation(
+        [&] { logger.reset(); },  // destroyed with memory: its detaching allocates
+        [&, &make = make] { logger = make(); },
+        [&](size_t n, bool) {
+          SCOPED_TRACE(n);
+          logger.reset();
+          BT::TreeObserver witness(tree);
+          EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+          EXPECT_EQ(witness.getStatistics("a").success_count, 1u);
+        });
+    EXPECT_GT(allocations, 10u);
+  }
+  std::remove(btlog.c_str());
+}
+
+// The timer thread out of memory when a Delay's timer fires: keeping the
+// timer's map node as a spare grew a vector, and the bad_alloc ended the
+// program (std::terminate). A spare is a cache: it is dropped instead.
+TEST(OutOfMemory, TheTimerThreadGoesOnWhenItsAllocationsFail) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(R"(
+<root BTCPP_format="4"><BehaviorTree ID="M">
+  <Delay delay_msec="20"><AlwaysSuccess/></Delay>
+</BehaviorTree></root>)");
+  {
+    canopy_test::OtherThreadsOutOfMemory no_memory;
+    ASSERT_EQ(tree.tickOnce(), NodeStatus::RUNNING);  // the timer is armed (this thread)
+    // It fires on the timer thread, whose allocations fail.
+    EXPECT_TRUE(
+        waitFor([] { return canopy_test::OtherThreadsOutOfMemory::failures() > 0; }));
+  }
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+}
+
+namespace {
+// The (name, phase) of each event of a MinitraceLogger's file.
+std::vector<std::pair<std::string, std::string>> traceEvents(const std::string& path) {
+  std::ifstream file(path);
+  const nlohmann::json trace = nlohmann::json::parse(file);
+  std::vector<std::pair<std::string, std::string>> events;
+  for (const auto& event : trace.at("traceEvents")) {
+    events.emplace_back(event.at("name").get<std::string>(),
+                        event.at("ph").get<std::string>());
+  }
+  return events;
+}
+}  // namespace
+
+// A MinitraceLogger's writer thread out of memory while it takes the
+// events: the bad_alloc ended the program (std::terminate). The events now
+// wait in the queue, in their order, and the file gets them all once memory
+// is back: the same events as a twin logger's that had memory.
+TEST(OutOfMemory, ATraceWriterOutOfMemoryKeepsTheEventsInOrder) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(kTwoLeaves);
+  const std::string starved = testing::TempDir() + "canopy_oom_starved.json";
+  const std::string reference = testing::TempDir() + "canopy_oom_reference.json";
+  const auto three_ticks = [&] {
+    for (int i = 0; i < 3; i++) {
+      EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+    }
+  };
+  {
+    BT::MinitraceLogger logger(tree, reference.c_str());  // with memory
+    three_ticks();
+  }
+  {
+    BT::MinitraceLogger logger(tree, starved.c_str());
+    canopy_test::OtherThreadsOutOfMemory no_memory;
+    three_ticks();
+    // The writer takes the events every 10 ms: it has failed at least once.
+    EXPECT_TRUE(
+        waitFor([] { return canopy_test::OtherThreadsOutOfMemory::failures() > 0; }));
+  }  // memory is back before the logger's last drain (members go in reverse order)
+  const auto expected = traceEvents(reference);
+  ASSERT_EQ(expected.size(), 12u);  // per tick: the Sequence begins, two leaves, it ends
+  EXPECT_EQ(traceEvents(starved), expected);
+  std::remove(starved.c_str());
+  std::remove(reference.c_str());
+}
+
+namespace {
+// One record queue's records, pushed in order and taken by takes whose
+// allocations fail now and then: each comes out once, in order.
+TEST(OutOfMemory, ARecordQueueTakeThatFailsKeepsItsRecords) {
+  BT::detail::RecordQueue<int> queue;
+  std::vector<int> taken;
+  int next = 0;
+  size_t failed_takes = 0;
+  for (int round = 0; round < 40; round++) {
+    for (int i = 0; i < 3000; i++) {
+      queue.push(next++);
+    }
+    std::vector<int> out;  // new each time: its room is allocated by the take
+    try {
+      canopy_test::failNthAllocation(1 + round % 3, [&] { queue.takeInto(out); });
+      taken.insert(taken.end(), out.begin(), out.end());
+    } catch (const std::bad_alloc&) {
+      failed_takes++;
+    }
+  }
+  std::vector<int> out;
+  queue.takeInto(out);
+  taken.insert(taken.end(), out.begin(), out.end());
+  EXPECT_GT(failed_takes, 5u);
+  ASSERT_EQ(taken.size(), static_cast<size_t>(next));
+  for (int i = 0; i < next; i++) {
+    ASSERT_EQ(taken[i], i);
+  }
+  EXPECT_EQ(queue.pending(), 0u);
+}
+
+// The same for FileLogger2's byte queue, whose write may also fail: what a
+// failed drain wrote is not written again (a chunk once written is emptied).
+TEST(OutOfMemory, AChunkQueueDrainThatFailsWritesEachByteOnce) {
+  BT::detail::ChunkQueue queue;
+  std::vector<uint32_t> written;
+  uint32_t next = 0;
+  size_t failed_drains = 0;
+  for (int round = 0; round < 12; round++) {
+    // 20 chunks: more than the lists' reserved room, so their pushes allocate.
+    for (size_t i = 0; i < 20 * BT::detail::ChunkQueue::kChunkBytes / 4; i++) {
+      queue.push(4, [&](unsigned char* out) {
+        std::memcpy(out, &next, 4);
+        next++;
+        return size_t(4);
+      });
+    }
+    int writes = 0;
+    const auto write = [&](const unsigned char* bytes, size_t size) {
+      if (round % 4 == 3 && ++writes == 3) {
+        throw std::runtime_error("the disk");  // a failed write mid-drain
+      }
+      // All or nothing, as FileLogger2's (it formats, then writes).
+      std::vector<uint32_t> values(size / 4);
+      std::memcpy(values.data(), bytes, values.size() * 4);
+      written.insert(written.end(), values.begin(), values.end());
+    };
+    try {
+      // The test's own vector grows in `write` too: that may be what fails.
+      canopy_test::failNthAllocation(1 + round % 4, [&] { queue.drain(write); });
+    } catch (const std::exception&) {
+      failed_drains++;
+    }
+  }
+  queue.drain([&](const unsigned char* bytes, size_t size) {
+    for (size_t at = 0; at + 4 <= size; at += 4) {
+      uint32_t value = 0;
+      std::memcpy(&value, bytes + at, 4);
+      written.push_back(value);
+    }
+  });
+  EXPECT_GT(failed_drains, 3u);
+  ASSERT_EQ(written.size(), static_cast<size_t>(next));
+  for (uint32_t i = 0; i < next; i++) {
+    ASSERT_EQ(written[i], i);
+  }
+}
+}  // namespace

@@ -8,6 +8,7 @@
 // malloc/free.
 #include "counting_allocator.h"
 
+#include <atomic>
 #include <cstdlib>
 #include <new>
 
@@ -20,8 +21,16 @@ thread_local size_t t_bytes = 0;
 // Allocations left before the one that fails; 0: none fails.
 thread_local size_t t_until_failure = 0;
 thread_local bool t_failed = false;
+// OtherThreadsOutOfMemory: on, and the thread it spares.
+std::atomic<bool> g_others_fail{false};
+std::atomic<size_t> g_others_failures{0};
+thread_local bool t_spared = false;
 
 void countOrFail(size_t size) {
+  if (g_others_fail.load(std::memory_order_relaxed) && !t_spared) {
+    g_others_failures.fetch_add(1, std::memory_order_relaxed);
+    throw std::bad_alloc();
+  }
   if (t_counting) {
     t_allocations++;
     t_bytes += size;
@@ -79,6 +88,19 @@ bool failNthAllocation(size_t n, const std::function<void()>& work) {
   t_until_failure = 0;
   return t_failed;
 }
+
+OtherThreadsOutOfMemory::OtherThreadsOutOfMemory() {
+  t_spared = true;
+  g_others_failures.store(0);
+  g_others_fail.store(true);
+}
+
+OtherThreadsOutOfMemory::~OtherThreadsOutOfMemory() {
+  g_others_fail.store(false);
+  t_spared = false;
+}
+
+size_t OtherThreadsOutOfMemory::failures() { return g_others_failures.load(); }
 
 }  // namespace canopy_test
 

@@ -26,4 +26,17 @@ AllocationCount countAllocations(const std::function<void()>& work);
 /// what `work` throws goes on to the caller.
 bool failNthAllocation(size_t n, const std::function<void()>& work);
 
+/// While it lives, every allocation of every other thread (a logger's
+/// writer, the timer thread, a publisher's server) throws std::bad_alloc;
+/// the thread that made it goes on as usual. One at a time.
+class OtherThreadsOutOfMemory {
+ public:
+  OtherThreadsOutOfMemory();
+  ~OtherThreadsOutOfMemory();
+  OtherThreadsOutOfMemory(const OtherThreadsOutOfMemory&) = delete;
+  OtherThreadsOutOfMemory& operator=(const OtherThreadsOutOfMemory&) = delete;
+  /// How many allocations failed so far.
+  static size_t failures();
+};
+
 }  // namespace canopy_test
