@@ -91,6 +91,10 @@ class JsonExporter {
 
 template <typename T>
 void JsonExporter::addConverter() {
+  // Through a temporary, not into `dst`: nlohmann 3.11.2's operator[] out of
+  // memory leaves a value it cannot destroy (an assertion, or a null pointer
+  // dereferenced), which only a temporary whose constructor throws is never asked
+  // to (what it allocated leaks: docs/observability.md).
   addConverter<T>([](const T& value, nlohmann::json& dst) { dst = value; }, false);
   addConverter<T>([](const nlohmann::json& src, T& value) { src.get_to(value); });
   // The "__type" written by to_json (BT_JSON_CONVERTER) also names the type.
@@ -112,7 +116,9 @@ void JsonExporter::addConverter(std::function<void(const T&, nlohmann::json&)> t
       dst["__type"] = demangle(typeid(T));
     }
   };
-  to_json_converters_[typeid(T)] = [write](const BT::Any& any, nlohmann::json& dst) {
+  // Each converter made before it goes in: assigned through operator[], a
+  // failed copy left an empty one there (std::bad_function_call later).
+  ToJsonConverter single = [write](const BT::Any& any, nlohmann::json& dst) {
     if (const T* value = any.castPtr<T>()) {
       write(*value, dst);
     }
@@ -120,8 +126,7 @@ void JsonExporter::addConverter(std::function<void(const T&, nlohmann::json&)> t
   // The items are written directly: wrapped one by one in an Any, an enum
   // or a narrow integer is stored as an int64, which castPtr<T> does not
   // give back (the export dereferenced null).
-  to_json_converters_[typeid(std::vector<T>)] = [write](const BT::Any& any,
-                                                        nlohmann::json& dst) {
+  ToJsonConverter array = [write](const BT::Any& any, nlohmann::json& dst) {
     dst = nlohmann::json::array();
     if (const auto* items = any.castPtr<std::vector<T>>()) {
       for (const T& item : *items) {
@@ -131,6 +136,17 @@ void JsonExporter::addConverter(std::function<void(const T&, nlohmann::json&)> t
       }
     }
   };
+  // Both or neither.
+  const bool fresh = to_json_converters_.try_emplace(typeid(T)).second;
+  try {
+    to_json_converters_.insert_or_assign(typeid(std::vector<T>), std::move(array));
+  } catch (...) {
+    if (fresh) {
+      to_json_converters_.erase(typeid(T));
+    }
+    throw;
+  }
+  to_json_converters_.find(typeid(T))->second = std::move(single);
 }
 
 template <typename T>

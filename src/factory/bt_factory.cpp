@@ -3,6 +3,7 @@
 #include "behaviortree_cpp/bt_factory.h"
 
 #include <iostream>
+#include <type_traits>
 #include <unordered_set>
 
 #include "behaviortree_cpp/utils/wildcards.hpp"
@@ -274,12 +275,25 @@ void BehaviorTreeFactory::clearSubstitutionRules() {
   _p->substitution_order.clear();
 }
 
-void BehaviorTreeFactory::addSubstitutionRule(StringView filter, SubstitutionRule rule) {
-  const std::string key(filter);
-  if (_p->substitution_rules.count(key) == 0) {
-    _p->substitution_order.push_back(key);
+void BehaviorTreeFactory::PImpl::addRule(
+    std::unordered_map<std::string, SubstitutionRule>& rules,
+    std::vector<std::string>& order, const std::string& filter, SubstitutionRule&& rule) {
+  const auto [it, fresh] = rules.try_emplace(filter);
+  if (fresh) {
+    try {
+      order.push_back(filter);
+    } catch (...) {
+      rules.erase(it);
+      throw;
+    }
   }
-  _p->substitution_rules[key] = std::move(rule);
+  static_assert(std::is_nothrow_move_assignable_v<SubstitutionRule>);
+  it->second = std::move(rule);
+}
+
+void BehaviorTreeFactory::addSubstitutionRule(StringView filter, SubstitutionRule rule) {
+  PImpl::addRule(_p->substitution_rules, _p->substitution_order, std::string(filter),
+                 std::move(rule));
 }
 
 const std::unordered_map<std::string, BehaviorTreeFactory::SubstitutionRule>&

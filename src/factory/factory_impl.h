@@ -28,6 +28,13 @@ struct BehaviorTreeFactory::PImpl {
   std::vector<CreationWarning> warnings;
   std::unordered_set<std::string> warned;  // each warning is printed once
 
+  /// Adds or replaces the rule of `filter` in `rules`, keeping its first
+  /// place in `order`: both or neither (out of memory, the order named a
+  /// filter with no rule).
+  static void addRule(std::unordered_map<std::string, SubstitutionRule>& rules,
+                      std::vector<std::string>& order, const std::string& filter,
+                      SubstitutionRule&& rule);
+
   /// The tree to create after createTreeFromText/File loaded a document.
   std::string mainTreeOfLastLoad() const;
 

@@ -196,9 +196,15 @@ void BehaviorTreeFactory::loadSubstitutionRuleFromJSON(const std::string& json_t
       rules.emplace_back(filter, target);  // a node ID, checked when a tree is created
     }
   }
+  // All or nothing: added to copies, swapped in (out of memory part-way,
+  // some rules of the document were added).
+  auto all_rules = _p->substitution_rules;
+  auto order = _p->substitution_order;
   for (auto& [filter, rule] : rules) {
-    addSubstitutionRule(filter, std::move(rule));
+    PImpl::addRule(all_rules, order, filter, std::move(rule));
   }
+  _p->substitution_rules.swap(all_rules);
+  _p->substitution_order.swap(order);
 }
 
 }  // namespace BT

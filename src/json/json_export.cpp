@@ -8,10 +8,12 @@
 #include <chrono>
 #include <limits>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <string_view>
 #include <thread>
+#include <type_traits>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "json/blackboard_export.h"
@@ -30,11 +32,33 @@ void JsonExporter::registerNames(const std::string& type_name,
                                  const std::type_index& type,
                                  const std::type_index& vector_type, const BT::TypeInfo& info,
                                  FromJsonConverter from, FromJsonConverter from_array) {
-  from_json_converters_[type_name] = from;
-  from_json_array_converters_[type_name] = from_array;
-  from_json_type_converters_[vector_type] = std::move(from_array);
-  from_json_type_converters_[type] = std::move(from);
-  type_names_.insert_or_assign(type_name, info);
+  // All or nothing: the copies and the maps' nodes first (what can run out
+  // of memory), then moves. Out of memory part-way, a name found an empty
+  // converter (std::bad_function_call) or half of its own.
+  static_assert(std::is_nothrow_move_assignable_v<FromJsonConverter> &&
+                std::is_nothrow_move_assignable_v<BT::TypeInfo>);
+  FromJsonConverter from_by_name = from;
+  FromJsonConverter array_by_name = from_array;
+  BT::TypeInfo name_info = info;
+  bool fresh[5] = {};
+  try {
+    fresh[0] = from_json_converters_.try_emplace(type_name).second;
+    fresh[1] = from_json_array_converters_.try_emplace(type_name).second;
+    fresh[2] = from_json_type_converters_.try_emplace(vector_type).second;
+    fresh[3] = from_json_type_converters_.try_emplace(type).second;
+    fresh[4] = type_names_.try_emplace(type_name).second;
+  } catch (...) {
+    if (fresh[0]) from_json_converters_.erase(type_name);
+    if (fresh[1]) from_json_array_converters_.erase(type_name);
+    if (fresh[2]) from_json_type_converters_.erase(vector_type);
+    if (fresh[3]) from_json_type_converters_.erase(type);
+    throw;
+  }
+  from_json_converters_.find(type_name)->second = std::move(from_by_name);
+  from_json_array_converters_.find(type_name)->second = std::move(array_by_name);
+  from_json_type_converters_.find(vector_type)->second = std::move(from_array);
+  from_json_type_converters_.find(type)->second = std::move(from);
+  type_names_.find(type_name)->second = std::move(name_info);
 }
 
 bool JsonExporter::toJson(const BT::Any& any, nlohmann::json& destination) const {
@@ -346,6 +370,8 @@ void storeImported(Blackboard::Entry& entry, const nlohmann::json& source, Any&&
         stored = std::move(typed->first);
       }
     }
+  } catch (const std::bad_alloc&) {
+    throw;  // not a member that cannot be read as its type: reported, not skipped
   } catch (...) {
     return;  // "notnum" for an int, or a converter's own error: skipped
   }
@@ -380,6 +406,9 @@ void ImportBlackboardFromJSON(const nlohmann::json& json, Blackboard& blackboard
     std::optional<JsonExporter::ExpectedEntry> decoded;
     try {
       decoded = JsonExporter::get().fromJson(value);
+    } catch (const std::bad_alloc&) {
+      throw;  // out of memory is no member the exporter cannot decode: not skipped
+              // silently
     } catch (...) {
       decoded = JsonExporter::ExpectedEntry(nonstd::make_unexpected(std::string()));
     }

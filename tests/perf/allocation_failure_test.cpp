@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
+#include "behaviortree_cpp/json_export.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -445,3 +446,128 @@ TEST(OutOfMemory, AChunkQueueDrainThatFailsWritesEachByteOnce) {
   }
 }
 }  // namespace
+
+// ---- JSON and substitution rules
+
+namespace oom_json {
+struct Sample3 {
+  double x = 0, y = 0, z = 0;
+};
+BT_JSON_CONVERTER(Sample3, v) {
+  add_field("x", &v.x);
+  add_field("y", &v.y);
+  add_field("z", &v.z);
+}
+// The import test's own type: registered there, so that the registration
+// test, in whichever order they run, starts from an unregistered type.
+struct Imported3 {
+  double x = 0, y = 0, z = 0;
+};
+BT_JSON_CONVERTER(Imported3, v) {
+  add_field("x", &v.x);
+  add_field("y", &v.y);
+  add_field("z", &v.z);
+}
+}  // namespace oom_json
+
+// A JSON converter registration out of memory registers all of it or none:
+// a converter assigned through operator[] was left empty when its copy
+// failed (std::bad_function_call from every later toJson/fromJson). The
+// explicit converters are registered here: addConverter<T>() also makes and
+// destroys a JSON value, and nlohmann 3.11.2's destructor allocates (out of
+// memory there, std::terminate; docs/observability.md).
+TEST(OutOfMemory, AFailedJsonConverterRegistrationLeavesNoEmptyConverter) {
+  using oom_json::Sample3;
+  auto& exporter = BT::JsonExporter::get();
+  nlohmann::json encoded;
+  to_json(encoded, Sample3{4, 5, 6});
+  const size_t allocations = forEachFailingAllocation(
+      [] {},
+      [&] {
+        exporter.addConverter<Sample3>(
+            [](const Sample3& value, nlohmann::json& dst) { to_json(dst, value); },
+            false);
+        exporter.addConverter<Sample3>(
+            [](const nlohmann::json& src, Sample3& value) { from_json(src, value); });
+      },
+      [&](size_t n, bool threw) {
+        SCOPED_TRACE(n);
+        nlohmann::json out;
+        const bool exported = exporter.toJson(BT::Any(Sample3{1, 2, 3}), out);
+        if (exported) {
+          EXPECT_EQ(out.at("x"), 1.0);
+        }
+        const auto decoded = exporter.fromJson(encoded, typeid(Sample3));
+        if (decoded) {
+          EXPECT_EQ(decoded->first.cast<Sample3>().y, 5.0);
+        }
+        if (!threw) {
+          EXPECT_TRUE(exported);
+          EXPECT_TRUE(decoded);
+        }
+      });
+  EXPECT_GT(allocations, 5u);
+}
+
+// An import out of memory throws: it skipped the member silently, as one the
+// exporter cannot decode. What it imported before is whole.
+TEST(OutOfMemory, AnImportOutOfMemoryThrowsInsteadOfSkippingMembers) {
+  BT::JsonExporter::get().addConverter<oom_json::Imported3>();
+  nlohmann::json json = {
+      {"count", 3}, {"name", std::string(40, 'n')}, {"list", {1.5, 2.5}}};
+  to_json(json["point"], oom_json::Imported3{7, 8, 9});
+  auto bb = BT::Blackboard::create();
+  const size_t allocations = forEachFailingAllocation(
+      [&] {
+        bb = BT::Blackboard::create();
+        // Declared already: the member is read as the entry's type.
+        bb->set("list", std::vector<double>{});
+      },
+      [&] { BT::ImportBlackboardFromJSON(json, *bb); },
+      [&](size_t n, bool threw) {
+        SCOPED_TRACE(n);
+        if (!threw) {
+          EXPECT_EQ(bb->get<int>("count"), 3);
+          EXPECT_EQ(bb->get<std::string>("name"), std::string(40, 'n'));
+          EXPECT_EQ(bb->get<oom_json::Imported3>("point").z, 9.0);
+          EXPECT_EQ(bb->get<std::vector<double>>("list"),
+                    (std::vector<double>{1.5, 2.5}));
+        }
+        for (const auto& key : bb->getKeys()) {
+          EXPECT_FALSE(bb->getEntry(std::string(key))->value.empty()) << key;
+        }
+        const auto list = bb->get<std::vector<double>>("list");  // old or new, whole
+        EXPECT_TRUE(list.empty() || list == (std::vector<double>{1.5, 2.5}));
+      });
+  EXPECT_GT(allocations, 5u);
+}
+
+// A substitution rule is added whole or not at all: out of memory after its
+// place in the order, the order named a filter with no rule.
+// (loadSubstitutionRuleFromJSON adds its rules to copies swapped in at the
+// end; it parses JSON, whose values' destructor allocates, so it is not
+// swept here.)
+TEST(OutOfMemory, AFailedRuleAdditionAddsNoHalfRule) {
+  BT::BehaviorTreeFactory factory;
+  const std::string filter(40, 'f');  // beyond the short-string buffer
+  const std::string xml =
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><AlwaysSuccess name=\"" + filter +
+      "\"/></BehaviorTree></root>";
+  const size_t allocations = forEachFailingAllocation(
+      [&] {
+        factory.clearSubstitutionRules();
+        factory.addSubstitutionRule("unrelated",
+                                    "AlwaysSuccess");  // the rules are looked at
+      },
+      [&] { factory.addSubstitutionRule(filter, "AlwaysFailure"); },
+      [&](size_t n, bool threw) {
+        SCOPED_TRACE(n);
+        EXPECT_EQ(factory.substitutionRules().count(filter), threw ? 0u : 1u);
+        // The node the filter names: substituted only by a whole rule (a
+        // half one made the build throw std::out_of_range).
+        auto tree = factory.createTreeFromText(xml);
+        EXPECT_EQ(tree.tickWhileRunning(),
+                  threw ? NodeStatus::SUCCESS : NodeStatus::FAILURE);
+      });
+  EXPECT_GT(allocations, 1u);
+}
