@@ -92,10 +92,11 @@ btcpp_unit_test(unit_factory
   unit/factory/polymorphic_ports_test.cpp
   unit/factory/reentrant_build_test.cpp
   unit/factory/tree_api_test.cpp)
-add_dependencies(unit_factory canopy_test_plugin canopy_no_symbol_plugin)
+add_dependencies(unit_factory canopy_test_plugin canopy_no_symbol_plugin canopy_throwing_plugin)
 target_compile_definitions(unit_factory PRIVATE
   CANOPY_TEST_PLUGIN="$<TARGET_FILE:canopy_test_plugin>"
-  CANOPY_NO_SYMBOL_PLUGIN="$<TARGET_FILE:canopy_no_symbol_plugin>")
+  CANOPY_NO_SYMBOL_PLUGIN="$<TARGET_FILE:canopy_no_symbol_plugin>"
+  CANOPY_THROWING_PLUGIN="$<TARGET_FILE:canopy_throwing_plugin>")
 
 btcpp_unit_test(unit_loggers
   unit/loggers/observer_test.cpp

@@ -5,6 +5,8 @@
 // (tests/plugins/): the good case, a missing file and a missing symbol.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/utils/shared_library.h"
 #include "behaviortree_cpp/xml_parsing.h"
@@ -46,6 +48,22 @@ TEST(Plugin, LoadingTwiceIntoOneFactoryReportsTheDuplicateId) {
   BT::BehaviorTreeFactory other;
   EXPECT_NO_THROW(other.registerFromPlugin(CANOPY_TEST_PLUGIN));
   EXPECT_EQ(other.builders().count("PluginDrive"), 1u);
+}
+
+// A registration that throws after registering a node type takes it back:
+// it stayed, and loading the plugin again (once the cause was fixed) said
+// "ID [ThrowsWhenCreated] already registered".
+TEST(Plugin, ARegistrationThatThrowsRegistersNoNodeType) {
+  BT::BehaviorTreeFactory factory;
+  const auto ids_before = factory.builders().size();
+  ASSERT_EQ(setenv("CANOPY_THROW_AT", "registration", 1), 0);
+  EXPECT_ANY_THROW(factory.registerFromPlugin(CANOPY_THROWING_PLUGIN));
+  ASSERT_EQ(unsetenv("CANOPY_THROW_AT"), 0);
+  EXPECT_EQ(factory.builders().count("ThrowsWhenCreated"), 0u);
+  EXPECT_EQ(factory.manifests().count("ThrowsWhenCreated"), 0u);
+  EXPECT_EQ(factory.builders().size(), ids_before);
+  factory.registerFromPlugin(CANOPY_THROWING_PLUGIN);
+  EXPECT_EQ(factory.builders().count("ThrowsWhenCreated"), 1u);
 }
 
 TEST(Plugin, MissingFileThrowsCouldNotLoadLibrary) {
