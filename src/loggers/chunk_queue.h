@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
+#include "loggers/chunk_lists.h"
 
 namespace BT::detail {
 
@@ -61,16 +62,7 @@ class ChunkQueue {
   void drain(Write&& write) {
     {
       std::lock_guard<EntryMutex> lock(mutex_);
-      if (taken_.empty()) {
-        taken_.swap(full_);
-      } else {
-        // A failed drain's chunks go first. Moved one by one: a failure
-        // here leaves null shells in full_, before the chunks not moved.
-        for (auto& chunk : full_) {
-          taken_.push_back(std::move(chunk));
-        }
-        full_.clear();
-      }
+      takeFullChunks(taken_, full_);  // shells left by a failure are null, skipped below
       if (current_ && current_->size > 0) {
         taken_.push_back(std::move(current_));
       }

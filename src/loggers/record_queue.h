@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
+#include "loggers/chunk_lists.h"
 
 namespace BT::detail {
 
@@ -71,16 +72,7 @@ class RecordQueue {
     out.clear();
     {
       std::lock_guard<EntryMutex> lock(mutex_);
-      if (taken_.empty()) {
-        taken_.swap(full_);
-      } else {
-        // What a failed call took goes first. Moved one by one: a failure
-        // here leaves empty shells in full_, before the chunks not moved.
-        for (auto& chunk : full_) {
-          taken_.push_back(std::move(chunk));
-        }
-        full_.clear();
-      }
+      takeFullChunks(taken_, full_);  // shells left by a failure are empty chunks
       if (!current_.empty()) {
         // The next push takes a spare (or makes the chunk): no allocation
         // here, under the lock the tick thread waits for.

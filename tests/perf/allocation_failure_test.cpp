@@ -88,20 +88,23 @@ constexpr const char* kFirstMain = R"(
   <BehaviorTree ID="Main"><AlwaysFailure/></BehaviorTree>
 </root>)";
 
-// Replaces Main, adds Sub and a model of Sub's ports.
-constexpr const char* kSecondDocument = R"(
-<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence><SubTree ID="Sub" value="7"/><AlwaysSuccess/></Sequence>
-  </BehaviorTree>
-  <BehaviorTree ID="Sub"><ScriptCondition code="value == 7"/></BehaviorTree>
+// A model of Sub's ports.
+const std::string kSubModel = R"(
   <TreeNodesModel>
     <SubTree ID="Sub">
       <input_port name="value" default="7"/>
       <input_port name="other" default="8"/>
     </SubTree>
-  </TreeNodesModel>
-</root>)";
+  </TreeNodesModel>)";
+
+// Replaces Main, adds Sub and the model.
+const std::string kSecondDocument = R"(
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><SubTree ID="Sub" value="7"/><AlwaysSuccess/></Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub"><ScriptCondition code="value == 7"/></BehaviorTree>)" +
+                                    kSubModel + "\n</root>";
 
 }  // namespace
 
@@ -137,16 +140,10 @@ TEST(OutOfMemory, AFailedLoadLeavesTheFactoryAsItWas) {
 // commit now merges into a copy, so this checks the whole load; the order
 // in mergePortModel is what keeps a batch's own models whole.
 TEST(OutOfMemory, AModelLoadedAgainAfterAFailedLoadIsWhole) {
-  constexpr const char* kModelOnly = R"(
+  const std::string kModelOnly = R"(
 <root BTCPP_format="4">
-  <BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree>
-  <TreeNodesModel>
-    <SubTree ID="Sub">
-      <input_port name="value" default="7"/>
-      <input_port name="other" default="8"/>
-    </SubTree>
-  </TreeNodesModel>
-</root>)";
+  <BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree>)" +
+                                 kSubModel + "\n</root>";
   std::unique_ptr<BT::BehaviorTreeFactory> factory;
   const size_t allocations = forEachFailingAllocation(
       [&] { factory = std::make_unique<BT::BehaviorTreeFactory>(); },
