@@ -197,6 +197,7 @@ set(BTCPP_SOURCES
   # factory
   src/factory/bt_factory.cpp
   src/factory/builtin_nodes.cpp
+  src/factory/library_file_check.cpp
   src/factory/plugins.cpp
   src/factory/shared_library.cpp
   src/factory/substitution.cpp

@@ -64,7 +64,9 @@ class NodeExecutionError : public RuntimeError {
 
   /// The node that failed.
   const TickBacktraceEntry& failedNode() const { return failed_node_; }
-  /// The what() of the exception that escaped the node.
+  /// The what() of the exception that escaped the node (with the location
+  /// put before it when it escaped a node's constructor while a tree was
+  /// built from XML).
   const std::string& originalMessage() const { return original_message_; }
   /// The exception that escaped the node (Canopy extension; may be null).
   /// std::rethrow_exception(originalException()) recovers its type.

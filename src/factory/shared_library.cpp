@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 
 #include "behaviortree_cpp/exceptions.h"
+#include "factory/library_file_check.h"
 
 namespace BT {
 
@@ -13,6 +14,10 @@ SharedLibrary::SharedLibrary(const std::string& path, int flags) { load(path, fl
 void SharedLibrary::load(const std::string& path, int /*flags*/) {
   if (handle_ != nullptr) {
     throw RuntimeError("Library already loaded: ", path);
+  }
+  const std::string unloadable = detail::unloadableLibraryReason(path);
+  if (!unloadable.empty()) {
+    throw RuntimeError("Could not load library: ", path, ": ", unloadable);
   }
   // RTLD_GLOBAL as in 4.x: a plugin may use symbols of a plugin loaded before.
   handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);

@@ -12,6 +12,7 @@
 #include <new>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -41,13 +42,21 @@ const std::string kSubTreeId = "SubTree";
 // from one of them arrives as that base, another std::exception (nlohmann's)
 // as RuntimeError. std::bad_alloc passes unchanged.
 [[noreturn]] void rethrowLocated(const XmlLocation& where) {
-  const auto located = [&where](const std::exception& err) {
-    return locatedMessage(where, err.what());
+  const auto located = [&where](const auto& err) {
+    if constexpr (std::is_convertible_v<decltype(err), const std::exception&>) {
+      return locatedMessage(where, err.what());
+    } else {
+      return locatedMessage(where, err);
+    }
   };
   try {
     throw;
-  } catch (const NodeExecutionError&) {
-    throw;
+  } catch (const NodeExecutionError& err) {
+    // (A constructor that ticked a tree of its own.) The class, the failed
+    // node and the original exception are kept; the location goes before
+    // the original message, so what() reads "Exception in node ...: file:line: ...".
+    throw NodeExecutionError(err.failedNode(), located(err.originalMessage()),
+                             err.originalException());
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const LogicError& err) {

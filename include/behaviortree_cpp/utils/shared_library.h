@@ -23,7 +23,11 @@ class SharedLibrary {
 
   /// dlopen(path, RTLD_NOW | RTLD_GLOBAL). RuntimeError("Could not load
   /// library: <reason>"), or RuntimeError("Library already loaded: <path>")
-  /// when this object already holds a library.
+  /// when this object already holds a library. A path (a name with '/') that
+  /// is not a regular file, or an ELF file cut short of its loadable
+  /// segments, is refused before dlopen() (which would block on a FIFO and
+  /// end the program with SIGBUS on a truncated file):
+  /// RuntimeError("Could not load library: <path>: <why>").
   void load(const std::string& path, int flags = 0);
   /// dlclose. Only when nothing made from the library is alive any more.
   void unload();

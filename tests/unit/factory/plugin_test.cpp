@@ -2,10 +2,22 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 //
 // registerFromPlugin with a plugin built by the test suite
-// (tests/plugins/): the good case, a missing file and a missing symbol.
+// (tests/plugins/): the good case, a missing file, a missing symbol, files
+// that are not libraries (a FIFO, a directory, a truncated copy).
 #include <gtest/gtest.h>
 
+#include <elf.h>
+#include <link.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/utils/shared_library.h"
@@ -123,4 +135,106 @@ TEST(SharedLibrary, LoadsFindsSymbolsAndNamesLibraries) {
   EXPECT_THROW((void)library.getSymbol("no_such_symbol"), BT::RuntimeError);
   EXPECT_THROW(library.load(CANOPY_TEST_PLUGIN), BT::RuntimeError);  // already loaded
   EXPECT_EQ(BT::SharedLibrary::getOSName("foo"), "libfoo.so");
+}
+
+namespace {
+
+// A directory of its own, removed with what the test put in it.
+struct ScratchDirectory {
+  std::string path;
+  ScratchDirectory() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "canopy_plugin_XXXXXX").string();
+    const char* made = mkdtemp(pattern.data());
+    path = made != nullptr ? made : "";
+  }
+  ~ScratchDirectory() {
+    if (!path.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  }
+};
+
+// The end of the last loadable segment of the ELF file `path`: the size a
+// copy must keep for dlopen() to map it without reading past its end.
+uint64_t loadableEnd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  ElfW(Ehdr) header{};
+  in.read(reinterpret_cast<char*>(&header), sizeof(header));
+  std::vector<ElfW(Phdr)> segments(header.e_phnum);
+  in.seekg(static_cast<std::streamoff>(header.e_phoff));
+  in.read(reinterpret_cast<char*>(segments.data()),
+          static_cast<std::streamsize>(segments.size() * sizeof(ElfW(Phdr))));
+  uint64_t end = 0;
+  for (const auto& segment : segments) {
+    if (segment.p_type == PT_LOAD && segment.p_filesz > 0) {
+      end = std::max<uint64_t>(end, segment.p_offset + segment.p_filesz);
+    }
+  }
+  return end;
+}
+
+std::string loadError(const std::string& path) {
+  BT::BehaviorTreeFactory factory;
+  const auto ids_before = factory.builders().size();
+  try {
+    factory.registerFromPlugin(path);
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_EQ(factory.builders().size(), ids_before);
+    return err.what();
+  }
+  return "no exception";
+}
+
+}  // namespace
+
+// dlopen() of a FIFO waits for a writer that never comes (`canopy run
+// --plugin` hung); a directory is refused with the same kind of message.
+TEST(Plugin, AFifoOrADirectoryIsRefusedWithoutOpeningItAsALibrary) {
+  const ScratchDirectory scratch;
+  ASSERT_FALSE(scratch.path.empty());
+  const std::string fifo = scratch.path + "/libfifo.so";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(loadError(fifo),
+            "Could not load library: " + fifo + ": it is not a regular file");
+  EXPECT_EQ(loadError(scratch.path),
+            "Could not load library: " + scratch.path + ": it is a directory");
+}
+
+// A plugin cut short inside its loadable segments (a copy interrupted, a
+// full disk) ended the program with SIGBUS in glibc's loader.
+TEST(Plugin, ATruncatedLibraryIsRefusedWithItsSizes) {
+  const ScratchDirectory scratch;
+  ASSERT_FALSE(scratch.path.empty());
+  const uint64_t end = loadableEnd(CANOPY_TEST_PLUGIN);
+  ASSERT_GT(end, 4096u);
+  std::ifstream in(CANOPY_TEST_PLUGIN, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                          std::istreambuf_iterator<char>());
+  ASSERT_GE(bytes.size(), end);
+  const auto cutTo = [&](uint64_t kept) {
+    const std::string copy = scratch.path + "/libcut" + std::to_string(kept) + ".so";
+    std::ofstream(copy, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(kept));
+    EXPECT_EQ(std::filesystem::file_size(copy), kept);
+    return copy;
+  };
+  for (const uint64_t kept : {end - 1, end / 2}) {
+    const std::string copy = cutTo(kept);
+    const std::string what = loadError(copy);
+    EXPECT_EQ(
+        what.rfind("Could not load library: " + copy + ": the file is truncated (" +
+                       std::to_string(kept) + " bytes; its loadable segments need " +
+                       std::to_string(end) + ")",
+                   0),
+        0u)
+        << what;
+  }
+  // Cut inside the table of program headers.
+  const std::string copy = cutTo(100);
+  EXPECT_EQ(loadError(copy),
+            "Could not load library: " + copy +
+                ": the file is truncated (100 bytes; its program headers "
+                "lie past its end)");
 }

@@ -437,6 +437,10 @@ class ThrowsWhenBuilt : public BT::SyncActionNode {
     if (kind == "overflow_error") {
       throw std::overflow_error("overflow");
     }
+    if (kind == "node_execution") {  // e.g. a tree of its own that it ticked
+      throw BT::NodeExecutionError({"inner", "Inner::7", "InnerAction"}, "inner failed",
+                                   std::make_exception_ptr(std::out_of_range("inner")));
+    }
     throw std::runtime_error("plain");
   }
   static BT::PortsList providedPorts() { return {BT::InputPort<std::string>("kind")}; }
@@ -465,6 +469,30 @@ TEST_F(XmlErrors, AConstructorsStandardExceptionKeepsItsClass_WithTheLocationAdd
   expectLocated<std::out_of_range>(factory, "out_of_range", "out of range");
   expectLocated<std::overflow_error>(factory, "overflow_error", "overflow");
   expectLocated<std::runtime_error>(factory, "plain", "plain");
+}
+
+// A NodeExecutionError arrived without file:line: its class, the node it
+// names and the exception it carries are kept, and the location is put
+// before its original message.
+TEST_F(XmlErrors, AConstructorsNodeExecutionErrorIsLocatedAndKeepsWhatItCarries) {
+  factory.registerNodeType<ThrowsWhenBuilt>("ThrowsWhenBuilt");
+  try {
+    (void)factory.createTreeFromText(
+        mainTree("<Sequence>\n<ThrowsWhenBuilt name=\"t\" "
+                 "kind=\"node_execution\"/>\n</Sequence>"));
+    FAIL() << "no exception";
+  } catch (const BT::NodeExecutionError& err) {
+    EXPECT_TRUE(startsWith(err.what(),
+                           "Exception in node 'Inner::7' [InnerAction]: (xml text):4: "
+                           "inner failed"))
+        << err.what();
+    EXPECT_TRUE(startsWith(err.originalMessage(), "(xml text):4: inner failed"))
+        << err.originalMessage();
+    EXPECT_TRUE(has(err.originalMessage(), "node 't'")) << err.originalMessage();
+    EXPECT_EQ(err.failedNode().node_name, "inner");
+    EXPECT_EQ(err.failedNode().node_path, "Inner::7");
+    EXPECT_THROW(std::rethrow_exception(err.originalException()), std::out_of_range);
+  }
 }
 
 TEST(VerifyXml, RefusesASecondTreeNodesModel_AsTheLoaderDoes) {
