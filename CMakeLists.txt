@@ -134,6 +134,7 @@ set(BTCPP_SOURCES
   src/node/port_access.cpp
   src/node/threaded_action.cpp
   src/node/tree_context.cpp
+  src/node/observer_list.cpp
   src/node/status_observers.cpp
   src/node/instantiation.cpp
   src/node/transition_batch.cpp

@@ -24,31 +24,6 @@
 
 namespace BT {
 
-namespace detail {
-std::mutex g_observer_edit_mutex;
-std::mutex g_observer_link_mutex;
-__thread std::vector<RetiredList>* t_retired_under_link = nullptr;
-__thread int t_notification_depth __attribute__((tls_model("initial-exec"))) = 0;
-__thread std::vector<RetiredList>* t_retired_in_notification
-    __attribute__((tls_model("initial-exec"))) = nullptr;
-
-void freeRetiredInNotification() noexcept {
-  std::unique_ptr<std::vector<RetiredList>> retired(t_retired_in_notification);
-  t_retired_in_notification = nullptr;
-  for (RetiredList& entry : *retired) {
-    if (t_retired_under_link != nullptr) {
-      try {
-        t_retired_under_link->push_back(std::move(entry));  // freed by the LinkScope
-        continue;
-      } catch (...) {  // NOLINT(bugprone-empty-catch): freed below instead
-      }
-    }
-    // No notification of this thread runs any more; another thread's may.
-    freeWhenUnread(entry.list, *entry.context);
-  }
-}
-}  // namespace detail
-
 namespace {
 
 // waitValidStatus() is rare: every waiter shares one condition variable, and
@@ -173,7 +148,11 @@ uint8_t TreeNode::decideNotifyMode(const detail::ObserverList* list) const {
   // Every observer must take batches and receive this tree's: after a
   // Tree::setClock() the nodes live in a new context that the loggers
   // attached before do not know.
-  for (const detail::StatusObserver* observer : list->observers) {
+  for (size_t i = 0; i < list->size(); ++i) {
+    const detail::StatusObserver* observer = list->at(i);
+    if (observer == detail::detachedObserver()) {
+      continue;  // a removal out of memory left it: it takes nothing
+    }
     if (!observer->batchesTransitions() || !context_ || !context_->batch.contains(observer)) {
       return kNotifyLive;
     }
@@ -243,12 +222,9 @@ void TreeNode::addStatusObserver(detail::StatusObserver* observer) {
 }
 
 void TreeNode::removeStatusObserver(detail::StatusObserver* observer) {
-  detail::editObserverList(
-      observers_, detail::contextOf(*this),
-      [observer](auto& list) {
-        list.erase(std::remove(list.begin(), list.end(), observer), list.end());
-      },
-      context_);
+  // Never throws: loggers detach in their destructors.
+  detail::removeFromObserverList(observers_, detail::contextOf(*this), observer,
+                                 context_);
   refreshObservedFlag();
 }
 
@@ -258,8 +234,8 @@ void TreeNode::forgetObservers() {
   detail::LinkScope link;
   const detail::ObserverList* list = observers_.exchange(nullptr);
   if (list != nullptr) {
-    for (detail::StatusObserver* observer : list->observers) {
-      observer->onNodeDestroyed(*this);
+    for (size_t i = 0; i < list->size(); ++i) {
+      list->at(i)->onNodeDestroyed(*this);
     }
     delete list;
   }

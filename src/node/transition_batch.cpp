@@ -50,19 +50,16 @@ void TransitionBatch::publishObserverPresence() {
 std::vector<StatusObserver*> TransitionBatch::observers() const {
   std::lock_guard<std::mutex> lock(g_observer_edit_mutex);
   const ObserverList* list = observers_.load(std::memory_order_acquire);
-  return list != nullptr ? list->observers : std::vector<StatusObserver*>{};
+  return list != nullptr ? list->snapshot() : std::vector<StatusObserver*>{};
 }
 
 bool TransitionBatch::contains(const StatusObserver* observer) const {
   const ObserverList* list = observers_.load(std::memory_order_seq_cst);
-  return list != nullptr && std::find(list->observers.begin(), list->observers.end(),
-                                      observer) != list->observers.end();
+  return list != nullptr && list->contains(observer);
 }
 
 void TransitionBatch::removeObserver(StatusObserver* observer) {
-  editObserverList(observers_, owner_, [observer](auto& list) {
-    list.erase(std::remove(list.begin(), list.end(), observer), list.end());
-  });
+  removeFromObserverList(observers_, owner_, observer);  // never throws
   publishObserverPresence();
 }
 

@@ -42,7 +42,7 @@ class TransitionBatch {
   /// detach are safe while another thread ticks (same grace period as the
   /// nodes' lists).
   void addObserver(StatusObserver* observer);
-  void removeObserver(StatusObserver* observer);
+  void removeObserver(StatusObserver* observer);  // never throws (destructors call it)
   bool hasObservers() const noexcept {
     // Acquire: what addObserver() did before publishing (the buffer) is
     // visible to the tick that starts recording.

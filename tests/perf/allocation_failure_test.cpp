@@ -4,7 +4,8 @@
 // Out of memory: every allocation of an operation is made to fail in turn
 // (failNthAllocation), and what the operation leaves behind is checked. A
 // failed load registers nothing, a failed registration leaves no half of
-// itself, a failed script assignment leaves no empty entry.
+// itself, a failed script assignment leaves no empty entry, a logger
+// destroyed out of memory is detached all the same.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/json_export.h"
+#include "behaviortree_cpp/loggers/abstract_logger.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -295,6 +297,87 @@ TEST(OutOfMemory, ALoggerWhoseConstructionFailedIsAttachedToNothing) {
           EXPECT_EQ(witness.getStatistics("a").success_count, 1u);
         });
     EXPECT_GT(allocations, 10u);
+  }
+  std::remove(btlog.c_str());
+}
+
+namespace {
+// Counts the changes it is told, one call per change (it takes no batches).
+class CountingLogger : public BT::StatusChangeLogger {
+ public:
+  explicit CountingLogger(BT::Tree& tree) : StatusChangeLogger(tree.rootNode()) {}
+  ~CountingLogger() override { unsubscribeFromTreeChanges(); }
+  void callback(BT::Duration /*timestamp*/, const BT::TreeNode& /*node*/,
+                NodeStatus /*prev*/, NodeStatus /*status*/) override {
+    changes++;
+  }
+  void flush() override {}
+  size_t changes = 0;
+};
+}  // namespace
+
+// Detaching a logger (its destructor) made each node's observer list anew
+// without it, and a bad_alloc there ended the program (std::terminate, out
+// of a destructor). The removal now never fails: the list left is empty (no
+// allocation), or the logger's slot is overwritten in place when the
+// shorter list cannot be made. Whichever allocation fails, the loggers that
+// stay are told every change, the one destroyed nothing (ASan: a call to it
+// is a heap-use-after-free), and one attached afterwards works. With the
+// logger alone on the tree, or beside one that batches (the nodes keep
+// batching with a placeholder in their lists), or beside a batching and a
+// live one (the nodes notify live).
+TEST(OutOfMemory, ALoggerDestroyedOutOfMemoryIsDetachedFromEveryNode) {
+  const std::string btlog = testing::TempDir() + "canopy_oom_detach.btlog";
+  for (const int keepers : {0, 1, 2}) {
+    SCOPED_TRACE(keepers);
+    BT::BehaviorTreeFactory factory;
+    auto tree = factory.createTreeFromText(kTwoLeaves);
+    std::unique_ptr<BT::TreeObserver> batching_keeper;
+    std::unique_ptr<CountingLogger> live_keeper;
+    if (keepers >= 1) {
+      batching_keeper = std::make_unique<BT::TreeObserver>(tree);
+    }
+    if (keepers >= 2) {
+      live_keeper = std::make_unique<CountingLogger>(tree);
+    }
+    using Make = std::function<std::shared_ptr<void>()>;
+    const std::vector<std::pair<const char*, Make>> loggers{
+        {"TreeObserver", [&] { return std::make_shared<BT::TreeObserver>(tree); }},
+        {"FileLogger2", [&] { return std::make_shared<BT::FileLogger2>(tree, btlog); }},
+        {"CountingLogger", [&] { return std::make_shared<CountingLogger>(tree); }}};
+    size_t ticks = 0;
+    for (const auto& [name, make] : loggers) {
+      SCOPED_TRACE(name);
+      std::shared_ptr<void> logger;
+      const size_t allocations = forEachFailingAllocation(
+          [&, &make = make] { logger = make(); },  // attached with memory
+          [&] { logger.reset(); },
+          [&](size_t n, bool /*threw*/) {
+            SCOPED_TRACE(n);
+            const size_t live_before = live_keeper ? live_keeper->changes : 0;
+            EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+            ticks++;
+            if (batching_keeper) {
+              EXPECT_EQ(batching_keeper->getStatistics("a").success_count, ticks);
+              EXPECT_EQ(batching_keeper->getStatistics("b").success_count, ticks);
+            }
+            if (live_keeper) {
+              // The Sequence: RUNNING, SUCCESS, IDLE; each leaf: SUCCESS, IDLE.
+              EXPECT_EQ(live_keeper->changes - live_before, 7u);
+            }
+          });
+      if (keepers == 0 && std::string(name) != "FileLogger2") {
+        EXPECT_EQ(allocations, 0u);  // the lists left are empty: nothing to allocate
+      } else if (keepers > 0) {
+        EXPECT_GT(allocations, 5u);  // the shorter lists
+      }
+    }
+    BT::TreeObserver attached_after(tree);
+    EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+    EXPECT_EQ(attached_after.getStatistics("a").success_count, 1u);
+    if (batching_keeper) {
+      EXPECT_EQ(batching_keeper->getStatistics("a").success_count, ticks + 1);
+    }
   }
   std::remove(btlog.c_str());
 }
