@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -28,8 +29,14 @@ class Signal {
   /// pruning moves the entries under this loop, which then finds its place
   /// again (compacting during the loop overwrote a live subscriber with the
   /// next one, which lost it for good).
+  ///
+  /// A subscriber that throws a std::exception does not keep the call from
+  /// the ones after it: they are called, and the first error is thrown
+  /// once all were (Canopy; 4.x stopped at it). Only std::exception: a
+  /// coroutine's forced unwinding passes untouched.
   void notify(CallableArgs... args) {
     bool expired = false;
+    std::exception_ptr first_error;
     for (size_t i = 0; i < subscribers_.size(); i++) {
       auto sub = subscribers_[i].callback.lock();
       if (!sub) {
@@ -37,13 +44,22 @@ class Signal {
         continue;
       }
       const uint64_t serial = subscribers_[i].serial;
-      (*sub)(args...);
+      try {
+        (*sub)(args...);
+      } catch (const std::exception&) {
+        if (!first_error) {
+          first_error = std::current_exception();
+        }
+      }
       if (i >= subscribers_.size() || subscribers_[i].serial != serial) {
         i = indexOf(serial, i);  // a nested notify pruned the list
       }
     }
     if (expired) {
       prune();
+    }
+    if (first_error) {
+      std::rethrow_exception(first_error);
     }
   }
 

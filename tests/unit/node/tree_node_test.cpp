@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -215,6 +216,66 @@ TEST(Signal, ANestedNotifyThatPrunes_KeepsItsPlaceWhenACallbackIsSubscribedTwice
   signal.notify(1);
   EXPECT_EQ(calls, (std::vector<std::string>{"A1", "A2", "B2", "A2", "B1", "A1", "A2",
                                              "B2", "A2"}));
+}
+
+// A subscriber that throws kept the call from the ones after it (4.10):
+// now they are all called, and the first error is thrown after the last.
+TEST(Signal, ASubscriberThatThrowsKeepsTheCallFromNobody_TheFirstErrorIsThrown) {
+  BT::Signal<int> signal;
+  std::vector<std::string> calls;
+  auto expired = signal.subscribe([](int) {});
+  auto a = signal.subscribe([&](int value) {
+    calls.push_back("A" + std::to_string(value));
+    throw std::out_of_range("first");
+  });
+  auto b = signal.subscribe([&](int value) {
+    calls.push_back("B" + std::to_string(value));
+    throw std::runtime_error("second");
+  });
+  auto c =
+      signal.subscribe([&](int value) { calls.push_back("C" + std::to_string(value)); });
+  expired.reset();
+  try {
+    signal.notify(1);
+    FAIL() << "no exception";
+  } catch (const std::out_of_range& err) {
+    EXPECT_STREQ(err.what(), "first");
+  }
+  EXPECT_EQ(calls, (std::vector<std::string>{"A1", "B1", "C1"}));
+  a.reset();
+  b.reset();
+  signal.notify(2);  // the expired ones were pruned after the calls; C alone is left
+  EXPECT_EQ(calls, (std::vector<std::string>{"A1", "B1", "C1", "C2"}));
+  EXPECT_TRUE(signal.hasSubscribers());
+}
+
+// Through a tree: the second subscriber of a node sees the change the first
+// one threw on, and the tick's caller gets the first one's error.
+TEST(TreeNode,
+     StatusSubscription_AThrowingSubscriberKeepsTheChangeFromNoOtherSubscriber) {
+  auto factory = makeFactory();
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess name="x"/>)"));
+  BT::TreeNode* node = tree.rootNode();
+  std::vector<NodeStatus> second_saw;
+  auto first = node->subscribeToStatusChange(
+      [](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+        if (status == NodeStatus::SUCCESS) {
+          throw std::runtime_error("first subscriber");
+        }
+      });
+  auto second = node->subscribeToStatusChange(
+      [&](BT::TimePoint, const BT::TreeNode&, NodeStatus, NodeStatus status) {
+        second_saw.push_back(status);
+      });
+  try {
+    tree.tickOnce();
+    FAIL() << "no exception";
+  } catch (const std::exception& err) {
+    EXPECT_NE(std::string(err.what()).find("first subscriber"), std::string::npos)
+        << err.what();
+  }
+  ASSERT_FALSE(second_saw.empty());
+  EXPECT_EQ(second_saw.front(), NodeStatus::SUCCESS);
 }
 
 TEST(TreeNode, StatusSubscription_ASubscriberThatHaltsTheTreeKeepsItsSubscription) {
