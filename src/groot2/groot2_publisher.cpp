@@ -11,7 +11,9 @@
 #include <condition_variable>
 #include <iterator>
 #include <new>
+#include <string>
 #include <thread>
+#include <utility>
 #include <zmq.hpp>
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
@@ -29,6 +31,29 @@ namespace BT {
 namespace {
 
 constexpr size_t kMaxRecordedTransitions = 1000;
+
+// A zmq::error_t, as 4.x threw for a port in use (callers catch it and try
+// another port, by num()), whose what() says which socket and port: ZeroMQ's
+// own text is only "Address already in use".
+class BindError : public zmq::error_t {
+ public:
+  BindError(int error, std::string message)
+      : zmq::error_t(error), message_(std::move(message)) {}
+  const char* what() const noexcept override { return message_.c_str(); }
+
+ private:
+  std::string message_;
+};
+
+void bindToPort(zmq::socket_t& socket, unsigned port, const char* role) {
+  try {
+    socket.bind("tcp://*:" + std::to_string(port));
+  } catch (const zmq::error_t& err) {
+    throw BindError(err.num(), StrCat("Groot2Publisher: cannot bind its ", role,
+                                      " socket to TCP port ", std::to_string(port), ": ",
+                                      err.what()));
+  }
+}
 // Larger requests are dropped by ZeroMQ itself (the peer is disconnected).
 constexpr int64_t kMaxRequestBytes = 16 * 1024 * 1024;
 constexpr int64_t kMaxSubscriptionBytes = 256;
@@ -561,8 +586,8 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
   _p->publisher.set(zmq::sockopt::maxmsgsize, kMaxSubscriptionBytes);
   // A port in use throws zmq::error_t (EADDRINUSE), as in 4.x: callers
   // catch it to try another port.
-  _p->server.bind("tcp://*:" + std::to_string(server_port));
-  _p->publisher.bind("tcp://*:" + std::to_string(server_port + 1));
+  bindToPort(_p->server, server_port, "server (request/reply)");
+  bindToPort(_p->publisher, server_port + 1, "publisher");
 
   _p->tree_uuid = Monitor::CreateRandomUUID();
   try {

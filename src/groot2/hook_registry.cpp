@@ -2,10 +2,12 @@
 // SPDX-FileCopyrightText: 2026 The Canopy authors
 #include "groot2/hook_registry.h"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "json/json_text.h"
 #include "node/node_extras.h"
+#include "node/tree_context.h"
 
 namespace BT::detail {
 
@@ -343,21 +345,36 @@ NodeStatus HookRegistry::run(HookPosition position, uint16_t uid, TreeNode& node
     }
   } finish{*this, *hook, lock};
 
+  // Tree::requestHalt() from another thread releases a stop (the tree is
+  // to be halted before its next root tick, which a tick stopped here never
+  // reached), and lets every later breakpoint of this tick pass unannounced
+  // (a client shown a stop that is not there would answer it): the request
+  // stays pending until that next root tick takes it. Polled below: the
+  // tree does not know its publishers, and a stop lasts as long as a person
+  // takes to look at it.
+  const TreeContext& context = contextOf(node);
+  if (hook->mode == HookMode::BREAKPOINT && context.haltRequested()) {
+    return NodeStatus::SKIPPED;  // the node ticks as without the hook
+  }
   lock.unlock();
   const bool announced = announce_(uid);
   lock.lock();
   if (!announced) {
     return NodeStatus::SKIPPED;
   }
+  bool halting = false;
   if (hook->mode == HookMode::BREAKPOINT) {
-    changed_.wait(lock, [&] { return hook->ready || !hook->enabled || closing_; });
+    while (!(hook->ready || !hook->enabled || closing_) &&
+           !(halting = context.haltRequested())) {
+      changed_.wait_for(lock, std::chrono::milliseconds(10));
+    }
   }
   // This stop uses up any release, also one an `I` gave while the stop was
   // being announced by turning the hook into a replace hook: kept, it let
   // the next stop pass once the hook was a breakpoint again.
   hook->ready = false;
-  if (!hook->enabled || closing_) {
-    return NodeStatus::SKIPPED;
+  if (!hook->enabled || closing_ || halting) {
+    return NodeStatus::SKIPPED;  // the node ticks as without the hook
   }
   if (hook->once) {
     hook->enabled = false;

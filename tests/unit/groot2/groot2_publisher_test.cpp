@@ -462,6 +462,29 @@ TEST_F(Groot2Publisher, Breakpoint_RemovedWhileBlocked_NodeTicksNormally) {
   EXPECT_EQ(ok('D'), Parts{"[]"});
 }
 
+// Tree::requestHalt() from another thread while a tick is stopped at a
+// breakpoint: the stop is released (it waited for the client, and the halt
+// for the tick), the node ticks as without the hook, a later breakpoint of
+// the same tick lets it pass, and the next root tick takes the halt.
+TEST_F(Groot2Publisher, Breakpoint_RequestHaltReleasesItAndTheRestOfTheTick) {
+  load(kThreeActions);
+  Subscriber sub(port);
+  ASSERT_NO_FATAL_FAILURE(blockAtBreakpoint(sub, "target"));
+  ok('I', hookJson(uidOf("after"), kPre, kBreakpoint, "SKIPPED"));
+  std::this_thread::sleep_for(milliseconds(30));
+  EXPECT_FALSE(ticker->done());
+  tree.requestHalt();
+  ASSERT_TRUE(ticker->waitDone(milliseconds(2000)));
+  ticker->join();
+  EXPECT_EQ(ticker->result(), NodeStatus::SUCCESS);
+  EXPECT_EQ(findNode<SyncAction>(tree, "target")->ticks, 1);
+  EXPECT_EQ(findNode<SyncAction>(tree, "after")->ticks, 1);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::IDLE);  // the halt, taken
+  EXPECT_EQ(findNode<SyncAction>(tree, "before")->ticks, 1);
+  // Both hooks stay, and stop the tick again once the halt is taken.
+  EXPECT_EQ(nlohmann::json::parse(ok('D').at(0)).size(), 2u);
+}
+
 TEST_F(Groot2Publisher, Breakpoint_PublisherDestroyedWhileBlocked_ReleasesTickThread) {
   load(kThreeActions);
   Subscriber sub(port);

@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <system_error>
 
 #include "behaviortree_cpp/bt_factory.h"
@@ -77,4 +78,28 @@ TEST(Groot2PublisherStart, ThrowsAndStopsWhatItStarted_WhenAThreadCannotBeStarte
   groot2_test::Client client(port);
   EXPECT_FALSE(client.request('T').empty());
   EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::SUCCESS);
+}
+
+// A port in use is still a zmq::error_t with EADDRINUSE (4.x's callers catch
+// it to try the next port), and its text now says which socket and port:
+// ZeroMQ's own was only "Address already in use".
+TEST(Groot2PublisherStart, APortInUseIsAZmqErrorNamingTheSocketAndThePort) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>)");
+  unsigned port = 0;
+  const auto first = groot2_test::startPublisher(tree, port);
+  try {
+    BT::Groot2Publisher second(tree, port);
+    FAIL() << "no exception";
+  } catch (const zmq::error_t& err) {
+    EXPECT_EQ(err.num(), EADDRINUSE);
+    EXPECT_EQ(
+        std::string(err.what()),
+        "Groot2Publisher: cannot bind its server (request/reply) socket to TCP port " +
+            std::to_string(port) + ": Address already in use");
+  }
+  // The first one still answers: the failed one took nothing from it.
+  groot2_test::Client client(port);
+  EXPECT_FALSE(client.request('T').empty());
 }
