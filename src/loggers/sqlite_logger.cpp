@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <mutex>
+#include <system_error>
 
 #include "behaviortree_cpp/xml_parsing.h"
 #include "loggers/record_queue.h"
@@ -162,7 +163,11 @@ struct SqliteLogger::PImpl {
     // made in between on the same file.
     session_id = sqlite3_last_insert_rowid(db);
     {
-      Statement insert(db, "INSERT INTO Nodes VALUES (?, ?, ?);");
+      // Columns by name, here and for Transitions: a table made by hand (or
+      // by another tool) with the same columns in another order got each
+      // value in the column at its position.
+      Statement insert(
+          db, "INSERT INTO Nodes (session_id, fullpath, node_uid) VALUES (?, ?, ?);");
       uint16_t max_uid = 0;
       for (const auto& subtree : tree.subtrees) {
         for (const auto& node : subtree->nodes) {
@@ -177,8 +182,11 @@ struct SqliteLogger::PImpl {
       }
       running_since_by_uid.assign(size_t(max_uid) + 1, kNoStart);
     }
-    insert_transition = std::make_unique<Statement>(
-        db, "INSERT INTO Transitions VALUES (?, ?, ?, ?, ?, ?);");
+    insert_transition =
+        std::make_unique<Statement>(db,
+                                    "INSERT INTO Transitions (timestamp, session_id, "
+                                    "node_uid, duration, state, extra_data) "
+                                    "VALUES (?, ?, ?, ?, ?, ?);");
     // A key from an earlier session of this file must stay unique. The
     // writer's keys start after it, not the tick side's times: a file whose
     // keys lie ahead of this clock (a simulated clock's session) would have
@@ -271,7 +279,8 @@ struct SqliteLogger::PImpl {
         sqlite3_bind_text(stmt, 6, row.extra.c_str(), static_cast<int>(row.extra.size()),
                           SQLITE_STATIC);
         int rc = insert_transition->tryRun();
-        if (rc == SQLITE_CONSTRAINT) {
+        if (rc == SQLITE_CONSTRAINT &&
+            sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_PRIMARYKEY) {
           // The timestamp is the table's key (4.x's schema), and another
           // logger of this file (another tree, another process) took it.
           // The row moves past every stored one instead of being lost; the
@@ -317,8 +326,13 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   if (sqlite3_open_v2(file.string().c_str(), &_p->db,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
-    const std::string message =
-        _p->db != nullptr ? sqlite3_errmsg(_p->db) : "out of memory";
+    std::string message = _p->db != nullptr ? sqlite3_errmsg(_p->db) : "out of memory";
+    // SQLite's text alone ("unable to open database file") does not say why.
+    if (const int error = _p->db != nullptr ? sqlite3_system_errno(_p->db) : 0;
+        error != 0) {
+      message.append(": ").append(
+          std::error_code(error, std::generic_category()).message());
+    }
     throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
   _p->path = file.string();

@@ -389,10 +389,10 @@ TEST(SqliteLogger, BadExtensionAndUnopenableFileThrowTheSpecsMessages) {
     BT::SqliteLogger logger(tree, "/nonexistent-dir/x.btdb");
     FAIL() << "no exception";
   } catch (const BT::RuntimeError& err) {
-    EXPECT_EQ(std::string(err.what()).rfind("Cannot open database: ", 0), 0u)
-        << err.what();
-    EXPECT_NE(std::string(err.what()).find("('/nonexistent-dir/x.btdb')"), std::string::npos)
-        << err.what();
+    // With the system's reason (since 2026-12-25).
+    EXPECT_STREQ(err.what(),
+                 "Cannot open database: unable to open database file: No such file or "
+                 "directory ('/nonexistent-dir/x.btdb')");
   }
 }
 
@@ -457,6 +457,44 @@ TEST(SqliteLogger, AFileOrTreeRefusedAtConstruction_LeavesTheFileAsItWas) {
   EXPECT_EQ(std::filesystem::file_size(file), before);
   EXPECT_EQ(query(file, "SELECT name FROM sqlite_master ORDER BY name;"),
             (std::vector<Row>{{"Transitions"}}));
+  std::filesystem::remove(file);
+}
+
+// The rows are written by column name: a Transitions and a Nodes table
+// made elsewhere with the same columns in another order (and one more
+// column) got each value in the column at its position, the node's UID as
+// its state and the time stamp as its session.
+TEST(SqliteLogger, ATableWithItsColumnsInAnotherOrderGetsEachValueInItsColumn) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess name="only"/>)"));
+  const auto file = tempDb("column_order");
+  std::filesystem::remove(file);
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(
+        sqlite3_exec(db,
+                     "CREATE TABLE Transitions(note VARCHAR, extra_data VARCHAR, "
+                     "state INTEGER NOT NULL, duration INTEGER, node_uid INTEGER NOT "
+                     "NULL, session_id INTEGER NOT NULL, timestamp INTEGER PRIMARY "
+                     "KEY NOT NULL); "
+                     "CREATE TABLE Nodes(node_uid INTEGER NOT NULL, fullpath VARCHAR, "
+                     "session_id INTEGER NOT NULL);",
+                     nullptr, nullptr, nullptr),
+        SQLITE_OK);
+    sqlite3_close(db);
+  }
+  {
+    BT::SqliteLogger logger(tree, file, true);
+    EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
+  }
+  EXPECT_EQ(query(file, "SELECT session_id, fullpath, node_uid FROM Nodes;"),
+            (std::vector<Row>{{"1", "only", "1"}}));
+  // SUCCESS (2) then IDLE (0), of node 1, in session 1, without the note.
+  EXPECT_EQ(query(file,
+                  "SELECT session_id, node_uid, state, note FROM Transitions "
+                  "ORDER BY timestamp;"),
+            (std::vector<Row>{{"1", "1", "2", "NULL"}, {"1", "1", "0", "NULL"}}));
   std::filesystem::remove(file);
 }
 
