@@ -121,10 +121,25 @@ struct SqliteLogger::PImpl {
   int64_t next_free_us = 0;
   detail::PeriodicWriter writer;
 
-  ~PImpl() {
+  ~PImpl() { close(); }
+
+  void close() noexcept {
     insert_transition.reset();
     if (db != nullptr) {
       sqlite3_close(db);
+      db = nullptr;
+    }
+  }
+
+  // A constructor that fails on a file it created (a full disk, a file size
+  // limit) leaves no empty file behind: SQLite writes a new file's first
+  // page only when its first transaction commits, so the file is empty
+  // then. One that holds anything (another process's, made meanwhile) stays.
+  void removeIfCreatedEmpty(bool existed) noexcept {
+    close();
+    std::error_code ignored;
+    if (!existed && std::filesystem::file_size(path, ignored) == 0 && !ignored) {
+      std::filesystem::remove(path, ignored);
     }
   }
 
@@ -323,6 +338,8 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   }
   // Before the open: a tree that cannot be written leaves no empty file.
   const std::string xml = detail::writeTreeXmlForObservers(tree);
+  std::error_code no_file;
+  const bool existed = std::filesystem::exists(file, no_file);
   if (sqlite3_open_v2(file.string().c_str(), &_p->db,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -340,9 +357,13 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
     const detail::FileSizeSignalGuard no_sigxfsz;  // an error naming the file
     _p->prepareSession(tree, xml, append);
   } catch (const RuntimeError& err) {
+    _p->removeIfCreatedEmpty(existed);
     // SQLite opens the file lazily: that it is not a database, is locked or
     // cannot be written shows here. The spec's texts, then the path.
     throw RuntimeError(err.what(), " ('", _p->path, "')");
+  } catch (...) {
+    _p->removeIfCreatedEmpty(existed);
+    throw;
   }
   enableTransitionToIdle(true);
   // Unsubscribed here if either fails: the base class's destructor comes

@@ -498,6 +498,27 @@ TEST(SqliteLogger, ATableWithItsColumnsInAnotherOrderGetsEachValueInItsColumn) {
   std::filesystem::remove(file);
 }
 
+// A logger refused on a file it created (here, no room for a byte) leaves
+// no empty file behind; one refused on a file that was there leaves it.
+TEST(SqliteLogger, ARefusedLoggerRemovesTheEmptyFileItCreated) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const auto path = tempDb("no_room");
+  std::filesystem::remove(path);
+  {
+    const canopy_test::FileSizeLimit limit(0);
+    EXPECT_THROW(BT::SqliteLogger(tree, path), BT::RuntimeError);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  std::ofstream(path).close();  // there before, empty
+  {
+    const canopy_test::FileSizeLimit limit(0);
+    EXPECT_THROW(BT::SqliteLogger(tree, path), BT::RuntimeError);
+  }
+  EXPECT_TRUE(std::filesystem::exists(path));
+  std::filesystem::remove(path);
+}
+
 // A batch the background writer cannot store (the disk is full) is reported
 // with the file it was for: with two loggers, which one failed. Also with
 // SIGXFSZ left to its default action, which ended the program (exit 153).
