@@ -29,6 +29,15 @@ std::filesystem::path tempDb(const std::string& name) {
 
 using Row = std::vector<std::string>;
 
+// Runs `sql` on `file` (created when missing), as another program would.
+void execSql(const std::filesystem::path& file, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
 std::vector<Row> query(const std::filesystem::path& file, const std::string& sql) {
   sqlite3* db = nullptr;
   EXPECT_EQ(sqlite3_open_v2(file.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
@@ -428,16 +437,9 @@ TEST(SqliteLogger, AFileOrTreeRefusedAtConstruction_LeavesTheFileAsItWas) {
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
   const auto file = tempDb("other_schema");
   std::filesystem::remove(file);
-  {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db,
-                           "CREATE TABLE Transitions(a, b, c); "
-                           "INSERT INTO Transitions VALUES (1, 2, 3);",
-                           nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(db);
-  }
+  ASSERT_NO_FATAL_FAILURE(execSql(
+      file,
+      "CREATE TABLE Transitions(a, b, c); INSERT INTO Transitions VALUES (1, 2, 3);"));
   for (const bool append : {true, false}) {
     try {
       BT::SqliteLogger logger(tree, file, append);
@@ -469,21 +471,14 @@ TEST(SqliteLogger, ATableWithItsColumnsInAnotherOrderGetsEachValueInItsColumn) {
   auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess name="only"/>)"));
   const auto file = tempDb("column_order");
   std::filesystem::remove(file);
-  {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(
-        sqlite3_exec(db,
-                     "CREATE TABLE Transitions(note VARCHAR, extra_data VARCHAR, "
-                     "state INTEGER NOT NULL, duration INTEGER, node_uid INTEGER NOT "
-                     "NULL, session_id INTEGER NOT NULL, timestamp INTEGER PRIMARY "
-                     "KEY NOT NULL); "
-                     "CREATE TABLE Nodes(node_uid INTEGER NOT NULL, fullpath VARCHAR, "
-                     "session_id INTEGER NOT NULL);",
-                     nullptr, nullptr, nullptr),
-        SQLITE_OK);
-    sqlite3_close(db);
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      execSql(file,
+              "CREATE TABLE Transitions(note VARCHAR, extra_data VARCHAR, "
+              "state INTEGER NOT NULL, duration INTEGER, node_uid INTEGER "
+              "NOT NULL, session_id INTEGER NOT NULL, timestamp INTEGER "
+              "PRIMARY KEY NOT NULL); "
+              "CREATE TABLE Nodes(node_uid INTEGER NOT NULL, fullpath "
+              "VARCHAR, session_id INTEGER NOT NULL);"));
   {
     BT::SqliteLogger logger(tree, file, true);
     EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
@@ -637,14 +632,8 @@ TEST(SqliteLogger, AppendAfterTheLargestPossibleKey_ReportsTheRowsLost) {
     BT::SqliteLogger logger(tree, file);
     tree.tickOnce();
   }
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "INSERT INTO Transitions VALUES "
-                         "(9223372036854775807, 1, 1, 0, 2, '');",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  ASSERT_NO_FATAL_FAILURE(execSql(
+      file, "INSERT INTO Transitions VALUES (9223372036854775807, 1, 1, 0, 2, '');"));
   testing::internal::CaptureStderr();
   {
     BT::SqliteLogger logger(tree, file, true);
