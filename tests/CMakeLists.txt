@@ -20,6 +20,7 @@ btcpp_unit_test(unit_types
   unit/types/blackboard_remapping_test.cpp
   unit/types/blackboard_type_rules_test.cpp
   unit/types/conversion_test.cpp
+  unit/types/demangle_out_of_memory_test.cpp
   unit/types/enum_reflection_test.cpp
   unit/types/expected_test.cpp
   unit/types/name_cache_test.cpp

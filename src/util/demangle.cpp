@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <new>
 #include <string>
 
 namespace BT {
@@ -22,30 +23,34 @@ void shortenStdString(std::string& name) {
     pos += kShort.size();
   }
 }
+
+std::string demangleName(const char* mangled) {
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> demangled(
+      abi::__cxa_demangle(mangled, nullptr, nullptr, &status), std::free);
+  if (status == -1) {
+    // Out of memory: the mangled name ("i" for int) would reach a nodes
+    // model or a message as if it were the type's.
+    throw std::bad_alloc();
+  }
+  std::string name = (status == 0 && demangled) ? std::string(demangled.get()) : mangled;
+  shortenStdString(name);
+  return name;
+}
 }  // namespace
 
 std::string demangle(const std::type_info& info) {
   if (info == typeid(std::string)) {
     return "std::string";
   }
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> demangled(
-      abi::__cxa_demangle(info.name(), nullptr, nullptr, &status), std::free);
-  std::string name = (status == 0 && demangled) ? std::string(demangled.get()) : info.name();
-  shortenStdString(name);
-  return name;
+  return demangleName(info.name());
 }
 
 std::string demangle(const std::type_index& index) {
   if (index == typeid(std::string)) {
     return "std::string";
   }
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> demangled(
-      abi::__cxa_demangle(index.name(), nullptr, nullptr, &status), std::free);
-  std::string name = (status == 0 && demangled) ? std::string(demangled.get()) : index.name();
-  shortenStdString(name);
-  return name;
+  return demangleName(index.name());
 }
 
 }  // namespace BT
