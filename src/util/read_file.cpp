@@ -78,7 +78,8 @@ std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t
     }
   } catch (const std::bad_alloc&) {
     std::string().swap(bytes);  // the memory back first: the reason allocates too
-    problem = "it is too large to be read into memory";
+    // Not "too large": a file of a few bytes fails so when memory runs out.
+    problem = "there is not enough memory to read it";
     return std::nullopt;
   } catch (const std::length_error&) {
     std::string().swap(bytes);

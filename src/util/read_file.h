@@ -16,7 +16,10 @@ namespace BT::detail {
 /// The file's bytes, or nullopt with `problem` saying why: the system's
 /// reason when it cannot be opened ("No such file or directory"), "it is a
 /// directory", "it is larger than N MiB" (more than `max_bytes`), "it is
-/// too large to be read into memory", or "it cannot be read".
+/// too large to be read into memory" (larger than the machine's memory),
+/// "there is not enough memory to read it" (a std::bad_alloc while reading;
+/// one while opening the stream goes on to the caller),
+/// or "it cannot be read".
 std::optional<std::string> tryReadFile(const std::filesystem::path& path, size_t max_bytes,
                                        std::string& problem);
 

@@ -31,6 +31,7 @@
 #include "counting_allocator.h"
 #include "loggers/chunk_queue.h"
 #include "loggers/record_queue.h"
+#include "util/read_file.h"
 
 using BT::NodeStatus;
 
@@ -380,6 +381,32 @@ TEST(OutOfMemory, ALoggerDestroyedOutOfMemoryIsDetachedFromEveryNode) {
     }
   }
   std::remove(btlog.c_str());
+}
+
+// A file of a few bytes read while memory runs out was refused as "too
+// large to be read into memory" (the CLI said so of a 1 KB tree): the
+// reason is now that there was not enough memory, and a read that gets
+// its memory returns the whole file.
+TEST(OutOfMemory, ASmallFileReadOutOfMemorySaysSoNotTooLarge) {
+  const std::string path = testing::TempDir() + "canopy_oom_read.xml";
+  const std::string text(1000, 'x');
+  ASSERT_TRUE(std::ofstream(path) << text);
+  size_t failed = 0;
+  forEachFailingAllocation(
+      [] {},
+      [&] {
+        std::string problem;
+        const auto bytes = BT::detail::tryReadFile(path, 1 << 20, problem);
+        if (bytes) {
+          EXPECT_EQ(*bytes, text);
+        } else {
+          failed++;
+          EXPECT_EQ(problem, "there is not enough memory to read it");
+        }
+      },
+      [](size_t, bool) {});
+  EXPECT_GT(failed, 0u);
+  std::remove(path.c_str());
 }
 
 // The timer thread out of memory when a Delay's timer fires: keeping the

@@ -10,8 +10,9 @@
 #include "cli_helpers.h"
 
 int main(int argc, char** argv) {
-  const std::string program = argc > 0 ? argv[0] : "bt4_nodes_model";
   try {
+    // Inside: a long argv[0] allocates (see canopy's main).
+    const std::string program = argc > 0 ? argv[0] : "bt4_nodes_model";
     return BT::cli::checkedOutput(BT::cli::runNodesModel(
         program, BT::cli::Args(argv + (argc > 0 ? 1 : 0), argv + argc)));
   } catch (const std::exception& error) {

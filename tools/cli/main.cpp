@@ -116,8 +116,10 @@ int dispatch(const std::string& program, const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string program = argc > 0 ? argv[0] : "canopy";
   try {
+    // Inside: a long argv[0] allocates, and its std::bad_alloc ended the
+    // program in std::terminate.
+    const std::string program = argc > 0 ? argv[0] : "canopy";
     return BT::cli::checkedOutput(dispatch(program, Args(argv + (argc > 0 ? 1 : 0), argv + argc)));
   } catch (const std::exception& error) {
     // The commands catch the library's exceptions; this is for std::bad_alloc and the

@@ -9,6 +9,7 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 #include <utility>
@@ -300,6 +301,8 @@ void replay(const std::string& file, bool transitions_only) {
   LoggedTree tree;
   try {
     tree = readLoggedTree(log.tree_xml);
+  } catch (const std::bad_alloc&) {
+    throw;  // out of memory says nothing of the file
   } catch (const std::exception& error) {
     throw RuntimeError("Invalid .btlog file ", file, ": tree XML ", error.what());
   }

@@ -140,8 +140,11 @@ constexpr const char* kNotAnException =
     "creating the tree threw an exception that is not a std::exception";
 
 void reportError(const std::string& file, const std::string& message) {
+  // Decided before anything is written: a std::bad_alloc in namesALocation
+  // left "Error: " on stderr, and main's own report followed it.
+  const bool located = namesALocation(message, file);
   std::cerr << "Error: ";
-  if (!namesALocation(message, file)) {
+  if (!located) {
     std::cerr << file << ": ";
   }
   std::cerr << message << std::endl;
