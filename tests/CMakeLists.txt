@@ -36,6 +36,7 @@ btcpp_unit_test(unit_script
 btcpp_unit_test(unit_async
   unit/async/concurrency_test.cpp
   unit/async/threaded_action_test.cpp
+  unit/async/thread_start_failure_test.cpp
   unit/async/timer_queue_test.cpp
   unit/async/wake_up_test.cpp)
 
@@ -106,6 +107,7 @@ btcpp_unit_test(unit_loggers
   unit/loggers/minitrace_logger_test.cpp
   unit/loggers/record_queue_test.cpp
   $<$<BOOL:${BTCPP_SQLITE_LOGGING}>:unit/loggers/sqlite_logger_test.cpp>
+  $<$<BOOL:${BTCPP_SQLITE_LOGGING}>:unit/loggers/sqlite_out_of_memory_test.cpp>
   unit/loggers/json_export_test.cpp)
 target_include_directories(unit_loggers PRIVATE ${PROJECT_SOURCE_DIR}/src)
 if(BTCPP_SQLITE_LOGGING)

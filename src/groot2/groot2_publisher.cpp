@@ -23,6 +23,7 @@
 #include "json/json_depth.h"
 #include "loggers/btlog_format.h"
 #include "node/tree_context.h"
+#include "util/start_thread.h"
 #include "util/strings.h"
 #include "util/utf8.h"
 
@@ -591,8 +592,10 @@ Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
 
   _p->tree_uuid = Monitor::CreateRandomUUID();
   try {
-    _p->server_thread = std::thread([impl] { impl->serve(); });
-    _p->heartbeat_thread = std::thread([impl] { impl->heartbeat(); });
+    _p->server_thread =
+        detail::startThread("Groot2Publisher", "server", [impl] { impl->serve(); });
+    _p->heartbeat_thread = detail::startThread("Groot2Publisher", "heartbeat",
+                                               [impl] { impl->heartbeat(); });
     enableTransitionToIdle(true);
     subscribeToTreeChanges(tree.rootNode());
   } catch (...) {

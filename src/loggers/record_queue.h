@@ -28,6 +28,7 @@
 
 #include "behaviortree_cpp/utils/entry_mutex.h"
 #include "loggers/chunk_lists.h"
+#include "util/start_thread.h"
 
 namespace BT::detail {
 
@@ -143,7 +144,7 @@ class PeriodicWriter {
              const char* owner) {
     drain_ = std::move(drain);
     owner_ = owner;
-    thread_ = std::thread([this, period] {
+    thread_ = startThread(owner, "writer", [this, period] {
       std::unique_lock<std::mutex> lock(mutex_);
       while (!stopping_) {
         cv_.wait_for(lock, period);

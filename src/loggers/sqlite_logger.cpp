@@ -3,6 +3,8 @@
 #include "behaviortree_cpp/loggers/bt_sqlite_logger.h"
 
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -76,6 +78,18 @@ class Statement {
     return rc;
   }
 
+  /// Binds text (copied: SQLITE_TRANSIENT). Out of memory the parameter is
+  /// left NULL and the step goes on (SQLite clears its failure flag when the
+  /// bind returns): the INSERT then failed a NOT NULL constraint, an error
+  /// that blamed the file.
+  void bindText(int index, const std::string& text) {
+    const int rc = sqlite3_bind_text(stmt_, index, text.c_str(),
+                                     static_cast<int>(text.size()), SQLITE_TRANSIENT);
+    if (rc != SQLITE_OK) {
+      throw RuntimeError("Failed to bind a statement's parameter: ", sqlite3_errstr(rc));
+    }
+  }
+
   /// The code and SQLite's text for it (e.g. 5, "database is locked").
   [[noreturn]] void throwFailed(int rc) const {
     throw RuntimeError("Failed to execute statement: ", std::to_string(rc), " (",
@@ -89,8 +103,10 @@ class Statement {
 
 void execOrThrow(sqlite3* db, const std::string& sql) {
   char* message = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message != nullptr ? message : "unknown error";
+  if (const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
+      rc != SQLITE_OK) {
+    // No message when memory ran out for it too: the code's text says so.
+    const std::string text = message != nullptr ? message : sqlite3_errstr(rc);
     sqlite3_free(message);
     throw RuntimeError("SQL error: ", text);
   }
@@ -135,11 +151,17 @@ struct SqliteLogger::PImpl {
   // limit) leaves no empty file behind: SQLite writes a new file's first
   // page only when its first transaction commits, so the file is empty
   // then. One that holds anything (another process's, made meanwhile) stays.
+  //
+  // stat and unlink on the C string: std::filesystem's functions take a
+  // path, which the std::string would have been converted into, an
+  // allocation that out of memory threw out of this noexcept function
+  // (std::terminate; found by tools.OutOfMemory.RunATreeWithLoggersFromOneOn).
   void removeIfCreatedEmpty(bool existed) noexcept {
     close();
-    std::error_code ignored;
-    if (!existed && std::filesystem::file_size(path, ignored) == 0 && !ignored) {
-      std::filesystem::remove(path, ignored);
+    struct stat status {};
+    if (!existed && ::stat(path.c_str(), &status) == 0 && S_ISREG(status.st_mode) &&
+        status.st_size == 0) {
+      ::unlink(path.c_str());
     }
   }
 
@@ -170,8 +192,7 @@ struct SqliteLogger::PImpl {
       Statement insert(db,
                        "INSERT into Definitions (date, xml_tree) "
                        "VALUES (datetime('now','localtime'), ?);");
-      sqlite3_bind_text(insert.get(), 1, xml.c_str(), static_cast<int>(xml.size()),
-                        SQLITE_TRANSIENT);
+      insert.bindText(1, xml);
       insert.run();
     }
     // This connection's own row: MAX(session_id) could be another logger's,
@@ -188,8 +209,7 @@ struct SqliteLogger::PImpl {
         for (const auto& node : subtree->nodes) {
           const std::string& node_path = node->fullPath();
           sqlite3_bind_int64(insert.get(), 1, session_id);
-          sqlite3_bind_text(insert.get(), 2, node_path.c_str(),
-                            static_cast<int>(node_path.size()), SQLITE_TRANSIENT);
+          insert.bindText(2, node_path);
           sqlite3_bind_int(insert.get(), 3, node->UID());
           insert.run();
           max_uid = std::max(max_uid, node->UID());
@@ -216,10 +236,17 @@ struct SqliteLogger::PImpl {
     return key == std::numeric_limits<int64_t>::max() ? key : key + 1;
   }
 
+  // MAX() of no rows is one NULL row (0), so anything but a row is an
+  // error: out of memory, the step rolls the transaction back, and the
+  // COMMIT after it failed with "no transaction is active" (taken for 0,
+  // the key was also wrong).
   int64_t afterLargestStoredTimestamp() {
     Statement last(db, "SELECT MAX(timestamp) FROM Transitions;");
-    return keyAfter(
-        sqlite3_step(last.get()) == SQLITE_ROW ? sqlite3_column_int64(last.get(), 0) : 0);
+    const int rc = sqlite3_step(last.get());
+    if (rc != SQLITE_ROW) {
+      last.throwFailed(rc);
+    }
+    return keyAfter(sqlite3_column_int64(last.get(), 0));
   }
 
   // Returns false when the rows stay for a later call (the file was locked).
@@ -340,6 +367,7 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
   const std::string xml = detail::writeTreeXmlForObservers(tree);
   std::error_code no_file;
   const bool existed = std::filesystem::exists(file, no_file);
+  _p->path = file.string();
   if (sqlite3_open_v2(file.string().c_str(), &_p->db,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -350,9 +378,10 @@ SqliteLogger::SqliteLogger(const Tree& tree, std::filesystem::path const& file,
       message.append(": ").append(
           std::error_code(error, std::generic_category()).message());
     }
+    // The open creates the file before it can fail (out of memory after it).
+    _p->removeIfCreatedEmpty(existed);
     throw RuntimeError("Cannot open database: ", message, " ('", file.string(), "')");
   }
-  _p->path = file.string();
   try {
     const detail::FileSizeSignalGuard no_sigxfsz;  // an error naming the file
     _p->prepareSession(tree, xml, append);
@@ -404,9 +433,10 @@ SqliteLogger::~SqliteLogger() {
   std::lock_guard<std::mutex> lock(_p->db_mutex);
   sqlite3_db_cacheflush(_p->db);
   char* message = nullptr;
-  if (sqlite3_exec(_p->db, "PRAGMA optimize;", nullptr, nullptr, &message) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(_p->db, "PRAGMA optimize;", nullptr, nullptr, &message);
+      rc != SQLITE_OK) {
     std::fprintf(stderr, "SqliteLogger: PRAGMA optimize failed ('%s'): %s\n",
-                 _p->path.c_str(), message != nullptr ? message : "unknown error");
+                 _p->path.c_str(), message != nullptr ? message : sqlite3_errstr(rc));
   }
   sqlite3_free(message);
 }

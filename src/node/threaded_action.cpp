@@ -7,6 +7,7 @@
 #include "behaviortree_cpp/action_node.h"
 #include "node/inline_tick.h"
 #include "node/tree_context.h"
+#include "util/start_thread.h"
 
 namespace BT {
 
@@ -82,7 +83,13 @@ NodeStatus ThreadedAction::executeTick() {
         return publish(finishAfterTick(callbacks.get(), *decided));
       }
     }
-    startWorker();
+    try {
+      startWorker();
+    } catch (...) {
+      // A thread that could not start: the node is still IDLE, and the
+      // error names it as one its tick() threw would be.
+      throwWorkerError(*this, std::current_exception());
+    }
     return running_tick();
   }
   if (current != NodeStatus::RUNNING) {
@@ -174,7 +181,7 @@ void ThreadedAction::startWorker() {
   context->workers_running.fetch_add(1, std::memory_order_relaxed);
   try {
     std::lock_guard<std::mutex> lock(join_mutex_);
-    worker_ = std::thread([this, context] {
+    worker_ = detail::startThread("ThreadedAction", "worker", [this, context] {
       NodeStatus result = NodeStatus::FAILURE;
       try {
         result = tick();

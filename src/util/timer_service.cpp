@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "behaviortree_cpp/utils/timer_queue.h"
+#include "util/start_thread.h"
 
 namespace BT::detail {
 
@@ -35,7 +36,10 @@ TimerService::~TimerService() {
 
 void TimerService::ensureThread() {
   if (!thread_.joinable()) {
-    thread_ = std::thread([this] { run(); });
+    // Delay, Sleep and Timeout arm their first timer in a tick, whose error
+    // names the node; a TimerQueue in its add(). Named after the public
+    // class both know.
+    thread_ = startThread("TimerQueue", "timer", [this] { run(); });
   }
 }
 

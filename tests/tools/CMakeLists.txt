@@ -364,3 +364,76 @@ canopy_tool_test(CanopyReplay.SaysWhy_WhenFileIsMissing
   STDERR_HAS "Error: Cannot open the .btlog file ${_data}/no_such.btlog: No such file or directory")
 canopy_tool_test(CanopyReplay.Fails_WhenNoFile
   TOOL canopy ARGS replay RC 1 STDERR_HAS "Error: missing the .btlog file")
+
+#---------------------------------------------------------------- out of memory
+# Each tool run again and again with one of its allocations failing (malloc,
+# calloc, realloc and operator new, through a preloaded library), checked by
+# oom_sweep: every run either ends as if nothing had failed or exits 1 saying
+# memory ran out; never a crash, a hang, a wrong result or a blamed input.
+# The default run samples the allocations (24 or 40 spread over the run,
+# docs/tools.md: "Out of memory, tested"); `oom_sweep --all` goes through
+# every one.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # Not linked with btcpp_build_flags: a sanitizer's runtime in the shim
+  # itself would be loaded before the tool's, which ASan refuses.
+  add_library(canopy_fail_alloc_shim SHARED fail_alloc_shim.cpp)
+  target_compile_options(canopy_fail_alloc_shim PRIVATE -Wall -Wextra)
+  target_link_libraries(canopy_fail_alloc_shim PRIVATE ${CMAKE_DL_LIBS})
+  add_executable(oom_sweep oom_sweep.cpp)
+  target_link_libraries(oom_sweep PRIVATE btcpp_build_flags)
+
+  # canopy_oom_test(<name> [ONCE] [LOSSY] [RUNS <n>] [EXPECT_EXIT <code>] [NEEDS_LOGS]
+  #                 TOOL <target> ARGS ...)
+  function(canopy_oom_test name)
+    cmake_parse_arguments(PARSE_ARGV 1 T "ONCE;LOSSY;NEEDS_LOGS" "TOOL;RUNS;EXPECT_EXIT" "ARGS")
+    set(options --shim $<TARGET_FILE:canopy_fail_alloc_shim>)
+    if(T_ONCE)
+      list(APPEND options --once)
+    endif()
+    if(T_LOSSY)
+      list(APPEND options --lossy)
+    endif()
+    if(DEFINED T_RUNS)
+      list(APPEND options --runs ${T_RUNS})
+    endif()
+    if(DEFINED T_EXPECT_EXIT)
+      list(APPEND options --expect-exit ${T_EXPECT_EXIT})
+    endif()
+    add_test(NAME tools.OutOfMemory.${name}
+      COMMAND oom_sweep ${options} -- $<TARGET_FILE:${T_TOOL}> ${T_ARGS})
+    # Label "oom": `ctest -LE oom` leaves these out of a quick local run.
+    set_tests_properties(tools.OutOfMemory.${name} PROPERTIES TIMEOUT 300 LABELS oom)
+    if(T_NEEDS_LOGS)
+      set_tests_properties(tools.OutOfMemory.${name} PROPERTIES FIXTURES_REQUIRED canopy_btlogs)
+    endif()
+  endfunction()
+
+  canopy_oom_test(ValidateAGoodFile ONCE RUNS 16 TOOL canopy
+    ARGS validate ${_data}/replay_tree.xml)
+  canopy_oom_test(ValidateAGoodFileFromOneOn RUNS 12 TOOL canopy
+    ARGS validate ${_data}/two_trees.xml)
+  canopy_oom_test(ValidateAnInvalidFile ONCE RUNS 12 EXPECT_EXIT 1 TOOL canopy
+    ARGS validate ${_data}/invalid/includes_bad_tree.xml)
+  canopy_oom_test(ValidateStrictWithWarnings ONCE RUNS 12 EXPECT_EXIT 1 TOOL canopy
+    ARGS validate --strict ${_data}/warning_tree.xml)
+  canopy_oom_test(Replay ONCE RUNS 24 NEEDS_LOGS TOOL canopy
+    ARGS replay ${_logs}/mission.btlog)
+  canopy_oom_test(NodesModel ONCE RUNS 24 TOOL canopy ARGS nodes-model --plugin ${_plugin})
+  canopy_oom_test(Xsd ONCE RUNS 24 TOOL canopy ARGS xsd)
+  canopy_oom_test(Bt4NodesModel ONCE RUNS 24 TOOL bt4_nodes_model ARGS --include-builtin)
+  canopy_oom_test(Bt4PluginManifest ONCE RUNS 24 TOOL bt4_plugin_manifest ARGS ${_plugin})
+
+  # The library as an application uses it: a tree with scripts, an
+  # asynchronous action and a SubTree, run to its end with the file loggers
+  # attached (oom_tree_run.cpp). A logger that lost records must say so.
+  add_executable(oom_tree_run oom_tree_run.cpp)
+  target_link_libraries(oom_tree_run PRIVATE BT::behaviortree_cpp btcpp_build_flags)
+  if(BTCPP_SQLITE_LOGGING)
+    target_compile_definitions(oom_tree_run PRIVATE CANOPY_WITH_SQLITE)
+    target_link_libraries(oom_tree_run PRIVATE SQLite::SQLite3)
+  endif()
+  canopy_oom_test(RunATreeWithLoggers ONCE LOSSY TOOL oom_tree_run
+    ARGS ${CMAKE_CURRENT_BINARY_DIR}/oom_tree_run_once)
+  canopy_oom_test(RunATreeWithLoggersFromOneOn LOSSY TOOL oom_tree_run
+    ARGS ${CMAKE_CURRENT_BINARY_DIR}/oom_tree_run_from_one_on)
+endif()

@@ -32,7 +32,6 @@ void DelayNode::halt() {
 void DelayNode::startDelay() {
   cancelTimer();  // a previous timer must not complete this new wait
   delay_complete_ = false;
-  delay_started_ = true;
   detail::armNodeTimer(timer_, *this, std::chrono::milliseconds(msec_),
                        [this](bool aborted) {
                          if (!aborted) {
@@ -40,6 +39,10 @@ void DelayNode::startDelay() {
                            emitWakeUpSignal();
                          }
                        });
+  // Only once the timer exists: a timer that could not be armed (no thread
+  // for it, out of memory) throws, and the next tick arms it again; marked
+  // started before, every later tick waited for a timer that did not exist.
+  delay_started_ = true;
 }
 
 NodeStatus DelayNode::tick() {

@@ -32,7 +32,6 @@ void TimeoutNode::halt() {
 
 void TimeoutNode::startTimeout() {
   cancelTimer();
-  timeout_started_ = true;
   child_ticked_ = false;
   timeout_expired_ = false;
   if (msec_ > 0) {
@@ -51,6 +50,10 @@ void TimeoutNode::startTimeout() {
           }
         });
   }
+  // Only once the timer exists: a timer that could not be armed (no thread
+  // for it, out of memory) throws, and the next tick arms it again; marked
+  // started before, the child then ran with no time limit at all.
+  timeout_started_ = true;
 }
 
 NodeStatus TimeoutNode::tick() {

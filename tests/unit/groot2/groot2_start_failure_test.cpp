@@ -70,6 +70,11 @@ TEST(Groot2PublisherStart, ThrowsAndStopsWhatItStarted_WhenAThreadCannotBeStarte
       ADD_FAILURE() << "no exception when thread " << fail_on << " cannot start";
     } catch (const std::system_error& error) {
       EXPECT_EQ(error.code().value(), EAGAIN) << error.what();
+      const std::string expected = fail_on == 1 ? "server" : "heartbeat";
+      EXPECT_NE(std::string(error.what())
+                    .find("Groot2Publisher: cannot start the " + expected + " thread"),
+                std::string::npos)
+          << error.what();
     }
     g_fail_on_call = 0;
   }
