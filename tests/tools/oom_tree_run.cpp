@@ -31,7 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -74,11 +74,16 @@ const char* const kTree = R"(
 </root>
 )";
 
+// Not through a stringstream: one whose buffer cannot grow sets badbit and
+// swallows the std::bad_alloc, so a short read out of memory looked like a
+// log that lost records and said nothing (the sweep caught this program).
 std::string readWholeFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text(std::filesystem::file_size(path), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+    throw std::runtime_error("cannot read " + path.string());
+  }
+  return text;
 }
 
 size_t countOccurrences(const std::string& text, const std::string& needle) {
@@ -140,17 +145,17 @@ int run(const std::filesystem::path& directory) {
   }
   const int counter = tree.rootBlackboard()->get<int>("counter");
 
-  std::ostringstream out;
-  out << "result: " << BT::toStr(status) << "\n"
-      << "counter: " << counter << "\n"
-      << "log FileLogger2: " << BT::ReadBtLog(btlog).transitions.size()
-      << " transitions\n"
-      << "log MinitraceLogger: " << countOccurrences(readWholeFile(trace), "\"ph\"")
-      << " events\n";
+  // A std::string, not a stringstream (see readWholeFile), printed whole.
+  std::string out = "result: " + BT::toStr(status) + "\n";
+  out += "counter: " + std::to_string(counter) + "\n";
+  out += "log FileLogger2: " + std::to_string(BT::ReadBtLog(btlog).transitions.size()) +
+         " transitions\n";
+  out += "log MinitraceLogger: " +
+         std::to_string(countOccurrences(readWholeFile(trace), "\"ph\"")) + " events\n";
 #ifdef CANOPY_WITH_SQLITE
-  out << "log SqliteLogger: " << sqliteRows(database) << " rows\n";
+  out += "log SqliteLogger: " + std::to_string(sqliteRows(database)) + " rows\n";
 #endif
-  std::cout << out.str() << std::flush;
+  std::cout << out << std::flush;
   return std::cout ? 0 : 1;
 }
 
