@@ -55,6 +55,15 @@ struct AnyTypeAllowed {};
 /// Turns the text of a port into a value of the port's type.
 using StringConverter = std::function<Any(StringView)>;
 
+/// The converters of a set of types, by type (4.x API).
+using StringConvertersMap = std::unordered_map<const std::type_info*, StringConverter>;
+
+/// True when a T can be passed where a string is expected (4.x API).
+template <typename T>
+constexpr bool IsConvertibleToString() {
+  return std::is_convertible_v<T, std::string> || std::is_convertible_v<T, StringView>;
+}
+
 using KeyValueVector = std::vector<std::pair<std::string, std::string>>;
 
 using TimePoint = std::chrono::high_resolution_clock::time_point;
@@ -203,9 +212,15 @@ std::ostream& operator<<(std::ostream& os, const NodeType& type);
 std::ostream& operator<<(std::ostream& os, const PortDirection& type);
 
 namespace detail {
-/// "json:<dump>" when the JSON exporter knows the type, else empty.
-std::string toJsonString(const Any& value);
+/// "json:<dump>" when the JSON exporter knows the type, else empty. Not
+/// named toJsonString: an unqualified call inside BT::detail would also find
+/// BT::toJsonString through the argument (ambiguous).
+std::string jsonText(const Any& value);
 }  // namespace detail
+
+/// "json:<dump>" of a value whose type the JSON exporter knows (4.x API);
+/// an error otherwise.
+[[nodiscard]] Expected<std::string> toJsonString(const Any& value);
 
 /// Text of a value: strings as-is, numbers in decimal, registered JSON types
 /// as "json:...". Throws LogicError for types it cannot print.
@@ -224,7 +239,7 @@ std::string toStr(const T& value) {
   } else if constexpr (std::is_arithmetic_v<T>) {
     return std::to_string(value);
   } else {
-    std::string json = detail::toJsonString(Any(value));
+    std::string json = detail::jsonText(Any(value));
     if (json.empty()) {
       throw LogicError("Function BT::toStr<T>() not specialized for type [",
                        demangle(typeid(T)), "]");

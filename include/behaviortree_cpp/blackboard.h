@@ -137,6 +137,13 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   [[deprecated("This command is unsafe. Consider using Backup/Restore instead")]] void
   clear();
 
+  /// 4.x's lock of the entries' map. Every entry here has its own lock, taken
+  /// by each access (getAnyLocked holds one for you): this blackboard's mutex
+  /// guards nothing else, so that code written for 4.x that locks it still
+  /// compiles and excludes other such code.
+  [[deprecated("Use getAnyLocked to access safely an Entry")]] std::recursive_mutex&
+  entryMutex() const;
+
   /// Declares `key` with a type (no value). LogicError if it already exists
   /// with another strong type.
   void createEntry(const std::string& key, const TypeInfo& info);
@@ -228,6 +235,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::atomic<const std::shared_ptr<PolymorphicCastRegistry>*> polymorphic_registry_{nullptr};
   std::atomic<uint64_t> epoch_{0};
   bool autoremapping_ = false;
+  mutable std::recursive_mutex legacy_entry_mutex_;  // entryMutex() only
 };
 
 /// Same as src.cloneInto(dst).

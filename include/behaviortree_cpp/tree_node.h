@@ -93,6 +93,20 @@ struct NodeConfig {
 
 class TreeNode;
 
+/// Whether T has the constructor the factory calls with a NodeConfig
+/// (name, config, extra arguments...) (4.x API).
+template <typename T, typename... ExtraArgs>
+constexpr bool hasNodeFullCtor() {
+  return std::is_constructible_v<T, const std::string&, const NodeConfig&, ExtraArgs...>;
+}
+
+/// Whether T can be built from its name (and extra arguments) alone, a node
+/// without ports (4.x API).
+template <typename T, typename... ExtraArgs>
+constexpr bool hasNodeNameCtor() {
+  return std::is_constructible_v<T, const std::string&, ExtraArgs...>;
+}
+
 namespace detail {
 /// Selects the constructor the factory uses for a built-in node that 4.x
 /// builds from a name only. The node receives its config (and may take it

@@ -45,6 +45,14 @@ NodeStatus StatefulActionNode::tick() {
     if (result == NodeStatus::IDLE) {
       throw LogicError("StatefulActionNode::onRunning() must not return IDLE");
     }
+    if (result == NodeStatus::SKIPPED) {
+      // Left IDLE as every node that returns SKIPPED (docs/compat.md): what
+      // onStart() began is stopped here, as 4.x stopped it when the parent
+      // reset the node that SKIPPED had left RUNNING (halt(), then the
+      // `_onHalted` script; a halt that throws still ends the run). Without
+      // it the work went on with no one to halt it.
+      haltNode();
+    }
     return result;
   }
   return prev;

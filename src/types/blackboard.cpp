@@ -183,6 +183,8 @@ Blackboard::localEntries() const {
   return entries;
 }
 
+std::recursive_mutex& Blackboard::entryMutex() const { return legacy_entry_mutex_; }
+
 void Blackboard::clear() {
   std::unique_lock<std::shared_mutex> lock(storage_mutex_);
   storage_.clear();

@@ -20,7 +20,7 @@ std::atomic<const JsonHooks*> g_hooks{nullptr};
 
 void installJsonHooks(const JsonHooks* hooks) { g_hooks.store(hooks); }
 
-std::string toJsonString(const Any& value) {
+std::string jsonText(const Any& value) {
   const JsonHooks* hooks = g_hooks.load();
   return hooks == nullptr ? std::string() : hooks->to_json_string(value);
 }
@@ -28,6 +28,21 @@ std::string toJsonString(const Any& value) {
 }  // namespace BT::detail
 
 namespace BT {
+
+Expected<std::string> toJsonString(const Any& value) {
+  if (value.empty()) {
+    return nonstd::make_unexpected(
+        std::string("toJsonString failed: the value is empty"));
+  }
+  std::string json = detail::jsonText(value);
+  if (json.empty()) {
+    return nonstd::make_unexpected(
+        StrCat("toJsonString failed: the JSON exporter has no "
+               "converter for [",
+               demangle(value.type()), "]"));
+  }
+  return json;
+}
 
 Any convertFromJSON(StringView json_text, std::type_index type) {
   const detail::JsonHooks* hooks = detail::g_hooks.load();

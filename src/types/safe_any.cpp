@@ -61,7 +61,7 @@ void Any::assignSameKind(const Any& other) {
   }
 }
 
-std::type_index Any::castedType() const noexcept {
+const std::type_info& Any::castedType() const noexcept {
   switch (kind_) {
     case detail::AnyKind::INT64:
       return typeid(int64_t);
@@ -74,7 +74,7 @@ std::type_index Any::castedType() const noexcept {
     case detail::AnyKind::OTHER:
       return *ops_->stored;
     default:
-      return original_;
+      return typeid(void);  // empty, as 4.x's empty linb::any
   }
 }
 

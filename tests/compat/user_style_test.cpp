@@ -306,3 +306,44 @@ double secondsSince(Clock::time_point start) {
 TEST(UserStyle, AUserClockAliasBesideUsingNamespaceBT_Compiles) {
   EXPECT_GE(secondsSince(Clock::now()), 0.0);
 }
+
+// Helpers of 4.x's headers that user code and plugins call.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+TEST(UserStyle, FourXTraitsConvertersJsonAndEntryMutexExist) {
+  static_assert(BT::hasNodeFullCtor<MoveBaseAction>());
+  static_assert(!BT::hasNodeNameCtor<MoveBaseAction>());
+  static_assert(BT::hasNodeNameCtor<BT::AlwaysSuccessNode>());
+  static_assert(BT::IsConvertibleToString<const char*>());
+  static_assert(BT::IsConvertibleToString<std::string>());
+  static_assert(!BT::IsConvertibleToString<int>());
+
+  BT::StringConvertersMap converters;
+  converters[&typeid(int)] = BT::GetAnyFromStringFunctor<int>();
+  EXPECT_EQ(converters.at(&typeid(int))("42").cast<int>(), 42);
+
+  // castedType() is the stored representation's type_info, as in 4.x.
+  const std::type_info& stored = BT::Any(42).castedType();
+  EXPECT_EQ(stored, typeid(int64_t));
+  EXPECT_EQ(BT::Any(std::string("x")).castedType(), typeid(std::string));
+  EXPECT_EQ(BT::Any().castedType(), typeid(void));
+  const std::type_index as_index = BT::Any(1.5f).castedType();
+  EXPECT_EQ(as_index, std::type_index(typeid(double)));
+
+  const BT::Expected<std::string> json =
+      BT::toJsonString(BT::Any(std::vector<int>{1, 2}));
+  ASSERT_TRUE(json.has_value()) << json.error();
+  EXPECT_EQ(json.value(), "json:[1,2]");
+  const auto none = BT::toJsonString(BT::Any(Pose2D{1, 2, 3}));
+  ASSERT_FALSE(none.has_value());
+  EXPECT_NE(none.error().find("Pose2D"), std::string::npos) << none.error();
+
+  auto blackboard = BT::Blackboard::create();
+  {
+    std::unique_lock<std::recursive_mutex> lock(blackboard->entryMutex());
+    std::unique_lock<std::recursive_mutex> again(blackboard->entryMutex());  // recursive
+    blackboard->set("speed", 3);  // the entries keep their own locks
+  }
+  EXPECT_EQ(blackboard->get<int>("speed"), 3);
+}
+#pragma GCC diagnostic pop

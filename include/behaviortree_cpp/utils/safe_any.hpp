@@ -349,8 +349,9 @@ class Any {
 
   /// Original C++ type (typeid(void) for a default-constructed Any).
   const std::type_index& type() const noexcept { return original_; }
-  /// Type of the stored representation (int64_t, uint64_t, double, std::string, ...).
-  std::type_index castedType() const noexcept;
+  /// Type of the stored representation (int64_t, uint64_t, double, std::string,
+  /// ...; void when empty), as 4.x's type_info (a std::type_index converts).
+  const std::type_info& castedType() const noexcept;
 
   bool empty() const noexcept { return kind_ == detail::AnyKind::EMPTY; }
   bool isNumber() const noexcept {

@@ -89,6 +89,17 @@ class RunsForever : public BT::StatefulActionNode {
   void onHalted() override {}
 };
 
+// What the first tick throws while no thread can be started.
+std::string errorOfATickWithoutThreads(BT::Tree& tree) {
+  NoNewThreads no_threads;
+  try {
+    tree.tickOnce();
+  } catch (const std::exception& thrown) {
+    return thrown.what();
+  }
+  return "no error";
+}
+
 template <typename Logger>
 std::string constructionError(BT::Tree& tree, const std::string& file) {
   try {
@@ -130,15 +141,7 @@ TEST(ThreadStartFailure, ADelaySaysTheTimerThreadCouldNotStart) {
   BT::BehaviorTreeFactory factory;
   auto tree = factory.createTreeFromText(
       xmlOf(R"(<Delay name="wait" delay_msec="1"><AlwaysSuccess/></Delay>)"));
-  std::string error = "no error";
-  {
-    NoNewThreads no_threads;
-    try {
-      tree.tickOnce();
-    } catch (const std::exception& thrown) {
-      error = thrown.what();
-    }
-  }
+  const std::string error = errorOfATickWithoutThreads(tree);
   EXPECT_NE(error.find("TimerQueue: cannot start the timer " + kUnavailable),
             std::string::npos)
       << error;
@@ -154,15 +157,7 @@ TEST(ThreadStartFailure, ATimeoutArmsItsTimerAtTheNextTick) {
   factory.registerNodeType<RunsForever>("RunsForever");
   auto tree = factory.createTreeFromText(
       xmlOf(R"(<Timeout name="limit" msec="20"><RunsForever/></Timeout>)"));
-  std::string error = "no error";
-  {
-    NoNewThreads no_threads;
-    try {
-      tree.tickOnce();
-    } catch (const std::exception& thrown) {
-      error = thrown.what();
-    }
-  }
+  const std::string error = errorOfATickWithoutThreads(tree);
   EXPECT_NE(error.find("TimerQueue: cannot start the timer " + kUnavailable),
             std::string::npos)
       << error;
@@ -175,15 +170,7 @@ TEST(ThreadStartFailure, AThreadedActionSaysItsWorkerCouldNotStart) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<Crunch>("Crunch");
   auto tree = factory.createTreeFromText(xmlOf(R"(<Crunch name="crunch"/>)"));
-  std::string error = "no error";
-  {
-    NoNewThreads no_threads;
-    try {
-      tree.tickOnce();
-    } catch (const std::exception& thrown) {
-      error = thrown.what();
-    }
-  }
+  const std::string error = errorOfATickWithoutThreads(tree);
   EXPECT_NE(error.find("ThreadedAction: cannot start the worker " + kUnavailable),
             std::string::npos)
       << error;

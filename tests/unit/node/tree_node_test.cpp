@@ -675,3 +675,73 @@ TEST(ThrowingObserver, OnADecoratorsResetOfItsCompletedChild_ReachesTheCaller) {
     EXPECT_NE(tree.tickOnce(), NodeStatus::RUNNING);
   }
 }
+
+namespace {
+/// RUNNING from onStart(); SKIPPED from onRunning(); counts its halts.
+class SkipsWhileRunning : public BT::StatefulActionNode {
+ public:
+  SkipsWhileRunning(const std::string& name, const BT::NodeConfig& config)
+      : BT::StatefulActionNode(name, config) {}
+  static BT::PortsList providedPorts() { return {}; }
+  NodeStatus onStart() override {
+    starts++;
+    return NodeStatus::RUNNING;
+  }
+  NodeStatus onRunning() override { return NodeStatus::SKIPPED; }
+  void onHalted() override {
+    halts++;
+    halt_was_requested = isHaltRequested();
+    if (throw_on_halt) {
+      throw std::runtime_error("cannot stop");
+    }
+  }
+  int starts = 0;
+  int halts = 0;
+  bool halt_was_requested = false;
+  bool throw_on_halt = false;
+};
+}  // namespace
+
+// A StatefulActionNode whose onRunning() returns SKIPPED is left IDLE, as
+// every node that returns SKIPPED (docs/compat.md), and what its onStart()
+// began is stopped: onHalted() runs then, once. 4.x left it RUNNING and its
+// parent's reset halted it; left IDLE without a halt, the work went on.
+TEST(StatefulActionNode, SkippedFromOnRunning_IsHaltedOnceAndLeftIdle) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<SkipsWhileRunning>("SkipsWhileRunning");
+  auto tree = factory.createTreeFromText(
+      mainTree("<Sequence><SkipsWhileRunning name=\"s\" _onHalted=\"stopped += 1\"/>"
+               "<AlwaysSuccess/></Sequence>"));
+  tree.rootBlackboard()->set("stopped", 0);
+  auto* node = canopy_test::findNode<SkipsWhileRunning>(tree, "s");
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->halts, 0);
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);  // passed over
+  EXPECT_EQ(node->halts, 1);
+  EXPECT_TRUE(node->halt_was_requested);
+  EXPECT_EQ(node->status(), NodeStatus::IDLE);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("stopped"), 1);  // as 4.x's reset ran it
+  // The next run starts it anew; the halt is not repeated by a reset.
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->starts, 2);
+  tree.haltTree();
+  EXPECT_EQ(node->halts, 2);
+}
+
+// Its onHalted() throwing there still ends the run: the error reaches the
+// caller and the node is IDLE, so the next tick starts it anew instead of
+// calling onRunning() on work already stopped.
+TEST(StatefulActionNode, SkippedFromOnRunning_AThrowingHaltStillEndsTheRun) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerNodeType<SkipsWhileRunning>("SkipsWhileRunning");
+  auto tree = factory.createTreeFromText(mainTree("<SkipsWhileRunning name=\"s\"/>"));
+  auto* node = canopy_test::findNode<SkipsWhileRunning>(tree, "s");
+  node->throw_on_halt = true;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_THROW(tree.tickExactlyOnce(), std::exception);
+  EXPECT_EQ(node->status(), NodeStatus::IDLE);
+  node->throw_on_halt = false;
+  EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(node->starts, 2);
+  EXPECT_EQ(node->halts, 1);
+}

@@ -377,13 +377,13 @@ void expectValue(const BT::Any& value, const Outcome& expected, const std::strin
       return;
     case Kind::I64:
       ASSERT_FALSE(value.empty());
-      ASSERT_EQ(value.castedType(), std::type_index(typeid(int64_t)))
+      ASSERT_EQ(value.castedType(), typeid(int64_t))
           << "stored type " << BT::demangle(value.castedType());
       EXPECT_EQ(value.cast<int64_t>(), expected.i);
       break;
     case Kind::DBL:
       ASSERT_FALSE(value.empty());
-      ASSERT_EQ(value.castedType(), std::type_index(typeid(double)))
+      ASSERT_EQ(value.castedType(), typeid(double))
           << "stored type " << BT::demangle(value.castedType());
       if (std::isinf(expected.d)) {
         EXPECT_EQ(value.cast<double>(), expected.d);

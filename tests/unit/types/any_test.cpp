@@ -61,7 +61,7 @@ TEST(AnyStorage, CarriesTypeButNoValue_WhenBuiltFromTypeIndex) {
 TEST(AnyStorage, StoresAsInt64AndKeepsOriginalType_WhenIntegral) {
   Any i(int(5));
   EXPECT_EQ(i.type(), std::type_index(typeid(int)));
-  EXPECT_EQ(i.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(i.castedType(), typeid(int64_t));
   EXPECT_TRUE(i.isNumber());
   EXPECT_TRUE(i.isIntegral());
   EXPECT_TRUE(i.isType<int>());
@@ -69,27 +69,27 @@ TEST(AnyStorage, StoresAsInt64AndKeepsOriginalType_WhenIntegral) {
 
   Any u8(uint8_t(200));
   EXPECT_EQ(u8.type(), std::type_index(typeid(uint8_t)));
-  EXPECT_EQ(u8.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(u8.castedType(), typeid(int64_t));
 
   Any b(true);
   EXPECT_EQ(b.type(), std::type_index(typeid(bool)));
-  EXPECT_EQ(b.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(b.castedType(), typeid(int64_t));
 
   Any u32(uint32_t(7));
-  EXPECT_EQ(u32.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(u32.castedType(), typeid(int64_t));
 }
 
 TEST(AnyStorage, StoresAsUint64_WhenUnsigned64Bit) {
   Any u(uint64_t(42));
   EXPECT_EQ(u.type(), std::type_index(typeid(uint64_t)));
-  EXPECT_EQ(u.castedType(), std::type_index(typeid(uint64_t)));
+  EXPECT_EQ(u.castedType(), typeid(uint64_t));
   EXPECT_TRUE(u.isIntegral());
 }
 
 TEST(AnyStorage, StoresAsDouble_WhenFloat) {
   Any f(1.5f);
   EXPECT_EQ(f.type(), std::type_index(typeid(float)));
-  EXPECT_EQ(f.castedType(), std::type_index(typeid(double)));
+  EXPECT_EQ(f.castedType(), typeid(double));
   EXPECT_TRUE(f.isNumber());
   EXPECT_FALSE(f.isIntegral());
   EXPECT_DOUBLE_EQ(f.cast<double>(), 1.5);
@@ -99,12 +99,12 @@ TEST(AnyStorage, StoresAsDouble_WhenFloat) {
 TEST(AnyStorage, StoresAsInt64_WhenEnum) {
   Any c(Color::BLUE);
   EXPECT_EQ(c.type(), std::type_index(typeid(Color)));
-  EXPECT_EQ(c.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(c.castedType(), typeid(int64_t));
   EXPECT_EQ(c.cast<Color>(), Color::BLUE);
   EXPECT_EQ(c.cast<int>(), 2);
 
   Any p(PLAIN_B);
-  EXPECT_EQ(p.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(p.castedType(), typeid(int64_t));
   EXPECT_EQ(p.cast<Plain>(), PLAIN_B);
 }
 
@@ -118,7 +118,7 @@ TEST(AnyStorage, ReportsStdString_WhenBuiltFromAnyStringFlavour) {
     EXPECT_TRUE(any->isString());
     EXPECT_FALSE(any->isNumber());
     EXPECT_EQ(any->type(), std::type_index(typeid(std::string)));
-    EXPECT_EQ(any->castedType(), std::type_index(typeid(std::string)));
+    EXPECT_EQ(any->castedType(), typeid(std::string));
   }
   EXPECT_EQ(a.cast<std::string>(), "str");
   EXPECT_EQ(b.cast<std::string>(), "hello");
@@ -128,7 +128,7 @@ TEST(AnyStorage, ReportsStdString_WhenBuiltFromAnyStringFlavour) {
 TEST(AnyStorage, StoresAsIs_WhenOtherType) {
   Any any(std::vector<int>{1, 2, 3});
   EXPECT_EQ(any.type(), std::type_index(typeid(std::vector<int>)));
-  EXPECT_EQ(any.castedType(), std::type_index(typeid(std::vector<int>)));
+  EXPECT_EQ(any.castedType(), typeid(std::vector<int>));
   EXPECT_FALSE(any.isNumber());
   EXPECT_FALSE(any.isString());
   EXPECT_EQ(any.cast<std::vector<int>>(), (std::vector<int>{1, 2, 3}));
@@ -438,12 +438,12 @@ TEST(AnyCopyInto, CopiesString_WhenBothStrings) {
 TEST(AnyCopyInto, ConvertsToDestinationStorage_WhenBothNumbers) {
   Any dst_double(1.5);
   Any(int(4)).copyInto(dst_double);
-  EXPECT_EQ(dst_double.castedType(), std::type_index(typeid(double)));
+  EXPECT_EQ(dst_double.castedType(), typeid(double));
   EXPECT_DOUBLE_EQ(dst_double.cast<double>(), 4.0);
 
   Any dst_int(int(1));
   Any(2.0).copyInto(dst_int);
-  EXPECT_EQ(dst_int.castedType(), std::type_index(typeid(int64_t)));
+  EXPECT_EQ(dst_int.castedType(), typeid(int64_t));
   EXPECT_EQ(dst_int.type(), std::type_index(typeid(int)));
   EXPECT_EQ(dst_int.cast<int>(), 2);
 }
