@@ -28,11 +28,14 @@
 // program links (libbehaviortree_cpp, SQLite, libzmq) are initialized
 // before it, so their static initialization is neither counted nor failed.
 //
-// What the C library allocates for itself (malloc called from inside libc:
-// a new thread's attributes, stdio buffers, strdup) never fails here. Under
+// What the C library and the dynamic loader allocate for themselves (malloc
+// called from inside libc or ld.so: a new thread's attributes and TLS, stdio
+// buffers, strdup, dlopen's link maps) never fails here. Under
 // AddressSanitizer a failure in a new thread's start-up is the sanitizer's
 // own fatal CHECK, before any code of the program runs, so it would test the
-// sanitizer; the library's and the C++ runtime's allocations all still fail.
+// sanitizer; and out of memory inside dlopen, glibc says a plugin that exists
+// is "No such file or directory", a text the tools can only pass on. The
+// library's and the C++ runtime's allocations all still fail.
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <link.h>
@@ -53,8 +56,14 @@ long g_fail_at = -1;  // -1: count only
 bool g_fail_once = false;
 bool g_started = false;  // the environment is read: counting begins
 const char* g_count_file = nullptr;
-uintptr_t g_libc_begin = 0;  // the C library's code: [begin, end)
-uintptr_t g_libc_end = 0;
+// The code of the C library and of the dynamic loader: [begin, end).
+struct CodeRange {
+  uintptr_t begin = 0;
+  uintptr_t end = 0;
+  bool holds(uintptr_t address) const { return address >= begin && address < end; }
+};
+CodeRange g_libc;
+CodeRange g_loader;
 
 // True when this allocation is to fail. Allocations made before the
 // constructor below ran (the dynamic loader's, the sanitizer's start-up, the
@@ -65,7 +74,7 @@ bool failHere(const void* caller) noexcept {
     return false;
   }
   const auto address = reinterpret_cast<uintptr_t>(caller);
-  if (address >= g_libc_begin && address < g_libc_end) {
+  if (g_libc.holds(address) || g_loader.holds(address)) {
     return false;
   }
   const long n = g_count.fetch_add(1, std::memory_order_relaxed) + 1;
@@ -88,23 +97,27 @@ Function nextDefinition(const char* name) noexcept {
   return function;
 }
 
-// Finds the executable segment of the loaded libc.so.6.
-int findLibc(struct dl_phdr_info* info, size_t, void*) {
-  if (info->dlpi_name == nullptr || std::strstr(info->dlpi_name, "/libc.so") == nullptr) {
-    return 0;
+// Finds the executable segments of the loaded libc.so.6 and ld-linux.
+int findSystemCode(struct dl_phdr_info* info, size_t, void*) {
+  CodeRange* range = nullptr;
+  if (info->dlpi_name != nullptr && std::strstr(info->dlpi_name, "/libc.so") != nullptr) {
+    range = &g_libc;
+  } else if (info->dlpi_name != nullptr &&
+             std::strstr(info->dlpi_name, "/ld-linux") != nullptr) {
+    range = &g_loader;
   }
-  for (int i = 0; i < info->dlpi_phnum; ++i) {
+  for (int i = 0; range != nullptr && i < info->dlpi_phnum; ++i) {
     const ElfW(Phdr)& segment = info->dlpi_phdr[i];
     if (segment.p_type == PT_LOAD && (segment.p_flags & PF_X) != 0) {
-      g_libc_begin = info->dlpi_addr + segment.p_vaddr;
-      g_libc_end = g_libc_begin + segment.p_memsz;
+      range->begin = info->dlpi_addr + segment.p_vaddr;
+      range->end = range->begin + segment.p_memsz;
     }
   }
-  return 1;
+  return 0;  // every object
 }
 
 __attribute__((constructor(101))) void startCounting() {
-  dl_iterate_phdr(findLibc, nullptr);
+  dl_iterate_phdr(findSystemCode, nullptr);
   if (const char* at = std::getenv("CANOPY_FAIL_ALLOC_AT")) {
     g_fail_at = std::strtol(at, nullptr, 10);
   }
