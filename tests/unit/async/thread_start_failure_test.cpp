@@ -21,6 +21,7 @@
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
+#include "test_nodes.h"
 
 namespace {
 
@@ -77,17 +78,6 @@ BT::NodeStatus tickUntilDone(BT::Tree& tree, std::chrono::milliseconds limit) {
   }
   return status;
 }
-
-// RUNNING until halted.
-class RunsForever : public BT::StatefulActionNode {
- public:
-  RunsForever(const std::string& name, const BT::NodeConfig& config)
-      : BT::StatefulActionNode(name, config) {}
-  static BT::PortsList providedPorts() { return {}; }
-  BT::NodeStatus onStart() override { return BT::NodeStatus::RUNNING; }
-  BT::NodeStatus onRunning() override { return BT::NodeStatus::RUNNING; }
-  void onHalted() override {}
-};
 
 // What the first tick throws while no thread can be started.
 std::string errorOfATickWithoutThreads(BT::Tree& tree) {
@@ -154,9 +144,9 @@ TEST(ThreadStartFailure, ADelaySaysTheTimerThreadCouldNotStart) {
 
 TEST(ThreadStartFailure, ATimeoutArmsItsTimerAtTheNextTick) {
   BT::BehaviorTreeFactory factory;
-  factory.registerNodeType<RunsForever>("RunsForever");
+  canopy_test::registerTestNodes(factory);  // AsyncAction: RUNNING until told
   auto tree = factory.createTreeFromText(
-      xmlOf(R"(<Timeout name="limit" msec="20"><RunsForever/></Timeout>)"));
+      xmlOf(R"(<Timeout name="limit" msec="20"><AsyncAction/></Timeout>)"));
   const std::string error = errorOfATickWithoutThreads(tree);
   EXPECT_NE(error.find("TimerQueue: cannot start the timer " + kUnavailable),
             std::string::npos)
