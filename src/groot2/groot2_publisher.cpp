@@ -34,11 +34,11 @@ namespace {
 constexpr size_t kMaxRecordedTransitions = 1000;
 
 // A zmq::error_t, as 4.x threw for a port in use (callers catch it and try
-// another port, by num()), whose what() says which socket and port: ZeroMQ's
-// own text is only "Address already in use".
-class BindError : public zmq::error_t {
+// another port, by num()), whose what() says what failed: ZeroMQ's own text
+// is only "Address already in use" or "Too many open files".
+class NamedZmqError : public zmq::error_t {
  public:
-  BindError(int error, std::string message)
+  NamedZmqError(int error, std::string message)
       : zmq::error_t(error), message_(std::move(message)) {}
   const char* what() const noexcept override { return message_.c_str(); }
 
@@ -50,9 +50,9 @@ void bindToPort(zmq::socket_t& socket, unsigned port, const char* role) {
   try {
     socket.bind("tcp://*:" + std::to_string(port));
   } catch (const zmq::error_t& err) {
-    throw BindError(err.num(), StrCat("Groot2Publisher: cannot bind its ", role,
-                                      " socket to TCP port ", std::to_string(port), ": ",
-                                      err.what()));
+    throw NamedZmqError(err.num(), StrCat("Groot2Publisher: cannot bind its ", role,
+                                          " socket to TCP port ", std::to_string(port),
+                                          ": ", err.what()));
   }
 }
 // Larger requests are dropped by ZeroMQ itself (the peer is disconnected).
@@ -532,7 +532,19 @@ struct Groot2Publisher::PImpl {
 };
 
 Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
-    : _p(std::make_unique<PImpl>()) {
+    : _p([] {
+        // The PImpl makes the ZeroMQ context and the two sockets.
+        try {
+          return std::make_unique<PImpl>();
+        } catch (const zmq::error_t& error) {
+          // A zmq_ctx_new() whose allocation failed sets no errno: its
+          // error_t read "Success".
+          const int code = error.num() != 0 ? error.num() : ENOMEM;
+          throw NamedZmqError(code, StrCat("Groot2Publisher: cannot create its ZeroMQ "
+                                           "context and sockets: ",
+                                           zmq_strerror(code)));
+        }
+      }()) {
   // The server takes server_port and the publisher the next one: both must
   // be TCP ports (a larger value was silently cut to 16 bits by the socket).
   if (server_port == 0 || server_port > 65534) {

@@ -198,13 +198,13 @@ struct SqliteLogger::PImpl {
     // This connection's own row: MAX(session_id) could be another logger's,
     // made in between on the same file.
     session_id = sqlite3_last_insert_rowid(db);
+    uint16_t max_uid = 0;
     {
       // Columns by name, here and for Transitions: a table made by hand (or
       // by another tool) with the same columns in another order got each
       // value in the column at its position.
       Statement insert(
           db, "INSERT INTO Nodes (session_id, fullpath, node_uid) VALUES (?, ?, ?);");
-      uint16_t max_uid = 0;
       for (const auto& subtree : tree.subtrees) {
         for (const auto& node : subtree->nodes) {
           const std::string& node_path = node->fullPath();
@@ -227,11 +227,46 @@ struct SqliteLogger::PImpl {
     // keys lie ahead of this clock (a simulated clock's session) would have
     // given every row 1 µs after the previous one, and durations of 1 µs.
     next_free_us = afterLargestStoredTimestamp();
+    refuseTableThatRejectsRows(max_uid);
+  }
+
+  // One row as the writer inserts them, rolled back. A Transitions table
+  // made elsewhere with a column this logger cannot fill (NOT NULL without
+  // a default, a CHECK this row fails) made every batch fail later, each
+  // reported as lost rows; it is refused here, the file left as it was. One
+  // row cannot stand for all: a CHECK on the state, a UNIQUE over columns
+  // that repeat, still fail later batches.
+  void refuseTableThatRejectsRows(uint16_t uid) {
+    execOrThrow(db, "SAVEPOINT canopy_probe_row;");
+    sqlite3_stmt* stmt = insert_transition->get();
+    sqlite3_bind_int64(stmt, 1, next_free_us);
+    sqlite3_bind_int64(stmt, 2, session_id);
+    sqlite3_bind_int(stmt, 3, uid);
+    sqlite3_bind_int64(stmt, 4, 0);
+    sqlite3_bind_int(stmt, 5, static_cast<int>(NodeStatus::IDLE));
+    sqlite3_bind_text(stmt, 6, "", 0, SQLITE_STATIC);
+    const int rc = insert_transition->tryRun();
+    if (rc == SQLITE_CONSTRAINT && next_free_us == std::numeric_limits<int64_t>::max() &&
+        sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_PRIMARYKEY) {
+      // The write lock is held: no other logger took the key meanwhile.
+      throw RuntimeError("SqliteLogger: no timestamp is left after the file's largest (",
+                         std::to_string(next_free_us), ")");
+    }
+    if ((rc & 0xFF) == SQLITE_CONSTRAINT) {
+      throw RuntimeError(
+          "SqliteLogger: the Transitions table refuses the rows it would "
+          "write: ",
+          sqlite3_errmsg(db));
+    }
+    if (rc != SQLITE_DONE) {
+      insert_transition->throwFailed(rc);  // out of memory, a full disk: not the table
+    }
+    execOrThrow(db, "ROLLBACK TO canopy_probe_row; RELEASE canopy_probe_row;");
   }
 
   // The key after `key`; the largest key itself when `key` is that (a
-  // hand-made file: the next insert then fails and is reported as lost,
-  // where the increment overflowed).
+  // hand-made file with the key INT64_MAX, refused by
+  // refuseTableThatRejectsRows(); the increment overflowed).
   static int64_t keyAfter(int64_t key) {
     return key == std::numeric_limits<int64_t>::max() ? key : key + 1;
   }

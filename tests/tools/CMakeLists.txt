@@ -436,4 +436,11 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     ARGS ${CMAKE_CURRENT_BINARY_DIR}/oom_tree_run_once)
   canopy_oom_test(RunATreeWithLoggersFromOneOn LOSSY TOOL oom_tree_run
     ARGS ${CMAKE_CURRENT_BINARY_DIR}/oom_tree_run_from_one_on)
+
+  # Time and threads: Sleep, Delay, Timeout, a ThreadedAction, on the steady
+  # clock and on a ManualClock (oom_timers_run.cpp).
+  add_executable(oom_timers_run oom_timers_run.cpp)
+  target_link_libraries(oom_timers_run PRIVATE BT::behaviortree_cpp btcpp_build_flags)
+  canopy_oom_test(RunTimersAndThreads ONCE RUNS 24 TOOL oom_timers_run)
+  canopy_oom_test(RunTimersAndThreadsFromOneOn RUNS 16 TOOL oom_timers_run)
 endif()

@@ -7,12 +7,16 @@
 // for its heartbeat's. ZeroMQ's own threads are not counted: libzmq aborts
 // the program when it cannot start them (docs/observability.md).
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -107,4 +111,51 @@ TEST(Groot2PublisherStart, APortInUseIsAZmqErrorNamingTheSocketAndThePort) {
   // The first one still answers: the failed one took nothing from it.
   groot2_test::Client client(port);
   EXPECT_FALSE(client.request('T').empty());
+}
+
+// No descriptor left for ZeroMQ's context: still a zmq::error_t with its
+// code, and a text that says what could not be made (ZeroMQ's own was only
+// "Too many open files").
+TEST(Groot2PublisherStart, NoDescriptorForTheContextIsAZmqErrorNamingThePublisher) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>)");
+  {
+    // UBSan's check of a dynamic type needs descriptors the first time it
+    // meets the type (it probes the memory through a pipe): a publisher made
+    // and destroyed first leaves nothing for it to check below.
+    unsigned port = 0;
+    groot2_test::startPublisher(tree, port);
+  }
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &saved), 0);
+  // The lowest free descriptor as the limit: the next descriptor this
+  // process opens (the context's event descriptor) is refused.
+  const int probe = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  ASSERT_GE(probe, 0);
+  ::close(probe);
+  rlimit lowered = saved;
+  lowered.rlim_cur = static_cast<rlim_t>(probe);
+  ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &lowered), 0);
+  std::exception_ptr error;
+  try {
+    BT::Groot2Publisher publisher(tree, 1666);
+  } catch (...) {
+    error = std::current_exception();  // looked at once UBSan has descriptors again
+  }
+  ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &saved), 0);
+  ASSERT_TRUE(error) << "no exception";
+  int code = 0;
+  std::string text;
+  try {
+    std::rethrow_exception(error);
+  } catch (const zmq::error_t& err) {
+    code = err.num();
+    text = err.what();
+  }
+  EXPECT_EQ(code, EMFILE);
+  EXPECT_EQ(
+      text,
+      "Groot2Publisher: cannot create its ZeroMQ context and sockets: Too many open "
+      "files");
 }

@@ -620,9 +620,10 @@ TEST(SqliteLogger, AFileLockedLongerThanTheBusyTimeout_LosesNoRow) {
 }
 
 // A hand-made file whose largest key is INT64_MAX: no key is left after it,
-// so the new session's rows are reported lost (the key after it overflowed,
-// undefined behaviour, which UBSan stops at).
-TEST(SqliteLogger, AppendAfterTheLargestPossibleKey_ReportsTheRowsLost) {
+// so the logger is refused at construction, the file left as it was (the
+// key after it overflowed, undefined behaviour, which UBSan stopped at;
+// then the session's rows were reported lost, batch after batch).
+TEST(SqliteLogger, AppendAfterTheLargestPossibleKey_IsRefusedAtConstruction) {
   BT::BehaviorTreeFactory factory;
   canopy_test::registerTestNodes(factory);
   auto tree = factory.createTreeFromText(mainTree(R"(<SyncAction name="a"/>)"));
@@ -634,15 +635,67 @@ TEST(SqliteLogger, AppendAfterTheLargestPossibleKey_ReportsTheRowsLost) {
   }
   ASSERT_NO_FATAL_FAILURE(execSql(
       file, "INSERT INTO Transitions VALUES (9223372036854775807, 1, 1, 0, 2, '');"));
-  testing::internal::CaptureStderr();
+  try {
+    BT::SqliteLogger logger(tree, file, true);
+    FAIL() << "no exception";
+  } catch (const BT::RuntimeError& err) {
+    EXPECT_EQ(std::string(err.what()),
+              "SqliteLogger: no timestamp is left after the file's largest "
+              "(9223372036854775807) ('" +
+                  file.string() + "')");
+  }
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"), (std::vector<Row>{{"3"}}));
+  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Definitions;"), (std::vector<Row>{{"1"}}));
+  std::filesystem::remove(file);
+}
+
+// A Transitions table made elsewhere with a column the logger cannot fill
+// (NOT NULL without a default, or a CHECK its rows fail) is refused at
+// construction, the file left as it was: every batch failed later, each
+// reported on stderr as lost rows.
+TEST(SqliteLogger, ATableThatWouldRejectItsRowsIsRefusedAtConstruction) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(mainTree(R"(<AlwaysSuccess/>)"));
+  const auto file = tempDb("rejecting_table");
+  const std::string columns =
+      "timestamp INTEGER PRIMARY KEY NOT NULL, session_id INTEGER NOT NULL, node_uid "
+      "INTEGER NOT NULL, duration INTEGER, state INTEGER NOT NULL, extra_data VARCHAR";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {", robot VARCHAR NOT NULL", "NOT NULL constraint failed: Transitions.robot"},
+      {", CHECK (state > 0)", "CHECK constraint failed: state > 0"},
+  };
+  for (const auto& [extra, reason] : cases) {
+    std::filesystem::remove(file);
+    ASSERT_NO_FATAL_FAILURE(execSql(
+        file, "CREATE TABLE Transitions(" + columns + extra +
+                  "); INSERT INTO Transitions VALUES "
+                  "(5, 1, 1, 0, 2, ''" +
+                  (extra.find("robot") != std::string::npos ? std::string(", 'r2'")
+                                                            : std::string()) +
+                  ");"));
+    try {
+      BT::SqliteLogger logger(tree, file, true);
+      FAIL() << "no exception for " << extra;
+    } catch (const BT::RuntimeError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "SqliteLogger: the Transitions table refuses the rows it would write: " +
+                    reason + " ('" + file.string() + "')");
+    }
+    // Rolled back: no session, the row that was there kept.
+    EXPECT_EQ(query(file, "SELECT name FROM sqlite_master ORDER BY name;"),
+              (std::vector<Row>{{"Transitions"}}));
+    EXPECT_EQ(query(file, "SELECT timestamp, state FROM Transitions;"),
+              (std::vector<Row>{{"5", "2"}}));
+  }
+  // The same extra column with a default is filled with it.
+  std::filesystem::remove(file);
+  ASSERT_NO_FATAL_FAILURE(execSql(file, "CREATE TABLE Transitions(" + columns +
+                                            ", robot VARCHAR NOT NULL DEFAULT 'r1');"));
   {
     BT::SqliteLogger logger(tree, file, true);
-    tree.tickOnce();
+    EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
   }
-  const std::string err = testing::internal::GetCapturedStderr();
-  // One report per batch the writer took (the tick's two rows may be two).
-  EXPECT_NE(err.find(" transitions lost ('" + file.string() + "')"), std::string::npos)
-      << err;
-  EXPECT_EQ(query(file, "SELECT COUNT(*) FROM Transitions;"), (std::vector<Row>{{"3"}}));
+  EXPECT_EQ(query(file, "SELECT state, robot FROM Transitions ORDER BY timestamp;"),
+            (std::vector<Row>{{"2", "r1"}, {"0", "r1"}}));
   std::filesystem::remove(file);
 }
