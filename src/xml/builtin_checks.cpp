@@ -7,6 +7,7 @@
 #include <charconv>
 #include <string_view>
 
+#include "util/strings.h"
 #include "xml/tree_builder.h"
 
 namespace BT::detail {
@@ -63,6 +64,29 @@ void checkThreshold(const NodeConfig& config, const std::string& id, const std::
   }
 }
 
+// A literal of a NodeStatus input port that the node returns: anything
+// but SUCCESS, FAILURE, RUNNING or SKIPPED throws (a pointer, `{x}` or `=`,
+// is read from the blackboard and not checked).
+void checkStatusLiteral(const NodeConfig& config, const std::string& id,
+                        const std::string& port, std::string_view read_when,
+                        std::string_view returned_when,
+                        std::vector<std::string>& problems) {
+  auto it = config.input_ports.find(port);
+  StringView key;
+  if (it == config.input_ports.end() || remappedKey(port, it->second, key)) {
+    return;
+  }
+  const std::string& text = it->second;
+  if (text == "SUCCESS" || text == "FAILURE" || text == "RUNNING" || text == "SKIPPED") {
+    return;
+  }
+  const std::string_view when = text == "IDLE" ? returned_when : read_when;
+  problems.push_back(StrCat("<", id, "> has ", port, "=\"", shownInMessage(text),
+                            "\", which is not SUCCESS, FAILURE, RUNNING or SKIPPED: it "
+                            "throws when ",
+                            when));
+}
+
 }  // namespace
 
 std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeConfig& config,
@@ -90,6 +114,19 @@ std::vector<std::string> builtinNodeProblems(const std::string& id, const NodeCo
                                 "\": a blackboard entry needs a name, the node throws when it "
                                 "is ticked"));
     }
+  }
+  // A status port has no string converter (an enum, as in 4.x), so its
+  // literal is not checked as the other ports' are: Precondition's `else`
+  // is read at every tick, the Loop nodes' `if_empty` when nothing is left
+  // to pop, and a name that is no status throws then, IDLE (which no node
+  // may return) when it is returned.
+  if (name == "Precondition") {
+    checkStatusLiteral(config, id, "else", "it is ticked", "its condition is false",
+                       problems);
+  } else if (name == "LoopInt" || name == "LoopBool" || name == "LoopDouble" ||
+             name == "LoopString") {
+    checkStatusLiteral(config, id, "if_empty", "nothing is left to pop",
+                       "nothing is left to pop", problems);
   }
   if (name == "Parallel") {
     checkThreshold(config, id, "success_count", children, problems);

@@ -560,10 +560,12 @@ class TreeBuilder {
   TreeNode* buildElement(const XmlElement* element, const Scope& scope,
                          const ParentLink& parent, int depth) {
     if (depth > kMaxDepth) {
-      throw RuntimeError(locatedMessage(
-          where(scope, element, {}),
-          "Maximum XML nesting depth exceeded during tree instantiation (limit: 256). The XML "
-          "is too deeply nested."));
+      throw RuntimeError(
+          locatedMessage(where(scope, element, {}),
+                         "Maximum XML nesting depth exceeded during tree instantiation "
+                         "(limit: 256). The XML is too deeply nested. The depth counts "
+                         "through SubTrees: a SubTree's nodes are as deep as the SubTree "
+                         "element plus their depth in its tree."));
     }
     const ElementIdentity identity = identityOf(element);
     const bool is_subtree = identity.explicit_form && identity.element_name == "SubTree";
@@ -775,7 +777,19 @@ class TreeBuilder {
     bool autoremap = false;
     if (const char* value = element->attribute("_autoremap")) {
       try {
-        autoremap = convertFromString<bool>(value);
+        try {
+          autoremap = convertFromString<bool>(value);
+        } catch (const std::bad_alloc&) {
+          throw;
+        } catch (const std::exception& error) {
+          // The text the literal check of a port gives: a pointer
+          // ("{flag}", which that check leaves alone) got the converter's
+          // text alone, naming neither the attribute nor the value. A
+          // RuntimeError still, as 4.x's converter threw.
+          throw RuntimeError("The port with name \"_autoremap\" and value \"",
+                             detail::shownInMessage(value),
+                             "\" can not be converted to bool: ", error.what());
+        }
       } catch (...) {
         rethrowLocated(location);
       }

@@ -418,6 +418,8 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     ARGS validate --strict ${_data}/warning_tree.xml)
   canopy_oom_test(Replay ONCE RUNS 24 NEEDS_LOGS TOOL canopy
     ARGS replay ${_logs}/mission.btlog)
+  canopy_oom_test(ValidateWithAPlugin ONCE RUNS 16 TOOL canopy
+    ARGS validate ${_data}/needs_plugins/plugin_tree.xml --plugin ${_plugin})
   canopy_oom_test(NodesModel ONCE RUNS 24 TOOL canopy ARGS nodes-model --plugin ${_plugin})
   canopy_oom_test(Xsd ONCE RUNS 24 TOOL canopy ARGS xsd)
   canopy_oom_test(Bt4NodesModel ONCE RUNS 24 TOOL bt4_nodes_model ARGS --include-builtin)

@@ -75,12 +75,24 @@ INSTANTIATE_TEST_SUITE_P(
                     "<IfThenElse>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n"
                     "<AlwaysSuccess/>\n</IfThenElse>",
                     3},
-        WarningCase{"SetBlackboardWithAnEmptyOutputKey",
-                    "<Sequence>\n<SetBlackboard value=\"1\" output_key=\"\"/>\n</Sequence>",
-                    4},
+        WarningCase{
+            "SetBlackboardWithAnEmptyOutputKey",
+            "<Sequence>\n<SetBlackboard value=\"1\" output_key=\"\"/>\n</Sequence>", 4},
         WarningCase{"SetBlackboardWritingToTheRootsEmptyKey",
                     "<SetBlackboard value=\"1\" output_key=\"@\"/>", 3},
         WarningCase{"MisspeltSkipIf", "<AlwaysSuccess _skipif=\"true\"/>", 3},
+        WarningCase{"PreconditionElseThatIsNoStatus",
+                    "<Sequence>\n<Precondition if=\"false\" else=\"BOGUS\">\n"
+                    "<AlwaysSuccess/>\n</Precondition>\n</Sequence>",
+                    4},
+        WarningCase{"PreconditionElseIdle",
+                    "<Precondition if=\"false\" else=\"IDLE\">\n<AlwaysSuccess/>\n"
+                    "</Precondition>",
+                    3},
+        WarningCase{"LoopIfEmptyThatIsNoStatus",
+                    "<LoopInt queue=\"1;2\" if_empty=\"DONE\">\n<AlwaysSuccess/>\n"
+                    "</LoopInt>",
+                    3},
         WarningCase{
             "Switch2WithTwoChildren",
             "<Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\">\n<AlwaysSuccess/>\n"
@@ -165,6 +177,50 @@ TEST_F(XmlErrors, RefusesAnOutputPortPointingAtTheRootsEmptyKey_WithItsLine) {
   EXPECT_TRUE(startsWith(msg, "(xml text):4:")) << msg;
   EXPECT_TRUE(has(msg, "Blackboard: the key [@] is empty")) << msg;
   EXPECT_TRUE(has(msg, "node 'SetBlackboard::2'")) << msg;
+}
+
+// The text of the warning, then what it warns of: the tick throws, the
+// message naming the value. Every status a node may return, and a pointer
+// ({x}, or `=` for the entry of the port's name), are no problem.
+TEST_F(XmlErrors, StatusLiteralWarnings_SayWhatTheTickThrows) {
+  BT::Tree tree = factory.createTreeFromText(mainTree(
+      "<Precondition if=\"true\" else=\"Failure\"><AlwaysSuccess/></Precondition>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings().front().message,
+                  "<Precondition> has else=\"Failure\", which is not SUCCESS, FAILURE, "
+                  "RUNNING or SKIPPED: it throws when it is ticked"))
+      << factory.creationWarnings().front().message;
+  EXPECT_TRUE(has(messageOf<BT::RuntimeError>([&] { tree.tickOnce(); }),
+                  "Cannot convert this to NodeStatus: Failure"));
+
+  (void)factory.createTreeFromText(mainTree(
+      "<Precondition if=\"false\" else=\"IDLE\"><AlwaysSuccess/></Precondition>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings().front().message,
+                  "else=\"IDLE\", which is not SUCCESS, FAILURE, RUNNING or SKIPPED: it "
+                  "throws when its condition is false"));
+
+  tree = factory.createTreeFromText(mainTree(
+      "<LoopString queue=\"a\" if_empty=\"DONE\"><AlwaysSuccess/></LoopString>"));
+  ASSERT_EQ(factory.creationWarnings().size(), 1u);
+  EXPECT_TRUE(has(factory.creationWarnings().front().message,
+                  "<LoopString> has if_empty=\"DONE\", which is not SUCCESS, FAILURE, "
+                  "RUNNING or SKIPPED: it throws when nothing is left to pop"));
+  EXPECT_EQ(tree.tickOnce(), BT::NodeStatus::RUNNING);  // "a" popped
+  EXPECT_TRUE(has(messageOf<BT::RuntimeError>([&] { tree.tickOnce(); }),
+                  "Cannot convert this to NodeStatus: DONE"));
+
+  for (const std::string value :
+       {"SUCCESS", "FAILURE", "RUNNING", "SKIPPED", "{status}", "="}) {
+    (void)factory.createTreeFromText(mainTree("<Precondition if=\"false\" else=\"" +
+                                              value +
+                                              "\"><AlwaysSuccess/></Precondition>"));
+    EXPECT_TRUE(factory.creationWarnings().empty()) << value;
+    (void)factory.createTreeFromText(mainTree("<LoopDouble queue=\"1\" if_empty=\"" +
+                                              value +
+                                              "\"><AlwaysSuccess/></LoopDouble>"));
+    EXPECT_TRUE(factory.creationWarnings().empty()) << value;
+  }
 }
 
 TEST_F(XmlErrors, RecordsNoWarning_WhenTreeIsConsistent) {

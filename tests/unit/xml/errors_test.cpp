@@ -262,6 +262,31 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenNestingDeeperThan256) {
   EXPECT_TRUE(startsWith(msg, "(xml text):3:"));
 }
 
+// The limit is a guard of the builder's stack, so the depth goes on through
+// SubTrees: 300 trees, each only a SubTree of the next, are refused though
+// no element of the file is nested more than two levels. The message says
+// how it is counted, and names the SubTree element where the limit was met.
+TEST_F(XmlErrors, ThrowsRuntimeError_WhenSubTreesNestDeeperThan256) {
+  std::string trees;
+  for (int i = 0; i < 300; ++i) {
+    trees += "<BehaviorTree ID=\"S" + std::to_string(i) + "\"><SubTree ID=\"S" +
+             std::to_string(i + 1) + "\"/></BehaviorTree>\n";
+  }
+  trees += "<BehaviorTree ID=\"S300\"><AlwaysSuccess/></BehaviorTree>\n";
+  const std::string msg =
+      messageOf<BT::RuntimeError>(create(mainTree("<SubTree ID=\"S0\"/>", trees)));
+  EXPECT_TRUE(
+      has(msg,
+          "Maximum XML nesting depth exceeded during tree instantiation (limit: "
+          "256). The XML is too deeply nested. The depth counts through SubTrees: a "
+          "SubTree's nodes are as deep as the SubTree element plus their depth in "
+          "its tree."))
+      << msg;
+  // S0's tree is on line 5; S255's SubTree element is the 257th level.
+  EXPECT_TRUE(startsWith(msg, "(xml text):" + std::to_string(5 + 255) + ":")) << msg;
+  EXPECT_TRUE(has(msg, "(in tree 'S255'")) << msg;
+}
+
 TEST_F(XmlErrors, AcceptsNesting_WhenWellBelowLimit) {
   std::string body;
   for (int i = 0; i < 200; ++i) {

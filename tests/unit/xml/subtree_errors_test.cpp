@@ -459,3 +459,23 @@ TEST_F(XmlErrors, ThrowsRuntimeError_WhenSubTreeModelHasNoIdOrPortName) {
 }
 
 }  // namespace
+
+// `_autoremap` takes true or false. A pointer gets the text of a literal
+// that does not convert, naming the attribute and the value (its message
+// was the converter's alone: "invalid bool conversion"); the class stays
+// 4.x's: RuntimeError for a pointer (the converter's), LogicError for a
+// literal (the literal check's).
+TEST_F(XmlErrors, AutoremapThatIsNoBoolNamesTheAttributeAndTheValue) {
+  const std::string extra = "<BehaviorTree ID=\"Sub\"><AlwaysSuccess/></BehaviorTree>\n";
+  for (const std::string value : {"{flag}", "yes"}) {
+    const auto create_it =
+        create(mainTree("<SubTree ID=\"Sub\" _autoremap=\"" + value + "\"/>", extra));
+    const std::string msg = value == "yes" ? messageOf<BT::LogicError>(create_it)
+                                           : messageOf<BT::RuntimeError>(create_it);
+    EXPECT_TRUE(
+        startsWith(msg, "(xml text):3: The port with name \"_autoremap\" and value \"" +
+                            value + "\" can not be converted to bool: "))
+        << msg;
+    EXPECT_TRUE(has(msg, "(in tree 'Main', node 'Sub")) << msg;
+  }
+}
