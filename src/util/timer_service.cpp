@@ -136,6 +136,14 @@ size_t TimerService::cancel(uint64_t id, bool notify, bool wait_running) {
   if (removed != 0 && notify) {
     cv_.notify_all();
   }
+  if (removed != 0) {
+    // A clockAdvanced() may be waiting for this timer, made due by the
+    // advance: with it gone, nothing is due, and the timer thread, which
+    // never sees it, would not wake the waiter (a ManualClock's advance()
+    // on another thread hung for good when a Timeout cancelled its timer
+    // as its child completed).
+    cv_idle_.notify_all();
+  }
   if (wait_running && running_id_ == id) {
     waitIdle(lock, id);
   }
@@ -161,6 +169,9 @@ size_t TimerService::cancelAll(bool notify, bool wait_running) {
   if (notify && removed != 0) {
     cv_.notify_all();
   }
+  if (removed != 0) {
+    cv_idle_.notify_all();  // as in cancel(): a clockAdvanced() may wait for them
+  }
   if (wait_running && running_id_ != 0 && std::this_thread::get_id() != thread_.get_id()) {
     cv_idle_.wait(lock, [&] { return running_id_ == 0; });
   }
@@ -178,7 +189,12 @@ void TimerService::drain() {
 
 void TimerService::clockAdvanced(std::chrono::nanoseconds now) {
   std::unique_lock<std::mutex> lock(mutex_);
-  cv_.notify_all();
+  // Only a thread with a timer now due has work: every advance woke every
+  // tree's timer thread, and with a thousand trees on one clock (their
+  // threads idle) each step of virtual time cost a thousand wake-ups.
+  if (!timers_.empty() && timers_.begin()->first.first <= now) {
+    cv_.notify_all();
+  }
   if (std::this_thread::get_id() == thread_.get_id()) {
     return;  // advanced from inside a handler: the loop picks the rest up
   }

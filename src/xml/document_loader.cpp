@@ -504,7 +504,13 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
     if (const auto registered = state.trees.find(defined.id);
         registered != state.trees.end()) {
       registered->second = defined.definition;
+      state.drop_pending = true;  // its document may have no tree left
     }
+  }
+  // One document with a tree is used; of several (includes) or one without
+  // a tree, one may be unused.
+  if (batch.trees.empty() || batch.documents.size() > 1) {
+    state.drop_pending = true;
   }
   while (!added_trees.empty()) {
     state.trees.insert(added_trees.extract(added_trees.begin()));
@@ -531,7 +537,7 @@ LoadResult loadDocument(ParserState& state, const std::string& text,
 }
 
 void dropUnusedDocuments(ParserState& state) {
-  if (state.builds_in_progress > 0) {
+  if (state.builds_in_progress > 0 || !state.drop_pending) {
     return;
   }
   // Only memory is at stake: out of memory, the documents stay until a
@@ -543,6 +549,7 @@ void dropUnusedDocuments(ParserState& state) {
     }
     state.documents.remove_if(
         [&used](const LoadedDocument& doc) { return used.count(&doc) == 0; });
+    state.drop_pending = false;
   } catch (const std::bad_alloc&) {
   }
 }

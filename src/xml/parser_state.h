@@ -73,15 +73,21 @@ struct ParserState {
   // another tree, or load a document that replaces the trees of the one
   // being built): documents are freed only when none is (dropUnusedDocuments).
   int builds_in_progress = 0;
+  // A document may have lost its last tree (trees cleared or replaced, a
+  // document loaded with none): dropUnusedDocuments has work to do. Without
+  // it every tree creation scanned every registered tree, and creating each
+  // of 20,000 trees of one file took 56 s.
+  bool drop_pending = false;
 };
 
 /// Loads a document (text, or a file when `path` is set) and its includes.
 LoadResult loadDocument(ParserState& state, const std::string& text,
                         const std::filesystem::path* path, bool add_includes);
 
-/// Removes documents that no registered tree refers to any more; none while
-/// a tree is being built, whose builder still reads them (buildTree drops
-/// them once the last build ends).
+/// Removes documents that no registered tree refers to any more, when one
+/// may have lost its last tree (drop_pending); none while a tree is being
+/// built, whose builder still reads them (buildTree drops them once the last
+/// build ends).
 void dropUnusedDocuments(ParserState& state);
 
 }  // namespace BT::detail

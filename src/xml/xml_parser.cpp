@@ -76,6 +76,7 @@ Tree XMLParser::instantiateTree(const Blackboard::Ptr& root_blackboard,
 void XMLParser::clearInternalState() {
   auto& state = _p->state;
   state.trees.clear();
+  state.drop_pending = true;
   // Called from a node's constructor, the tree being built still reads its
   // documents: the build drops them when it ends, as no tree refers to them.
   detail::dropUnusedDocuments(state);

@@ -71,6 +71,48 @@ std::string describeUnwritable(std::string_view text, size_t at) {
                      : "the byte " + hex + ", not part of a UTF-8 character";
 }
 
+// `<input_port name="speed"> in <Action ID="Drive">`: an element of a
+// message by its own name or ID and its nearest named ancestor's, so that a value that
+// cannot be written is found in a model of hundreds of nodes (the tag alone
+// named none).
+std::string describeElement(const tinyxml2::XMLElement& element) {
+  // What tells an element apart: its ID or name, but a name that repeats
+  // its tag (the tree writer gives one to every unnamed node) or a value
+  // that cannot be written (it would be copied raw into the message); and a
+  // tree copy's _fullpath (every instance of a SubTree has one).
+  const auto identity = [](const tinyxml2::XMLElement& e) {
+    std::string text;
+    const auto usable = [&e](const char* value) {
+      return value != nullptr && *value != '\0' && std::string_view(value) != e.Name() &&
+             findUnwritable(value) == std::string_view::npos;
+    };
+    for (const char* key : {"ID", "name"}) {
+      if (const char* value = e.Attribute(key); usable(value)) {
+        text += std::string(" ") + key + "=\"" + detail::shownInMessage(value) + "\"";
+        break;
+      }
+    }
+    if (const char* path = e.Attribute("_fullpath"); usable(path)) {
+      text += std::string(" _fullpath=\"") + detail::shownInMessage(path) + "\"";
+    }
+    return text;
+  };
+  std::string text = std::string("<") + element.Name() + identity(element) + ">";
+  // The nearest enclosing element that has one (a <Metadata> of a node's
+  // <MetadataFields>, a port of a node's model, a node of a tree).
+  for (const tinyxml2::XMLNode* up = element.Parent(); up != nullptr; up = up->Parent()) {
+    const tinyxml2::XMLElement* enclosing = up->ToElement();
+    if (enclosing == nullptr) {
+      continue;
+    }
+    if (const std::string id = identity(*enclosing); !id.empty()) {
+      text += std::string(" in <") + enclosing->Name() + id + ">";
+      break;
+    }
+  }
+  return text;
+}
+
 // tinyxml2's printer gives the layout of spec 14 §1; this one also writes a
 // tab, newline or return in an attribute as a character reference. Written
 // raw, a reader normalises them to spaces (XML 1.0 §3.3.3, as Canopy's does),
@@ -96,14 +138,15 @@ class TreePrinter : public tinyxml2::XMLPrinter {
           continue;
         }
         throw RuntimeError("Cannot write the XML: the attribute name [",
-                           detail::shownInMessage(attribute->Name()), "] of <", element.Name(),
-                           "> is not an XML name");
+                           detail::shownInMessage(attribute->Name()), "] of ",
+                           describeElement(element), " is not an XML name");
       }
       const std::string_view value = attribute->Value();
       if (const size_t bad = findUnwritable(value);
           bad != std::string_view::npos && policy_ == Unwritable::THROW) {
-        throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(), "] of <",
-                           element.Name(), "> holds ", describeUnwritable(value, bad),
+        throw RuntimeError("Cannot write the XML: the attribute [", attribute->Name(),
+                           "] of ", describeElement(element), " holds ",
+                           describeUnwritable(value, bad),
                            ", which XML 1.0 cannot represent");
       }
       Write(" ");
@@ -121,9 +164,10 @@ class TreePrinter : public tinyxml2::XMLPrinter {
         bad != std::string_view::npos && policy_ == Unwritable::THROW) {
       const tinyxml2::XMLElement* owner =
           text.Parent() != nullptr ? text.Parent()->ToElement() : nullptr;
-      throw RuntimeError("Cannot write the XML: the text of <",
-                         owner != nullptr ? owner->Name() : "?", "> holds ",
-                         describeUnwritable(value, bad), ", which XML 1.0 cannot represent");
+      throw RuntimeError("Cannot write the XML: the text of ",
+                         owner != nullptr ? describeElement(*owner) : std::string("<?>"),
+                         " holds ", describeUnwritable(value, bad),
+                         ", which XML 1.0 cannot represent");
     }
     // A return would be read back as a newline (XML 1.0 §2.11).
     std::string segment;

@@ -236,10 +236,11 @@ canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenRootIsEmpty
   STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>")
 # A tree a plugin registered is not the file's (it was validated, and counted
 # as the file's only tree).
+# (Not "a tree of the file ... is taken for it": the file has none.)
 canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenOnlyAPluginRegisteredOne
   TOOL canopy ARGS validate ${_data}/invalid/no_trees.xml --plugin ${_plugin} RC 1
   ENV CANOPY_PLUGIN_TREE=1
-  STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree>"
+  STDERR_HAS "Error: ${_data}/invalid/no_trees.xml: the file defines no <BehaviorTree> of its own (none, or only trees"
   STDOUT_LACKS "PluginTree")
 # The same with --tree naming the plugin's tree (it was reported OK as the file's).
 canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenTreeNamesAPluginsTree
@@ -252,7 +253,7 @@ canopy_tool_test(CanopyValidate.SaysTheFileHasNoTree_WhenTreeNamesAPluginsTree
 canopy_tool_test(CanopyValidate.SaysWhy_WhenTheFilesOnlyTreeHasAPluginTreesId
   TOOL canopy ARGS validate ${_data}/invalid/only_a_plugin_trees_id.xml --plugin ${_plugin}
   RC 1 ENV CANOPY_PLUGIN_TREE=1
-  STDERR_HAS "Error: ${_data}/invalid/only_a_plugin_trees_id.xml: the file defines no <BehaviorTree> of its own (a tree of the file with a plugin tree's ID is taken for it)"
+  STDERR_HAS "Error: ${_data}/invalid/only_a_plugin_trees_id.xml: the file defines no <BehaviorTree> of its own (none, or only trees with a plugin tree's ID, which are taken for the plugin's)"
   STDOUT_LACKS "OK:")
 canopy_tool_test(CanopyValidate.Fails_WhenTreeNamesAPluginsTree
   TOOL canopy ARGS validate ${_data}/two_trees.xml --plugin ${_plugin} --tree PluginTree

@@ -199,13 +199,15 @@ int runValidate(const std::string& program, const Args& args) {
     return ids;
   };
   // With plugin trees, "no tree" may be a file whose trees all have a
-  // plugin tree's ID: the message says so rather than deny the file's trees.
+  // plugin tree's ID: the message says so rather than deny the file's trees
+  // (and, for a file with none, does not claim it has one: which of the two
+  // it is, the registered IDs cannot tell).
   const auto report_no_tree = [&options, &plugin_trees] {
     reportError(options.file,
                 plugin_trees.empty()
                     ? "the file defines no <BehaviorTree>"
-                    : "the file defines no <BehaviorTree> of its own (a tree of the file "
-                      "with a plugin tree's ID is taken for it)");
+                    : "the file defines no <BehaviorTree> of its own (none, or only "
+                      "trees with a plugin tree's ID, which are taken for the plugin's)");
   };
   try {
     if (!options.tree_id.empty()) {

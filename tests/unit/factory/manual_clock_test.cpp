@@ -9,7 +9,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <thread>
+#include <vector>
 
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -388,4 +391,42 @@ TEST(ManualClock, NegativeAdvanceIsIgnoredAndOriginShiftsTimePoints) {
   clock.advance(seconds(-10));
   EXPECT_EQ(clock.now(), seconds(3));
   EXPECT_EQ(clock.toTimePoint(clock.now()), origin + seconds(3));
+}
+
+// advance() on another thread waits for the timers it made due. A Timeout
+// whose Sleep child completes in the same step cancels its own due timer on
+// the tick thread; the timer thread, which never saw it, did not wake the
+// waiting advance(), which then waited for good (every tree on the clock
+// stuck RUNNING). Each tree here is that race, run to its end; a stuck
+// advance() shows as a tree making no progress, reported and ended.
+TEST_F(ManualClockTest, AnAdvanceOnAnotherThreadReturnsWhenTheTickCancelsADueTimer) {
+  constexpr int kTrees = 200;
+  std::vector<BT::Tree> trees;
+  for (int i = 0; i < kTrees; i++) {
+    trees.push_back(create(R"(<Timeout msec="7"><Sleep msec="7"/></Timeout>)"));
+  }
+  std::atomic<bool> stop{false};
+  std::thread advancing([&] {
+    while (!stop) {
+      clock->advance(milliseconds(7));
+    }
+  });
+  int completed = 0;
+  for (BT::Tree& tree : trees) {
+    const auto start = std::chrono::steady_clock::now();
+    while (tree.tickOnce() == NodeStatus::RUNNING) {
+      std::this_thread::yield();
+      if (std::chrono::steady_clock::now() - start > seconds(10)) {
+        // The advancing thread cannot be joined: end here, failing.
+        std::fprintf(stderr,
+                     "tree %d of %d still RUNNING after 10 s: advance() is stuck\n",
+                     completed, kTrees);
+        std::_Exit(1);
+      }
+    }
+    completed++;
+  }
+  stop = true;
+  advancing.join();
+  EXPECT_EQ(completed, kTrees);
 }

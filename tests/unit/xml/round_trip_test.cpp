@@ -251,8 +251,9 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
       "Latin1Default", [](BT::TreeNode&) { return NodeStatus::SUCCESS; }, latin1);
   auto tree = factory.createTreeFromText(canopy_test::mainTree("<Latin1Default/>"));
   const std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
-  EXPECT_NE(error.find("attribute [room] of <Latin1Default> holds the byte 0xFC, not part of a "
-                       "UTF-8 character"),
+  EXPECT_NE(error.find(
+                "attribute [room] of <Latin1Default> in <BehaviorTree ID=\"Main\"> holds "
+                "the byte 0xFC, not part of a UTF-8 character"),
             std::string::npos)
       << error;
   // A description (element text), a stray continuation byte, an overlong
@@ -290,6 +291,48 @@ TEST(RoundTrip, AByteThatIsNotUtf8IsAnErrorNamingIt_NotAnotherText) {
             std::string::npos);
 }
 
+// An error of the writers names the element by what tells it apart, and
+// the nearest enclosing element that has such a thing: in a tree or a model
+// of hundreds of nodes the tag alone said nothing. Not a name that repeats
+// the tag (every unnamed node has one), nor a value that cannot be written
+// (copied raw, it broke the message too).
+TEST(RoundTrip, WriterErrorsNameTheElementAndTheNearestEnclosingNamedOne) {
+  BT::BehaviorTreeFactory factory;
+  factory.registerSimpleAction("Latin1Default",
+                               [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
+                               {BT::InputPort<std::string>("room",
+                                                           "K\xfc"
+                                                           "che",
+                                                           "")});
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      "<Sequence><Fallback name=\"fb\"><Sequence><Latin1Default/></Sequence></Fallback>"
+      "</Sequence>"));
+  std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
+  EXPECT_NE(
+      error.find("the attribute [room] of <Latin1Default> in <Fallback name=\"fb\"> "
+                 "holds the byte 0xFC"),
+      std::string::npos)
+      << error;
+
+  BT::BehaviorTreeFactory odd_id;
+  odd_id.registerSimpleAction("Red\x1b[31m",
+                              [](BT::TreeNode&) { return NodeStatus::SUCCESS; });
+  error = errorOf([&] { (void)BT::writeTreeNodesModelXML(odd_id); });
+  EXPECT_NE(error.find("the attribute [ID] of <Action> holds the control character 0x1B"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find('\x1b'), std::string::npos) << "the raw value is in the message";
+
+  BT::BehaviorTreeFactory tagged;
+  tagged.registerNodeType<TextPorts>("TextPorts");
+  tagged.addMetadataToManifest("TextPorts", {{"my key", "v"}});
+  error = errorOf([&] { (void)BT::writeTreeNodesModelXML(tagged); });
+  EXPECT_NE(error.find("the attribute name [my key] of <Metadata> in <Action "
+                       "ID=\"TextPorts\"> is not an XML name"),
+            std::string::npos)
+      << error;
+}
+
 TEST(RoundTrip, AMetadataKeyThatIsNotAnXmlNameIsAnErrorNamingIt) {
   BT::BehaviorTreeFactory factory;
   factory.registerNodeType<TextPorts>("TextPorts");
@@ -308,12 +351,14 @@ TEST(RoundTrip, ANulInAValueIsAnErrorNotACutValue) {
                                {BT::InputPort<std::string>("s", with_nul, "text")});
   auto tree = factory.createTreeFromText(canopy_test::mainTree("<Nul/>"));
   std::string error = errorOf([&] { (void)BT::WriteTreeToXML(tree, false, false); });
-  EXPECT_NE(error.find("attribute [s] of <Nul> holds the control character 0x00"),
+  EXPECT_NE(error.find("attribute [s] of <Nul> in <BehaviorTree ID=\"Main\"> holds the "
+                       "control character 0x00"),
             std::string::npos)
       << error;
   error = errorOf([&] { (void)BT::writeTreeNodesModelXML(factory); });
   EXPECT_NE(
-      error.find("attribute [default] of <input_port> holds the control character 0x00"),
+      error.find("attribute [default] of <input_port name=\"s\"> in <Action ID=\"Nul\"> "
+                 "holds the control character 0x00"),
       std::string::npos)
       << error;
   // In a description (element text) and in a metadata value.
@@ -322,15 +367,20 @@ TEST(RoundTrip, ANulInAValueIsAnErrorNotACutValue) {
       "Described", [](BT::TreeNode&) { return NodeStatus::SUCCESS; },
       {BT::InputPort<int>("p", 1, std::string("desc\0hidden", 11))});
   error = errorOf([&] { (void)BT::writeTreeNodesModelXML(described); });
-  EXPECT_NE(error.find("the text of <input_port> holds the control character 0x00"),
+  // Named by its port and node: in a model of hundreds of nodes, the tag
+  // alone did not say where.
+  EXPECT_NE(error.find("the text of <input_port name=\"p\"> in <Action ID=\"Described\"> "
+                       "holds the control character 0x00"),
             std::string::npos)
       << error;
   BT::BehaviorTreeFactory tagged;
   tagged.registerNodeType<TextPorts>("TextPorts");
   tagged.addMetadataToManifest("TextPorts", {{"k", with_nul}});
   error = errorOf([&] { (void)BT::writeTreeNodesModelXML(tagged); });
-  EXPECT_NE(error.find("attribute [k] of <Metadata> holds the control character 0x00"),
-            std::string::npos)
+  EXPECT_NE(
+      error.find("attribute [k] of <Metadata> in <Action ID=\"TextPorts\"> holds the "
+                 "control character 0x00"),
+      std::string::npos)
       << error;
 }
 
