@@ -218,6 +218,11 @@ canopy_tool_test(CanopyValidate.Fails_WhenTwoFiles
 canopy_tool_test(CanopyValidate.Fails_WhenTreeHasNoId
   TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree RC 1
   STDERR_HAS "Error: --tree requires an ID argument")
+# A second --tree replaced the first without a word.
+canopy_tool_test(CanopyValidate.Fails_WhenTreeGivenTwice
+  TOOL canopy ARGS validate ${_data}/replay_tree.xml --tree Land --tree Main RC 1
+  STDERR_HAS "Error: --tree given twice ('Land' and 'Main'): one tree is validated at a time"
+  STDOUT_LACKS "OK:")
 # An empty argument does not survive canopy_tool_test's lists: a shell passes it.
 add_test(NAME tools.CanopyValidate.Fails_WhenTreeIdIsEmpty
   COMMAND sh -c "\"$0\" validate \"$1\" --tree '' 2>&1; echo \"rc=$?\""

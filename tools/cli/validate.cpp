@@ -61,6 +61,12 @@ std::optional<int> parseOptions(const std::string& program, const Args& args,
         std::cerr << "Error: --tree requires a non-empty ID" << std::endl;
         return kExitFailure;
       }
+      // One tree is created: a second --tree silently replaced the first.
+      if (!options.tree_id.empty()) {
+        std::cerr << "Error: --tree given twice ('" << options.tree_id << "' and '"
+                  << value << "'): one tree is validated at a time" << std::endl;
+        return kExitFailure;
+      }
       options.tree_id = value;
     } else if (arg == "--strict") {
       options.strict = true;
@@ -222,7 +228,8 @@ int runValidate(const std::string& program, const Args& args) {
           plugin_trees.end()) {
         reportError(options.file, "the tree '" + options.tree_id +
                                       "' is a plugin's, not the file's (a tree of the "
-                                      "file with a plugin tree's ID is taken for it)");
+                                      "file with a plugin tree's ID would be taken for "
+                                      "the plugin's)");
         return kExitFailure;
       }
       return createAndReport(factory, options.file, options.tree_id) ? kExitOk
