@@ -364,7 +364,11 @@ void Blackboard::setValue(const std::string& key, Any&& value, const std::type_i
   if (!entry) {
     TypeInfo info;  // a std::string creates an untyped entry, as in 4.x
     if (origin == detail::WriteOrigin::ANY) {
-      info = TypeInfo(value.type(), {});
+      // An empty Any declares nothing: typed as `void`, the entry refused
+      // every later write ("Previously declared type [void]").
+      if (!value.empty()) {
+        info = TypeInfo(value.type(), {});
+      }
     } else if (origin != detail::WriteOrigin::STRING) {
       info = make_info();
     }

@@ -401,3 +401,21 @@ TEST(BlackboardSet, BumpsSequenceOfParentEntry_WhenWritingThroughRemappedKey) {
 }
 
 }  // namespace
+
+// An empty BT::Any written to a new key declares no type: the entry was
+// typed `void` and refused every later write ("Previously declared type
+// [void]"). The first typed write declares it, as for a new entry.
+TEST(BlackboardTypeRules, AnEmptyAnyIntoANewKeyLeavesTheEntryUntyped) {
+  auto bb = BT::Blackboard::create();
+  bb->set("k", BT::Any());
+  ASSERT_NE(bb->getEntry("k"), nullptr);
+  EXPECT_FALSE(bb->getEntry("k")->info.isStronglyTyped());
+  EXPECT_NO_THROW(bb->set("k", 5));
+  EXPECT_EQ(bb->get<int>("k"), 5);
+  EXPECT_TRUE(bb->getEntry("k")->info.isStronglyTyped());  // now an int
+  EXPECT_EQ(bb->getEntry("k")->info.type(), std::type_index(typeid(int)));
+  // A non-empty Any still declares its value's type.
+  bb->set("n", BT::Any(2.5));
+  EXPECT_TRUE(bb->getEntry("n")->info.isStronglyTyped());
+  EXPECT_EQ(bb->getEntry("n")->info.type(), std::type_index(typeid(double)));
+}
