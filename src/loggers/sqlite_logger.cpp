@@ -230,6 +230,19 @@ struct SqliteLogger::PImpl {
     refuseTableThatRejectsRows(max_uid);
   }
 
+  // The parameters of insert_transition for `row`, stored at `timestamp`
+  // (the text is not copied: `row` outlives the step).
+  void bindTransition(const TransitionRow& row, int64_t timestamp) {
+    sqlite3_stmt* stmt = insert_transition->get();
+    sqlite3_bind_int64(stmt, 1, timestamp);
+    sqlite3_bind_int64(stmt, 2, session_id);
+    sqlite3_bind_int(stmt, 3, row.uid);
+    sqlite3_bind_int64(stmt, 4, row.duration_us);
+    sqlite3_bind_int(stmt, 5, static_cast<int>(row.status));
+    sqlite3_bind_text(stmt, 6, row.extra.c_str(), static_cast<int>(row.extra.size()),
+                      SQLITE_STATIC);
+  }
+
   // One row as the writer inserts them, rolled back. A Transitions table
   // made elsewhere with a column this logger cannot fill (NOT NULL without
   // a default, a CHECK this row fails) made every batch fail later, each
@@ -238,13 +251,8 @@ struct SqliteLogger::PImpl {
   // that repeat, still fail later batches.
   void refuseTableThatRejectsRows(uint16_t uid) {
     execOrThrow(db, "SAVEPOINT canopy_probe_row;");
-    sqlite3_stmt* stmt = insert_transition->get();
-    sqlite3_bind_int64(stmt, 1, next_free_us);
-    sqlite3_bind_int64(stmt, 2, session_id);
-    sqlite3_bind_int(stmt, 3, uid);
-    sqlite3_bind_int64(stmt, 4, 0);
-    sqlite3_bind_int(stmt, 5, static_cast<int>(NodeStatus::IDLE));
-    sqlite3_bind_text(stmt, 6, "", 0, SQLITE_STATIC);
+    const TransitionRow row{next_free_us, 0, uid, NodeStatus::IDLE, {}};
+    bindTransition(row, next_free_us);
     const int rc = insert_transition->tryRun();
     if (rc == SQLITE_CONSTRAINT && next_free_us == std::numeric_limits<int64_t>::max() &&
         sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_PRIMARYKEY) {
@@ -348,13 +356,7 @@ struct SqliteLogger::PImpl {
       sqlite3_stmt* stmt = insert_transition->get();
       for (const TransitionRow& row : batch) {
         int64_t timestamp = std::max(row.timestamp_us, next_free_us);
-        sqlite3_bind_int64(stmt, 1, timestamp);
-        sqlite3_bind_int64(stmt, 2, session_id);
-        sqlite3_bind_int(stmt, 3, row.uid);
-        sqlite3_bind_int64(stmt, 4, row.duration_us);
-        sqlite3_bind_int(stmt, 5, static_cast<int>(row.status));
-        sqlite3_bind_text(stmt, 6, row.extra.c_str(), static_cast<int>(row.extra.size()),
-                          SQLITE_STATIC);
+        bindTransition(row, timestamp);
         int rc = insert_transition->tryRun();
         if (rc == SQLITE_CONSTRAINT &&
             sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_PRIMARYKEY) {
