@@ -42,13 +42,29 @@ constexpr unexpected_type<std::decay_t<E>> make_unexpected(E&& error) {
   return unexpected_type<std::decay_t<E>>(std::forward<E>(error));
 }
 
+template <typename E>
+class bad_expected_access;
+
+/// The base of every bad_expected_access<E>, so that a handler can catch them
+/// all without naming the error type (expected-lite and std::expected have
+/// it). A std::logic_error, and so a std::exception, as a handler of either
+/// expects.
+template <>
+class bad_expected_access<void> : public std::logic_error {
+ public:
+  bad_expected_access() : std::logic_error("bad_expected_access") {}
+};
+
 /// Thrown by expected::value() when it holds an error.
 template <typename E>
-class bad_expected_access : public std::logic_error {
+class bad_expected_access : public bad_expected_access<void> {
  public:
-  explicit bad_expected_access(E error)
-      : std::logic_error("bad expected access"), error_(std::move(error)) {}
-  const E& error() const { return error_; }
+  using error_type = E;
+
+  explicit bad_expected_access(E error) : error_(std::move(error)) {}
+  const E& error() const& { return error_; }
+  E& error() & { return error_; }
+  E&& error() && { return std::move(error_); }
 
  private:
   E error_;

@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "behaviortree_cpp/contrib/expected.hpp"
 
@@ -57,6 +59,35 @@ TEST(Expected, VoidHoldsSuccessOrAnError) {
   EXPECT_TRUE(done != failed);
   const Done moved(std::move(failed));
   EXPECT_EQ(moved.error(), "stuck");
+}
+
+// 4.x programs catch the error-independent base, as expected-lite and
+// std::expected name it, and read the error type from the exception.
+TEST(Expected, EveryBadAccessIsCaughtByTheVoidBase) {
+  static_assert(
+      std::is_same_v<nonstd::bad_expected_access<std::string>::error_type, std::string>);
+  static_assert(std::is_base_of_v<nonstd::bad_expected_access<void>,
+                                  nonstd::bad_expected_access<int>>);
+  Result failed = nonstd::make_unexpected(std::string("no value"));
+  try {
+    (void)failed.value();
+    FAIL() << "no exception";
+  } catch (const nonstd::bad_expected_access<void>& error) {
+    EXPECT_STREQ(error.what(), "bad_expected_access");
+    const auto* typed =
+        dynamic_cast<const nonstd::bad_expected_access<std::string>*>(&error);
+    ASSERT_NE(typed, nullptr);
+    EXPECT_EQ(typed->error(), "no value");
+  }
+  Done stuck = nonstd::make_unexpected(std::string("stuck"));
+  EXPECT_THROW(stuck.value(), std::exception);
+  try {
+    stuck.value();
+    FAIL() << "no exception";
+  } catch (nonstd::bad_expected_access<std::string>& error) {
+    std::string taken = std::move(error).error();
+    EXPECT_EQ(taken, "stuck");
+  }
 }
 
 struct Fragile {
