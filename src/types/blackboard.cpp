@@ -454,7 +454,10 @@ void Blackboard::assignToEntry(Entry& entry, const std::string& key, Any&& value
                                      demangle(value_type), "]"));
       }
     }
-    if (origin == detail::WriteOrigin::ANY) {
+    if (origin == detail::WriteOrigin::ANY || value.type() == declared) {
+      // A value of the declared type is always the entry's to hold, whatever
+      // it holds now: a script may have left a number in a `std::string`
+      // entry (10 N5), and a copy into the number's kind refused the text.
       entry.value = std::move(value);
     } else if (entry.value.empty() && origin == detail::WriteOrigin::ARITHMETIC &&
                declared != value.type()) {

@@ -1057,4 +1057,34 @@ TEST(ScriptTypedEntries, FirstNumberIntoAStringEntryIsStoredAsTheNumber) {
                      "[std::string]"));
 }
 
+// The C++ side of the same entry: a std::string written after a script left a
+// number there replaces the number. It used to be copied into the number's
+// kind, which threw std::runtime_error("Any::copyInto fails"), naming nothing.
+TEST(ScriptTypedEntries, AStringWrittenAfterAScriptNumberReplacesIt) {
+  auto bb = BT::Blackboard::create();
+  bb->createEntry("s", BT::TypeInfo::Create<std::string>());
+  EXPECT_EQ(runError(bb, "s := 42"), "");
+  bb->set("s", std::string("text"));
+  EXPECT_TRUE(bb->getEntry("s")->value.isType<std::string>());
+  EXPECT_EQ(bb->get<std::string>("s"), "text");
+  bb->createEntry("t", BT::TypeInfo::Create<std::string>());
+  EXPECT_EQ(runError(bb, "t := 7"), "");
+  bb->set("t", "literal");  // a const char*, stored as a std::string
+  EXPECT_EQ(bb->get<std::string>("t"), "literal");
+
+  // The tutorial's shape: a script, then a node's std::string output port.
+  BT::BehaviorTreeFactory factory;
+  factory.registerSimpleAction("Think",
+                               [](BT::TreeNode& node) {
+                                 return node.setOutput("text", std::string("hello"))
+                                            ? BT::NodeStatus::SUCCESS
+                                            : BT::NodeStatus::FAILURE;
+                               },
+                               {BT::OutputPort<std::string>("text")});
+  auto tree = factory.createTreeFromText(canopy_test::mainTree(
+      "<Sequence><Script code=\"answer := 42\"/><Think text=\"{answer}\"/></Sequence>"));
+  EXPECT_EQ(tree.tickWhileRunning(), BT::NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("answer"), "hello");
+}
+
 }  // namespace script_errors_test
