@@ -52,6 +52,21 @@ uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
     std::lock_guard<std::mutex> lock(mutex_);
     id = process_unique_ids_ ? g_next_unique_id.fetch_add(1, std::memory_order_relaxed)
                              : next_id_++;
+    if (draining_) {
+      // The queue is being destroyed, and its destructor promises every
+      // handler a call: one a handler arms now is called aborted, as if it
+      // were cancelled at once (armed as a timer, drain() could return with
+      // it pending and the destructor dropped it uncalled).
+      aborted_.push_back({id, std::move(handler), true});
+      try {
+        ensureThread();
+      } catch (...) {
+        aborted_.pop_back();
+        throw;
+      }
+      cv_.notify_all();
+      return id;
+    }
     if (!spare_timers_.empty() && !spare_deadlines_.empty()) {
       TimerMap::node_type timer = std::move(spare_timers_.back());
       spare_timers_.pop_back();
@@ -179,6 +194,10 @@ size_t TimerService::cancelAll(bool notify, bool wait_running) {
 }
 
 void TimerService::drain() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    draining_ = true;  // from now on add() aborts what it is given
+  }
   cancelAll(true, false);
   std::unique_lock<std::mutex> lock(mutex_);
   if (std::this_thread::get_id() == thread_.get_id()) {

@@ -56,7 +56,8 @@ class TimerService final : public ClockListener {
   size_t cancelAll(bool notify, bool wait_running = true);
 
   /// Cancels every timer, then returns once each handler has been called
-  /// (the cancelled ones with aborted=true) and none is running: what
+  /// (the cancelled ones, and those armed from now on, with aborted=true)
+  /// and none is running: what
   /// destroying the public TimerQueue does (4.x joins its thread after
   /// running them). From a handler it cannot wait for itself, and returns
   /// once the others are done.
@@ -102,6 +103,7 @@ class TimerService final : public ClockListener {
   bool process_unique_ids_;
   uint64_t running_id_ = 0;
   bool stop_ = false;
+  bool draining_ = false;  // drain() began: add() queues its handler as aborted
   std::thread thread_;
 };
 

@@ -49,6 +49,38 @@ TEST(TimerQueue, DestroyingTheQueueCallsEveryPendingHandlerAborted) {
   EXPECT_TRUE(result.get());
 }
 
+TEST(TimerQueue, AHandlerArmedWhileTheQueueIsDestroyedIsCalledAborted) {
+  // A periodic handler re-arms itself unless aborted. Running while the queue
+  // is destroyed, it arms one more: the destructor dropped that one uncalled,
+  // breaking the promise it held.
+  std::future<bool> rearmed;
+  std::promise<void> started;
+  std::atomic<bool> leaving{false};
+  {
+    BT::TimerQueue<> queue;
+    auto promise = std::make_shared<std::promise<bool>>();
+    rearmed = promise->get_future();
+    queue.add(1ms, [&, promise](bool aborted) {
+      if (aborted) {
+        return;
+      }
+      started.set_value();
+      while (!leaving) {
+        std::this_thread::yield();
+      }
+      // Long enough for the destructor to be draining (were it not yet, the
+      // timer below would be cancelled by it, and called aborted all the same).
+      std::this_thread::sleep_for(50ms);
+      queue.add(10s,
+                [promise](bool again_aborted) { promise->set_value(again_aborted); });
+    });
+    started.get_future().wait();
+    leaving = true;
+  }
+  ASSERT_EQ(rearmed.wait_for(0s), std::future_status::ready);
+  EXPECT_TRUE(rearmed.get());
+}
+
 TEST(TimerQueue, CancelDoesNotWaitForARunningHandler) {
   // The handler waits for a mutex the cancelling thread holds: a cancel that
   // waited for the handler would never return.
