@@ -14,7 +14,15 @@ namespace BT {
 // base's constructor, a tree ticking on another thread could call callback()
 // before this class's vtable and members exist (a pure virtual call).
 StdCoutLogger::StdCoutLogger(const BT::Tree& tree) {
-  subscribeToTreeChanges(tree.rootNode());
+  try {
+    subscribeToTreeChanges(tree.rootNode());
+  } catch (...) {
+    // Out of memory part-way: detached here, while the members exist. The
+    // base's destructor detached it only after `line_` was freed, and a tick
+    // on another thread meanwhile wrote from the freed buffer.
+    unsubscribeFromTreeChanges();
+    throw;
+  }
 }
 
 StdCoutLogger::~StdCoutLogger() { unsubscribeFromTreeChanges(); }

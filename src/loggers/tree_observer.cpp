@@ -45,7 +45,15 @@ TreeObserver::TreeObserver(const BT::Tree& tree) {
   }
   known_nodes_->settle(tree);
   enableTransitionToIdle(true);
-  subscribeToTreeChanges(tree.rootNode());
+  try {
+    subscribeToTreeChanges(tree.rootNode());
+  } catch (...) {
+    // Out of memory part-way: detached while the members exist (as
+    // StdCoutLogger: the base's destructor comes after they are freed, and a
+    // tick on another thread delivered to the freed node index meanwhile).
+    unsubscribeFromTreeChanges();
+    throw;
+  }
 }
 
 TreeObserver::~TreeObserver() { unsubscribeFromTreeChanges(); }

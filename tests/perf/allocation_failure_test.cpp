@@ -9,14 +9,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <exception>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -25,6 +28,7 @@
 #include "behaviortree_cpp/bt_factory.h"
 #include "behaviortree_cpp/json_export.h"
 #include "behaviortree_cpp/loggers/abstract_logger.h"
+#include "behaviortree_cpp/loggers/bt_cout_logger.h"
 #include "behaviortree_cpp/loggers/bt_file_logger_v2.h"
 #include "behaviortree_cpp/loggers/bt_minitrace_logger.h"
 #include "behaviortree_cpp/loggers/bt_observer.h"
@@ -300,6 +304,51 @@ TEST(OutOfMemory, ALoggerWhoseConstructionFailedIsAttachedToNothing) {
     EXPECT_GT(allocations, 10u);
   }
   std::remove(btlog.c_str());
+}
+
+// The same while the tree ticks on another thread. A constructor that failed
+// part-way left the logger on some nodes until its base's destructor, which
+// runs after the members are freed: a tick meanwhile wrote from StdCoutLogger's
+// freed line buffer, or looked up a node in TreeObserver's freed index (ASan
+// and UBSan reports, about one sweep in four). A race, so not every run of the
+// old code failed; each sweep here is repeated.
+TEST(OutOfMemory, ALoggerWhoseConstructionFailedIsNotCalledByATickOnAnotherThread) {
+  BT::BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(kTwoLeaves);
+  BT::TreeObserver keeper(tree);  // the nodes batch for it, and go on ticking
+  std::ostringstream discarded;
+  std::streambuf* const console = std::cout.rdbuf(discarded.rdbuf());
+  std::atomic<bool> stop{false};
+  std::atomic<size_t> runs{0};
+  std::thread ticker([&] {
+    while (!stop) {
+      if (tree.tickWhileRunning() == NodeStatus::SUCCESS) {
+        runs++;
+      }
+    }
+  });
+  using Make = std::function<std::shared_ptr<void>()>;
+  const std::vector<std::pair<const char*, Make>> loggers{
+      {"StdCoutLogger", [&] { return std::make_shared<BT::StdCoutLogger>(tree); }},
+      {"TreeObserver", [&] { return std::make_shared<BT::TreeObserver>(tree); }}};
+  for (int round = 0; round < 4; round++) {
+    for (const auto& [name, make] : loggers) {
+      SCOPED_TRACE(name);
+      std::shared_ptr<void> logger;
+      const size_t allocations = forEachFailingAllocation(
+          [&] { logger.reset(); }, [&, &make = make] { logger = make(); },
+          [&](size_t, bool) {
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+          });
+      EXPECT_GT(allocations, 5u);
+      logger.reset();
+    }
+  }
+  stop = true;
+  ticker.join();
+  std::cout.rdbuf(console);
+  EXPECT_GT(runs.load(), 0u);
+  EXPECT_EQ(keeper.getStatistics(tree.rootNode()->UID()).success_count, runs.load());
 }
 
 namespace {
