@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <condition_variable>
 #include <iterator>
+#include <memory>
 #include <new>
 #include <string>
 #include <thread>
@@ -147,6 +148,35 @@ auto retryInterrupted(Call&& call) -> decltype(call()) {
   }
 }
 
+// A ZeroMQ context whose termination must not be waited for when a socket's
+// creation failed inside libzmq: a std::bad_alloc thrown through zmq_socket()
+// leaves a socket half registered that nothing can close, and zmq_ctx_term()
+// waits for every socket to close, so the failed constructor hung for good.
+// Such a context is leaked instead (its reaper thread stays, idle).
+struct AbandonableContext {
+  std::unique_ptr<zmq::context_t> context = std::make_unique<zmq::context_t>();
+  bool abandoned = false;
+
+  AbandonableContext() = default;
+  AbandonableContext(const AbandonableContext&) = delete;
+  AbandonableContext& operator=(const AbandonableContext&) = delete;
+  ~AbandonableContext() {
+    if (abandoned) {
+      static_cast<void>(
+          context.release());  // NOLINT(bugprone-unused-return-value): leaked
+    }
+  }
+
+  zmq::socket_t openSocket(zmq::socket_type type) {
+    try {
+      return zmq::socket_t(*context, type);
+    } catch (const std::bad_alloc&) {
+      abandoned = true;
+      throw;
+    }
+  }
+};
+
 // One whole message. False when its first frame did not come within the
 // receive timeout (ZeroMQ delivers the frames of a message together, so a
 // later frame never times out). Unlike zmq::recv_multipart, an EINTR on a
@@ -209,9 +239,11 @@ struct Groot2Publisher::PImpl {
   detail::NamedBlackboards blackboards;
   std::shared_ptr<detail::HookRegistry> hooks;
 
-  zmq::context_t zmq_context;
-  zmq::socket_t server{zmq_context, zmq::socket_type::router};
-  zmq::socket_t publisher{zmq_context, zmq::socket_type::pub};
+  // The context outlives the sockets; one that a socket's creation left
+  // unusable is never terminated (see AbandonableContext).
+  AbandonableContext zmq_context;
+  zmq::socket_t server = zmq_context.openSocket(zmq::socket_type::router);
+  zmq::socket_t publisher = zmq_context.openSocket(zmq::socket_type::pub);
   std::mutex publisher_mutex;
 
   std::atomic<int64_t> last_request_ms{steadyNowMs()};
@@ -533,7 +565,10 @@ struct Groot2Publisher::PImpl {
 
 Groot2Publisher::Groot2Publisher(const BT::Tree& tree, unsigned server_port)
     : _p([] {
-        // The PImpl makes the ZeroMQ context and the two sockets.
+        // The PImpl makes the ZeroMQ context and the two sockets. errno is
+        // what a failed zmq_ctx_new() leaves (see below): cleared, it cannot
+        // be a stale code of earlier work ("Resource temporarily unavailable").
+        errno = 0;
         try {
           return std::make_unique<PImpl>();
         } catch (const zmq::error_t& error) {
@@ -632,7 +667,7 @@ void Groot2Publisher::PImpl::stop() {
   if (heartbeat_thread.joinable()) {
     heartbeat_thread.join();
   }
-  zmq_context.shutdown();  // the server's recv returns ETERM
+  zmq_context.context->shutdown();  // the server's recv returns ETERM
   if (server_thread.joinable()) {
     server_thread.join();
   }

@@ -6,6 +6,13 @@
 // program. The binary's operator new is counting_allocator's, which can
 // fail every allocation of the other threads.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <thread>
 
 #include "counting_allocator.h"
 #include "groot2_client.h"
@@ -33,4 +40,85 @@ TEST_F(Groot2OutOfMemory, ARequestTheServerCannotAllocateForIsAnsweredWithAnErro
   ASSERT_EQ(tree_xml.size(), 1u);
   EXPECT_NE(tree_xml[0].find("SyncAction"), std::string::npos);
   EXPECT_EQ(ok('S').size(), 1u);
+}
+
+namespace {
+constexpr int kHung = -1;
+
+// Runs `work` in a child process, which ends with the code `work` gives to
+// _exit(). Returns that code, -signal when a signal ended the child, or
+// kHung when it had not ended after 20 s (it is then killed).
+int inChild(const std::function<void()>& work) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    work();
+    _exit(0);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return kHung;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+}  // namespace
+
+// Out of memory inside libzmq's zmq_socket(), a std::bad_alloc thrown through
+// it left a socket half registered with the context, whose termination in the
+// failed constructor then waited for it for good (a hang, with Debian 12's
+// libzmq 4.3.4 at the 11th allocation). Each allocation of the constructor
+// fails once, in a child process (_exit: no LeakSanitizer pass there, as a
+// context abandoned this way is leaked on purpose). The constructor throws a
+// bad_alloc or an ENOMEM zmq::error_t, or libzmq's own assertions abort the
+// child (documented, docs/observability.md); no child hangs.
+TEST(Groot2OutOfMemoryConstruction, AConstructorOutOfMemoryThrowsOrAbortsButNeverHangs) {
+#if defined(__SANITIZE_THREAD__)
+  // ThreadSanitizer ends a child of a multi-threaded process (the clients'
+  // ZeroMQ context of the other tests) that starts threads, as libzmq does.
+  GTEST_SKIP() << "fork() and new threads in the child: not under ThreadSanitizer";
+#endif
+  BT::BehaviorTreeFactory factory;
+  canopy_test::registerTestNodes(factory);
+  const BT::Tree tree = factory.createTreeFromText(
+      mainTree(R"(<Sequence><SyncAction name="a"/></Sequence>)"));
+  unsigned port = 0;
+  startPublisher(tree, port).reset();  // a free pair, for every child
+  enum : int { kCompleted = 0, kOutOfMemory = 10, kOtherError = 11, kSilent = 12 };
+  size_t out_of_memory = 0;
+  size_t aborted = 0;
+  bool completed = false;
+  for (size_t n = 1; n < 2000 && !completed; n++) {
+    const int end = inChild([&] {
+      bool reached = false;
+      try {
+        reached = canopy_test::failNthAllocation(
+            n, [&] { const BT::Groot2Publisher publisher(tree, port); });
+      } catch (const std::bad_alloc&) {
+        _exit(kOutOfMemory);
+      } catch (const zmq::error_t& error) {
+        _exit(error.num() == ENOMEM ? kOutOfMemory : kOtherError);
+      } catch (...) {
+        _exit(kOtherError);
+      }
+      // Reached and not thrown: the failure was absorbed (a cache); fine
+      // only if the publisher worked, which its constructor returning says.
+      _exit(reached ? kSilent : kCompleted);
+    });
+    ASSERT_NE(end, kHung) << "allocation " << n << " failing: the constructor hung";
+    if (end == -SIGABRT) {
+      aborted++;  // libzmq's own assertion or "FATAL ERROR: OUT OF MEMORY"
+      continue;
+    }
+    ASSERT_TRUE(end == kCompleted || end == kOutOfMemory || end == kSilent)
+        << "allocation " << n << " failing: child ended with " << end;
+    out_of_memory += end == kOutOfMemory ? 1 : 0;
+    completed = end == kCompleted;
+  }
+  EXPECT_TRUE(completed) << "the constructor never completed";
+  EXPECT_GT(out_of_memory, 10u) << aborted << " aborted";
 }
