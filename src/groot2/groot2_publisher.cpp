@@ -168,6 +168,7 @@ struct AbandonableContext {
   }
 
   zmq::socket_t openSocket(zmq::socket_type type) {
+    errno = 0;  // as for the context (see the constructor): no stale code
     try {
       return zmq::socket_t(*context, type);
     } catch (const std::bad_alloc&) {

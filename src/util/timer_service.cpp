@@ -52,11 +52,15 @@ uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
     std::lock_guard<std::mutex> lock(mutex_);
     id = process_unique_ids_ ? g_next_unique_id.fetch_add(1, std::memory_order_relaxed)
                              : next_id_++;
-    if (draining_) {
+    if (draining_ &&
+        !(running_aborted_ && std::this_thread::get_id() == thread_.get_id())) {
       // The queue is being destroyed, and its destructor promises every
       // handler a call: one a handler arms now is called aborted, as if it
       // were cancelled at once (armed as a timer, drain() could return with
-      // it pending and the destructor dropped it uncalled).
+      // it pending and the destructor dropped it uncalled). Not one armed by
+      // a handler that was itself called aborted: a handler re-arming
+      // whatever it is told would be called again for ever, and the
+      // destructor never return. That one is dropped, as in 4.x.
       aborted_.push_back({id, std::move(handler), true});
       try {
         ensureThread();
@@ -230,12 +234,14 @@ void TimerService::run() {
       Pending item = std::move(aborted_.front());
       aborted_.pop_front();
       running_id_ = item.id;
+      running_aborted_ = true;
       lock.unlock();
       if (item.handler) {  // cannot be empty; a call would end the program
         item.handler(true);
       }
       lock.lock();
       running_id_ = 0;
+      running_aborted_ = false;
       cv_idle_.notify_all();
       continue;
     }

@@ -56,7 +56,8 @@ class TimerService final : public ClockListener {
   size_t cancelAll(bool notify, bool wait_running = true);
 
   /// Cancels every timer, then returns once each handler has been called
-  /// (the cancelled ones, and those armed from now on, with aborted=true)
+  /// (the cancelled ones, and those armed from now on, with aborted=true,
+  /// but for one armed by a handler called aborted, which is dropped)
   /// and none is running: what
   /// destroying the public TimerQueue does (4.x joins its thread after
   /// running them). From a handler it cannot wait for itself, and returns
@@ -104,6 +105,7 @@ class TimerService final : public ClockListener {
   uint64_t running_id_ = 0;
   bool stop_ = false;
   bool draining_ = false;  // drain() began: add() queues its handler as aborted
+  bool running_aborted_ = false;  // the running handler was called with aborted=true
   std::thread thread_;
 };
 

@@ -42,8 +42,8 @@ constexpr unexpected_type<std::decay_t<E>> make_unexpected(E&& error) {
   return unexpected_type<std::decay_t<E>>(std::forward<E>(error));
 }
 
-template <typename E>
-class bad_expected_access;
+template <typename E = void>
+class bad_expected_access;  // bad_expected_access<> is the void base, as in expected-lite
 
 /// The base of every bad_expected_access<E>, so that a handler can catch them
 /// all without naming the error type (expected-lite and std::expected have

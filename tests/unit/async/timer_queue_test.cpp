@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <future>
 #include <mutex>
 #include <thread>
@@ -79,6 +80,27 @@ TEST(TimerQueue, AHandlerArmedWhileTheQueueIsDestroyedIsCalledAborted) {
   }
   ASSERT_EQ(rearmed.wait_for(0s), std::future_status::ready);
   EXPECT_TRUE(rearmed.get());
+}
+
+TEST(TimerQueue, AHandlerThatAlwaysReArmsDoesNotKeepTheDestructorRunning) {
+  // Re-arming whatever it is told: called aborted while the queue drains, it
+  // arms again, and each such timer called aborted at once ran it again, for
+  // ever. The one it arms from an aborted call is dropped, as in 4.x (a hang
+  // here is ctest's timeout).
+  std::atomic<int> aborted_calls{0};
+  std::atomic<int> calls{0};
+  {
+    std::function<void(bool)> tick;  // outlives the queue, whose handlers use it
+    BT::TimerQueue<> queue;
+    tick = [&](bool aborted) {
+      calls++;
+      aborted_calls += aborted ? 1 : 0;
+      queue.add(10s, tick);
+    };
+    queue.add(10s, tick);
+  }
+  EXPECT_EQ(calls.load(), 1);
+  EXPECT_EQ(aborted_calls.load(), 1);
 }
 
 TEST(TimerQueue, CancelDoesNotWaitForARunningHandler) {

@@ -88,9 +88,16 @@ TEST(Groot2OutOfMemoryConstruction, AConstructorOutOfMemoryThrowsOrAbortsButNeve
       mainTree(R"(<Sequence><SyncAction name="a"/></Sequence>)"));
   unsigned port = 0;
   startPublisher(tree, port).reset();  // a free pair, for every child
-  enum : int { kCompleted = 0, kOutOfMemory = 10, kOtherError = 11, kSilent = 12 };
+  enum : int {
+    kCompleted = 0,
+    kOutOfMemory = 10,
+    kOtherError = 11,
+    kSilent = 12,
+    kPortTaken = 13
+  };
   size_t out_of_memory = 0;
   size_t aborted = 0;
+  int port_changes = 0;
   bool completed = false;
   for (size_t n = 1; n < 2000 && !completed; n++) {
     const int end = inChild([&] {
@@ -101,6 +108,9 @@ TEST(Groot2OutOfMemoryConstruction, AConstructorOutOfMemoryThrowsOrAbortsButNeve
       } catch (const std::bad_alloc&) {
         _exit(kOutOfMemory);
       } catch (const zmq::error_t& error) {
+        if (error.num() == EADDRINUSE) {
+          _exit(kPortTaken);  // another test binary took the pair meanwhile
+        }
         _exit(error.num() == ENOMEM ? kOutOfMemory : kOtherError);
       } catch (...) {
         _exit(kOtherError);
@@ -110,6 +120,12 @@ TEST(Groot2OutOfMemoryConstruction, AConstructorOutOfMemoryThrowsOrAbortsButNeve
       _exit(reached ? kSilent : kCompleted);
     });
     ASSERT_NE(end, kHung) << "allocation " << n << " failing: the constructor hung";
+    if (end == kPortTaken && port_changes < 20) {
+      port_changes++;
+      startPublisher(tree, port).reset();  // another free pair, and this n again
+      n--;
+      continue;
+    }
     if (end == -SIGABRT) {
       aborted++;  // libzmq's own assertion or "FATAL ERROR: OUT OF MEMORY"
       continue;

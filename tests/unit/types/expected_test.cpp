@@ -68,6 +68,8 @@ TEST(Expected, EveryBadAccessIsCaughtByTheVoidBase) {
       std::is_same_v<nonstd::bad_expected_access<std::string>::error_type, std::string>);
   static_assert(std::is_base_of_v<nonstd::bad_expected_access<void>,
                                   nonstd::bad_expected_access<int>>);
+  static_assert(
+      std::is_same_v<nonstd::bad_expected_access<>, nonstd::bad_expected_access<void>>);
   Result failed = nonstd::make_unexpected(std::string("no value"));
   try {
     (void)failed.value();
