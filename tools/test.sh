@@ -26,17 +26,7 @@ tsan_tests=(unit_async unit_loggers unit_groot2 unit_factory)
 cmake --build "$tsan_dir" -j2 --target "${tsan_tests[@]}"
 for t in "${tsan_tests[@]}"; do
   echo "ThreadSanitizer: $t"
-  # unit_groot2 talks to libzmq, which is not built with TSan: its I/O thread
-  # reads what a socket's owner handed it through libzmq's own queues, and
-  # when it reads through libstdc++ (an endpoint string compared, formatted)
-  # no frame is libzmq's, so tests/tsan.supp misses it (3 runs in 10 on a
-  # loaded machine). There, interceptors called from any uninstrumented
-  # module are not checked; every access of our own code still is.
-  extra=""
-  if [ "$t" = unit_groot2 ]; then
-    extra=" ignore_noninstrumented_modules=1"
-  fi
-  TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp$extra" \
+  TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" \
     "$tsan_dir/tests/$t" --gtest_brief=1
 done
 

@@ -48,19 +48,25 @@ uint64_t TimerService::add(std::chrono::milliseconds delay, Handler handler) {
   const auto deadline =
       clock_->now() + std::chrono::nanoseconds(std::min(delay, kLongestDelay));
   uint64_t id = 0;
+  Handler dropped;  // destroyed after the lock is released: its captures may call back
   {
     std::lock_guard<std::mutex> lock(mutex_);
     id = process_unique_ids_ ? g_next_unique_id.fetch_add(1, std::memory_order_relaxed)
                              : next_id_++;
-    if (draining_ &&
-        !(running_aborted_ && std::this_thread::get_id() == thread_.get_id())) {
+    if (draining_ && running_aborted_ && std::this_thread::get_id() == thread_.get_id()) {
+      // Armed by a handler that was itself called aborted while the queue
+      // is destroyed: dropped uncalled, as in 4.x. Called aborted, a handler
+      // re-arming whatever it is told would run for ever; armed as a timer,
+      // a due one fired before drain() could see the queue idle, and armed
+      // again, for ever too (a 0 ms period).
+      dropped = std::move(handler);
+      return id;
+    }
+    if (draining_) {
       // The queue is being destroyed, and its destructor promises every
       // handler a call: one a handler arms now is called aborted, as if it
       // were cancelled at once (armed as a timer, drain() could return with
-      // it pending and the destructor dropped it uncalled). Not one armed by
-      // a handler that was itself called aborted: a handler re-arming
-      // whatever it is told would be called again for ever, and the
-      // destructor never return. That one is dropped, as in 4.x.
+      // it pending and the destructor dropped it uncalled).
       aborted_.push_back({id, std::move(handler), true});
       try {
         ensureThread();

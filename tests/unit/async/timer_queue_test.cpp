@@ -89,18 +89,35 @@ TEST(TimerQueue, AHandlerThatAlwaysReArmsDoesNotKeepTheDestructorRunning) {
   // here is ctest's timeout).
   std::atomic<int> aborted_calls{0};
   std::atomic<int> calls{0};
-  {
-    std::function<void(bool)> tick;  // outlives the queue, whose handlers use it
-    BT::TimerQueue<> queue;
-    tick = [&](bool aborted) {
-      calls++;
-      aborted_calls += aborted ? 1 : 0;
-      queue.add(10s, tick);
-    };
-    queue.add(10s, tick);
+  for (const auto period : {10s, 0s}) {
+    SCOPED_TRACE(period.count());
+    calls = 0;
+    aborted_calls = 0;
+    {
+      std::function<void(bool)> tick;  // outlives the queue, whose handlers use it
+      BT::TimerQueue<> queue;
+      tick = [&](bool aborted) {
+        calls++;
+        aborted_calls += aborted ? 1 : 0;
+        if (calls < 100000) {  // a regression fails here instead of hanging
+          queue.add(std::chrono::duration_cast<std::chrono::milliseconds>(period), tick);
+        }
+      };
+      if (period == 0s) {
+        // Running by the time the queue is destroyed: its re-arm is called
+        // aborted, and that call's re-arm is dropped (a 0 ms timer armed
+        // again fired before the destructor could see the queue idle).
+        queue.add(0ms, tick);
+        while (calls == 0) {
+          std::this_thread::yield();
+        }
+      } else {
+        queue.add(period, tick);
+      }
+    }
+    EXPECT_EQ(aborted_calls.load(), 1);
+    EXPECT_LT(calls.load(), 100000);
   }
-  EXPECT_EQ(calls.load(), 1);
-  EXPECT_EQ(aborted_calls.load(), 1);
 }
 
 TEST(TimerQueue, CancelDoesNotWaitForARunningHandler) {

@@ -39,14 +39,52 @@ bool startsInLibzmq(void* (*start)(void*)) {
 // the real function found next is their interceptor. Clang links them into
 // the executable, where this definition would replace the interceptor.
 #if !defined(__clang__)
+#if defined(__SANITIZE_THREAD__)
+extern "C" void __tsan_ignore_thread_begin();
+extern "C" void __tsan_ignore_thread_end();
+
+namespace {
+// Under ThreadSanitizer, libzmq's own threads (its I/O and reaper threads)
+// start with their memory accesses ignored. libzmq is not built with TSan:
+// what a socket's owner hands its I/O thread goes through queues TSan cannot
+// see, and when that thread reads it through libstdc++ (an endpoint string
+// compared or formatted) no frame is libzmq's, so tests/tsan.supp cannot
+// match the report. No code of ours runs on those threads. The slots avoid
+// an allocation in pthread_create (the out-of-memory tests count them).
+struct ZmqThreadStart {
+  void* (*start)(void*);
+  void* argument;
+};
+constexpr size_t kZmqStartSlots = 256;  // threads being started at once, at most
+ZmqThreadStart g_zmq_starts[kZmqStartSlots];
+std::atomic<size_t> g_next_zmq_start{0};
+
+void* startIgnored(void* slot) {
+  const ZmqThreadStart begin = *static_cast<ZmqThreadStart*>(slot);
+  __tsan_ignore_thread_begin();
+  void* const result = begin.start(begin.argument);
+  __tsan_ignore_thread_end();  // TSan requires it ended before the thread does
+  return result;
+}
+}  // namespace
+#endif
+
 extern "C" int pthread_create(pthread_t* thread, const pthread_attr_t* attributes,
                               void* (*start)(void*), void* argument) noexcept {
   using Create = int (*)(pthread_t*, const pthread_attr_t*, void* (*)(void*), void*);
   static const auto real = reinterpret_cast<Create>(dlsym(RTLD_NEXT, "pthread_create"));
+  const bool zmq_thread = startsInLibzmq(start);
   const int fail_on = g_fail_on_call.load();
-  if (fail_on > 0 && !startsInLibzmq(start) && g_calls.fetch_add(1) + 1 == fail_on) {
+  if (fail_on > 0 && !zmq_thread && g_calls.fetch_add(1) + 1 == fail_on) {
     return EAGAIN;
   }
+#if defined(__SANITIZE_THREAD__)
+  if (zmq_thread) {
+    ZmqThreadStart& slot = g_zmq_starts[g_next_zmq_start.fetch_add(1) % kZmqStartSlots];
+    slot = {start, argument};
+    return real(thread, attributes, &startIgnored, &slot);
+  }
+#endif
   return real(thread, attributes, start, argument);
 }
 #endif
