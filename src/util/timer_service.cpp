@@ -245,6 +245,9 @@ void TimerService::run() {
       if (item.handler) {  // cannot be empty; a call would end the program
         item.handler(true);
       }
+      // Its captures go before the lock is taken again: one whose destructor
+      // calls back into the queue (cancel, add) would lock it twice.
+      item.handler = nullptr;
       lock.lock();
       running_id_ = 0;
       running_aborted_ = false;
@@ -269,6 +272,7 @@ void TimerService::run() {
     if (handler) {  // cannot be empty; a call would end the program
       handler(false);
     }
+    handler = nullptr;  // as above: its captures go outside the lock
     lock.lock();
     running_id_ = 0;
     cv_idle_.notify_all();

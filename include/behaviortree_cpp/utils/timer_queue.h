@@ -28,7 +28,8 @@ class TimerQueue {
  public:
   TimerQueue() : service_(detail::makeSteadyTimerService()) {}
   /// Cancels every pending timer and returns once every handler has been
-  /// called (the cancelled ones with aborted=true).
+  /// called (the cancelled ones with aborted=true, as are those a running
+  /// handler arms meanwhile; one armed from an aborted call is dropped).
   ~TimerQueue() { detail::timerServiceDrain(*service_); }
   TimerQueue(const TimerQueue&) = delete;
   TimerQueue& operator=(const TimerQueue&) = delete;

@@ -49,22 +49,26 @@ namespace {
 // what a socket's owner hands its I/O thread goes through queues TSan cannot
 // see, and when that thread reads it through libstdc++ (an endpoint string
 // compared or formatted) no frame is libzmq's, so tests/tsan.supp cannot
-// match the report. No code of ours runs on those threads. The slots avoid
-// an allocation in pthread_create (the out-of-memory tests count them).
-struct ZmqThreadStart {
-  void* (*start)(void*);
-  void* argument;
-};
-constexpr size_t kZmqStartSlots = 256;  // threads being started at once, at most
-ZmqThreadStart g_zmq_starts[kZmqStartSlots];
-std::atomic<size_t> g_next_zmq_start{0};
+// match the report. Our publisher's code never runs on those threads; the
+// test binary's counting operator new does (libzmq allocates through it),
+// and touches only atomics and thread-locals. Synchronisation is still
+// recorded there, so the ordering between our own threads is kept.
+//
+// libzmq starts all its threads through one routine, with its own argument:
+// kept here, no allocation in pthread_create (the out-of-memory tests count
+// allocations) and no per-thread record to reuse.
+std::atomic<void* (*)(void*)> g_zmq_routine{nullptr};
 
-void* startIgnored(void* slot) {
-  const ZmqThreadStart begin = *static_cast<ZmqThreadStart*>(slot);
-  __tsan_ignore_thread_begin();
-  void* const result = begin.start(begin.argument);
-  __tsan_ignore_thread_end();  // TSan requires it ended before the thread does
-  return result;
+struct IgnoredThread {  // ended also when the thread ends by unwinding (pthread_exit)
+  IgnoredThread() { __tsan_ignore_thread_begin(); }
+  ~IgnoredThread() { __tsan_ignore_thread_end(); }  // TSan requires it ended
+  IgnoredThread(const IgnoredThread&) = delete;
+  IgnoredThread& operator=(const IgnoredThread&) = delete;
+};
+
+void* startIgnored(void* argument) {
+  const IgnoredThread ignored;
+  return g_zmq_routine.load()(argument);
 }
 }  // namespace
 #endif
@@ -79,10 +83,10 @@ extern "C" int pthread_create(pthread_t* thread, const pthread_attr_t* attribute
     return EAGAIN;
   }
 #if defined(__SANITIZE_THREAD__)
-  if (zmq_thread) {
-    ZmqThreadStart& slot = g_zmq_starts[g_next_zmq_start.fetch_add(1) % kZmqStartSlots];
-    slot = {start, argument};
-    return real(thread, attributes, &startIgnored, &slot);
+  void* (*expected)(void*) = nullptr;
+  if (zmq_thread &&
+      (g_zmq_routine.compare_exchange_strong(expected, start) || expected == start)) {
+    return real(thread, attributes, &startIgnored, argument);
   }
 #endif
   return real(thread, attributes, start, argument);
